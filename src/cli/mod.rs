@@ -1,0 +1,24 @@
+//! The command line: argument definitions and dispatch to each subcommand.
+//!
+//! With no subcommand the binary opens the viewer window; every subcommand runs without
+//! a window. Errors are reported once, by `main`, through anyhow.
+
+pub mod rotation;
+
+use clap::{Parser, Subcommand};
+
+/// Hyperarc: turn 4D objects with double quaternions.
+#[derive(Debug, Parser)]
+#[command(name = "hyperarc", version, about)]
+pub struct Cli {
+    /// What to do; with none, the viewer window opens.
+    #[command(subcommand)]
+    pub command: Option<Command>,
+}
+
+/// The subcommands.
+#[derive(Debug, Subcommand)]
+pub enum Command {
+    /// Explain a 4D rotation: its (p, q), matrix, invariant planes, angles and kind.
+    Rotation(rotation::RotationArgs),
+}
