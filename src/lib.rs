@@ -6,3 +6,5 @@ pub mod cli;
 pub mod math;
 pub mod mesh;
 pub mod render;
+pub mod scene;
+pub mod files;

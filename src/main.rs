@@ -10,6 +10,7 @@ fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match &cli.command {
         Some(Command::Rotation(args)) => hyperarc::cli::rotation::run(args),
+        Some(Command::Render(args)) => hyperarc::cli::render::run(args),
         None => {
             eprintln!("the viewer window is not built yet; try `hyperarc rotation --help`");
             Ok(())

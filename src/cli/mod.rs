@@ -3,6 +3,7 @@
 //! With no subcommand the binary opens the viewer window; every subcommand runs without
 //! a window. Errors are reported once, by `main`, through anyhow.
 
+pub mod render;
 pub mod rotation;
 
 use clap::{Parser, Subcommand};
@@ -21,4 +22,6 @@ pub struct Cli {
 pub enum Command {
     /// Explain a 4D rotation: its (p, q), matrix, invariant planes, angles and kind.
     Rotation(rotation::RotationArgs),
+    /// Render a scene to a PNG offscreen, with no window.
+    Render(render::RenderArgs),
 }

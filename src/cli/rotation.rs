@@ -108,46 +108,56 @@ fn parse_input(args: &RotationArgs) -> anyhow::Result<(Rot4, Option<String>)> {
         1 => {}
         _ => bail!("give only one of --p/--q, --plane/--angle and --matrix"),
     }
-    if given[0] {
-        let (Some(p), Some(q)) = (&args.p, &args.q) else {
+    if let Some(values) = args.matrix.as_deref() {
+        let Ok(entries) = <[f64; 16]>::try_from(values) else {
+            bail!("--matrix takes 16 numbers, got {}", values.len());
+        };
+        let m = DMat4::from_cols_array(&entries).transpose();
+        let rot = Rot4::from_mat4(m).context("--matrix is not a rotation")?;
+        let off = rot.repair_distance(&m);
+        let note = (off > 1e-9).then(|| {
+            format!(
+                "the matrix was not exactly orthogonal; this is the nearest rotation (entries moved by up to {off:.2e})"
+            )
+        });
+        return Ok((rot, note));
+    }
+    let rot = orientation_from_args(args.p.as_deref(), args.q.as_deref(), &args.plane, &args.angle, args.radians)?;
+    Ok((rot.unwrap_or(Rot4::IDENTITY), None))
+}
+
+/// The orientation given by `--p/--q` or by `--plane/--angle` pairs (composed, the first
+/// applied first), or `None` when neither was given. Shared by every subcommand that
+/// takes an orientation.
+pub fn orientation_from_args(
+    p: Option<&[f64]>,
+    q: Option<&[f64]>,
+    planes: &[String],
+    angles: &[f64],
+    radians: bool,
+) -> anyhow::Result<Option<Rot4>> {
+    if p.is_some() || q.is_some() {
+        if !planes.is_empty() || !angles.is_empty() {
+            bail!("give either --p/--q or --plane/--angle, not both");
+        }
+        let (Some(p), Some(q)) = (p, q) else {
             bail!("--p and --q go together: give both quaternions, real part first");
         };
-        let rot = Rot4::from_wxyz(four(p)?, four(q)?).context("bad quaternion")?;
-        return Ok((rot, None));
+        return Ok(Some(Rot4::from_wxyz(four(p)?, four(q)?).context("bad quaternion")?));
     }
-    if given[1] {
-        if args.plane.len() != args.angle.len() {
-            bail!(
-                "each --plane needs one --angle: got {} planes and {} angles",
-                args.plane.len(),
-                args.angle.len()
-            );
-        }
-        let mut rot = Rot4::IDENTITY;
-        for (name, &angle) in args.plane.iter().zip(&args.angle) {
-            let plane: Plane = name.parse()?;
-            let radians = if args.radians {
-                angle
-            } else {
-                angle.to_radians()
-            };
-            rot = Rot4::from_plane_angle(plane, radians)
-                .with_context(|| format!("bad angle {angle}"))?
-                * rot;
-        }
-        return Ok((rot, None));
+    if planes.len() != angles.len() {
+        bail!("each --plane needs one --angle: got {} planes and {} angles", planes.len(), angles.len());
     }
-    let values = args.matrix.as_deref().unwrap_or_default();
-    let Ok(entries) = <[f64; 16]>::try_from(values) else {
-        bail!("--matrix takes 16 numbers, got {}", values.len());
-    };
-    let m = DMat4::from_cols_array(&entries).transpose();
-    let rot = Rot4::from_mat4(m).context("--matrix is not a rotation")?;
-    let off = rot.repair_distance(&m);
-    let note = (off > 1e-9).then(|| {
-        format!("the matrix was not exactly orthogonal; this is the nearest rotation (entries moved by up to {off:.2e})")
-    });
-    Ok((rot, note))
+    if planes.is_empty() {
+        return Ok(None);
+    }
+    let mut rot = Rot4::IDENTITY;
+    for (name, &angle) in planes.iter().zip(angles) {
+        let plane: Plane = name.parse()?;
+        let radians = if radians { angle } else { angle.to_radians() };
+        rot = Rot4::from_plane_angle(plane, radians).with_context(|| format!("bad angle {angle}"))? * rot;
+    }
+    Ok(Some(rot))
 }
 
 fn four(v: &[f64]) -> anyhow::Result<[f64; 4]> {

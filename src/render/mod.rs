@@ -1,12 +1,24 @@
 //! The wgpu renderer. Owns every wgpu object; knows nothing of egui widgets.
 //!
-//! The same scene renders into the window (through an egui paint callback) or offscreen
-//! into a texture (headless CLI, tests).
+//! [`SceneRenderer`] draws a scene into any render pass: the window's, through an egui
+//! paint callback (`app::view`), or an [`Offscreen`] target (headless CLI, tests,
+//! benchmarks). Per frame only the [`FrameUniform`] is written; a mesh's buffers
+//! ([`GpuMesh`]) are uploaded once.
 
 mod error;
 mod gpu;
+mod gpu_mesh;
+mod headless;
+mod offscreen;
 mod readback;
+mod scene_renderer;
+mod uniform;
 
 pub use error::RenderError;
 pub use gpu::Gpu;
+pub use gpu_mesh::GpuMesh;
+pub use headless::{HeadlessRender, render_scene_rgba};
+pub use offscreen::{OFFSCREEN_FORMAT, Offscreen, sample_count_for};
 pub use readback::read_texture_rgba8;
+pub use scene_renderer::{EdgeMode, Layers, SCENE_WGSL, SceneRenderer};
+pub use uniform::{FRAME_UNIFORM_SIZE, FrameUniform};

@@ -1,0 +1,179 @@
+//! `hyperarc render`: a PNG of a scene, offscreen, with no window and no X server.
+
+use std::path::PathBuf;
+
+use anyhow::Context;
+
+use crate::math::Rot4;
+use crate::mesh;
+use crate::render::HeadlessRender;
+use crate::scene::{Palette, ProjectionKind, Scene};
+
+/// Arguments of `hyperarc render`. Flags override the scene file, which overrides the
+/// defaults.
+#[derive(Debug, clap::Args)]
+#[command(after_help = "Example:\n  hyperarc render --mesh tesseract --p 0.9659 0 0 0.2588 --q 0.9659 0 0 -0.2588 \
+    --width 1920 --height 1080 --projection perspective -o out.png")]
+pub struct RenderArgs {
+    /// The output PNG (written atomically).
+    #[arg(short, long)]
+    pub output: PathBuf,
+    /// A scene file (JSON) as the window saves it.
+    #[arg(long)]
+    pub scene: Option<PathBuf>,
+    /// The mesh: tesseract (more in later versions).
+    #[arg(long)]
+    pub mesh: Option<String>,
+    /// Left quaternion p, real part first (w x y z).
+    #[arg(long, num_args = 4, value_names = ["W", "X", "Y", "Z"], allow_negative_numbers = true)]
+    pub p: Option<Vec<f64>>,
+    /// Right quaternion q, real part first (w x y z).
+    #[arg(long, num_args = 4, value_names = ["W", "X", "Y", "Z"], allow_negative_numbers = true)]
+    pub q: Option<Vec<f64>>,
+    /// A plane rotation instead of --p/--q; repeat with --angle to compose.
+    #[arg(long)]
+    pub plane: Vec<String>,
+    /// Degrees (radians with --radians) for each --plane.
+    #[arg(long, allow_negative_numbers = true)]
+    pub angle: Vec<f64>,
+    /// Read --angle in radians.
+    #[arg(long)]
+    pub radians: bool,
+    /// Image width in pixels.
+    #[arg(long, default_value_t = 1280)]
+    pub width: u32,
+    /// Image height in pixels.
+    #[arg(long, default_value_t = 800)]
+    pub height: u32,
+    /// The 4D → 3D projection.
+    #[arg(long, value_enum)]
+    pub projection: Option<ProjectionKind>,
+    /// A point on the continuous projection blend: 0 orthographic, 1 perspective, 2
+    /// stereographic.
+    #[arg(long)]
+    pub blend: Option<f32>,
+    /// Perspective eye distance along w, in circumradii.
+    #[arg(long)]
+    pub eye_distance: Option<f32>,
+    /// Edge width in pixels.
+    #[arg(long)]
+    pub edge_width: Option<f32>,
+    /// Vertex diameter in pixels.
+    #[arg(long)]
+    pub vertex_size: Option<f32>,
+    /// Face opacity 0..1.
+    #[arg(long)]
+    pub face_opacity: Option<f32>,
+    /// Depth-cue strength 0..1.
+    #[arg(long)]
+    pub depth_cue: Option<f32>,
+    /// Palette for 4D depth.
+    #[arg(long, value_parser = ["viridis", "plasma"])]
+    pub palette: Option<String>,
+    /// Flat colours instead of colouring by 4D depth.
+    #[arg(long)]
+    pub flat: bool,
+    /// Do not draw faces.
+    #[arg(long)]
+    pub no_faces: bool,
+    /// Do not draw edges.
+    #[arg(long)]
+    pub no_edges: bool,
+    /// Do not draw vertices.
+    #[arg(long)]
+    pub no_vertices: bool,
+    /// Turn multisampling off.
+    #[arg(long)]
+    pub no_msaa: bool,
+    /// Orthographic 3D camera.
+    #[arg(long)]
+    pub camera_orthographic: bool,
+    /// Camera yaw in degrees.
+    #[arg(long, allow_negative_numbers = true)]
+    pub yaw: Option<f32>,
+    /// Camera pitch in degrees.
+    #[arg(long, allow_negative_numbers = true)]
+    pub pitch: Option<f32>,
+    /// Camera distance.
+    #[arg(long)]
+    pub distance: Option<f32>,
+}
+
+/// The scene and orientation the arguments describe.
+pub fn scene_from_args(args: &RenderArgs) -> anyhow::Result<(Scene, Rot4)> {
+    let mut scene = match &args.scene {
+        Some(path) => crate::files::load_scene(path)?,
+        None => Scene::default(),
+    };
+    if let Some(m) = &args.mesh {
+        scene.mesh.clone_from(m);
+    }
+    let rot = super::rotation::orientation_from_args(
+        args.p.as_deref(),
+        args.q.as_deref(),
+        &args.plane,
+        &args.angle,
+        args.radians,
+    )?;
+    let rot = match rot {
+        Some(r) => r,
+        None => scene.orientation.rot()?,
+    };
+    scene.orientation = rot.into();
+    if let Some(kind) = args.projection {
+        scene.projection = scene.projection.with_kind(kind);
+    }
+    set(&mut scene.projection.blend, args.blend);
+    set(&mut scene.projection.eye_distance, args.eye_distance);
+    let st = &mut scene.style;
+    set(&mut st.edge_width, args.edge_width);
+    set(&mut st.vertex_size, args.vertex_size);
+    set(&mut st.face_opacity, args.face_opacity);
+    set(&mut st.depth_cue, args.depth_cue);
+    if let Some(p) = &args.palette {
+        st.palette = Palette::ALL.into_iter().find(|x| x.name() == p).unwrap_or_default();
+    }
+    st.color_by_w &= !args.flat;
+    st.faces &= !args.no_faces;
+    st.edges &= !args.no_edges;
+    st.vertices &= !args.no_vertices;
+    st.msaa &= !args.no_msaa;
+    scene.camera.orthographic |= args.camera_orthographic;
+    set(&mut scene.camera.yaw_deg, args.yaw);
+    set(&mut scene.camera.pitch_deg, args.pitch);
+    set(&mut scene.camera.distance, args.distance);
+    for (name, v) in [
+        ("--blend", args.blend),
+        ("--eye-distance", args.eye_distance),
+        ("--edge-width", args.edge_width),
+        ("--vertex-size", args.vertex_size),
+        ("--face-opacity", args.face_opacity),
+        ("--depth-cue", args.depth_cue),
+        ("--yaw", args.yaw),
+        ("--pitch", args.pitch),
+        ("--distance", args.distance),
+    ] {
+        if v.is_some_and(|v| !v.is_finite()) {
+            anyhow::bail!("{name} must be a finite number");
+        }
+    }
+    Ok((scene.sanitized(), rot))
+}
+
+fn set<T: Copy>(slot: &mut T, value: Option<T>) {
+    if let Some(v) = value {
+        *slot = v;
+    }
+}
+
+/// Renders and saves the PNG, printing where.
+pub fn run(args: &RenderArgs) -> anyhow::Result<()> {
+    let (scene, rot) = scene_from_args(args)?;
+    let mesh = mesh::builtin(&scene.mesh)?;
+    let size = [args.width, args.height];
+    let renderer = HeadlessRender::new(scene.style.msaa, &mesh)?;
+    let pixels = renderer.render(&scene, &rot, size).context("rendering failed")?;
+    crate::files::save_png(&args.output, size, &pixels)?;
+    println!("wrote {} ({}×{}, {})", args.output.display(), size[0], size[1], renderer.gpu.describe());
+    Ok(())
+}

@@ -1,0 +1,58 @@
+//! File IO for the app layer and the CLI (the only layers that touch files): atomic
+//! saves, PNG export, scene files.
+
+use std::io::Write;
+use std::path::{Path, PathBuf};
+
+use anyhow::Context;
+
+use crate::scene::Scene;
+
+/// Writes `bytes` to `path` atomically: into a temporary file beside it, flushed to disk,
+/// then renamed over the target. A failure leaves no partial file and the old file intact.
+pub fn write_atomic(path: &Path, bytes: &[u8]) -> anyhow::Result<()> {
+    let dir = match path.parent() {
+        Some(d) if !d.as_os_str().is_empty() => d.to_path_buf(),
+        _ => PathBuf::from("."),
+    };
+    let name = path.file_name().with_context(|| format!("{} is not a file path", path.display()))?;
+    let tmp = dir.join(format!(".{}.tmp-{}", name.to_string_lossy(), std::process::id()));
+    let result = (|| -> std::io::Result<()> {
+        let mut f = std::fs::File::create(&tmp)?;
+        f.write_all(bytes)?;
+        f.sync_all()?;
+        std::fs::rename(&tmp, path)
+    })();
+    if let Err(e) = result {
+        let _ = std::fs::remove_file(&tmp);
+        return Err(e).with_context(|| format!("cannot write {}", path.display()));
+    }
+    Ok(())
+}
+
+/// Encodes RGBA8 rows as PNG and saves them atomically.
+pub fn save_png(path: &Path, size: [u32; 2], rgba: &[u8]) -> anyhow::Result<()> {
+    let mut png = Vec::new();
+    image::write_buffer_with_format(
+        &mut std::io::Cursor::new(&mut png),
+        rgba,
+        size[0],
+        size[1],
+        image::ExtendedColorType::Rgba8,
+        image::ImageFormat::Png,
+    )
+    .context("PNG encoding failed")?;
+    write_atomic(path, &png)
+}
+
+/// Reads and parses a scene file.
+pub fn load_scene(path: &Path) -> anyhow::Result<Scene> {
+    let text = std::fs::read_to_string(path).with_context(|| format!("cannot read scene file {}", path.display()))?;
+    Scene::from_json(&text).with_context(|| format!("cannot open scene file {}", path.display()))
+}
+
+/// Saves a scene file atomically.
+pub fn save_scene(path: &Path, scene: &Scene) -> anyhow::Result<()> {
+    let json = scene.to_json().context("cannot encode the scene")?;
+    write_atomic(path, json.as_bytes())
+}

@@ -1,0 +1,55 @@
+//! One-call headless rendering of a [`Scene`]: what `hyperarc render` and the golden-image
+//! tests use.
+
+use super::offscreen::{OFFSCREEN_FORMAT, Offscreen, sample_count_for};
+use super::scene_renderer::{Layers, SceneRenderer};
+use super::uniform::FrameUniform;
+use super::{Gpu, RenderError};
+use crate::math::Rot4;
+use crate::mesh::Mesh4;
+use crate::scene::Scene;
+
+/// A GPU with a scene renderer and one uploaded mesh, reusable across many renders.
+#[derive(Debug)]
+pub struct HeadlessRender {
+    /// The device.
+    pub gpu: Gpu,
+    /// The pipelines and the uploaded mesh.
+    pub renderer: SceneRenderer,
+    circumradius: f32,
+    mesh_key: u64,
+}
+
+impl HeadlessRender {
+    /// Opens the GPU, builds the pipelines and uploads `mesh`.
+    pub fn new(msaa: bool, mesh: &Mesh4) -> Result<Self, RenderError> {
+        let gpu = Gpu::headless()?;
+        let samples = sample_count_for(&gpu.adapter, OFFSCREEN_FORMAT, msaa);
+        let renderer = SceneRenderer::new(&gpu.device, OFFSCREEN_FORMAT, samples);
+        let mut this = Self { gpu, renderer, circumradius: 1.0, mesh_key: 0 };
+        this.set_mesh(mesh);
+        Ok(this)
+    }
+
+    /// Replaces the uploaded mesh.
+    pub fn set_mesh(&mut self, mesh: &Mesh4) {
+        self.mesh_key += 1;
+        self.renderer.set_mesh(&self.gpu.device, self.mesh_key, mesh);
+        self.circumradius = mesh.circumradius();
+    }
+
+    /// Renders the mesh as `scene` describes, seen with `rot`, into `size` pixels (RGBA8,
+    /// rows top first).
+    pub fn render(&self, scene: &Scene, rot: &Rot4, size: [u32; 2]) -> Result<Vec<u8>, RenderError> {
+        let target = Offscreen::new(&self.gpu, size, self.renderer.sample_count())?;
+        let frame = FrameUniform::new(scene, rot, size, 1.0, self.circumradius);
+        let style = &scene.style;
+        let layers = Layers { faces: style.faces, edges: style.edges, vertices: style.vertices };
+        target.render(&self.gpu, &self.renderer, &frame, layers, style.background)
+    }
+}
+
+/// Renders once with a fresh GPU.
+pub fn render_scene_rgba(scene: &Scene, rot: &Rot4, mesh: &Mesh4, size: [u32; 2]) -> Result<Vec<u8>, RenderError> {
+    HeadlessRender::new(scene.style.msaa, mesh)?.render(scene, rot, size)
+}

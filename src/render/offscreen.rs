@@ -1,0 +1,112 @@
+//! Rendering a scene offscreen into a texture and reading it back: the headless CLI,
+//! tests and benchmarks use this; the window uses the same [`SceneRenderer`].
+
+use super::scene_renderer::{EdgeMode, Layers, SceneRenderer};
+use super::uniform::FrameUniform;
+use super::{Gpu, RenderError, read_texture_rgba8};
+
+/// The offscreen colour format: 8-bit, not sRGB, like the window's surface, so colours
+/// come out the same in both.
+pub const OFFSCREEN_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8Unorm;
+
+/// An offscreen colour target (with its multisampled twin when MSAA is on).
+#[derive(Debug)]
+pub struct Offscreen {
+    resolve: wgpu::Texture,
+    msaa: Option<wgpu::Texture>,
+    size: [u32; 2],
+}
+
+impl Offscreen {
+    /// A `width × height` target with `sample_count` samples; refuses sizes of 0 or over
+    /// the adapter's limit.
+    pub fn new(gpu: &Gpu, size: [u32; 2], sample_count: u32) -> Result<Self, RenderError> {
+        let max = gpu.device.limits().max_texture_dimension_2d;
+        let [width, height] = size;
+        if width == 0 || height == 0 || width > max || height > max {
+            return Err(RenderError::BadSize { width, height, max });
+        }
+        let texture = |samples: u32, usage| {
+            gpu.device.create_texture(&wgpu::TextureDescriptor {
+                label: Some("offscreen"),
+                size: wgpu::Extent3d { width, height, depth_or_array_layers: 1 },
+                mip_level_count: 1,
+                sample_count: samples,
+                dimension: wgpu::TextureDimension::D2,
+                format: OFFSCREEN_FORMAT,
+                usage,
+                view_formats: &[],
+            })
+        };
+        let resolve = texture(1, wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC);
+        let msaa = (sample_count > 1).then(|| texture(sample_count, wgpu::TextureUsages::RENDER_ATTACHMENT));
+        Ok(Self { resolve, msaa, size })
+    }
+
+    /// Size in pixels.
+    #[must_use]
+    pub fn size(&self) -> [u32; 2] {
+        self.size
+    }
+
+    /// Encodes one frame: clears to `background` (sRGB), draws the scene.
+    pub fn encode(
+        &self,
+        encoder: &mut wgpu::CommandEncoder,
+        renderer: &SceneRenderer,
+        layers: Layers,
+        edge_mode: EdgeMode,
+        background: [f32; 3],
+        extra: impl FnOnce(&mut wgpu::RenderPass<'_>),
+    ) {
+        let resolve_view = self.resolve.create_view(&Default::default());
+        let msaa_view = self.msaa.as_ref().map(|t| t.create_view(&Default::default()));
+        let (view, resolve_target) = match &msaa_view {
+            Some(m) => (m, Some(&resolve_view)),
+            None => (&resolve_view, None),
+        };
+        let [r, g, b] = background.map(f64::from);
+        let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
+            label: Some("scene offscreen"),
+            color_attachments: &[Some(wgpu::RenderPassColorAttachment {
+                view,
+                depth_slice: None,
+                resolve_target,
+                ops: wgpu::Operations {
+                    load: wgpu::LoadOp::Clear(wgpu::Color { r, g, b, a: 1.0 }),
+                    store: wgpu::StoreOp::Store,
+                },
+            })],
+            depth_stencil_attachment: None,
+            timestamp_writes: None,
+            occlusion_query_set: None,
+            multiview_mask: None,
+        });
+        renderer.paint(&mut pass, layers, edge_mode);
+        extra(&mut pass);
+    }
+
+    /// Renders one frame and reads it back as RGBA8 rows, top first.
+    pub fn render(
+        &self,
+        gpu: &Gpu,
+        renderer: &SceneRenderer,
+        frame: &FrameUniform,
+        layers: Layers,
+        background: [f32; 3],
+    ) -> Result<Vec<u8>, RenderError> {
+        renderer.prepare(&gpu.queue, frame);
+        let mut encoder = gpu.device.create_command_encoder(&Default::default());
+        self.encode(&mut encoder, renderer, layers, EdgeMode::Quads, background, |_| {});
+        gpu.queue.submit([encoder.finish()]);
+        read_texture_rgba8(&gpu.device, &gpu.queue, &self.resolve)
+    }
+}
+
+/// The sample count to use for `format`: 4 where the adapter supports it and `msaa` is
+/// asked for, else 1. (2 is never used: some drivers list it but egui's pipelines reject it.)
+#[must_use]
+pub fn sample_count_for(adapter: &wgpu::Adapter, format: wgpu::TextureFormat, msaa: bool) -> u32 {
+    let flags = adapter.get_texture_format_features(format).flags;
+    if msaa && flags.sample_count_supported(4) { 4 } else { 1 }
+}

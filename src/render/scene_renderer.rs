@@ -1,0 +1,254 @@
+//! [`SceneRenderer`]: the long-lived pipelines, uniform and mesh buffers that draw a scene
+//! into any render pass, the window's (egui paint callback) or an offscreen one.
+
+use std::num::NonZeroU64;
+
+use super::gpu_mesh::GpuMesh;
+use super::uniform::{FRAME_UNIFORM_SIZE, FrameUniform};
+use crate::mesh::Mesh4;
+
+/// The scene shader's source.
+pub const SCENE_WGSL: &str = include_str!("../../shaders/scene.wgsl");
+
+/// Which parts of the mesh to draw.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Layers {
+    /// Translucent faces.
+    pub faces: bool,
+    /// Thick anti-aliased edges.
+    pub edges: bool,
+    /// Round vertex sprites.
+    pub vertices: bool,
+}
+
+/// How the edges are drawn: our quads, or the two benchmark baselines.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum EdgeMode {
+    /// Instanced screen-space quads with anti-aliasing (what the viewer uses).
+    Quads,
+    /// wgpu's 1-px `LineList`, transformed on the GPU.
+    OnePixelLines,
+}
+
+/// Pipelines and buffers for drawing scenes into targets of one format and sample count.
+#[derive(Debug)]
+pub struct SceneRenderer {
+    format: wgpu::TextureFormat,
+    sample_count: u32,
+    uniform: wgpu::Buffer,
+    bind_group: wgpu::BindGroup,
+    edge_quads: wgpu::RenderPipeline,
+    edge_lines: wgpu::RenderPipeline,
+    points: wgpu::RenderPipeline,
+    face_attenuate: wgpu::RenderPipeline,
+    face_add: wgpu::RenderPipeline,
+    lines_view3: wgpu::RenderPipeline,
+    mesh: Option<GpuMesh>,
+}
+
+const ALPHA_OVER: wgpu::BlendState = wgpu::BlendState::ALPHA_BLENDING;
+
+const ATTENUATE: wgpu::BlendState = wgpu::BlendState {
+    color: wgpu::BlendComponent {
+        src_factor: wgpu::BlendFactor::Zero,
+        dst_factor: wgpu::BlendFactor::OneMinusSrcAlpha,
+        operation: wgpu::BlendOperation::Add,
+    },
+    alpha: KEEP_ALPHA,
+};
+
+const ADD: wgpu::BlendState = wgpu::BlendState {
+    color: wgpu::BlendComponent {
+        src_factor: wgpu::BlendFactor::One,
+        dst_factor: wgpu::BlendFactor::One,
+        operation: wgpu::BlendOperation::Add,
+    },
+    alpha: KEEP_ALPHA,
+};
+
+const KEEP_ALPHA: wgpu::BlendComponent = wgpu::BlendComponent {
+    src_factor: wgpu::BlendFactor::Zero,
+    dst_factor: wgpu::BlendFactor::One,
+    operation: wgpu::BlendOperation::Add,
+};
+
+const VEC4: u64 = 16;
+
+fn layout_of(attributes: &[wgpu::VertexAttribute], step_mode: wgpu::VertexStepMode) -> wgpu::VertexBufferLayout<'_> {
+    wgpu::VertexBufferLayout { array_stride: attributes.len() as u64 * VEC4, step_mode, attributes }
+}
+
+impl SceneRenderer {
+    /// Builds the pipelines for targets of `format` with `sample_count` samples (1 or 4).
+    #[must_use]
+    pub fn new(device: &wgpu::Device, format: wgpu::TextureFormat, sample_count: u32) -> Self {
+        let shader = device.create_shader_module(wgpu::ShaderModuleDescriptor {
+            label: Some("scene.wgsl"),
+            source: wgpu::ShaderSource::Wgsl(SCENE_WGSL.into()),
+        });
+        let bind_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+            label: Some("frame"),
+            entries: &[wgpu::BindGroupLayoutEntry {
+                binding: 0,
+                visibility: wgpu::ShaderStages::VERTEX_FRAGMENT,
+                ty: wgpu::BindingType::Buffer {
+                    ty: wgpu::BufferBindingType::Uniform,
+                    has_dynamic_offset: false,
+                    min_binding_size: NonZeroU64::new(FRAME_UNIFORM_SIZE as u64),
+                },
+                count: None,
+            }],
+        });
+        let layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+            label: Some("scene"),
+            bind_group_layouts: &[Some(&bind_layout)],
+            immediate_size: 0,
+        });
+        let uniform = device.create_buffer(&wgpu::BufferDescriptor {
+            label: Some("frame uniform"),
+            size: FRAME_UNIFORM_SIZE as u64,
+            usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
+            mapped_at_creation: false,
+        });
+        let bind_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
+            label: Some("frame"),
+            layout: &bind_layout,
+            entries: &[wgpu::BindGroupEntry { binding: 0, resource: uniform.as_entire_binding() }],
+        });
+
+        let attrs = |n: u32| -> Vec<wgpu::VertexAttribute> {
+            (0..n)
+                .map(|i| wgpu::VertexAttribute {
+                    format: wgpu::VertexFormat::Float32x4,
+                    offset: u64::from(i) * VEC4,
+                    shader_location: i,
+                })
+                .collect()
+        };
+        let (a1, a2, a3) = (attrs(1), attrs(2), attrs(3));
+        let pipeline = |label: &str,
+                        vs: &str,
+                        fs: &str,
+                        buffer: wgpu::VertexBufferLayout<'_>,
+                        topology: wgpu::PrimitiveTopology,
+                        blend: wgpu::BlendState| {
+            device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+                label: Some(label),
+                layout: Some(&layout),
+                vertex: wgpu::VertexState {
+                    module: &shader,
+                    entry_point: Some(vs),
+                    compilation_options: Default::default(),
+                    buffers: &[Some(buffer)],
+                },
+                primitive: wgpu::PrimitiveState { topology, ..Default::default() },
+                depth_stencil: None,
+                multisample: wgpu::MultisampleState { count: sample_count, ..Default::default() },
+                fragment: Some(wgpu::FragmentState {
+                    module: &shader,
+                    entry_point: Some(fs),
+                    compilation_options: Default::default(),
+                    targets: &[Some(wgpu::ColorTargetState {
+                        format,
+                        blend: Some(blend),
+                        write_mask: wgpu::ColorWrites::ALL,
+                    })],
+                }),
+                multiview_mask: None,
+                cache: None,
+            })
+        };
+        use wgpu::PrimitiveTopology::{LineList, TriangleList};
+        use wgpu::VertexStepMode::{Instance, Vertex};
+        Self {
+            format,
+            sample_count,
+            edge_quads: pipeline("edge quads", "vs_edge", "fs_edge", layout_of(&a2, Instance), TriangleList, ALPHA_OVER),
+            edge_lines: pipeline("edge lines", "vs_line", "fs_line", layout_of(&a1, Vertex), LineList, ALPHA_OVER),
+            points: pipeline("points", "vs_point", "fs_point", layout_of(&a1, Instance), TriangleList, ALPHA_OVER),
+            face_attenuate: pipeline("faces ×(1−α)", "vs_face", "fs_face_attenuate", layout_of(&a3, Instance), TriangleList, ATTENUATE),
+            face_add: pipeline("faces +α·c", "vs_face", "fs_face_add", layout_of(&a3, Instance), TriangleList, ADD),
+            lines_view3: pipeline("lines view3", "vs_line_view3", "fs_line", layout_of(&a1, Vertex), LineList, ALPHA_OVER),
+            uniform,
+            bind_group,
+            mesh: None,
+        }
+    }
+
+    /// The target format the pipelines were built for.
+    #[must_use]
+    pub fn format(&self) -> wgpu::TextureFormat {
+        self.format
+    }
+
+    /// The sample count the pipelines were built for.
+    #[must_use]
+    pub fn sample_count(&self) -> u32 {
+        self.sample_count
+    }
+
+    /// Uploads `mesh` unless the mesh with this `key` is already on the GPU. Returns
+    /// whether it uploaded.
+    pub fn set_mesh(&mut self, device: &wgpu::Device, key: u64, mesh: &Mesh4) -> bool {
+        if self.mesh.as_ref().is_some_and(|m| m.key == key) {
+            return false;
+        }
+        self.mesh = Some(GpuMesh::upload(device, key, mesh));
+        true
+    }
+
+    /// The uploaded mesh, if any.
+    #[must_use]
+    pub fn mesh(&self) -> Option<&GpuMesh> {
+        self.mesh.as_ref()
+    }
+
+    /// Writes this frame's uniform: the only per-frame upload.
+    pub fn prepare(&self, queue: &wgpu::Queue, frame: &FrameUniform) {
+        queue.write_buffer(&self.uniform, 0, bytemuck::bytes_of(frame));
+    }
+
+    /// Draws the uploaded mesh: faces, then edges, then vertices on top.
+    pub fn paint(&self, pass: &mut wgpu::RenderPass<'_>, layers: Layers, edge_mode: EdgeMode) {
+        let Some(mesh) = &self.mesh else { return };
+        pass.set_bind_group(0, &self.bind_group, &[]);
+        if layers.faces && mesh.triangle_count > 0 {
+            pass.set_vertex_buffer(0, mesh.triangles.slice(..));
+            for pipeline in [&self.face_attenuate, &self.face_add] {
+                pass.set_pipeline(pipeline);
+                pass.draw(0..3, 0..mesh.triangle_count);
+            }
+        }
+        if layers.edges && mesh.edge_count > 0 {
+            match edge_mode {
+                EdgeMode::Quads => {
+                    pass.set_pipeline(&self.edge_quads);
+                    pass.set_vertex_buffer(0, mesh.edges.slice(..));
+                    pass.draw(0..6, 0..mesh.edge_count);
+                }
+                EdgeMode::OnePixelLines => {
+                    pass.set_pipeline(&self.edge_lines);
+                    pass.set_vertex_buffer(0, mesh.points.slice(..));
+                    pass.set_index_buffer(mesh.line_indices.slice(..), wgpu::IndexFormat::Uint32);
+                    pass.draw_indexed(0..mesh.edge_count * 2, 0, 0..1);
+                }
+            }
+        }
+        if layers.vertices && mesh.point_count > 0 {
+            pass.set_pipeline(&self.points);
+            pass.set_vertex_buffer(0, mesh.points.slice(..));
+            pass.draw(0..6, 0..mesh.point_count);
+        }
+    }
+
+    /// The CPU-transform baseline: draws 1-px lines from positions the caller already
+    /// rotated and projected (xyz, with w kept for colour) and uploads every frame.
+    pub fn paint_view3_lines(&self, pass: &mut wgpu::RenderPass<'_>, positions: &wgpu::Buffer, index_count: u32) {
+        let Some(mesh) = &self.mesh else { return };
+        pass.set_bind_group(0, &self.bind_group, &[]);
+        pass.set_pipeline(&self.lines_view3);
+        pass.set_vertex_buffer(0, positions.slice(..));
+        pass.set_index_buffer(mesh.line_indices.slice(..), wgpu::IndexFormat::Uint32);
+        pass.draw_indexed(0..index_count, 0, 0..1);
+    }
+}

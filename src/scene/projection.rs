@@ -1,0 +1,78 @@
+//! The 4D → 3D projection: one continuous blend from orthographic through perspective to
+//! stereographic.
+
+/// The named points of the blend.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize, serde::Deserialize, clap::ValueEnum)]
+#[serde(rename_all = "lowercase")]
+pub enum ProjectionKind {
+    /// Drop w.
+    Orthographic,
+    /// From an eye on the w axis at distance d.
+    Perspective,
+    /// From the pole (0, 0, 0, 1) of the unit 3-sphere.
+    Stereographic,
+}
+
+/// The projection as a point on the blend, like ESVE's inversion slider.
+///
+/// Every mesh is scaled to unit circumradius, and a point goes to x·1/(1 − k w) with
+/// k = `blend` / d on [0, 1] (orthographic → perspective) and k from 1/d up to 1 on [1, 2]
+/// (the eye walks in from w = d to the pole w = 1, where the map is stereographic).
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(default)]
+pub struct Projection4 {
+    /// 0 orthographic, 1 perspective, 2 stereographic, continuous in between.
+    pub blend: f32,
+    /// The perspective eye's distance d along w, in circumradii (> 1).
+    pub eye_distance: f32,
+}
+
+impl Default for Projection4 {
+    fn default() -> Self {
+        Self { blend: 1.0, eye_distance: 3.0 }
+    }
+}
+
+/// How close (in 1 − k w) a point may come to the eye before it is clipped.
+pub const EYE_MARGIN: f32 = 0.05;
+
+impl Projection4 {
+    /// The blend value of a named projection.
+    #[must_use]
+    pub fn with_kind(self, kind: ProjectionKind) -> Self {
+        let blend = match kind {
+            ProjectionKind::Orthographic => 0.0,
+            ProjectionKind::Perspective => 1.0,
+            ProjectionKind::Stereographic => 2.0,
+        };
+        Self { blend, ..self }
+    }
+
+    /// k in x·1/(1 − k w): 0 orthographic, 1/d perspective, 1 stereographic.
+    #[must_use]
+    pub fn k(&self) -> f32 {
+        let inv_d = 1.0 / self.eye_distance;
+        if self.blend <= 1.0 {
+            self.blend * inv_d
+        } else {
+            inv_d + (1.0 - inv_d) * (self.blend - 1.0)
+        }
+    }
+
+    /// The 3D point of an already rotated 4D point, or `None` where it is at or behind
+    /// the eye; the CPU twin of the shader's `view3_from_world4`.
+    #[must_use]
+    pub fn view3_from_world4(&self, v: glam::Vec4) -> Option<glam::Vec3> {
+        let denom = 1.0 - self.k() * v.w;
+        (denom >= EYE_MARGIN).then(|| v.truncate() / denom)
+    }
+
+    /// Values forced into range (NaN → default).
+    #[must_use]
+    pub fn sanitized(self) -> Self {
+        let d = Self::default();
+        let blend = if self.blend.is_finite() { self.blend.clamp(0.0, 2.0) } else { d.blend };
+        let eye = if self.eye_distance.is_finite() { self.eye_distance.clamp(1.1, 100.0) } else { d.eye_distance };
+        Self { blend, eye_distance: eye }
+    }
+}
