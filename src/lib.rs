@@ -8,3 +8,5 @@ pub mod mesh;
 pub mod render;
 pub mod scene;
 pub mod files;
+pub mod app;
+pub mod ui;

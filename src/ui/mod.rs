@@ -1,0 +1,10 @@
+//! egui panels. They edit plain state and return what the user asked for; they never touch
+//! wgpu or files.
+
+mod legend;
+mod readout;
+mod side_panel;
+
+pub use legend::palette_legend;
+pub use readout::rotation_readout;
+pub use side_panel::{PanelAction, side_panel};

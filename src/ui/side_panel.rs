@@ -1,0 +1,136 @@
+//! The side panel: mesh, projection, camera, style, plane sliders, auto-rotate, readout
+//! and scene files.
+
+use crate::app::ViewerState;
+use crate::math::Plane;
+use crate::mesh::BUILTIN_NAMES;
+use crate::scene::{Palette, Scene};
+
+/// What the user asked for that the panel cannot do itself.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum PanelAction {
+    /// Restore the default settings.
+    Reset,
+    /// Save the scene to the path in the field.
+    SaveScene,
+    /// Open the scene at the path in the field.
+    OpenScene,
+}
+
+/// Draws the panel's contents, editing `state`. `status` is shown at the bottom.
+pub fn side_panel(ui: &mut egui::Ui, state: &mut ViewerState, status: &str) -> Option<PanelAction> {
+    let mut action = None;
+    egui::ScrollArea::vertical().show(ui, |ui| {
+        ui.heading("Hyperarc");
+        section(ui, "Mesh", |ui| {
+            egui::ComboBox::from_id_salt("mesh")
+                .selected_text(state.scene.mesh.clone())
+                .show_ui(ui, |ui| {
+                    for name in BUILTIN_NAMES {
+                        ui.selectable_value(&mut state.scene.mesh, (*name).to_owned(), *name);
+                    }
+                });
+        });
+        section(ui, "Rotation", |ui| {
+            for (plane, angle) in Plane::ALL.iter().zip(state.plane_angles_deg.iter_mut()) {
+                ui.add(egui::Slider::new(angle, -180.0..=180.0).suffix("°").text(plane.name()));
+            }
+            ui.horizontal(|ui| {
+                ui.checkbox(&mut state.auto_rotate.on, "Auto-rotate");
+                if ui.button("Zero sliders").clicked() {
+                    state.plane_angles_deg = [0.0; 6];
+                }
+            });
+            ui.collapsing("Auto-rotate speeds (°/s)", |ui| {
+                for (plane, speed) in Plane::ALL.iter().zip(state.auto_rotate.speeds_deg_per_s.iter_mut()) {
+                    ui.add(egui::Slider::new(speed, -90.0..=90.0).text(plane.name()));
+                }
+            });
+        });
+        section(ui, "Readout", |ui| super::rotation_readout(ui, &state.orientation()));
+        section(ui, "Projection 4D to 3D", |ui| projection_ui(ui, &mut state.scene));
+        section(ui, "Camera", |ui| {
+            let cam = &mut state.scene.camera;
+            ui.checkbox(&mut cam.orthographic, "Orthographic");
+            ui.add(egui::Slider::new(&mut cam.fov_deg, 10.0..=90.0).text("field of view").suffix("°"));
+            ui.add(egui::Slider::new(&mut cam.distance, 0.5..=30.0).logarithmic(true).text("distance"));
+            ui.small("Right-drag orbits, the wheel zooms.");
+        });
+        section(ui, "Style", |ui| style_ui(ui, &mut state.scene));
+        section(ui, "Scene file", |ui| {
+            ui.text_edit_singleline(&mut state.scene_path);
+            ui.horizontal(|ui| {
+                if ui.button("Save").clicked() {
+                    action = Some(PanelAction::SaveScene);
+                }
+                if ui.button("Open").clicked() {
+                    action = Some(PanelAction::OpenScene);
+                }
+            });
+        });
+        ui.separator();
+        if ui.button("Reset to defaults").clicked() {
+            action = Some(PanelAction::Reset);
+        }
+        if !status.is_empty() {
+            ui.label(status);
+        }
+    });
+    action
+}
+
+fn section(ui: &mut egui::Ui, title: &str, body: impl FnOnce(&mut egui::Ui)) {
+    egui::CollapsingHeader::new(title).default_open(true).show(ui, body);
+}
+
+fn projection_ui(ui: &mut egui::Ui, scene: &mut Scene) {
+    let proj = &mut scene.projection;
+    ui.add(egui::Slider::new(&mut proj.blend, 0.0..=2.0).text("ortho - persp - stereo"));
+    ui.horizontal(|ui| {
+        for (label, value) in [("Orthographic", 0.0), ("Perspective", 1.0), ("Stereographic", 2.0)] {
+            if ui.selectable_label((proj.blend - value).abs() < 1e-6, label).clicked() {
+                proj.blend = value;
+            }
+        }
+    });
+    ui.add(egui::Slider::new(&mut proj.eye_distance, 1.1..=20.0).logarithmic(true).text("4D eye distance"));
+}
+
+fn style_ui(ui: &mut egui::Ui, scene: &mut Scene) {
+    let st = &mut scene.style;
+    ui.horizontal(|ui| {
+        ui.checkbox(&mut st.edges, "Edges");
+        ui.add(egui::Slider::new(&mut st.edge_width, 0.5..=12.0).text("width px"));
+    });
+    ui.horizontal(|ui| {
+        ui.checkbox(&mut st.vertices, "Vertices");
+        ui.add(egui::Slider::new(&mut st.vertex_size, 1.0..=30.0).text("size px"));
+    });
+    ui.horizontal(|ui| {
+        ui.checkbox(&mut st.faces, "Faces");
+        ui.add(egui::Slider::new(&mut st.face_opacity, 0.0..=1.0).text("opacity"));
+    });
+    ui.checkbox(&mut st.color_by_w, "Colour by 4D depth (w)");
+    if st.color_by_w {
+        egui::ComboBox::from_id_salt("palette").selected_text(st.palette.name()).show_ui(ui, |ui| {
+            for p in Palette::ALL {
+                ui.selectable_value(&mut st.palette, p, p.name());
+            }
+        });
+        super::palette_legend(ui, st.palette);
+    } else {
+        ui.horizontal(|ui| {
+            ui.color_edit_button_rgb(&mut st.edge_color);
+            ui.label("edges");
+            ui.color_edit_button_rgb(&mut st.face_color);
+            ui.label("faces");
+            ui.color_edit_button_rgb(&mut st.vertex_color);
+            ui.label("vertices");
+        });
+    }
+    ui.add(egui::Slider::new(&mut st.depth_cue, 0.0..=1.0).text("depth cue"));
+    ui.horizontal(|ui| {
+        ui.color_edit_button_rgb(&mut st.background);
+        ui.label("background");
+    });
+}
