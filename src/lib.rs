@@ -2,11 +2,11 @@
 //!
 //! See the README's code map for how the modules fit together.
 
+pub mod app;
 pub mod cli;
+pub mod files;
 pub mod math;
 pub mod mesh;
 pub mod render;
 pub mod scene;
-pub mod files;
-pub mod app;
 pub mod ui;

@@ -30,10 +30,13 @@ fn check_golden(name: &str, rgba: &[u8]) {
     let path = golden_dir().join(format!("{name}.png"));
     if std::env::var("HYPERARC_UPDATE_GOLDEN").as_deref() == Ok("1") {
         std::fs::create_dir_all(golden_dir()).expect("golden dir");
-        image::save_buffer(&path, rgba, W, H, image::ExtendedColorType::Rgba8).expect("write golden");
+        image::save_buffer(&path, rgba, W, H, image::ExtendedColorType::Rgba8)
+            .expect("write golden");
         return;
     }
-    let golden = image::open(&path).unwrap_or_else(|e| panic!("{}: {e}; run with HYPERARC_UPDATE_GOLDEN=1", path.display())).to_rgba8();
+    let golden = image::open(&path)
+        .unwrap_or_else(|e| panic!("{}: {e}; run with HYPERARC_UPDATE_GOLDEN=1", path.display()))
+        .to_rgba8();
     assert_eq!(golden.dimensions(), (W, H), "{name}: size");
     let differing = golden
         .as_raw()
@@ -45,7 +48,10 @@ fn check_golden(name: &str, rgba: &[u8]) {
     if differing > allowed {
         let out = std::env::temp_dir().join(format!("hyperarc-{name}-actual.png"));
         let _ = image::save_buffer(&out, rgba, W, H, image::ExtendedColorType::Rgba8);
-        panic!("{name}: {differing} pixels differ from the golden image (allowed {allowed}); actual image in {}", out.display());
+        panic!(
+            "{name}: {differing} pixels differ from the golden image (allowed {allowed}); actual image in {}",
+            out.display()
+        );
     }
 }
 
@@ -63,26 +69,52 @@ fn plane(p: Plane, deg: f64) -> Rot4 {
 
 /// A generic orientation, so no two tesseract vertices overlap on screen.
 fn generic() -> Rot4 {
-    plane(Plane::Xw, 25.0) * plane(Plane::Yz, 35.0) * plane(Plane::Zw, 15.0) * plane(Plane::Xy, 10.0)
+    plane(Plane::Xw, 25.0)
+        * plane(Plane::Yz, 35.0)
+        * plane(Plane::Zw, 15.0)
+        * plane(Plane::Xy, 10.0)
 }
 
 #[test]
 fn golden_images() {
     let tesseract = mesh::tesseract();
-    let Some(r) = renderer("golden_images", &tesseract) else { return };
+    let Some(r) = renderer("golden_images", &tesseract) else {
+        return;
+    };
     let scene = Scene::default();
-    let mut cases: Vec<(String, Scene, Rot4)> = vec![("identity".into(), scene.clone(), Rot4::IDENTITY)];
+    let mut cases: Vec<(String, Scene, Rot4)> =
+        vec![("identity".into(), scene.clone(), Rot4::IDENTITY)];
     // +90° in a coordinate plane maps the tesseract onto itself, so those six pictures
     // equal the identity's (an exact symmetry); +30° shows each plane's own turn.
     for p in Plane::ALL {
-        cases.push((format!("plane-{}-90", p.name()), scene.clone(), plane(p, 90.0)));
-        cases.push((format!("plane-{}-30", p.name()), scene.clone(), plane(p, 30.0)));
+        cases.push((
+            format!("plane-{}-90", p.name()),
+            scene.clone(),
+            plane(p, 90.0),
+        ));
+        cases.push((
+            format!("plane-{}-30", p.name()),
+            scene.clone(),
+            plane(p, 30.0),
+        ));
     }
     let axis = DVec3::new(1.0, 1.0, 1.0);
-    cases.push(("left-isoclinic-40".into(), scene.clone(), Rot4::left_isoclinic(axis, 40f64.to_radians()).expect("ok")));
+    cases.push((
+        "left-isoclinic-40".into(),
+        scene.clone(),
+        Rot4::left_isoclinic(axis, 40f64.to_radians()).expect("ok"),
+    ));
     let r3 = DQuat::from_axis_angle(DVec3::new(1.0, 1.0, 0.0).normalize(), 50f64.to_radians());
-    cases.push(("rot3-p-equals-q".into(), scene.clone(), Rot4::from_rot3(r3).expect("unit")));
-    for kind in [ProjectionKind::Orthographic, ProjectionKind::Perspective, ProjectionKind::Stereographic] {
+    cases.push((
+        "rot3-p-equals-q".into(),
+        scene.clone(),
+        Rot4::from_rot3(r3).expect("unit"),
+    ));
+    for kind in [
+        ProjectionKind::Orthographic,
+        ProjectionKind::Perspective,
+        ProjectionKind::Stereographic,
+    ] {
         let mut s = scene.clone();
         s.projection = s.projection.with_kind(kind);
         if kind == ProjectionKind::Stereographic {
@@ -96,7 +128,10 @@ fn golden_images() {
     cases.push(("projection-blend-1.5".into(), blend, generic()));
     for (name, s, rot) in cases {
         let img = r.render(&s, &rot, [W, H]).expect("render");
-        assert!(lit_pixels(&img, s.style.background) > 2000, "{name}: the image is (nearly) empty");
+        assert!(
+            lit_pixels(&img, s.style.background) > 2000,
+            "{name}: the image is (nearly) empty"
+        );
         check_golden(&name, &img);
     }
 }
@@ -104,12 +139,18 @@ fn golden_images() {
 #[test]
 fn vertices_land_where_the_cpu_math_predicts() {
     let tesseract = mesh::tesseract();
-    let Some(r) = renderer("vertices_land_where_the_cpu_math_predicts", &tesseract) else { return };
-    for (label, kind) in [("perspective", ProjectionKind::Perspective), ("orthographic", ProjectionKind::Orthographic)] {
+    let Some(r) = renderer("vertices_land_where_the_cpu_math_predicts", &tesseract) else {
+        return;
+    };
+    for (label, kind) in [
+        ("perspective", ProjectionKind::Perspective),
+        ("orthographic", ProjectionKind::Orthographic),
+    ] {
         let mut scene = Scene::default();
         scene.projection = scene.projection.with_kind(kind);
         let st = &mut scene.style;
-        (st.edges, st.faces, st.vertices, st.color_by_w, st.depth_cue) = (false, false, true, false, 0.0);
+        (st.edges, st.faces, st.vertices, st.color_by_w, st.depth_cue) =
+            (false, false, true, false, 0.0);
         st.vertex_size = 5.0;
         st.vertex_color = [1.0, 1.0, 1.0];
         st.background = [0.0, 0.0, 0.0];
@@ -125,10 +166,16 @@ fn vertices_land_where_the_cpu_math_predicts() {
             .iter()
             .map(|v| {
                 let world4 = rot.rotate_f32(*v * scale);
-                let view3 = scene.projection.view3_from_world4(world4).expect("in front of the eye");
+                let view3 = scene
+                    .projection
+                    .view3_from_world4(world4)
+                    .expect("in front of the eye");
                 let clip = clip_from_view3 * view3.extend(1.0);
                 let ndc = clip.truncate() / clip.w;
-                ((ndc.x + 1.0) / 2.0 * w as f32, (1.0 - ndc.y) / 2.0 * h as f32)
+                (
+                    (ndc.x + 1.0) / 2.0 * w as f32,
+                    (1.0 - ndc.y) / 2.0 * h as f32,
+                )
             })
             .collect();
         let lit = |x: i32, y: i32| -> f32 {
@@ -149,16 +196,24 @@ fn vertices_land_where_the_cpu_math_predicts() {
                     sw += b;
                 }
             }
-            assert!(sw > 5.0, "{label}: vertex {i} not drawn near ({px:.1}, {py:.1})");
+            assert!(
+                sw > 5.0,
+                "{label}: vertex {i} not drawn near ({px:.1}, {py:.1})"
+            );
             let (cx, cy) = (sx / sw, sy / sw);
             let err = ((cx - px).powi(2) + (cy - py).powi(2)).sqrt();
-            assert!(err < 0.75, "{label}: vertex {i} drawn at ({cx:.2}, {cy:.2}), predicted ({px:.2}, {py:.2})");
+            assert!(
+                err < 0.75,
+                "{label}: vertex {i} drawn at ({cx:.2}, {cy:.2}), predicted ({px:.2}, {py:.2})"
+            );
         }
         // And nothing is drawn anywhere else.
         for y in 0..h as i32 {
             for x in 0..w as i32 {
                 if lit(x, y) > 0.1 {
-                    let near = predicted.iter().any(|&(px, py)| (x as f32 + 0.5 - px).abs() < 6.0 && (y as f32 + 0.5 - py).abs() < 6.0);
+                    let near = predicted.iter().any(|&(px, py)| {
+                        (x as f32 + 0.5 - px).abs() < 6.0 && (y as f32 + 0.5 - py).abs() < 6.0
+                    });
                     assert!(near, "{label}: stray pixel at ({x}, {y})");
                 }
             }
@@ -169,16 +224,24 @@ fn vertices_land_where_the_cpu_math_predicts() {
 #[test]
 fn double_cover_renders_byte_identical() {
     let tesseract = mesh::tesseract();
-    let Some(r) = renderer("double_cover_renders_byte_identical", &tesseract) else { return };
+    let Some(r) = renderer("double_cover_renders_byte_identical", &tesseract) else {
+        return;
+    };
     let scene = Scene::default();
-    for rot in [generic(), Rot4::left_isoclinic(DVec3::Z, 0.7).expect("ok"), plane(Plane::Yw, 123.0)] {
+    for rot in [
+        generic(),
+        Rot4::left_isoclinic(DVec3::Z, 0.7).expect("ok"),
+        plane(Plane::Yw, 123.0),
+    ] {
         let minus = Rot4::from_pair(-rot.p(), -rot.q()).expect("unit");
         let a = r.render(&scene, &rot, [W, H]).expect("render");
         let b = r.render(&scene, &minus, [W, H]).expect("render");
         assert!(lit_pixels(&a, scene.style.background) > 2000);
         assert!(a == b, "(p, q) and (-p, -q) must give the same bytes");
         // While (-p, q) = -R is a different picture.
-        let c = r.render(&scene, &rot.negated_matrix(), [W, H]).expect("render");
+        let c = r
+            .render(&scene, &rot.negated_matrix(), [W, H])
+            .expect("render");
         assert!(a != c, "-R should differ from R");
     }
 }
@@ -188,13 +251,26 @@ fn geometry_behind_the_4d_eye_is_clipped_not_inverted() {
     // The eye just outside the mesh: parts of it are behind the eye. Every pixel must stay
     // finite (no NaN smears) and the picture must not be empty.
     let tesseract = mesh::tesseract();
-    let Some(r) = renderer("geometry_behind_the_4d_eye_is_clipped_not_inverted", &tesseract) else { return };
+    let Some(r) = renderer(
+        "geometry_behind_the_4d_eye_is_clipped_not_inverted",
+        &tesseract,
+    ) else {
+        return;
+    };
     let mut scene = Scene::default();
     scene.projection.eye_distance = 1.1;
     let img = r.render(&scene, &generic(), [W, H]).expect("render");
     let lit = lit_pixels(&img, scene.style.background);
     assert!(lit > 500, "something is drawn");
-    assert!(lit < (W * H) as usize * 9 / 10, "not a screen-filling smear");
+    assert!(
+        lit < (W * H) as usize * 9 / 10,
+        "not a screen-filling smear"
+    );
     // A point straight at the eye projects nowhere on the CPU too.
-    assert!(scene.projection.view3_from_world4(Vec4::new(0.0, 0.0, 0.0, 1.1)).is_none());
+    assert!(
+        scene
+            .projection
+            .view3_from_world4(Vec4::new(0.0, 0.0, 0.0, 1.1))
+            .is_none()
+    );
 }

@@ -4,10 +4,14 @@
 use hyperarc::render::{FRAME_UNIFORM_SIZE, FrameUniform, SCENE_WGSL};
 
 fn parse_and_validate(name: &str, source: &str) -> (naga::Module, naga::valid::ModuleInfo) {
-    let module = naga::front::wgsl::parse_str(source).unwrap_or_else(|e| panic!("{name}: {}", e.emit_to_string(source)));
-    let info = naga::valid::Validator::new(naga::valid::ValidationFlags::all(), naga::valid::Capabilities::empty())
-        .validate(&module)
-        .unwrap_or_else(|e| panic!("{name}: {e:?}"));
+    let module = naga::front::wgsl::parse_str(source)
+        .unwrap_or_else(|e| panic!("{name}: {}", e.emit_to_string(source)));
+    let info = naga::valid::Validator::new(
+        naga::valid::ValidationFlags::all(),
+        naga::valid::Capabilities::empty(),
+    )
+    .validate(&module)
+    .unwrap_or_else(|e| panic!("{name}: {e:?}"));
     (module, info)
 }
 
@@ -28,7 +32,8 @@ fn every_shader_validates() {
 
 #[test]
 fn the_embedded_source_is_the_file() {
-    let file = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/shaders/scene.wgsl")).expect("readable");
+    let file = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/shaders/scene.wgsl"))
+        .expect("readable");
     assert_eq!(file, SCENE_WGSL);
 }
 
@@ -36,11 +41,23 @@ fn the_embedded_source_is_the_file() {
 fn wgsl_struct(module: &naga::Module, name: &str) -> (Vec<(String, u32, u32)>, u32) {
     let mut layouter = naga::proc::Layouter::default();
     layouter.update(module.to_ctx()).expect("layout");
-    let (handle, ty) = module.types.iter().find(|(_, t)| t.name.as_deref() == Some(name)).expect("struct in shader");
-    let naga::TypeInner::Struct { members, .. } = &ty.inner else { panic!("{name} is not a struct") };
+    let (handle, ty) = module
+        .types
+        .iter()
+        .find(|(_, t)| t.name.as_deref() == Some(name))
+        .expect("struct in shader");
+    let naga::TypeInner::Struct { members, .. } = &ty.inner else {
+        panic!("{name} is not a struct")
+    };
     let fields = members
         .iter()
-        .map(|m| (m.name.clone().unwrap_or_default(), m.offset, layouter[m.ty].size))
+        .map(|m| {
+            (
+                m.name.clone().unwrap_or_default(),
+                m.offset,
+                layouter[m.ty].size,
+            )
+        })
         .collect();
     (fields, layouter[handle].size)
 }
@@ -54,13 +71,29 @@ fn frame_uniform_matches_wgsl_frame() {
     let rust: [(&str, usize, usize); 10] = [
         ("p", std::mem::offset_of!(FrameUniform, p), 16),
         ("q", std::mem::offset_of!(FrameUniform, q), 16),
-        ("clip_from_view3", std::mem::offset_of!(FrameUniform, clip_from_view3), 64),
+        (
+            "clip_from_view3",
+            std::mem::offset_of!(FrameUniform, clip_from_view3),
+            64,
+        ),
         ("proj4", std::mem::offset_of!(FrameUniform, proj4), 16),
         ("viewport", std::mem::offset_of!(FrameUniform, viewport), 16),
         ("style", std::mem::offset_of!(FrameUniform, style), 16),
-        ("edge_color", std::mem::offset_of!(FrameUniform, edge_color), 16),
-        ("face_color", std::mem::offset_of!(FrameUniform, face_color), 16),
-        ("point_color", std::mem::offset_of!(FrameUniform, point_color), 16),
+        (
+            "edge_color",
+            std::mem::offset_of!(FrameUniform, edge_color),
+            16,
+        ),
+        (
+            "face_color",
+            std::mem::offset_of!(FrameUniform, face_color),
+            16,
+        ),
+        (
+            "point_color",
+            std::mem::offset_of!(FrameUniform, point_color),
+            16,
+        ),
         ("palette", std::mem::offset_of!(FrameUniform, palette), 128),
     ];
     assert_eq!(fields.len(), rust.len(), "member count");
@@ -76,8 +109,18 @@ fn vertex_inputs_match_the_buffer_layouts() {
     // Edge instances are two vec4 (32 bytes), faces three (48), points and lines one (16):
     // the entry points must take exactly that many vec4 inputs.
     let (module, _) = parse_and_validate("scene.wgsl", SCENE_WGSL);
-    for (entry, want) in [("vs_edge", 2), ("vs_face", 3), ("vs_point", 1), ("vs_line", 1), ("vs_line_view3", 1)] {
-        let ep = module.entry_points.iter().find(|e| e.name == entry).expect("entry point");
+    for (entry, want) in [
+        ("vs_edge", 2),
+        ("vs_face", 3),
+        ("vs_point", 1),
+        ("vs_line", 1),
+        ("vs_line_view3", 1),
+    ] {
+        let ep = module
+            .entry_points
+            .iter()
+            .find(|e| e.name == entry)
+            .expect("entry point");
         let vec4_inputs = ep
             .function
             .arguments
@@ -86,7 +129,10 @@ fn vertex_inputs_match_the_buffer_layouts() {
             .filter(|a| {
                 matches!(
                     module.types[a.ty].inner,
-                    naga::TypeInner::Vector { size: naga::VectorSize::Quad, scalar: naga::Scalar::F32 }
+                    naga::TypeInner::Vector {
+                        size: naga::VectorSize::Quad,
+                        scalar: naga::Scalar::F32
+                    }
                 )
             })
             .count();

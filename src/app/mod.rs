@@ -31,18 +31,30 @@ impl ViewerApp {
     /// into egui's callback resources. `sample_count` must equal the egui render pass's
     /// (the window: [`WINDOW_MSAA`]).
     pub fn new(cc: &eframe::CreationContext<'_>, sample_count: u32) -> Self {
-        let state = cc
-            .storage
-            .and_then(|s| eframe::get_value::<ViewerState>(s, STORAGE_KEY))
-            .map(ViewerState::sanitized)
-            .unwrap_or_default();
+        let state = Self::restore(cc.storage);
         if let Some(rs) = &cc.wgpu_render_state {
-            let renderer = crate::render::SceneRenderer::new(&rs.device, rs.target_format, sample_count);
+            let renderer =
+                crate::render::SceneRenderer::new(&rs.device, rs.target_format, sample_count);
             rs.renderer.write().callback_resources.insert(renderer);
         }
-        let mut app = Self { state, mesh: Arc::new(mesh::tesseract()), mesh_key: 1, status: String::new() };
+        let mut app = Self {
+            state,
+            mesh: Arc::new(mesh::tesseract()),
+            mesh_key: 1,
+            status: String::new(),
+        };
         app.load_mesh();
         app
+    }
+
+    /// The state saved by [`eframe::App::save`] in a previous run, or the defaults (also
+    /// when the saved state is unreadable: a bad settings file never stops the viewer).
+    #[must_use]
+    pub fn restore(storage: Option<&dyn eframe::Storage>) -> ViewerState {
+        storage
+            .and_then(|s| eframe::get_value::<ViewerState>(s, STORAGE_KEY))
+            .map(ViewerState::sanitized)
+            .unwrap_or_default()
     }
 
     /// The mesh shown.
@@ -72,7 +84,10 @@ impl ViewerApp {
         match action {
             PanelAction::Reset => {
                 let path = std::mem::take(&mut self.state.scene_path);
-                self.state = ViewerState { scene_path: path, ..ViewerState::default() };
+                self.state = ViewerState {
+                    scene_path: path,
+                    ..ViewerState::default()
+                };
                 self.status = "Defaults restored.".into();
             }
             PanelAction::SaveScene => {
@@ -104,9 +119,12 @@ impl eframe::App for ViewerApp {
             ui.ctx().request_repaint();
         }
         let mut action = None;
-        egui::Panel::left("side panel").resizable(true).default_size(330.0).show(ui, |ui| {
-            action = ui::side_panel(ui, &mut self.state, &self.status);
-        });
+        egui::Panel::left("side panel")
+            .resizable(true)
+            .default_size(330.0)
+            .show(ui, |ui| {
+                action = ui::side_panel(ui, &mut self.state, &self.status);
+            });
         if let Some(a) = action {
             self.act(a);
         }
@@ -115,7 +133,9 @@ impl eframe::App for ViewerApp {
         self.state.sync_scene();
         egui::CentralPanel::default()
             .frame(egui::Frame::NONE)
-            .show(ui, |ui| view::scene_view(ui, &mut self.state, &self.mesh, self.mesh_key));
+            .show(ui, |ui| {
+                view::scene_view(ui, &mut self.state, &self.mesh, self.mesh_key)
+            });
     }
 
     fn save(&mut self, storage: &mut dyn eframe::Storage) {
@@ -135,13 +155,17 @@ pub fn run() -> anyhow::Result<()> {
         renderer: eframe::Renderer::Wgpu,
         ..Default::default()
     };
-    eframe::run_native("Hyperarc", options, Box::new(|cc| Ok(Box::new(ViewerApp::new(cc, WINDOW_MSAA)))))
-        .map_err(|e| {
-            let text = e.to_string();
-            if text.to_lowercase().contains("adapter") || matches!(e, eframe::Error::Wgpu(_)) {
-                anyhow::anyhow!("{}", crate::render::RenderError::NoAdapter(text))
-            } else {
-                anyhow::anyhow!("cannot open the viewer window: {text}")
-            }
-        })
+    eframe::run_native(
+        "Hyperarc",
+        options,
+        Box::new(|cc| Ok(Box::new(ViewerApp::new(cc, WINDOW_MSAA)))),
+    )
+    .map_err(|e| {
+        let text = e.to_string();
+        if text.to_lowercase().contains("adapter") || matches!(e, eframe::Error::Wgpu(_)) {
+            anyhow::anyhow!("{}", crate::render::RenderError::NoAdapter(text))
+        } else {
+            anyhow::anyhow!("cannot open the viewer window: {text}")
+        }
+    })
 }

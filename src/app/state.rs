@@ -17,7 +17,10 @@ pub struct AutoRotate {
 impl Default for AutoRotate {
     fn default() -> Self {
         // Off on a first start: the view moves only when the user acts.
-        Self { on: false, speeds_deg_per_s: [0.0, 0.0, 12.0, 0.0, 7.0, 0.0] }
+        Self {
+            on: false,
+            speeds_deg_per_s: [0.0, 0.0, 12.0, 0.0, 7.0, 0.0],
+        }
     }
 }
 
@@ -51,12 +54,14 @@ impl Default for ViewerState {
 
 impl ViewerState {
     /// The orientation: the six plane rotations, xy first and zw last, after the base.
-    #[must_use]
     pub fn orientation(&self) -> Rot4 {
         let base = self.base.rot().unwrap_or(Rot4::IDENTITY);
-        Plane::ALL.iter().zip(self.plane_angles_deg).fold(base, |acc, (&plane, deg)| {
-            Rot4::from_plane_angle(plane, deg.to_radians()).map_or(acc, |r| r * acc)
-        })
+        Plane::ALL
+            .iter()
+            .zip(self.plane_angles_deg)
+            .fold(base, |acc, (&plane, deg)| {
+                Rot4::from_plane_angle(plane, deg.to_radians()).map_or(acc, |r| r * acc)
+            })
     }
 
     /// Advances auto-rotation by `dt` seconds. Angles wrap into (−180°, 180°].
@@ -64,7 +69,11 @@ impl ViewerState {
         if !self.auto_rotate.on {
             return;
         }
-        for (angle, speed) in self.plane_angles_deg.iter_mut().zip(self.auto_rotate.speeds_deg_per_s) {
+        for (angle, speed) in self
+            .plane_angles_deg
+            .iter_mut()
+            .zip(self.auto_rotate.speeds_deg_per_s)
+        {
             *angle = wrap_deg(*angle + f64::from(speed) * dt);
         }
     }
@@ -90,7 +99,11 @@ impl ViewerState {
             *a = if a.is_finite() { wrap_deg(*a) } else { 0.0 };
         }
         for s in &mut self.auto_rotate.speeds_deg_per_s {
-            *s = if s.is_finite() { s.clamp(-360.0, 360.0) } else { 0.0 };
+            *s = if s.is_finite() {
+                s.clamp(-360.0, 360.0)
+            } else {
+                0.0
+            };
         }
         if self.base.rot().is_err() {
             self.base = Orientation::default();

@@ -61,9 +61,13 @@ pub fn scene_view(ui: &mut egui::Ui, state: &mut ViewerState, mesh: &Arc<Mesh4>,
         }
     }
     let [r, g, b] = state.scene.style.background.map(|c| (c * 255.0) as u8);
-    ui.painter().rect_filled(rect, 0.0, egui::Color32::from_rgb(r, g, b));
+    ui.painter()
+        .rect_filled(rect, 0.0, egui::Color32::from_rgb(r, g, b));
     let ppp = ui.ctx().pixels_per_point();
-    let size_px = [(rect.width() * ppp).round() as u32, (rect.height() * ppp).round() as u32];
+    let size_px = [
+        (rect.width() * ppp).round() as u32,
+        (rect.height() * ppp).round() as u32,
+    ];
     if size_px[0] == 0 || size_px[1] == 0 {
         // Minimised or squeezed to nothing: there is nothing to draw into.
         return;
@@ -71,7 +75,17 @@ pub fn scene_view(ui: &mut egui::Ui, state: &mut ViewerState, mesh: &Arc<Mesh4>,
     let rot = state.orientation();
     let frame = FrameUniform::new(&state.scene, &rot, size_px, ppp, mesh.circumradius());
     let style = &state.scene.style;
-    let layers = Layers { faces: style.faces, edges: style.edges, vertices: style.vertices };
-    let callback = SceneCallback { frame, layers, mesh: Arc::clone(mesh), mesh_key };
-    ui.painter().add(egui_wgpu::Callback::new_paint_callback(rect, callback));
+    let layers = Layers {
+        faces: style.faces,
+        edges: style.edges,
+        vertices: style.vertices,
+    };
+    let callback = SceneCallback {
+        frame,
+        layers,
+        mesh: Arc::clone(mesh),
+        mesh_key,
+    };
+    ui.painter()
+        .add(egui_wgpu::Callback::new_paint_callback(rect, callback));
 }

@@ -12,8 +12,10 @@ use crate::scene::{Palette, ProjectionKind, Scene};
 /// Arguments of `hyperarc render`. Flags override the scene file, which overrides the
 /// defaults.
 #[derive(Debug, clap::Args)]
-#[command(after_help = "Example:\n  hyperarc render --mesh tesseract --p 0.9659 0 0 0.2588 --q 0.9659 0 0 -0.2588 \
-    --width 1920 --height 1080 --projection perspective -o out.png")]
+#[command(
+    after_help = "Example:\n  hyperarc render --mesh tesseract --p 0.9659 0 0 0.2588 --q 0.9659 0 0 -0.2588 \
+    --width 1920 --height 1080 --projection perspective -o out.png"
+)]
 pub struct RenderArgs {
     /// The output PNG (written atomically).
     #[arg(short, long)]
@@ -131,7 +133,10 @@ pub fn scene_from_args(args: &RenderArgs) -> anyhow::Result<(Scene, Rot4)> {
     set(&mut st.face_opacity, args.face_opacity);
     set(&mut st.depth_cue, args.depth_cue);
     if let Some(p) = &args.palette {
-        st.palette = Palette::ALL.into_iter().find(|x| x.name() == p).unwrap_or_default();
+        st.palette = Palette::ALL
+            .into_iter()
+            .find(|x| x.name() == p)
+            .unwrap_or_default();
     }
     st.color_by_w &= !args.flat;
     st.faces &= !args.no_faces;
@@ -172,8 +177,16 @@ pub fn run(args: &RenderArgs) -> anyhow::Result<()> {
     let mesh = mesh::builtin(&scene.mesh)?;
     let size = [args.width, args.height];
     let renderer = HeadlessRender::new(scene.style.msaa, &mesh)?;
-    let pixels = renderer.render(&scene, &rot, size).context("rendering failed")?;
+    let pixels = renderer
+        .render(&scene, &rot, size)
+        .context("rendering failed")?;
     crate::files::save_png(&args.output, size, &pixels)?;
-    println!("wrote {} ({}×{}, {})", args.output.display(), size[0], size[1], renderer.gpu.describe());
+    println!(
+        "wrote {} ({}×{}, {})",
+        args.output.display(),
+        size[0],
+        size[1],
+        renderer.gpu.describe()
+    );
     Ok(())
 }

@@ -122,7 +122,13 @@ fn parse_input(args: &RotationArgs) -> anyhow::Result<(Rot4, Option<String>)> {
         });
         return Ok((rot, note));
     }
-    let rot = orientation_from_args(args.p.as_deref(), args.q.as_deref(), &args.plane, &args.angle, args.radians)?;
+    let rot = orientation_from_args(
+        args.p.as_deref(),
+        args.q.as_deref(),
+        &args.plane,
+        &args.angle,
+        args.radians,
+    )?;
     Ok((rot.unwrap_or(Rot4::IDENTITY), None))
 }
 
@@ -143,10 +149,16 @@ pub fn orientation_from_args(
         let (Some(p), Some(q)) = (p, q) else {
             bail!("--p and --q go together: give both quaternions, real part first");
         };
-        return Ok(Some(Rot4::from_wxyz(four(p)?, four(q)?).context("bad quaternion")?));
+        return Ok(Some(
+            Rot4::from_wxyz(four(p)?, four(q)?).context("bad quaternion")?,
+        ));
     }
     if planes.len() != angles.len() {
-        bail!("each --plane needs one --angle: got {} planes and {} angles", planes.len(), angles.len());
+        bail!(
+            "each --plane needs one --angle: got {} planes and {} angles",
+            planes.len(),
+            angles.len()
+        );
     }
     if planes.is_empty() {
         return Ok(None);
@@ -155,7 +167,9 @@ pub fn orientation_from_args(
     for (name, &angle) in planes.iter().zip(angles) {
         let plane: Plane = name.parse()?;
         let radians = if radians { angle } else { angle.to_radians() };
-        rot = Rot4::from_plane_angle(plane, radians).with_context(|| format!("bad angle {angle}"))? * rot;
+        rot = Rot4::from_plane_angle(plane, radians)
+            .with_context(|| format!("bad angle {angle}"))?
+            * rot;
     }
     Ok(Some(rot))
 }

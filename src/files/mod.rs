@@ -15,8 +15,14 @@ pub fn write_atomic(path: &Path, bytes: &[u8]) -> anyhow::Result<()> {
         Some(d) if !d.as_os_str().is_empty() => d.to_path_buf(),
         _ => PathBuf::from("."),
     };
-    let name = path.file_name().with_context(|| format!("{} is not a file path", path.display()))?;
-    let tmp = dir.join(format!(".{}.tmp-{}", name.to_string_lossy(), std::process::id()));
+    let name = path
+        .file_name()
+        .with_context(|| format!("{} is not a file path", path.display()))?;
+    let tmp = dir.join(format!(
+        ".{}.tmp-{}",
+        name.to_string_lossy(),
+        std::process::id()
+    ));
     let result = (|| -> std::io::Result<()> {
         let mut f = std::fs::File::create(&tmp)?;
         f.write_all(bytes)?;
@@ -47,7 +53,8 @@ pub fn save_png(path: &Path, size: [u32; 2], rgba: &[u8]) -> anyhow::Result<()> 
 
 /// Reads and parses a scene file.
 pub fn load_scene(path: &Path) -> anyhow::Result<Scene> {
-    let text = std::fs::read_to_string(path).with_context(|| format!("cannot read scene file {}", path.display()))?;
+    let text = std::fs::read_to_string(path)
+        .with_context(|| format!("cannot read scene file {}", path.display()))?;
     Scene::from_json(&text).with_context(|| format!("cannot open scene file {}", path.display()))
 }
 

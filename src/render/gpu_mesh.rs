@@ -50,18 +50,42 @@ impl GpuMesh {
         let line_data: Vec<u32> = mesh.edges().iter().flatten().copied().collect();
         let buffer = |label: &str, contents: &[u8], usage| {
             // wgpu refuses zero-sized vertex buffers in some backends; keep one element.
-            let contents = if contents.is_empty() { &[0u8; 16][..] } else { contents };
-            device.create_buffer_init(&wgpu::util::BufferInitDescriptor { label: Some(label), contents, usage })
+            let contents = if contents.is_empty() {
+                &[0u8; 16][..]
+            } else {
+                contents
+            };
+            device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+                label: Some(label),
+                contents,
+                usage,
+            })
         };
         Self {
             key,
-            edges: buffer("edges", bytemuck::cast_slice(&edge_data), wgpu::BufferUsages::VERTEX),
+            edges: buffer(
+                "edges",
+                bytemuck::cast_slice(&edge_data),
+                wgpu::BufferUsages::VERTEX,
+            ),
             edge_count: edge_data.len() as u32,
-            points: buffer("points", bytemuck::cast_slice(&point_data), wgpu::BufferUsages::VERTEX),
+            points: buffer(
+                "points",
+                bytemuck::cast_slice(&point_data),
+                wgpu::BufferUsages::VERTEX,
+            ),
             point_count: point_data.len() as u32,
-            triangles: buffer("triangles", bytemuck::cast_slice(&tri_data), wgpu::BufferUsages::VERTEX),
+            triangles: buffer(
+                "triangles",
+                bytemuck::cast_slice(&tri_data),
+                wgpu::BufferUsages::VERTEX,
+            ),
             triangle_count: tri_data.len() as u32,
-            line_indices: buffer("line indices", bytemuck::cast_slice(&line_data), wgpu::BufferUsages::INDEX),
+            line_indices: buffer(
+                "line indices",
+                bytemuck::cast_slice(&line_data),
+                wgpu::BufferUsages::INDEX,
+            ),
             circumradius: mesh.circumradius(),
         }
     }

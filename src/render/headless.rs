@@ -26,7 +26,12 @@ impl HeadlessRender {
         let gpu = Gpu::headless()?;
         let samples = sample_count_for(&gpu.adapter, OFFSCREEN_FORMAT, msaa);
         let renderer = SceneRenderer::new(&gpu.device, OFFSCREEN_FORMAT, samples);
-        let mut this = Self { gpu, renderer, circumradius: 1.0, mesh_key: 0 };
+        let mut this = Self {
+            gpu,
+            renderer,
+            circumradius: 1.0,
+            mesh_key: 0,
+        };
         this.set_mesh(mesh);
         Ok(this)
     }
@@ -34,22 +39,37 @@ impl HeadlessRender {
     /// Replaces the uploaded mesh.
     pub fn set_mesh(&mut self, mesh: &Mesh4) {
         self.mesh_key += 1;
-        self.renderer.set_mesh(&self.gpu.device, self.mesh_key, mesh);
+        self.renderer
+            .set_mesh(&self.gpu.device, self.mesh_key, mesh);
         self.circumradius = mesh.circumradius();
     }
 
     /// Renders the mesh as `scene` describes, seen with `rot`, into `size` pixels (RGBA8,
     /// rows top first).
-    pub fn render(&self, scene: &Scene, rot: &Rot4, size: [u32; 2]) -> Result<Vec<u8>, RenderError> {
+    pub fn render(
+        &self,
+        scene: &Scene,
+        rot: &Rot4,
+        size: [u32; 2],
+    ) -> Result<Vec<u8>, RenderError> {
         let target = Offscreen::new(&self.gpu, size, self.renderer.sample_count())?;
         let frame = FrameUniform::new(scene, rot, size, 1.0, self.circumradius);
         let style = &scene.style;
-        let layers = Layers { faces: style.faces, edges: style.edges, vertices: style.vertices };
+        let layers = Layers {
+            faces: style.faces,
+            edges: style.edges,
+            vertices: style.vertices,
+        };
         target.render(&self.gpu, &self.renderer, &frame, layers, style.background)
     }
 }
 
 /// Renders once with a fresh GPU.
-pub fn render_scene_rgba(scene: &Scene, rot: &Rot4, mesh: &Mesh4, size: [u32; 2]) -> Result<Vec<u8>, RenderError> {
+pub fn render_scene_rgba(
+    scene: &Scene,
+    rot: &Rot4,
+    mesh: &Mesh4,
+    size: [u32; 2],
+) -> Result<Vec<u8>, RenderError> {
     HeadlessRender::new(scene.style.msaa, mesh)?.render(scene, rot, size)
 }

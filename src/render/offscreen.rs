@@ -29,7 +29,11 @@ impl Offscreen {
         let texture = |samples: u32, usage| {
             gpu.device.create_texture(&wgpu::TextureDescriptor {
                 label: Some("offscreen"),
-                size: wgpu::Extent3d { width, height, depth_or_array_layers: 1 },
+                size: wgpu::Extent3d {
+                    width,
+                    height,
+                    depth_or_array_layers: 1,
+                },
                 mip_level_count: 1,
                 sample_count: samples,
                 dimension: wgpu::TextureDimension::D2,
@@ -38,9 +42,17 @@ impl Offscreen {
                 view_formats: &[],
             })
         };
-        let resolve = texture(1, wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC);
-        let msaa = (sample_count > 1).then(|| texture(sample_count, wgpu::TextureUsages::RENDER_ATTACHMENT));
-        Ok(Self { resolve, msaa, size })
+        let resolve = texture(
+            1,
+            wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC,
+        );
+        let msaa = (sample_count > 1)
+            .then(|| texture(sample_count, wgpu::TextureUsages::RENDER_ATTACHMENT));
+        Ok(Self {
+            resolve,
+            msaa,
+            size,
+        })
     }
 
     /// Size in pixels.
@@ -60,7 +72,10 @@ impl Offscreen {
         extra: impl FnOnce(&mut wgpu::RenderPass<'_>),
     ) {
         let resolve_view = self.resolve.create_view(&Default::default());
-        let msaa_view = self.msaa.as_ref().map(|t| t.create_view(&Default::default()));
+        let msaa_view = self
+            .msaa
+            .as_ref()
+            .map(|t| t.create_view(&Default::default()));
         let (view, resolve_target) = match &msaa_view {
             Some(m) => (m, Some(&resolve_view)),
             None => (&resolve_view, None),
@@ -97,7 +112,14 @@ impl Offscreen {
     ) -> Result<Vec<u8>, RenderError> {
         renderer.prepare(&gpu.queue, frame);
         let mut encoder = gpu.device.create_command_encoder(&Default::default());
-        self.encode(&mut encoder, renderer, layers, EdgeMode::Quads, background, |_| {});
+        self.encode(
+            &mut encoder,
+            renderer,
+            layers,
+            EdgeMode::Quads,
+            background,
+            |_| {},
+        );
         gpu.queue.submit([encoder.finish()]);
         read_texture_rgba8(&gpu.device, &gpu.queue, &self.resolve)
     }
@@ -108,5 +130,9 @@ impl Offscreen {
 #[must_use]
 pub fn sample_count_for(adapter: &wgpu::Adapter, format: wgpu::TextureFormat, msaa: bool) -> u32 {
     let flags = adapter.get_texture_format_features(format).flags;
-    if msaa && flags.sample_count_supported(4) { 4 } else { 1 }
+    if msaa && flags.sample_count_supported(4) {
+        4
+    } else {
+        1
+    }
 }

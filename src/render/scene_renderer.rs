@@ -74,8 +74,15 @@ const KEEP_ALPHA: wgpu::BlendComponent = wgpu::BlendComponent {
 
 const VEC4: u64 = 16;
 
-fn layout_of(attributes: &[wgpu::VertexAttribute], step_mode: wgpu::VertexStepMode) -> wgpu::VertexBufferLayout<'_> {
-    wgpu::VertexBufferLayout { array_stride: attributes.len() as u64 * VEC4, step_mode, attributes }
+fn layout_of(
+    attributes: &[wgpu::VertexAttribute],
+    step_mode: wgpu::VertexStepMode,
+) -> wgpu::VertexBufferLayout<'_> {
+    wgpu::VertexBufferLayout {
+        array_stride: attributes.len() as u64 * VEC4,
+        step_mode,
+        attributes,
+    }
 }
 
 impl SceneRenderer {
@@ -113,7 +120,10 @@ impl SceneRenderer {
         let bind_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
             label: Some("frame"),
             layout: &bind_layout,
-            entries: &[wgpu::BindGroupEntry { binding: 0, resource: uniform.as_entire_binding() }],
+            entries: &[wgpu::BindGroupEntry {
+                binding: 0,
+                resource: uniform.as_entire_binding(),
+            }],
         });
 
         let attrs = |n: u32| -> Vec<wgpu::VertexAttribute> {
@@ -141,9 +151,15 @@ impl SceneRenderer {
                     compilation_options: Default::default(),
                     buffers: &[Some(buffer)],
                 },
-                primitive: wgpu::PrimitiveState { topology, ..Default::default() },
+                primitive: wgpu::PrimitiveState {
+                    topology,
+                    ..Default::default()
+                },
                 depth_stencil: None,
-                multisample: wgpu::MultisampleState { count: sample_count, ..Default::default() },
+                multisample: wgpu::MultisampleState {
+                    count: sample_count,
+                    ..Default::default()
+                },
                 fragment: Some(wgpu::FragmentState {
                     module: &shader,
                     entry_point: Some(fs),
@@ -163,12 +179,54 @@ impl SceneRenderer {
         Self {
             format,
             sample_count,
-            edge_quads: pipeline("edge quads", "vs_edge", "fs_edge", layout_of(&a2, Instance), TriangleList, ALPHA_OVER),
-            edge_lines: pipeline("edge lines", "vs_line", "fs_line", layout_of(&a1, Vertex), LineList, ALPHA_OVER),
-            points: pipeline("points", "vs_point", "fs_point", layout_of(&a1, Instance), TriangleList, ALPHA_OVER),
-            face_attenuate: pipeline("faces ×(1−α)", "vs_face", "fs_face_attenuate", layout_of(&a3, Instance), TriangleList, ATTENUATE),
-            face_add: pipeline("faces +α·c", "vs_face", "fs_face_add", layout_of(&a3, Instance), TriangleList, ADD),
-            lines_view3: pipeline("lines view3", "vs_line_view3", "fs_line", layout_of(&a1, Vertex), LineList, ALPHA_OVER),
+            edge_quads: pipeline(
+                "edge quads",
+                "vs_edge",
+                "fs_edge",
+                layout_of(&a2, Instance),
+                TriangleList,
+                ALPHA_OVER,
+            ),
+            edge_lines: pipeline(
+                "edge lines",
+                "vs_line",
+                "fs_line",
+                layout_of(&a1, Vertex),
+                LineList,
+                ALPHA_OVER,
+            ),
+            points: pipeline(
+                "points",
+                "vs_point",
+                "fs_point",
+                layout_of(&a1, Instance),
+                TriangleList,
+                ALPHA_OVER,
+            ),
+            face_attenuate: pipeline(
+                "faces ×(1−α)",
+                "vs_face",
+                "fs_face_attenuate",
+                layout_of(&a3, Instance),
+                TriangleList,
+                ATTENUATE,
+            ),
+            face_add: pipeline(
+                "faces +α·c",
+                "vs_face",
+                "fs_face_add",
+                layout_of(&a3, Instance),
+                TriangleList,
+                ADD,
+            ),
+            lines_view3: pipeline(
+                "lines view3",
+                "vs_line_view3",
+                "fs_line",
+                layout_of(&a1, Vertex),
+                LineList,
+                ALPHA_OVER,
+            ),
             uniform,
             bind_group,
             mesh: None,
@@ -243,7 +301,12 @@ impl SceneRenderer {
 
     /// The CPU-transform baseline: draws 1-px lines from positions the caller already
     /// rotated and projected (xyz, with w kept for colour) and uploads every frame.
-    pub fn paint_view3_lines(&self, pass: &mut wgpu::RenderPass<'_>, positions: &wgpu::Buffer, index_count: u32) {
+    pub fn paint_view3_lines(
+        &self,
+        pass: &mut wgpu::RenderPass<'_>,
+        positions: &wgpu::Buffer,
+        index_count: u32,
+    ) {
         let Some(mesh) = &self.mesh else { return };
         pass.set_bind_group(0, &self.bind_group, &[]);
         pass.set_pipeline(&self.lines_view3);

@@ -45,12 +45,26 @@ impl FrameUniform {
     /// `size_px` physical pixels at `pixels_per_point`, for a mesh whose circumradius is
     /// `circumradius`.
     #[must_use]
-    pub fn new(scene: &Scene, rot: &Rot4, size_px: [u32; 2], pixels_per_point: f32, circumradius: f32) -> Self {
+    pub fn new(
+        scene: &Scene,
+        rot: &Rot4,
+        size_px: [u32; 2],
+        pixels_per_point: f32,
+        circumradius: f32,
+    ) -> Self {
         let (p, q) = rot.to_f32();
         let style = &scene.style;
         let [w, h] = size_px.map(|s| s.max(1) as f32);
-        let ppp = if pixels_per_point.is_finite() && pixels_per_point > 0.0 { pixels_per_point } else { 1.0 };
-        let scale = if circumradius > 0.0 && circumradius.is_finite() { 1.0 / circumradius } else { 1.0 };
+        let ppp = if pixels_per_point.is_finite() && pixels_per_point > 0.0 {
+            pixels_per_point
+        } else {
+            1.0
+        };
+        let scale = if circumradius > 0.0 && circumradius.is_finite() {
+            1.0 / circumradius
+        } else {
+            1.0
+        };
         let rgba = |c: [f32; 3]| [c[0], c[1], c[2], 1.0];
         let stops = style.palette.stops();
         Self {
@@ -59,7 +73,12 @@ impl FrameUniform {
             clip_from_view3: scene.camera.clip_from_view3(w / h).to_cols_array_2d(),
             proj4: [scene.projection.k(), EYE_MARGIN, scale, style.depth_cue],
             viewport: [w, h, ppp, 0.0],
-            style: [style.edge_width, style.vertex_size, style.face_opacity, if style.color_by_w { 1.0 } else { 0.0 }],
+            style: [
+                style.edge_width,
+                style.vertex_size,
+                style.face_opacity,
+                if style.color_by_w { 1.0 } else { 0.0 },
+            ],
             edge_color: rgba(style.edge_color),
             face_color: rgba(style.face_color),
             point_color: rgba(style.vertex_color),

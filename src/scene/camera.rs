@@ -21,7 +21,13 @@ pub struct Camera3 {
 
 impl Default for Camera3 {
     fn default() -> Self {
-        Self { yaw_deg: 30.0, pitch_deg: 20.0, distance: 4.0, fov_deg: 35.0, orthographic: false }
+        Self {
+            yaw_deg: 30.0,
+            pitch_deg: 20.0,
+            distance: 4.0,
+            fov_deg: 35.0,
+            orthographic: false,
+        }
     }
 }
 
@@ -30,14 +36,22 @@ impl Camera3 {
     #[must_use]
     pub fn eye(&self) -> Vec3 {
         let (yaw, pitch) = (self.yaw_deg.to_radians(), self.pitch_deg.to_radians());
-        Vec3::new(yaw.sin() * pitch.cos(), pitch.sin(), yaw.cos() * pitch.cos()) * self.distance
+        Vec3::new(
+            yaw.sin() * pitch.cos(),
+            pitch.sin(),
+            yaw.cos() * pitch.cos(),
+        ) * self.distance
     }
 
     /// clip from view3 for a target of this aspect ratio (width / height); z in 0..1 as
     /// wgpu wants.
     #[must_use]
     pub fn clip_from_view3(&self, aspect: f32) -> Mat4 {
-        let aspect = if aspect.is_finite() && aspect > 0.0 { aspect } else { 1.0 };
+        let aspect = if aspect.is_finite() && aspect > 0.0 {
+            aspect
+        } else {
+            1.0
+        };
         let view = glam::camera::rh::view::look_at_mat4(self.eye(), Vec3::ZERO, Vec3::Y);
         let far = self.distance + 100.0;
         let proj = if self.orthographic {
@@ -45,7 +59,12 @@ impl Camera3 {
             let h = self.distance * (self.fov_deg.to_radians() / 2.0).tan();
             glam::camera::rh::proj::directx::orthographic(-h * aspect, h * aspect, -h, h, 0.01, far)
         } else {
-            glam::camera::rh::proj::directx::perspective(self.fov_deg.to_radians(), aspect, 0.05, far)
+            glam::camera::rh::proj::directx::perspective(
+                self.fov_deg.to_radians(),
+                aspect,
+                0.05,
+                far,
+            )
         };
         proj * view
     }
@@ -54,9 +73,14 @@ impl Camera3 {
     #[must_use]
     pub fn sanitized(self) -> Self {
         let d = Self::default();
-        let fix = |v: f32, lo: f32, hi: f32, def: f32| if v.is_finite() { v.clamp(lo, hi) } else { def };
+        let fix =
+            |v: f32, lo: f32, hi: f32, def: f32| if v.is_finite() { v.clamp(lo, hi) } else { def };
         Self {
-            yaw_deg: if self.yaw_deg.is_finite() { self.yaw_deg.rem_euclid(360.0) } else { d.yaw_deg },
+            yaw_deg: if self.yaw_deg.is_finite() {
+                self.yaw_deg.rem_euclid(360.0)
+            } else {
+                d.yaw_deg
+            },
             pitch_deg: fix(self.pitch_deg, -89.0, 89.0, d.pitch_deg),
             distance: fix(self.distance, 0.2, 500.0, d.distance),
             fov_deg: fix(self.fov_deg, 5.0, 120.0, d.fov_deg),

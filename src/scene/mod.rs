@@ -52,7 +52,10 @@ impl Default for Orientation {
 
 impl From<Rot4> for Orientation {
     fn from(r: Rot4) -> Self {
-        Self { p: r.p().into(), q: r.q().into() }
+        Self {
+            p: r.p().into(),
+            q: r.q().into(),
+        }
     }
 }
 
@@ -124,7 +127,8 @@ impl Style {
     #[must_use]
     pub fn sanitized(mut self) -> Self {
         let d = Self::default();
-        let fix = |v: f32, lo: f32, hi: f32, def: f32| if v.is_finite() { v.clamp(lo, hi) } else { def };
+        let fix =
+            |v: f32, lo: f32, hi: f32, def: f32| if v.is_finite() { v.clamp(lo, hi) } else { def };
         let fix3 = |c: [f32; 3], def: [f32; 3]| {
             let mut out = c;
             for (o, dv) in out.iter_mut().zip(def) {

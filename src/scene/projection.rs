@@ -2,7 +2,9 @@
 //! stereographic.
 
 /// The named points of the blend.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize, serde::Deserialize, clap::ValueEnum)]
+#[derive(
+    Clone, Copy, Debug, PartialEq, Eq, serde::Serialize, serde::Deserialize, clap::ValueEnum,
+)]
 #[serde(rename_all = "lowercase")]
 pub enum ProjectionKind {
     /// Drop w.
@@ -29,7 +31,10 @@ pub struct Projection4 {
 
 impl Default for Projection4 {
     fn default() -> Self {
-        Self { blend: 1.0, eye_distance: 3.0 }
+        Self {
+            blend: 1.0,
+            eye_distance: 3.0,
+        }
     }
 }
 
@@ -71,8 +76,19 @@ impl Projection4 {
     #[must_use]
     pub fn sanitized(self) -> Self {
         let d = Self::default();
-        let blend = if self.blend.is_finite() { self.blend.clamp(0.0, 2.0) } else { d.blend };
-        let eye = if self.eye_distance.is_finite() { self.eye_distance.clamp(1.1, 100.0) } else { d.eye_distance };
-        Self { blend, eye_distance: eye }
+        let blend = if self.blend.is_finite() {
+            self.blend.clamp(0.0, 2.0)
+        } else {
+            d.blend
+        };
+        let eye = if self.eye_distance.is_finite() {
+            self.eye_distance.clamp(1.1, 100.0)
+        } else {
+            d.eye_distance
+        };
+        Self {
+            blend,
+            eye_distance: eye,
+        }
     }
 }

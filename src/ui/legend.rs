@@ -11,7 +11,11 @@ pub fn palette_legend(ui: &mut egui::Ui, palette: Palette) {
         let t0 = i as f32 / n as f32;
         let t1 = (i + 1) as f32 / n as f32;
         let c = palette.at((t0 + t1) / 2.0);
-        let color = egui::Color32::from_rgb((c[0] * 255.0) as u8, (c[1] * 255.0) as u8, (c[2] * 255.0) as u8);
+        let color = egui::Color32::from_rgb(
+            (c[0] * 255.0) as u8,
+            (c[1] * 255.0) as u8,
+            (c[2] * 255.0) as u8,
+        );
         let r = egui::Rect::from_min_max(
             egui::pos2(rect.left() + t0 * width, rect.top()),
             egui::pos2(rect.left() + t1 * width + 0.5, rect.bottom()),

@@ -18,7 +18,11 @@ pub fn rotation_readout(ui: &mut egui::Ui, rot: &Rot4) {
         ui.monospace(d.kind.name());
         ui.end_row();
         ui.label("angles");
-        ui.monospace(format!("α = {:.2}°, β = {:.2}°", d.angles[0].to_degrees(), d.angles[1].to_degrees()));
+        ui.monospace(format!(
+            "α = {:.2}°, β = {:.2}°",
+            d.angles[0].to_degrees(),
+            d.angles[1].to_degrees()
+        ));
         ui.end_row();
     });
     ui.label("matrix, v' = M v, (x, y, z, w):");

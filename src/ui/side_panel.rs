@@ -23,7 +23,7 @@ pub fn side_panel(ui: &mut egui::Ui, state: &mut ViewerState, status: &str) -> O
     egui::ScrollArea::vertical().show(ui, |ui| {
         ui.heading("Hyperarc");
         section(ui, "Mesh", |ui| {
-            egui::ComboBox::from_id_salt("mesh")
+            egui::ComboBox::from_label("mesh")
                 .selected_text(state.scene.mesh.clone())
                 .show_ui(ui, |ui| {
                     for name in BUILTIN_NAMES {
@@ -33,7 +33,11 @@ pub fn side_panel(ui: &mut egui::Ui, state: &mut ViewerState, status: &str) -> O
         });
         section(ui, "Rotation", |ui| {
             for (plane, angle) in Plane::ALL.iter().zip(state.plane_angles_deg.iter_mut()) {
-                ui.add(egui::Slider::new(angle, -180.0..=180.0).suffix("°").text(plane.name()));
+                ui.add(
+                    egui::Slider::new(angle, -180.0..=180.0)
+                        .suffix("°")
+                        .text(plane.name()),
+                );
             }
             ui.horizontal(|ui| {
                 ui.checkbox(&mut state.auto_rotate.on, "Auto-rotate");
@@ -42,23 +46,42 @@ pub fn side_panel(ui: &mut egui::Ui, state: &mut ViewerState, status: &str) -> O
                 }
             });
             ui.collapsing("Auto-rotate speeds (°/s)", |ui| {
-                for (plane, speed) in Plane::ALL.iter().zip(state.auto_rotate.speeds_deg_per_s.iter_mut()) {
+                for (plane, speed) in Plane::ALL
+                    .iter()
+                    .zip(state.auto_rotate.speeds_deg_per_s.iter_mut())
+                {
                     ui.add(egui::Slider::new(speed, -90.0..=90.0).text(plane.name()));
                 }
             });
         });
-        section(ui, "Readout", |ui| super::rotation_readout(ui, &state.orientation()));
-        section(ui, "Projection 4D to 3D", |ui| projection_ui(ui, &mut state.scene));
+        section(ui, "Readout", |ui| {
+            super::rotation_readout(ui, &state.orientation())
+        });
+        section(ui, "Projection 4D to 3D", |ui| {
+            projection_ui(ui, &mut state.scene)
+        });
         section(ui, "Camera", |ui| {
             let cam = &mut state.scene.camera;
             ui.checkbox(&mut cam.orthographic, "Orthographic");
-            ui.add(egui::Slider::new(&mut cam.fov_deg, 10.0..=90.0).text("field of view").suffix("°"));
-            ui.add(egui::Slider::new(&mut cam.distance, 0.5..=30.0).logarithmic(true).text("distance"));
+            ui.add(
+                egui::Slider::new(&mut cam.fov_deg, 10.0..=90.0)
+                    .text("field of view")
+                    .suffix("°"),
+            );
+            ui.add(
+                egui::Slider::new(&mut cam.distance, 0.5..=30.0)
+                    .logarithmic(true)
+                    .text("distance"),
+            );
             ui.small("Right-drag orbits, the wheel zooms.");
         });
         section(ui, "Style", |ui| style_ui(ui, &mut state.scene));
         section(ui, "Scene file", |ui| {
-            ui.text_edit_singleline(&mut state.scene_path);
+            ui.horizontal(|ui| {
+                let label = ui.label("Path");
+                ui.text_edit_singleline(&mut state.scene_path)
+                    .labelled_by(label.id);
+            });
             ui.horizontal(|ui| {
                 if ui.button("Save").clicked() {
                     action = Some(PanelAction::SaveScene);
@@ -80,20 +103,33 @@ pub fn side_panel(ui: &mut egui::Ui, state: &mut ViewerState, status: &str) -> O
 }
 
 fn section(ui: &mut egui::Ui, title: &str, body: impl FnOnce(&mut egui::Ui)) {
-    egui::CollapsingHeader::new(title).default_open(true).show(ui, body);
+    egui::CollapsingHeader::new(title)
+        .default_open(true)
+        .show(ui, body);
 }
 
 fn projection_ui(ui: &mut egui::Ui, scene: &mut Scene) {
     let proj = &mut scene.projection;
     ui.add(egui::Slider::new(&mut proj.blend, 0.0..=2.0).text("ortho - persp - stereo"));
     ui.horizontal(|ui| {
-        for (label, value) in [("Orthographic", 0.0), ("Perspective", 1.0), ("Stereographic", 2.0)] {
-            if ui.selectable_label((proj.blend - value).abs() < 1e-6, label).clicked() {
+        for (label, value) in [
+            ("Orthographic", 0.0),
+            ("Perspective", 1.0),
+            ("Stereographic", 2.0),
+        ] {
+            if ui
+                .selectable_label((proj.blend - value).abs() < 1e-6, label)
+                .clicked()
+            {
                 proj.blend = value;
             }
         }
     });
-    ui.add(egui::Slider::new(&mut proj.eye_distance, 1.1..=20.0).logarithmic(true).text("4D eye distance"));
+    ui.add(
+        egui::Slider::new(&mut proj.eye_distance, 1.1..=20.0)
+            .logarithmic(true)
+            .text("4D eye distance"),
+    );
 }
 
 fn style_ui(ui: &mut egui::Ui, scene: &mut Scene) {
@@ -112,11 +148,13 @@ fn style_ui(ui: &mut egui::Ui, scene: &mut Scene) {
     });
     ui.checkbox(&mut st.color_by_w, "Colour by 4D depth (w)");
     if st.color_by_w {
-        egui::ComboBox::from_id_salt("palette").selected_text(st.palette.name()).show_ui(ui, |ui| {
-            for p in Palette::ALL {
-                ui.selectable_value(&mut st.palette, p, p.name());
-            }
-        });
+        egui::ComboBox::from_label("palette")
+            .selected_text(st.palette.name())
+            .show_ui(ui, |ui| {
+                for p in Palette::ALL {
+                    ui.selectable_value(&mut st.palette, p, p.name());
+                }
+            });
         super::palette_legend(ui, st.palette);
     } else {
         ui.horizontal(|ui| {

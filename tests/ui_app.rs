@@ -1,0 +1,134 @@
+//! The whole viewer app, headless through egui_kittest on wgpu (lavapipe in CI): it starts,
+//! draws a tesseract, and moving a plane slider changes the readout and the picture.
+
+mod common;
+
+use egui::accesskit::Role;
+use egui_kittest::Harness;
+use egui_kittest::kittest::Queryable;
+use hyperarc::app::ViewerApp;
+
+fn harness(test: &str) -> Option<Harness<'static, ViewerApp>> {
+    common::gpu::gpu_or_skip(test)?;
+    // Sample count 1: kittest's render pass is not multisampled.
+    let mut h = Harness::builder()
+        .with_size([1100.0, 720.0])
+        .wgpu()
+        .build_eframe(|cc| ViewerApp::new(cc, 1));
+    h.run();
+    Some(h)
+}
+
+/// Pixels of the 3D view (right of the side panel) that are not the background.
+fn lit_in_view(img: &image::RgbaImage) -> usize {
+    let bg = img.get_pixel(img.width() - 2, 2).0;
+    let x0 = img.width() / 2;
+    let mut n = 0;
+    for y in 0..img.height() {
+        for x in x0..img.width() {
+            let p = img.get_pixel(x, y).0;
+            if (0..3).any(|c| p[c].abs_diff(bg[c]) > 12) {
+                n += 1;
+            }
+        }
+    }
+    n
+}
+
+#[test]
+fn starts_draws_and_a_slider_turns_the_tesseract() {
+    let Some(mut h) = harness("starts_draws_and_a_slider_turns_the_tesseract") else {
+        return;
+    };
+    assert!(!h.state().state.auto_rotate.on, "starts still");
+    h.get_by_label("identity");
+    let before = h.render().expect("render");
+    let lit = lit_in_view(&before);
+    assert!(lit > 20_000, "the tesseract is drawn ({lit} lit pixels)");
+
+    h.get_by_role_and_label(Role::Slider, "xw")
+        .set_value_accesskit(30.0);
+    h.run();
+    assert_eq!(h.state().state.plane_angles_deg[2], 30.0);
+    // The readout: a simple rotation by 30°.
+    h.get_by_label("simple");
+    h.get_by_label_contains("α = 30.00°");
+    let after = h.render().expect("render");
+    // Kept for a person to look at.
+    let _ = after.save(std::env::temp_dir().join("hyperarc-ui-after-slider.png"));
+    let x0 = after.width() / 2;
+    let changed = (0..after.height())
+        .flat_map(|y| (x0..after.width()).map(move |x| (x, y)))
+        .filter(|&(x, y)| before.get_pixel(x, y) != after.get_pixel(x, y))
+        .count();
+    assert!(changed > 2000, "the picture changed ({changed} pixels)");
+}
+
+#[test]
+fn tiny_and_restored_window_sizes_do_not_panic() {
+    let Some(mut h) = harness("tiny_and_restored_window_sizes_do_not_panic") else {
+        return;
+    };
+    for size in [[1.0, 1.0], [0.0, 0.0], [200.0, 1.0], [1100.0, 720.0]] {
+        h.set_size(egui::Vec2::from(size));
+        h.run();
+    }
+    let img = h.render().expect("render");
+    assert!(lit_in_view(&img) > 20_000, "draws again after being tiny");
+}
+
+#[test]
+fn reset_restores_the_defaults() {
+    let Some(mut h) = harness("reset_restores_the_defaults") else {
+        return;
+    };
+    h.get_by_role_and_label(Role::Slider, "yw")
+        .set_value_accesskit(-45.0);
+    h.run();
+    assert_eq!(h.state().state.plane_angles_deg[4], -45.0);
+    // The button is below the fold of the scrolling panel: press it as a screen reader would.
+    h.get_by_label("Reset to defaults").click_accesskit();
+    h.run();
+    assert_eq!(h.state().state.plane_angles_deg, [0.0; 6]);
+    h.get_by_label("identity");
+}
+
+/// An in-memory eframe storage, as the native one is a file.
+#[derive(Default)]
+struct MemoryStorage(std::collections::HashMap<String, String>);
+
+impl eframe::Storage for MemoryStorage {
+    fn get_string(&self, key: &str) -> Option<String> {
+        self.0.get(key).cloned()
+    }
+    fn set_string(&mut self, key: &str, value: String) {
+        self.0.insert(key.to_owned(), value);
+    }
+    fn remove_string(&mut self, key: &str) {
+        self.0.remove(key);
+    }
+    fn flush(&mut self) {}
+}
+
+#[test]
+fn settings_persist_between_runs() {
+    let Some(mut h) = harness("settings_persist_between_runs") else {
+        return;
+    };
+    h.get_by_role_and_label(Role::Slider, "zw")
+        .set_value_accesskit(12.5);
+    h.run();
+    h.state_mut().state.scene.style.edge_width = 4.0;
+    let mut storage = MemoryStorage::default();
+    eframe::App::save(h.state_mut(), &mut storage);
+    let restored = ViewerApp::restore(Some(&storage));
+    assert_eq!(restored.plane_angles_deg[5], 12.5);
+    assert_eq!(restored.scene.style.edge_width, 4.0);
+    assert_eq!(restored, h.state().state);
+    // Garbage in the settings gives the defaults, not a crash.
+    storage.0.values_mut().for_each(|v| *v = "garbage(".into());
+    assert_eq!(
+        ViewerApp::restore(Some(&storage)),
+        hyperarc::app::ViewerState::default()
+    );
+}
