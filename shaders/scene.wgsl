@@ -76,11 +76,10 @@ fn culled() -> vec4<f32> {
     return vec4<f32>(0.0, 0.0, -2.0, 1.0);
 }
 
-// Corners of a quad drawn as two triangles: (end or side bit 0, bit 1).
+// Corner `vi` (0..4) of a quad drawn as a 4-vertex triangle strip: x is the end (0 or 1),
+// y the side (0 or 1). A strip runs the vertex shader 4 times per quad, not 6.
 fn quad_corner(vi: u32) -> vec2<f32> {
-    var corners = array<u32, 6>(0u, 1u, 2u, 2u, 1u, 3u);
-    let c = corners[vi];
-    return vec2<f32>(f32(c & 1u), f32(c >> 1u));
+    return vec2<f32>(f32(vi >> 1u), f32(vi & 1u));
 }
 
 fn pixels_from_clip(c: vec4<f32>) -> vec2<f32> {
@@ -136,8 +135,8 @@ fn vs_edge(@builtin(vertex_index) vi: u32, @location(0) a4: vec4<f32>, @location
     }
     let normal = vec2<f32>(-dir.y, dir.x);
     let half_width = 0.5 * frame.style.x * frame.viewport.z;
-    // One pixel of fringe outside the core for the anti-aliasing ramp.
-    let outer = half_width + 1.0;
+    // Half a pixel of fringe outside the core: the coverage ramp reaches 0 there.
+    let outer = half_width + 0.5;
     let side = corner.y * 2.0 - 1.0;
     let end = corner.x;
     let offset = normal * side * outer + dir * (end * 2.0 - 1.0) * half_width;
@@ -178,7 +177,7 @@ fn vs_point(@builtin(vertex_index) vi: u32, @location(0) v4: vec4<f32>) -> Point
         return out;
     }
     let radius = 0.5 * frame.style.y * frame.viewport.z;
-    let local = (quad_corner(vi) * 2.0 - 1.0) * (radius + 1.0);
+    let local = (quad_corner(vi) * 2.0 - 1.0) * (radius + 0.5);
     out.position = vec4<f32>(c.xy + local * 2.0 / frame.viewport.xy * c.w, c.z, c.w);
     out.color = shade(v.w, frame.point_color);
     out.local = local;

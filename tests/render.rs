@@ -274,3 +274,32 @@ fn geometry_behind_the_4d_eye_is_clipped_not_inverted() {
             .is_none()
     );
 }
+
+#[test]
+fn a_frame_uploads_only_the_uniform() {
+    use std::sync::atomic::Ordering::Relaxed;
+    let big = mesh::random_edges(20_000, 7).expect("mesh");
+    let Some(r) = renderer("a_frame_uploads_only_the_uniform", &big) else {
+        return;
+    };
+    let up = r.renderer.uploads();
+    let mesh_bytes = up.mesh_bytes.load(Relaxed);
+    assert_eq!(up.meshes.load(Relaxed), 1);
+    assert!(
+        mesh_bytes >= 20_000 * 32,
+        "the edges went up once ({mesh_bytes} bytes)"
+    );
+    for (i, rot) in [Rot4::IDENTITY, generic(), plane(Plane::Zw, 40.0)]
+        .iter()
+        .enumerate()
+    {
+        r.render(&Scene::default(), rot, [64, 64]).expect("render");
+        assert_eq!(up.meshes.load(Relaxed), 1, "no mesh re-upload");
+        assert_eq!(up.mesh_bytes.load(Relaxed), mesh_bytes);
+        assert_eq!(
+            up.frame_bytes.load(Relaxed),
+            320 * (i as u64 + 1),
+            "one 320-byte uniform per frame"
+        );
+    }
+}

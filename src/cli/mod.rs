@@ -3,6 +3,7 @@
 //! With no subcommand the binary opens the viewer window; every subcommand runs without
 //! a window. Errors are reported once, by `main`, through anyhow.
 
+pub mod bench;
 pub mod render;
 pub mod rotation;
 
@@ -24,4 +25,6 @@ pub enum Command {
     Rotation(rotation::RotationArgs),
     /// Render a scene to a PNG offscreen, with no window.
     Render(render::RenderArgs),
+    /// Time the renderer offscreen against the 1-px and CPU-transform baselines.
+    Bench(bench::BenchArgs),
 }

@@ -19,9 +19,10 @@ pub struct GpuMesh {
     pub(crate) line_indices: wgpu::Buffer,
     /// The mesh's circumradius, for the uniform's scale.
     pub circumradius: f32,
+    /// Bytes uploaded for this mesh.
+    pub bytes: u64,
 }
 
-/// The bytes of all GPU buffers of a mesh, for reports.
 impl GpuMesh {
     /// Uploads `mesh`.
     #[must_use]
@@ -61,8 +62,13 @@ impl GpuMesh {
                 usage,
             })
         };
+        let bytes = (std::mem::size_of_val(edge_data.as_slice())
+            + std::mem::size_of_val(tri_data.as_slice())
+            + std::mem::size_of_val(point_data.as_slice())
+            + std::mem::size_of_val(line_data.as_slice())) as u64;
         Self {
             key,
+            bytes,
             edges: buffer(
                 "edges",
                 bytemuck::cast_slice(&edge_data),

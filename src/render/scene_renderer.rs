@@ -2,6 +2,7 @@
 //! into any render pass, the window's (egui paint callback) or an offscreen one.
 
 use std::num::NonZeroU64;
+use std::sync::atomic::{AtomicU64, Ordering};
 
 use super::gpu_mesh::GpuMesh;
 use super::uniform::{FRAME_UNIFORM_SIZE, FrameUniform};
@@ -44,6 +45,19 @@ pub struct SceneRenderer {
     face_add: wgpu::RenderPipeline,
     lines_view3: wgpu::RenderPipeline,
     mesh: Option<GpuMesh>,
+    uploads: UploadCounters,
+}
+
+/// What the renderer has sent to the GPU: lets tests prove that a frame uploads only the
+/// uniform and a mesh is uploaded once.
+#[derive(Debug, Default)]
+pub struct UploadCounters {
+    /// Mesh uploads so far.
+    pub meshes: AtomicU64,
+    /// Bytes of mesh buffers uploaded so far.
+    pub mesh_bytes: AtomicU64,
+    /// Bytes of per-frame uniform written so far.
+    pub frame_bytes: AtomicU64,
 }
 
 const ALPHA_OVER: wgpu::BlendState = wgpu::BlendState::ALPHA_BLENDING;
@@ -174,7 +188,7 @@ impl SceneRenderer {
                 cache: None,
             })
         };
-        use wgpu::PrimitiveTopology::{LineList, TriangleList};
+        use wgpu::PrimitiveTopology::{LineList, TriangleList, TriangleStrip};
         use wgpu::VertexStepMode::{Instance, Vertex};
         Self {
             format,
@@ -184,7 +198,7 @@ impl SceneRenderer {
                 "vs_edge",
                 "fs_edge",
                 layout_of(&a2, Instance),
-                TriangleList,
+                TriangleStrip,
                 ALPHA_OVER,
             ),
             edge_lines: pipeline(
@@ -200,7 +214,7 @@ impl SceneRenderer {
                 "vs_point",
                 "fs_point",
                 layout_of(&a1, Instance),
-                TriangleList,
+                TriangleStrip,
                 ALPHA_OVER,
             ),
             face_attenuate: pipeline(
@@ -230,6 +244,7 @@ impl SceneRenderer {
             uniform,
             bind_group,
             mesh: None,
+            uploads: UploadCounters::default(),
         }
     }
 
@@ -251,8 +266,19 @@ impl SceneRenderer {
         if self.mesh.as_ref().is_some_and(|m| m.key == key) {
             return false;
         }
-        self.mesh = Some(GpuMesh::upload(device, key, mesh));
+        let gpu_mesh = GpuMesh::upload(device, key, mesh);
+        self.uploads.meshes.fetch_add(1, Ordering::Relaxed);
+        self.uploads
+            .mesh_bytes
+            .fetch_add(gpu_mesh.bytes, Ordering::Relaxed);
+        self.mesh = Some(gpu_mesh);
         true
+    }
+
+    /// What has been uploaded so far.
+    #[must_use]
+    pub fn uploads(&self) -> &UploadCounters {
+        &self.uploads
     }
 
     /// The uploaded mesh, if any.
@@ -264,6 +290,9 @@ impl SceneRenderer {
     /// Writes this frame's uniform: the only per-frame upload.
     pub fn prepare(&self, queue: &wgpu::Queue, frame: &FrameUniform) {
         queue.write_buffer(&self.uniform, 0, bytemuck::bytes_of(frame));
+        self.uploads
+            .frame_bytes
+            .fetch_add(FRAME_UNIFORM_SIZE as u64, Ordering::Relaxed);
     }
 
     /// Draws the uploaded mesh: faces, then edges, then vertices on top.
@@ -282,7 +311,7 @@ impl SceneRenderer {
                 EdgeMode::Quads => {
                     pass.set_pipeline(&self.edge_quads);
                     pass.set_vertex_buffer(0, mesh.edges.slice(..));
-                    pass.draw(0..6, 0..mesh.edge_count);
+                    pass.draw(0..4, 0..mesh.edge_count);
                 }
                 EdgeMode::OnePixelLines => {
                     pass.set_pipeline(&self.edge_lines);
@@ -295,7 +324,7 @@ impl SceneRenderer {
         if layers.vertices && mesh.point_count > 0 {
             pass.set_pipeline(&self.points);
             pass.set_vertex_buffer(0, mesh.points.slice(..));
-            pass.draw(0..6, 0..mesh.point_count);
+            pass.draw(0..4, 0..mesh.point_count);
         }
     }
 

@@ -1,0 +1,256 @@
+//! `hyperarc bench`: offscreen frame times of the renderer, with the two baselines older
+//! viewers use, on whatever adapter this machine has. Results go in BENCHMARKS.md.
+//!
+//! Each frame: write the uniform for a new orientation, encode, submit (the app's CPU
+//! time), then wait for the GPU (the frame time). The CPU-transform baseline instead
+//! rotates and projects every vertex on the CPU and re-uploads them, then draws 1-px lines.
+
+use std::time::{Duration, Instant};
+
+use anyhow::Context;
+
+use crate::math::{Plane, Rot4};
+use crate::mesh::{self, Mesh4};
+use crate::render::{
+    EdgeMode, FrameUniform, Gpu, Layers, OFFSCREEN_FORMAT, Offscreen, SceneRenderer,
+};
+use crate::scene::Scene;
+
+/// Arguments of `hyperarc bench`.
+#[derive(Debug, clap::Args)]
+pub struct BenchArgs {
+    /// Target width.
+    #[arg(long, default_value_t = 1280)]
+    pub width: u32,
+    /// Target height.
+    #[arg(long, default_value_t = 800)]
+    pub height: u32,
+    /// Time spent per measurement, seconds (at least 3 frames are timed).
+    #[arg(long, default_value_t = 1.5)]
+    pub seconds: f64,
+    /// Largest synthetic mesh, edges.
+    #[arg(long, default_value_t = 1_000_000)]
+    pub max_edges: usize,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Path {
+    Quads,
+    Quads4x,
+    OnePixel,
+    CpuTransform,
+}
+
+impl Path {
+    fn name(self) -> &'static str {
+        match self {
+            Self::Quads => "GPU, thick AA quads",
+            Self::Quads4x => "GPU, thick AA quads, MSAA 4",
+            Self::OnePixel => "GPU, 1-px LineList",
+            Self::CpuTransform => "CPU transform + upload, 1-px lines",
+        }
+    }
+}
+
+struct Timing {
+    cpu_ms: f64,
+    frame_ms: f64,
+    frames: usize,
+}
+
+/// Runs the benchmark and prints a Markdown table.
+pub fn run(args: &BenchArgs) -> anyhow::Result<()> {
+    let gpu = Gpu::headless()?;
+    let size = [args.width, args.height];
+    println!("adapter: {}", gpu.describe());
+    println!(
+        "target: {}×{} {:?}; {:.1} s per row\n",
+        size[0], size[1], OFFSCREEN_FORMAT, args.seconds
+    );
+    let mut meshes = vec![
+        mesh::tesseract(),
+        mesh::random_edges(1_200, 1)?,
+        mesh::random_edges(30_000, 2)?,
+    ];
+    if args.max_edges >= 1_000_000 {
+        meshes.push(mesh::random_edges(1_000_000, 3)?);
+    }
+    let plain = SceneRenderer::new(&gpu.device, OFFSCREEN_FORMAT, 1);
+    let msaa = SceneRenderer::new(&gpu.device, OFFSCREEN_FORMAT, 4);
+    let targets = [
+        Offscreen::new(&gpu, size, 1)?,
+        Offscreen::new(&gpu, size, 4)?,
+    ];
+    println!(
+        "| mesh | edges | upload ms | path | CPU ms/frame (median) | frame ms (median) | frames |"
+    );
+    println!("|---|---:|---:|---|---:|---:|---:|");
+    for (key, mesh) in meshes.iter().enumerate() {
+        let mut renderers = [fresh(&gpu, &plain), fresh(&gpu, &msaa)];
+        let upload_ms = upload(&gpu, &mut renderers[0], key as u64 + 1, mesh);
+        upload(&gpu, &mut renderers[1], key as u64 + 1, mesh);
+        for path in [
+            Path::Quads,
+            Path::Quads4x,
+            Path::OnePixel,
+            Path::CpuTransform,
+        ] {
+            let (renderer, target) = if path == Path::Quads4x {
+                (&renderers[1], &targets[1])
+            } else {
+                (&renderers[0], &targets[0])
+            };
+            let t = time_path(
+                &gpu,
+                renderer,
+                target,
+                mesh,
+                path,
+                Duration::from_secs_f64(args.seconds),
+            )?;
+            println!(
+                "| {} | {} | {:.1} | {} | {:.3} | {:.2} | {} |",
+                mesh.name(),
+                mesh.edges().len(),
+                upload_ms,
+                path.name(),
+                t.cpu_ms,
+                t.frame_ms,
+                t.frames
+            );
+        }
+    }
+    Ok(())
+}
+
+// Pipelines are cheap to rebuild; a fresh renderer per mesh keeps each mesh's upload
+// measured from nothing.
+fn fresh(gpu: &Gpu, r: &SceneRenderer) -> SceneRenderer {
+    SceneRenderer::new(&gpu.device, r.format(), r.sample_count())
+}
+
+fn wait(gpu: &Gpu) {
+    let _ = gpu.device.poll(wgpu::PollType::wait_indefinitely());
+}
+
+/// The one-off upload of a mesh's buffers, waited for, in ms.
+fn upload(gpu: &Gpu, renderer: &mut SceneRenderer, key: u64, mesh: &Mesh4) -> f64 {
+    wait(gpu);
+    let t = Instant::now();
+    renderer.set_mesh(&gpu.device, key, mesh);
+    gpu.queue.submit([]);
+    wait(gpu);
+    t.elapsed().as_secs_f64() * 1e3
+}
+
+fn time_path(
+    gpu: &Gpu,
+    renderer: &SceneRenderer,
+    target: &Offscreen,
+    mesh: &Mesh4,
+    path: Path,
+    budget: Duration,
+) -> anyhow::Result<Timing> {
+    let scene = Scene::default();
+    let layers = Layers {
+        faces: false,
+        edges: true,
+        vertices: false,
+    };
+    let radius = mesh.circumradius();
+    let index_count = mesh.edges().len() as u32 * 2;
+    let cpu_buffer = (path == Path::CpuTransform).then(|| {
+        gpu.device.create_buffer(&wgpu::BufferDescriptor {
+            label: Some("cpu-transformed positions"),
+            size: (mesh.vertices().len().max(1) * 16) as u64,
+            usage: wgpu::BufferUsages::VERTEX | wgpu::BufferUsages::COPY_DST,
+            mapped_at_creation: false,
+        })
+    });
+    let mut scratch: Vec<[f32; 4]> = Vec::with_capacity(mesh.vertices().len());
+    let (mut cpu, mut total) = (Vec::new(), Vec::new());
+    let started = Instant::now();
+    // One untimed warm-up frame compiles pipelines and touches the buffers.
+    for i in 0.. {
+        let t0 = Instant::now();
+        let rot = Rot4::from_plane_angle(Plane::Xw, f64::from(i) * 0.01)
+            .and_then(|r| Ok(Rot4::from_plane_angle(Plane::Yz, f64::from(i) * 0.007)? * r))
+            .context("rotation")?;
+        let frame = FrameUniform::new(&scene, &rot, target.size(), 1.0, radius);
+        renderer.prepare(&gpu.queue, &frame);
+        let mut encoder = gpu.device.create_command_encoder(&Default::default());
+        match (&cpu_buffer, path) {
+            (Some(buffer), _) => {
+                cpu_transform(mesh, &rot, &scene, &mut scratch);
+                gpu.queue
+                    .write_buffer(buffer, 0, bytemuck::cast_slice(&scratch));
+                target.encode(
+                    &mut encoder,
+                    renderer,
+                    Layers {
+                        edges: false,
+                        ..layers
+                    },
+                    EdgeMode::Quads,
+                    [0.0; 3],
+                    |pass| {
+                        renderer.paint_view3_lines(pass, buffer, index_count);
+                    },
+                );
+            }
+            (None, Path::OnePixel) => target.encode(
+                &mut encoder,
+                renderer,
+                layers,
+                EdgeMode::OnePixelLines,
+                [0.0; 3],
+                |_| {},
+            ),
+            (None, _) => target.encode(
+                &mut encoder,
+                renderer,
+                layers,
+                EdgeMode::Quads,
+                [0.0; 3],
+                |_| {},
+            ),
+        }
+        gpu.queue.submit([encoder.finish()]);
+        let t1 = Instant::now();
+        wait(gpu);
+        let t2 = Instant::now();
+        if i > 0 {
+            cpu.push((t1 - t0).as_secs_f64() * 1e3);
+            total.push((t2 - t0).as_secs_f64() * 1e3);
+        }
+        if cpu.len() >= 3 && started.elapsed() > budget {
+            break;
+        }
+    }
+    Ok(Timing {
+        cpu_ms: median(&mut cpu),
+        frame_ms: median(&mut total),
+        frames: cpu.len(),
+    })
+}
+
+/// The median: robust to the odd frame where the OS or a software rasteriser's worker
+/// threads got in the way.
+fn median(v: &mut [f64]) -> f64 {
+    v.sort_by(f64::total_cmp);
+    v[v.len() / 2]
+}
+
+/// What a CPU-side viewer does every frame: rotate every vertex by the 4×4 matrix,
+/// project it to 3D, keep w for colour.
+fn cpu_transform(mesh: &Mesh4, rot: &Rot4, scene: &Scene, out: &mut Vec<[f32; 4]>) {
+    let m = rot.to_mat4_f32();
+    let scale = 1.0 / mesh.circumradius().max(f32::MIN_POSITIVE);
+    let k = scene.projection.k();
+    out.clear();
+    out.extend(mesh.vertices().iter().map(|v| {
+        let r = m * (*v * scale);
+        let denom = (1.0 - k * r.w).max(crate::scene::EYE_MARGIN);
+        [r.x / denom, r.y / denom, r.z / denom, r.w]
+    }));
+}
