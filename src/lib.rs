@@ -4,6 +4,7 @@
 
 pub mod app;
 pub mod cli;
+pub mod control;
 pub mod files;
 pub mod math;
 pub mod mesh;

@@ -132,3 +132,22 @@ fn settings_persist_between_runs() {
         hyperarc::app::ViewerState::default()
     );
 }
+
+#[test]
+fn high_dpi_draws_the_same_scene() {
+    if common::gpu::gpu_or_skip("high_dpi_draws_the_same_scene").is_none() {
+        return;
+    }
+    let mut h = Harness::builder()
+        .with_size([900.0, 600.0])
+        .with_pixels_per_point(2.0)
+        .wgpu()
+        .build_eframe(|cc| ViewerApp::new(cc, 1));
+    h.run();
+    let img = h.render().expect("render");
+    assert_eq!(img.width(), 1800, "rendered at 2 physical pixels per point");
+    assert!(
+        lit_in_view(&img) > 4 * 20_000 / 2,
+        "the tesseract is drawn at high DPI"
+    );
+}

@@ -1,15 +1,17 @@
 //! The window app (eframe): owns the state, wires the panels to the renderer, persists
 //! settings, and does the window's file IO.
 
+mod controls;
 mod state;
 mod view;
 
 use std::sync::Arc;
 
-pub use state::{AutoRotate, ViewerState};
+pub use controls::{CONSTRAIN_KEY, Controls, PLANE_KEYS, mode_for};
+pub use state::{AutoMode, AutoRotate, Bookmark, ControlSettings, Controller, Pose, ViewerState};
 
 use crate::mesh::{self, Mesh4};
-use crate::ui::{self, PanelAction};
+use crate::ui::{self, EditBuffers, PanelAction, ToolbarAction};
 
 /// The sample count of the window's egui render pass, and so of our pipelines in it.
 /// WebGPU guarantees 4× for every renderable format, so every adapter supports it.
@@ -21,9 +23,12 @@ const STORAGE_KEY: &str = "hyperarc-viewer-state";
 pub struct ViewerApp {
     /// The editable state (public for tests).
     pub state: ViewerState,
+    /// Drags, undo history, animations (public for tests).
+    pub controls: Controls,
     mesh: Arc<Mesh4>,
     mesh_key: u64,
     status: String,
+    edits: EditBuffers,
 }
 
 impl ViewerApp {
@@ -39,9 +44,11 @@ impl ViewerApp {
         }
         let mut app = Self {
             state,
+            controls: Controls::default(),
             mesh: Arc::new(mesh::tesseract()),
             mesh_key: 1,
             status: String::new(),
+            edits: EditBuffers::default(),
         };
         app.load_mesh();
         app
@@ -79,9 +86,44 @@ impl ViewerApp {
         }
     }
 
-    fn act(&mut self, action: PanelAction) {
+    fn act(&mut self, action: PanelAction, pose_before: Pose) {
         let path = std::path::PathBuf::from(self.state.scene_path.trim());
         match action {
+            PanelAction::SliderEdit => self.controls.history.record(pose_before),
+            PanelAction::ApplyPq => match parse_pq(&self.edits.p, &self.edits.q) {
+                Ok(r) => {
+                    self.controls.record(&self.state);
+                    self.state.set_orientation(r);
+                    self.edits.error.clear();
+                }
+                // The orientation stays as it was.
+                Err(e) => self.edits.error = e,
+            },
+            PanelAction::AddBookmark => {
+                let name = self.edits.bookmark_name.trim();
+                let name = if name.is_empty() {
+                    format!("view {}", self.state.bookmarks.len() + 1)
+                } else {
+                    name.to_owned()
+                };
+                self.state.bookmarks.push(Bookmark {
+                    name,
+                    pose: self.state.pose(),
+                });
+                self.edits.bookmark_name.clear();
+            }
+            PanelAction::GoBookmark(i) => {
+                if let Some(b) = self.state.bookmarks.get(i) {
+                    let pose = b.pose;
+                    self.controls.record(&self.state);
+                    self.state.set_pose(pose);
+                }
+            }
+            PanelAction::DeleteBookmark(i) => {
+                if i < self.state.bookmarks.len() {
+                    self.state.bookmarks.remove(i);
+                }
+            }
             PanelAction::Reset => {
                 let path = std::mem::take(&mut self.state.scene_path);
                 self.state = ViewerState {
@@ -101,6 +143,7 @@ impl ViewerApp {
                 // A failed load leaves the open scene as it was.
                 self.status = match crate::files::load_scene(&path) {
                     Ok(scene) => {
+                        self.controls.record(&self.state);
                         self.state.load_scene(scene);
                         format!("Opened {}.", path.display())
                     }
@@ -115,32 +158,91 @@ impl eframe::App for ViewerApp {
     fn ui(&mut self, ui: &mut egui::Ui, _frame: &mut eframe::Frame) {
         let dt = ui.input(|i| f64::from(i.stable_dt).min(0.1));
         self.state.advance(dt);
-        if self.state.auto_rotate.on {
+        let animating = self.controls.animate(&mut self.state, dt);
+        if self.state.auto_rotate.on || animating {
             ui.ctx().request_repaint();
         }
+        self.controls.keys(ui.ctx(), &mut self.state);
+        let pose_before = self.state.pose();
+
+        let mut tool = None;
+        egui::Panel::top("toolbar").show(ui, |ui| {
+            tool = ui::toolbar(ui, &mut self.state, self.controls.history.depth());
+        });
+        match tool {
+            Some(ToolbarAction::Home) => self.controls.home(&mut self.state),
+            Some(ToolbarAction::Snap) => self.controls.snap(&self.state),
+            Some(ToolbarAction::Undo) => self.controls.undo(&mut self.state),
+            Some(ToolbarAction::Redo) => self.controls.redo(&mut self.state),
+            Some(ToolbarAction::Help) => self.controls.help_open = !self.controls.help_open,
+            None => {}
+        }
+        egui::Panel::bottom("status bar").show(ui, |ui| {
+            ui.horizontal(|ui| {
+                let mode = if self.controls.status.is_empty() {
+                    format!(
+                        "{:?}: plain drag = {}",
+                        self.state.controls.controller,
+                        self.state.controls.default_mode.name()
+                    )
+                } else {
+                    self.controls.status.clone()
+                };
+                ui.label(mode);
+                if self.state.auto_rotate.on {
+                    ui.separator();
+                    ui.label("auto-rotating (Space pauses)");
+                }
+            });
+        });
         let mut action = None;
         egui::Panel::left("side panel")
             .resizable(true)
-            .default_size(330.0)
+            .default_size(340.0)
             .show(ui, |ui| {
-                action = ui::side_panel(ui, &mut self.state, &self.status);
+                action = ui::side_panel(ui, &mut self.state, &mut self.edits, &self.status);
             });
         if let Some(a) = action {
-            self.act(a);
+            self.act(a, pose_before);
         }
+        let mut help_open = self.controls.help_open;
+        ui::help_window(ui.ctx(), &mut help_open);
+        self.controls.help_open = help_open;
         self.state.scene = std::mem::take(&mut self.state.scene).sanitized();
         self.load_mesh();
         self.state.sync_scene();
         egui::CentralPanel::default()
             .frame(egui::Frame::NONE)
             .show(ui, |ui| {
-                view::scene_view(ui, &mut self.state, &self.mesh, self.mesh_key)
+                view::scene_view(
+                    ui,
+                    &mut self.state,
+                    &mut self.controls,
+                    &self.mesh,
+                    self.mesh_key,
+                )
             });
     }
 
     fn save(&mut self, storage: &mut dyn eframe::Storage) {
         eframe::set_value(storage, STORAGE_KEY, &self.state);
     }
+}
+
+/// Parses typed p and q ("w x y z" each, commas allowed). Zero, NaN or a wrong count is
+/// refused with a message.
+pub fn parse_pq(p: &str, q: &str) -> Result<crate::math::Rot4, String> {
+    let four = |name: &str, s: &str| -> Result<[f64; 4], String> {
+        let nums: Result<Vec<f64>, _> = s
+            .split(|c: char| c.is_whitespace() || c == ',')
+            .filter(|t| !t.is_empty())
+            .map(str::parse)
+            .collect();
+        let nums = nums.map_err(|_| format!("{name}: not a number in {s:?}"))?;
+        <[f64; 4]>::try_from(nums.as_slice())
+            .map_err(|_| format!("{name}: give 4 numbers (w x y z), got {}", nums.len()))
+    };
+    crate::math::Rot4::from_wxyz(four("p", p)?, four("q", q)?).map_err(|e| e.to_string())
 }
 
 /// Opens the viewer window. Returns when it closes; an error (no adapter, no display)

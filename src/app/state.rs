@@ -1,8 +1,75 @@
 //! The viewer's editable state: the scene plus the controls that produce its orientation.
 //! Plain serde data, persisted between runs through eframe's storage.
 
-use crate::math::{Plane, Rot4};
+use crate::control::ArcballMode;
+use crate::math::{Plane, Rot4, quat_pow};
 use crate::scene::{Orientation, Scene};
+
+/// How auto-rotate spins.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+pub enum AutoMode {
+    /// A constant angular velocity in each coordinate plane.
+    #[default]
+    Planes,
+    /// Spinning in the current rotation's own invariant planes.
+    Invariant,
+}
+
+/// Which pointer controller turns the object.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+pub enum Controller {
+    /// The 4D Arcball: the result depends only on the press and the current point.
+    #[default]
+    Arcball,
+    /// Hanson's rolling ball: composes per pointer event.
+    RollingBall,
+}
+
+/// The part of the state that undo and bookmarks restore: where the object is turned to.
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct Pose {
+    /// Slider angles, degrees.
+    pub plane_angles_deg: [f64; 6],
+    /// The orientation the sliders act on.
+    pub base: Orientation,
+}
+
+/// A named orientation.
+#[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct Bookmark {
+    /// Its name.
+    pub name: String,
+    /// The pose.
+    pub pose: Pose,
+}
+
+/// Pointer and keyboard control settings.
+#[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(default)]
+pub struct ControlSettings {
+    /// Arcball or rolling ball.
+    pub controller: Controller,
+    /// The arcball mode of a plain drag.
+    pub default_mode: ArcballMode,
+    /// The ball's radius as a fraction of half the view's smaller side.
+    pub ball_radius: f32,
+    /// Keep spinning after a rolling-ball release.
+    pub momentum: bool,
+    /// Degrees per key press.
+    pub key_step_deg: f32,
+}
+
+impl Default for ControlSettings {
+    fn default() -> Self {
+        Self {
+            controller: Controller::Arcball,
+            default_mode: ArcballMode::Rot3,
+            ball_radius: 0.9,
+            momentum: true,
+            key_step_deg: 5.0,
+        }
+    }
+}
 
 /// Constant-velocity auto-rotation, one speed per coordinate plane.
 #[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
@@ -12,6 +79,10 @@ pub struct AutoRotate {
     pub on: bool,
     /// Degrees per second in xy, xz, xw, yz, yw, zw.
     pub speeds_deg_per_s: [f32; 6],
+    /// Per-plane speeds, or the rotation's own planes.
+    pub mode: AutoMode,
+    /// Degrees per second of the larger angle, in [`AutoMode::Invariant`].
+    pub invariant_speed_deg_per_s: f32,
 }
 
 impl Default for AutoRotate {
@@ -20,6 +91,8 @@ impl Default for AutoRotate {
         Self {
             on: false,
             speeds_deg_per_s: [0.0, 0.0, 12.0, 0.0, 7.0, 0.0],
+            mode: AutoMode::Planes,
+            invariant_speed_deg_per_s: 15.0,
         }
     }
 }
@@ -38,6 +111,10 @@ pub struct ViewerState {
     pub auto_rotate: AutoRotate,
     /// The path in the scene file field.
     pub scene_path: String,
+    /// Pointer and key controls.
+    pub controls: ControlSettings,
+    /// Named orientations.
+    pub bookmarks: Vec<Bookmark>,
 }
 
 impl Default for ViewerState {
@@ -48,6 +125,8 @@ impl Default for ViewerState {
             base: Orientation::default(),
             auto_rotate: AutoRotate::default(),
             scene_path: "scene.json".into(),
+            controls: ControlSettings::default(),
+            bookmarks: Vec::new(),
         }
     }
 }
@@ -55,26 +134,74 @@ impl Default for ViewerState {
 impl ViewerState {
     /// The orientation: the six plane rotations, xy first and zw last, after the base.
     pub fn orientation(&self) -> Rot4 {
-        let base = self.base.rot().unwrap_or(Rot4::IDENTITY);
+        self.sliders() * self.base.rot().unwrap_or(Rot4::IDENTITY)
+    }
+
+    /// The six slider rotations composed, xy first.
+    pub fn sliders(&self) -> Rot4 {
         Plane::ALL
             .iter()
             .zip(self.plane_angles_deg)
-            .fold(base, |acc, (&plane, deg)| {
+            .fold(Rot4::IDENTITY, |acc, (&plane, deg)| {
                 Rot4::from_plane_angle(plane, deg.to_radians()).map_or(acc, |r| r * acc)
             })
     }
 
-    /// Advances auto-rotation by `dt` seconds. Angles wrap into (−180°, 180°].
+    /// Makes the whole orientation `target`, keeping the sliders where they are: the base
+    /// becomes S⁻¹ ∘ target.
+    pub fn set_orientation(&mut self, target: Rot4) {
+        self.base = (self.sliders().inverse() * target).into();
+    }
+
+    /// Turns the object by `r` in world coordinates: orientation ← r ∘ orientation.
+    pub fn turn(&mut self, r: Rot4) {
+        let t = r * self.orientation();
+        self.set_orientation(t);
+    }
+
+    /// What undo restores.
+    #[must_use]
+    pub fn pose(&self) -> Pose {
+        Pose {
+            plane_angles_deg: self.plane_angles_deg,
+            base: self.base,
+        }
+    }
+
+    /// Restores a pose exactly.
+    pub fn set_pose(&mut self, pose: Pose) {
+        self.plane_angles_deg = pose.plane_angles_deg;
+        self.base = pose.base;
+    }
+
+    /// Advances auto-rotation by `dt` seconds. Per-plane angles wrap into (−180°, 180°].
     pub fn advance(&mut self, dt: f64) {
-        if !self.auto_rotate.on {
+        if !self.auto_rotate.on || !dt.is_finite() {
             return;
         }
-        for (angle, speed) in self
-            .plane_angles_deg
-            .iter_mut()
-            .zip(self.auto_rotate.speeds_deg_per_s)
-        {
-            *angle = wrap_deg(*angle + f64::from(speed) * dt);
+        match self.auto_rotate.mode {
+            AutoMode::Planes => {
+                for (angle, speed) in self
+                    .plane_angles_deg
+                    .iter_mut()
+                    .zip(self.auto_rotate.speeds_deg_per_s)
+                {
+                    *angle = wrap_deg(*angle + f64::from(speed) * dt);
+                }
+            }
+            AutoMode::Invariant => {
+                let t = self.orientation();
+                let alpha = t.decompose().angles[0];
+                if alpha > 1e-6 {
+                    // A power of the rotation itself: it has the same invariant planes, and
+                    // the larger angle grows at the set speed.
+                    let s = f64::from(self.auto_rotate.invariant_speed_deg_per_s).to_radians() * dt
+                        / alpha;
+                    if let Ok(step) = Rot4::from_pair(quat_pow(t.p(), s), quat_pow(t.q(), s)) {
+                        self.turn(step);
+                    }
+                }
+            }
         }
     }
 

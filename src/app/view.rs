@@ -3,7 +3,7 @@
 
 use std::sync::Arc;
 
-use super::ViewerState;
+use super::{Controls, ViewerState};
 use crate::mesh::Mesh4;
 use crate::render::{EdgeMode, FrameUniform, Layers, SceneRenderer};
 
@@ -45,9 +45,16 @@ impl egui_wgpu::CallbackTrait for SceneCallback {
 }
 
 /// The 3D view filling the given ui.
-pub fn scene_view(ui: &mut egui::Ui, state: &mut ViewerState, mesh: &Arc<Mesh4>, mesh_key: u64) {
+pub fn scene_view(
+    ui: &mut egui::Ui,
+    state: &mut ViewerState,
+    controls: &mut Controls,
+    mesh: &Arc<Mesh4>,
+    mesh_key: u64,
+) {
     let rect = ui.available_rect_before_wrap();
     let response = ui.allocate_rect(rect, egui::Sense::click_and_drag());
+    controls.pointer(ui, &response, rect, state);
     let cam = &mut state.scene.camera;
     if response.dragged_by(egui::PointerButton::Secondary) {
         let d = response.drag_delta();
@@ -88,4 +95,47 @@ pub fn scene_view(ui: &mut egui::Ui, state: &mut ViewerState, mesh: &Arc<Mesh4>,
     };
     ui.painter()
         .add(egui_wgpu::Callback::new_paint_callback(rect, callback));
+    draw_feedback(ui, state, controls, rect);
+}
+
+/// The arcball's circle(s) and the arc from the press point while dragging, and the two
+/// discs of the two-ball mode when it is the plain-drag mode.
+fn draw_feedback(ui: &egui::Ui, state: &ViewerState, controls: &Controls, rect: egui::Rect) {
+    let painter = ui.painter();
+    if let Some((balls, arc)) = &controls.feedback {
+        let stroke = egui::Stroke::new(
+            1.5,
+            egui::Color32::from_rgba_unmultiplied(255, 255, 255, 90),
+        );
+        for b in balls {
+            painter.circle_stroke(
+                egui::pos2(b.center.x as f32, b.center.y as f32),
+                b.radius as f32,
+                stroke,
+            );
+        }
+        if arc.len() > 1 {
+            painter.add(egui::Shape::line(
+                arc.clone(),
+                egui::Stroke::new(2.5, egui::Color32::from_rgb(255, 200, 80)),
+            ));
+        }
+    } else if state.controls.default_mode == crate::control::ArcballMode::TwoBall {
+        let ball = crate::control::Ball {
+            center: glam::DVec2::new(f64::from(rect.center().x), f64::from(rect.center().y)),
+            radius: f64::from(rect.width().min(rect.height()) * 0.5 * state.controls.ball_radius),
+        };
+        let color = egui::Color32::from_rgba_unmultiplied(255, 255, 255, 50);
+        for (b, label) in ball.halves().iter().zip(["p", "q"]) {
+            let c = egui::pos2(b.center.x as f32, b.center.y as f32);
+            painter.circle_stroke(c, b.radius as f32, egui::Stroke::new(1.0, color));
+            painter.text(
+                c,
+                egui::Align2::CENTER_CENTER,
+                label,
+                egui::FontId::proportional(18.0),
+                color,
+            );
+        }
+    }
 }

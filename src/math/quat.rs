@@ -19,6 +19,11 @@ pub fn unit_quat(q: DQuat, what: &'static str) -> Result<DQuat, MathError> {
     if m == 0.0 {
         return Err(MathError::Zero { what });
     }
+    // Already unit to rounding: leave the bits alone, so stored orientations read back
+    // exactly.
+    if (q.length_squared() - 1.0).abs() <= 4.0 * f64::EPSILON {
+        return Ok(q);
+    }
     let s = q / m;
     Ok(s / s.length())
 }

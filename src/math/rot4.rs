@@ -135,8 +135,8 @@ impl Rot4 {
     /// The composition `self ∘ other`: `other` first, then `self`.
     pub fn compose(self, other: Self) -> Self {
         Self {
-            p: (self.p * other.p).normalize(),
-            q: (self.q * other.q).normalize(),
+            p: renormalize(self.p * other.p),
+            q: renormalize(self.q * other.q),
         }
     }
 
@@ -234,6 +234,18 @@ impl Mul for Rot4 {
     /// `a * b` is a ∘ b: b first, then a, like matrices.
     fn mul(self, rhs: Self) -> Self {
         self.compose(rhs)
+    }
+}
+
+/// Normalises a product of unit quaternions, but leaves it bit for bit alone when it is
+/// already unit to rounding: composing with an exact identity then changes nothing, so a
+/// drag back to its start, or an undo, restores the orientation exactly.
+fn renormalize(q: DQuat) -> DQuat {
+    let n2 = q.length_squared();
+    if (n2 - 1.0).abs() <= 4.0 * f64::EPSILON {
+        q
+    } else {
+        q / n2.sqrt()
     }
 }
 

@@ -4,7 +4,9 @@
 mod legend;
 mod readout;
 mod side_panel;
+mod toolbar;
 
 pub use legend::palette_legend;
 pub use readout::rotation_readout;
-pub use side_panel::{PanelAction, side_panel};
+pub use side_panel::{EditBuffers, PanelAction, side_panel};
+pub use toolbar::{ToolbarAction, help_window, toolbar};

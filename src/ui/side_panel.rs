@@ -6,9 +6,32 @@ use crate::math::Plane;
 use crate::mesh::BUILTIN_NAMES;
 use crate::scene::{Palette, Scene};
 
+/// Text being typed in the panel, kept between frames.
+#[derive(Clone, Debug, Default, PartialEq, Eq)]
+pub struct EditBuffers {
+    /// p as typed, "w x y z".
+    pub p: String,
+    /// q as typed.
+    pub q: String,
+    /// The name for a new bookmark.
+    pub bookmark_name: String,
+    /// The last typed-edit error.
+    pub error: String,
+}
+
 /// What the user asked for that the panel cannot do itself.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub enum PanelAction {
+    /// A plane slider started to move: one undo step.
+    SliderEdit,
+    /// Apply the typed p and q.
+    ApplyPq,
+    /// Save the current pose under the typed name.
+    AddBookmark,
+    /// Go to bookmark i.
+    GoBookmark(usize),
+    /// Delete bookmark i.
+    DeleteBookmark(usize),
     /// Restore the default settings.
     Reset,
     /// Save the scene to the path in the field.
@@ -18,7 +41,12 @@ pub enum PanelAction {
 }
 
 /// Draws the panel's contents, editing `state`. `status` is shown at the bottom.
-pub fn side_panel(ui: &mut egui::Ui, state: &mut ViewerState, status: &str) -> Option<PanelAction> {
+pub fn side_panel(
+    ui: &mut egui::Ui,
+    state: &mut ViewerState,
+    edits: &mut EditBuffers,
+    status: &str,
+) -> Option<PanelAction> {
     let mut action = None;
     egui::ScrollArea::vertical().show(ui, |ui| {
         ui.heading("Hyperarc");
@@ -33,19 +61,42 @@ pub fn side_panel(ui: &mut egui::Ui, state: &mut ViewerState, status: &str) -> O
         });
         section(ui, "Rotation", |ui| {
             for (plane, angle) in Plane::ALL.iter().zip(state.plane_angles_deg.iter_mut()) {
-                ui.add(
+                let r = ui.add(
                     egui::Slider::new(angle, -180.0..=180.0)
                         .suffix("°")
                         .text(plane.name()),
                 );
+                if r.drag_started() || r.gained_focus() || (r.changed() && !r.dragged()) {
+                    action = Some(PanelAction::SliderEdit);
+                }
             }
             ui.horizontal(|ui| {
                 ui.checkbox(&mut state.auto_rotate.on, "Auto-rotate");
+                ui.selectable_value(
+                    &mut state.auto_rotate.mode,
+                    crate::app::AutoMode::Planes,
+                    "per plane",
+                );
+                ui.selectable_value(
+                    &mut state.auto_rotate.mode,
+                    crate::app::AutoMode::Invariant,
+                    "own planes",
+                );
+            });
+            ui.horizontal(|ui| {
                 if ui.button("Zero sliders").clicked() {
+                    action = Some(PanelAction::SliderEdit);
                     state.plane_angles_deg = [0.0; 6];
                 }
             });
             ui.collapsing("Auto-rotate speeds (°/s)", |ui| {
+                ui.add(
+                    egui::Slider::new(
+                        &mut state.auto_rotate.invariant_speed_deg_per_s,
+                        -90.0..=90.0,
+                    )
+                    .text("own planes"),
+                );
                 for (plane, speed) in Plane::ALL
                     .iter()
                     .zip(state.auto_rotate.speeds_deg_per_s.iter_mut())
@@ -55,7 +106,49 @@ pub fn side_panel(ui: &mut egui::Ui, state: &mut ViewerState, status: &str) -> O
             });
         });
         section(ui, "Readout", |ui| {
-            super::rotation_readout(ui, &state.orientation())
+            super::rotation_readout(ui, &state.orientation());
+            ui.label("Type p and q (w x y z), normalised on Apply:");
+            for (name, buf) in [("p", &mut edits.p), ("q", &mut edits.q)] {
+                ui.horizontal(|ui| {
+                    let l = ui.label(name);
+                    ui.text_edit_singleline(buf).labelled_by(l.id);
+                });
+            }
+            ui.horizontal(|ui| {
+                if ui.button("Apply p, q").clicked() {
+                    action = Some(PanelAction::ApplyPq);
+                }
+                if ui.button("Copy current").clicked() {
+                    let r = state.orientation();
+                    let f = |q: glam::DQuat| format!("{:.6} {:.6} {:.6} {:.6}", q.w, q.x, q.y, q.z);
+                    edits.p = f(r.p());
+                    edits.q = f(r.q());
+                }
+            });
+            if !edits.error.is_empty() {
+                ui.colored_label(egui::Color32::LIGHT_RED, &edits.error);
+            }
+        });
+        section(ui, "Bookmarks", |ui| {
+            ui.horizontal(|ui| {
+                let l = ui.label("Name");
+                ui.text_edit_singleline(&mut edits.bookmark_name)
+                    .labelled_by(l.id);
+                if ui.button("Add").clicked() {
+                    action = Some(PanelAction::AddBookmark);
+                }
+            });
+            for (i, b) in state.bookmarks.iter().enumerate() {
+                ui.horizontal(|ui| {
+                    if ui.button("Go").clicked() {
+                        action = Some(PanelAction::GoBookmark(i));
+                    }
+                    if ui.button("Delete").clicked() {
+                        action = Some(PanelAction::DeleteBookmark(i));
+                    }
+                    ui.label(&b.name);
+                });
+            }
         });
         section(ui, "Projection 4D to 3D", |ui| {
             projection_ui(ui, &mut state.scene)

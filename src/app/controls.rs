@@ -1,0 +1,345 @@
+//! Turning the object from the view: arcball and rolling-ball drags, keys, home, snap,
+//! undo and redo. The pure maths lives in `crate::control`; this is the egui glue.
+
+use glam::DVec2;
+
+use super::state::{Controller, Pose, ViewerState};
+use crate::control::{
+    ArcballDrag, ArcballMode, Ball, History, Momentum, RollingMode, nearest_axis_aligned,
+    rolling_step,
+};
+use crate::math::{Plane, Rot4};
+
+/// The key held to snap a drag to the nearest coordinate plane (or axis).
+pub const CONSTRAIN_KEY: egui::Key = egui::Key::C;
+
+/// Keys for +step and −step in each plane, in `Plane::ALL` order.
+pub const PLANE_KEYS: [(egui::Key, egui::Key); 6] = [
+    (egui::Key::Q, egui::Key::A),
+    (egui::Key::W, egui::Key::S),
+    (egui::Key::E, egui::Key::D),
+    (egui::Key::R, egui::Key::F),
+    (egui::Key::T, egui::Key::G),
+    (egui::Key::Y, egui::Key::H),
+];
+
+const SNAP_SECONDS: f64 = 0.3;
+
+/// A drag in progress.
+#[derive(Clone, Copy, Debug)]
+enum Drag {
+    Arcball(ArcballDrag),
+    Rolling {
+        mode: RollingMode,
+        last: DVec2,
+        last_step: Rot4,
+        last_dt: f64,
+    },
+}
+
+/// Control state that lives only while the app runs.
+#[derive(Debug)]
+pub struct Controls {
+    drag: Option<(Drag, Pose)>,
+    /// Undo history of poses.
+    pub history: History<Pose>,
+    snap: Option<(Rot4, Rot4, f64)>,
+    momentum: Option<Momentum>,
+    /// What the status bar says about the pointer.
+    pub status: String,
+    /// The ball and the arc to draw while dragging: (ball, points on the disc in pixels).
+    pub feedback: Option<(Vec<Ball>, Vec<egui::Pos2>)>,
+    /// The help window is open.
+    pub help_open: bool,
+}
+
+impl Default for Controls {
+    fn default() -> Self {
+        Self {
+            drag: None,
+            history: History::new(200),
+            snap: None,
+            momentum: None,
+            status: String::new(),
+            feedback: None,
+            help_open: false,
+        }
+    }
+}
+
+/// The arcball mode the held modifiers and button choose.
+#[must_use]
+pub fn mode_for(default: ArcballMode, m: egui::Modifiers, middle: bool) -> ArcballMode {
+    match (m.alt, m.shift, m.command || m.ctrl, middle) {
+        (true, true, _, _) => ArcballMode::RightIsoclinic,
+        (true, false, _, _) => ArcballMode::LeftIsoclinic,
+        (false, true, true, _) | (false, _, _, true) => ArcballMode::Rot4Depth,
+        (false, true, false, false) => ArcballMode::Rot4,
+        _ => default,
+    }
+}
+
+fn rolling_for(mode: ArcballMode) -> RollingMode {
+    match mode {
+        ArcballMode::Rot4 => RollingMode::Rot4,
+        ArcballMode::Rot4Depth => RollingMode::Rot4Depth,
+        _ => RollingMode::Rot3,
+    }
+}
+
+impl Controls {
+    /// Records the pose before a discrete change (key step, snap, typed edit, home...).
+    pub fn record(&mut self, state: &ViewerState) {
+        self.history.record(state.pose());
+    }
+
+    /// Undo (Ctrl+Z).
+    pub fn undo(&mut self, state: &mut ViewerState) {
+        self.stop_motion();
+        if let Some(p) = self.history.undo(state.pose()) {
+            state.set_pose(p);
+        }
+    }
+
+    /// Redo (Ctrl+Shift+Z).
+    pub fn redo(&mut self, state: &mut ViewerState) {
+        self.stop_motion();
+        if let Some(p) = self.history.redo(state.pose()) {
+            state.set_pose(p);
+        }
+    }
+
+    fn stop_motion(&mut self) {
+        self.snap = None;
+        self.momentum = None;
+    }
+
+    /// Back to the identity, as one undo step.
+    pub fn home(&mut self, state: &mut ViewerState) {
+        self.stop_motion();
+        self.record(state);
+        state.plane_angles_deg = [0.0; 6];
+        state.base = Rot4::IDENTITY.into();
+    }
+
+    /// Starts the animated snap to the nearest axis-aligned orientation (one undo step).
+    pub fn snap(&mut self, state: &ViewerState) {
+        self.momentum = None;
+        self.record(state);
+        let from = state.orientation();
+        self.snap = Some((from, nearest_axis_aligned(&from), 0.0));
+    }
+
+    /// Turns by `step_deg` in `plane` (a key press; one undo step).
+    pub fn key_step(&mut self, state: &mut ViewerState, plane: Plane, step_deg: f64) {
+        self.stop_motion();
+        self.record(state);
+        if let Ok(r) = Rot4::from_plane_angle(plane, step_deg.to_radians()) {
+            state.turn(r);
+        }
+    }
+
+    /// Advances the snap animation and momentum by `dt`; true while something moves.
+    pub fn animate(&mut self, state: &mut ViewerState, dt: f64) -> bool {
+        if let Some((from, to, t)) = self.snap {
+            let t = (t + dt / SNAP_SECONDS).min(1.0);
+            let eased = t * t * (3.0 - 2.0 * t);
+            state.set_orientation(if t >= 1.0 { to } else { from.slerp(to, eased) });
+            self.snap = (t < 1.0).then_some((from, to, t));
+        }
+        if let Some(m) = self.momentum {
+            let (step, next) = m.advance(dt);
+            state.turn(step);
+            self.momentum = next;
+        }
+        self.snap.is_some() || self.momentum.is_some()
+    }
+
+    /// Handles the pointer over the view `rect`: presses, drags and releases with the
+    /// primary or middle button.
+    pub fn pointer(
+        &mut self,
+        ui: &egui::Ui,
+        response: &egui::Response,
+        rect: egui::Rect,
+        state: &mut ViewerState,
+    ) {
+        let settings = state.controls.clone();
+        let ball = Ball {
+            center: DVec2::new(f64::from(rect.center().x), f64::from(rect.center().y)),
+            radius: f64::from(rect.width().min(rect.height()) * 0.5 * settings.ball_radius),
+        };
+        let (modifiers, constrained, dt) = ui.input(|i| {
+            (
+                i.modifiers,
+                i.key_down(CONSTRAIN_KEY),
+                f64::from(i.stable_dt),
+            )
+        });
+        let pos = response
+            .interact_pointer_pos()
+            .map(|p| DVec2::new(f64::from(p.x), f64::from(p.y)));
+        let primary = response.dragged_by(egui::PointerButton::Primary);
+        let middle = response.dragged_by(egui::PointerButton::Middle);
+
+        if (response.drag_started_by(egui::PointerButton::Primary)
+            || response.drag_started_by(egui::PointerButton::Middle))
+            && self.drag.is_none()
+        {
+            // Where the button went down, not where egui decided it was a drag.
+            let origin = ui.input(|i| i.pointer.press_origin());
+            if let Some(press) = origin.or_else(|| response.interact_pointer_pos()) {
+                let press = DVec2::new(f64::from(press.x), f64::from(press.y));
+                self.stop_motion();
+                let mode = mode_for(settings.default_mode, modifiers, middle);
+                let drag = match settings.controller {
+                    Controller::Arcball => {
+                        Drag::Arcball(ArcballDrag::new(state.orientation(), mode, ball, press))
+                    }
+                    Controller::RollingBall => Drag::Rolling {
+                        mode: rolling_for(mode),
+                        last: press,
+                        last_step: Rot4::IDENTITY,
+                        last_dt: 0.0,
+                    },
+                };
+                self.drag = Some((drag, state.pose()));
+            }
+        }
+
+        if let (Some((drag, press_pose)), Some(pos), true) =
+            (&mut self.drag, pos, primary || middle)
+        {
+            match drag {
+                Drag::Arcball(d) => {
+                    let delta = d.delta(pos, constrained);
+                    if delta == Rot4::IDENTITY {
+                        // Back at the press point: exactly the pose of the press.
+                        state.set_pose(*press_pose);
+                    } else {
+                        state.set_orientation(delta * d.start);
+                    }
+                    self.status = format!(
+                        "Arcball {}{}",
+                        d.mode.name(),
+                        if constrained { ", constrained" } else { "" }
+                    );
+                    self.feedback = Some(arc_feedback(d, pos));
+                }
+                Drag::Rolling {
+                    mode,
+                    last,
+                    last_step,
+                    last_dt,
+                } => {
+                    let step = rolling_step(*mode, pos - *last, ball.radius);
+                    state.turn(step);
+                    *last = pos;
+                    if step != Rot4::IDENTITY {
+                        (*last_step, *last_dt) = (step, dt);
+                    }
+                    self.status = format!("Rolling ball {mode:?}");
+                    self.feedback = Some((vec![ball], Vec::new()));
+                }
+            }
+        }
+
+        if response.drag_stopped() {
+            if let Some((drag, press_pose)) = self.drag.take() {
+                if state.pose() != press_pose {
+                    self.history.record(press_pose);
+                }
+                if let Drag::Rolling {
+                    last_step, last_dt, ..
+                } = drag
+                {
+                    if settings.momentum {
+                        self.momentum = Momentum::from_step(last_step, last_dt);
+                    }
+                }
+            }
+            self.feedback = None;
+            self.status.clear();
+        }
+    }
+
+    /// Handles the keyboard: plane steps, home, snap, undo/redo, help, pause.
+    pub fn keys(&mut self, ctx: &egui::Context, state: &mut ViewerState) {
+        if ctx.memory(|m| m.focused().is_some()) {
+            // A text field has the keyboard.
+            return;
+        }
+        let step = f64::from(state.controls.key_step_deg);
+        let events = ctx.input(|i| i.events.clone());
+        for event in events {
+            match event {
+                egui::Event::Key {
+                    key,
+                    pressed: true,
+                    modifiers: m,
+                    ..
+                } => {
+                    if m.command && key == egui::Key::Z {
+                        if m.shift {
+                            self.redo(state)
+                        } else {
+                            self.undo(state)
+                        }
+                    } else if m.command && key == egui::Key::Y {
+                        self.redo(state);
+                    } else if key == egui::Key::F1 {
+                        self.help_open = !self.help_open;
+                    } else if key == egui::Key::Home {
+                        self.home(state);
+                    } else if key == egui::Key::N && !m.command {
+                        self.snap(state);
+                    } else if key == egui::Key::Space {
+                        state.auto_rotate.on = !state.auto_rotate.on;
+                    } else if !m.command && !m.alt {
+                        let fine = if m.shift { 0.2 } else { 1.0 };
+                        for (plane, (plus, minus)) in Plane::ALL.iter().zip(PLANE_KEYS) {
+                            if key == plus {
+                                self.key_step(state, *plane, step * fine);
+                            } else if key == minus {
+                                self.key_step(state, *plane, -step * fine);
+                            }
+                        }
+                    }
+                }
+                egui::Event::Text(t) if t == "?" => self.help_open = !self.help_open,
+                _ => {}
+            }
+        }
+    }
+}
+
+/// The ball circle(s) and the arc from the press point to the current point, in pixels.
+fn arc_feedback(d: &ArcballDrag, pos: DVec2) -> (Vec<Ball>, Vec<egui::Pos2>) {
+    let ball = d.active_ball();
+    let (xa, xb) = d.disc_points(pos);
+    let lift =
+        |x: glam::DVec2| glam::DVec3::new(x.x, x.y, (1.0 - x.length_squared()).max(0.0).sqrt());
+    let (a, b) = (lift(xa), lift(xb));
+    let arc = (0..=32)
+        .map(|i| {
+            let t = f64::from(i) / 32.0;
+            // The great-circle arc on the ball, drawn by its (x, y) on the disc.
+            let v = crate::math::slerp(
+                glam::DQuat::from_vec4(a.extend(0.0)),
+                glam::DQuat::from_vec4(b.extend(0.0)),
+                t,
+                false,
+            );
+            egui::pos2(
+                (ball.center.x + v.x * ball.radius) as f32,
+                (ball.center.y - v.y * ball.radius) as f32,
+            )
+        })
+        .collect();
+    let balls = if d.mode == ArcballMode::TwoBall {
+        d.ball.halves().to_vec()
+    } else {
+        vec![ball]
+    };
+    (balls, arc)
+}

@@ -1,0 +1,54 @@
+//! Undo and redo: a bounded list of snapshots.
+
+/// Undo/redo of snapshots of type `T`. Push a snapshot before each change; undo returns
+/// the previous one and keeps the current one for redo.
+#[derive(Clone, Debug, PartialEq)]
+pub struct History<T> {
+    undo: Vec<T>,
+    redo: Vec<T>,
+    limit: usize,
+}
+
+impl<T: Clone + PartialEq> History<T> {
+    /// At most `limit` undo steps are kept.
+    #[must_use]
+    pub fn new(limit: usize) -> Self {
+        Self {
+            undo: Vec::new(),
+            redo: Vec::new(),
+            limit: limit.max(1),
+        }
+    }
+
+    /// Records `before`, the state just before a change. A new change clears redo. A
+    /// snapshot equal to the last one is not recorded twice.
+    pub fn record(&mut self, before: T) {
+        if self.undo.last() != Some(&before) {
+            self.undo.push(before);
+            if self.undo.len() > self.limit {
+                self.undo.remove(0);
+            }
+        }
+        self.redo.clear();
+    }
+
+    /// The state to go back to, given the `current` one (kept for redo).
+    pub fn undo(&mut self, current: T) -> Option<T> {
+        let prev = self.undo.pop()?;
+        self.redo.push(current);
+        Some(prev)
+    }
+
+    /// The state to go forward to, given the `current` one (kept for undo).
+    pub fn redo(&mut self, current: T) -> Option<T> {
+        let next = self.redo.pop()?;
+        self.undo.push(current);
+        Some(next)
+    }
+
+    /// Steps available to undo and redo.
+    #[must_use]
+    pub fn depth(&self) -> (usize, usize) {
+        (self.undo.len(), self.redo.len())
+    }
+}
