@@ -252,10 +252,9 @@ impl Controls {
                 if let Drag::Rolling {
                     last_step, last_dt, ..
                 } = drag
+                    && settings.momentum
                 {
-                    if settings.momentum {
-                        self.momentum = Momentum::from_step(last_step, last_dt);
-                    }
+                    self.momentum = Momentum::from_step(last_step, last_dt);
                 }
             }
             self.feedback = None;

@@ -84,9 +84,10 @@ impl Ball {
 /// or position gives the centre, so no pointer position can produce NaN.
 #[must_use]
 pub fn ball_point(ball: &Ball, pointer: DVec2) -> DVec2 {
-    if !(ball.radius.is_finite() && ball.radius > 0.0)
-        || !pointer.is_finite()
-        || !ball.center.is_finite()
+    if !(ball.radius.is_finite()
+        && ball.radius > 0.0
+        && pointer.is_finite()
+        && ball.center.is_finite())
     {
         return DVec2::ZERO;
     }
@@ -208,7 +209,6 @@ impl ArcballDrag {
     /// The drag's own rotation D, so that the orientation is D ∘ start. With
     /// `constrained`, it is snapped: 4D and 3D modes to the nearest coordinate plane,
     /// isoclinic and two-ball modes to the nearest of Shoemake's axes x, y, z.
-    #[must_use]
     pub fn delta(&self, current: DVec2, constrained: bool) -> Rot4 {
         let (xa, xb) = self.disc_points(current);
         if xa == xb {

@@ -79,7 +79,6 @@ impl Momentum {
 
     /// The rotation for the next `dt` seconds, and the momentum after them (`None` once it
     /// has died away).
-    #[must_use]
     pub fn advance(self, dt: f64) -> (Rot4, Option<Self>) {
         let dt = if dt.is_finite() {
             dt.clamp(0.0, 0.1)

@@ -1,0 +1,412 @@
+//! The controls through the real app under egui_kittest: drags in every arcball mode, the
+//! drag-back identity, keys, undo, typed edits, help.
+
+mod common;
+
+use egui::{Event, Modifiers, PointerButton, Pos2, pos2};
+use egui_kittest::Harness;
+use egui_kittest::kittest::Queryable;
+use glam::DVec4;
+use hyperarc::app::{Controller, ViewerApp};
+use hyperarc::control::ArcballMode;
+
+fn harness(test: &str) -> Option<Harness<'static, ViewerApp>> {
+    common::gpu::gpu_or_skip(test)?;
+    let mut h = Harness::builder()
+        .with_size([1200.0, 800.0])
+        .wgpu()
+        .build_eframe(|cc| ViewerApp::new(cc, 1));
+    h.run();
+    Some(h)
+}
+
+/// A point in the 3D view, right of the side panel: offset from its centre.
+fn view(dx: f32, dy: f32) -> Pos2 {
+    pos2(780.0 + dx, 410.0 + dy)
+}
+
+fn button(
+    h: &Harness<'_, ViewerApp>,
+    pos: Pos2,
+    button: PointerButton,
+    pressed: bool,
+    modifiers: Modifiers,
+) {
+    h.event(Event::PointerButton {
+        pos,
+        button,
+        pressed,
+        modifiers,
+    });
+}
+
+/// Press at `from`, move through `path`, optionally release, with `modifiers` held.
+fn drag(
+    h: &mut Harness<'_, ViewerApp>,
+    from: Pos2,
+    path: &[Pos2],
+    release: bool,
+    modifiers: Modifiers,
+    b: PointerButton,
+) {
+    h.event(Event::ModifiersChanged(modifiers));
+    h.hover_at(from);
+    h.run();
+    button(h, from, b, true, modifiers);
+    h.run();
+    for p in path {
+        h.hover_at(*p);
+        h.run();
+    }
+    if release {
+        let last = *path.last().unwrap_or(&from);
+        button(h, last, b, false, modifiers);
+        h.run();
+    }
+    h.event(Event::ModifiersChanged(Modifiers::NONE));
+    h.run();
+}
+
+fn orientation(h: &Harness<'_, ViewerApp>) -> hyperarc::math::Rot4 {
+    h.state().state.orientation()
+}
+
+#[test]
+fn plain_drag_is_3d_and_fixes_w_shift_drag_is_4d() {
+    let Some(mut h) = harness("plain_drag_is_3d_and_fixes_w_shift_drag_is_4d") else {
+        return;
+    };
+    drag(
+        &mut h,
+        view(0.0, 0.0),
+        &[view(40.0, 10.0), view(90.0, 30.0)],
+        true,
+        Modifiers::NONE,
+        PointerButton::Primary,
+    );
+    let r = orientation(&h);
+    assert!(r.decompose().angles[0] > 0.1, "the drag turned it");
+    assert!(
+        (r.rotate(DVec4::W) - DVec4::W).length() < 1e-12,
+        "3D mode fixes w"
+    );
+
+    h.key_press(egui::Key::Home);
+    h.run();
+    assert_eq!(orientation(&h), hyperarc::math::Rot4::IDENTITY);
+    drag(
+        &mut h,
+        view(0.0, 0.0),
+        &[view(40.0, 0.0), view(100.0, 0.0)],
+        true,
+        Modifiers::SHIFT,
+        PointerButton::Primary,
+    );
+    let r = orientation(&h);
+    let w = r.rotate(DVec4::W);
+    assert!(
+        w.x > 0.1,
+        "Shift+drag right from the centre turns w toward x: {w}"
+    );
+    assert!(
+        (r.rotate(DVec4::Z) - DVec4::Z).length() < 1e-9,
+        "z is untouched"
+    );
+}
+
+#[test]
+fn every_mode_turns_and_dragging_back_restores_the_press_exactly() {
+    let Some(mut h) = harness("every_mode_turns_and_dragging_back_restores_the_press_exactly")
+    else {
+        return;
+    };
+    // Start from a generic orientation so exactness is not trivial.
+    h.state_mut().state.plane_angles_deg = [10.0, -20.0, 30.0, 5.0, -15.0, 25.0];
+    h.run();
+    let cases = [
+        (Modifiers::NONE, PointerButton::Primary, "3D"),
+        (Modifiers::SHIFT, PointerButton::Primary, "4D"),
+        (
+            Modifiers::SHIFT | Modifiers::CTRL,
+            PointerButton::Primary,
+            "4D depth",
+        ),
+        (Modifiers::NONE, PointerButton::Middle, "4D depth (middle)"),
+        (Modifiers::ALT, PointerButton::Primary, "left-isoclinic"),
+        (
+            Modifiers::ALT | Modifiers::SHIFT,
+            PointerButton::Primary,
+            "right-isoclinic",
+        ),
+    ];
+    for (mods, b, name) in cases {
+        let before = h.state().state.pose();
+        let start = orientation(&h);
+        let press = view(-30.0, 20.0);
+        // Out and about, not yet released: the orientation moved...
+        drag(
+            &mut h,
+            press,
+            &[view(20.0, -10.0), view(80.0, -60.0), view(60.0, 40.0)],
+            false,
+            mods,
+            b,
+        );
+        let moved = orientation(&h);
+        assert!(
+            !moved.approx_eq(&start, 1e-3),
+            "{name}: the drag turned nothing"
+        );
+        // (The app keeps sliders ∘ base, so the other factor is recomputed: equal to
+        // rounding here; tests/control.rs proves it bit for bit in the pure module.)
+        match name {
+            "left-isoclinic" => {
+                assert!((moved.q() - start.q()).length() < 1e-12, "{name}: q moved")
+            }
+            "right-isoclinic" => {
+                assert!((moved.p() - start.p()).length() < 1e-12, "{name}: p moved")
+            }
+            _ => {}
+        }
+        // ...and back at the press point it is exactly the press pose.
+        h.hover_at(press);
+        h.run();
+        button(&h, press, b, false, mods);
+        h.run();
+        assert_eq!(
+            h.state().state.pose(),
+            before,
+            "{name}: not restored exactly"
+        );
+    }
+}
+
+#[test]
+fn two_ball_and_rolling_ball() {
+    let Some(mut h) = harness("two_ball_and_rolling_ball") else {
+        return;
+    };
+    h.state_mut().state.controls.default_mode = ArcballMode::TwoBall;
+    h.run();
+    let start = orientation(&h);
+    // The left disc drives p only.
+    drag(
+        &mut h,
+        view(-150.0, 0.0),
+        &[view(-120.0, -20.0), view(-90.0, -40.0)],
+        true,
+        Modifiers::NONE,
+        PointerButton::Primary,
+    );
+    let r = orientation(&h);
+    assert!((r.q() - start.q()).length() < 1e-12, "q stays");
+    assert!((r.p() - start.p()).length() > 1e-3, "p moves");
+
+    h.state_mut().state.controls.controller = Controller::RollingBall;
+    h.state_mut().state.controls.momentum = false;
+    let before = orientation(&h);
+    drag(
+        &mut h,
+        view(0.0, 0.0),
+        &[view(30.0, 0.0), view(60.0, 0.0)],
+        true,
+        Modifiers::SHIFT,
+        PointerButton::Primary,
+    );
+    let after = orientation(&h);
+    assert!(
+        !after.approx_eq(&before, 1e-3),
+        "the rolling ball turned it"
+    );
+    let (bw, aw) = (before.rotate(DVec4::W), after.rotate(DVec4::W));
+    assert!((aw - bw).length() > 0.05, "the 4D rolling ball moved w");
+}
+
+#[test]
+fn keys_undo_redo_home_and_help() {
+    let Some(mut h) = harness("keys_undo_redo_home_and_help") else {
+        return;
+    };
+    let start = h.state().state.pose();
+    h.key_press(egui::Key::E);
+    h.run();
+    let stepped = h.state().state.pose();
+    let r = orientation(&h);
+    let d = r.decompose();
+    assert!(
+        (d.angles[0] - 5f64.to_radians()).abs() < 1e-9,
+        "E turns 5° in xw"
+    );
+    assert!(
+        (r.rotate(DVec4::X).w - 5f64.to_radians().sin()).abs() < 1e-12,
+        "x toward w"
+    );
+    h.key_press(egui::Key::S);
+    h.run();
+    h.key_press_modifiers(Modifiers::COMMAND, egui::Key::Z);
+    h.run();
+    assert_eq!(h.state().state.pose(), stepped, "undo restores exactly");
+    h.key_press_modifiers(Modifiers::COMMAND, egui::Key::Z);
+    h.run();
+    assert_eq!(h.state().state.pose(), start);
+    h.key_press_modifiers(Modifiers::COMMAND | Modifiers::SHIFT, egui::Key::Z);
+    h.run();
+    assert_eq!(h.state().state.pose(), stepped, "redo");
+    h.key_press(egui::Key::Home);
+    h.run();
+    assert_eq!(orientation(&h), hyperarc::math::Rot4::IDENTITY);
+    h.key_press(egui::Key::F1);
+    h.run();
+    h.get_by_label("Hyperarc controls");
+    h.get_by_label_contains("snap to the nearest coordinate plane");
+}
+
+#[test]
+fn snap_animates_to_an_axis_aligned_orientation() {
+    let Some(mut h) = harness("snap_animates_to_an_axis_aligned_orientation") else {
+        return;
+    };
+    h.key_press(egui::Key::E);
+    h.key_press(egui::Key::R);
+    h.run();
+    h.key_press(egui::Key::N);
+    for _ in 0..60 {
+        h.step();
+    }
+    h.run();
+    let m = orientation(&h).to_mat4();
+    for c in 0..4 {
+        assert!(
+            m.col(c).abs().max_element() > 1.0 - 1e-9,
+            "column {c} is axis-aligned: {m}"
+        );
+    }
+    h.key_press_modifiers(Modifiers::COMMAND, egui::Key::Z);
+    h.run();
+    assert!(
+        orientation(&h).decompose().angles[0] > 0.05,
+        "the snap is one undo step"
+    );
+}
+
+#[test]
+fn typed_p_q_apply_and_invalid_entries_change_nothing() {
+    let Some(mut h) = harness("typed_p_q_apply_and_invalid_entries_change_nothing") else {
+        return;
+    };
+    h.key_press(egui::Key::T);
+    h.run();
+    let before = h.state().state.pose();
+    for (p, q) in [
+        ("0 0 0 0", "1 0 0 0"),
+        ("1 0 0", "1 0 0 0"),
+        ("NaN 0 0 0", "1 0 0 0"),
+        ("one 0 0 0", "1 0 0 0"),
+    ] {
+        let edits = hyperarc::app::parse_pq(p, q);
+        assert!(edits.is_err(), "{p} / {q} must be refused");
+    }
+    // Through the panel: type a zero p and apply; the orientation stays.
+    h.get_by_label("p").focus();
+    h.get_by_label("p").type_text("0 0 0 0");
+    h.get_by_label("q").focus();
+    h.get_by_label("q").type_text("1 0 0 0");
+    h.get_by_label("Apply p, q").click_accesskit();
+    h.run();
+    assert_eq!(
+        h.state().state.pose(),
+        before,
+        "a refused entry changes nothing"
+    );
+    h.get_by_label_contains("zero");
+    // A valid, unnormalised entry is normalised and applied: (2,0,0,2)/|.| = 90° isoclinic.
+    h.get_by_label("p").focus();
+    h.key_press_modifiers(Modifiers::COMMAND, egui::Key::A);
+    h.get_by_label("p").type_text("2 0 0 2");
+    h.run();
+    h.get_by_label("Apply p, q").click_accesskit();
+    h.run();
+    let r = orientation(&h);
+    assert!(
+        (r.p().w - std::f64::consts::FRAC_1_SQRT_2).abs() < 1e-12
+            && (r.p().z - std::f64::consts::FRAC_1_SQRT_2).abs() < 1e-12,
+        "{r:?}"
+    );
+    assert_eq!(r.q(), glam::DQuat::IDENTITY);
+}
+
+#[test]
+fn holding_c_constrains_the_drag_to_a_coordinate_plane() {
+    let Some(mut h) = harness("holding_c_constrains_the_drag_to_a_coordinate_plane") else {
+        return;
+    };
+    h.key_down(egui::Key::C);
+    h.run();
+    drag(
+        &mut h,
+        view(-20.0, 10.0),
+        &[view(30.0, -5.0), view(70.0, -30.0)],
+        true,
+        Modifiers::SHIFT,
+        PointerButton::Primary,
+    );
+    h.key_up(egui::Key::C);
+    h.run();
+    let r = orientation(&h);
+    let fixed = [DVec4::X, DVec4::Y, DVec4::Z, DVec4::W]
+        .iter()
+        .filter(|e| (r.rotate(**e) - **e).length() < 1e-9)
+        .count();
+    assert!(r.decompose().angles[0] > 0.05, "it turned");
+    assert_eq!(fixed, 2, "a constrained drag turns in one coordinate plane");
+}
+
+#[test]
+fn bookmarks_go_back_and_persist_in_the_state() {
+    let Some(mut h) = harness("bookmarks_go_back_and_persist_in_the_state") else {
+        return;
+    };
+    h.key_press(egui::Key::E);
+    h.key_press(egui::Key::Y);
+    h.run();
+    let saved = h.state().state.pose();
+    h.get_by_label("Name").focus();
+    h.get_by_label("Name").type_text("corner view");
+    h.get_by_label("Add").click_accesskit();
+    h.run();
+    // The name field still has the keyboard, so keys go to it: use the toolbar.
+    h.get_by_label("Home").click_accesskit();
+    h.run();
+    assert_ne!(h.state().state.pose(), saved);
+    h.get_by_label("Go").click_accesskit();
+    h.run();
+    assert_eq!(h.state().state.pose(), saved);
+    let b = &h.state().state.bookmarks;
+    assert_eq!((b.len(), b[0].name.as_str()), (1, "corner view"));
+}
+
+#[test]
+fn a_million_auto_rotate_frames_stay_normalised() {
+    let mut s = hyperarc::app::ViewerState::default();
+    s.auto_rotate.on = true;
+    s.plane_angles_deg = [3.0, 0.0, 20.0, 0.0, 0.0, 0.0];
+    for mode in [
+        hyperarc::app::AutoMode::Planes,
+        hyperarc::app::AutoMode::Invariant,
+    ] {
+        s.auto_rotate.mode = mode;
+        for _ in 0..500_000 {
+            s.advance(1.0 / 60.0);
+        }
+        let r = s.orientation();
+        assert!(
+            (r.p().length() - 1.0).abs() < 1e-12 && (r.q().length() - 1.0).abs() < 1e-12,
+            "{mode:?}"
+        );
+        assert!(
+            s.plane_angles_deg
+                .iter()
+                .all(|a| (-180.0..=180.0).contains(a))
+        );
+    }
+}
