@@ -38,6 +38,7 @@ pub fn toolbar(
                     ui.selectable_value(&mut c.default_mode, m, m.name());
                 }
             });
+        ui.add(egui::Slider::new(&mut c.ball_radius, 0.3..=1.5).text("ball size"));
         if c.controller == Controller::RollingBall {
             ui.checkbox(&mut c.momentum, "momentum");
         }
