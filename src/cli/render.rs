@@ -26,21 +26,9 @@ pub struct RenderArgs {
     /// The mesh: tesseract (more in later versions).
     #[arg(long)]
     pub mesh: Option<String>,
-    /// Left quaternion p, real part first (w x y z).
-    #[arg(long, num_args = 4, value_names = ["W", "X", "Y", "Z"], allow_negative_numbers = true)]
-    pub p: Option<Vec<f64>>,
-    /// Right quaternion q, real part first (w x y z).
-    #[arg(long, num_args = 4, value_names = ["W", "X", "Y", "Z"], allow_negative_numbers = true)]
-    pub q: Option<Vec<f64>>,
-    /// A plane rotation instead of --p/--q; repeat with --angle to compose.
-    #[arg(long)]
-    pub plane: Vec<String>,
-    /// Degrees (radians with --radians) for each --plane.
-    #[arg(long, allow_negative_numbers = true)]
-    pub angle: Vec<f64>,
-    /// Read --angle in radians.
-    #[arg(long)]
-    pub radians: bool,
+    /// The orientation: --p/--q or --plane/--angle (else the scene file's).
+    #[command(flatten)]
+    pub orientation: super::rotation::OrientationArgs,
     /// Image width in pixels.
     #[arg(long, default_value_t = 1280)]
     pub width: u32,
@@ -110,14 +98,7 @@ pub fn scene_from_args(args: &RenderArgs) -> anyhow::Result<(Scene, Rot4)> {
     if let Some(m) = &args.mesh {
         scene.mesh.clone_from(m);
     }
-    let rot = super::rotation::orientation_from_args(
-        args.p.as_deref(),
-        args.q.as_deref(),
-        &args.plane,
-        &args.angle,
-        args.radians,
-    )?;
-    let rot = match rot {
+    let rot = match args.orientation.rot()? {
         Some(r) => r,
         None => scene.orientation.rot()?,
     };

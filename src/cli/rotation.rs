@@ -16,6 +16,22 @@ use crate::math::{Plane, QuatWxyz, Rot4};
     hyperarc rotation --plane xy --angle 90 --plane zw --angle 45\n  \
     hyperarc rotation --matrix 0 -1 0 0  1 0 0 0  0 0 1 0  0 0 0 1")]
 pub struct RotationArgs {
+    /// --p/--q or --plane/--angle.
+    #[command(flatten)]
+    pub orientation: OrientationArgs,
+    /// 16 numbers, row-major, rows and columns in (x, y, z, w) order, v′ = M v. A slightly
+    /// non-orthogonal matrix is repaired to the nearest rotation.
+    #[arg(long, num_args = 16, value_name = "M", allow_negative_numbers = true)]
+    pub matrix: Option<Vec<f64>>,
+    /// Print exactly one JSON object instead of text.
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// An orientation on the command line: `--p W X Y Z --q W X Y Z`, or `--plane P --angle A`
+/// pairs composed in order. Shared by every subcommand that takes one.
+#[derive(Debug, Default, clap::Args)]
+pub struct OrientationArgs {
     /// Left quaternion p, real part first (w x y z); normalised. Needs --q.
     #[arg(long, num_args = 4, value_names = ["W", "X", "Y", "Z"], allow_negative_numbers = true)]
     pub p: Option<Vec<f64>>,
@@ -33,13 +49,19 @@ pub struct RotationArgs {
     /// Read --angle in radians.
     #[arg(long)]
     pub radians: bool,
-    /// 16 numbers, row-major, rows and columns in (x, y, z, w) order, v′ = M v. A slightly
-    /// non-orthogonal matrix is repaired to the nearest rotation.
-    #[arg(long, num_args = 16, value_name = "M", allow_negative_numbers = true)]
-    pub matrix: Option<Vec<f64>>,
-    /// Print exactly one JSON object instead of text.
-    #[arg(long)]
-    pub json: bool,
+}
+
+impl OrientationArgs {
+    /// The orientation, or `None` when no flag was given.
+    pub fn rot(&self) -> anyhow::Result<Option<Rot4>> {
+        orientation_from_args(
+            self.p.as_deref(),
+            self.q.as_deref(),
+            &self.plane,
+            &self.angle,
+            self.radians,
+        )
+    }
 }
 
 /// The JSON printed by `--json`.
@@ -96,9 +118,10 @@ pub fn run(args: &RotationArgs) -> anyhow::Result<()> {
 }
 
 fn parse_input(args: &RotationArgs) -> anyhow::Result<(Rot4, Option<String>)> {
+    let o = &args.orientation;
     let given = [
-        args.p.is_some() || args.q.is_some(),
-        !args.plane.is_empty() || !args.angle.is_empty(),
+        o.p.is_some() || o.q.is_some(),
+        !o.plane.is_empty() || !o.angle.is_empty(),
         args.matrix.is_some(),
     ];
     match given.iter().filter(|g| **g).count() {
@@ -122,14 +145,7 @@ fn parse_input(args: &RotationArgs) -> anyhow::Result<(Rot4, Option<String>)> {
         });
         return Ok((rot, note));
     }
-    let rot = orientation_from_args(
-        args.p.as_deref(),
-        args.q.as_deref(),
-        &args.plane,
-        &args.angle,
-        args.radians,
-    )?;
-    Ok((rot.unwrap_or(Rot4::IDENTITY), None))
+    Ok((o.rot()?.unwrap_or(Rot4::IDENTITY), None))
 }
 
 /// The orientation given by `--p/--q` or by `--plane/--angle` pairs (composed, the first
