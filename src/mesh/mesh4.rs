@@ -53,8 +53,19 @@ pub enum MeshError {
     #[error("too many vertices ({0}) for 32-bit indices")]
     TooLarge(usize),
     /// A built-in name that does not exist.
-    #[error("unknown mesh {0:?}; built-in meshes: {names}", names = super::BUILTIN_NAMES.join(", "))]
+    #[error(
+        "unknown mesh {0:?}; built-in meshes: {names}, or a Coxeter-Dynkin diagram like x4o3o3o",
+        names = super::BUILTIN_NAMES.join(", ")
+    )]
     UnknownName(String),
+    /// A diagram that cannot be read or has no polytope.
+    #[error("bad diagram {text:?}: {why}")]
+    BadDiagram {
+        /// The text given.
+        text: String,
+        /// What is wrong.
+        why: String,
+    },
 }
 
 /// A 4D mesh: vertices, edges (vertex pairs), polygonal faces (vertex cycles) and cells
@@ -133,6 +144,13 @@ impl Mesh4 {
             faces,
             cells,
         })
+    }
+
+    /// The same mesh under another name.
+    #[must_use]
+    pub fn renamed(mut self, name: &str) -> Self {
+        name.clone_into(&mut self.name);
+        self
     }
 
     /// The mesh's name, for the UI.

@@ -1,0 +1,101 @@
+//! Coxeter–Dynkin diagrams in the linear notation of Stella4D, Miratope and the polytope
+//! wikis: `x4o3o3o` is the tesseract. Nodes are `x` (ringed) or `o` (not); the numbers
+//! between them are branch labels (3, 4, 5; 2 means the nodes are not joined).
+
+use super::MeshError;
+
+/// A linear Coxeter–Dynkin diagram of a rank-4 group with its ringed nodes.
+#[derive(Clone, Debug, PartialEq, Eq, Hash)]
+pub struct Diagram {
+    /// Which nodes are ringed.
+    pub ringed: [bool; 4],
+    /// The branch labels between node i and i + 1.
+    pub branches: [u32; 3],
+}
+
+impl Diagram {
+    /// Parses e.g. `x4o3o3o` or `o5o3o3x`. Spaces are ignored.
+    pub fn parse(text: &str) -> Result<Self, MeshError> {
+        let bad = |why: String| MeshError::BadDiagram {
+            text: text.to_owned(),
+            why,
+        };
+        let chars: Vec<char> = text.chars().filter(|c| !c.is_whitespace()).collect();
+        if chars.len() != 7 {
+            return Err(bad(
+                "expected 4 nodes (x or o) and 3 branch labels, like x4o3o3o".into(),
+            ));
+        }
+        let mut ringed = [false; 4];
+        let mut branches = [0; 3];
+        for (i, c) in chars.iter().enumerate() {
+            if i % 2 == 0 {
+                ringed[i / 2] = match c.to_ascii_lowercase() {
+                    'x' => true,
+                    'o' => false,
+                    other => {
+                        return Err(bad(format!(
+                            "node {} is {other:?}; use x (ringed) or o",
+                            i / 2 + 1
+                        )));
+                    }
+                };
+            } else {
+                branches[i / 2] = match c.to_digit(10) {
+                    Some(m @ 2..=5) => m,
+                    _ => {
+                        return Err(bad(format!(
+                            "branch {} is {c:?}; use 2, 3, 4 or 5",
+                            i / 2 + 1
+                        )));
+                    }
+                };
+            }
+        }
+        if !ringed.iter().any(|r| *r) {
+            return Err(bad(
+                "no node is ringed, so the polytope is a single point".into()
+            ));
+        }
+        let d = Self { ringed, branches };
+        if !d.is_finite_group() {
+            return Err(bad(
+                "that diagram's group is infinite (not a spherical 4D polytope)".into(),
+            ));
+        }
+        Ok(d)
+    }
+
+    /// The Coxeter matrix entry m_ij.
+    #[must_use]
+    pub fn m(&self, i: usize, j: usize) -> u32 {
+        match (i.min(j), i.max(j)) {
+            (a, b) if a == b => 1,
+            (a, b) if b == a + 1 => self.branches[a],
+            _ => 2,
+        }
+    }
+
+    /// The finite linear rank-4 groups: A4 (3,3,3), B4 (4,3,3), F4 (3,4,3), H4 (5,3,3),
+    /// reducible ones with a 2, and their mirror images.
+    fn is_finite_group(&self) -> bool {
+        // Positive definiteness of the Gram matrix decides it.
+        super::wythoff::gram_cholesky(self).is_some()
+    }
+
+    /// The diagram as text.
+    #[must_use]
+    pub fn to_text(&self) -> String {
+        let n = |r: bool| if r { 'x' } else { 'o' };
+        format!(
+            "{}{}{}{}{}{}{}",
+            n(self.ringed[0]),
+            self.branches[0],
+            n(self.ringed[1]),
+            self.branches[1],
+            n(self.ringed[2]),
+            self.branches[2],
+            n(self.ringed[3])
+        )
+    }
+}

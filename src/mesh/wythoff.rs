@@ -1,0 +1,261 @@
+//! Wythoff's construction: the uniform polychoron of a ringed Coxeter–Dynkin diagram, built
+//! from its reflection group, not from a table of coordinates.
+//!
+//! 1. The simple roots n_i come from the Cholesky factor of the Gram matrix
+//!    G_ij = −cos(π / m_ij), so the mirrors meet at the diagram's angles.
+//! 2. The seed vertex v₀ lies on every unringed mirror and at distance 1 from every ringed
+//!    one (so every edge has length 2).
+//! 3. The whole group W is enumerated as the orbit of a generic point (one with no
+//!    stabiliser), by breadth-first search over right multiplication by the simple
+//!    reflections: its Cayley graph. Each element g is a matrix, and g·R_i is a known
+//!    neighbour.
+//! 4. Vertices are g v₀; edges {g v₀, g R_i v₀} for ringed i; faces the orbits of v₀ under
+//!    the dihedral cosets g⟨R_i, R_j⟩ walked in cyclic order; cells the orbits under the
+//!    rank-3 cosets g W_k (node k removed), each a Wythoffian polyhedron with its faces.
+
+use std::collections::HashMap;
+
+use glam::{DMat4, DVec4, Vec4};
+
+use super::coxeter::Diagram;
+use super::{Mesh4, MeshError};
+
+/// The simple roots as the rows of the Cholesky factor of the Gram matrix, or `None` when
+/// the Gram matrix is not positive definite (an infinite group).
+pub(crate) fn gram_cholesky(d: &Diagram) -> Option<[[f64; 4]; 4]> {
+    let g = |i: usize, j: usize| {
+        if i == j {
+            1.0
+        } else {
+            -(std::f64::consts::PI / f64::from(d.m(i, j))).cos()
+        }
+    };
+    let mut l = [[0.0; 4]; 4];
+    for i in 0..4 {
+        for j in 0..=i {
+            let s: f64 = (0..j).map(|k| l[i][k] * l[j][k]).sum();
+            if i == j {
+                let pivot = g(i, i) - s;
+                if pivot <= 1e-9 {
+                    return None;
+                }
+                l[i][j] = pivot.sqrt();
+            } else {
+                l[i][j] = (g(i, j) - s) / l[j][j];
+            }
+        }
+    }
+    Some(l)
+}
+
+fn reflection(n: DVec4) -> DMat4 {
+    let col = |k: usize| {
+        let mut e = DVec4::ZERO;
+        e[k] = 1.0;
+        e - n * (2.0 * n[k])
+    };
+    DMat4::from_cols(col(0), col(1), col(2), col(3))
+}
+
+/// The point with n_i · v = b_i (forward substitution: the roots are lower triangular).
+fn solve_lower(roots: &[[f64; 4]; 4], b: [f64; 4]) -> DVec4 {
+    let mut v = [0.0; 4];
+    for i in 0..4 {
+        let s: f64 = (0..i).map(|k| roots[i][k] * v[k]).sum();
+        v[i] = (b[i] - s) / roots[i][i];
+    }
+    DVec4::from_array(v)
+}
+
+fn key(v: DVec4) -> [i64; 4] {
+    v.to_array().map(|c| (c * 1e6).round() as i64)
+}
+
+/// The reflection group of a diagram, as its Cayley graph.
+struct Group {
+    elements: Vec<DMat4>,
+    /// `next[g][i]` is the index of g·R_i.
+    next: Vec<[u32; 4]>,
+}
+
+/// The largest group built here (H4) has 14400 elements; anything bigger is a bug.
+const MAX_ORDER: usize = 14_400;
+
+fn group(roots: &[[f64; 4]; 4]) -> Result<Group, MeshError> {
+    let mirrors: Vec<DMat4> = roots
+        .iter()
+        .map(|r| reflection(DVec4::from_array(*r)))
+        .collect();
+    let generic = solve_lower(roots, [1.0, 1.1, 1.2, 1.3]);
+    let mut elements = vec![DMat4::IDENTITY];
+    let mut next = Vec::new();
+    let mut index: HashMap<[i64; 4], u32> = HashMap::from([(key(generic), 0)]);
+    let mut head = 0;
+    while head < elements.len() {
+        let g = elements[head];
+        let mut row = [0u32; 4];
+        for (i, r) in mirrors.iter().enumerate() {
+            let h = g * *r;
+            let k = key(h * generic);
+            row[i] = match index.get(&k) {
+                Some(&j) => j,
+                None => {
+                    if elements.len() >= MAX_ORDER {
+                        return Err(MeshError::TooLarge(elements.len()));
+                    }
+                    let j = elements.len() as u32;
+                    elements.push(h);
+                    index.insert(k, j);
+                    j
+                }
+            };
+        }
+        next.push(row);
+        head += 1;
+    }
+    Ok(Group { elements, next })
+}
+
+/// Whether removing node `k` leaves a 3D polyhedron: every connected part of the rest of
+/// the diagram must hold a ringed node.
+fn cell_exists(d: &Diagram, k: usize) -> bool {
+    let nodes: Vec<usize> = (0..4).filter(|&i| i != k).collect();
+    let mut part = [usize::MAX; 4];
+    for &start in &nodes {
+        if part[start] != usize::MAX {
+            continue;
+        }
+        let mut stack = vec![start];
+        part[start] = start;
+        while let Some(a) = stack.pop() {
+            for &b in &nodes {
+                if part[b] == usize::MAX && d.m(a, b) >= 3 {
+                    part[b] = start;
+                    stack.push(b);
+                }
+            }
+        }
+    }
+    nodes
+        .iter()
+        .all(|&root| part[root] != root || nodes.iter().any(|&i| part[i] == root && d.ringed[i]))
+}
+
+/// The uniform polychoron of `diagram`.
+pub fn wythoff(diagram: &Diagram) -> Result<Mesh4, MeshError> {
+    let roots = gram_cholesky(diagram).ok_or_else(|| MeshError::BadDiagram {
+        text: diagram.to_text(),
+        why: "its group is infinite".into(),
+    })?;
+    let b = diagram.ringed.map(|r| if r { 1.0 } else { 0.0 });
+    let v0 = solve_lower(&roots, b);
+    let w = group(&roots)?;
+    let n = w.elements.len();
+
+    // Vertices, and the vertex of each group element.
+    let mut vertex_of = Vec::with_capacity(n);
+    let mut vertices: Vec<Vec4> = Vec::new();
+    let mut lookup: HashMap<[i64; 4], u32> = HashMap::new();
+    for g in &w.elements {
+        let v = *g * v0;
+        let id = *lookup.entry(key(v)).or_insert_with(|| {
+            vertices.push(v.as_vec4());
+            vertices.len() as u32 - 1
+        });
+        vertex_of.push(id);
+    }
+
+    let mut edges = Vec::new();
+    let mut seen_edges = std::collections::HashSet::new();
+    for g in 0..n {
+        for i in (0..4).filter(|&i| diagram.ringed[i]) {
+            let (a, b) = (vertex_of[g], vertex_of[w.next[g][i] as usize]);
+            if a != b && seen_edges.insert((a.min(b), a.max(b))) {
+                edges.push([a, b]);
+            }
+        }
+    }
+
+    // Faces: one per dihedral coset g⟨R_i, R_j⟩ whose orbit of v₀ is a polygon.
+    let pairs: Vec<(usize, usize)> = (0..4)
+        .flat_map(|i| (i + 1..4).map(move |j| (i, j)))
+        .collect();
+    let mut faces: Vec<Vec<u32>> = Vec::new();
+    let mut face_ids: HashMap<Vec<u32>, u32> = HashMap::new();
+    // face_at[pair][g]: the face of the coset containing g, if it is a polygon.
+    let mut face_at = vec![vec![u32::MAX; n]; pairs.len()];
+    for (p, &(i, j)) in pairs.iter().enumerate() {
+        for g in 0..n {
+            if face_at[p][g] != u32::MAX {
+                continue;
+            }
+            let mut coset = Vec::with_capacity(10);
+            let mut cycle: Vec<u32> = Vec::with_capacity(10);
+            let mut e = g;
+            for step in 0..2 * diagram.m(i, j) {
+                coset.push(e);
+                let v = vertex_of[e];
+                if cycle.last() != Some(&v) {
+                    cycle.push(v);
+                }
+                e = w.next[e][if step % 2 == 0 { i } else { j }] as usize;
+            }
+            if cycle.len() > 1 && cycle.first() == cycle.last() {
+                cycle.pop();
+            }
+            let id = if cycle.len() >= 3 {
+                let mut sorted = cycle.clone();
+                sorted.sort_unstable();
+                *face_ids.entry(sorted).or_insert_with(|| {
+                    faces.push(cycle);
+                    faces.len() as u32 - 1
+                })
+            } else {
+                u32::MAX - 1
+            };
+            for e in coset {
+                face_at[p][e] = id;
+            }
+        }
+    }
+
+    // Cells: one per coset g W_k of a rank-3 subgroup whose diagram is a polyhedron.
+    let mut cells = Vec::new();
+    for k in (0..4).filter(|&k| cell_exists(diagram, k)) {
+        let gens: Vec<usize> = (0..4).filter(|&i| i != k).collect();
+        let sub_pairs: Vec<usize> = pairs
+            .iter()
+            .enumerate()
+            .filter(|(_, (i, j))| *i != k && *j != k)
+            .map(|(p, _)| p)
+            .collect();
+        let mut done = vec![false; n];
+        for g in 0..n {
+            if done[g] {
+                continue;
+            }
+            let mut stack = vec![g];
+            done[g] = true;
+            let mut cell_faces = Vec::new();
+            while let Some(e) = stack.pop() {
+                for &p in &sub_pairs {
+                    let f = face_at[p][e];
+                    if f < u32::MAX - 1 {
+                        cell_faces.push(f);
+                    }
+                }
+                for &i in &gens {
+                    let nb = w.next[e][i] as usize;
+                    if !done[nb] {
+                        done[nb] = true;
+                        stack.push(nb);
+                    }
+                }
+            }
+            cell_faces.sort_unstable();
+            cell_faces.dedup();
+            cells.push(cell_faces);
+        }
+    }
+    Mesh4::new(diagram.to_text(), vertices, edges, faces, cells)
+}

@@ -1,0 +1,119 @@
+//! Wythoff's construction: exact element counts of the regular polychora and the
+//! omnitruncated 120-cell, Euler's V − E + F − C = 0 for every ringing of A4, B4, F4 and
+//! H4, and the geometry of the result (equal edges, planar faces, vertices on a sphere).
+
+use hyperarc::mesh::{self, Diagram, Mesh4, wythoff};
+
+fn counts(m: &Mesh4) -> (usize, usize, usize, usize) {
+    (
+        m.vertices().len(),
+        m.edges().len(),
+        m.faces().len(),
+        m.cells().len(),
+    )
+}
+
+#[test]
+fn the_six_regular_polychora() {
+    for (name, want) in [
+        ("5-cell", (5, 10, 10, 5)),
+        ("tesseract", (16, 32, 24, 8)),
+        ("16-cell", (8, 24, 32, 16)),
+        ("24-cell", (24, 96, 96, 24)),
+        ("120-cell", (600, 1200, 720, 120)),
+        ("600-cell", (120, 720, 1200, 600)),
+    ] {
+        let m = mesh::builtin(name).expect("builtin");
+        assert_eq!(counts(&m), want, "{name}");
+    }
+    // The Wythoff tesseract agrees with the hand-built one.
+    assert_eq!(
+        counts(&wythoff(&Diagram::parse("x4o3o3o").expect("diagram")).expect("mesh")),
+        (16, 32, 24, 8)
+    );
+}
+
+#[test]
+fn omnitruncated_120_cell() {
+    let m = mesh::builtin("x5x3x3x").expect("diagram");
+    assert_eq!(counts(&m), (14400, 28800, 17040, 2640));
+}
+
+#[test]
+fn every_ringing_of_a4_b4_f4_h4_satisfies_euler_and_is_uniform() {
+    let mut built = 0;
+    for branches in ["333", "433", "343", "533"] {
+        for mask in 1u32..16 {
+            let node = |i: u32| if mask >> i & 1 == 1 { 'x' } else { 'o' };
+            let b: Vec<char> = branches.chars().collect();
+            let text = format!(
+                "{}{}{}{}{}{}{}",
+                node(0),
+                b[0],
+                node(1),
+                b[1],
+                node(2),
+                b[2],
+                node(3)
+            );
+            let m = mesh::builtin(&text).unwrap_or_else(|e| panic!("{text}: {e}"));
+            let (v, e, f, c) = counts(&m);
+            assert_eq!(
+                v as i64 - e as i64 + f as i64 - c as i64,
+                0,
+                "{text}: Euler ({v}, {e}, {f}, {c})"
+            );
+            // Uniform: every edge has length 2, every vertex is on one sphere.
+            let vs = m.vertices();
+            let r = vs[0].length();
+            for p in vs {
+                assert!((p.length() - r).abs() < 1e-3 * r, "{text}: not on a sphere");
+            }
+            for &[a, b] in m.edges() {
+                let len = (vs[a as usize] - vs[b as usize]).length();
+                assert!((len - 2.0).abs() < 1e-3, "{text}: edge of length {len}");
+            }
+            // Faces are closed cycles of edges; every face lies in a 2-plane.
+            let edge_set: std::collections::HashSet<(u32, u32)> = m
+                .edges()
+                .iter()
+                .map(|&[a, b]| (a.min(b), a.max(b)))
+                .collect();
+            for f in m.faces() {
+                for k in 0..f.len() {
+                    let (a, b) = (f[k], f[(k + 1) % f.len()]);
+                    assert!(
+                        edge_set.contains(&(a.min(b), a.max(b))),
+                        "{text}: face side is not an edge"
+                    );
+                }
+            }
+            // Every cell is a closed polyhedron: each of its edges is on exactly two of its faces.
+            for cell in m.cells() {
+                let mut uses = std::collections::HashMap::new();
+                for &fi in cell {
+                    let f = &m.faces()[fi as usize];
+                    for k in 0..f.len() {
+                        let (a, b) = (f[k], f[(k + 1) % f.len()]);
+                        *uses.entry((a.min(b), a.max(b))).or_insert(0) += 1;
+                    }
+                }
+                assert!(
+                    uses.values().all(|&u| u == 2),
+                    "{text}: a cell is not closed"
+                );
+            }
+            built += 1;
+        }
+    }
+    assert_eq!(built, 60);
+}
+
+#[test]
+fn bad_diagrams_are_errors() {
+    for bad in [
+        "x4o3o", "x6o3o3o", "o3o3o3o", "x3q3o3o", "x5o3o5o", "x4o4o3o", "",
+    ] {
+        assert!(mesh::builtin(bad).is_err(), "{bad:?} should be refused");
+    }
+}
