@@ -18,6 +18,7 @@ fn main() -> ExitCode {
         Some(Command::Rotation(args)) => hyperarc::cli::rotation::run(args),
         Some(Command::Render(args)) => hyperarc::cli::render::run(args),
         Some(Command::Bench(args)) => hyperarc::cli::bench::run(args),
+        Some(Command::Mesh(args)) => hyperarc::cli::mesh::run(args),
         None => hyperarc::app::run(),
     };
     match result {

@@ -117,3 +117,82 @@ fn bad_diagrams_are_errors() {
         assert!(mesh::builtin(bad).is_err(), "{bad:?} should be refused");
     }
 }
+
+#[test]
+fn duoprisms_and_platonic_prisms() {
+    for (p, q) in [(3, 3), (5, 7), (4, 4), (3, 12)] {
+        let m = mesh::builtin(&format!("duoprism:{p},{q}")).expect("duoprism");
+        assert_eq!(
+            counts(&m),
+            (p * q, 2 * p * q, p + q + p * q, p + q),
+            "{p},{q}"
+        );
+        for &[a, b] in m.edges() {
+            let len = (m.vertices()[a as usize] - m.vertices()[b as usize]).length();
+            assert!((len - 1.0).abs() < 1e-5, "uniform: edge {len}");
+        }
+    }
+    for (name, want) in [
+        ("tetrahedral-prism", (8, 16, 14, 6)),
+        ("cubic-prism", (16, 32, 24, 8)),
+        ("octahedral-prism", (12, 30, 28, 10)),
+        ("dodecahedral-prism", (40, 80, 54, 14)),
+        ("icosahedral-prism", (24, 72, 70, 22)),
+    ] {
+        assert_eq!(counts(&mesh::builtin(name).expect("prism")), want, "{name}");
+    }
+    for bad in [
+        "duoprism:2,5",
+        "duoprism:5",
+        "duoprism:a,b",
+        "duoprism:100000,100000",
+        "torus-knot:0,3",
+        "hopf:spiral,3",
+    ] {
+        assert!(mesh::builtin(bad).is_err(), "{bad}");
+    }
+}
+
+#[test]
+fn surfaces_on_the_three_sphere() {
+    let t = mesh::builtin("clifford-torus:12,20").expect("torus");
+    assert_eq!(counts(&t), (240, 480, 240, 0));
+    for v in t.vertices() {
+        assert!((v.length() - 1.0).abs() < 1e-6);
+        // The Clifford torus: |(x, y)| = |(z, w)| = 1/√2.
+        assert!((v.truncate().truncate().length() - std::f32::consts::FRAC_1_SQRT_2).abs() < 1e-6);
+    }
+    let k = mesh::builtin("torus-knot:2,3").expect("knot");
+    assert!(k.vertices().iter().all(|v| {
+        (glam::Vec2::new(v.z, v.w).length() - std::f32::consts::FRAC_1_SQRT_2).abs() < 1e-6
+    }));
+    assert_eq!(k.edges().len(), k.vertices().len(), "a closed loop");
+    // Each Hopf fibre is a great circle whose points all map to one base point.
+    let h = mesh::hopf_fibration(
+        mesh::HopfBase::Latitude {
+            latitude: 0.3,
+            count: 5,
+        },
+        40,
+    )
+    .expect("hopf");
+    assert_eq!(counts(&h), (200, 200, 0, 0));
+    for fibre in h.vertices().chunks(40) {
+        let hopf = |v: &glam::Vec4| {
+            let q = glam::Quat::from_xyzw(v.x, v.y, v.z, v.w);
+            q * glam::Vec3::X
+        };
+        let base = hopf(&fibre[0]);
+        assert!(
+            (base.z - 0.3f32.sin()).abs() < 1e-5,
+            "over the circle of latitude"
+        );
+        for v in fibre {
+            assert!((v.length() - 1.0).abs() < 1e-5);
+            assert!(
+                (hopf(v) - base).length() < 1e-5,
+                "one fibre, one base point"
+            );
+        }
+    }
+}

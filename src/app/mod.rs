@@ -26,6 +26,8 @@ pub struct ViewerApp {
     /// Drags, undo history, animations (public for tests).
     pub controls: Controls,
     mesh: Arc<Mesh4>,
+    /// The name or path the shown mesh came from.
+    mesh_source: String,
     mesh_key: u64,
     status: String,
     edits: EditBuffers,
@@ -46,6 +48,7 @@ impl ViewerApp {
             state,
             controls: Controls::default(),
             mesh: Arc::new(mesh::tesseract()),
+            mesh_source: "tesseract".into(),
             mesh_key: 1,
             status: String::new(),
             edits: EditBuffers::default(),
@@ -71,17 +74,19 @@ impl ViewerApp {
     }
 
     fn load_mesh(&mut self) {
-        if self.mesh.name() == self.state.scene.mesh {
+        if self.mesh_source == self.state.scene.mesh {
             return;
         }
-        match mesh::builtin(&self.state.scene.mesh) {
+        match crate::files::load_mesh(&self.state.scene.mesh) {
             Ok(m) => {
                 self.mesh = Arc::new(m);
                 self.mesh_key += 1;
+                self.mesh_source.clone_from(&self.state.scene.mesh);
             }
+            // A failed load keeps the open mesh.
             Err(e) => {
-                self.status = e.to_string();
-                self.state.scene.mesh = self.mesh.name().to_owned();
+                self.status = format!("Not opened: {e:#}");
+                self.state.scene.mesh = self.mesh_source.clone();
             }
         }
     }
@@ -90,6 +95,7 @@ impl ViewerApp {
         let path = std::path::PathBuf::from(self.state.scene_path.trim());
         match action {
             PanelAction::SliderEdit => self.controls.history.record(pose_before),
+            PanelAction::LoadMesh => self.state.scene.mesh = self.edits.mesh.trim().to_owned(),
             PanelAction::ApplyPq => match parse_pq(&self.edits.p, &self.edits.q) {
                 Ok(r) => {
                     self.controls.record(&self.state);

@@ -4,6 +4,7 @@
 //! a window. Errors are reported once, by `main`, through anyhow.
 
 pub mod bench;
+pub mod mesh;
 pub mod render;
 pub mod rotation;
 
@@ -25,6 +26,8 @@ pub enum Command {
     Rotation(rotation::RotationArgs),
     /// Render a scene to a PNG offscreen, with no window.
     Render(render::RenderArgs),
+    /// Facts about a mesh, or export it as 4OFF.
+    Mesh(mesh::MeshArgs),
     /// Time the renderer offscreen against the 1-px and CPU-transform baselines.
     Bench(bench::BenchArgs),
 }

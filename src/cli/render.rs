@@ -5,7 +5,6 @@ use std::path::PathBuf;
 use anyhow::Context;
 
 use crate::math::Rot4;
-use crate::mesh;
 use crate::render::HeadlessRender;
 use crate::scene::{Palette, ProjectionKind, Scene};
 
@@ -23,7 +22,8 @@ pub struct RenderArgs {
     /// A scene file (JSON) as the window saves it.
     #[arg(long)]
     pub scene: Option<PathBuf>,
-    /// The mesh: tesseract (more in later versions).
+    /// The mesh: a name (tesseract, 120-cell, …), a diagram like x5o3o3o, a product like
+    /// duoprism:5,7, or a .4off / nOFF file.
     #[arg(long)]
     pub mesh: Option<String>,
     /// The orientation: --p/--q or --plane/--angle (else the scene file's).
@@ -155,7 +155,7 @@ fn set<T: Copy>(slot: &mut T, value: Option<T>) {
 /// Renders and saves the PNG, printing where.
 pub fn run(args: &RenderArgs) -> anyhow::Result<()> {
     let (scene, rot) = scene_from_args(args)?;
-    let mesh = mesh::builtin(&scene.mesh)?;
+    let mesh = crate::files::load_mesh(&scene.mesh)?;
     let size = [args.width, args.height];
     let renderer = HeadlessRender::new(scene.style.msaa, &mesh)?;
     let pixels = renderer

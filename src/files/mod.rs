@@ -63,3 +63,26 @@ pub fn save_scene(path: &Path, scene: &Scene) -> anyhow::Result<()> {
     let json = scene.to_json().context("cannot encode the scene")?;
     write_atomic(path, json.as_bytes())
 }
+
+/// A mesh by name or path: an existing file (or one ending in `.off`/`.4off`) is read as
+/// 4D OFF, anything else is a built-in name or diagram.
+pub fn load_mesh(name_or_path: &str) -> anyhow::Result<crate::mesh::Mesh4> {
+    let path = Path::new(name_or_path);
+    let looks_like_file = path
+        .extension()
+        .is_some_and(|e| e.eq_ignore_ascii_case("off") || e.eq_ignore_ascii_case("4off"));
+    if path.is_file() || looks_like_file {
+        let bytes =
+            std::fs::read(path).with_context(|| format!("cannot read {}", path.display()))?;
+        let text = String::from_utf8(bytes)
+            .map_err(|_| anyhow::anyhow!("{}: not a text file (binary data)", path.display()))?;
+        let stem = path.file_stem().map_or_else(
+            || name_or_path.to_owned(),
+            |s| s.to_string_lossy().into_owned(),
+        );
+        let (mesh, _) = crate::mesh::parse_off4(&text, &stem)
+            .map_err(|e| anyhow::anyhow!("{}: {e}", path.display()))?;
+        return Ok(mesh);
+    }
+    Ok(crate::mesh::builtin(name_or_path)?)
+}

@@ -58,6 +58,9 @@ pub enum MeshError {
         names = super::BUILTIN_NAMES.join(", ")
     )]
     UnknownName(String),
+    /// Parameters a generator cannot use.
+    #[error("{0}")]
+    BadParameters(String),
     /// A diagram that cannot be read or has no polytope.
     #[error("bad diagram {text:?}: {why}")]
     BadDiagram {

@@ -17,11 +17,15 @@ pub struct EditBuffers {
     pub bookmark_name: String,
     /// The last typed-edit error.
     pub error: String,
+    /// A mesh name, diagram, product or file path being typed.
+    pub mesh: String,
 }
 
 /// What the user asked for that the panel cannot do itself.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub enum PanelAction {
+    /// Show the mesh typed in the mesh field.
+    LoadMesh,
     /// A plane slider started to move: one undo step.
     SliderEdit,
     /// Apply the typed p and q.
@@ -58,6 +62,31 @@ pub fn side_panel(
                         ui.selectable_value(&mut state.scene.mesh, (*name).to_owned(), *name);
                     }
                 });
+            ui.horizontal(|ui| {
+                let l = ui.label("Diagram, product or file");
+                ui.text_edit_singleline(&mut edits.mesh).labelled_by(l.id);
+            });
+            let text = edits.mesh.trim();
+            if !text.is_empty() {
+                // Live validation: names and diagrams are checked as they are typed; a file
+                // is checked when it is opened.
+                let is_file = text.ends_with(".off") || text.ends_with(".4off") || std::path::Path::new(text).is_absolute();
+                match crate::mesh::check_name(text) {
+                    Ok(()) => {
+                        ui.colored_label(egui::Color32::LIGHT_GREEN, "valid");
+                    }
+                    Err(_) if is_file => {
+                        ui.small("a file: it is read when you press Show");
+                    }
+                    Err(e) => {
+                        ui.colored_label(egui::Color32::LIGHT_RED, e.to_string());
+                    }
+                }
+                if ui.button("Show").clicked() {
+                    action = Some(PanelAction::LoadMesh);
+                }
+            }
+            ui.small("Diagrams: x4o3o3o (tesseract), o5o3o3x (600-cell), x5x3x3x … Products: duoprism:5,7, clifford-torus:32,32, hopf:grid,4, torus-knot:2,3.");
         });
         section(ui, "Rotation", |ui| {
             for (plane, angle) in Plane::ALL.iter().zip(state.plane_angles_deg.iter_mut()) {

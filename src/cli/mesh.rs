@@ -1,0 +1,91 @@
+//! `hyperarc mesh`: facts about a mesh, and export to 4OFF.
+
+use std::path::PathBuf;
+use std::time::Instant;
+
+use anyhow::Context;
+
+/// `hyperarc mesh …`
+#[derive(Debug, clap::Args)]
+pub struct MeshArgs {
+    /// What to do.
+    #[command(subcommand)]
+    pub command: MeshCommand,
+}
+
+/// The mesh subcommands.
+#[derive(Debug, clap::Subcommand)]
+pub enum MeshCommand {
+    /// Counts of vertices, edges, faces and cells, and more.
+    Info {
+        /// A name (5-cell, tesseract, 16-cell, 24-cell, 120-cell, 600-cell, …), a diagram
+        /// like x4o3o3o, a product like duoprism:5,7, or a .4off / nOFF file.
+        mesh: String,
+        /// Print one JSON object.
+        #[arg(long)]
+        json: bool,
+    },
+    /// Write a mesh as Stella4D's 4OFF (atomically).
+    Export {
+        /// As for `info`.
+        mesh: String,
+        /// The output file.
+        #[arg(short, long)]
+        output: PathBuf,
+    },
+}
+
+/// The JSON of `mesh info --json`.
+#[derive(Debug, serde::Serialize)]
+struct Info {
+    name: String,
+    vertices: usize,
+    edges: usize,
+    faces: usize,
+    cells: usize,
+    euler_characteristic: i64,
+    circumradius: f32,
+    generate_ms: f64,
+}
+
+/// Runs `hyperarc mesh`.
+pub fn run(args: &MeshArgs) -> anyhow::Result<()> {
+    match &args.command {
+        MeshCommand::Info { mesh, json } => {
+            let t = Instant::now();
+            let m = crate::files::load_mesh(mesh)?;
+            let generate_ms = t.elapsed().as_secs_f64() * 1e3;
+            let (v, e, f, c) = (
+                m.vertices().len(),
+                m.edges().len(),
+                m.faces().len(),
+                m.cells().len(),
+            );
+            let info = Info {
+                name: m.name().to_owned(),
+                vertices: v,
+                edges: e,
+                faces: f,
+                cells: c,
+                euler_characteristic: v as i64 - e as i64 + f as i64 - c as i64,
+                circumradius: m.circumradius(),
+                generate_ms,
+            };
+            if *json {
+                println!("{}", serde_json::to_string(&info)?);
+            } else {
+                println!(
+                    "{}: {v} vertices, {e} edges, {f} faces, {c} cells (V - E + F - C = {}), circumradius {:.6}, made in {generate_ms:.1} ms",
+                    info.name, info.euler_characteristic, info.circumradius
+                );
+            }
+        }
+        MeshCommand::Export { mesh, output } => {
+            let m = crate::files::load_mesh(mesh)?;
+            crate::files::write_atomic(output, crate::mesh::write_4off(&m).as_bytes())
+                .with_context(|| format!("cannot export {}", m.name()))?;
+            println!("wrote {} (4OFF) to {}", m.name(), output.display());
+        }
+    }
+    Ok(())
+}

@@ -1,0 +1,182 @@
+//! 4OFF and nOFF: exact round trips through the exporter, every malformed-file case with
+//! its line number, and a fuzz of mutated valid files that must never panic.
+
+use hyperarc::mesh::{self, OffKind, parse_off4, write_4off};
+use proptest::prelude::*;
+
+#[test]
+fn export_then_read_is_exact() {
+    for name in [
+        "5-cell",
+        "tesseract",
+        "24-cell",
+        "120-cell",
+        "duoprism:5,7",
+        "x3x3o3o",
+    ] {
+        let m = mesh::builtin(name).expect("builtin");
+        let text = write_4off(&m);
+        let (back, kind) = parse_off4(&text, m.name()).expect("reads back");
+        assert_eq!(kind, OffKind::Stella4);
+        assert_eq!(
+            back.vertices(),
+            m.vertices(),
+            "{name}: vertices bit for bit"
+        );
+        assert_eq!(back.faces(), m.faces(), "{name}");
+        assert_eq!(back.cells(), m.cells(), "{name}");
+        assert_eq!(
+            back.edges().len(),
+            m.edges().len(),
+            "{name}: edges rebuilt from faces"
+        );
+    }
+}
+
+#[test]
+fn geomview_noff_with_n_4() {
+    // A square in the xw plane and a triangle, written as Geomview writes nOFF.
+    let text = "nOFF\n4\n# a comment\n5 2 6\n0 0 0 0\n1 0 0 0\n1 0 0 1\n0 0 0 1\n0.5 1 0 0.5 # apex\n4 0 1 2 3\n3 0 1 4\n";
+    let (m, kind) = parse_off4(text, "sample").expect("nOFF");
+    assert_eq!(kind, OffKind::GeomviewN4);
+    assert_eq!(
+        (
+            m.vertices().len(),
+            m.faces().len(),
+            m.edges().len(),
+            m.cells().len()
+        ),
+        (5, 2, 6, 0)
+    );
+    assert_eq!(m.vertices()[2], glam::Vec4::new(1.0, 0.0, 0.0, 1.0));
+    // The dimension may share the keyword's line.
+    assert!(parse_off4("nOFF 4\n1 0 0\n1 2 3 4\n", "x").is_ok());
+}
+
+#[test]
+fn every_bad_file_names_its_line() {
+    let good = write_4off(&mesh::tesseract());
+    let lines: Vec<&str> = good.lines().collect();
+    let truncated = lines[..lines.len() - 3].join("\n");
+    let cases: Vec<(&str, String, usize, &str)> = vec![
+        ("empty", String::new(), 0, "empty"),
+        ("binary", "4OFF\n\u{0}\u{1}\u{2}".into(), 0, "binary"),
+        ("wrong keyword", "OFF\n3 1 3\n".into(), 1, "not a 4D OFF"),
+        ("not OFF", "hello\n".into(), 1, "keyword"),
+        (
+            "ambiguous 4OFF",
+            "4OFF\n1 0 0\n0 0 0 1\n".into(),
+            2,
+            "ambiguous",
+        ),
+        (
+            "3D nOFF",
+            "nOFF\n3\n1 0 0\n0 0 0\n".into(),
+            1,
+            "3-dimensional",
+        ),
+        ("truncated", truncated, 4, "truncated"),
+        ("billions", "4OFF\n4000000000 1 1 1\n".into(), 2, "refused"),
+        (
+            "more promised than present",
+            "4OFF\n100 0 0 0\n1 2 3 4\n".into(),
+            2,
+            "truncated",
+        ),
+        (
+            "extra lines",
+            "nOFF 4\n1 0 0\n1 2 3 4\n5 6 7 8\n".into(),
+            4,
+            "counts disagree",
+        ),
+        (
+            "index out of range",
+            "nOFF 4\n3 1 3\n0 0 0 0\n1 0 0 0\n0 1 0 0\n3 0 1 7\n".into(),
+            6,
+            "out of range",
+        ),
+        (
+            "two-vertex face",
+            "nOFF 4\n3 1 0\n0 0 0 0\n1 0 0 0\n0 1 0 0\n2 0 1\n".into(),
+            6,
+            "at least 3",
+        ),
+        ("NaN", "nOFF 4\n1 0 0\n0 NaN 0 0\n".into(), 3, "not finite"),
+        (
+            "infinite",
+            "nOFF 4\n1 0 0\n0 inf 0 0\n".into(),
+            3,
+            "not finite",
+        ),
+        (
+            "word for a number",
+            "nOFF 4\n1 0 0\n0 zero 0 0\n".into(),
+            3,
+            "expected a number",
+        ),
+        (
+            "three coordinates",
+            "nOFF 4\n1 0 0\n0 0 0\n".into(),
+            3,
+            "expected 4",
+        ),
+        (
+            "short face",
+            "nOFF 4\n3 1 0\n0 0 0 0\n1 0 0 0\n0 1 0 0\n4 0 1 2\n".into(),
+            6,
+            "lists 3",
+        ),
+        (
+            "wrong edge count",
+            "nOFF 4\n3 1 9\n0 0 0 0\n1 0 0 0\n0 1 0 0\n3 0 1 2\n".into(),
+            2,
+            "edges",
+        ),
+        (
+            "cell index out of range",
+            "4OFF\n3 1 3 1\n0 0 0 0\n1 0 0 0\n0 1 0 0\n3 0 1 2\n1 5\n".into(),
+            7,
+            "out of range",
+        ),
+    ];
+    for (what, text, line, needle) in cases {
+        let e = parse_off4(&text, "t")
+            .err()
+            .unwrap_or_else(|| panic!("{what}: accepted"));
+        assert!(e.message.contains(needle), "{what}: {e}");
+        if line > 0 {
+            assert_eq!(e.line, line, "{what}: {e}");
+        }
+    }
+}
+
+fn mutate(text: &str, ops: &[(u8, usize, char)]) -> String {
+    let mut chars: Vec<char> = text.chars().collect();
+    for &(op, at, c) in ops {
+        if chars.is_empty() {
+            chars.push(c);
+            continue;
+        }
+        let at = at % chars.len();
+        match op % 4 {
+            0 => chars[at] = c,
+            1 => chars.insert(at, c),
+            2 => {
+                chars.remove(at);
+            }
+            _ => chars.truncate(at),
+        }
+    }
+    chars.into_iter().collect()
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 2000, ..ProptestConfig::default() })]
+    /// A fuzz over mutated valid files: any result, but never a panic.
+    #[test]
+    fn mutated_files_never_panic(ops in prop::collection::vec((any::<u8>(), any::<usize>(), prop::sample::select(vec!['0', '1', '9', '-', '.', ' ', '\n', '#', 'e', 'x', 'N', '\u{0}'])), 1..12)) {
+        for base in [write_4off(&mesh::builtin("5-cell").expect("5-cell")), "nOFF 4\n3 1 3\n0 0 0 0\n1 0 0 0\n0 1 0 0\n3 0 1 2\n".to_owned()] {
+            let _ = parse_off4(&mutate(&base, &ops), "fuzz");
+        }
+    }
+}
