@@ -24,6 +24,11 @@ struct Frame {
     point_color: vec4<f32>,
     // The 4D-depth palette: 8 evenly spaced colours from far (w = −1) to near (w = +1).
     palette: array<vec4<f32>, 8>,
+    // Cells: x: shrink toward each cell's centroid (1 = none); y: 1 to cull cells facing
+    // away from the 4D eye; z: 1 to colour cells by type; w: unused.
+    cells: vec4<f32>,
+    // x: bit t set hides cell type t; y, z, w: unused.
+    cell_mask: vec4<u32>,
 }
 
 @group(0) @binding(0) var<uniform> frame: Frame;
@@ -62,9 +67,14 @@ fn shade(w: f32, base: vec4<f32>) -> vec4<f32> {
     let t = clamp(0.5 * (w + 1.0), 0.0, 1.0);
     var rgb = base.rgb;
     if frame.style.w > 0.5 {
-        let x = t * 7.0;
-        let i = min(u32(x), 6u);
-        rgb = mix(frame.palette[i].rgb, frame.palette[i + 1u].rgb, x - f32(i));
+        if frame.cells.z > 0.5 {
+            // Cells coloured by type keep their hue; 4D depth sets the brightness.
+            rgb = base.rgb * (0.35 + 0.65 * t);
+        } else {
+            let x = t * 7.0;
+            let i = min(u32(x), 6u);
+            rgb = mix(frame.palette[i].rgb, frame.palette[i + 1u].rgb, x - f32(i));
+        }
     }
     // Depth cue: the far side (w = −1) fades by the cue strength.
     let fade = 1.0 - frame.proj4.w * (1.0 - t);
@@ -96,11 +106,12 @@ struct EdgeOut {
     @location(2) @interpolate(flat) half_width: f32,
 }
 
-@vertex
-fn vs_edge(@builtin(vertex_index) vi: u32, @location(0) a4: vec4<f32>, @location(1) b4: vec4<f32>) -> EdgeOut {
+// One corner of the screen-space quad of the segment a–b (already rotated into world4),
+// coloured from `base` by 4D depth.
+fn edge_quad(vi: u32, a_in: vec4<f32>, b_in: vec4<f32>, base: vec4<f32>) -> EdgeOut {
     var out: EdgeOut;
-    var a = world4_from_model4(a4);
-    var b = world4_from_model4(b4);
+    var a = a_in;
+    var b = b_in;
     // Clip the segment in 4D at the eye, so nothing behind it is drawn inverted.
     let lim = w_limit();
     if a.w > lim && b.w > lim {
@@ -143,10 +154,95 @@ fn vs_edge(@builtin(vertex_index) vi: u32, @location(0) a4: vec4<f32>, @location
     let c = mix(ca, cb, end);
     let w4 = mix(a.w, b.w, end);
     out.position = vec4<f32>(c.xy + offset * 2.0 / frame.viewport.xy * c.w, c.z, c.w);
-    out.color = shade(w4, frame.edge_color);
+    out.color = shade(w4, base);
     out.across = side * outer;
     out.half_width = half_width;
     return out;
+}
+
+@vertex
+fn vs_edge(@builtin(vertex_index) vi: u32, @location(0) a4: vec4<f32>, @location(1) b4: vec4<f32>) -> EdgeOut {
+    return edge_quad(vi, world4_from_model4(a4), world4_from_model4(b4), frame.edge_color);
+}
+
+// ---------------------------------------------------------------- cells
+
+// A cell, rotated: its centroid and outward normal in world4, and whether it is drawn.
+struct Cell {
+    centroid: vec4<f32>,
+    visible: bool,
+    base: vec4<f32>,
+}
+
+// `info.x` is the cell type. A cell is hidden when its type is masked out, or when culling
+// is on and it faces away from the 4D eye: its outward normal points away from the eye (at
+// w = 1/k, or straight along +w for orthographic projection).
+fn cell_of(centroid4: vec4<f32>, normal4: vec4<f32>, info: vec4<f32>, flat_color: vec4<f32>) -> Cell {
+    var cell: Cell;
+    cell.centroid = world4_from_model4(centroid4);
+    let t = u32(max(info.x, 0.0));
+    cell.visible = (frame.cell_mask.x & (1u << min(t, 31u))) == 0u;
+    if frame.cells.y > 0.5 {
+        let q_conj = vec4<f32>(-frame.q.xyz, frame.q.w);
+        let n = qmul(qmul(frame.p, normal4), q_conj);
+        let k = frame.proj4.x;
+        var to_eye = vec4<f32>(0.0, 0.0, 0.0, 1.0);
+        if k > 0.0 {
+            to_eye = vec4<f32>(0.0, 0.0, 0.0, 1.0 / k) - cell.centroid;
+        }
+        cell.visible = cell.visible && dot(n, to_eye) > 0.0;
+    }
+    cell.base = flat_color;
+    if frame.cells.z > 0.5 {
+        cell.base = vec4<f32>(type_color(t), flat_color.a);
+    }
+    return cell;
+}
+
+// A bright categorical colour for cell type t: hues a golden-ratio turn apart, so any
+// number of types stay distinct and neighbouring types contrast.
+fn type_color(t: u32) -> vec3<f32> {
+    let h = fract(0.08 + f32(t) * 0.618034) * 6.0;
+    let x = 1.0 - abs(h % 2.0 - 1.0);
+    var rgb = vec3<f32>(1.0, x, 0.0);
+    if h >= 5.0 {
+        rgb = vec3<f32>(1.0, 0.0, x);
+    } else if h >= 4.0 {
+        rgb = vec3<f32>(x, 0.0, 1.0);
+    } else if h >= 3.0 {
+        rgb = vec3<f32>(0.0, x, 1.0);
+    } else if h >= 2.0 {
+        rgb = vec3<f32>(0.0, 1.0, x);
+    } else if h >= 1.0 {
+        rgb = vec3<f32>(x, 1.0, 0.0);
+    }
+    // Saturation 0.65, value 0.95.
+    return mix(vec3<f32>(1.0), rgb, 0.65) * 0.95;
+}
+
+// A point of a cell, shrunk toward the cell's centroid (in world4: rotation is linear, so
+// shrinking before or after it is the same).
+fn shrink(v4: vec4<f32>, cell: Cell) -> vec4<f32> {
+    let v = world4_from_model4(v4);
+    return cell.centroid + (v - cell.centroid) * frame.cells.x;
+}
+
+@vertex
+fn vs_cell_edge(
+    @builtin(vertex_index) vi: u32,
+    @location(0) a4: vec4<f32>,
+    @location(1) b4: vec4<f32>,
+    @location(2) centroid4: vec4<f32>,
+    @location(3) normal4: vec4<f32>,
+    @location(4) info: vec4<f32>,
+) -> EdgeOut {
+    let cell = cell_of(centroid4, normal4, info, frame.edge_color);
+    if !cell.visible {
+        var out: EdgeOut;
+        out.position = culled();
+        return out;
+    }
+    return edge_quad(vi, shrink(a4, cell), shrink(b4, cell), cell.base);
 }
 
 @fragment
@@ -218,6 +314,37 @@ fn vs_face(@builtin(vertex_index) vi: u32, @location(0) a4: vec4<f32>, @location
     }
     out.position = clip_from_world4(v);
     out.color = shade(v.w, frame.face_color);
+    out.color.a = frame.style.z;
+    return out;
+}
+
+@vertex
+fn vs_cell_face(
+    @builtin(vertex_index) vi: u32,
+    @location(0) a4: vec4<f32>,
+    @location(1) b4: vec4<f32>,
+    @location(2) c4: vec4<f32>,
+    @location(3) centroid4: vec4<f32>,
+    @location(4) normal4: vec4<f32>,
+    @location(5) info: vec4<f32>,
+) -> FaceOut {
+    var out: FaceOut;
+    let cell = cell_of(centroid4, normal4, info, frame.face_color);
+    let a = shrink(a4, cell);
+    let b = shrink(b4, cell);
+    let c = shrink(c4, cell);
+    if !cell.visible || max(a.w, max(b.w, c.w)) > w_limit() {
+        out.position = culled();
+        return out;
+    }
+    var v = a;
+    if vi == 1u {
+        v = b;
+    } else if vi == 2u {
+        v = c;
+    }
+    out.position = clip_from_world4(v);
+    out.color = shade(v.w, cell.base);
     out.color.a = frame.style.z;
     return out;
 }

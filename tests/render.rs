@@ -296,10 +296,112 @@ fn a_frame_uploads_only_the_uniform() {
         r.render(&Scene::default(), rot, [64, 64]).expect("render");
         assert_eq!(up.meshes.load(Relaxed), 1, "no mesh re-upload");
         assert_eq!(up.mesh_bytes.load(Relaxed), mesh_bytes);
+        let per_frame = hyperarc::render::FRAME_UNIFORM_SIZE as u64;
         assert_eq!(
             up.frame_bytes.load(Relaxed),
-            320 * (i as u64 + 1),
-            "one 320-byte uniform per frame"
+            per_frame * (i as u64 + 1),
+            "one uniform per frame, nothing else"
         );
     }
+}
+
+#[test]
+fn cell_golden_images() {
+    let mut scene = Scene::default();
+    scene.style.vertices = false;
+    scene.style.edge_width = 1.5;
+    for name in ["24-cell", "120-cell"] {
+        let m = mesh::builtin(name).expect("mesh");
+        let Some(r) = renderer("cell_golden_images", &m) else {
+            return;
+        };
+        for (label, shrink) in [("whole", 1.0), ("shrink", 0.6)] {
+            let mut s = scene.clone();
+            s.style.cells.shrink = shrink;
+            s.style.cells.color_by_type = shrink < 1.0;
+            let img = r.render(&s, &generic(), [W, H]).expect("render");
+            assert!(
+                lit_pixels(&img, s.style.background) > 2000,
+                "{name} {label}"
+            );
+            check_golden(&format!("{name}-{label}"), &img);
+        }
+    }
+}
+
+#[test]
+fn back_cell_culling_keeps_only_the_cells_facing_the_eye() {
+    // The tesseract in perspective at the identity: only the cube at w = +1 faces the eye
+    // (its normal +w points at the eye on the w axis; every other cube's normal points
+    // away from it). So culling must draw exactly what that one cube draws alone.
+    let tesseract = mesh::tesseract();
+    let Some(r) = renderer(
+        "back_cell_culling_keeps_only_the_cells_facing_the_eye",
+        &tesseract,
+    ) else {
+        return;
+    };
+    let mut scene = Scene::default();
+    (
+        scene.style.vertices,
+        scene.style.color_by_w,
+        scene.style.depth_cue,
+    ) = (false, false, 0.0);
+    scene.style.cells.cull_back = true;
+    let culled = r.render(&scene, &Rot4::IDENTITY, [W, H]).expect("render");
+
+    let near_cell = tesseract
+        .cells()
+        .iter()
+        .position(|c| {
+            c.iter().all(|&f| {
+                tesseract.faces()[f as usize]
+                    .iter()
+                    .all(|&v| tesseract.vertices()[v as usize].w > 0.0)
+            })
+        })
+        .expect("the w = +1 cube");
+    let faces: Vec<Vec<u32>> = tesseract.cells()[near_cell]
+        .iter()
+        .map(|&f| tesseract.faces()[f as usize].clone())
+        .collect();
+    let cube = Mesh4::new(
+        "near cube",
+        tesseract.vertices().to_vec(),
+        Vec::new(),
+        faces.clone(),
+        vec![(0..6).collect()],
+    )
+    .expect("cube");
+    let mut alone = HeadlessRender::new(true, &cube).expect("renderer");
+    // Same circumradius scaling as the whole tesseract: all 16 vertices are kept.
+    alone.set_mesh(&cube);
+    // Drawn the same way (by cell, culling on: its one cell faces the eye).
+    let want = alone
+        .render(&scene, &Rot4::IDENTITY, [W, H])
+        .expect("render");
+    let _ = image::save_buffer(
+        std::env::temp_dir().join("hyperarc-culled.png"),
+        &culled,
+        W,
+        H,
+        image::ExtendedColorType::Rgba8,
+    );
+    let _ = image::save_buffer(
+        std::env::temp_dir().join("hyperarc-near-cube.png"),
+        &want,
+        W,
+        H,
+        image::ExtendedColorType::Rgba8,
+    );
+    let differing = culled
+        .chunks(4)
+        .zip(want.chunks(4))
+        .filter(|(a, b)| a.iter().zip(b.iter()).any(|(x, y)| x.abs_diff(*y) > 8))
+        .count();
+    assert!(
+        differing < 50,
+        "{differing} pixels differ from the near cube alone"
+    );
+    assert!(lit_pixels(&culled, scene.style.background) > 2000);
 }

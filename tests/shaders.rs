@@ -68,7 +68,7 @@ fn frame_uniform_matches_wgsl_frame() {
     let (fields, size) = wgsl_struct(&module, "Frame");
     assert_eq!(size as usize, FRAME_UNIFORM_SIZE);
     assert_eq!(size as usize, std::mem::size_of::<FrameUniform>());
-    let rust: [(&str, usize, usize); 10] = [
+    let rust: [(&str, usize, usize); 12] = [
         ("p", std::mem::offset_of!(FrameUniform, p), 16),
         ("q", std::mem::offset_of!(FrameUniform, q), 16),
         (
@@ -95,6 +95,12 @@ fn frame_uniform_matches_wgsl_frame() {
             16,
         ),
         ("palette", std::mem::offset_of!(FrameUniform, palette), 128),
+        ("cells", std::mem::offset_of!(FrameUniform, cells), 16),
+        (
+            "cell_mask",
+            std::mem::offset_of!(FrameUniform, cell_mask),
+            16,
+        ),
     ];
     assert_eq!(fields.len(), rust.len(), "member count");
     for ((wname, woff, wsize), (rname, roff, rsize)) in fields.iter().zip(rust) {

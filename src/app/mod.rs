@@ -206,7 +206,13 @@ impl eframe::App for ViewerApp {
             .resizable(true)
             .default_size(340.0)
             .show(ui, |ui| {
-                action = ui::side_panel(ui, &mut self.state, &mut self.edits, &self.status);
+                action = ui::side_panel(
+                    ui,
+                    &mut self.state,
+                    &mut self.edits,
+                    self.mesh.cell_type_names(),
+                    &self.status,
+                );
             });
         if let Some(a) = action {
             self.act(a, pose_before);

@@ -82,11 +82,7 @@ pub fn scene_view(
     let rot = state.orientation();
     let frame = FrameUniform::new(&state.scene, &rot, size_px, ppp, mesh.circumradius());
     let style = &state.scene.style;
-    let layers = Layers {
-        faces: style.faces,
-        edges: style.edges,
-        vertices: style.vertices,
-    };
+    let layers = Layers::from_style(style);
     let callback = SceneCallback {
         frame,
         layers,

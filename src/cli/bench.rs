@@ -156,6 +156,7 @@ fn time_path(
         faces: false,
         edges: true,
         vertices: false,
+        cells: false,
     };
     let radius = mesh.circumradius();
     let index_count = mesh.edges().len() as u32 * 2;

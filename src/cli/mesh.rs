@@ -46,6 +46,8 @@ struct Info {
     euler_characteristic: i64,
     circumradius: f32,
     generate_ms: f64,
+    /// Cell types (e.g. the Wythoffian cells) and how many cells of each.
+    cell_types: Vec<(String, usize)>,
 }
 
 /// Runs `hyperarc mesh`.
@@ -70,6 +72,17 @@ pub fn run(args: &MeshArgs) -> anyhow::Result<()> {
                 euler_characteristic: v as i64 - e as i64 + f as i64 - c as i64,
                 circumradius: m.circumradius(),
                 generate_ms,
+                cell_types: m
+                    .cell_type_names()
+                    .iter()
+                    .enumerate()
+                    .map(|(t, name)| {
+                        (
+                            name.clone(),
+                            (0..c).filter(|&i| m.cell_type(i) as usize == t).count(),
+                        )
+                    })
+                    .collect(),
             };
             if *json {
                 println!("{}", serde_json::to_string(&info)?);
@@ -78,6 +91,9 @@ pub fn run(args: &MeshArgs) -> anyhow::Result<()> {
                     "{}: {v} vertices, {e} edges, {f} faces, {c} cells (V - E + F - C = {}), circumradius {:.6}, made in {generate_ms:.1} ms",
                     info.name, info.euler_characteristic, info.circumradius
                 );
+                for (t, (name, n)) in info.cell_types.iter().enumerate() {
+                    println!("  cell type {t}: {n} × {name}");
+                }
             }
         }
         MeshCommand::Export { mesh, output } => {

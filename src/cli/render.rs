@@ -84,6 +84,18 @@ pub struct RenderArgs {
     /// Camera pitch in degrees.
     #[arg(long, allow_negative_numbers = true)]
     pub pitch: Option<f32>,
+    /// Shrink each cell toward its centroid by this factor (1 = none).
+    #[arg(long)]
+    pub shrink: Option<f32>,
+    /// Hide cells that face away from the 4D eye.
+    #[arg(long)]
+    pub cull_back: bool,
+    /// Colour cells by type (their Wythoffian cell).
+    #[arg(long)]
+    pub color_by_type: bool,
+    /// Hide cells of this type (0-based, as `mesh info` lists them); repeatable.
+    #[arg(long)]
+    pub hide_type: Vec<u32>,
     /// Camera distance.
     #[arg(long)]
     pub distance: Option<f32>,
@@ -124,6 +136,15 @@ pub fn scene_from_args(args: &RenderArgs) -> anyhow::Result<(Scene, Rot4)> {
     st.edges &= !args.no_edges;
     st.vertices &= !args.no_vertices;
     st.msaa &= !args.no_msaa;
+    set(&mut st.cells.shrink, args.shrink);
+    st.cells.cull_back |= args.cull_back;
+    st.cells.color_by_type |= args.color_by_type;
+    for &t in &args.hide_type {
+        if t >= 32 {
+            anyhow::bail!("--hide-type takes a cell type from 0 to 31, got {t}");
+        }
+        st.cells.hidden_types |= 1 << t;
+    }
     scene.camera.orthographic |= args.camera_orthographic;
     set(&mut scene.camera.yaw_deg, args.yaw);
     set(&mut scene.camera.pitch_deg, args.pitch);
@@ -138,6 +159,7 @@ pub fn scene_from_args(args: &RenderArgs) -> anyhow::Result<(Scene, Rot4)> {
         ("--yaw", args.yaw),
         ("--pitch", args.pitch),
         ("--distance", args.distance),
+        ("--shrink", args.shrink),
     ] {
         if v.is_some_and(|v| !v.is_finite()) {
             anyhow::bail!("{name} must be a finite number");

@@ -71,6 +71,32 @@ pub enum MeshError {
     },
 }
 
+/// The vector orthogonal to a, b and c (the 4D analogue of the cross product).
+fn cross4(a: Vec4, b: Vec4, c: Vec4) -> Vec4 {
+    let det3 = |r0: [f32; 3], r1: [f32; 3], r2: [f32; 3]| {
+        r0[0] * (r1[1] * r2[2] - r1[2] * r2[1]) - r0[1] * (r1[0] * r2[2] - r1[2] * r2[0])
+            + r0[2] * (r1[0] * r2[1] - r1[1] * r2[0])
+    };
+    let pick = |v: Vec4, skip: usize| {
+        let a = v.to_array();
+        let mut out = [0.0; 3];
+        let mut k = 0;
+        for (i, x) in a.iter().enumerate() {
+            if i != skip {
+                out[k] = *x;
+                k += 1;
+            }
+        }
+        out
+    };
+    Vec4::new(
+        det3(pick(a, 0), pick(b, 0), pick(c, 0)),
+        -det3(pick(a, 1), pick(b, 1), pick(c, 1)),
+        det3(pick(a, 2), pick(b, 2), pick(c, 2)),
+        -det3(pick(a, 3), pick(b, 3), pick(c, 3)),
+    )
+}
+
 /// A 4D mesh: vertices, edges (vertex pairs), polygonal faces (vertex cycles) and cells
 /// (sets of faces). Every index is valid; build it with [`Mesh4::new`].
 #[derive(Clone, Debug, PartialEq)]
@@ -80,6 +106,8 @@ pub struct Mesh4 {
     edges: Vec<[u32; 2]>,
     faces: Vec<Vec<u32>>,
     cells: Vec<Vec<u32>>,
+    cell_types: Vec<u32>,
+    type_names: Vec<String>,
 }
 
 impl Mesh4 {
@@ -146,9 +174,88 @@ impl Mesh4 {
             edges,
             faces,
             cells,
+            cell_types: Vec::new(),
+            type_names: Vec::new(),
         })
     }
 
+    /// The same mesh with a type for each cell (e.g. the Wythoffian cell it comes from)
+    /// and a name for each type.
+    pub fn with_cell_types(
+        mut self,
+        types: Vec<u32>,
+        names: Vec<String>,
+    ) -> Result<Self, MeshError> {
+        if types.len() != self.cells.len() {
+            return Err(MeshError::BadParameters(format!(
+                "{} cell types for {} cells",
+                types.len(),
+                self.cells.len()
+            )));
+        }
+        if let Some(&t) = types.iter().find(|&&t| t as usize >= names.len()) {
+            return Err(MeshError::BadParameters(format!(
+                "cell type {t} has no name"
+            )));
+        }
+        self.cell_types = types;
+        self.type_names = names;
+        Ok(self)
+    }
+
+    /// The type of cell `i` (0 when the mesh has no cell types).
+    #[must_use]
+    pub fn cell_type(&self, i: usize) -> u32 {
+        self.cell_types.get(i).copied().unwrap_or(0)
+    }
+
+    /// The names of the cell types (empty when the mesh has none).
+    #[must_use]
+    pub fn cell_type_names(&self) -> &[String] {
+        &self.type_names
+    }
+
+    /// Each cell's centroid (the mean of its distinct vertices) and outward unit normal
+    /// (orthogonal to the cell's hyperplane, pointing away from the mesh's centre).
+    #[must_use]
+    pub fn cell_frames(&self) -> Vec<(Vec4, Vec4)> {
+        let centre =
+            self.vertices.iter().copied().sum::<Vec4>() / self.vertices.len().max(1) as f32;
+        self.cells
+            .iter()
+            .map(|cell| {
+                let mut ids: Vec<u32> = cell
+                    .iter()
+                    .flat_map(|&f| self.faces[f as usize].iter().copied())
+                    .collect();
+                ids.sort_unstable();
+                ids.dedup();
+                let pts: Vec<Vec4> = ids.iter().map(|&i| self.vertices[i as usize]).collect();
+                let c = pts.iter().copied().sum::<Vec4>() / pts.len().max(1) as f32;
+                let mut best = Vec4::ZERO;
+                // The normal is the 4D cross product of three edges from the centroid; take
+                // the largest of a few triples so near-degenerate picks do not decide it.
+                let d: Vec<Vec4> = pts.iter().take(12).map(|p| *p - c).collect();
+                for i in 0..d.len() {
+                    for j in i + 1..d.len() {
+                        for k in j + 1..d.len() {
+                            let n = cross4(d[i], d[j], d[k]);
+                            if n.length_squared() > best.length_squared() {
+                                best = n;
+                            }
+                        }
+                    }
+                }
+                let mut n = best
+                    .try_normalize()
+                    .unwrap_or_else(|| (c - centre).normalize_or(Vec4::W));
+                if n.dot(c - centre) < 0.0 {
+                    n = -n;
+                }
+                (c, n)
+            })
+            .collect()
+    }
     /// The same mesh under another name.
     #[must_use]
     pub fn renamed(mut self, name: &str) -> Self {

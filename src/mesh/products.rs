@@ -71,7 +71,11 @@ pub fn duoprism(p: usize, q: usize) -> Result<Mesh4, MeshError> {
         c.extend((0..q).map(|j| square(i, j)));
         cells.push(c);
     }
-    Mesh4::new(format!("duoprism:{p},{q}"), vertices, edges, faces, cells)
+    let types = (0..q).map(|_| 0).chain((0..p).map(|_| 1)).collect();
+    Mesh4::new(format!("duoprism:{p},{q}"), vertices, edges, faces, cells)?.with_cell_types(
+        types,
+        vec![format!("{p}-gonal prism"), format!("{q}-gonal prism")],
+    )
 }
 
 /// The Clifford torus on the unit 3-sphere, (cos u, sin u, cos v, sin v)/√2, as an

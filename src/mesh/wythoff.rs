@@ -221,7 +221,11 @@ pub fn wythoff(diagram: &Diagram) -> Result<Mesh4, MeshError> {
 
     // Cells: one per coset g W_k of a rank-3 subgroup whose diagram is a polyhedron.
     let mut cells = Vec::new();
+    let mut cell_types = Vec::new();
+    let mut type_names = Vec::new();
     for k in (0..4).filter(|&k| cell_exists(diagram, k)) {
+        let t = type_names.len() as u32;
+        type_names.push(sub_diagram(diagram, k));
         let gens: Vec<usize> = (0..4).filter(|&i| i != k).collect();
         let sub_pairs: Vec<usize> = pairs
             .iter()
@@ -255,7 +259,22 @@ pub fn wythoff(diagram: &Diagram) -> Result<Mesh4, MeshError> {
             cell_faces.sort_unstable();
             cell_faces.dedup();
             cells.push(cell_faces);
+            cell_types.push(t);
         }
     }
-    Mesh4::new(diagram.to_text(), vertices, edges, faces, cells)
+    Mesh4::new(diagram.to_text(), vertices, edges, faces, cells)?
+        .with_cell_types(cell_types, type_names)
+}
+
+/// The diagram with node `k` removed, e.g. x4o3o3o without node 3 is the cube x4o3o.
+fn sub_diagram(d: &Diagram, k: usize) -> String {
+    let nodes: Vec<usize> = (0..4).filter(|&i| i != k).collect();
+    let mut out = String::new();
+    for (n, &i) in nodes.iter().enumerate() {
+        if n > 0 {
+            out.push_str(&d.m(nodes[n - 1], i).to_string());
+        }
+        out.push(if d.ringed[i] { 'x' } else { 'o' });
+    }
+    out
 }

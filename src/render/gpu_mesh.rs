@@ -17,6 +17,13 @@ pub struct GpuMesh {
     pub(crate) triangles: wgpu::Buffer,
     pub(crate) triangle_count: u32,
     pub(crate) line_indices: wgpu::Buffer,
+    /// Per cell, per triangle of its faces: three corners, the cell's centroid, normal
+    /// and type (6 vec4).
+    pub(crate) cell_triangles: wgpu::Buffer,
+    pub(crate) cell_triangle_count: u32,
+    /// Per cell, per edge of its faces: two ends, centroid, normal, type (5 vec4).
+    pub(crate) cell_edges: wgpu::Buffer,
+    pub(crate) cell_edge_count: u32,
     /// The mesh's circumradius, for the uniform's scale.
     pub circumradius: f32,
     /// Bytes uploaded for this mesh.
@@ -48,6 +55,35 @@ impl GpuMesh {
             })
             .collect();
         let point_data: Vec<[f32; 4]> = vs.iter().map(|v| v.to_array()).collect();
+        // Cells: each face once per cell it bounds, so each cell can shrink on its own.
+        let mut cell_tri_data: Vec<[[f32; 4]; 6]> = Vec::new();
+        let mut cell_edge_data: Vec<[[f32; 4]; 5]> = Vec::new();
+        for (i, (cell, (centroid, normal))) in
+            mesh.cells().iter().zip(mesh.cell_frames()).enumerate()
+        {
+            let info = [mesh.cell_type(i) as f32, 0.0, 0.0, 0.0];
+            let (c, n) = (centroid.to_array(), normal.to_array());
+            let mut seen = std::collections::HashSet::new();
+            for &f in cell {
+                let face = &mesh.faces()[f as usize];
+                for k in 1..face.len() - 1 {
+                    let p = |j: usize| vs[face[j] as usize].to_array();
+                    cell_tri_data.push([p(0), p(k), p(k + 1), c, n, info]);
+                }
+                for k in 0..face.len() {
+                    let (a, b) = (face[k], face[(k + 1) % face.len()]);
+                    if seen.insert((a.min(b), a.max(b))) {
+                        cell_edge_data.push([
+                            vs[a as usize].to_array(),
+                            vs[b as usize].to_array(),
+                            c,
+                            n,
+                            info,
+                        ]);
+                    }
+                }
+            }
+        }
         let line_data: Vec<u32> = mesh.edges().iter().flatten().copied().collect();
         let buffer = |label: &str, contents: &[u8], usage| {
             // wgpu refuses zero-sized vertex buffers in some backends; keep one element.
@@ -65,7 +101,9 @@ impl GpuMesh {
         let bytes = (std::mem::size_of_val(edge_data.as_slice())
             + std::mem::size_of_val(tri_data.as_slice())
             + std::mem::size_of_val(point_data.as_slice())
-            + std::mem::size_of_val(line_data.as_slice())) as u64;
+            + std::mem::size_of_val(line_data.as_slice())
+            + std::mem::size_of_val(cell_tri_data.as_slice())
+            + std::mem::size_of_val(cell_edge_data.as_slice())) as u64;
         Self {
             key,
             bytes,
@@ -92,6 +130,18 @@ impl GpuMesh {
                 bytemuck::cast_slice(&line_data),
                 wgpu::BufferUsages::INDEX,
             ),
+            cell_triangles: buffer(
+                "cell triangles",
+                bytemuck::cast_slice(&cell_tri_data),
+                wgpu::BufferUsages::VERTEX,
+            ),
+            cell_triangle_count: cell_tri_data.len() as u32,
+            cell_edges: buffer(
+                "cell edges",
+                bytemuck::cast_slice(&cell_edge_data),
+                wgpu::BufferUsages::VERTEX,
+            ),
+            cell_edge_count: cell_edge_data.len() as u32,
             circumradius: mesh.circumradius(),
         }
     }

@@ -55,11 +55,7 @@ impl HeadlessRender {
         let target = Offscreen::new(&self.gpu, size, self.renderer.sample_count())?;
         let frame = FrameUniform::new(scene, rot, size, 1.0, self.circumradius);
         let style = &scene.style;
-        let layers = Layers {
-            faces: style.faces,
-            edges: style.edges,
-            vertices: style.vertices,
-        };
+        let layers = Layers::from_style(style);
         target.render(&self.gpu, &self.renderer, &frame, layers, style.background)
     }
 }

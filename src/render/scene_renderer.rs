@@ -20,6 +20,21 @@ pub struct Layers {
     pub edges: bool,
     /// Round vertex sprites.
     pub vertices: bool,
+    /// Draw faces and edges cell by cell (shrink, culling, per-type colour and hiding).
+    pub cells: bool,
+}
+
+impl Layers {
+    /// The layers a style asks for.
+    #[must_use]
+    pub fn from_style(style: &crate::scene::Style) -> Self {
+        Self {
+            faces: style.faces,
+            edges: style.edges,
+            vertices: style.vertices,
+            cells: style.cells.active(),
+        }
+    }
 }
 
 /// How the edges are drawn: our quads, or the two benchmark baselines.
@@ -44,6 +59,9 @@ pub struct SceneRenderer {
     face_attenuate: wgpu::RenderPipeline,
     face_add: wgpu::RenderPipeline,
     lines_view3: wgpu::RenderPipeline,
+    cell_edges: wgpu::RenderPipeline,
+    cell_face_attenuate: wgpu::RenderPipeline,
+    cell_face_add: wgpu::RenderPipeline,
     mesh: Option<GpuMesh>,
     uploads: UploadCounters,
 }
@@ -149,7 +167,7 @@ impl SceneRenderer {
                 })
                 .collect()
         };
-        let (a1, a2, a3) = (attrs(1), attrs(2), attrs(3));
+        let (a1, a2, a3, a5, a6) = (attrs(1), attrs(2), attrs(3), attrs(5), attrs(6));
         let pipeline = |label: &str,
                         vs: &str,
                         fs: &str,
@@ -241,6 +259,30 @@ impl SceneRenderer {
                 LineList,
                 ALPHA_OVER,
             ),
+            cell_edges: pipeline(
+                "cell edges",
+                "vs_cell_edge",
+                "fs_edge",
+                layout_of(&a5, Instance),
+                TriangleStrip,
+                ALPHA_OVER,
+            ),
+            cell_face_attenuate: pipeline(
+                "cell faces ×(1−α)",
+                "vs_cell_face",
+                "fs_face_attenuate",
+                layout_of(&a6, Instance),
+                TriangleList,
+                ATTENUATE,
+            ),
+            cell_face_add: pipeline(
+                "cell faces +α·c",
+                "vs_cell_face",
+                "fs_face_add",
+                layout_of(&a6, Instance),
+                TriangleList,
+                ADD,
+            ),
             uniform,
             bind_group,
             mesh: None,
@@ -299,14 +341,29 @@ impl SceneRenderer {
     pub fn paint(&self, pass: &mut wgpu::RenderPass<'_>, layers: Layers, edge_mode: EdgeMode) {
         let Some(mesh) = &self.mesh else { return };
         pass.set_bind_group(0, &self.bind_group, &[]);
-        if layers.faces && mesh.triangle_count > 0 {
+        let by_cell = layers.cells && mesh.cell_triangle_count > 0;
+        if by_cell {
+            if layers.faces {
+                pass.set_vertex_buffer(0, mesh.cell_triangles.slice(..));
+                for pipeline in [&self.cell_face_attenuate, &self.cell_face_add] {
+                    pass.set_pipeline(pipeline);
+                    pass.draw(0..3, 0..mesh.cell_triangle_count);
+                }
+            }
+            if layers.edges {
+                pass.set_pipeline(&self.cell_edges);
+                pass.set_vertex_buffer(0, mesh.cell_edges.slice(..));
+                pass.draw(0..4, 0..mesh.cell_edge_count);
+            }
+        }
+        if layers.faces && mesh.triangle_count > 0 && !by_cell {
             pass.set_vertex_buffer(0, mesh.triangles.slice(..));
             for pipeline in [&self.face_attenuate, &self.face_add] {
                 pass.set_pipeline(pipeline);
                 pass.draw(0..3, 0..mesh.triangle_count);
             }
         }
-        if layers.edges && mesh.edge_count > 0 {
+        if layers.edges && mesh.edge_count > 0 && !by_cell {
             match edge_mode {
                 EdgeMode::Quads => {
                     pass.set_pipeline(&self.edge_quads);
@@ -321,7 +378,8 @@ impl SceneRenderer {
                 }
             }
         }
-        if layers.vertices && mesh.point_count > 0 {
+        // Vertices are not per cell: with shrink on they would not sit on the shrunk cells.
+        if layers.vertices && mesh.point_count > 0 && !by_cell {
             pass.set_pipeline(&self.points);
             pass.set_vertex_buffer(0, mesh.points.slice(..));
             pass.draw(0..4, 0..mesh.point_count);

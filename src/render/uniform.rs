@@ -8,7 +8,7 @@ use bytemuck::{Pod, Zeroable};
 use crate::math::Rot4;
 use crate::scene::{EYE_MARGIN, Scene};
 
-/// The frame uniform, 320 bytes, every member a vec4 (or four), so there is no implicit
+/// The frame uniform, 352 bytes, every member a vec4 (or four), so there is no implicit
 /// padding to get wrong.
 #[repr(C)]
 #[derive(Clone, Copy, Debug, PartialEq, Pod, Zeroable)]
@@ -33,12 +33,16 @@ pub struct FrameUniform {
     pub point_color: [f32; 4],
     /// The 4D-depth palette, 8 stops.
     pub palette: [[f32; 4]; 8],
+    /// Cell shrink, back-cell culling flag, colour-by-type flag, unused.
+    pub cells: [f32; 4],
+    /// Bit t hides cell type t; unused ×3.
+    pub cell_mask: [u32; 4],
 }
 
 /// The size of [`FrameUniform`] in bytes.
 pub const FRAME_UNIFORM_SIZE: usize = std::mem::size_of::<FrameUniform>();
 
-const _: () = assert!(FRAME_UNIFORM_SIZE == 320);
+const _: () = assert!(FRAME_UNIFORM_SIZE == 352);
 
 impl FrameUniform {
     /// The uniform for `scene` seen with orientation `rot`, on a target of
@@ -83,6 +87,13 @@ impl FrameUniform {
             face_color: rgba(style.face_color),
             point_color: rgba(style.vertex_color),
             palette: std::array::from_fn(|i| rgba(stops[i])),
+            cells: [
+                style.cells.shrink,
+                f32::from(u8::from(style.cells.cull_back)),
+                f32::from(u8::from(style.cells.color_by_type)),
+                0.0,
+            ],
+            cell_mask: [style.cells.hidden_types, 0, 0, 0],
         }
     }
 }

@@ -66,6 +66,39 @@ impl Orientation {
     }
 }
 
+/// How the cells of a polychoron are drawn.
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(default)]
+pub struct CellStyle {
+    /// Each cell scaled toward its centroid by this factor (1 = no shrink).
+    pub shrink: f32,
+    /// Hide the cells that face away from the 4D eye.
+    pub cull_back: bool,
+    /// Colour each cell by its type (for uniform polychora, its Wythoffian cell).
+    pub color_by_type: bool,
+    /// Bit t set hides cells of type t.
+    pub hidden_types: u32,
+}
+
+impl Default for CellStyle {
+    fn default() -> Self {
+        Self {
+            shrink: 1.0,
+            cull_back: false,
+            color_by_type: false,
+            hidden_types: 0,
+        }
+    }
+}
+
+impl CellStyle {
+    /// Whether any of this needs the mesh drawn cell by cell.
+    #[must_use]
+    pub fn active(&self) -> bool {
+        self.shrink < 0.999 || self.cull_back || self.color_by_type || self.hidden_types != 0
+    }
+}
+
 /// How the mesh is drawn.
 #[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 #[serde(default)]
@@ -98,6 +131,8 @@ pub struct Style {
     pub vertex_color: [f32; 3],
     /// 4× multisampling where the adapter supports it.
     pub msaa: bool,
+    /// Cell shrink, culling, colouring and hiding.
+    pub cells: CellStyle,
 }
 
 impl Default for Style {
@@ -117,6 +152,7 @@ impl Default for Style {
             face_color: [0.4, 0.6, 1.0],
             vertex_color: [1.0, 0.85, 0.4],
             msaa: true,
+            cells: CellStyle::default(),
         }
     }
 }
@@ -140,6 +176,7 @@ impl Style {
         self.vertex_size = fix(self.vertex_size, 0.5, 100.0, d.vertex_size);
         self.face_opacity = fix(self.face_opacity, 0.0, 1.0, d.face_opacity);
         self.depth_cue = fix(self.depth_cue, 0.0, 1.0, d.depth_cue);
+        self.cells.shrink = fix(self.cells.shrink, 0.05, 1.0, 1.0);
         self.background = fix3(self.background, d.background);
         self.edge_color = fix3(self.edge_color, d.edge_color);
         self.face_color = fix3(self.face_color, d.face_color);

@@ -49,6 +49,7 @@ pub fn side_panel(
     ui: &mut egui::Ui,
     state: &mut ViewerState,
     edits: &mut EditBuffers,
+    cell_types: &[String],
     status: &str,
 ) -> Option<PanelAction> {
     let mut action = None;
@@ -197,7 +198,7 @@ pub fn side_panel(
             );
             ui.small("Right-drag orbits, the wheel zooms.");
         });
-        section(ui, "Style", |ui| style_ui(ui, &mut state.scene));
+        section(ui, "Style", |ui| style_ui(ui, &mut state.scene, cell_types));
         section(ui, "Scene file", |ui| {
             ui.horizontal(|ui| {
                 let label = ui.label("Path");
@@ -254,7 +255,7 @@ fn projection_ui(ui: &mut egui::Ui, scene: &mut Scene) {
     );
 }
 
-fn style_ui(ui: &mut egui::Ui, scene: &mut Scene) {
+fn style_ui(ui: &mut egui::Ui, scene: &mut Scene, cell_types: &[String]) {
     let st = &mut scene.style;
     ui.horizontal(|ui| {
         ui.checkbox(&mut st.edges, "Edges");
@@ -289,6 +290,21 @@ fn style_ui(ui: &mut egui::Ui, scene: &mut Scene) {
         });
     }
     ui.add(egui::Slider::new(&mut st.depth_cue, 0.0..=1.0).text("depth cue"));
+    ui.collapsing("Cells", |ui| {
+        let c = &mut st.cells;
+        ui.add(egui::Slider::new(&mut c.shrink, 0.05..=1.0).text("shrink"));
+        ui.checkbox(&mut c.cull_back, "Hide cells facing away from the 4D eye");
+        ui.checkbox(&mut c.color_by_type, "Colour by cell type");
+        for (t, name) in cell_types.iter().enumerate().take(32) {
+            let mut shown = c.hidden_types & (1 << t) == 0;
+            if ui.checkbox(&mut shown, format!("show {name}")).changed() {
+                c.hidden_types ^= 1 << t;
+            }
+        }
+        if cell_types.is_empty() {
+            ui.small("This mesh has no cell types.");
+        }
+    });
     ui.horizontal(|ui| {
         ui.color_edit_button_rgb(&mut st.background);
         ui.label("background");
