@@ -31,6 +31,9 @@ pub struct BenchArgs {
     /// Largest synthetic mesh, edges.
     #[arg(long, default_value_t = 1_000_000)]
     pub max_edges: usize,
+    /// Only the mesh library table (generation and polychoron frame times).
+    #[arg(long)]
+    pub meshes_only: bool,
 }
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -67,6 +70,10 @@ pub fn run(args: &BenchArgs) -> anyhow::Result<()> {
         "target: {}×{} {:?}; {:.1} s per row\n",
         size[0], size[1], OFFSCREEN_FORMAT, args.seconds
     );
+    mesh_table(&gpu, size, args.seconds)?;
+    if args.meshes_only {
+        return Ok(());
+    }
     let mut meshes = vec![
         mesh::tesseract(),
         mesh::random_edges(1_200, 1)?,
@@ -120,6 +127,80 @@ pub fn run(args: &BenchArgs) -> anyhow::Result<()> {
             );
         }
     }
+    Ok(())
+}
+
+/// Generation time of the big polychora, and their frame times in the default style and
+/// drawn cell by cell (shrunk, coloured by type).
+fn mesh_table(gpu: &Gpu, size: [u32; 2], seconds: f64) -> anyhow::Result<()> {
+    println!(
+        "| mesh | V, E, F, C | generate ms (median of 5) | style | CPU ms/frame | frame ms | frames |"
+    );
+    println!("|---|---|---:|---|---:|---:|---:|");
+    let target = Offscreen::new(gpu, size, 1)?;
+    for name in ["120-cell", "600-cell", "x5x3x3x"] {
+        let mut times = Vec::new();
+        let mut mesh = mesh::builtin(name)?;
+        for _ in 0..5 {
+            let t = Instant::now();
+            mesh = mesh::builtin(name)?;
+            times.push(t.elapsed().as_secs_f64() * 1e3);
+        }
+        let gen_ms = median(&mut times);
+        let mut renderer = SceneRenderer::new(&gpu.device, OFFSCREEN_FORMAT, 1);
+        renderer.set_mesh(&gpu.device, 1, &mesh);
+        let mut scene = Scene::default();
+        for (label, cells) in [
+            ("default (faces, edges, vertices)", false),
+            ("cells shrunk 0.7, by type", true),
+        ] {
+            scene.style.cells.shrink = if cells { 0.7 } else { 1.0 };
+            scene.style.cells.color_by_type = cells;
+            let layers = Layers::from_style(&scene.style);
+            let (mut cpu, mut total) = (Vec::new(), Vec::new());
+            let started = Instant::now();
+            for i in 0..200u32 {
+                let t0 = Instant::now();
+                let rot = Rot4::from_plane_angle(Plane::Xw, f64::from(i) * 0.01)?;
+                let frame =
+                    FrameUniform::new(&scene, &rot, target.size(), 1.0, mesh.circumradius());
+                renderer.prepare(&gpu.queue, &frame);
+                let mut encoder = gpu.device.create_command_encoder(&Default::default());
+                target.encode(
+                    &mut encoder,
+                    &renderer,
+                    layers,
+                    EdgeMode::Quads,
+                    [0.0; 3],
+                    |_| {},
+                );
+                gpu.queue.submit([encoder.finish()]);
+                let t1 = Instant::now();
+                wait(gpu);
+                if i > 0 {
+                    cpu.push((t1 - t0).as_secs_f64() * 1e3);
+                    total.push(t0.elapsed().as_secs_f64() * 1e3);
+                }
+                if cpu.len() >= 3 && started.elapsed().as_secs_f64() > seconds {
+                    break;
+                }
+            }
+            let counts = format!(
+                "{}, {}, {}, {}",
+                mesh.vertices().len(),
+                mesh.edges().len(),
+                mesh.faces().len(),
+                mesh.cells().len()
+            );
+            println!(
+                "| {name} | {counts} | {gen_ms:.1} | {label} | {:.3} | {:.2} | {} |",
+                median(&mut cpu),
+                median(&mut total),
+                cpu.len()
+            );
+        }
+    }
+    println!();
     Ok(())
 }
 
