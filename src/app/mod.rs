@@ -2,6 +2,7 @@
 //! settings, and does the window's file IO.
 
 mod controls;
+mod file_browser;
 mod state;
 mod view;
 
@@ -31,6 +32,7 @@ pub struct ViewerApp {
     mesh_key: u64,
     status: String,
     edits: EditBuffers,
+    browser: file_browser::FileBrowser,
 }
 
 impl ViewerApp {
@@ -52,6 +54,7 @@ impl ViewerApp {
             mesh_key: 1,
             status: String::new(),
             edits: EditBuffers::default(),
+            browser: file_browser::FileBrowser::default(),
         };
         app.load_mesh();
         app
@@ -82,6 +85,9 @@ impl ViewerApp {
                 self.mesh = Arc::new(m);
                 self.mesh_key += 1;
                 self.mesh_source.clone_from(&self.state.scene.mesh);
+                if std::path::Path::new(&self.mesh_source).is_file() {
+                    self.state.remember_recent(&self.mesh_source);
+                }
             }
             // A failed load keeps the open mesh.
             Err(e) => {
@@ -91,11 +97,39 @@ impl ViewerApp {
         }
     }
 
+    /// Opens a dropped or picked file: a scene (.json) or a mesh (anything else). A failed
+    /// open leaves what was open.
+    fn open_path(&mut self, path: &std::path::Path) {
+        let is_scene = path
+            .extension()
+            .is_some_and(|e| e.eq_ignore_ascii_case("json"));
+        if is_scene {
+            self.status = match crate::files::load_scene(path) {
+                Ok(scene) => {
+                    self.controls.record(&self.state);
+                    self.state.load_scene(scene);
+                    self.state.scene_path = path.display().to_string();
+                    format!("Opened {}.", path.display())
+                }
+                Err(e) => format!("Not opened: {e:#}"),
+            };
+        } else {
+            self.state.scene.mesh = path.display().to_string();
+            self.status.clear();
+        }
+    }
+
     fn act(&mut self, action: PanelAction, pose_before: Pose) {
         let path = std::path::PathBuf::from(self.state.scene_path.trim());
         match action {
             PanelAction::SliderEdit => self.controls.history.record(pose_before),
             PanelAction::LoadMesh => self.state.scene.mesh = self.edits.mesh.trim().to_owned(),
+            PanelAction::OpenRecent(i) => {
+                if let Some(p) = self.state.recent.get(i).cloned() {
+                    self.open_path(std::path::Path::new(&p));
+                }
+            }
+            PanelAction::Browse => self.browser.open = true,
             PanelAction::ApplyPq => match parse_pq(&self.edits.p, &self.edits.q) {
                 Ok(r) => {
                     self.controls.record(&self.state);
@@ -216,6 +250,21 @@ impl eframe::App for ViewerApp {
             });
         if let Some(a) = action {
             self.act(a, pose_before);
+        }
+        // Files dropped onto the window, and the file browser.
+        let dropped: Vec<std::path::PathBuf> = ui.ctx().input(|i| {
+            i.raw
+                .dropped_files
+                .iter()
+                .map(|f| f.path().to_path_buf())
+                .filter(|p| !p.as_os_str().is_empty())
+                .collect()
+        });
+        if let Some(p) = dropped.first() {
+            self.open_path(p);
+        }
+        if let Some(p) = self.browser.show(ui.ctx()) {
+            self.open_path(&p);
         }
         let mut help_open = self.controls.help_open;
         ui::help_window(ui.ctx(), &mut help_open);

@@ -115,6 +115,8 @@ pub struct ViewerState {
     pub controls: ControlSettings,
     /// Named orientations.
     pub bookmarks: Vec<Bookmark>,
+    /// Mesh files opened lately, newest first.
+    pub recent: Vec<String>,
 }
 
 impl Default for ViewerState {
@@ -127,6 +129,7 @@ impl Default for ViewerState {
             scene_path: "scene.json".into(),
             controls: ControlSettings::default(),
             bookmarks: Vec::new(),
+            recent: Vec::new(),
         }
     }
 }
@@ -157,6 +160,13 @@ impl ViewerState {
     pub fn turn(&mut self, r: Rot4) {
         let t = r * self.orientation();
         self.set_orientation(t);
+    }
+
+    /// Puts `path` first in the recent files (at most 8, no repeats).
+    pub fn remember_recent(&mut self, path: &str) {
+        self.recent.retain(|p| p != path);
+        self.recent.insert(0, path.to_owned());
+        self.recent.truncate(8);
     }
 
     /// What undo restores.

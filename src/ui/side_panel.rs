@@ -26,6 +26,10 @@ pub struct EditBuffers {
 pub enum PanelAction {
     /// Show the mesh typed in the mesh field.
     LoadMesh,
+    /// Open recent file i.
+    OpenRecent(usize),
+    /// Open the file browser.
+    Browse,
     /// A plane slider started to move: one undo step.
     SliderEdit,
     /// Apply the typed p and q.
@@ -85,6 +89,21 @@ pub fn side_panel(
                 }
                 if ui.button("Show").clicked() {
                     action = Some(PanelAction::LoadMesh);
+                }
+            }
+            ui.horizontal(|ui| {
+                if ui.button("Open file…").clicked() {
+                    action = Some(PanelAction::Browse);
+                }
+                ui.small("or drop a .4off / nOFF / scene file on the window");
+            });
+            if !state.recent.is_empty() {
+                ui.label("Recent:");
+                for (i, p) in state.recent.iter().enumerate() {
+                    let name = std::path::Path::new(p).file_name().map_or(p.clone(), |n| n.to_string_lossy().into_owned());
+                    if ui.small_button(name).on_hover_text(p).clicked() {
+                        action = Some(PanelAction::OpenRecent(i));
+                    }
                 }
             }
             ui.small("Diagrams: x4o3o3o (tesseract), o5o3o3x (600-cell), x5x3x3x … Products: duoprism:5,7, clifford-torus:32,32, hopf:grid,4, torus-knot:2,3.");
