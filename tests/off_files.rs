@@ -180,3 +180,23 @@ proptest! {
         }
     }
 }
+
+#[test]
+fn face_colours_are_kept() {
+    let text =
+        "nOFF 4\n4 2 0\n0 0 0 0\n1 0 0 0\n0 1 0 0\n0 0 1 0\n3 0 1 2 1 0 0\n3 0 2 3 0 255 0 255\n";
+    let (m, _) = parse_off4(text, "coloured").expect("reads");
+    assert_eq!(
+        m.face_colors(),
+        &[[1.0, 0.0, 0.0, 1.0], [0.0, 1.0, 0.0, 1.0]]
+    );
+    let (plain, _) = parse_off4(
+        "nOFF 4\n3 1 3\n0 0 0 0\n1 0 0 0\n0 1 0 0\n3 0 1 2\n",
+        "plain",
+    )
+    .expect("reads");
+    assert!(plain.face_colors().is_empty());
+    // And they survive export.
+    let (back, _) = parse_off4(&write_4off(&m), "again").expect("reads");
+    assert_eq!(back.face_colors(), m.face_colors());
+}

@@ -108,6 +108,7 @@ pub struct Mesh4 {
     cells: Vec<Vec<u32>>,
     cell_types: Vec<u32>,
     type_names: Vec<String>,
+    face_colors: Vec<[f32; 4]>,
 }
 
 impl Mesh4 {
@@ -176,6 +177,7 @@ impl Mesh4 {
             cells,
             cell_types: Vec::new(),
             type_names: Vec::new(),
+            face_colors: Vec::new(),
         })
     }
 
@@ -201,6 +203,30 @@ impl Mesh4 {
         self.cell_types = types;
         self.type_names = names;
         Ok(self)
+    }
+
+    /// The same mesh with an RGBA colour (0..1) for every face, as files give them.
+    pub fn with_face_colors(mut self, colors: Vec<[f32; 4]>) -> Result<Self, MeshError> {
+        if colors.len() != self.faces.len() {
+            return Err(MeshError::BadParameters(format!(
+                "{} face colours for {} faces",
+                colors.len(),
+                self.faces.len()
+            )));
+        }
+        if colors.iter().flatten().any(|c| !c.is_finite()) {
+            return Err(MeshError::BadParameters(
+                "a face colour is not finite".into(),
+            ));
+        }
+        self.face_colors = colors;
+        Ok(self)
+    }
+
+    /// The faces' colours, if the mesh came with them (else empty).
+    #[must_use]
+    pub fn face_colors(&self) -> &[[f32; 4]] {
+        &self.face_colors
     }
 
     /// The type of cell `i` (0 when the mesh has no cell types).

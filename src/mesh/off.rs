@@ -236,6 +236,7 @@ pub fn parse_off4(text: &str, name: &str) -> Result<(Mesh4, OffKind), OffError> 
         ));
     }
     let mut faces = Vec::with_capacity(nf);
+    let mut colors = Vec::new();
     for i in 0..nf {
         let (l, t) = lines.next(&format!("face {i}"))?;
         let f = index_list(l, &t, nv, "face")?;
@@ -244,6 +245,18 @@ pub fn parse_off4(text: &str, name: &str) -> Result<(Mesh4, OffKind), OffError> 
                 l,
                 format!("face {i} has {} vertices; a face needs at least 3", f.len()),
             ));
+        }
+        // An optional colour after the indices: 3 or 4 numbers, 0..1 or 0..255.
+        let extra = &t[f.len() + 1..];
+        if extra.len() == 3 || extra.len() == 4 {
+            let mut c = [1.0f32; 4];
+            for (k, tok) in extra.iter().enumerate() {
+                c[k] = coordinate(l, tok)?;
+            }
+            if c.iter().any(|x| *x > 1.0) {
+                c.iter_mut().for_each(|x| *x /= 255.0);
+            }
+            colors.push((i, c));
         }
         faces.push(f);
     }
@@ -274,8 +287,16 @@ pub fn parse_off4(text: &str, name: &str) -> Result<(Mesh4, OffKind), OffError> 
             ),
         ));
     }
-    let mesh =
+    let mut mesh =
         Mesh4::new(name, vertices, edges, faces, cells).map_err(|e| err(0, e.to_string()))?;
+    if !colors.is_empty() {
+        // Faces without a colour of their own get white.
+        let mut all = vec![[1.0; 4]; mesh.faces().len()];
+        for (i, c) in colors {
+            all[i] = c;
+        }
+        mesh = mesh.with_face_colors(all)?;
+    }
     Ok((mesh, kind))
 }
 
@@ -312,9 +333,13 @@ pub fn write_4off(mesh: &Mesh4) -> String {
         let _ = writeln!(out, "{} {} {} {}", v.x, v.y, v.z, v.w);
     }
     let _ = writeln!(out, "\n# Faces");
-    for f in mesh.faces() {
+    for (i, f) in mesh.faces().iter().enumerate() {
         let idx: Vec<String> = f.iter().map(u32::to_string).collect();
-        let _ = writeln!(out, "{} {}", f.len(), idx.join(" "));
+        let _ = write!(out, "{} {}", f.len(), idx.join(" "));
+        if let Some([r, g, b, a]) = mesh.face_colors().get(i) {
+            let _ = write!(out, " {r} {g} {b} {a}");
+        }
+        out.push('\n');
     }
     let _ = writeln!(out, "\n# Cells");
     for c in mesh.cells() {
