@@ -294,14 +294,10 @@ struct FaceOut {
     @location(0) color: vec4<f32>,
 }
 
-// One instance per triangle, so a triangle that reaches the 4D eye is dropped whole
-// rather than drawn inverted.
-@vertex
-fn vs_face(@builtin(vertex_index) vi: u32, @location(0) a4: vec4<f32>, @location(1) b4: vec4<f32>, @location(2) c4: vec4<f32>) -> FaceOut {
+// Corner `vi` of the triangle a, b, c (rotated into world4), coloured from `base`. A
+// triangle that reaches the 4D eye is dropped whole rather than drawn inverted.
+fn face_corner(vi: u32, a: vec4<f32>, b: vec4<f32>, c: vec4<f32>, base: vec4<f32>) -> FaceOut {
     var out: FaceOut;
-    let a = world4_from_model4(a4);
-    let b = world4_from_model4(b4);
-    let c = world4_from_model4(c4);
     if max(a.w, max(b.w, c.w)) > w_limit() {
         out.position = culled();
         return out;
@@ -313,9 +309,15 @@ fn vs_face(@builtin(vertex_index) vi: u32, @location(0) a4: vec4<f32>, @location
         v = c;
     }
     out.position = clip_from_world4(v);
-    out.color = shade(v.w, frame.face_color);
+    out.color = shade(v.w, base);
     out.color.a = frame.style.z;
     return out;
+}
+
+// One instance per triangle, so the whole triangle is at hand for the eye test.
+@vertex
+fn vs_face(@builtin(vertex_index) vi: u32, @location(0) a4: vec4<f32>, @location(1) b4: vec4<f32>, @location(2) c4: vec4<f32>) -> FaceOut {
+    return face_corner(vi, world4_from_model4(a4), world4_from_model4(b4), world4_from_model4(c4), frame.face_color);
 }
 
 @vertex
@@ -328,25 +330,13 @@ fn vs_cell_face(
     @location(4) normal4: vec4<f32>,
     @location(5) info: vec4<f32>,
 ) -> FaceOut {
-    var out: FaceOut;
     let cell = cell_of(centroid4, normal4, info, frame.face_color);
-    let a = shrink(a4, cell);
-    let b = shrink(b4, cell);
-    let c = shrink(c4, cell);
-    if !cell.visible || max(a.w, max(b.w, c.w)) > w_limit() {
+    if !cell.visible {
+        var out: FaceOut;
         out.position = culled();
         return out;
     }
-    var v = a;
-    if vi == 1u {
-        v = b;
-    } else if vi == 2u {
-        v = c;
-    }
-    out.position = clip_from_world4(v);
-    out.color = shade(v.w, cell.base);
-    out.color.a = frame.style.z;
-    return out;
+    return face_corner(vi, shrink(a4, cell), shrink(b4, cell), shrink(c4, cell), cell.base);
 }
 
 // Translucent faces blend in two order-independent passes: first the background is

@@ -107,13 +107,22 @@ pub fn run(args: &BenchArgs) -> anyhow::Result<()> {
             } else {
                 (&renderers[0], &targets[0])
             };
+            let edges_only = Layers {
+                faces: false,
+                edges: true,
+                vertices: false,
+                cells: false,
+            };
+            let budget = Duration::from_secs_f64(args.seconds);
             let t = time_path(
                 &gpu,
                 renderer,
                 target,
                 mesh,
                 path,
-                Duration::from_secs_f64(args.seconds),
+                &Scene::default(),
+                edges_only,
+                budget,
             )?;
             println!(
                 "| {} | {} | {:.1} | {} | {:.3} | {:.2} | {} |",
@@ -157,34 +166,17 @@ fn mesh_table(gpu: &Gpu, size: [u32; 2], seconds: f64) -> anyhow::Result<()> {
             scene.style.cells.shrink = if cells { 0.7 } else { 1.0 };
             scene.style.cells.color_by_type = cells;
             let layers = Layers::from_style(&scene.style);
-            let (mut cpu, mut total) = (Vec::new(), Vec::new());
-            let started = Instant::now();
-            for i in 0..200u32 {
-                let t0 = Instant::now();
-                let rot = Rot4::from_plane_angle(Plane::Xw, f64::from(i) * 0.01)?;
-                let frame =
-                    FrameUniform::new(&scene, &rot, target.size(), 1.0, mesh.circumradius());
-                renderer.prepare(&gpu.queue, &frame);
-                let mut encoder = gpu.device.create_command_encoder(&Default::default());
-                target.encode(
-                    &mut encoder,
-                    &renderer,
-                    layers,
-                    EdgeMode::Quads,
-                    [0.0; 3],
-                    |_| {},
-                );
-                gpu.queue.submit([encoder.finish()]);
-                let t1 = Instant::now();
-                wait(gpu);
-                if i > 0 {
-                    cpu.push((t1 - t0).as_secs_f64() * 1e3);
-                    total.push(t0.elapsed().as_secs_f64() * 1e3);
-                }
-                if cpu.len() >= 3 && started.elapsed().as_secs_f64() > seconds {
-                    break;
-                }
-            }
+            let budget = Duration::from_secs_f64(seconds);
+            let t = time_path(
+                gpu,
+                &renderer,
+                &target,
+                &mesh,
+                Path::Quads,
+                &scene,
+                layers,
+                budget,
+            )?;
             let counts = format!(
                 "{}, {}, {}, {}",
                 mesh.vertices().len(),
@@ -194,9 +186,7 @@ fn mesh_table(gpu: &Gpu, size: [u32; 2], seconds: f64) -> anyhow::Result<()> {
             );
             println!(
                 "| {name} | {counts} | {gen_ms:.1} | {label} | {:.3} | {:.2} | {} |",
-                median(&mut cpu),
-                median(&mut total),
-                cpu.len()
+                t.cpu_ms, t.frame_ms, t.frames
             );
         }
     }
@@ -224,21 +214,18 @@ fn upload(gpu: &Gpu, renderer: &mut SceneRenderer, key: u64, mesh: &Mesh4) -> f6
     t.elapsed().as_secs_f64() * 1e3
 }
 
+/// Times frames of `mesh` along `path`, drawing `layers` in `scene`'s style.
+#[allow(clippy::too_many_arguments)] // Each is one axis of the benchmark.
 fn time_path(
     gpu: &Gpu,
     renderer: &SceneRenderer,
     target: &Offscreen,
     mesh: &Mesh4,
     path: Path,
+    scene: &Scene,
+    layers: Layers,
     budget: Duration,
 ) -> anyhow::Result<Timing> {
-    let scene = Scene::default();
-    let layers = Layers {
-        faces: false,
-        edges: true,
-        vertices: false,
-        cells: false,
-    };
     let radius = mesh.circumradius();
     let index_count = mesh.edges().len() as u32 * 2;
     let cpu_buffer = (path == Path::CpuTransform).then(|| {
@@ -258,12 +245,12 @@ fn time_path(
         let rot = Rot4::from_plane_angle(Plane::Xw, f64::from(i) * 0.01)
             .and_then(|r| Ok(Rot4::from_plane_angle(Plane::Yz, f64::from(i) * 0.007)? * r))
             .context("rotation")?;
-        let frame = FrameUniform::new(&scene, &rot, target.size(), 1.0, radius);
+        let frame = FrameUniform::new(scene, &rot, target.size(), 1.0, radius);
         renderer.prepare(&gpu.queue, &frame);
         let mut encoder = gpu.device.create_command_encoder(&Default::default());
         match (&cpu_buffer, path) {
             (Some(buffer), _) => {
-                cpu_transform(mesh, &rot, &scene, &mut scratch);
+                cpu_transform(mesh, &rot, scene, &mut scratch);
                 gpu.queue
                     .write_buffer(buffer, 0, bytemuck::cast_slice(&scratch));
                 target.encode(
