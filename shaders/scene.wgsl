@@ -316,8 +316,24 @@ fn face_corner(vi: u32, a: vec4<f32>, b: vec4<f32>, c: vec4<f32>, base: vec4<f32
 
 // One instance per triangle, so the whole triangle is at hand for the eye test.
 @vertex
-fn vs_face(@builtin(vertex_index) vi: u32, @location(0) a4: vec4<f32>, @location(1) b4: vec4<f32>, @location(2) c4: vec4<f32>) -> FaceOut {
-    return face_corner(vi, world4_from_model4(a4), world4_from_model4(b4), world4_from_model4(c4), frame.face_color);
+fn vs_face(
+    @builtin(vertex_index) vi: u32,
+    @location(0) a4: vec4<f32>,
+    @location(1) b4: vec4<f32>,
+    @location(2) c4: vec4<f32>,
+    @location(3) color: vec4<f32>,
+) -> FaceOut {
+    let base = file_color(color, frame.face_color);
+    return face_corner(vi, world4_from_model4(a4), world4_from_model4(b4), world4_from_model4(c4), base);
+}
+
+// A colour the mesh's file gave (alpha > 0), used in place of the flat colour when the
+// picture is not coloured by 4D depth; alpha 0 means the element has none.
+fn file_color(color: vec4<f32>, flat_color: vec4<f32>) -> vec4<f32> {
+    if color.a > 0.0 && frame.style.w < 0.5 {
+        return vec4<f32>(color.rgb, flat_color.a);
+    }
+    return flat_color;
 }
 
 @vertex
@@ -329,8 +345,9 @@ fn vs_cell_face(
     @location(3) centroid4: vec4<f32>,
     @location(4) normal4: vec4<f32>,
     @location(5) info: vec4<f32>,
+    @location(6) color: vec4<f32>,
 ) -> FaceOut {
-    let cell = cell_of(centroid4, normal4, info, frame.face_color);
+    let cell = cell_of(centroid4, normal4, info, file_color(color, frame.face_color));
     if !cell.visible {
         var out: FaceOut;
         out.position = culled();

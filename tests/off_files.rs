@@ -200,3 +200,34 @@ fn face_colours_are_kept() {
     let (back, _) = parse_off4(&write_4off(&m), "again").expect("reads");
     assert_eq!(back.face_colors(), m.face_colors());
 }
+
+#[test]
+fn cell_and_vertex_colours_are_validated_and_kept() {
+    let text = "4OFF\n3 1 3 1\n0 0 0 0\n1 0 0 0\n0 1 0 0\n3 0 1 2\n1 0 0.5 0.5 1\n";
+    let (m, _) = parse_off4(text, "c").expect("reads");
+    assert_eq!(m.cell_colors(), &[[0.5, 0.5, 1.0, 1.0]]);
+    let (back, _) = parse_off4(&write_4off(&m), "again").expect("reads");
+    assert_eq!(back.cell_colors(), m.cell_colors());
+    assert!(
+        parse_off4(
+            "4OFF\n3 1 3 1\n0 0 0 0\n1 0 0 0\n0 1 0 0\n3 0 1 2 -1 0 0\n1 0\n",
+            "bad"
+        )
+        .is_err(),
+        "negative colour"
+    );
+    let t = mesh::tesseract();
+    assert!(
+        t.clone()
+            .with_vertex_colors(vec![[1.0, 0.0, 0.0, 1.0]; 16])
+            .is_ok()
+    );
+    assert!(
+        t.clone().with_vertex_colors(vec![[1.0; 4]; 3]).is_err(),
+        "wrong count"
+    );
+    assert!(
+        t.with_cell_colors(vec![[2.0, 0.0, 0.0, 1.0]; 8]).is_err(),
+        "out of range"
+    );
+}

@@ -405,3 +405,26 @@ fn back_cell_culling_keeps_only_the_cells_facing_the_eye() {
     );
     assert!(lit_pixels(&culled, scene.style.background) > 2000);
 }
+
+#[test]
+fn face_colours_from_a_file_are_drawn() {
+    // One big red square face, flat colours, opaque: the middle of the picture is red.
+    let text = "nOFF 4\n4 1 4\n-1 -1 0 0\n1 -1 0 0\n1 1 0 0\n-1 1 0 0\n4 0 1 2 3 255 0 0\n";
+    let (m, _) = mesh::parse_off4(text, "red square").expect("reads");
+    let Some(r) = renderer("face_colours_from_a_file_are_drawn", &m) else {
+        return;
+    };
+    let mut scene = Scene::default();
+    (
+        scene.style.color_by_w,
+        scene.style.face_opacity,
+        scene.style.edges,
+        scene.style.vertices,
+    ) = (false, 1.0, false, false);
+    scene.camera.yaw_deg = 0.0;
+    scene.camera.pitch_deg = 0.0;
+    scene.style.depth_cue = 0.0;
+    let img = r.render(&scene, &Rot4::IDENTITY, [W, H]).expect("render");
+    let mid = ((H / 2 * W + W / 2) * 4) as usize;
+    assert_eq!(&img[mid..mid + 3], &[255, 0, 0], "the face's own colour");
+}

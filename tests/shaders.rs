@@ -112,12 +112,12 @@ fn frame_uniform_matches_wgsl_frame() {
 
 #[test]
 fn vertex_inputs_match_the_buffer_layouts() {
-    // Edge instances are two vec4 (32 bytes), faces three (48), points and lines one (16):
+    // Edge instances are two vec4 (32 bytes), faces four (corners and colour), points and lines one:
     // the entry points must take exactly that many vec4 inputs.
     let (module, _) = parse_and_validate("scene.wgsl", SCENE_WGSL);
     for (entry, want) in [
         ("vs_edge", 2),
-        ("vs_face", 3),
+        ("vs_face", 4),
         ("vs_point", 1),
         ("vs_line", 1),
         ("vs_line_view3", 1),

@@ -71,6 +71,25 @@ pub enum MeshError {
     },
 }
 
+fn checked_colors(colors: Vec<[f32; 4]>, n: usize, what: &str) -> Result<Vec<[f32; 4]>, MeshError> {
+    if colors.len() != n {
+        return Err(MeshError::BadParameters(format!(
+            "{} {what} colours for {n} elements",
+            colors.len()
+        )));
+    }
+    if colors
+        .iter()
+        .flatten()
+        .any(|c| !c.is_finite() || !(0.0..=1.0).contains(c))
+    {
+        return Err(MeshError::BadParameters(format!(
+            "a {what} colour is not within 0..1"
+        )));
+    }
+    Ok(colors)
+}
+
 /// The vector orthogonal to a, b and c (the 4D analogue of the cross product).
 fn cross4(a: Vec4, b: Vec4, c: Vec4) -> Vec4 {
     let det3 = |r0: [f32; 3], r1: [f32; 3], r2: [f32; 3]| {
@@ -109,6 +128,8 @@ pub struct Mesh4 {
     cell_types: Vec<u32>,
     type_names: Vec<String>,
     face_colors: Vec<[f32; 4]>,
+    vertex_colors: Vec<[f32; 4]>,
+    cell_colors: Vec<[f32; 4]>,
 }
 
 impl Mesh4 {
@@ -178,6 +199,8 @@ impl Mesh4 {
             cell_types: Vec::new(),
             type_names: Vec::new(),
             face_colors: Vec::new(),
+            vertex_colors: Vec::new(),
+            cell_colors: Vec::new(),
         })
     }
 
@@ -207,20 +230,32 @@ impl Mesh4 {
 
     /// The same mesh with an RGBA colour (0..1) for every face, as files give them.
     pub fn with_face_colors(mut self, colors: Vec<[f32; 4]>) -> Result<Self, MeshError> {
-        if colors.len() != self.faces.len() {
-            return Err(MeshError::BadParameters(format!(
-                "{} face colours for {} faces",
-                colors.len(),
-                self.faces.len()
-            )));
-        }
-        if colors.iter().flatten().any(|c| !c.is_finite()) {
-            return Err(MeshError::BadParameters(
-                "a face colour is not finite".into(),
-            ));
-        }
-        self.face_colors = colors;
+        self.face_colors = checked_colors(colors, self.faces.len(), "face")?;
         Ok(self)
+    }
+
+    /// The same mesh with an RGBA colour (0..1) for every vertex.
+    pub fn with_vertex_colors(mut self, colors: Vec<[f32; 4]>) -> Result<Self, MeshError> {
+        self.vertex_colors = checked_colors(colors, self.vertices.len(), "vertex")?;
+        Ok(self)
+    }
+
+    /// The same mesh with an RGBA colour (0..1) for every cell.
+    pub fn with_cell_colors(mut self, colors: Vec<[f32; 4]>) -> Result<Self, MeshError> {
+        self.cell_colors = checked_colors(colors, self.cells.len(), "cell")?;
+        Ok(self)
+    }
+
+    /// The vertices' colours, if any (else empty).
+    #[must_use]
+    pub fn vertex_colors(&self) -> &[[f32; 4]] {
+        &self.vertex_colors
+    }
+
+    /// The cells' colours, if any (else empty).
+    #[must_use]
+    pub fn cell_colors(&self) -> &[[f32; 4]] {
+        &self.cell_colors
     }
 
     /// The faces' colours, if the mesh came with them (else empty).

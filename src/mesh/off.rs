@@ -70,6 +70,24 @@ fn err(line: usize, message: impl Into<String>) -> OffError {
     }
 }
 
+/// An optional colour after a face's or cell's indices: 3 or 4 numbers, 0..1 or 0..255.
+fn trailing_color(line: usize, extra: &[&str]) -> Result<Option<[f32; 4]>, OffError> {
+    if extra.len() != 3 && extra.len() != 4 {
+        return Ok(None);
+    }
+    let mut c = [1.0f32; 4];
+    for (k, tok) in extra.iter().enumerate() {
+        c[k] = coordinate(line, tok)?;
+    }
+    if c.iter().any(|x| *x > 1.0) {
+        c.iter_mut().for_each(|x| *x /= 255.0);
+    }
+    if c.iter().any(|x| *x < 0.0 || *x > 1.0) {
+        return Err(err(line, "a colour component is outside 0..1 (or 0..255)"));
+    }
+    Ok(Some(c))
+}
+
 fn count(line: usize, tok: &str, what: &str) -> Result<usize, OffError> {
     let n: usize = tok
         .parse()
@@ -246,26 +264,21 @@ pub fn parse_off4(text: &str, name: &str) -> Result<(Mesh4, OffKind), OffError> 
                 format!("face {i} has {} vertices; a face needs at least 3", f.len()),
             ));
         }
-        // An optional colour after the indices: 3 or 4 numbers, 0..1 or 0..255.
-        let extra = &t[f.len() + 1..];
-        if extra.len() == 3 || extra.len() == 4 {
-            let mut c = [1.0f32; 4];
-            for (k, tok) in extra.iter().enumerate() {
-                c[k] = coordinate(l, tok)?;
-            }
-            if c.iter().any(|x| *x > 1.0) {
-                c.iter_mut().for_each(|x| *x /= 255.0);
-            }
+        if let Some(c) = trailing_color(l, &t[f.len() + 1..])? {
             colors.push((i, c));
         }
         faces.push(f);
     }
     let mut cells = Vec::with_capacity(nc);
+    let mut cell_colors = Vec::new();
     for i in 0..nc {
         let (l, t) = lines.next(&format!("cell {i}"))?;
         let c = index_list(l, &t, nf, "cell")?;
         if c.is_empty() {
             return Err(err(l, format!("cell {i} has no faces")));
+        }
+        if let Some(col) = trailing_color(l, &t[c.len() + 1..])? {
+            cell_colors.push((i, col));
         }
         cells.push(c);
     }
@@ -296,6 +309,13 @@ pub fn parse_off4(text: &str, name: &str) -> Result<(Mesh4, OffKind), OffError> 
             all[i] = c;
         }
         mesh = mesh.with_face_colors(all)?;
+    }
+    if !cell_colors.is_empty() {
+        let mut all = vec![[1.0; 4]; mesh.cells().len()];
+        for (i, c) in cell_colors {
+            all[i] = c;
+        }
+        mesh = mesh.with_cell_colors(all)?;
     }
     Ok((mesh, kind))
 }
@@ -342,9 +362,13 @@ pub fn write_4off(mesh: &Mesh4) -> String {
         out.push('\n');
     }
     let _ = writeln!(out, "\n# Cells");
-    for c in mesh.cells() {
+    for (i, c) in mesh.cells().iter().enumerate() {
         let idx: Vec<String> = c.iter().map(u32::to_string).collect();
-        let _ = writeln!(out, "{} {}", c.len(), idx.join(" "));
+        let _ = write!(out, "{} {}", c.len(), idx.join(" "));
+        if let Some([r, g, b, a]) = mesh.cell_colors().get(i) {
+            let _ = write!(out, " {r} {g} {b} {a}");
+        }
+        out.push('\n');
     }
     out
 }

@@ -43,20 +43,22 @@ impl GpuMesh {
                 [a[0], a[1], a[2], a[3], b[0], b[1], b[2], b[3]]
             })
             .collect();
-        let tri_data: Vec<[f32; 12]> = mesh
-            .triangles()
+        // Faces: three corners and the face's colour from the file (alpha 0: none).
+        let face_color = |f: usize| mesh.face_colors().get(f).copied().unwrap_or([0.0; 4]);
+        let tri_data: Vec<[[f32; 4]; 4]> = mesh
+            .faces()
             .iter()
-            .map(|t| {
-                let mut out = [0.0; 12];
-                for (k, &i) in t.iter().enumerate() {
-                    out[4 * k..4 * k + 4].copy_from_slice(&vs[i as usize].to_array());
-                }
-                out
+            .enumerate()
+            .flat_map(|(fi, face)| {
+                (1..face.len() - 1).map(move |k| {
+                    let p = |j: usize| vs[face[j] as usize].to_array();
+                    [p(0), p(k), p(k + 1), face_color(fi)]
+                })
             })
             .collect();
         let point_data: Vec<[f32; 4]> = vs.iter().map(|v| v.to_array()).collect();
         // Cells: each face once per cell it bounds, so each cell can shrink on its own.
-        let mut cell_tri_data: Vec<[[f32; 4]; 6]> = Vec::new();
+        let mut cell_tri_data: Vec<[[f32; 4]; 7]> = Vec::new();
         let mut cell_edge_data: Vec<[[f32; 4]; 5]> = Vec::new();
         for (i, (cell, (centroid, normal))) in
             mesh.cells().iter().zip(mesh.cell_frames()).enumerate()
@@ -66,9 +68,14 @@ impl GpuMesh {
             let mut seen = std::collections::HashSet::new();
             for &f in cell {
                 let face = &mesh.faces()[f as usize];
+                let color = mesh
+                    .cell_colors()
+                    .get(i)
+                    .copied()
+                    .unwrap_or_else(|| face_color(f as usize));
                 for k in 1..face.len() - 1 {
                     let p = |j: usize| vs[face[j] as usize].to_array();
-                    cell_tri_data.push([p(0), p(k), p(k + 1), c, n, info]);
+                    cell_tri_data.push([p(0), p(k), p(k + 1), c, n, info, color]);
                 }
                 for k in 0..face.len() {
                     let (a, b) = (face[k], face[(k + 1) % face.len()]);

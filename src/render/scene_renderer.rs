@@ -167,7 +167,7 @@ impl SceneRenderer {
                 })
                 .collect()
         };
-        let (a1, a2, a3, a5, a6) = (attrs(1), attrs(2), attrs(3), attrs(5), attrs(6));
+        let (a1, a2, a4, a5, a7) = (attrs(1), attrs(2), attrs(4), attrs(5), attrs(7));
         let pipeline = |label: &str,
                         vs: &str,
                         fs: &str,
@@ -239,7 +239,7 @@ impl SceneRenderer {
                 "faces ×(1−α)",
                 "vs_face",
                 "fs_face_attenuate",
-                layout_of(&a3, Instance),
+                layout_of(&a4, Instance),
                 TriangleList,
                 ATTENUATE,
             ),
@@ -247,7 +247,7 @@ impl SceneRenderer {
                 "faces +α·c",
                 "vs_face",
                 "fs_face_add",
-                layout_of(&a3, Instance),
+                layout_of(&a4, Instance),
                 TriangleList,
                 ADD,
             ),
@@ -271,7 +271,7 @@ impl SceneRenderer {
                 "cell faces ×(1−α)",
                 "vs_cell_face",
                 "fs_face_attenuate",
-                layout_of(&a6, Instance),
+                layout_of(&a7, Instance),
                 TriangleList,
                 ATTENUATE,
             ),
@@ -279,7 +279,7 @@ impl SceneRenderer {
                 "cell faces +α·c",
                 "vs_cell_face",
                 "fs_face_add",
-                layout_of(&a6, Instance),
+                layout_of(&a7, Instance),
                 TriangleList,
                 ADD,
             ),
