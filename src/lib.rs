@@ -2,6 +2,7 @@
 //!
 //! See the README's code map for how the modules fit together.
 
+pub mod anim;
 pub mod app;
 pub mod cli;
 pub mod control;
