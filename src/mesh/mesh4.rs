@@ -373,12 +373,9 @@ impl Mesh4 {
         self
     }
 
-    /// The faces cut into triangles (fans from each face's first vertex).
-    #[must_use]
-    pub fn triangles(&self) -> Vec<[u32; 3]> {
-        self.faces
-            .iter()
-            .flat_map(|f| (1..f.len() - 1).map(move |i| [f[0], f[i], f[i + 1]]))
-            .collect()
+    /// Face `f` cut into triangles: a fan from its first vertex (faces are convex).
+    pub fn face_triangles(&self, f: usize) -> impl Iterator<Item = [u32; 3]> + '_ {
+        let face = &self.faces[f];
+        (1..face.len() - 1).map(move |i| [face[0], face[i], face[i + 1]])
     }
 }

@@ -43,17 +43,16 @@ impl GpuMesh {
                 [a[0], a[1], a[2], a[3], b[0], b[1], b[2], b[3]]
             })
             .collect();
+        let corner = |i: u32| vs[i as usize].to_array();
         // Faces: three corners and the face's colour from the file (alpha 0: none).
         let face_color = |f: usize| mesh.face_colors().get(f).copied().unwrap_or([0.0; 4]);
         let tri_data: Vec<[[f32; 4]; 4]> = mesh
             .faces()
             .iter()
             .enumerate()
-            .flat_map(|(fi, face)| {
-                (1..face.len() - 1).map(move |k| {
-                    let p = |j: usize| vs[face[j] as usize].to_array();
-                    [p(0), p(k), p(k + 1), face_color(fi)]
-                })
+            .flat_map(|(fi, _)| {
+                mesh.face_triangles(fi)
+                    .map(move |[a, b, c]| [corner(a), corner(b), corner(c), face_color(fi)])
             })
             .collect();
         let point_data: Vec<[f32; 4]> = vs.iter().map(|v| v.to_array()).collect();
@@ -73,9 +72,8 @@ impl GpuMesh {
                     .get(i)
                     .copied()
                     .unwrap_or_else(|| face_color(f as usize));
-                for k in 1..face.len() - 1 {
-                    let p = |j: usize| vs[face[j] as usize].to_array();
-                    cell_tri_data.push([p(0), p(k), p(k + 1), c, n, info, color]);
+                for [a, b, t] in mesh.face_triangles(f as usize) {
+                    cell_tri_data.push([corner(a), corner(b), corner(t), c, n, info, color]);
                 }
                 for k in 0..face.len() {
                     let (a, b) = (face[k], face[(k + 1) % face.len()]);
