@@ -94,7 +94,7 @@ fn spline_samples() {
             ("catmull_rom_pyramid_samples", Interpolation::CatmullRom),
             (
                 "catmull_rom_bezier_samples",
-                Interpolation::CatmullRomBezier,
+                Interpolation::Bezier,
             ),
         ] {
             for s in b[field].as_array().expect("samples") {
@@ -121,7 +121,7 @@ fn interpolating_methods_pass_through_every_key() {
             Interpolation::Slerp,
             Interpolation::Squad,
             Interpolation::CatmullRom,
-            Interpolation::CatmullRomBezier,
+            Interpolation::Bezier,
         ] {
             for (i, k) in ks.iter().enumerate() {
                 assert!(

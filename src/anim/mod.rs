@@ -1,11 +1,15 @@
-//! Keyframe interpolation of orientations: pure maths, no UI and no IO.
+//! Keyframe animation of orientations: pure maths and data, no UI and no IO.
 //!
 //! Hanson's recipe (ch. 29): align the keys' signs jointly once, then run the same
 //! quaternion spline on the list of p and on the list of q, with the same parameter.
 
+mod evaluate;
+mod keyframe;
 mod spline;
 
+pub use evaluate::{AnimFrame, MAX_FRAMES, Player, ease};
+pub use keyframe::{ANIMATION_VERSION, AnimError, Animation, Keyframe, MIN_GAP};
 pub use spline::{
-    Interpolation, align_keys, bezier_de_casteljau, catmull_rom_bezier_controls, pair_curve,
-    squad_controls,
+    Interpolation, PairCurve, align_keys, bezier_de_casteljau, bspline_cumulative_basis,
+    catmull_rom_bezier_controls, pair_curve, squad_controls,
 };

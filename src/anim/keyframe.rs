@@ -1,0 +1,262 @@
+//! Keyframes and the animation they make, as plain serde data: the animation file is this
+//! struct as JSON, versioned, with quaternions as `{"w", "x", "y", "z"}`.
+
+use crate::math::{MathError, Rot4};
+use crate::scene::{Camera3, Orientation, Projection4, Style};
+
+use super::Interpolation;
+
+/// The animation file format version this build writes and reads.
+pub const ANIMATION_VERSION: u32 = 1;
+
+/// The smallest time between two keys, and the least motion left after a hold (seconds).
+pub const MIN_GAP: f64 = 1e-3;
+
+/// Why an animation could not be used.
+#[derive(Debug, thiserror::Error)]
+pub enum AnimError {
+    /// A file from a newer Hyperarc.
+    #[error("animation file version {found} is newer than this Hyperarc understands ({ANIMATION_VERSION})")]
+    FutureVersion {
+        /// The version in the file.
+        found: u32,
+    },
+    /// Not valid JSON for an animation.
+    #[error("not a valid animation file: {0}")]
+    Parse(#[from] serde_json::Error),
+    /// A key's (p, q) is not a rotation.
+    #[error("keyframe {index}: {source}")]
+    Orientation {
+        /// Which key (0-based).
+        index: usize,
+        /// What is wrong with it.
+        source: MathError,
+    },
+    /// A key's time, hold or easing is unusable.
+    #[error("keyframe {index}: {message}")]
+    Key {
+        /// Which key (0-based).
+        index: usize,
+        /// What is wrong with it.
+        message: String,
+    },
+    /// A bad argument: frame rate, time.
+    #[error("{0}")]
+    Argument(String),
+}
+
+/// One keyframe: where the object is turned at a time, and how the motion leaves and
+/// arrives.
+#[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct Keyframe {
+    /// When the key is reached, in seconds.
+    pub time: f64,
+    /// The orientation (p, q).
+    #[serde(flatten)]
+    pub orientation: Orientation,
+    /// Seconds the orientation is held after `time` before moving on.
+    #[serde(default, skip_serializing_if = "is_zero")]
+    pub hold: f64,
+    /// 0..1: how much the motion slows to rest arriving at this key (0 = none).
+    #[serde(default, skip_serializing_if = "is_zero")]
+    pub ease_in: f64,
+    /// 0..1: how much the motion starts from rest leaving this key.
+    #[serde(default, skip_serializing_if = "is_zero")]
+    pub ease_out: f64,
+    /// A name shown on the timeline.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub label: Option<String>,
+    /// The 4D projection at this key (else the animation's).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub projection: Option<Projection4>,
+    /// The 3D camera at this key (else the animation's).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub camera: Option<Camera3>,
+    /// The method of the segment that leaves this key (else the animation's).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub interpolation: Option<Interpolation>,
+}
+
+#[allow(clippy::trivially_copy_pass_by_ref)] // serde's skip_serializing_if passes a reference
+fn is_zero(x: &f64) -> bool {
+    *x == 0.0
+}
+
+impl Keyframe {
+    /// A plain key: `rot` at `time`, no hold, no easing.
+    #[must_use]
+    pub fn new(time: f64, rot: Rot4) -> Self {
+        Self {
+            time,
+            orientation: rot.into(),
+            hold: 0.0,
+            ease_in: 0.0,
+            ease_out: 0.0,
+            label: None,
+            projection: None,
+            camera: None,
+            interpolation: None,
+        }
+    }
+
+    /// The orientation as a rotation (normalised; an error for zero or NaN).
+    pub fn rot(&self) -> Result<Rot4, MathError> {
+        self.orientation.rot()
+    }
+
+    /// When the motion out of this key starts: after the hold.
+    #[must_use]
+    pub fn leave_time(&self) -> f64 {
+        self.time + self.hold
+    }
+}
+
+fn default_version() -> u32 {
+    ANIMATION_VERSION
+}
+
+/// A keyframed animation, plus optionally the scene it is seen in.
+#[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct Animation {
+    /// The file format version.
+    #[serde(default = "default_version")]
+    pub version: u32,
+    /// The method of every segment that does not choose its own.
+    #[serde(default)]
+    pub interpolation: Interpolation,
+    /// The keys, in time order.
+    pub keyframes: Vec<Keyframe>,
+    /// The mesh: a built-in name, a diagram or a file path.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub mesh: Option<String>,
+    /// The 4D projection of keys that do not set their own.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub projection: Option<Projection4>,
+    /// The drawing style.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub style: Option<Style>,
+    /// The 3D camera of keys that do not set their own.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub camera: Option<Camera3>,
+}
+
+impl Default for Animation {
+    fn default() -> Self {
+        Self {
+            version: ANIMATION_VERSION,
+            interpolation: Interpolation::default(),
+            keyframes: Vec::new(),
+            mesh: None,
+            projection: None,
+            style: None,
+            camera: None,
+        }
+    }
+}
+
+impl Animation {
+    /// An animation of `keys` with one method.
+    #[must_use]
+    pub fn new(interpolation: Interpolation, keys: Vec<Keyframe>) -> Self {
+        Self {
+            interpolation,
+            keyframes: keys,
+            ..Self::default()
+        }
+    }
+
+    /// Parses an animation file's text: refuses newer versions, bad JSON, non-rotations,
+    /// times out of order, and holds that leave no time to move.
+    pub fn from_json(text: &str) -> Result<Self, AnimError> {
+        #[derive(serde::Deserialize)]
+        struct VersionOnly {
+            #[serde(default)]
+            version: u32,
+        }
+        let v: VersionOnly = serde_json::from_str(text)?;
+        if v.version > ANIMATION_VERSION {
+            return Err(AnimError::FutureVersion { found: v.version });
+        }
+        let mut anim: Self = serde_json::from_str(text)?;
+        anim.validate()?;
+        anim.version = ANIMATION_VERSION;
+        anim.projection = anim.projection.map(Projection4::sanitized);
+        anim.camera = anim.camera.map(Camera3::sanitized);
+        anim.style = anim.style.map(Style::sanitized);
+        for k in &mut anim.keyframes {
+            k.projection = k.projection.map(Projection4::sanitized);
+            k.camera = k.camera.map(Camera3::sanitized);
+        }
+        Ok(anim)
+    }
+
+    /// The animation as pretty JSON.
+    pub fn to_json(&self) -> Result<String, serde_json::Error> {
+        serde_json::to_string_pretty(self)
+    }
+
+    /// Checks what evaluation relies on: finite times at least [`MIN_GAP`] apart in order,
+    /// holds ≥ 0 that leave [`MIN_GAP`] of motion, easing in 0..1, real rotations, and a
+    /// B-spline never mixed with other methods (it does not pass through the keys, so a
+    /// mixed boundary would jump).
+    pub fn validate(&self) -> Result<(), AnimError> {
+        let bad = |index: usize, message: String| AnimError::Key { index, message };
+        let global_b = self.interpolation == Interpolation::BSpline;
+        for (i, k) in self.keyframes.iter().enumerate() {
+            let _checked = k.rot()
+                .map_err(|source| AnimError::Orientation { index: i, source })?;
+            if !k.time.is_finite() {
+                return Err(bad(i, format!("time {} is not a number of seconds", k.time)));
+            }
+            if !(k.hold.is_finite() && k.hold >= 0.0) {
+                return Err(bad(i, format!("hold {} must be 0 or more seconds", k.hold)));
+            }
+            for (name, e) in [("ease_in", k.ease_in), ("ease_out", k.ease_out)] {
+                if !(0.0..=1.0).contains(&e) {
+                    return Err(bad(i, format!("{name} {e} must be between 0 and 1")));
+                }
+            }
+            if let Some(m) = k.interpolation
+                && (m == Interpolation::BSpline) != global_b
+            {
+                return Err(bad(
+                    i,
+                    "a B-spline cannot be mixed with other methods: it does not pass \
+                     through the keys, so the picture would jump where they meet"
+                        .into(),
+                ));
+            }
+            if let Some(next) = self.keyframes.get(i + 1)
+                && !(next.time - k.leave_time() >= MIN_GAP)
+            {
+                return Err(bad(
+                    i + 1,
+                    format!(
+                        "time {} s comes too soon after key {i} at {} s (held {} s): keys \
+                         must be in order, at least {MIN_GAP} s apart",
+                        next.time, k.time, k.hold
+                    ),
+                ));
+            }
+        }
+        Ok(())
+    }
+
+    /// The first key's time (0 without keys).
+    #[must_use]
+    pub fn start(&self) -> f64 {
+        self.keyframes.first().map_or(0.0, |k| k.time)
+    }
+
+    /// The end: the last key's time plus its hold (0 without keys).
+    #[must_use]
+    pub fn end(&self) -> f64 {
+        self.keyframes.last().map_or(0.0, Keyframe::leave_time)
+    }
+
+    /// Where a key at `time` would go to keep the keys in time order.
+    #[must_use]
+    pub fn insertion_index(&self, time: f64) -> usize {
+        self.keyframes.partition_point(|k| k.time <= time)
+    }
+}
