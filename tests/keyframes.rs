@@ -66,10 +66,7 @@ fn diff(a: [f64; 8], b: [f64; 8], h: f64) -> [f64; 8] {
 #[test]
 fn interpolating_methods_pass_through_every_key_at_its_time() {
     for times in [UNIFORM, UNEVEN] {
-        for method in Interpolation::ALL
-            .into_iter()
-            .filter(|m| m.interpolates())
-        {
+        for method in Interpolation::ALL.into_iter().filter(|m| m.interpolates()) {
             let player = Player::new(&anim(method, &times)).expect("valid");
             for (k, t) in keys().iter().zip(times) {
                 assert!(
@@ -184,7 +181,10 @@ fn b_spline_is_c2_at_the_joins_and_catmull_rom_is_not() {
     let player = Player::new(&anim(Interpolation::BSpline, &UNIFORM)).expect("valid");
     for t in &UNIFORM[1..5] {
         let jump = jump_in_acceleration(&player, *t, h);
-        assert!(jump < 1e-2, "B-spline acceleration jumps by {jump} at {t} s");
+        assert!(
+            jump < 1e-2,
+            "B-spline acceleration jumps by {jump} at {t} s"
+        );
         assert!(jump_in_velocity(&player, *t, 1e-6) < 1e-4);
     }
     let player = Player::new(&anim(Interpolation::CatmullRom, &UNIFORM)).expect("valid");
@@ -263,12 +263,8 @@ fn holds_keep_the_key_and_easing_arrives_at_rest() {
     }
     assert!(player.orientation(3.0).approx_eq(&keys()[2], 1e-12));
     // Full easing: the speed tends to zero at both ends of the eased segment.
-    let speed = |t: f64, h: f64| {
-        dist8(
-            v8(player.orientation(t + h)),
-            v8(player.orientation(t)),
-        ) / h
-    };
+    let speed =
+        |t: f64, h: f64| dist8(v8(player.orientation(t + h)), v8(player.orientation(t))) / h;
     let mid = speed(2.5, 1e-4);
     assert!(speed(2.0, 1e-4) < 1e-3 * mid && speed(3.0 - 1e-4, 1e-4) < 1e-3 * mid);
     // The ease curve itself: ends fixed, monotonic, slopes 1 − ease.
@@ -360,7 +356,9 @@ fn the_documented_file_shape_reads() {
 
 #[test]
 fn bad_files_give_clear_errors() {
-    let good = anim(Interpolation::Slerp, &UNIFORM).to_json().expect("json");
+    let good = anim(Interpolation::Slerp, &UNIFORM)
+        .to_json()
+        .expect("json");
     let cases: Vec<(String, &str)> = vec![
         (good[..good.len() / 2].to_owned(), "EOF"),
         (String::new(), "EOF"),

@@ -92,10 +92,7 @@ fn spline_samples() {
         for (field, method) in [
             ("squad_samples", Interpolation::Squad),
             ("catmull_rom_pyramid_samples", Interpolation::CatmullRom),
-            (
-                "catmull_rom_bezier_samples",
-                Interpolation::Bezier,
-            ),
+            ("catmull_rom_bezier_samples", Interpolation::Bezier),
         ] {
             for s in b[field].as_array().expect("samples") {
                 let u = f(&s["u"]);

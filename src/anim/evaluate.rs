@@ -24,7 +24,10 @@ pub struct AnimFrame {
 /// (so full easing arrives or leaves at rest, none is linear). It stays monotonic.
 #[must_use]
 pub fn ease(s: f64, ease_out: f64, ease_in: f64) -> f64 {
-    let (m0, m1) = (1.0 - ease_out.clamp(0.0, 1.0), 1.0 - ease_in.clamp(0.0, 1.0));
+    let (m0, m1) = (
+        1.0 - ease_out.clamp(0.0, 1.0),
+        1.0 - ease_in.clamp(0.0, 1.0),
+    );
     let (s2, s3) = (s * s, s * s * s);
     (3.0 * s2 - 2.0 * s3) + m0 * (s3 - 2.0 * s2 + s) + m1 * (s3 - s2)
 }

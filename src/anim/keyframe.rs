@@ -16,7 +16,9 @@ pub const MIN_GAP: f64 = 1e-3;
 #[derive(Debug, thiserror::Error)]
 pub enum AnimError {
     /// A file from a newer Hyperarc.
-    #[error("animation file version {found} is newer than this Hyperarc understands ({ANIMATION_VERSION})")]
+    #[error(
+        "animation file version {found} is newer than this Hyperarc understands ({ANIMATION_VERSION})"
+    )]
     FutureVersion {
         /// The version in the file.
         found: u32,
@@ -203,10 +205,14 @@ impl Animation {
         let bad = |index: usize, message: String| AnimError::Key { index, message };
         let global_b = self.interpolation == Interpolation::BSpline;
         for (i, k) in self.keyframes.iter().enumerate() {
-            let _checked = k.rot()
+            let _checked = k
+                .rot()
                 .map_err(|source| AnimError::Orientation { index: i, source })?;
             if !k.time.is_finite() {
-                return Err(bad(i, format!("time {} is not a number of seconds", k.time)));
+                return Err(bad(
+                    i,
+                    format!("time {} is not a number of seconds", k.time),
+                ));
             }
             if !(k.hold.is_finite() && k.hold >= 0.0) {
                 return Err(bad(i, format!("hold {} must be 0 or more seconds", k.hold)));

@@ -277,7 +277,11 @@ impl PairCurve {
     /// Segment `i` at local parameter `s` ∈ [0, 1] (clamped), drawn with `method`.
     #[must_use]
     pub fn at(&self, method: Interpolation, i: usize, s: f64) -> Rot4 {
-        let s = if s.is_finite() { s.clamp(0.0, 1.0) } else { 0.0 };
+        let s = if s.is_finite() {
+            s.clamp(0.0, 1.0)
+        } else {
+            0.0
+        };
         Rot4::from_pair(
             self.p.at(method, &self.knots, i, s),
             self.q.at(method, &self.knots, i, s),

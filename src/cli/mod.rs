@@ -3,7 +3,9 @@
 //! With no subcommand the binary opens the viewer window; every subcommand runs without
 //! a window. Errors are reported once, by `main`, through anyhow.
 
+pub mod animate;
 pub mod bench;
+pub mod keyframes;
 pub mod mesh;
 pub mod render;
 pub mod rotation;
@@ -28,6 +30,10 @@ pub enum Command {
     Render(render::RenderArgs),
     /// Facts about a mesh, or export it as 4OFF.
     Mesh(mesh::MeshArgs),
+    /// An animation's path as data (JSON lines).
+    Keyframes(keyframes::KeyframesArgs),
+    /// Render an animation file to PNG frames, a GIF or an MP4, offscreen.
+    Animate(animate::AnimateArgs),
     /// Time the renderer offscreen against the 1-px and CPU-transform baselines.
     Bench(bench::BenchArgs),
 }

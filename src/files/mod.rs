@@ -1,5 +1,11 @@
 //! File IO for the app layer and the CLI (the only layers that touch files): atomic
-//! saves, PNG export, scene files.
+//! saves, PNG export, scene and animation files, animation export.
+
+mod animate;
+
+pub use animate::{
+    ExportOptions, ExportSummary, ExportTarget, animation_scene, export_animation, ffmpeg_available,
+};
 
 use std::io::Write;
 use std::path::{Path, PathBuf};
@@ -61,6 +67,28 @@ pub fn load_scene(path: &Path) -> anyhow::Result<Scene> {
 /// Saves a scene file atomically.
 pub fn save_scene(path: &Path, scene: &Scene) -> anyhow::Result<()> {
     let json = scene.to_json().context("cannot encode the scene")?;
+    write_atomic(path, json.as_bytes())
+}
+
+/// Reads and parses an animation file. A mesh path in it that does not exist as given
+/// is looked up beside the animation file.
+pub fn load_animation(path: &Path) -> anyhow::Result<crate::anim::Animation> {
+    let text = std::fs::read_to_string(path)
+        .with_context(|| format!("cannot read animation file {}", path.display()))?;
+    let mut anim = crate::anim::Animation::from_json(&text)
+        .with_context(|| format!("cannot open animation file {}", path.display()))?;
+    if let (Some(mesh), Some(dir)) = (&anim.mesh, path.parent()) {
+        let beside = dir.join(mesh);
+        if !Path::new(mesh).exists() && beside.is_file() {
+            anim.mesh = Some(beside.display().to_string());
+        }
+    }
+    Ok(anim)
+}
+
+/// Saves an animation file atomically.
+pub fn save_animation(path: &Path, anim: &crate::anim::Animation) -> anyhow::Result<()> {
+    let json = anim.to_json().context("cannot encode the animation")?;
     write_atomic(path, json.as_bytes())
 }
 

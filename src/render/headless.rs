@@ -52,7 +52,24 @@ impl HeadlessRender {
         rot: &Rot4,
         size: [u32; 2],
     ) -> Result<Vec<u8>, RenderError> {
-        let target = Offscreen::new(&self.gpu, size, self.renderer.sample_count())?;
+        let target = self.target(size)?;
+        self.render_on(&target, scene, rot)
+    }
+
+    /// An offscreen target of `size` for [`Self::render_on`]: made once, reused for every
+    /// frame of an animation.
+    pub fn target(&self, size: [u32; 2]) -> Result<Offscreen, RenderError> {
+        Offscreen::new(&self.gpu, size, self.renderer.sample_count())
+    }
+
+    /// Renders into `target` and reads it back (RGBA8, rows top first).
+    pub fn render_on(
+        &self,
+        target: &Offscreen,
+        scene: &Scene,
+        rot: &Rot4,
+    ) -> Result<Vec<u8>, RenderError> {
+        let size = target.size();
         let frame = FrameUniform::new(scene, rot, size, 1.0, self.circumradius);
         let style = &scene.style;
         let layers = Layers::from_style(style);

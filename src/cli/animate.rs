@@ -1,0 +1,92 @@
+//! `hyperarc animate`: render an animation file to PNG frames, a GIF or an MP4, offscreen.
+
+use std::path::PathBuf;
+
+use crate::files::{ExportOptions, ExportTarget};
+use crate::scene::Scene;
+
+/// Arguments of `hyperarc animate`.
+#[derive(Debug, clap::Args)]
+#[command(
+    group = clap::ArgGroup::new("target").required(true).args(["out", "gif", "mp4"]),
+    after_help = "Examples:\n  hyperarc animate assets/tour.anim.json --fps 30 --width 1920 --height 1080 --out frames/\n  \
+    hyperarc animate assets/tour.anim.json --gif tour.gif --width 480 --height 300"
+)]
+pub struct AnimateArgs {
+    /// The animation file (JSON).
+    pub file: PathBuf,
+    /// Frames per second.
+    #[arg(long, default_value_t = 30.0)]
+    pub fps: f64,
+    /// Frame width in pixels.
+    #[arg(long, default_value_t = 1280)]
+    pub width: u32,
+    /// Frame height in pixels.
+    #[arg(long, default_value_t = 800)]
+    pub height: u32,
+    /// Write numbered PNGs (frame_00000.png, …) into this folder.
+    #[arg(long)]
+    pub out: Option<PathBuf>,
+    /// Write one looping animated GIF.
+    #[arg(long)]
+    pub gif: Option<PathBuf>,
+    /// Write an MP4 with ffmpeg (which must be installed).
+    #[arg(long)]
+    pub mp4: Option<PathBuf>,
+    /// The mesh, overriding the file's (a name, diagram or file).
+    #[arg(long)]
+    pub mesh: Option<String>,
+    /// No progress bar.
+    #[arg(long, short)]
+    pub quiet: bool,
+}
+
+/// Runs `hyperarc animate`.
+pub fn run(args: &AnimateArgs) -> anyhow::Result<()> {
+    let anim = crate::files::load_animation(&args.file)?;
+    let mut scene = crate::files::animation_scene(&anim, &Scene::default());
+    if let Some(m) = &args.mesh {
+        scene.mesh.clone_from(m);
+    }
+    let mesh = crate::files::load_mesh(&scene.mesh)?;
+    let target = match (&args.out, &args.gif, &args.mp4) {
+        (Some(d), _, _) => ExportTarget::Frames(d.clone()),
+        (_, Some(g), _) => ExportTarget::Gif(g.clone()),
+        (_, _, Some(m)) => ExportTarget::Mp4(m.clone()),
+        _ => anyhow::bail!("give one of --out DIR, --gif FILE or --mp4 FILE"),
+    };
+    let opts = ExportOptions {
+        fps: args.fps,
+        size: [args.width, args.height],
+        target,
+    };
+    let bar = if args.quiet {
+        indicatif::ProgressBar::hidden()
+    } else {
+        indicatif::ProgressBar::new(0)
+    };
+    bar.set_style(
+        indicatif::ProgressStyle::with_template(
+            "{msg} [{bar:40}] {pos}/{len} frames, {elapsed} (eta {eta})",
+        )
+        .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar())
+        .progress_chars("=> "),
+    );
+    bar.set_message("rendering");
+    let summary =
+        crate::files::export_animation(&anim, &mesh, &scene, &opts, &mut |done, total| {
+            bar.set_length(total as u64);
+            bar.set_position(done as u64);
+            true
+        })?;
+    bar.finish_and_clear();
+    println!(
+        "wrote {} frames to {} ({}×{}, {} fps)",
+        summary.frames,
+        opts.target.path().display(),
+        args.width,
+        args.height,
+        args.fps
+    );
+    Ok(())
+}
