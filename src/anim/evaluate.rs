@@ -100,7 +100,6 @@ impl Player {
     }
 
     /// The orientation at `t` seconds (clamped to the animation).
-    #[must_use]
     pub fn orientation(&self, t: f64) -> Rot4 {
         let (i, s) = self.locate(t);
         self.curve.at(self.method(i), i, s)

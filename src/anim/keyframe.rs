@@ -233,7 +233,7 @@ impl Animation {
                 ));
             }
             if let Some(next) = self.keyframes.get(i + 1)
-                && !(next.time - k.leave_time() >= MIN_GAP)
+                && (next.time - k.leave_time() < MIN_GAP || next.time.is_nan())
             {
                 return Err(bad(
                     i + 1,

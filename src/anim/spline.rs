@@ -195,7 +195,7 @@ impl FactorCurve {
                 let b = bspline_cumulative_basis(s);
                 let mut out = c[0];
                 for k in 0..3 {
-                    out = out * quat_exp(log_between(c[k], c[k + 1]) * b[k]);
+                    out *= quat_exp(log_between(c[k], c[k + 1]) * b[k]);
                 }
                 out.normalize()
             }
@@ -275,7 +275,6 @@ impl PairCurve {
     }
 
     /// Segment `i` at local parameter `s` ∈ [0, 1] (clamped), drawn with `method`.
-    #[must_use]
     pub fn at(&self, method: Interpolation, i: usize, s: f64) -> Rot4 {
         let s = if s.is_finite() {
             s.clamp(0.0, 1.0)
@@ -290,7 +289,6 @@ impl PairCurve {
     }
 
     /// The curve at the spline parameter u ∈ [0, N−1] (key i at u = i).
-    #[must_use]
     pub fn at_u(&self, method: Interpolation, u: f64) -> Rot4 {
         let n = self.segments();
         if n == 0 {
@@ -307,7 +305,6 @@ impl PairCurve {
 }
 
 /// The orientation at u ∈ [0, N−1] on the curve through `keys` with uniform knots.
-#[must_use]
 pub fn pair_curve(method: Interpolation, keys: &[Rot4], u: f64) -> Rot4 {
     PairCurve::new(keys, &[]).at_u(method, u)
 }
