@@ -428,3 +428,52 @@ fn face_colours_from_a_file_are_drawn() {
     let mid = ((H / 2 * W + W / 2) * 4) as usize;
     assert_eq!(&img[mid..mid + 3], &[255, 0, 0], "the face's own colour");
 }
+
+/// Ghost frames: the neighbouring keys' edges drawn faintly beneath the frame. With the
+/// ghost at the frame's own orientation nothing new appears; at another orientation new
+/// pixels appear in the ghost colour, and the frame's own pixels stay on top.
+#[test]
+fn ghost_frames_draw_faint_edges_beneath() {
+    use hyperarc::render::{FrameUniform, Layers};
+    let tess = mesh::tesseract();
+    let Some(r) = renderer("ghost_frames_draw_faint_edges_beneath", &tess) else {
+        return;
+    };
+    let scene = Scene::default();
+    let size = [W, H];
+    let target = r.target(size).expect("target");
+    let frame_of = |rot: &Rot4| FrameUniform::new(&scene, rot, size, 1.0, tess.circumradius());
+    let layers = Layers::from_style(&scene.style);
+    let bg = scene.style.background;
+    let draw = |ghosts: &[FrameUniform]| {
+        target
+            .render_with_ghosts(
+                &r.gpu,
+                &r.renderer,
+                &frame_of(&generic()),
+                ghosts,
+                layers,
+                bg,
+            )
+            .expect("render")
+    };
+    let plain = draw(&[]);
+    assert_eq!(plain, r.render(&scene, &generic(), size).expect("render"));
+    let same = draw(&[frame_of(&generic()).ghost()]);
+    let changed = plain
+        .chunks(4)
+        .zip(same.chunks(4))
+        .filter(|(a, b)| a.iter().zip(b.iter()).any(|(x, y)| x.abs_diff(*y) > 40))
+        .count();
+    assert!(
+        changed < 200,
+        "a ghost under the frame itself barely shows ({changed} px)"
+    );
+    let other = plane(Plane::Xw, 35.0) * generic();
+    let ghosted = draw(&[
+        frame_of(&other).ghost(),
+        frame_of(&(plane(Plane::Yz, -30.0) * generic())).ghost(),
+    ]);
+    assert!(lit_pixels(&ghosted, bg) > lit_pixels(&plain, bg) + 500);
+    check_golden("ghosts-tesseract", &ghosted);
+}

@@ -25,6 +25,33 @@ pub const PLANE_KEYS: [(egui::Key, egui::Key); 6] = [
 
 const SNAP_SECONDS: f64 = 0.3;
 
+/// One undo step: the pose before a turn, or the animation before a timeline edit. One
+/// history holds both, so Ctrl+Z undoes whatever was done last.
+#[derive(Clone, Debug, PartialEq)]
+pub enum UndoStep {
+    /// Where the object was turned to.
+    Pose(Pose),
+    /// The keyframes.
+    Timeline(Box<crate::anim::Animation>),
+}
+
+impl UndoStep {
+    /// The same kind of step, holding what `state` has now.
+    fn current(&self, state: &ViewerState) -> Self {
+        match self {
+            Self::Pose(_) => Self::Pose(state.pose()),
+            Self::Timeline(_) => Self::Timeline(Box::new(state.animation.clone())),
+        }
+    }
+
+    fn apply(self, state: &mut ViewerState) {
+        match self {
+            Self::Pose(p) => state.set_pose(p),
+            Self::Timeline(a) => state.animation = *a,
+        }
+    }
+}
+
 /// A drag in progress.
 #[derive(Clone, Copy, Debug)]
 enum Drag {
@@ -41,8 +68,8 @@ enum Drag {
 #[derive(Debug)]
 pub struct Controls {
     drag: Option<(Drag, Pose)>,
-    /// Undo history of poses.
-    pub history: History<Pose>,
+    /// Undo history of poses and timeline edits.
+    pub history: History<UndoStep>,
     snap: Option<(Rot4, Rot4, f64)>,
     momentum: Option<Momentum>,
     /// What the status bar says about the pointer.
@@ -90,22 +117,34 @@ fn rolling_for(mode: ArcballMode) -> RollingMode {
 impl Controls {
     /// Records the pose before a discrete change (key step, snap, typed edit, home...).
     pub fn record(&mut self, state: &ViewerState) {
-        self.history.record(state.pose());
+        self.history.record(UndoStep::Pose(state.pose()));
+    }
+
+    /// Records the animation before a timeline edit.
+    pub fn record_timeline(&mut self, state: &ViewerState) {
+        self.history
+            .record(UndoStep::Timeline(Box::new(state.animation.clone())));
     }
 
     /// Undo (Ctrl+Z).
     pub fn undo(&mut self, state: &mut ViewerState) {
         self.stop_motion();
-        if let Some(p) = self.history.undo(state.pose()) {
-            state.set_pose(p);
+        let Some(current) = self.history.peek_undo().map(|s| s.current(state)) else {
+            return;
+        };
+        if let Some(step) = self.history.undo(current) {
+            step.apply(state);
         }
     }
 
     /// Redo (Ctrl+Shift+Z).
     pub fn redo(&mut self, state: &mut ViewerState) {
         self.stop_motion();
-        if let Some(p) = self.history.redo(state.pose()) {
-            state.set_pose(p);
+        let Some(current) = self.history.peek_redo().map(|s| s.current(state)) else {
+            return;
+        };
+        if let Some(step) = self.history.redo(current) {
+            step.apply(state);
         }
     }
 
@@ -247,7 +286,7 @@ impl Controls {
         if response.drag_stopped() {
             if let Some((drag, press_pose)) = self.drag.take() {
                 if state.pose() != press_pose {
-                    self.history.record(press_pose);
+                    self.history.record(UndoStep::Pose(press_pose));
                 }
                 if let Drag::Rolling {
                     last_step, last_dt, ..

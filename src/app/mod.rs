@@ -2,14 +2,17 @@
 //! settings, and does the window's file IO.
 
 mod controls;
+mod export;
 mod file_browser;
 mod state;
+mod timeline;
 mod view;
 
 use std::sync::Arc;
 
-pub use controls::{CONSTRAIN_KEY, Controls, PLANE_KEYS, mode_for};
+pub use controls::{CONSTRAIN_KEY, Controls, PLANE_KEYS, UndoStep, mode_for};
 pub use state::{AutoMode, AutoRotate, Bookmark, ControlSettings, Controller, Pose, ViewerState};
+pub use timeline::{AUTOSAVE_SECONDS, PlayMode, Timeline};
 
 use crate::mesh::{self, Mesh4};
 use crate::ui::{self, EditBuffers, PanelAction, ToolbarAction};
@@ -33,6 +36,12 @@ pub struct ViewerApp {
     status: String,
     edits: EditBuffers,
     browser: file_browser::FileBrowser,
+    /// The timeline's playhead, playback and selection (public for tests).
+    pub timeline: Timeline,
+    /// The export dialog's fields (public for tests).
+    pub export: ui::ExportSettings,
+    export_job: Option<export::ExportJob>,
+    export_status: String,
 }
 
 impl ViewerApp {
@@ -55,9 +64,193 @@ impl ViewerApp {
             status: String::new(),
             edits: EditBuffers::default(),
             browser: file_browser::FileBrowser::default(),
+            timeline: Timeline::default(),
+            export: ui::ExportSettings::default(),
+            export_job: None,
+            export_status: String::new(),
         };
+        // Autosave only for a real window (with storage): tests choose their own path.
+        if cc.storage.is_some() {
+            app.set_autosave_path(
+                eframe::storage_dir("Hyperarc").map(|d| d.join("autosave.anim.json")),
+            );
+        }
         app.load_mesh();
         app
+    }
+
+    /// Where timeline edits are autosaved. An autosave found there that differs from the
+    /// restored animation is newer (eframe saves less often), so it is recovered.
+    pub fn set_autosave_path(&mut self, path: Option<std::path::PathBuf>) {
+        if let Some(p) = &path
+            && p.is_file()
+        {
+            match crate::files::load_animation(p) {
+                Ok(a) if a != self.state.animation => {
+                    self.state.animation = a;
+                    self.timeline.message =
+                        format!("Recovered the autosaved animation from {}.", p.display());
+                }
+                Ok(_) => {}
+                Err(e) => self.timeline.message = format!("Autosave not recovered: {e:#}"),
+            }
+        }
+        self.timeline.autosave_path = path;
+        self.timeline.mark_autosaved(&self.state.animation);
+    }
+
+    /// True while an export runs in the background.
+    #[must_use]
+    pub fn exporting(&self) -> bool {
+        self.export_job.is_some()
+    }
+
+    /// The export's last result or error.
+    #[must_use]
+    pub fn export_status(&self) -> &str {
+        &self.export_status
+    }
+
+    fn act_timeline(&mut self, action: ui::TimelineAction) {
+        use ui::TimelineAction as A;
+        let (tl, st, co) = (&mut self.timeline, &mut self.state, &mut self.controls);
+        match action {
+            A::TogglePlay => tl.toggle_play(st),
+            A::PrevKey => tl.jump_key(st, -1),
+            A::NextKey => tl.jump_key(st, 1),
+            A::Scrub(t) => {
+                tl.playing = false;
+                tl.scrub(st, t);
+            }
+            A::AddKey => tl.add_key(st, co),
+            A::Replace => tl.replace_selected(st, co),
+            A::Delete => tl.delete_selected(st, co),
+            A::Copy => tl.copy(st),
+            A::Paste => tl.paste(st, co),
+            A::Select(i, additive) => tl.select(i, additive),
+            A::Retime(i, t) => tl.retime(st, i, t),
+            A::RetimeEnd => tl.end_retime(st, co),
+            A::SetInterpolation(m) => tl.set_interpolation(st, co, m),
+            A::EditKey {
+                index,
+                key,
+                coalesce,
+            } => {
+                if coalesce {
+                    let mut a = st.animation.clone();
+                    if let Some(k) = a.keyframes.get_mut(index) {
+                        *k = key;
+                    }
+                    if a.validate().is_ok() {
+                        st.animation = a;
+                    }
+                } else {
+                    tl.edit_key(st, co, index, key);
+                }
+            }
+            A::New => {
+                co.record_timeline(st);
+                st.animation = crate::anim::Animation::default();
+                tl.selected.clear();
+                tl.playing = false;
+                tl.playhead = 0.0;
+            }
+            A::Open => {
+                let path = std::path::PathBuf::from(st.animation_path.trim());
+                // A failed load leaves the open animation as it was.
+                tl.message = match crate::files::load_animation(&path) {
+                    Ok(a) => {
+                        co.record_timeline(st);
+                        if let Some(m) = &a.mesh {
+                            st.scene.mesh.clone_from(m);
+                        }
+                        if let Some(style) = &a.style {
+                            st.scene.style = style.clone();
+                        }
+                        st.animation = a;
+                        tl.selected.clear();
+                        tl.playhead = st.animation.start();
+                        tl.show_playhead(st);
+                        format!("Opened {}.", path.display())
+                    }
+                    Err(e) => format!("Not opened: {e:#}"),
+                };
+            }
+            A::Save => {
+                let path = std::path::PathBuf::from(st.animation_path.trim());
+                let mut a = st.animation.clone();
+                a.mesh = Some(st.scene.mesh.clone());
+                a.style = Some(st.scene.style.clone());
+                tl.message = match crate::files::save_animation(&path, &a) {
+                    Ok(()) => format!("Saved {}.", path.display()),
+                    Err(e) => format!("Not saved: {e:#}"),
+                };
+            }
+            A::Export => self.export.open = true,
+        }
+    }
+
+    /// K, P, comma, period, Delete, copy and paste, when no text field has the keyboard.
+    fn timeline_keys(&mut self, ctx: &egui::Context) {
+        if ctx.memory(|m| m.focused().is_some()) {
+            return;
+        }
+        let events = ctx.input(|i| i.events.clone());
+        for e in events {
+            let action = match e {
+                egui::Event::Key {
+                    key,
+                    pressed: true,
+                    repeat: false,
+                    modifiers,
+                    ..
+                } if !modifiers.command && !modifiers.alt => match key {
+                    egui::Key::K => Some(ui::TimelineAction::AddKey),
+                    egui::Key::P => Some(ui::TimelineAction::TogglePlay),
+                    egui::Key::Comma => Some(ui::TimelineAction::PrevKey),
+                    egui::Key::Period => Some(ui::TimelineAction::NextKey),
+                    egui::Key::Delete => Some(ui::TimelineAction::Delete),
+                    _ => None,
+                },
+                egui::Event::Copy => Some(ui::TimelineAction::Copy),
+                egui::Event::Paste(_) => Some(ui::TimelineAction::Paste),
+                _ => None,
+            };
+            if let Some(a) = action {
+                self.act_timeline(a);
+            }
+        }
+    }
+
+    fn export_dialog(&mut self, ctx: &egui::Context) {
+        if let Some(job) = &self.export_job {
+            if let Some(msg) = job.finished() {
+                self.export_status = msg;
+                self.export_job = None;
+            } else {
+                ctx.request_repaint_after(std::time::Duration::from_millis(100));
+            }
+        }
+        let progress = self.export_job.as_ref().map(export::ExportJob::progress);
+        match ui::export_window(ctx, &mut self.export, progress, &self.export_status) {
+            Some(ui::ExportAction::Start) => {
+                let mut scene = self.state.scene.clone();
+                scene.mesh.clone_from(&self.mesh_source);
+                self.export_status.clear();
+                self.export_job = Some(export::ExportJob::start(
+                    &self.state.animation,
+                    Arc::clone(&self.mesh),
+                    &scene,
+                    &self.export,
+                ));
+            }
+            Some(ui::ExportAction::Cancel) => {
+                if let Some(job) = &self.export_job {
+                    job.cancel();
+                }
+            }
+            None => {}
+        }
     }
 
     /// The state saved by [`eframe::App::save`] in a previous run, or the defaults (also
@@ -122,7 +315,7 @@ impl ViewerApp {
     fn act(&mut self, action: PanelAction, pose_before: Pose) {
         let path = std::path::PathBuf::from(self.state.scene_path.trim());
         match action {
-            PanelAction::SliderEdit => self.controls.history.record(pose_before),
+            PanelAction::SliderEdit => self.controls.history.record(UndoStep::Pose(pose_before)),
             PanelAction::LoadMesh => self.state.scene.mesh = self.edits.mesh.trim().to_owned(),
             PanelAction::OpenRecent(i) => {
                 if let Some(p) = self.state.recent.get(i).cloned() {
@@ -165,9 +358,14 @@ impl ViewerApp {
                 }
             }
             PanelAction::Reset => {
+                // Reset restores view settings; the keyframes and files are the user's work.
                 let path = std::mem::take(&mut self.state.scene_path);
+                let animation = std::mem::take(&mut self.state.animation);
+                let animation_path = std::mem::take(&mut self.state.animation_path);
                 self.state = ViewerState {
                     scene_path: path,
+                    animation,
+                    animation_path,
                     ..ViewerState::default()
                 };
                 self.status = "Defaults restored.".into();
@@ -199,10 +397,15 @@ impl eframe::App for ViewerApp {
         let dt = ui.input(|i| f64::from(i.stable_dt).min(0.1));
         self.state.advance(dt);
         let animating = self.controls.animate(&mut self.state, dt);
-        if self.state.auto_rotate.on || animating {
+        let playing = self.timeline.advance(&mut self.state, dt);
+        if self.state.auto_rotate.on || animating || playing {
             ui.ctx().request_repaint();
         }
+        if let Some(msg) = self.timeline.autosave_tick(&self.state.animation, dt) {
+            self.timeline.message = msg;
+        }
         self.controls.keys(ui.ctx(), &mut self.state);
+        self.timeline_keys(ui.ctx());
         let pose_before = self.state.pose();
 
         let mut tool = None;
@@ -235,6 +438,19 @@ impl eframe::App for ViewerApp {
                 }
             });
         });
+        let mut timeline_actions = Vec::new();
+        egui::Panel::bottom("timeline").show(ui, |ui| {
+            timeline_actions = ui::timeline_panel(
+                ui,
+                &mut self.timeline,
+                &self.state.animation,
+                &mut self.state.animation_path,
+            );
+        });
+        for a in timeline_actions {
+            self.act_timeline(a);
+        }
+        self.export_dialog(ui.ctx());
         let mut action = None;
         egui::Panel::left("side panel")
             .resizable(true)
@@ -272,6 +488,7 @@ impl eframe::App for ViewerApp {
         self.state.scene = std::mem::take(&mut self.state.scene).sanitized();
         self.load_mesh();
         self.state.sync_scene();
+        let ghosts = self.timeline.ghost_rots(&self.state);
         egui::CentralPanel::default()
             .frame(egui::Frame::NONE)
             .show(ui, |ui| {
@@ -281,8 +498,11 @@ impl eframe::App for ViewerApp {
                     &mut self.controls,
                     &self.mesh,
                     self.mesh_key,
+                    &ghosts,
                 )
             });
+        // The policy: turning the view by hand pauses playback.
+        self.timeline.pause_if_turned(&self.state);
     }
 
     fn save(&mut self, storage: &mut dyn eframe::Storage) {

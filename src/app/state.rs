@@ -117,6 +117,10 @@ pub struct ViewerState {
     pub bookmarks: Vec<Bookmark>,
     /// Mesh files opened lately, newest first.
     pub recent: Vec<String>,
+    /// The keyframes being authored.
+    pub animation: crate::anim::Animation,
+    /// The path in the animation file field.
+    pub animation_path: String,
 }
 
 impl Default for ViewerState {
@@ -130,6 +134,8 @@ impl Default for ViewerState {
             controls: ControlSettings::default(),
             bookmarks: Vec::new(),
             recent: Vec::new(),
+            animation: crate::anim::Animation::default(),
+            animation_path: "animation.json".into(),
         }
     }
 }
@@ -244,6 +250,9 @@ impl ViewerState {
         }
         if self.base.rot().is_err() {
             self.base = Orientation::default();
+        }
+        if self.animation.validate().is_err() {
+            self.animation = crate::anim::Animation::default();
         }
         self.sync_scene();
         self

@@ -13,6 +13,8 @@ struct SceneCallback {
     layers: Layers,
     mesh: Arc<Mesh4>,
     mesh_key: u64,
+    /// Neighbouring keyframes drawn faintly behind the frame.
+    ghosts: Vec<FrameUniform>,
 }
 
 impl egui_wgpu::CallbackTrait for SceneCallback {
@@ -28,6 +30,9 @@ impl egui_wgpu::CallbackTrait for SceneCallback {
             // Uploads only when the mesh changed; otherwise only the uniform is written.
             renderer.set_mesh(device, self.mesh_key, &self.mesh);
             renderer.prepare(queue, &self.frame);
+            if !self.ghosts.is_empty() {
+                renderer.prepare_ghosts(queue, &self.ghosts);
+            }
         }
         Vec::new()
     }
@@ -39,6 +44,7 @@ impl egui_wgpu::CallbackTrait for SceneCallback {
         resources: &egui_wgpu::CallbackResources,
     ) {
         if let Some(renderer) = resources.get::<SceneRenderer>() {
+            renderer.paint_ghosts(pass, self.ghosts.len());
             renderer.paint(pass, self.layers, EdgeMode::Quads);
         }
     }
@@ -51,6 +57,7 @@ pub fn scene_view(
     controls: &mut Controls,
     mesh: &Arc<Mesh4>,
     mesh_key: u64,
+    ghosts: &[crate::math::Rot4],
 ) {
     let rect = ui.available_rect_before_wrap();
     let response = ui.allocate_rect(rect, egui::Sense::click_and_drag());
@@ -83,11 +90,16 @@ pub fn scene_view(
     let frame = FrameUniform::new(&state.scene, &rot, size_px, ppp, mesh.circumradius());
     let style = &state.scene.style;
     let layers = Layers::from_style(style);
+    let ghosts = ghosts
+        .iter()
+        .map(|g| FrameUniform::new(&state.scene, g, size_px, ppp, mesh.circumradius()).ghost())
+        .collect();
     let callback = SceneCallback {
         frame,
         layers,
         mesh: Arc::clone(mesh),
         mesh_key,
+        ghosts,
     };
     ui.painter()
         .add(egui_wgpu::Callback::new_paint_callback(rect, callback));

@@ -46,6 +46,18 @@ impl<T: Clone + PartialEq> History<T> {
         Some(next)
     }
 
+    /// What [`Self::undo`] would return.
+    #[must_use]
+    pub fn peek_undo(&self) -> Option<&T> {
+        self.undo.last()
+    }
+
+    /// What [`Self::redo`] would return.
+    #[must_use]
+    pub fn peek_redo(&self) -> Option<&T> {
+        self.redo.last()
+    }
+
     /// Steps available to undo and redo.
     #[must_use]
     pub fn depth(&self) -> (usize, usize) {

@@ -20,5 +20,7 @@ pub use gpu_mesh::GpuMesh;
 pub use headless::{HeadlessRender, render_scene_rgba};
 pub use offscreen::{OFFSCREEN_FORMAT, Offscreen, sample_count_for};
 pub use readback::read_texture_rgba8;
-pub use scene_renderer::{EdgeMode, Layers, SCENE_WGSL, SceneRenderer, UploadCounters};
+pub use scene_renderer::{
+    EdgeMode, GHOST_SLOTS, Layers, SCENE_WGSL, SceneRenderer, UploadCounters,
+};
 pub use uniform::{FRAME_UNIFORM_SIZE, FrameUniform};

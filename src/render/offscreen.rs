@@ -61,7 +61,8 @@ impl Offscreen {
         self.size
     }
 
-    /// Encodes one frame: clears to `background` (sRGB), draws the scene.
+    /// Encodes one frame: clears to `background` (sRGB), runs `under` (drawn first, so
+    /// beneath the scene: ghosts, baselines), then draws the scene.
     pub fn encode(
         &self,
         encoder: &mut wgpu::CommandEncoder,
@@ -69,7 +70,7 @@ impl Offscreen {
         layers: Layers,
         edge_mode: EdgeMode,
         background: [f32; 3],
-        extra: impl FnOnce(&mut wgpu::RenderPass<'_>),
+        under: impl FnOnce(&mut wgpu::RenderPass<'_>),
     ) {
         let resolve_view = self.resolve.create_view(&Default::default());
         let msaa_view = self
@@ -97,8 +98,8 @@ impl Offscreen {
             occlusion_query_set: None,
             multiview_mask: None,
         });
+        under(&mut pass);
         renderer.paint(&mut pass, layers, edge_mode);
-        extra(&mut pass);
     }
 
     /// Renders one frame and reads it back as RGBA8 rows, top first.
@@ -110,7 +111,21 @@ impl Offscreen {
         layers: Layers,
         background: [f32; 3],
     ) -> Result<Vec<u8>, RenderError> {
+        self.render_with_ghosts(gpu, renderer, frame, &[], layers, background)
+    }
+
+    /// [`Self::render`] with up to [`super::GHOST_SLOTS`] ghost frames drawn beneath.
+    pub fn render_with_ghosts(
+        &self,
+        gpu: &Gpu,
+        renderer: &SceneRenderer,
+        frame: &FrameUniform,
+        ghosts: &[FrameUniform],
+        layers: Layers,
+        background: [f32; 3],
+    ) -> Result<Vec<u8>, RenderError> {
         renderer.prepare(&gpu.queue, frame);
+        renderer.prepare_ghosts(&gpu.queue, ghosts);
         let mut encoder = gpu.device.create_command_encoder(&Default::default());
         self.encode(
             &mut encoder,
@@ -118,7 +133,7 @@ impl Offscreen {
             layers,
             EdgeMode::Quads,
             background,
-            |_| {},
+            |pass| renderer.paint_ghosts(pass, ghosts.len()),
         );
         gpu.queue.submit([encoder.finish()]);
         read_texture_rgba8(&gpu.device, &gpu.queue, &self.resolve)

@@ -46,6 +46,16 @@ pub enum EdgeMode {
     OnePixelLines,
 }
 
+/// How many ghost frames can be drawn beside the frame.
+pub const GHOST_SLOTS: usize = 2;
+
+/// Bytes between uniform slots: a multiple of every adapter's uniform offset alignment
+/// (WebGPU allows at most 256) that holds a [`FrameUniform`].
+const SLOT_STRIDE: u64 = 512;
+
+const _: () =
+    assert!(SLOT_STRIDE as usize >= FRAME_UNIFORM_SIZE && SLOT_STRIDE.is_multiple_of(256));
+
 /// Pipelines and buffers for drawing scenes into targets of one format and sample count.
 #[derive(Debug)]
 pub struct SceneRenderer {
@@ -132,7 +142,8 @@ impl SceneRenderer {
                 visibility: wgpu::ShaderStages::VERTEX_FRAGMENT,
                 ty: wgpu::BindingType::Buffer {
                     ty: wgpu::BufferBindingType::Uniform,
-                    has_dynamic_offset: false,
+                    // Slot 0 is the frame; slots 1.. are ghost frames (see `GHOST_SLOTS`).
+                    has_dynamic_offset: true,
                     min_binding_size: NonZeroU64::new(FRAME_UNIFORM_SIZE as u64),
                 },
                 count: None,
@@ -145,7 +156,7 @@ impl SceneRenderer {
         });
         let uniform = device.create_buffer(&wgpu::BufferDescriptor {
             label: Some("frame uniform"),
-            size: FRAME_UNIFORM_SIZE as u64,
+            size: SLOT_STRIDE * (1 + GHOST_SLOTS as u64),
             usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
             mapped_at_creation: false,
         });
@@ -154,7 +165,11 @@ impl SceneRenderer {
             layout: &bind_layout,
             entries: &[wgpu::BindGroupEntry {
                 binding: 0,
-                resource: uniform.as_entire_binding(),
+                resource: wgpu::BindingResource::Buffer(wgpu::BufferBinding {
+                    buffer: &uniform,
+                    offset: 0,
+                    size: NonZeroU64::new(FRAME_UNIFORM_SIZE as u64),
+                }),
             }],
         });
 
@@ -337,10 +352,41 @@ impl SceneRenderer {
             .fetch_add(FRAME_UNIFORM_SIZE as u64, Ordering::Relaxed);
     }
 
+    /// Writes the uniforms of up to [`GHOST_SLOTS`] ghost frames (extra orientations drawn
+    /// faintly, e.g. neighbouring keyframes). Only called while ghosts are shown.
+    pub fn prepare_ghosts(&self, queue: &wgpu::Queue, ghosts: &[FrameUniform]) {
+        for (i, g) in ghosts.iter().take(GHOST_SLOTS).enumerate() {
+            queue.write_buffer(
+                &self.uniform,
+                SLOT_STRIDE * (i as u64 + 1),
+                bytemuck::bytes_of(g),
+            );
+            self.uploads
+                .frame_bytes
+                .fetch_add(FRAME_UNIFORM_SIZE as u64, Ordering::Relaxed);
+        }
+    }
+
+    /// Draws the edges of the first `count` ghost frames (call before [`Self::paint`], so
+    /// the frame itself is drawn over them).
+    pub fn paint_ghosts(&self, pass: &mut wgpu::RenderPass<'_>, count: usize) {
+        let Some(mesh) = &self.mesh else { return };
+        if mesh.edge_count == 0 {
+            return;
+        }
+        pass.set_pipeline(&self.edge_quads);
+        pass.set_vertex_buffer(0, mesh.edges.slice(..));
+        for i in 0..count.min(GHOST_SLOTS) {
+            let offset = (SLOT_STRIDE * (i as u64 + 1)) as u32;
+            pass.set_bind_group(0, &self.bind_group, &[offset]);
+            pass.draw(0..4, 0..mesh.edge_count);
+        }
+    }
+
     /// Draws the uploaded mesh: faces, then edges, then vertices on top.
     pub fn paint(&self, pass: &mut wgpu::RenderPass<'_>, layers: Layers, edge_mode: EdgeMode) {
         let Some(mesh) = &self.mesh else { return };
-        pass.set_bind_group(0, &self.bind_group, &[]);
+        pass.set_bind_group(0, &self.bind_group, &[0]);
         let by_cell = layers.cells && mesh.cell_triangle_count > 0;
         if by_cell {
             if layers.faces {
@@ -395,7 +441,7 @@ impl SceneRenderer {
         index_count: u32,
     ) {
         let Some(mesh) = &self.mesh else { return };
-        pass.set_bind_group(0, &self.bind_group, &[]);
+        pass.set_bind_group(0, &self.bind_group, &[0]);
         pass.set_pipeline(&self.lines_view3);
         pass.set_vertex_buffer(0, positions.slice(..));
         pass.set_index_buffer(mesh.line_indices.slice(..), wgpu::IndexFormat::Uint32);

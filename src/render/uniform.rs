@@ -96,4 +96,14 @@ impl FrameUniform {
             cell_mask: [style.cells.hidden_types, 0, 0, 0],
         }
     }
+
+    /// This frame as a ghost: thin, flat, translucent edges, so a neighbouring keyframe
+    /// shows where the object was or will be without hiding it.
+    #[must_use]
+    pub fn ghost(mut self) -> Self {
+        self.style[0] = self.style[0].min(1.5);
+        self.style[3] = 0.0;
+        self.edge_color = [0.7, 0.78, 0.95, 0.4];
+        self
+    }
 }

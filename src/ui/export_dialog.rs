@@ -1,0 +1,149 @@
+//! The export dialog: format, size, frame rate and path, then a progress bar and a cancel
+//! button while the export runs in the background.
+
+/// The export formats.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum ExportFormat {
+    /// An animated GIF.
+    #[default]
+    Gif,
+    /// Numbered PNGs in a folder.
+    Frames,
+    /// MP4 through ffmpeg.
+    Mp4,
+}
+
+/// The dialog's fields.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ExportSettings {
+    /// Shown.
+    pub open: bool,
+    /// Format.
+    pub format: ExportFormat,
+    /// The output file or folder.
+    pub path: String,
+    /// Frames per second.
+    pub fps: f64,
+    /// Width in pixels.
+    pub width: u32,
+    /// Height in pixels.
+    pub height: u32,
+}
+
+impl Default for ExportSettings {
+    fn default() -> Self {
+        Self {
+            open: false,
+            format: ExportFormat::Gif,
+            path: "animation.gif".into(),
+            fps: 30.0,
+            width: 640,
+            height: 400,
+        }
+    }
+}
+
+/// What the dialog asks for.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ExportAction {
+    /// Start exporting.
+    Start,
+    /// Stop the running export.
+    Cancel,
+}
+
+/// The dialog. `progress` is (done, total) while an export runs; `status` is the last
+/// result or error.
+pub fn export_window(
+    ctx: &egui::Context,
+    settings: &mut ExportSettings,
+    progress: Option<(usize, usize)>,
+    status: &str,
+) -> Option<ExportAction> {
+    let mut action = None;
+    let mut open = settings.open;
+    egui::Window::new("Export animation")
+        .open(&mut open)
+        .resizable(false)
+        .show(ctx, |ui| {
+            let running = progress.is_some();
+            ui.add_enabled_ui(!running, |ui| {
+                ui.horizontal(|ui| {
+                    for (f, name, ext) in [
+                        (ExportFormat::Gif, "GIF", "gif"),
+                        (ExportFormat::Frames, "PNG frames", ""),
+                        (ExportFormat::Mp4, "MP4 (ffmpeg)", "mp4"),
+                    ] {
+                        if ui.selectable_label(settings.format == f, name).clicked()
+                            && settings.format != f
+                        {
+                            settings.format = f;
+                            let stem = std::path::Path::new(&settings.path)
+                                .with_extension("")
+                                .display()
+                                .to_string();
+                            settings.path = if ext.is_empty() {
+                                stem
+                            } else {
+                                format!("{stem}.{ext}")
+                            };
+                        }
+                    }
+                });
+                ui.horizontal(|ui| {
+                    let label = ui.label(if settings.format == ExportFormat::Frames {
+                        "output folder"
+                    } else {
+                        "output file"
+                    });
+                    ui.text_edit_singleline(&mut settings.path)
+                        .labelled_by(label.id);
+                });
+                ui.horizontal(|ui| {
+                    ui.add(
+                        egui::DragValue::new(&mut settings.width)
+                            .range(16..=7680)
+                            .suffix(" px"),
+                    );
+                    ui.label("×");
+                    ui.add(
+                        egui::DragValue::new(&mut settings.height)
+                            .range(16..=4320)
+                            .suffix(" px"),
+                    );
+                    ui.add(
+                        egui::DragValue::new(&mut settings.fps)
+                            .range(1.0..=120.0)
+                            .suffix(" fps"),
+                    );
+                });
+            });
+            match progress {
+                Some((done, total)) => {
+                    let frac = if total == 0 {
+                        0.0
+                    } else {
+                        done as f32 / total as f32
+                    };
+                    ui.add(
+                        egui::ProgressBar::new(frac)
+                            .text(format!("frame {done} of {total}"))
+                            .show_percentage(),
+                    );
+                    if ui.button("Cancel").clicked() {
+                        action = Some(ExportAction::Cancel);
+                    }
+                }
+                None => {
+                    if ui.button("Start export").clicked() {
+                        action = Some(ExportAction::Start);
+                    }
+                }
+            }
+            if !status.is_empty() {
+                ui.label(status);
+            }
+        });
+    settings.open = open;
+    action
+}
