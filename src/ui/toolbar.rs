@@ -87,7 +87,22 @@ pub const BINDINGS: &[(&str, &str)] = &[
     ("Home", "back to the identity"),
     ("N", "snap to the nearest axis-aligned orientation"),
     ("Space", "pause or resume auto-rotate"),
-    ("Ctrl+Z / Ctrl+Shift+Z", "undo / redo the orientation"),
+    (
+        "Ctrl+Z / Ctrl+Shift+Z",
+        "undo / redo the orientation or a timeline edit",
+    ),
+    (
+        "K",
+        "add a keyframe at the playhead from the view (at the end, the playhead then moves 1 s on)",
+    ),
+    ("P", "play or pause the timeline (turning the view pauses it)"),
+    (", / .", "previous / next keyframe"),
+    ("Delete", "delete the selected keyframes"),
+    ("Ctrl+C / Ctrl+V", "copy the selected keyframes / paste them at the playhead"),
+    (
+        "timeline: click, Shift+click, drag",
+        "select a key, select several, retime a key or scrub",
+    ),
     ("F1 or ?", "this help"),
 ];
 
