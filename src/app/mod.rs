@@ -30,6 +30,17 @@ pub struct ViewerApp {
     /// Drags, undo history, animations (public for tests).
     pub controls: Controls,
     mesh: Arc<Mesh4>,
+    /// The mesh as loaded; `mesh` is it with hidden parts removed, at the shown frame.
+    source_mesh: Arc<Mesh4>,
+    /// The open file's parts, frames, notes and reading (public for tests).
+    pub file_view: ui::MeshFileView,
+    forced_reading: Option<crate::mesh::Reading>,
+    /// Renderer keys of the derived meshes, so going back to one uploads nothing.
+    derived_keys: std::collections::HashMap<(Vec<bool>, i64), u64>,
+    shown: (Vec<bool>, i64),
+    next_key: u64,
+    /// False until `new` has restored the saved mesh: styles are the user's until then.
+    started: bool,
     /// The name or path the shown mesh came from.
     mesh_source: String,
     mesh_key: u64,
@@ -59,6 +70,13 @@ impl ViewerApp {
             state,
             controls: Controls::default(),
             mesh: Arc::new(mesh::tesseract()),
+            source_mesh: Arc::new(mesh::tesseract()),
+            file_view: ui::MeshFileView::default(),
+            forced_reading: None,
+            derived_keys: std::collections::HashMap::new(),
+            shown: (Vec::new(), 0),
+            next_key: 2,
+            started: false,
             mesh_source: "tesseract".into(),
             mesh_key: 1,
             status: String::new(),
@@ -76,6 +94,8 @@ impl ViewerApp {
             );
         }
         app.load_mesh();
+        app.refresh_mesh();
+        app.started = true;
         app
     }
 
@@ -273,14 +293,42 @@ impl ViewerApp {
         if self.mesh_source == self.state.scene.mesh {
             return;
         }
-        match crate::files::load_mesh(&self.state.scene.mesh) {
-            Ok(m) => {
-                self.mesh = Arc::new(m);
-                self.mesh_key += 1;
+        let first = !self.started;
+        match crate::files::load_mesh_with(&self.state.scene.mesh, self.forced_reading) {
+            Ok(loaded) => {
+                let m = loaded.mesh;
+                let is_file = crate::files::is_mesh_path(&self.state.scene.mesh);
+                // Surfaces from files (Meshview's, Geomview's) read best as translucent
+                // faces and thin grid lines, without a dot at every grid point.
+                if is_file && !first && m.faces().len() >= 100 && m.cells().is_empty() {
+                    let st = &mut self.state.scene.style;
+                    st.vertices = false;
+                    st.edge_width = st.edge_width.min(1.2);
+                    st.faces = true;
+                    st.face_opacity = st.face_opacity.max(0.3);
+                    self.status = "Surface style: faces on, vertices off (Style panel).".into();
+                }
+                self.file_view = ui::MeshFileView {
+                    parts: m
+                        .parts()
+                        .iter()
+                        .map(|p| (p.name.clone(), p.color))
+                        .collect(),
+                    visible: vec![true; m.parts().len()],
+                    notes: loaded.notes,
+                    reading: loaded.reading,
+                    ambiguous: loaded.ambiguous,
+                    frames: m.frames().len(),
+                    ..ui::MeshFileView::default()
+                };
+                self.source_mesh = Arc::new(m);
+                self.derived_keys.clear();
+                self.shown = (Vec::new(), -1);
                 self.mesh_source.clone_from(&self.state.scene.mesh);
-                if std::path::Path::new(&self.mesh_source).is_file() {
+                if is_file && std::path::Path::new(&self.mesh_source).is_file() {
                     self.state.remember_recent(&self.mesh_source);
                 }
+                self.refresh_mesh();
             }
             // A failed load keeps the open mesh.
             Err(e) => {
@@ -288,6 +336,55 @@ impl ViewerApp {
                 self.state.scene.mesh = self.mesh_source.clone();
             }
         }
+    }
+
+    /// Sub-steps per FRAMES keyframe: the morph is drawn from this many meshes per
+    /// keyframe interval, each uploaded once and then reused from the renderer's cache.
+    const FRAME_STEPS: f32 = 8.0;
+
+    /// Rebuilds the shown mesh when part visibility or the frame changed.
+    fn refresh_mesh(&mut self) {
+        let v = &self.file_view;
+        let step = if v.frames > 1 {
+            (v.frame * Self::FRAME_STEPS).round() as i64
+        } else {
+            0
+        };
+        let want = (v.visible.clone(), step);
+        if want == self.shown {
+            return;
+        }
+        let mut m = if v.frames > 1 {
+            self.source_mesh.at_frame(step as f32 / Self::FRAME_STEPS)
+        } else {
+            (*self.source_mesh).clone()
+        };
+        if v.visible.iter().any(|s| !s) {
+            m = m.with_visible_parts(&v.visible);
+        }
+        let key = *self.derived_keys.entry(want.clone()).or_insert_with(|| {
+            self.next_key += 1;
+            self.next_key
+        });
+        self.mesh = Arc::new(m);
+        self.mesh_key = key;
+        self.shown = want;
+    }
+
+    /// Advances a FRAMES morph: on its own, or following the timeline's playhead.
+    fn advance_frames(&mut self, dt: f64) -> bool {
+        let v = &mut self.file_view;
+        if v.frames < 2 {
+            return false;
+        }
+        let span = (v.frames - 1) as f32;
+        if v.follow_timeline {
+            v.frame = (self.timeline.playhead as f32 * v.frame_fps).rem_euclid(span);
+        } else if v.frame_playing {
+            v.frame = (v.frame + dt as f32 * v.frame_fps).rem_euclid(span);
+        }
+        v.frame = v.frame.clamp(0.0, span);
+        v.frame_playing
     }
 
     /// Opens a dropped or picked file: a scene (.json) or a mesh (anything else). A failed
@@ -307,6 +404,7 @@ impl ViewerApp {
                 Err(e) => format!("Not opened: {e:#}"),
             };
         } else {
+            self.forced_reading = None;
             self.state.scene.mesh = path.display().to_string();
             self.status.clear();
         }
@@ -316,7 +414,17 @@ impl ViewerApp {
         let path = std::path::PathBuf::from(self.state.scene_path.trim());
         match action {
             PanelAction::SliderEdit => self.controls.history.record(UndoStep::Pose(pose_before)),
-            PanelAction::LoadMesh => self.state.scene.mesh = self.edits.mesh.trim().to_owned(),
+            PanelAction::LoadMesh => {
+                self.forced_reading = None;
+                self.state.scene.mesh = self.edits.mesh.trim().to_owned();
+            }
+            PanelAction::SwitchReading => {
+                if let Some(r) = self.file_view.reading {
+                    self.forced_reading = Some(r.other());
+                    // Read the same file again.
+                    self.mesh_source.clear();
+                }
+            }
             PanelAction::OpenRecent(i) => {
                 if let Some(p) = self.state.recent.get(i).cloned() {
                     self.open_path(std::path::Path::new(&p));
@@ -398,7 +506,8 @@ impl eframe::App for ViewerApp {
         self.state.advance(dt);
         let animating = self.controls.animate(&mut self.state, dt);
         let playing = self.timeline.advance(&mut self.state, dt);
-        if self.state.auto_rotate.on || animating || playing {
+        let morphing = self.advance_frames(dt);
+        if self.state.auto_rotate.on || animating || playing || morphing {
             ui.ctx().request_repaint();
         }
         if let Some(msg) = self.timeline.autosave_tick(&self.state.animation, dt) {
@@ -462,6 +571,7 @@ impl eframe::App for ViewerApp {
                     &mut self.edits,
                     self.mesh.cell_type_names(),
                     &self.status,
+                    &mut self.file_view,
                 );
             });
         if let Some(a) = action {
@@ -487,6 +597,7 @@ impl eframe::App for ViewerApp {
         self.controls.help_open = help_open;
         self.state.scene = std::mem::take(&mut self.state.scene).sanitized();
         self.load_mesh();
+        self.refresh_mesh();
         self.state.sync_scene();
         let ghosts = self.timeline.ghost_rots(&self.state);
         egui::CentralPanel::default()

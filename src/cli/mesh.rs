@@ -24,6 +24,10 @@ pub enum MeshCommand {
         /// Print one JSON object.
         #[arg(long)]
         json: bool,
+        /// How to read a leading 4 in an OOGL keyword (4OFF, 4MESH): 4d (Meshview) or
+        /// homogeneous (Geomview's homogeneous 3D). By default, the likeliest.
+        #[arg(long, value_parser = ["4d", "homogeneous"])]
+        reading: Option<String>,
     },
     /// Write a mesh as Stella4D's 4OFF (atomically).
     Export {
@@ -48,14 +52,36 @@ struct Info {
     generate_ms: f64,
     /// Cell types (e.g. the Wythoffian cells) and how many cells of each.
     cell_types: Vec<(String, usize)>,
+    /// The parts of a LIST: name, vertices, edges, faces.
+    parts: Vec<(String, usize, usize, usize)>,
+    /// Keyframes of a FRAMES file.
+    frames: usize,
+    /// How a leading 4 was read ("4d" or "homogeneous"), if the file had one.
+    reading: Option<&'static str>,
+    /// True when the other reading is as plausible.
+    ambiguous: bool,
+    /// What the reader noticed.
+    notes: Vec<String>,
 }
 
 /// Runs `hyperarc mesh`.
 pub fn run(args: &MeshArgs) -> anyhow::Result<()> {
     match &args.command {
-        MeshCommand::Info { mesh, json } => {
+        MeshCommand::Info {
+            mesh,
+            json,
+            reading,
+        } => {
             let t = Instant::now();
-            let m = crate::files::load_mesh(mesh)?;
+            let forced = reading.as_deref().map(|r| {
+                if r == "homogeneous" {
+                    crate::mesh::Reading::Homogeneous3D
+                } else {
+                    crate::mesh::Reading::FourD
+                }
+            });
+            let loaded = crate::files::load_mesh_with(mesh, forced)?;
+            let m = &loaded.mesh;
             let generate_ms = t.elapsed().as_secs_f64() * 1e3;
             let (v, e, f, c) = (
                 m.vertices().len(),
@@ -83,6 +109,25 @@ pub fn run(args: &MeshArgs) -> anyhow::Result<()> {
                         )
                     })
                     .collect(),
+                parts: m
+                    .parts()
+                    .iter()
+                    .map(|p| {
+                        (
+                            p.name.clone(),
+                            p.vertices.len(),
+                            p.edges.len(),
+                            p.faces.len(),
+                        )
+                    })
+                    .collect(),
+                frames: m.frames().len(),
+                reading: loaded.reading.map(|r| match r {
+                    crate::mesh::Reading::FourD => "4d",
+                    crate::mesh::Reading::Homogeneous3D => "homogeneous",
+                }),
+                ambiguous: loaded.ambiguous,
+                notes: loaded.notes.clone(),
             };
             if *json {
                 println!("{}", serde_json::to_string(&info)?);
@@ -93,6 +138,15 @@ pub fn run(args: &MeshArgs) -> anyhow::Result<()> {
                 );
                 for (t, (name, n)) in info.cell_types.iter().enumerate() {
                     println!("  cell type {t}: {n} × {name}");
+                }
+                for (name, v, e, f) in &info.parts {
+                    println!("  {name}: {v} vertices, {e} edges, {f} faces");
+                }
+                if info.frames > 0 {
+                    println!("  {} frames (vertex keyframes)", info.frames);
+                }
+                for n in &info.notes {
+                    println!("  note: {n}");
                 }
             }
         }

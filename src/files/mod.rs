@@ -92,25 +92,118 @@ pub fn save_animation(path: &Path, anim: &crate::anim::Animation) -> anyhow::Res
     write_atomic(path, json.as_bytes())
 }
 
-/// A mesh by name or path: an existing file (or one ending in `.off`/`.4off`) is read as
-/// 4D OFF, anything else is a built-in name or diagram.
+/// A mesh read from a file, with what the reader noticed.
+#[derive(Clone, Debug)]
+pub struct LoadedMesh {
+    /// The mesh.
+    pub mesh: crate::mesh::Mesh4,
+    /// What the user should know: the format, dropped dimensions, the reading used.
+    pub notes: Vec<String>,
+    /// How a leading `4` was read, when the file had one.
+    pub reading: Option<crate::mesh::Reading>,
+    /// The other reading is as plausible (offer it).
+    pub ambiguous: bool,
+}
+
+/// A mesh by name or path: an existing file (or one ending in `.off`/`.4off`) is read as a
+/// mesh file, anything else is a built-in name or diagram.
 pub fn load_mesh(name_or_path: &str) -> anyhow::Result<crate::mesh::Mesh4> {
+    Ok(load_mesh_with(name_or_path, None)?.mesh)
+}
+
+/// Is this a file path (rather than a built-in name)?
+#[must_use]
+pub fn is_mesh_path(name_or_path: &str) -> bool {
     let path = Path::new(name_or_path);
-    let looks_like_file = path
-        .extension()
-        .is_some_and(|e| e.eq_ignore_ascii_case("off") || e.eq_ignore_ascii_case("4off"));
-    if path.is_file() || looks_like_file {
-        let bytes =
-            std::fs::read(path).with_context(|| format!("cannot read {}", path.display()))?;
-        let text = String::from_utf8(bytes)
-            .map_err(|_| anyhow::anyhow!("{}: not a text file (binary data)", path.display()))?;
-        let stem = path.file_stem().map_or_else(
-            || name_or_path.to_owned(),
-            |s| s.to_string_lossy().into_owned(),
-        );
-        let (mesh, _) = crate::mesh::parse_off4(&text, &stem)
-            .map_err(|e| anyhow::anyhow!("{}: {e}", path.display()))?;
-        return Ok(mesh);
+    path.is_file()
+        || path
+            .extension()
+            .is_some_and(|e| e.eq_ignore_ascii_case("off") || e.eq_ignore_ascii_case("4off"))
+}
+
+/// [`load_mesh`] with the reading of a leading `4` forced (`None`: the likeliest) and
+/// the reader's notes.
+pub fn load_mesh_with(
+    name_or_path: &str,
+    reading: Option<crate::mesh::Reading>,
+) -> anyhow::Result<LoadedMesh> {
+    if !is_mesh_path(name_or_path) {
+        return Ok(LoadedMesh {
+            mesh: crate::mesh::builtin(name_or_path)?,
+            notes: Vec::new(),
+            reading: None,
+            ambiguous: false,
+        });
     }
-    Ok(crate::mesh::builtin(name_or_path)?)
+    let path = Path::new(name_or_path);
+    let text = read_text(path)?;
+    let stem = path.file_stem().map_or_else(
+        || name_or_path.to_owned(),
+        |s| s.to_string_lossy().into_owned(),
+    );
+    let keyword = crate::mesh::first_keyword(&text);
+    let stella = keyword.is_some_and(|k| {
+        k.base == crate::mesh::Base::Off
+            && k.dim == crate::mesh::Dim::Four
+            && counts_on_line(&text) == 4
+    });
+    let n_off = keyword.is_some_and(|k| {
+        k.base == crate::mesh::Base::Off
+            && matches!(k.dim, crate::mesh::Dim::N { homogeneous: false })
+    });
+    if n_off && let Ok((mesh, kind)) = crate::mesh::parse_off4(&text, &stem) {
+        return Ok(LoadedMesh {
+            mesh,
+            notes: vec![format!("read as {kind:?} OFF")],
+            reading: None,
+            ambiguous: false,
+        });
+    }
+    if stella {
+        // Stella4D/Miratope 4OFF (V F E C) and Geomview nOFF 4, with cells; also files with
+        // no OOGL keyword, whose error names what was expected.
+        let (mesh, kind) = crate::mesh::parse_off4(&text, &stem)
+            .map_err(|e| anyhow::anyhow!("{}: {e}", path.display()))?;
+        return Ok(LoadedMesh {
+            mesh,
+            notes: vec![format!("read as {kind:?} OFF")],
+            reading: None,
+            ambiguous: false,
+        });
+    }
+    let mut resolve = |reference: &str, from: &str| -> Result<(String, String), String> {
+        let base = Path::new(from).parent().unwrap_or(Path::new("."));
+        let candidate = base.join(reference);
+        let text = read_text(&candidate).map_err(|e| format!("{e:#}"))?;
+        let id = std::fs::canonicalize(&candidate).unwrap_or(candidate);
+        Ok((id.display().to_string(), text))
+    };
+    let id = std::fs::canonicalize(path)
+        .unwrap_or_else(|_| path.to_path_buf())
+        .display()
+        .to_string();
+    let read = crate::mesh::parse_oogl(&id, &text, reading, &mut resolve)
+        .map_err(|e| anyhow::anyhow!("{e}"))?;
+    Ok(LoadedMesh {
+        mesh: read.mesh.renamed(&stem),
+        notes: read.notes,
+        reading: read.reading,
+        ambiguous: read.ambiguous,
+    })
+}
+
+/// How many numbers the first line after the keyword holds (the counts of an OFF).
+fn counts_on_line(text: &str) -> usize {
+    let mut lines = text
+        .lines()
+        .map(|l| l.split('#').next().unwrap_or("").trim())
+        .filter(|l| !l.is_empty() && !l.starts_with("appearance"));
+    let _keyword = lines.next();
+    lines.next().map_or(0, |l| l.split_whitespace().count())
+}
+
+fn read_text(path: &Path) -> anyhow::Result<String> {
+    let bytes = std::fs::read(path).with_context(|| format!("cannot read {}", path.display()))?;
+    String::from_utf8(bytes)
+        .map_err(|_| anyhow::anyhow!("{}: not a text file (binary data)", path.display()))
 }

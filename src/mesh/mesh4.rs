@@ -116,6 +116,22 @@ fn cross4(a: Vec4, b: Vec4, c: Vec4) -> Vec4 {
     )
 }
 
+/// A named piece of a mesh, as a `LIST` file's objects are: its own ranges of vertices,
+/// edges and faces, and optionally its own colour.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Part {
+    /// The object's name (its file name, or "part k").
+    pub name: String,
+    /// Its colour, RGBA 0..1, when the file gives one.
+    pub color: Option<[f32; 4]>,
+    /// Its vertices.
+    pub vertices: std::ops::Range<usize>,
+    /// Its edges.
+    pub edges: std::ops::Range<usize>,
+    /// Its faces.
+    pub faces: std::ops::Range<usize>,
+}
+
 /// A 4D mesh: vertices, edges (vertex pairs), polygonal faces (vertex cycles) and cells
 /// (sets of faces). Every index is valid; build it with [`Mesh4::new`].
 #[derive(Clone, Debug, PartialEq)]
@@ -130,6 +146,8 @@ pub struct Mesh4 {
     face_colors: Vec<[f32; 4]>,
     vertex_colors: Vec<[f32; 4]>,
     cell_colors: Vec<[f32; 4]>,
+    parts: Vec<Part>,
+    frames: Vec<Vec<Vec4>>,
 }
 
 impl Mesh4 {
@@ -201,7 +219,128 @@ impl Mesh4 {
             face_colors: Vec::new(),
             vertex_colors: Vec::new(),
             cell_colors: Vec::new(),
+            parts: Vec::new(),
+            frames: Vec::new(),
         })
+    }
+
+    /// The same mesh made of named parts. The parts' ranges must lie inside the mesh.
+    pub fn with_parts(mut self, parts: Vec<Part>) -> Result<Self, MeshError> {
+        for (i, p) in parts.iter().enumerate() {
+            if p.vertices.end > self.vertices.len()
+                || p.edges.end > self.edges.len()
+                || p.faces.end > self.faces.len()
+            {
+                return Err(MeshError::BadParameters(format!(
+                    "part {i} ({}) reaches past the end of the mesh",
+                    p.name
+                )));
+            }
+        }
+        self.parts = parts;
+        Ok(self)
+    }
+
+    /// The parts (empty for a mesh of one piece).
+    #[must_use]
+    pub fn parts(&self) -> &[Part] {
+        &self.parts
+    }
+
+    /// The same mesh with only the parts whose `visible` flag is set (all vertices kept,
+    /// so frames still apply); parts past the end of `visible` stay.
+    #[must_use]
+    pub fn with_visible_parts(&self, visible: &[bool]) -> Self {
+        let hidden = |range_of: &dyn Fn(&Part) -> std::ops::Range<usize>, i: usize| {
+            self.parts
+                .iter()
+                .zip(visible)
+                .any(|(p, &v)| !v && range_of(p).contains(&i))
+        };
+        let mut out = self.clone();
+        let keep_faces: Vec<bool> = (0..self.faces.len())
+            .map(|i| !hidden(&|p| p.faces.clone(), i))
+            .collect();
+        out.edges = (0..self.edges.len())
+            .filter(|&i| !hidden(&|p| p.edges.clone(), i))
+            .map(|i| self.edges[i])
+            .collect();
+        out.faces = self
+            .faces
+            .iter()
+            .zip(&keep_faces)
+            .filter(|(_, k)| **k)
+            .map(|(f, _)| f.clone())
+            .collect();
+        if !self.face_colors.is_empty() {
+            out.face_colors = self
+                .face_colors
+                .iter()
+                .zip(&keep_faces)
+                .filter(|(_, k)| **k)
+                .map(|(c, _)| *c)
+                .collect();
+        }
+        // Cells refer to faces by index; a part-filtered mesh has none (LIST files have
+        // no cells), and the parts no longer match the new ranges.
+        out.cells.clear();
+        out.cell_types.clear();
+        out.cell_colors.clear();
+        out.parts.clear();
+        out
+    }
+
+    /// The same mesh with keyframes of its vertex positions (Meshview's FRAMES): each
+    /// frame has one position per vertex. Frame 0 is the mesh's own vertices.
+    pub fn with_frames(mut self, frames: Vec<Vec<Vec4>>) -> Result<Self, MeshError> {
+        for (i, f) in frames.iter().enumerate() {
+            if f.len() != self.vertices.len() {
+                return Err(MeshError::BadParameters(format!(
+                    "frame {} has {} vertices, but the first frame has {}: every frame \
+                     must be the same object",
+                    i + 1,
+                    f.len(),
+                    self.vertices.len()
+                )));
+            }
+            if let Some(index) = f.iter().position(|v| !v.is_finite()) {
+                return Err(MeshError::NonFinite { index });
+            }
+        }
+        self.frames = frames;
+        Ok(self)
+    }
+
+    /// The vertex keyframes (empty unless the mesh came from a FRAMES file).
+    #[must_use]
+    pub fn frames(&self) -> &[Vec<Vec4>] {
+        &self.frames
+    }
+
+    /// The mesh at frame position `t` ∈ [0, frames − 1]: vertices interpolated linearly
+    /// between the two nearest frames, as Meshview does.
+    #[must_use]
+    pub fn at_frame(&self, t: f32) -> Self {
+        let n = self.frames.len();
+        let mut out = self.clone();
+        out.frames.clear();
+        if n == 0 {
+            return out;
+        }
+        let t = if t.is_finite() {
+            t.clamp(0.0, (n - 1) as f32)
+        } else {
+            0.0
+        };
+        let i = (t.floor() as usize).min(n - 1);
+        let j = (i + 1).min(n - 1);
+        let s = t - i as f32;
+        out.vertices = self.frames[i]
+            .iter()
+            .zip(&self.frames[j])
+            .map(|(a, b)| a.lerp(*b, s))
+            .collect();
+        out
     }
 
     /// The same mesh with a type for each cell (e.g. the Wythoffian cell it comes from)

@@ -5,14 +5,18 @@
 mod coxeter;
 mod mesh4;
 mod off;
+mod oogl;
 mod products;
 mod synthetic;
 mod tesseract;
 mod wythoff;
 
 pub use coxeter::Diagram;
-pub use mesh4::{Mesh4, MeshError};
+pub use mesh4::{Mesh4, MeshError, Part};
 pub use off::{MAX_ELEMENTS, OffError, OffKind, parse_off4, write_4off};
+pub use oogl::{
+    Base, Dim, Keyword, OoglError, OoglMesh, Reading, first_keyword, parse_keyword, parse_oogl,
+};
 pub use products::{
     HopfBase, MAX_GENERATED_VERTICES, clifford_torus, duoprism, hopf_fibration, torus_knot,
 };

@@ -46,6 +46,12 @@ pub enum EdgeMode {
     OnePixelLines,
 }
 
+/// Meshes kept on the GPU besides the one drawn.
+const MESH_CACHE: usize = 96;
+
+/// Bytes of cached meshes at most.
+const MESH_CACHE_BYTES: u64 = 256 << 20;
+
 /// How many ghost frames can be drawn beside the frame.
 pub const GHOST_SLOTS: usize = 2;
 
@@ -72,6 +78,9 @@ pub struct SceneRenderer {
     cell_edges: wgpu::RenderPipeline,
     cell_face_attenuate: wgpu::RenderPipeline,
     cell_face_add: wgpu::RenderPipeline,
+    /// Uploaded meshes, the one drawn last: switching back to a cached one (a FRAMES
+    /// morph, an undo) uploads nothing.
+    meshes: Vec<GpuMesh>,
     mesh: Option<GpuMesh>,
     uploads: UploadCounters,
 }
@@ -300,6 +309,7 @@ impl SceneRenderer {
             ),
             uniform,
             bind_group,
+            meshes: Vec::new(),
             mesh: None,
             uploads: UploadCounters::default(),
         }
@@ -323,12 +333,27 @@ impl SceneRenderer {
         if self.mesh.as_ref().is_some_and(|m| m.key == key) {
             return false;
         }
+        if let Some(i) = self.meshes.iter().position(|m| m.key == key) {
+            let cached = self.meshes.remove(i);
+            if let Some(old) = self.mesh.replace(cached) {
+                self.meshes.push(old);
+            }
+            return false;
+        }
         let gpu_mesh = GpuMesh::upload(device, key, mesh);
         self.uploads.meshes.fetch_add(1, Ordering::Relaxed);
         self.uploads
             .mesh_bytes
             .fetch_add(gpu_mesh.bytes, Ordering::Relaxed);
-        self.mesh = Some(gpu_mesh);
+        if let Some(old) = self.mesh.replace(gpu_mesh) {
+            self.meshes.push(old);
+        }
+        // Keep the cache small: at most MESH_CACHE meshes and MESH_CACHE_BYTES, oldest out.
+        while self.meshes.len() > MESH_CACHE
+            || self.meshes.iter().map(|m| m.bytes).sum::<u64>() > MESH_CACHE_BYTES
+        {
+            self.meshes.remove(0);
+        }
         true
     }
 

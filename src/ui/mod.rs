@@ -3,6 +3,7 @@
 
 mod export_dialog;
 mod legend;
+mod mesh_file;
 mod readout;
 mod side_panel;
 mod timeline;
@@ -10,6 +11,7 @@ mod toolbar;
 
 pub use export_dialog::{ExportAction, ExportFormat, ExportSettings, export_window};
 pub use legend::palette_legend;
+pub use mesh_file::{MeshFileView, mesh_file_details};
 pub use readout::rotation_readout;
 pub use side_panel::{EditBuffers, PanelAction, side_panel};
 pub use timeline::{TimelineAction, timeline_panel};

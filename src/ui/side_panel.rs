@@ -26,6 +26,8 @@ pub struct EditBuffers {
 pub enum PanelAction {
     /// Show the mesh typed in the mesh field.
     LoadMesh,
+    /// Read the open file with the other reading of a leading 4.
+    SwitchReading,
     /// Open recent file i.
     OpenRecent(usize),
     /// Open the file browser.
@@ -55,6 +57,7 @@ pub fn side_panel(
     edits: &mut EditBuffers,
     cell_types: &[String],
     status: &str,
+    file: &mut super::MeshFileView,
 ) -> Option<PanelAction> {
     let mut action = None;
     egui::ScrollArea::vertical().show(ui, |ui| {
@@ -75,7 +78,11 @@ pub fn side_panel(
             if !text.is_empty() {
                 // Live validation: names and diagrams are checked as they are typed; a file
                 // is checked when it is opened.
-                let is_file = text.ends_with(".off") || text.ends_with(".4off") || std::path::Path::new(text).is_absolute();
+                let is_file = text.contains('/')
+                    || text.contains('\\')
+                    || [".off", ".4off", ".mesh", ".4mesh", ".meshc", ".skel", ".list", ".lst", ".frm", ".dot", ".line", ".vect"]
+                        .iter()
+                        .any(|e| text.to_ascii_lowercase().ends_with(e));
                 match crate::mesh::check_name(text) {
                     Ok(()) => {
                         ui.colored_label(egui::Color32::LIGHT_GREEN, "valid");
@@ -95,7 +102,7 @@ pub fn side_panel(
                 if ui.button("Open file…").clicked() {
                     action = Some(PanelAction::Browse);
                 }
-                ui.small("or drop a .4off / nOFF / scene file on the window");
+                ui.small("or drop a mesh file (4OFF, OFF, MESH, SKEL, LIST, FRAMES…) or a scene on the window");
             });
             if !state.recent.is_empty() {
                 ui.label("Recent:");
@@ -106,7 +113,10 @@ pub fn side_panel(
                     }
                 }
             }
-            ui.small("Diagrams: x4o3o3o (tesseract), o5o3o3x (600-cell), x5x3x3x … Products: duoprism:5,7, clifford-torus:32,32, hopf:grid,4, torus-knot:2,3.");
+            if super::mesh_file_details(ui, file) {
+                action = Some(PanelAction::SwitchReading);
+            }
+            ui.small("Diagrams: x4o3o3o (tesseract), o5o3o3x (600-cell), x5x3x3x … Products: duoprism:5,7, clifford-torus:32,32, hopf:grid,4, torus-knot:2,3. Files: 4OFF, nOFF, OFF, 4MESH and the MESH family, nSKEL, VECT, DOT, LINE, LIST, FRAMES.");
         });
         section(ui, "Rotation", |ui| {
             for (plane, angle) in Plane::ALL.iter().zip(state.plane_angles_deg.iter_mut()) {

@@ -95,10 +95,16 @@ pub const BINDINGS: &[(&str, &str)] = &[
         "K",
         "add a keyframe at the playhead from the view (at the end, the playhead then moves 1 s on)",
     ),
-    ("P", "play or pause the timeline (turning the view pauses it)"),
+    (
+        "P",
+        "play or pause the timeline (turning the view pauses it)",
+    ),
     (", / .", "previous / next keyframe"),
     ("Delete", "delete the selected keyframes"),
-    ("Ctrl+C / Ctrl+V", "copy the selected keyframes / paste them at the playhead"),
+    (
+        "Ctrl+C / Ctrl+V",
+        "copy the selected keyframes / paste them at the playhead",
+    ),
     (
         "timeline: click, Shift+click, drag",
         "select a key, select several, retime a key or scrub",

@@ -1,0 +1,142 @@
+//! The mesh section's file details: a LIST's parts (shown or hidden, with their colours),
+//! a FRAMES file's frame slider and playback, what the reader noticed, and the other
+//! reading of a leading `4` when a file is ambiguous.
+
+use crate::mesh::Reading;
+
+/// What the panel shows and edits about the open mesh file.
+#[derive(Clone, Debug, PartialEq)]
+pub struct MeshFileView {
+    /// Part names and colours (a LIST's objects).
+    pub parts: Vec<(String, Option<[f32; 4]>)>,
+    /// Which parts are shown.
+    pub visible: Vec<bool>,
+    /// The reader's notes.
+    pub notes: Vec<String>,
+    /// How a leading 4 was read.
+    pub reading: Option<Reading>,
+    /// The other reading is as plausible.
+    pub ambiguous: bool,
+    /// Keyframes of a FRAMES file (0: none).
+    pub frames: usize,
+    /// The frame position, 0 ..= frames − 1 (fractions morph).
+    pub frame: f32,
+    /// Morphing on its own.
+    pub frame_playing: bool,
+    /// Frames per second of that playback.
+    pub frame_fps: f32,
+    /// Take the frame from the timeline's playhead instead.
+    pub follow_timeline: bool,
+}
+
+impl Default for MeshFileView {
+    fn default() -> Self {
+        Self {
+            parts: Vec::new(),
+            visible: Vec::new(),
+            notes: Vec::new(),
+            reading: None,
+            ambiguous: false,
+            frames: 0,
+            frame: 0.0,
+            frame_playing: false,
+            frame_fps: 4.0,
+            follow_timeline: false,
+        }
+    }
+}
+
+/// Draws the details; returns true when the user asked for the other reading.
+pub fn mesh_file_details(ui: &mut egui::Ui, view: &mut MeshFileView) -> bool {
+    let mut switch = false;
+    for n in &view.notes {
+        ui.small(n);
+    }
+    if let Some(r) = view.reading {
+        ui.horizontal_wrapped(|ui| {
+            let text = format!("Read as {}.", r.describe());
+            if view.ambiguous {
+                ui.colored_label(ui.visuals().warn_fg_color, text);
+            } else {
+                ui.small(text);
+            }
+            if ui
+                .small_button(format!(
+                    "Read as {} instead",
+                    match r.other() {
+                        Reading::FourD => "4D",
+                        Reading::Homogeneous3D => "homogeneous 3D",
+                    }
+                ))
+                .clicked()
+            {
+                switch = true;
+            }
+        });
+    }
+    if !view.parts.is_empty() {
+        ui.label(format!("{} parts:", view.parts.len()));
+        egui::ScrollArea::vertical()
+            .id_salt("parts")
+            .max_height(140.0)
+            .show(ui, |ui| {
+                for ((name, color), shown) in view.parts.iter().zip(view.visible.iter_mut()) {
+                    ui.horizontal(|ui| {
+                        if let Some([r, g, b, _]) = color {
+                            let (rect, _) = ui
+                                .allocate_exact_size(egui::vec2(10.0, 10.0), egui::Sense::hover());
+                            ui.painter().rect_filled(
+                                rect,
+                                2.0,
+                                egui::Color32::from_rgb(
+                                    (r * 255.0) as u8,
+                                    (g * 255.0) as u8,
+                                    (b * 255.0) as u8,
+                                ),
+                            );
+                        }
+                        ui.checkbox(shown, name);
+                    });
+                }
+            });
+        ui.horizontal(|ui| {
+            if ui.small_button("Show all").clicked() {
+                view.visible.iter_mut().for_each(|v| *v = true);
+            }
+            if ui.small_button("Hide all").clicked() {
+                view.visible.iter_mut().for_each(|v| *v = false);
+            }
+        });
+    }
+    if view.frames > 1 {
+        let last = (view.frames - 1) as f32;
+        ui.horizontal(|ui| {
+            let label = ui.label("frame");
+            ui.add(egui::Slider::new(&mut view.frame, 0.0..=last).step_by(0.01))
+                .labelled_by(label.id);
+        });
+        ui.horizontal(|ui| {
+            let play = if view.frame_playing {
+                "Pause frames"
+            } else {
+                "Play frames"
+            };
+            if ui.button(play).clicked() {
+                view.frame_playing = !view.frame_playing;
+            }
+            ui.add(
+                egui::DragValue::new(&mut view.frame_fps)
+                    .range(0.1..=60.0)
+                    .speed(0.1)
+                    .suffix(" frames/s"),
+            );
+            ui.checkbox(&mut view.follow_timeline, "follow the timeline")
+                .on_hover_text("Morph with the timeline's playhead at this many frames per second");
+        });
+        ui.small(format!(
+            "{} vertex keyframes (Meshview FRAMES), morphed linearly",
+            view.frames
+        ));
+    }
+    switch
+}
