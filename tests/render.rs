@@ -477,3 +477,35 @@ fn ghost_frames_draw_faint_edges_beneath() {
     assert!(lit_pixels(&ghosted, bg) > lit_pixels(&plain, bg) + 500);
     check_golden("ghosts-tesseract", &ghosted);
 }
+
+/// Three classic data sets read from their files: Geomview's flat torus and 120-cell
+/// skeleton, and a torus-knot tube in Meshview's 4uvMESH format. Surfaces are drawn as the
+/// app draws them: translucent faces coloured by 4D depth and thin grid lines.
+#[test]
+fn classic_data_set_golden_images() {
+    let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/data/");
+    let mut surface = Scene::default();
+    surface.style.vertices = false;
+    surface.style.edge_width = 1.0;
+    surface.style.face_opacity = 0.3;
+    for (name, file, scene) in [
+        ("classic-flat-torus", "geomview/flattorus", &surface),
+        ("classic-torus-knot", "oogl/torus-knot-2-3.4mesh", &surface),
+        (
+            "classic-120-cell-skeleton",
+            "geomview/dodecaplex.skel",
+            &Scene::default(),
+        ),
+    ] {
+        let m = hyperarc::files::load_mesh(&format!("{dir}{file}")).expect(file);
+        let Some(r) = renderer(name, &m) else {
+            return;
+        };
+        let rgba = r.render(scene, &generic(), [W, H]).expect("render");
+        assert!(
+            lit_pixels(&rgba, scene.style.background) > 4000,
+            "{name} is empty"
+        );
+        check_golden(name, &rgba);
+    }
+}
