@@ -126,3 +126,55 @@ fn render_takes_the_same_names_and_files() {
         );
     }
 }
+
+#[test]
+fn info_and_render_read_meshview_and_geomview_files() {
+    let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/data/");
+    let skel = info(&format!("{dir}geomview/dodecaplex.skel"));
+    assert_eq!(
+        (skel["vertices"].as_u64(), skel["edges"].as_u64()),
+        (Some(600), Some(1200))
+    );
+    let list = info(&format!("{dir}oogl/inline.list"));
+    assert_eq!(list["parts"].as_array().map(Vec::len), Some(3));
+    let frames = info(&format!("{dir}oogl/morph.frm"));
+    assert_eq!(frames["frames"].as_u64(), Some(3));
+    let amb = info(&format!("{dir}oogl/homogeneous.4off"));
+    assert_eq!(amb["reading"].as_str(), Some("4d"));
+    assert_eq!(amb["ambiguous"].as_bool(), Some(true));
+    let o = hyperarc(&[
+        "mesh",
+        "info",
+        &format!("{dir}oogl/homogeneous.4off"),
+        "--json",
+        "--reading",
+        "homogeneous",
+    ]);
+    let h: serde_json::Value = serde_json::from_slice(&o.stdout).expect("json");
+    assert_eq!(h["reading"].as_str(), Some("homogeneous"));
+    assert!((h["circumradius"].as_f64().expect("r") - 3f64.sqrt()).abs() < 1e-6);
+    // A missing file in a list names the path tried, and fails cleanly.
+    let o = hyperarc(&["mesh", "info", &format!("{dir}oogl/missing.list")]);
+    assert!(!o.status.success());
+    assert!(String::from_utf8_lossy(&o.stderr).contains("nowhere/absent.4mesh"));
+    if common::gpu::gpu_or_skip("info_and_render_read_meshview_and_geomview_files").is_none() {
+        return;
+    }
+    let out = std::env::temp_dir().join(format!("hyperarc-flattorus-{}.png", std::process::id()));
+    let o = hyperarc(&[
+        "render",
+        "--mesh",
+        &format!("{dir}geomview/flattorus"),
+        "--width",
+        "160",
+        "--height",
+        "100",
+        "-o",
+        out.to_str().expect("utf-8"),
+    ]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    assert_eq!(
+        image::open(&out).expect("png").to_rgba8().dimensions(),
+        (160, 100)
+    );
+}

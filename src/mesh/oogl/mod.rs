@@ -254,7 +254,7 @@ fn reference(
         return Err(OoglError::new(
             &from,
             line,
-            format!("the list includes itself: {} → {id}", chain.join(" → ")),
+            format!("the list includes itself: {} -> {id}", chain.join(" -> ")),
         ));
     }
     if ctx.stack.len() > 32 {
