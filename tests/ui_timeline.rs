@@ -355,3 +355,32 @@ fn autosave_writes_edits_and_a_new_app_recovers_them() {
     assert_eq!(h2.state().state.animation.keyframes, saved.keyframes);
     assert!(h2.state().timeline.message.contains("Recovered"));
 }
+
+#[derive(Debug)]
+struct Dropped(std::path::PathBuf);
+
+impl egui::DroppedFile for Dropped {
+    fn path(&self) -> &std::path::Path {
+        &self.0
+    }
+    fn bytes(&self) -> Result<Vec<u8>, String> {
+        std::fs::read(&self.0).map_err(|e| e.to_string())
+    }
+}
+
+#[test]
+fn a_dropped_animation_file_opens_on_the_timeline() {
+    let Some(mut h) = harness("a_dropped_animation_file_opens_on_the_timeline") else {
+        return;
+    };
+    let tour = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("assets/tour.anim.json");
+    h.input_mut()
+        .dropped_files
+        .push(std::sync::Arc::new(Dropped(tour.clone())));
+    h.run();
+    let want = hyperarc::files::load_animation(&tour).expect("the tour");
+    assert_eq!(h.state().state.animation.keyframes, want.keyframes);
+    // The view shows the first key.
+    let k0 = want.keyframes[0].rot().expect("rot");
+    assert!(h.state().state.orientation().approx_eq(&k0, 1e-9));
+}

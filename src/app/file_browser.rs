@@ -12,6 +12,8 @@ pub struct FileBrowser {
     dir: PathBuf,
     entries: Vec<(String, bool)>,
     error: String,
+    /// List every file, not only known extensions (Geomview's files often have none).
+    all_files: bool,
 }
 
 impl Default for FileBrowser {
@@ -22,14 +24,18 @@ impl Default for FileBrowser {
             dir,
             entries: Vec::new(),
             error: String::new(),
+            all_files: false,
         };
         b.refresh();
         b
     }
 }
 
-/// The extensions offered.
-const EXTENSIONS: [&str; 3] = ["4off", "off", "json"];
+/// The extensions offered: meshes (OFF, OOGL), scenes and animations (JSON).
+const EXTENSIONS: [&str; 16] = [
+    "4off", "off", "3off", "json", "mesh", "4mesh", "3mesh", "meshc", "skel", "list", "lst", "frm",
+    "dot", "line", "vect", "4d",
+];
 
 impl FileBrowser {
     fn refresh(&mut self) {
@@ -42,7 +48,7 @@ impl FileBrowser {
                     let wanted = Path::new(&name)
                         .extension()
                         .is_some_and(|x| EXTENSIONS.iter().any(|w| x.eq_ignore_ascii_case(w)));
-                    if (is_dir || wanted) && !name.starts_with('.') {
+                    if (is_dir || wanted || self.all_files) && !name.starts_with('.') {
                         self.entries.push((name, is_dir));
                     }
                 }
@@ -69,7 +75,13 @@ impl FileBrowser {
                     }
                     ui.monospace(self.dir.display().to_string());
                 });
-                ui.small("4D OFF files (.4off, .off) open as the mesh; .json files as a scene.");
+                ui.small(
+                    "Mesh files (4OFF, OFF, MESH, SKEL, LIST, FRAMES, …) open as the mesh; \
+                     .json files as a scene or an animation.",
+                );
+                if ui.checkbox(&mut self.all_files, "all files").changed() {
+                    go_to = Some(self.dir.clone());
+                }
                 if !self.error.is_empty() {
                     ui.colored_label(egui::Color32::LIGHT_RED, &self.error);
                 }

@@ -393,7 +393,14 @@ impl ViewerApp {
         let is_scene = path
             .extension()
             .is_some_and(|e| e.eq_ignore_ascii_case("json"));
-        if is_scene {
+        let is_animation =
+            is_scene && std::fs::read_to_string(path).is_ok_and(|t| t.contains("\"keyframes\""));
+        if is_animation {
+            // An animation file: open it on the timeline, as its Open button does.
+            self.state.animation_path = path.display().to_string();
+            self.act_timeline(ui::TimelineAction::Open);
+            self.status.clone_from(&self.timeline.message);
+        } else if is_scene {
             self.status = match crate::files::load_scene(path) {
                 Ok(scene) => {
                     self.controls.record(&self.state);

@@ -58,7 +58,7 @@ pub struct RenderArgs {
     #[arg(long)]
     pub depth_cue: Option<f32>,
     /// Palette for 4D depth.
-    #[arg(long, value_parser = ["viridis", "plasma"])]
+    #[arg(long, value_parser = ["viridis", "plasma", "rainbow"])]
     pub palette: Option<String>,
     /// Flat colours instead of colouring by 4D depth.
     #[arg(long)]

@@ -1,6 +1,7 @@
-//! Perceptual palettes for colouring by 4D depth.
+//! Palettes for colouring by 4D depth.
 //!
-//! Each is 8 evenly spaced sRGB stops of the matplotlib colour map of that name, from far
+//! Viridis and plasma are 8 evenly spaced sRGB stops of the matplotlib colour maps of those
+//! names; rainbow is Meshview's hue sweep from blue to red. All run from far
 //! (w = −1) to near the 4D eye (w = +1). The shader gets the same stops in its uniform, so
 //! the legend in the UI and the picture agree by construction.
 
@@ -14,11 +15,14 @@ pub enum Palette {
     Viridis,
     /// Deep blue through magenta to yellow.
     Plasma,
+    /// Blue through cyan, green and yellow to red: Meshview's default rainbow, for pictures
+    /// that match its figures (not perceptually uniform).
+    Rainbow,
 }
 
 impl Palette {
     /// All palettes, for menus.
-    pub const ALL: [Self; 2] = [Self::Viridis, Self::Plasma];
+    pub const ALL: [Self; 3] = [Self::Viridis, Self::Plasma, Self::Rainbow];
 
     /// The name shown in menus.
     #[must_use]
@@ -26,6 +30,7 @@ impl Palette {
         match self {
             Self::Viridis => "viridis",
             Self::Plasma => "plasma",
+            Self::Rainbow => "rainbow",
         }
     }
 
@@ -52,6 +57,16 @@ impl Palette {
                 [0.957, 0.533, 0.286],
                 [0.996, 0.741, 0.165],
                 [0.940, 0.975, 0.131],
+            ],
+            Self::Rainbow => [
+                [0.000, 0.000, 1.000],
+                [0.000, 0.571, 1.000],
+                [0.000, 1.000, 0.857],
+                [0.000, 1.000, 0.286],
+                [0.286, 1.000, 0.000],
+                [0.857, 1.000, 0.000],
+                [1.000, 0.571, 0.000],
+                [1.000, 0.000, 0.000],
             ],
         }
     }
