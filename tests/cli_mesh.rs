@@ -139,13 +139,13 @@ fn info_and_render_read_meshview_and_geomview_files() {
     assert_eq!(list["parts"].as_array().map(Vec::len), Some(3));
     let frames = info(&format!("{dir}oogl/morph.frm"));
     assert_eq!(frames["frames"].as_u64(), Some(3));
-    let amb = info(&format!("{dir}oogl/homogeneous.4off"));
+    let amb = info(&format!("{dir}oogl/homogeneous.off"));
     assert_eq!(amb["reading"].as_str(), Some("4d"));
     assert_eq!(amb["ambiguous"].as_bool(), Some(true));
     let o = hyperarc(&[
         "mesh",
         "info",
-        &format!("{dir}oogl/homogeneous.4off"),
+        &format!("{dir}oogl/homogeneous.off"),
         "--json",
         "--reading",
         "homogeneous",

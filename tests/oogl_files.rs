@@ -66,11 +66,11 @@ fn meshview_4off_with_three_counts_is_4d_with_face_colours() {
 
 #[test]
 fn constant_w_is_ambiguous_and_the_other_reading_divides() {
-    let l = load("oogl/homogeneous.4off");
+    let l = load("oogl/homogeneous.off");
     assert!(l.ambiguous);
     assert_eq!(l.reading, Some(Reading::FourD));
     assert_eq!(l.mesh.vertices()[0], Vec4::new(2.0, 0.0, 0.0, 2.0));
-    let h = load_mesh_with(&path("oogl/homogeneous.4off"), Some(Reading::Homogeneous3D))
+    let h = load_mesh_with(&path("oogl/homogeneous.off"), Some(Reading::Homogeneous3D))
         .expect("homogeneous");
     assert_eq!(h.reading, Some(Reading::Homogeneous3D));
     assert!(!h.ambiguous);
@@ -288,5 +288,24 @@ proptest::proptest! {
             }
         };
         let _ = hyperarc::mesh::parse_oogl("fuzz", &text, None, &mut resolve);
+    }
+}
+
+#[test]
+fn meshview_suffixes_settle_the_reading() {
+    // The same constant-w square: ambiguous as `.off`, plainly 4D as Meshview's `.4mesh`.
+    let dir = std::env::temp_dir().join(format!("hyperarc-suffix-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("dir");
+    let text = "4MESH\n2 2\n0 0 0 1\n1 0 0 1\n0 1 0 1\n1 1 0 1\n";
+    for (name, ambiguous) in [
+        ("plane.4mesh", false),
+        ("plane.mesh", true),
+        ("plane", true),
+    ] {
+        let p = dir.join(name);
+        std::fs::write(&p, text).expect("write");
+        let l = load_mesh_with(p.to_str().expect("utf-8"), None).expect(name);
+        assert_eq!(l.ambiguous, ambiguous, "{name}");
+        assert_eq!(l.reading, Some(Reading::FourD));
     }
 }

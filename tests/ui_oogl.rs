@@ -107,7 +107,7 @@ fn an_ambiguous_4off_offers_the_other_reading() {
     let Some(mut h) = harness("an_ambiguous_4off_offers_the_other_reading") else {
         return;
     };
-    drop_file(&mut h, &data("oogl/homogeneous.4off"));
+    drop_file(&mut h, &data("oogl/homogeneous.off"));
     assert!(h.state().file_view.ambiguous);
     assert_eq!(
         h.state().mesh().vertices()[0],

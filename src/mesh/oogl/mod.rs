@@ -9,10 +9,11 @@
 //! N-D formats are `nOFF N`, `nMESH N`, `nSKEL N`, where per Geomview's documentation the
 //! N coordinates are all real and only `4nX` adds a homogeneous divisor). Hyperarc reads a
 //! `4` as 4D unless told otherwise, because that is what 4D data sets mean by it. A file is
-//! ambiguous when every vertex's fourth coordinate is the same non-zero number: then it
-//! could as well be homogeneous 3D, and [`OoglMesh::ambiguous`] says so, so the UI can
-//! offer the other reading. With a 0 or varying fourth coordinate the homogeneous reading
-//! is impossible or meaningless, and the file is not ambiguous.
+//! ambiguous when every vertex's fourth coordinate is the same non-zero number and its name
+//! lacks Meshview's 4D suffixes (`.4mesh`, `.4off`, …): then it could as well be
+//! homogeneous 3D, and [`OoglMesh::ambiguous`] says so, so the UI can offer the other
+//! reading (which it offers for any file with a leading `4`). With a 0 or varying fourth
+//! coordinate the homogeneous reading is impossible or meaningless.
 
 mod keyword;
 mod objects;
@@ -89,6 +90,8 @@ pub struct Ctx<'a> {
     stack: Vec<String>,
     notes: BTreeSet<String>,
     four_seen: bool,
+    /// A leading `4` was met in a file without a Meshview 4D suffix (`.4mesh`, `.4off`, …).
+    four_unsuffixed: bool,
     /// (first fourth coordinate, all equal so far) under the 4D reading.
     w_const: Option<(f32, bool)>,
 }
@@ -158,12 +161,14 @@ pub fn parse_oogl(
         stack: vec![file.to_owned()],
         notes: BTreeSet::new(),
         four_seen: false,
+        four_unsuffixed: false,
         w_const: None,
     };
     let name = file.rsplit(['/', '\\']).next().unwrap_or(file).to_owned();
     let pieces = parse_text(file, text, &mut ctx, &name)?;
-    let ambiguous =
-        reading.is_none() && ctx.four_seen && matches!(ctx.w_const, Some((w, true)) if w != 0.0);
+    let ambiguous = reading.is_none()
+        && ctx.four_unsuffixed
+        && matches!(ctx.w_const, Some((w, true)) if w != 0.0);
     if ambiguous {
         ctx.note(format!(
             "read as 4D; every vertex has w = {}, so it may be Geomview's homogeneous 3D",

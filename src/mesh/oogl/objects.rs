@@ -65,6 +65,14 @@ fn layout(t: &mut Tokens<'_>, k: &Keyword, ctx: &mut Ctx<'_>) -> Result<Layout, 
         Dim::Four => {
             let homogeneous = ctx.reading == Some(Reading::Homogeneous3D);
             ctx.four_seen = true;
+            // Meshview's suffixes say 4D as plainly as its keyword does.
+            let name = t.file().to_ascii_lowercase();
+            if ![".4mesh", ".4off", ".4vect", ".meshc", ".4dot", ".4line"]
+                .iter()
+                .any(|s| name.ends_with(s))
+            {
+                ctx.four_unsuffixed = true;
+            }
             Layout {
                 coords: 4,
                 homogeneous,
