@@ -67,6 +67,18 @@ fn a_dropped_list_shows_parts_that_can_be_hidden() {
     );
     let after = h.render().expect("render");
     assert_ne!(before.as_raw(), after.as_raw(), "the picture changed");
+    // "only" selects one part alone.
+    h.get_all_by_label("only")
+        .nth(1)
+        .expect("the second part's button")
+        .click();
+    h.run();
+    assert_eq!(h.state().file_view.visible, vec![false, true, false]);
+    assert_eq!(h.state().mesh().edges().len(), 1);
+    h.get_by_label("Show all").click();
+    h.run();
+    h.get_by_label("square.skel").click();
+    h.run();
     // A list that includes itself is refused, and the list stays open.
     drop_file(&mut h, &data("oogl/self.list"));
     assert_eq!(h.state().file_view.parts.len(), 3);

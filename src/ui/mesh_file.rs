@@ -80,7 +80,10 @@ pub fn mesh_file_details(ui: &mut egui::Ui, view: &mut MeshFileView) -> bool {
             .id_salt("parts")
             .max_height(140.0)
             .show(ui, |ui| {
-                for ((name, color), shown) in view.parts.iter().zip(view.visible.iter_mut()) {
+                let mut solo = None;
+                for (i, ((name, color), shown)) in
+                    view.parts.iter().zip(view.visible.iter_mut()).enumerate()
+                {
                     ui.horizontal(|ui| {
                         if let Some([r, g, b, _]) = color {
                             let (rect, _) = ui
@@ -96,7 +99,19 @@ pub fn mesh_file_details(ui: &mut egui::Ui, view: &mut MeshFileView) -> bool {
                             );
                         }
                         ui.checkbox(shown, name);
+                        if ui
+                            .small_button("only")
+                            .on_hover_text(format!("Show only {name}"))
+                            .clicked()
+                        {
+                            solo = Some(i);
+                        }
                     });
+                }
+                if let Some(i) = solo {
+                    for (j, v) in view.visible.iter_mut().enumerate() {
+                        *v = j == i;
+                    }
                 }
             });
         ui.horizontal(|ui| {
