@@ -161,8 +161,13 @@ fn edge_quad(vi: u32, a_in: vec4<f32>, b_in: vec4<f32>, base: vec4<f32>) -> Edge
 }
 
 @vertex
-fn vs_edge(@builtin(vertex_index) vi: u32, @location(0) a4: vec4<f32>, @location(1) b4: vec4<f32>) -> EdgeOut {
-    return edge_quad(vi, world4_from_model4(a4), world4_from_model4(b4), frame.edge_color);
+fn vs_edge(
+    @builtin(vertex_index) vi: u32,
+    @location(0) a4: vec4<f32>,
+    @location(1) b4: vec4<f32>,
+    @location(2) color: vec4<f32>,
+) -> EdgeOut {
+    return edge_quad(vi, world4_from_model4(a4), world4_from_model4(b4), file_color(color, frame.edge_color));
 }
 
 // ---------------------------------------------------------------- cells

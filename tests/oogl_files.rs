@@ -85,6 +85,15 @@ fn skeletons_polylines_and_homogeneous_and_higher_dimensions() {
     let l = load("oogl/square.skel");
     // 0-1-2-3-0 closes the square; the one-vertex polyline is a point.
     assert_eq!(counts(&l), (5, 4, 0));
+    // The polyline's colour (RGB, alpha 1) is each of its edges' colour.
+    assert_eq!(l.mesh.edge_colors(), &[[1.0, 0.0, 0.0, 1.0]; 4]);
+    let axes = load("geomview/4daxes");
+    assert_eq!(axes.mesh.edge_colors()[0], [1.0, 0.0, 0.0, 1.0], "x is red");
+    assert_eq!(
+        axes.mesh.edge_colors()[1],
+        [0.0, 1.0, 0.0, 1.0],
+        "y is green"
+    );
     let h = load("oogl/homogeneous.skel");
     assert_eq!(h.mesh.vertices()[0], Vec4::new(1.0, 2.0, 3.0, 4.0));
     assert_eq!(h.mesh.vertices()[1], Vec4::new(1.0, 1.0, 1.0, 1.0));
@@ -100,6 +109,8 @@ fn dots_lines_and_vect() {
     assert_eq!(d.mesh.vertices()[1], Vec4::new(1.0, 0.0, 0.0, 1.0));
     let l = load("oogl/loop.line");
     assert_eq!(counts(&l), (4, 4, 0), "a closed loop of four");
+    // Per-vertex colours: each edge the mean of its ends (red and green here).
+    assert_eq!(l.mesh.edge_colors()[0], [0.5, 0.5, 0.0, 1.0]);
     let v = load("oogl/vect.vect");
     // A 3-vertex open polyline (2 edges) and a closed 2-vertex one (1 edge).
     assert_eq!(counts(&v), (5, 3, 0));

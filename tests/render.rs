@@ -509,3 +509,39 @@ fn classic_data_set_golden_images() {
         check_golden(name, &rgba);
     }
 }
+
+/// Edge colours from a file are drawn when the picture is not coloured by 4D depth:
+/// Geomview's 4D axes are red, green, blue and white.
+#[test]
+fn file_edge_colours_are_drawn_flat() {
+    let m = hyperarc::files::load_mesh(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/tests/data/geomview/4daxes"
+    ))
+    .expect("axes");
+    let Some(r) = renderer("file_edge_colours_are_drawn_flat", &m) else {
+        return;
+    };
+    let mut scene = Scene::default();
+    scene.style.color_by_w = false;
+    scene.style.vertices = false;
+    scene.style.edge_width = 5.0;
+    let rgba = r.render(&scene, &generic(), [W, H]).expect("render");
+    let count = |f: &dyn Fn(&[u8]) -> bool| rgba.chunks(4).filter(|p| f(p)).count();
+    let red = count(&|p| p[0] > 200 && p[1] < 60 && p[2] < 60);
+    let green = count(&|p| p[1] > 200 && p[0] < 60 && p[2] < 60);
+    let blue = count(&|p| p[2] > 200 && p[0] < 60 && p[1] < 60);
+    assert!(
+        red > 100 && green > 100 && blue > 100,
+        "{red} {green} {blue}"
+    );
+    // Coloured by 4D depth instead, the file's red disappears.
+    let w = r
+        .render(&Scene::default(), &generic(), [W, H])
+        .expect("render");
+    let red_w = w
+        .chunks(4)
+        .filter(|p| p[0] > 200 && p[1] < 60 && p[2] < 60)
+        .count();
+    assert!(red_w < red / 10, "{red_w}");
+}

@@ -116,7 +116,7 @@ fn vertex_inputs_match_the_buffer_layouts() {
     // the entry points must take exactly that many vec4 inputs.
     let (module, _) = parse_and_validate("scene.wgsl", SCENE_WGSL);
     for (entry, want) in [
-        ("vs_edge", 2),
+        ("vs_edge", 3),
         ("vs_face", 4),
         ("vs_point", 1),
         ("vs_line", 1),

@@ -144,6 +144,7 @@ pub struct Mesh4 {
     cell_types: Vec<u32>,
     type_names: Vec<String>,
     face_colors: Vec<[f32; 4]>,
+    edge_colors: Vec<[f32; 4]>,
     vertex_colors: Vec<[f32; 4]>,
     cell_colors: Vec<[f32; 4]>,
     parts: Vec<Part>,
@@ -217,6 +218,7 @@ impl Mesh4 {
             cell_types: Vec::new(),
             type_names: Vec::new(),
             face_colors: Vec::new(),
+            edge_colors: Vec::new(),
             vertex_colors: Vec::new(),
             cell_colors: Vec::new(),
             parts: Vec::new(),
@@ -261,10 +263,13 @@ impl Mesh4 {
         let keep_faces: Vec<bool> = (0..self.faces.len())
             .map(|i| !hidden(&|p| p.faces.clone(), i))
             .collect();
-        out.edges = (0..self.edges.len())
+        let keep_edges: Vec<usize> = (0..self.edges.len())
             .filter(|&i| !hidden(&|p| p.edges.clone(), i))
-            .map(|i| self.edges[i])
             .collect();
+        out.edges = keep_edges.iter().map(|&i| self.edges[i]).collect();
+        if !self.edge_colors.is_empty() {
+            out.edge_colors = keep_edges.iter().map(|&i| self.edge_colors[i]).collect();
+        }
         out.faces = self
             .faces
             .iter()
@@ -371,6 +376,19 @@ impl Mesh4 {
     pub fn with_face_colors(mut self, colors: Vec<[f32; 4]>) -> Result<Self, MeshError> {
         self.face_colors = checked_colors(colors, self.faces.len(), "face")?;
         Ok(self)
+    }
+
+    /// The same mesh with an RGBA colour (0..1) for every edge; alpha 0 means none (the
+    /// style's edge colour).
+    pub fn with_edge_colors(mut self, colors: Vec<[f32; 4]>) -> Result<Self, MeshError> {
+        self.edge_colors = checked_colors(colors, self.edges.len(), "edge")?;
+        Ok(self)
+    }
+
+    /// The edges' colours, if any (else empty).
+    #[must_use]
+    pub fn edge_colors(&self) -> &[[f32; 4]] {
+        &self.edge_colors
     }
 
     /// The same mesh with an RGBA colour (0..1) for every vertex.

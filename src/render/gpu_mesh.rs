@@ -4,7 +4,7 @@ use wgpu::util::DeviceExt;
 
 use crate::mesh::Mesh4;
 
-/// The vertex buffers of one mesh: edge instances (both ends), vertex positions, triangle
+/// The vertex buffers of one mesh: edge instances (both ends, colour), vertex positions, triangle
 /// instances (three corners) and the edge index list for the 1-px line baseline.
 #[derive(Debug)]
 pub struct GpuMesh {
@@ -35,12 +35,14 @@ impl GpuMesh {
     #[must_use]
     pub fn upload(device: &wgpu::Device, key: u64, mesh: &Mesh4) -> Self {
         let vs = mesh.vertices();
-        let edge_data: Vec<[f32; 8]> = mesh
+        // Edges: both ends and the edge's colour from the file (alpha 0: none).
+        let edge_data: Vec<[[f32; 4]; 3]> = mesh
             .edges()
             .iter()
-            .map(|&[a, b]| {
-                let (a, b) = (vs[a as usize].to_array(), vs[b as usize].to_array());
-                [a[0], a[1], a[2], a[3], b[0], b[1], b[2], b[3]]
+            .enumerate()
+            .map(|(i, &[a, b])| {
+                let color = mesh.edge_colors().get(i).copied().unwrap_or([0.0; 4]);
+                [vs[a as usize].to_array(), vs[b as usize].to_array(), color]
             })
             .collect();
         let corner = |i: u32| vs[i as usize].to_array();

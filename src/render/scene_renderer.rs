@@ -191,7 +191,7 @@ impl SceneRenderer {
                 })
                 .collect()
         };
-        let (a1, a2, a4, a5, a7) = (attrs(1), attrs(2), attrs(4), attrs(5), attrs(7));
+        let (a1, a3, a4, a5, a7) = (attrs(1), attrs(3), attrs(4), attrs(5), attrs(7));
         let pipeline = |label: &str,
                         vs: &str,
                         fs: &str,
@@ -239,7 +239,7 @@ impl SceneRenderer {
                 "edge quads",
                 "vs_edge",
                 "fs_edge",
-                layout_of(&a2, Instance),
+                layout_of(&a3, Instance),
                 TriangleStrip,
                 ALPHA_OVER,
             ),

@@ -347,6 +347,8 @@ fn concat(pieces: Vec<Piece>) -> Piece {
         out.vertex_colors.extend(p.vertex_colors);
         out.edges
             .extend(p.edges.iter().map(|e| [e[0] + off, e[1] + off]));
+        out.edge_colors
+            .extend(p.edge_colors.into_iter().map(|ec| ec.or(p.color)));
         out.faces
             .extend(p.faces.iter().map(|f| f.iter().map(|v| v + off).collect()));
         let c = p.color;
@@ -425,11 +427,22 @@ fn merge(name: &str, pieces: Vec<Piece>) -> Result<Mesh4, String> {
         .iter()
         .map(|c| c.unwrap_or([0.6, 0.7, 0.9, 1.0]))
         .collect();
+    let any_edge_color = all.edge_colors.iter().any(Option::is_some);
+    let edge_colors: Vec<[f32; 4]> = all
+        .edge_colors
+        .iter()
+        .map(|c| c.unwrap_or([0.0; 4]))
+        .collect();
     let mut mesh = Mesh4::new(name, all.vertices, all.edges, all.faces, Vec::new())
         .map_err(|e| e.to_string())?;
     if any_color && !face_colors.is_empty() {
         mesh = mesh
             .with_face_colors(face_colors)
+            .map_err(|e| e.to_string())?;
+    }
+    if any_edge_color {
+        mesh = mesh
+            .with_edge_colors(edge_colors)
             .map_err(|e| e.to_string())?;
     }
     if several {

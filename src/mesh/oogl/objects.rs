@@ -18,6 +18,8 @@ pub struct Piece {
     pub vertices: Vec<Vec4>,
     /// Edges (deduplicated).
     pub edges: Vec<[u32; 2]>,
+    /// A colour per edge, where the file gives one (a polyline's, or its ends' mean).
+    pub edge_colors: Vec<Option<[f32; 4]>>,
     /// Polygons.
     pub faces: Vec<Vec<u32>>,
     /// A colour per face, where the file gives it.
@@ -32,8 +34,25 @@ pub struct Piece {
 
 impl Piece {
     fn add_edge(&mut self, seen: &mut HashSet<(u32, u32)>, a: u32, b: u32) {
+        self.add_colored_edge(seen, a, b, None);
+    }
+
+    /// Adds edge a–b once, coloured by `color`, or else by the mean of its ends' colours.
+    fn add_colored_edge(
+        &mut self,
+        seen: &mut HashSet<(u32, u32)>,
+        a: u32,
+        b: u32,
+        color: Option<[f32; 4]>,
+    ) {
         if a != b && seen.insert((a.min(b), a.max(b))) {
             self.edges.push([a, b]);
+            let end = |v: u32| self.vertex_colors.get(v as usize).copied().flatten();
+            let mean = match (end(a), end(b)) {
+                (Some(x), Some(y)) => Some(std::array::from_fn(|i| 0.5 * (x[i] + y[i]))),
+                (x, y) => x.or(y),
+            };
+            self.edge_colors.push(color.or(mean));
         }
     }
 }
@@ -297,9 +316,12 @@ pub fn skel(t: &mut Tokens<'_>, k: &Keyword, ctx: &mut Ctx<'_>) -> Result<Piece,
         let idx: Vec<u32> = (0..n)
             .map(|_| t.index(nvert, &what))
             .collect::<Result<_, _>>()?;
-        let _color = t.rest_of_line(line);
+        let rest = t.rest_of_line(line);
+        let nums: Vec<f32> = rest.iter().filter_map(|s| s.parse().ok()).collect();
+        let color =
+            (nums.len() >= 3).then(|| super::tokens::normalize_color(&nums[..nums.len().min(4)]));
         for w in idx.windows(2) {
-            p.add_edge(&mut seen, w[0], w[1]);
+            p.add_colored_edge(&mut seen, w[0], w[1], color);
         }
     }
     Ok(p)
@@ -324,8 +346,9 @@ pub fn vect(t: &mut Tokens<'_>, k: &Keyword, ctx: &mut Ctx<'_>) -> Result<Piece,
         })?;
         lens.push(n);
     }
+    let mut ncs = Vec::with_capacity(nlines.min(1 << 20));
     for _ in 0..nlines {
-        t.count("a polyline's colour count")?;
+        ncs.push(t.count("a polyline's colour count")?);
     }
     let sum: u64 = lens.iter().map(|n| n.unsigned_abs()).sum();
     if sum != nvert as u64 {
@@ -338,18 +361,24 @@ pub fn vect(t: &mut Tokens<'_>, k: &Keyword, ctx: &mut Ctx<'_>) -> Result<Piece,
         ..*k
     };
     vertices(t, &plain, lay, ctx, nvert, &mut p)?;
-    for _ in 0..ncolors {
-        t.color("a colour")?;
-    }
+    let colors: Vec<[f32; 4]> = (0..ncolors)
+        .map(|_| t.color("a colour"))
+        .collect::<Result<_, _>>()?;
     let mut seen = HashSet::new();
-    let mut at = 0u32;
-    for n in lens {
+    let (mut at, mut next_color) = (0u32, 0usize);
+    // Geomview: a polyline with no colour of its own takes the previous one's.
+    let mut color = None;
+    for (n, nc) in lens.into_iter().zip(ncs) {
+        if nc > 0 {
+            color = colors.get(next_color).copied();
+            next_color += nc;
+        }
         let len = n.unsigned_abs() as u32;
         for i in 1..len {
-            p.add_edge(&mut seen, at + i - 1, at + i);
+            p.add_colored_edge(&mut seen, at + i - 1, at + i, color);
         }
         if n < 0 && len > 2 {
-            p.add_edge(&mut seen, at + len - 1, at);
+            p.add_colored_edge(&mut seen, at + len - 1, at, color);
         }
         at += len;
     }
