@@ -9,14 +9,7 @@ use egui_kittest::kittest::Queryable;
 use hyperarc::app::ViewerApp;
 
 fn harness(test: &str) -> Option<Harness<'static, ViewerApp>> {
-    common::gpu::gpu_or_skip(test)?;
-    // Sample count 1: kittest's render pass is not multisampled.
-    let mut h = Harness::builder()
-        .with_size([1100.0, 720.0])
-        .wgpu()
-        .build_eframe(|cc| ViewerApp::new(cc, 1));
-    h.run();
-    Some(h)
+    common::ui::harness(test, [1100.0, 720.0])
 }
 
 /// Pixels of the 3D view (right of the side panel) that are not the background.

@@ -11,13 +11,7 @@ use hyperarc::app::{Controller, ViewerApp};
 use hyperarc::control::ArcballMode;
 
 fn harness(test: &str) -> Option<Harness<'static, ViewerApp>> {
-    common::gpu::gpu_or_skip(test)?;
-    let mut h = Harness::builder()
-        .with_size([1200.0, 800.0])
-        .wgpu()
-        .build_eframe(|cc| ViewerApp::new(cc, 1));
-    h.run();
-    Some(h)
+    common::ui::harness(test, [1200.0, 800.0])
 }
 
 /// A point in the 3D view, right of the side panel: offset from its centre.

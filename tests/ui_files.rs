@@ -3,40 +3,16 @@
 
 mod common;
 
+use common::ui::drop_file;
+
 use std::path::{Path, PathBuf};
-use std::sync::Arc;
 
 use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable;
 use hyperarc::app::ViewerApp;
 
-#[derive(Debug)]
-struct Dropped(PathBuf);
-
-impl egui::DroppedFile for Dropped {
-    fn path(&self) -> &Path {
-        &self.0
-    }
-    fn bytes(&self) -> Result<Vec<u8>, String> {
-        std::fs::read(&self.0).map_err(|e| e.to_string())
-    }
-}
-
 fn harness(test: &str) -> Option<Harness<'static, ViewerApp>> {
-    common::gpu::gpu_or_skip(test)?;
-    let mut h = Harness::builder()
-        .with_size([1200.0, 900.0])
-        .wgpu()
-        .build_eframe(|cc| ViewerApp::new(cc, 1));
-    h.run();
-    Some(h)
-}
-
-fn drop_file(h: &mut Harness<'_, ViewerApp>, path: &Path) {
-    h.input_mut()
-        .dropped_files
-        .push(Arc::new(Dropped(path.to_path_buf())));
-    h.run();
+    common::ui::harness(test, [1200.0, 900.0])
 }
 
 fn asset(name: &str) -> PathBuf {

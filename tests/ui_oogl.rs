@@ -5,47 +5,23 @@
 
 mod common;
 
+use common::ui::drop_file;
+
 use std::path::{Path, PathBuf};
-use std::sync::Arc;
 
 use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable;
 use glam::Vec4;
 use hyperarc::app::ViewerApp;
 
-#[derive(Debug)]
-struct Dropped(PathBuf);
-
-impl egui::DroppedFile for Dropped {
-    fn path(&self) -> &Path {
-        &self.0
-    }
-    fn bytes(&self) -> Result<Vec<u8>, String> {
-        std::fs::read(&self.0).map_err(|e| e.to_string())
-    }
-}
-
 fn harness(test: &str) -> Option<Harness<'static, ViewerApp>> {
-    common::gpu::gpu_or_skip(test)?;
-    let mut h = Harness::builder()
-        .with_size([1280.0, 1000.0])
-        .wgpu()
-        .build_eframe(|cc| ViewerApp::new(cc, 1));
-    h.run();
-    Some(h)
+    common::ui::harness(test, [1280.0, 1000.0])
 }
 
 fn data(name: &str) -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR"))
         .join("tests/data")
         .join(name)
-}
-
-fn drop_file(h: &mut Harness<'_, ViewerApp>, path: &Path) {
-    h.input_mut()
-        .dropped_files
-        .push(Arc::new(Dropped(path.to_path_buf())));
-    h.run();
 }
 
 #[test]

@@ -11,13 +11,7 @@ use hyperarc::app::ViewerApp;
 use hyperarc::math::{Plane, Rot4};
 
 fn harness(test: &str) -> Option<Harness<'static, ViewerApp>> {
-    common::gpu::gpu_or_skip(test)?;
-    let mut h = Harness::builder()
-        .with_size([1280.0, 800.0])
-        .wgpu()
-        .build_eframe(|cc| ViewerApp::new(cc, 1));
-    h.run();
-    Some(h)
+    common::ui::harness(test, [1280.0, 800.0])
 }
 
 fn tmp(name: &str) -> std::path::PathBuf {
@@ -356,28 +350,13 @@ fn autosave_writes_edits_and_a_new_app_recovers_them() {
     assert!(h2.state().timeline.message.contains("Recovered"));
 }
 
-#[derive(Debug)]
-struct Dropped(std::path::PathBuf);
-
-impl egui::DroppedFile for Dropped {
-    fn path(&self) -> &std::path::Path {
-        &self.0
-    }
-    fn bytes(&self) -> Result<Vec<u8>, String> {
-        std::fs::read(&self.0).map_err(|e| e.to_string())
-    }
-}
-
 #[test]
 fn a_dropped_animation_file_opens_on_the_timeline() {
     let Some(mut h) = harness("a_dropped_animation_file_opens_on_the_timeline") else {
         return;
     };
     let tour = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("assets/tour.anim.json");
-    h.input_mut()
-        .dropped_files
-        .push(std::sync::Arc::new(Dropped(tour.clone())));
-    h.run();
+    common::ui::drop_file(&mut h, &tour);
     let want = hyperarc::files::load_animation(&tour).expect("the tour");
     assert_eq!(h.state().state.animation.keyframes, want.keyframes);
     // The view shows the first key.

@@ -80,3 +80,4 @@ pub fn pair_dist(p: DQuat, q: DQuat, p2: DQuat, q2: DQuat) -> f64 {
     same.min(flip)
 }
 pub mod gpu;
+pub mod ui;

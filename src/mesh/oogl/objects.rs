@@ -275,19 +275,9 @@ pub fn off(t: &mut Tokens<'_>, k: &Keyword, ctx: &mut Ctx<'_>) -> Result<Piece, 
     vertices(t, k, lay, ctx, nvert, &mut p)?;
     let mut seen = HashSet::new();
     for f in 0..nface {
-        let line = t.line();
-        let n = t.count("a face's vertex count")?;
-        let what = format!("face {f}");
-        let idx: Vec<u32> = (0..n)
-            .map(|_| t.index(nvert, &what))
-            .collect::<Result<_, _>>()?;
-        let rest = t.rest_of_line(line);
-        let nums: Vec<f32> = rest.iter().filter_map(|s| s.parse().ok()).collect();
-        let color = if k.face_colors > 0 || nums.len() >= 3 {
-            (nums.len() >= 3).then(|| super::tokens::normalize_color(&nums[..nums.len().min(4)]))
-        } else {
-            None
-        };
+        // Meshview's D colours and Geomview's trailing colour both end the face's line.
+        let (idx, color) = index_list(t, nvert, &format!("face {f}"))?;
+        let n = idx.len();
         for w in 0..n {
             if n >= 2 {
                 p.add_edge(&mut seen, idx[w], idx[(w + 1) % n]);
@@ -301,6 +291,28 @@ pub fn off(t: &mut Tokens<'_>, k: &Keyword, ctx: &mut Ctx<'_>) -> Result<Piece, 
     Ok(p)
 }
 
+/// `N v₀ … v_{N−1} [colour]`: a face's or polyline's vertex indices (each below `nvert`)
+/// and the 3 or 4 colour numbers that may follow on the same line.
+fn index_list(
+    t: &mut Tokens<'_>,
+    nvert: usize,
+    what: &str,
+) -> Result<(Vec<u32>, Option<[f32; 4]>), OoglError> {
+    let line = t.line();
+    let n = t.count(&format!("the vertex count of {what}"))?;
+    let idx: Vec<u32> = (0..n)
+        .map(|_| t.index(nvert, what))
+        .collect::<Result<_, _>>()?;
+    let nums: Vec<f32> = t
+        .rest_of_line(line)
+        .iter()
+        .filter_map(|s| s.parse().ok())
+        .collect();
+    let color =
+        (nums.len() >= 3).then(|| super::tokens::normalize_color(&nums[..nums.len().min(4)]));
+    Ok((idx, color))
+}
+
 /// `[C][4][n]SKEL`: vertices and polylines; a polyline of one vertex is a point.
 pub fn skel(t: &mut Tokens<'_>, k: &Keyword, ctx: &mut Ctx<'_>) -> Result<Piece, OoglError> {
     let mut p = Piece::default();
@@ -310,16 +322,7 @@ pub fn skel(t: &mut Tokens<'_>, k: &Keyword, ctx: &mut Ctx<'_>) -> Result<Piece,
     vertices(t, k, lay, ctx, nvert, &mut p)?;
     let mut seen = HashSet::new();
     for l in 0..nlines {
-        let line = t.line();
-        let n = t.count("a polyline's vertex count")?;
-        let what = format!("polyline {l}");
-        let idx: Vec<u32> = (0..n)
-            .map(|_| t.index(nvert, &what))
-            .collect::<Result<_, _>>()?;
-        let rest = t.rest_of_line(line);
-        let nums: Vec<f32> = rest.iter().filter_map(|s| s.parse().ok()).collect();
-        let color =
-            (nums.len() >= 3).then(|| super::tokens::normalize_color(&nums[..nums.len().min(4)]));
+        let (idx, color) = index_list(t, nvert, &format!("polyline {l}"))?;
         for w in idx.windows(2) {
             p.add_colored_edge(&mut seen, w[0], w[1], color);
         }

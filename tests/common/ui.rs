@@ -1,0 +1,41 @@
+//! The app under egui_kittest: a harness on wgpu (skipping loudly without a GPU, failing
+//! with HYPERARC_REQUIRE_GPU=1) and dropping files on the window.
+
+use std::path::{Path, PathBuf};
+use std::sync::Arc;
+
+use egui_kittest::Harness;
+use hyperarc::app::ViewerApp;
+
+/// The app in a window of `size` points, run until it settles. Sample count 1: kittest's
+/// render pass is not multisampled.
+pub fn harness(test: &str, size: [f32; 2]) -> Option<Harness<'static, ViewerApp>> {
+    super::gpu::gpu_or_skip(test)?;
+    let mut h = Harness::builder()
+        .with_size(size)
+        .wgpu()
+        .build_eframe(|cc| ViewerApp::new(cc, 1));
+    h.run();
+    Some(h)
+}
+
+/// A file dropped on the window.
+#[derive(Debug)]
+pub struct Dropped(pub PathBuf);
+
+impl egui::DroppedFile for Dropped {
+    fn path(&self) -> &Path {
+        &self.0
+    }
+    fn bytes(&self) -> Result<Vec<u8>, String> {
+        std::fs::read(&self.0).map_err(|e| e.to_string())
+    }
+}
+
+/// Drops `path` on the window and runs until it settles.
+pub fn drop_file(h: &mut Harness<'_, ViewerApp>, path: &Path) {
+    h.input_mut()
+        .dropped_files
+        .push(Arc::new(Dropped(path.to_path_buf())));
+    h.run();
+}
