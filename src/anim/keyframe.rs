@@ -170,14 +170,9 @@ impl Animation {
     /// Parses an animation file's text: refuses newer versions, bad JSON, non-rotations,
     /// times out of order, and holds that leave no time to move.
     pub fn from_json(text: &str) -> Result<Self, AnimError> {
-        #[derive(serde::Deserialize)]
-        struct VersionOnly {
-            #[serde(default)]
-            version: u32,
-        }
-        let v: VersionOnly = serde_json::from_str(text)?;
-        if v.version > ANIMATION_VERSION {
-            return Err(AnimError::FutureVersion { found: v.version });
+        let found = crate::scene::file_version(text)?;
+        if found > ANIMATION_VERSION {
+            return Err(AnimError::FutureVersion { found });
         }
         let mut anim: Self = serde_json::from_str(text)?;
         anim.validate()?;

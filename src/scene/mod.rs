@@ -35,6 +35,17 @@ pub enum SceneError {
     Orientation(#[from] MathError),
 }
 
+/// The `version` field of a JSON file (0 when absent), read before the rest so a newer
+/// file is refused as newer rather than as malformed.
+pub fn file_version(text: &str) -> Result<u32, serde_json::Error> {
+    #[derive(serde::Deserialize)]
+    struct VersionOnly {
+        #[serde(default)]
+        version: u32,
+    }
+    serde_json::from_str::<VersionOnly>(text).map(|v| v.version)
+}
+
 /// The orientation as written in files: the pair (p, q), v′ = p v q⁻¹.
 #[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Orientation {
@@ -220,14 +231,9 @@ impl Scene {
     /// Parses a scene file's text: refuses newer versions, bad JSON and non-rotations, and
     /// brings every number into range.
     pub fn from_json(text: &str) -> Result<Self, SceneError> {
-        #[derive(serde::Deserialize)]
-        struct VersionOnly {
-            #[serde(default)]
-            version: u32,
-        }
-        let v: VersionOnly = serde_json::from_str(text)?;
-        if v.version > SCENE_VERSION {
-            return Err(SceneError::FutureVersion { found: v.version });
+        let found = file_version(text)?;
+        if found > SCENE_VERSION {
+            return Err(SceneError::FutureVersion { found });
         }
         let scene: Self = serde_json::from_str(text)?;
         let _checked = scene.orientation.rot()?;
