@@ -127,8 +127,7 @@ pub fn export_window(
                     };
                     ui.add(
                         egui::ProgressBar::new(frac)
-                            .text(format!("frame {done} of {total}"))
-                            .show_percentage(),
+                            .text(format!("frame {done} of {total} ({:.0}%)", frac * 100.0)),
                     );
                     if ui.button("Cancel").clicked() {
                         action = Some(ExportAction::Cancel);
