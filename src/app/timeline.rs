@@ -119,12 +119,11 @@ impl Timeline {
 
     /// Shows the animation at the playhead in the view.
     pub fn show_playhead(&mut self, state: &mut ViewerState) {
-        let anim = state.animation.clone();
         let t = self.playhead;
-        if let Some(player) = self.player(&anim)
-            && !anim.keyframes.is_empty()
-        {
-            let f = player.frame(t);
+        if state.animation.keyframes.is_empty() {
+            return;
+        }
+        if let Some(f) = self.player(&state.animation).map(|p| p.frame(t)) {
             state.set_orientation(f.orientation);
             state.scene.projection = f.projection;
             state.scene.camera = f.camera;

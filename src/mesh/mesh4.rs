@@ -253,39 +253,26 @@ impl Mesh4 {
     /// so frames still apply); parts past the end of `visible` stay.
     #[must_use]
     pub fn with_visible_parts(&self, visible: &[bool]) -> Self {
-        let hidden = |range_of: &dyn Fn(&Part) -> std::ops::Range<usize>, i: usize| {
-            self.parts
-                .iter()
-                .zip(visible)
-                .any(|(p, &v)| !v && range_of(p).contains(&i))
-        };
-        let mut out = self.clone();
-        let keep_faces: Vec<bool> = (0..self.faces.len())
-            .map(|i| !hidden(&|p| p.faces.clone(), i))
-            .collect();
-        let keep_edges: Vec<usize> = (0..self.edges.len())
-            .filter(|&i| !hidden(&|p| p.edges.clone(), i))
-            .collect();
-        out.edges = keep_edges.iter().map(|&i| self.edges[i]).collect();
-        if !self.edge_colors.is_empty() {
-            out.edge_colors = keep_edges.iter().map(|&i| self.edge_colors[i]).collect();
+        let mut keep_edges = vec![true; self.edges.len()];
+        let mut keep_faces = vec![true; self.faces.len()];
+        for (p, _) in self.parts.iter().zip(visible).filter(|(_, v)| !**v) {
+            keep_edges[p.edges.clone()].fill(false);
+            keep_faces[p.faces.clone()].fill(false);
         }
-        out.faces = self
-            .faces
-            .iter()
-            .zip(&keep_faces)
-            .filter(|(_, k)| **k)
-            .map(|(f, _)| f.clone())
-            .collect();
-        if !self.face_colors.is_empty() {
-            out.face_colors = self
-                .face_colors
+        fn kept<T: Clone>(items: &[T], keep: &[bool]) -> Vec<T> {
+            items
                 .iter()
-                .zip(&keep_faces)
+                .zip(keep)
                 .filter(|(_, k)| **k)
-                .map(|(c, _)| *c)
-                .collect();
+                .map(|(x, _)| x.clone())
+                .collect()
         }
+        let mut out = self.clone();
+        out.edges = kept(&self.edges, &keep_edges);
+        out.faces = kept(&self.faces, &keep_faces);
+        // Colour lists are empty or one per element; `kept` keeps an empty one empty.
+        out.edge_colors = kept(&self.edge_colors, &keep_edges);
+        out.face_colors = kept(&self.face_colors, &keep_faces);
         // Cells refer to faces by index; a part-filtered mesh has none (LIST files have
         // no cells), and the parts no longer match the new ranges.
         out.cells.clear();

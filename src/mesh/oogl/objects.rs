@@ -108,14 +108,13 @@ fn layout(t: &mut Tokens<'_>, k: &Keyword, ctx: &mut Ctx<'_>) -> Result<Layout, 
                     format!("dimension {n}: Hyperarc reads 1 to 32"),
                 ));
             }
-            let shown = n;
-            if shown > 4 {
+            if n > 4 {
                 ctx.note(format!(
-                    "{shown}-dimensional data (Geomview's nX {n}: {n} coordinates, none of them \
+                    "{n}-dimensional data (Geomview's nX {n}: {n} coordinates, none of them \
                      homogeneous): showing the first four coordinates"
                 ));
-            } else if shown < 4 {
-                ctx.note(format!("{shown}D data, placed at w = 0"));
+            } else if n < 4 {
+                ctx.note(format!("{n}D data, placed at w = 0"));
             }
             Layout {
                 coords: n + usize::from(homogeneous),
