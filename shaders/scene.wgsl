@@ -1,90 +1,6 @@
-// The Hyperarc scene shader: rotates 4D geometry by the double quaternion (p, q),
-// v' = p v q̄, projects 4D → 3D → clip, and draws edges as anti-aliased screen-space quads,
-// vertices as round sprites and faces as order-independent translucent triangles.
-//
-// Quaternions and 4-vectors are (x, y, z, w) with w the real part, as in glam.
-// `Frame` mirrors `render::uniform::FrameUniform`; a test checks the two layouts agree.
-
-struct Frame {
-    // The rotation: unit quaternions p and q.
-    p: vec4<f32>,
-    q: vec4<f32>,
-    // 3D camera: view3 → clip.
-    clip_from_view3: mat4x4<f32>,
-    // x: k = 1 / (eye's w), 0 for orthographic; y: margin kept from the eye (1 − k w ≥ y);
-    // z: mesh scale to unit circumradius; w: depth-cue strength 0..1.
-    proj4: vec4<f32>,
-    // x, y: target size in physical pixels; z: pixels per point; w: unused.
-    viewport: vec4<f32>,
-    // x: edge width (points); y: vertex diameter (points); z: face opacity;
-    // w: 1 to colour by 4D depth, 0 for flat colours.
-    style: vec4<f32>,
-    edge_color: vec4<f32>,
-    face_color: vec4<f32>,
-    point_color: vec4<f32>,
-    // The 4D-depth palette: 8 evenly spaced colours from far (w = −1) to near (w = +1).
-    palette: array<vec4<f32>, 8>,
-    // Cells: x: shrink toward each cell's centroid (1 = none); y: 1 to cull cells facing
-    // away from the 4D eye; z: 1 to colour cells by type; w: unused.
-    cells: vec4<f32>,
-    // x: bit t set hides cell type t; y, z, w: unused.
-    cell_mask: vec4<u32>,
-}
-
-@group(0) @binding(0) var<uniform> frame: Frame;
-
-fn qmul(a: vec4<f32>, b: vec4<f32>) -> vec4<f32> {
-    return vec4<f32>(a.w * b.xyz + b.w * a.xyz + cross(a.xyz, b.xyz), a.w * b.w - dot(a.xyz, b.xyz));
-}
-
-// world4 (rotated) from model4: p v q̄, after scaling the mesh to unit circumradius.
-fn world4_from_model4(v: vec4<f32>) -> vec4<f32> {
-    let q_conj = vec4<f32>(-frame.q.xyz, frame.q.w);
-    return qmul(qmul(frame.p, v * frame.proj4.z), q_conj);
-}
-
-// The largest w the projection may see: beyond it a point is at or behind the 4D eye.
-fn w_limit() -> f32 {
-    let k = frame.proj4.x;
-    if k <= 0.0 {
-        return 3.0e38;
-    }
-    return (1.0 - frame.proj4.y) / k;
-}
-
-// view3 from world4: the blended projection x·1/(1 − k w). k = 0 is orthographic, k = 1/d
-// perspective from an eye at w = d, k = 1 stereographic from the pole (0, 0, 0, 1).
-fn view3_from_world4(v: vec4<f32>) -> vec3<f32> {
-    return v.xyz / (1.0 - frame.proj4.x * v.w);
-}
-
-fn clip_from_world4(v: vec4<f32>) -> vec4<f32> {
-    return frame.clip_from_view3 * vec4<f32>(view3_from_world4(v), 1.0);
-}
-
-// The colour of a point at 4D depth w (unit circumradius: w in [−1, 1]).
-fn shade(w: f32, base: vec4<f32>) -> vec4<f32> {
-    let t = clamp(0.5 * (w + 1.0), 0.0, 1.0);
-    var rgb = base.rgb;
-    if frame.style.w > 0.5 {
-        if frame.cells.z > 0.5 {
-            // Cells coloured by type keep their hue; 4D depth sets the brightness.
-            rgb = base.rgb * (0.35 + 0.65 * t);
-        } else {
-            let x = t * 7.0;
-            let i = min(u32(x), 6u);
-            rgb = mix(frame.palette[i].rgb, frame.palette[i + 1u].rgb, x - f32(i));
-        }
-    }
-    // Depth cue: the far side (w = −1) fades by the cue strength.
-    let fade = 1.0 - frame.proj4.w * (1.0 - t);
-    return vec4<f32>(rgb * fade, base.a);
-}
-
-// A vertex outside every clip volume: the primitive it belongs to is dropped.
-fn culled() -> vec4<f32> {
-    return vec4<f32>(0.0, 0.0, -2.0, 1.0);
-}
+// The viewer's pipelines: edges as anti-aliased screen-space quads, cells shrunk, culled
+// and coloured by type, vertices as round sprites, and faces as order-independent
+// translucent triangles. Follows `common.wgsl`.
 
 // Corner `vi` (0..4) of a quad drawn as a 4-vertex triangle strip: x is the end (0 or 1),
 // y the side (0 or 1). A strip runs the vertex shader 4 times per quad, not 6.
@@ -93,7 +9,7 @@ fn quad_corner(vi: u32) -> vec2<f32> {
 }
 
 fn pixels_from_clip(c: vec4<f32>) -> vec2<f32> {
-    return c.xy / c.w * 0.5 * frame.viewport.xy;
+    return c.xy / c.w * 0.5 * frame.viewport_px;
 }
 
 // ---------------------------------------------------------------- edges
@@ -145,7 +61,7 @@ fn edge_quad(vi: u32, a_in: vec4<f32>, b_in: vec4<f32>, base: vec4<f32>) -> Edge
         dir = along / len;
     }
     let normal = vec2<f32>(-dir.y, dir.x);
-    let half_width = 0.5 * frame.style.x * frame.viewport.z;
+    let half_width = 0.5 * frame.edge_width * frame.pixels_per_point;
     // Half a pixel of fringe outside the core: the coverage ramp reaches 0 there.
     let outer = half_width + 0.5;
     let side = corner.y * 2.0 - 1.0;
@@ -153,7 +69,7 @@ fn edge_quad(vi: u32, a_in: vec4<f32>, b_in: vec4<f32>, base: vec4<f32>) -> Edge
     let offset = normal * side * outer + dir * (end * 2.0 - 1.0) * half_width;
     let c = mix(ca, cb, end);
     let w4 = mix(a.w, b.w, end);
-    out.position = vec4<f32>(c.xy + offset * 2.0 / frame.viewport.xy * c.w, c.z, c.w);
+    out.position = vec4<f32>(c.xy + offset * 2.0 / frame.viewport_px * c.w, c.z, c.w);
     out.color = shade(w4, base);
     out.across = side * outer;
     out.half_width = half_width;
@@ -186,19 +102,17 @@ fn cell_of(centroid4: vec4<f32>, normal4: vec4<f32>, info: vec4<f32>, flat_color
     var cell: Cell;
     cell.centroid = world4_from_model4(centroid4);
     let t = u32(max(info.x, 0.0));
-    cell.visible = (frame.cell_mask.x & (1u << min(t, 31u))) == 0u;
-    if frame.cells.y > 0.5 {
-        let q_conj = vec4<f32>(-frame.q.xyz, frame.q.w);
-        let n = qmul(qmul(frame.p, normal4), q_conj);
-        let k = frame.proj4.x;
+    cell.visible = (frame.hidden_types & (1u << min(t, 31u))) == 0u;
+    if has_flag(FLAG_CULL_BACK) {
+        let n = rotate4(normal4);
         var to_eye = vec4<f32>(0.0, 0.0, 0.0, 1.0);
-        if k > 0.0 {
-            to_eye = vec4<f32>(0.0, 0.0, 0.0, 1.0 / k) - cell.centroid;
+        if frame.k > 0.0 {
+            to_eye = vec4<f32>(0.0, 0.0, 0.0, 1.0 / frame.k) - cell.centroid;
         }
         cell.visible = cell.visible && dot(n, to_eye) > 0.0;
     }
     cell.base = flat_color;
-    if frame.cells.z > 0.5 {
+    if has_flag(FLAG_COLOR_BY_TYPE) {
         cell.base = vec4<f32>(type_color(t), flat_color.a);
     }
     return cell;
@@ -229,7 +143,7 @@ fn type_color(t: u32) -> vec3<f32> {
 // shrinking before or after it is the same).
 fn shrink(v4: vec4<f32>, cell: Cell) -> vec4<f32> {
     let v = world4_from_model4(v4);
-    return cell.centroid + (v - cell.centroid) * frame.cells.x;
+    return cell.centroid + (v - cell.centroid) * frame.cell_shrink;
 }
 
 @vertex
@@ -277,9 +191,9 @@ fn vs_point(@builtin(vertex_index) vi: u32, @location(0) v4: vec4<f32>) -> Point
         out.position = culled();
         return out;
     }
-    let radius = 0.5 * frame.style.y * frame.viewport.z;
+    let radius = 0.5 * frame.vertex_size * frame.pixels_per_point;
     let local = (quad_corner(vi) * 2.0 - 1.0) * (radius + 0.5);
-    out.position = vec4<f32>(c.xy + local * 2.0 / frame.viewport.xy * c.w, c.z, c.w);
+    out.position = vec4<f32>(c.xy + local * 2.0 / frame.viewport_px * c.w, c.z, c.w);
     out.color = shade(v.w, frame.point_color);
     out.local = local;
     out.radius = radius;
@@ -315,7 +229,7 @@ fn face_corner(vi: u32, a: vec4<f32>, b: vec4<f32>, c: vec4<f32>, base: vec4<f32
     }
     out.position = clip_from_world4(v);
     out.color = shade(v.w, base);
-    out.color.a = frame.style.z;
+    out.color.a = frame.face_opacity;
     return out;
 }
 
@@ -335,7 +249,7 @@ fn vs_face(
 // A colour the mesh's file gave (alpha > 0), used in place of the flat colour when the
 // picture is not coloured by 4D depth; alpha 0 means the element has none.
 fn file_color(color: vec4<f32>, flat_color: vec4<f32>) -> vec4<f32> {
-    if color.a > 0.0 && frame.style.w < 0.5 {
+    if color.a > 0.0 && !has_flag(FLAG_COLOR_BY_W) {
         return vec4<f32>(color.rgb, flat_color.a);
     }
     return flat_color;
@@ -374,36 +288,3 @@ fn fs_face_add(in: FaceOut) -> @location(0) vec4<f32> {
     return vec4<f32>(in.color.rgb * in.color.a, in.color.a);
 }
 
-// ---------------------------------------------------------------- benchmark baselines
-
-struct LineOut {
-    @builtin(position) position: vec4<f32>,
-    @location(0) color: vec4<f32>,
-}
-
-// wgpu's 1-px LineList, transformed on the GPU like the quads.
-@vertex
-fn vs_line(@location(0) v4: vec4<f32>) -> LineOut {
-    var out: LineOut;
-    let v = world4_from_model4(v4);
-    out.position = clip_from_world4(v);
-    if v.w > w_limit() {
-        out.position = culled();
-    }
-    out.color = shade(v.w, frame.edge_color);
-    return out;
-}
-
-// The CPU-transform baseline: positions arrive already rotated and projected to 3D.
-@vertex
-fn vs_line_view3(@location(0) v3: vec4<f32>) -> LineOut {
-    var out: LineOut;
-    out.position = frame.clip_from_view3 * vec4<f32>(v3.xyz, 1.0);
-    out.color = shade(v3.w, frame.edge_color);
-    return out;
-}
-
-@fragment
-fn fs_line(in: LineOut) -> @location(0) vec4<f32> {
-    return in.color;
-}

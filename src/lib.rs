@@ -11,4 +11,5 @@ pub mod math;
 pub mod mesh;
 pub mod render;
 pub mod scene;
+pub mod state;
 pub mod ui;

@@ -49,26 +49,36 @@ fn sphere4(x: DVec2, depth: bool) -> DVec4 {
 }
 
 proptest! {
+    /// Path independence holds by construction: `ArcballDrag::orientation` takes `&self`,
+    /// so a drag keeps no history and the pointer's path cannot reach the result. What is
+    /// checked is its consequence: at every point of a path the drag equals a drag made
+    /// afresh for that point, and back at the press it is the start, bit for bit.
     #[test]
     fn returning_to_the_press_point_restores_the_start_exactly(
         start in rot(), m in mode(), press in pointer(), path in prop::collection::vec(pointer(), 0..20), c in any::<bool>()
     ) {
         let drag = ArcballDrag::new(start, m, BALL, press);
-        // Wander anywhere: the result never depends on the path...
         for p in &path {
-            let _ = drag.orientation(*p, c);
+            let fresh = ArcballDrag::new(start, m, BALL, press);
+            prop_assert_eq!(drag.orientation(*p, c), fresh.orientation(*p, c));
         }
-        // ...and back at the press it is the start, bit for bit.
         prop_assert_eq!(drag.orientation(press, c), start);
         prop_assert_eq!(drag.delta(press, c), Rot4::IDENTITY);
     }
 
+    /// The orientation is the drag's turn applied after the start, (delta(x) ∘ start), for
+    /// every current point x, so it depends on the press and x alone.
     #[test]
     fn depends_only_on_press_and_current(start in rot(), m in mode(), press in pointer(), a in pointer(), b in pointer()) {
         let drag = ArcballDrag::new(start, m, BALL, press);
-        let direct = drag.orientation(b, false);
-        let _ = drag.orientation(a, false);
-        prop_assert_eq!(drag.orientation(b, false), direct);
+        for x in [a, b] {
+            let got = drag.orientation(x, false);
+            let want = drag.delta(x, false) * start;
+            prop_assert!(got.approx_eq(&want, 1e-12), "{got:?} vs {want:?}");
+        }
+        // Two drags from the same press agree wherever the pointer is.
+        let other = ArcballDrag::new(start, m, BALL, press);
+        prop_assert_eq!(drag.orientation(b, false), other.orientation(b, false));
     }
 
     #[test]

@@ -172,11 +172,21 @@ fn mutate(text: &str, ops: &[(u8, usize, char)]) -> String {
 
 proptest! {
     #![proptest_config(ProptestConfig { cases: 2000, ..ProptestConfig::default() })]
-    /// A fuzz over mutated valid files: any result, but never a panic.
+    /// A fuzz over mutated valid files: never a panic, and whatever is accepted writes out
+    /// and reads back as the same mesh.
     #[test]
     fn mutated_files_never_panic(ops in prop::collection::vec((any::<u8>(), any::<usize>(), prop::sample::select(vec!['0', '1', '9', '-', '.', ' ', '\n', '#', 'e', 'x', 'N', '\u{0}'])), 1..12)) {
         for base in [write_4off(&mesh::builtin("5-cell").expect("5-cell")), "nOFF 4\n3 1 3\n0 0 0 0\n1 0 0 0\n0 1 0 0\n3 0 1 2\n".to_owned()] {
-            let _ = parse_off4(&mutate(&base, &ops), "fuzz");
+            if let Ok((m, _)) = parse_off4(&mutate(&base, &ops), "fuzz") {
+                let (back, _) = parse_off4(&write_4off(&m), "fuzz")
+                    .map_err(|e| TestCaseError::fail(format!("accepted, but its 4OFF does not read back: {e}")))?;
+                prop_assert_eq!(back.vertices(), m.vertices());
+                prop_assert_eq!(back.edges(), m.edges());
+                prop_assert_eq!(back.faces(), m.faces());
+                prop_assert_eq!(back.cells(), m.cells());
+                prop_assert_eq!(back.face_colors(), m.face_colors());
+                prop_assert_eq!(back.cell_colors(), m.cell_colors());
+            }
         }
     }
 }

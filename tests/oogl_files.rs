@@ -4,7 +4,7 @@
 
 use glam::Vec4;
 use hyperarc::files::{LoadedMesh, load_mesh_with};
-use hyperarc::mesh::Reading;
+use hyperarc::mesh::{Mesh4, Reading};
 
 fn path(name: &str) -> String {
     format!("{}/tests/data/{name}", env!("CARGO_MANIFEST_DIR"))
@@ -298,7 +298,20 @@ proptest::proptest! {
                 Err(format!("cannot read {r}"))
             }
         };
-        let _ = hyperarc::mesh::parse_oogl("fuzz", &text, None, &mut resolve);
+        if let Ok(read) = hyperarc::mesh::parse_oogl("fuzz", &text, None, &mut resolve) {
+            // Whatever is accepted is a valid mesh: it rebuilds through the validating
+            // constructor unchanged, and its vertices and faces survive a 4OFF round trip.
+            let m = &read.mesh;
+            let rebuilt = Mesh4::new(m.name(), m.vertices().to_vec(), m.edges().to_vec(), m.faces().to_vec(), m.cells().to_vec())
+                .map_err(|e| proptest::test_runner::TestCaseError::fail(format!("accepted an invalid mesh: {e}")))?;
+            proptest::prop_assert_eq!(rebuilt.edges(), m.edges());
+            if !m.faces().is_empty() {
+                let (back, _) = hyperarc::mesh::parse_off4(&hyperarc::mesh::write_4off(&faces_only(m)), "fuzz")
+                    .map_err(|e| proptest::test_runner::TestCaseError::fail(format!("accepted, but its 4OFF does not read back: {e}")))?;
+                proptest::prop_assert_eq!(back.vertices(), m.vertices());
+                proptest::prop_assert_eq!(back.faces(), m.faces());
+            }
+        }
     }
 }
 
@@ -319,4 +332,23 @@ fn meshview_suffixes_settle_the_reading() {
         assert_eq!(l.ambiguous, ambiguous, "{name}");
         assert_eq!(l.reading, Some(Reading::FourD));
     }
+}
+
+/// The mesh's vertices and faces alone, with the edges the faces give (what 4OFF keeps).
+fn faces_only(m: &Mesh4) -> Mesh4 {
+    let mut seen = std::collections::HashSet::new();
+    let edges: Vec<[u32; 2]> = m
+        .faces()
+        .iter()
+        .flat_map(|f| hyperarc::mesh::face_edges(f))
+        .filter(|&[a, b]| a != b && seen.insert((a.min(b), a.max(b))))
+        .collect();
+    Mesh4::new(
+        m.name(),
+        m.vertices().to_vec(),
+        edges,
+        m.faces().to_vec(),
+        Vec::new(),
+    )
+    .expect("faces of a valid mesh")
 }

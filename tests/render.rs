@@ -38,12 +38,7 @@ fn check_golden(name: &str, rgba: &[u8]) {
         .unwrap_or_else(|e| panic!("{}: {e}; run with HYPERARC_UPDATE_GOLDEN=1", path.display()))
         .to_rgba8();
     assert_eq!(golden.dimensions(), (W, H), "{name}: size");
-    let differing = golden
-        .as_raw()
-        .chunks(4)
-        .zip(rgba.chunks(4))
-        .filter(|(a, b)| a.iter().zip(b.iter()).any(|(x, y)| x.abs_diff(*y) > 40))
-        .count();
+    let differing = differing_pixels(golden.as_raw(), rgba);
     let allowed = (W * H) as usize / 100;
     if differing > allowed {
         let out = std::env::temp_dir().join(format!("hyperarc-{name}-actual.png"));
@@ -126,14 +121,39 @@ fn golden_images() {
     blend.projection.blend = 1.5;
     blend.camera.distance = 6.0;
     cases.push(("projection-blend-1.5".into(), blend, generic()));
+    let identity = r
+        .render(&scene.view(), &Rot4::IDENTITY, [W, H])
+        .expect("render");
     for (name, s, rot) in cases {
-        let img = r.render(&s, &rot, [W, H]).expect("render");
+        let img = r.render(&s.view(), &rot, [W, H]).expect("render");
         assert!(
             lit_pixels(&img, s.style.background) > 2000,
             "{name}: the image is (nearly) empty"
         );
         check_golden(&name, &img);
+        if name.ends_with("-90") {
+            // The symmetry itself, not only each picture against its own golden file:
+            // only the order edges blend in (and f32 rounding) may differ.
+            let differing = differing_pixels(&img, &identity);
+            assert!(
+                differing <= (W * H) as usize / 100,
+                "{name}: {differing} pixels differ from the identity"
+            );
+        }
     }
+    // And the check can fail: a turn that is not a symmetry differs from the identity.
+    let turned = r
+        .render(&scene.view(), &plane(Plane::Xw, 30.0), [W, H])
+        .expect("render");
+    assert!(differing_pixels(&turned, &identity) > (W * H) as usize / 100);
+}
+
+/// Pixels where a channel differs by more than 40 levels.
+fn differing_pixels(a: &[u8], b: &[u8]) -> usize {
+    a.chunks(4)
+        .zip(b.chunks(4))
+        .filter(|(x, y)| x.iter().zip(y.iter()).any(|(p, q)| p.abs_diff(*q) > 40))
+        .count()
 }
 
 #[test]
@@ -156,7 +176,7 @@ fn vertices_land_where_the_cpu_math_predicts() {
         st.background = [0.0, 0.0, 0.0];
         let rot = generic();
         let (w, h) = (640u32, 480u32);
-        let img = r.render(&scene, &rot, [w, h]).expect("render");
+        let img = r.render(&scene.view(), &rot, [w, h]).expect("render");
         // The CPU's prediction, step by step: rotate (f64 math core), scale to unit
         // circumradius, project 4D → 3D, then 3D → clip → pixels.
         let scale = 1.0 / tesseract.circumradius();
@@ -234,13 +254,13 @@ fn double_cover_renders_byte_identical() {
         plane(Plane::Yw, 123.0),
     ] {
         let minus = Rot4::from_pair(-rot.p(), -rot.q()).expect("unit");
-        let a = r.render(&scene, &rot, [W, H]).expect("render");
-        let b = r.render(&scene, &minus, [W, H]).expect("render");
+        let a = r.render(&scene.view(), &rot, [W, H]).expect("render");
+        let b = r.render(&scene.view(), &minus, [W, H]).expect("render");
         assert!(lit_pixels(&a, scene.style.background) > 2000);
         assert!(a == b, "(p, q) and (-p, -q) must give the same bytes");
         // While (-p, q) = -R is a different picture.
         let c = r
-            .render(&scene, &rot.negated_matrix(), [W, H])
+            .render(&scene.view(), &rot.negated_matrix(), [W, H])
             .expect("render");
         assert!(a != c, "-R should differ from R");
     }
@@ -248,8 +268,8 @@ fn double_cover_renders_byte_identical() {
 
 #[test]
 fn geometry_behind_the_4d_eye_is_clipped_not_inverted() {
-    // The eye just outside the mesh: parts of it are behind the eye. Every pixel must stay
-    // finite (no NaN smears) and the picture must not be empty.
+    // The eye just outside the mesh: every pixel stays finite (no NaN smears) and the
+    // picture is not empty.
     let tesseract = mesh::tesseract();
     let Some(r) = renderer(
         "geometry_behind_the_4d_eye_is_clipped_not_inverted",
@@ -259,7 +279,7 @@ fn geometry_behind_the_4d_eye_is_clipped_not_inverted() {
     };
     let mut scene = Scene::default();
     scene.projection.eye_distance = 1.1;
-    let img = r.render(&scene, &generic(), [W, H]).expect("render");
+    let img = r.render(&scene.view(), &generic(), [W, H]).expect("render");
     let lit = lit_pixels(&img, scene.style.background);
     assert!(lit > 500, "something is drawn");
     assert!(
@@ -272,6 +292,67 @@ fn geometry_behind_the_4d_eye_is_clipped_not_inverted() {
             .projection
             .view3_from_world4(Vec4::new(0.0, 0.0, 0.0, 1.1))
             .is_none()
+    );
+}
+
+#[test]
+fn an_edge_reaching_past_the_eye_stops_where_the_clip_says() {
+    // One edge on the unit sphere, from a = (0.6, 0, 0, −0.8) to b near the pole, seen
+    // stereographically (k = 1) through an orthographic 3D camera wide enough to show where
+    // b itself would project (x ≈ 14). The edge must end where it crosses the eye margin,
+    // w = 1 − EYE_MARGIN, which this test computes itself: removing the clip in the
+    // shader draws the edge on toward b and fails here.
+    let a = Vec4::new(0.6, 0.0, 0.0, -0.8);
+    let b = Vec4::new((1.0f32 - 0.99 * 0.99).sqrt(), 0.0, 0.0, 0.99);
+    let edge = Mesh4::new("edge", vec![a, b], vec![[0, 1]], Vec::new(), Vec::new()).expect("mesh");
+    let Some(r) = renderer(
+        "an_edge_reaching_past_the_eye_stops_where_the_clip_says",
+        &edge,
+    ) else {
+        return;
+    };
+    let mut scene = Scene::default();
+    scene.projection = scene.projection.with_kind(ProjectionKind::Stereographic);
+    scene.camera.yaw_deg = 0.0;
+    scene.camera.pitch_deg = 0.0;
+    scene.camera.orthographic = true;
+    scene.camera.distance = 40.0;
+    scene.style.vertices = false;
+    scene.style.depth_cue = 0.0;
+    let img = r
+        .render(&scene.view(), &Rot4::IDENTITY, [W, H])
+        .expect("render");
+    // Screen x of a view3 x: the orthographic half-width is d·tan(fov/2)·aspect.
+    let half_w = 40.0 * (35f32.to_radians() / 2.0).tan() * (W as f32 / H as f32);
+    let px = |x: f32| W as f32 / 2.0 + x / half_w * W as f32 / 2.0;
+    let limit = 1.0 - hyperarc::scene::EYE_MARGIN; // w where 1 − k w = margin, k = 1
+    let t = (limit - a.w) / (b.w - a.w);
+    let cut = a + (b - a) * t;
+    let (x_a, x_cut, x_b) = (
+        px(a.x / (1.0 - a.w)),
+        px(cut.x / (1.0 - cut.w)),
+        px(b.x / (1.0 - b.w)),
+    );
+    assert!(
+        x_b > x_cut + 60.0 && x_b < W as f32 - 10.0,
+        "b would show: {x_cut} vs {x_b}"
+    );
+    let lit_columns: Vec<u32> = (0..W)
+        .filter(|&x| {
+            (0..H).any(|y| {
+                let i = ((y * W + x) * 4) as usize;
+                img[i..i + 3].iter().any(|&c| c > 60)
+            })
+        })
+        .collect();
+    let (first, last) = (
+        lit_columns[0] as f32,
+        *lit_columns.last().expect("lit") as f32,
+    );
+    assert!((first - x_a).abs() < 4.0, "starts at a: {first} vs {x_a}");
+    assert!(
+        (last - x_cut).abs() < 4.0,
+        "ends at the clip: {last} vs {x_cut} (b at {x_b})"
     );
 }
 
@@ -293,7 +374,8 @@ fn a_frame_uploads_only_the_uniform() {
         .iter()
         .enumerate()
     {
-        r.render(&Scene::default(), rot, [64, 64]).expect("render");
+        r.render(&Scene::default().view(), rot, [64, 64])
+            .expect("render");
         assert_eq!(up.meshes.load(Relaxed), 1, "no mesh re-upload");
         assert_eq!(up.mesh_bytes.load(Relaxed), mesh_bytes);
         let per_frame = hyperarc::render::FRAME_UNIFORM_SIZE as u64;
@@ -319,7 +401,7 @@ fn cell_golden_images() {
             let mut s = scene.clone();
             s.style.cells.shrink = shrink;
             s.style.cells.color_by_type = shrink < 1.0;
-            let img = r.render(&s, &generic(), [W, H]).expect("render");
+            let img = r.render(&s.view(), &generic(), [W, H]).expect("render");
             assert!(
                 lit_pixels(&img, s.style.background) > 2000,
                 "{name} {label}"
@@ -348,7 +430,9 @@ fn back_cell_culling_keeps_only_the_cells_facing_the_eye() {
         scene.style.depth_cue,
     ) = (false, false, 0.0);
     scene.style.cells.cull_back = true;
-    let culled = r.render(&scene, &Rot4::IDENTITY, [W, H]).expect("render");
+    let culled = r
+        .render(&scene.view(), &Rot4::IDENTITY, [W, H])
+        .expect("render");
 
     let near_cell = tesseract
         .cells()
@@ -378,7 +462,7 @@ fn back_cell_culling_keeps_only_the_cells_facing_the_eye() {
     alone.set_mesh(&cube);
     // Drawn the same way (by cell, culling on: its one cell faces the eye).
     let want = alone
-        .render(&scene, &Rot4::IDENTITY, [W, H])
+        .render(&scene.view(), &Rot4::IDENTITY, [W, H])
         .expect("render");
     let _ = image::save_buffer(
         std::env::temp_dir().join("hyperarc-culled.png"),
@@ -424,7 +508,9 @@ fn face_colours_from_a_file_are_drawn() {
     scene.camera.yaw_deg = 0.0;
     scene.camera.pitch_deg = 0.0;
     scene.style.depth_cue = 0.0;
-    let img = r.render(&scene, &Rot4::IDENTITY, [W, H]).expect("render");
+    let img = r
+        .render(&scene.view(), &Rot4::IDENTITY, [W, H])
+        .expect("render");
     let mid = ((H / 2 * W + W / 2) * 4) as usize;
     assert_eq!(&img[mid..mid + 3], &[255, 0, 0], "the face's own colour");
 }
@@ -442,7 +528,8 @@ fn ghost_frames_draw_faint_edges_beneath() {
     let scene = Scene::default();
     let size = [W, H];
     let target = r.target(size).expect("target");
-    let frame_of = |rot: &Rot4| FrameUniform::new(&scene, rot, size, 1.0, tess.circumradius());
+    let frame_of =
+        |rot: &Rot4| FrameUniform::new(&scene.view(), rot, size, 1.0, tess.circumradius());
     let layers = Layers::from_style(&scene.style);
     let bg = scene.style.background;
     let draw = |ghosts: &[FrameUniform]| {
@@ -458,7 +545,10 @@ fn ghost_frames_draw_faint_edges_beneath() {
             .expect("render")
     };
     let plain = draw(&[]);
-    assert_eq!(plain, r.render(&scene, &generic(), size).expect("render"));
+    assert_eq!(
+        plain,
+        r.render(&scene.view(), &generic(), size).expect("render")
+    );
     let same = draw(&[frame_of(&generic()).ghost()]);
     let changed = plain
         .chunks(4)
@@ -501,7 +591,7 @@ fn classic_data_set_golden_images() {
         let Some(r) = renderer(name, &m) else {
             return;
         };
-        let rgba = r.render(scene, &generic(), [W, H]).expect("render");
+        let rgba = r.render(&scene.view(), &generic(), [W, H]).expect("render");
         assert!(
             lit_pixels(&rgba, scene.style.background) > 4000,
             "{name} is empty"
@@ -526,7 +616,7 @@ fn file_edge_colours_are_drawn_flat() {
     scene.style.color_by_w = false;
     scene.style.vertices = false;
     scene.style.edge_width = 5.0;
-    let rgba = r.render(&scene, &generic(), [W, H]).expect("render");
+    let rgba = r.render(&scene.view(), &generic(), [W, H]).expect("render");
     let count = |f: &dyn Fn(&[u8]) -> bool| rgba.chunks(4).filter(|p| f(p)).count();
     let red = count(&|p| p[0] > 200 && p[1] < 60 && p[2] < 60);
     let green = count(&|p| p[1] > 200 && p[0] < 60 && p[2] < 60);
@@ -537,7 +627,7 @@ fn file_edge_colours_are_drawn_flat() {
     );
     // Coloured by 4D depth instead, the file's red disappears.
     let w = r
-        .render(&Scene::default(), &generic(), [W, H])
+        .render(&Scene::default().view(), &generic(), [W, H])
         .expect("render");
     let red_w = w
         .chunks(4)

@@ -1,7 +1,9 @@
 //! Every shader validates with naga (the version wgpu uses), and every GPU struct's Rust
 //! layout equals naga's layout of its WGSL mirror, so drift fails CI.
 
-use hyperarc::render::{FRAME_UNIFORM_SIZE, FrameUniform, SCENE_WGSL};
+use hyperarc::render::{
+    BASELINE_WGSL, COMMON_WGSL, FRAME_UNIFORM_SIZE, FrameFlags, FrameUniform, SCENE_WGSL,
+};
 
 fn parse_and_validate(name: &str, source: &str) -> (naga::Module, naga::valid::ModuleInfo) {
     let module = naga::front::wgsl::parse_str(source)
@@ -15,30 +17,51 @@ fn parse_and_validate(name: &str, source: &str) -> (naga::Module, naga::valid::M
     (module, info)
 }
 
+/// The shader sources the renderer builds, each the common part followed by its own.
+const SOURCES: [(&str, &str); 2] = [("scene", SCENE_WGSL), ("baseline", BASELINE_WGSL)];
+
 #[test]
 fn every_shader_validates() {
-    let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/shaders");
-    let mut seen = 0;
-    for entry in std::fs::read_dir(dir).expect("shaders/") {
-        let path = entry.expect("entry").path();
-        if path.extension().is_some_and(|e| e == "wgsl") {
-            let source = std::fs::read_to_string(&path).expect("readable");
-            parse_and_validate(&path.display().to_string(), &source);
-            seen += 1;
-        }
+    for (name, source) in SOURCES {
+        parse_and_validate(name, source);
     }
-    assert!(seen >= 1, "no shaders found");
 }
 
 #[test]
-fn the_embedded_source_is_the_file() {
-    let file = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/shaders/scene.wgsl"))
-        .expect("readable");
-    assert_eq!(file, SCENE_WGSL);
+fn the_sources_are_the_files_and_every_file_is_used() {
+    let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/shaders");
+    let read = |name: &str| std::fs::read_to_string(format!("{dir}/{name}")).expect("readable");
+    let common = read("common.wgsl");
+    assert_eq!(common, COMMON_WGSL);
+    assert_eq!(format!("{common}{}", read("scene.wgsl")), SCENE_WGSL);
+    assert_eq!(format!("{common}{}", read("baseline.wgsl")), BASELINE_WGSL);
+    let mut files: Vec<String> = std::fs::read_dir(dir)
+        .expect("shaders/")
+        .map(|e| e.expect("entry").file_name().to_string_lossy().into_owned())
+        .filter(|n| n.ends_with(".wgsl"))
+        .collect();
+    files.sort();
+    assert_eq!(files, ["baseline.wgsl", "common.wgsl", "scene.wgsl"]);
 }
 
-/// (name, offset, size) of each member of the WGSL struct `name`, and its total size.
-fn wgsl_struct(module: &naga::Module, name: &str) -> (Vec<(String, u32, u32)>, u32) {
+/// The scalar kind a member is made of (a scalar, or a vector, matrix or array of it).
+fn scalar_kind(module: &naga::Module, ty: naga::Handle<naga::Type>) -> naga::ScalarKind {
+    match &module.types[ty].inner {
+        naga::TypeInner::Scalar(s)
+        | naga::TypeInner::Vector { scalar: s, .. }
+        | naga::TypeInner::Matrix { scalar: s, .. } => s.kind,
+        naga::TypeInner::Array { base, .. } => scalar_kind(module, *base),
+        other => panic!("unexpected member type {other:?}"),
+    }
+}
+
+/// (name, offset, size, scalar kind) of each member of the WGSL struct `name`, and its
+/// total size.
+#[allow(clippy::type_complexity)]
+fn wgsl_struct(
+    module: &naga::Module,
+    name: &str,
+) -> (Vec<(String, u32, u32, naga::ScalarKind)>, u32) {
     let mut layouter = naga::proc::Layouter::default();
     layouter.update(module.to_ctx()).expect("layout");
     let (handle, ty) = module
@@ -56,71 +79,115 @@ fn wgsl_struct(module: &naga::Module, name: &str) -> (Vec<(String, u32, u32)>, u
                 m.name.clone().unwrap_or_default(),
                 m.offset,
                 layouter[m.ty].size,
+                scalar_kind(module, m.ty),
             )
         })
         .collect();
     (fields, layouter[handle].size)
 }
 
+/// The scalar a Rust field is made of, for comparing with naga's member types.
+trait ScalarOf {
+    const KIND: naga::ScalarKind;
+}
+impl ScalarOf for f32 {
+    const KIND: naga::ScalarKind = naga::ScalarKind::Float;
+}
+impl ScalarOf for u32 {
+    const KIND: naga::ScalarKind = naga::ScalarKind::Uint;
+}
+impl<T: ScalarOf, const N: usize> ScalarOf for [T; N] {
+    const KIND: naga::ScalarKind = T::KIND;
+}
+
+/// A field's size and scalar kind, from an accessor (`|f| &f.p`).
+fn field<T: ScalarOf>(_: impl Fn(&FrameUniform) -> &T) -> (usize, naga::ScalarKind) {
+    (std::mem::size_of::<T>(), T::KIND)
+}
+
+macro_rules! fields {
+    ($($name:ident),* $(,)?) => {
+        [$((
+            stringify!($name),
+            std::mem::offset_of!(FrameUniform, $name),
+            field(|f| &f.$name),
+        )),*]
+    };
+}
+
 #[test]
 fn frame_uniform_matches_wgsl_frame() {
-    let (module, _) = parse_and_validate("scene.wgsl", SCENE_WGSL);
-    let (fields, size) = wgsl_struct(&module, "Frame");
-    assert_eq!(size as usize, FRAME_UNIFORM_SIZE);
-    assert_eq!(size as usize, std::mem::size_of::<FrameUniform>());
-    let rust: [(&str, usize, usize); 12] = [
-        ("p", std::mem::offset_of!(FrameUniform, p), 16),
-        ("q", std::mem::offset_of!(FrameUniform, q), 16),
-        (
-            "clip_from_view3",
-            std::mem::offset_of!(FrameUniform, clip_from_view3),
-            64,
-        ),
-        ("proj4", std::mem::offset_of!(FrameUniform, proj4), 16),
-        ("viewport", std::mem::offset_of!(FrameUniform, viewport), 16),
-        ("style", std::mem::offset_of!(FrameUniform, style), 16),
-        (
-            "edge_color",
-            std::mem::offset_of!(FrameUniform, edge_color),
-            16,
-        ),
-        (
-            "face_color",
-            std::mem::offset_of!(FrameUniform, face_color),
-            16,
-        ),
-        (
-            "point_color",
-            std::mem::offset_of!(FrameUniform, point_color),
-            16,
-        ),
-        ("palette", std::mem::offset_of!(FrameUniform, palette), 128),
-        ("cells", std::mem::offset_of!(FrameUniform, cells), 16),
-        (
-            "cell_mask",
-            std::mem::offset_of!(FrameUniform, cell_mask),
-            16,
-        ),
-    ];
-    assert_eq!(fields.len(), rust.len(), "member count");
-    for ((wname, woff, wsize), (rname, roff, rsize)) in fields.iter().zip(rust) {
-        assert_eq!(wname, rname, "member order");
-        assert_eq!(*woff as usize, roff, "offset of {rname}");
-        assert_eq!(*wsize as usize, rsize, "size of {rname}");
+    for (name, source) in SOURCES {
+        let (module, _) = parse_and_validate(name, source);
+        let (wgsl, size) = wgsl_struct(&module, "Frame");
+        assert_eq!(size as usize, FRAME_UNIFORM_SIZE, "{name}");
+        assert_eq!(size as usize, std::mem::size_of::<FrameUniform>(), "{name}");
+        let rust = fields![
+            p,
+            q,
+            clip_from_view3,
+            palette,
+            edge_color,
+            face_color,
+            point_color,
+            viewport_px,
+            pixels_per_point,
+            k,
+            eye_margin,
+            mesh_scale,
+            depth_cue,
+            edge_width,
+            vertex_size,
+            face_opacity,
+            cell_shrink,
+            flags,
+            hidden_types,
+            pad0,
+            pad1,
+            pad2,
+        ];
+        assert_eq!(wgsl.len(), rust.len(), "member count");
+        for ((wname, woff, wsize, wkind), (rname, roff, (rsize, rkind))) in wgsl.iter().zip(rust) {
+            assert_eq!(wname, rname, "member order");
+            assert_eq!(*woff as usize, roff, "offset of {rname}");
+            assert_eq!(*wsize as usize, rsize, "size of {rname}");
+            assert_eq!(*wkind, rkind, "scalar type of {rname}");
+        }
     }
+}
+
+#[test]
+fn frame_flags_match_the_wgsl_constants() {
+    let (module, _) = parse_and_validate("scene", SCENE_WGSL);
+    let constant = |name: &str| -> u32 {
+        let c = module
+            .constants
+            .iter()
+            .find(|(_, c)| c.name.as_deref() == Some(name))
+            .unwrap_or_else(|| panic!("{name} in the shader"))
+            .1;
+        match module.global_expressions[c.init] {
+            naga::Expression::Literal(naga::Literal::U32(v)) => v,
+            ref other => panic!("{name} = {other:?}"),
+        }
+    };
+    assert_eq!(constant("FLAG_COLOR_BY_W"), FrameFlags::COLOR_BY_W);
+    assert_eq!(constant("FLAG_CULL_BACK"), FrameFlags::CULL_BACK);
+    assert_eq!(constant("FLAG_COLOR_BY_TYPE"), FrameFlags::COLOR_BY_TYPE);
 }
 
 #[test]
 fn vertex_inputs_match_the_buffer_layouts() {
     // Edge instances are two vec4 (32 bytes), faces four (corners and colour), points and lines one:
     // the entry points must take exactly that many vec4 inputs.
-    let (module, _) = parse_and_validate("scene.wgsl", SCENE_WGSL);
-    for (entry, want) in [
-        ("vs_edge", 3),
-        ("vs_face", 4),
-        ("vs_point", 1),
-        ("vs_line", 1),
-        ("vs_line_view3", 1),
+    let scene = parse_and_validate("scene", SCENE_WGSL).0;
+    let baseline = parse_and_validate("baseline", BASELINE_WGSL).0;
+    for (module, entry, want) in [
+        (&scene, "vs_edge", 3),
+        (&scene, "vs_face", 4),
+        (&scene, "vs_point", 1),
+        (&baseline, "vs_line", 1),
+        (&baseline, "vs_line_view3", 1),
     ] {
         let ep = module
             .entry_points

@@ -111,18 +111,18 @@ fn settings_persist_between_runs() {
     h.get_by_role_and_label(Role::Slider, "zw")
         .set_value_accesskit(12.5);
     h.run();
-    h.state_mut().state.scene.style.edge_width = 4.0;
+    h.state_mut().state.view.style.edge_width = 4.0;
     let mut storage = MemoryStorage::default();
     eframe::App::save(h.state_mut(), &mut storage);
     let restored = ViewerApp::restore(Some(&storage));
     assert_eq!(restored.plane_angles_deg[5], 12.5);
-    assert_eq!(restored.scene.style.edge_width, 4.0);
+    assert_eq!(restored.view.style.edge_width, 4.0);
     assert_eq!(restored, h.state().state);
     // Garbage in the settings gives the defaults, not a crash.
     storage.0.values_mut().for_each(|v| *v = "garbage(".into());
     assert_eq!(
         ViewerApp::restore(Some(&storage)),
-        hyperarc::app::ViewerState::default()
+        hyperarc::state::ViewerState::default()
     );
 }
 

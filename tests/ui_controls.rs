@@ -7,8 +7,9 @@ use egui::{Event, Modifiers, PointerButton, Pos2, pos2};
 use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable;
 use glam::DVec4;
-use hyperarc::app::{Controller, ViewerApp};
+use hyperarc::app::ViewerApp;
 use hyperarc::control::ArcballMode;
+use hyperarc::state::Controller;
 
 fn harness(test: &str) -> Option<Harness<'static, ViewerApp>> {
     common::ui::harness(test, [1200.0, 800.0])
@@ -381,12 +382,12 @@ fn bookmarks_go_back_and_persist_in_the_state() {
 
 #[test]
 fn a_million_auto_rotate_frames_stay_normalised() {
-    let mut s = hyperarc::app::ViewerState::default();
+    let mut s = hyperarc::state::ViewerState::default();
     s.auto_rotate.on = true;
     s.plane_angles_deg = [3.0, 0.0, 20.0, 0.0, 0.0, 0.0];
     for mode in [
-        hyperarc::app::AutoMode::Planes,
-        hyperarc::app::AutoMode::Invariant,
+        hyperarc::state::AutoMode::Planes,
+        hyperarc::state::AutoMode::Invariant,
     ] {
         s.auto_rotate.mode = mode;
         for _ in 0..500_000 {

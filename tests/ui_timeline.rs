@@ -67,7 +67,7 @@ fn drag_path(h: &mut Harness<'_, ViewerApp>, from: Pos2, to: Pos2) {
 fn ruler_x(h: &Harness<'_, ViewerApp>, t: f64) -> (f32, f32) {
     let r = h.get_by_label("timeline ruler").rect();
     let anim = &h.state().state.animation;
-    let span = (anim.end().max(h.state().timeline.playhead) * 1.15 + 1.0).max(5.0);
+    let span = (anim.end().max(h.state().timeline.view.playhead) * 1.15 + 1.0).max(5.0);
     (
         r.left() + 8.0 + (r.width() - 16.0) * (t / span) as f32,
         r.top() + 14.0,
@@ -91,7 +91,7 @@ fn author_play_scrub_undo_and_export_a_gif() {
     h.key_press(egui::Key::K);
     h.run();
     assert_eq!(h.state().state.animation.keyframes.len(), 1);
-    assert_eq!(h.state().timeline.playhead, 1.0);
+    assert_eq!(h.state().timeline.view.playhead, 1.0);
     // Turn 30° in xw (E steps 5°), then key 2 with the button.
     turn(&mut h, egui::Key::E, 6);
     let k1 = h.state().state.orientation();
@@ -108,20 +108,20 @@ fn author_play_scrub_undo_and_export_a_gif() {
     // Scrub: a click on the ruler at 0.5 s shows the slerp midpoint (the default method).
     let (x, y) = ruler_x(&h, 0.5);
     click_at(&mut h, pos2(x, y + 12.0), Modifiers::NONE);
-    let t = h.state().timeline.playhead;
+    let t = h.state().timeline.view.playhead;
     assert!((t - 0.5).abs() < 0.01, "playhead at {t}");
     let mid = k0.slerp(k1, t);
     assert!(h.state().state.orientation().approx_eq(&mid, 1e-9));
 
     // Play from the start: each step is 0.1 s (the app clamps dt), so after 3 steps the
     // playhead is near 0.3 s and the view between the keys.
-    h.state_mut().timeline.playhead = 0.0;
+    h.state_mut().timeline.view.playhead = 0.0;
     h.key_press(egui::Key::P);
     for _ in 0..3 {
         h.step();
     }
-    assert!(h.state().timeline.playing);
-    let t = h.state().timeline.playhead;
+    assert!(h.state().timeline.view.playing);
+    let t = h.state().timeline.view.playhead;
     assert!(t > 0.15 && t < 0.45, "playhead {t}");
     assert!(
         h.state()
@@ -133,8 +133,8 @@ fn author_play_scrub_undo_and_export_a_gif() {
     h.key_press(egui::Key::Q);
     h.step();
     h.step();
-    assert!(!h.state().timeline.playing);
-    assert!(h.state().timeline.message.contains("paused"));
+    assert!(!h.state().timeline.view.playing);
+    assert!(h.state().timeline.view.message.contains("paused"));
 
     // Retime key 2 by dragging its marker from 1 s to about 2 s.
     let (x1, y1) = ruler_x(&h, 1.0);
@@ -170,11 +170,11 @@ fn author_play_scrub_undo_and_export_a_gif() {
     click_at(&mut h, pos2(xa, ya), Modifiers::NONE);
     let (xb, yb) = ruler_x(&h, 1.0);
     click_at(&mut h, pos2(xb, yb), Modifiers::SHIFT);
-    assert_eq!(h.state().timeline.selected.len(), 2);
+    assert_eq!(h.state().timeline.view.selected.len(), 2);
     h.get_by_label("Copy").click_accesskit();
     h.run();
-    assert_eq!(h.state().timeline.message, "Copied 2 key(s).");
-    h.state_mut().timeline.playhead = 3.0;
+    assert_eq!(h.state().timeline.view.message, "Copied 2 key(s).");
+    h.state_mut().timeline.view.playhead = 3.0;
     h.get_by_label("Paste").click_accesskit();
     h.run();
     let times: Vec<f64> = h
@@ -189,14 +189,14 @@ fn author_play_scrub_undo_and_export_a_gif() {
         times,
         vec![0.0, 1.0, 3.0, 4.0],
         "{}",
-        h.state().timeline.message
+        h.state().timeline.view.message
     );
     h.get_by_label("Delete").click();
     h.run();
     assert_eq!(h.state().state.animation.keyframes.len(), 2);
 
     // Ghosts: the neighbouring keys are drawn, and the picture changes.
-    h.state_mut().timeline.playhead = 0.5;
+    h.state_mut().timeline.view.playhead = 0.5;
     h.get_by_label("Ghosts").click();
     h.run();
     assert_eq!(h.state().timeline.ghost_rots(&h.state().state).len(), 2);
@@ -244,7 +244,7 @@ fn export_can_be_cancelled_and_writes_nothing() {
     h.key_press(egui::Key::K);
     h.run();
     turn(&mut h, egui::Key::T, 4);
-    h.state_mut().timeline.playhead = 60.0;
+    h.state_mut().timeline.view.playhead = 60.0;
     h.key_press(egui::Key::K);
     h.run();
     let gif = tmp("cancelled.gif");
@@ -306,9 +306,9 @@ fn bad_animation_files_leave_the_open_animation() {
         h.run();
         assert_eq!(h.state().state.animation, before, "{text:?}");
         assert!(
-            h.state().timeline.message.starts_with("Not opened"),
+            h.state().timeline.view.message.starts_with("Not opened"),
             "{}",
-            h.state().timeline.message
+            h.state().timeline.view.message
         );
     }
     // Save, then open the saved file: the same keys.
@@ -347,7 +347,7 @@ fn autosave_writes_edits_and_a_new_app_recovers_them() {
     h2.state_mut().set_autosave_path(Some(path));
     h2.run();
     assert_eq!(h2.state().state.animation.keyframes, saved.keyframes);
-    assert!(h2.state().timeline.message.contains("Recovered"));
+    assert!(h2.state().timeline.view.message.contains("Recovered"));
 }
 
 #[test]

@@ -20,18 +20,16 @@ fn r4_matrices_and_angles() {
     let v = vectors();
     for (b, case) in cases(&v, "R4") {
         let r = rot(&b, "p", "q");
-        let d = mat_dist(&r.to_mat4(), &mat4(&b["R"]));
-        assert!(d <= tol(&case, BASE), "{}: matrix off by {d:e}", case["id"]);
+        assert_approx_eq!(
+            r.to_mat4(),
+            mat4(&b["R"]),
+            tol(&case, BASE),
+            "{}",
+            case["id"]
+        );
         if let Some(angles) = case.get("rotation_angles") {
             let want = arr::<2>(angles);
-            let got = r.decompose().angles;
-            for i in 0..2 {
-                assert!(
-                    (got[i] - want[i]).abs() < 1e-9,
-                    "{}: angles {got:?} vs {want:?}",
-                    case["id"]
-                );
-            }
+            assert_approx_eq!(r.decompose().angles, want, 1e-9, "{}: angles", case["id"]);
         }
     }
 }
@@ -42,10 +40,11 @@ fn rotate_points() {
     for (b, case) in cases(&v, "rotate") {
         let r = rot(&b, "p", "q");
         let x = vec4(&b["v"]);
-        let d = (r.rotate(x) - vec4(&b["Rv"])).abs().max_element();
-        assert!(
-            d <= tol(&case, BASE) * x.length().max(1.0),
-            "{}: off by {d:e}",
+        assert_approx_eq!(
+            r.rotate(x),
+            vec4(&b["Rv"]),
+            tol(&case, BASE) * x.length().max(1.0),
+            "{}",
             case["id"]
         );
     }
@@ -57,8 +56,10 @@ fn r3_embeds_as_q_q() {
     for (b, case) in cases(&v, "R3") {
         let q = quat(&b["q"]);
         let r = Rot4::from_rot3(q).expect("unit");
-        assert!(
-            mat_dist(&r.to_mat4(), &mat4(&b["R4_qq"])) <= tol(&case, BASE),
+        assert_approx_eq!(
+            r.to_mat4(),
+            mat4(&b["R4_qq"]),
+            tol(&case, BASE),
             "{}",
             case["id"]
         );
@@ -68,13 +69,9 @@ fn r3_embeds_as_q_q() {
         let want = DMat3::from_cols_array_2d(&r3).transpose();
         let glam3 = DMat3::from_quat(q);
         for c in 0..3 {
-            assert!(
-                (glam3.col(c) - want.col(c)).abs().max_element() < 1e-12,
-                "{}",
-                case["id"]
-            );
+            assert_approx_eq!(glam3.col(c), want.col(c), 1e-12, "{}", case["id"]);
             let col4 = r.rotate(DVec4::from((DMat3::IDENTITY.col(c), 0.0)));
-            assert!((col4.truncate() - want.col(c)).abs().max_element() < 1e-12);
+            assert_approx_eq!(col4.truncate(), want.col(c), 1e-12);
             assert!(col4.w.abs() < 1e-15, "(q, q) keeps w = 0");
         }
     }

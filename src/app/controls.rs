@@ -1,27 +1,16 @@
-//! Turning the object from the view: arcball and rolling-ball drags, keys, home, snap,
-//! undo and redo. The pure maths lives in `crate::control`; this is the egui glue.
+//! Turning the object from the view: arcball and rolling-ball drags, camera orbit and
+//! zoom, home, snap, undo and redo. The pure maths lives in `crate::control`; this is the
+//! egui glue.
 
 use glam::DVec2;
 
-use super::state::{Controller, Pose, ViewerState};
+use super::keys::CONSTRAIN_KEY;
 use crate::control::{
     ArcballDrag, ArcballMode, Ball, History, Momentum, RollingMode, nearest_axis_aligned,
     rolling_step,
 };
 use crate::math::{Plane, Rot4};
-
-/// The key held to snap a drag to the nearest coordinate plane (or axis).
-pub const CONSTRAIN_KEY: egui::Key = egui::Key::C;
-
-/// Keys for +step and −step in each plane, in `Plane::ALL` order.
-pub const PLANE_KEYS: [(egui::Key, egui::Key); 6] = [
-    (egui::Key::Q, egui::Key::A),
-    (egui::Key::W, egui::Key::S),
-    (egui::Key::E, egui::Key::D),
-    (egui::Key::R, egui::Key::F),
-    (egui::Key::T, egui::Key::G),
-    (egui::Key::Y, egui::Key::H),
-];
+use crate::state::{Controller, Pose, ViewerState};
 
 const SNAP_SECONDS: f64 = 0.3;
 
@@ -194,20 +183,18 @@ impl Controls {
         self.snap.is_some() || self.momentum.is_some()
     }
 
-    /// Handles the pointer over the view `rect`: presses, drags and releases with the
-    /// primary or middle button.
+    /// Handles the pointer over the view: presses, drags and releases with the primary
+    /// or middle button turn the object on `ball`; the secondary button orbits the camera
+    /// and the wheel zooms it.
     pub fn pointer(
         &mut self,
         ui: &egui::Ui,
         response: &egui::Response,
-        rect: egui::Rect,
+        ball: Ball,
         state: &mut ViewerState,
     ) {
+        self.camera(ui, response, state);
         let settings = state.controls.clone();
-        let ball = Ball {
-            center: DVec2::new(f64::from(rect.center().x), f64::from(rect.center().y)),
-            radius: f64::from(rect.width().min(rect.height()) * 0.5 * settings.ball_radius),
-        };
         let (modifiers, constrained, dt) = ui.input(|i| {
             (
                 i.modifiers,
@@ -300,52 +287,30 @@ impl Controls {
             self.status.clear();
         }
     }
+}
 
-    /// Handles the keyboard: plane steps, home, snap, undo/redo, help, pause.
-    pub fn keys(&mut self, ctx: &egui::Context, state: &mut ViewerState) {
-        if ctx.memory(|m| m.focused().is_some()) {
-            // A text field has the keyboard.
-            return;
+/// The view's ball: centred in `rect`, its radius the settings' fraction of half the
+/// smaller side. Built once a frame, for the drag and for what is drawn of it.
+#[must_use]
+pub fn view_ball(rect: egui::Rect, radius_fraction: f32) -> Ball {
+    Ball {
+        center: DVec2::new(f64::from(rect.center().x), f64::from(rect.center().y)),
+        radius: f64::from(rect.width().min(rect.height()) * 0.5 * radius_fraction),
+    }
+}
+
+impl Controls {
+    /// Secondary drag orbits the 3D camera; the wheel over the view zooms it.
+    fn camera(&mut self, ui: &egui::Ui, response: &egui::Response, state: &mut ViewerState) {
+        let cam = &mut state.view.camera;
+        if response.dragged_by(egui::PointerButton::Secondary) {
+            let d = response.drag_delta();
+            crate::control::orbit(cam, d.x, d.y);
         }
-        let step = f64::from(state.controls.key_step_deg);
-        let events = ctx.input(|i| i.events.clone());
-        for event in events {
-            match event {
-                egui::Event::Key {
-                    key,
-                    pressed: true,
-                    modifiers: m,
-                    ..
-                } => {
-                    if m.command && key == egui::Key::Z {
-                        if m.shift {
-                            self.redo(state)
-                        } else {
-                            self.undo(state)
-                        }
-                    } else if m.command && key == egui::Key::Y {
-                        self.redo(state);
-                    } else if key == egui::Key::F1 {
-                        self.help_open = !self.help_open;
-                    } else if key == egui::Key::Home {
-                        self.home(state);
-                    } else if key == egui::Key::N && !m.command {
-                        self.snap(state);
-                    } else if key == egui::Key::Space {
-                        state.auto_rotate.on = !state.auto_rotate.on;
-                    } else if !m.command && !m.alt {
-                        let fine = if m.shift { 0.2 } else { 1.0 };
-                        for (plane, (plus, minus)) in Plane::ALL.iter().zip(PLANE_KEYS) {
-                            if key == plus {
-                                self.key_step(state, *plane, step * fine);
-                            } else if key == minus {
-                                self.key_step(state, *plane, -step * fine);
-                            }
-                        }
-                    }
-                }
-                egui::Event::Text(t) if t == "?" => self.help_open = !self.help_open,
-                _ => {}
+        if response.hovered() {
+            let scroll = ui.input(|i| i.smooth_scroll_delta.y);
+            if scroll != 0.0 {
+                crate::control::zoom(cam, scroll);
             }
         }
     }

@@ -9,7 +9,8 @@ use crate::anim::Animation;
 use crate::files::{ExportOptions, ExportSummary, ExportTarget};
 use crate::mesh::Mesh4;
 use crate::scene::Scene;
-use crate::ui::{ExportFormat, ExportSettings};
+use crate::state::{ExportFormat, ExportSettings};
+use crate::ui::ExportAction;
 
 /// A running export.
 #[derive(Debug)]
@@ -91,6 +92,43 @@ impl ExportJob {
             Err(mpsc::TryRecvError::Disconnected) => {
                 Some("Export failed: the worker stopped.".into())
             }
+        }
+    }
+}
+
+impl super::ViewerApp {
+    /// The export dialog, and the running export's progress and result.
+    pub(super) fn export_dialog(&mut self, ctx: &egui::Context) {
+        if let Some(job) = &self.export_job {
+            if let Some(msg) = job.finished() {
+                self.export_status = msg;
+                self.export_job = None;
+            } else {
+                ctx.request_repaint_after(std::time::Duration::from_millis(100));
+            }
+        }
+        let progress = self.export_job.as_ref().map(ExportJob::progress);
+        match crate::ui::export_window(ctx, &mut self.export, progress, &self.export_status) {
+            Some(ExportAction::Start) => {
+                let scene = Scene::new(
+                    self.open.source_name(),
+                    self.state.orientation(),
+                    &self.state.view,
+                );
+                self.export_status.clear();
+                self.export_job = Some(ExportJob::start(
+                    &self.state.animation,
+                    Arc::clone(self.open.shown()),
+                    &scene,
+                    &self.export,
+                ));
+            }
+            Some(ExportAction::Cancel) => {
+                if let Some(job) = &self.export_job {
+                    job.cancel();
+                }
+            }
+            None => {}
         }
     }
 }

@@ -31,12 +31,6 @@ impl Default for FileBrowser {
     }
 }
 
-/// The extensions offered: meshes (OFF, OOGL), scenes and animations (JSON).
-const EXTENSIONS: [&str; 16] = [
-    "4off", "off", "3off", "json", "mesh", "4mesh", "3mesh", "meshc", "skel", "list", "lst", "frm",
-    "dot", "line", "vect", "4d",
-];
-
 impl FileBrowser {
     fn refresh(&mut self) {
         self.entries.clear();
@@ -45,9 +39,11 @@ impl FileBrowser {
                 for e in rd.flatten() {
                     let name = e.file_name().to_string_lossy().into_owned();
                     let is_dir = e.file_type().is_ok_and(|t| t.is_dir());
-                    let wanted = Path::new(&name)
-                        .extension()
-                        .is_some_and(|x| EXTENSIONS.iter().any(|w| x.eq_ignore_ascii_case(w)));
+                    // Meshes, and scenes and animations (JSON).
+                    let wanted = crate::mesh::has_mesh_extension(&name)
+                        || Path::new(&name)
+                            .extension()
+                            .is_some_and(|x| x.eq_ignore_ascii_case("json"));
                     if (is_dir || wanted || self.all_files) && !name.starts_with('.') {
                         self.entries.push((name, is_dir));
                     }

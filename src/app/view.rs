@@ -3,9 +3,11 @@
 
 use std::sync::Arc;
 
-use super::{Controls, ViewerState};
+use super::Controls;
+use super::controls::view_ball;
 use crate::mesh::Mesh4;
-use crate::render::{EdgeMode, FrameUniform, Layers, SceneRenderer};
+use crate::render::{FrameUniform, Layers, SceneRenderer};
+use crate::state::ViewerState;
 
 /// One frame's draw, as egui's paint callback.
 struct SceneCallback {
@@ -45,7 +47,7 @@ impl egui_wgpu::CallbackTrait for SceneCallback {
     ) {
         if let Some(renderer) = resources.get::<SceneRenderer>() {
             renderer.paint_ghosts(pass, self.ghosts.len());
-            renderer.paint(pass, self.layers, EdgeMode::Quads);
+            renderer.paint(pass, self.layers);
         }
     }
 }
@@ -61,20 +63,9 @@ pub fn scene_view(
 ) {
     let rect = ui.available_rect_before_wrap();
     let response = ui.allocate_rect(rect, egui::Sense::click_and_drag());
-    controls.pointer(ui, &response, rect, state);
-    let cam = &mut state.scene.camera;
-    if response.dragged_by(egui::PointerButton::Secondary) {
-        let d = response.drag_delta();
-        cam.yaw_deg = (cam.yaw_deg - d.x * 0.4).rem_euclid(360.0);
-        cam.pitch_deg = (cam.pitch_deg + d.y * 0.4).clamp(-89.0, 89.0);
-    }
-    if response.hovered() {
-        let scroll = ui.input(|i| i.smooth_scroll_delta.y);
-        if scroll != 0.0 {
-            cam.distance = (cam.distance * (-scroll * 0.002).exp()).clamp(0.2, 500.0);
-        }
-    }
-    let [r, g, b] = state.scene.style.background.map(|c| (c * 255.0) as u8);
+    let ball = view_ball(rect, state.controls.ball_radius);
+    controls.pointer(ui, &response, ball, state);
+    let [r, g, b] = state.view.style.background.map(|c| (c * 255.0) as u8);
     ui.painter()
         .rect_filled(rect, 0.0, egui::Color32::from_rgb(r, g, b));
     let ppp = ui.ctx().pixels_per_point();
@@ -87,12 +78,11 @@ pub fn scene_view(
         return;
     }
     let rot = state.orientation();
-    let frame = FrameUniform::new(&state.scene, &rot, size_px, ppp, mesh.circumradius());
-    let style = &state.scene.style;
-    let layers = Layers::from_style(style);
+    let frame = FrameUniform::new(&state.view, &rot, size_px, ppp, mesh.circumradius());
+    let layers = Layers::from_style(&state.view.style);
     let ghosts = ghosts
         .iter()
-        .map(|g| FrameUniform::new(&state.scene, g, size_px, ppp, mesh.circumradius()).ghost())
+        .map(|g| FrameUniform::new(&state.view, g, size_px, ppp, mesh.circumradius()).ghost())
         .collect();
     let callback = SceneCallback {
         frame,
@@ -103,12 +93,17 @@ pub fn scene_view(
     };
     ui.painter()
         .add(egui_wgpu::Callback::new_paint_callback(rect, callback));
-    draw_feedback(ui, state, controls, rect);
+    draw_feedback(ui, state, controls, ball);
 }
 
 /// The arcball's circle(s) and the arc from the press point while dragging, and the two
 /// discs of the two-ball mode when it is the plain-drag mode.
-fn draw_feedback(ui: &egui::Ui, state: &ViewerState, controls: &Controls, rect: egui::Rect) {
+fn draw_feedback(
+    ui: &egui::Ui,
+    state: &ViewerState,
+    controls: &Controls,
+    ball: crate::control::Ball,
+) {
     let painter = ui.painter();
     if let Some((balls, arc)) = &controls.feedback {
         let stroke = egui::Stroke::new(
@@ -129,10 +124,6 @@ fn draw_feedback(ui: &egui::Ui, state: &ViewerState, controls: &Controls, rect: 
             ));
         }
     } else if state.controls.default_mode == crate::control::ArcballMode::TwoBall {
-        let ball = crate::control::Ball {
-            center: glam::DVec2::new(f64::from(rect.center().x), f64::from(rect.center().y)),
-            radius: f64::from(rect.width().min(rect.height()) * 0.5 * state.controls.ball_radius),
-        };
         let color = egui::Color32::from_rgba_unmultiplied(255, 255, 255, 50);
         for (b, label) in ball.halves().iter().zip(["p", "q"]) {
             let c = egui::pos2(b.center.x as f32, b.center.y as f32);

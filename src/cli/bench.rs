@@ -12,7 +12,7 @@ use anyhow::Context;
 use crate::math::{Plane, Rot4};
 use crate::mesh::{self, Mesh4};
 use crate::render::{
-    EdgeMode, FrameUniform, Gpu, Layers, OFFSCREEN_FORMAT, Offscreen, SceneRenderer,
+    BaselineRenderer, FrameUniform, Gpu, Layers, OFFSCREEN_FORMAT, Offscreen, SceneRenderer,
 };
 use crate::scene::Scene;
 
@@ -237,6 +237,8 @@ fn time_path(
         })
     });
     let mut scratch: Vec<[f32; 4]> = Vec::with_capacity(mesh.vertices().len());
+    let baseline = BaselineRenderer::new(&gpu.device, renderer);
+    let view = scene.view();
     let (mut cpu, mut total) = (Vec::new(), Vec::new());
     let started = Instant::now();
     // One untimed warm-up frame compiles pipelines and touches the buffers.
@@ -245,44 +247,29 @@ fn time_path(
         let rot = Rot4::from_plane_angle(Plane::Xw, f64::from(i) * 0.01)
             .and_then(|r| Ok(Rot4::from_plane_angle(Plane::Yz, f64::from(i) * 0.007)? * r))
             .context("rotation")?;
-        let frame = FrameUniform::new(scene, &rot, target.size(), 1.0, radius);
+        let frame = FrameUniform::new(&view, &rot, target.size(), 1.0, radius);
         renderer.prepare(&gpu.queue, &frame);
         let mut encoder = gpu.device.create_command_encoder(&Default::default());
+        // The baselines draw their lines beneath the scene's other layers.
+        let no_edges = Layers {
+            edges: false,
+            ..layers
+        };
         match (&cpu_buffer, path) {
             (Some(buffer), _) => {
                 cpu_transform(mesh, &rot, scene, &mut scratch);
                 gpu.queue
                     .write_buffer(buffer, 0, bytemuck::cast_slice(&scratch));
-                target.encode(
-                    &mut encoder,
-                    renderer,
-                    Layers {
-                        edges: false,
-                        ..layers
-                    },
-                    EdgeMode::Quads,
-                    [0.0; 3],
-                    |pass| {
-                        renderer.paint_view3_lines(pass, buffer, index_count);
-                    },
-                );
+                target.encode(&mut encoder, renderer, no_edges, [0.0; 3], |pass| {
+                    baseline.paint_view3_lines(pass, renderer, buffer, index_count);
+                });
             }
-            (None, Path::OnePixel) => target.encode(
-                &mut encoder,
-                renderer,
-                layers,
-                EdgeMode::OnePixelLines,
-                [0.0; 3],
-                |_| {},
-            ),
-            (None, _) => target.encode(
-                &mut encoder,
-                renderer,
-                layers,
-                EdgeMode::Quads,
-                [0.0; 3],
-                |_| {},
-            ),
+            (None, Path::OnePixel) => {
+                target.encode(&mut encoder, renderer, no_edges, [0.0; 3], |pass| {
+                    baseline.paint_gpu_lines(pass, renderer);
+                });
+            }
+            (None, _) => target.encode(&mut encoder, renderer, layers, [0.0; 3], |_| {}),
         }
         gpu.queue.submit([encoder.finish()]);
         let t1 = Instant::now();

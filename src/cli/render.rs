@@ -181,7 +181,7 @@ pub fn run(args: &RenderArgs) -> anyhow::Result<()> {
     let size = [args.width, args.height];
     let renderer = HeadlessRender::new(scene.style.msaa, &mesh)?;
     let pixels = renderer
-        .render(&scene, &rot, size)
+        .render(&scene.view(), &rot, size)
         .context("rendering failed")?;
     crate::files::save_png(&args.output, size, &pixels)?;
     println!(

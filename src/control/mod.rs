@@ -1,15 +1,17 @@
 //! Orientation control, free of any UI toolkit: the 4D Arcball, Hanson's rolling ball,
-//! snapping to axis-aligned orientations and undo history. The UI feeds pointer positions
+//! snapping to axis-aligned orientations, the 3D camera's orbit and zoom, and undo history. The UI feeds pointer positions
 //! in (pixels, y down) and gets rotations back.
 //!
 //! Pure: no egui, no wgpu, no IO.
 
 mod arcball;
+mod camera;
 mod history;
 mod rolling_ball;
 mod snap;
 
 pub use arcball::{ArcballDrag, ArcballMode, Ball, ball_point};
+pub use camera::{orbit, zoom};
 pub use history::History;
 pub use rolling_ball::{Momentum, RollingMode, rolling_step};
 pub use snap::nearest_axis_aligned;

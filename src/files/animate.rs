@@ -231,12 +231,14 @@ pub fn export_animation(
     let mut completed = true;
     for (i, &t) in times.iter().enumerate() {
         let f = player.frame(t);
-        let mut s = scene.clone();
-        s.projection = f.projection;
-        s.camera = f.camera;
-        s.orientation = f.orientation.into();
+        // The animation drives projection and camera; the scene gives the style.
+        let view = crate::scene::ViewSettings {
+            projection: f.projection,
+            camera: f.camera,
+            style: scene.style.clone(),
+        };
         let rgba = renderer
-            .render_on(&target, &s, &f.orientation)
+            .render_on(&target, &view, &f.orientation)
             .context("rendering failed")?;
         if let Err(e) = sink.push(i, opts.size, rgba) {
             let _ = sink.finish(false);

@@ -105,8 +105,8 @@ pub struct LoadedMesh {
     pub ambiguous: bool,
 }
 
-/// A mesh by name or path: an existing file (or one ending in `.off`/`.4off`) is read as a
-/// mesh file, anything else is a built-in name or diagram.
+/// A mesh by name or path: an existing file (or a name with a mesh file's extension) is
+/// read as a mesh file, anything else is a built-in name or diagram.
 pub fn load_mesh(name_or_path: &str) -> anyhow::Result<crate::mesh::Mesh4> {
     Ok(load_mesh_with(name_or_path, None)?.mesh)
 }
@@ -114,11 +114,7 @@ pub fn load_mesh(name_or_path: &str) -> anyhow::Result<crate::mesh::Mesh4> {
 /// Is this a file path (rather than a built-in name)?
 #[must_use]
 pub fn is_mesh_path(name_or_path: &str) -> bool {
-    let path = Path::new(name_or_path);
-    path.is_file()
-        || path
-            .extension()
-            .is_some_and(|e| e.eq_ignore_ascii_case("off") || e.eq_ignore_ascii_case("4off"))
+    Path::new(name_or_path).is_file() || crate::mesh::has_mesh_extension(name_or_path)
 }
 
 /// [`load_mesh`] with the reading of a leading `4` forced (`None`: the likeliest) and
@@ -137,40 +133,6 @@ pub fn load_mesh_with(
     }
     let path = Path::new(name_or_path);
     let text = read_text(path)?;
-    let stem = path.file_stem().map_or_else(
-        || name_or_path.to_owned(),
-        |s| s.to_string_lossy().into_owned(),
-    );
-    let keyword = crate::mesh::first_keyword(&text);
-    let stella = keyword.is_some_and(|k| {
-        k.base == crate::mesh::Base::Off
-            && k.dim == crate::mesh::Dim::Four
-            && counts_on_line(&text) == 4
-    });
-    let n_off = keyword.is_some_and(|k| {
-        k.base == crate::mesh::Base::Off
-            && matches!(k.dim, crate::mesh::Dim::N { homogeneous: false })
-    });
-    if n_off && let Ok((mesh, kind)) = crate::mesh::parse_off4(&text, &stem) {
-        return Ok(LoadedMesh {
-            mesh,
-            notes: vec![format!("read as {kind:?} OFF")],
-            reading: None,
-            ambiguous: false,
-        });
-    }
-    if stella {
-        // Stella4D/Miratope 4OFF (V F E C) and Geomview nOFF 4, with cells; also files with
-        // no OOGL keyword, whose error names what was expected.
-        let (mesh, kind) = crate::mesh::parse_off4(&text, &stem)
-            .map_err(|e| anyhow::anyhow!("{}: {e}", path.display()))?;
-        return Ok(LoadedMesh {
-            mesh,
-            notes: vec![format!("read as {kind:?} OFF")],
-            reading: None,
-            ambiguous: false,
-        });
-    }
     let mut resolve = |reference: &str, from: &str| -> Result<(String, String), String> {
         let base = Path::new(from).parent().unwrap_or(Path::new("."));
         let candidate = base.join(reference);
@@ -182,24 +144,13 @@ pub fn load_mesh_with(
         .unwrap_or_else(|_| path.to_path_buf())
         .display()
         .to_string();
-    let read = crate::mesh::parse_oogl(&id, &text, reading, &mut resolve)
-        .map_err(|e| anyhow::anyhow!("{e}"))?;
+    let read = crate::mesh::read(&text, &id, reading, &mut resolve)?;
     Ok(LoadedMesh {
-        mesh: read.mesh.renamed(&stem),
+        mesh: read.mesh,
         notes: read.notes,
         reading: read.reading,
         ambiguous: read.ambiguous,
     })
-}
-
-/// How many numbers the first line after the keyword holds (the counts of an OFF).
-fn counts_on_line(text: &str) -> usize {
-    let mut lines = text
-        .lines()
-        .map(|l| l.split('#').next().unwrap_or("").trim())
-        .filter(|l| !l.is_empty() && !l.starts_with("appearance"));
-    let _keyword = lines.next();
-    lines.next().map_or(0, |l| l.split_whitespace().count())
 }
 
 fn read_text(path: &Path) -> anyhow::Result<String> {

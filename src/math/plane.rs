@@ -50,13 +50,6 @@ impl Plane {
             Self::Zw => "zw",
         }
     }
-
-    /// True for the three planes that contain w: rotations in them move points in and out
-    /// of our 3D slice, the genuinely four-dimensional ones.
-    #[must_use]
-    pub const fn contains_w(self) -> bool {
-        matches!(self, Self::Xw | Self::Yw | Self::Zw)
-    }
 }
 
 /// The unit quaternion of coordinate axis `i` of (x, y, z, w): i, j, k or 1.

@@ -40,11 +40,6 @@ impl Rot4 {
         })
     }
 
-    /// As [`Self::from_pair`], from f32 quaternions.
-    pub fn from_pair_f32(p: Quat, q: Quat) -> Result<Self, MathError> {
-        Self::from_pair(p.as_dquat(), q.as_dquat())
-    }
-
     /// From quaternions written real part first, (w, x, y, z), as in Hanson's book.
     pub fn from_wxyz(p: [f64; 4], q: [f64; 4]) -> Result<Self, MathError> {
         let f = |a: [f64; 4]| DQuat::from_xyzw(a[1], a[2], a[3], a[0]);
@@ -86,20 +81,6 @@ impl Rot4 {
             p: DQuat::IDENTITY,
             q: isoclinic_factor(axis, angle)?,
         })
-    }
-
-    /// The book's parameterisation (Hanson, Eq. 29.3): p = (cos φ/2, m̂ sin φ/2),
-    /// q = (cos θ/2, n̂ sin θ/2). The axes are normalised; zero axes are an error.
-    pub fn from_book(phi: f64, m: DVec3, theta: f64, n: DVec3) -> Result<Self, MathError> {
-        let half = |angle: f64, axis: DVec3, what| -> Result<DQuat, MathError> {
-            if !angle.is_finite() {
-                return Err(MathError::NonFinite { what: "angle" });
-            }
-            let axis = unit_vec3(axis, what)?;
-            let (s, c) = (angle / 2.0).sin_cos();
-            Ok(DQuat::from_xyzw(axis.x * s, axis.y * s, axis.z * s, c))
-        };
-        Self::from_pair(half(phi, m, "axis m")?, half(theta, n, "axis n")?)
     }
 
     /// The left factor p.
@@ -145,15 +126,6 @@ impl Rot4 {
         Self {
             p: self.p.conjugate(),
             q: self.q.conjugate(),
-        }
-    }
-
-    /// Normalises p and q again. Every operation already does this; it is here for state
-    /// that was edited component by component.
-    pub fn renormalized(self) -> Self {
-        Self {
-            p: self.p.normalize(),
-            q: self.q.normalize(),
         }
     }
 

@@ -80,7 +80,7 @@ impl Diagram {
     /// reducible ones with a 2, and their mirror images.
     fn is_finite_group(&self) -> bool {
         // Positive definiteness of the Gram matrix decides it.
-        super::wythoff::gram_cholesky(self).is_some()
+        self.gram_cholesky().is_some()
     }
 
     /// The diagram as text.
@@ -97,5 +97,74 @@ impl Diagram {
             self.branches[2],
             n(self.ringed[3])
         )
+    }
+
+    /// The simple roots as the rows of the Cholesky factor of the Gram matrix, or `None` when
+    /// the Gram matrix is not positive definite (an infinite group).
+    #[must_use]
+    pub fn gram_cholesky(&self) -> Option<[[f64; 4]; 4]> {
+        let g = |i: usize, j: usize| {
+            if i == j {
+                1.0
+            } else {
+                -(std::f64::consts::PI / f64::from(self.m(i, j))).cos()
+            }
+        };
+        let mut l = [[0.0; 4]; 4];
+        for i in 0..4 {
+            for j in 0..=i {
+                let s: f64 = (0..j).map(|k| l[i][k] * l[j][k]).sum();
+                if i == j {
+                    let pivot = g(i, i) - s;
+                    if pivot <= 1e-9 {
+                        return None;
+                    }
+                    l[i][j] = pivot.sqrt();
+                } else {
+                    l[i][j] = (g(i, j) - s) / l[j][j];
+                }
+            }
+        }
+        Some(l)
+    }
+
+    /// Whether removing node `k` leaves a 3D polyhedron: every connected part of the rest of
+    /// the diagram must hold a ringed node.
+    #[must_use]
+    pub fn cell_exists(&self, k: usize) -> bool {
+        let nodes: Vec<usize> = (0..4).filter(|&i| i != k).collect();
+        let mut part = [usize::MAX; 4];
+        for &start in &nodes {
+            if part[start] != usize::MAX {
+                continue;
+            }
+            let mut stack = vec![start];
+            part[start] = start;
+            while let Some(a) = stack.pop() {
+                for &b in &nodes {
+                    if part[b] == usize::MAX && self.m(a, b) >= 3 {
+                        part[b] = start;
+                        stack.push(b);
+                    }
+                }
+            }
+        }
+        nodes.iter().all(|&root| {
+            part[root] != root || nodes.iter().any(|&i| part[i] == root && self.ringed[i])
+        })
+    }
+
+    /// The diagram with node `k` removed, e.g. x4o3o3o without node 3 is the cube x4o3o.
+    #[must_use]
+    pub fn sub_diagram(&self, k: usize) -> String {
+        let nodes: Vec<usize> = (0..4).filter(|&i| i != k).collect();
+        let mut out = String::new();
+        for (n, &i) in nodes.iter().enumerate() {
+            if n > 0 {
+                out.push_str(&self.m(nodes[n - 1], i).to_string());
+            }
+            out.push(if self.ringed[i] { 'x' } else { 'o' });
+        }
+        out
     }
 }

@@ -55,7 +55,7 @@ pub enum MeshError {
     /// A built-in name that does not exist.
     #[error(
         "unknown mesh {0:?}; built-in meshes: {names}, or a Coxeter-Dynkin diagram like x4o3o3o",
-        names = super::BUILTIN_NAMES.join(", ")
+        names = super::builtin_names().collect::<Vec<_>>().join(", ")
     )]
     UnknownName(String),
     /// Parameters a generator cannot use.
@@ -504,22 +504,17 @@ impl Mesh4 {
         self.vertices.iter().map(|v| v.length()).fold(0.0, f32::max)
     }
 
-    /// The same mesh scaled about the origin so its circumradius is 1 (unchanged if all
-    /// vertices are at the origin).
-    #[must_use]
-    pub fn scaled_to_unit(mut self) -> Self {
-        let r = self.circumradius();
-        if r > 0.0 {
-            for v in &mut self.vertices {
-                *v /= r;
-            }
-        }
-        self
-    }
-
     /// Face `f` cut into triangles: a fan from its first vertex (faces are convex).
     pub fn face_triangles(&self, f: usize) -> impl Iterator<Item = [u32; 3]> + '_ {
         let face = &self.faces[f];
         (1..face.len() - 1).map(move |i| [face[0], face[i], face[i + 1]])
     }
+}
+
+/// The sides of a face (a closed polygon of vertex indices): each corner with the next,
+/// the last with the first. A face of n ≥ 2 corners has n sides; repeated corners and the
+/// two directions of a shared side are for the caller to merge.
+pub fn face_edges(face: &[u32]) -> impl Iterator<Item = [u32; 2]> + '_ {
+    let n = face.len();
+    (0..if n >= 2 { n } else { 0 }).map(move |k| [face[k], face[(k + 1) % n]])
 }

@@ -28,24 +28,21 @@ pub struct OffError {
 /// is allocated.
 pub const MAX_ELEMENTS: usize = 50_000_000;
 
-/// Tokens of the file's non-empty lines, `#` comments removed, with line numbers.
+/// The file's non-empty lines as tokens, with line numbers. The OOGL tokeniser does the
+/// splitting (comments, `appearance` blocks, Meshview's run-together numbers), so OFF and
+/// OOGL files read their text one way.
 struct Lines<'a> {
     lines: Vec<(usize, Vec<&'a str>)>,
     at: usize,
 }
 
 impl<'a> Lines<'a> {
-    fn new(text: &'a str) -> Self {
-        let lines = text
-            .lines()
-            .enumerate()
-            .filter_map(|(i, l)| {
-                let l = l.split('#').next().unwrap_or("");
-                let toks: Vec<&str> = l.split_whitespace().collect();
-                (!toks.is_empty()).then_some((i + 1, toks))
-            })
-            .collect();
-        Self { lines, at: 0 }
+    fn new(text: &'a str) -> Result<Self, OffError> {
+        let tokens = super::oogl::Tokens::new("", text).map_err(|e| err(e.line, e.message))?;
+        Ok(Self {
+            lines: tokens.into_lines(),
+            at: 0,
+        })
     }
 
     fn remaining(&self) -> usize {
@@ -70,22 +67,19 @@ fn err(line: usize, message: impl Into<String>) -> OffError {
     }
 }
 
-/// An optional colour after a face's or cell's indices: 3 or 4 numbers, 0..1 or 0..255.
+/// An optional colour after a face's or cell's indices: 3 or 4 numbers, by the one colour
+/// rule of [`super::oogl::color_from`].
 fn trailing_color(line: usize, extra: &[&str]) -> Result<Option<[f32; 4]>, OffError> {
     if extra.len() != 3 && extra.len() != 4 {
         return Ok(None);
     }
-    let mut c = [1.0f32; 4];
-    for (k, tok) in extra.iter().enumerate() {
-        c[k] = coordinate(line, tok)?;
-    }
-    if c.iter().any(|x| *x > 1.0) {
-        c.iter_mut().for_each(|x| *x /= 255.0);
-    }
-    if c.iter().any(|x| *x < 0.0 || *x > 1.0) {
-        return Err(err(line, "a colour component is outside 0..1 (or 0..255)"));
-    }
-    Ok(Some(c))
+    let c = extra
+        .iter()
+        .map(|tok| coordinate(line, tok))
+        .collect::<Result<Vec<f32>, _>>()?;
+    super::oogl::color_from(&c)
+        .map(Some)
+        .map_err(|why| err(line, why))
 }
 
 fn count(line: usize, tok: &str, what: &str) -> Result<usize, OffError> {
@@ -153,7 +147,7 @@ pub fn parse_off4(text: &str, name: &str) -> Result<(Mesh4, OffKind), OffError> 
     if text.chars().any(|c| c.is_control() && !c.is_whitespace()) {
         return Err(err(0, "the file holds binary data; only text OFF is read"));
     }
-    let mut lines = Lines::new(text);
+    let mut lines = Lines::new(text)?;
     let (hl, header) = lines.next("a header")?;
     let keyword = header[0];
     let mut rest: Vec<&str> = header[1..].to_vec();
@@ -325,8 +319,7 @@ fn edges_of(faces: &[Vec<u32>]) -> Vec<[u32; 2]> {
     let mut seen = std::collections::HashSet::new();
     let mut edges = Vec::new();
     for f in faces {
-        for k in 0..f.len() {
-            let (a, b) = (f[k], f[(k + 1) % f.len()]);
+        for [a, b] in super::face_edges(f) {
             if a != b && seen.insert((a.min(b), a.max(b))) {
                 edges.push([a, b]);
             }

@@ -83,8 +83,8 @@ mod tests {
             assert_eq!((vs[a as usize] - vs[b as usize]).length(), 2.0);
         }
         for f in t.faces() {
-            for i in 0..4 {
-                let (a, b) = (vs[f[i] as usize], vs[f[(i + 1) % 4] as usize]);
+            for [a, b] in crate::mesh::face_edges(f) {
+                let (a, b) = (vs[a as usize], vs[b as usize]);
                 assert_eq!((a - b).length(), 2.0, "consecutive corners share an edge");
             }
         }

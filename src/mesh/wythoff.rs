@@ -20,34 +20,6 @@ use glam::{DMat4, DVec4, Vec4};
 use super::coxeter::Diagram;
 use super::{Mesh4, MeshError};
 
-/// The simple roots as the rows of the Cholesky factor of the Gram matrix, or `None` when
-/// the Gram matrix is not positive definite (an infinite group).
-pub(crate) fn gram_cholesky(d: &Diagram) -> Option<[[f64; 4]; 4]> {
-    let g = |i: usize, j: usize| {
-        if i == j {
-            1.0
-        } else {
-            -(std::f64::consts::PI / f64::from(d.m(i, j))).cos()
-        }
-    };
-    let mut l = [[0.0; 4]; 4];
-    for i in 0..4 {
-        for j in 0..=i {
-            let s: f64 = (0..j).map(|k| l[i][k] * l[j][k]).sum();
-            if i == j {
-                let pivot = g(i, i) - s;
-                if pivot <= 1e-9 {
-                    return None;
-                }
-                l[i][j] = pivot.sqrt();
-            } else {
-                l[i][j] = (g(i, j) - s) / l[j][j];
-            }
-        }
-    }
-    Some(l)
-}
-
 fn reflection(n: DVec4) -> DMat4 {
     let col = |k: usize| {
         let mut e = DVec4::ZERO;
@@ -116,37 +88,14 @@ fn group(roots: &[[f64; 4]; 4]) -> Result<Group, MeshError> {
     Ok(Group { elements, next })
 }
 
-/// Whether removing node `k` leaves a 3D polyhedron: every connected part of the rest of
-/// the diagram must hold a ringed node.
-fn cell_exists(d: &Diagram, k: usize) -> bool {
-    let nodes: Vec<usize> = (0..4).filter(|&i| i != k).collect();
-    let mut part = [usize::MAX; 4];
-    for &start in &nodes {
-        if part[start] != usize::MAX {
-            continue;
-        }
-        let mut stack = vec![start];
-        part[start] = start;
-        while let Some(a) = stack.pop() {
-            for &b in &nodes {
-                if part[b] == usize::MAX && d.m(a, b) >= 3 {
-                    part[b] = start;
-                    stack.push(b);
-                }
-            }
-        }
-    }
-    nodes
-        .iter()
-        .all(|&root| part[root] != root || nodes.iter().any(|&i| part[i] == root && d.ringed[i]))
-}
-
 /// The uniform polychoron of `diagram`.
 pub fn wythoff(diagram: &Diagram) -> Result<Mesh4, MeshError> {
-    let roots = gram_cholesky(diagram).ok_or_else(|| MeshError::BadDiagram {
-        text: diagram.to_text(),
-        why: "its group is infinite".into(),
-    })?;
+    let roots = diagram
+        .gram_cholesky()
+        .ok_or_else(|| MeshError::BadDiagram {
+            text: diagram.to_text(),
+            why: "its group is infinite".into(),
+        })?;
     let b = diagram.ringed.map(|r| if r { 1.0 } else { 0.0 });
     let v0 = solve_lower(&roots, b);
     let w = group(&roots)?;
@@ -223,9 +172,9 @@ pub fn wythoff(diagram: &Diagram) -> Result<Mesh4, MeshError> {
     let mut cells = Vec::new();
     let mut cell_types = Vec::new();
     let mut type_names = Vec::new();
-    for k in (0..4).filter(|&k| cell_exists(diagram, k)) {
+    for k in (0..4).filter(|&k| diagram.cell_exists(k)) {
         let t = type_names.len() as u32;
-        type_names.push(sub_diagram(diagram, k));
+        type_names.push(diagram.sub_diagram(k));
         let gens: Vec<usize> = (0..4).filter(|&i| i != k).collect();
         let sub_pairs: Vec<usize> = pairs
             .iter()
@@ -264,17 +213,4 @@ pub fn wythoff(diagram: &Diagram) -> Result<Mesh4, MeshError> {
     }
     Mesh4::new(diagram.to_text(), vertices, edges, faces, cells)?
         .with_cell_types(cell_types, type_names)
-}
-
-/// The diagram with node `k` removed, e.g. x4o3o3o without node 3 is the cube x4o3o.
-fn sub_diagram(d: &Diagram, k: usize) -> String {
-    let nodes: Vec<usize> = (0..4).filter(|&i| i != k).collect();
-    let mut out = String::new();
-    for (n, &i) in nodes.iter().enumerate() {
-        if n > 0 {
-            out.push_str(&d.m(nodes[n - 1], i).to_string());
-        }
-        out.push(if d.ringed[i] { 'x' } else { 'o' });
-    }
-    out
 }

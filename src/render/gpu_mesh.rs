@@ -77,8 +77,7 @@ impl GpuMesh {
                 for [a, b, t] in mesh.face_triangles(f as usize) {
                     cell_tri_data.push([corner(a), corner(b), corner(t), c, n, info, color]);
                 }
-                for k in 0..face.len() {
-                    let (a, b) = (face[k], face[(k + 1) % face.len()]);
+                for [a, b] in crate::mesh::face_edges(face) {
                     if seen.insert((a.min(b), a.max(b))) {
                         cell_edge_data.push([
                             vs[a as usize].to_array(),

@@ -7,7 +7,7 @@ use super::uniform::FrameUniform;
 use super::{Gpu, RenderError};
 use crate::math::Rot4;
 use crate::mesh::Mesh4;
-use crate::scene::Scene;
+use crate::scene::ViewSettings;
 
 /// A GPU with a scene renderer and one uploaded mesh, reusable across many renders.
 #[derive(Debug)]
@@ -44,16 +44,16 @@ impl HeadlessRender {
         self.circumradius = mesh.circumradius();
     }
 
-    /// Renders the mesh as `scene` describes, seen with `rot`, into `size` pixels (RGBA8,
-    /// rows top first).
+    /// Renders the mesh turned to `rot` and seen as `view` says, into `size` pixels
+    /// (RGBA8, rows top first).
     pub fn render(
         &self,
-        scene: &Scene,
+        view: &ViewSettings,
         rot: &Rot4,
         size: [u32; 2],
     ) -> Result<Vec<u8>, RenderError> {
         let target = self.target(size)?;
-        self.render_on(&target, scene, rot)
+        self.render_on(&target, view, rot)
     }
 
     /// An offscreen target of `size` for [`Self::render_on`]: made once, reused for every
@@ -66,12 +66,12 @@ impl HeadlessRender {
     pub fn render_on(
         &self,
         target: &Offscreen,
-        scene: &Scene,
+        view: &ViewSettings,
         rot: &Rot4,
     ) -> Result<Vec<u8>, RenderError> {
         let size = target.size();
-        let frame = FrameUniform::new(scene, rot, size, 1.0, self.circumradius);
-        let style = &scene.style;
+        let frame = FrameUniform::new(view, rot, size, 1.0, self.circumradius);
+        let style = &view.style;
         let layers = Layers::from_style(style);
         target.render(&self.gpu, &self.renderer, &frame, layers, style.background)
     }
@@ -79,10 +79,10 @@ impl HeadlessRender {
 
 /// Renders once with a fresh GPU.
 pub fn render_scene_rgba(
-    scene: &Scene,
+    view: &ViewSettings,
     rot: &Rot4,
     mesh: &Mesh4,
     size: [u32; 2],
 ) -> Result<Vec<u8>, RenderError> {
-    HeadlessRender::new(scene.style.msaa, mesh)?.render(scene, rot, size)
+    HeadlessRender::new(view.style.msaa, mesh)?.render(view, rot, size)
 }

@@ -5,22 +5,25 @@
 //! benchmarks). Per frame only the [`FrameUniform`] is written; a mesh's buffers
 //! ([`GpuMesh`]) are uploaded once.
 
+mod baseline;
 mod error;
 mod gpu;
 mod gpu_mesh;
 mod headless;
 mod offscreen;
+mod pipeline;
 mod readback;
 mod scene_renderer;
+mod shaders;
 mod uniform;
 
+pub use baseline::BaselineRenderer;
 pub use error::RenderError;
 pub use gpu::Gpu;
 pub use gpu_mesh::GpuMesh;
 pub use headless::{HeadlessRender, render_scene_rgba};
 pub use offscreen::{OFFSCREEN_FORMAT, Offscreen, sample_count_for};
 pub use readback::read_texture_rgba8;
-pub use scene_renderer::{
-    EdgeMode, GHOST_SLOTS, Layers, SCENE_WGSL, SceneRenderer, UploadCounters,
-};
-pub use uniform::{FRAME_UNIFORM_SIZE, FrameUniform};
+pub use scene_renderer::{GHOST_SLOTS, Layers, SceneRenderer, UploadCounters};
+pub use shaders::{BASELINE_WGSL, COMMON_WGSL, SCENE_WGSL};
+pub use uniform::{FRAME_UNIFORM_SIZE, FrameFlags, FrameUniform};

@@ -1,7 +1,7 @@
 //! Rendering a scene offscreen into a texture and reading it back: the headless CLI,
 //! tests and benchmarks use this; the window uses the same [`SceneRenderer`].
 
-use super::scene_renderer::{EdgeMode, Layers, SceneRenderer};
+use super::scene_renderer::{Layers, SceneRenderer};
 use super::uniform::FrameUniform;
 use super::{Gpu, RenderError, read_texture_rgba8};
 
@@ -68,7 +68,6 @@ impl Offscreen {
         encoder: &mut wgpu::CommandEncoder,
         renderer: &SceneRenderer,
         layers: Layers,
-        edge_mode: EdgeMode,
         background: [f32; 3],
         under: impl FnOnce(&mut wgpu::RenderPass<'_>),
     ) {
@@ -99,7 +98,7 @@ impl Offscreen {
             multiview_mask: None,
         });
         under(&mut pass);
-        renderer.paint(&mut pass, layers, edge_mode);
+        renderer.paint(&mut pass, layers);
     }
 
     /// Renders one frame and reads it back as RGBA8 rows, top first.
@@ -127,14 +126,9 @@ impl Offscreen {
         renderer.prepare(&gpu.queue, frame);
         renderer.prepare_ghosts(&gpu.queue, ghosts);
         let mut encoder = gpu.device.create_command_encoder(&Default::default());
-        self.encode(
-            &mut encoder,
-            renderer,
-            layers,
-            EdgeMode::Quads,
-            background,
-            |pass| renderer.paint_ghosts(pass, ghosts.len()),
-        );
+        self.encode(&mut encoder, renderer, layers, background, |pass| {
+            renderer.paint_ghosts(pass, ghosts.len())
+        });
         gpu.queue.submit([encoder.finish()]);
         read_texture_rgba8(&gpu.device, &gpu.queue, &self.resolve)
     }

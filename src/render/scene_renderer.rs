@@ -5,11 +5,10 @@ use std::num::NonZeroU64;
 use std::sync::atomic::{AtomicU64, Ordering};
 
 use super::gpu_mesh::GpuMesh;
+use super::pipeline::{PipelineContext, PipelineSpec, layout_of, vec4_attributes};
+use super::shaders::SCENE_WGSL;
 use super::uniform::{FRAME_UNIFORM_SIZE, FrameUniform};
 use crate::mesh::Mesh4;
-
-/// The scene shader's source.
-pub const SCENE_WGSL: &str = include_str!("../../shaders/scene.wgsl");
 
 /// Which parts of the mesh to draw.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -37,15 +36,6 @@ impl Layers {
     }
 }
 
-/// How the edges are drawn: our quads, or the two benchmark baselines.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum EdgeMode {
-    /// Instanced screen-space quads with anti-aliasing (what the viewer uses).
-    Quads,
-    /// wgpu's 1-px `LineList`, transformed on the GPU.
-    OnePixelLines,
-}
-
 /// Meshes kept on the GPU besides the one drawn.
 const MESH_CACHE: usize = 96;
 
@@ -69,12 +59,11 @@ pub struct SceneRenderer {
     sample_count: u32,
     uniform: wgpu::Buffer,
     bind_group: wgpu::BindGroup,
+    layout: wgpu::PipelineLayout,
     edge_quads: wgpu::RenderPipeline,
-    edge_lines: wgpu::RenderPipeline,
     points: wgpu::RenderPipeline,
     face_attenuate: wgpu::RenderPipeline,
     face_add: wgpu::RenderPipeline,
-    lines_view3: wgpu::RenderPipeline,
     cell_edges: wgpu::RenderPipeline,
     cell_face_attenuate: wgpu::RenderPipeline,
     cell_face_add: wgpu::RenderPipeline,
@@ -123,19 +112,6 @@ const KEEP_ALPHA: wgpu::BlendComponent = wgpu::BlendComponent {
     operation: wgpu::BlendOperation::Add,
 };
 
-const VEC4: u64 = 16;
-
-fn layout_of(
-    attributes: &[wgpu::VertexAttribute],
-    step_mode: wgpu::VertexStepMode,
-) -> wgpu::VertexBufferLayout<'_> {
-    wgpu::VertexBufferLayout {
-        array_stride: attributes.len() as u64 * VEC4,
-        step_mode,
-        attributes,
-    }
-}
-
 impl SceneRenderer {
     /// Builds the pipelines for targets of `format` with `sample_count` samples (1 or 4).
     #[must_use]
@@ -182,131 +158,89 @@ impl SceneRenderer {
             }],
         });
 
-        let attrs = |n: u32| -> Vec<wgpu::VertexAttribute> {
-            (0..n)
-                .map(|i| wgpu::VertexAttribute {
-                    format: wgpu::VertexFormat::Float32x4,
-                    offset: u64::from(i) * VEC4,
-                    shader_location: i,
-                })
-                .collect()
+        let ctx = PipelineContext {
+            device,
+            layout: &layout,
+            shader: &shader,
+            format,
+            sample_count,
         };
-        let (a1, a3, a4, a5, a7) = (attrs(1), attrs(3), attrs(4), attrs(5), attrs(7));
-        let pipeline = |label: &str,
-                        vs: &str,
-                        fs: &str,
-                        buffer: wgpu::VertexBufferLayout<'_>,
-                        topology: wgpu::PrimitiveTopology,
-                        blend: wgpu::BlendState| {
-            device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
-                label: Some(label),
-                layout: Some(&layout),
-                vertex: wgpu::VertexState {
-                    module: &shader,
-                    entry_point: Some(vs),
-                    compilation_options: Default::default(),
-                    buffers: &[Some(buffer)],
-                },
-                primitive: wgpu::PrimitiveState {
-                    topology,
-                    ..Default::default()
-                },
-                depth_stencil: None,
-                multisample: wgpu::MultisampleState {
-                    count: sample_count,
-                    ..Default::default()
-                },
-                fragment: Some(wgpu::FragmentState {
-                    module: &shader,
-                    entry_point: Some(fs),
-                    compilation_options: Default::default(),
-                    targets: &[Some(wgpu::ColorTargetState {
-                        format,
-                        blend: Some(blend),
-                        write_mask: wgpu::ColorWrites::ALL,
-                    })],
-                }),
-                multiview_mask: None,
-                cache: None,
-            })
+        let (a1, a3, a4, a5, a7) = (
+            vec4_attributes(1),
+            vec4_attributes(3),
+            vec4_attributes(4),
+            vec4_attributes(5),
+            vec4_attributes(7),
+        );
+        use wgpu::PrimitiveTopology::{TriangleList, TriangleStrip};
+        use wgpu::VertexStepMode::Instance;
+        let spec = |label, vs, fs, buffer, topology, blend| PipelineSpec {
+            label,
+            vs,
+            fs,
+            buffer,
+            topology,
+            blend,
         };
-        use wgpu::PrimitiveTopology::{LineList, TriangleList, TriangleStrip};
-        use wgpu::VertexStepMode::{Instance, Vertex};
+        let edge_quads = ctx.build(spec(
+            "edge quads",
+            "vs_edge",
+            "fs_edge",
+            layout_of(&a3, Instance),
+            TriangleStrip,
+            ALPHA_OVER,
+        ));
+        let points = ctx.build(spec(
+            "points",
+            "vs_point",
+            "fs_point",
+            layout_of(&a1, Instance),
+            TriangleStrip,
+            ALPHA_OVER,
+        ));
+        let face = |label, fs, attrs, blend| {
+            ctx.build(spec(
+                label,
+                "vs_face",
+                fs,
+                layout_of(attrs, Instance),
+                TriangleList,
+                blend,
+            ))
+        };
+        let face_attenuate = face("faces ×(1−α)", "fs_face_attenuate", &a4, ATTENUATE);
+        let face_add = face("faces +α·c", "fs_face_add", &a4, ADD);
+        let cell_face = |label, fs, blend| {
+            ctx.build(spec(
+                label,
+                "vs_cell_face",
+                fs,
+                layout_of(&a7, Instance),
+                TriangleList,
+                blend,
+            ))
+        };
+        let cell_face_attenuate = cell_face("cell faces ×(1−α)", "fs_face_attenuate", ATTENUATE);
+        let cell_face_add = cell_face("cell faces +α·c", "fs_face_add", ADD);
+        let cell_edges = ctx.build(spec(
+            "cell edges",
+            "vs_cell_edge",
+            "fs_edge",
+            layout_of(&a5, Instance),
+            TriangleStrip,
+            ALPHA_OVER,
+        ));
         Self {
             format,
             sample_count,
-            edge_quads: pipeline(
-                "edge quads",
-                "vs_edge",
-                "fs_edge",
-                layout_of(&a3, Instance),
-                TriangleStrip,
-                ALPHA_OVER,
-            ),
-            edge_lines: pipeline(
-                "edge lines",
-                "vs_line",
-                "fs_line",
-                layout_of(&a1, Vertex),
-                LineList,
-                ALPHA_OVER,
-            ),
-            points: pipeline(
-                "points",
-                "vs_point",
-                "fs_point",
-                layout_of(&a1, Instance),
-                TriangleStrip,
-                ALPHA_OVER,
-            ),
-            face_attenuate: pipeline(
-                "faces ×(1−α)",
-                "vs_face",
-                "fs_face_attenuate",
-                layout_of(&a4, Instance),
-                TriangleList,
-                ATTENUATE,
-            ),
-            face_add: pipeline(
-                "faces +α·c",
-                "vs_face",
-                "fs_face_add",
-                layout_of(&a4, Instance),
-                TriangleList,
-                ADD,
-            ),
-            lines_view3: pipeline(
-                "lines view3",
-                "vs_line_view3",
-                "fs_line",
-                layout_of(&a1, Vertex),
-                LineList,
-                ALPHA_OVER,
-            ),
-            cell_edges: pipeline(
-                "cell edges",
-                "vs_cell_edge",
-                "fs_edge",
-                layout_of(&a5, Instance),
-                TriangleStrip,
-                ALPHA_OVER,
-            ),
-            cell_face_attenuate: pipeline(
-                "cell faces ×(1−α)",
-                "vs_cell_face",
-                "fs_face_attenuate",
-                layout_of(&a7, Instance),
-                TriangleList,
-                ATTENUATE,
-            ),
-            cell_face_add: pipeline(
-                "cell faces +α·c",
-                "vs_cell_face",
-                "fs_face_add",
-                layout_of(&a7, Instance),
-                TriangleList,
-                ADD,
-            ),
+            edge_quads,
+            points,
+            face_attenuate,
+            face_add,
+            cell_edges,
+            cell_face_attenuate,
+            cell_face_add,
+            layout,
             uniform,
             bind_group,
             meshes: Vec::new(),
@@ -409,7 +343,7 @@ impl SceneRenderer {
     }
 
     /// Draws the uploaded mesh: faces, then edges, then vertices on top.
-    pub fn paint(&self, pass: &mut wgpu::RenderPass<'_>, layers: Layers, edge_mode: EdgeMode) {
+    pub fn paint(&self, pass: &mut wgpu::RenderPass<'_>, layers: Layers) {
         let Some(mesh) = &self.mesh else { return };
         pass.set_bind_group(0, &self.bind_group, &[0]);
         let by_cell = layers.cells && mesh.cell_triangle_count > 0;
@@ -435,19 +369,9 @@ impl SceneRenderer {
             }
         }
         if layers.edges && mesh.edge_count > 0 && !by_cell {
-            match edge_mode {
-                EdgeMode::Quads => {
-                    pass.set_pipeline(&self.edge_quads);
-                    pass.set_vertex_buffer(0, mesh.edges.slice(..));
-                    pass.draw(0..4, 0..mesh.edge_count);
-                }
-                EdgeMode::OnePixelLines => {
-                    pass.set_pipeline(&self.edge_lines);
-                    pass.set_vertex_buffer(0, mesh.points.slice(..));
-                    pass.set_index_buffer(mesh.line_indices.slice(..), wgpu::IndexFormat::Uint32);
-                    pass.draw_indexed(0..mesh.edge_count * 2, 0, 0..1);
-                }
-            }
+            pass.set_pipeline(&self.edge_quads);
+            pass.set_vertex_buffer(0, mesh.edges.slice(..));
+            pass.draw(0..4, 0..mesh.edge_count);
         }
         // Vertices are not per cell: with shrink on they would not sit on the shrunk cells.
         if layers.vertices && mesh.point_count > 0 && !by_cell {
@@ -457,19 +381,14 @@ impl SceneRenderer {
         }
     }
 
-    /// The CPU-transform baseline: draws 1-px lines from positions the caller already
-    /// rotated and projected (xyz, with w kept for colour) and uploads every frame.
-    pub fn paint_view3_lines(
-        &self,
-        pass: &mut wgpu::RenderPass<'_>,
-        positions: &wgpu::Buffer,
-        index_count: u32,
-    ) {
-        let Some(mesh) = &self.mesh else { return };
+    /// The frame's pipeline layout, for pipelines that share the uniform (benchmarks).
+    #[must_use]
+    pub fn pipeline_layout(&self) -> &wgpu::PipelineLayout {
+        &self.layout
+    }
+
+    /// Binds slot 0 of the frame uniform (what [`Self::prepare`] wrote) to group 0.
+    pub fn bind_frame(&self, pass: &mut wgpu::RenderPass<'_>) {
         pass.set_bind_group(0, &self.bind_group, &[0]);
-        pass.set_pipeline(&self.lines_view3);
-        pass.set_vertex_buffer(0, positions.slice(..));
-        pass.set_index_buffer(mesh.line_indices.slice(..), wgpu::IndexFormat::Uint32);
-        pass.draw_indexed(0..index_count, 0, 0..1);
     }
 }

@@ -6,10 +6,11 @@
 use bytemuck::{Pod, Zeroable};
 
 use crate::math::Rot4;
-use crate::scene::{EYE_MARGIN, Scene};
+use crate::scene::{EYE_MARGIN, ViewSettings};
 
-/// The frame uniform, 352 bytes, every member a vec4 (or four), so there is no implicit
-/// padding to get wrong.
+/// The frame uniform: named fields, every one a scalar, vector or matrix of `f32` or `u32`,
+/// laid out as WGSL lays out the uniform struct (vec4 members first, then the scalars, then
+/// explicit padding to 16 bytes).
 #[repr(C)]
 #[derive(Clone, Copy, Debug, PartialEq, Pod, Zeroable)]
 pub struct FrameUniform {
@@ -19,45 +20,78 @@ pub struct FrameUniform {
     pub q: [f32; 4],
     /// clip from view3, column-major.
     pub clip_from_view3: [[f32; 4]; 4],
-    /// k, eye margin, mesh scale, depth-cue strength.
-    pub proj4: [f32; 4],
-    /// Target width and height in physical pixels, pixels per point, unused.
-    pub viewport: [f32; 4],
-    /// Edge width and vertex size (points), face opacity, colour-by-w flag.
-    pub style: [f32; 4],
+    /// The 4D-depth palette, 8 stops from w = −1 to w = +1 (RGBA).
+    pub palette: [[f32; 4]; 8],
     /// Flat edge colour, alpha.
     pub edge_color: [f32; 4],
     /// Flat face colour, alpha.
     pub face_color: [f32; 4],
     /// Flat vertex colour, alpha.
     pub point_color: [f32; 4],
-    /// The 4D-depth palette, 8 stops.
-    pub palette: [[f32; 4]; 8],
-    /// Cell shrink, back-cell culling flag, colour-by-type flag, unused.
-    pub cells: [f32; 4],
-    /// Bit t hides cell type t; unused ×3.
-    pub cell_mask: [u32; 4],
+    /// Target width and height in physical pixels.
+    pub viewport_px: [f32; 2],
+    /// Physical pixels per logical point.
+    pub pixels_per_point: f32,
+    /// k in x·1/(1 − k w): 0 orthographic, 1/d perspective, 1 stereographic.
+    pub k: f32,
+    /// The margin kept from the 4D eye (1 − k w ≥ margin).
+    pub eye_margin: f32,
+    /// Scale of the mesh to unit circumradius.
+    pub mesh_scale: f32,
+    /// Depth-cue strength, 0..1.
+    pub depth_cue: f32,
+    /// Edge width, points.
+    pub edge_width: f32,
+    /// Vertex diameter, points.
+    pub vertex_size: f32,
+    /// Face opacity, 0..1.
+    pub face_opacity: f32,
+    /// Cell shrink toward the centroid (1 = none).
+    pub cell_shrink: f32,
+    /// [`FrameFlags`] bits.
+    pub flags: u32,
+    /// Bit t hides cell type t.
+    pub hidden_types: u32,
+    /// Padding to 16 bytes, as WGSL rounds the struct.
+    pub pad0: u32,
+    /// Padding.
+    pub pad1: u32,
+    /// Padding.
+    pub pad2: u32,
+}
+
+/// Bits of [`FrameUniform::flags`], mirrored by the `FLAG_*` constants in the WGSL.
+#[derive(Clone, Copy, Debug)]
+pub struct FrameFlags;
+
+impl FrameFlags {
+    /// Colour by 4D depth through the palette (else the flat or file colours).
+    pub const COLOR_BY_W: u32 = 1;
+    /// Hide cells facing away from the 4D eye.
+    pub const CULL_BACK: u32 = 2;
+    /// Colour cells by type.
+    pub const COLOR_BY_TYPE: u32 = 4;
 }
 
 /// The size of [`FrameUniform`] in bytes.
 pub const FRAME_UNIFORM_SIZE: usize = std::mem::size_of::<FrameUniform>();
 
-const _: () = assert!(FRAME_UNIFORM_SIZE == 352);
+const _: () = assert!(FRAME_UNIFORM_SIZE == 336);
 
 impl FrameUniform {
-    /// The uniform for `scene` seen with orientation `rot`, on a target of
+    /// The uniform for `view` with the mesh turned to `rot`, on a target of
     /// `size_px` physical pixels at `pixels_per_point`, for a mesh whose circumradius is
     /// `circumradius`.
     #[must_use]
     pub fn new(
-        scene: &Scene,
+        view: &ViewSettings,
         rot: &Rot4,
         size_px: [u32; 2],
         pixels_per_point: f32,
         circumradius: f32,
     ) -> Self {
         let (p, q) = rot.to_f32();
-        let style = &scene.style;
+        let style = &view.style;
         let [w, h] = size_px.map(|s| s.max(1) as f32);
         let ppp = if pixels_per_point.is_finite() && pixels_per_point > 0.0 {
             pixels_per_point
@@ -71,29 +105,32 @@ impl FrameUniform {
         };
         let rgba = |c: [f32; 3]| [c[0], c[1], c[2], 1.0];
         let stops = style.palette.stops();
+        let flag = |on: bool, bit: u32| if on { bit } else { 0 };
         Self {
             p: p.to_array(),
             q: q.to_array(),
-            clip_from_view3: scene.camera.clip_from_view3(w / h).to_cols_array_2d(),
-            proj4: [scene.projection.k(), EYE_MARGIN, scale, style.depth_cue],
-            viewport: [w, h, ppp, 0.0],
-            style: [
-                style.edge_width,
-                style.vertex_size,
-                style.face_opacity,
-                if style.color_by_w { 1.0 } else { 0.0 },
-            ],
+            clip_from_view3: view.camera.clip_from_view3(w / h).to_cols_array_2d(),
+            palette: std::array::from_fn(|i| rgba(stops[i])),
             edge_color: rgba(style.edge_color),
             face_color: rgba(style.face_color),
             point_color: rgba(style.vertex_color),
-            palette: std::array::from_fn(|i| rgba(stops[i])),
-            cells: [
-                style.cells.shrink,
-                f32::from(u8::from(style.cells.cull_back)),
-                f32::from(u8::from(style.cells.color_by_type)),
-                0.0,
-            ],
-            cell_mask: [style.cells.hidden_types, 0, 0, 0],
+            viewport_px: [w, h],
+            pixels_per_point: ppp,
+            k: view.projection.k(),
+            eye_margin: EYE_MARGIN,
+            mesh_scale: scale,
+            depth_cue: style.depth_cue,
+            edge_width: style.edge_width,
+            vertex_size: style.vertex_size,
+            face_opacity: style.face_opacity,
+            cell_shrink: style.cells.shrink,
+            flags: flag(style.color_by_w, FrameFlags::COLOR_BY_W)
+                | flag(style.cells.cull_back, FrameFlags::CULL_BACK)
+                | flag(style.cells.color_by_type, FrameFlags::COLOR_BY_TYPE),
+            hidden_types: style.cells.hidden_types,
+            pad0: 0,
+            pad1: 0,
+            pad2: 0,
         }
     }
 
@@ -101,8 +138,8 @@ impl FrameUniform {
     /// shows where the object was or will be without hiding it.
     #[must_use]
     pub fn ghost(mut self) -> Self {
-        self.style[0] = self.style[0].min(1.5);
-        self.style[3] = 0.0;
+        self.edge_width = self.edge_width.min(1.5);
+        self.flags &= !FrameFlags::COLOR_BY_W;
         self.edge_color = [0.7, 0.78, 0.95, 0.4];
         self
     }

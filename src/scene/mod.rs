@@ -196,6 +196,32 @@ impl Style {
     }
 }
 
+/// What decides a picture besides the mesh and the orientation: the 4D projection, the 3D
+/// camera and the style. The renderer takes these and one [`Rot4`], so the orientation has
+/// a single source wherever a picture is drawn.
+#[derive(Clone, Debug, Default, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(default)]
+pub struct ViewSettings {
+    /// The 4D → 3D projection.
+    pub projection: Projection4,
+    /// The 3D camera.
+    pub camera: Camera3,
+    /// Drawing style.
+    pub style: Style,
+}
+
+impl ViewSettings {
+    /// Every number in range (see [`Style::sanitized`]).
+    #[must_use]
+    pub fn sanitized(self) -> Self {
+        Self {
+            projection: self.projection.sanitized(),
+            camera: self.camera.sanitized(),
+            style: self.style.sanitized(),
+        }
+    }
+}
+
 /// A whole scene.
 #[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 #[serde(default)]
@@ -238,6 +264,29 @@ impl Scene {
         let scene: Self = serde_json::from_str(text)?;
         let _checked = scene.orientation.rot()?;
         Ok(scene.sanitized())
+    }
+
+    /// A scene of `mesh` turned to `rot` and seen with `view`.
+    #[must_use]
+    pub fn new(mesh: &str, rot: Rot4, view: &ViewSettings) -> Self {
+        Self {
+            version: SCENE_VERSION,
+            mesh: mesh.to_owned(),
+            orientation: rot.into(),
+            projection: view.projection,
+            camera: view.camera,
+            style: view.style.clone(),
+        }
+    }
+
+    /// Its projection, camera and style.
+    #[must_use]
+    pub fn view(&self) -> ViewSettings {
+        ViewSettings {
+            projection: self.projection,
+            camera: self.camera,
+            style: self.style.clone(),
+        }
     }
 
     /// The scene as pretty JSON.

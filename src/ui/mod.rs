@@ -1,5 +1,5 @@
-//! egui panels. They edit plain state and return what the user asked for; they never touch
-//! wgpu or files.
+//! egui panels. They edit the plain state of `crate::state` and return what the user asked
+//! for as actions, which the app carries out; they never touch wgpu, files or the app.
 
 mod export_dialog;
 mod legend;
@@ -7,12 +7,14 @@ mod mesh_file;
 mod readout;
 mod side_panel;
 mod timeline;
+mod timeline_axes;
 mod toolbar;
+mod view_settings;
 
-pub use export_dialog::{ExportAction, ExportFormat, ExportSettings, export_window};
+pub use export_dialog::{ExportAction, export_window};
 pub use legend::palette_legend;
-pub use mesh_file::{MeshFileView, mesh_file_details};
+pub use mesh_file::mesh_file_details;
 pub use readout::rotation_readout;
-pub use side_panel::{EditBuffers, PanelAction, side_panel};
+pub use side_panel::{PanelAction, side_panel};
 pub use timeline::{TimelineAction, timeline_panel};
 pub use toolbar::{ToolbarAction, help_window, toolbar};

@@ -1,8 +1,8 @@
 //! The toolbar above the view (controller, default drag mode, home, snap, undo) and the
-//! help window of every binding.
+//! help window, which lists the bindings the app gives it.
 
-use crate::app::{Controller, ViewerState};
 use crate::control::ArcballMode;
+use crate::state::{Controller, ViewerState};
 
 /// Toolbar buttons the app acts on.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -58,65 +58,11 @@ pub fn toolbar(
     action
 }
 
-/// Every binding, mouse and keys.
-pub const BINDINGS: &[(&str, &str)] = &[
-    (
-        "drag",
-        "the toolbar's plain-drag mode (3D arcball on xyz by default)",
-    ),
-    (
-        "Shift + drag",
-        "4D: xw and yw (right from the centre turns w toward x)",
-    ),
-    ("Shift + Ctrl + drag, or middle drag", "4D depth: xw and zw"),
-    ("Alt + drag", "left-isoclinic: only p moves"),
-    ("Alt + Shift + drag", "right-isoclinic: only q moves"),
-    (
-        "hold C while dragging",
-        "snap to the nearest coordinate plane (isoclinic: nearest axis)",
-    ),
-    ("right drag", "orbit the 3D camera"),
-    ("wheel", "zoom the 3D camera"),
-    ("Q / A", "xy plane + / -"),
-    ("W / S", "xz plane + / -"),
-    ("E / D", "xw plane + / -"),
-    ("R / F", "yz plane + / -"),
-    ("T / G", "yw plane + / -"),
-    ("Y / H", "zw plane + / -"),
-    ("Shift + those", "a fifth of the step"),
-    ("Home", "back to the identity"),
-    ("N", "snap to the nearest axis-aligned orientation"),
-    ("Space", "pause or resume auto-rotate"),
-    (
-        "Ctrl+Z / Ctrl+Shift+Z",
-        "undo / redo the orientation or a timeline edit",
-    ),
-    (
-        "K",
-        "add a keyframe at the playhead from the view (at the end, the playhead then moves 1 s on)",
-    ),
-    (
-        "P",
-        "play or pause the timeline (turning the view pauses it)",
-    ),
-    (", / .", "previous / next keyframe"),
-    ("Delete", "delete the selected keyframes"),
-    (
-        "Ctrl+C / Ctrl+V",
-        "copy the selected keyframes / paste them at the playhead",
-    ),
-    (
-        "timeline: click, Shift+click, drag",
-        "select a key, select several, retime a key or scrub",
-    ),
-    ("F1 or ?", "this help"),
-];
-
-/// The help window.
-pub fn help_window(ctx: &egui::Context, open: &mut bool) {
+/// The help window, listing `rows` of (input, what it does).
+pub fn help_window(ctx: &egui::Context, open: &mut bool, rows: &[(&str, &str)]) {
     egui::Window::new("Hyperarc controls").open(open).resizable(false).show(ctx, |ui| {
         egui::Grid::new("bindings").striped(true).show(ui, |ui| {
-            for (k, v) in BINDINGS {
+            for (k, v) in rows {
                 ui.strong(*k);
                 ui.label(*v);
                 ui.end_row();

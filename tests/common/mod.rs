@@ -79,5 +79,6 @@ pub fn pair_dist(p: DQuat, q: DQuat, p2: DQuat, q2: DQuat) -> f64 {
     let flip = quat_dist(p, -p2).max(quat_dist(q, -q2));
     same.min(flip)
 }
+pub mod approx;
 pub mod gpu;
 pub mod ui;

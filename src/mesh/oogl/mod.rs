@@ -23,9 +23,9 @@ use std::collections::BTreeSet;
 
 pub use keyword::{Base, Dim, Keyword, parse_keyword};
 pub use objects::Piece;
+pub use tokens::{Tokens, color_from};
 
 use super::{Mesh4, Part};
-use tokens::Tokens;
 
 /// Why an OOGL file could not be read: the file, the line and what was expected.
 #[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]

@@ -276,13 +276,10 @@ pub fn off(t: &mut Tokens<'_>, k: &Keyword, ctx: &mut Ctx<'_>) -> Result<Piece, 
     for f in 0..nface {
         // Meshview's D colours and Geomview's trailing colour both end the face's line.
         let (idx, color) = index_list(t, nvert, &format!("face {f}"))?;
-        let n = idx.len();
-        for w in 0..n {
-            if n >= 2 {
-                p.add_edge(&mut seen, idx[w], idx[(w + 1) % n]);
-            }
+        for [a, b] in crate::mesh::face_edges(&idx) {
+            p.add_edge(&mut seen, a, b);
         }
-        if n >= 3 {
+        if idx.len() >= 3 {
             p.faces.push(idx);
             p.face_colors.push(color);
         }
@@ -307,8 +304,13 @@ fn index_list(
         .iter()
         .filter_map(|s| s.parse().ok())
         .collect();
-    let color =
-        (nums.len() >= 3).then(|| super::tokens::normalize_color(&nums[..nums.len().min(4)]));
+    let color = if nums.len() >= 3 {
+        let c = super::tokens::color_from(&nums[..nums.len().min(4)])
+            .map_err(|why| OoglError::new(t.file(), line, format!("{what}: {why}")))?;
+        Some(c)
+    } else {
+        None
+    };
     Ok((idx, color))
 }
 

@@ -172,10 +172,11 @@ impl<'a> Tokens<'a> {
         (0..n).map(|_| self.number(expected)).collect()
     }
 
-    /// An RGBA colour of four numbers; 0..255 values are scaled to 0..1.
+    /// An RGBA colour of four numbers (see [`color_from`]).
     pub fn color(&mut self, expected: &str) -> Result<[f32; 4], OoglError> {
+        let line = self.line();
         let c = self.numbers(4, expected)?;
-        Ok(normalize_color(&c))
+        color_from(&c).map_err(|why| OoglError::new(self.file, line, format!("{expected}: {why}")))
     }
 
     /// A count (a non-negative integer up to [`MAX_COUNT`]).
@@ -212,6 +213,19 @@ impl<'a> Tokens<'a> {
         }
     }
 
+    /// Every remaining token grouped by line: (line, tokens), for line-based formats.
+    #[must_use]
+    pub fn into_lines(self) -> Vec<(usize, Vec<&'a str>)> {
+        let mut out: Vec<(usize, Vec<&'a str>)> = Vec::new();
+        for &(line, t) in &self.toks[self.at..] {
+            match out.last_mut() {
+                Some((l, toks)) if *l == line => toks.push(t),
+                _ => out.push((line, vec![t])),
+            }
+        }
+        out
+    }
+
     /// The remaining tokens on `line`, consumed.
     pub fn rest_of_line(&mut self, line: usize) -> Vec<&'a str> {
         let mut out = Vec::new();
@@ -226,13 +240,21 @@ impl<'a> Tokens<'a> {
     }
 }
 
-/// Colours as files give them: 0..1, or 0..255 when any component is above 1.
-pub fn normalize_color(c: &[f32]) -> [f32; 4] {
+/// A colour as files give it: three or four components (alpha defaults to 1) in 0..1, or
+/// in 0..255 when any is above 1. This one rule serves OFF and OOGL alike: a component that
+/// is not finite, negative, or above 255 is an error, and the caller names the line.
+pub fn color_from(c: &[f32]) -> Result<[f32; 4], String> {
+    if c.iter().any(|x| !x.is_finite()) {
+        return Err("a colour component is not a finite number".into());
+    }
+    if c.iter().any(|&x| !(0.0..=255.0).contains(&x)) {
+        return Err("a colour component is outside 0..1 (or 0..255)".into());
+    }
     let scale = if c.iter().any(|&x| x > 1.0) {
         255.0
     } else {
         1.0
     };
-    let get = |i: usize, d: f32| c.get(i).map_or(d, |&x| (x / scale).clamp(0.0, 1.0));
-    [get(0, 1.0), get(1, 1.0), get(2, 1.0), get(3, 1.0)]
+    let get = |i: usize| c.get(i).map_or(1.0, |&x| x / scale);
+    Ok([get(0), get(1), get(2), get(3)])
 }

@@ -1,9 +1,9 @@
-//! The viewer's editable state: the scene plus the controls that produce its orientation.
-//! Plain serde data, persisted between runs through eframe's storage.
+//! The viewer's editable state: the mesh, the view settings and the pose that is the one
+//! orientation. Plain serde data, persisted between runs through eframe's storage.
 
 use crate::control::ArcballMode;
 use crate::math::{Plane, Rot4, quat_pow};
-use crate::scene::{Orientation, Scene};
+use crate::scene::{Orientation, Scene, ViewSettings};
 
 /// How auto-rotate spins.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
@@ -101,8 +101,10 @@ impl Default for AutoRotate {
 #[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 #[serde(default)]
 pub struct ViewerState {
-    /// The scene; its orientation is kept equal to [`Self::orientation`].
-    pub scene: Scene,
+    /// The mesh: a built-in name, diagram, product or file path.
+    pub mesh: String,
+    /// Projection, camera and style.
+    pub view: ViewSettings,
     /// Slider angles in degrees for xy, xz, xw, yz, yw, zw.
     pub plane_angles_deg: [f64; 6],
     /// The orientation the sliders act on (identity unless a scene file set one).
@@ -121,12 +123,16 @@ pub struct ViewerState {
     pub animation: crate::anim::Animation,
     /// The path in the animation file field.
     pub animation_path: String,
+    /// Settings saved by a build that kept a whole scene here (read, never written).
+    #[serde(rename = "scene", skip_serializing)]
+    legacy_scene: Option<Scene>,
 }
 
 impl Default for ViewerState {
     fn default() -> Self {
         Self {
-            scene: Scene::default(),
+            mesh: Scene::default().mesh,
+            view: ViewSettings::default(),
             plane_angles_deg: [0.0; 6],
             base: Orientation::default(),
             auto_rotate: AutoRotate::default(),
@@ -136,6 +142,7 @@ impl Default for ViewerState {
             recent: Vec::new(),
             animation: crate::anim::Animation::default(),
             animation_path: "animation.json".into(),
+            legacy_scene: None,
         }
     }
 }
@@ -225,19 +232,25 @@ impl ViewerState {
     pub fn load_scene(&mut self, scene: Scene) {
         self.base = scene.orientation;
         self.plane_angles_deg = [0.0; 6];
-        self.scene = scene;
-        self.sync_scene();
+        self.view = scene.view();
+        self.mesh = scene.mesh;
     }
 
-    /// Writes the current orientation into the scene (for saving and the readout).
-    pub fn sync_scene(&mut self) {
-        self.scene.orientation = self.orientation().into();
+    /// The scene as a file holds it: the only place the orientation is written out.
+    #[must_use]
+    pub fn scene(&self) -> Scene {
+        Scene::new(&self.mesh, self.orientation(), &self.view)
     }
 
     /// The state with every number in range, for state restored from storage.
     #[must_use]
     pub fn sanitized(mut self) -> Self {
-        self.scene = self.scene.sanitized();
+        // The pose fields kept their names; only the mesh and view moved out of `scene`.
+        if let Some(old) = self.legacy_scene.take() {
+            self.view = old.view();
+            self.mesh = old.mesh;
+        }
+        self.view = self.view.sanitized();
         for a in &mut self.plane_angles_deg {
             *a = if a.is_finite() { wrap_deg(*a) } else { 0.0 };
         }
@@ -254,7 +267,6 @@ impl ViewerState {
         if self.animation.validate().is_err() {
             self.animation = crate::anim::Animation::default();
         }
-        self.sync_scene();
         self
     }
 }

@@ -1,0 +1,114 @@
+// The Hyperarc shaders' common part: the per-frame uniform `Frame` and the helpers every
+// pipeline shares. Each shader source is this file followed by its own (see
+// `render::shaders`): `scene.wgsl` for the viewer, `baseline.wgsl` for the benchmarks.
+//
+// Quaternions and 4-vectors are (x, y, z, w) with w the real part, as in glam.
+// `Frame` mirrors `render::uniform::FrameUniform` field by field; a test checks the names,
+// offsets, sizes and scalar types against naga's layout.
+
+// Bits of `Frame.flags`.
+const FLAG_COLOR_BY_W: u32 = 1u;
+const FLAG_CULL_BACK: u32 = 2u;
+const FLAG_COLOR_BY_TYPE: u32 = 4u;
+
+struct Frame {
+    // The rotation: unit quaternions p and q.
+    p: vec4<f32>,
+    q: vec4<f32>,
+    // 3D camera: view3 → clip.
+    clip_from_view3: mat4x4<f32>,
+    // The 4D-depth palette: 8 evenly spaced colours from far (w = −1) to near (w = +1).
+    palette: array<vec4<f32>, 8>,
+    // Flat colours with alpha.
+    edge_color: vec4<f32>,
+    face_color: vec4<f32>,
+    point_color: vec4<f32>,
+    // The target's size in physical pixels, and physical pixels per logical point.
+    viewport_px: vec2<f32>,
+    pixels_per_point: f32,
+    // The projection x·1/(1 − k w): k = 0 orthographic, 1/d perspective, 1 stereographic.
+    k: f32,
+    // The margin kept from the 4D eye: a point is drawn only where 1 − k w ≥ eye_margin.
+    eye_margin: f32,
+    // Scales the mesh to unit circumradius.
+    mesh_scale: f32,
+    // Depth-cue strength 0..1: how far the far side (w = −1) fades.
+    depth_cue: f32,
+    // Edge width and vertex diameter, in points.
+    edge_width: f32,
+    vertex_size: f32,
+    face_opacity: f32,
+    // Each cell scaled toward its centroid by this (1 = no shrink).
+    cell_shrink: f32,
+    // FLAG_* bits.
+    flags: u32,
+    // Bit t set hides cells of type t.
+    hidden_types: u32,
+    // Padding to the struct's 16-byte alignment, mirrored in Rust.
+    pad0: u32,
+    pad1: u32,
+    pad2: u32,
+}
+
+@group(0) @binding(0) var<uniform> frame: Frame;
+
+fn has_flag(bit: u32) -> bool {
+    return (frame.flags & bit) != 0u;
+}
+
+fn qmul(a: vec4<f32>, b: vec4<f32>) -> vec4<f32> {
+    return vec4<f32>(a.w * b.xyz + b.w * a.xyz + cross(a.xyz, b.xyz), a.w * b.w - dot(a.xyz, b.xyz));
+}
+
+// The frame's rotation of a 4-vector: p v q̄ (q̄ = q⁻¹ for a unit q).
+fn rotate4(v: vec4<f32>) -> vec4<f32> {
+    let q_conj = vec4<f32>(-frame.q.xyz, frame.q.w);
+    return qmul(qmul(frame.p, v), q_conj);
+}
+
+// world4 (rotated) from model4: the rotation after scaling the mesh to unit circumradius.
+fn world4_from_model4(v: vec4<f32>) -> vec4<f32> {
+    return rotate4(v * frame.mesh_scale);
+}
+
+// The largest w the projection may see: beyond it a point is at or behind the 4D eye.
+fn w_limit() -> f32 {
+    if frame.k <= 0.0 {
+        return 3.0e38;
+    }
+    return (1.0 - frame.eye_margin) / frame.k;
+}
+
+// view3 from world4: the blended projection x·1/(1 − k w). k = 0 is orthographic, k = 1/d
+// perspective from an eye at w = d, k = 1 stereographic from the pole (0, 0, 0, 1).
+fn view3_from_world4(v: vec4<f32>) -> vec3<f32> {
+    return v.xyz / (1.0 - frame.k * v.w);
+}
+
+fn clip_from_world4(v: vec4<f32>) -> vec4<f32> {
+    return frame.clip_from_view3 * vec4<f32>(view3_from_world4(v), 1.0);
+}
+
+// The colour of a point at 4D depth w (unit circumradius: w in [−1, 1]).
+fn shade(w: f32, base: vec4<f32>) -> vec4<f32> {
+    let t = clamp(0.5 * (w + 1.0), 0.0, 1.0);
+    var rgb = base.rgb;
+    if has_flag(FLAG_COLOR_BY_W) {
+        if has_flag(FLAG_COLOR_BY_TYPE) {
+            // Cells coloured by type keep their hue; 4D depth sets the brightness.
+            rgb = base.rgb * (0.35 + 0.65 * t);
+        } else {
+            let x = t * 7.0;
+            let i = min(u32(x), 6u);
+            rgb = mix(frame.palette[i].rgb, frame.palette[i + 1u].rgb, x - f32(i));
+        }
+    }
+    // Depth cue: the far side (w = −1) fades by the cue strength.
+    let fade = 1.0 - frame.depth_cue * (1.0 - t);
+    return vec4<f32>(rgb * fade, base.a);
+}
+
+// A vertex outside every clip volume: the primitive it belongs to is dropped.
+fn culled() -> vec4<f32> {
+    return vec4<f32>(0.0, 0.0, -2.0, 1.0);
+}

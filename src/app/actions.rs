@@ -1,0 +1,152 @@
+//! Carrying out the side panel's and the toolbar's actions, and opening dropped or picked
+//! files. A failed open or typed edit leaves what was there.
+
+use super::ViewerApp;
+use super::controls::UndoStep;
+use crate::state::{Bookmark, Pose};
+use crate::ui::{PanelAction, TimelineAction, ToolbarAction};
+
+impl ViewerApp {
+    /// Carries out a toolbar button.
+    pub(super) fn act_toolbar(&mut self, action: ToolbarAction) {
+        let (st, co) = (&mut self.state, &mut self.controls);
+        match action {
+            ToolbarAction::Home => co.home(st),
+            ToolbarAction::Snap => co.snap(st),
+            ToolbarAction::Undo => co.undo(st),
+            ToolbarAction::Redo => co.redo(st),
+            ToolbarAction::Help => co.help_open = !co.help_open,
+        }
+    }
+
+    /// Opens a scene file (one undo step), says how it went in the status, and returns
+    /// whether it opened. A failed load leaves the open scene as it was.
+    fn open_scene(&mut self, path: &std::path::Path) -> bool {
+        match crate::files::load_scene(path) {
+            Ok(scene) => {
+                self.controls.record(&self.state);
+                self.state.load_scene(scene);
+                self.status = format!("Opened {}.", path.display());
+                true
+            }
+            Err(e) => {
+                self.status = format!("Not opened: {e:#}");
+                false
+            }
+        }
+    }
+
+    /// Opens a dropped or picked file: a scene (.json) or a mesh (anything else). A failed
+    /// open leaves what was open.
+    pub(super) fn open_path(&mut self, path: &std::path::Path) {
+        let is_scene = path
+            .extension()
+            .is_some_and(|e| e.eq_ignore_ascii_case("json"));
+        let is_animation =
+            is_scene && std::fs::read_to_string(path).is_ok_and(|t| t.contains("\"keyframes\""));
+        if is_animation {
+            // An animation file: open it on the timeline, as its Open button does.
+            self.state.animation_path = path.display().to_string();
+            self.act_timeline(TimelineAction::Open);
+            self.status.clone_from(&self.timeline.view.message);
+        } else if is_scene {
+            if self.open_scene(path) {
+                self.state.scene_path = path.display().to_string();
+            }
+        } else {
+            self.open.forced_reading = None;
+            self.state.mesh = path.display().to_string();
+            self.status.clear();
+        }
+    }
+
+    pub(super) fn act(&mut self, action: PanelAction, pose_before: Pose) {
+        let path = std::path::PathBuf::from(self.state.scene_path.trim());
+        match action {
+            PanelAction::SliderEdit => self.controls.history.record(UndoStep::Pose(pose_before)),
+            PanelAction::LoadMesh => {
+                self.open.forced_reading = None;
+                self.state.mesh = self.edits.mesh.trim().to_owned();
+            }
+            PanelAction::SwitchReading => {
+                if let Some(r) = self.open.file_view.reading {
+                    self.open.forced_reading = Some(r.other());
+                    self.open.reload();
+                }
+            }
+            PanelAction::OpenRecent(i) => {
+                if let Some(p) = self.state.recent.get(i).cloned() {
+                    self.open_path(std::path::Path::new(&p));
+                }
+            }
+            PanelAction::Browse => self.browser.open = true,
+            PanelAction::ApplyPq => match parse_pq(&self.edits.p, &self.edits.q) {
+                Ok(r) => {
+                    self.controls.record(&self.state);
+                    self.state.set_orientation(r);
+                    self.edits.error.clear();
+                }
+                // The orientation stays as it was.
+                Err(e) => self.edits.error = e,
+            },
+            PanelAction::AddBookmark => {
+                let name = self.edits.bookmark_name.trim();
+                let name = if name.is_empty() {
+                    format!("view {}", self.state.bookmarks.len() + 1)
+                } else {
+                    name.to_owned()
+                };
+                self.state.bookmarks.push(Bookmark {
+                    name,
+                    pose: self.state.pose(),
+                });
+                self.edits.bookmark_name.clear();
+            }
+            PanelAction::GoBookmark(i) => {
+                if let Some(b) = self.state.bookmarks.get(i) {
+                    let pose = b.pose;
+                    self.controls.record(&self.state);
+                    self.state.set_pose(pose);
+                }
+            }
+            PanelAction::DeleteBookmark(i) => {
+                if i < self.state.bookmarks.len() {
+                    self.state.bookmarks.remove(i);
+                }
+            }
+            PanelAction::Reset => {
+                // Reset restores view settings; the keyframes and files are the user's work.
+                let old = std::mem::take(&mut self.state);
+                self.state.scene_path = old.scene_path;
+                self.state.animation = old.animation;
+                self.state.animation_path = old.animation_path;
+                self.status = "Defaults restored.".into();
+            }
+            PanelAction::SaveScene => {
+                self.status = match crate::files::save_scene(&path, &self.state.scene()) {
+                    Ok(()) => format!("Saved {}.", path.display()),
+                    Err(e) => format!("Not saved: {e:#}"),
+                };
+            }
+            PanelAction::OpenScene => {
+                self.open_scene(&path);
+            }
+        }
+    }
+}
+
+/// Parses typed p and q ("w x y z" each, commas allowed). Zero, NaN or a wrong count is
+/// refused with a message.
+pub fn parse_pq(p: &str, q: &str) -> Result<crate::math::Rot4, String> {
+    let four = |name: &str, s: &str| -> Result<[f64; 4], String> {
+        let nums: Result<Vec<f64>, _> = s
+            .split(|c: char| c.is_whitespace() || c == ',')
+            .filter(|t| !t.is_empty())
+            .map(str::parse)
+            .collect();
+        let nums = nums.map_err(|_| format!("{name}: not a number in {s:?}"))?;
+        <[f64; 4]>::try_from(nums.as_slice())
+            .map_err(|_| format!("{name}: give 4 numbers (w x y z), got {}", nums.len()))
+    };
+    crate::math::Rot4::from_wxyz(four("p", p)?, four("q", q)?).map_err(|e| e.to_string())
+}

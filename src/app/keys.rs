@@ -1,0 +1,362 @@
+//! The keyboard: one table of bindings that the dispatcher acts on and the help window
+//! lists, so a key cannot work without being documented or be documented without working.
+
+use egui::Key;
+
+use super::ViewerApp;
+use crate::math::Plane;
+use crate::ui::TimelineAction;
+
+/// The key held to snap a drag to the nearest coordinate plane (or axis).
+pub const CONSTRAIN_KEY: Key = Key::C;
+
+/// What a key does.
+#[derive(Clone, Debug, PartialEq)]
+pub enum KeyAction {
+    /// Undo the last turn or timeline edit.
+    Undo,
+    /// Redo it.
+    Redo,
+    /// Open or close the help window.
+    Help,
+    /// Back to the identity.
+    Home,
+    /// Snap to the nearest axis-aligned orientation.
+    Snap,
+    /// Pause or resume auto-rotate.
+    ToggleAutoRotate,
+    /// Step plane `Plane::ALL[plane]` by `sign` key steps (a fifth with Shift).
+    Step {
+        /// Index into [`Plane::ALL`].
+        plane: usize,
+        /// +1 or −1.
+        sign: i8,
+    },
+    /// A timeline action.
+    Timeline(TimelineAction),
+}
+
+/// What sets a binding off.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Trigger {
+    /// The key with any modifiers.
+    Any(Key),
+    /// The key without Ctrl/Cmd or Alt (Shift allowed).
+    Plain(Key),
+    /// Ctrl/Cmd and the key, without Shift.
+    Command(Key),
+    /// Ctrl/Cmd, Shift and the key.
+    CommandShift(Key),
+    /// A typed character.
+    Text(&'static str),
+    /// The platform's copy shortcut.
+    Copy,
+    /// The platform's paste shortcut.
+    Paste,
+}
+
+/// One row of the table.
+#[derive(Clone, Debug)]
+pub struct KeyBinding {
+    /// The keys as help shows them.
+    pub label: &'static str,
+    /// What they do, as help says it.
+    pub help: &'static str,
+    /// What sets it off.
+    pub triggers: &'static [Trigger],
+    /// What it does.
+    pub action: KeyAction,
+    /// Whether a held key repeats it.
+    pub repeats: bool,
+}
+
+/// Every key binding: the dispatcher reads it, and so does the help window.
+pub const KEY_BINDINGS: &[KeyBinding] = &[
+    KeyBinding {
+        label: "Q",
+        help: "xy plane + (Shift: a fifth of the step)",
+        triggers: &[Trigger::Plain(Key::Q)],
+        action: KeyAction::Step { plane: 0, sign: 1 },
+        repeats: true,
+    },
+    KeyBinding {
+        label: "A",
+        help: "xy plane −",
+        triggers: &[Trigger::Plain(Key::A)],
+        action: KeyAction::Step { plane: 0, sign: -1 },
+        repeats: true,
+    },
+    KeyBinding {
+        label: "W",
+        help: "xz plane + (Shift: a fifth of the step)",
+        triggers: &[Trigger::Plain(Key::W)],
+        action: KeyAction::Step { plane: 1, sign: 1 },
+        repeats: true,
+    },
+    KeyBinding {
+        label: "S",
+        help: "xz plane −",
+        triggers: &[Trigger::Plain(Key::S)],
+        action: KeyAction::Step { plane: 1, sign: -1 },
+        repeats: true,
+    },
+    KeyBinding {
+        label: "E",
+        help: "xw plane + (Shift: a fifth of the step)",
+        triggers: &[Trigger::Plain(Key::E)],
+        action: KeyAction::Step { plane: 2, sign: 1 },
+        repeats: true,
+    },
+    KeyBinding {
+        label: "D",
+        help: "xw plane −",
+        triggers: &[Trigger::Plain(Key::D)],
+        action: KeyAction::Step { plane: 2, sign: -1 },
+        repeats: true,
+    },
+    KeyBinding {
+        label: "R",
+        help: "yz plane + (Shift: a fifth of the step)",
+        triggers: &[Trigger::Plain(Key::R)],
+        action: KeyAction::Step { plane: 3, sign: 1 },
+        repeats: true,
+    },
+    KeyBinding {
+        label: "F",
+        help: "yz plane −",
+        triggers: &[Trigger::Plain(Key::F)],
+        action: KeyAction::Step { plane: 3, sign: -1 },
+        repeats: true,
+    },
+    KeyBinding {
+        label: "T",
+        help: "yw plane + (Shift: a fifth of the step)",
+        triggers: &[Trigger::Plain(Key::T)],
+        action: KeyAction::Step { plane: 4, sign: 1 },
+        repeats: true,
+    },
+    KeyBinding {
+        label: "G",
+        help: "yw plane −",
+        triggers: &[Trigger::Plain(Key::G)],
+        action: KeyAction::Step { plane: 4, sign: -1 },
+        repeats: true,
+    },
+    KeyBinding {
+        label: "Y",
+        help: "zw plane + (Shift: a fifth of the step)",
+        triggers: &[Trigger::Plain(Key::Y)],
+        action: KeyAction::Step { plane: 5, sign: 1 },
+        repeats: true,
+    },
+    KeyBinding {
+        label: "H",
+        help: "zw plane −",
+        triggers: &[Trigger::Plain(Key::H)],
+        action: KeyAction::Step { plane: 5, sign: -1 },
+        repeats: true,
+    },
+    KeyBinding {
+        label: "Home",
+        help: "back to the identity",
+        triggers: &[Trigger::Any(Key::Home)],
+        action: KeyAction::Home,
+        repeats: true,
+    },
+    KeyBinding {
+        label: "N",
+        help: "snap to the nearest axis-aligned orientation",
+        triggers: &[Trigger::Plain(Key::N)],
+        action: KeyAction::Snap,
+        repeats: true,
+    },
+    KeyBinding {
+        label: "Space",
+        help: "pause or resume auto-rotate",
+        triggers: &[Trigger::Any(Key::Space)],
+        action: KeyAction::ToggleAutoRotate,
+        repeats: true,
+    },
+    KeyBinding {
+        label: "Ctrl+Z",
+        help: "undo the orientation or a timeline edit",
+        triggers: &[Trigger::Command(Key::Z)],
+        action: KeyAction::Undo,
+        repeats: true,
+    },
+    KeyBinding {
+        label: "Ctrl+Shift+Z or Ctrl+Y",
+        help: "redo",
+        triggers: &[
+            Trigger::CommandShift(Key::Z),
+            Trigger::Command(Key::Y),
+            Trigger::CommandShift(Key::Y),
+        ],
+        action: KeyAction::Redo,
+        repeats: true,
+    },
+    KeyBinding {
+        label: "K",
+        help: "add a keyframe at the playhead from the view (at the end, the playhead then moves 1 s on)",
+        triggers: &[Trigger::Plain(Key::K)],
+        action: KeyAction::Timeline(TimelineAction::AddKey),
+        repeats: false,
+    },
+    KeyBinding {
+        label: "P",
+        help: "play or pause the timeline (turning the view pauses it)",
+        triggers: &[Trigger::Plain(Key::P)],
+        action: KeyAction::Timeline(TimelineAction::TogglePlay),
+        repeats: false,
+    },
+    KeyBinding {
+        label: ",",
+        help: "previous keyframe",
+        triggers: &[Trigger::Plain(Key::Comma)],
+        action: KeyAction::Timeline(TimelineAction::PrevKey),
+        repeats: false,
+    },
+    KeyBinding {
+        label: ".",
+        help: "next keyframe",
+        triggers: &[Trigger::Plain(Key::Period)],
+        action: KeyAction::Timeline(TimelineAction::NextKey),
+        repeats: false,
+    },
+    KeyBinding {
+        label: "Delete",
+        help: "delete the selected keyframes",
+        triggers: &[Trigger::Plain(Key::Delete)],
+        action: KeyAction::Timeline(TimelineAction::Delete),
+        repeats: false,
+    },
+    KeyBinding {
+        label: "Ctrl+C",
+        help: "copy the selected keyframes",
+        triggers: &[Trigger::Copy],
+        action: KeyAction::Timeline(TimelineAction::Copy),
+        repeats: false,
+    },
+    KeyBinding {
+        label: "Ctrl+V",
+        help: "paste the copied keyframes at the playhead",
+        triggers: &[Trigger::Paste],
+        action: KeyAction::Timeline(TimelineAction::Paste),
+        repeats: false,
+    },
+    KeyBinding {
+        label: "F1 or ?",
+        help: "this help",
+        triggers: &[Trigger::Any(Key::F1), Trigger::Text("?")],
+        action: KeyAction::Help,
+        repeats: true,
+    },
+];
+
+/// The pointer's bindings, listed in help before the keys (the pointer is handled in
+/// `controls`, which these rows describe).
+pub const POINTER_BINDINGS: &[(&str, &str)] = &[
+    (
+        "drag",
+        "the toolbar's plain-drag mode (3D arcball on xyz by default)",
+    ),
+    (
+        "Shift + drag",
+        "4D: xw and yw (right from the centre turns w toward x)",
+    ),
+    ("Shift + Ctrl + drag, or middle drag", "4D depth: xw and zw"),
+    ("Alt + drag", "left-isoclinic: only p moves"),
+    ("Alt + Shift + drag", "right-isoclinic: only q moves"),
+    (
+        "hold C while dragging",
+        "snap to the nearest coordinate plane (isoclinic: nearest axis)",
+    ),
+    ("right drag", "orbit the 3D camera"),
+    ("wheel", "zoom the 3D camera"),
+    (
+        "timeline: click, Shift+click, drag",
+        "select a key, select several, retime a key or scrub",
+    ),
+];
+
+/// The help window's rows: the pointer, then every key binding.
+#[must_use]
+pub fn help_rows() -> Vec<(&'static str, &'static str)> {
+    POINTER_BINDINGS
+        .iter()
+        .copied()
+        .chain(KEY_BINDINGS.iter().map(|b| (b.label, b.help)))
+        .collect()
+}
+
+impl Trigger {
+    fn matches(self, event: &egui::Event) -> bool {
+        match (self, event) {
+            (Self::Text(t), egui::Event::Text(typed)) => typed == t,
+            (Self::Copy, egui::Event::Copy) => true,
+            (Self::Paste, egui::Event::Paste(_)) => true,
+            (
+                _,
+                egui::Event::Key {
+                    key,
+                    pressed: true,
+                    modifiers: m,
+                    ..
+                },
+            ) => match self {
+                Self::Any(k) => k == *key,
+                Self::Plain(k) => k == *key && !m.command && !m.alt,
+                Self::Command(k) => k == *key && m.command && !m.shift,
+                Self::CommandShift(k) => k == *key && m.command && m.shift,
+                Self::Text(_) | Self::Copy | Self::Paste => false,
+            },
+            _ => false,
+        }
+    }
+}
+
+/// The binding an event sets off, if any.
+#[must_use]
+pub fn binding_for(event: &egui::Event) -> Option<&'static KeyBinding> {
+    let repeat = matches!(event, egui::Event::Key { repeat: true, .. });
+    KEY_BINDINGS
+        .iter()
+        .find(|b| (b.repeats || !repeat) && b.triggers.iter().any(|t| t.matches(event)))
+}
+
+impl ViewerApp {
+    /// Acts on this frame's keys, unless a text field has the keyboard.
+    pub(super) fn keys(&mut self, ctx: &egui::Context) {
+        if ctx.memory(|m| m.focused().is_some()) {
+            return;
+        }
+        let events = ctx.input(|i| i.events.clone());
+        for event in &events {
+            let Some(binding) = binding_for(event) else {
+                continue;
+            };
+            let shift = matches!(event, egui::Event::Key { modifiers, .. } if modifiers.shift);
+            self.act_key(binding.action.clone(), shift);
+        }
+    }
+
+    fn act_key(&mut self, action: KeyAction, shift: bool) {
+        let (st, co) = (&mut self.state, &mut self.controls);
+        match action {
+            KeyAction::Undo => co.undo(st),
+            KeyAction::Redo => co.redo(st),
+            KeyAction::Help => co.help_open = !co.help_open,
+            KeyAction::Home => co.home(st),
+            KeyAction::Snap => co.snap(st),
+            KeyAction::ToggleAutoRotate => st.auto_rotate.on = !st.auto_rotate.on,
+            KeyAction::Step { plane, sign } => {
+                let fine = if shift { 0.2 } else { 1.0 };
+                let deg = f64::from(st.controls.key_step_deg) * fine * f64::from(sign);
+                if let Some(&p) = Plane::ALL.get(plane) {
+                    co.key_step(st, p, deg);
+                }
+            }
+            KeyAction::Timeline(a) => self.act_timeline(a),
+        }
+    }
+}

@@ -1,0 +1,92 @@
+//! The window's layout: toolbar, status bar, timeline, side panel and the 3D view, in the
+//! order egui needs them (outer panels first, the central view last).
+
+use super::ViewerApp;
+use crate::state::Pose;
+
+impl ViewerApp {
+    /// Draws every panel and acts on what they return.
+    pub(super) fn layout(&mut self, ui: &mut egui::Ui, pose_before: Pose) {
+        let mut tool = None;
+        egui::Panel::top("toolbar").show(ui, |ui| {
+            tool = crate::ui::toolbar(ui, &mut self.state, self.controls.history.depth());
+        });
+        if let Some(t) = tool {
+            self.act_toolbar(t);
+        }
+        egui::Panel::bottom("status bar").show(ui, |ui| self.status_bar(ui));
+        let mut timeline_actions = Vec::new();
+        egui::Panel::bottom("timeline").show(ui, |ui| {
+            let (view, plot) = self.timeline.view_and_plot(&self.state.animation);
+            timeline_actions = crate::ui::timeline_panel(
+                ui,
+                view,
+                &self.state.animation,
+                plot,
+                &mut self.state.animation_path,
+            );
+        });
+        for a in timeline_actions {
+            self.act_timeline(a);
+        }
+        self.export_dialog(ui.ctx());
+        let mut action = None;
+        let shown = std::sync::Arc::clone(self.open.shown());
+        egui::Panel::left("side panel")
+            .resizable(true)
+            .default_size(340.0)
+            .show(ui, |ui| {
+                action = crate::ui::side_panel(
+                    ui,
+                    &mut self.state,
+                    &mut self.edits,
+                    shown.cell_type_names(),
+                    &self.status,
+                    &mut self.open.file_view,
+                );
+            });
+        if let Some(a) = action {
+            self.act(a, pose_before);
+        }
+        self.dropped_and_browsed(ui.ctx());
+        let mut help_open = self.controls.help_open;
+        crate::ui::help_window(ui.ctx(), &mut help_open, &super::keys::help_rows());
+        self.controls.help_open = help_open;
+    }
+
+    fn status_bar(&self, ui: &mut egui::Ui) {
+        ui.horizontal(|ui| {
+            let mode = if self.controls.status.is_empty() {
+                format!(
+                    "{:?}: plain drag = {}",
+                    self.state.controls.controller,
+                    self.state.controls.default_mode.name()
+                )
+            } else {
+                self.controls.status.clone()
+            };
+            ui.label(mode);
+            if self.state.auto_rotate.on {
+                ui.separator();
+                ui.label("auto-rotating (Space pauses)");
+            }
+        });
+    }
+
+    /// Files dropped onto the window, and the file browser's pick.
+    fn dropped_and_browsed(&mut self, ctx: &egui::Context) {
+        let dropped: Option<std::path::PathBuf> = ctx.input(|i| {
+            i.raw
+                .dropped_files
+                .iter()
+                .map(|f| f.path().to_path_buf())
+                .find(|p| !p.as_os_str().is_empty())
+        });
+        if let Some(p) = dropped {
+            self.open_path(&p);
+        }
+        if let Some(p) = self.browser.show(ctx) {
+            self.open_path(&p);
+        }
+    }
+}

@@ -1,0 +1,188 @@
+//! The open mesh: loading it by name or path, the file's view (parts, frames, reading),
+//! and the shown mesh derived from it (hidden parts removed, at the FRAMES position), each
+//! derived mesh keyed so the renderer uploads it once.
+
+use std::collections::HashMap;
+use std::sync::Arc;
+
+use crate::mesh::{self, Mesh4, Reading};
+use crate::state::{MeshFileView, ViewerState};
+
+/// Sub-steps per FRAMES keyframe: the morph is drawn from this many meshes per keyframe
+/// interval, each uploaded once and then reused from the renderer's cache.
+const FRAME_STEPS: f32 = 8.0;
+
+/// Which derived mesh is shown: the visible parts and the morph's sub-step.
+#[derive(Clone, Debug, Default, PartialEq, Eq, Hash)]
+struct DerivedKey {
+    visible: Vec<bool>,
+    step: i64,
+}
+
+/// The open mesh and what is derived from it.
+#[derive(Debug)]
+pub struct OpenMesh {
+    /// The mesh drawn: the source with hidden parts removed, at the shown frame.
+    shown: Arc<Mesh4>,
+    /// The mesh as loaded.
+    source: Arc<Mesh4>,
+    /// The name or path the source came from.
+    source_name: String,
+    /// The file's parts, frames, notes and reading (public for tests).
+    pub file_view: MeshFileView,
+    /// The reading of a leading `4` the user chose, if any.
+    pub forced_reading: Option<Reading>,
+    /// Renderer keys of the derived meshes, so going back to one uploads nothing.
+    derived_keys: HashMap<DerivedKey, u64>,
+    shown_key: DerivedKey,
+    next_key: u64,
+    /// The renderer's key of the shown mesh.
+    key: u64,
+}
+
+impl Default for OpenMesh {
+    fn default() -> Self {
+        let tesseract = Arc::new(mesh::tesseract());
+        Self {
+            shown: Arc::clone(&tesseract),
+            source: tesseract,
+            source_name: "tesseract".into(),
+            file_view: MeshFileView::default(),
+            forced_reading: None,
+            derived_keys: HashMap::new(),
+            shown_key: DerivedKey::default(),
+            next_key: 2,
+            key: 1,
+        }
+    }
+}
+
+impl OpenMesh {
+    /// The mesh drawn.
+    #[must_use]
+    pub fn shown(&self) -> &Arc<Mesh4> {
+        &self.shown
+    }
+
+    /// The renderer's key of the mesh drawn.
+    #[must_use]
+    pub fn key(&self) -> u64 {
+        self.key
+    }
+
+    /// The name or path the open mesh came from.
+    #[must_use]
+    pub fn source_name(&self) -> &str {
+        &self.source_name
+    }
+
+    /// Reads the same source again on the next [`Self::load`] (after a reading change).
+    pub fn reload(&mut self) {
+        self.source_name.clear();
+    }
+
+    /// Loads `state.mesh` if it is not what is open. `restyle` lets a surface from a file
+    /// switch the style to faces (off while the saved state is restored: the style is the
+    /// user's then). Returns what the status bar should say. A failed load keeps the open
+    /// mesh and puts its name back into the state.
+    pub fn load(&mut self, state: &mut ViewerState, restyle: bool) -> Option<String> {
+        if self.source_name == state.mesh {
+            return None;
+        }
+        let mut status = None;
+        match crate::files::load_mesh_with(&state.mesh, self.forced_reading) {
+            Ok(loaded) => {
+                let m = loaded.mesh;
+                let is_file = crate::files::is_mesh_path(&state.mesh);
+                // Surfaces from files (Meshview's, Geomview's) read best as translucent
+                // faces and thin grid lines, without a dot at every grid point.
+                if is_file && restyle && m.faces().len() >= 100 && m.cells().is_empty() {
+                    let st = &mut state.view.style;
+                    st.vertices = false;
+                    st.edge_width = st.edge_width.min(1.2);
+                    st.faces = true;
+                    st.face_opacity = st.face_opacity.max(0.3);
+                    status = Some("Surface style: faces on, vertices off (Style panel).".into());
+                }
+                self.file_view = MeshFileView {
+                    parts: m
+                        .parts()
+                        .iter()
+                        .map(|p| (p.name.clone(), p.color))
+                        .collect(),
+                    visible: vec![true; m.parts().len()],
+                    notes: loaded.notes,
+                    reading: loaded.reading,
+                    ambiguous: loaded.ambiguous,
+                    frames: m.frames().len(),
+                    ..MeshFileView::default()
+                };
+                self.source = Arc::new(m);
+                self.derived_keys.clear();
+                self.shown_key = DerivedKey {
+                    visible: Vec::new(),
+                    step: -1,
+                };
+                self.source_name.clone_from(&state.mesh);
+                if is_file && std::path::Path::new(&self.source_name).is_file() {
+                    state.remember_recent(&self.source_name);
+                }
+                self.refresh();
+            }
+            Err(e) => {
+                status = Some(format!("Not opened: {e:#}"));
+                state.mesh.clone_from(&self.source_name);
+            }
+        }
+        status
+    }
+
+    /// Rebuilds the shown mesh when part visibility or the frame changed.
+    pub fn refresh(&mut self) {
+        let v = &self.file_view;
+        let step = if v.frames > 1 {
+            (v.frame * FRAME_STEPS).round() as i64
+        } else {
+            0
+        };
+        let want = DerivedKey {
+            visible: v.visible.clone(),
+            step,
+        };
+        if want == self.shown_key {
+            return;
+        }
+        let mut m = if v.frames > 1 {
+            self.source.at_frame(step as f32 / FRAME_STEPS)
+        } else {
+            (*self.source).clone()
+        };
+        if v.visible.iter().any(|s| !s) {
+            m = m.with_visible_parts(&v.visible);
+        }
+        let key = *self.derived_keys.entry(want.clone()).or_insert_with(|| {
+            self.next_key += 1;
+            self.next_key
+        });
+        self.shown = Arc::new(m);
+        self.key = key;
+        self.shown_key = want;
+    }
+
+    /// Advances a FRAMES morph by `dt`: on its own, or following the timeline's
+    /// `playhead`. True while it plays on its own.
+    pub fn advance_frames(&mut self, dt: f64, playhead: f64) -> bool {
+        let v = &mut self.file_view;
+        if v.frames < 2 {
+            return false;
+        }
+        let span = (v.frames - 1) as f32;
+        if v.follow_timeline {
+            v.frame = (playhead as f32 * v.frame_fps).rem_euclid(span);
+        } else if v.frame_playing {
+            v.frame = (v.frame + dt as f32 * v.frame_fps).rem_euclid(span);
+        }
+        v.frame = v.frame.clamp(0.0, span);
+        v.frame_playing
+    }
+}

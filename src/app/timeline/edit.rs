@@ -1,0 +1,215 @@
+//! The timeline's keyframe edits: add, replace, delete, copy and paste, retime, edit a key
+//! and set the method. Each keeps the animation valid and records one undo step, or says
+//! why it changed nothing.
+
+use std::collections::BTreeSet;
+
+use super::Timeline;
+use crate::anim::{Animation, Interpolation, Keyframe, MIN_GAP};
+use crate::app::Controls;
+use crate::state::ViewerState;
+
+impl Timeline {
+    /// A key from the current view at `time`: orientation, projection and camera.
+    fn key_from_view(state: &ViewerState, time: f64) -> Keyframe {
+        let mut k = Keyframe::new(time, state.orientation());
+        k.projection = Some(state.view.projection);
+        k.camera = Some(state.view.camera);
+        k
+    }
+
+    /// Applies `edit` to a copy of the animation; keeps it (one undo step) only when the
+    /// result is valid, else says why and changes nothing.
+    fn edit(
+        &mut self,
+        state: &mut ViewerState,
+        controls: &mut Controls,
+        edit: impl FnOnce(&mut Animation, &mut BTreeSet<usize>),
+    ) -> bool {
+        let mut anim = state.animation.clone();
+        let mut selected = self.view.selected.clone();
+        edit(&mut anim, &mut selected);
+        match anim.validate() {
+            Ok(()) => {
+                if anim != state.animation {
+                    controls.record_timeline(state);
+                    state.animation = anim;
+                }
+                self.view.selected = selected;
+                self.view.message.clear();
+                true
+            }
+            Err(e) => {
+                self.view.message = format!("Not changed: {e}");
+                false
+            }
+        }
+    }
+
+    /// K: adds a key at the playhead from the current view. When the playhead was at or
+    /// past the end, it then moves one second on, ready for the next key.
+    pub fn add_key(&mut self, state: &mut ViewerState, controls: &mut Controls) {
+        let t = self.view.playhead;
+        if let Some(k) = state
+            .animation
+            .keyframes
+            .iter()
+            .position(|k| (k.time - t).abs() < MIN_GAP)
+        {
+            self.view.selected = BTreeSet::from([k]);
+            self.view.message = format!("A key is already at {t:.2} s: Replace updates it.");
+            return;
+        }
+        let key = Self::key_from_view(state, t);
+        let at_end = state.animation.keyframes.is_empty() || t >= state.animation.end();
+        let ok = self.edit(state, controls, |a, sel| {
+            let i = a.insertion_index(t);
+            a.keyframes.insert(i, key);
+            *sel = BTreeSet::from([i]);
+        });
+        if ok && at_end {
+            self.view.playhead = t + 1.0;
+            self.shown = None;
+        }
+    }
+
+    /// Replaces the selected keys' orientation, projection and camera with the view's.
+    pub fn replace_selected(&mut self, state: &mut ViewerState, controls: &mut Controls) {
+        if self.view.selected.is_empty() {
+            self.view.message = "Select a key to replace.".into();
+            return;
+        }
+        let view = Self::key_from_view(state, 0.0);
+        let sel = self.view.selected.clone();
+        self.edit(state, controls, |a, _| {
+            for &i in &sel {
+                if let Some(k) = a.keyframes.get_mut(i) {
+                    k.orientation = view.orientation;
+                    k.projection = view.projection;
+                    k.camera = view.camera;
+                }
+            }
+        });
+    }
+
+    /// Deletes the selected keys.
+    pub fn delete_selected(&mut self, state: &mut ViewerState, controls: &mut Controls) {
+        let sel = self.view.selected.clone();
+        self.edit(state, controls, |a, s| {
+            for &i in sel.iter().rev() {
+                if i < a.keyframes.len() {
+                    a.keyframes.remove(i);
+                }
+            }
+            s.clear();
+        });
+    }
+
+    /// Copies the selected keys.
+    pub fn copy(&mut self, state: &ViewerState) {
+        self.clipboard = self
+            .view
+            .selected
+            .iter()
+            .filter_map(|&i| state.animation.keyframes.get(i).cloned())
+            .collect();
+        self.view.message = format!("Copied {} key(s).", self.clipboard.len());
+    }
+
+    /// Pastes the copied keys with the first at the playhead, keeping their spacing.
+    pub fn paste(&mut self, state: &mut ViewerState, controls: &mut Controls) {
+        let Some(first) = self.clipboard.first().map(|k| k.time) else {
+            self.view.message = "Nothing copied.".into();
+            return;
+        };
+        let shift = self.view.playhead - first;
+        let keys: Vec<Keyframe> = self
+            .clipboard
+            .iter()
+            .map(|k| Keyframe {
+                time: k.time + shift,
+                ..k.clone()
+            })
+            .collect();
+        let times: Vec<f64> = keys.iter().map(|k| k.time).collect();
+        self.edit(state, controls, |a, sel| {
+            a.keyframes.extend(keys);
+            a.keyframes.sort_by(|x, y| x.time.total_cmp(&y.time));
+            *sel = a
+                .keyframes
+                .iter()
+                .enumerate()
+                .filter(|(_, k)| times.contains(&k.time))
+                .map(|(i, _)| i)
+                .collect();
+        });
+    }
+
+    /// Selects key `i`; `additive` toggles it in the selection instead.
+    pub fn select(&mut self, i: usize, additive: bool) {
+        if additive {
+            if !self.view.selected.remove(&i) {
+                self.view.selected.insert(i);
+            }
+        } else {
+            self.view.selected = BTreeSet::from([i]);
+        }
+    }
+
+    /// Moves key `i` to `time`, kept between its neighbours; a whole drag is one undo
+    /// step (see [`Self::end_retime`]).
+    pub fn retime(&mut self, state: &mut ViewerState, i: usize, time: f64) {
+        if self.retime_from.is_none() {
+            self.retime_from = Some(state.animation.clone());
+        }
+        let keys = &state.animation.keyframes;
+        let Some(k) = keys.get(i) else { return };
+        let lo = if i == 0 {
+            0.0
+        } else {
+            keys[i - 1].leave_time() + MIN_GAP
+        };
+        let hi = keys
+            .get(i + 1)
+            .map_or(f64::INFINITY, |n| n.time - k.hold - MIN_GAP);
+        if time.is_finite() && lo <= hi {
+            state.animation.keyframes[i].time = time.clamp(lo, hi);
+        }
+    }
+
+    /// Ends a retime drag: records it as one undo step.
+    pub fn end_retime(&mut self, state: &ViewerState, controls: &mut Controls) {
+        if let Some(before) = self.retime_from.take()
+            && before != state.animation
+        {
+            controls
+                .history
+                .record(crate::app::UndoStep::Timeline(Box::new(before)));
+        }
+    }
+
+    /// Replaces key `i` with an edited copy, if the animation stays valid.
+    pub fn edit_key(
+        &mut self,
+        state: &mut ViewerState,
+        controls: &mut Controls,
+        i: usize,
+        key: Keyframe,
+    ) {
+        self.edit(state, controls, |a, _| {
+            if let Some(k) = a.keyframes.get_mut(i) {
+                *k = key;
+            }
+        });
+    }
+
+    /// Sets the animation's method (per-key overrides stay).
+    pub fn set_interpolation(
+        &mut self,
+        state: &mut ViewerState,
+        controls: &mut Controls,
+        m: Interpolation,
+    ) {
+        self.edit(state, controls, |a, _| a.interpolation = m);
+    }
+}

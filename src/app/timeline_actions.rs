@@ -1,0 +1,87 @@
+//! Carrying out the timeline panel's actions: transport, edits (with undo), and the
+//! animation file's New, Open and Save.
+
+use super::ViewerApp;
+use crate::ui::TimelineAction;
+
+impl ViewerApp {
+    /// Carries out what the timeline panel (or a key) asked for.
+    pub(super) fn act_timeline(&mut self, action: TimelineAction) {
+        use TimelineAction as A;
+        let (tl, st, co) = (&mut self.timeline, &mut self.state, &mut self.controls);
+        match action {
+            A::TogglePlay => tl.toggle_play(st),
+            A::PrevKey => tl.jump_key(st, -1),
+            A::NextKey => tl.jump_key(st, 1),
+            A::Scrub(t) => {
+                tl.view.playing = false;
+                tl.scrub(st, t);
+            }
+            A::AddKey => tl.add_key(st, co),
+            A::Replace => tl.replace_selected(st, co),
+            A::Delete => tl.delete_selected(st, co),
+            A::Copy => tl.copy(st),
+            A::Paste => tl.paste(st, co),
+            A::Select(i, additive) => tl.select(i, additive),
+            A::Retime(i, t) => tl.retime(st, i, t),
+            A::RetimeEnd => tl.end_retime(st, co),
+            A::SetInterpolation(m) => tl.set_interpolation(st, co, m),
+            A::EditKey {
+                index,
+                key,
+                coalesce,
+            } => {
+                if coalesce {
+                    let mut a = st.animation.clone();
+                    if let Some(k) = a.keyframes.get_mut(index) {
+                        *k = key;
+                    }
+                    if a.validate().is_ok() {
+                        st.animation = a;
+                    }
+                } else {
+                    tl.edit_key(st, co, index, key);
+                }
+            }
+            A::New => {
+                co.record_timeline(st);
+                st.animation = crate::anim::Animation::default();
+                tl.view.selected.clear();
+                tl.view.playing = false;
+                tl.view.playhead = 0.0;
+            }
+            A::Open => {
+                let path = std::path::PathBuf::from(st.animation_path.trim());
+                // A failed load leaves the open animation as it was.
+                tl.view.message = match crate::files::load_animation(&path) {
+                    Ok(a) => {
+                        co.record_timeline(st);
+                        if let Some(m) = &a.mesh {
+                            st.mesh.clone_from(m);
+                        }
+                        if let Some(style) = &a.style {
+                            st.view.style = style.clone();
+                        }
+                        st.animation = a;
+                        tl.view.selected.clear();
+                        tl.view.playhead = st.animation.start();
+                        tl.show_playhead(st);
+                        format!("Opened {}.", path.display())
+                    }
+                    Err(e) => format!("Not opened: {e:#}"),
+                };
+            }
+            A::Save => {
+                let path = std::path::PathBuf::from(st.animation_path.trim());
+                let mut a = st.animation.clone();
+                a.mesh = Some(st.mesh.clone());
+                a.style = Some(st.view.style.clone());
+                tl.view.message = match crate::files::save_animation(&path, &a) {
+                    Ok(()) => format!("Saved {}.", path.display()),
+                    Err(e) => format!("Not saved: {e:#}"),
+                };
+            }
+            A::Export => self.export.open = true,
+        }
+    }
+}

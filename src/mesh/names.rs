@@ -1,0 +1,196 @@
+//! The one table of built-in mesh names (with aliases), the products that take numbers
+//! (`duoprism:5,7`), and the one list of mesh-file extensions. Both the mesh panel's
+//! live check and the builder read them.
+
+use super::{Diagram, HopfBase, Mesh4, MeshError};
+
+/// A built-in mesh known by name.
+#[derive(Clone, Copy, Debug)]
+pub struct NamedMesh {
+    /// Its name.
+    pub name: &'static str,
+    /// Other names for it.
+    pub aliases: &'static [&'static str],
+    /// Its Coxeter–Dynkin diagram.
+    pub diagram: &'static str,
+}
+
+/// The six convex regular polychora and the prisms over the Platonic solids.
+pub const NAMED_MESHES: [NamedMesh; 11] = [
+    named("5-cell", &["simplex", "pentachoron"], "x3o3o3o"),
+    named("tesseract", &["8-cell", "hypercube"], "x4o3o3o"),
+    named("16-cell", &[], "o4o3o3x"),
+    named("24-cell", &[], "x3o4o3o"),
+    named("120-cell", &[], "x5o3o3o"),
+    named("600-cell", &[], "o5o3o3x"),
+    named("tetrahedral-prism", &[], "x3o3o2x"),
+    named("cubic-prism", &[], "x4o3o2x"),
+    named("octahedral-prism", &[], "o4o3x2x"),
+    named("dodecahedral-prism", &[], "x5o3o2x"),
+    named("icosahedral-prism", &[], "o5o3x2x"),
+];
+
+const fn named(
+    name: &'static str,
+    aliases: &'static [&'static str],
+    diagram: &'static str,
+) -> NamedMesh {
+    NamedMesh {
+        name,
+        aliases,
+        diagram,
+    }
+}
+
+/// An example of each product, as the panel and the CLI list them.
+pub const PRODUCT_EXAMPLES: [&str; 5] = [
+    "duoprism:5,7",
+    "clifford-torus:32,32",
+    "hopf:latitude,12",
+    "hopf:grid,4",
+    "torus-knot:2,3",
+];
+
+/// Every built-in name to offer: the named meshes, then an example of each product.
+pub fn builtin_names() -> impl Iterator<Item = &'static str> {
+    NAMED_MESHES.iter().map(|m| m.name).chain(PRODUCT_EXAMPLES)
+}
+
+/// The named mesh `lower` (lower case) names, by its name or an alias.
+#[must_use]
+pub fn named_mesh(lower: &str) -> Option<&'static NamedMesh> {
+    NAMED_MESHES
+        .iter()
+        .find(|m| m.name == lower || m.aliases.contains(&lower))
+}
+
+/// Extensions of the mesh files Hyperarc reads: Stella/Miratope and Geomview OFF, and
+/// Meshview's and Geomview's OOGL family. Geomview's files often have none, so a file is
+/// never refused for lacking one.
+pub const MESH_EXTENSIONS: [&str; 17] = [
+    "off", "4off", "3off", "noff", "mesh", "4mesh", "3mesh", "meshc", "skel", "list", "lst", "frm",
+    "dot", "4dot", "line", "vect", "4d",
+];
+
+/// Does `name` end in one of [`MESH_EXTENSIONS`]?
+#[must_use]
+pub fn has_mesh_extension(name: &str) -> bool {
+    std::path::Path::new(name)
+        .extension()
+        .and_then(|e| e.to_str())
+        .is_some_and(|e| MESH_EXTENSIONS.iter().any(|m| e.eq_ignore_ascii_case(m)))
+}
+
+/// Does typed text look like a file path rather than a built-in name? (A path separator or
+/// a mesh extension; whether it exists is for the caller to find out.)
+#[must_use]
+pub fn looks_like_file(text: &str) -> bool {
+    text.contains('/') || text.contains('\\') || has_mesh_extension(text)
+}
+
+/// A product with its numbers, parsed but not built.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(super) enum Product {
+    Duoprism(usize, usize),
+    CliffordTorus(usize, usize),
+    TorusKnot(u32, u32),
+    Hopf(HopfBase),
+}
+
+/// `name:a,b` → (name, [a, b]).
+fn parameters(text: &str) -> Option<(&str, Vec<&str>)> {
+    let (name, args) = text.split_once(':')?;
+    Some((name.trim(), args.split(',').map(str::trim).collect()))
+}
+
+fn numbers<T: std::str::FromStr, const N: usize>(
+    name: &str,
+    args: &[&str],
+) -> Result<[T; N], MeshError> {
+    if args.len() != N {
+        return Err(MeshError::BadParameters(format!(
+            "{name} takes {N} numbers after the colon, got {}",
+            args.len()
+        )));
+    }
+    let parsed: Vec<T> = args
+        .iter()
+        .map(|a| {
+            a.parse::<T>().map_err(|_| {
+                MeshError::BadParameters(format!("{name}: {a:?} is not a whole number"))
+            })
+        })
+        .collect::<Result<_, _>>()?;
+    parsed
+        .try_into()
+        .map_err(|_| MeshError::BadParameters(format!("{name} takes {N} numbers")))
+}
+
+impl Product {
+    /// Parses `name:args` (lower case); `None` when the text has no colon.
+    pub(super) fn parse(lower: &str) -> Option<Result<Self, MeshError>> {
+        let (name, args) = parameters(lower)?;
+        Some(match name {
+            "duoprism" => numbers(name, &args).map(|[p, q]| Self::Duoprism(p, q)),
+            "clifford-torus" | "flat-torus" => {
+                numbers(name, &args).map(|[u, v]| Self::CliffordTorus(u, v))
+            }
+            "torus-knot" => numbers(name, &args).map(|[p, q]| Self::TorusKnot(p, q)),
+            "hopf" => match args.split_first() {
+                Some((&"latitude", rest)) => numbers(name, rest).map(|[count]| {
+                    Self::Hopf(HopfBase::Latitude {
+                        latitude: 0.5,
+                        count,
+                    })
+                }),
+                Some((&"grid", rest)) => {
+                    numbers(name, rest).map(|[n]| Self::Hopf(HopfBase::Grid { n }))
+                }
+                _ => Err(MeshError::BadParameters(
+                    "hopf takes latitude,N or grid,N".into(),
+                )),
+            },
+            _ => Err(MeshError::UnknownName(lower.to_owned())),
+        })
+    }
+
+    /// Builds it.
+    pub(super) fn build(self) -> Result<Mesh4, MeshError> {
+        match self {
+            Self::Duoprism(p, q) => super::duoprism(p, q),
+            Self::CliffordTorus(u, v) => super::clifford_torus(u, v),
+            Self::TorusKnot(p, q) => {
+                let segments = 64usize.saturating_mul(p as usize + q as usize);
+                super::torus_knot(p, q, segments)
+            }
+            Self::Hopf(base) => super::hopf_fibration(base, 96),
+        }
+    }
+}
+
+/// What a built-in name stands for, checked but not built.
+pub(super) enum Builtin {
+    Named(&'static NamedMesh),
+    Product(Product),
+    Diagram(Diagram),
+}
+
+impl Builtin {
+    /// Resolves a name, alias, product or diagram; an unknown name is an error naming it.
+    pub(super) fn parse(name: &str) -> Result<Self, MeshError> {
+        let lower = name.trim().to_ascii_lowercase();
+        if let Some(product) = Product::parse(&lower) {
+            return product.map(Self::Product).map_err(|e| match e {
+                MeshError::UnknownName(_) => MeshError::UnknownName(name.to_owned()),
+                other => other,
+            });
+        }
+        if let Some(m) = named_mesh(&lower) {
+            return Ok(Self::Named(m));
+        }
+        if lower.starts_with(['x', 'o']) && lower.len() >= 7 {
+            return Diagram::parse(&lower).map(Self::Diagram);
+        }
+        Err(MeshError::UnknownName(name.to_owned()))
+    }
+}

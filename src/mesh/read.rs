@@ -1,0 +1,71 @@
+//! Reading a mesh file's text whatever its format: the one place that tells Stella4D's and
+//! Miratope's 4OFF (with cells), Geomview's nOFF and the OOGL family apart.
+
+use super::off::{OffError, parse_off4};
+use super::oogl::{Base, Dim, OoglError, OoglMesh, Reading, Resolve, first_keyword, parse_oogl};
+
+/// Why a mesh file could not be read.
+#[derive(Debug, thiserror::Error)]
+pub enum ReadError {
+    /// A malformed 4OFF or nOFF file.
+    #[error("{file}: {source}")]
+    Off {
+        /// The file.
+        file: String,
+        /// What was wrong.
+        source: OffError,
+    },
+    /// A malformed OOGL file (the error names the file and line).
+    #[error(transparent)]
+    Oogl(#[from] OoglError),
+}
+
+/// Reads the mesh file `file` (its path, also what `resolve` resolves references from)
+/// whose text is `text`. The mesh is named after the file's stem. `reading` forces how an
+/// OOGL leading `4` is read; `None` takes the likelier reading and reports ambiguity.
+pub fn read(
+    text: &str,
+    file: &str,
+    reading: Option<Reading>,
+    resolve: &mut Resolve<'_>,
+) -> Result<OoglMesh, ReadError> {
+    let stem = std::path::Path::new(file)
+        .file_stem()
+        .map_or_else(|| file.to_owned(), |s| s.to_string_lossy().into_owned());
+    let keyword = first_keyword(text);
+    let off = keyword.filter(|k| k.base == Base::Off);
+    let stella = off.is_some_and(|k| k.dim == Dim::Four && counts_on_line(text) == 4);
+    let n_off = off.is_some_and(|k| matches!(k.dim, Dim::N { homogeneous: false }));
+    let as_off = |text: &str| {
+        parse_off4(text, &stem).map(|(mesh, kind)| OoglMesh {
+            mesh,
+            notes: vec![format!("read as {kind:?} OFF")],
+            reading: None,
+            ambiguous: false,
+        })
+    };
+    // Geomview's nOFF 4 reads as OFF with cells when it has them; else as OOGL.
+    if n_off && let Ok(m) = as_off(text) {
+        return Ok(m);
+    }
+    if stella {
+        // Stella4D/Miratope 4OFF: V F E C on the counts line.
+        return as_off(text).map_err(|source| ReadError::Off {
+            file: file.to_owned(),
+            source,
+        });
+    }
+    let mut read = parse_oogl(file, text, reading, resolve)?;
+    read.mesh = read.mesh.renamed(&stem);
+    Ok(read)
+}
+
+/// How many numbers the first line after the keyword holds (the counts of an OFF).
+fn counts_on_line(text: &str) -> usize {
+    let mut lines = text
+        .lines()
+        .map(|l| l.split('#').next().unwrap_or("").trim())
+        .filter(|l| !l.is_empty() && !l.starts_with("appearance"));
+    let _keyword = lines.next();
+    lines.next().map_or(0, |l| l.split_whitespace().count())
+}

@@ -1,0 +1,99 @@
+//! Building the render pipelines: every pipeline draws instanced or listed vec4 vertex data
+//! into one colour target with a blend, sharing the frame's bind group layout.
+
+/// Bytes in one vec4 of f32.
+pub const VEC4: u64 = 16;
+
+/// `n` vec4 attributes at locations 0..n, packed.
+#[must_use]
+pub fn vec4_attributes(n: u32) -> Vec<wgpu::VertexAttribute> {
+    (0..n)
+        .map(|i| wgpu::VertexAttribute {
+            format: wgpu::VertexFormat::Float32x4,
+            offset: u64::from(i) * VEC4,
+            shader_location: i,
+        })
+        .collect()
+}
+
+/// A vertex buffer of the packed `attributes`, stepped per vertex or per instance.
+#[must_use]
+pub fn layout_of(
+    attributes: &[wgpu::VertexAttribute],
+    step_mode: wgpu::VertexStepMode,
+) -> wgpu::VertexBufferLayout<'_> {
+    wgpu::VertexBufferLayout {
+        array_stride: attributes.len() as u64 * VEC4,
+        step_mode,
+        attributes,
+    }
+}
+
+/// What every pipeline of one renderer shares.
+pub struct PipelineContext<'a> {
+    /// The device.
+    pub device: &'a wgpu::Device,
+    /// The frame's pipeline layout.
+    pub layout: &'a wgpu::PipelineLayout,
+    /// The shader module.
+    pub shader: &'a wgpu::ShaderModule,
+    /// The colour target's format.
+    pub format: wgpu::TextureFormat,
+    /// The colour target's sample count.
+    pub sample_count: u32,
+}
+
+/// One pipeline's own choices.
+pub struct PipelineSpec<'a> {
+    /// Its label.
+    pub label: &'a str,
+    /// Vertex entry point.
+    pub vs: &'a str,
+    /// Fragment entry point.
+    pub fs: &'a str,
+    /// Its vertex buffer.
+    pub buffer: wgpu::VertexBufferLayout<'a>,
+    /// Its primitive topology.
+    pub topology: wgpu::PrimitiveTopology,
+    /// Its blend.
+    pub blend: wgpu::BlendState,
+}
+
+impl PipelineContext<'_> {
+    /// Builds the pipeline `spec` describes.
+    #[must_use]
+    pub fn build(&self, spec: PipelineSpec<'_>) -> wgpu::RenderPipeline {
+        self.device
+            .create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+                label: Some(spec.label),
+                layout: Some(self.layout),
+                vertex: wgpu::VertexState {
+                    module: self.shader,
+                    entry_point: Some(spec.vs),
+                    compilation_options: Default::default(),
+                    buffers: &[Some(spec.buffer)],
+                },
+                primitive: wgpu::PrimitiveState {
+                    topology: spec.topology,
+                    ..Default::default()
+                },
+                depth_stencil: None,
+                multisample: wgpu::MultisampleState {
+                    count: self.sample_count,
+                    ..Default::default()
+                },
+                fragment: Some(wgpu::FragmentState {
+                    module: self.shader,
+                    entry_point: Some(spec.fs),
+                    compilation_options: Default::default(),
+                    targets: &[Some(wgpu::ColorTargetState {
+                        format: self.format,
+                        blend: Some(spec.blend),
+                        write_mask: wgpu::ColorWrites::ALL,
+                    })],
+                }),
+                multiview_mask: None,
+                cache: None,
+            })
+    }
+}

@@ -1,0 +1,17 @@
+//! The WGSL sources. WGSL has no includes, so each source is `shaders/common.wgsl` (the
+//! `Frame` uniform and the shared helpers) followed by its own part.
+
+/// The common part: `Frame` (mirrors [`super::FrameUniform`]) and the shared helpers.
+pub const COMMON_WGSL: &str = include_str!("../../shaders/common.wgsl");
+
+/// The viewer's shader: edges, cells, vertices and faces.
+pub const SCENE_WGSL: &str = concat!(
+    include_str!("../../shaders/common.wgsl"),
+    include_str!("../../shaders/scene.wgsl")
+);
+
+/// The benchmarks' baselines: 1-px lines, GPU- and CPU-transformed.
+pub const BASELINE_WGSL: &str = concat!(
+    include_str!("../../shaders/common.wgsl"),
+    include_str!("../../shaders/baseline.wgsl")
+);

@@ -1,0 +1,16 @@
+//! Text being typed into the panels, kept between frames until it is applied.
+
+/// Text being typed in the panel, kept between frames.
+#[derive(Clone, Debug, Default, PartialEq, Eq)]
+pub struct EditBuffers {
+    /// p as typed, "w x y z".
+    pub p: String,
+    /// q as typed.
+    pub q: String,
+    /// The name for a new bookmark.
+    pub bookmark_name: String,
+    /// The last typed-edit error.
+    pub error: String,
+    /// A mesh name, diagram, product or file path being typed.
+    pub mesh: String,
+}

@@ -1,0 +1,138 @@
+//! The view settings' widgets: the 4D projection, the 3D camera, the style and the cells.
+//! Each function destructures its struct, so a new setting does not compile until it has
+//! a widget (or is named here as having none, with the reason).
+
+use crate::scene::{Camera3, CellStyle, Palette, Projection4, Style};
+
+/// The projection blend, its named points, and the 4D eye's distance.
+pub fn projection_ui(ui: &mut egui::Ui, projection: &mut Projection4) {
+    let Projection4 {
+        blend,
+        eye_distance,
+    } = projection;
+    ui.add(egui::Slider::new(blend, 0.0..=2.0).text("ortho - persp - stereo"));
+    ui.horizontal(|ui| {
+        for (label, value) in [
+            ("Orthographic", 0.0),
+            ("Perspective", 1.0),
+            ("Stereographic", 2.0),
+        ] {
+            if ui
+                .selectable_label((*blend - value).abs() < 1e-6, label)
+                .clicked()
+            {
+                *blend = value;
+            }
+        }
+    });
+    ui.add(
+        egui::Slider::new(eye_distance, 1.1..=20.0)
+            .logarithmic(true)
+            .text("4D eye distance"),
+    );
+}
+
+/// The 3D camera. Yaw and pitch have no widget: right-drag sets them.
+pub fn camera_ui(ui: &mut egui::Ui, camera: &mut Camera3) {
+    let Camera3 {
+        yaw_deg: _,
+        pitch_deg: _,
+        distance,
+        fov_deg,
+        orthographic,
+    } = camera;
+    ui.checkbox(orthographic, "Orthographic");
+    ui.add(
+        egui::Slider::new(fov_deg, 10.0..=90.0)
+            .text("field of view")
+            .suffix("°"),
+    );
+    ui.add(
+        egui::Slider::new(distance, 0.5..=30.0)
+            .logarithmic(true)
+            .text("distance"),
+    );
+    ui.small("Right-drag orbits, the wheel zooms.");
+}
+
+/// The drawing style. MSAA has no widget here: it is the window's (the headless renders'
+/// `--no-msaa`).
+pub fn style_ui(ui: &mut egui::Ui, style: &mut Style, cell_types: &[String]) {
+    let Style {
+        background,
+        edges,
+        edge_width,
+        vertices,
+        vertex_size,
+        faces,
+        face_opacity,
+        color_by_w,
+        palette,
+        depth_cue,
+        edge_color,
+        face_color,
+        vertex_color,
+        msaa: _,
+        cells,
+    } = style;
+    ui.horizontal(|ui| {
+        ui.checkbox(edges, "Edges");
+        ui.add(egui::Slider::new(edge_width, 0.5..=12.0).text("width px"));
+    });
+    ui.horizontal(|ui| {
+        ui.checkbox(vertices, "Vertices");
+        ui.add(egui::Slider::new(vertex_size, 1.0..=30.0).text("size px"));
+    });
+    ui.horizontal(|ui| {
+        ui.checkbox(faces, "Faces");
+        ui.add(egui::Slider::new(face_opacity, 0.0..=1.0).text("opacity"));
+    });
+    ui.checkbox(color_by_w, "Colour by 4D depth (w)");
+    if *color_by_w {
+        egui::ComboBox::from_label("palette")
+            .selected_text(palette.name())
+            .show_ui(ui, |ui| {
+                for p in Palette::ALL {
+                    ui.selectable_value(palette, p, p.name());
+                }
+            });
+        super::palette_legend(ui, *palette);
+    } else {
+        ui.horizontal(|ui| {
+            ui.color_edit_button_rgb(edge_color);
+            ui.label("edges");
+            ui.color_edit_button_rgb(face_color);
+            ui.label("faces");
+            ui.color_edit_button_rgb(vertex_color);
+            ui.label("vertices");
+        });
+    }
+    ui.add(egui::Slider::new(depth_cue, 0.0..=1.0).text("depth cue"));
+    ui.collapsing("Cells", |ui| cells_ui(ui, cells, cell_types));
+    ui.horizontal(|ui| {
+        ui.color_edit_button_rgb(background);
+        ui.label("background");
+    });
+}
+
+/// Cell shrink, culling, colouring by type, and a checkbox per cell type.
+fn cells_ui(ui: &mut egui::Ui, cells: &mut CellStyle, cell_types: &[String]) {
+    let CellStyle {
+        shrink,
+        cull_back,
+        color_by_type,
+        hidden_types,
+    } = cells;
+    ui.add(egui::Slider::new(shrink, 0.05..=1.0).text("shrink"));
+    ui.checkbox(cull_back, "Hide cells facing away from the 4D eye");
+    ui.checkbox(color_by_type, "Colour by cell type");
+    for (t, name) in cell_types.iter().enumerate().take(32) {
+        let mut shown = *hidden_types & (1 << t) == 0;
+        if ui.checkbox(&mut shown, format!("show {name}")).changed() {
+            *hidden_types ^= 1 << t;
+        }
+    }
+    if cell_types.is_empty() {
+        ui.small("This mesh has no cell types.");
+    }
+}
