@@ -144,3 +144,21 @@ fn high_dpi_draws_the_same_scene() {
         "the tesseract is drawn at high DPI"
     );
 }
+
+#[test]
+fn settings_saved_by_the_old_layout_keep_their_mesh_and_style() {
+    // Before the state layer, the viewer stored a whole scene under "scene".
+    let old = r#"{"scene": {"mesh": "24-cell", "style": {"edge_width": 6.5},
+                  "camera": {"distance": 9.0}},
+                  "plane_angles_deg": [0, 0, 30, 0, 0, 0]}"#;
+    let state: hyperarc::state::ViewerState = serde_json::from_str(old).expect("old settings");
+    let state = state.sanitized();
+    assert_eq!(state.mesh, "24-cell");
+    assert_eq!(state.view.style.edge_width, 6.5);
+    assert_eq!(state.view.camera.distance, 9.0);
+    assert_eq!(state.plane_angles_deg[2], 30.0);
+    // Saving writes the new layout only.
+    let saved = serde_json::to_string(&state).expect("json");
+    assert!(!saved.contains("\"scene\":"), "{saved}");
+    assert!(saved.contains("\"view\":"), "{saved}");
+}
