@@ -74,7 +74,7 @@ pub struct KeyBinding {
 pub const KEY_BINDINGS: &[KeyBinding] = &[
     KeyBinding {
         label: "Q",
-        help: "xy plane + (Shift: a fifth of the step)",
+        help: "xy plane +",
         triggers: &[Trigger::Plain(Key::Q)],
         action: KeyAction::Step { plane: 0, sign: 1 },
         repeats: true,
@@ -88,7 +88,7 @@ pub const KEY_BINDINGS: &[KeyBinding] = &[
     },
     KeyBinding {
         label: "W",
-        help: "xz plane + (Shift: a fifth of the step)",
+        help: "xz plane +",
         triggers: &[Trigger::Plain(Key::W)],
         action: KeyAction::Step { plane: 1, sign: 1 },
         repeats: true,
@@ -102,7 +102,7 @@ pub const KEY_BINDINGS: &[KeyBinding] = &[
     },
     KeyBinding {
         label: "E",
-        help: "xw plane + (Shift: a fifth of the step)",
+        help: "xw plane +",
         triggers: &[Trigger::Plain(Key::E)],
         action: KeyAction::Step { plane: 2, sign: 1 },
         repeats: true,
@@ -116,7 +116,7 @@ pub const KEY_BINDINGS: &[KeyBinding] = &[
     },
     KeyBinding {
         label: "R",
-        help: "yz plane + (Shift: a fifth of the step)",
+        help: "yz plane +",
         triggers: &[Trigger::Plain(Key::R)],
         action: KeyAction::Step { plane: 3, sign: 1 },
         repeats: true,
@@ -130,7 +130,7 @@ pub const KEY_BINDINGS: &[KeyBinding] = &[
     },
     KeyBinding {
         label: "T",
-        help: "yw plane + (Shift: a fifth of the step)",
+        help: "yw plane +",
         triggers: &[Trigger::Plain(Key::T)],
         action: KeyAction::Step { plane: 4, sign: 1 },
         repeats: true,
@@ -144,7 +144,7 @@ pub const KEY_BINDINGS: &[KeyBinding] = &[
     },
     KeyBinding {
         label: "Y",
-        help: "zw plane + (Shift: a fifth of the step)",
+        help: "zw plane +",
         triggers: &[Trigger::Plain(Key::Y)],
         action: KeyAction::Step { plane: 5, sign: 1 },
         repeats: true,
@@ -279,14 +279,29 @@ pub const POINTER_BINDINGS: &[(&str, &str)] = &[
     ),
 ];
 
-/// The help window's rows: the pointer, then every key binding.
+/// The help window's rows: the pointer, then every key binding, a plane's + and − keys
+/// on one row.
 #[must_use]
-pub fn help_rows() -> Vec<(&'static str, &'static str)> {
-    POINTER_BINDINGS
+pub fn help_rows() -> Vec<(String, String)> {
+    let mut rows: Vec<(String, String)> = POINTER_BINDINGS
         .iter()
-        .copied()
-        .chain(KEY_BINDINGS.iter().map(|b| (b.label, b.help)))
-        .collect()
+        .map(|&(k, v)| (k.to_owned(), v.to_owned()))
+        .collect();
+    let mut keys = KEY_BINDINGS.iter().peekable();
+    while let Some(b) = keys.next() {
+        if let KeyAction::Step { plane, sign: 1 } = b.action
+            && let Some(minus) = keys.next_if(|n| n.action == KeyAction::Step { plane, sign: -1 })
+            && let Some(p) = Plane::ALL.get(plane)
+        {
+            rows.push((
+                format!("{} / {}", b.label, minus.label),
+                format!("{} plane + / − (Shift: a fifth of the step)", p.name()),
+            ));
+        } else {
+            rows.push((b.label.to_owned(), b.help.to_owned()));
+        }
+    }
+    rows
 }
 
 impl Trigger {

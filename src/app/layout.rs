@@ -49,9 +49,11 @@ impl ViewerApp {
             self.act(a, pose_before);
         }
         self.dropped_and_browsed(ui.ctx());
-        let mut help_open = self.controls.help_open;
-        crate::ui::help_window(ui.ctx(), &mut help_open, &super::keys::help_rows());
-        self.controls.help_open = help_open;
+        if self.controls.help_open {
+            let mut help_open = true;
+            crate::ui::help_window(ui.ctx(), &mut help_open, &super::keys::help_rows());
+            self.controls.help_open = help_open;
+        }
     }
 
     fn status_bar(&self, ui: &mut egui::Ui) {

@@ -59,12 +59,12 @@ pub fn toolbar(
 }
 
 /// The help window, listing `rows` of (input, what it does).
-pub fn help_window(ctx: &egui::Context, open: &mut bool, rows: &[(&str, &str)]) {
+pub fn help_window(ctx: &egui::Context, open: &mut bool, rows: &[(String, String)]) {
     egui::Window::new("Hyperarc controls").open(open).resizable(false).show(ctx, |ui| {
         egui::Grid::new("bindings").striped(true).show(ui, |ui| {
             for (k, v) in rows {
-                ui.strong(*k);
-                ui.label(*v);
+                ui.strong(k);
+                ui.label(v);
                 ui.end_row();
             }
         });
