@@ -1,8 +1,10 @@
 //! The `hyperarc` binary: parses the command line and reports errors once, plainly.
 
+use std::io::Write;
 use std::process::ExitCode;
 
 use clap::Parser;
+use hyperarc::cli::output::{BROKEN_PIPE_STATUS, OutputError};
 use hyperarc::cli::{Cli, Command};
 
 fn main() -> ExitCode {
@@ -25,8 +27,13 @@ fn main() -> ExitCode {
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
+        // A closed pipe (`hyperarc … | head`) ends quietly, as Unix tools do.
+        Err(e) if matches!(e.downcast_ref(), Some(OutputError::BrokenPipe)) => {
+            ExitCode::from(BROKEN_PIPE_STATUS)
+        }
         Err(e) => {
-            eprintln!("error: {e:#}");
+            // A closed standard error is no reason to panic either.
+            let _ = writeln!(std::io::stderr(), "error: {e:#}");
             ExitCode::FAILURE
         }
     }

@@ -101,12 +101,18 @@ fn every_bad_file_names_its_line() {
             6,
             "at least 3",
         ),
-        ("NaN", "nOFF 4\n1 0 0\n0 NaN 0 0\n".into(), 3, "not finite"),
+        // One message for OFF and OOGL alike.
+        (
+            "NaN",
+            "nOFF 4\n1 0 0\n0 NaN 0 0\n".into(),
+            3,
+            "not a finite number",
+        ),
         (
             "infinite",
             "nOFF 4\n1 0 0\n0 inf 0 0\n".into(),
             3,
-            "not finite",
+            "not a finite number",
         ),
         (
             "word for a number",

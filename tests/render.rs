@@ -459,7 +459,7 @@ fn back_cell_culling_keeps_only_the_cells_facing_the_eye() {
     .expect("cube");
     let mut alone = HeadlessRender::new(true, &cube).expect("renderer");
     // Same circumradius scaling as the whole tesseract: all 16 vertices are kept.
-    alone.set_mesh(&cube);
+    alone.set_mesh(&cube).expect("upload");
     // Drawn the same way (by cell, culling on: its one cell faces the eye).
     let want = alone
         .render(&scene.view(), &Rot4::IDENTITY, [W, H])

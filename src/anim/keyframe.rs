@@ -15,17 +15,12 @@ pub const MIN_GAP: f64 = 1e-3;
 /// Why an animation could not be used.
 #[derive(Debug, thiserror::Error)]
 pub enum AnimError {
-    /// A file from a newer Hyperarc.
-    #[error(
-        "animation file version {found} is newer than this Hyperarc understands ({ANIMATION_VERSION})"
-    )]
-    FutureVersion {
-        /// The version in the file.
-        found: u32,
-    },
-    /// Not valid JSON for an animation.
-    #[error("not a valid animation file: {0}")]
-    Parse(#[from] serde_json::Error),
+    /// Not valid JSON for an animation (serde's message, which names the field and place).
+    #[error("not a valid animation file: {}", crate::scene::plain_serde(.0))]
+    Parse(serde_json::Error),
+    /// Not an animation file at all, or of a version this build does not read.
+    #[error("{0}")]
+    Kind(String),
     /// A key's (p, q) is not a rotation.
     #[error("keyframe {index}: {source}")]
     Orientation {
@@ -47,15 +42,57 @@ pub enum AnimError {
     Argument(String),
 }
 
+impl From<serde_json::Error> for AnimError {
+    fn from(e: serde_json::Error) -> Self {
+        Self::Parse(e)
+    }
+}
+
+impl From<crate::scene::SceneError> for AnimError {
+    fn from(e: crate::scene::SceneError) -> Self {
+        match e {
+            crate::scene::SceneError::Parse(e) => Self::Parse(e),
+            other => Self::Kind(other.to_string()),
+        }
+    }
+}
+
 /// One keyframe: where the object is turned at a time, and how the motion leaves and
-/// arrives.
+/// arrives. In files its p and q stand beside the time (see [`KeyframeFields`]).
 #[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(from = "KeyframeFields", into = "KeyframeFields")]
 pub struct Keyframe {
     /// When the key is reached, in seconds.
     pub time: f64,
     /// The orientation (p, q).
-    #[serde(flatten)]
     pub orientation: Orientation,
+    /// Seconds the orientation is held after `time` before moving on.
+    pub hold: f64,
+    /// 0..1: how much the motion slows to rest arriving at this key (0 = none).
+    pub ease_in: f64,
+    /// 0..1: how much the motion starts from rest leaving this key.
+    pub ease_out: f64,
+    /// A name shown on the timeline.
+    pub label: Option<String>,
+    /// The 4D projection at this key (else the animation's).
+    pub projection: Option<Projection4>,
+    /// The 3D camera at this key (else the animation's).
+    pub camera: Option<Camera3>,
+    /// The method of the segment that leaves this key (else the animation's).
+    pub interpolation: Option<Interpolation>,
+}
+
+/// A keyframe as the file spells it: p and q beside the time. A field of its own rather
+/// than serde's `flatten`, so a misspelt field is refused (flatten cannot deny them).
+#[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct KeyframeFields {
+    /// When the key is reached, in seconds.
+    pub time: f64,
+    /// Left quaternion.
+    pub p: crate::math::QuatWxyz,
+    /// Right quaternion.
+    pub q: crate::math::QuatWxyz,
     /// Seconds the orientation is held after `time` before moving on.
     #[serde(default, skip_serializing_if = "is_zero")]
     pub hold: f64,
@@ -77,6 +114,39 @@ pub struct Keyframe {
     /// The method of the segment that leaves this key (else the animation's).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub interpolation: Option<Interpolation>,
+}
+
+impl From<KeyframeFields> for Keyframe {
+    fn from(k: KeyframeFields) -> Self {
+        Self {
+            time: k.time,
+            orientation: Orientation { p: k.p, q: k.q },
+            hold: k.hold,
+            ease_in: k.ease_in,
+            ease_out: k.ease_out,
+            label: k.label,
+            projection: k.projection,
+            camera: k.camera,
+            interpolation: k.interpolation,
+        }
+    }
+}
+
+impl From<Keyframe> for KeyframeFields {
+    fn from(k: Keyframe) -> Self {
+        Self {
+            time: k.time,
+            p: k.orientation.p,
+            q: k.orientation.q,
+            hold: k.hold,
+            ease_in: k.ease_in,
+            ease_out: k.ease_out,
+            label: k.label,
+            projection: k.projection,
+            camera: k.camera,
+            interpolation: k.interpolation,
+        }
+    }
 }
 
 #[allow(clippy::trivially_copy_pass_by_ref)] // serde's skip_serializing_if passes a reference
@@ -119,6 +189,7 @@ fn default_version() -> u32 {
 
 /// A keyframed animation, plus optionally the scene it is seen in.
 #[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct Animation {
     /// The file format version.
     #[serde(default = "default_version")]
@@ -170,12 +241,17 @@ impl Animation {
     /// Parses an animation file's text: refuses newer versions, bad JSON, non-rotations,
     /// times out of order, and holds that leave no time to move.
     pub fn from_json(text: &str) -> Result<Self, AnimError> {
-        let found = crate::scene::file_version(text)?;
-        if found > ANIMATION_VERSION {
-            return Err(AnimError::FutureVersion { found });
+        let header = crate::scene::file_header(text, "animation file", ANIMATION_VERSION)?;
+        if !header.has_keyframes {
+            return Err(AnimError::Kind(
+                "this file has no \"keyframes\", so it is not an animation file (a scene file \
+                 opens with `hyperarc render --scene`)"
+                    .into(),
+            ));
         }
         let mut anim: Self = serde_json::from_str(text)?;
         anim.validate()?;
+        anim.validate_view().map_err(AnimError::Kind)?;
         anim.version = ANIMATION_VERSION;
         anim.projection = anim.projection.map(Projection4::sanitized);
         anim.camera = anim.camera.map(Camera3::sanitized);
@@ -185,6 +261,29 @@ impl Animation {
             k.camera = k.camera.map(Camera3::sanitized);
         }
         Ok(anim)
+    }
+
+    /// Every projection, camera and style number in its range, or a message naming the
+    /// first that is not.
+    fn validate_view(&self) -> Result<(), String> {
+        if let Some(p) = &self.projection {
+            p.validate("projection.")?;
+        }
+        if let Some(c) = &self.camera {
+            c.validate("camera.")?;
+        }
+        if let Some(s) = &self.style {
+            s.validate("style.")?;
+        }
+        for (i, k) in self.keyframes.iter().enumerate() {
+            if let Some(p) = &k.projection {
+                p.validate(&format!("keyframe {i}: projection."))?;
+            }
+            if let Some(c) = &k.camera {
+                c.validate(&format!("keyframe {i}: camera."))?;
+            }
+        }
+        Ok(())
     }
 
     /// The animation as pretty JSON.

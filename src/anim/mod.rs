@@ -8,7 +8,7 @@ mod keyframe;
 mod spline;
 
 pub use evaluate::{AnimFrame, MAX_FRAMES, Player, ease};
-pub use keyframe::{ANIMATION_VERSION, AnimError, Animation, Keyframe, MIN_GAP};
+pub use keyframe::{ANIMATION_VERSION, AnimError, Animation, Keyframe, KeyframeFields, MIN_GAP};
 pub use spline::{
     Interpolation, PairCurve, align_keys, bezier_de_casteljau, bspline_cumulative_basis,
     catmull_rom_bezier_controls, pair_curve, squad_controls,

@@ -42,8 +42,12 @@ impl ViewerApp {
         let is_scene = path
             .extension()
             .is_some_and(|e| e.eq_ignore_ascii_case("json"));
-        let is_animation =
-            is_scene && std::fs::read_to_string(path).is_ok_and(|t| t.contains("\"keyframes\""));
+        // Read capped, and only if it is a regular file: a dropped FIFO must not hang the window.
+        let is_animation = is_scene
+            && crate::files::read_text(path, "file", crate::files::MAX_DOCUMENT_BYTES)
+                .ok()
+                .and_then(|t| crate::scene::file_header(&t, "file", u32::MAX).ok())
+                .is_some_and(|h| h.has_keyframes);
         if is_animation {
             // An animation file: open it on the timeline, as its Open button does.
             self.state.animation_path = path.display().to_string();

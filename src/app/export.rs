@@ -40,6 +40,7 @@ impl ExportJob {
             fps: settings.fps,
             size: [settings.width, settings.height],
             target,
+            force: false,
         };
         let (done, total, cancel) = (
             Arc::new(AtomicUsize::new(0)),

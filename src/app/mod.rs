@@ -65,6 +65,10 @@ impl ViewerApp {
                 crate::render::SceneRenderer::new(&rs.device, rs.target_format, sample_count);
             rs.renderer.write().callback_resources.insert(renderer);
         }
+        let gpu_buffer_limit = cc
+            .wgpu_render_state
+            .as_ref()
+            .map(|rs| rs.device.limits().max_buffer_size);
         let mut app = Self {
             state,
             controls: Controls::default(),
@@ -78,6 +82,7 @@ impl ViewerApp {
             export_job: None,
             export_status: String::new(),
         };
+        app.open.gpu_buffer_limit = gpu_buffer_limit;
         // Autosave only for a real window (with storage): tests choose their own path.
         if cc.storage.is_some() {
             app.set_autosave_path(

@@ -38,6 +38,8 @@ pub struct OpenMesh {
     next_key: u64,
     /// The renderer's key of the shown mesh.
     key: u64,
+    /// The window's GPU's largest buffer, to refuse a mesh it cannot hold before opening it.
+    pub gpu_buffer_limit: Option<u64>,
 }
 
 impl Default for OpenMesh {
@@ -53,6 +55,7 @@ impl Default for OpenMesh {
             shown_key: DerivedKey::default(),
             next_key: 2,
             key: 1,
+            gpu_buffer_limit: None,
         }
     }
 }
@@ -93,6 +96,18 @@ impl OpenMesh {
         match crate::files::load_mesh_with(&state.mesh, self.forced_reading) {
             Ok(loaded) => {
                 let m = loaded.mesh;
+                let budget = crate::render::MeshBudget::of(&m);
+                let plan = self.gpu_buffer_limit.map(|max| (max, budget.plan(max)));
+                if let Some((_, Err(e))) = &plan {
+                    state.mesh.clone_from(&self.source_name);
+                    return Some(format!("Not opened: {e}"));
+                }
+                if let Some((max, Ok(p))) = &plan
+                    && !p.cells
+                    && !m.cells().is_empty()
+                {
+                    status = Some(budget.cells_note(*max));
+                }
                 let is_file = crate::files::is_mesh_path(&state.mesh);
                 // Surfaces from files (Meshview's, Geomview's) read best as translucent
                 // faces and thin grid lines, without a dot at every grid point.

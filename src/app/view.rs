@@ -30,7 +30,11 @@ impl egui_wgpu::CallbackTrait for SceneCallback {
     ) -> Vec<wgpu::CommandBuffer> {
         if let Some(renderer) = resources.get_mut::<SceneRenderer>() {
             // Uploads only when the mesh changed; otherwise only the uniform is written.
-            renderer.set_mesh(device, self.mesh_key, &self.mesh);
+            // The app checked the mesh against this device's limits when it opened it;
+            // should the GPU still refuse, the last mesh stays drawn.
+            if let Err(e) = renderer.set_mesh(device, self.mesh_key, &self.mesh) {
+                log::warn!("{e}");
+            }
             renderer.prepare(queue, &self.frame);
             if !self.ghosts.is_empty() {
                 renderer.prepare_ghosts(queue, &self.ghosts);

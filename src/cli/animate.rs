@@ -39,10 +39,17 @@ pub struct AnimateArgs {
     /// No progress bar.
     #[arg(long, short)]
     pub quiet: bool,
+    /// With --out: write into a folder that already holds files (frames of the same names
+    /// are replaced; others stay).
+    #[arg(long)]
+    pub force: bool,
 }
 
 /// Runs `hyperarc animate`.
 pub fn run(args: &AnimateArgs) -> anyhow::Result<()> {
+    for file in [&args.gif, &args.mp4].into_iter().flatten() {
+        crate::files::check_destination(file)?;
+    }
     let anim = crate::files::load_animation(&args.file)?;
     let mut scene = crate::files::animation_scene(&anim, &Scene::default());
     if let Some(m) = &args.mesh {
@@ -59,6 +66,7 @@ pub fn run(args: &AnimateArgs) -> anyhow::Result<()> {
         fps: args.fps,
         size: [args.width, args.height],
         target,
+        force: args.force,
     };
     let bar = if args.quiet {
         indicatif::ProgressBar::hidden()
@@ -80,13 +88,13 @@ pub fn run(args: &AnimateArgs) -> anyhow::Result<()> {
             true
         })?;
     bar.finish_and_clear();
-    println!(
+    super::output::line(&format!(
         "wrote {} frames to {} ({}×{}, {} fps)",
         summary.frames,
         opts.target.path().display(),
         args.width,
         args.height,
         args.fps
-    );
+    ))?;
     Ok(())
 }

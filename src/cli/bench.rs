@@ -36,6 +36,12 @@ pub struct BenchArgs {
     pub meshes_only: bool,
 }
 
+/// The shortest time per measurement `--seconds` takes (at least 3 frames are timed anyway).
+const MIN_SECONDS: f64 = 0.01;
+
+/// The longest: ten minutes a row is already longer than any honest benchmark needs.
+const MAX_SECONDS: f64 = 600.0;
+
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 enum Path {
     Quads,
@@ -63,13 +69,19 @@ struct Timing {
 
 /// Runs the benchmark and prints a Markdown table.
 pub fn run(args: &BenchArgs) -> anyhow::Result<()> {
+    if !(MIN_SECONDS..=MAX_SECONDS).contains(&args.seconds) {
+        anyhow::bail!(
+            "--seconds {} is outside {MIN_SECONDS}..={MAX_SECONDS} (the time per measurement)",
+            args.seconds
+        );
+    }
     let gpu = Gpu::headless()?;
     let size = [args.width, args.height];
-    println!("adapter: {}", gpu.describe());
-    println!(
+    super::output::line(&format!("adapter: {}", gpu.describe()))?;
+    super::output::line(&format!(
         "target: {}×{} {:?}; {:.1} s per row\n",
         size[0], size[1], OFFSCREEN_FORMAT, args.seconds
-    );
+    ))?;
     mesh_table(&gpu, size, args.seconds)?;
     if args.meshes_only {
         return Ok(());
@@ -88,14 +100,14 @@ pub fn run(args: &BenchArgs) -> anyhow::Result<()> {
         Offscreen::new(&gpu, size, 1)?,
         Offscreen::new(&gpu, size, 4)?,
     ];
-    println!(
-        "| mesh | edges | upload ms | path | CPU ms/frame (median) | frame ms (median) | frames |"
-    );
-    println!("|---|---:|---:|---|---:|---:|---:|");
+    super::output::line(
+        "| mesh | edges | upload ms | path | CPU ms/frame (median) | frame ms (median) | frames |",
+    )?;
+    super::output::line("|---|---:|---:|---|---:|---:|---:|")?;
     for (key, mesh) in meshes.iter().enumerate() {
         let mut renderers = [fresh(&gpu, &plain), fresh(&gpu, &msaa)];
-        let upload_ms = upload(&gpu, &mut renderers[0], key as u64 + 1, mesh);
-        upload(&gpu, &mut renderers[1], key as u64 + 1, mesh);
+        let upload_ms = upload(&gpu, &mut renderers[0], key as u64 + 1, mesh)?;
+        upload(&gpu, &mut renderers[1], key as u64 + 1, mesh)?;
         for path in [
             Path::Quads,
             Path::Quads4x,
@@ -124,7 +136,7 @@ pub fn run(args: &BenchArgs) -> anyhow::Result<()> {
                 edges_only,
                 budget,
             )?;
-            println!(
+            super::output::line(&format!(
                 "| {} | {} | {:.1} | {} | {:.3} | {:.2} | {} |",
                 mesh.name(),
                 mesh.edges().len(),
@@ -133,7 +145,7 @@ pub fn run(args: &BenchArgs) -> anyhow::Result<()> {
                 t.cpu_ms,
                 t.frame_ms,
                 t.frames
-            );
+            ))?;
         }
     }
     Ok(())
@@ -142,10 +154,10 @@ pub fn run(args: &BenchArgs) -> anyhow::Result<()> {
 /// Generation time of the big polychora, and their frame times in the default style and
 /// drawn cell by cell (shrunk, coloured by type).
 fn mesh_table(gpu: &Gpu, size: [u32; 2], seconds: f64) -> anyhow::Result<()> {
-    println!(
-        "| mesh | V, E, F, C | generate ms (median of 5) | style | CPU ms/frame | frame ms | frames |"
-    );
-    println!("|---|---|---:|---|---:|---:|---:|");
+    super::output::line(
+        "| mesh | V, E, F, C | generate ms (median of 5) | style | CPU ms/frame | frame ms | frames |",
+    )?;
+    super::output::line("|---|---|---:|---|---:|---:|---:|")?;
     let target = Offscreen::new(gpu, size, 1)?;
     for name in ["120-cell", "600-cell", "x5x3x3x"] {
         let mut times = Vec::new();
@@ -157,7 +169,7 @@ fn mesh_table(gpu: &Gpu, size: [u32; 2], seconds: f64) -> anyhow::Result<()> {
         }
         let gen_ms = median(&mut times);
         let mut renderer = SceneRenderer::new(&gpu.device, OFFSCREEN_FORMAT, 1);
-        renderer.set_mesh(&gpu.device, 1, &mesh);
+        renderer.set_mesh(&gpu.device, 1, &mesh)?;
         let mut scene = Scene::default();
         for (label, cells) in [
             ("default (faces, edges, vertices)", false),
@@ -184,13 +196,13 @@ fn mesh_table(gpu: &Gpu, size: [u32; 2], seconds: f64) -> anyhow::Result<()> {
                 mesh.faces().len(),
                 mesh.cells().len()
             );
-            println!(
+            super::output::line(&format!(
                 "| {name} | {counts} | {gen_ms:.1} | {label} | {:.3} | {:.2} | {} |",
                 t.cpu_ms, t.frame_ms, t.frames
-            );
+            ))?;
         }
     }
-    println!();
+    super::output::line("")?;
     Ok(())
 }
 
@@ -205,13 +217,13 @@ fn wait(gpu: &Gpu) {
 }
 
 /// The one-off upload of a mesh's buffers, waited for, in ms.
-fn upload(gpu: &Gpu, renderer: &mut SceneRenderer, key: u64, mesh: &Mesh4) -> f64 {
+fn upload(gpu: &Gpu, renderer: &mut SceneRenderer, key: u64, mesh: &Mesh4) -> anyhow::Result<f64> {
     wait(gpu);
     let t = Instant::now();
-    renderer.set_mesh(&gpu.device, key, mesh);
+    renderer.set_mesh(&gpu.device, key, mesh)?;
     gpu.queue.submit([]);
     wait(gpu);
-    t.elapsed().as_secs_f64() * 1e3
+    Ok(t.elapsed().as_secs_f64() * 1e3)
 }
 
 /// Times frames of `mesh` along `path`, drawing `layers` in `scene`'s style.

@@ -3,8 +3,6 @@
 use std::io::Write;
 use std::path::PathBuf;
 
-use anyhow::Context;
-
 use crate::anim::Player;
 use crate::scene::Orientation;
 
@@ -45,6 +43,12 @@ pub fn run(args: &KeyframesArgs) -> anyhow::Result<()> {
     match &args.command {
         KeyframesCommand::Sample { file, fps } => {
             let anim = crate::files::load_animation(file)?;
+            if anim.keyframes.is_empty() {
+                anyhow::bail!(
+                    "{} has no keyframes: there is no path to sample",
+                    file.display()
+                );
+            }
             let player = Player::new(&anim)?;
             let times = anim.sample_times(*fps)?;
             let stdout = std::io::stdout();
@@ -54,9 +58,10 @@ pub fn run(args: &KeyframesArgs) -> anyhow::Result<()> {
                     time: t,
                     orientation: player.orientation(t).into(),
                 })?;
-                writeln!(out, "{line}").context("cannot write to standard output")?;
+                writeln!(out, "{line}").map_err(super::output::OutputError::from)?;
             }
-            out.flush().context("cannot write to standard output")
+            out.flush().map_err(super::output::OutputError::from)?;
+            Ok(())
         }
     }
 }

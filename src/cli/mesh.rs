@@ -80,6 +80,12 @@ pub fn run(args: &MeshArgs) -> anyhow::Result<()> {
                     crate::mesh::Reading::FourD
                 }
             });
+            if forced.is_some() && !crate::files::is_mesh_path(mesh) {
+                anyhow::bail!(
+                    "--reading applies to a file whose keyword has a leading 4; {:?} is a built-in mesh",
+                    crate::mesh::shown_name(mesh)
+                );
+            }
             let loaded = crate::files::load_mesh_with(mesh, forced)?;
             let m = &loaded.mesh;
             let generate_ms = t.elapsed().as_secs_f64() * 1e3;
@@ -130,31 +136,36 @@ pub fn run(args: &MeshArgs) -> anyhow::Result<()> {
                 notes: loaded.notes.clone(),
             };
             if *json {
-                println!("{}", serde_json::to_string(&info)?);
+                super::output::line(&serde_json::to_string(&info)?)?;
             } else {
-                println!(
+                super::output::line(&format!(
                     "{}: {v} vertices, {e} edges, {f} faces, {c} cells (V - E + F - C = {}), circumradius {:.6}, made in {generate_ms:.1} ms",
                     info.name, info.euler_characteristic, info.circumradius
-                );
+                ))?;
                 for (t, (name, n)) in info.cell_types.iter().enumerate() {
-                    println!("  cell type {t}: {n} × {name}");
+                    super::output::line(&format!("  cell type {t}: {n} × {name}"))?;
                 }
                 for (name, v, e, f) in &info.parts {
-                    println!("  {name}: {v} vertices, {e} edges, {f} faces");
+                    super::output::line(&format!("  {name}: {v} vertices, {e} edges, {f} faces"))?;
                 }
                 if info.frames > 0 {
-                    println!("  {} frames (vertex keyframes)", info.frames);
+                    super::output::line(&format!("  {} frames (vertex keyframes)", info.frames))?;
                 }
                 for n in &info.notes {
-                    println!("  note: {n}");
+                    super::output::line(&format!("  note: {n}"))?;
                 }
             }
         }
         MeshCommand::Export { mesh, output } => {
+            crate::files::check_destination(output)?;
             let m = crate::files::load_mesh(mesh)?;
             crate::files::write_atomic(output, crate::mesh::write_4off(&m).as_bytes())
                 .with_context(|| format!("cannot export {}", m.name()))?;
-            println!("wrote {} (4OFF) to {}", m.name(), output.display());
+            super::output::line(&format!(
+                "wrote {} (4OFF) to {}",
+                m.name(),
+                output.display()
+            ))?;
         }
     }
     Ok(())

@@ -7,6 +7,7 @@ pub mod animate;
 pub mod bench;
 pub mod keyframes;
 pub mod mesh;
+pub mod output;
 pub mod render;
 pub mod rotation;
 

@@ -103,6 +103,27 @@ pub struct RenderArgs {
 
 /// The scene and orientation the arguments describe.
 pub fn scene_from_args(args: &RenderArgs) -> anyhow::Result<(Scene, Rot4)> {
+    use crate::scene::limits::{
+        BLEND, DISTANCE, EDGE_WIDTH, EYE_DISTANCE, PITCH_DEG, SHRINK, UNIT, VERTEX_SIZE, YAW_DEG,
+        check,
+    };
+    // Out-of-range flags are refused, not clamped: the user meant something else.
+    for (flag, value, range) in [
+        ("--blend", args.blend, BLEND),
+        ("--eye-distance", args.eye_distance, EYE_DISTANCE),
+        ("--edge-width", args.edge_width, EDGE_WIDTH),
+        ("--vertex-size", args.vertex_size, VERTEX_SIZE),
+        ("--face-opacity", args.face_opacity, UNIT),
+        ("--depth-cue", args.depth_cue, UNIT),
+        ("--yaw", args.yaw, YAW_DEG),
+        ("--pitch", args.pitch, PITCH_DEG),
+        ("--distance", args.distance, DISTANCE),
+        ("--shrink", args.shrink, SHRINK),
+    ] {
+        if let Some(v) = value {
+            check(flag, v, &range).map_err(anyhow::Error::msg)?;
+        }
+    }
     let mut scene = match &args.scene {
         Some(path) => crate::files::load_scene(path)?,
         None => Scene::default(),
@@ -149,22 +170,6 @@ pub fn scene_from_args(args: &RenderArgs) -> anyhow::Result<(Scene, Rot4)> {
     set(&mut scene.camera.yaw_deg, args.yaw);
     set(&mut scene.camera.pitch_deg, args.pitch);
     set(&mut scene.camera.distance, args.distance);
-    for (name, v) in [
-        ("--blend", args.blend),
-        ("--eye-distance", args.eye_distance),
-        ("--edge-width", args.edge_width),
-        ("--vertex-size", args.vertex_size),
-        ("--face-opacity", args.face_opacity),
-        ("--depth-cue", args.depth_cue),
-        ("--yaw", args.yaw),
-        ("--pitch", args.pitch),
-        ("--distance", args.distance),
-        ("--shrink", args.shrink),
-    ] {
-        if v.is_some_and(|v| !v.is_finite()) {
-            anyhow::bail!("{name} must be a finite number");
-        }
-    }
     Ok((scene.sanitized(), rot))
 }
 
@@ -176,20 +181,29 @@ fn set<T: Copy>(slot: &mut T, value: Option<T>) {
 
 /// Renders and saves the PNG, printing where.
 pub fn run(args: &RenderArgs) -> anyhow::Result<()> {
+    // Before any work: a destination that is a device, a FIFO or a folder is refused.
+    crate::files::check_destination(&args.output)?;
     let (scene, rot) = scene_from_args(args)?;
-    let mesh = crate::files::load_mesh(&scene.mesh)?;
+    let mesh = match (&args.scene, &args.mesh) {
+        (Some(file), None) => crate::files::load_mesh(&scene.mesh)
+            .with_context(|| format!("the mesh of scene file {}", file.display()))?,
+        _ => crate::files::load_mesh(&scene.mesh)?,
+    };
     let size = [args.width, args.height];
     let renderer = HeadlessRender::new(scene.style.msaa, &mesh)?;
+    for n in renderer.notes() {
+        super::output::note(&format!("note: {n}"));
+    }
     let pixels = renderer
         .render(&scene.view(), &rot, size)
         .context("rendering failed")?;
     crate::files::save_png(&args.output, size, &pixels)?;
-    println!(
+    super::output::line(&format!(
         "wrote {} ({}×{}, {})",
         args.output.display(),
         size[0],
         size[1],
         renderer.gpu.describe()
-    );
+    ))?;
     Ok(())
 }

@@ -108,11 +108,11 @@ pub fn run(args: &RotationArgs) -> anyhow::Result<()> {
     let report = RotationReport::new(&rot);
     if args.json {
         if let Some(note) = &note {
-            eprintln!("note: {note}");
+            super::output::note(&format!("note: {note}"));
         }
-        println!("{}", serde_json::to_string(&report)?);
+        super::output::line(&serde_json::to_string(&report)?)?;
     } else {
-        print!("{}", render_text(&report, note.as_deref()));
+        super::output::text(&render_text(&report, note.as_deref()))?;
     }
     Ok(())
 }
@@ -147,6 +147,9 @@ fn parse_input(args: &RotationArgs) -> anyhow::Result<(Rot4, Option<String>)> {
     }
     Ok((o.rot()?.unwrap_or(Rot4::IDENTITY), None))
 }
+
+/// The largest angle `--angle` takes, in degrees.
+pub const MAX_ANGLE_DEG: f64 = 1e6;
 
 /// The orientation given by `--p/--q` or by `--plane/--angle` pairs (composed, the first
 /// applied first), or `None` when neither was given. Shared by every subcommand that
@@ -183,6 +186,14 @@ pub fn orientation_from_args(
     for (name, &angle) in planes.iter().zip(angles) {
         let plane: Plane = name.parse()?;
         let radians = if radians { angle } else { angle.to_radians() };
+        // Beyond this an f64 angle has lost the precision that sin and cos need.
+        if !radians.is_finite() || radians.abs() > MAX_ANGLE_DEG.to_radians() {
+            bail!(
+                "--angle {} is outside ±{MAX_ANGLE_DEG}° (±{:.1} rad): an angle that large has no precision left",
+                crate::scene::limits::shown_number(angle),
+                MAX_ANGLE_DEG.to_radians()
+            );
+        }
         rot = Rot4::from_plane_angle(plane, radians)
             .with_context(|| format!("bad angle {angle}"))?
             * rot;

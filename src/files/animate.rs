@@ -11,6 +11,7 @@ use std::process::{Command, Stdio};
 
 use anyhow::Context;
 
+use super::AtomicFile;
 use crate::anim::{Animation, Player};
 use crate::mesh::Mesh4;
 use crate::render::HeadlessRender;
@@ -46,6 +47,8 @@ pub struct ExportOptions {
     pub size: [u32; 2],
     /// Where.
     pub target: ExportTarget,
+    /// Frames: write into a folder that already holds files (else that is refused).
+    pub force: bool,
 }
 
 /// What an export did.
@@ -81,16 +84,83 @@ pub fn ffmpeg_available() -> bool {
         .is_ok_and(|s| s.success())
 }
 
-/// A frame sink: PNG folder, GIF or ffmpeg pipe.
+/// A frame sink: PNG folder, GIF or ffmpeg pipe. The GIF and MP4 go to a uniquely named
+/// temporary file beside the target ([`AtomicFile`]), renamed over it only when complete.
 enum Sink {
     Frames(PathBuf),
     Gif(
-        image::codecs::gif::GifEncoder<std::io::BufWriter<std::fs::File>>,
-        PathBuf,
-        PathBuf,
+        image::codecs::gif::GifEncoder<Latched>,
+        AtomicFile,
+        Latch,
         u32,
     ),
-    Mp4(std::process::Child, PathBuf, PathBuf),
+    Mp4(std::process::Child, AtomicFile),
+}
+
+/// The first write error of a [`Latched`] writer, kept for after it was dropped.
+type Latch = std::sync::Arc<std::sync::Mutex<Option<std::io::Error>>>;
+
+/// A buffered file writer that remembers its first error, even one that happens when it
+/// is flushed on drop: the GIF encoder writes its trailer and drops its writer in its own
+/// drop, where errors (a full disk) would otherwise vanish.
+struct Latched {
+    inner: std::io::BufWriter<std::fs::File>,
+    latch: Latch,
+}
+
+impl Latched {
+    fn keep<T>(&self, r: std::io::Result<T>) -> std::io::Result<T> {
+        if let Err(e) = &r
+            && let Ok(mut slot) = self.latch.lock()
+            && slot.is_none()
+        {
+            *slot = Some(std::io::Error::new(e.kind(), e.to_string()));
+        }
+        r
+    }
+}
+
+impl Write for Latched {
+    fn write(&mut self, buf: &[u8]) -> std::io::Result<usize> {
+        let r = self.inner.write(buf);
+        self.keep(r)
+    }
+
+    fn flush(&mut self) -> std::io::Result<()> {
+        let r = self.inner.flush();
+        self.keep(r)
+    }
+}
+
+impl Drop for Latched {
+    fn drop(&mut self) {
+        let r = self.inner.flush();
+        let _ = self.keep(r);
+    }
+}
+
+/// Refuses a frames folder that is a file, or that holds files already (unless `force`):
+/// older frames mixed into a new set would make a wrong movie.
+fn check_frames_folder(dir: &Path, force: bool) -> anyhow::Result<()> {
+    if let Some(kind) = super::atomic::not_regular(dir).filter(|_| !dir.is_dir()) {
+        anyhow::bail!("{} is {kind}, not a folder for frames", dir.display());
+    }
+    if dir.is_file() {
+        anyhow::bail!("{} is a file, not a folder for frames", dir.display());
+    }
+    if dir.is_dir() && !force {
+        let count = std::fs::read_dir(dir)
+            .with_context(|| format!("cannot list {}", dir.display()))?
+            .count();
+        if count > 0 {
+            anyhow::bail!(
+                "the folder {} already holds {count} entries; new frames would mix with them. \
+                 Choose an empty or new folder, or pass --force to write over them",
+                dir.display()
+            );
+        }
+    }
+    Ok(())
 }
 
 impl Sink {
@@ -98,6 +168,7 @@ impl Sink {
         let [w, h] = opts.size;
         Ok(match &opts.target {
             ExportTarget::Frames(dir) => {
+                check_frames_folder(dir, opts.force)?;
                 std::fs::create_dir_all(dir)
                     .with_context(|| format!("cannot make the folder {}", dir.display()))?;
                 Self::Frames(dir.clone())
@@ -106,16 +177,16 @@ impl Sink {
                 // GIF delays are in hundredths of a second.
                 let delay_cs = (100.0 / opts.fps).round().max(1.0) as u32;
                 // Written beside the target and renamed at the end, like every save.
-                let tmp = path.with_extension("partial.gif");
-                let file = std::fs::File::create(&tmp)
-                    .with_context(|| format!("cannot write {}", tmp.display()))?;
-                let mut enc = image::codecs::gif::GifEncoder::new_with_speed(
-                    std::io::BufWriter::new(file),
-                    10,
-                );
+                let file = AtomicFile::create(path)?;
+                let latch = Latch::default();
+                let writer = Latched {
+                    inner: std::io::BufWriter::new(file.handle()?),
+                    latch: latch.clone(),
+                };
+                let mut enc = image::codecs::gif::GifEncoder::new_with_speed(writer, 10);
                 enc.set_repeat(image::codecs::gif::Repeat::Infinite)
                     .context("GIF encoding failed")?;
-                Self::Gif(enc, tmp, path.clone(), delay_cs)
+                Self::Gif(enc, file, latch, delay_cs)
             }
             ExportTarget::Mp4(path) => {
                 if !ffmpeg_available() {
@@ -125,7 +196,7 @@ impl Sink {
                          (--out) or a GIF (--gif) instead"
                     );
                 }
-                let tmp = path.with_extension("partial.mp4");
+                let file = AtomicFile::create(path)?;
                 let child = Command::new("ffmpeg")
                     .args([
                         "-y",
@@ -140,12 +211,12 @@ impl Sink {
                     .args(["-i", "-", "-c:v", "libx264", "-pix_fmt", "yuv420p"])
                     // yuv420p needs even sizes.
                     .args(["-vf", "pad=ceil(iw/2)*2:ceil(ih/2)*2", "-f", "mp4"])
-                    .arg(&tmp)
+                    .arg(file.temp_path())
                     .stdin(Stdio::piped())
                     .stdout(Stdio::null())
                     .spawn()
                     .context("cannot start ffmpeg")?;
-                Self::Mp4(child, tmp, path.clone())
+                Self::Mp4(child, file)
             }
         })
     }
@@ -174,29 +245,25 @@ impl Sink {
     fn finish(self, completed: bool) -> anyhow::Result<()> {
         match self {
             Self::Frames(_) => Ok(()),
-            Self::Gif(enc, tmp, path, _) => {
-                // Dropping the encoder writes the GIF trailer and flushes the file.
+            Self::Gif(enc, file, latch, _) => {
+                // Dropping the encoder writes the GIF trailer and flushes the file; a write
+                // error then (a full disk) is in the latch.
                 drop(enc);
-                if completed {
-                    std::fs::rename(&tmp, &path)
-                        .with_context(|| format!("cannot write {}", path.display()))
-                } else {
-                    let _ = std::fs::remove_file(&tmp);
-                    Ok(())
+                if let Some(e) = latch.lock().ok().and_then(|mut l| l.take()) {
+                    return Err(e)
+                        .with_context(|| format!("cannot write {}", file.dest().display()));
                 }
+                // An unfinished export is not written: dropping the file removes it.
+                if completed { file.commit() } else { Ok(()) }
             }
-            Self::Mp4(mut child, tmp, path) => {
+            Self::Mp4(mut child, file) => {
                 drop(child.stdin.take());
                 let status = child.wait().context("ffmpeg did not finish")?;
                 if completed && status.success() {
-                    std::fs::rename(&tmp, &path)
-                        .with_context(|| format!("cannot write {}", path.display()))?;
-                    Ok(())
+                    file.commit()
+                } else if completed {
+                    anyhow::bail!("ffmpeg failed ({status})")
                 } else {
-                    let _ = std::fs::remove_file(&tmp);
-                    if completed {
-                        anyhow::bail!("ffmpeg failed ({status})");
-                    }
                     Ok(())
                 }
             }
@@ -215,17 +282,15 @@ pub fn export_animation(
     opts: &ExportOptions,
     progress: &mut dyn FnMut(usize, usize) -> bool,
 ) -> anyhow::Result<ExportSummary> {
-    let [w, h] = opts.size;
-    if !(1..=8192).contains(&w) || !(1..=8192).contains(&h) {
-        anyhow::bail!("the frame size must be 1 to 8192 pixels each way, got {w}×{h}");
-    }
     if anim.keyframes.is_empty() {
         anyhow::bail!("the animation has no keyframes");
     }
     let player = Player::new(anim)?;
     let times = anim.sample_times(opts.fps)?;
     let renderer = HeadlessRender::new(scene.style.msaa, mesh)?;
-    let target = renderer.target(opts.size)?;
+    let target = renderer
+        .target(opts.size)
+        .with_context(|| format!("bad frame size {}×{}", opts.size[0], opts.size[1]))?;
     let mut sink = Sink::open(opts)?;
     let mut done = 0;
     let mut completed = true;

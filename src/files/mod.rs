@@ -2,45 +2,20 @@
 //! saves, PNG export, scene and animation files, animation export.
 
 mod animate;
+mod atomic;
+mod read;
 
 pub use animate::{
     ExportOptions, ExportSummary, ExportTarget, animation_scene, export_animation, ffmpeg_available,
 };
+pub use atomic::{AtomicFile, check_destination, write_atomic};
+pub use read::{MAX_DOCUMENT_BYTES, MAX_MESH_FILE_BYTES, decode, read_text};
 
-use std::io::Write;
-use std::path::{Path, PathBuf};
+use std::path::Path;
 
 use anyhow::Context;
 
 use crate::scene::Scene;
-
-/// Writes `bytes` to `path` atomically: into a temporary file beside it, flushed to disk,
-/// then renamed over the target. A failure leaves no partial file and the old file intact.
-pub fn write_atomic(path: &Path, bytes: &[u8]) -> anyhow::Result<()> {
-    let dir = match path.parent() {
-        Some(d) if !d.as_os_str().is_empty() => d.to_path_buf(),
-        _ => PathBuf::from("."),
-    };
-    let name = path
-        .file_name()
-        .with_context(|| format!("{} is not a file path", path.display()))?;
-    let tmp = dir.join(format!(
-        ".{}.tmp-{}",
-        name.to_string_lossy(),
-        std::process::id()
-    ));
-    let result = (|| -> std::io::Result<()> {
-        let mut f = std::fs::File::create(&tmp)?;
-        f.write_all(bytes)?;
-        f.sync_all()?;
-        std::fs::rename(&tmp, path)
-    })();
-    if let Err(e) = result {
-        let _ = std::fs::remove_file(&tmp);
-        return Err(e).with_context(|| format!("cannot write {}", path.display()));
-    }
-    Ok(())
-}
 
 /// Encodes RGBA8 rows as PNG and saves them atomically.
 pub fn save_png(path: &Path, size: [u32; 2], rgba: &[u8]) -> anyhow::Result<()> {
@@ -57,11 +32,14 @@ pub fn save_png(path: &Path, size: [u32; 2], rgba: &[u8]) -> anyhow::Result<()> 
     write_atomic(path, &png)
 }
 
-/// Reads and parses a scene file.
+/// Reads and parses a scene file. A relative mesh path in it is read from the scene
+/// file's folder.
 pub fn load_scene(path: &Path) -> anyhow::Result<Scene> {
-    let text = std::fs::read_to_string(path)
-        .with_context(|| format!("cannot read scene file {}", path.display()))?;
-    Scene::from_json(&text).with_context(|| format!("cannot open scene file {}", path.display()))
+    let text = read_text(path, "scene file", MAX_DOCUMENT_BYTES)?;
+    let mut scene = Scene::from_json(&text)
+        .with_context(|| format!("cannot open scene file {}", path.display()))?;
+    scene.mesh = beside(path, &scene.mesh);
+    Ok(scene)
 }
 
 /// Saves a scene file atomically.
@@ -70,19 +48,13 @@ pub fn save_scene(path: &Path, scene: &Scene) -> anyhow::Result<()> {
     write_atomic(path, json.as_bytes())
 }
 
-/// Reads and parses an animation file. A mesh path in it that does not exist as given
-/// is looked up beside the animation file.
+/// Reads and parses an animation file. A relative mesh path in it is read from the
+/// animation file's folder.
 pub fn load_animation(path: &Path) -> anyhow::Result<crate::anim::Animation> {
-    let text = std::fs::read_to_string(path)
-        .with_context(|| format!("cannot read animation file {}", path.display()))?;
+    let text = read_text(path, "animation file", MAX_DOCUMENT_BYTES)?;
     let mut anim = crate::anim::Animation::from_json(&text)
         .with_context(|| format!("cannot open animation file {}", path.display()))?;
-    if let (Some(mesh), Some(dir)) = (&anim.mesh, path.parent()) {
-        let beside = dir.join(mesh);
-        if !Path::new(mesh).exists() && beside.is_file() {
-            anim.mesh = Some(beside.display().to_string());
-        }
-    }
+    anim.mesh = anim.mesh.map(|m| beside(path, &m));
     Ok(anim)
 }
 
@@ -90,6 +62,18 @@ pub fn load_animation(path: &Path) -> anyhow::Result<crate::anim::Animation> {
 pub fn save_animation(path: &Path, anim: &crate::anim::Animation) -> anyhow::Result<()> {
     let json = anim.to_json().context("cannot encode the animation")?;
     write_atomic(path, json.as_bytes())
+}
+
+/// A mesh named in a document at `doc`: a relative file path is taken from the document's
+/// folder (as a web page's links are), a built-in name stays as it is.
+fn beside(doc: &Path, mesh: &str) -> String {
+    let p = Path::new(mesh);
+    match doc.parent() {
+        Some(dir) if is_mesh_path(mesh) && p.is_relative() && !dir.as_os_str().is_empty() => {
+            dir.join(p).display().to_string()
+        }
+        _ => mesh.to_owned(),
+    }
 }
 
 /// A mesh read from a file, with what the reader noticed.
@@ -114,7 +98,7 @@ pub fn load_mesh(name_or_path: &str) -> anyhow::Result<crate::mesh::Mesh4> {
 /// Is this a file path (rather than a built-in name)?
 #[must_use]
 pub fn is_mesh_path(name_or_path: &str) -> bool {
-    Path::new(name_or_path).is_file() || crate::mesh::has_mesh_extension(name_or_path)
+    Path::new(name_or_path).exists() || crate::mesh::looks_like_file(name_or_path)
 }
 
 /// [`load_mesh`] with the reading of a leading `4` forced (`None`: the likeliest) and
@@ -132,11 +116,12 @@ pub fn load_mesh_with(
         });
     }
     let path = Path::new(name_or_path);
-    let text = read_text(path)?;
+    let text = read_text(path, "mesh file", MAX_MESH_FILE_BYTES)?;
     let mut resolve = |reference: &str, from: &str| -> Result<(String, String), String> {
         let base = Path::new(from).parent().unwrap_or(Path::new("."));
         let candidate = base.join(reference);
-        let text = read_text(&candidate).map_err(|e| format!("{e:#}"))?;
+        let text = read_text(&candidate, "mesh file", MAX_MESH_FILE_BYTES)
+            .map_err(|e| format!("{e:#}"))?;
         let id = std::fs::canonicalize(&candidate).unwrap_or(candidate);
         Ok((id.display().to_string(), text))
     };
@@ -151,10 +136,4 @@ pub fn load_mesh_with(
         reading: read.reading,
         ambiguous: read.ambiguous,
     })
-}
-
-fn read_text(path: &Path) -> anyhow::Result<String> {
-    let bytes = std::fs::read(path).with_context(|| format!("cannot read {}", path.display()))?;
-    String::from_utf8(bytes)
-        .map_err(|_| anyhow::anyhow!("{}: not a text file (binary data)", path.display()))
 }

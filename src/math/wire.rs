@@ -4,6 +4,7 @@ use glam::DQuat;
 
 /// A quaternion as `{"w": …, "x": …, "y": …, "z": …}` in JSON files and output.
 #[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(deny_unknown_fields)]
 #[allow(missing_docs)] // The component names are the documentation.
 pub struct QuatWxyz {
     pub w: f64,

@@ -63,6 +63,12 @@ impl Diagram {
                 "that diagram's group is infinite (not a spherical 4D polytope)".into(),
             ));
         }
+        if let Some(part) = d.unringed_part() {
+            return Err(bad(format!(
+                "node(s) {part} form a part of the diagram with no ringed node, so the figure \
+                 is flat in that direction: a lower-dimensional polytope, not a 4D one"
+            )));
+        }
         Ok(d)
     }
 
@@ -81,6 +87,52 @@ impl Diagram {
     fn is_finite_group(&self) -> bool {
         // Positive definiteness of the Gram matrix decides it.
         self.gram_cholesky().is_some()
+    }
+
+    /// The connected parts of the diagram restricted to `nodes` (joined where m ≥ 3): each
+    /// node's part is named by its first node; nodes not in `nodes` get `usize::MAX`.
+    fn parts_of(&self, nodes: &[usize]) -> [usize; 4] {
+        let mut part = [usize::MAX; 4];
+        for &start in nodes {
+            if part[start] != usize::MAX {
+                continue;
+            }
+            let mut stack = vec![start];
+            part[start] = start;
+            while let Some(a) = stack.pop() {
+                for &b in nodes {
+                    if part[b] == usize::MAX && self.m(a, b) >= 3 {
+                        part[b] = start;
+                        stack.push(b);
+                    }
+                }
+            }
+        }
+        part
+    }
+
+    /// The first part of `nodes` that holds no ringed node, as its nodes.
+    fn unringed_part_of(&self, nodes: &[usize]) -> Option<Vec<usize>> {
+        let part = self.parts_of(nodes);
+        nodes
+            .iter()
+            .copied()
+            .filter(|&root| part[root] == root)
+            .find(|&root| !nodes.iter().any(|&i| part[i] == root && self.ringed[i]))
+            .map(|root| nodes.iter().copied().filter(|&i| part[i] == root).collect())
+    }
+
+    /// The nodes (1-based, listed) of a connected part of the diagram with no ringed node,
+    /// if there is one. Wythoff's construction gives a 4D polytope only when every part
+    /// holds a ringed node; `x3o3o2o` is a tetrahedron, `x2o2o2o` a segment.
+    fn unringed_part(&self) -> Option<String> {
+        self.unringed_part_of(&[0, 1, 2, 3]).map(|nodes| {
+            nodes
+                .iter()
+                .map(|i| (i + 1).to_string())
+                .collect::<Vec<_>>()
+                .join(", ")
+        })
     }
 
     /// The diagram as text.
@@ -133,25 +185,7 @@ impl Diagram {
     #[must_use]
     pub fn cell_exists(&self, k: usize) -> bool {
         let nodes: Vec<usize> = (0..4).filter(|&i| i != k).collect();
-        let mut part = [usize::MAX; 4];
-        for &start in &nodes {
-            if part[start] != usize::MAX {
-                continue;
-            }
-            let mut stack = vec![start];
-            part[start] = start;
-            while let Some(a) = stack.pop() {
-                for &b in &nodes {
-                    if part[b] == usize::MAX && self.m(a, b) >= 3 {
-                        part[b] = start;
-                        stack.push(b);
-                    }
-                }
-            }
-        }
-        nodes.iter().all(|&root| {
-            part[root] != root || nodes.iter().any(|&i| part[i] == root && self.ringed[i])
-        })
+        self.unringed_part_of(&nodes).is_none()
     }
 
     /// The diagram with node `k` removed, e.g. x4o3o3o without node 3 is the cube x4o3o.

@@ -35,6 +35,27 @@ pub enum MeshError {
         /// Its vertex count.
         len: usize,
     },
+    /// A face that lists one vertex twice.
+    #[error("face {index} lists vertex {vertex} twice; a face's corners must differ")]
+    RepeatedCorner {
+        /// Which face.
+        index: usize,
+        /// The repeated vertex.
+        vertex: u32,
+    },
+    /// Every vertex at the origin: there is no size to scale to.
+    #[error("every vertex is at the origin (circumradius 0): there is nothing to draw")]
+    ZeroSize,
+    /// Every vertex at one point: the mesh has no extent.
+    #[error(
+        "all {0} vertices are the same point (circumradius 0 about it): the mesh has no extent"
+    )]
+    OnePoint(usize),
+    /// Coordinates so large that their distance from the origin overflows.
+    #[error(
+        "the coordinates are so large that their distance from the origin overflows 32-bit floats"
+    )]
+    Overflow,
     /// An edge from a vertex to itself.
     #[error("edge {index} joins vertex {vertex} to itself")]
     LoopEdge {
@@ -54,7 +75,8 @@ pub enum MeshError {
     TooLarge(usize),
     /// A built-in name that does not exist.
     #[error(
-        "unknown mesh {0:?}; built-in meshes: {names}, or a Coxeter-Dynkin diagram like x4o3o3o",
+        "unknown mesh {shown:?}; built-in meshes: {names}, or a Coxeter-Dynkin diagram like x4o3o3o",
+        shown = super::shown_name(.0),
         names = super::builtin_names().collect::<Vec<_>>().join(", ")
     )]
     UnknownName(String),
@@ -62,7 +84,7 @@ pub enum MeshError {
     #[error("{0}")]
     BadParameters(String),
     /// A diagram that cannot be read or has no polytope.
-    #[error("bad diagram {text:?}: {why}")]
+    #[error("bad diagram {shown:?}: {why}", shown = super::shown_name(text))]
     BadDiagram {
         /// The text given.
         text: String,
@@ -167,6 +189,17 @@ impl Mesh4 {
         if let Some(index) = vertices.iter().position(|v| !v.is_finite()) {
             return Err(MeshError::NonFinite { index });
         }
+        // The renderer scales by the circumradius: it must be a positive finite number.
+        let radius = vertices.iter().map(|v| v.length()).fold(0.0, f32::max);
+        if !radius.is_finite() {
+            return Err(MeshError::Overflow);
+        }
+        if n > 0 && radius == 0.0 {
+            return Err(MeshError::ZeroSize);
+        }
+        if n > 1 && vertices.iter().all(|v| *v == vertices[0]) {
+            return Err(MeshError::OnePoint(n));
+        }
         let check = |what, index, vertex: u32| {
             if vertex as usize >= n {
                 Err(MeshError::VertexOutOfRange {
@@ -196,8 +229,14 @@ impl Mesh4 {
                     len: face.len(),
                 });
             }
-            for &v in face {
+            for (k, &v) in face.iter().enumerate() {
                 check("face", i, v)?;
+                if face[..k].contains(&v) {
+                    return Err(MeshError::RepeatedCorner {
+                        index: i,
+                        vertex: v,
+                    });
+                }
             }
         }
         for (i, cell) in cells.iter().enumerate() {

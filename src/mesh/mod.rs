@@ -17,7 +17,7 @@ pub use coxeter::Diagram;
 pub use mesh4::{Mesh4, MeshError, Part, face_edges};
 pub use names::{
     MESH_EXTENSIONS, NAMED_MESHES, NamedMesh, PRODUCT_EXAMPLES, builtin_names, has_mesh_extension,
-    looks_like_file, named_mesh,
+    looks_like_file, named_mesh, shown_name,
 };
 pub use off::{MAX_ELEMENTS, OffError, OffKind, parse_off4, write_4off};
 pub use oogl::{

@@ -88,6 +88,21 @@ pub fn looks_like_file(text: &str) -> bool {
     text.contains('/') || text.contains('\\') || has_mesh_extension(text)
 }
 
+/// How much of a typed name messages echo: enough to recognise it, never a whole pasted
+/// file.
+const SHOWN_CHARS: usize = 60;
+
+/// `text` as messages show it: cut to its first characters when it is long.
+#[must_use]
+pub fn shown_name(text: &str) -> String {
+    if text.chars().count() <= SHOWN_CHARS {
+        text.to_owned()
+    } else {
+        let head: String = text.chars().take(SHOWN_CHARS).collect();
+        format!("{head}… ({} characters)", text.chars().count())
+    }
+}
+
 /// A product with its numbers, parsed but not built.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub(super) enum Product {

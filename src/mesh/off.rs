@@ -75,7 +75,10 @@ fn trailing_color(line: usize, extra: &[&str]) -> Result<Option<[f32; 4]>, OffEr
     }
     let c = extra
         .iter()
-        .map(|tok| coordinate(line, tok))
+        .map(|tok| {
+            tok.parse::<f32>()
+                .map_err(|_| err(line, format!("expected a colour component, found {tok:?}")))
+        })
         .collect::<Result<Vec<f32>, _>>()?;
     super::oogl::color_from(&c)
         .map(Some)
@@ -100,7 +103,7 @@ fn coordinate(line: usize, tok: &str) -> Result<f32, OffError> {
         .parse()
         .map_err(|_| err(line, format!("expected a number, found {tok:?}")))?;
     if !x.is_finite() {
-        return Err(err(line, format!("the coordinate {tok} is not finite")));
+        return Err(err(line, super::oogl::non_finite("a coordinate", tok)));
     }
     Ok(x)
 }
@@ -144,8 +147,14 @@ pub fn parse_off4(text: &str, name: &str) -> Result<(Mesh4, OffKind), OffError> 
     if text.trim().is_empty() {
         return Err(err(0, "the file is empty"));
     }
-    if text.chars().any(|c| c.is_control() && !c.is_whitespace()) {
-        return Err(err(0, "the file holds binary data; only text OFF is read"));
+    if let Some(i) = text
+        .lines()
+        .position(|l| l.chars().any(|c| c.is_control() && !c.is_whitespace()))
+    {
+        return Err(err(
+            i + 1,
+            "the file holds binary data (a control character); only text OFF is read",
+        ));
     }
     let mut lines = Lines::new(text)?;
     let (hl, header) = lines.next("a header")?;

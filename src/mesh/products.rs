@@ -141,6 +141,12 @@ pub fn hopf_fibration(base: HopfBase, segments: usize) -> Result<Mesh4, MeshErro
             "a Hopf fibre needs at least 3 segments".into(),
         ));
     }
+    // Counted before anything is allocated: hopf:grid,100000 would be 2·10¹⁰ points.
+    let fibres = match base {
+        HopfBase::Latitude { count, .. } => count,
+        HopfBase::Grid { n } => n.saturating_mul(n).saturating_mul(2),
+    };
+    check_size("the Hopf fibration", fibres.saturating_mul(segments))?;
     let points: Vec<Vec3> = match base {
         HopfBase::Latitude { latitude, count } => {
             if count == 0 || !latitude.is_finite() {
@@ -176,7 +182,6 @@ pub fn hopf_fibration(base: HopfBase, segments: usize) -> Result<Mesh4, MeshErro
                 .collect()
         }
     };
-    check_size("the Hopf fibration", points.len().saturating_mul(segments))?;
     let mut vertices = Vec::with_capacity(points.len() * segments);
     let mut edges = Vec::with_capacity(points.len() * segments);
     for s in &points {

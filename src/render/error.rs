@@ -26,6 +26,43 @@ pub enum RenderError {
         /// The adapter's largest 2D texture side.
         max: u32,
     },
+    /// A mesh layer larger than the device's largest buffer.
+    #[error(
+        "the mesh is too large for this GPU: its {layer} need {} MiB, and one buffer holds at most {} MiB",
+        bytes >> 20,
+        limit >> 20
+    )]
+    MeshTooLarge {
+        /// Which layer.
+        layer: &'static str,
+        /// Its bytes.
+        bytes: u64,
+        /// The device's largest buffer.
+        limit: u64,
+    },
+    /// The GPU ran out of memory or refused an allocation.
+    #[error("the GPU could not make the {what}: {message}")]
+    Gpu {
+        /// What was being made.
+        what: String,
+        /// wgpu's message.
+        message: String,
+    },
+    /// A requested image with more pixels than one render may have.
+    #[error(
+        "an image of {width}×{height} has {} million pixels; one render has at most {} million \
+         (8192×8192)",
+        u64::from(*width) * u64::from(*height) / 1_000_000,
+        max / 1_000_000
+    )]
+    TooManyPixels {
+        /// Requested width.
+        width: u32,
+        /// Requested height.
+        height: u32,
+        /// The most pixels.
+        max: u64,
+    },
     /// Reading the rendered image back from the GPU failed.
     #[error("reading the image back from the GPU failed: {0}")]
     Readback(String),

@@ -2,6 +2,7 @@
 
 use wgpu::util::DeviceExt;
 
+use super::MeshPlan;
 use crate::mesh::Mesh4;
 
 /// The vertex buffers of one mesh: edge instances (both ends, colour), vertex positions, triangle
@@ -28,12 +29,14 @@ pub struct GpuMesh {
     pub circumradius: f32,
     /// Bytes uploaded for this mesh.
     pub bytes: u64,
+    /// The cell layers were left out: they do not fit the device's buffers.
+    pub cells_dropped: bool,
 }
 
 impl GpuMesh {
-    /// Uploads `mesh`.
+    /// Uploads `mesh`, with its cell layers only when `plan` says they fit.
     #[must_use]
-    pub fn upload(device: &wgpu::Device, key: u64, mesh: &Mesh4) -> Self {
+    pub fn upload(device: &wgpu::Device, key: u64, mesh: &Mesh4, plan: MeshPlan) -> Self {
         let vs = mesh.vertices();
         // Edges: both ends and the edge's colour from the file (alpha 0: none).
         let edge_data: Vec<[[f32; 4]; 3]> = mesh
@@ -61,9 +64,13 @@ impl GpuMesh {
         // Cells: each face once per cell it bounds, so each cell can shrink on its own.
         let mut cell_tri_data: Vec<[[f32; 4]; 7]> = Vec::new();
         let mut cell_edge_data: Vec<[[f32; 4]; 5]> = Vec::new();
-        for (i, (cell, (centroid, normal))) in
-            mesh.cells().iter().zip(mesh.cell_frames()).enumerate()
-        {
+        let cells = if plan.cells { mesh.cells() } else { &[] };
+        let frames = if plan.cells {
+            mesh.cell_frames()
+        } else {
+            Vec::new()
+        };
+        for (i, (cell, (centroid, normal))) in cells.iter().zip(frames).enumerate() {
             let info = [mesh.cell_type(i) as f32, 0.0, 0.0, 0.0];
             let (c, n) = (centroid.to_array(), normal.to_array());
             let mut seen = std::collections::HashSet::new();
@@ -149,6 +156,7 @@ impl GpuMesh {
             ),
             cell_edge_count: cell_edge_data.len() as u32,
             circumradius: mesh.circumradius(),
+            cells_dropped: !plan.cells && !mesh.cells().is_empty(),
         }
     }
 }

@@ -32,16 +32,31 @@ impl HeadlessRender {
             circumradius: 1.0,
             mesh_key: 0,
         };
-        this.set_mesh(mesh);
+        this.set_mesh(mesh)?;
         Ok(this)
     }
 
-    /// Replaces the uploaded mesh.
-    pub fn set_mesh(&mut self, mesh: &Mesh4) {
+    /// Replaces the uploaded mesh; a mesh too large for this GPU is an error, and the old
+    /// one stays.
+    pub fn set_mesh(&mut self, mesh: &Mesh4) -> Result<(), RenderError> {
         self.mesh_key += 1;
         self.renderer
-            .set_mesh(&self.gpu.device, self.mesh_key, mesh);
+            .set_mesh(&self.gpu.device, self.mesh_key, mesh)?;
         self.circumradius = mesh.circumradius();
+        Ok(())
+    }
+
+    /// What the user should know about the uploaded mesh: its cell layers left out.
+    #[must_use]
+    pub fn notes(&self) -> Vec<String> {
+        match self.renderer.mesh() {
+            Some(m) if m.cells_dropped => vec![
+                "the mesh's cells do not fit this GPU's buffers: they are drawn without \
+                 shrink, culling or per-type colour"
+                    .into(),
+            ],
+            _ => Vec::new(),
+        }
     }
 
     /// Renders the mesh turned to `rot` and seen as `view` says, into `size` pixels

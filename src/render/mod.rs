@@ -6,9 +6,11 @@
 //! ([`GpuMesh`]) are uploaded once.
 
 mod baseline;
+mod budget;
 mod error;
 mod gpu;
 mod gpu_mesh;
+mod guard;
 mod headless;
 mod offscreen;
 mod pipeline;
@@ -18,11 +20,12 @@ mod shaders;
 mod uniform;
 
 pub use baseline::BaselineRenderer;
+pub use budget::{MeshBudget, MeshPlan};
 pub use error::RenderError;
 pub use gpu::Gpu;
 pub use gpu_mesh::GpuMesh;
 pub use headless::{HeadlessRender, render_scene_rgba};
-pub use offscreen::{OFFSCREEN_FORMAT, Offscreen, sample_count_for};
+pub use offscreen::{MAX_IMAGE_PIXELS, OFFSCREEN_FORMAT, Offscreen, sample_count_for};
 pub use readback::read_texture_rgba8;
 pub use scene_renderer::{GHOST_SLOTS, Layers, SceneRenderer, UploadCounters};
 pub use shaders::{BASELINE_WGSL, COMMON_WGSL, SCENE_WGSL};

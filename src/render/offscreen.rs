@@ -9,6 +9,10 @@ use super::{Gpu, RenderError, read_texture_rgba8};
 /// come out the same in both.
 pub const OFFSCREEN_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8Unorm;
 
+/// The most pixels one offscreen image may have (8192 × 8192): with 4× MSAA that is
+/// already 1.3 GB of targets, and more exhausts the memory of ordinary machines.
+pub const MAX_IMAGE_PIXELS: u64 = 8192 * 8192;
+
 /// An offscreen colour target (with its multisampled twin when MSAA is on).
 #[derive(Debug)]
 pub struct Offscreen {
@@ -26,6 +30,13 @@ impl Offscreen {
         if width == 0 || height == 0 || width > max || height > max {
             return Err(RenderError::BadSize { width, height, max });
         }
+        if u64::from(width) * u64::from(height) > MAX_IMAGE_PIXELS {
+            return Err(RenderError::TooManyPixels {
+                width,
+                height,
+                max: MAX_IMAGE_PIXELS,
+            });
+        }
         let texture = |samples: u32, usage| {
             gpu.device.create_texture(&wgpu::TextureDescriptor {
                 label: Some("offscreen"),
@@ -42,12 +53,16 @@ impl Offscreen {
                 view_formats: &[],
             })
         };
-        let resolve = texture(
-            1,
-            wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC,
-        );
-        let msaa = (sample_count > 1)
-            .then(|| texture(sample_count, wgpu::TextureUsages::RENDER_ATTACHMENT));
+        // A picture the adapter allows may still not fit in memory: that is an error.
+        let (resolve, msaa) = super::guard::guarded(&gpu.device, "image", || {
+            let resolve = texture(
+                1,
+                wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC,
+            );
+            let msaa = (sample_count > 1)
+                .then(|| texture(sample_count, wgpu::TextureUsages::RENDER_ATTACHMENT));
+            (resolve, msaa)
+        })?;
         Ok(Self {
             resolve,
             msaa,

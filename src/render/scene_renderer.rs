@@ -5,9 +5,11 @@ use std::num::NonZeroU64;
 use std::sync::atomic::{AtomicU64, Ordering};
 
 use super::gpu_mesh::GpuMesh;
+use super::guard::guarded;
 use super::pipeline::{PipelineContext, PipelineSpec, layout_of, vec4_attributes};
 use super::shaders::SCENE_WGSL;
 use super::uniform::{FRAME_UNIFORM_SIZE, FrameUniform};
+use super::{MeshBudget, RenderError};
 use crate::mesh::Mesh4;
 
 /// Which parts of the mesh to draw.
@@ -262,19 +264,28 @@ impl SceneRenderer {
     }
 
     /// Uploads `mesh` unless the mesh with this `key` is already on the GPU. Returns
-    /// whether it uploaded.
-    pub fn set_mesh(&mut self, device: &wgpu::Device, key: u64, mesh: &Mesh4) -> bool {
+    /// whether it uploaded; a mesh too large for the device's buffers, or one the GPU has
+    /// no memory for, is an error and the mesh drawn stays as it was.
+    pub fn set_mesh(
+        &mut self,
+        device: &wgpu::Device,
+        key: u64,
+        mesh: &Mesh4,
+    ) -> Result<bool, RenderError> {
         if self.mesh.as_ref().is_some_and(|m| m.key == key) {
-            return false;
+            return Ok(false);
         }
         if let Some(i) = self.meshes.iter().position(|m| m.key == key) {
             let cached = self.meshes.remove(i);
             if let Some(old) = self.mesh.replace(cached) {
                 self.meshes.push(old);
             }
-            return false;
+            return Ok(false);
         }
-        let gpu_mesh = GpuMesh::upload(device, key, mesh);
+        let plan = MeshBudget::of(mesh).plan(device.limits().max_buffer_size)?;
+        let gpu_mesh = guarded(device, "mesh buffers", || {
+            GpuMesh::upload(device, key, mesh, plan)
+        })?;
         self.uploads.meshes.fetch_add(1, Ordering::Relaxed);
         self.uploads
             .mesh_bytes
@@ -288,7 +299,7 @@ impl SceneRenderer {
         {
             self.meshes.remove(0);
         }
-        true
+        Ok(true)
     }
 
     /// What has been uploaded so far.

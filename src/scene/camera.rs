@@ -5,7 +5,7 @@ use glam::{Mat4, Vec3};
 
 /// An orbit camera around the origin of view3 space.
 #[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
-#[serde(default)]
+#[serde(default, deny_unknown_fields)]
 pub struct Camera3 {
     /// Turn about the vertical axis, degrees.
     pub yaw_deg: f32,
@@ -69,21 +69,34 @@ impl Camera3 {
         proj * view
     }
 
+    /// Every number in its range, or a message naming the first that is not, as
+    /// `prefix.field`.
+    pub fn validate(&self, prefix: &str) -> Result<(), String> {
+        use super::limits::{DISTANCE, FOV_DEG, PITCH_DEG, YAW_DEG, check};
+        check(&format!("{prefix}yaw_deg"), self.yaw_deg, &YAW_DEG)?;
+        check(&format!("{prefix}pitch_deg"), self.pitch_deg, &PITCH_DEG)?;
+        check(&format!("{prefix}distance"), self.distance, &DISTANCE)?;
+        check(&format!("{prefix}fov_deg"), self.fov_deg, &FOV_DEG)?;
+        Ok(())
+    }
+
     /// Values forced into range (NaN → default).
     #[must_use]
     pub fn sanitized(self) -> Self {
+        use super::limits::{DISTANCE, FOV_DEG, PITCH_DEG};
         let d = Self::default();
-        let fix =
-            |v: f32, lo: f32, hi: f32, def: f32| if v.is_finite() { v.clamp(lo, hi) } else { def };
+        let fix = |v: f32, range: std::ops::RangeInclusive<f32>, def: f32| {
+            super::limits::clamp(v, &range, def)
+        };
         Self {
             yaw_deg: if self.yaw_deg.is_finite() {
                 self.yaw_deg.rem_euclid(360.0)
             } else {
                 d.yaw_deg
             },
-            pitch_deg: fix(self.pitch_deg, -89.0, 89.0, d.pitch_deg),
-            distance: fix(self.distance, 0.2, 500.0, d.distance),
-            fov_deg: fix(self.fov_deg, 5.0, 120.0, d.fov_deg),
+            pitch_deg: fix(self.pitch_deg, PITCH_DEG, d.pitch_deg),
+            distance: fix(self.distance, DISTANCE, d.distance),
+            fov_deg: fix(self.fov_deg, FOV_DEG, d.fov_deg),
             orthographic: self.orthographic,
         }
     }

@@ -6,6 +6,7 @@
 //! fewer fields still load.
 
 mod camera;
+pub mod limits;
 mod palette;
 mod projection;
 
@@ -21,33 +22,85 @@ pub const SCENE_VERSION: u32 = 1;
 /// Why a scene could not be used.
 #[derive(Debug, thiserror::Error)]
 pub enum SceneError {
-    /// A file from a newer Hyperarc.
-    #[error("scene file version {found} is newer than this Hyperarc understands ({SCENE_VERSION})")]
-    FutureVersion {
-        /// The version in the file.
-        found: u32,
-    },
-    /// Not valid JSON for a scene.
-    #[error("not a valid scene file: {0}")]
-    Parse(#[from] serde_json::Error),
+    /// Not valid JSON for a scene (serde's message, which names the field and place).
+    #[error("not a valid scene file: {}", plain_serde(.0))]
+    Parse(serde_json::Error),
+    /// Not a file of this kind at all.
+    #[error("{0}")]
+    Kind(String),
     /// The orientation is not a rotation.
     #[error("the scene's orientation is not a rotation: {0}")]
     Orientation(#[from] MathError),
 }
 
-/// The `version` field of a JSON file (0 when absent), read before the rest so a newer
-/// file is refused as newer rather than as malformed.
-pub fn file_version(text: &str) -> Result<u32, serde_json::Error> {
-    #[derive(serde::Deserialize)]
-    struct VersionOnly {
-        #[serde(default)]
-        version: u32,
+/// serde's message with the names of our Rust types taken out ("expected struct
+/// Orientation" becomes "expected an object"), so users read only what their file says.
+#[must_use]
+pub fn plain_serde(e: &serde_json::Error) -> String {
+    let text = e.to_string();
+    let mut out = String::with_capacity(text.len());
+    let mut rest = text.as_str();
+    while let Some(i) = rest.find("expected struct ") {
+        out.push_str(&rest[..i]);
+        out.push_str("expected an object");
+        rest = rest[i + "expected struct ".len()..]
+            .trim_start_matches(|c: char| c.is_alphanumeric() || c == '_');
     }
-    serde_json::from_str::<VersionOnly>(text).map(|v| v.version)
+    out.push_str(rest);
+    out
+}
+
+impl From<serde_json::Error> for SceneError {
+    fn from(e: serde_json::Error) -> Self {
+        Self::Parse(e)
+    }
+}
+
+/// What a Hyperarc JSON file is, read before the rest, so a newer file is refused as newer
+/// and a file of the other kind by its kind rather than as malformed.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct FileHeader {
+    /// The `version` field; `None` when absent (then the current version is meant).
+    pub version: Option<u32>,
+    /// Whether it has `keyframes`, as an animation file does and a scene file does not.
+    pub has_keyframes: bool,
+}
+
+/// Reads the [`FileHeader`] of a JSON text, refusing text that is not a JSON object and a
+/// version that is not a whole number from 1 up to `current`. `what` names the file kind
+/// in messages ("scene file").
+pub fn file_header(text: &str, what: &str, current: u32) -> Result<FileHeader, SceneError> {
+    let value: serde_json::Value = serde_json::from_str(text)?;
+    let Some(object) = value.as_object() else {
+        return Err(SceneError::Kind(format!(
+            "not a valid {what}: it must be a JSON object {{…}}"
+        )));
+    };
+    let version = match object.get("version") {
+        None => None,
+        Some(v) => match v.as_u64() {
+            Some(n @ 1..) if n <= u64::from(current) => Some(n as u32),
+            Some(n) if n > u64::from(current) => {
+                return Err(SceneError::Kind(format!(
+                    "{what} version {n} is newer than this Hyperarc understands ({current})"
+                )));
+            }
+            _ => {
+                return Err(SceneError::Kind(format!(
+                    "{what} version {v} is not valid: versions are whole numbers from 1 to {current}"
+                )));
+            }
+        },
+    };
+    Ok(FileHeader {
+        version,
+        has_keyframes: object.contains_key("keyframes"),
+    })
 }
 
 /// The orientation as written in files: the pair (p, q), v′ = p v q⁻¹.
 #[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct Orientation {
     /// Left quaternion.
     pub p: QuatWxyz,
@@ -79,7 +132,7 @@ impl Orientation {
 
 /// How the cells of a polychoron are drawn.
 #[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
-#[serde(default)]
+#[serde(default, deny_unknown_fields)]
 pub struct CellStyle {
     /// Each cell scaled toward its centroid by this factor (1 = no shrink).
     pub shrink: f32,
@@ -112,7 +165,7 @@ impl CellStyle {
 
 /// How the mesh is drawn.
 #[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
-#[serde(default)]
+#[serde(default, deny_unknown_fields)]
 pub struct Style {
     /// Background colour (sRGB, 0..1).
     pub background: [f32; 3],
@@ -169,25 +222,50 @@ impl Default for Style {
 }
 
 impl Style {
+    /// Every number in its range (see [`limits`]), or a message naming the first that is
+    /// not, as `prefix.field`.
+    pub fn validate(&self, prefix: &str) -> Result<(), String> {
+        use limits::{EDGE_WIDTH, SHRINK, UNIT, VERTEX_SIZE, check};
+        check(&format!("{prefix}edge_width"), self.edge_width, &EDGE_WIDTH)?;
+        check(
+            &format!("{prefix}vertex_size"),
+            self.vertex_size,
+            &VERTEX_SIZE,
+        )?;
+        check(&format!("{prefix}face_opacity"), self.face_opacity, &UNIT)?;
+        check(&format!("{prefix}depth_cue"), self.depth_cue, &UNIT)?;
+        check(&format!("{prefix}cells.shrink"), self.cells.shrink, &SHRINK)?;
+        for (name, c) in [
+            ("background", self.background),
+            ("edge_color", self.edge_color),
+            ("face_color", self.face_color),
+            ("vertex_color", self.vertex_color),
+        ] {
+            for v in c {
+                check(&format!("{prefix}{name} component"), v, &UNIT)?;
+            }
+        }
+        Ok(())
+    }
+
     /// The same style with every number forced into its valid range (NaN → default), so
     /// hand-edited files and typed numbers cannot break a render.
     #[must_use]
     pub fn sanitized(mut self) -> Self {
+        use limits::{EDGE_WIDTH, SHRINK, UNIT, VERTEX_SIZE, clamp};
         let d = Self::default();
-        let fix =
-            |v: f32, lo: f32, hi: f32, def: f32| if v.is_finite() { v.clamp(lo, hi) } else { def };
         let fix3 = |c: [f32; 3], def: [f32; 3]| {
             let mut out = c;
             for (o, dv) in out.iter_mut().zip(def) {
-                *o = fix(*o, 0.0, 1.0, dv);
+                *o = clamp(*o, &UNIT, dv);
             }
             out
         };
-        self.edge_width = fix(self.edge_width, 0.1, 50.0, d.edge_width);
-        self.vertex_size = fix(self.vertex_size, 0.5, 100.0, d.vertex_size);
-        self.face_opacity = fix(self.face_opacity, 0.0, 1.0, d.face_opacity);
-        self.depth_cue = fix(self.depth_cue, 0.0, 1.0, d.depth_cue);
-        self.cells.shrink = fix(self.cells.shrink, 0.05, 1.0, 1.0);
+        self.edge_width = clamp(self.edge_width, &EDGE_WIDTH, d.edge_width);
+        self.vertex_size = clamp(self.vertex_size, &VERTEX_SIZE, d.vertex_size);
+        self.face_opacity = clamp(self.face_opacity, &UNIT, d.face_opacity);
+        self.depth_cue = clamp(self.depth_cue, &UNIT, d.depth_cue);
+        self.cells.shrink = clamp(self.cells.shrink, &SHRINK, 1.0);
         self.background = fix3(self.background, d.background);
         self.edge_color = fix3(self.edge_color, d.edge_color);
         self.face_color = fix3(self.face_color, d.face_color);
@@ -200,7 +278,7 @@ impl Style {
 /// camera and the style. The renderer takes these and one [`Rot4`], so the orientation has
 /// a single source wherever a picture is drawn.
 #[derive(Clone, Debug, Default, PartialEq, serde::Serialize, serde::Deserialize)]
-#[serde(default)]
+#[serde(default, deny_unknown_fields)]
 pub struct ViewSettings {
     /// The 4D → 3D projection.
     pub projection: Projection4,
@@ -211,6 +289,13 @@ pub struct ViewSettings {
 }
 
 impl ViewSettings {
+    /// Every number in its range, or a message naming the first that is not.
+    pub fn validate(&self) -> Result<(), String> {
+        self.projection.validate("projection.")?;
+        self.camera.validate("camera.")?;
+        self.style.validate("style.")
+    }
+
     /// Every number in range (see [`Style::sanitized`]).
     #[must_use]
     pub fn sanitized(self) -> Self {
@@ -224,7 +309,7 @@ impl ViewSettings {
 
 /// A whole scene.
 #[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
-#[serde(default)]
+#[serde(default, deny_unknown_fields)]
 pub struct Scene {
     /// File format version ([`SCENE_VERSION`]).
     pub version: u32,
@@ -257,12 +342,17 @@ impl Scene {
     /// Parses a scene file's text: refuses newer versions, bad JSON and non-rotations, and
     /// brings every number into range.
     pub fn from_json(text: &str) -> Result<Self, SceneError> {
-        let found = file_version(text)?;
-        if found > SCENE_VERSION {
-            return Err(SceneError::FutureVersion { found });
+        let header = file_header(text, "scene file", SCENE_VERSION)?;
+        if header.has_keyframes {
+            return Err(SceneError::Kind(
+                "this is an animation file (it has keyframes), not a scene file: open it with \
+                 `hyperarc animate` or `hyperarc keyframes sample`"
+                    .into(),
+            ));
         }
         let scene: Self = serde_json::from_str(text)?;
         let _checked = scene.orientation.rot()?;
+        scene.view().validate().map_err(SceneError::Kind)?;
         Ok(scene.sanitized())
     }
 

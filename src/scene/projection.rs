@@ -21,7 +21,7 @@ pub enum ProjectionKind {
 /// k = `blend` / d on [0, 1] (orthographic → perspective) and k from 1/d up to 1 on [1, 2]
 /// (the eye walks in from w = d to the pole w = 1, where the map is stereographic).
 #[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
-#[serde(default)]
+#[serde(default, deny_unknown_fields)]
 pub struct Projection4 {
     /// 0 orthographic, 1 perspective, 2 stereographic, continuous in between.
     pub blend: f32,
@@ -72,23 +72,27 @@ impl Projection4 {
         (denom >= EYE_MARGIN).then(|| v.truncate() / denom)
     }
 
+    /// Every number in its range, or a message naming the first that is not, as
+    /// `prefix.field`.
+    pub fn validate(&self, prefix: &str) -> Result<(), String> {
+        use super::limits::{BLEND, EYE_DISTANCE, check};
+        check(&format!("{prefix}blend"), self.blend, &BLEND)?;
+        check(
+            &format!("{prefix}eye_distance"),
+            self.eye_distance,
+            &EYE_DISTANCE,
+        )?;
+        Ok(())
+    }
+
     /// Values forced into range (NaN → default).
     #[must_use]
     pub fn sanitized(self) -> Self {
+        use super::limits::{BLEND, EYE_DISTANCE, clamp};
         let d = Self::default();
-        let blend = if self.blend.is_finite() {
-            self.blend.clamp(0.0, 2.0)
-        } else {
-            d.blend
-        };
-        let eye = if self.eye_distance.is_finite() {
-            self.eye_distance.clamp(1.1, 100.0)
-        } else {
-            d.eye_distance
-        };
         Self {
-            blend,
-            eye_distance: eye,
+            blend: clamp(self.blend, &BLEND, d.blend),
+            eye_distance: clamp(self.eye_distance, &EYE_DISTANCE, d.eye_distance),
         }
     }
 }

@@ -23,7 +23,7 @@ use std::collections::BTreeSet;
 
 pub use keyword::{Base, Dim, Keyword, parse_keyword};
 pub use objects::Piece;
-pub use tokens::{Tokens, color_from};
+pub use tokens::{Tokens, color_from, non_finite};
 
 use super::{Mesh4, Part};
 
@@ -94,6 +94,29 @@ pub struct Ctx<'a> {
     four_unsuffixed: bool,
     /// (first fourth coordinate, all equal so far) under the 4D reading.
     w_const: Option<(f32, bool)>,
+    /// How deep objects are nested now (`{ { … } }`, lists in lists).
+    depth: usize,
+    /// Objects read so far, included files' too: a list that includes another twice at
+    /// every level grows exponentially, so the total is capped, not only the depth.
+    objects: usize,
+    /// Vertices read so far, included files' too.
+    vertices: usize,
+}
+
+/// How deeply objects may nest.
+pub const MAX_NESTING: usize = 64;
+
+/// The most objects one file may amount to, its includes' included.
+pub const MAX_OBJECTS: usize = 100_000;
+
+/// The most vertices one file may amount to, its includes' included.
+pub const MAX_TOTAL_VERTICES: usize = 20_000_000;
+
+/// The first line holding a control character that is not white space (binary data).
+fn binary_line(text: &str) -> Option<usize> {
+    text.lines()
+        .position(|l| l.chars().any(|c| c.is_control() && !c.is_whitespace()))
+        .map(|i| i + 1)
 }
 
 impl Ctx<'_> {
@@ -146,11 +169,11 @@ pub fn parse_oogl(
     reading: Option<Reading>,
     resolve: &mut Resolve<'_>,
 ) -> Result<OoglMesh, OoglError> {
-    if text.chars().any(|c| c.is_control() && !c.is_whitespace()) {
+    if let Some(line) = binary_line(text) {
         return Err(OoglError::new(
             file,
-            0,
-            "the file holds binary data; only text OOGL files are read",
+            line,
+            "the file holds binary data (a control character); only text OOGL files are read",
         ));
     }
     // The callback's lifetime is narrowed to this call.
@@ -163,6 +186,9 @@ pub fn parse_oogl(
         four_seen: false,
         four_unsuffixed: false,
         w_const: None,
+        depth: 0,
+        objects: 0,
+        vertices: 0,
     };
     let name = file.rsplit(['/', '\\']).next().unwrap_or(file).to_owned();
     let pieces = parse_text(file, text, &mut ctx, &name)?;
@@ -192,21 +218,79 @@ fn parse_text(
     ctx: &mut Ctx<'_>,
     name: &str,
 ) -> Result<Vec<Piece>, OoglError> {
+    if let Some(line) = binary_line(text) {
+        return Err(OoglError::new(
+            file,
+            line,
+            "the file holds binary data (a control character); only text OOGL files are read",
+        ));
+    }
     let mut t = Tokens::new(file, text)?;
     if t.peek().is_none() {
         return Err(OoglError::new(file, 0, "the file is empty"));
     }
-    object(&mut t, ctx, name)
+    let pieces = object(&mut t, ctx, name)?;
+    // Meshview's own files sometimes carry data its reader skips (QMeshData's S3.orig): say
+    // so, but read the object.
+    if t.peek().is_some() {
+        let line = t.line();
+        ctx.note(format!(
+            "{}: what follows the object from line {line} on was not read",
+            file.rsplit(['/', '\\']).next().unwrap_or(file)
+        ));
+    }
+    Ok(pieces)
 }
 
-/// One object: `{ … }`, `< file`, or a keyword and its data.
+/// One object: `{ … }`, `< file`, or a keyword and its data; nested at most
+/// [`MAX_NESTING`] deep, and counted against [`MAX_OBJECTS`] and [`MAX_TOTAL_VERTICES`].
 fn object(t: &mut Tokens<'_>, ctx: &mut Ctx<'_>, name: &str) -> Result<Vec<Piece>, OoglError> {
+    if ctx.depth >= MAX_NESTING {
+        return Err(t.error(format!("objects nested more than {MAX_NESTING} deep")));
+    }
+    ctx.depth += 1;
+    let out = object_inner(t, ctx, name);
+    ctx.depth -= 1;
+    out
+}
+
+/// Counts a leaf object's pieces (not a list's, whose entries were counted each).
+fn count_leaf(t: &Tokens<'_>, ctx: &mut Ctx<'_>, pieces: &[Piece]) -> Result<(), OoglError> {
+    ctx.objects += pieces.len();
+    ctx.vertices += pieces.iter().map(|p| p.vertices.len()).sum::<usize>();
+    if ctx.objects > MAX_OBJECTS {
+        return Err(t.error(format!(
+            "the file and its includes amount to more than {MAX_OBJECTS} objects"
+        )));
+    }
+    if ctx.vertices > MAX_TOTAL_VERTICES {
+        return Err(t.error(format!(
+            "the file and its includes amount to more than {MAX_TOTAL_VERTICES} vertices"
+        )));
+    }
+    Ok(())
+}
+
+fn object_inner(
+    t: &mut Tokens<'_>,
+    ctx: &mut Ctx<'_>,
+    name: &str,
+) -> Result<Vec<Piece>, OoglError> {
     let (line, tok) = t.next("an object")?;
     match tok {
         "{" => {
             let out = object(t, ctx, name)?;
-            if t.peek() == Some("}") {
-                t.next("}")?;
+            match t.peek() {
+                Some("}") => {
+                    t.next("}")?;
+                }
+                _ => {
+                    return Err(OoglError::new(
+                        t.file(),
+                        line,
+                        format!("the {{ on line {line} is never closed with }}"),
+                    ));
+                }
             }
             Ok(out)
         }
@@ -237,6 +321,9 @@ fn object(t: &mut Tokens<'_>, ctx: &mut Ctx<'_>, name: &str) -> Result<Vec<Piece
                 keyword::Base::List => list(t, ctx)?,
                 keyword::Base::Frames => vec![frames(t, ctx, name)?],
             };
+            if !matches!(k.base, keyword::Base::List | keyword::Base::Frames) {
+                count_leaf(t, ctx, &pieces)?;
+            }
             if pieces.len() == 1 && pieces[0].name.is_empty() {
                 name.clone_into(&mut pieces[0].name);
             }
@@ -331,6 +418,11 @@ fn frames(t: &mut Tokens<'_>, ctx: &mut Ctx<'_>, name: &str) -> Result<Piece, Oo
             }
             Some(_) => frames.push(merged.vertices),
         }
+    }
+    if t.peek().is_some_and(|tok| tok != "}") {
+        return Err(t.error(format!(
+            "FRAMES says {n} frames, but more entries follow; correct the count"
+        )));
     }
     let mut p = first.unwrap_or_default();
     p.name = name.to_owned();

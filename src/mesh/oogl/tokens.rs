@@ -154,11 +154,7 @@ impl<'a> Tokens<'a> {
         let (line, t) = self.next(expected)?;
         match t.parse::<f32>() {
             Ok(x) if x.is_finite() => Ok(x),
-            Ok(_) => Err(OoglError::new(
-                self.file,
-                line,
-                format!("{expected}: {t} is not a finite number"),
-            )),
+            Ok(_) => Err(OoglError::new(self.file, line, non_finite(expected, t))),
             Err(_) => Err(OoglError::new(
                 self.file,
                 line,
@@ -257,4 +253,14 @@ pub fn color_from(c: &[f32]) -> Result<[f32; 4], String> {
     };
     let get = |i: usize| c.get(i).map_or(1.0, |&x| x / scale);
     Ok([get(0), get(1), get(2), get(3)])
+}
+
+/// Why a number token that parsed is still unusable: too large for 32-bit floats, or
+/// infinite or NaN as written.
+pub fn non_finite(expected: &str, tok: &str) -> String {
+    if tok.parse::<f64>().is_ok_and(f64::is_finite) {
+        format!("{expected}: {tok} is too large (beyond ±3.4e38, the largest 32-bit float)")
+    } else {
+        format!("{expected}: {tok} is not a finite number")
+    }
 }
