@@ -824,3 +824,70 @@ fn a_closed_or_full_standard_output_ends_cleanly() {
     }
     let _ = std::io::stdout().flush();
 }
+
+/// Mounts a tmpfs of `options` at a new folder, or says loudly why not (it needs root, as
+/// CI has) and returns `None`.
+fn tmpfs(f: &Fixtures, name: &str, options: &str) -> Option<PathBuf> {
+    let dir = f.0.join(name);
+    std::fs::create_dir_all(&dir).expect("mount point");
+    let ok = Command::new("mount")
+        .args(["-t", "tmpfs", "-o", options, "tmpfs"])
+        .arg(&dir)
+        .stderr(Stdio::null())
+        .status()
+        .is_ok_and(|s| s.success());
+    if ok {
+        Some(dir)
+    } else {
+        eprintln!(
+            "\n!!!!! SKIPPED the {name} write check: cannot mount a tmpfs here (needs root) !!!!!\n"
+        );
+        None
+    }
+}
+
+#[test]
+fn a_full_or_read_only_disk_is_reported_and_the_old_file_kept() {
+    let f = Fixtures::new("disk");
+    for (name, options, needle) in [
+        ("full", "size=8k", "No space left"),
+        ("readonly", "ro,size=64k", "Read-only file system"),
+    ] {
+        let Some(dir) = tmpfs(&f, name, options) else {
+            continue;
+        };
+        let old = dir.join("old.4off");
+        // The read-only one is written before it is remounted read-only.
+        if name == "readonly" {
+            let _ = Command::new("mount")
+                .args(["-o", "remount,rw"])
+                .arg(&dir)
+                .status();
+        }
+        std::fs::write(&old, "the old file").expect("old file");
+        if name == "readonly" {
+            let _ = Command::new("mount")
+                .args(["-o", "remount,ro"])
+                .arg(&dir)
+                .status();
+        }
+        let target = old.display().to_string();
+        check(&case(
+            name,
+            &["mesh", "export", "120-cell", "-o", &target],
+            End::Fails(needle),
+        ));
+        assert_eq!(
+            std::fs::read_to_string(&old).expect("old"),
+            "the old file",
+            "{name}"
+        );
+        let left: Vec<_> = std::fs::read_dir(&dir)
+            .expect("list")
+            .flatten()
+            .map(|e| e.file_name())
+            .collect();
+        assert_eq!(left.len(), 1, "{name}: nothing but the old file: {left:?}");
+        let _ = Command::new("umount").arg(&dir).status();
+    }
+}
