@@ -9,6 +9,7 @@ mod off;
 mod oogl;
 mod products;
 mod read;
+mod section;
 mod synthetic;
 mod tesseract;
 mod wythoff;
@@ -28,6 +29,7 @@ pub use products::{
     HopfBase, MAX_GENERATED_VERTICES, clifford_torus, duoprism, hopf_fibration, torus_knot,
 };
 pub use read::{ReadError, read};
+pub use section::{SECTION_EPSILON, Section, SectionError, SectionFace, section};
 pub use synthetic::random_edges;
 pub use tesseract::tesseract;
 pub use wythoff::wythoff;
