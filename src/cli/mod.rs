@@ -10,6 +10,7 @@ pub mod mesh;
 pub mod output;
 pub mod render;
 pub mod rotation;
+pub mod slice;
 
 use clap::{Parser, Subcommand};
 
@@ -35,6 +36,8 @@ pub enum Command {
     Keyframes(keyframes::KeyframesArgs),
     /// Render an animation file to PNG frames, a GIF or an MP4, offscreen.
     Animate(animate::AnimateArgs),
+    /// The section of a mesh by the hyperplane w = h, as counts, JSON or a 3D model.
+    Slice(slice::SliceArgs),
     /// Time the renderer offscreen against the 1-px and CPU-transform baselines.
     Bench(bench::BenchArgs),
 }

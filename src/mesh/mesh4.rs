@@ -557,3 +557,26 @@ pub fn face_edges(face: &[u32]) -> impl Iterator<Item = [u32; 2]> + '_ {
     let n = face.len();
     (0..if n >= 2 { n } else { 0 }).map(move |k| [face[k], face[(k + 1) % n]])
 }
+
+/// The colour of cell type `t`: hues a golden-ratio turn apart, so any number of types stay
+/// distinct and neighbouring types contrast; saturation 0.65, value 0.95. The CPU twin of
+/// `type_color` in `shaders/scene.wgsl`.
+#[must_use]
+pub fn cell_type_color(t: u32) -> [f32; 3] {
+    let h = (0.08 + t as f32 * 0.618_034).fract() * 6.0;
+    let x = 1.0 - (h % 2.0 - 1.0).abs();
+    let rgb = if h >= 5.0 {
+        [1.0, 0.0, x]
+    } else if h >= 4.0 {
+        [x, 0.0, 1.0]
+    } else if h >= 3.0 {
+        [0.0, x, 1.0]
+    } else if h >= 2.0 {
+        [0.0, 1.0, x]
+    } else if h >= 1.0 {
+        [x, 1.0, 0.0]
+    } else {
+        [1.0, x, 0.0]
+    };
+    rgb.map(|c| (1.0 + (c - 1.0) * 0.65) * 0.95)
+}

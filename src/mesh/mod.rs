@@ -10,12 +10,13 @@ mod oogl;
 mod products;
 mod read;
 mod section;
+mod section_files;
 mod synthetic;
 mod tesseract;
 mod wythoff;
 
 pub use coxeter::Diagram;
-pub use mesh4::{Mesh4, MeshError, Part, face_edges};
+pub use mesh4::{Mesh4, MeshError, Part, cell_type_color, face_edges};
 pub use names::{
     MESH_EXTENSIONS, NAMED_MESHES, NamedMesh, PRODUCT_EXAMPLES, builtin_names, has_mesh_extension,
     looks_like_file, named_mesh, shown_name,
@@ -30,6 +31,7 @@ pub use products::{
 };
 pub use read::{ReadError, read};
 pub use section::{SECTION_EPSILON, Section, SectionError, SectionFace, section};
+pub use section_files::{section_obj, section_off, section_stl};
 pub use synthetic::random_edges;
 pub use tesseract::tesseract;
 pub use wythoff::wythoff;
