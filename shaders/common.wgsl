@@ -10,6 +10,8 @@
 const FLAG_COLOR_BY_W: u32 = 1u;
 const FLAG_CULL_BACK: u32 = 2u;
 const FLAG_COLOR_BY_TYPE: u32 = 4u;
+// Slice faces coloured by the cell's 4D normal instead of its type or file colour.
+const FLAG_SLICE_BY_NORMAL: u32 = 8u;
 
 struct Frame {
     // The rotation: unit quaternions p and q.
@@ -23,6 +25,9 @@ struct Frame {
     edge_color: vec4<f32>,
     face_color: vec4<f32>,
     point_color: vec4<f32>,
+    // The 3D camera's position in view3 (xyz); w: 1 perspective, 0 orthographic (then xyz
+    // is only the direction toward the camera).
+    eye3: vec4<f32>,
     // The target's size in physical pixels, and physical pixels per logical point.
     viewport_px: vec2<f32>,
     pixels_per_point: f32,
@@ -44,10 +49,11 @@ struct Frame {
     flags: u32,
     // Bit t set hides cells of type t.
     hidden_types: u32,
+    // The slice: the hyperplane w = slice_offset after the turn (unit circumradius).
+    slice_offset: f32,
     // Padding to the struct's 16-byte alignment, mirrored in Rust.
     pad0: u32,
     pad1: u32,
-    pad2: u32,
 }
 
 @group(0) @binding(0) var<uniform> frame: Frame;

@@ -40,8 +40,15 @@ fn edge_quad(vi: u32, a_in: vec4<f32>, b_in: vec4<f32>, base: vec4<f32>) -> Edge
     if b.w > lim {
         b = mix(a, b, (lim - a.w) / (b.w - a.w));
     }
-    var ca = clip_from_world4(a);
-    var cb = clip_from_world4(b);
+    return quad_from_clip(vi, clip_from_world4(a), clip_from_world4(b), a.w, b.w, base);
+}
+
+// The screen-space quad of the segment between clip points `ca_in` and `cb_in` (4D depths
+// `wa` and `wb`, for colour), clipped at the camera's near plane.
+fn quad_from_clip(vi: u32, ca_in: vec4<f32>, cb_in: vec4<f32>, wa: f32, wb: f32, base: vec4<f32>) -> EdgeOut {
+    var out: EdgeOut;
+    var ca = ca_in;
+    var cb = cb_in;
     // Clip in 3D at the camera's near plane (z = 0), where the quad's screen maths breaks.
     if ca.z < 0.0 && cb.z < 0.0 {
         out.position = culled();
@@ -68,7 +75,7 @@ fn edge_quad(vi: u32, a_in: vec4<f32>, b_in: vec4<f32>, base: vec4<f32>) -> Edge
     let end = corner.x;
     let offset = normal * side * outer + dir * (end * 2.0 - 1.0) * half_width;
     let c = mix(ca, cb, end);
-    let w4 = mix(a.w, b.w, end);
+    let w4 = mix(wa, wb, end);
     out.position = vec4<f32>(c.xy + offset * 2.0 / frame.viewport_px * c.w, c.z, c.w);
     out.color = shade(w4, base);
     out.across = side * outer;
@@ -288,3 +295,229 @@ fn fs_face_add(in: FaceOut) -> @location(0) vec4<f32> {
     return vec4<f32>(in.color.rgb * in.color.a, in.color.a);
 }
 
+
+// ---------------------------------------------------------------- slices
+
+// Where segment a–b (rotated into world4) crosses the hyperplane w = slice_offset.
+fn cross_point(a: vec4<f32>, b: vec4<f32>) -> vec4<f32> {
+    let t = (frame.slice_offset - a.w) / (b.w - a.w);
+    return mix(a, b, t);
+}
+
+// The section of a triangle a, b, c (rotated into world4) by the hyperplane: the two
+// points where its sides cross, as (first, second, found). A triangle touching the
+// hyperplane only at a corner gives nothing.
+struct Crossing {
+    a: vec4<f32>,
+    b: vec4<f32>,
+    found: bool,
+}
+
+fn triangle_crossing(a: vec4<f32>, b: vec4<f32>, c: vec4<f32>) -> Crossing {
+    var out: Crossing;
+    let h = frame.slice_offset;
+    let above = vec3<bool>(a.w > h, b.w > h, c.w > h);
+    let n = u32(above.x) + u32(above.y) + u32(above.z);
+    out.found = n == 1u || n == 2u;
+    if !out.found {
+        return out;
+    }
+    // The lone corner (the one on its own side) and the other two.
+    var lone = a;
+    var p = b;
+    var q = c;
+    if above.y != above.x && above.y != above.z {
+        lone = b;
+        p = c;
+        q = a;
+    } else if above.z != above.x && above.z != above.y {
+        lone = c;
+        p = a;
+        q = b;
+    }
+    out.a = cross_point(lone, p);
+    out.b = cross_point(lone, q);
+    return out;
+}
+
+// A face triangle's crossing segment, drawn as a thick edge: in the slice view as a 3D
+// segment of the hyperplane, or (trace) in the projection at w = h.
+fn slice_edge(vi: u32, a4: vec4<f32>, b4: vec4<f32>, c4: vec4<f32>, in_view3: bool) -> EdgeOut {
+    let x = triangle_crossing(world4_from_model4(a4), world4_from_model4(b4), world4_from_model4(c4));
+    if !x.found {
+        var out: EdgeOut;
+        out.position = culled();
+        return out;
+    }
+    if in_view3 {
+        return view3_segment(vi, x, frame.edge_color);
+    }
+    // The trace stands out from the projection's own edges: one colour, not the palette.
+    var out = edge_quad(vi, x.a, x.b, frame.edge_color);
+    out.color = vec4<f32>(1.0, 0.62, 0.2, 1.0);
+    return out;
+}
+
+// A crossing segment as a thick edge in the hyperplane's 3D space.
+fn view3_segment(vi: u32, x: Crossing, base: vec4<f32>) -> EdgeOut {
+    let ca = frame.clip_from_view3 * vec4<f32>(x.a.xyz, 1.0);
+    let cb = frame.clip_from_view3 * vec4<f32>(x.b.xyz, 1.0);
+    return quad_from_clip(vi, ca, cb, x.a.w, x.b.w, base);
+}
+
+// Whether a section face with outward normal `n3`, through `p`, faces the camera.
+fn faces_camera(n3: vec3<f32>, p: vec3<f32>) -> bool {
+    var to_eye = frame.eye3.xyz;
+    if frame.eye3.w > 0.5 {
+        to_eye = frame.eye3.xyz - p;
+    }
+    return dot(n3, to_eye) > 0.0;
+}
+
+// A cell's face triangle's crossing, drawn only when the cell's section face is toward
+// the camera: the solid's hidden edges stay hidden without a depth buffer.
+@vertex
+fn vs_slice_cell_edge(
+    @builtin(vertex_index) vi: u32,
+    @location(0) a4: vec4<f32>,
+    @location(1) b4: vec4<f32>,
+    @location(2) c4: vec4<f32>,
+    @location(3) centroid4: vec4<f32>,
+    @location(4) normal4: vec4<f32>,
+    @location(5) info: vec4<f32>,
+    @location(6) color: vec4<f32>,
+) -> EdgeOut {
+    let x = triangle_crossing(world4_from_model4(a4), world4_from_model4(b4), world4_from_model4(c4));
+    let t = u32(max(info.x, 0.0));
+    let hidden = (frame.hidden_types & (1u << min(t, 31u))) != 0u;
+    if !x.found || hidden || !faces_camera(normalize(rotate4(normal4).xyz), x.a.xyz) {
+        var out: EdgeOut;
+        out.position = culled();
+        return out;
+    }
+    return view3_segment(vi, x, frame.edge_color);
+}
+
+@vertex
+fn vs_slice_edge(
+    @builtin(vertex_index) vi: u32,
+    @location(0) a4: vec4<f32>,
+    @location(1) b4: vec4<f32>,
+    @location(2) c4: vec4<f32>,
+    @location(3) color: vec4<f32>,
+) -> EdgeOut {
+    return slice_edge(vi, a4, b4, c4, true);
+}
+
+@vertex
+fn vs_slice_trace(
+    @builtin(vertex_index) vi: u32,
+    @location(0) a4: vec4<f32>,
+    @location(1) b4: vec4<f32>,
+    @location(2) c4: vec4<f32>,
+    @location(3) color: vec4<f32>,
+) -> EdgeOut {
+    return slice_edge(vi, a4, b4, c4, false);
+}
+
+struct SliceOut {
+    @builtin(position) position: vec4<f32>,
+    @location(0) color: vec4<f32>,
+}
+
+// The light on slice faces: from the camera and a little above, in view3.
+fn slice_light(n3: vec3<f32>) -> f32 {
+    let toward = normalize(frame.eye3.xyz + 0.35 * length(frame.eye3.xyz) * vec3<f32>(0.0, 1.0, 0.0));
+    return 0.3 + 0.7 * max(dot(n3, toward), 0.0);
+}
+
+// One corner (vi = 0..6: two triangles) of the section of the tetrahedron (centroid, a,
+// b, c) of a cell by the hyperplane: a triangle when one corner is on its own side, a
+// quadrilateral when two are. Only faces toward the camera are drawn: the section of a
+// convex polytope is convex, so that is its whole visible surface, without depth sorting.
+@vertex
+fn vs_slice_face(
+    @builtin(vertex_index) vi: u32,
+    @location(0) a4: vec4<f32>,
+    @location(1) b4: vec4<f32>,
+    @location(2) c4: vec4<f32>,
+    @location(3) centroid4: vec4<f32>,
+    @location(4) normal4: vec4<f32>,
+    @location(5) info: vec4<f32>,
+    @location(6) color: vec4<f32>,
+) -> SliceOut {
+    var out: SliceOut;
+    out.position = culled();
+    let h = frame.slice_offset;
+    var v = array<vec4<f32>, 4>(
+        world4_from_model4(centroid4),
+        world4_from_model4(a4),
+        world4_from_model4(b4),
+        world4_from_model4(c4),
+    );
+    var above: array<u32, 4>;
+    var below: array<u32, 4>;
+    var na = 0u;
+    var nb = 0u;
+    for (var i = 0u; i < 4u; i++) {
+        if v[i].w > h {
+            above[na] = i;
+            na++;
+        } else {
+            below[nb] = i;
+            nb++;
+        }
+    }
+    if na == 0u || nb == 0u {
+        return out;
+    }
+    // The section polygon, in order round its boundary.
+    var poly: array<vec4<f32>, 4>;
+    var count = 3u;
+    if na == 1u || nb == 1u {
+        var lone = above[0];
+        var others = below;
+        if nb == 1u {
+            lone = below[0];
+            others = above;
+        }
+        for (var k = 0u; k < 3u; k++) {
+            poly[k] = cross_point(v[lone], v[others[k]]);
+        }
+    } else {
+        poly[0] = cross_point(v[above[0]], v[below[0]]);
+        poly[1] = cross_point(v[above[0]], v[below[1]]);
+        poly[2] = cross_point(v[above[1]], v[below[1]]);
+        poly[3] = cross_point(v[above[1]], v[below[0]]);
+        count = 4u;
+    }
+    // Two triangles (0, 1, 2) and (0, 2, 3); the second only for a quadrilateral.
+    if vi >= 3u && count == 3u {
+        return out;
+    }
+    var corners = array<u32, 6>(0u, 1u, 2u, 0u, 2u, 3u);
+    let corner = corners[min(vi, 5u)];
+    let n3 = normalize(rotate4(normal4).xyz);
+    let p = poly[corner].xyz;
+    if !faces_camera(n3, p) {
+        return out;
+    }
+    let t = u32(max(info.x, 0.0));
+    if (frame.hidden_types & (1u << min(t, 31u))) != 0u {
+        return out;
+    }
+    out.position = frame.clip_from_view3 * vec4<f32>(p, 1.0);
+    var base = color.rgb;
+    if has_flag(FLAG_SLICE_BY_NORMAL) {
+        base = 0.5 + 0.5 * normalize(rotate4(normal4)).xyz;
+    } else if color.a <= 0.0 {
+        base = type_color(t);
+    }
+    out.color = vec4<f32>(base * slice_light(n3), 1.0);
+    return out;
+}
+
+@fragment
+fn fs_slice_face(in: SliceOut) -> @location(0) vec4<f32> {
+    return in.color;
+}

@@ -130,6 +130,7 @@ fn frame_uniform_matches_wgsl_frame() {
             edge_color,
             face_color,
             point_color,
+            eye3,
             viewport_px,
             pixels_per_point,
             k,
@@ -142,9 +143,9 @@ fn frame_uniform_matches_wgsl_frame() {
             cell_shrink,
             flags,
             hidden_types,
+            slice_offset,
             pad0,
             pad1,
-            pad2,
         ];
         assert_eq!(wgsl.len(), rust.len(), "member count");
         for ((wname, woff, wsize, wkind), (rname, roff, (rsize, rkind))) in wgsl.iter().zip(rust) {
@@ -174,6 +175,10 @@ fn frame_flags_match_the_wgsl_constants() {
     assert_eq!(constant("FLAG_COLOR_BY_W"), FrameFlags::COLOR_BY_W);
     assert_eq!(constant("FLAG_CULL_BACK"), FrameFlags::CULL_BACK);
     assert_eq!(constant("FLAG_COLOR_BY_TYPE"), FrameFlags::COLOR_BY_TYPE);
+    assert_eq!(
+        constant("FLAG_SLICE_BY_NORMAL"),
+        FrameFlags::SLICE_BY_NORMAL
+    );
 }
 
 #[test]

@@ -10,6 +10,9 @@ use crate::ui::TimelineAction;
 /// The key held to snap a drag to the nearest coordinate plane (or axis).
 pub const CONSTRAIN_KEY: Key = Key::C;
 
+/// The slice offset's key step, in circumradii.
+const SLICE_STEP: f32 = 0.02;
+
 /// What a key does.
 #[derive(Clone, Debug, PartialEq)]
 pub enum KeyAction {
@@ -29,6 +32,11 @@ pub enum KeyAction {
     Step {
         /// Index into [`Plane::ALL`].
         plane: usize,
+        /// +1 or −1.
+        sign: i8,
+    },
+    /// Step the slice's offset by `sign` steps (a quarter with Shift).
+    SliceStep {
         /// +1 or −1.
         sign: i8,
     },
@@ -193,6 +201,20 @@ pub const KEY_BINDINGS: &[KeyBinding] = &[
             Trigger::CommandShift(Key::Y),
         ],
         action: KeyAction::Redo,
+        repeats: true,
+    },
+    KeyBinding {
+        label: "[",
+        help: "slice offset h down (Shift: finer)",
+        triggers: &[Trigger::Plain(Key::OpenBracket)],
+        action: KeyAction::SliceStep { sign: -1 },
+        repeats: true,
+    },
+    KeyBinding {
+        label: "]",
+        help: "slice offset h up (Shift: finer)",
+        triggers: &[Trigger::Plain(Key::CloseBracket)],
+        action: KeyAction::SliceStep { sign: 1 },
         repeats: true,
     },
     KeyBinding {
@@ -370,6 +392,11 @@ impl ViewerApp {
                 if let Some(&p) = Plane::ALL.get(plane) {
                     co.key_step(st, p, deg);
                 }
+            }
+            KeyAction::SliceStep { sign } => {
+                let step = if shift { 0.005 } else { SLICE_STEP };
+                let slice = &mut st.view.slice;
+                slice.offset = (slice.offset + step * f32::from(sign)).clamp(-1.5, 1.5);
             }
             KeyAction::Timeline(a) => self.act_timeline(a),
         }

@@ -32,6 +32,20 @@ impl ViewerApp {
         self.export_dialog(ui.ctx());
         let mut action = None;
         let shown = std::sync::Arc::clone(self.open.shown());
+        let now = ui.input(|i| i.time);
+        let slicing = self.state.view.slice.mode != crate::scene::ViewMode::Projection
+            || self.state.view.slice.trace;
+        let slice_counts = if slicing {
+            self.slice_readout.counts(
+                &shown,
+                self.open.key(),
+                &self.state.orientation(),
+                self.state.view.slice.offset,
+                now,
+            )
+        } else {
+            None
+        };
         egui::Panel::left("side panel")
             .resizable(true)
             .default_size(340.0)
@@ -43,6 +57,7 @@ impl ViewerApp {
                     shown.cell_type_names(),
                     &self.status,
                     &mut self.open.file_view,
+                    slice_counts,
                 );
             });
         if let Some(a) = action {

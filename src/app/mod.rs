@@ -14,6 +14,7 @@ mod file_browser;
 mod keys;
 mod layout;
 mod open_mesh;
+mod slice;
 mod timeline;
 mod timeline_actions;
 mod view;
@@ -52,6 +53,7 @@ pub struct ViewerApp {
     pub export: ExportSettings,
     export_job: Option<export::ExportJob>,
     export_status: String,
+    slice_readout: slice::SliceReadout,
 }
 
 impl ViewerApp {
@@ -81,6 +83,7 @@ impl ViewerApp {
             export: ExportSettings::default(),
             export_job: None,
             export_status: String::new(),
+            slice_readout: slice::SliceReadout::default(),
         };
         app.open.gpu_buffer_limit = gpu_buffer_limit;
         // Autosave only for a real window (with storage): tests choose their own path.

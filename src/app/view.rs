@@ -1,5 +1,5 @@
-//! The central 3D view: camera input and the egui paint callback that hands the frame to
-//! [`SceneRenderer`].
+//! The central 3D view: camera input and the egui paint callbacks that hand the frame to
+//! [`SceneRenderer`]: the projection, the slice, or both side by side.
 
 use std::sync::Arc;
 
@@ -7,10 +7,21 @@ use super::Controls;
 use super::controls::view_ball;
 use crate::mesh::Mesh4;
 use crate::render::{FrameUniform, Layers, SceneRenderer};
+use crate::scene::ViewMode;
 use crate::state::ViewerState;
 
-/// One frame's draw, as egui's paint callback.
+/// What one callback draws.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Pane {
+    /// The projection, with the hyperplane's trace when asked.
+    Projection { trace: bool },
+    /// The section by the hyperplane.
+    Slice,
+}
+
+/// One pane's draw, as egui's paint callback.
 struct SceneCallback {
+    pane: Pane,
     frame: FrameUniform,
     layers: Layers,
     mesh: Arc<Mesh4>,
@@ -35,7 +46,10 @@ impl egui_wgpu::CallbackTrait for SceneCallback {
             if let Err(e) = renderer.set_mesh(device, self.mesh_key, &self.mesh) {
                 log::warn!("{e}");
             }
-            renderer.prepare(queue, &self.frame);
+            match self.pane {
+                Pane::Projection { .. } => renderer.prepare(queue, &self.frame),
+                Pane::Slice => renderer.prepare_slice(queue, &self.frame),
+            }
             if !self.ghosts.is_empty() {
                 renderer.prepare_ghosts(queue, &self.ghosts);
             }
@@ -50,8 +64,16 @@ impl egui_wgpu::CallbackTrait for SceneCallback {
         resources: &egui_wgpu::CallbackResources,
     ) {
         if let Some(renderer) = resources.get::<SceneRenderer>() {
-            renderer.paint_ghosts(pass, self.ghosts.len());
-            renderer.paint(pass, self.layers);
+            match self.pane {
+                Pane::Projection { trace } => {
+                    renderer.paint_ghosts(pass, self.ghosts.len());
+                    renderer.paint(pass, self.layers);
+                    if trace {
+                        renderer.paint_trace(pass);
+                    }
+                }
+                Pane::Slice => renderer.paint_slice(pass),
+            }
         }
     }
 }
@@ -82,21 +104,40 @@ pub fn scene_view(
         return;
     }
     let rot = state.orientation();
-    let frame = FrameUniform::new(&state.view, &rot, size_px, ppp, mesh.circumradius());
-    let layers = Layers::from_style(&state.view.style);
-    let ghosts = ghosts
-        .iter()
-        .map(|g| FrameUniform::new(&state.view, g, size_px, ppp, mesh.circumradius()).ghost())
-        .collect();
-    let callback = SceneCallback {
-        frame,
-        layers,
-        mesh: Arc::clone(mesh),
-        mesh_key,
-        ghosts,
+    let view = &state.view;
+    let trace = view.slice.trace;
+    let panes = match view.slice.mode {
+        ViewMode::Projection => vec![(rect, Pane::Projection { trace })],
+        ViewMode::Slice => vec![(rect, Pane::Slice)],
+        ViewMode::Both => {
+            let (left, right) = rect.split_left_right_at_fraction(0.5);
+            vec![(left, Pane::Projection { trace }), (right, Pane::Slice)]
+        }
     };
-    ui.painter()
-        .add(egui_wgpu::Callback::new_paint_callback(rect, callback));
+    for (pane_rect, pane) in panes {
+        let px = [
+            (pane_rect.width() * ppp).round().max(1.0) as u32,
+            (pane_rect.height() * ppp).round().max(1.0) as u32,
+        ];
+        let frame = FrameUniform::new(view, &rot, px, ppp, mesh.circumradius());
+        let ghosts = match pane {
+            Pane::Projection { .. } => ghosts
+                .iter()
+                .map(|g| FrameUniform::new(view, g, px, ppp, mesh.circumradius()).ghost())
+                .collect(),
+            Pane::Slice => Vec::new(),
+        };
+        let callback = SceneCallback {
+            pane,
+            frame,
+            layers: Layers::from_style(&view.style),
+            mesh: Arc::clone(mesh),
+            mesh_key,
+            ghosts,
+        };
+        ui.painter()
+            .add(egui_wgpu::Callback::new_paint_callback(pane_rect, callback));
+    }
     draw_feedback(ui, state, controls, ball);
 }
 

@@ -99,6 +99,19 @@ pub struct RenderArgs {
     /// Camera distance.
     #[arg(long)]
     pub distance: Option<f32>,
+    /// Draw the section by the hyperplane w = H after the turn (shows the slice view
+    /// unless --view says otherwise).
+    #[arg(long, value_name = "H", allow_negative_numbers = true)]
+    pub slice: Option<f32>,
+    /// The view: the projection, the slice, or both side by side (each half the width).
+    #[arg(long, value_enum)]
+    pub view: Option<crate::scene::ViewMode>,
+    /// Draw the hyperplane's trace (the section's outline) in the projection.
+    #[arg(long)]
+    pub trace: bool,
+    /// Colour slice faces by the cell's 4D normal instead of its type or colour.
+    #[arg(long)]
+    pub slice_by_normal: bool,
 }
 
 /// The scene and orientation the arguments describe.
@@ -119,6 +132,7 @@ pub fn scene_from_args(args: &RenderArgs) -> anyhow::Result<(Scene, Rot4)> {
         ("--pitch", args.pitch, PITCH_DEG),
         ("--distance", args.distance, DISTANCE),
         ("--shrink", args.shrink, SHRINK),
+        ("--slice", args.slice, crate::scene::limits::SLICE_OFFSET),
     ] {
         if let Some(v) = value {
             check(flag, v, &range).map_err(anyhow::Error::msg)?;
@@ -170,6 +184,16 @@ pub fn scene_from_args(args: &RenderArgs) -> anyhow::Result<(Scene, Rot4)> {
     set(&mut scene.camera.yaw_deg, args.yaw);
     set(&mut scene.camera.pitch_deg, args.pitch);
     set(&mut scene.camera.distance, args.distance);
+    let slice = &mut scene.slice;
+    if let Some(h) = args.slice {
+        slice.offset = h;
+        slice.mode = crate::scene::ViewMode::Slice;
+    }
+    set(&mut slice.mode, args.view);
+    slice.trace |= args.trace;
+    if args.slice_by_normal {
+        slice.color = crate::scene::SliceColor::Normal;
+    }
     Ok((scene.sanitized(), rot))
 }
 

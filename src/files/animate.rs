@@ -301,6 +301,7 @@ pub fn export_animation(
             projection: f.projection,
             camera: f.camera,
             style: scene.style.clone(),
+            slice: scene.slice,
         };
         let rgba = renderer
             .render_on(&target, &view, &f.orientation)

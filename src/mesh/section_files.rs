@@ -20,14 +20,25 @@ fn face_rgba(f: &SectionFace) -> [f32; 4] {
 pub fn section_off(s: &Section) -> String {
     let mut out = String::new();
     let _ = writeln!(out, "OFF\n# section at w = {}", s.offset);
-    let _ = writeln!(out, "{} {} {}", s.vertices.len(), s.faces.len(), s.edges.len());
+    let _ = writeln!(
+        out,
+        "{} {} {}",
+        s.vertices.len(),
+        s.faces.len(),
+        s.edges.len()
+    );
     for p in &s.vertices {
         let _ = writeln!(out, "{} {} {}", p.x, p.y, p.z);
     }
     for f in &s.faces {
         let ids: Vec<String> = f.vertices.iter().map(u32::to_string).collect();
         let [r, g, b, a] = face_rgba(f);
-        let _ = writeln!(out, "{} {} {r} {g} {b} {a}", f.vertices.len(), ids.join(" "));
+        let _ = writeln!(
+            out,
+            "{} {} {r} {g} {b} {a}",
+            f.vertices.len(),
+            ids.join(" ")
+        );
     }
     out
 }
@@ -61,7 +72,11 @@ pub fn section_stl(s: &Section) -> String {
         let p = |i: u32| s.vertices[i as usize];
         let n = f.normal;
         for k in 1..f.vertices.len().saturating_sub(1) {
-            let _ = writeln!(out, "  facet normal {} {} {}\n    outer loop", n.x, n.y, n.z);
+            let _ = writeln!(
+                out,
+                "  facet normal {} {} {}\n    outer loop",
+                n.x, n.y, n.z
+            );
             for v in [f.vertices[0], f.vertices[k], f.vertices[k + 1]] {
                 let q = p(v);
                 let _ = writeln!(out, "      vertex {} {} {}", q.x, q.y, q.z);

@@ -7,7 +7,7 @@ use super::uniform::FrameUniform;
 use super::{Gpu, RenderError};
 use crate::math::Rot4;
 use crate::mesh::Mesh4;
-use crate::scene::ViewSettings;
+use crate::scene::{ViewMode, ViewSettings};
 
 /// A GPU with a scene renderer and one uploaded mesh, reusable across many renders.
 #[derive(Debug)]
@@ -85,10 +85,45 @@ impl HeadlessRender {
         rot: &Rot4,
     ) -> Result<Vec<u8>, RenderError> {
         let size = target.size();
-        let frame = FrameUniform::new(view, rot, size, 1.0, self.circumradius);
+        let [w, h] = size;
         let style = &view.style;
         let layers = Layers::from_style(style);
-        target.render(&self.gpu, &self.renderer, &frame, layers, style.background)
+        let r = &self.renderer;
+        let trace = view.slice.trace;
+        let frame = |px: [u32; 2]| FrameUniform::new(view, rot, px, 1.0, self.circumradius);
+        match view.slice.mode {
+            ViewMode::Projection => {
+                r.prepare(&self.gpu.queue, &frame(size));
+                target.render_with(&self.gpu, style.background, |pass| {
+                    r.paint(pass, layers);
+                    if trace {
+                        r.paint_trace(pass);
+                    }
+                })
+            }
+            ViewMode::Slice => {
+                r.prepare_slice(&self.gpu.queue, &frame(size));
+                target.render_with(&self.gpu, style.background, |pass| r.paint_slice(pass))
+            }
+            ViewMode::Both => {
+                // One pass, two viewports: the projection on the left, the slice on the right.
+                let left = w / 2;
+                let right = w - left;
+                r.prepare(&self.gpu.queue, &frame([left.max(1), h]));
+                r.prepare_slice(&self.gpu.queue, &frame([right.max(1), h]));
+                target.render_with(&self.gpu, style.background, |pass| {
+                    if left > 0 {
+                        pass.set_viewport(0.0, 0.0, left as f32, h as f32, 0.0, 1.0);
+                        r.paint(pass, layers);
+                        if trace {
+                            r.paint_trace(pass);
+                        }
+                    }
+                    pass.set_viewport(left as f32, 0.0, right as f32, h as f32, 0.0, 1.0);
+                    r.paint_slice(pass);
+                })
+            }
+        }
     }
 }
 

@@ -86,6 +86,19 @@ impl Offscreen {
         background: [f32; 3],
         under: impl FnOnce(&mut wgpu::RenderPass<'_>),
     ) {
+        self.encode_with(encoder, background, |pass| {
+            under(pass);
+            renderer.paint(pass, layers);
+        });
+    }
+
+    /// Encodes one frame: clears to `background` (sRGB), then runs `draw` in the pass.
+    pub fn encode_with(
+        &self,
+        encoder: &mut wgpu::CommandEncoder,
+        background: [f32; 3],
+        draw: impl FnOnce(&mut wgpu::RenderPass<'_>),
+    ) {
         let resolve_view = self.resolve.create_view(&Default::default());
         let msaa_view = self
             .msaa
@@ -112,8 +125,20 @@ impl Offscreen {
             occlusion_query_set: None,
             multiview_mask: None,
         });
-        under(&mut pass);
-        renderer.paint(&mut pass, layers);
+        draw(&mut pass);
+    }
+
+    /// Runs `draw` in a pass cleared to `background` and reads the image back.
+    pub fn render_with(
+        &self,
+        gpu: &Gpu,
+        background: [f32; 3],
+        draw: impl FnOnce(&mut wgpu::RenderPass<'_>),
+    ) -> Result<Vec<u8>, RenderError> {
+        let mut encoder = gpu.device.create_command_encoder(&Default::default());
+        self.encode_with(&mut encoder, background, draw);
+        gpu.queue.submit([encoder.finish()]);
+        read_texture_rgba8(&gpu.device, &gpu.queue, &self.resolve)
     }
 
     /// Renders one frame and reads it back as RGBA8 rows, top first.

@@ -47,6 +47,10 @@ const MESH_CACHE_BYTES: u64 = 256 << 20;
 /// How many ghost frames can be drawn beside the frame.
 pub const GHOST_SLOTS: usize = 2;
 
+/// The uniform slot of the slice view (after the frame and the ghosts), so one pass can
+/// draw the projection and the slice side by side.
+pub const SLICE_SLOT: usize = 1 + GHOST_SLOTS;
+
 /// Bytes between uniform slots: a multiple of every adapter's uniform offset alignment
 /// (WebGPU allows at most 256) that holds a [`FrameUniform`].
 const SLOT_STRIDE: u64 = 512;
@@ -69,6 +73,10 @@ pub struct SceneRenderer {
     cell_edges: wgpu::RenderPipeline,
     cell_face_attenuate: wgpu::RenderPipeline,
     cell_face_add: wgpu::RenderPipeline,
+    slice_faces: wgpu::RenderPipeline,
+    slice_cell_edges: wgpu::RenderPipeline,
+    slice_edges: wgpu::RenderPipeline,
+    slice_trace: wgpu::RenderPipeline,
     /// Uploaded meshes, the one drawn last: switching back to a cached one (a FRAMES
     /// morph, an undo) uploads nothing.
     meshes: Vec<GpuMesh>,
@@ -143,7 +151,7 @@ impl SceneRenderer {
         });
         let uniform = device.create_buffer(&wgpu::BufferDescriptor {
             label: Some("frame uniform"),
-            size: SLOT_STRIDE * (1 + GHOST_SLOTS as u64),
+            size: SLOT_STRIDE * (SLICE_SLOT as u64 + 1),
             usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
             mapped_at_creation: false,
         });
@@ -232,9 +240,41 @@ impl SceneRenderer {
             TriangleStrip,
             ALPHA_OVER,
         ));
+        let slice_faces = ctx.build(spec(
+            "slice faces",
+            "vs_slice_face",
+            "fs_slice_face",
+            layout_of(&a7, Instance),
+            TriangleList,
+            wgpu::BlendState::REPLACE,
+        ));
+        let slice_cell_edges = ctx.build(spec(
+            "slice cell edges",
+            "vs_slice_cell_edge",
+            "fs_edge",
+            layout_of(&a7, Instance),
+            TriangleStrip,
+            ALPHA_OVER,
+        ));
+        let slice_edge = |label, vs| {
+            ctx.build(spec(
+                label,
+                vs,
+                "fs_edge",
+                layout_of(&a4, Instance),
+                TriangleStrip,
+                ALPHA_OVER,
+            ))
+        };
+        let slice_edges = slice_edge("slice edges", "vs_slice_edge");
+        let slice_trace = slice_edge("slice trace", "vs_slice_trace");
         Self {
             format,
             sample_count,
+            slice_faces,
+            slice_cell_edges,
+            slice_edges,
+            slice_trace,
             edge_quads,
             points,
             face_attenuate,
@@ -390,6 +430,49 @@ impl SceneRenderer {
             pass.set_vertex_buffer(0, mesh.points.slice(..));
             pass.draw(0..4, 0..mesh.point_count);
         }
+    }
+
+    /// Writes the slice view's uniform (its own viewport and camera) into [`SLICE_SLOT`].
+    pub fn prepare_slice(&self, queue: &wgpu::Queue, frame: &FrameUniform) {
+        queue.write_buffer(
+            &self.uniform,
+            SLOT_STRIDE * SLICE_SLOT as u64,
+            bytemuck::bytes_of(frame),
+        );
+        self.uploads
+            .frame_bytes
+            .fetch_add(FRAME_UNIFORM_SIZE as u64, Ordering::Relaxed);
+    }
+
+    /// Draws the section by the hyperplane from the uniform in [`SLICE_SLOT`]: solid lit
+    /// faces toward the camera (polytopes), then the section's edges.
+    pub fn paint_slice(&self, pass: &mut wgpu::RenderPass<'_>) {
+        let Some(mesh) = &self.mesh else { return };
+        let offset = (SLOT_STRIDE * SLICE_SLOT as u64) as u32;
+        pass.set_bind_group(0, &self.bind_group, &[offset]);
+        if mesh.cell_triangle_count > 0 {
+            pass.set_vertex_buffer(0, mesh.cell_triangles.slice(..));
+            pass.set_pipeline(&self.slice_faces);
+            pass.draw(0..6, 0..mesh.cell_triangle_count);
+            pass.set_pipeline(&self.slice_cell_edges);
+            pass.draw(0..4, 0..mesh.cell_triangle_count);
+        } else if mesh.triangle_count > 0 {
+            pass.set_vertex_buffer(0, mesh.triangles.slice(..));
+            pass.set_pipeline(&self.slice_edges);
+            pass.draw(0..4, 0..mesh.triangle_count);
+        }
+    }
+
+    /// Draws the hyperplane's trace, the section's outline, inside the projection (slot 0).
+    pub fn paint_trace(&self, pass: &mut wgpu::RenderPass<'_>) {
+        let Some(mesh) = &self.mesh else { return };
+        if mesh.triangle_count == 0 {
+            return;
+        }
+        pass.set_bind_group(0, &self.bind_group, &[0]);
+        pass.set_vertex_buffer(0, mesh.triangles.slice(..));
+        pass.set_pipeline(&self.slice_trace);
+        pass.draw(0..4, 0..mesh.triangle_count);
     }
 
     /// The frame's pipeline layout, for pipelines that share the uniform (benchmarks).

@@ -6,7 +6,7 @@
 use bytemuck::{Pod, Zeroable};
 
 use crate::math::Rot4;
-use crate::scene::{EYE_MARGIN, ViewSettings};
+use crate::scene::{EYE_MARGIN, SliceColor, ViewSettings};
 
 /// The frame uniform: named fields, every one a scalar, vector or matrix of `f32` or `u32`,
 /// laid out as WGSL lays out the uniform struct (vec4 members first, then the scalars, then
@@ -28,6 +28,9 @@ pub struct FrameUniform {
     pub face_color: [f32; 4],
     /// Flat vertex colour, alpha.
     pub point_color: [f32; 4],
+    /// The 3D camera's position in view3 (xyz); w: 1 perspective, 0 orthographic (xyz
+    /// then only points toward the camera).
+    pub eye3: [f32; 4],
     /// Target width and height in physical pixels.
     pub viewport_px: [f32; 2],
     /// Physical pixels per logical point.
@@ -52,12 +55,12 @@ pub struct FrameUniform {
     pub flags: u32,
     /// Bit t hides cell type t.
     pub hidden_types: u32,
+    /// The slice's hyperplane w = slice_offset (unit circumradius).
+    pub slice_offset: f32,
     /// Padding to 16 bytes, as WGSL rounds the struct.
     pub pad0: u32,
     /// Padding.
     pub pad1: u32,
-    /// Padding.
-    pub pad2: u32,
 }
 
 /// Bits of [`FrameUniform::flags`], mirrored by the `FLAG_*` constants in the WGSL.
@@ -71,12 +74,17 @@ impl FrameFlags {
     pub const CULL_BACK: u32 = 2;
     /// Colour cells by type.
     pub const COLOR_BY_TYPE: u32 = 4;
+    /// Colour slice faces by the cell's 4D normal.
+    pub const SLICE_BY_NORMAL: u32 = 8;
 }
+
+/// How far the GPU's slice moves toward the centre from the asked offset.
+pub const SLICE_NUDGE: f32 = 1e-5;
 
 /// The size of [`FrameUniform`] in bytes.
 pub const FRAME_UNIFORM_SIZE: usize = std::mem::size_of::<FrameUniform>();
 
-const _: () = assert!(FRAME_UNIFORM_SIZE == 336);
+const _: () = assert!(FRAME_UNIFORM_SIZE == 352);
 
 impl FrameUniform {
     /// The uniform for `view` with the mesh turned to `rot`, on a target of
@@ -114,6 +122,15 @@ impl FrameUniform {
             edge_color: rgba(style.edge_color),
             face_color: rgba(style.face_color),
             point_color: rgba(style.vertex_color),
+            eye3: {
+                let e = view.camera.eye();
+                [
+                    e.x,
+                    e.y,
+                    e.z,
+                    if view.camera.orthographic { 0.0 } else { 1.0 },
+                ]
+            },
             viewport_px: [w, h],
             pixels_per_point: ppp,
             k: view.projection.k(),
@@ -126,11 +143,17 @@ impl FrameUniform {
             cell_shrink: style.cells.shrink,
             flags: flag(style.color_by_w, FrameFlags::COLOR_BY_W)
                 | flag(style.cells.cull_back, FrameFlags::CULL_BACK)
-                | flag(style.cells.color_by_type, FrameFlags::COLOR_BY_TYPE),
+                | flag(style.cells.color_by_type, FrameFlags::COLOR_BY_TYPE)
+                | flag(
+                    view.slice.color == SliceColor::Normal,
+                    FrameFlags::SLICE_BY_NORMAL,
+                ),
             hidden_types: style.cells.hidden_types,
+            // A hair toward the centre: a hyperplane exactly through a boundary cell (the
+            // tesseract at h = ±½) then cuts just inside it, as the CPU section includes it.
+            slice_offset: view.slice.offset - SLICE_NUDGE * view.slice.offset.signum(),
             pad0: 0,
             pad1: 0,
-            pad2: 0,
         }
     }
 

@@ -22,6 +22,8 @@ pub const FOV_DEG: RangeInclusive<f32> = 5.0..=120.0;
 pub const DISTANCE: RangeInclusive<f32> = 0.2..=500.0;
 /// The 3D camera's pitch, degrees: short of the poles, where "up" is undefined.
 pub const PITCH_DEG: RangeInclusive<f32> = -89.0..=89.0;
+/// The slice's offset h (the object spans −1..1; beyond it the section is empty).
+pub const SLICE_OFFSET: RangeInclusive<f32> = -100.0..=100.0;
 /// The 3D camera's yaw, degrees (wrapped into 0..360 afterwards).
 pub const YAW_DEG: RangeInclusive<f32> = -36_000.0..=36_000.0;
 

@@ -9,10 +9,12 @@ mod camera;
 pub mod limits;
 mod palette;
 mod projection;
+mod slice;
 
 pub use camera::Camera3;
 pub use palette::Palette;
 pub use projection::{EYE_MARGIN, Projection4, ProjectionKind};
+pub use slice::{SliceColor, SliceSettings, ViewMode};
 
 use crate::math::{MathError, QuatWxyz, Rot4};
 
@@ -286,6 +288,8 @@ pub struct ViewSettings {
     pub camera: Camera3,
     /// Drawing style.
     pub style: Style,
+    /// The slice: view mode, offset, colouring, trace.
+    pub slice: SliceSettings,
 }
 
 impl ViewSettings {
@@ -293,6 +297,7 @@ impl ViewSettings {
     pub fn validate(&self) -> Result<(), String> {
         self.projection.validate("projection.")?;
         self.camera.validate("camera.")?;
+        self.slice.validate("slice.")?;
         self.style.validate("style.")
     }
 
@@ -303,6 +308,7 @@ impl ViewSettings {
             projection: self.projection.sanitized(),
             camera: self.camera.sanitized(),
             style: self.style.sanitized(),
+            slice: self.slice.sanitized(),
         }
     }
 }
@@ -323,6 +329,8 @@ pub struct Scene {
     pub camera: Camera3,
     /// Drawing style.
     pub style: Style,
+    /// The slice settings.
+    pub slice: SliceSettings,
 }
 
 impl Default for Scene {
@@ -334,6 +342,7 @@ impl Default for Scene {
             projection: Projection4::default(),
             camera: Camera3::default(),
             style: Style::default(),
+            slice: SliceSettings::default(),
         }
     }
 }
@@ -366,6 +375,7 @@ impl Scene {
             projection: view.projection,
             camera: view.camera,
             style: view.style.clone(),
+            slice: view.slice,
         }
     }
 
@@ -376,6 +386,7 @@ impl Scene {
             projection: self.projection,
             camera: self.camera,
             style: self.style.clone(),
+            slice: self.slice,
         }
     }
 
@@ -391,6 +402,7 @@ impl Scene {
         self.style = self.style.sanitized();
         self.projection = self.projection.sanitized();
         self.camera = self.camera.sanitized();
+        self.slice = self.slice.sanitized();
         self
     }
 }

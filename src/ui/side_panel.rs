@@ -42,6 +42,7 @@ pub fn side_panel(
     cell_types: &[String],
     status: &str,
     file: &mut MeshFileView,
+    slice_counts: Option<(usize, usize, usize)>,
 ) -> Option<PanelAction> {
     let mut action = None;
     egui::ScrollArea::vertical().show(ui, |ui| {
@@ -62,7 +63,11 @@ pub fn side_panel(
             projection,
             camera,
             style,
+            slice,
         } = &mut state.view;
+        section(ui, "Slice", |ui| {
+            super::view_settings::slice_ui(ui, slice, slice_counts);
+        });
         section(ui, "Projection 4D to 3D", |ui| {
             super::view_settings::projection_ui(ui, projection);
         });

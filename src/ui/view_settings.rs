@@ -2,7 +2,9 @@
 //! Each function destructures its struct, so a new setting does not compile until it has
 //! a widget (or is named here as having none, with the reason).
 
-use crate::scene::{Camera3, CellStyle, Palette, Projection4, Style};
+use crate::scene::{
+    Camera3, CellStyle, Palette, Projection4, SliceColor, SliceSettings, Style, ViewMode,
+};
 
 /// The projection blend, its named points, and the 4D eye's distance.
 pub fn projection_ui(ui: &mut egui::Ui, projection: &mut Projection4) {
@@ -135,4 +137,42 @@ fn cells_ui(ui: &mut egui::Ui, cells: &mut CellStyle, cell_types: &[String]) {
     if cell_types.is_empty() {
         ui.small("This mesh has no cell types.");
     }
+}
+
+/// The slice: the view mode, the offset h (also [ and ] keys), face colouring, the trace,
+/// and the section's counts (`None` while they are being worked out).
+pub fn slice_ui(
+    ui: &mut egui::Ui,
+    slice: &mut SliceSettings,
+    counts: Option<(usize, usize, usize)>,
+) {
+    let SliceSettings {
+        mode,
+        offset,
+        color,
+        trace,
+    } = slice;
+    ui.horizontal(|ui| {
+        for m in ViewMode::ALL {
+            ui.selectable_value(mode, m, m.name())
+                .on_hover_text("What the view shows: the projection, the slice by w = h, or both");
+        }
+    });
+    ui.add(
+        egui::Slider::new(offset, -1.0..=1.0)
+            .text("offset h")
+            .step_by(0.001),
+    )
+    .on_hover_text("The hyperplane w = h after the turn, in circumradii ([ and ] step it)");
+    ui.horizontal(|ui| {
+        ui.selectable_value(color, SliceColor::Cell, "by cell");
+        ui.selectable_value(color, SliceColor::Normal, "by 4D normal");
+    });
+    ui.checkbox(trace, "Trace in the projection")
+        .on_hover_text("Draw where the hyperplane cuts the object, in the projection");
+    match counts {
+        Some((0, _, _)) => ui.label("The hyperplane misses the object."),
+        Some((v, e, f)) => ui.label(format!("Section: {v} vertices, {e} edges, {f} faces")),
+        None => ui.label("Section: …"),
+    };
 }
