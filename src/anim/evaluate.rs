@@ -18,6 +18,8 @@ pub struct AnimFrame {
     pub projection: Projection4,
     /// The 3D camera.
     pub camera: Camera3,
+    /// The slice's offset, when the keys set one.
+    pub slice_offset: Option<f32>,
 }
 
 /// The eased local parameter: a cubic Hermite from 0 to 1 whose end slopes are 1 − ease
@@ -116,6 +118,7 @@ impl Player {
         let proj = |j: usize| keys.get(j).and_then(|k| k.projection).unwrap_or(base_proj);
         let cam = |j: usize| keys.get(j).and_then(|k| k.camera).unwrap_or(base_cam);
         let (s32, j) = (s as f32, (i + 1).min(keys.len().saturating_sub(1)));
+        let slice_offset = self.slice_offset(i, s);
         let (p0, p1) = (proj(i), proj(j));
         let (c0, c1) = (cam(i), cam(j));
         let lerp = |a: f32, b: f32| a + (b - a) * s32;
@@ -136,7 +139,37 @@ impl Player {
                     c1.orthographic
                 },
             },
+            slice_offset,
         }
+    }
+
+    /// The slice offset in segment `i` at eased parameter `s`: a cubic through the keys'
+    /// offsets with Catmull–Rom tangents (C¹, and straight for a two-key sweep); keys
+    /// without one take the animation's. `None` when no key and no default set one.
+    fn slice_offset(&self, i: usize, s: f64) -> Option<f32> {
+        let keys = &self.anim.keyframes;
+        let base = self.anim.slice.map(|sl| f64::from(sl.offset));
+        if keys.iter().all(|k| k.slice_offset.is_none()) {
+            return None;
+        }
+        let h = |j: usize| keys[j].slice_offset.or(base).unwrap_or(0.0);
+        let last = keys.len().saturating_sub(1);
+        let (j0, j1) = (i.min(last), (i + 1).min(last));
+        let tangent = |j: usize| {
+            let (a, b) = (j.saturating_sub(1), (j + 1).min(last));
+            if b > a {
+                (h(b) - h(a)) / (b - a) as f64
+            } else {
+                0.0
+            }
+        };
+        let (h0, h1, m0, m1) = (h(j0), h(j1), tangent(j0), tangent(j1));
+        let (s2, s3) = (s * s, s * s * s);
+        let value = (2.0 * s3 - 3.0 * s2 + 1.0) * h0
+            + (s3 - 2.0 * s2 + s) * m0
+            + (-2.0 * s3 + 3.0 * s2) * h1
+            + (s3 - s2) * m1;
+        Some(value as f32)
     }
 
     /// The Catmull–Rom knots: each key's time with the holds before it taken out.

@@ -80,6 +80,8 @@ pub struct Keyframe {
     pub camera: Option<Camera3>,
     /// The method of the segment that leaves this key (else the animation's).
     pub interpolation: Option<Interpolation>,
+    /// The slice's offset h at this key: a channel interpolated with the orientation.
+    pub slice_offset: Option<f64>,
 }
 
 /// A keyframe as the file spells it: p and q beside the time. A field of its own rather
@@ -114,6 +116,9 @@ pub struct KeyframeFields {
     /// The method of the segment that leaves this key (else the animation's).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub interpolation: Option<Interpolation>,
+    /// The slice's offset h at this key.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub slice_offset: Option<f64>,
 }
 
 impl From<KeyframeFields> for Keyframe {
@@ -128,6 +133,7 @@ impl From<KeyframeFields> for Keyframe {
             projection: k.projection,
             camera: k.camera,
             interpolation: k.interpolation,
+            slice_offset: k.slice_offset,
         }
     }
 }
@@ -145,6 +151,7 @@ impl From<Keyframe> for KeyframeFields {
             projection: k.projection,
             camera: k.camera,
             interpolation: k.interpolation,
+            slice_offset: k.slice_offset,
         }
     }
 }
@@ -168,6 +175,7 @@ impl Keyframe {
             projection: None,
             camera: None,
             interpolation: None,
+            slice_offset: None,
         }
     }
 
@@ -211,6 +219,9 @@ pub struct Animation {
     /// The 3D camera of keys that do not set their own.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub camera: Option<Camera3>,
+    /// The slice: view mode, colouring, and the offset of keys that do not set their own.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub slice: Option<crate::scene::SliceSettings>,
 }
 
 impl Default for Animation {
@@ -223,6 +234,7 @@ impl Default for Animation {
             projection: None,
             style: None,
             camera: None,
+            slice: None,
         }
     }
 }
@@ -275,12 +287,22 @@ impl Animation {
         if let Some(s) = &self.style {
             s.validate("style.")?;
         }
+        if let Some(s) = &self.slice {
+            s.validate("slice.")?;
+        }
         for (i, k) in self.keyframes.iter().enumerate() {
             if let Some(p) = &k.projection {
                 p.validate(&format!("keyframe {i}: projection."))?;
             }
             if let Some(c) = &k.camera {
                 c.validate(&format!("keyframe {i}: camera."))?;
+            }
+            if let Some(h) = k.slice_offset {
+                crate::scene::limits::check(
+                    &format!("keyframe {i}: slice_offset"),
+                    h as f32,
+                    &crate::scene::limits::SLICE_OFFSET,
+                )?;
             }
         }
         Ok(())

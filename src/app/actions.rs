@@ -6,6 +6,9 @@ use super::controls::UndoStep;
 use crate::state::{Bookmark, Pose};
 use crate::ui::{PanelAction, TimelineAction, ToolbarAction};
 
+/// How long the slice sweep takes.
+const SWEEP_SECONDS: f64 = 6.0;
+
 impl ViewerApp {
     /// Carries out a toolbar button.
     pub(super) fn act_toolbar(&mut self, action: ToolbarAction) {
@@ -134,6 +137,18 @@ impl ViewerApp {
             }
             PanelAction::OpenScene => {
                 self.open_scene(&path);
+            }
+            PanelAction::Sweep => {
+                let rot = self.state.orientation();
+                match crate::mesh::section(self.open.shown(), &rot, 0.0) {
+                    Ok(s) => self.timeline.sweep(
+                        &mut self.state,
+                        &mut self.controls,
+                        s.w_range,
+                        SWEEP_SECONDS,
+                    ),
+                    Err(e) => self.status = format!("No sweep: {e}"),
+                }
             }
         }
     }

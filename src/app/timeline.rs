@@ -88,6 +88,9 @@ impl Timeline {
             state.set_orientation(f.orientation);
             state.view.projection = f.projection;
             state.view.camera = f.camera;
+            if let Some(h) = f.slice_offset {
+                state.view.slice.offset = h;
+            }
             self.shown = Some(state.orientation());
         }
     }

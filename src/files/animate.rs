@@ -70,6 +70,9 @@ pub fn animation_scene(anim: &Animation, base: &Scene) -> Scene {
     if let Some(s) = &anim.style {
         scene.style = s.clone();
     }
+    if let Some(s) = anim.slice {
+        scene.slice = s;
+    }
     scene
 }
 
@@ -301,7 +304,10 @@ pub fn export_animation(
             projection: f.projection,
             camera: f.camera,
             style: scene.style.clone(),
-            slice: scene.slice,
+            slice: crate::scene::SliceSettings {
+                offset: f.slice_offset.unwrap_or(scene.slice.offset),
+                ..scene.slice
+            },
         };
         let rgba = renderer
             .render_on(&target, &view, &f.orientation)

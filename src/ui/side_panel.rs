@@ -32,6 +32,8 @@ pub enum PanelAction {
     SaveScene,
     /// Open the scene at the path in the field.
     OpenScene,
+    /// Make and play the slice sweep across the object.
+    Sweep,
 }
 
 /// Draws the panel's contents, editing `state`. `status` is shown at the bottom.
@@ -66,7 +68,9 @@ pub fn side_panel(
             slice,
         } = &mut state.view;
         section(ui, "Slice", |ui| {
-            super::view_settings::slice_ui(ui, slice, slice_counts);
+            if super::view_settings::slice_ui(ui, slice, slice_counts) {
+                action = Some(PanelAction::Sweep);
+            }
         });
         section(ui, "Projection 4D to 3D", |ui| {
             super::view_settings::projection_ui(ui, projection);

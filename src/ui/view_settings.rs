@@ -140,12 +140,13 @@ fn cells_ui(ui: &mut egui::Ui, cells: &mut CellStyle, cell_types: &[String]) {
 }
 
 /// The slice: the view mode, the offset h (also [ and ] keys), face colouring, the trace,
-/// and the section's counts (`None` while they are being worked out).
+/// the section's counts (`None` while they are being worked out), and the sweep button.
+/// Returns true when the user asked for a sweep.
 pub fn slice_ui(
     ui: &mut egui::Ui,
     slice: &mut SliceSettings,
     counts: Option<(usize, usize, usize)>,
-) {
+) -> bool {
     let SliceSettings {
         mode,
         offset,
@@ -175,4 +176,10 @@ pub fn slice_ui(
         Some((v, e, f)) => ui.label(format!("Section: {v} vertices, {e} edges, {f} faces")),
         None => ui.label("Section: …"),
     };
+    ui.button("Sweep h across the object")
+        .on_hover_text(
+            "Make an animation that moves the hyperplane through the whole object at this \
+             orientation, and play it (the classic slice movie; export it from the timeline)",
+        )
+        .clicked()
 }

@@ -15,7 +15,49 @@ impl Timeline {
         let mut k = Keyframe::new(time, state.orientation());
         k.projection = Some(state.view.projection);
         k.camera = Some(state.view.camera);
+        // While the slice is on screen its offset is a keyframed channel too.
+        let slice = state.view.slice;
+        if slice.mode != crate::scene::ViewMode::Projection || slice.trace {
+            k.slice_offset = Some(f64::from(slice.offset));
+        }
         k
+    }
+
+    /// The classic slice movie in one step: a new animation that sweeps the offset across
+    /// the whole object (`w_range`, a little beyond each end) in `seconds`, at the current
+    /// orientation, shown in the slice view; one undo step, then it plays.
+    pub fn sweep(
+        &mut self,
+        state: &mut ViewerState,
+        controls: &mut Controls,
+        w_range: (f64, f64),
+        seconds: f64,
+    ) {
+        let margin = 0.02;
+        let (lo, hi) = (w_range.0 - margin, w_range.1 + margin);
+        let mut first = Self::key_from_view(state, 0.0);
+        first.slice_offset = Some(lo);
+        let mut last = first.clone();
+        last.time = seconds;
+        last.slice_offset = Some(hi);
+        let mut shown = state.view.slice;
+        if shown.mode == crate::scene::ViewMode::Projection {
+            shown.mode = crate::scene::ViewMode::Slice;
+        }
+        shown.offset = lo as f32;
+        let done = self.edit(state, controls, |a, sel| {
+            *a = Animation::new(Interpolation::Slerp, vec![first, last]);
+            a.slice = Some(shown);
+            sel.clear();
+        });
+        if done {
+            state.view.slice.mode = shown.mode;
+            self.view.playhead = 0.0;
+            self.toggle_play(state);
+            self.view.message = format!(
+                "Sweep: w = {lo:.2} to {hi:.2} in {seconds:.0} s (an ordinary animation: edit, save or export it)."
+            );
+        }
     }
 
     /// Applies `edit` to a copy of the animation; keeps it (one undo step) only when the
