@@ -2,6 +2,28 @@
 // and coloured by type, vertices as round sprites, and faces as order-independent
 // translucent triangles. Follows `common.wgsl`.
 
+// The vertex inputs shared by several pipelines: one instance per triangle.
+
+// A face triangle: three corners and the face's colour from its file (alpha 0: none).
+struct FaceTriangle {
+    @location(0) a4: vec4<f32>,
+    @location(1) b4: vec4<f32>,
+    @location(2) c4: vec4<f32>,
+    @location(3) color: vec4<f32>,
+}
+
+// A triangle of a cell's face: three corners, the cell's centroid, outward normal and type
+// (info.x), and its colour from the file (alpha 0: none).
+struct CellTriangle {
+    @location(0) a4: vec4<f32>,
+    @location(1) b4: vec4<f32>,
+    @location(2) c4: vec4<f32>,
+    @location(3) centroid4: vec4<f32>,
+    @location(4) normal4: vec4<f32>,
+    @location(5) info: vec4<f32>,
+    @location(6) color: vec4<f32>,
+}
+
 // Corner `vi` (0..4) of a quad drawn as a 4-vertex triangle strip: x is the end (0 or 1),
 // y the side (0 or 1). A strip runs the vertex shader 4 times per quad, not 6.
 fn quad_corner(vi: u32) -> vec2<f32> {
@@ -244,13 +266,10 @@ fn face_corner(vi: u32, a: vec4<f32>, b: vec4<f32>, c: vec4<f32>, base: vec4<f32
 @vertex
 fn vs_face(
     @builtin(vertex_index) vi: u32,
-    @location(0) a4: vec4<f32>,
-    @location(1) b4: vec4<f32>,
-    @location(2) c4: vec4<f32>,
-    @location(3) color: vec4<f32>,
+    tri: FaceTriangle,
 ) -> FaceOut {
-    let base = file_color(color, frame.face_color);
-    return face_corner(vi, world4_from_model4(a4), world4_from_model4(b4), world4_from_model4(c4), base);
+    let base = file_color(tri.color, frame.face_color);
+    return face_corner(vi, world4_from_model4(tri.a4), world4_from_model4(tri.b4), world4_from_model4(tri.c4), base);
 }
 
 // A colour the mesh's file gave (alpha > 0), used in place of the flat colour when the
@@ -265,21 +284,15 @@ fn file_color(color: vec4<f32>, flat_color: vec4<f32>) -> vec4<f32> {
 @vertex
 fn vs_cell_face(
     @builtin(vertex_index) vi: u32,
-    @location(0) a4: vec4<f32>,
-    @location(1) b4: vec4<f32>,
-    @location(2) c4: vec4<f32>,
-    @location(3) centroid4: vec4<f32>,
-    @location(4) normal4: vec4<f32>,
-    @location(5) info: vec4<f32>,
-    @location(6) color: vec4<f32>,
+    tri: CellTriangle,
 ) -> FaceOut {
-    let cell = cell_of(centroid4, normal4, info, file_color(color, frame.face_color));
+    let cell = cell_of(tri.centroid4, tri.normal4, tri.info, file_color(tri.color, frame.face_color));
     if !cell.visible {
         var out: FaceOut;
         out.position = culled();
         return out;
     }
-    return face_corner(vi, shrink(a4, cell), shrink(b4, cell), shrink(c4, cell), cell.base);
+    return face_corner(vi, shrink(tri.a4, cell), shrink(tri.b4, cell), shrink(tri.c4, cell), cell.base);
 }
 
 // Translucent faces blend in two order-independent passes: first the background is
@@ -379,18 +392,12 @@ fn faces_camera(n3: vec3<f32>, p: vec3<f32>) -> bool {
 @vertex
 fn vs_slice_cell_edge(
     @builtin(vertex_index) vi: u32,
-    @location(0) a4: vec4<f32>,
-    @location(1) b4: vec4<f32>,
-    @location(2) c4: vec4<f32>,
-    @location(3) centroid4: vec4<f32>,
-    @location(4) normal4: vec4<f32>,
-    @location(5) info: vec4<f32>,
-    @location(6) color: vec4<f32>,
+    tri: CellTriangle,
 ) -> EdgeOut {
-    let x = triangle_crossing(world4_from_model4(a4), world4_from_model4(b4), world4_from_model4(c4));
-    let t = u32(max(info.x, 0.0));
+    let x = triangle_crossing(world4_from_model4(tri.a4), world4_from_model4(tri.b4), world4_from_model4(tri.c4));
+    let t = u32(max(tri.info.x, 0.0));
     let hidden = (frame.hidden_types & (1u << min(t, 31u))) != 0u;
-    if !x.found || hidden || !faces_camera(normalize(rotate4(normal4).xyz), x.a.xyz) {
+    if !x.found || hidden || !faces_camera(normalize(rotate4(tri.normal4).xyz), x.a.xyz) {
         var out: EdgeOut;
         out.position = culled();
         return out;
@@ -401,23 +408,17 @@ fn vs_slice_cell_edge(
 @vertex
 fn vs_slice_edge(
     @builtin(vertex_index) vi: u32,
-    @location(0) a4: vec4<f32>,
-    @location(1) b4: vec4<f32>,
-    @location(2) c4: vec4<f32>,
-    @location(3) color: vec4<f32>,
+    tri: FaceTriangle,
 ) -> EdgeOut {
-    return slice_edge(vi, a4, b4, c4, true);
+    return slice_edge(vi, tri.a4, tri.b4, tri.c4, true);
 }
 
 @vertex
 fn vs_slice_trace(
     @builtin(vertex_index) vi: u32,
-    @location(0) a4: vec4<f32>,
-    @location(1) b4: vec4<f32>,
-    @location(2) c4: vec4<f32>,
-    @location(3) color: vec4<f32>,
+    tri: FaceTriangle,
 ) -> EdgeOut {
-    return slice_edge(vi, a4, b4, c4, false);
+    return slice_edge(vi, tri.a4, tri.b4, tri.c4, false);
 }
 
 struct SliceOut {
@@ -438,22 +439,16 @@ fn slice_light(n3: vec3<f32>) -> f32 {
 @vertex
 fn vs_slice_face(
     @builtin(vertex_index) vi: u32,
-    @location(0) a4: vec4<f32>,
-    @location(1) b4: vec4<f32>,
-    @location(2) c4: vec4<f32>,
-    @location(3) centroid4: vec4<f32>,
-    @location(4) normal4: vec4<f32>,
-    @location(5) info: vec4<f32>,
-    @location(6) color: vec4<f32>,
+    tri: CellTriangle,
 ) -> SliceOut {
     var out: SliceOut;
     out.position = culled();
     let h = frame.slice_offset;
     var v = array<vec4<f32>, 4>(
-        world4_from_model4(centroid4),
-        world4_from_model4(a4),
-        world4_from_model4(b4),
-        world4_from_model4(c4),
+        world4_from_model4(tri.centroid4),
+        world4_from_model4(tri.a4),
+        world4_from_model4(tri.b4),
+        world4_from_model4(tri.c4),
     );
     var above: array<u32, 4>;
     var below: array<u32, 4>;
@@ -497,20 +492,20 @@ fn vs_slice_face(
     }
     var corners = array<u32, 6>(0u, 1u, 2u, 0u, 2u, 3u);
     let corner = corners[min(vi, 5u)];
-    let n3 = normalize(rotate4(normal4).xyz);
+    let n3 = normalize(rotate4(tri.normal4).xyz);
     let p = poly[corner].xyz;
     if !faces_camera(n3, p) {
         return out;
     }
-    let t = u32(max(info.x, 0.0));
+    let t = u32(max(tri.info.x, 0.0));
     if (frame.hidden_types & (1u << min(t, 31u))) != 0u {
         return out;
     }
     out.position = frame.clip_from_view3 * vec4<f32>(p, 1.0);
-    var base = color.rgb;
+    var base = tri.color.rgb;
     if has_flag(FLAG_SLICE_BY_NORMAL) {
-        base = 0.5 + 0.5 * normalize(rotate4(normal4)).xyz;
-    } else if color.a <= 0.0 {
+        base = 0.5 + 0.5 * normalize(rotate4(tri.normal4)).xyz;
+    } else if tri.color.a <= 0.0 {
         base = type_color(t);
     }
     out.color = vec4<f32>(base * slice_light(n3), 1.0);

@@ -191,6 +191,12 @@ fn vertex_inputs_match_the_buffer_layouts() {
         (&scene, "vs_edge", 3),
         (&scene, "vs_face", 4),
         (&scene, "vs_point", 1),
+        (&scene, "vs_cell_edge", 5),
+        (&scene, "vs_cell_face", 7),
+        (&scene, "vs_slice_face", 7),
+        (&scene, "vs_slice_cell_edge", 7),
+        (&scene, "vs_slice_edge", 4),
+        (&scene, "vs_slice_trace", 4),
         (&baseline, "vs_line", 1),
         (&baseline, "vs_line_view3", 1),
     ] {
@@ -199,21 +205,30 @@ fn vertex_inputs_match_the_buffer_layouts() {
             .iter()
             .find(|e| e.name == entry)
             .expect("entry point");
-        let vec4_inputs = ep
+        let is_vec4 = |ty: naga::Handle<naga::Type>| {
+            matches!(
+                module.types[ty].inner,
+                naga::TypeInner::Vector {
+                    size: naga::VectorSize::Quad,
+                    scalar: naga::Scalar::F32
+                }
+            )
+        };
+        let located = |b: &Option<naga::Binding>| matches!(b, Some(naga::Binding::Location { .. }));
+        // Inputs are vec4 arguments at locations, or the located vec4 members of an input
+        // struct.
+        let vec4_inputs: usize = ep
             .function
             .arguments
             .iter()
-            .filter(|a| matches!(a.binding, Some(naga::Binding::Location { .. })))
-            .filter(|a| {
-                matches!(
-                    module.types[a.ty].inner,
-                    naga::TypeInner::Vector {
-                        size: naga::VectorSize::Quad,
-                        scalar: naga::Scalar::F32
-                    }
-                )
+            .map(|a| match &module.types[a.ty].inner {
+                naga::TypeInner::Struct { members, .. } if a.binding.is_none() => members
+                    .iter()
+                    .filter(|m| located(&m.binding) && is_vec4(m.ty))
+                    .count(),
+                _ => usize::from(located(&a.binding) && is_vec4(a.ty)),
             })
-            .count();
+            .sum();
         assert_eq!(vec4_inputs, want, "{entry}");
     }
 }
