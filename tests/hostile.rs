@@ -617,6 +617,16 @@ fn nonsense_values_name_the_value_and_its_range() {
             &["mesh", "info", "tesseract", "--reading", "homogeneous"],
             End::Fails("built-in mesh"),
         ),
+        case(
+            "--slice NaN",
+            &["render", "--slice", "NaN", "-o", &out],
+            End::Fails("--slice NaN is not a finite number"),
+        ),
+        case(
+            "slice --offset inf",
+            &["slice", "--offset", "inf"],
+            End::Fails("not a finite number"),
+        ),
     ];
     for c in &cases {
         check(c);
@@ -821,6 +831,19 @@ fn a_closed_or_full_standard_output_ends_cleanly() {
             o.stderr
         );
         assert!(!o.stderr.contains("panicked"), "{args:?}: {}", o.stderr);
+    }
+    // A closed or full standard error: the error is still an exit status, never a panic.
+    let bin = env!("CARGO_BIN_EXE_hyperarc");
+    for redirect in ["2>&-", "2>/dev/full"] {
+        let status = Command::new("sh")
+            .arg("-c")
+            .arg(format!(
+                "exec {redirect}; exec \"$0\" mesh info no-such-mesh"
+            ))
+            .arg(bin)
+            .status()
+            .expect("runs");
+        assert_eq!(status.code(), Some(1), "{redirect}");
     }
     let _ = std::io::stdout().flush();
 }

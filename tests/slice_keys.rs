@@ -89,7 +89,8 @@ fn the_sweep_button_makes_and_plays_the_slice_movie() {
     ) else {
         return;
     };
-    h.get_by_label("Sweep h across the object").click_accesskit();
+    h.get_by_label("Sweep h across the object")
+        .click_accesskit();
     // It plays, so the app keeps repainting: a few frames, not "until it settles".
     h.run_steps(3);
     let app = h.state();

@@ -48,6 +48,8 @@ enum Path {
     Quads4x,
     OnePixel,
     CpuTransform,
+    /// The slice view: the section by w = h cut on the GPU.
+    Slice,
 }
 
 impl Path {
@@ -57,6 +59,7 @@ impl Path {
             Self::Quads4x => "GPU, thick AA quads, MSAA 4",
             Self::OnePixel => "GPU, 1-px LineList",
             Self::CpuTransform => "CPU transform + upload, 1-px lines",
+            Self::Slice => "GPU slice view",
         }
     }
 }
@@ -171,24 +174,17 @@ fn mesh_table(gpu: &Gpu, size: [u32; 2], seconds: f64) -> anyhow::Result<()> {
         let mut renderer = SceneRenderer::new(&gpu.device, OFFSCREEN_FORMAT, 1);
         renderer.set_mesh(&gpu.device, 1, &mesh)?;
         let mut scene = Scene::default();
-        for (label, cells) in [
-            ("default (faces, edges, vertices)", false),
-            ("cells shrunk 0.7, by type", true),
+        for (label, cells, path) in [
+            ("default (faces, edges, vertices)", false, Path::Quads),
+            ("cells shrunk 0.7, by type", true, Path::Quads),
+            ("slice view, h = 0.1", false, Path::Slice),
         ] {
             scene.style.cells.shrink = if cells { 0.7 } else { 1.0 };
             scene.style.cells.color_by_type = cells;
+            scene.slice.offset = 0.1;
             let layers = Layers::from_style(&scene.style);
             let budget = Duration::from_secs_f64(seconds);
-            let t = time_path(
-                gpu,
-                &renderer,
-                &target,
-                &mesh,
-                Path::Quads,
-                &scene,
-                layers,
-                budget,
-            )?;
+            let t = time_path(gpu, &renderer, &target, &mesh, path, &scene, layers, budget)?;
             let counts = format!(
                 "{}, {}, {}, {}",
                 mesh.vertices().len(),
@@ -201,6 +197,33 @@ fn mesh_table(gpu: &Gpu, size: [u32; 2], seconds: f64) -> anyhow::Result<()> {
                 t.cpu_ms, t.frame_ms, t.frames
             ))?;
         }
+    }
+    super::output::line("")?;
+    slice_table()
+}
+
+/// `hyperarc slice`'s own work, the CPU section (median of 5), for the big polytopes.
+fn slice_table() -> anyhow::Result<()> {
+    super::output::line("| mesh | section ms (CPU, median of 5) | V, E, F |")?;
+    super::output::line("|---|---:|---|")?;
+    let rot = Rot4::from_plane_angle(Plane::Xw, 0.4)? * Rot4::from_plane_angle(Plane::Yz, 0.3)?;
+    for name in ["120-cell", "600-cell", "x5x3x3x"] {
+        let mesh = mesh::builtin(name)?;
+        let mut times = Vec::new();
+        let mut counts = (0, 0, 0);
+        for _ in 0..5 {
+            let t = Instant::now();
+            let s = mesh::section(&mesh, &rot, 0.1)?;
+            times.push(t.elapsed().as_secs_f64() * 1e3);
+            counts = (s.vertices.len(), s.edges.len(), s.faces.len());
+        }
+        super::output::line(&format!(
+            "| {name} | {:.2} | {}, {}, {} |",
+            median(&mut times),
+            counts.0,
+            counts.1,
+            counts.2
+        ))?;
     }
     super::output::line("")?;
     Ok(())
@@ -260,7 +283,11 @@ fn time_path(
             .and_then(|r| Ok(Rot4::from_plane_angle(Plane::Yz, f64::from(i) * 0.007)? * r))
             .context("rotation")?;
         let frame = FrameUniform::new(&view, &rot, target.size(), 1.0, radius);
-        renderer.prepare(&gpu.queue, &frame);
+        if path == Path::Slice {
+            renderer.prepare_slice(&gpu.queue, &frame);
+        } else {
+            renderer.prepare(&gpu.queue, &frame);
+        }
         let mut encoder = gpu.device.create_command_encoder(&Default::default());
         // The baselines draw their lines beneath the scene's other layers.
         let no_edges = Layers {
@@ -275,6 +302,9 @@ fn time_path(
                 target.encode(&mut encoder, renderer, no_edges, [0.0; 3], |pass| {
                     baseline.paint_view3_lines(pass, renderer, buffer, index_count);
                 });
+            }
+            (None, Path::Slice) => {
+                target.encode_with(&mut encoder, [0.0; 3], |pass| renderer.paint_slice(pass));
             }
             (None, Path::OnePixel) => {
                 target.encode(&mut encoder, renderer, no_edges, [0.0; 3], |pass| {
