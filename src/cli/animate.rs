@@ -39,6 +39,13 @@ pub struct AnimateArgs {
     /// No progress bar.
     #[arg(long, short)]
     pub quiet: bool,
+    /// The view to export: the projection, the slice, or both side by side (else the
+    /// animation file's, else the projection).
+    #[arg(long, value_enum)]
+    pub view: Option<crate::scene::ViewMode>,
+    /// Draw the hyperplane's trace in the projection.
+    #[arg(long)]
+    pub trace: bool,
     /// With --out: write into a folder that already holds files (frames of the same names
     /// are replaced; others stay).
     #[arg(long)]
@@ -55,6 +62,10 @@ pub fn run(args: &AnimateArgs) -> anyhow::Result<()> {
     if let Some(m) = &args.mesh {
         scene.mesh.clone_from(m);
     }
+    if let Some(v) = args.view {
+        scene.slice.mode = v;
+    }
+    scene.slice.trace |= args.trace;
     let mesh = crate::files::load_mesh(&scene.mesh)?;
     let target = match (&args.out, &args.gif, &args.mp4) {
         (Some(d), _, _) => ExportTarget::Frames(d.clone()),
