@@ -24,7 +24,16 @@ fn main() -> ExitCode {
         Some(Command::Mesh(args)) => hyperarc::cli::mesh::run(args),
         Some(Command::Keyframes(args)) => hyperarc::cli::keyframes::run(args),
         Some(Command::Animate(args)) => hyperarc::cli::animate::run(args),
-        None => hyperarc::app::run(),
+        None => match &cli.open {
+            Some(target) => match hyperarc::cli::check_open(target) {
+                Ok(()) => hyperarc::app::run(Some(target)),
+                Err(e) => {
+                    let _ = writeln!(std::io::stderr(), "error: {e}");
+                    return ExitCode::from(2);
+                }
+            },
+            None => hyperarc::app::run(None),
+        },
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -145,6 +145,19 @@ impl ViewerApp {
         self.open.shown()
     }
 
+    /// Opens what the command line named: an existing file as a dropped one would be, else a
+    /// built-in name or diagram. A failure leaves what was open and says so.
+    pub fn open_target(&mut self, target: &str) {
+        let path = std::path::Path::new(target);
+        if path.exists() {
+            self.open_path(path);
+        } else {
+            self.open.forced_reading = None;
+            self.state.mesh = target.to_owned();
+        }
+        self.load_mesh();
+    }
+
     /// Loads the state's mesh if it changed, and rebuilds the shown mesh.
     fn load_mesh(&mut self) {
         if let Some(msg) = self.open.load(&mut self.state, self.started) {
@@ -199,9 +212,11 @@ impl eframe::App for ViewerApp {
     }
 }
 
-/// Opens the viewer window. Returns when it closes; an error (no adapter, no display)
-/// comes back as a plain message naming the fix.
-pub fn run() -> anyhow::Result<()> {
+/// Opens the viewer window, on `open` when given (a mesh name, diagram or file, or a scene
+/// or animation file). Returns when it closes; an error (no adapter, no display) comes back
+/// as a plain message naming the fix.
+pub fn run(open: Option<&str>) -> anyhow::Result<()> {
+    let open = open.map(str::to_owned);
     let options = eframe::NativeOptions {
         viewport: egui::ViewportBuilder::default()
             .with_title("Hyperarc")
@@ -214,7 +229,13 @@ pub fn run() -> anyhow::Result<()> {
     eframe::run_native(
         "Hyperarc",
         options,
-        Box::new(|cc| Ok(Box::new(ViewerApp::new(cc, WINDOW_MSAA)))),
+        Box::new(move |cc| {
+            let mut app = ViewerApp::new(cc, WINDOW_MSAA);
+            if let Some(target) = &open {
+                app.open_target(target);
+            }
+            Ok(Box::new(app))
+        }),
     )
     .map_err(|e| {
         let text = e.to_string();

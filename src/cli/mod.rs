@@ -15,12 +15,54 @@ pub mod slice;
 use clap::{Parser, Subcommand};
 
 /// Hyperarc: turn 4D objects with double quaternions.
+///
+/// With no command the viewer window opens, on the tesseract or on what you name: a mesh
+/// (`hyperarc 120-cell`, `hyperarc x5x3x3x`, `hyperarc Klein1.4mesh`), a scene file or an
+/// animation file (`.json`).
 #[derive(Debug, Parser)]
-#[command(name = "hyperarc", version, about)]
+#[command(
+    name = "hyperarc",
+    version,
+    about,
+    long_about,
+    args_conflicts_with_subcommands = true
+)]
 pub struct Cli {
     /// What to do; with none, the viewer window opens.
     #[command(subcommand)]
     pub command: Option<Command>,
+    /// Open the viewer on this: a mesh name, diagram, product or file, or a scene or
+    /// animation file.
+    #[arg(value_name = "MESH_OR_FILE")]
+    pub open: Option<String>,
+}
+
+/// A command-line argument the viewer cannot open: reported like clap's own errors, with
+/// status 2 and no window.
+#[derive(Debug, thiserror::Error)]
+#[error("{0}")]
+pub struct UsageError(pub String);
+
+/// Checks what `hyperarc MESH_OR_FILE` names before any window opens.
+pub fn check_open(target: &str) -> Result<(), UsageError> {
+    let path = std::path::Path::new(target);
+    let is_json = path
+        .extension()
+        .is_some_and(|e| e.eq_ignore_ascii_case("json"));
+    let result = if is_json {
+        let text = crate::files::read_text(path, "file", crate::files::MAX_DOCUMENT_BYTES);
+        text.and_then(|t| {
+            let header = crate::scene::file_header(&t, "scene or animation file", u32::MAX)?;
+            if header.has_keyframes {
+                crate::files::load_animation(path).map(|_| ())
+            } else {
+                crate::files::load_scene(path).map(|_| ())
+            }
+        })
+    } else {
+        crate::files::load_mesh(target).map(|_| ())
+    };
+    result.map_err(|e| UsageError(format!("cannot open {target:?}: {e:#}")))
 }
 
 /// The subcommands.
