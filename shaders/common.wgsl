@@ -12,6 +12,12 @@ const FLAG_CULL_BACK: u32 = 2u;
 const FLAG_COLOR_BY_TYPE: u32 = 4u;
 // Slice faces coloured by the cell's 4D normal instead of its type or file colour.
 const FLAG_SLICE_BY_NORMAL: u32 = 8u;
+// Cell faces lit by the cells' 4D normals; projected triangles lit by their 3D normals.
+const FLAG_LIGHT_4D: u32 = 16u;
+const FLAG_LIGHT_3D: u32 = 32u;
+// The lighting constants, mirrored in `scene::lighting`.
+const AMBIENT: f32 = 0.25;
+const SHININESS: f32 = 24.0;
 
 struct Frame {
     // The rotation: unit quaternions p and q.
@@ -28,6 +34,8 @@ struct Frame {
     // The 3D camera's position in view3 (xyz); w: 1 perspective, 0 orthographic (then xyz
     // is only the direction toward the camera).
     eye3: vec4<f32>,
+    // The unit direction toward the light in the 4D view frame (after the turn).
+    light4: vec4<f32>,
     // The target's size in physical pixels, and physical pixels per logical point.
     viewport_px: vec2<f32>,
     pixels_per_point: f32,
@@ -51,9 +59,10 @@ struct Frame {
     hidden_types: u32,
     // The slice: the hyperplane w = slice_offset after the turn (unit circumradius).
     slice_offset: f32,
+    // The specular highlight's strength against the 4D eye, 0..1.
+    specular: f32,
     // Padding to the struct's 16-byte alignment, mirrored in Rust.
     pad0: u32,
-    pad1: u32,
 }
 
 @group(0) @binding(0) var<uniform> frame: Frame;

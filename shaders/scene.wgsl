@@ -258,6 +258,16 @@ fn face_corner(vi: u32, a: vec4<f32>, b: vec4<f32>, c: vec4<f32>, base: vec4<f32
     }
     out.position = clip_from_world4(v);
     out.color = shade(v.w, base);
+    if has_flag(FLAG_LIGHT_3D) {
+        // The projected triangle's normal in view3, lit from the camera's side; both
+        // sides alike. The twin of `scene::triangle_light`.
+        let a3 = view3_from_world4(a);
+        let n3 = cross(view3_from_world4(b) - a3, view3_from_world4(c) - a3);
+        if length(n3) > 0.0 {
+            let toward = normalize(frame.eye3.xyz);
+            out.color = vec4<f32>(out.color.rgb * (0.35 + 0.65 * abs(dot(normalize(n3), toward))), out.color.a);
+        }
+    }
     out.color.a = frame.face_opacity;
     return out;
 }
@@ -292,7 +302,37 @@ fn vs_cell_face(
         out.position = culled();
         return out;
     }
-    return face_corner(vi, shrink(tri.a4, cell), shrink(tri.b4, cell), shrink(tri.c4, cell), cell.base);
+    var out = face_corner(vi, shrink(tri.a4, cell), shrink(tri.b4, cell), shrink(tri.c4, cell), cell.base);
+    if has_flag(FLAG_LIGHT_4D) {
+        let n = normalize(rotate4(tri.normal4));
+        out.color = vec4<f32>(cell_light(n, to_4d_eye(cell.centroid), out.color.rgb), out.color.a);
+    }
+    return out;
+}
+
+// The direction from a point (world4) toward the 4D eye: at w = 1/k, or along +w for the
+// orthographic projection.
+fn to_4d_eye(p: vec4<f32>) -> vec4<f32> {
+    if frame.k > 0.0 {
+        return vec4<f32>(0.0, 0.0, 0.0, 1.0 / frame.k) - p;
+    }
+    return vec4<f32>(0.0, 0.0, 0.0, 1.0);
+}
+
+// A cell's colour lit by its unit 4D normal `n`: ambient plus diffuse against the 4D light,
+// plus a specular highlight against the 4D eye. The twin of `scene::cell_light`.
+fn cell_light(n: vec4<f32>, to_eye: vec4<f32>, rgb: vec3<f32>) -> vec3<f32> {
+    let diffuse = max(dot(n, frame.light4), 0.0);
+    var half = frame.light4;
+    let e = length(to_eye);
+    if e > 0.0 {
+        half = frame.light4 + to_eye / e;
+    }
+    var highlight = 0.0;
+    if length(half) > 0.0 {
+        highlight = pow(max(dot(n, normalize(half)), 0.0), SHININESS) * frame.specular;
+    }
+    return rgb * (AMBIENT + (1.0 - AMBIENT) * diffuse) + vec3<f32>(highlight);
 }
 
 // Translucent faces blend in two order-independent passes: first the background is

@@ -131,6 +131,7 @@ fn frame_uniform_matches_wgsl_frame() {
             face_color,
             point_color,
             eye3,
+            light4,
             viewport_px,
             pixels_per_point,
             k,
@@ -144,8 +145,8 @@ fn frame_uniform_matches_wgsl_frame() {
             flags,
             hidden_types,
             slice_offset,
+            specular,
             pad0,
-            pad1,
         ];
         assert_eq!(wgsl.len(), rust.len(), "member count");
         for ((wname, woff, wsize, wkind), (rname, roff, (rsize, rkind))) in wgsl.iter().zip(rust) {
@@ -179,6 +180,8 @@ fn frame_flags_match_the_wgsl_constants() {
         constant("FLAG_SLICE_BY_NORMAL"),
         FrameFlags::SLICE_BY_NORMAL
     );
+    assert_eq!(constant("FLAG_LIGHT_4D"), FrameFlags::LIGHT_4D);
+    assert_eq!(constant("FLAG_LIGHT_3D"), FrameFlags::LIGHT_3D);
 }
 
 #[test]

@@ -123,6 +123,7 @@ pub fn run(args: &BenchArgs) -> anyhow::Result<()> {
                 (&renderers[0], &targets[0])
             };
             let edges_only = Layers {
+                lit_cells: false,
                 faces: false,
                 edges: true,
                 vertices: false,

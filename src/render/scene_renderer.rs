@@ -23,6 +23,9 @@ pub struct Layers {
     pub vertices: bool,
     /// Draw faces and edges cell by cell (shrink, culling, per-type colour and hiding).
     pub cells: bool,
+    /// Draw the faces cell by cell to light them by the cells' 4D normals (edges and
+    /// vertices stay as they are).
+    pub lit_cells: bool,
 }
 
 impl Layers {
@@ -34,6 +37,7 @@ impl Layers {
             edges: style.edges,
             vertices: style.vertices,
             cells: style.cells.active(),
+            lit_cells: style.lighting.mode.four_d(),
         }
     }
 }
@@ -398,21 +402,20 @@ impl SceneRenderer {
         let Some(mesh) = &self.mesh else { return };
         pass.set_bind_group(0, &self.bind_group, &[0]);
         let by_cell = layers.cells && mesh.cell_triangle_count > 0;
-        if by_cell {
-            if layers.faces {
-                pass.set_vertex_buffer(0, mesh.cell_triangles.slice(..));
-                for pipeline in [&self.cell_face_attenuate, &self.cell_face_add] {
-                    pass.set_pipeline(pipeline);
-                    pass.draw(0..3, 0..mesh.cell_triangle_count);
-                }
-            }
-            if layers.edges {
-                pass.set_pipeline(&self.cell_edges);
-                pass.set_vertex_buffer(0, mesh.cell_edges.slice(..));
-                pass.draw(0..4, 0..mesh.cell_edge_count);
+        let cell_faces = (layers.cells || layers.lit_cells) && mesh.cell_triangle_count > 0;
+        if layers.faces && cell_faces {
+            pass.set_vertex_buffer(0, mesh.cell_triangles.slice(..));
+            for pipeline in [&self.cell_face_attenuate, &self.cell_face_add] {
+                pass.set_pipeline(pipeline);
+                pass.draw(0..3, 0..mesh.cell_triangle_count);
             }
         }
-        if layers.faces && mesh.triangle_count > 0 && !by_cell {
+        if by_cell && layers.edges {
+            pass.set_pipeline(&self.cell_edges);
+            pass.set_vertex_buffer(0, mesh.cell_edges.slice(..));
+            pass.draw(0..4, 0..mesh.cell_edge_count);
+        }
+        if layers.faces && mesh.triangle_count > 0 && !cell_faces {
             pass.set_vertex_buffer(0, mesh.triangles.slice(..));
             for pipeline in [&self.face_attenuate, &self.face_add] {
                 pass.set_pipeline(pipeline);

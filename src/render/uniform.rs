@@ -31,6 +31,8 @@ pub struct FrameUniform {
     /// The 3D camera's position in view3 (xyz); w: 1 perspective, 0 orthographic (xyz
     /// then only points toward the camera).
     pub eye3: [f32; 4],
+    /// The unit direction toward the light in the 4D view frame, (x, y, z, w).
+    pub light4: [f32; 4],
     /// Target width and height in physical pixels.
     pub viewport_px: [f32; 2],
     /// Physical pixels per logical point.
@@ -57,10 +59,10 @@ pub struct FrameUniform {
     pub hidden_types: u32,
     /// The slice's hyperplane w = slice_offset (unit circumradius).
     pub slice_offset: f32,
+    /// The specular highlight's strength, 0..1.
+    pub specular: f32,
     /// Padding to 16 bytes, as WGSL rounds the struct.
     pub pad0: u32,
-    /// Padding.
-    pub pad1: u32,
 }
 
 /// Bits of [`FrameUniform::flags`], mirrored by the `FLAG_*` constants in the WGSL.
@@ -76,6 +78,10 @@ impl FrameFlags {
     pub const COLOR_BY_TYPE: u32 = 4;
     /// Colour slice faces by the cell's 4D normal.
     pub const SLICE_BY_NORMAL: u32 = 8;
+    /// Light cell faces by the cells' 4D normals.
+    pub const LIGHT_4D: u32 = 16;
+    /// Light projected triangles by their 3D normals.
+    pub const LIGHT_3D: u32 = 32;
 }
 
 /// How far the GPU's slice moves toward the centre from the asked offset.
@@ -84,7 +90,7 @@ pub const SLICE_NUDGE: f32 = 1e-5;
 /// The size of [`FrameUniform`] in bytes.
 pub const FRAME_UNIFORM_SIZE: usize = std::mem::size_of::<FrameUniform>();
 
-const _: () = assert!(FRAME_UNIFORM_SIZE == 352);
+const _: () = assert!(FRAME_UNIFORM_SIZE == 368);
 
 impl FrameUniform {
     /// The uniform for `view` with the mesh turned to `rot`, on a target of
@@ -131,6 +137,11 @@ impl FrameUniform {
                     if view.camera.orthographic { 0.0 } else { 1.0 },
                 ]
             },
+            light4: style
+                .lighting
+                .direction()
+                .unwrap_or(glam::Vec4::W)
+                .to_array(),
             viewport_px: [w, h],
             pixels_per_point: ppp,
             k: view.projection.k(),
@@ -147,13 +158,15 @@ impl FrameUniform {
                 | flag(
                     view.slice.color == SliceColor::Normal,
                     FrameFlags::SLICE_BY_NORMAL,
-                ),
+                )
+                | flag(style.lighting.mode.four_d(), FrameFlags::LIGHT_4D)
+                | flag(style.lighting.mode.three_d(), FrameFlags::LIGHT_3D),
             hidden_types: style.cells.hidden_types,
             // A hair toward the centre: a hyperplane exactly through a boundary cell (the
             // tesseract at h = ±½) then cuts just inside it, as the CPU section includes it.
             slice_offset: view.slice.offset - SLICE_NUDGE * view.slice.offset.signum(),
+            specular: style.lighting.specular,
             pad0: 0,
-            pad1: 0,
         }
     }
 

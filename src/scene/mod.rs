@@ -6,12 +6,14 @@
 //! fewer fields still load.
 
 mod camera;
+mod lighting;
 pub mod limits;
 mod palette;
 mod projection;
 mod slice;
 
 pub use camera::Camera3;
+pub use lighting::{AMBIENT, Lighting, LightingMode, SHININESS, cell_light, triangle_light};
 pub use palette::Palette;
 pub use projection::{EYE_MARGIN, Projection4, ProjectionKind};
 pub use slice::{SliceColor, SliceSettings, ViewMode};
@@ -199,6 +201,8 @@ pub struct Style {
     pub msaa: bool,
     /// Cell shrink, culling, colouring and hiding.
     pub cells: CellStyle,
+    /// 4D and 3D lighting.
+    pub lighting: Lighting,
 }
 
 impl Default for Style {
@@ -219,6 +223,7 @@ impl Default for Style {
             vertex_color: [1.0, 0.85, 0.4],
             msaa: true,
             cells: CellStyle::default(),
+            lighting: Lighting::default(),
         }
     }
 }
@@ -237,6 +242,7 @@ impl Style {
         check(&format!("{prefix}face_opacity"), self.face_opacity, &UNIT)?;
         check(&format!("{prefix}depth_cue"), self.depth_cue, &UNIT)?;
         check(&format!("{prefix}cells.shrink"), self.cells.shrink, &SHRINK)?;
+        self.lighting.validate(&format!("{prefix}lighting."))?;
         for (name, c) in [
             ("background", self.background),
             ("edge_color", self.edge_color),
@@ -268,6 +274,7 @@ impl Style {
         self.face_opacity = clamp(self.face_opacity, &UNIT, d.face_opacity);
         self.depth_cue = clamp(self.depth_cue, &UNIT, d.depth_cue);
         self.cells.shrink = clamp(self.cells.shrink, &SHRINK, 1.0);
+        self.lighting = self.lighting.sanitized();
         self.background = fix3(self.background, d.background);
         self.edge_color = fix3(self.edge_color, d.edge_color);
         self.face_color = fix3(self.face_color, d.face_color);

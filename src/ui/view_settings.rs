@@ -3,7 +3,8 @@
 //! a widget (or is named here as having none, with the reason).
 
 use crate::scene::{
-    Camera3, CellStyle, Palette, Projection4, SliceColor, SliceSettings, Style, ViewMode,
+    Camera3, CellStyle, Lighting, LightingMode, Palette, Projection4, SliceColor, SliceSettings,
+    Style, ViewMode,
 };
 
 /// The projection blend, its named points, and the 4D eye's distance.
@@ -76,6 +77,7 @@ pub fn style_ui(ui: &mut egui::Ui, style: &mut Style, cell_types: &[String]) {
         vertex_color,
         msaa: _,
         cells,
+        lighting,
     } = style;
     ui.horizontal(|ui| {
         ui.checkbox(edges, "Edges");
@@ -111,6 +113,7 @@ pub fn style_ui(ui: &mut egui::Ui, style: &mut Style, cell_types: &[String]) {
     }
     ui.add(egui::Slider::new(depth_cue, 0.0..=1.0).text("depth cue"));
     ui.collapsing("Cells", |ui| cells_ui(ui, cells, cell_types));
+    ui.collapsing("Lighting", |ui| lighting_ui(ui, lighting));
     ui.horizontal(|ui| {
         ui.color_edit_button_rgb(background);
         ui.label("background");
@@ -182,4 +185,42 @@ pub fn slice_ui(
              orientation, and play it (the classic slice movie; export it from the timeline)",
         )
         .clicked()
+}
+
+/// The light: the shading mode, the direction toward the light in the 4D view frame (shown
+/// normalised), and the specular strength.
+fn lighting_ui(ui: &mut egui::Ui, lighting: &mut Lighting) {
+    let Lighting {
+        mode,
+        light,
+        specular,
+    } = lighting;
+    ui.horizontal(|ui| {
+        for m in LightingMode::ALL {
+            ui.selectable_value(mode, m, m.name()).on_hover_text(
+                "4D: each cell's faces by the cell's 4D normal; 3D: each projected triangle \
+                 by its 3D normal; both multiply",
+            );
+        }
+    });
+    for (axis, c) in ["x", "y", "z", "w"].iter().zip(light.iter_mut()) {
+        ui.add(egui::Slider::new(c, -1.0..=1.0).text(format!("light {axis}")))
+            .on_hover_text("The direction toward the light in the 4D view frame");
+    }
+    let shown = lighting_direction_text(light);
+    ui.label(shown);
+    ui.add(egui::Slider::new(specular, 0.0..=1.0).text("specular"))
+        .on_hover_text("The highlight against the 4D eye");
+}
+
+/// The light's unit direction as the panel shows it.
+fn lighting_direction_text(light: &[f32; 4]) -> String {
+    let v = glam::Vec4::from_array(*light);
+    match v.try_normalize() {
+        Some(u) => format!(
+            "light toward ({:+.2}, {:+.2}, {:+.2}, {:+.2})",
+            u.x, u.y, u.z, u.w
+        ),
+        None => "a zero light: set a direction".into(),
+    }
 }
