@@ -75,7 +75,7 @@ fn the_shader_lights_a_cell_as_the_formula_says() {
     st.lighting.specular = 0.0;
     let mut seen = Vec::new();
     for (deg, light) in [
-        (0.0, [0.0, 0.0, 0.0, 1.0]),
+        (0.0_f64, [0.0, 0.0, 0.0, 1.0]),
         (30.0, [0.35, 0.5, 0.3, 0.73]),
         (-50.0, [1.0, 0.0, 0.0, 0.2]),
         (70.0, [-0.6, 0.2, 0.1, 0.5]),
