@@ -15,6 +15,9 @@ const FLAG_SLICE_BY_NORMAL: u32 = 8u;
 // Cell faces lit by the cells' 4D normals; projected triangles lit by their 3D normals.
 const FLAG_LIGHT_4D: u32 = 16u;
 const FLAG_LIGHT_3D: u32 = 32u;
+// Cells coloured by their 4D normal after the turn; points by their Hopf fibre.
+const FLAG_COLOR_BY_NORMAL: u32 = 64u;
+const FLAG_COLOR_BY_HOPF: u32 = 128u;
 // The lighting constants, mirrored in `scene::lighting`.
 const AMBIENT: f32 = 0.25;
 const SHININESS: f32 = 24.0;
@@ -61,8 +64,15 @@ struct Frame {
     slice_offset: f32,
     // The specular highlight's strength against the 4D eye, 0..1.
     specular: f32,
+    // Back-cell culling keeps cells whose outward normal makes more than this cosine with
+    // the direction to the 4D eye (0: all that face it at all).
+    cull_threshold: f32,
+    // The 4D-depth window: only what lies in w_min ≤ w ≤ w_max after the turn is drawn.
+    w_min: f32,
+    w_max: f32,
     // Padding to the struct's 16-byte alignment, mirrored in Rust.
     pad0: u32,
+    pad1: u32,
 }
 
 @group(0) @binding(0) var<uniform> frame: Frame;
@@ -121,6 +131,22 @@ fn shade(w: f32, base: vec4<f32>) -> vec4<f32> {
     // Depth cue: the far side (w = −1) fades by the cue strength.
     let fade = 1.0 - frame.depth_cue * (1.0 - t);
     return vec4<f32>(rgb * fade, base.a);
+}
+
+// Outside the 4D-depth window: the fragment is not drawn.
+fn outside_w(w: f32) -> bool {
+    return w < frame.w_min || w > frame.w_max;
+}
+
+// The colour of a model point's Hopf fibre: the point on S² that the Hopf map v ↦ v i v̄
+// sends it to, as RGB. Points that a rotation turning only q moves (v ↦ v e^{-iθ}) keep
+// their colour, so each great-circle fibre has one.
+fn hopf_color(v4: vec4<f32>) -> vec3<f32> {
+    let u = normalize(v4);
+    let i = vec4<f32>(1.0, 0.0, 0.0, 0.0);
+    let u_conj = vec4<f32>(-u.xyz, u.w);
+    let h = qmul(qmul(u, i), u_conj).xyz;
+    return 0.5 + 0.5 * h;
 }
 
 // A vertex outside every clip volume: the primitive it belongs to is dropped.

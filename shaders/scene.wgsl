@@ -42,6 +42,8 @@ struct EdgeOut {
     // Signed distance from the centre line, in pixels.
     @location(1) across: f32,
     @location(2) @interpolate(flat) half_width: f32,
+    // 4D depth after the turn, for the depth window.
+    @location(3) w4: f32,
 }
 
 // One corner of the screen-space quad of the segment a–b (already rotated into world4),
@@ -102,6 +104,7 @@ fn quad_from_clip(vi: u32, ca_in: vec4<f32>, cb_in: vec4<f32>, wa: f32, wb: f32,
     out.color = shade(w4, base);
     out.across = side * outer;
     out.half_width = half_width;
+    out.w4 = w4;
     return out;
 }
 
@@ -112,7 +115,11 @@ fn vs_edge(
     @location(1) b4: vec4<f32>,
     @location(2) color: vec4<f32>,
 ) -> EdgeOut {
-    return edge_quad(vi, world4_from_model4(a4), world4_from_model4(b4), file_color(color, frame.edge_color));
+    var base = file_color(color, frame.edge_color);
+    if has_flag(FLAG_COLOR_BY_HOPF) {
+        base = vec4<f32>(hopf_color(a4 + b4), base.a);
+    }
+    return edge_quad(vi, world4_from_model4(a4), world4_from_model4(b4), base);
 }
 
 // ---------------------------------------------------------------- cells
@@ -138,11 +145,16 @@ fn cell_of(centroid4: vec4<f32>, normal4: vec4<f32>, info: vec4<f32>, flat_color
         if frame.k > 0.0 {
             to_eye = vec4<f32>(0.0, 0.0, 0.0, 1.0 / frame.k) - cell.centroid;
         }
-        cell.visible = cell.visible && dot(n, to_eye) > 0.0;
+        let e = length(to_eye);
+        cell.visible = cell.visible && e > 0.0 && dot(normalize(n), to_eye / e) > frame.cull_threshold;
     }
     cell.base = flat_color;
     if has_flag(FLAG_COLOR_BY_TYPE) {
         cell.base = vec4<f32>(type_color(t), flat_color.a);
+    } else if has_flag(FLAG_COLOR_BY_NORMAL) {
+        cell.base = vec4<f32>(0.5 + 0.5 * normalize(rotate4(normal4)).xyz, flat_color.a);
+    } else if has_flag(FLAG_COLOR_BY_HOPF) {
+        cell.base = vec4<f32>(hopf_color(centroid4), flat_color.a);
     }
     return cell;
 }
@@ -195,6 +207,9 @@ fn vs_cell_edge(
 
 @fragment
 fn fs_edge(in: EdgeOut) -> @location(0) vec4<f32> {
+    if outside_w(in.w4) {
+        discard;
+    }
     // Coverage of the pixel by a line of the given half width, with a 1 px ramp; lines
     // thinner than a pixel fade instead of aliasing.
     let coverage = clamp(in.half_width + 0.5 - abs(in.across), 0.0, 1.0) * min(2.0 * in.half_width, 1.0);
@@ -209,6 +224,7 @@ struct PointOut {
     // Offset from the sprite's centre, in pixels.
     @location(1) local: vec2<f32>,
     @location(2) @interpolate(flat) radius: f32,
+    @location(3) w4: f32,
 }
 
 @vertex
@@ -223,14 +239,22 @@ fn vs_point(@builtin(vertex_index) vi: u32, @location(0) v4: vec4<f32>) -> Point
     let radius = 0.5 * frame.vertex_size * frame.pixels_per_point;
     let local = (quad_corner(vi) * 2.0 - 1.0) * (radius + 0.5);
     out.position = vec4<f32>(c.xy + local * 2.0 / frame.viewport_px * c.w, c.z, c.w);
-    out.color = shade(v.w, frame.point_color);
+    var base = frame.point_color;
+    if has_flag(FLAG_COLOR_BY_HOPF) {
+        base = vec4<f32>(hopf_color(v4), base.a);
+    }
+    out.color = shade(v.w, base);
     out.local = local;
     out.radius = radius;
+    out.w4 = v.w;
     return out;
 }
 
 @fragment
 fn fs_point(in: PointOut) -> @location(0) vec4<f32> {
+    if outside_w(in.w4) {
+        discard;
+    }
     let coverage = clamp(in.radius + 0.5 - length(in.local), 0.0, 1.0);
     return vec4<f32>(in.color.rgb, in.color.a * coverage);
 }
@@ -240,6 +264,7 @@ fn fs_point(in: PointOut) -> @location(0) vec4<f32> {
 struct FaceOut {
     @builtin(position) position: vec4<f32>,
     @location(0) color: vec4<f32>,
+    @location(1) w4: f32,
 }
 
 // Corner `vi` of the triangle a, b, c (rotated into world4), coloured from `base`. A
@@ -257,6 +282,7 @@ fn face_corner(vi: u32, a: vec4<f32>, b: vec4<f32>, c: vec4<f32>, base: vec4<f32
         v = c;
     }
     out.position = clip_from_world4(v);
+    out.w4 = v.w;
     out.color = shade(v.w, base);
     if has_flag(FLAG_LIGHT_3D) {
         // The projected triangle's normal in view3, lit from the camera's side; both
@@ -278,7 +304,10 @@ fn vs_face(
     @builtin(vertex_index) vi: u32,
     tri: FaceTriangle,
 ) -> FaceOut {
-    let base = file_color(tri.color, frame.face_color);
+    var base = file_color(tri.color, frame.face_color);
+    if has_flag(FLAG_COLOR_BY_HOPF) {
+        base = vec4<f32>(hopf_color(tri.a4 + tri.b4 + tri.c4), base.a);
+    }
     return face_corner(vi, world4_from_model4(tri.a4), world4_from_model4(tri.b4), world4_from_model4(tri.c4), base);
 }
 
@@ -340,11 +369,17 @@ fn cell_light(n: vec4<f32>, to_eye: vec4<f32>, rgb: vec3<f32>) -> vec3<f32> {
 // sum). Both commute, so no sorting is needed and the picture is the same from every side.
 @fragment
 fn fs_face_attenuate(in: FaceOut) -> @location(0) vec4<f32> {
+    if outside_w(in.w4) {
+        discard;
+    }
     return vec4<f32>(0.0, 0.0, 0.0, in.color.a);
 }
 
 @fragment
 fn fs_face_add(in: FaceOut) -> @location(0) vec4<f32> {
+    if outside_w(in.w4) {
+        discard;
+    }
     return vec4<f32>(in.color.rgb * in.color.a, in.color.a);
 }
 

@@ -627,6 +627,26 @@ fn nonsense_values_name_the_value_and_its_range() {
             &["slice", "--offset", "inf"],
             End::Fails("not a finite number"),
         ),
+        case(
+            "--cull 3",
+            &["render", "--cull", "3", "-o", &out],
+            End::Fails("--cull 3 is outside its range -1..=1"),
+        ),
+        case(
+            "an empty --w-range",
+            &["render", "--w-range", "0.5", "0.1", "-o", &out],
+            End::Fails("is empty"),
+        ),
+        case(
+            "a zero --light",
+            &["render", "--light", "0", "0", "0", "0", "-o", &out],
+            End::Fails("not a direction"),
+        ),
+        case(
+            "--specular 2",
+            &["render", "--specular", "2", "-o", &out],
+            End::Fails("--specular 2 is outside"),
+        ),
     ];
     for c in &cases {
         check(c);

@@ -146,7 +146,11 @@ fn frame_uniform_matches_wgsl_frame() {
             hidden_types,
             slice_offset,
             specular,
+            cull_threshold,
+            w_min,
+            w_max,
             pad0,
+            pad1,
         ];
         assert_eq!(wgsl.len(), rust.len(), "member count");
         for ((wname, woff, wsize, wkind), (rname, roff, (rsize, rkind))) in wgsl.iter().zip(rust) {
@@ -182,6 +186,11 @@ fn frame_flags_match_the_wgsl_constants() {
     );
     assert_eq!(constant("FLAG_LIGHT_4D"), FrameFlags::LIGHT_4D);
     assert_eq!(constant("FLAG_LIGHT_3D"), FrameFlags::LIGHT_3D);
+    assert_eq!(
+        constant("FLAG_COLOR_BY_NORMAL"),
+        FrameFlags::COLOR_BY_NORMAL
+    );
+    assert_eq!(constant("FLAG_COLOR_BY_HOPF"), FrameFlags::COLOR_BY_HOPF);
 }
 
 #[test]

@@ -46,6 +46,9 @@ pub struct AnimateArgs {
     /// Draw the hyperplane's trace in the projection.
     #[arg(long)]
     pub trace: bool,
+    /// Lighting, culling, the 4D-depth window, colouring.
+    #[command(flatten)]
+    pub look: super::look::LookArgs,
     /// With --out: write into a folder that already holds files (frames of the same names
     /// are replaced; others stay).
     #[arg(long)]
@@ -66,6 +69,7 @@ pub fn run(args: &AnimateArgs) -> anyhow::Result<()> {
         scene.slice.mode = v;
     }
     scene.slice.trace |= args.trace;
+    args.look.apply(&mut scene.style)?;
     let mesh = crate::files::load_mesh(&scene.mesh)?;
     let target = match (&args.out, &args.gif, &args.mp4) {
         (Some(d), _, _) => ExportTarget::Frames(d.clone()),

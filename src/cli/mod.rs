@@ -6,6 +6,7 @@
 pub mod animate;
 pub mod bench;
 pub mod keyframes;
+pub mod look;
 pub mod mesh;
 pub mod output;
 pub mod render;

@@ -112,16 +112,9 @@ pub struct RenderArgs {
     /// Colour slice faces by the cell's 4D normal instead of its type or colour.
     #[arg(long)]
     pub slice_by_normal: bool,
-    /// Lighting: 4d (each cell's faces by its 4D normal), 3d (projected triangles by their
-    /// 3D normals), both, or none.
-    #[arg(long, value_enum)]
-    pub lighting: Option<crate::scene::LightingMode>,
-    /// The direction toward the light in the 4D view frame, w x y z (normalised).
-    #[arg(long, num_args = 4, value_names = ["W", "X", "Y", "Z"], allow_negative_numbers = true)]
-    pub light: Option<Vec<f32>>,
-    /// Specular strength against the 4D eye, 0..1.
-    #[arg(long)]
-    pub specular: Option<f32>,
+    /// Lighting, culling, the 4D-depth window, colouring.
+    #[command(flatten)]
+    pub look: super::look::LookArgs,
 }
 
 /// The scene and orientation the arguments describe.
@@ -143,7 +136,6 @@ pub fn scene_from_args(args: &RenderArgs) -> anyhow::Result<(Scene, Rot4)> {
         ("--distance", args.distance, DISTANCE),
         ("--shrink", args.shrink, SHRINK),
         ("--slice", args.slice, crate::scene::limits::SLICE_OFFSET),
-        ("--specular", args.specular, UNIT),
     ] {
         if let Some(v) = value {
             check(flag, v, &range).map_err(anyhow::Error::msg)?;
@@ -205,17 +197,7 @@ pub fn scene_from_args(args: &RenderArgs) -> anyhow::Result<(Scene, Rot4)> {
     if args.slice_by_normal {
         slice.color = crate::scene::SliceColor::Normal;
     }
-    let lighting = &mut scene.style.lighting;
-    set(&mut lighting.mode, args.lighting);
-    set(&mut lighting.specular, args.specular);
-    if let Some(l) = &args.light {
-        let [w, x, y, z] = <[f32; 4]>::try_from(l.as_slice())
-            .map_err(|_| anyhow::anyhow!("--light takes 4 numbers (w x y z)"))?;
-        lighting.light = [x, y, z, w];
-        lighting
-            .validate("--")
-            .map_err(|e| anyhow::anyhow!("{e}"))?;
-    }
+    args.look.apply(&mut scene.style)?;
     Ok((scene.sanitized(), rot))
 }
 

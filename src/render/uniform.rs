@@ -61,8 +61,17 @@ pub struct FrameUniform {
     pub slice_offset: f32,
     /// The specular highlight's strength, 0..1.
     pub specular: f32,
+    /// Back-cell culling keeps cells whose normal makes more than this cosine with the
+    /// direction to the 4D eye.
+    pub cull_threshold: f32,
+    /// The 4D-depth window's least w.
+    pub w_min: f32,
+    /// The 4D-depth window's greatest w.
+    pub w_max: f32,
     /// Padding to 16 bytes, as WGSL rounds the struct.
     pub pad0: u32,
+    /// Padding.
+    pub pad1: u32,
 }
 
 /// Bits of [`FrameUniform::flags`], mirrored by the `FLAG_*` constants in the WGSL.
@@ -82,6 +91,10 @@ impl FrameFlags {
     pub const LIGHT_4D: u32 = 16;
     /// Light projected triangles by their 3D normals.
     pub const LIGHT_3D: u32 = 32;
+    /// Colour cells by their 4D normal.
+    pub const COLOR_BY_NORMAL: u32 = 64;
+    /// Colour by Hopf fibre.
+    pub const COLOR_BY_HOPF: u32 = 128;
 }
 
 /// How far the GPU's slice moves toward the centre from the asked offset.
@@ -90,7 +103,7 @@ pub const SLICE_NUDGE: f32 = 1e-5;
 /// The size of [`FrameUniform`] in bytes.
 pub const FRAME_UNIFORM_SIZE: usize = std::mem::size_of::<FrameUniform>();
 
-const _: () = assert!(FRAME_UNIFORM_SIZE == 368);
+const _: () = assert!(FRAME_UNIFORM_SIZE == 384);
 
 impl FrameUniform {
     /// The uniform for `view` with the mesh turned to `rot`, on a target of
@@ -160,13 +173,19 @@ impl FrameUniform {
                     FrameFlags::SLICE_BY_NORMAL,
                 )
                 | flag(style.lighting.mode.four_d(), FrameFlags::LIGHT_4D)
-                | flag(style.lighting.mode.three_d(), FrameFlags::LIGHT_3D),
+                | flag(style.lighting.mode.three_d(), FrameFlags::LIGHT_3D)
+                | flag(style.cells.color_by_normal, FrameFlags::COLOR_BY_NORMAL)
+                | flag(style.color_by_hopf, FrameFlags::COLOR_BY_HOPF),
             hidden_types: style.cells.hidden_types,
             // A hair toward the centre: a hyperplane exactly through a boundary cell (the
             // tesseract at h = ±½) then cuts just inside it, as the CPU section includes it.
             slice_offset: view.slice.offset - SLICE_NUDGE * view.slice.offset.signum(),
             specular: style.lighting.specular,
+            cull_threshold: style.cells.cull_threshold,
+            w_min: style.w_range[0],
+            w_max: style.w_range[1],
             pad0: 0,
+            pad1: 0,
         }
     }
 

@@ -22,6 +22,12 @@ pub const FOV_DEG: RangeInclusive<f32> = 5.0..=120.0;
 pub const DISTANCE: RangeInclusive<f32> = 0.2..=500.0;
 /// The 3D camera's pitch, degrees: short of the poles, where "up" is undefined.
 pub const PITCH_DEG: RangeInclusive<f32> = -89.0..=89.0;
+/// A cosine: the back-cell culling threshold.
+pub const COSINE: RangeInclusive<f32> = -1.0..=1.0;
+/// Where the default 4D-depth window ends: beyond everything a unit mesh reaches.
+pub const W_RANGE_END: f32 = 2.0;
+/// The ends of the 4D-depth window.
+pub const W_RANGE: RangeInclusive<f32> = -W_RANGE_END..=W_RANGE_END;
 /// The slice's offset h (the object spans −1..1; beyond it the section is empty).
 pub const SLICE_OFFSET: RangeInclusive<f32> = -100.0..=100.0;
 /// The 3D camera's yaw, degrees (wrapped into 0..360 afterwards).

@@ -146,6 +146,11 @@ pub struct CellStyle {
     pub color_by_type: bool,
     /// Bit t set hides cells of type t.
     pub hidden_types: u32,
+    /// With `cull_back`: keep only cells whose outward normal makes more than this cosine
+    /// (−1..1) with the direction to the 4D eye; 0 keeps every cell that faces it at all.
+    pub cull_threshold: f32,
+    /// Colour each cell by its 4D normal after the turn, (x, y, z) as RGB.
+    pub color_by_normal: bool,
 }
 
 impl Default for CellStyle {
@@ -155,6 +160,8 @@ impl Default for CellStyle {
             cull_back: false,
             color_by_type: false,
             hidden_types: 0,
+            cull_threshold: 0.0,
+            color_by_normal: false,
         }
     }
 }
@@ -163,7 +170,11 @@ impl CellStyle {
     /// Whether any of this needs the mesh drawn cell by cell.
     #[must_use]
     pub fn active(&self) -> bool {
-        self.shrink < 0.999 || self.cull_back || self.color_by_type || self.hidden_types != 0
+        self.shrink < 0.999
+            || self.cull_back
+            || self.color_by_type
+            || self.color_by_normal
+            || self.hidden_types != 0
     }
 }
 
@@ -203,6 +214,11 @@ pub struct Style {
     pub cells: CellStyle,
     /// 4D and 3D lighting.
     pub lighting: Lighting,
+    /// The 4D-depth window: only what lies between these w values after the turn (unit
+    /// circumradius, so −1..1 holds everything) is drawn.
+    pub w_range: [f32; 2],
+    /// Colour by Hopf fibre: each point by where the Hopf map v ↦ v i v̄ sends it on S².
+    pub color_by_hopf: bool,
 }
 
 impl Default for Style {
@@ -224,6 +240,8 @@ impl Default for Style {
             msaa: true,
             cells: CellStyle::default(),
             lighting: Lighting::default(),
+            w_range: [-limits::W_RANGE_END, limits::W_RANGE_END],
+            color_by_hopf: false,
         }
     }
 }
@@ -242,6 +260,20 @@ impl Style {
         check(&format!("{prefix}face_opacity"), self.face_opacity, &UNIT)?;
         check(&format!("{prefix}depth_cue"), self.depth_cue, &UNIT)?;
         check(&format!("{prefix}cells.shrink"), self.cells.shrink, &SHRINK)?;
+        check(
+            &format!("{prefix}cells.cull_threshold"),
+            self.cells.cull_threshold,
+            &limits::COSINE,
+        )?;
+        for w in self.w_range {
+            check(&format!("{prefix}w_range end"), w, &limits::W_RANGE)?;
+        }
+        if self.w_range[0] >= self.w_range[1] {
+            return Err(format!(
+                "{prefix}w_range {:?} is empty: the first end must be below the second",
+                self.w_range
+            ));
+        }
         self.lighting.validate(&format!("{prefix}lighting."))?;
         for (name, c) in [
             ("background", self.background),
@@ -274,6 +306,9 @@ impl Style {
         self.face_opacity = clamp(self.face_opacity, &UNIT, d.face_opacity);
         self.depth_cue = clamp(self.depth_cue, &UNIT, d.depth_cue);
         self.cells.shrink = clamp(self.cells.shrink, &SHRINK, 1.0);
+        self.cells.cull_threshold = clamp(self.cells.cull_threshold, &limits::COSINE, 0.0);
+        let [a, b] = self.w_range.map(|w| clamp(w, &limits::W_RANGE, 0.0));
+        self.w_range = if a < b { [a, b] } else { d.w_range };
         self.lighting = self.lighting.sanitized();
         self.background = fix3(self.background, d.background);
         self.edge_color = fix3(self.edge_color, d.edge_color);

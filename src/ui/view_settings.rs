@@ -78,6 +78,8 @@ pub fn style_ui(ui: &mut egui::Ui, style: &mut Style, cell_types: &[String]) {
         msaa: _,
         cells,
         lighting,
+        w_range,
+        color_by_hopf,
     } = style;
     ui.horizontal(|ui| {
         ui.checkbox(edges, "Edges");
@@ -112,6 +114,9 @@ pub fn style_ui(ui: &mut egui::Ui, style: &mut Style, cell_types: &[String]) {
         });
     }
     ui.add(egui::Slider::new(depth_cue, 0.0..=1.0).text("depth cue"));
+    ui.checkbox(color_by_hopf, "Colour by Hopf fibre")
+        .on_hover_text("Each point by where the Hopf map sends it on S²: every fibre one colour");
+    depth_window_ui(ui, w_range);
     ui.collapsing("Cells", |ui| cells_ui(ui, cells, cell_types));
     ui.collapsing("Lighting", |ui| lighting_ui(ui, lighting));
     ui.horizontal(|ui| {
@@ -127,10 +132,21 @@ fn cells_ui(ui: &mut egui::Ui, cells: &mut CellStyle, cell_types: &[String]) {
         cull_back,
         color_by_type,
         hidden_types,
+        cull_threshold,
+        color_by_normal,
     } = cells;
     ui.add(egui::Slider::new(shrink, 0.05..=1.0).text("shrink"));
     ui.checkbox(cull_back, "Hide cells facing away from the 4D eye");
+    ui.add_enabled(
+        *cull_back,
+        egui::Slider::new(cull_threshold, -1.0..=1.0).text("culling threshold"),
+    )
+    .on_hover_text(
+        "Keep only cells whose normal makes more than this cosine with the direction to the \
+         4D eye: raise it to see only the cells facing you most",
+    );
     ui.checkbox(color_by_type, "Colour by cell type");
+    ui.checkbox(color_by_normal, "Colour by 4D normal");
     for (t, name) in cell_types.iter().enumerate().take(32) {
         let mut shown = *hidden_types & (1 << t) == 0;
         if ui.checkbox(&mut shown, format!("show {name}")).changed() {
@@ -222,5 +238,19 @@ fn lighting_direction_text(light: &[f32; 4]) -> String {
             u.x, u.y, u.z, u.w
         ),
         None => "a zero light: set a direction".into(),
+    }
+}
+
+/// The 4D-depth window: two sliders for the least and greatest w drawn, kept in order.
+fn depth_window_ui(ui: &mut egui::Ui, w_range: &mut [f32; 2]) {
+    let end = crate::scene::limits::W_RANGE_END;
+    let [lo, hi] = w_range;
+    ui.add(egui::Slider::new(lo, -end..=end).text("w from"))
+        .on_hover_text("Draw only what lies at or above this w after the turn");
+    ui.add(egui::Slider::new(hi, -end..=end).text("w to"))
+        .on_hover_text("Draw only what lies at or below this w after the turn");
+    if *lo >= *hi {
+        *hi = (*lo + 0.01).min(end);
+        *lo = (*hi - 0.01).min(*lo);
     }
 }
