@@ -4,12 +4,15 @@
 
 // The vertex inputs shared by several pipelines: one instance per triangle.
 
-// A face triangle: three corners and the face's colour from its file (alpha 0: none).
+// A face triangle: three corners, the face's colour from its file (alpha 0: none), and
+// the outward 4D normals of the two cells the face bounds (zero where it bounds fewer).
 struct FaceTriangle {
     @location(0) a4: vec4<f32>,
     @location(1) b4: vec4<f32>,
     @location(2) c4: vec4<f32>,
     @location(3) color: vec4<f32>,
+    @location(4) n1: vec4<f32>,
+    @location(5) n2: vec4<f32>,
 }
 
 // A triangle of a cell's face: three corners, the cell's centroid, outward normal and type
@@ -308,7 +311,29 @@ fn vs_face(
     if has_flag(FLAG_COLOR_BY_HOPF) {
         base = vec4<f32>(hopf_color(tri.a4 + tri.b4 + tri.c4), base.a);
     }
-    return face_corner(vi, world4_from_model4(tri.a4), world4_from_model4(tri.b4), world4_from_model4(tri.c4), base);
+    var out = face_corner(vi, world4_from_model4(tri.a4), world4_from_model4(tri.b4), world4_from_model4(tri.c4), base);
+    if has_flag(FLAG_LIGHT_4D) {
+        // Drawn once, a face shared by two cells takes the mean of their two shadings: what
+        // the two cells' faces would add up to, at the face's own opacity.
+        let centre = world4_from_model4((tri.a4 + tri.b4 + tri.c4) / 3.0);
+        let to_eye = to_4d_eye(centre);
+        var sum = vec3<f32>(0.0);
+        var count = 0.0;
+        for (var k = 0u; k < 2u; k++) {
+            var n = tri.n1;
+            if k == 1u {
+                n = tri.n2;
+            }
+            if dot(n, n) > 0.0 {
+                sum += cell_light(normalize(rotate4(n)), to_eye, out.color.rgb);
+                count += 1.0;
+            }
+        }
+        if count > 0.0 {
+            out.color = vec4<f32>(sum / count, out.color.a);
+        }
+    }
+    return out;
 }
 
 // A colour the mesh's file gave (alpha > 0), used in place of the flat colour when the
@@ -373,6 +398,15 @@ fn fs_face_attenuate(in: FaceOut) -> @location(0) vec4<f32> {
         discard;
     }
     return vec4<f32>(0.0, 0.0, 0.0, in.color.a);
+}
+
+// The solid style: each cell's faces opaque, the depth buffer sorting them.
+@fragment
+fn fs_face_solid(in: FaceOut) -> @location(0) vec4<f32> {
+    if outside_w(in.w4) {
+        discard;
+    }
+    return vec4<f32>(in.color.rgb, 1.0);
 }
 
 @fragment
@@ -583,7 +617,13 @@ fn vs_slice_face(
     } else if tri.color.a <= 0.0 {
         base = type_color(t);
     }
-    out.color = vec4<f32>(base * slice_light(n3), 1.0);
+    var lit = base * slice_light(n3);
+    if has_flag(FLAG_LIGHT_4D) {
+        // The same 4D light as the projection's: the cell's 4D normal against it.
+        let n4 = normalize(rotate4(tri.normal4));
+        lit = cell_light(n4, to_4d_eye(world4_from_model4(tri.centroid4)), lit);
+    }
+    out.color = vec4<f32>(lit, 1.0);
     return out;
 }
 

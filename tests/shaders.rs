@@ -201,14 +201,14 @@ fn vertex_inputs_match_the_buffer_layouts() {
     let baseline = parse_and_validate("baseline", BASELINE_WGSL).0;
     for (module, entry, want) in [
         (&scene, "vs_edge", 3),
-        (&scene, "vs_face", 4),
+        (&scene, "vs_face", 6),
         (&scene, "vs_point", 1),
         (&scene, "vs_cell_edge", 5),
         (&scene, "vs_cell_face", 7),
         (&scene, "vs_slice_face", 7),
         (&scene, "vs_slice_cell_edge", 7),
-        (&scene, "vs_slice_edge", 4),
-        (&scene, "vs_slice_trace", 4),
+        (&scene, "vs_slice_edge", 6),
+        (&scene, "vs_slice_trace", 6),
         (&baseline, "vs_line", 1),
         (&baseline, "vs_line_view3", 1),
     ] {

@@ -138,6 +138,10 @@ impl ViewerApp {
             PanelAction::OpenScene => {
                 self.open_scene(&path);
             }
+            PanelAction::Preset(p) => {
+                let size = crate::scene::MeshSize::of(self.open.shown());
+                self.state.switch_preset(p, size);
+            }
             PanelAction::Sweep => {
                 let rot = self.state.orientation();
                 match crate::mesh::section(self.open.shown(), &rot, 0.0) {

@@ -67,6 +67,8 @@ pub struct Controls {
     pub feedback: Option<(Vec<Ball>, Vec<egui::Pos2>)>,
     /// The help window is open.
     pub help_open: bool,
+    /// The light's direction when a light-turning drag began.
+    light_at_press: Option<[f32; 4]>,
 }
 
 impl Default for Controls {
@@ -79,6 +81,7 @@ impl Default for Controls {
             status: String::new(),
             feedback: None,
             help_open: false,
+            light_at_press: None,
         }
     }
 }
@@ -230,6 +233,7 @@ impl Controls {
                     },
                 };
                 self.drag = Some((drag, state.pose()));
+                self.light_at_press = state.view.style.lighting.direction().map(|l| l.to_array());
             }
         }
 
@@ -237,6 +241,16 @@ impl Controls {
             (&mut self.drag, pos, primary || middle)
         {
             match drag {
+                Drag::Arcball(d) if settings.turn_light => {
+                    // The light turns with the drag, in the view frame; the object stays.
+                    let delta = d.delta(pos, constrained);
+                    if let Some(at_press) = self.light_at_press {
+                        let turned = delta.rotate_f32(glam::Vec4::from_array(at_press));
+                        state.view.style.lighting.light = turned.to_array();
+                    }
+                    self.status = format!("Turning the 4D light ({})", d.mode.name());
+                    self.feedback = Some(arc_feedback(d, pos));
+                }
                 Drag::Arcball(d) => {
                     let delta = d.delta(pos, constrained);
                     if delta == Rot4::IDENTITY {

@@ -32,6 +32,9 @@ use crate::state::{EditBuffers, ExportSettings, ViewerState};
 /// WebGPU guarantees 4× for every renderable format, so every adapter supports it.
 pub const WINDOW_MSAA: u32 = 4;
 
+/// The window's depth buffer, in bits (eframe makes it a `Depth32Float` attachment).
+pub const WINDOW_DEPTH_BITS: u8 = 32;
+
 const STORAGE_KEY: &str = "hyperarc-viewer-state";
 
 /// The viewer.
@@ -61,10 +64,24 @@ impl ViewerApp {
     /// into egui's callback resources. `sample_count` must equal the egui render pass's
     /// (the window: [`WINDOW_MSAA`]).
     pub fn new(cc: &eframe::CreationContext<'_>, sample_count: u32) -> Self {
+        Self::with_depth(cc, sample_count, None)
+    }
+
+    /// As [`Self::new`], for an egui pass with a depth attachment of format `depth` (the
+    /// window's: from [`WINDOW_DEPTH_BITS`]), which the solid style tests against.
+    pub fn with_depth(
+        cc: &eframe::CreationContext<'_>,
+        sample_count: u32,
+        depth: Option<wgpu::TextureFormat>,
+    ) -> Self {
         let state = Self::restore(cc.storage);
         if let Some(rs) = &cc.wgpu_render_state {
-            let renderer =
-                crate::render::SceneRenderer::new(&rs.device, rs.target_format, sample_count);
+            let renderer = crate::render::SceneRenderer::with_depth(
+                &rs.device,
+                rs.target_format,
+                sample_count,
+                depth,
+            );
             rs.renderer.write().callback_resources.insert(renderer);
         }
         let gpu_buffer_limit = cc
@@ -223,6 +240,7 @@ pub fn run(open: Option<&str>) -> anyhow::Result<()> {
             .with_inner_size([1280.0, 800.0])
             .with_min_inner_size([1.0, 1.0]),
         multisampling: WINDOW_MSAA as u16,
+        depth_buffer: WINDOW_DEPTH_BITS,
         renderer: eframe::Renderer::Wgpu,
         ..Default::default()
     };
@@ -230,7 +248,9 @@ pub fn run(open: Option<&str>) -> anyhow::Result<()> {
         "Hyperarc",
         options,
         Box::new(move |cc| {
-            let mut app = ViewerApp::new(cc, WINDOW_MSAA);
+            // The same format eframe gives the attachment for these bits.
+            let depth = egui_wgpu::depth_format_from_bits(WINDOW_DEPTH_BITS, 0);
+            let mut app = ViewerApp::with_depth(cc, WINDOW_MSAA, depth);
             if let Some(target) = &open {
                 app.open_target(target);
             }

@@ -110,14 +110,22 @@ impl OpenMesh {
                 }
                 let is_file = crate::files::is_mesh_path(&state.mesh);
                 // Surfaces from files (Meshview's, Geomview's) read best as translucent
-                // faces and thin grid lines, without a dot at every grid point.
-                if is_file && restyle && m.faces().len() >= 100 && m.cells().is_empty() {
-                    let st = &mut state.view.style;
-                    st.vertices = false;
-                    st.edge_width = st.edge_width.min(1.2);
-                    st.faces = true;
-                    st.face_opacity = st.face_opacity.max(0.3);
-                    status = Some("Surface style: faces on, vertices off (Style panel).".into());
+                // faces and thin grid lines: the surface preset, which keeps the user's
+                // style aside until a polytope comes back. Big meshes scale the defaults.
+                let surface = is_file && m.faces().len() >= 100 && m.cells().is_empty();
+                if restyle {
+                    state.adapt_to_mesh(
+                        crate::scene::MeshSize::of(&self.source),
+                        crate::scene::MeshSize::of(&m),
+                        surface,
+                    );
+                    if surface {
+                        status = Some(
+                            "Surface look (Style → preset): your own style is kept for the next \
+                             polytope."
+                                .into(),
+                        );
+                    }
                 }
                 self.file_view = MeshFileView {
                     parts: m

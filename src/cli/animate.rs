@@ -69,8 +69,11 @@ pub fn run(args: &AnimateArgs) -> anyhow::Result<()> {
         scene.slice.mode = v;
     }
     scene.slice.trace |= args.trace;
-    args.look.apply(&mut scene.style)?;
     let mesh = crate::files::load_mesh(&scene.mesh)?;
+    if let Some(p) = args.look.style {
+        scene.style = p.style_for(crate::scene::MeshSize::of(&mesh));
+    }
+    args.look.apply(&mut scene.style)?;
     let target = match (&args.out, &args.gif, &args.mp4) {
         (Some(d), _, _) => ExportTarget::Frames(d.clone()),
         (_, Some(g), _) => ExportTarget::Gif(g.clone()),

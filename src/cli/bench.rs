@@ -123,7 +123,7 @@ pub fn run(args: &BenchArgs) -> anyhow::Result<()> {
                 (&renderers[0], &targets[0])
             };
             let edges_only = Layers {
-                lit_cells: false,
+                solid: false,
                 faces: false,
                 edges: true,
                 vertices: false,
@@ -175,13 +175,30 @@ fn mesh_table(gpu: &Gpu, size: [u32; 2], seconds: f64) -> anyhow::Result<()> {
         let mut renderer = SceneRenderer::new(&gpu.device, OFFSCREEN_FORMAT, 1);
         renderer.set_mesh(&gpu.device, 1, &mesh)?;
         let mut scene = Scene::default();
-        for (label, cells, path) in [
-            ("default (faces, edges, vertices)", false, Path::Quads),
-            ("cells shrunk 0.7, by type", true, Path::Quads),
-            ("slice view, h = 0.1", false, Path::Slice),
+        let default = crate::scene::Style::default();
+        let mut shrunk = default.clone();
+        shrunk.cells.shrink = 0.7;
+        shrunk.cells.color_by_type = true;
+        let mut lit = default.clone();
+        lit.lighting.mode = crate::scene::LightingMode::Both;
+        let size = crate::scene::MeshSize::of(&mesh);
+        let solid = crate::scene::StylePreset::Solid.style_for(size);
+        for (label, style, path) in [
+            (
+                "default (faces, edges, vertices)",
+                default.clone(),
+                Path::Quads,
+            ),
+            ("cells shrunk 0.7, by type", shrunk, Path::Quads),
+            ("lit in 4D and 3D", lit, Path::Quads),
+            (
+                "solid preset (opaque cells, depth, lit, culled)",
+                solid,
+                Path::Quads,
+            ),
+            ("slice view, h = 0.1", default, Path::Slice),
         ] {
-            scene.style.cells.shrink = if cells { 0.7 } else { 1.0 };
-            scene.style.cells.color_by_type = cells;
+            scene.style = style;
             scene.slice.offset = 0.1;
             let layers = Layers::from_style(&scene.style);
             let budget = Duration::from_secs_f64(seconds);

@@ -20,6 +20,9 @@ pub enum ColorBy {
 /// The shared look flags.
 #[derive(Debug, Default, clap::Args)]
 pub struct LookArgs {
+    /// A style preset to start from, scaled to the mesh (the other flags then apply).
+    #[arg(long, value_enum)]
+    pub style: Option<crate::scene::StylePreset>,
     /// Lighting: 4d (each cell's faces by its 4D normal), 3d (projected triangles by their
     /// 3D normals), both, or none.
     #[arg(long, value_enum)]

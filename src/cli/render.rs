@@ -118,7 +118,12 @@ pub struct RenderArgs {
 }
 
 /// The scene and orientation the arguments describe.
-pub fn scene_from_args(args: &RenderArgs) -> anyhow::Result<(Scene, Rot4)> {
+/// `base_style`, when given, replaces the scene's style before the flags apply (a style
+/// preset scaled to the mesh).
+pub fn scene_from_args(
+    args: &RenderArgs,
+    base_style: Option<crate::scene::Style>,
+) -> anyhow::Result<(Scene, Rot4)> {
     use crate::scene::limits::{
         BLEND, DISTANCE, EDGE_WIDTH, EYE_DISTANCE, PITCH_DEG, SHRINK, UNIT, VERTEX_SIZE, YAW_DEG,
         check,
@@ -147,6 +152,9 @@ pub fn scene_from_args(args: &RenderArgs) -> anyhow::Result<(Scene, Rot4)> {
     };
     if let Some(m) = &args.mesh {
         scene.mesh.clone_from(m);
+    }
+    if let Some(s) = base_style {
+        scene.style = s;
     }
     let rot = match args.orientation.rot()? {
         Some(r) => r,
@@ -211,11 +219,23 @@ fn set<T: Copy>(slot: &mut T, value: Option<T>) {
 pub fn run(args: &RenderArgs) -> anyhow::Result<()> {
     // Before any work: a destination that is a device, a FIFO or a folder is refused.
     crate::files::check_destination(&args.output)?;
-    let (scene, rot) = scene_from_args(args)?;
+    let (scene, rot) = scene_from_args(args, None)?;
     let mesh = match (&args.scene, &args.mesh) {
         (Some(file), None) => crate::files::load_mesh(&scene.mesh)
             .with_context(|| format!("the mesh of scene file {}", file.display()))?,
         _ => crate::files::load_mesh(&scene.mesh)?,
+    };
+    // Without a scene file's style, the style is a preset's defaults for this mesh.
+    let (scene, rot) = if args.scene.is_none() || args.look.style.is_some() {
+        let preset = args.look.style.unwrap_or_else(|| {
+            crate::scene::StylePreset::default_for(crate::scene::MeshSize::of(&mesh))
+        });
+        scene_from_args(
+            args,
+            Some(preset.style_for(crate::scene::MeshSize::of(&mesh))),
+        )?
+    } else {
+        (scene, rot)
     };
     let size = [args.width, args.height];
     let renderer = HeadlessRender::new(scene.style.msaa, &mesh)?;

@@ -28,6 +28,7 @@ impl BaselineRenderer {
             shader: &shader,
             format: renderer.format(),
             sample_count: renderer.sample_count(),
+            depth: renderer.depth_format(),
         };
         let a1 = vec4_attributes(1);
         let lines = |label, vs| {
@@ -38,6 +39,7 @@ impl BaselineRenderer {
                 buffer: layout_of(&a1, wgpu::VertexStepMode::Vertex),
                 topology: wgpu::PrimitiveTopology::LineList,
                 blend: wgpu::BlendState::ALPHA_BLENDING,
+                depth: super::pipeline::DepthUse::Ignore,
             })
         };
         Self {

@@ -15,7 +15,7 @@ pub struct MeshBudget {
     pub edges: u64,
     /// Vertex positions.
     pub points: u64,
-    /// Face triangles: three corners and a colour.
+    /// Face triangles: three corners, a colour and two cells' normals.
     pub triangles: u64,
     /// The baseline's edge indices.
     pub line_indices: u64,
@@ -51,7 +51,7 @@ impl MeshBudget {
         Self {
             edges: n(mesh.edges().len()) * 3 * VEC4,
             points: n(mesh.vertices().len()) * VEC4,
-            triangles: faces.iter().map(triangles_of).sum::<u64>() * 4 * VEC4,
+            triangles: faces.iter().map(triangles_of).sum::<u64>() * 6 * VEC4,
             line_indices: n(mesh.edges().len()) * 8,
             cell_triangles: cell_tris * 7 * VEC4,
             cell_edges: cell_edges * 5 * VEC4,

@@ -49,15 +49,19 @@ impl GpuMesh {
             })
             .collect();
         let corner = |i: u32| vs[i as usize].to_array();
-        // Faces: three corners and the face's colour from the file (alpha 0: none).
+        // Faces: three corners, the face's colour from the file (alpha 0: none), and the
+        // 4D normals of the (up to two) cells it bounds (zero: none), so 4D lighting can
+        // shade each face once rather than once per cell.
         let face_color = |f: usize| mesh.face_colors().get(f).copied().unwrap_or([0.0; 4]);
-        let tri_data: Vec<[[f32; 4]; 4]> = mesh
+        let normals = face_cell_normals(mesh);
+        let tri_data: Vec<[[f32; 4]; 6]> = mesh
             .faces()
             .iter()
             .enumerate()
             .flat_map(|(fi, _)| {
+                let [n1, n2] = normals.get(fi).copied().unwrap_or([[0.0; 4]; 2]);
                 mesh.face_triangles(fi)
-                    .map(move |[a, b, c]| [corner(a), corner(b), corner(c), face_color(fi)])
+                    .map(move |[a, b, c]| [corner(a), corner(b), corner(c), face_color(fi), n1, n2])
             })
             .collect();
         let point_data: Vec<[f32; 4]> = vs.iter().map(|v| v.to_array()).collect();
@@ -159,4 +163,26 @@ impl GpuMesh {
             cells_dropped: !plan.cells && !mesh.cells().is_empty(),
         }
     }
+}
+
+/// For each face, the outward 4D normals of the first two cells it bounds (zeros where
+/// there are fewer): a polytope's ridge lies in exactly two cells.
+fn face_cell_normals(mesh: &Mesh4) -> Vec<[[f32; 4]; 2]> {
+    let mut out = vec![[[0.0; 4]; 2]; mesh.faces().len()];
+    let mut seen = vec![0u8; mesh.faces().len()];
+    if mesh.cells().is_empty() {
+        return out;
+    }
+    for (cell, (_, normal)) in mesh.cells().iter().zip(mesh.cell_frames()) {
+        for &f in cell {
+            let f = f as usize;
+            if let (Some(slot), Some(n)) = (out.get_mut(f), seen.get_mut(f))
+                && *n < 2
+            {
+                slot[usize::from(*n)] = normal.to_array();
+                *n += 1;
+            }
+        }
+    }
+    out
 }

@@ -25,7 +25,9 @@ pub use error::RenderError;
 pub use gpu::Gpu;
 pub use gpu_mesh::GpuMesh;
 pub use headless::{HeadlessRender, render_scene_rgba};
-pub use offscreen::{MAX_IMAGE_PIXELS, OFFSCREEN_FORMAT, Offscreen, sample_count_for};
+pub use offscreen::{
+    MAX_IMAGE_PIXELS, OFFSCREEN_DEPTH, OFFSCREEN_FORMAT, Offscreen, sample_count_for,
+};
 pub use readback::read_texture_rgba8;
 pub use scene_renderer::{GHOST_SLOTS, Layers, SLICE_SLOT, SceneRenderer, UploadCounters};
 pub use shaders::{BASELINE_WGSL, COMMON_WGSL, SCENE_WGSL};

@@ -9,6 +9,9 @@ use super::{Gpu, RenderError, read_texture_rgba8};
 /// come out the same in both.
 pub const OFFSCREEN_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8Unorm;
 
+/// The offscreen depth format (the solid style's depth test).
+pub const OFFSCREEN_DEPTH: wgpu::TextureFormat = wgpu::TextureFormat::Depth32Float;
+
 /// The most pixels one offscreen image may have (8192 × 8192): with 4× MSAA that is
 /// already 1.3 GB of targets, and more exhausts the memory of ordinary machines.
 pub const MAX_IMAGE_PIXELS: u64 = 8192 * 8192;
@@ -18,6 +21,7 @@ pub const MAX_IMAGE_PIXELS: u64 = 8192 * 8192;
 pub struct Offscreen {
     resolve: wgpu::Texture,
     msaa: Option<wgpu::Texture>,
+    depth: wgpu::Texture,
     size: [u32; 2],
 }
 
@@ -37,7 +41,7 @@ impl Offscreen {
                 max: MAX_IMAGE_PIXELS,
             });
         }
-        let texture = |samples: u32, usage| {
+        let texture = |samples: u32, usage, format| {
             gpu.device.create_texture(&wgpu::TextureDescriptor {
                 label: Some("offscreen"),
                 size: wgpu::Extent3d {
@@ -48,24 +52,36 @@ impl Offscreen {
                 mip_level_count: 1,
                 sample_count: samples,
                 dimension: wgpu::TextureDimension::D2,
-                format: OFFSCREEN_FORMAT,
+                format,
                 usage,
                 view_formats: &[],
             })
         };
         // A picture the adapter allows may still not fit in memory: that is an error.
-        let (resolve, msaa) = super::guard::guarded(&gpu.device, "image", || {
+        let (resolve, msaa, depth) = super::guard::guarded(&gpu.device, "image", || {
             let resolve = texture(
                 1,
                 wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC,
+                OFFSCREEN_FORMAT,
             );
-            let msaa = (sample_count > 1)
-                .then(|| texture(sample_count, wgpu::TextureUsages::RENDER_ATTACHMENT));
-            (resolve, msaa)
+            let msaa = (sample_count > 1).then(|| {
+                texture(
+                    sample_count,
+                    wgpu::TextureUsages::RENDER_ATTACHMENT,
+                    OFFSCREEN_FORMAT,
+                )
+            });
+            let depth = texture(
+                sample_count,
+                wgpu::TextureUsages::RENDER_ATTACHMENT,
+                OFFSCREEN_DEPTH,
+            );
+            (resolve, msaa, depth)
         })?;
         Ok(Self {
             resolve,
             msaa,
+            depth,
             size,
         })
     }
@@ -108,6 +124,7 @@ impl Offscreen {
             Some(m) => (m, Some(&resolve_view)),
             None => (&resolve_view, None),
         };
+        let depth_view = self.depth.create_view(&Default::default());
         let [r, g, b] = background.map(f64::from);
         let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
             label: Some("scene offscreen"),
@@ -120,7 +137,14 @@ impl Offscreen {
                     store: wgpu::StoreOp::Store,
                 },
             })],
-            depth_stencil_attachment: None,
+            depth_stencil_attachment: Some(wgpu::RenderPassDepthStencilAttachment {
+                view: &depth_view,
+                depth_ops: Some(wgpu::Operations {
+                    load: wgpu::LoadOp::Clear(1.0),
+                    store: wgpu::StoreOp::Discard,
+                }),
+                stencil_ops: None,
+            }),
             timestamp_writes: None,
             occlusion_query_set: None,
             multiview_mask: None,

@@ -41,6 +41,20 @@ pub struct PipelineContext<'a> {
     pub format: wgpu::TextureFormat,
     /// The colour target's sample count.
     pub sample_count: u32,
+    /// The pass's depth attachment format, if it has one (offscreen, and the window;
+    /// not egui_kittest's pass).
+    pub depth: Option<wgpu::TextureFormat>,
+}
+
+/// How a pipeline uses the depth buffer.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum DepthUse {
+    /// Not at all: drawn in order, as the translucent and line layers are.
+    Ignore,
+    /// Tested (nearer or equal passes), not written: lines over solid faces.
+    Test,
+    /// Tested and written: opaque solid faces, pushed back a little so lines on them win.
+    TestWrite,
 }
 
 /// One pipeline's own choices.
@@ -57,6 +71,8 @@ pub struct PipelineSpec<'a> {
     pub topology: wgpu::PrimitiveTopology,
     /// Its blend.
     pub blend: wgpu::BlendState,
+    /// Its use of the depth buffer.
+    pub depth: DepthUse,
 }
 
 impl PipelineContext<'_> {
@@ -77,7 +93,24 @@ impl PipelineContext<'_> {
                     topology: spec.topology,
                     ..Default::default()
                 },
-                depth_stencil: None,
+                depth_stencil: self.depth.map(|format| {
+                    let (write, compare, bias) = match spec.depth {
+                        DepthUse::Ignore => (false, wgpu::CompareFunction::Always, 0),
+                        DepthUse::Test => (false, wgpu::CompareFunction::LessEqual, 0),
+                        DepthUse::TestWrite => (true, wgpu::CompareFunction::Less, 2),
+                    };
+                    wgpu::DepthStencilState {
+                        format,
+                        depth_write_enabled: Some(write),
+                        depth_compare: Some(compare),
+                        stencil: wgpu::StencilState::default(),
+                        bias: wgpu::DepthBiasState {
+                            constant: bias,
+                            slope_scale: if bias > 0 { 1.5 } else { 0.0 },
+                            clamp: 0.0,
+                        },
+                    }
+                }),
                 multisample: wgpu::MultisampleState {
                     count: self.sample_count,
                     ..Default::default()

@@ -6,7 +6,7 @@ use std::sync::atomic::{AtomicU64, Ordering};
 
 use super::gpu_mesh::GpuMesh;
 use super::guard::guarded;
-use super::pipeline::{PipelineContext, PipelineSpec, layout_of, vec4_attributes};
+use super::pipeline::{DepthUse, PipelineContext, PipelineSpec, layout_of, vec4_attributes};
 use super::shaders::SCENE_WGSL;
 use super::uniform::{FRAME_UNIFORM_SIZE, FrameUniform};
 use super::{MeshBudget, RenderError};
@@ -23,9 +23,8 @@ pub struct Layers {
     pub vertices: bool,
     /// Draw faces and edges cell by cell (shrink, culling, per-type colour and hiding).
     pub cells: bool,
-    /// Draw the faces cell by cell to light them by the cells' 4D normals (edges and
-    /// vertices stay as they are).
-    pub lit_cells: bool,
+    /// Draw the cells opaque with a depth test (the solid style).
+    pub solid: bool,
 }
 
 impl Layers {
@@ -37,7 +36,7 @@ impl Layers {
             edges: style.edges,
             vertices: style.vertices,
             cells: style.cells.active(),
-            lit_cells: style.lighting.mode.four_d(),
+            solid: style.solid,
         }
     }
 }
@@ -77,6 +76,9 @@ pub struct SceneRenderer {
     cell_edges: wgpu::RenderPipeline,
     cell_face_attenuate: wgpu::RenderPipeline,
     cell_face_add: wgpu::RenderPipeline,
+    depth: Option<wgpu::TextureFormat>,
+    solid_cell_faces: wgpu::RenderPipeline,
+    solid_cell_edges: wgpu::RenderPipeline,
     slice_faces: wgpu::RenderPipeline,
     slice_cell_edges: wgpu::RenderPipeline,
     slice_edges: wgpu::RenderPipeline,
@@ -130,6 +132,18 @@ impl SceneRenderer {
     /// Builds the pipelines for targets of `format` with `sample_count` samples (1 or 4).
     #[must_use]
     pub fn new(device: &wgpu::Device, format: wgpu::TextureFormat, sample_count: u32) -> Self {
+        Self::with_depth(device, format, sample_count, Some(super::OFFSCREEN_DEPTH))
+    }
+
+    /// As [`Self::new`], for a pass whose depth attachment has format `depth` (`None`:
+    /// the pass has none, and solid cells are drawn without a depth test).
+    #[must_use]
+    pub fn with_depth(
+        device: &wgpu::Device,
+        format: wgpu::TextureFormat,
+        sample_count: u32,
+        depth: Option<wgpu::TextureFormat>,
+    ) -> Self {
         let shader = device.create_shader_module(wgpu::ShaderModuleDescriptor {
             label: Some("scene.wgsl"),
             source: wgpu::ShaderSource::Wgsl(SCENE_WGSL.into()),
@@ -178,12 +192,13 @@ impl SceneRenderer {
             shader: &shader,
             format,
             sample_count,
+            depth,
         };
-        let (a1, a3, a4, a5, a7) = (
+        let (a1, a3, a5, a6, a7) = (
             vec4_attributes(1),
             vec4_attributes(3),
-            vec4_attributes(4),
             vec4_attributes(5),
+            vec4_attributes(6),
             vec4_attributes(7),
         );
         use wgpu::PrimitiveTopology::{TriangleList, TriangleStrip};
@@ -195,6 +210,7 @@ impl SceneRenderer {
             buffer,
             topology,
             blend,
+            depth: DepthUse::Ignore,
         };
         let edge_quads = ctx.build(spec(
             "edge quads",
@@ -222,8 +238,8 @@ impl SceneRenderer {
                 blend,
             ))
         };
-        let face_attenuate = face("faces ×(1−α)", "fs_face_attenuate", &a4, ATTENUATE);
-        let face_add = face("faces +α·c", "fs_face_add", &a4, ADD);
+        let face_attenuate = face("faces ×(1−α)", "fs_face_attenuate", &a6, ATTENUATE);
+        let face_add = face("faces +α·c", "fs_face_add", &a6, ADD);
         let cell_face = |label, fs, blend| {
             ctx.build(spec(
                 label,
@@ -244,6 +260,28 @@ impl SceneRenderer {
             TriangleStrip,
             ALPHA_OVER,
         ));
+        let solid_cell_faces = ctx.build(PipelineSpec {
+            depth: DepthUse::TestWrite,
+            ..spec(
+                "solid cell faces",
+                "vs_cell_face",
+                "fs_face_solid",
+                layout_of(&a7, Instance),
+                TriangleList,
+                wgpu::BlendState::REPLACE,
+            )
+        });
+        let solid_cell_edges = ctx.build(PipelineSpec {
+            depth: DepthUse::Test,
+            ..spec(
+                "solid cell edges",
+                "vs_cell_edge",
+                "fs_edge",
+                layout_of(&a5, Instance),
+                TriangleStrip,
+                ALPHA_OVER,
+            )
+        });
         let slice_faces = ctx.build(spec(
             "slice faces",
             "vs_slice_face",
@@ -265,7 +303,7 @@ impl SceneRenderer {
                 label,
                 vs,
                 "fs_edge",
-                layout_of(&a4, Instance),
+                layout_of(&a6, Instance),
                 TriangleStrip,
                 ALPHA_OVER,
             ))
@@ -275,6 +313,9 @@ impl SceneRenderer {
         Self {
             format,
             sample_count,
+            depth,
+            solid_cell_faces,
+            solid_cell_edges,
             slice_faces,
             slice_cell_edges,
             slice_edges,
@@ -401,8 +442,12 @@ impl SceneRenderer {
     pub fn paint(&self, pass: &mut wgpu::RenderPass<'_>, layers: Layers) {
         let Some(mesh) = &self.mesh else { return };
         pass.set_bind_group(0, &self.bind_group, &[0]);
+        if layers.solid && mesh.cell_triangle_count > 0 {
+            self.paint_solid(pass, mesh, layers);
+            return;
+        }
         let by_cell = layers.cells && mesh.cell_triangle_count > 0;
-        let cell_faces = (layers.cells || layers.lit_cells) && mesh.cell_triangle_count > 0;
+        let cell_faces = layers.cells && mesh.cell_triangle_count > 0;
         if layers.faces && cell_faces {
             pass.set_vertex_buffer(0, mesh.cell_triangles.slice(..));
             for pipeline in [&self.cell_face_attenuate, &self.cell_face_add] {
@@ -433,6 +478,27 @@ impl SceneRenderer {
             pass.set_vertex_buffer(0, mesh.points.slice(..));
             pass.draw(0..4, 0..mesh.point_count);
         }
+    }
+
+    /// The solid style: opaque cell faces with a depth test, then their edges tested
+    /// against them (no vertex dots: they would not sit on shrunk cells).
+    fn paint_solid(&self, pass: &mut wgpu::RenderPass<'_>, mesh: &GpuMesh, layers: Layers) {
+        if layers.faces {
+            pass.set_vertex_buffer(0, mesh.cell_triangles.slice(..));
+            pass.set_pipeline(&self.solid_cell_faces);
+            pass.draw(0..3, 0..mesh.cell_triangle_count);
+        }
+        if layers.edges {
+            pass.set_pipeline(&self.solid_cell_edges);
+            pass.set_vertex_buffer(0, mesh.cell_edges.slice(..));
+            pass.draw(0..4, 0..mesh.cell_edge_count);
+        }
+    }
+
+    /// The depth attachment format the pipelines were built for, if any.
+    #[must_use]
+    pub fn depth_format(&self) -> Option<wgpu::TextureFormat> {
+        self.depth
     }
 
     /// Writes the slice view's uniform (its own viewport and camera) into [`SLICE_SLOT`].

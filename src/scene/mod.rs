@@ -9,12 +9,14 @@ mod camera;
 mod lighting;
 pub mod limits;
 mod palette;
+mod preset;
 mod projection;
 mod slice;
 
 pub use camera::Camera3;
 pub use lighting::{AMBIENT, Lighting, LightingMode, SHININESS, cell_light, triangle_light};
 pub use palette::Palette;
+pub use preset::{BIG_MESH_EDGES, BIG_MESH_VERTICES, MeshSize, StylePreset};
 pub use projection::{EYE_MARGIN, Projection4, ProjectionKind};
 pub use slice::{SliceColor, SliceSettings, ViewMode};
 
@@ -219,6 +221,8 @@ pub struct Style {
     pub w_range: [f32; 2],
     /// Colour by Hopf fibre: each point by where the Hopf map v ↦ v i v̄ sends it on S².
     pub color_by_hopf: bool,
+    /// Draw the cells opaque, with a depth test (the solid style).
+    pub solid: bool,
 }
 
 impl Default for Style {
@@ -242,6 +246,7 @@ impl Default for Style {
             lighting: Lighting::default(),
             w_range: [-limits::W_RANGE_END, limits::W_RANGE_END],
             color_by_hopf: false,
+            solid: false,
         }
     }
 }

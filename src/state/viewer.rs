@@ -3,7 +3,7 @@
 
 use crate::control::ArcballMode;
 use crate::math::{Plane, Rot4, quat_pow};
-use crate::scene::{Orientation, Scene, ViewSettings};
+use crate::scene::{MeshSize, Orientation, Scene, Style, StylePreset, ViewSettings};
 
 /// How auto-rotate spins.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
@@ -57,6 +57,8 @@ pub struct ControlSettings {
     pub momentum: bool,
     /// Degrees per key press.
     pub key_step_deg: f32,
+    /// Arcball drags turn the 4D light instead of the object.
+    pub turn_light: bool,
 }
 
 impl Default for ControlSettings {
@@ -67,6 +69,7 @@ impl Default for ControlSettings {
             ball_radius: 0.9,
             momentum: true,
             key_step_deg: 5.0,
+            turn_light: false,
         }
     }
 }
@@ -123,6 +126,14 @@ pub struct ViewerState {
     pub animation: crate::anim::Animation,
     /// The path in the animation file field.
     pub animation_path: String,
+    /// The style preset in use (its style, as edited, is `view.style`).
+    pub preset: StylePreset,
+    /// The user's style under each other preset they have used, kept for switching back.
+    pub kept_styles: Vec<(StylePreset, Style)>,
+    /// The preset in use before a surface file switched to the surface look.
+    pub preset_before_surface: Option<StylePreset>,
+    /// The preset was chosen for the mesh (solid for a big polytope), not by the user.
+    pub preset_auto: bool,
     /// Settings saved by a build that kept a whole scene here (read, never written).
     #[serde(rename = "scene", skip_serializing)]
     legacy_scene: Option<Scene>,
@@ -142,6 +153,10 @@ impl Default for ViewerState {
             recent: Vec::new(),
             animation: crate::anim::Animation::default(),
             animation_path: "animation.json".into(),
+            preset: StylePreset::Translucent,
+            kept_styles: Vec::new(),
+            preset_before_surface: None,
+            preset_auto: false,
             legacy_scene: None,
         }
     }
@@ -225,6 +240,57 @@ impl ViewerState {
                     }
                 }
             }
+        }
+    }
+
+    /// Switches the style preset: the style as it is now is kept under the current preset,
+    /// and the new preset's kept style comes back (or its defaults for a mesh of `size`).
+    /// No edit is ever lost by switching.
+    pub fn switch_preset(&mut self, to: StylePreset, size: MeshSize) {
+        if to == self.preset {
+            return;
+        }
+        self.preset_auto = false;
+        let current = std::mem::take(&mut self.view.style);
+        self.kept_styles.retain(|(p, _)| *p != self.preset);
+        self.kept_styles.push((self.preset, current));
+        self.view.style = match self.kept_styles.iter().position(|(p, _)| *p == to) {
+            Some(i) => self.kept_styles.remove(i).1,
+            None => to.style_for(size),
+        };
+        self.preset = to;
+    }
+
+    /// A new mesh: a style still at its preset's defaults for the old mesh takes the
+    /// defaults for the new one (fewer dots and thinner edges on big meshes); an edited
+    /// style stays. A surface file switches to the surface look, and the next polytope
+    /// back to the preset before it.
+    pub fn adapt_to_mesh(&mut self, old: MeshSize, new: MeshSize, surface: bool) {
+        if surface && self.preset != StylePreset::Surface {
+            self.preset_before_surface = Some(self.preset);
+            self.switch_preset(StylePreset::Surface, new);
+            return;
+        }
+        if !surface
+            && self.preset == StylePreset::Surface
+            && let Some(before) = self.preset_before_surface.take()
+        {
+            self.switch_preset(before, new);
+            return;
+        }
+        let unedited = self.view.style == self.preset.style_for(old);
+        let wanted = StylePreset::default_for(new);
+        // An untouched default preset follows the mesh: solid for a big polytope, and back.
+        if unedited
+            && wanted != self.preset
+            && (self.preset == StylePreset::Translucent || self.preset_auto)
+        {
+            self.switch_preset(wanted, new);
+            self.preset_auto = wanted != StylePreset::Translucent;
+            return;
+        }
+        if unedited {
+            self.view.style = self.preset.style_for(new);
         }
     }
 

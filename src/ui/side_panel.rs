@@ -34,6 +34,8 @@ pub enum PanelAction {
     OpenScene,
     /// Make and play the slice sweep across the object.
     Sweep,
+    /// Switch the style preset (the current style is kept under the old one).
+    Preset(crate::scene::StylePreset),
 }
 
 /// Draws the panel's contents, editing `state`. `status` is shown at the bottom.
@@ -78,7 +80,22 @@ pub fn side_panel(
         section(ui, "Camera", |ui| {
             super::view_settings::camera_ui(ui, camera)
         });
+        let preset = state.preset;
         section(ui, "Style", |ui| {
+            ui.horizontal(|ui| {
+                for p in crate::scene::StylePreset::CHOICES {
+                    if ui
+                        .selectable_label(preset == p, p.name())
+                        .on_hover_text(
+                            "A preset to start from; your changes are kept under each preset",
+                        )
+                        .clicked()
+                        && p != preset
+                    {
+                        action = Some(PanelAction::Preset(p));
+                    }
+                }
+            });
             super::view_settings::style_ui(ui, style, cell_types);
         });
         section(ui, "Scene file", |ui| {

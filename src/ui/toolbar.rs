@@ -42,6 +42,10 @@ pub fn toolbar(
         if c.controller == Controller::RollingBall {
             ui.checkbox(&mut c.momentum, "momentum");
         }
+        ui.checkbox(&mut c.turn_light, "turn the light")
+            .on_hover_text(
+                "Arcball drags turn the 4D light (Style → Lighting) instead of the object",
+            );
         ui.separator();
         for (label, a, enabled) in [
             ("Home", ToolbarAction::Home, true),

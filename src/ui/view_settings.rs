@@ -80,6 +80,7 @@ pub fn style_ui(ui: &mut egui::Ui, style: &mut Style, cell_types: &[String]) {
         lighting,
         w_range,
         color_by_hopf,
+        solid,
     } = style;
     ui.horizontal(|ui| {
         ui.checkbox(edges, "Edges");
@@ -89,6 +90,9 @@ pub fn style_ui(ui: &mut egui::Ui, style: &mut Style, cell_types: &[String]) {
         ui.checkbox(vertices, "Vertices");
         ui.add(egui::Slider::new(vertex_size, 1.0..=30.0).text("size px"));
     });
+    ui.checkbox(solid, "Solid cells").on_hover_text(
+        "Cells opaque with a depth test: with shrink and back-cell culling, the solid view",
+    );
     ui.horizontal(|ui| {
         ui.checkbox(faces, "Faces");
         ui.add(egui::Slider::new(face_opacity, 0.0..=1.0).text("opacity"));
