@@ -59,6 +59,12 @@ pub fn side_panel(
         });
         section(ui, "Readout", |ui| {
             readout_section(ui, state.orientation(), edits, &mut action);
+            let lighting = &state.view.style.lighting;
+            if lighting.mode != crate::scene::LightingMode::None {
+                ui.label(super::view_settings::lighting_direction_text(
+                    &lighting.light,
+                ));
+            }
         });
         section(ui, "Bookmarks", |ui| {
             bookmarks_section(ui, state, edits, &mut action);

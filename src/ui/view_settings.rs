@@ -233,8 +233,8 @@ fn lighting_ui(ui: &mut egui::Ui, lighting: &mut Lighting) {
         .on_hover_text("The highlight against the 4D eye");
 }
 
-/// The light's unit direction as the panel shows it.
-fn lighting_direction_text(light: &[f32; 4]) -> String {
+/// The light's unit direction as the panels show it.
+pub fn lighting_direction_text(light: &[f32; 4]) -> String {
     let v = glam::Vec4::from_array(*light);
     match v.try_normalize() {
         Some(u) => format!(
