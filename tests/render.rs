@@ -6,6 +6,7 @@
 
 mod common;
 
+use common::golden::differing_pixels;
 use glam::{DQuat, DVec3, Vec4};
 use hyperarc::math::{Plane, Rot4};
 use hyperarc::mesh::{self, Mesh4};
@@ -20,34 +21,8 @@ fn renderer(test: &str, mesh: &Mesh4) -> Option<HeadlessRender> {
     Some(HeadlessRender::new(true, mesh).expect("renderer"))
 }
 
-fn golden_dir() -> std::path::PathBuf {
-    std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/golden")
-}
-
-/// Compares with the golden image: a pixel differs when a channel is off by more than 40
-/// levels; up to 1% of pixels may differ (rasteriser rounding at edges).
 fn check_golden(name: &str, rgba: &[u8]) {
-    let path = golden_dir().join(format!("{name}.png"));
-    if std::env::var("HYPERARC_UPDATE_GOLDEN").as_deref() == Ok("1") {
-        std::fs::create_dir_all(golden_dir()).expect("golden dir");
-        image::save_buffer(&path, rgba, W, H, image::ExtendedColorType::Rgba8)
-            .expect("write golden");
-        return;
-    }
-    let golden = image::open(&path)
-        .unwrap_or_else(|e| panic!("{}: {e}; run with HYPERARC_UPDATE_GOLDEN=1", path.display()))
-        .to_rgba8();
-    assert_eq!(golden.dimensions(), (W, H), "{name}: size");
-    let differing = differing_pixels(golden.as_raw(), rgba);
-    let allowed = (W * H) as usize / 100;
-    if differing > allowed {
-        let out = std::env::temp_dir().join(format!("hyperarc-{name}-actual.png"));
-        let _ = image::save_buffer(&out, rgba, W, H, image::ExtendedColorType::Rgba8);
-        panic!(
-            "{name}: {differing} pixels differ from the golden image (allowed {allowed}); actual image in {}",
-            out.display()
-        );
-    }
+    common::golden::check_golden(name, rgba, [W, H]);
 }
 
 /// Pixels that are not the background.
@@ -149,13 +124,6 @@ fn golden_images() {
 }
 
 /// Pixels where a channel differs by more than 40 levels.
-fn differing_pixels(a: &[u8], b: &[u8]) -> usize {
-    a.chunks(4)
-        .zip(b.chunks(4))
-        .filter(|(x, y)| x.iter().zip(y.iter()).any(|(p, q)| p.abs_diff(*q) > 40))
-        .count()
-}
-
 #[test]
 fn vertices_land_where_the_cpu_math_predicts() {
     let tesseract = mesh::tesseract();

@@ -158,37 +158,6 @@ fn a_hyperplane_through_a_boundary_cell_draws_that_cell() {
     );
 }
 
-/// Compares with a golden image as `tests/render.rs` does (40 levels, 1 % of pixels).
-fn check_golden(name: &str, rgba: &[u8], size: [u32; 2]) {
-    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/golden");
-    let path = dir.join(format!("{name}.png"));
-    if std::env::var("HYPERARC_UPDATE_GOLDEN").as_deref() == Ok("1") {
-        image::save_buffer(
-            &path,
-            rgba,
-            size[0],
-            size[1],
-            image::ExtendedColorType::Rgba8,
-        )
-        .expect("write golden");
-        return;
-    }
-    let golden = image::open(&path)
-        .unwrap_or_else(|e| panic!("{}: {e}; run with HYPERARC_UPDATE_GOLDEN=1", path.display()))
-        .to_rgba8();
-    let differing = golden
-        .as_raw()
-        .chunks(4)
-        .zip(rgba.chunks(4))
-        .filter(|(a, b)| a.iter().zip(b.iter()).any(|(x, y)| x.abs_diff(*y) > 40))
-        .count();
-    let allowed = (size[0] * size[1]) as usize / 100;
-    assert!(
-        differing <= allowed,
-        "{name}: {differing} pixels differ (allowed {allowed})"
-    );
-}
-
 #[test]
 fn golden_slices() {
     let c24 = mesh::builtin("24-cell").expect("24-cell");
@@ -199,10 +168,10 @@ fn golden_slices() {
     scene.slice.mode = ViewMode::Slice;
     scene.slice.offset = 0.1;
     let img = r.render(&scene.view(), &generic(), [W, H]).expect("render");
-    check_golden("slice-24-cell", &img, [W, H]);
+    common::golden::check_golden("slice-24-cell", &img, [W, H]);
     scene.slice.color = hyperarc::scene::SliceColor::Normal;
     let img = r.render(&scene.view(), &generic(), [W, H]).expect("render");
-    check_golden("slice-24-cell-by-normal", &img, [W, H]);
+    common::golden::check_golden("slice-24-cell-by-normal", &img, [W, H]);
     let c120 = mesh::builtin("120-cell").expect("120-cell");
     r.set_mesh(&c120).expect("upload");
     let mut both = Scene::default();
@@ -211,5 +180,5 @@ fn golden_slices() {
     both.slice.offset = 0.0;
     let size = [2 * W, H];
     let img = r.render(&both.view(), &generic(), size).expect("render");
-    check_golden("both-120-cell-trace", &img, size);
+    common::golden::check_golden("both-120-cell-trace", &img, size);
 }

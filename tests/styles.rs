@@ -112,35 +112,6 @@ fn the_preset_buttons_and_the_culling_slider_work_in_the_window() {
     assert!(differing > 2000, "{differing} pixels changed");
 }
 
-fn golden(name: &str, rgba: &[u8], size: [u32; 2]) {
-    let path =
-        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join(format!("tests/golden/{name}.png"));
-    if std::env::var("HYPERARC_UPDATE_GOLDEN").as_deref() == Ok("1") {
-        image::save_buffer(
-            &path,
-            rgba,
-            size[0],
-            size[1],
-            image::ExtendedColorType::Rgba8,
-        )
-        .expect("write");
-        return;
-    }
-    let g = image::open(&path)
-        .unwrap_or_else(|e| panic!("{name}: {e}"))
-        .to_rgba8();
-    let differing = g
-        .as_raw()
-        .chunks(4)
-        .zip(rgba.chunks(4))
-        .filter(|(a, b)| a.iter().zip(b.iter()).any(|(x, y)| x.abs_diff(*y) > 40))
-        .count();
-    assert!(
-        differing <= (size[0] * size[1]) as usize / 100,
-        "{name}: {differing} pixels differ"
-    );
-}
-
 #[test]
 fn golden_styles() {
     if common::gpu::gpu_or_skip("golden_styles").is_none() {
@@ -151,7 +122,7 @@ fn golden_styles() {
     let rot = r(Plane::Xw, 25.0) * r(Plane::Yz, 35.0) * r(Plane::Zw, 15.0);
     let draw = |name: &str, m: &mesh::Mesh4, scene: &Scene| {
         let h = HeadlessRender::new(true, m).expect("renderer");
-        golden(
+        common::golden::check_golden(
             name,
             &h.render(&scene.view(), &rot, size).expect("render"),
             size,

@@ -80,5 +80,6 @@ pub fn pair_dist(p: DQuat, q: DQuat, p2: DQuat, q2: DQuat) -> f64 {
     same.min(flip)
 }
 pub mod approx;
+pub mod golden;
 pub mod gpu;
 pub mod ui;
