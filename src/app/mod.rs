@@ -11,6 +11,7 @@ mod actions;
 mod controls;
 mod export;
 mod file_browser;
+mod frame_stats;
 mod keys;
 mod layout;
 mod open_mesh;
@@ -24,6 +25,8 @@ pub use controls::{Controls, UndoStep, mode_for};
 pub use keys::{CONSTRAIN_KEY, KEY_BINDINGS, KeyAction, KeyBinding, POINTER_BINDINGS, Trigger};
 pub use open_mesh::OpenMesh;
 pub use timeline::{AUTOSAVE_SECONDS, Timeline};
+
+use std::io::Write as _;
 
 use crate::mesh::Mesh4;
 use crate::state::{EditBuffers, ExportSettings, ViewerState};
@@ -57,6 +60,7 @@ pub struct ViewerApp {
     export_job: Option<export::ExportJob>,
     export_status: String,
     slice_readout: slice::SliceReadout,
+    frame_stats: Option<frame_stats::FrameStats>,
 }
 
 impl ViewerApp {
@@ -101,6 +105,7 @@ impl ViewerApp {
             export_job: None,
             export_status: String::new(),
             slice_readout: slice::SliceReadout::default(),
+            frame_stats: None,
         };
         app.open.gpu_buffer_limit = gpu_buffer_limit;
         // Autosave only for a real window (with storage): tests choose their own path.
@@ -222,6 +227,14 @@ impl eframe::App for ViewerApp {
             });
         // The policy: turning the view by hand pauses playback.
         self.timeline.pause_if_turned(&self.state);
+        if let Some(line) = self
+            .frame_stats
+            .as_mut()
+            .and_then(frame_stats::FrameStats::tick)
+        {
+            // A closed stderr must not stop the viewer.
+            let _ = writeln!(std::io::stderr(), "{line}");
+        }
     }
 
     fn save(&mut self, storage: &mut dyn eframe::Storage) {
@@ -251,6 +264,7 @@ pub fn run(open: Option<&str>) -> anyhow::Result<()> {
             // The same format eframe gives the attachment for these bits.
             let depth = egui_wgpu::depth_format_from_bits(WINDOW_DEPTH_BITS, 0);
             let mut app = ViewerApp::with_depth(cc, WINDOW_MSAA, depth);
+            app.frame_stats = frame_stats::FrameStats::from_env();
             if let Some(target) = &open {
                 app.open_target(target);
             }
