@@ -2,7 +2,7 @@
 //! layout equals naga's layout of its WGSL mirror, so drift fails CI.
 
 use hyperarc::render::{
-    BASELINE_WGSL, COMMON_WGSL, FRAME_UNIFORM_SIZE, FrameFlags, FrameUniform, SCENE_WGSL,
+    BASELINE_WGSL, BLIT_WGSL, COMMON_WGSL, FRAME_UNIFORM_SIZE, FrameFlags, FrameUniform, SCENE_WGSL,
 };
 
 fn parse_and_validate(name: &str, source: &str) -> (naga::Module, naga::valid::ModuleInfo) {
@@ -18,7 +18,11 @@ fn parse_and_validate(name: &str, source: &str) -> (naga::Module, naga::valid::M
 }
 
 /// The shader sources the renderer builds, each the common part followed by its own.
-const SOURCES: [(&str, &str); 2] = [("scene", SCENE_WGSL), ("baseline", BASELINE_WGSL)];
+const SOURCES: [(&str, &str); 3] = [
+    ("scene", SCENE_WGSL),
+    ("baseline", BASELINE_WGSL),
+    ("blit", BLIT_WGSL),
+];
 
 #[test]
 fn every_shader_validates() {
@@ -35,13 +39,17 @@ fn the_sources_are_the_files_and_every_file_is_used() {
     assert_eq!(common, COMMON_WGSL);
     assert_eq!(format!("{common}{}", read("scene.wgsl")), SCENE_WGSL);
     assert_eq!(format!("{common}{}", read("baseline.wgsl")), BASELINE_WGSL);
+    assert_eq!(read("blit.wgsl"), BLIT_WGSL, "the blit stands alone");
     let mut files: Vec<String> = std::fs::read_dir(dir)
         .expect("shaders/")
         .map(|e| e.expect("entry").file_name().to_string_lossy().into_owned())
         .filter(|n| n.ends_with(".wgsl"))
         .collect();
     files.sort();
-    assert_eq!(files, ["baseline.wgsl", "common.wgsl", "scene.wgsl"]);
+    assert_eq!(
+        files,
+        ["baseline.wgsl", "blit.wgsl", "common.wgsl", "scene.wgsl"]
+    );
 }
 
 /// The scalar kind a member is made of (a scalar, or a vector, matrix or array of it).
@@ -117,7 +125,8 @@ macro_rules! fields {
 
 #[test]
 fn frame_uniform_matches_wgsl_frame() {
-    for (name, source) in SOURCES {
+    // The blit has no uniform: it reads only its picture.
+    for (name, source) in SOURCES.into_iter().filter(|(n, _)| *n != "blit") {
         let (module, _) = parse_and_validate(name, source);
         let (wgsl, size) = wgsl_struct(&module, "Frame");
         assert_eq!(size as usize, FRAME_UNIFORM_SIZE, "{name}");

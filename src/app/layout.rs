@@ -8,24 +8,30 @@ impl ViewerApp {
     /// Draws every panel and acts on what they return.
     pub(super) fn layout(&mut self, ui: &mut egui::Ui, pose_before: Pose) {
         let mut tool = None;
-        egui::Panel::top("toolbar").show(ui, |ui| {
-            tool = crate::ui::toolbar(ui, &mut self.state, self.controls.history.depth());
-        });
+        egui::Panel::top("toolbar")
+            .frame(unfilled(ui, egui::Frame::side_top_panel))
+            .show(ui, |ui| {
+                tool = crate::ui::toolbar(ui, &mut self.state, self.controls.history.depth());
+            });
         if let Some(t) = tool {
             self.act_toolbar(t);
         }
-        egui::Panel::bottom("status bar").show(ui, |ui| self.status_bar(ui));
+        egui::Panel::bottom("status bar")
+            .frame(unfilled(ui, egui::Frame::side_top_panel))
+            .show(ui, |ui| self.status_bar(ui));
         let mut timeline_actions = Vec::new();
-        egui::Panel::bottom("timeline").show(ui, |ui| {
-            let (view, plot) = self.timeline.view_and_plot(&self.state.animation);
-            timeline_actions = crate::ui::timeline_panel(
-                ui,
-                view,
-                &self.state.animation,
-                plot,
-                &mut self.state.animation_path,
-            );
-        });
+        egui::Panel::bottom("timeline")
+            .frame(unfilled(ui, egui::Frame::side_top_panel))
+            .show(ui, |ui| {
+                let (view, plot) = self.timeline.view_and_plot(&self.state.animation);
+                timeline_actions = crate::ui::timeline_panel(
+                    ui,
+                    view,
+                    &self.state.animation,
+                    plot,
+                    &mut self.state.animation_path,
+                );
+            });
         for a in timeline_actions {
             self.act_timeline(a);
         }
@@ -47,6 +53,7 @@ impl ViewerApp {
             None
         };
         egui::Panel::left("side panel")
+            .frame(unfilled(ui, egui::Frame::side_top_panel))
             .resizable(true)
             .default_size(340.0)
             .show(ui, |ui| {
@@ -106,4 +113,11 @@ impl ViewerApp {
             self.open_path(&p);
         }
     }
+}
+
+/// A panel's frame without its fill: the window is cleared to the panel colour instead
+/// ([`ViewerApp::clear_color`]), because on a software rasteriser egui's fill of every
+/// panel cost a third of the frame, and a clear is nearly free.
+fn unfilled(ui: &egui::Ui, frame: fn(&egui::Style) -> egui::Frame) -> egui::Frame {
+    frame(ui.style()).fill(egui::Color32::TRANSPARENT)
 }

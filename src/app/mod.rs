@@ -19,6 +19,7 @@ mod slice;
 mod timeline;
 mod timeline_actions;
 mod view;
+mod view_texture;
 
 pub use actions::parse_pq;
 pub use controls::{Controls, UndoStep, mode_for};
@@ -31,12 +32,10 @@ use std::io::Write as _;
 use crate::mesh::Mesh4;
 use crate::state::{EditBuffers, ExportSettings, ViewerState};
 
-/// The sample count of the window's egui render pass, and so of our pipelines in it.
-/// WebGPU guarantees 4× for every renderable format, so every adapter supports it.
+/// The 3D view's MSAA when it is still. The view draws into its own texture, so egui's
+/// pass over the whole window needs none. WebGPU guarantees 4× for every renderable
+/// format, so every adapter supports it.
 pub const WINDOW_MSAA: u32 = 4;
-
-/// The window's depth buffer, in bits (eframe makes it a `Depth32Float` attachment).
-pub const WINDOW_DEPTH_BITS: u8 = 32;
 
 const STORAGE_KEY: &str = "hyperarc-viewer-state";
 
@@ -61,32 +60,20 @@ pub struct ViewerApp {
     export_status: String,
     slice_readout: slice::SliceReadout,
     frame_stats: Option<frame_stats::FrameStats>,
+    /// The view's MSAA when still.
+    still_samples: u32,
 }
 
 impl ViewerApp {
-    /// Builds the app inside eframe: restores the saved state and puts the scene renderer
-    /// into egui's callback resources. `sample_count` must equal the egui render pass's
-    /// (the window: [`WINDOW_MSAA`]).
+    /// Builds the app inside eframe: restores the saved state and puts the view's renderer
+    /// into egui's callback resources. `sample_count` is the view's MSAA when still (the
+    /// window: [`WINDOW_MSAA`]); the view draws into its own textures, so it need not
+    /// match egui's pass.
     pub fn new(cc: &eframe::CreationContext<'_>, sample_count: u32) -> Self {
-        Self::with_depth(cc, sample_count, None)
-    }
-
-    /// As [`Self::new`], for an egui pass with a depth attachment of format `depth` (the
-    /// window's: from [`WINDOW_DEPTH_BITS`]), which the solid style tests against.
-    pub fn with_depth(
-        cc: &eframe::CreationContext<'_>,
-        sample_count: u32,
-        depth: Option<wgpu::TextureFormat>,
-    ) -> Self {
         let state = Self::restore(cc.storage);
         if let Some(rs) = &cc.wgpu_render_state {
-            let renderer = crate::render::SceneRenderer::with_depth(
-                &rs.device,
-                rs.target_format,
-                sample_count,
-                depth,
-            );
-            rs.renderer.write().callback_resources.insert(renderer);
+            let scene = view_texture::WindowScene::new(&rs.device, rs.target_format, sample_count);
+            rs.renderer.write().callback_resources.insert(scene);
         }
         let gpu_buffer_limit = cc
             .wgpu_render_state
@@ -106,6 +93,7 @@ impl ViewerApp {
             export_status: String::new(),
             slice_readout: slice::SliceReadout::default(),
             frame_stats: None,
+            still_samples: sample_count,
         };
         app.open.gpu_buffer_limit = gpu_buffer_limit;
         // Autosave only for a real window (with storage): tests choose their own path.
@@ -213,6 +201,11 @@ impl eframe::App for ViewerApp {
         self.state.view = std::mem::take(&mut self.state.view).sanitized();
         self.load_mesh();
         let ghosts = self.timeline.ghost_rots(&self.state);
+        let quality = view::ViewQuality {
+            scale: 1.0,
+            sample_count: self.still_samples,
+            edges_only: false,
+        };
         egui::CentralPanel::default()
             .frame(egui::Frame::NONE)
             .show(ui, |ui| {
@@ -223,6 +216,7 @@ impl eframe::App for ViewerApp {
                     self.open.shown(),
                     self.open.key(),
                     &ghosts,
+                    quality,
                 );
             });
         // The policy: turning the view by hand pauses playback.
@@ -235,6 +229,11 @@ impl eframe::App for ViewerApp {
             // A closed stderr must not stop the viewer.
             let _ = writeln!(std::io::stderr(), "{line}");
         }
+    }
+
+    /// The panels' colour: the panels draw no fill of their own (see `layout::unfilled`).
+    fn clear_color(&self, visuals: &egui::Visuals) -> [f32; 4] {
+        visuals.panel_fill.to_normalized_gamma_f32()
     }
 
     fn save(&mut self, storage: &mut dyn eframe::Storage) {
@@ -252,8 +251,9 @@ pub fn run(open: Option<&str>) -> anyhow::Result<()> {
             .with_title("Hyperarc")
             .with_inner_size([1280.0, 800.0])
             .with_min_inner_size([1.0, 1.0]),
-        multisampling: WINDOW_MSAA as u16,
-        depth_buffer: WINDOW_DEPTH_BITS,
+        // egui's own pass needs neither: the 3D view has its own MSAA and depth.
+        multisampling: 1,
+        depth_buffer: 0,
         renderer: eframe::Renderer::Wgpu,
         ..Default::default()
     };
@@ -261,9 +261,7 @@ pub fn run(open: Option<&str>) -> anyhow::Result<()> {
         "Hyperarc",
         options,
         Box::new(move |cc| {
-            // The same format eframe gives the attachment for these bits.
-            let depth = egui_wgpu::depth_format_from_bits(WINDOW_DEPTH_BITS, 0);
-            let mut app = ViewerApp::with_depth(cc, WINDOW_MSAA, depth);
+            let mut app = ViewerApp::new(cc, WINDOW_MSAA);
             app.frame_stats = frame_stats::FrameStats::from_env();
             if let Some(target) = &open {
                 app.open_target(target);

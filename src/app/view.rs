@@ -1,10 +1,12 @@
-//! The central 3D view: camera input and the egui paint callbacks that hand the frame to
-//! [`SceneRenderer`]: the projection, the slice, or both side by side.
+//! The central 3D view: camera input, and the egui paint callbacks that have
+//! [`SceneRenderer`] draw each pane (the projection, the slice, or both side by side) into
+//! its own texture, which the view shows as an image.
 
 use std::sync::Arc;
 
 use super::Controls;
 use super::controls::view_ball;
+use super::view_texture::WindowScene;
 use crate::mesh::Mesh4;
 use crate::render::{FrameUniform, Layers, SceneRenderer};
 use crate::scene::ViewMode;
@@ -21,7 +23,13 @@ enum Pane {
 
 /// One pane's draw, as egui's paint callback.
 struct SceneCallback {
+    /// Which of the view's textures it draws into.
+    index: usize,
     pane: Pane,
+    /// The texture's size in pixels and sample count.
+    size: [u32; 2],
+    sample_count: u32,
+    background: [f32; 3],
     frame: FrameUniform,
     layers: Layers,
     mesh: Arc<Mesh4>,
@@ -36,24 +44,46 @@ impl egui_wgpu::CallbackTrait for SceneCallback {
         device: &wgpu::Device,
         queue: &wgpu::Queue,
         _screen: &egui_wgpu::ScreenDescriptor,
-        _encoder: &mut wgpu::CommandEncoder,
+        encoder: &mut wgpu::CommandEncoder,
         resources: &mut egui_wgpu::CallbackResources,
     ) -> Vec<wgpu::CommandBuffer> {
-        if let Some(renderer) = resources.get_mut::<SceneRenderer>() {
-            // Uploads only when the mesh changed; otherwise only the uniform is written.
-            // The app checked the mesh against this device's limits when it opened it;
-            // should the GPU still refuse, the last mesh stays drawn.
-            if let Err(e) = renderer.set_mesh(device, self.mesh_key, &self.mesh) {
-                log::warn!("{e}");
-            }
-            match self.pane {
-                Pane::Projection { .. } => renderer.prepare(queue, &self.frame),
-                Pane::Slice => renderer.prepare_slice(queue, &self.frame),
-            }
-            if !self.ghosts.is_empty() {
-                renderer.prepare_ghosts(queue, &self.ghosts);
-            }
+        let Some(scene) = resources.get_mut::<WindowScene>() else {
+            return Vec::new();
+        };
+        let (renderer, target) =
+            match scene.prepare_pane(device, self.index, self.size, self.sample_count) {
+                Ok(parts) => parts,
+                Err(e) => {
+                    // Bigger than the GPU allows: the view stays its background.
+                    log::warn!("{e}");
+                    return Vec::new();
+                }
+            };
+        // Uploads only when the mesh changed; otherwise only the uniform is written.
+        // The app checked the mesh against this device's limits when it opened it;
+        // should the GPU still refuse, the last mesh stays drawn.
+        if let Err(e) = renderer.set_mesh(device, self.mesh_key, &self.mesh) {
+            log::warn!("{e}");
         }
+        match self.pane {
+            Pane::Projection { .. } => renderer.prepare(queue, &self.frame),
+            Pane::Slice => renderer.prepare_slice(queue, &self.frame),
+        }
+        if !self.ghosts.is_empty() {
+            renderer.prepare_ghosts(queue, &self.ghosts);
+        }
+        let renderer: &SceneRenderer = renderer;
+        // Encoded before egui's own pass, which then shows the texture.
+        target.encode_with(encoder, self.background, |pass| match self.pane {
+            Pane::Projection { trace } => {
+                renderer.paint_ghosts(pass, self.ghosts.len());
+                renderer.paint(pass, self.layers);
+                if trace {
+                    renderer.paint_trace(pass);
+                }
+            }
+            Pane::Slice => renderer.paint_slice(pass),
+        });
         Vec::new()
     }
 
@@ -63,19 +93,22 @@ impl egui_wgpu::CallbackTrait for SceneCallback {
         pass: &mut wgpu::RenderPass<'static>,
         resources: &egui_wgpu::CallbackResources,
     ) {
-        if let Some(renderer) = resources.get::<SceneRenderer>() {
-            match self.pane {
-                Pane::Projection { trace } => {
-                    renderer.paint_ghosts(pass, self.ghosts.len());
-                    renderer.paint(pass, self.layers);
-                    if trace {
-                        renderer.paint_trace(pass);
-                    }
-                }
-                Pane::Slice => renderer.paint_slice(pass),
-            }
+        // Drawn in `prepare`, into the pane's texture; egui set the viewport to the pane.
+        if let Some(scene) = resources.get::<WindowScene>() {
+            scene.paint_pane(pass, self.index);
         }
     }
+}
+
+/// How the view is drawn this frame: full quality when still, the preview while moving.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ViewQuality {
+    /// Texture pixels per window pixel, in (0, 1].
+    pub scale: f32,
+    /// MSAA samples: 1 or 4.
+    pub sample_count: u32,
+    /// Draw only the edges (big meshes while moving).
+    pub edges_only: bool,
 }
 
 /// The 3D view filling the given ui.
@@ -86,14 +119,15 @@ pub fn scene_view(
     mesh: &Arc<Mesh4>,
     mesh_key: u64,
     ghosts: &[crate::math::Rot4],
+    quality: ViewQuality,
 ) {
     let rect = ui.available_rect_before_wrap();
     let response = ui.allocate_rect(rect, egui::Sense::click_and_drag());
     let ball = view_ball(rect, state.controls.ball_radius);
     controls.pointer(ui, &response, ball, state);
-    let [r, g, b] = state.view.style.background.map(|c| (c * 255.0) as u8);
-    ui.painter()
-        .rect_filled(rect, 0.0, egui::Color32::from_rgb(r, g, b));
+    let background = state.view.style.background;
+    // No egui fill beneath: each pane's blit covers it and clears to the background,
+    // and on a software rasteriser a fill of the whole view costs as much as the scene.
     let ppp = ui.ctx().pixels_per_point();
     let size_px = [
         (rect.width() * ppp).round() as u32,
@@ -114,23 +148,37 @@ pub fn scene_view(
             vec![(left, Pane::Projection { trace }), (right, Pane::Slice)]
         }
     };
-    for (pane_rect, pane) in panes {
-        let px = [
-            (pane_rect.width() * ppp).round().max(1.0) as u32,
-            (pane_rect.height() * ppp).round().max(1.0) as u32,
-        ];
-        let frame = FrameUniform::new(view, &rot, px, ppp, mesh.circumradius());
+    let mut layers = Layers::from_style(&view.style);
+    if quality.edges_only {
+        layers.faces = false;
+        layers.vertices = false;
+    }
+    for (index, (pane_rect, pane)) in panes.into_iter().enumerate() {
+        // Whole pixels, so the texture maps onto them one to one at full scale.
+        let pane_rect = egui::Rect::from_min_max(
+            (pane_rect.min.to_vec2() * ppp).round().to_pos2() / ppp,
+            (pane_rect.max.to_vec2() * ppp).round().to_pos2() / ppp,
+        );
+        let px = [pane_rect.width(), pane_rect.height()]
+            .map(|w| (w * ppp * quality.scale).round().max(1.0) as u32);
+        // Line widths and dot sizes are in points: they scale with the texture.
+        let tex_ppp = ppp * quality.scale;
+        let frame = FrameUniform::new(view, &rot, px, tex_ppp, mesh.circumradius());
         let ghosts = match pane {
             Pane::Projection { .. } => ghosts
                 .iter()
-                .map(|g| FrameUniform::new(view, g, px, ppp, mesh.circumradius()).ghost())
+                .map(|g| FrameUniform::new(view, g, px, tex_ppp, mesh.circumradius()).ghost())
                 .collect(),
             Pane::Slice => Vec::new(),
         };
         let callback = SceneCallback {
+            index,
             pane,
+            size: px,
+            sample_count: quality.sample_count,
+            background,
             frame,
-            layers: Layers::from_style(&view.style),
+            layers,
             mesh: Arc::clone(mesh),
             mesh_key,
             ghosts,

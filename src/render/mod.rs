@@ -6,6 +6,7 @@
 //! ([`GpuMesh`]) are uploaded once.
 
 mod baseline;
+mod blit;
 mod budget;
 mod error;
 mod gpu;
@@ -15,11 +16,13 @@ mod headless;
 mod offscreen;
 mod pipeline;
 mod readback;
+mod scene_pipelines;
 mod scene_renderer;
 mod shaders;
 mod uniform;
 
 pub use baseline::BaselineRenderer;
+pub use blit::Blit;
 pub use budget::{MeshBudget, MeshPlan};
 pub use error::RenderError;
 pub use gpu::Gpu;
@@ -30,5 +33,5 @@ pub use offscreen::{
 };
 pub use readback::read_texture_rgba8;
 pub use scene_renderer::{GHOST_SLOTS, Layers, SLICE_SLOT, SceneRenderer, UploadCounters};
-pub use shaders::{BASELINE_WGSL, COMMON_WGSL, SCENE_WGSL};
+pub use shaders::{BASELINE_WGSL, BLIT_WGSL, COMMON_WGSL, SCENE_WGSL};
 pub use uniform::{FRAME_UNIFORM_SIZE, FrameFlags, FrameUniform};

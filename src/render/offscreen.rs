@@ -29,7 +29,16 @@ impl Offscreen {
     /// A `width × height` target with `sample_count` samples; refuses sizes of 0 or over
     /// the adapter's limit.
     pub fn new(gpu: &Gpu, size: [u32; 2], sample_count: u32) -> Result<Self, RenderError> {
-        let max = gpu.device.limits().max_texture_dimension_2d;
+        Self::on_device(&gpu.device, size, sample_count)
+    }
+
+    /// As [`Self::new`], on any device (the window's).
+    pub fn on_device(
+        device: &wgpu::Device,
+        size: [u32; 2],
+        sample_count: u32,
+    ) -> Result<Self, RenderError> {
+        let max = device.limits().max_texture_dimension_2d;
         let [width, height] = size;
         if width == 0 || height == 0 || width > max || height > max {
             return Err(RenderError::BadSize { width, height, max });
@@ -41,8 +50,9 @@ impl Offscreen {
                 max: MAX_IMAGE_PIXELS,
             });
         }
-        let texture = |samples: u32, usage, format| {
-            gpu.device.create_texture(&wgpu::TextureDescriptor {
+        let srgb = [OFFSCREEN_FORMAT.add_srgb_suffix()];
+        let texture = |samples: u32, usage, format, view_formats: &[wgpu::TextureFormat]| {
+            device.create_texture(&wgpu::TextureDescriptor {
                 label: Some("offscreen"),
                 size: wgpu::Extent3d {
                     width,
@@ -54,27 +64,34 @@ impl Offscreen {
                 dimension: wgpu::TextureDimension::D2,
                 format,
                 usage,
-                view_formats: &[],
+                view_formats,
             })
         };
         // A picture the adapter allows may still not fit in memory: that is an error.
-        let (resolve, msaa, depth) = super::guard::guarded(&gpu.device, "image", || {
+        let (resolve, msaa, depth) = super::guard::guarded(device, "image", || {
+            // Bound as a texture too (the window shows it through egui), through an sRGB
+            // view: egui decodes it to linear and encodes it again for its target.
             let resolve = texture(
                 1,
-                wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC,
+                wgpu::TextureUsages::RENDER_ATTACHMENT
+                    | wgpu::TextureUsages::COPY_SRC
+                    | wgpu::TextureUsages::TEXTURE_BINDING,
                 OFFSCREEN_FORMAT,
+                &srgb,
             );
             let msaa = (sample_count > 1).then(|| {
                 texture(
                     sample_count,
                     wgpu::TextureUsages::RENDER_ATTACHMENT,
                     OFFSCREEN_FORMAT,
+                    &[],
                 )
             });
             let depth = texture(
                 sample_count,
                 wgpu::TextureUsages::RENDER_ATTACHMENT,
                 OFFSCREEN_DEPTH,
+                &[],
             );
             (resolve, msaa, depth)
         })?;
@@ -84,6 +101,28 @@ impl Offscreen {
             depth,
             size,
         })
+    }
+
+    /// The finished picture as egui shows it: the resolved texture through an sRGB view,
+    /// so egui's sampling decodes exactly what the scene's shaders wrote.
+    #[must_use]
+    pub fn display_view(&self) -> wgpu::TextureView {
+        self.resolve.create_view(&wgpu::TextureViewDescriptor {
+            format: Some(OFFSCREEN_FORMAT.add_srgb_suffix()),
+            ..Default::default()
+        })
+    }
+
+    /// The finished picture through a view of its own format (its bytes as written).
+    #[must_use]
+    pub fn plain_view(&self) -> wgpu::TextureView {
+        self.resolve.create_view(&Default::default())
+    }
+
+    /// The sample count it draws with.
+    #[must_use]
+    pub fn sample_count(&self) -> u32 {
+        self.msaa.as_ref().map_or(1, wgpu::Texture::sample_count)
     }
 
     /// Size in pixels.

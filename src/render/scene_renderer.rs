@@ -6,7 +6,8 @@ use std::sync::atomic::{AtomicU64, Ordering};
 
 use super::gpu_mesh::GpuMesh;
 use super::guard::guarded;
-use super::pipeline::{DepthUse, PipelineContext, PipelineSpec, layout_of, vec4_attributes};
+use super::pipeline::PipelineContext;
+use super::scene_pipelines::Pipelines;
 use super::shaders::SCENE_WGSL;
 use super::uniform::{FRAME_UNIFORM_SIZE, FrameUniform};
 use super::{MeshBudget, RenderError};
@@ -65,24 +66,16 @@ const _: () =
 #[derive(Debug)]
 pub struct SceneRenderer {
     format: wgpu::TextureFormat,
-    sample_count: u32,
+    depth: Option<wgpu::TextureFormat>,
+    shader: wgpu::ShaderModule,
     uniform: wgpu::Buffer,
     bind_group: wgpu::BindGroup,
     layout: wgpu::PipelineLayout,
-    edge_quads: wgpu::RenderPipeline,
-    points: wgpu::RenderPipeline,
-    face_attenuate: wgpu::RenderPipeline,
-    face_add: wgpu::RenderPipeline,
-    cell_edges: wgpu::RenderPipeline,
-    cell_face_attenuate: wgpu::RenderPipeline,
-    cell_face_add: wgpu::RenderPipeline,
-    depth: Option<wgpu::TextureFormat>,
-    solid_cell_faces: wgpu::RenderPipeline,
-    solid_cell_edges: wgpu::RenderPipeline,
-    slice_faces: wgpu::RenderPipeline,
-    slice_cell_edges: wgpu::RenderPipeline,
-    slice_edges: wgpu::RenderPipeline,
-    slice_trace: wgpu::RenderPipeline,
+    /// The pipelines for the sample count drawn now.
+    pipes: Pipelines,
+    /// Those for the other sample count, once used: the window switches between MSAA
+    /// while still and none while moving, and must not recompile them every time.
+    spare: Option<Pipelines>,
     /// Uploaded meshes, the one drawn last: switching back to a cached one (a FRAMES
     /// morph, an undo) uploads nothing.
     meshes: Vec<GpuMesh>,
@@ -101,32 +94,6 @@ pub struct UploadCounters {
     /// Bytes of per-frame uniform written so far.
     pub frame_bytes: AtomicU64,
 }
-
-const ALPHA_OVER: wgpu::BlendState = wgpu::BlendState::ALPHA_BLENDING;
-
-const ATTENUATE: wgpu::BlendState = wgpu::BlendState {
-    color: wgpu::BlendComponent {
-        src_factor: wgpu::BlendFactor::Zero,
-        dst_factor: wgpu::BlendFactor::OneMinusSrcAlpha,
-        operation: wgpu::BlendOperation::Add,
-    },
-    alpha: KEEP_ALPHA,
-};
-
-const ADD: wgpu::BlendState = wgpu::BlendState {
-    color: wgpu::BlendComponent {
-        src_factor: wgpu::BlendFactor::One,
-        dst_factor: wgpu::BlendFactor::One,
-        operation: wgpu::BlendOperation::Add,
-    },
-    alpha: KEEP_ALPHA,
-};
-
-const KEEP_ALPHA: wgpu::BlendComponent = wgpu::BlendComponent {
-    src_factor: wgpu::BlendFactor::Zero,
-    dst_factor: wgpu::BlendFactor::One,
-    operation: wgpu::BlendOperation::Add,
-};
 
 impl SceneRenderer {
     /// Builds the pipelines for targets of `format` with `sample_count` samples (1 or 4).
@@ -186,147 +153,20 @@ impl SceneRenderer {
             }],
         });
 
-        let ctx = PipelineContext {
+        let pipes = Pipelines::build(&PipelineContext {
             device,
             layout: &layout,
             shader: &shader,
             format,
             sample_count,
             depth,
-        };
-        let (a1, a3, a5, a6, a7) = (
-            vec4_attributes(1),
-            vec4_attributes(3),
-            vec4_attributes(5),
-            vec4_attributes(6),
-            vec4_attributes(7),
-        );
-        use wgpu::PrimitiveTopology::{TriangleList, TriangleStrip};
-        use wgpu::VertexStepMode::Instance;
-        let spec = |label, vs, fs, buffer, topology, blend| PipelineSpec {
-            label,
-            vs,
-            fs,
-            buffer,
-            topology,
-            blend,
-            depth: DepthUse::Ignore,
-        };
-        let edge_quads = ctx.build(spec(
-            "edge quads",
-            "vs_edge",
-            "fs_edge",
-            layout_of(&a3, Instance),
-            TriangleStrip,
-            ALPHA_OVER,
-        ));
-        let points = ctx.build(spec(
-            "points",
-            "vs_point",
-            "fs_point",
-            layout_of(&a1, Instance),
-            TriangleStrip,
-            ALPHA_OVER,
-        ));
-        let face = |label, fs, attrs, blend| {
-            ctx.build(spec(
-                label,
-                "vs_face",
-                fs,
-                layout_of(attrs, Instance),
-                TriangleList,
-                blend,
-            ))
-        };
-        let face_attenuate = face("faces ×(1−α)", "fs_face_attenuate", &a6, ATTENUATE);
-        let face_add = face("faces +α·c", "fs_face_add", &a6, ADD);
-        let cell_face = |label, fs, blend| {
-            ctx.build(spec(
-                label,
-                "vs_cell_face",
-                fs,
-                layout_of(&a7, Instance),
-                TriangleList,
-                blend,
-            ))
-        };
-        let cell_face_attenuate = cell_face("cell faces ×(1−α)", "fs_face_attenuate", ATTENUATE);
-        let cell_face_add = cell_face("cell faces +α·c", "fs_face_add", ADD);
-        let cell_edges = ctx.build(spec(
-            "cell edges",
-            "vs_cell_edge",
-            "fs_edge",
-            layout_of(&a5, Instance),
-            TriangleStrip,
-            ALPHA_OVER,
-        ));
-        let solid_cell_faces = ctx.build(PipelineSpec {
-            depth: DepthUse::TestWrite,
-            ..spec(
-                "solid cell faces",
-                "vs_cell_face",
-                "fs_face_solid",
-                layout_of(&a7, Instance),
-                TriangleList,
-                wgpu::BlendState::REPLACE,
-            )
         });
-        let solid_cell_edges = ctx.build(PipelineSpec {
-            depth: DepthUse::Test,
-            ..spec(
-                "solid cell edges",
-                "vs_cell_edge",
-                "fs_edge",
-                layout_of(&a5, Instance),
-                TriangleStrip,
-                ALPHA_OVER,
-            )
-        });
-        let slice_faces = ctx.build(spec(
-            "slice faces",
-            "vs_slice_face",
-            "fs_slice_face",
-            layout_of(&a7, Instance),
-            TriangleList,
-            wgpu::BlendState::REPLACE,
-        ));
-        let slice_cell_edges = ctx.build(spec(
-            "slice cell edges",
-            "vs_slice_cell_edge",
-            "fs_edge",
-            layout_of(&a7, Instance),
-            TriangleStrip,
-            ALPHA_OVER,
-        ));
-        let slice_edge = |label, vs| {
-            ctx.build(spec(
-                label,
-                vs,
-                "fs_edge",
-                layout_of(&a6, Instance),
-                TriangleStrip,
-                ALPHA_OVER,
-            ))
-        };
-        let slice_edges = slice_edge("slice edges", "vs_slice_edge");
-        let slice_trace = slice_edge("slice trace", "vs_slice_trace");
         Self {
             format,
-            sample_count,
             depth,
-            solid_cell_faces,
-            solid_cell_edges,
-            slice_faces,
-            slice_cell_edges,
-            slice_edges,
-            slice_trace,
-            edge_quads,
-            points,
-            face_attenuate,
-            face_add,
-            cell_edges,
-            cell_face_attenuate,
-            cell_face_add,
+            shader,
+            pipes,
+            spare: None,
             layout,
             uniform,
             bind_group,
@@ -345,7 +185,27 @@ impl SceneRenderer {
     /// The sample count the pipelines were built for.
     #[must_use]
     pub fn sample_count(&self) -> u32 {
-        self.sample_count
+        self.pipes.sample_count
+    }
+
+    /// Draws into targets of `sample_count` samples (1 or 4) from now on, building those
+    /// pipelines the first time and keeping the previous set for switching back.
+    pub fn use_sample_count(&mut self, device: &wgpu::Device, sample_count: u32) {
+        if self.pipes.sample_count == sample_count {
+            return;
+        }
+        let next = match self.spare.take() {
+            Some(p) if p.sample_count == sample_count => p,
+            _ => Pipelines::build(&PipelineContext {
+                device,
+                layout: &self.layout,
+                shader: &self.shader,
+                format: self.format,
+                sample_count,
+                depth: self.depth,
+            }),
+        };
+        self.spare = Some(std::mem::replace(&mut self.pipes, next));
     }
 
     /// Uploads `mesh` unless the mesh with this `key` is already on the GPU. Returns
@@ -429,7 +289,7 @@ impl SceneRenderer {
         if mesh.edge_count == 0 {
             return;
         }
-        pass.set_pipeline(&self.edge_quads);
+        pass.set_pipeline(&self.pipes.edge_quads);
         pass.set_vertex_buffer(0, mesh.edges.slice(..));
         for i in 0..count.min(GHOST_SLOTS) {
             let offset = (SLOT_STRIDE * (i as u64 + 1)) as u32;
@@ -450,31 +310,31 @@ impl SceneRenderer {
         let cell_faces = layers.cells && mesh.cell_triangle_count > 0;
         if layers.faces && cell_faces {
             pass.set_vertex_buffer(0, mesh.cell_triangles.slice(..));
-            for pipeline in [&self.cell_face_attenuate, &self.cell_face_add] {
+            for pipeline in [&self.pipes.cell_face_attenuate, &self.pipes.cell_face_add] {
                 pass.set_pipeline(pipeline);
                 pass.draw(0..3, 0..mesh.cell_triangle_count);
             }
         }
         if by_cell && layers.edges {
-            pass.set_pipeline(&self.cell_edges);
+            pass.set_pipeline(&self.pipes.cell_edges);
             pass.set_vertex_buffer(0, mesh.cell_edges.slice(..));
             pass.draw(0..4, 0..mesh.cell_edge_count);
         }
         if layers.faces && mesh.triangle_count > 0 && !cell_faces {
             pass.set_vertex_buffer(0, mesh.triangles.slice(..));
-            for pipeline in [&self.face_attenuate, &self.face_add] {
+            for pipeline in [&self.pipes.face_attenuate, &self.pipes.face_add] {
                 pass.set_pipeline(pipeline);
                 pass.draw(0..3, 0..mesh.triangle_count);
             }
         }
         if layers.edges && mesh.edge_count > 0 && !by_cell {
-            pass.set_pipeline(&self.edge_quads);
+            pass.set_pipeline(&self.pipes.edge_quads);
             pass.set_vertex_buffer(0, mesh.edges.slice(..));
             pass.draw(0..4, 0..mesh.edge_count);
         }
         // Vertices are not per cell: with shrink on they would not sit on the shrunk cells.
         if layers.vertices && mesh.point_count > 0 && !by_cell {
-            pass.set_pipeline(&self.points);
+            pass.set_pipeline(&self.pipes.points);
             pass.set_vertex_buffer(0, mesh.points.slice(..));
             pass.draw(0..4, 0..mesh.point_count);
         }
@@ -485,11 +345,11 @@ impl SceneRenderer {
     fn paint_solid(&self, pass: &mut wgpu::RenderPass<'_>, mesh: &GpuMesh, layers: Layers) {
         if layers.faces {
             pass.set_vertex_buffer(0, mesh.cell_triangles.slice(..));
-            pass.set_pipeline(&self.solid_cell_faces);
+            pass.set_pipeline(&self.pipes.solid_cell_faces);
             pass.draw(0..3, 0..mesh.cell_triangle_count);
         }
         if layers.edges {
-            pass.set_pipeline(&self.solid_cell_edges);
+            pass.set_pipeline(&self.pipes.solid_cell_edges);
             pass.set_vertex_buffer(0, mesh.cell_edges.slice(..));
             pass.draw(0..4, 0..mesh.cell_edge_count);
         }
@@ -521,13 +381,13 @@ impl SceneRenderer {
         pass.set_bind_group(0, &self.bind_group, &[offset]);
         if mesh.cell_triangle_count > 0 {
             pass.set_vertex_buffer(0, mesh.cell_triangles.slice(..));
-            pass.set_pipeline(&self.slice_faces);
+            pass.set_pipeline(&self.pipes.slice_faces);
             pass.draw(0..6, 0..mesh.cell_triangle_count);
-            pass.set_pipeline(&self.slice_cell_edges);
+            pass.set_pipeline(&self.pipes.slice_cell_edges);
             pass.draw(0..4, 0..mesh.cell_triangle_count);
         } else if mesh.triangle_count > 0 {
             pass.set_vertex_buffer(0, mesh.triangles.slice(..));
-            pass.set_pipeline(&self.slice_edges);
+            pass.set_pipeline(&self.pipes.slice_edges);
             pass.draw(0..4, 0..mesh.triangle_count);
         }
     }
@@ -540,7 +400,7 @@ impl SceneRenderer {
         }
         pass.set_bind_group(0, &self.bind_group, &[0]);
         pass.set_vertex_buffer(0, mesh.triangles.slice(..));
-        pass.set_pipeline(&self.slice_trace);
+        pass.set_pipeline(&self.pipes.slice_trace);
         pass.draw(0..4, 0..mesh.triangle_count);
     }
 

@@ -15,3 +15,6 @@ pub const BASELINE_WGSL: &str = concat!(
     include_str!("../../shaders/common.wgsl"),
     include_str!("../../shaders/baseline.wgsl")
 );
+
+/// The window's blit of the 3D view's texture (standalone: no common part).
+pub const BLIT_WGSL: &str = include_str!("../../shaders/blit.wgsl");

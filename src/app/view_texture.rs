@@ -1,0 +1,80 @@
+//! The 3D view's own render targets. Each pane is drawn offscreen, with its own MSAA and
+//! render scale, into a texture that is then blitted into egui's pass. egui's pass over
+//! the whole window needs no MSAA, and a moving view can be drawn smaller and scaled up
+//! (the preview). The blit is our own one-texel shader: on a software rasteriser egui's
+//! image shader costs several times more per pixel.
+
+use crate::render::{Blit, OFFSCREEN_FORMAT, Offscreen, RenderError, SceneRenderer};
+
+/// Panes at most: the projection and the slice side by side.
+pub const MAX_PANES: usize = 2;
+
+/// The renderer, the blit and the panes' targets, kept in egui's callback resources so
+/// the paint callbacks can draw into them and show them.
+pub struct WindowScene {
+    /// Draws every pane.
+    pub renderer: SceneRenderer,
+    blit: Blit,
+    panes: [Option<PaneTarget>; MAX_PANES],
+}
+
+/// One pane's target and the bind group the blit shows it with.
+struct PaneTarget {
+    target: Offscreen,
+    picture: wgpu::BindGroup,
+}
+
+impl WindowScene {
+    /// A renderer drawing with `sample_count` samples at first, and a blit into egui's
+    /// pass of `target_format`.
+    #[must_use]
+    pub fn new(
+        device: &wgpu::Device,
+        target_format: wgpu::TextureFormat,
+        sample_count: u32,
+    ) -> Self {
+        Self {
+            renderer: SceneRenderer::new(device, OFFSCREEN_FORMAT, sample_count),
+            blit: Blit::new(device, target_format),
+            panes: [None, None],
+        }
+    }
+
+    /// Makes pane `index`'s target `size` pixels with `sample_count` samples (remade only
+    /// when either changes), and the renderer draw with that many samples. Returns the
+    /// renderer and the target to draw into.
+    pub fn prepare_pane(
+        &mut self,
+        device: &wgpu::Device,
+        index: usize,
+        size: [u32; 2],
+        sample_count: u32,
+    ) -> Result<(&mut SceneRenderer, &Offscreen), RenderError> {
+        self.renderer.use_sample_count(device, sample_count);
+        let slot = &mut self.panes[index.min(MAX_PANES - 1)];
+        let fits = slot
+            .as_ref()
+            .is_some_and(|p| p.target.size() == size && p.target.sample_count() == sample_count);
+        if !fits {
+            *slot = None;
+            let target = Offscreen::on_device(device, size, sample_count)?;
+            let picture = self.blit.bind(device, &target);
+            *slot = Some(PaneTarget { target, picture });
+        }
+        match slot {
+            Some(pane) => Ok((&mut self.renderer, &pane.target)),
+            None => Err(RenderError::BadSize {
+                width: size[0],
+                height: size[1],
+                max: 0,
+            }),
+        }
+    }
+
+    /// Blits pane `index`'s picture over the pass's viewport, if it has one.
+    pub fn paint_pane(&self, pass: &mut wgpu::RenderPass<'_>, index: usize) {
+        if let Some(Some(pane)) = self.panes.get(index) {
+            self.blit.paint(pass, &pane.picture);
+        }
+    }
+}

@@ -1,0 +1,189 @@
+//! The scene's render pipelines for one target format and sample count: the projection's
+//! layers, the solid cells and the slice view, all sharing the frame's bind group layout.
+
+use super::pipeline::{DepthUse, PipelineContext, PipelineSpec, layout_of, vec4_attributes};
+
+const ALPHA_OVER: wgpu::BlendState = wgpu::BlendState::ALPHA_BLENDING;
+
+const ATTENUATE: wgpu::BlendState = wgpu::BlendState {
+    color: wgpu::BlendComponent {
+        src_factor: wgpu::BlendFactor::Zero,
+        dst_factor: wgpu::BlendFactor::OneMinusSrcAlpha,
+        operation: wgpu::BlendOperation::Add,
+    },
+    alpha: KEEP_ALPHA,
+};
+
+const ADD: wgpu::BlendState = wgpu::BlendState {
+    color: wgpu::BlendComponent {
+        src_factor: wgpu::BlendFactor::One,
+        dst_factor: wgpu::BlendFactor::One,
+        operation: wgpu::BlendOperation::Add,
+    },
+    alpha: KEEP_ALPHA,
+};
+
+const KEEP_ALPHA: wgpu::BlendComponent = wgpu::BlendComponent {
+    src_factor: wgpu::BlendFactor::Zero,
+    dst_factor: wgpu::BlendFactor::One,
+    operation: wgpu::BlendOperation::Add,
+};
+
+/// Every pipeline a [`super::SceneRenderer`] draws with, for one sample count.
+#[derive(Debug)]
+pub struct Pipelines {
+    /// The sample count they were built for.
+    pub sample_count: u32,
+    pub solid_cell_faces: wgpu::RenderPipeline,
+    pub solid_cell_edges: wgpu::RenderPipeline,
+    pub slice_faces: wgpu::RenderPipeline,
+    pub slice_cell_edges: wgpu::RenderPipeline,
+    pub slice_edges: wgpu::RenderPipeline,
+    pub slice_trace: wgpu::RenderPipeline,
+    pub edge_quads: wgpu::RenderPipeline,
+    pub points: wgpu::RenderPipeline,
+    pub face_attenuate: wgpu::RenderPipeline,
+    pub face_add: wgpu::RenderPipeline,
+    pub cell_edges: wgpu::RenderPipeline,
+    pub cell_face_attenuate: wgpu::RenderPipeline,
+    pub cell_face_add: wgpu::RenderPipeline,
+}
+
+impl Pipelines {
+    /// Builds them all (a few milliseconds each on a software rasteriser).
+    #[must_use]
+    pub fn build(ctx: &PipelineContext<'_>) -> Self {
+        let (a1, a3, a5, a6, a7) = (
+            vec4_attributes(1),
+            vec4_attributes(3),
+            vec4_attributes(5),
+            vec4_attributes(6),
+            vec4_attributes(7),
+        );
+        use wgpu::PrimitiveTopology::{TriangleList, TriangleStrip};
+        use wgpu::VertexStepMode::Instance;
+        let spec = |label, vs, fs, buffer, topology, blend| PipelineSpec {
+            label,
+            vs,
+            fs,
+            buffer,
+            topology,
+            blend,
+            depth: DepthUse::Ignore,
+        };
+        let edge_quads = ctx.build(spec(
+            "edge quads",
+            "vs_edge",
+            "fs_edge",
+            layout_of(&a3, Instance),
+            TriangleStrip,
+            ALPHA_OVER,
+        ));
+        let points = ctx.build(spec(
+            "points",
+            "vs_point",
+            "fs_point",
+            layout_of(&a1, Instance),
+            TriangleStrip,
+            ALPHA_OVER,
+        ));
+        let face = |label, fs, attrs, blend| {
+            ctx.build(spec(
+                label,
+                "vs_face",
+                fs,
+                layout_of(attrs, Instance),
+                TriangleList,
+                blend,
+            ))
+        };
+        let face_attenuate = face("faces ×(1−α)", "fs_face_attenuate", &a6, ATTENUATE);
+        let face_add = face("faces +α·c", "fs_face_add", &a6, ADD);
+        let cell_face = |label, fs, blend| {
+            ctx.build(spec(
+                label,
+                "vs_cell_face",
+                fs,
+                layout_of(&a7, Instance),
+                TriangleList,
+                blend,
+            ))
+        };
+        let cell_face_attenuate = cell_face("cell faces ×(1−α)", "fs_face_attenuate", ATTENUATE);
+        let cell_face_add = cell_face("cell faces +α·c", "fs_face_add", ADD);
+        let cell_edges = ctx.build(spec(
+            "cell edges",
+            "vs_cell_edge",
+            "fs_edge",
+            layout_of(&a5, Instance),
+            TriangleStrip,
+            ALPHA_OVER,
+        ));
+        let solid_cell_faces = ctx.build(PipelineSpec {
+            depth: DepthUse::TestWrite,
+            ..spec(
+                "solid cell faces",
+                "vs_cell_face",
+                "fs_face_solid",
+                layout_of(&a7, Instance),
+                TriangleList,
+                wgpu::BlendState::REPLACE,
+            )
+        });
+        let solid_cell_edges = ctx.build(PipelineSpec {
+            depth: DepthUse::Test,
+            ..spec(
+                "solid cell edges",
+                "vs_cell_edge",
+                "fs_edge",
+                layout_of(&a5, Instance),
+                TriangleStrip,
+                ALPHA_OVER,
+            )
+        });
+        let slice_faces = ctx.build(spec(
+            "slice faces",
+            "vs_slice_face",
+            "fs_slice_face",
+            layout_of(&a7, Instance),
+            TriangleList,
+            wgpu::BlendState::REPLACE,
+        ));
+        let slice_cell_edges = ctx.build(spec(
+            "slice cell edges",
+            "vs_slice_cell_edge",
+            "fs_edge",
+            layout_of(&a7, Instance),
+            TriangleStrip,
+            ALPHA_OVER,
+        ));
+        let slice_edge = |label, vs| {
+            ctx.build(spec(
+                label,
+                vs,
+                "fs_edge",
+                layout_of(&a6, Instance),
+                TriangleStrip,
+                ALPHA_OVER,
+            ))
+        };
+        let slice_edges = slice_edge("slice edges", "vs_slice_edge");
+        let slice_trace = slice_edge("slice trace", "vs_slice_trace");
+        Self {
+            sample_count: ctx.sample_count,
+            solid_cell_faces,
+            solid_cell_edges,
+            slice_faces,
+            slice_cell_edges,
+            slice_edges,
+            slice_trace,
+            edge_quads,
+            points,
+            face_attenuate,
+            face_add,
+            cell_edges,
+            cell_face_attenuate,
+            cell_face_add,
+        }
+    }
+}
