@@ -603,3 +603,34 @@ fn file_edge_colours_are_drawn_flat() {
         .count();
     assert!(red_w < red / 10, "{red_w}");
 }
+
+#[test]
+fn the_windows_shown_targets_draw_the_same_bytes_as_plain_ones() {
+    // The window draws each pane into a target it can bind (with one sample, drawn
+    // beside it and copied over); the picture must be the CLI's, byte for byte.
+    for msaa in [false, true] {
+        let Some(r) = common::gpu::gpu_or_skip("shown_targets")
+            .map(|_| HeadlessRender::new(msaa, &mesh::tesseract()).expect("renderer"))
+        else {
+            return;
+        };
+        let scene = Scene::default();
+        let plain = r.target([W, H]).expect("target");
+        let shown = r.shown_target([W, H]).expect("shown target");
+        let a = r
+            .render_on(&plain, &scene.view(), &generic())
+            .expect("render");
+        let b = r
+            .render_on(&shown, &scene.view(), &generic())
+            .expect("render");
+        assert!(
+            lit_pixels(&a, scene.style.background) > 2000,
+            "msaa {msaa}: drawn"
+        );
+        assert!(
+            a == b,
+            "msaa {msaa}: {} pixels differ",
+            differing_pixels(&a, &b)
+        );
+    }
+}

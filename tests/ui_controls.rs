@@ -405,3 +405,69 @@ fn a_million_auto_rotate_frames_stay_normalised() {
         );
     }
 }
+
+#[test]
+fn the_ball_shows_in_the_frame_of_the_press_and_a_click_changes_nothing() {
+    let Some(mut h) = harness("the_ball_shows_in_the_frame_of_the_press") else {
+        return;
+    };
+    let start = h.state().state.pose();
+    let depth = h.state().controls.history.depth();
+    h.hover_at(view(40.0, 10.0));
+    h.run();
+    assert!(
+        h.state().controls.feedback.is_none(),
+        "no ball before the press"
+    );
+    button(
+        &h,
+        view(40.0, 10.0),
+        PointerButton::Primary,
+        true,
+        Modifiers::NONE,
+    );
+    h.step();
+    assert!(
+        h.state().controls.feedback.is_some(),
+        "the ball is drawn in the press's own frame, before any motion"
+    );
+    button(
+        &h,
+        view(40.0, 10.0),
+        PointerButton::Primary,
+        false,
+        Modifiers::NONE,
+    );
+    h.run();
+    assert!(h.state().controls.feedback.is_none(), "gone at the release");
+    assert_eq!(h.state().state.pose(), start, "a click turns nothing");
+    assert_eq!(
+        h.state().controls.history.depth(),
+        depth,
+        "and records no undo"
+    );
+}
+
+#[test]
+fn the_status_bar_names_the_mesh_and_f3_shows_the_stats() {
+    let Some(mut h) = harness("the_status_bar_names_the_mesh_and_f3_shows_the_stats") else {
+        return;
+    };
+    h.get_by_label("tesseract: 16 vertices, 32 edges, 24 faces, 8 cells");
+    assert!(
+        h.query_by_label_contains(" fps").is_none(),
+        "stats start hidden"
+    );
+    h.key_press(egui::Key::F3);
+    h.run();
+    assert!(h.state().state.display.stats);
+    let stats = h.get_by_label_contains(" fps");
+    let text = format!("{stats:?}");
+    assert!(text.contains(" · "), "rate and adapter: {text}");
+    h.key_press(egui::Key::F3);
+    h.run();
+    assert!(
+        h.query_by_label_contains(" fps").is_none(),
+        "F3 hides them again"
+    );
+}

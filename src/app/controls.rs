@@ -211,8 +211,21 @@ impl Controls {
         let primary = response.dragged_by(egui::PointerButton::Primary);
         let middle = response.dragged_by(egui::PointerButton::Middle);
 
+        // A drag begins at the press, not when egui sees a drag (after a few pixels):
+        // the ball shows in the very frame the button goes down.
+        let (pressed_primary, pressed_middle, any_down) = ui.input(|i| {
+            (
+                i.pointer.button_pressed(egui::PointerButton::Primary),
+                i.pointer.button_pressed(egui::PointerButton::Middle),
+                i.pointer.any_down(),
+            )
+        });
+        let pressed_here =
+            response.is_pointer_button_down_on() && (pressed_primary || pressed_middle);
+        let middle = middle || pressed_middle;
         if (response.drag_started_by(egui::PointerButton::Primary)
-            || response.drag_started_by(egui::PointerButton::Middle))
+            || response.drag_started_by(egui::PointerButton::Middle)
+            || pressed_here)
             && self.drag.is_none()
         {
             // Where the button went down, not where egui decided it was a drag.
@@ -232,6 +245,10 @@ impl Controls {
                         last_dt: 0.0,
                     },
                 };
+                self.feedback = Some(match &drag {
+                    Drag::Arcball(d) => arc_feedback(d, press),
+                    Drag::Rolling { .. } => (vec![ball], Vec::new()),
+                });
                 self.drag = Some((drag, state.pose()));
                 self.light_at_press = state.view.style.lighting.direction().map(|l| l.to_array());
             }
@@ -284,7 +301,8 @@ impl Controls {
             }
         }
 
-        if response.drag_stopped() {
+        // A press released without a drag (a click) ends too.
+        if response.drag_stopped() || (self.drag.is_some() && !any_down) {
             if let Some((drag, press_pose)) = self.drag.take() {
                 if state.pose() != press_pose {
                     self.history.record(UndoStep::Pose(press_pose));
@@ -314,6 +332,12 @@ pub fn view_ball(rect: egui::Rect, radius_fraction: f32) -> Ball {
 }
 
 impl Controls {
+    /// True while a drag turns the object or the light.
+    #[must_use]
+    pub fn dragging(&self) -> bool {
+        self.drag.is_some()
+    }
+
     /// Secondary drag orbits the 3D camera; the wheel over the view zooms it.
     fn camera(&mut self, ui: &egui::Ui, response: &egui::Response, state: &mut ViewerState) {
         let cam = &mut state.view.camera;

@@ -42,6 +42,8 @@ pub enum KeyAction {
     },
     /// A timeline action.
     Timeline(TimelineAction),
+    /// Show or hide the stats in the status bar.
+    Stats,
 }
 
 /// What sets a binding off.
@@ -273,6 +275,13 @@ pub const KEY_BINDINGS: &[KeyBinding] = &[
         action: KeyAction::Help,
         repeats: true,
     },
+    KeyBinding {
+        label: "F3",
+        help: "stats in the status bar: fps, frame time, counts, adapter",
+        triggers: &[Trigger::Any(Key::F3)],
+        action: KeyAction::Stats,
+        repeats: false,
+    },
 ];
 
 /// The pointer's bindings, listed in help before the keys (the pointer is handled in
@@ -399,6 +408,7 @@ impl ViewerApp {
                 slice.offset = (slice.offset + step * f32::from(sign)).clamp(-1.5, 1.5);
             }
             KeyAction::Timeline(a) => self.act_timeline(a),
+            KeyAction::Stats => st.display.stats = !st.display.stats,
         }
     }
 }

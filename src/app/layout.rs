@@ -78,23 +78,48 @@ impl ViewerApp {
         }
     }
 
+    /// The status bar: the drag's mode while dragging, else the mesh and its counts;
+    /// then auto-rotate, the preview and, with F3, the stats.
     fn status_bar(&self, ui: &mut egui::Ui) {
         ui.horizontal(|ui| {
-            let mode = if self.controls.status.is_empty() {
-                format!(
-                    "{:?}: plain drag = {}",
-                    self.state.controls.controller,
-                    self.state.controls.default_mode.name()
-                )
+            let mesh = self.open.shown();
+            let first = if self.controls.status.is_empty() {
+                format!("{}: {}", mesh.name(), counts(mesh))
             } else {
                 self.controls.status.clone()
             };
-            ui.label(mode);
+            ui.label(first);
             if self.state.auto_rotate.on {
                 ui.separator();
                 ui.label("auto-rotating (Space pauses)");
             }
+            let preview = self.pacing.quality.describe();
+            if !preview.is_empty() {
+                ui.separator();
+                ui.label(preview).on_hover_text(
+                    "Drawn cheaper while the view moves, full again when it stops \
+                     (View settings: preview while moving)",
+                );
+            }
+            if self.state.display.stats {
+                ui.separator();
+                ui.label(self.stats_line());
+            }
         });
+    }
+
+    /// F3's line: frame rate and time, and the adapter.
+    fn stats_line(&self) -> String {
+        let rate = self.pacing.rate().map_or_else(
+            || "– fps".to_owned(),
+            |(fps, ms)| format!("{fps:.1} fps, {ms:.1} ms a frame"),
+        );
+        let adapter = match &self.adapter {
+            Some((name, true)) => format!("{name} (software rasteriser)"),
+            Some((name, false)) => name.clone(),
+            None => "no GPU adapter".to_owned(),
+        };
+        format!("{rate} · {adapter}")
     }
 
     /// Files dropped onto the window, and the file browser's pick.
@@ -120,4 +145,15 @@ impl ViewerApp {
 /// panel cost a third of the frame, and a clear is nearly free.
 fn unfilled(ui: &egui::Ui, frame: fn(&egui::Style) -> egui::Frame) -> egui::Frame {
     frame(ui.style()).fill(egui::Color32::TRANSPARENT)
+}
+
+/// "V vertices, E edges, F faces, C cells".
+fn counts(mesh: &crate::mesh::Mesh4) -> String {
+    format!(
+        "{} vertices, {} edges, {} faces, {} cells",
+        mesh.vertices().len(),
+        mesh.edges().len(),
+        mesh.faces().len(),
+        mesh.cells().len()
+    )
 }

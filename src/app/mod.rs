@@ -15,6 +15,7 @@ mod frame_stats;
 mod keys;
 mod layout;
 mod open_mesh;
+mod pacing;
 mod slice;
 mod timeline;
 mod timeline_actions;
@@ -32,9 +33,9 @@ use std::io::Write as _;
 use crate::mesh::Mesh4;
 use crate::state::{EditBuffers, ExportSettings, ViewerState};
 
-/// The 3D view's MSAA when it is still. The view draws into its own texture, so egui's
-/// pass over the whole window needs none. WebGPU guarantees 4× for every renderable
-/// format, so every adapter supports it.
+/// The 3D view's MSAA on a GPU (none on a software rasteriser). The view draws into its
+/// own texture, so egui's pass over the whole window needs none. WebGPU guarantees 4× for
+/// every renderable format, so every adapter supports it.
 pub const WINDOW_MSAA: u32 = 4;
 
 const STORAGE_KEY: &str = "hyperarc-viewer-state";
@@ -60,8 +61,9 @@ pub struct ViewerApp {
     export_status: String,
     slice_readout: slice::SliceReadout,
     frame_stats: Option<frame_stats::FrameStats>,
-    /// The view's MSAA when still.
-    still_samples: u32,
+    pacing: pacing::Pacing,
+    /// The adapter's name and whether it is a software rasteriser (the stats line).
+    adapter: Option<(String, bool)>,
 }
 
 impl ViewerApp {
@@ -75,6 +77,10 @@ impl ViewerApp {
             let scene = view_texture::WindowScene::new(&rs.device, rs.target_format, sample_count);
             rs.renderer.write().callback_resources.insert(scene);
         }
+        let adapter = cc.wgpu_render_state.as_ref().map(|rs| {
+            let info = rs.adapter.get_info();
+            (info.name, info.device_type == wgpu::DeviceType::Cpu)
+        });
         let gpu_buffer_limit = cc
             .wgpu_render_state
             .as_ref()
@@ -93,7 +99,8 @@ impl ViewerApp {
             export_status: String::new(),
             slice_readout: slice::SliceReadout::default(),
             frame_stats: None,
-            still_samples: sample_count,
+            pacing: pacing::Pacing::new(),
+            adapter,
         };
         app.open.gpu_buffer_limit = gpu_buffer_limit;
         // Autosave only for a real window (with storage): tests choose their own path.
@@ -170,10 +177,30 @@ impl ViewerApp {
 
     /// Loads the state's mesh if it changed, and rebuilds the shown mesh.
     fn load_mesh(&mut self) {
+        let before = self.open.key();
         if let Some(msg) = self.open.load(&mut self.state, self.started) {
             self.status = msg;
         }
         self.open.refresh();
+        if self.open.key() != before {
+            // Another mesh costs differently: the preview learns it again.
+            self.pacing.reset();
+        }
+    }
+
+    /// Chooses this frame's quality: the preview while the view moves and frames run
+    /// slow, full quality (one more frame, refined) once it is still.
+    fn pace(&mut self, ctx: &egui::Context, running: bool) -> crate::scene::preview::Quality {
+        let moving = running || self.controls.dragging();
+        let big = crate::scene::MeshSize::of(self.open.shown()).is_big();
+        let enabled = self.state.display.preview;
+        let (q, refine) = self
+            .pacing
+            .frame(std::time::Instant::now(), moving, big, enabled);
+        if refine {
+            ctx.request_repaint();
+        }
+        q
     }
 
     /// Moves everything that runs by itself on by `dt`; true while something does.
@@ -192,7 +219,8 @@ impl ViewerApp {
 impl eframe::App for ViewerApp {
     fn ui(&mut self, ui: &mut egui::Ui, _frame: &mut eframe::Frame) {
         let dt = ui.input(|i| f64::from(i.stable_dt).min(0.1));
-        if self.advance(dt) {
+        let running = self.advance(dt);
+        if running {
             ui.ctx().request_repaint();
         }
         self.keys(ui.ctx());
@@ -201,11 +229,7 @@ impl eframe::App for ViewerApp {
         self.state.view = std::mem::take(&mut self.state.view).sanitized();
         self.load_mesh();
         let ghosts = self.timeline.ghost_rots(&self.state);
-        let quality = view::ViewQuality {
-            scale: 1.0,
-            sample_count: self.still_samples,
-            edges_only: false,
-        };
+        let quality = self.pace(ui.ctx(), running);
         egui::CentralPanel::default()
             .frame(egui::Frame::NONE)
             .show(ui, |ui| {
@@ -261,7 +285,14 @@ pub fn run(open: Option<&str>) -> anyhow::Result<()> {
         "Hyperarc",
         options,
         Box::new(move |cc| {
-            let mut app = ViewerApp::new(cc, WINDOW_MSAA);
+            let software = cc
+                .wgpu_render_state
+                .as_ref()
+                .is_some_and(|rs| rs.adapter.get_info().device_type == wgpu::DeviceType::Cpu);
+            // On a software rasteriser 4× MSAA costs ten times the scene; the edges are
+            // anti-aliased in their shader anyway.
+            let samples = if software { 1 } else { WINDOW_MSAA };
+            let mut app = ViewerApp::new(cc, samples);
             app.frame_stats = frame_stats::FrameStats::from_env();
             if let Some(target) = &open {
                 app.open_target(target);

@@ -26,9 +26,8 @@ struct SceneCallback {
     /// Which of the view's textures it draws into.
     index: usize,
     pane: Pane,
-    /// The texture's size in pixels and sample count.
+    /// The texture's size in pixels.
     size: [u32; 2],
-    sample_count: u32,
     background: [f32; 3],
     frame: FrameUniform,
     layers: Layers,
@@ -50,15 +49,14 @@ impl egui_wgpu::CallbackTrait for SceneCallback {
         let Some(scene) = resources.get_mut::<WindowScene>() else {
             return Vec::new();
         };
-        let (renderer, target) =
-            match scene.prepare_pane(device, self.index, self.size, self.sample_count) {
-                Ok(parts) => parts,
-                Err(e) => {
-                    // Bigger than the GPU allows: the view stays its background.
-                    log::warn!("{e}");
-                    return Vec::new();
-                }
-            };
+        let (renderer, target) = match scene.prepare_pane(device, self.index, self.size) {
+            Ok(parts) => parts,
+            Err(e) => {
+                // Bigger than the GPU allows: the view stays its background.
+                log::warn!("{e}");
+                return Vec::new();
+            }
+        };
         // Uploads only when the mesh changed; otherwise only the uniform is written.
         // The app checked the mesh against this device's limits when it opened it;
         // should the GPU still refuse, the last mesh stays drawn.
@@ -100,17 +98,6 @@ impl egui_wgpu::CallbackTrait for SceneCallback {
     }
 }
 
-/// How the view is drawn this frame: full quality when still, the preview while moving.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct ViewQuality {
-    /// Texture pixels per window pixel, in (0, 1].
-    pub scale: f32,
-    /// MSAA samples: 1 or 4.
-    pub sample_count: u32,
-    /// Draw only the edges (big meshes while moving).
-    pub edges_only: bool,
-}
-
 /// The 3D view filling the given ui.
 pub fn scene_view(
     ui: &mut egui::Ui,
@@ -119,7 +106,7 @@ pub fn scene_view(
     mesh: &Arc<Mesh4>,
     mesh_key: u64,
     ghosts: &[crate::math::Rot4],
-    quality: ViewQuality,
+    quality: crate::scene::preview::Quality,
 ) {
     let rect = ui.available_rect_before_wrap();
     let response = ui.allocate_rect(rect, egui::Sense::click_and_drag());
@@ -175,7 +162,6 @@ pub fn scene_view(
             index,
             pane,
             size: px,
-            sample_count: quality.sample_count,
             background,
             frame,
             layers,

@@ -25,8 +25,8 @@ struct PaneTarget {
 }
 
 impl WindowScene {
-    /// A renderer drawing with `sample_count` samples at first, and a blit into egui's
-    /// pass of `target_format`.
+    /// A renderer drawing with `sample_count` samples, and a blit into egui's pass of
+    /// `target_format`.
     #[must_use]
     pub fn new(
         device: &wgpu::Device,
@@ -40,24 +40,22 @@ impl WindowScene {
         }
     }
 
-    /// Makes pane `index`'s target `size` pixels with `sample_count` samples (remade only
-    /// when either changes), and the renderer draw with that many samples. Returns the
-    /// renderer and the target to draw into.
+    /// Makes pane `index`'s target `size` pixels (remade only when that changes), with
+    /// the renderer's sample count. Returns the renderer and the target to draw into.
     pub fn prepare_pane(
         &mut self,
         device: &wgpu::Device,
         index: usize,
         size: [u32; 2],
-        sample_count: u32,
     ) -> Result<(&mut SceneRenderer, &Offscreen), RenderError> {
-        self.renderer.use_sample_count(device, sample_count);
+        let sample_count = self.renderer.sample_count();
         let slot = &mut self.panes[index.min(MAX_PANES - 1)];
         let fits = slot
             .as_ref()
             .is_some_and(|p| p.target.size() == size && p.target.sample_count() == sample_count);
         if !fits {
             *slot = None;
-            let target = Offscreen::on_device(device, size, sample_count)?;
+            let target = Offscreen::shown_on(device, size, sample_count)?;
             let picture = self.blit.bind(device, &target);
             *slot = Some(PaneTarget { target, picture });
         }

@@ -77,6 +77,12 @@ impl HeadlessRender {
         Offscreen::new(&self.gpu, size, self.renderer.sample_count())
     }
 
+    /// A target of `size` that can also be shown, as the window's view uses
+    /// ([`Offscreen::shown_on`]).
+    pub fn shown_target(&self, size: [u32; 2]) -> Result<Offscreen, RenderError> {
+        Offscreen::shown_on(&self.gpu.device, size, self.renderer.sample_count())
+    }
+
     /// Renders into `target` and reads it back (RGBA8, rows top first).
     pub fn render_on(
         &self,

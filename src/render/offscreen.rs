@@ -20,23 +20,39 @@ pub const MAX_IMAGE_PIXELS: u64 = 8192 * 8192;
 #[derive(Debug)]
 pub struct Offscreen {
     resolve: wgpu::Texture,
-    msaa: Option<wgpu::Texture>,
+    /// Where the pass draws when that is not `resolve`: the multisampled twin, or for a
+    /// shown target with one sample a plain twin copied over after the pass.
+    draw: Option<wgpu::Texture>,
     depth: wgpu::Texture,
     size: [u32; 2],
+    sample_count: u32,
 }
 
 impl Offscreen {
     /// A `width × height` target with `sample_count` samples; refuses sizes of 0 or over
     /// the adapter's limit.
     pub fn new(gpu: &Gpu, size: [u32; 2], sample_count: u32) -> Result<Self, RenderError> {
-        Self::on_device(&gpu.device, size, sample_count)
+        Self::build(&gpu.device, size, sample_count, false)
     }
 
-    /// As [`Self::new`], on any device (the window's).
-    pub fn on_device(
+    /// As [`Self::new`], on any device, for a picture that is also shown: its texture can
+    /// be bound, through an sRGB view too ([`Self::display_view`]). The pass never draws
+    /// into that texture itself: on lavapipe drawing into a bindable texture with an
+    /// sRGB view ran the scene three times slower, so a single-sampled one is drawn
+    /// beside it and copied over.
+    pub fn shown_on(
         device: &wgpu::Device,
         size: [u32; 2],
         sample_count: u32,
+    ) -> Result<Self, RenderError> {
+        Self::build(device, size, sample_count, true)
+    }
+
+    fn build(
+        device: &wgpu::Device,
+        size: [u32; 2],
+        sample_count: u32,
+        shown: bool,
     ) -> Result<Self, RenderError> {
         let max = device.limits().max_texture_dimension_2d;
         let [width, height] = size;
@@ -68,21 +84,29 @@ impl Offscreen {
             })
         };
         // A picture the adapter allows may still not fit in memory: that is an error.
-        let (resolve, msaa, depth) = super::guard::guarded(device, "image", || {
-            // Bound as a texture too (the window shows it through egui), through an sRGB
-            // view: egui decodes it to linear and encodes it again for its target.
-            let resolve = texture(
-                1,
-                wgpu::TextureUsages::RENDER_ATTACHMENT
-                    | wgpu::TextureUsages::COPY_SRC
-                    | wgpu::TextureUsages::TEXTURE_BINDING,
-                OFFSCREEN_FORMAT,
-                &srgb,
-            );
-            let msaa = (sample_count > 1).then(|| {
+        let (resolve, draw, depth) = super::guard::guarded(device, "image", || {
+            let resolve = if shown {
+                texture(
+                    1,
+                    wgpu::TextureUsages::RENDER_ATTACHMENT
+                        | wgpu::TextureUsages::COPY_SRC
+                        | wgpu::TextureUsages::COPY_DST
+                        | wgpu::TextureUsages::TEXTURE_BINDING,
+                    OFFSCREEN_FORMAT,
+                    &srgb,
+                )
+            } else {
+                texture(
+                    1,
+                    wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC,
+                    OFFSCREEN_FORMAT,
+                    &[],
+                )
+            };
+            let draw = (sample_count > 1 || shown).then(|| {
                 texture(
                     sample_count,
-                    wgpu::TextureUsages::RENDER_ATTACHMENT,
+                    wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC,
                     OFFSCREEN_FORMAT,
                     &[],
                 )
@@ -93,13 +117,14 @@ impl Offscreen {
                 OFFSCREEN_DEPTH,
                 &[],
             );
-            (resolve, msaa, depth)
+            (resolve, draw, depth)
         })?;
         Ok(Self {
             resolve,
-            msaa,
+            draw,
             depth,
             size,
+            sample_count,
         })
     }
 
@@ -122,7 +147,7 @@ impl Offscreen {
     /// The sample count it draws with.
     #[must_use]
     pub fn sample_count(&self) -> u32 {
-        self.msaa.as_ref().map_or(1, wgpu::Texture::sample_count)
+        self.sample_count
     }
 
     /// Size in pixels.
@@ -155,12 +180,13 @@ impl Offscreen {
         draw: impl FnOnce(&mut wgpu::RenderPass<'_>),
     ) {
         let resolve_view = self.resolve.create_view(&Default::default());
-        let msaa_view = self
-            .msaa
+        let draw_view = self
+            .draw
             .as_ref()
             .map(|t| t.create_view(&Default::default()));
-        let (view, resolve_target) = match &msaa_view {
-            Some(m) => (m, Some(&resolve_view)),
+        let (view, resolve_target) = match &draw_view {
+            Some(m) if self.sample_count > 1 => (m, Some(&resolve_view)),
+            Some(m) => (m, None),
             None => (&resolve_view, None),
         };
         let depth_view = self.depth.create_view(&Default::default());
@@ -189,6 +215,19 @@ impl Offscreen {
             multiview_mask: None,
         });
         draw(&mut pass);
+        drop(pass);
+        if let Some(plain) = self.draw.as_ref().filter(|_| self.sample_count == 1) {
+            let extent = wgpu::Extent3d {
+                width: self.size[0],
+                height: self.size[1],
+                depth_or_array_layers: 1,
+            };
+            encoder.copy_texture_to_texture(
+                plain.as_image_copy(),
+                self.resolve.as_image_copy(),
+                extent,
+            );
+        }
     }
 
     /// Runs `draw` in a pass cleared to `background` and reads the image back.

@@ -67,15 +67,12 @@ const _: () =
 pub struct SceneRenderer {
     format: wgpu::TextureFormat,
     depth: Option<wgpu::TextureFormat>,
-    shader: wgpu::ShaderModule,
     uniform: wgpu::Buffer,
     bind_group: wgpu::BindGroup,
     layout: wgpu::PipelineLayout,
-    /// The pipelines for the sample count drawn now.
+    /// Every pipeline, for one sample count. (A renderer never switches: on lavapipe a
+    /// second set alive beside the first recompiled shaders every frame.)
     pipes: Pipelines,
-    /// Those for the other sample count, once used: the window switches between MSAA
-    /// while still and none while moving, and must not recompile them every time.
-    spare: Option<Pipelines>,
     /// Uploaded meshes, the one drawn last: switching back to a cached one (a FRAMES
     /// morph, an undo) uploads nothing.
     meshes: Vec<GpuMesh>,
@@ -164,9 +161,7 @@ impl SceneRenderer {
         Self {
             format,
             depth,
-            shader,
             pipes,
-            spare: None,
             layout,
             uniform,
             bind_group,
@@ -186,26 +181,6 @@ impl SceneRenderer {
     #[must_use]
     pub fn sample_count(&self) -> u32 {
         self.pipes.sample_count
-    }
-
-    /// Draws into targets of `sample_count` samples (1 or 4) from now on, building those
-    /// pipelines the first time and keeping the previous set for switching back.
-    pub fn use_sample_count(&mut self, device: &wgpu::Device, sample_count: u32) {
-        if self.pipes.sample_count == sample_count {
-            return;
-        }
-        let next = match self.spare.take() {
-            Some(p) if p.sample_count == sample_count => p,
-            _ => Pipelines::build(&PipelineContext {
-                device,
-                layout: &self.layout,
-                shader: &self.shader,
-                format: self.format,
-                sample_count,
-                depth: self.depth,
-            }),
-        };
-        self.spare = Some(std::mem::replace(&mut self.pipes, next));
     }
 
     /// Uploads `mesh` unless the mesh with this `key` is already on the GPU. Returns

@@ -10,6 +10,7 @@ mod lighting;
 pub mod limits;
 mod palette;
 mod preset;
+pub mod preview;
 mod projection;
 mod slice;
 

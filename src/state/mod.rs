@@ -15,4 +15,6 @@ pub use edits::EditBuffers;
 pub use export::{ExportFormat, ExportSettings};
 pub use mesh_file::MeshFileView;
 pub use timeline::{PlayMode, TimelineView};
-pub use viewer::{AutoMode, AutoRotate, Bookmark, ControlSettings, Controller, Pose, ViewerState};
+pub use viewer::{
+    AutoMode, AutoRotate, Bookmark, ControlSettings, Controller, DisplaySettings, Pose, ViewerState,
+};

@@ -74,6 +74,25 @@ impl Default for ControlSettings {
     }
 }
 
+/// How the window draws and what it reports about itself.
+#[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(default)]
+pub struct DisplaySettings {
+    /// Draw a cheaper preview while the view moves and frames run over budget.
+    pub preview: bool,
+    /// Show frame rate, mesh counts and the adapter in the status bar (F3).
+    pub stats: bool,
+}
+
+impl Default for DisplaySettings {
+    fn default() -> Self {
+        Self {
+            preview: true,
+            stats: false,
+        }
+    }
+}
+
 /// Constant-velocity auto-rotation, one speed per coordinate plane.
 #[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 #[serde(default)]
@@ -118,6 +137,8 @@ pub struct ViewerState {
     pub scene_path: String,
     /// Pointer and key controls.
     pub controls: ControlSettings,
+    /// Preview while moving, and the stats overlay.
+    pub display: DisplaySettings,
     /// Named orientations.
     pub bookmarks: Vec<Bookmark>,
     /// Mesh files opened lately, newest first.
@@ -149,6 +170,7 @@ impl Default for ViewerState {
             auto_rotate: AutoRotate::default(),
             scene_path: "scene.json".into(),
             controls: ControlSettings::default(),
+            display: DisplaySettings::default(),
             bookmarks: Vec::new(),
             recent: Vec::new(),
             animation: crate::anim::Animation::default(),

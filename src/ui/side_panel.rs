@@ -86,6 +86,15 @@ pub fn side_panel(
         section(ui, "Camera", |ui| {
             super::view_settings::camera_ui(ui, camera)
         });
+        section(ui, "Display", |ui| {
+            ui.checkbox(&mut state.display.preview, "Preview while moving")
+                .on_hover_text(
+                    "While the view moves and frames run over 1/24 s, draw it cheaper \
+                     (no MSAA, a lower scale, edges only for big meshes); full again when it stops",
+                );
+            ui.checkbox(&mut state.display.stats, "Stats in the status bar (F3)")
+                .on_hover_text("Frames per second, frame time and the graphics adapter");
+        });
         let preset = state.preset;
         section(ui, "Style", |ui| {
             ui.horizontal(|ui| {

@@ -1,0 +1,157 @@
+//! The preview: while the view moves (a drag, auto-rotate, playback, a device), the window
+//! draws it cheaper when frames run over budget (a lower render scale, and edges only for
+//! big meshes), and draws it in full again once it is still. Pure policy: it sees only
+//! frame times, so tests can drive it exactly.
+//!
+//! MSAA is not one of its steps: the window picks the sample count once, by adapter (on a
+//! software rasteriser none: there 4× cost ten times the scene, and switching counts
+//! made lavapipe recompile shaders every frame).
+
+/// The frame time the preview aims for, seconds (24 fps: the rate below which turning
+/// an object stops looking continuous). A tighter budget only blurred the view on
+/// lavapipe, where egui's panels alone take some 25 ms of it.
+pub const FRAME_BUDGET_S: f64 = 1.0 / 24.0;
+
+/// A smoothed frame time under this fraction of the budget steps quality back up.
+const FAST_FRACTION: f64 = 0.5;
+
+/// Frames drawn at a step before its smoothed time is judged.
+const SETTLE_FRAMES: u32 = 6;
+
+/// A step down must cut the smoothed frame time by this fraction, or it is undone: when
+/// the panels, not the scene, take the time, a smaller scale only blurs the view.
+const MIN_GAIN: f64 = 0.05;
+
+/// Weight of the newest frame in the smoothed frame time.
+const SMOOTHING: f64 = 0.3;
+
+/// A gap longer than this between frames is idle time, not a slow frame.
+const IDLE_GAP_S: f64 = 0.5;
+
+/// The preview's render scales. Step 0 is full quality.
+const STEPS: [f32; 4] = [1.0, 0.75, 0.5, 0.35];
+
+/// How one frame of the view is drawn.
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[must_use]
+pub struct Quality {
+    /// Texture pixels per window pixel, in (0, 1].
+    pub scale: f32,
+    /// Only the edges: faces and vertex dots left out.
+    pub edges_only: bool,
+}
+
+impl Quality {
+    /// Everything, at full resolution.
+    pub const FULL: Self = Self {
+        scale: 1.0,
+        edges_only: false,
+    };
+
+    /// True when anything is left out or reduced.
+    #[must_use]
+    pub fn is_preview(&self) -> bool {
+        *self != Self::FULL
+    }
+
+    /// What the status bar says: empty at full quality, else what the preview drops.
+    #[must_use]
+    pub fn describe(&self) -> String {
+        if !self.is_preview() {
+            return String::new();
+        }
+        let mut parts = Vec::new();
+        if self.scale < 1.0 {
+            parts.push(format!("{:.0} % scale", self.scale * 100.0));
+        }
+        if self.edges_only {
+            parts.push("edges only".to_owned());
+        }
+        format!("preview ({})", parts.join(", "))
+    }
+}
+
+/// Chooses each frame's quality from the frame times so far: steps down while the
+/// smoothed frame time is over budget, keeps a step only if it helped, and starts the
+/// next motion where the last one ended.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct PreviewGovernor {
+    step: usize,
+    /// The smoothed frame time of this motion, seconds.
+    smoothed: Option<f64>,
+    frames_at_step: u32,
+    /// The smoothed time just before the last step down, while that step is on trial.
+    before_step: Option<f64>,
+    /// Steps past this one did not help (until [`Self::reset`]).
+    useless_from: Option<usize>,
+}
+
+impl PreviewGovernor {
+    /// The quality of the next frame. `moving`: the view changes every frame;
+    /// `last_frame_s`: the time the last frame took; `big_mesh`: edges only in preview;
+    /// `enabled`: the user's switch (off: always full quality).
+    pub fn next(
+        &mut self,
+        moving: bool,
+        last_frame_s: f64,
+        big_mesh: bool,
+        enabled: bool,
+    ) -> Quality {
+        if !enabled || !moving {
+            // Still: full quality. The step is kept, so the next motion starts where
+            // this one ended instead of learning the budget again.
+            self.smoothed = None;
+            self.frames_at_step = 0;
+            self.before_step = None;
+            return Quality::FULL;
+        }
+        if last_frame_s.is_finite() && (0.0..IDLE_GAP_S).contains(&last_frame_s) {
+            let t = self
+                .smoothed
+                .map_or(last_frame_s, |s| s + SMOOTHING * (last_frame_s - s));
+            self.smoothed = Some(t);
+            self.frames_at_step += 1;
+            if self.frames_at_step >= SETTLE_FRAMES {
+                self.judge(t);
+            }
+        }
+        Quality {
+            scale: STEPS[self.step],
+            edges_only: big_mesh && self.step > 0,
+        }
+    }
+
+    /// The step for a settled smoothed frame time `t`.
+    fn judge(&mut self, t: f64) {
+        let last = self
+            .useless_from
+            .map_or(STEPS.len(), |u| u.min(STEPS.len()))
+            - 1;
+        if let Some(before) = self.before_step.take() {
+            if t > before * (1.0 - MIN_GAIN) {
+                // No gain: back up, and never try this far down again.
+                self.useless_from = Some(self.step);
+                self.step -= 1;
+                self.frames_at_step = 0;
+            }
+        } else if t > FRAME_BUDGET_S && self.step < last {
+            self.before_step = Some(t);
+            self.step += 1;
+            self.frames_at_step = 0;
+        } else if t < FRAME_BUDGET_S * FAST_FRACTION && self.step > 0 {
+            self.step -= 1;
+            self.frames_at_step = 0;
+        }
+    }
+
+    /// The render scale step now (0 is full scale).
+    #[must_use]
+    pub fn step(&self) -> usize {
+        self.step
+    }
+
+    /// Forgets what it learnt (a new mesh costs differently).
+    pub fn reset(&mut self) {
+        *self = Self::default();
+    }
+}

@@ -1,0 +1,101 @@
+//! The preview governor, driven by made-up frame times: when it steps the render scale
+//! down, when it undoes a step that did not help, and that a still view is always drawn
+//! in full.
+
+use hyperarc::scene::preview::{FRAME_BUDGET_S, PreviewGovernor, Quality};
+
+const SLOW: f64 = 0.080;
+
+/// Frames at a time that does not depend on the scale (the panels take it all).
+fn run_flat(g: &mut PreviewGovernor, frames: usize, dt: f64) -> Vec<Quality> {
+    (0..frames).map(|_| g.next(true, dt, false, true)).collect()
+}
+
+#[test]
+fn a_still_or_disabled_view_is_drawn_in_full() {
+    let mut g = PreviewGovernor::default();
+    for _ in 0..50 {
+        assert_eq!(g.next(false, SLOW, true, true), Quality::FULL, "still");
+        assert_eq!(
+            g.next(true, SLOW, true, false),
+            Quality::FULL,
+            "switched off"
+        );
+    }
+    assert_eq!(g.step(), 0);
+}
+
+#[test]
+fn a_fast_motion_stays_in_full() {
+    let mut g = PreviewGovernor::default();
+    let q = run_flat(&mut g, 100, FRAME_BUDGET_S * 0.9);
+    assert!(q.iter().all(|q| *q == Quality::FULL));
+}
+
+#[test]
+fn a_step_that_does_not_help_is_undone_and_not_tried_again() {
+    let mut g = PreviewGovernor::default();
+    let q = run_flat(&mut g, 6, SLOW);
+    // Six frames settle the first judgement, which steps down on the sixth.
+    assert_eq!(q[..5], [Quality::FULL; 5]);
+    assert_eq!(q[5].scale, 0.75);
+    // Six frames on trial at 0.75, as slow as before: back to full scale for good.
+    let q = run_flat(&mut g, 6, SLOW);
+    assert_eq!(
+        q[..5].iter().map(|q| q.scale).collect::<Vec<_>>(),
+        [0.75; 5]
+    );
+    assert_eq!(q[5], Quality::FULL);
+    let q = run_flat(&mut g, 60, SLOW);
+    assert!(q.iter().all(|q| *q == Quality::FULL), "{q:?}");
+}
+
+#[test]
+fn scales_down_until_the_scene_fits_the_budget() {
+    // A frame of 20 ms of panels plus a scene of 60 ms at full scale, by pixel count.
+    let cost = |scale: f32| 0.020 + 0.060 * f64::from(scale * scale);
+    let mut g = PreviewGovernor::default();
+    let mut q = Quality::FULL;
+    for _ in 0..200 {
+        q = g.next(true, cost(q.scale), false, true);
+    }
+    // 0.75 costs 54 ms, 0.5 costs 35 ms: under the 41.7 ms budget.
+    assert_eq!(q.scale, 0.5, "{q:?}");
+    assert!(cost(0.5) < FRAME_BUDGET_S && cost(0.75) > FRAME_BUDGET_S);
+    // The next motion starts where this one ended.
+    assert_eq!(g.next(false, 0.0, false, true), Quality::FULL);
+    assert_eq!(g.next(true, f64::INFINITY, false, true).scale, 0.5);
+    g.reset();
+    assert_eq!(g.next(true, f64::INFINITY, false, true), Quality::FULL);
+}
+
+#[test]
+fn big_meshes_drop_faces_in_preview_and_idle_gaps_are_not_slow_frames() {
+    let mut g = PreviewGovernor::default();
+    for _ in 0..30 {
+        assert_eq!(
+            g.next(true, 2.0, true, true),
+            Quality::FULL,
+            "a 2 s gap is idle"
+        );
+    }
+    let q = (0..6).map(|_| g.next(true, SLOW, true, true)).last();
+    assert_eq!(
+        q,
+        Some(Quality {
+            scale: 0.75,
+            edges_only: true
+        })
+    );
+}
+
+#[test]
+fn the_status_bar_names_what_the_preview_drops() {
+    assert_eq!(Quality::FULL.describe(), "");
+    let q = Quality {
+        scale: 0.5,
+        edges_only: true,
+    };
+    assert_eq!(q.describe(), "preview (50 % scale, edges only)");
+    assert!(q.is_preview() && !Quality::FULL.is_preview());
+}
