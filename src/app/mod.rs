@@ -21,12 +21,14 @@ mod timeline;
 mod timeline_actions;
 mod view;
 mod view_texture;
+mod window_bench;
 
 pub use actions::parse_pq;
 pub use controls::{Controls, UndoStep, mode_for};
 pub use keys::{CONSTRAIN_KEY, KEY_BINDINGS, KeyAction, KeyBinding, POINTER_BINDINGS, Trigger};
 pub use open_mesh::OpenMesh;
 pub use timeline::{AUTOSAVE_SECONDS, Timeline};
+pub use window_bench::WindowBenchReport;
 
 use std::io::Write as _;
 
@@ -64,6 +66,8 @@ pub struct ViewerApp {
     pacing: pacing::Pacing,
     /// The adapter's name and whether it is a software rasteriser (the stats line).
     adapter: Option<(String, bool)>,
+    /// The window benchmark's driver, when this window is one.
+    bench: Option<window_bench::WindowBench>,
 }
 
 impl ViewerApp {
@@ -101,6 +105,7 @@ impl ViewerApp {
             frame_stats: None,
             pacing: pacing::Pacing::new(),
             adapter,
+            bench: None,
         };
         app.open.gpu_buffer_limit = gpu_buffer_limit;
         // Autosave only for a real window (with storage): tests choose their own path.
@@ -219,7 +224,10 @@ impl ViewerApp {
 impl eframe::App for ViewerApp {
     fn ui(&mut self, ui: &mut egui::Ui, _frame: &mut eframe::Frame) {
         let dt = ui.input(|i| f64::from(i.stable_dt).min(0.1));
-        let running = self.advance(dt);
+        let mut running = self.advance(dt);
+        if self.bench.is_some() {
+            running = true;
+        }
         if running {
             ui.ctx().request_repaint();
         }
@@ -230,6 +238,19 @@ impl eframe::App for ViewerApp {
         self.load_mesh();
         let ghosts = self.timeline.ghost_rots(&self.state);
         let quality = self.pace(ui.ctx(), running);
+        if let Some(b) = &mut self.bench {
+            let ppp = ui.ctx().pixels_per_point();
+            let r = ui.available_rect_before_wrap();
+            let px = [r.width(), r.height()].map(|v| (v * ppp).round().max(0.0) as u32);
+            let q = quality.describe();
+            b.describe(
+                px,
+                self.adapter.as_ref(),
+                q,
+                self.open.shown(),
+                &self.state.view,
+            );
+        }
         egui::CentralPanel::default()
             .frame(egui::Frame::NONE)
             .show(ui, |ui| {
@@ -243,6 +264,11 @@ impl eframe::App for ViewerApp {
                     quality,
                 );
             });
+        if let Some(b) = &mut self.bench {
+            // Last, as a drag's turn lands: turning before the panels were drawn made
+            // lavapipe recompile shaders every frame (see BENCHMARKS.md).
+            b.drive(ui.ctx(), &mut self.state);
+        }
         // The policy: turning the view by hand pauses playback.
         self.timeline.pause_if_turned(&self.state);
         if let Some(line) = self
@@ -265,34 +291,82 @@ impl eframe::App for ViewerApp {
     }
 }
 
-/// Opens the viewer window, on `open` when given (a mesh name, diagram or file, or a scene
-/// or animation file). Returns when it closes; an error (no adapter, no display) comes back
-/// as a plain message naming the fix.
-pub fn run(open: Option<&str>) -> anyhow::Result<()> {
-    let open = open.map(str::to_owned);
-    let options = eframe::NativeOptions {
+/// The window's options at `size` logical pixels.
+fn native_options(size: [f32; 2]) -> eframe::NativeOptions {
+    eframe::NativeOptions {
         viewport: egui::ViewportBuilder::default()
             .with_title("Hyperarc")
-            .with_inner_size([1280.0, 800.0])
+            .with_inner_size(size)
             .with_min_inner_size([1.0, 1.0]),
         // egui's own pass needs neither: the 3D view has its own MSAA and depth.
         multisampling: 1,
         depth_buffer: 0,
         renderer: eframe::Renderer::Wgpu,
         ..Default::default()
-    };
+    }
+}
+
+/// The view's sample count for this adapter: on a software rasteriser 4× MSAA costs ten
+/// times the scene, and the edges are anti-aliased in their shader anyway.
+fn samples_for(cc: &eframe::CreationContext<'_>) -> u32 {
+    let software = cc
+        .wgpu_render_state
+        .as_ref()
+        .is_some_and(|rs| rs.adapter.get_info().device_type == wgpu::DeviceType::Cpu);
+    if software { 1 } else { WINDOW_MSAA }
+}
+
+/// What eframe's error means for the user.
+fn window_error(e: &eframe::Error) -> anyhow::Error {
+    let text = e.to_string();
+    if text.to_lowercase().contains("adapter") || matches!(e, eframe::Error::Wgpu(_)) {
+        anyhow::anyhow!("{}", crate::render::RenderError::NoAdapter(text))
+    } else {
+        anyhow::anyhow!("cannot open the viewer window: {text}")
+    }
+}
+
+/// Opens the window on `open` at `size` pixels, turns it continuously for `seconds`
+/// and closes it: `hyperarc bench --window`. Settings are neither read nor saved (a
+/// private storage folder under `scratch`), so the run is the defaults' and the user's
+/// state is untouched.
+pub fn run_bench(
+    open: &str,
+    seconds: f64,
+    size: [u32; 2],
+    scratch: &std::path::Path,
+) -> anyhow::Result<WindowBenchReport> {
+    let out = std::sync::Arc::new(std::sync::Mutex::new(None));
+    let mut options = native_options(size.map(|v| v as f32));
+    options.persistence_path = Some(scratch.join("bench-storage.ron"));
+    let open = open.to_owned();
+    let sink = std::sync::Arc::clone(&out);
     eframe::run_native(
         "Hyperarc",
         options,
         Box::new(move |cc| {
-            let software = cc
-                .wgpu_render_state
-                .as_ref()
-                .is_some_and(|rs| rs.adapter.get_info().device_type == wgpu::DeviceType::Cpu);
-            // On a software rasteriser 4× MSAA costs ten times the scene; the edges are
-            // anti-aliased in their shader anyway.
-            let samples = if software { 1 } else { WINDOW_MSAA };
-            let mut app = ViewerApp::new(cc, samples);
+            let mut app = ViewerApp::new(cc, samples_for(cc));
+            app.set_autosave_path(None);
+            app.open_target(&open);
+            app.bench = Some(window_bench::WindowBench::new(seconds, sink));
+            Ok(Box::new(app))
+        }),
+    )
+    .map_err(|e| window_error(&e))?;
+    let report = out.lock().ok().and_then(|mut o| o.take());
+    report.ok_or_else(|| anyhow::anyhow!("the window closed before the benchmark ended"))
+}
+
+/// Opens the viewer window, on `open` when given (a mesh name, diagram or file, or a scene
+/// or animation file). Returns when it closes; an error (no adapter, no display) comes back
+/// as a plain message naming the fix.
+pub fn run(open: Option<&str>) -> anyhow::Result<()> {
+    let open = open.map(str::to_owned);
+    eframe::run_native(
+        "Hyperarc",
+        native_options([1280.0, 800.0]),
+        Box::new(move |cc| {
+            let mut app = ViewerApp::new(cc, samples_for(cc));
             app.frame_stats = frame_stats::FrameStats::from_env();
             if let Some(target) = &open {
                 app.open_target(target);
@@ -300,12 +374,5 @@ pub fn run(open: Option<&str>) -> anyhow::Result<()> {
             Ok(Box::new(app))
         }),
     )
-    .map_err(|e| {
-        let text = e.to_string();
-        if text.to_lowercase().contains("adapter") || matches!(e, eframe::Error::Wgpu(_)) {
-            anyhow::anyhow!("{}", crate::render::RenderError::NoAdapter(text))
-        } else {
-            anyhow::anyhow!("cannot open the viewer window: {text}")
-        }
-    })
+    .map_err(|e| window_error(&e))
 }

@@ -25,15 +25,26 @@ pub struct BenchArgs {
     /// Target height.
     #[arg(long, default_value_t = 800)]
     pub height: u32,
-    /// Time spent per measurement, seconds (at least 3 frames are timed).
-    #[arg(long, default_value_t = 1.5)]
-    pub seconds: f64,
+    /// Time spent per measurement, seconds (at least 3 frames are timed); with
+    /// `--window`, how long the window turns [default: 1.5, with --window 5].
+    #[arg(long)]
+    pub seconds: Option<f64>,
     /// Largest synthetic mesh, edges.
     #[arg(long, default_value_t = 1_000_000)]
     pub max_edges: usize,
     /// Only the mesh library table (generation and polychoron frame times).
     #[arg(long)]
     pub meshes_only: bool,
+    /// Time the real window instead: it opens on `--mesh`, turns continuously with
+    /// continuous repaint for `--seconds`, and closes (needs a display).
+    #[arg(long)]
+    pub window: bool,
+    /// With `--window`: the mesh (a name, diagram or file).
+    #[arg(long, default_value = "tesseract", requires = "window")]
+    pub mesh: String,
+    /// With `--window`: print one JSON object instead of a line.
+    #[arg(long, requires = "window")]
+    pub json: bool,
 }
 
 /// The shortest time per measurement `--seconds` takes (at least 3 frames are timed anyway).
@@ -43,7 +54,7 @@ const MIN_SECONDS: f64 = 0.01;
 const MAX_SECONDS: f64 = 600.0;
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
-enum Path {
+pub(super) enum Path {
     Quads,
     Quads4x,
     OnePixel,
@@ -64,28 +75,31 @@ impl Path {
     }
 }
 
-struct Timing {
-    cpu_ms: f64,
-    frame_ms: f64,
-    frames: usize,
+pub(super) struct Timing {
+    pub cpu_ms: f64,
+    pub frame_ms: f64,
+    pub frames: usize,
 }
 
 /// Runs the benchmark and prints a Markdown table.
 pub fn run(args: &BenchArgs) -> anyhow::Result<()> {
-    if !(MIN_SECONDS..=MAX_SECONDS).contains(&args.seconds) {
+    let seconds = args.seconds.unwrap_or(if args.window { 5.0 } else { 1.5 });
+    if !(MIN_SECONDS..=MAX_SECONDS).contains(&seconds) {
         anyhow::bail!(
-            "--seconds {} is outside {MIN_SECONDS}..={MAX_SECONDS} (the time per measurement)",
-            args.seconds
+            "--seconds {seconds} is outside {MIN_SECONDS}..={MAX_SECONDS} (the time per measurement)"
         );
+    }
+    if args.window {
+        return super::bench_window::run(args, seconds);
     }
     let gpu = Gpu::headless()?;
     let size = [args.width, args.height];
     super::output::line(&format!("adapter: {}", gpu.describe()))?;
     super::output::line(&format!(
         "target: {}×{} {:?}; {:.1} s per row\n",
-        size[0], size[1], OFFSCREEN_FORMAT, args.seconds
+        size[0], size[1], OFFSCREEN_FORMAT, seconds
     ))?;
-    mesh_table(&gpu, size, args.seconds)?;
+    mesh_table(&gpu, size, seconds)?;
     if args.meshes_only {
         return Ok(());
     }
@@ -129,7 +143,7 @@ pub fn run(args: &BenchArgs) -> anyhow::Result<()> {
                 vertices: false,
                 cells: false,
             };
-            let budget = Duration::from_secs_f64(args.seconds);
+            let budget = Duration::from_secs_f64(seconds);
             let t = time_path(
                 &gpu,
                 renderer,
@@ -269,7 +283,7 @@ fn upload(gpu: &Gpu, renderer: &mut SceneRenderer, key: u64, mesh: &Mesh4) -> an
 
 /// Times frames of `mesh` along `path`, drawing `layers` in `scene`'s style.
 #[allow(clippy::too_many_arguments)] // Each is one axis of the benchmark.
-fn time_path(
+pub(super) fn time_path(
     gpu: &Gpu,
     renderer: &SceneRenderer,
     target: &Offscreen,
@@ -352,7 +366,7 @@ fn time_path(
 
 /// The median: robust to the odd frame where the OS or a software rasteriser's worker
 /// threads got in the way.
-fn median(v: &mut [f64]) -> f64 {
+pub(super) fn median(v: &mut [f64]) -> f64 {
     v.sort_by(f64::total_cmp);
     v[v.len() / 2]
 }

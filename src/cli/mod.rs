@@ -5,6 +5,7 @@
 
 pub mod animate;
 pub mod bench;
+mod bench_window;
 pub mod keyframes;
 pub mod look;
 pub mod mesh;
