@@ -8,7 +8,7 @@ use common::ui::drop_file;
 use std::path::{Path, PathBuf};
 
 use egui_kittest::Harness;
-use egui_kittest::kittest::Queryable;
+use egui_kittest::kittest::{NodeT as _, Queryable};
 use hyperarc::app::ViewerApp;
 
 fn harness(test: &str) -> Option<Harness<'static, ViewerApp>> {
@@ -67,7 +67,10 @@ fn the_mesh_field_validates_as_you_type() {
     };
     let field = h.get_by_label("Diagram, product or file");
     field.focus();
-    field.type_text("x6o3o3o");
+    // The field starts with the open mesh's name: replace it.
+    h.key_press_modifiers(egui::Modifiers::COMMAND, egui::Key::A);
+    h.get_by_label("Diagram, product or file")
+        .type_text("x6o3o3o");
     h.run();
     h.get_by_label_contains("use 2, 3, 4 or 5");
     let field = h.get_by_label("Diagram, product or file");
@@ -80,4 +83,65 @@ fn the_mesh_field_validates_as_you_type() {
     h.get_by_label("Show").click_accesskit();
     h.run();
     assert_eq!(h.state().mesh().vertices().len(), 24, "the 24-cell");
+}
+
+#[test]
+fn enter_opens_the_typed_mesh_show_waits_for_valid_text_and_the_field_names_what_is_open() {
+    let Some(mut h) = harness("enter_opens_the_typed_mesh") else {
+        return;
+    };
+    let field_text =
+        |h: &Harness<'_, ViewerApp>| h.get_by_label("Diagram, product or file").value();
+    assert_eq!(
+        field_text(&h).as_deref(),
+        Some("tesseract"),
+        "names the open mesh"
+    );
+    let field = h.get_by_label("Diagram, product or file");
+    field.focus();
+    h.key_press_modifiers(egui::Modifiers::COMMAND, egui::Key::A);
+    h.get_by_label("Diagram, product or file")
+        .type_text("x7o3o3o");
+    h.run();
+    assert!(
+        h.get_by_label("Show").accesskit_node().is_disabled(),
+        "invalid text: Show is off"
+    );
+    h.key_press(egui::Key::Enter);
+    h.run();
+    assert_eq!(
+        h.state().mesh().vertices().len(),
+        16,
+        "Enter on invalid text opens nothing"
+    );
+    let field = h.get_by_label("Diagram, product or file");
+    field.focus();
+    h.key_press_modifiers(egui::Modifiers::COMMAND, egui::Key::A);
+    h.get_by_label("Diagram, product or file")
+        .type_text("5-cell");
+    h.run();
+    assert!(!h.get_by_label("Show").accesskit_node().is_disabled());
+    h.key_press(egui::Key::Enter);
+    h.run();
+    assert_eq!(
+        h.state().mesh().vertices().len(),
+        5,
+        "Enter opens the 5-cell"
+    );
+    // Opened another way (a dropped file), the field follows.
+    let dir = std::env::temp_dir().join(format!("hyperarc-field-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("dir");
+    let path = dir.join("cube.4off");
+    std::fs::write(
+        &path,
+        hyperarc::mesh::write_4off(&hyperarc::mesh::tesseract()),
+    )
+    .expect("file");
+    drop_file(&mut h, &path);
+    assert_eq!(
+        field_text(&h).as_deref(),
+        path.to_str(),
+        "the field shows the file"
+    );
+    let _ = std::fs::remove_dir_all(&dir);
 }

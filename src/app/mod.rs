@@ -115,6 +115,7 @@ impl ViewerApp {
             );
         }
         app.load_mesh();
+        app.edits.mesh = app.open.source_name().to_owned();
         app.started = true;
         app
     }
@@ -183,6 +184,7 @@ impl ViewerApp {
     /// Loads the state's mesh if it changed, and rebuilds the shown mesh.
     fn load_mesh(&mut self) {
         let before = self.open.key();
+        let source_before = self.open.source_name().to_owned();
         if let Some(msg) = self.open.load(&mut self.state, self.started) {
             self.status = msg;
         }
@@ -190,6 +192,10 @@ impl ViewerApp {
         if self.open.key() != before {
             // Another mesh costs differently: the preview learns it again.
             self.pacing.reset();
+        }
+        if self.open.source_name() != source_before {
+            // The field names what is open, however it was opened (browser, drop, Enter).
+            self.edits.mesh = self.open.source_name().to_owned();
         }
     }
 

@@ -133,6 +133,50 @@ fn section(ui: &mut egui::Ui, title: &str, body: impl FnOnce(&mut egui::Ui)) {
         .show(ui, body);
 }
 
+/// The typed mesh: Enter or Show opens it; Show is enabled only on a valid name or a path,
+/// and the line under the field is always there, so nothing moves while typing.
+fn mesh_field(ui: &mut egui::Ui, text: &mut String, action: &mut Option<PanelAction>) {
+    let (mut enter, mut show) = (false, false);
+    let trimmed = text.trim().to_owned();
+    // Live validation: names and diagrams are checked as they are typed; a file is
+    // checked when it is opened.
+    let verdict = if trimmed.is_empty() {
+        Err("type a name, diagram, product or file path".to_owned())
+    } else {
+        match crate::mesh::check_name(&trimmed) {
+            Ok(()) => Ok("valid"),
+            Err(_) if crate::mesh::looks_like_file(&trimmed) => {
+                Ok("a file: it is read when you press Enter or Show")
+            }
+            Err(e) => Err(e.to_string()),
+        }
+    };
+    ui.horizontal(|ui| {
+        let l = ui.label("Diagram, product or file");
+        let r = ui
+            .add(egui::TextEdit::singleline(text).desired_width(150.0))
+            .labelled_by(l.id)
+            .on_hover_text(
+                "A built-in name (120-cell), a Coxeter–Dynkin diagram (x4o3o3o), a product \
+                 (duoprism:5,7) or a file path; Enter shows it",
+            );
+        enter = r.lost_focus() && ui.input(|i| i.key_pressed(egui::Key::Enter));
+        show = ui
+            .add_enabled(verdict.is_ok(), egui::Button::new("Show"))
+            .on_hover_text("Show the typed mesh (Enter)")
+            .on_disabled_hover_text("Type a valid name, diagram, product or a file path")
+            .clicked();
+    });
+    match &verdict {
+        Ok(note) => ui.colored_label(egui::Color32::LIGHT_GREEN, *note),
+        Err(e) if trimmed.is_empty() => ui.weak(e),
+        Err(e) => ui.colored_label(egui::Color32::LIGHT_RED, e),
+    };
+    if verdict.is_ok() && (enter || show) {
+        *action = Some(PanelAction::LoadMesh);
+    }
+}
+
 fn mesh_section(
     ui: &mut egui::Ui,
     state: &mut ViewerState,
@@ -147,29 +191,7 @@ fn mesh_section(
                 ui.selectable_value(&mut state.mesh, name.to_owned(), name);
             }
         });
-    ui.horizontal(|ui| {
-        let l = ui.label("Diagram, product or file");
-        ui.text_edit_singleline(&mut edits.mesh).labelled_by(l.id);
-    });
-    let text = edits.mesh.trim();
-    if !text.is_empty() {
-        // Live validation: names and diagrams are checked as they are typed; a file is
-        // checked when it is opened.
-        match crate::mesh::check_name(text) {
-            Ok(()) => {
-                ui.colored_label(egui::Color32::LIGHT_GREEN, "valid");
-            }
-            Err(_) if crate::mesh::looks_like_file(text) => {
-                ui.small("a file: it is read when you press Show");
-            }
-            Err(e) => {
-                ui.colored_label(egui::Color32::LIGHT_RED, e.to_string());
-            }
-        }
-        if ui.button("Show").clicked() {
-            *action = Some(PanelAction::LoadMesh);
-        }
-    }
+    mesh_field(ui, &mut edits.mesh, action);
     ui.horizontal(|ui| {
         if ui.button("Open file…").clicked() {
             *action = Some(PanelAction::Browse);
