@@ -471,3 +471,119 @@ fn the_status_bar_names_the_mesh_and_f3_shows_the_stats() {
         "F3 hides them again"
     );
 }
+
+#[test]
+fn tab_hides_both_panels_esc_closes_help_and_ctrl_o_opens_the_browser() {
+    let Some(mut h) = harness("tab_hides_both_panels") else {
+        return;
+    };
+    h.get_by_label("Hyperarc");
+    h.get_by_label("Add key (K)");
+    h.key_press(egui::Key::Tab);
+    h.run();
+    assert!(
+        h.query_by_label("Hyperarc").is_none(),
+        "the side panel is hidden"
+    );
+    assert!(
+        h.query_by_label("Add key (K)").is_none(),
+        "the timeline is hidden"
+    );
+    // The single-key shortcuts still work: Tab moved no focus onto a button.
+    h.key_press(egui::Key::E);
+    h.run();
+    let d = orientation(&h).decompose();
+    assert!(
+        (d.angles[0] - 5f64.to_radians()).abs() < 1e-9,
+        "E still turns"
+    );
+    h.key_press(egui::Key::Tab);
+    h.run();
+    h.get_by_label("Hyperarc");
+    h.get_by_label("Add key (K)");
+    h.key_press(egui::Key::F1);
+    h.run();
+    h.get_by_label("Hyperarc controls");
+    h.key_press(egui::Key::Escape);
+    h.run();
+    assert!(
+        h.query_by_label("Hyperarc controls").is_none(),
+        "Esc closed help"
+    );
+    h.key_press_modifiers(Modifiers::COMMAND, egui::Key::O);
+    h.run();
+    assert!(h.state().state.display.side_panel);
+    h.get_by_label("Open a mesh or scene");
+    h.key_press(egui::Key::Escape);
+    h.run();
+    assert!(
+        h.query_by_label("Open a mesh or scene").is_none(),
+        "Esc closed the browser"
+    );
+}
+
+#[test]
+fn dragging_the_side_panels_edge_resizes_it_and_turns_nothing() {
+    let Some(mut h) = harness("dragging_the_side_panels_edge") else {
+        return;
+    };
+    let start = h.state().state.pose();
+    // Find the panel's edge as the user does: where the pointer becomes a resize cursor.
+    let y = 400.0;
+    let resize = |h: &mut Harness<'_, ViewerApp>, x: f32| {
+        h.hover_at(pos2(x, y));
+        h.run();
+        matches!(
+            h.output().platform_output.cursor_icon,
+            egui::CursorIcon::ResizeHorizontal
+                | egui::CursorIcon::ResizeColumn
+                | egui::CursorIcon::ResizeEast
+                | egui::CursorIcon::ResizeWest
+        )
+    };
+    let edge = (150..800)
+        .map(|x| x as f32)
+        .find(|&x| resize(&mut h, x))
+        .expect("a resize cursor over the side panel's edge");
+    let width_before = h.get_by_label("Hyperarc").rect().left();
+    drag(
+        &mut h,
+        pos2(edge, y),
+        &[pos2(edge + 40.0, y), pos2(edge + 80.0, y)],
+        true,
+        Modifiers::NONE,
+        PointerButton::Primary,
+    );
+    assert_eq!(
+        h.state().state.pose(),
+        start,
+        "the edge's drag turned nothing"
+    );
+    assert!(
+        resize(&mut h, edge + 80.0) || resize(&mut h, edge + 79.0) || resize(&mut h, edge + 81.0),
+        "the edge moved with the drag"
+    );
+    assert_eq!(h.get_by_label("Hyperarc").rect().left(), width_before);
+}
+
+#[test]
+fn ctrl_s_saves_the_scene_and_plain_s_still_turns() {
+    let Some(mut h) = harness("ctrl_s_saves_the_scene") else {
+        return;
+    };
+    let dir = std::env::temp_dir().join(format!("hyperarc-ctrl-s-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("dir");
+    let path = dir.join("saved.json");
+    h.state_mut().state.scene_path = path.to_string_lossy().into_owned();
+    h.key_press(egui::Key::S);
+    h.run();
+    assert!(!path.exists(), "plain S is a key step, not a save");
+    let turned = h.state().state.pose();
+    h.key_press_modifiers(Modifiers::COMMAND, egui::Key::S);
+    h.run();
+    let text = std::fs::read_to_string(&path).expect("Ctrl+S wrote the scene");
+    let scene = hyperarc::scene::Scene::from_json(&text).expect("a scene file");
+    assert_eq!(scene.mesh, "tesseract");
+    assert_eq!(h.state().state.pose(), turned, "Ctrl+S turned nothing");
+    let _ = std::fs::remove_dir_all(&dir);
+}

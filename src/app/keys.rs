@@ -44,6 +44,16 @@ pub enum KeyAction {
     Timeline(TimelineAction),
     /// Show or hide the stats in the status bar.
     Stats,
+    /// Hide both panels (side and timeline), or show them again.
+    TogglePanels,
+    /// Close the help window, the export dialog and the file browser.
+    CloseDialogs,
+    /// Full screen on or off.
+    FullScreen,
+    /// Open a mesh, scene or animation file (the file browser).
+    OpenFile,
+    /// Save the scene to the side panel's scene path.
+    SaveScene,
 }
 
 /// What sets a binding off.
@@ -276,6 +286,41 @@ pub const KEY_BINDINGS: &[KeyBinding] = &[
         repeats: true,
     },
     KeyBinding {
+        label: "Tab",
+        help: "hide both panels for the whole window as view, or show them again",
+        triggers: &[Trigger::Plain(Key::Tab)],
+        action: KeyAction::TogglePanels,
+        repeats: false,
+    },
+    KeyBinding {
+        label: "Esc",
+        help: "close help, the export dialog and the file browser",
+        triggers: &[Trigger::Any(Key::Escape)],
+        action: KeyAction::CloseDialogs,
+        repeats: false,
+    },
+    KeyBinding {
+        label: "F11",
+        help: "full screen on or off",
+        triggers: &[Trigger::Any(Key::F11)],
+        action: KeyAction::FullScreen,
+        repeats: false,
+    },
+    KeyBinding {
+        label: "Ctrl+O",
+        help: "open a mesh, scene or animation file",
+        triggers: &[Trigger::Command(Key::O)],
+        action: KeyAction::OpenFile,
+        repeats: false,
+    },
+    KeyBinding {
+        label: "Ctrl+S",
+        help: "save the scene to the side panel's scene path",
+        triggers: &[Trigger::Command(Key::S)],
+        action: KeyAction::SaveScene,
+        repeats: false,
+    },
+    KeyBinding {
         label: "F3",
         help: "stats in the status bar: fps, frame time, counts, adapter",
         triggers: &[Trigger::Any(Key::F3)],
@@ -296,7 +341,11 @@ pub const POINTER_BINDINGS: &[(&str, &str)] = &[
         "4D: xw and yw (right from the centre turns w toward x)",
     ),
     ("Shift + Ctrl + drag, or middle drag", "4D depth: xw and zw"),
-    ("Alt + drag", "left-isoclinic: only p moves"),
+    (
+        "Alt + drag",
+        "left-isoclinic: only p moves (most Linux window managers take Alt + drag for \
+         moving windows: pick the mode in the toolbar's plain-drag menu instead)",
+    ),
     ("Alt + Shift + drag", "right-isoclinic: only q moves"),
     (
         "hold C while dragging",
@@ -382,6 +431,11 @@ impl ViewerApp {
                 continue;
             };
             let shift = matches!(event, egui::Event::Key { modifiers, .. } if modifiers.shift);
+            if binding.action == KeyAction::TogglePanels {
+                // Tab is ours while nothing has the keyboard: egui would otherwise move
+                // focus to a button, which then swallows the single-key shortcuts.
+                ctx.memory_mut(|m| m.move_focus(egui::FocusDirection::None));
+            }
             self.act_key(binding.action.clone(), shift);
         }
     }
@@ -409,6 +463,31 @@ impl ViewerApp {
             }
             KeyAction::Timeline(a) => self.act_timeline(a),
             KeyAction::Stats => st.display.stats = !st.display.stats,
+            KeyAction::TogglePanels => {
+                let d = &mut st.display;
+                let show = !(d.side_panel || d.timeline);
+                (d.side_panel, d.timeline) = (show, show);
+            }
+            KeyAction::CloseDialogs
+            | KeyAction::FullScreen
+            | KeyAction::OpenFile
+            | KeyAction::SaveScene => self.act_window_key(&action),
+        }
+    }
+
+    /// The keys that act on the window and its dialogs rather than the state.
+    fn act_window_key(&mut self, action: &KeyAction) {
+        let pose = self.state.pose();
+        match action {
+            KeyAction::CloseDialogs => {
+                self.controls.help_open = false;
+                self.export.open = false;
+                self.browser.open = false;
+            }
+            KeyAction::FullScreen => self.toggle_full_screen = true,
+            KeyAction::OpenFile => self.act(crate::ui::PanelAction::Browse, pose),
+            KeyAction::SaveScene => self.act(crate::ui::PanelAction::SaveScene, pose),
+            _ => {}
         }
     }
 }

@@ -20,9 +20,15 @@ impl ViewerApp {
             .frame(unfilled(ui, egui::Frame::side_top_panel))
             .show(ui, |ui| self.status_bar(ui));
         let mut timeline_actions = Vec::new();
+        // The view keeps at least this much of the window, however the panels are dragged.
+        let room = ui.available_size() - egui::vec2(MIN_VIEW_POINTS, MIN_VIEW_POINTS);
+        let (mut timeline_shown, mut side_shown) =
+            (self.state.display.timeline, self.state.display.side_panel);
         egui::Panel::bottom("timeline")
             .frame(unfilled(ui, egui::Frame::side_top_panel))
-            .show(ui, |ui| {
+            .resizable(true)
+            .max_size(room.y.max(60.0))
+            .show_collapsible(ui, &mut timeline_shown, |ui| {
                 let (view, plot) = self.timeline.view_and_plot(&self.state.animation);
                 timeline_actions = crate::ui::timeline_panel(
                     ui,
@@ -56,7 +62,8 @@ impl ViewerApp {
             .frame(unfilled(ui, egui::Frame::side_top_panel))
             .resizable(true)
             .default_size(340.0)
-            .show(ui, |ui| {
+            .max_size(room.x.max(120.0))
+            .show_collapsible(ui, &mut side_shown, |ui| {
                 action = crate::ui::side_panel(
                     ui,
                     &mut self.state,
@@ -67,6 +74,8 @@ impl ViewerApp {
                     slice_counts,
                 );
             });
+        // Dragged shut or open by their edges.
+        (self.state.display.timeline, self.state.display.side_panel) = (timeline_shown, side_shown);
         if let Some(a) = action {
             self.act(a, pose_before);
         }
@@ -139,6 +148,9 @@ impl ViewerApp {
         }
     }
 }
+
+/// The 3D view's smallest side, points: dragging a panel never squeezes it below this.
+const MIN_VIEW_POINTS: f32 = 200.0;
 
 /// A panel's frame without its fill: the window is cleared to the panel colour instead
 /// ([`ViewerApp::clear_color`]), because on a software rasteriser egui's fill of every

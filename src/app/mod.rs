@@ -66,6 +66,8 @@ pub struct ViewerApp {
     pacing: pacing::Pacing,
     /// The adapter's name and whether it is a software rasteriser (the stats line).
     adapter: Option<(String, bool)>,
+    /// F11 asked to switch full screen, until the window has been told.
+    toggle_full_screen: bool,
     /// The window benchmark's driver, when this window is one.
     bench: Option<window_bench::WindowBench>,
 }
@@ -106,6 +108,7 @@ impl ViewerApp {
             pacing: pacing::Pacing::new(),
             adapter,
             bench: None,
+            toggle_full_screen: false,
         };
         app.open.gpu_buffer_limit = gpu_buffer_limit;
         // Autosave only for a real window (with storage): tests choose their own path.
@@ -238,6 +241,11 @@ impl eframe::App for ViewerApp {
             ui.ctx().request_repaint();
         }
         self.keys(ui.ctx());
+        if std::mem::take(&mut self.toggle_full_screen) {
+            let on = ui.input(|i| i.viewport().fullscreen).unwrap_or(false);
+            ui.ctx()
+                .send_viewport_cmd(egui::ViewportCommand::Fullscreen(!on));
+        }
         let pose_before = self.state.pose();
         self.layout(ui, pose_before);
         self.state.view = std::mem::take(&mut self.state.view).sanitized();

@@ -109,7 +109,15 @@ pub fn scene_view(
     quality: crate::scene::preview::Quality,
 ) {
     let rect = ui.available_rect_before_wrap();
-    let response = ui.allocate_rect(rect, egui::Sense::click_and_drag());
+    // The view's edges belong to the panels' resize handles: a drag there resizes a
+    // panel instead of turning the object.
+    let margin = ui.style().interaction.resize_grab_radius_side + 2.0;
+    let response = ui.allocate_rect(rect, egui::Sense::hover());
+    let response = ui.interact(
+        rect.shrink(margin),
+        response.id.with("turn"),
+        egui::Sense::click_and_drag(),
+    );
     let ball = view_ball(rect, state.controls.ball_radius);
     controls.pointer(ui, &response, ball, state);
     let background = state.view.style.background;

@@ -82,6 +82,10 @@ pub struct DisplaySettings {
     pub preview: bool,
     /// Show frame rate, mesh counts and the adapter in the status bar (F3).
     pub stats: bool,
+    /// The side panel is shown (Tab hides both panels).
+    pub side_panel: bool,
+    /// The timeline is shown.
+    pub timeline: bool,
 }
 
 impl Default for DisplaySettings {
@@ -89,6 +93,8 @@ impl Default for DisplaySettings {
         Self {
             preview: true,
             stats: false,
+            side_panel: true,
+            timeline: true,
         }
     }
 }

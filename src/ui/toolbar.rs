@@ -47,6 +47,12 @@ pub fn toolbar(
                 "Arcball drags turn the 4D light (Style → Lighting) instead of the object",
             );
         ui.separator();
+        let d = &mut state.display;
+        ui.toggle_value(&mut d.side_panel, "Side panel")
+            .on_hover_text("Show or hide the side panel (Tab hides or shows both panels)");
+        ui.toggle_value(&mut d.timeline, "Timeline")
+            .on_hover_text("Show or hide the timeline (Tab hides or shows both panels)");
+        ui.separator();
         for (label, a, enabled) in [
             ("Home", ToolbarAction::Home, true),
             ("Snap", ToolbarAction::Snap, true),
