@@ -12,6 +12,7 @@ mod controls;
 mod export;
 mod file_browser;
 mod frame_stats;
+mod key_table;
 mod keys;
 mod layout;
 mod open_mesh;
