@@ -528,7 +528,8 @@ fn dragging_the_side_panels_edge_resizes_it_and_turns_nothing() {
         return;
     };
     let start = h.state().state.pose();
-    // Find the panel's edge as the user does: where the pointer becomes a resize cursor.
+    // Find the panel's edge as the user does: coming from the view, where the pointer
+    // first becomes a resize cursor (sliders inside the panel show one too).
     let y = 400.0;
     let resize = |h: &mut Harness<'_, ViewerApp>, x: f32| {
         h.hover_at(pos2(x, y));
@@ -542,6 +543,7 @@ fn dragging_the_side_panels_edge_resizes_it_and_turns_nothing() {
         )
     };
     let edge = (150..800)
+        .rev()
         .map(|x| x as f32)
         .find(|&x| resize(&mut h, x))
         .expect("a resize cursor over the side panel's edge");

@@ -71,7 +71,7 @@ impl FileBrowser {
                     }
                     ui.monospace(self.dir.display().to_string());
                 });
-                ui.small(
+                ui.weak(
                     "Mesh files (4OFF, OFF, MESH, SKEL, LIST, FRAMES, …) open as the mesh; \
                      .json files as a scene or an animation.",
                 );

@@ -22,10 +22,17 @@ pub fn palette_legend(ui: &mut egui::Ui, palette: Palette) {
         );
         ui.painter().rect_filled(r, 0.0, color);
     }
-    ui.horizontal(|ui| {
-        ui.small("w = -1 (far)");
-        ui.with_layout(egui::Layout::right_to_left(egui::Align::Center), |ui| {
-            ui.small("w = +1 (near the 4D eye)");
-        });
-    });
+    // The labels' row is exactly the bar's width, so "w = +1" ends where the bar ends.
+    let row = egui::vec2(width, ui.text_style_height(&egui::TextStyle::Body));
+    ui.allocate_ui_with_layout(
+        row,
+        egui::Layout::left_to_right(egui::Align::Center),
+        |ui| {
+            ui.weak("w = −1 (far)");
+            ui.with_layout(egui::Layout::right_to_left(egui::Align::Center), |ui| {
+                ui.weak("w = +1 (near)")
+                    .on_hover_text("The side nearest the 4D eye");
+            });
+        },
+    );
 }

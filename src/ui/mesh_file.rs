@@ -9,7 +9,7 @@ use crate::state::MeshFileView;
 pub fn mesh_file_details(ui: &mut egui::Ui, view: &mut MeshFileView) -> bool {
     let mut switch = false;
     for n in &view.notes {
-        ui.small(n);
+        ui.weak(n);
     }
     if let Some(r) = view.reading {
         ui.horizontal_wrapped(|ui| {
@@ -17,7 +17,7 @@ pub fn mesh_file_details(ui: &mut egui::Ui, view: &mut MeshFileView) -> bool {
             if view.ambiguous {
                 ui.colored_label(ui.visuals().warn_fg_color, text);
             } else {
-                ui.small(text);
+                ui.weak(text);
             }
             if ui
                 .small_button(format!(
@@ -107,7 +107,7 @@ pub fn mesh_file_details(ui: &mut egui::Ui, view: &mut MeshFileView) -> bool {
             ui.checkbox(&mut view.follow_timeline, "follow the timeline")
                 .on_hover_text("Morph with the timeline's playhead at this many frames per second");
         });
-        ui.small(format!(
+        ui.weak(format!(
             "{} vertex keyframes (Meshview FRAMES), morphed linearly",
             view.frames
         ));

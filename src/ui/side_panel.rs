@@ -192,14 +192,15 @@ fn mesh_section(
             }
         });
     mesh_field(ui, &mut edits.mesh, action);
-    ui.horizontal(|ui| {
-        if ui.button("Open file…").clicked() {
-            *action = Some(PanelAction::Browse);
-        }
-        ui.small(
-            "or drop a mesh file (4OFF, OFF, MESH, SKEL, LIST, FRAMES…) or a scene on the window",
-        );
-    });
+    if ui
+        .button("Open file…")
+        .on_hover_text("Browse for a mesh, scene or animation file (Ctrl+O)")
+        .clicked()
+    {
+        *action = Some(PanelAction::Browse);
+    }
+    // On its own line, so it wraps to the panel instead of widening it.
+    ui.weak("or drop a mesh file (4OFF, OFF, MESH, SKEL, LIST, FRAMES…) or a scene on the window");
     if !state.recent.is_empty() {
         ui.label("Recent:");
         for (i, p) in state.recent.iter().enumerate() {
@@ -214,7 +215,7 @@ fn mesh_section(
     if super::mesh_file_details(ui, file) {
         *action = Some(PanelAction::SwitchReading);
     }
-    ui.small(
+    ui.weak(
         "Diagrams: x4o3o3o (tesseract), o5o3o3x (600-cell), x5x3x3x … Products: duoprism:5,7, \
          clifford-torus:32,32, hopf:grid,4, torus-knot:2,3. Files: 4OFF, nOFF, OFF, 4MESH and \
          the MESH family, nSKEL, VECT, DOT, LINE, LIST, FRAMES.",

@@ -73,7 +73,13 @@ pub fn timeline_panel(
             out.push(TimelineAction::PrevKey);
         }
         let play = if timeline.playing { "Pause" } else { "Play" };
-        if ui.button(play).on_hover_text("Play or pause (P)").clicked() {
+        // One width for both labels, so the buttons after it do not shift.
+        let play_button = egui::Button::new(play).min_size(egui::vec2(56.0, 0.0));
+        if ui
+            .add(play_button)
+            .on_hover_text("Play or pause (P)")
+            .clicked()
+        {
             out.push(TimelineAction::TogglePlay);
         }
         if ui
@@ -131,7 +137,6 @@ pub fn timeline_panel(
                 egui::RichText::new(
                     "B-spline: smooth (C²) but passes near the inner keys, not through them",
                 )
-                .small()
                 .weak(),
             );
         }

@@ -215,7 +215,7 @@ pub(super) fn angle_plot(ui: &mut egui::Ui, plot: &[[f64; 3]], anim: &Animation,
         pos2(rect.left() + 4.0, rect.top() + 2.0),
         egui::Align2::LEFT_TOP,
         format!("rotation angles α ≥ β, 0–{top:.0}°"),
-        egui::FontId::proportional(10.0),
+        egui::TextStyle::Body.resolve(ui.style()),
         ui.visuals().weak_text_color(),
     );
 }

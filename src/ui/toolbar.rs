@@ -78,6 +78,6 @@ pub fn help_window(ctx: &egui::Context, open: &mut bool, rows: &[(String, String
                 ui.end_row();
             }
         });
-        ui.small("The rolling ball (toolbar) composes per pointer event; the arcball depends only on the press and the current point.");
+        ui.weak("The rolling ball (toolbar) composes per pointer event; the arcball depends only on the press and the current point.");
     });
 }

@@ -55,7 +55,7 @@ pub fn camera_ui(ui: &mut egui::Ui, camera: &mut Camera3) {
             .logarithmic(true)
             .text("distance"),
     );
-    ui.small("Right-drag orbits, the wheel zooms.");
+    ui.weak("Right-drag orbits, the wheel zooms.");
 }
 
 /// The drawing style. MSAA has no widget here: it is the window's (the headless renders'
@@ -158,7 +158,7 @@ fn cells_ui(ui: &mut egui::Ui, cells: &mut CellStyle, cell_types: &[String]) {
         }
     }
     if cell_types.is_empty() {
-        ui.small("This mesh has no cell types.");
+        ui.weak("This mesh has no cell types.");
     }
 }
 
