@@ -589,3 +589,27 @@ fn ctrl_s_saves_the_scene_and_plain_s_still_turns() {
     assert_eq!(h.state().state.pose(), turned, "Ctrl+S turned nothing");
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+#[test]
+fn undo_and_redo_say_what_they_did_and_opening_names_the_counts() {
+    let Some(mut h) = harness("undo_and_redo_say_what_they_did") else {
+        return;
+    };
+    h.state_mut().open_target("5-cell");
+    h.run();
+    h.get_by_label_contains(": 5 vertices, 10 edges, 10 faces, 5 cells in ");
+    h.key_press_modifiers(Modifiers::COMMAND, egui::Key::Z);
+    h.run();
+    h.get_by_label("Nothing to undo.");
+    for _ in 0..6 {
+        h.key_press(egui::Key::E);
+        h.run();
+    }
+    // Six presses are six steps of 5°: undo takes back the last one.
+    h.key_press_modifiers(Modifiers::COMMAND, egui::Key::Z);
+    h.run();
+    h.get_by_label("Undid a turn of 5.0°.");
+    h.key_press_modifiers(Modifiers::COMMAND | Modifiers::SHIFT, egui::Key::Z);
+    h.run();
+    h.get_by_label("Redid a turn of 5.0°.");
+}

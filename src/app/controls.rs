@@ -25,6 +25,28 @@ pub enum UndoStep {
 }
 
 impl UndoStep {
+    /// What going from `state` to this step changes, for the status bar.
+    fn describe(&self, state: &ViewerState) -> String {
+        match self {
+            Self::Pose(pose) => {
+                let mut to = state.clone();
+                to.set_pose(*pose);
+                let turn = to.orientation() * state.orientation().inverse();
+                let [a, b] = turn.decompose().angles.map(f64::to_degrees);
+                if b > 0.05 {
+                    format!("a turn of {a:.1}° and {b:.1}°")
+                } else {
+                    format!("a turn of {a:.1}°")
+                }
+            }
+            Self::Timeline(anim) => format!(
+                "a timeline edit ({} keys → {})",
+                state.animation.keyframes.len(),
+                anim.keyframes.len()
+            ),
+        }
+    }
+
     /// The same kind of step, holding what `state` has now.
     fn current(&self, state: &ViewerState) -> Self {
         match self {
@@ -63,6 +85,8 @@ pub struct Controls {
     momentum: Option<Momentum>,
     /// What the status bar says about the pointer.
     pub status: String,
+    /// What the last undo or redo did, for the status bar.
+    pub said: String,
     /// The ball and the arc to draw while dragging: (ball, points on the disc in pixels).
     pub feedback: Option<(Vec<Ball>, Vec<egui::Pos2>)>,
     /// The help window is open.
@@ -79,6 +103,7 @@ impl Default for Controls {
             snap: None,
             momentum: None,
             status: String::new(),
+            said: String::new(),
             feedback: None,
             help_open: false,
             light_at_press: None,
@@ -122,9 +147,11 @@ impl Controls {
     pub fn undo(&mut self, state: &mut ViewerState) {
         self.stop_motion();
         let Some(current) = self.history.peek_undo().map(|s| s.current(state)) else {
+            self.said = "Nothing to undo.".into();
             return;
         };
         if let Some(step) = self.history.undo(current) {
+            self.said = format!("Undid {}.", step.describe(state));
             step.apply(state);
         }
     }
@@ -133,9 +160,11 @@ impl Controls {
     pub fn redo(&mut self, state: &mut ViewerState) {
         self.stop_motion();
         let Some(current) = self.history.peek_redo().map(|s| s.current(state)) else {
+            self.said = "Nothing to redo.".into();
             return;
         };
         if let Some(step) = self.history.redo(current) {
+            self.said = format!("Redid {}.", step.describe(state));
             step.apply(state);
         }
     }
@@ -233,6 +262,7 @@ impl Controls {
             if let Some(press) = origin.or_else(|| response.interact_pointer_pos()) {
                 let press = DVec2::new(f64::from(press.x), f64::from(press.y));
                 self.stop_motion();
+                self.said.clear();
                 let mode = mode_for(settings.default_mode, modifiers, middle);
                 let drag = match settings.controller {
                     Controller::Arcball => {

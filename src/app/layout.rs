@@ -98,6 +98,10 @@ impl ViewerApp {
                 self.controls.status.clone()
             };
             ui.label(first);
+            if !self.controls.said.is_empty() {
+                ui.separator();
+                ui.label(&self.controls.said);
+            }
             if self.state.auto_rotate.on {
                 ui.separator();
                 ui.label("auto-rotating (Space pauses)");

@@ -93,9 +93,11 @@ impl OpenMesh {
             return None;
         }
         let mut status = None;
+        let started = std::time::Instant::now();
         match crate::files::load_mesh_with(&state.mesh, self.forced_reading) {
             Ok(loaded) => {
                 let m = loaded.mesh;
+                let took = started.elapsed().as_secs_f64() * 1000.0;
                 let budget = crate::render::MeshBudget::of(&m);
                 let plan = self.gpu_buffer_limit.map(|max| (max, budget.plan(max)));
                 if let Some((_, Err(e))) = &plan {
@@ -151,6 +153,19 @@ impl OpenMesh {
                     state.remember_recent(&self.source_name);
                 }
                 self.refresh();
+                let opened = format!(
+                    "Opened {}: {} vertices, {} edges, {} faces, {} cells in {took:.0} ms.",
+                    self.source.name(),
+                    self.source.vertices().len(),
+                    self.source.edges().len(),
+                    self.source.faces().len(),
+                    self.source.cells().len()
+                );
+                // A note about the look or the GPU's limits comes after what was opened.
+                status = Some(match status {
+                    Some(note) => format!("{opened} {note}"),
+                    None => opened,
+                });
             }
             Err(e) => {
                 status = Some(format!("Not opened: {e:#}"));
