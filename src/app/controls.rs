@@ -40,7 +40,7 @@ impl UndoStep {
                 }
             }
             Self::Timeline(anim) => format!(
-                "a timeline edit ({} keys → {})",
+                "a timeline edit ({} keys to {})",
                 state.animation.keyframes.len(),
                 anim.keyframes.len()
             ),

@@ -123,7 +123,7 @@ impl OpenMesh {
                     );
                     if surface {
                         status = Some(
-                            "Surface look (Style → preset): your own style is kept for the next \
+                            "Surface look (the Style preset): your own style is kept for the next \
                              polytope."
                                 .into(),
                         );

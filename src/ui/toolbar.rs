@@ -44,7 +44,7 @@ pub fn toolbar(
         }
         ui.checkbox(&mut c.turn_light, "turn the light")
             .on_hover_text(
-                "Arcball drags turn the 4D light (Style → Lighting) instead of the object",
+                "Arcball drags turn the 4D light (Style, Lighting) instead of the object",
             );
         ui.separator();
         let d = &mut state.display;
