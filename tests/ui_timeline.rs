@@ -223,7 +223,13 @@ fn author_play_scrub_undo_and_export_a_gif() {
         h.step();
     }
     let status = h.state().export_status().to_owned();
-    assert!(status.starts_with("Exported 11 frames"), "{status}");
+    assert_eq!(
+        status,
+        format!("Exported 11 frames to {}.", gif.display()),
+        "names the absolute path"
+    );
+    h.run();
+    h.get_by_label("Open folder");
     use image::AnimationDecoder;
     let frames = image::codecs::gif::GifDecoder::new(std::io::BufReader::new(
         std::fs::File::open(&gif).expect("the GIF"),

@@ -30,7 +30,14 @@ impl ExportJob {
         scene: &Scene,
         settings: &ExportSettings,
     ) -> Self {
-        let path = std::path::PathBuf::from(settings.path.trim());
+        // Absolute from the start, so the message names exactly where it went; a relative
+        // path is taken from the Pictures folder (or home), not the working folder.
+        let typed = std::path::PathBuf::from(settings.path.trim());
+        let path = match crate::files::default_export_dir() {
+            Some(dir) if typed.is_relative() => dir.join(typed),
+            _ => std::path::absolute(&typed).unwrap_or(typed),
+        };
+        let shown_path = path.display().to_string();
         let target = match settings.format {
             ExportFormat::Gif => ExportTarget::Gif(path),
             ExportFormat::Frames => ExportTarget::Frames(path),
@@ -63,7 +70,7 @@ impl ExportJob {
             total,
             cancel,
             result: rx,
-            path: settings.path.trim().to_owned(),
+            path: shown_path,
         }
     }
 
@@ -76,22 +83,30 @@ impl ExportJob {
         )
     }
 
+    /// The absolute path it writes.
+    #[must_use]
+    pub fn path(&self) -> &str {
+        &self.path
+    }
+
     /// Asks the worker to stop after the current frame.
     pub fn cancel(&self) {
         self.cancel.store(true, Ordering::Relaxed);
     }
 
-    /// The outcome as a message, once the worker has finished.
-    pub fn finished(&self) -> Option<String> {
+    /// The outcome as a message, and whether it wrote everything, once the worker has
+    /// finished.
+    pub fn finished(&self) -> Option<(String, bool)> {
         match self.result.try_recv() {
-            Ok(Ok(s)) if s.completed => {
-                Some(format!("Exported {} frames to {}.", s.frames, self.path))
-            }
-            Ok(Ok(s)) => Some(format!("Cancelled after {} frames.", s.frames)),
-            Ok(Err(e)) => Some(format!("Export failed: {e}")),
+            Ok(Ok(s)) if s.completed => Some((
+                format!("Exported {} frames to {}.", s.frames, self.path),
+                true,
+            )),
+            Ok(Ok(s)) => Some((format!("Cancelled after {} frames.", s.frames), false)),
+            Ok(Err(e)) => Some((format!("Export failed: {e}"), false)),
             Err(mpsc::TryRecvError::Empty) => None,
             Err(mpsc::TryRecvError::Disconnected) => {
-                Some("Export failed: the worker stopped.".into())
+                Some(("Export failed: the worker stopped.".into(), false))
             }
         }
     }
@@ -101,15 +116,29 @@ impl super::ViewerApp {
     /// The export dialog, and the running export's progress and result.
     pub(super) fn export_dialog(&mut self, ctx: &egui::Context) {
         if let Some(job) = &self.export_job {
-            if let Some(msg) = job.finished() {
+            if let Some((msg, ok)) = job.finished() {
                 self.export_status = msg;
+                // The folder the export went into (a frames export is a folder itself).
+                self.export_folder = ok.then(|| {
+                    let p = std::path::PathBuf::from(job.path());
+                    match self.export.format {
+                        crate::state::ExportFormat::Frames => p,
+                        _ => p.parent().map(std::path::Path::to_path_buf).unwrap_or(p),
+                    }
+                });
                 self.export_job = None;
             } else {
                 ctx.request_repaint_after(std::time::Duration::from_millis(100));
             }
         }
         let progress = self.export_job.as_ref().map(ExportJob::progress);
-        match crate::ui::export_window(ctx, &mut self.export, progress, &self.export_status) {
+        let folder = self.export_folder.is_some();
+        match crate::ui::export_window(
+            ctx,
+            &mut self.export,
+            progress,
+            (&self.export_status, folder),
+        ) {
             Some(ExportAction::Start) => {
                 let scene = Scene::new(
                     self.open.source_name(),
@@ -117,6 +146,7 @@ impl super::ViewerApp {
                     &self.state.view,
                 );
                 self.export_status.clear();
+                self.export_folder = None;
                 self.export_job = Some(ExportJob::start(
                     &self.state.animation,
                     Arc::clone(self.open.shown()),
@@ -127,6 +157,13 @@ impl super::ViewerApp {
             Some(ExportAction::Cancel) => {
                 if let Some(job) = &self.export_job {
                     job.cancel();
+                }
+            }
+            Some(ExportAction::OpenFolder) => {
+                if let Some(dir) = &self.export_folder
+                    && let Err(e) = crate::files::open_folder(dir)
+                {
+                    self.export_status = format!("{e:#}");
                 }
             }
             None => {}

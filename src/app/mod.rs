@@ -62,6 +62,8 @@ pub struct ViewerApp {
     pub export: ExportSettings,
     export_job: Option<export::ExportJob>,
     export_status: String,
+    /// Where the last finished export went, for "Open folder".
+    export_folder: Option<std::path::PathBuf>,
     slice_readout: slice::SliceReadout,
     frame_stats: Option<frame_stats::FrameStats>,
     pacing: pacing::Pacing,
@@ -104,6 +106,7 @@ impl ViewerApp {
             export: ExportSettings::default(),
             export_job: None,
             export_status: String::new(),
+            export_folder: None,
             slice_readout: slice::SliceReadout::default(),
             frame_stats: None,
             pacing: pacing::Pacing::new(),
@@ -112,6 +115,12 @@ impl ViewerApp {
             toggle_full_screen: false,
         };
         app.open.gpu_buffer_limit = gpu_buffer_limit;
+        // Exports go to the Pictures folder (or home), not the process's working folder.
+        if cc.storage.is_some()
+            && let Some(dir) = crate::files::default_export_dir()
+        {
+            app.export.path = dir.join(&app.export.path).display().to_string();
+        }
         // Autosave only for a real window (with storage): tests choose their own path.
         if cc.storage.is_some() {
             app.set_autosave_path(

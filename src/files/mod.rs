@@ -137,3 +137,39 @@ pub fn load_mesh_with(
         ambiguous: read.ambiguous,
     })
 }
+
+/// Where exports go by default: `$XDG_PICTURES_DIR`, else `~/Pictures` when it exists,
+/// else the home folder; `None` without a home (then paths stay relative to the working
+/// folder).
+#[must_use]
+pub fn default_export_dir() -> Option<std::path::PathBuf> {
+    let dir = |v: &str| {
+        std::env::var_os(v)
+            .map(std::path::PathBuf::from)
+            .filter(|p| p.is_absolute() && p.is_dir())
+    };
+    dir("XDG_PICTURES_DIR").or_else(|| {
+        let home = dir("HOME")?;
+        let pictures = home.join("Pictures");
+        Some(if pictures.is_dir() { pictures } else { home })
+    })
+}
+
+/// Opens `folder` in the desktop's file manager, without waiting for it.
+pub fn open_folder(folder: &Path) -> anyhow::Result<()> {
+    let opener = if cfg!(target_os = "macos") {
+        "open"
+    } else if cfg!(windows) {
+        "explorer"
+    } else {
+        "xdg-open"
+    };
+    std::process::Command::new(opener)
+        .arg(folder)
+        .stdin(std::process::Stdio::null())
+        .stdout(std::process::Stdio::null())
+        .stderr(std::process::Stdio::null())
+        .spawn()
+        .map(drop)
+        .map_err(|e| anyhow::anyhow!("cannot run {opener} to open {}: {e}", folder.display()))
+}

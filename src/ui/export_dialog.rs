@@ -10,15 +10,17 @@ pub enum ExportAction {
     Start,
     /// Stop the running export.
     Cancel,
+    /// Show the finished export's folder in the file manager.
+    OpenFolder,
 }
 
 /// The dialog. `progress` is (done, total) while an export runs; `status` is the last
-/// result or error.
+/// result or error, and whether it left a folder to open.
 pub fn export_window(
     ctx: &egui::Context,
     settings: &mut ExportSettings,
     progress: Option<(usize, usize)>,
-    status: &str,
+    (status, folder): (&str, bool),
 ) -> Option<ExportAction> {
     let mut action = None;
     let mut open = settings.open;
@@ -57,7 +59,10 @@ pub fn export_window(
                         "output file"
                     });
                     ui.text_edit_singleline(&mut settings.path)
-                        .labelled_by(label.id);
+                        .labelled_by(label.id)
+                        .on_hover_text(
+                            "A relative path is taken from the Pictures folder (or home)",
+                        );
                 });
                 ui.horizontal(|ui| {
                     ui.add(
@@ -85,10 +90,13 @@ pub fn export_window(
                     } else {
                         done as f32 / total as f32
                     };
-                    ui.add(
-                        egui::ProgressBar::new(frac)
-                            .text(format!("frame {done} of {total} ({:.0}%)", frac * 100.0)),
-                    );
+                    // Until the worker has counted the frames there is nothing to count.
+                    let text = if total == 0 {
+                        "preparing…".to_owned()
+                    } else {
+                        format!("frame {done} of {total} ({:.0}%)", frac * 100.0)
+                    };
+                    ui.add(egui::ProgressBar::new(frac).text(text));
                     if ui.button("Cancel").clicked() {
                         action = Some(ExportAction::Cancel);
                     }
@@ -101,6 +109,14 @@ pub fn export_window(
             }
             if !status.is_empty() {
                 ui.label(status);
+            }
+            if folder
+                && ui
+                    .button("Open folder")
+                    .on_hover_text("Show the exported files in the file manager")
+                    .clicked()
+            {
+                action = Some(ExportAction::OpenFolder);
             }
         });
     settings.open = open;
