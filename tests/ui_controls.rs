@@ -613,3 +613,38 @@ fn undo_and_redo_say_what_they_did_and_opening_names_the_counts() {
     h.run();
     h.get_by_label("Redid a turn of 5.0°.");
 }
+
+#[test]
+fn named_controls_explain_themselves_on_hover() {
+    let Some(mut h) = harness("named_controls_explain_themselves_on_hover") else {
+        return;
+    };
+    for (control, tip) in [
+        ("Snap (N)", "Snap to the nearest"),
+        ("own planes", "own invariant planes"),
+        ("Ball size:", "arcball's radius"),
+        ("Plain drag:", "without modifier keys"),
+        ("Replace", "take the current view"),
+        ("Side panel", "Tab hides"),
+    ] {
+        let at = h
+            .get_all_by_label(control)
+            .next()
+            .expect("the control")
+            .rect()
+            .center();
+        h.hover_at(at);
+        for _ in 0..30 {
+            h.step();
+            if h.query_by_label_contains(tip).is_some() {
+                break;
+            }
+        }
+        assert!(
+            h.query_by_label_contains(tip).is_some(),
+            "{control:?} shows a tooltip with {tip:?}"
+        );
+        h.hover_at(pos2(5.0, 790.0));
+        h.run();
+    }
+}

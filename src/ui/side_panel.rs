@@ -240,12 +240,19 @@ fn rotation_section(ui: &mut egui::Ui, state: &mut ViewerState, action: &mut Opt
         invariant_speed_deg_per_s,
     } = &mut state.auto_rotate;
     ui.horizontal(|ui| {
-        ui.checkbox(on, "Auto-rotate");
-        ui.selectable_value(mode, AutoMode::Planes, "per plane");
-        ui.selectable_value(mode, AutoMode::Invariant, "own planes");
+        ui.checkbox(on, "Auto-rotate")
+            .on_hover_text("Spin by itself (Space)");
+        ui.selectable_value(mode, AutoMode::Planes, "per plane")
+            .on_hover_text("A constant speed in each coordinate plane (the speeds below)");
+        ui.selectable_value(mode, AutoMode::Invariant, "own planes")
+            .on_hover_text("Spin in the current rotation's own invariant planes, keeping its kind");
     });
     ui.horizontal(|ui| {
-        if ui.button("Zero sliders").clicked() {
+        if ui
+            .button("Zero sliders")
+            .on_hover_text("Fold the sliders' angles into the orientation and set them to 0")
+            .clicked()
+        {
             *action = Some(PanelAction::SliderEdit);
             state.plane_angles_deg = [0.0; 6];
         }

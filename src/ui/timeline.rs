@@ -104,20 +104,45 @@ pub fn timeline_panel(
         );
         ui.label(format!("{:.2} s / {:.2} s", timeline.playhead, anim.end()));
         ui.separator();
-        if ui.button("Add key (K)").clicked() {
+        if ui
+            .button("Add key (K)")
+            .on_hover_text("A key of the current view at the playhead")
+            .clicked()
+        {
             out.push(TimelineAction::AddKey);
         }
         let some = !selected.is_empty();
-        for (label, action) in [
-            ("Replace", TimelineAction::Replace),
-            ("Delete", TimelineAction::Delete),
-            ("Copy", TimelineAction::Copy),
+        for (label, action, tip) in [
+            (
+                "Replace",
+                TimelineAction::Replace,
+                "The selected keys take the current view",
+            ),
+            (
+                "Delete",
+                TimelineAction::Delete,
+                "Delete the selected keys (Delete)",
+            ),
+            (
+                "Copy",
+                TimelineAction::Copy,
+                "Copy the selected keys (Ctrl+C)",
+            ),
         ] {
-            if ui.add_enabled(some, egui::Button::new(label)).clicked() {
+            if ui
+                .add_enabled(some, egui::Button::new(label))
+                .on_hover_text(tip)
+                .on_disabled_hover_text(format!("{tip}: select a key first"))
+                .clicked()
+            {
                 out.push(action);
             }
         }
-        if ui.button("Paste").clicked() {
+        if ui
+            .button("Paste")
+            .on_hover_text("Paste the copied keys at the playhead (Ctrl+V)")
+            .clicked()
+        {
             out.push(TimelineAction::Paste);
         }
         ui.separator();
@@ -206,23 +231,38 @@ fn key_editor(
         coalesce = true;
     }
     let mut drag =
-        |ui: &mut egui::Ui, v: &mut f64, range: std::ops::RangeInclusive<f64>, name: &str| {
-            let r = ui.add(
-                egui::DragValue::new(v)
-                    .range(range)
-                    .speed(0.01)
-                    .max_decimals(3)
-                    .prefix(name),
-            );
+        |ui: &mut egui::Ui, v: &mut f64, range: std::ops::RangeInclusive<f64>, name: &str, tip| {
+            let r = ui
+                .add(
+                    egui::DragValue::new(v)
+                        .range(range)
+                        .speed(0.01)
+                        .max_decimals(3)
+                        .prefix(name),
+                )
+                .on_hover_text(tip);
             if r.changed() {
                 changed = true;
                 coalesce |= r.dragged() && !r.drag_started();
             }
         };
-    drag(ui, &mut k.time, 0.0..=86_400.0, "time ");
-    drag(ui, &mut k.hold, 0.0..=3600.0, "hold ");
-    drag(ui, &mut k.ease_in, 0.0..=1.0, "ease in ");
-    drag(ui, &mut k.ease_out, 0.0..=1.0, "ease out ");
+    drag(
+        ui,
+        &mut k.time,
+        0.0..=86_400.0,
+        "time ",
+        "When the key is reached, seconds",
+    );
+    drag(
+        ui,
+        &mut k.hold,
+        0.0..=3600.0,
+        "hold ",
+        "Seconds the view rests at the key",
+    );
+    let ease = "0: constant speed through the key; 1: slow to a stop there";
+    drag(ui, &mut k.ease_in, 0.0..=1.0, "ease in ", ease);
+    drag(ui, &mut k.ease_out, 0.0..=1.0, "ease out ", ease);
     let current = k.interpolation;
     egui::ComboBox::from_label("next segment")
         .selected_text(match current {

@@ -31,14 +31,29 @@ pub fn toolbar(
         ui.selectable_value(&mut c.controller, Controller::Arcball, "Arcball");
         ui.selectable_value(&mut c.controller, Controller::RollingBall, "Rolling ball");
         ui.separator();
-        egui::ComboBox::from_label("plain drag")
+        // Each label before its own control: "plain drag" had read as the ball's label.
+        let drag_tip = "What a drag without modifier keys does (Help lists the modifiers)";
+        let l = ui.label("Plain drag:");
+        let id = l.id;
+        l.on_hover_text(drag_tip);
+        egui::ComboBox::from_id_salt("plain drag")
             .selected_text(c.default_mode.name())
             .show_ui(ui, |ui| {
                 for m in ArcballMode::ALL {
                     ui.selectable_value(&mut c.default_mode, m, m.name());
                 }
-            });
-        ui.add(egui::Slider::new(&mut c.ball_radius, 0.3..=1.5).text("ball size"));
+            })
+            .response
+            .labelled_by(id)
+            .on_hover_text(drag_tip);
+        ui.separator();
+        let ball_tip = "The arcball's radius, as a fraction of half the view's smaller side";
+        let l = ui.label("Ball size:");
+        let id = l.id;
+        l.on_hover_text(ball_tip);
+        ui.add(egui::Slider::new(&mut c.ball_radius, 0.3..=1.5))
+            .labelled_by(id)
+            .on_hover_text(ball_tip);
         if c.controller == Controller::RollingBall {
             ui.checkbox(&mut c.momentum, "momentum");
         }
@@ -53,14 +68,44 @@ pub fn toolbar(
         ui.toggle_value(&mut d.timeline, "Timeline")
             .on_hover_text("Show or hide the timeline (Tab hides or shows both panels)");
         ui.separator();
-        for (label, a, enabled) in [
-            ("Home", ToolbarAction::Home, true),
-            ("Snap", ToolbarAction::Snap, true),
-            ("Undo", ToolbarAction::Undo, undo_redo.0 > 0),
-            ("Redo", ToolbarAction::Redo, undo_redo.1 > 0),
-            ("Help (F1)", ToolbarAction::Help, true),
+        for (label, a, enabled, tip) in [
+            (
+                "Home",
+                ToolbarAction::Home,
+                true,
+                "Back to the identity (Home)",
+            ),
+            (
+                "Snap (N)",
+                ToolbarAction::Snap,
+                true,
+                "Snap to the nearest axis-aligned orientation, animated (N)",
+            ),
+            (
+                "Undo",
+                ToolbarAction::Undo,
+                undo_redo.0 > 0,
+                "Undo the last turn or timeline edit (Ctrl+Z)",
+            ),
+            (
+                "Redo",
+                ToolbarAction::Redo,
+                undo_redo.1 > 0,
+                "Redo (Ctrl+Shift+Z)",
+            ),
+            (
+                "Help (F1)",
+                ToolbarAction::Help,
+                true,
+                "Every key and pointer binding (F1)",
+            ),
         ] {
-            if ui.add_enabled(enabled, egui::Button::new(label)).clicked() {
+            if ui
+                .add_enabled(enabled, egui::Button::new(label))
+                .on_hover_text(tip)
+                .on_disabled_hover_text(tip)
+                .clicked()
+            {
                 action = Some(a);
             }
         }

@@ -13,7 +13,11 @@ pub fn projection_ui(ui: &mut egui::Ui, projection: &mut Projection4) {
         blend,
         eye_distance,
     } = projection;
-    ui.add(egui::Slider::new(blend, 0.0..=2.0).text("ortho - persp - stereo"));
+    ui.add(egui::Slider::new(blend, 0.0..=2.0).text("ortho - persp - stereo"))
+        .on_hover_text(
+            "0: orthographic (drop w), 1: perspective from the 4D eye, 2: stereographic \
+             from the pole; values between blend the two",
+        );
     ui.horizontal(|ui| {
         for (label, value) in [
             ("Orthographic", 0.0),
@@ -117,7 +121,8 @@ pub fn style_ui(ui: &mut egui::Ui, style: &mut Style, cell_types: &[String]) {
             ui.label("vertices");
         });
     }
-    ui.add(egui::Slider::new(depth_cue, 0.0..=1.0).text("depth cue"));
+    ui.add(egui::Slider::new(depth_cue, 0.0..=1.0).text("depth cue"))
+        .on_hover_text("Fade what is far in 4D (large w distance from the eye): 0 is off");
     ui.checkbox(color_by_hopf, "Colour by Hopf fibre")
         .on_hover_text("Each point by where the Hopf map sends it on S²: every fibre one colour");
     depth_window_ui(ui, w_range);
