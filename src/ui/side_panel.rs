@@ -154,7 +154,7 @@ fn mesh_field(ui: &mut egui::Ui, text: &mut String, action: &mut Option<PanelAct
     ui.horizontal(|ui| {
         let l = ui.label("Diagram, product or file");
         let r = ui
-            .add(egui::TextEdit::singleline(text).desired_width(150.0))
+            .add(egui::TextEdit::singleline(text).desired_width(120.0))
             .labelled_by(l.id)
             .on_hover_text(
                 "A built-in name (120-cell), a Coxeter–Dynkin diagram (x4o3o3o), a product \
