@@ -648,3 +648,41 @@ fn named_controls_explain_themselves_on_hover() {
         h.run();
     }
 }
+
+#[test]
+fn f12_saves_the_view_at_the_export_size() {
+    let Some(mut h) = harness("f12_saves_the_view_at_the_export_size") else {
+        return;
+    };
+    let dir = std::env::temp_dir().join(format!("hyperarc-f12-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("dir");
+    h.state_mut().set_export_dir(Some(dir.clone()));
+    h.state_mut().export.width = 120;
+    h.state_mut().export.height = 80;
+    h.key_press(egui::Key::F12);
+    h.run();
+    let start = std::time::Instant::now();
+    while !h.state().status().starts_with("Saved the view") {
+        assert!(start.elapsed().as_secs() < 60, "{}", h.state().status());
+        std::thread::sleep(std::time::Duration::from_millis(50));
+        h.step();
+    }
+    let status = h.state().status().to_owned();
+    assert!(
+        status.starts_with("Saved the view (120×80) to "),
+        "{status}"
+    );
+    let png = std::fs::read_dir(&dir)
+        .expect("dir")
+        .filter_map(Result::ok)
+        .map(|e| e.path())
+        .find(|p| p.extension().is_some_and(|e| e == "png"))
+        .expect("a PNG in the folder");
+    assert!(status.contains(&png.display().to_string()), "{status}");
+    let img = image::open(&png).expect("a PNG").to_rgba8();
+    assert_eq!(img.dimensions(), (120, 80));
+    let bg = img.get_pixel(0, 0).0;
+    let lit = img.pixels().filter(|p| p.0 != bg).count();
+    assert!(lit > 500, "the tesseract is in it ({lit} pixels)");
+    let _ = std::fs::remove_dir_all(&dir);
+}

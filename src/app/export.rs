@@ -29,11 +29,12 @@ impl ExportJob {
         mesh: Arc<Mesh4>,
         scene: &Scene,
         settings: &ExportSettings,
+        export_dir: Option<&std::path::Path>,
     ) -> Self {
         // Absolute from the start, so the message names exactly where it went; a relative
         // path is taken from the Pictures folder (or home), not the working folder.
         let typed = std::path::PathBuf::from(settings.path.trim());
-        let path = match crate::files::default_export_dir() {
+        let path = match export_dir {
             Some(dir) if typed.is_relative() => dir.join(typed),
             _ => std::path::absolute(&typed).unwrap_or(typed),
         };
@@ -152,6 +153,7 @@ impl super::ViewerApp {
                     Arc::clone(self.open.shown()),
                     &scene,
                     &self.export,
+                    self.export_dir.as_deref(),
                 ));
             }
             Some(ExportAction::Cancel) => {
@@ -167,6 +169,61 @@ impl super::ViewerApp {
                 }
             }
             None => {}
+        }
+    }
+}
+
+impl super::ViewerApp {
+    /// F12: renders the view offscreen at the export dialog's size on a worker and saves
+    /// it as a PNG in the Pictures folder (or home); the status line says where.
+    pub(super) fn start_screenshot(&mut self) {
+        let view = self.state.view.clone();
+        let rot = self.state.orientation();
+        let mesh = Arc::clone(self.open.shown());
+        let size = [self.export.width, self.export.height];
+        let secs = std::time::SystemTime::now()
+            .duration_since(std::time::UNIX_EPOCH)
+            .map_or(0, |d| d.as_secs());
+        let name = format!("hyperarc-{secs}.png");
+        let path = self
+            .export_dir
+            .as_ref()
+            .map_or_else(|| std::path::PathBuf::from(&name), |d| d.join(&name));
+        let (tx, rx) = mpsc::channel();
+        std::thread::spawn(move || {
+            let r = crate::render::render_scene_rgba(&view, &rot, &mesh, size)
+                .map_err(anyhow::Error::from)
+                .and_then(|rgba| crate::files::save_png(&path, size, &rgba));
+            let _ = tx.send(match r {
+                Ok(()) => format!(
+                    "Saved the view ({}×{}) to {}.",
+                    size[0],
+                    size[1],
+                    path.display()
+                ),
+                Err(e) => format!("Screenshot not saved: {e:#}"),
+            });
+        });
+        self.status = "Saving a screenshot…".into();
+        self.screenshot = Some(rx);
+    }
+
+    /// The screenshot worker's result, once it has one.
+    pub(super) fn poll_screenshot(&mut self, ctx: &egui::Context) {
+        if let Some(rx) = &self.screenshot {
+            match rx.try_recv() {
+                Ok(msg) => {
+                    self.status = msg;
+                    self.screenshot = None;
+                }
+                Err(mpsc::TryRecvError::Empty) => {
+                    ctx.request_repaint_after(std::time::Duration::from_millis(100));
+                }
+                Err(mpsc::TryRecvError::Disconnected) => {
+                    self.status = "Screenshot not saved: the worker stopped.".into();
+                    self.screenshot = None;
+                }
+            }
         }
     }
 }

@@ -50,6 +50,8 @@ pub enum KeyAction {
     OpenFile,
     /// Save the scene to the side panel's scene path.
     SaveScene,
+    /// Save a PNG of the view at the export dialog's size.
+    Screenshot,
 }
 
 /// What sets a binding off.
@@ -314,6 +316,13 @@ pub const KEY_BINDINGS: &[KeyBinding] = &[
         help: "save the scene to the side panel's scene path",
         triggers: &[Trigger::Command(Key::S)],
         action: KeyAction::SaveScene,
+        repeats: false,
+    },
+    KeyBinding {
+        label: "F12",
+        help: "save a PNG of the view, at the export dialog's size, in Pictures",
+        triggers: &[Trigger::Any(Key::F12)],
+        action: KeyAction::Screenshot,
         repeats: false,
     },
     KeyBinding {

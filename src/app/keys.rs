@@ -122,7 +122,8 @@ impl ViewerApp {
             KeyAction::CloseDialogs
             | KeyAction::FullScreen
             | KeyAction::OpenFile
-            | KeyAction::SaveScene => self.act_window_key(&action),
+            | KeyAction::SaveScene
+            | KeyAction::Screenshot => self.act_window_key(&action),
         }
     }
 
@@ -138,6 +139,7 @@ impl ViewerApp {
             KeyAction::FullScreen => self.toggle_full_screen = true,
             KeyAction::OpenFile => self.act(crate::ui::PanelAction::Browse, pose),
             KeyAction::SaveScene => self.act(crate::ui::PanelAction::SaveScene, pose),
+            KeyAction::Screenshot => self.start_screenshot(),
             _ => {}
         }
     }

@@ -62,6 +62,11 @@ pub struct ViewerApp {
     pub export: ExportSettings,
     export_job: Option<export::ExportJob>,
     export_status: String,
+    /// Where exports and screenshots go when their path is relative: the Pictures folder
+    /// (or home) in the window; `None` (the working folder) until set.
+    export_dir: Option<std::path::PathBuf>,
+    /// The F12 screenshot's worker, while it runs.
+    screenshot: Option<std::sync::mpsc::Receiver<String>>,
     /// Where the last finished export went, for "Open folder".
     export_folder: Option<std::path::PathBuf>,
     slice_readout: slice::SliceReadout,
@@ -107,6 +112,8 @@ impl ViewerApp {
             export_job: None,
             export_status: String::new(),
             export_folder: None,
+            screenshot: None,
+            export_dir: None,
             slice_readout: slice::SliceReadout::default(),
             frame_stats: None,
             pacing: pacing::Pacing::new(),
@@ -116,10 +123,8 @@ impl ViewerApp {
         };
         app.open.gpu_buffer_limit = gpu_buffer_limit;
         // Exports go to the Pictures folder (or home), not the process's working folder.
-        if cc.storage.is_some()
-            && let Some(dir) = crate::files::default_export_dir()
-        {
-            app.export.path = dir.join(&app.export.path).display().to_string();
+        if cc.storage.is_some() {
+            app.set_export_dir(crate::files::default_export_dir());
         }
         // Autosave only for a real window (with storage): tests choose their own path.
         if cc.storage.is_some() {
@@ -151,6 +156,23 @@ impl ViewerApp {
         }
         self.timeline.autosave_path = path;
         self.timeline.mark_autosaved(&self.state.animation);
+    }
+
+    /// Where relative export paths and screenshots go (tests choose their own); the
+    /// export dialog's path becomes absolute in it.
+    pub fn set_export_dir(&mut self, dir: Option<std::path::PathBuf>) {
+        if let Some(d) = &dir
+            && std::path::Path::new(&self.export.path).is_relative()
+        {
+            self.export.path = d.join(&self.export.path).display().to_string();
+        }
+        self.export_dir = dir;
+    }
+
+    /// The side panel's status line (what was opened, saved or refused).
+    #[must_use]
+    pub fn status(&self) -> &str {
+        &self.status
     }
 
     /// True while an export runs in the background.
@@ -251,6 +273,7 @@ impl eframe::App for ViewerApp {
             ui.ctx().request_repaint();
         }
         self.keys(ui.ctx());
+        self.poll_screenshot(ui.ctx());
         if std::mem::take(&mut self.toggle_full_screen) {
             let on = ui.input(|i| i.viewport().fullscreen).unwrap_or(false);
             ui.ctx()
