@@ -354,6 +354,18 @@ fn autosave_writes_edits_and_a_new_app_recovers_them() {
     h2.run();
     assert_eq!(h2.state().state.animation.keyframes, saved.keyframes);
     assert!(h2.state().timeline.view.message.contains("Recovered"));
+    // The recovery can be refused: the animation saved with the settings comes back.
+    h2.get_by_label("Discard the recovered animation").click();
+    h2.run();
+    assert!(h2.state().state.animation.keyframes.is_empty(), "discarded");
+    assert!(
+        h2.query_by_label("Discard the recovered animation")
+            .is_none()
+    );
+    // And the discard is one undo step.
+    h2.key_press_modifiers(egui::Modifiers::COMMAND, egui::Key::Z);
+    h2.run();
+    assert_eq!(h2.state().state.animation.keyframes, saved.keyframes);
 }
 
 #[test]

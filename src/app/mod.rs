@@ -146,7 +146,9 @@ impl ViewerApp {
         {
             match crate::files::load_animation(p) {
                 Ok(a) if a != self.state.animation => {
-                    self.state.animation = a;
+                    let saved = std::mem::replace(&mut self.state.animation, a);
+                    self.timeline.recovered_over = Some(saved);
+                    self.timeline.view.can_discard_recovered = true;
                     self.timeline.view.message =
                         format!("Recovered the autosaved animation from {}.", p.display());
                 }

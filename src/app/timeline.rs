@@ -37,6 +37,8 @@ pub struct Timeline {
     retime_from: Option<Animation>,
     /// The orientation playback last showed: a different one means the user turned it.
     shown: Option<Rot4>,
+    /// The animation an autosave recovery replaced, until it is discarded or kept.
+    pub recovered_over: Option<Animation>,
 }
 
 impl Default for Timeline {
@@ -51,6 +53,7 @@ impl Default for Timeline {
             since_autosave: 0.0,
             retime_from: None,
             shown: None,
+            recovered_over: None,
         }
     }
 }

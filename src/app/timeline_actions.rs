@@ -18,6 +18,16 @@ impl ViewerApp {
                 tl.scrub(st, t);
             }
             A::AddKey => tl.add_key(st, co),
+            A::DiscardRecovered => {
+                if let Some(saved) = tl.recovered_over.take() {
+                    // Undoable like any timeline edit; the autosave then writes it over.
+                    co.history
+                        .record(super::UndoStep::Timeline(Box::new(st.animation.clone())));
+                    st.animation = saved;
+                    tl.view.message = "Discarded the recovered animation.".into();
+                }
+                tl.view.can_discard_recovered = false;
+            }
             A::Replace => tl.replace_selected(st, co),
             A::Delete => tl.delete_selected(st, co),
             A::Copy => tl.copy(st),

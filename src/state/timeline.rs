@@ -48,6 +48,8 @@ pub struct TimelineView {
     pub ghosts: bool,
     /// What the timeline says (errors, the playback policy).
     pub message: String,
+    /// An autosave was recovered over the saved animation, which can still come back.
+    pub can_discard_recovered: bool,
 }
 
 impl Default for TimelineView {
@@ -60,6 +62,7 @@ impl Default for TimelineView {
             selected: BTreeSet::new(),
             ghosts: false,
             message: String::new(),
+            can_discard_recovered: false,
         }
     }
 }

@@ -43,6 +43,8 @@ pub enum TimelineAction {
         /// Part of the same drag as the last edit.
         coalesce: bool,
     },
+    /// Put back the animation an autosave recovery replaced.
+    DiscardRecovered,
     /// Start a new, empty animation.
     New,
     /// Open the file in the path field.
@@ -203,7 +205,17 @@ pub fn timeline_panel(
         }
     });
     if !timeline.message.is_empty() {
-        ui.label(egui::RichText::new(&timeline.message).color(ui.visuals().warn_fg_color));
+        ui.horizontal(|ui| {
+            ui.label(egui::RichText::new(&timeline.message).color(ui.visuals().warn_fg_color));
+            if timeline.can_discard_recovered
+                && ui
+                    .button("Discard the recovered animation")
+                    .on_hover_text("Put back the animation saved with the settings")
+                    .clicked()
+            {
+                out.push(TimelineAction::DiscardRecovered);
+            }
+        });
     }
     out
 }
