@@ -352,3 +352,41 @@ fn faces_only(m: &Mesh4) -> Mesh4 {
     )
     .expect("faces of a valid mesh")
 }
+
+#[test]
+fn mesh_files_are_told_by_their_header() {
+    use hyperarc::mesh::looks_like_mesh_header as mesh;
+    for head in [
+        "4OFF\n16 24 32\n",
+        "# Geomview\n\nSKEL\n3 1\n",
+        "{ LIST { < a.off } }",
+        "nOFF 4\n",
+        "5OFF\n",
+        "CNMESH\n2 2\n",
+        "appearance {shading smooth +keepcolor}\nLIST\nC4MESH\n",
+    ] {
+        assert!(mesh(head), "{head:?} is a mesh header");
+    }
+    for head in [
+        "",
+        "hello, not a mesh",
+        "OFFICE memo",
+        "# only a comment\n",
+        "{\"version\": 1}",
+    ] {
+        assert!(!mesh(head), "{head:?} is not");
+    }
+    // Every one of the Geomview samples without an extension reads as a mesh.
+    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/geomview");
+    let mut seen = 0;
+    for e in std::fs::read_dir(&dir).expect("samples").flatten() {
+        let p = e.path();
+        let name = p.file_name().and_then(|n| n.to_str()).unwrap_or("");
+        if p.extension().is_none() && p.is_file() && name != "COPYING" {
+            let head = hyperarc::files::file_head(&p, 256).expect("readable");
+            assert!(mesh(&head), "{} starts {head:?}", p.display());
+            seen += 1;
+        }
+    }
+    assert!(seen >= 5, "{seen} samples without an extension");
+}

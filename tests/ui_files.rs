@@ -145,3 +145,68 @@ fn enter_opens_the_typed_mesh_show_waits_for_valid_text_and_the_field_names_what
     );
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+#[test]
+fn the_browser_goes_by_typed_path_filters_and_finds_meshes_without_extensions() {
+    let Some(mut h) = harness("the_browser_goes_by_typed_path") else {
+        return;
+    };
+    let dir = std::env::temp_dir().join(format!("hyperarc-browse-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("dir");
+    // A Geomview-style SKEL file with no extension, and a text file that is not a mesh.
+    std::fs::write(
+        dir.join("triangle"),
+        "# a comment first\nSKEL\n3 1\n0 0 0\n1 0 0\n0 1 0\n4 0 1 2 0\n",
+    )
+    .expect("skel");
+    std::fs::write(dir.join("notes"), "hello, not a mesh\n").expect("notes");
+    std::fs::write(
+        dir.join("tri-copy.skel"),
+        "SKEL\n3 1\n0 0 0\n1 0 0\n0 1 0\n4 0 1 2 0\n",
+    )
+    .expect("skel copy");
+    h.key_press_modifiers(egui::Modifiers::COMMAND, egui::Key::O);
+    h.run();
+    // The path box shows the folder the browser is in: type another and press Enter.
+    let cwd = std::env::current_dir().expect("cwd").display().to_string();
+    let path_box = |h: &Harness<'_, ViewerApp>| {
+        h.get_all_by_role(egui::accesskit::Role::TextInput)
+            .find(|n| n.value().as_deref() == Some(cwd.as_str()))
+            .map(|n| n.rect().center())
+            .expect("the path box")
+    };
+    let at = path_box(&h);
+    h.hover_at(at);
+    for pressed in [true, false] {
+        h.event(egui::Event::PointerButton {
+            pos: at,
+            button: egui::PointerButton::Primary,
+            pressed,
+            modifiers: egui::Modifiers::NONE,
+        });
+        h.run();
+    }
+    h.key_press_modifiers(egui::Modifiers::COMMAND, egui::Key::A);
+    h.run();
+    h.event(egui::Event::Text(dir.display().to_string()));
+    h.key_press(egui::Key::Enter);
+    h.run();
+    h.get_by_label("triangle");
+    h.get_by_label("tri-copy.skel");
+    assert!(
+        h.query_by_label("notes").is_none(),
+        "not a mesh, not listed"
+    );
+    h.get_all_by_label("Filter")
+        .find(|n| n.accesskit_node().role() == egui::accesskit::Role::TextInput)
+        .expect("the filter field")
+        .focus();
+    h.run();
+    h.event(egui::Event::Text("copy".into()));
+    h.run();
+    assert!(h.query_by_label("triangle").is_none(), "filtered out");
+    h.get_by_label("tri-copy.skel").click();
+    h.run();
+    assert_eq!(h.state().mesh().vertices().len(), 3, "the SKEL opened");
+    let _ = std::fs::remove_dir_all(&dir);
+}

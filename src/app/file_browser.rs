@@ -12,9 +12,20 @@ pub struct FileBrowser {
     dir: PathBuf,
     entries: Vec<(String, bool)>,
     error: String,
-    /// List every file, not only known extensions (Geomview's files often have none).
+    /// List every file, not only known extensions and mesh headers.
     all_files: bool,
+    /// The path box: a folder to go to or a file to open.
+    typed: String,
+    /// Only names containing this (any case).
+    filter: String,
 }
+
+/// Extensionless files whose first bytes are read, at most, per folder: a huge folder
+/// must not stall the window.
+const MAX_SNIFFED: usize = 400;
+
+/// Bytes read to tell a mesh file by its header.
+const HEAD_BYTES: usize = 256;
 
 impl Default for FileBrowser {
     fn default() -> Self {
@@ -25,6 +36,8 @@ impl Default for FileBrowser {
             entries: Vec::new(),
             error: String::new(),
             all_files: false,
+            typed: String::new(),
+            filter: String::new(),
         };
         b.refresh();
         b
@@ -34,16 +47,25 @@ impl Default for FileBrowser {
 impl FileBrowser {
     fn refresh(&mut self) {
         self.entries.clear();
+        self.typed = self.dir.display().to_string();
+        let mut sniffed = 0;
         match std::fs::read_dir(&self.dir) {
             Ok(rd) => {
                 for e in rd.flatten() {
                     let name = e.file_name().to_string_lossy().into_owned();
                     let is_dir = e.file_type().is_ok_and(|t| t.is_dir());
-                    // Meshes, and scenes and animations (JSON).
+                    // Meshes (by extension, or by header when there is none: Geomview's
+                    // files), and scenes and animations (JSON).
+                    let no_extension = Path::new(&name).extension().is_none();
                     let wanted = crate::mesh::has_mesh_extension(&name)
                         || Path::new(&name)
                             .extension()
-                            .is_some_and(|x| x.eq_ignore_ascii_case("json"));
+                            .is_some_and(|x| x.eq_ignore_ascii_case("json"))
+                        || (!is_dir && no_extension && sniffed < MAX_SNIFFED && {
+                            sniffed += 1;
+                            crate::files::file_head(&e.path(), HEAD_BYTES)
+                                .is_some_and(|h| crate::mesh::looks_like_mesh_header(&h))
+                        });
                     if (is_dir || wanted || self.all_files) && !name.starts_with('.') {
                         self.entries.push((name, is_dir));
                     }
@@ -63,41 +85,72 @@ impl FileBrowser {
         let mut go_to = None;
         egui::Window::new("Open a mesh or scene")
             .open(&mut open)
-            .default_size([420.0, 360.0])
+            // One size whatever the folder: the window must not jump as you browse.
+            .fixed_size([480.0, 380.0])
             .show(ctx, |ui| {
                 ui.horizontal(|ui| {
-                    if ui.button("Up").clicked() {
+                    if ui.button("Up").on_hover_text("The parent folder").clicked() {
                         go_to = self.dir.parent().map(Path::to_path_buf);
                     }
-                    ui.monospace(self.dir.display().to_string());
-                });
-                ui.weak(
-                    "Mesh files (4OFF, OFF, MESH, SKEL, LIST, FRAMES, …) open as the mesh; \
-                     .json files as a scene or an animation.",
-                );
-                if ui.checkbox(&mut self.all_files, "all files").changed() {
-                    go_to = Some(self.dir.clone());
-                }
-                if !self.error.is_empty() {
-                    ui.colored_label(egui::Color32::LIGHT_RED, &self.error);
-                }
-                egui::ScrollArea::vertical().show(ui, |ui| {
-                    for (name, is_dir) in &self.entries {
-                        let label = if *is_dir {
-                            format!("{name}/")
+                    let r = ui
+                        .add(egui::TextEdit::singleline(&mut self.typed).desired_width(400.0))
+                        .on_hover_text("A folder to go to or a file to open; Enter goes");
+                    if r.lost_focus() && ui.input(|i| i.key_pressed(egui::Key::Enter)) {
+                        let p = PathBuf::from(self.typed.trim());
+                        if p.is_dir() {
+                            go_to = Some(p);
+                        } else if p.is_file() {
+                            picked = Some(p);
                         } else {
-                            name.clone()
-                        };
-                        if ui.selectable_label(false, label).clicked() {
-                            let path = self.dir.join(name);
-                            if *is_dir {
-                                go_to = Some(path)
-                            } else {
-                                picked = Some(path)
-                            }
+                            self.error = format!("no such file or folder: {}", p.display());
                         }
                     }
                 });
+                ui.horizontal(|ui| {
+                    let l = ui.label("Filter");
+                    ui.add(egui::TextEdit::singleline(&mut self.filter).desired_width(160.0))
+                        .labelled_by(l.id)
+                        .on_hover_text("Only names containing this, in any case");
+                    if ui
+                        .checkbox(&mut self.all_files, "all files")
+                        .on_hover_text("Every file, not only meshes, scenes and animations")
+                        .changed()
+                    {
+                        go_to = Some(self.dir.clone());
+                    }
+                });
+                ui.weak(
+                    "Mesh files (4OFF, OFF, MESH, SKEL, LIST, FRAMES, …, also without an \
+                     extension) open as the mesh; .json files as a scene or an animation.",
+                );
+                if !self.error.is_empty() {
+                    ui.colored_label(egui::Color32::LIGHT_RED, &self.error);
+                }
+                // A solid scroll bar beside the names, not floating over them.
+                ui.style_mut().spacing.scroll = egui::style::ScrollStyle::solid();
+                let filter = self.filter.to_lowercase();
+                egui::ScrollArea::vertical()
+                    .auto_shrink([false, false])
+                    .show(ui, |ui| {
+                        for (name, is_dir) in &self.entries {
+                            if !filter.is_empty() && !name.to_lowercase().contains(&filter) {
+                                continue;
+                            }
+                            let label = if *is_dir {
+                                format!("{name}/")
+                            } else {
+                                name.clone()
+                            };
+                            if ui.selectable_label(false, label).clicked() {
+                                let path = self.dir.join(name);
+                                if *is_dir {
+                                    go_to = Some(path)
+                                } else {
+                                    picked = Some(path)
+                                }
+                            }
+                        }
+                    });
             });
         if let Some(d) = go_to {
             self.dir = d;

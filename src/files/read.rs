@@ -60,3 +60,21 @@ pub fn decode(bytes: &[u8]) -> String {
         Err(_) => bytes.iter().map(|&b| char::from(b)).collect(),
     }
 }
+
+/// The first bytes of a regular file, as text (lossy), for telling a mesh by its header;
+/// `None` for anything that is not a readable regular file.
+#[must_use]
+pub fn file_head(path: &std::path::Path, bytes: usize) -> Option<String> {
+    use std::io::Read as _;
+    let meta = std::fs::metadata(path).ok()?;
+    if !meta.is_file() {
+        return None;
+    }
+    let mut buf = Vec::with_capacity(bytes.min(4096));
+    std::fs::File::open(path)
+        .ok()?
+        .take(bytes as u64)
+        .read_to_end(&mut buf)
+        .ok()?;
+    Some(String::from_utf8_lossy(&buf).into_owned())
+}

@@ -81,6 +81,44 @@ pub fn has_mesh_extension(name: &str) -> bool {
         .is_some_and(|e| MESH_EXTENSIONS.iter().any(|m| e.eq_ignore_ascii_case(m)))
 }
 
+/// Does the start of a file read as a mesh file: its first word, past `#` comments,
+/// opening `{` and an OOGL `appearance { … }` block, an OOGL or nOFF keyword (`4OFF`,
+/// `nOFF`, `SKEL`, `LIST`, `C4MESH`…)? For Geomview's files, which often have no extension.
+#[must_use]
+pub fn looks_like_mesh_header(head: &str) -> bool {
+    let text: String = head
+        .lines()
+        .map(|l| l.split('#').next().unwrap_or(""))
+        .collect::<Vec<_>>()
+        .join(" ")
+        .replace('{', " { ")
+        .replace('}', " } ");
+    let mut words = text.split_whitespace();
+    while let Some(w) = words.next() {
+        match w {
+            "{" => {}
+            "appearance" => {
+                // Skip its block: `appearance { … }`, braces balanced.
+                let mut depth = 0_u32;
+                for inner in words.by_ref() {
+                    match inner {
+                        "{" => depth += 1,
+                        "}" if depth <= 1 => break,
+                        "}" => depth -= 1,
+                        _ => {}
+                    }
+                }
+            }
+            _ => {
+                return super::oogl::parse_keyword(w).is_some()
+                    || w.strip_suffix("OFF")
+                        .is_some_and(|n| n == "n" || n.parse::<u32>().is_ok());
+            }
+        }
+    }
+    false
+}
+
 /// Does typed text look like a file path rather than a built-in name? (A path separator or
 /// a mesh extension; whether it exists is for the caller to find out.)
 #[must_use]
