@@ -33,7 +33,7 @@ fn a_fast_motion_stays_in_full() {
 }
 
 #[test]
-fn a_step_that_does_not_help_is_undone_and_not_tried_again() {
+fn a_step_that_does_not_help_is_undone_and_tried_again_only_much_later() {
     let mut g = PreviewGovernor::default();
     let q = run_flat(&mut g, 6, SLOW);
     // Six frames settle the first judgement, which steps down on the sixth.
@@ -48,6 +48,9 @@ fn a_step_that_does_not_help_is_undone_and_not_tried_again() {
     assert_eq!(q[5], Quality::FULL);
     let q = run_flat(&mut g, 60, SLOW);
     assert!(q.iter().all(|q| *q == Quality::FULL), "{q:?}");
+    // Frame times are noisy: after 90 more judged frames the step is tried again.
+    let q = run_flat(&mut g, 40, SLOW);
+    assert!(q.iter().any(|q| q.scale == 0.75), "retried: {q:?}");
 }
 
 #[test]

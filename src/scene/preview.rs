@@ -22,6 +22,10 @@ const SETTLE_FRAMES: u32 = 6;
 /// the panels, not the scene, take the time, a smaller scale only blurs the view.
 const MIN_GAIN: f64 = 0.05;
 
+/// Frames after which a step judged useless is tried again: frame times on a shared
+/// machine are noisy, and one unlucky comparison must not pin the view at a slow step.
+const RETRY_FRAMES: u32 = 90;
+
 /// Weight of the newest frame in the smoothed frame time.
 const SMOOTHING: f64 = 0.3;
 
@@ -82,8 +86,8 @@ pub struct PreviewGovernor {
     frames_at_step: u32,
     /// The smoothed time just before the last step down, while that step is on trial.
     before_step: Option<f64>,
-    /// Steps past this one did not help (until [`Self::reset`]).
-    useless_from: Option<usize>,
+    /// Steps past this one did not help, for this many more frames.
+    useless_from: Option<(usize, u32)>,
 }
 
 impl PreviewGovernor {
@@ -123,14 +127,20 @@ impl PreviewGovernor {
 
     /// The step for a settled smoothed frame time `t`.
     fn judge(&mut self, t: f64) {
+        if let Some((_, left)) = &mut self.useless_from {
+            *left = left.saturating_sub(1);
+            if *left == 0 {
+                self.useless_from = None;
+            }
+        }
         let last = self
             .useless_from
-            .map_or(STEPS.len(), |u| u.min(STEPS.len()))
+            .map_or(STEPS.len(), |(u, _)| u.min(STEPS.len()))
             - 1;
         if let Some(before) = self.before_step.take() {
             if t > before * (1.0 - MIN_GAIN) {
-                // No gain: back up, and never try this far down again.
-                self.useless_from = Some(self.step);
+                // No gain: back up, and do not try this far down again for a while.
+                self.useless_from = Some((self.step, RETRY_FRAMES));
                 self.step -= 1;
                 self.frames_at_step = 0;
             }
