@@ -93,7 +93,7 @@ impl ViewerApp {
         ui.horizontal(|ui| {
             let mesh = self.open.shown();
             let first = if self.controls.status.is_empty() {
-                format!("{}: {}", mesh.name(), counts(mesh))
+                format!("{}: {}", mesh.name(), super::open_mesh::counts(mesh))
             } else {
                 self.controls.status.clone()
             };
@@ -161,15 +161,4 @@ const MIN_VIEW_POINTS: f32 = 200.0;
 /// panel cost a third of the frame, and a clear is nearly free.
 fn unfilled(ui: &egui::Ui, frame: fn(&egui::Style) -> egui::Frame) -> egui::Frame {
     frame(ui.style()).fill(egui::Color32::TRANSPARENT)
-}
-
-/// "V vertices, E edges, F faces, C cells".
-fn counts(mesh: &crate::mesh::Mesh4) -> String {
-    format!(
-        "{} vertices, {} edges, {} faces, {} cells",
-        mesh.vertices().len(),
-        mesh.edges().len(),
-        mesh.faces().len(),
-        mesh.cells().len()
-    )
 }

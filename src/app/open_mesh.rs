@@ -154,12 +154,9 @@ impl OpenMesh {
                 }
                 self.refresh();
                 let opened = format!(
-                    "Opened {}: {} vertices, {} edges, {} faces, {} cells in {took:.0} ms.",
+                    "Opened {}: {} in {took:.0} ms.",
                     self.source.name(),
-                    self.source.vertices().len(),
-                    self.source.edges().len(),
-                    self.source.faces().len(),
-                    self.source.cells().len()
+                    counts(&self.source)
                 );
                 // A note about the look or the GPU's limits comes after what was opened.
                 status = Some(match status {
@@ -223,4 +220,15 @@ impl OpenMesh {
         v.frame = v.frame.clamp(0.0, span);
         v.frame_playing
     }
+}
+
+/// "V vertices, E edges, F faces, C cells": the status bar's and the open message's words.
+pub fn counts(mesh: &Mesh4) -> String {
+    format!(
+        "{} vertices, {} edges, {} faces, {} cells",
+        mesh.vertices().len(),
+        mesh.edges().len(),
+        mesh.faces().len(),
+        mesh.cells().len()
+    )
 }
