@@ -110,6 +110,31 @@ proptest! {
         prop_assert!((r.rotate(ea) - want).abs().max_element() < 1e-14);
     }
 
+    /// A constant angular velocity: its matrix's derivative at 0 is the antisymmetric
+    /// matrix with rate r in entry (b, a) for each plane ab (a turns toward b), one rate of
+    /// a plane alone is that plane's rotation, and half the time twice over is the whole.
+    #[test]
+    fn plane_rates_are_one_generator(rates in prop::array::uniform6(-2.0f64..2.0), i in 0usize..6) {
+        let h = 1e-5;
+        let d = (Rot4::from_plane_rates(rates.map(|r| r * h)).expect("finite").to_mat4()
+            - Rot4::from_plane_rates(rates.map(|r| -r * h)).expect("finite").to_mat4())
+            * (0.5 / h);
+        let mut want = DMat4::ZERO;
+        for (plane, r) in Plane::ALL.iter().zip(rates) {
+            let (a, b) = plane.axes();
+            // Column a is the image of e_a: it moves toward e_b at rate r.
+            *want.col_mut(a) += DVec4::from_array(std::array::from_fn(|k| if k == b { r } else { 0.0 }));
+            *want.col_mut(b) -= DVec4::from_array(std::array::from_fn(|k| if k == a { r } else { 0.0 }));
+        }
+        prop_assert!(max_abs(d - want) < 1e-6, "{d:?} vs {want:?}");
+        let whole = Rot4::from_plane_rates(rates).expect("finite");
+        let half = Rot4::from_plane_rates(rates.map(|r| r / 2.0)).expect("finite");
+        prop_assert!((half * half).approx_eq(&whole, 1e-12));
+        let one: [f64; 6] = std::array::from_fn(|k| if k == i { rates[i] } else { 0.0 });
+        let alone = Rot4::from_plane_angle(Plane::ALL[i], rates[i]).expect("finite");
+        prop_assert!(Rot4::from_plane_rates(one).expect("finite").approx_eq(&alone, 1e-12));
+    }
+
     #[test]
     fn isoclinic_turns_every_point_by_the_same_angle(axis in prop::array::uniform3(-1.0f64..1.0), angle in 0.01f64..3.0, v in vec4()) {
         let axis = DVec3::from_array(axis);

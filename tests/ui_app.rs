@@ -1,12 +1,13 @@
 //! The whole viewer app, headless through egui_kittest on wgpu (lavapipe in CI): it starts,
-//! draws a tesseract, and moving a plane slider changes the readout and the picture.
+//! draws a tesseract, and a plane nudge turns it: the readout and the picture change.
 
 mod common;
 
 use egui::accesskit::Role;
 use egui_kittest::Harness;
-use egui_kittest::kittest::Queryable;
+use egui_kittest::kittest::{NodeT, Queryable};
 use hyperarc::app::ViewerApp;
+use hyperarc::math::{Plane, Rot4};
 
 fn harness(test: &str) -> Option<Harness<'static, ViewerApp>> {
     common::ui::harness(test, [1100.0, 720.0])
@@ -28,9 +29,20 @@ fn lit_in_view(img: &image::RgbaImage) -> usize {
     n
 }
 
+/// The value a plane nudge shows.
+fn nudge_value(h: &Harness<'static, ViewerApp>, plane: &str) -> Option<f64> {
+    h.get_by_role_and_label(Role::SpinButton, plane)
+        .accesskit_node()
+        .numeric_value()
+}
+
+fn rot(plane: Plane, deg: f64) -> Rot4 {
+    Rot4::from_plane_angle(plane, deg.to_radians()).expect("finite")
+}
+
 #[test]
-fn starts_draws_and_a_slider_turns_the_tesseract() {
-    let Some(mut h) = harness("starts_draws_and_a_slider_turns_the_tesseract") else {
+fn starts_draws_and_a_nudge_turns_the_tesseract() {
+    let Some(mut h) = harness("starts_draws_and_a_nudge_turns_the_tesseract") else {
         return;
     };
     assert!(!h.state().state.auto_rotate.on, "starts still");
@@ -39,13 +51,34 @@ fn starts_draws_and_a_slider_turns_the_tesseract() {
     let lit = lit_in_view(&before);
     assert!(lit > 20_000, "the tesseract is drawn ({lit} lit pixels)");
 
-    h.get_by_role_and_label(Role::Slider, "xw")
+    h.get_by_role_and_label(Role::SpinButton, "xw")
         .set_value_accesskit(30.0);
     h.run();
-    assert_eq!(h.state().state.plane_angles_deg[2], 30.0);
-    // The readout: a simple rotation by 30°.
+    h.run();
+    assert!(
+        h.state()
+            .state
+            .orientation()
+            .approx_eq(&rot(Plane::Xw, 30.0), 1e-12)
+    );
+    // The readout: a simple rotation by 30°; the nudge holds no angle of its own.
     h.get_by_label("simple");
     h.get_by_label_contains("α = 30.00°");
+    assert_eq!(nudge_value(&h, "xw"), Some(0.0));
+    // A second nudge turns on from there, in world coordinates, and one undo takes it back.
+    h.get_by_role_and_label(Role::SpinButton, "yw")
+        .set_value_accesskit(-20.0);
+    h.run();
+    let want = rot(Plane::Yw, -20.0) * rot(Plane::Xw, 30.0);
+    assert!(h.state().state.orientation().approx_eq(&want, 1e-12));
+    h.key_press_modifiers(egui::Modifiers::COMMAND, egui::Key::Z);
+    h.run();
+    assert!(
+        h.state()
+            .state
+            .orientation()
+            .approx_eq(&rot(Plane::Xw, 30.0), 1e-12)
+    );
     let after = h.render().expect("render");
     // Kept for a person to look at.
     let _ = after.save(std::env::temp_dir().join("hyperarc-ui-after-slider.png"));
@@ -75,14 +108,19 @@ fn reset_restores_the_defaults() {
     let Some(mut h) = harness("reset_restores_the_defaults") else {
         return;
     };
-    h.get_by_role_and_label(Role::Slider, "yw")
+    h.get_by_role_and_label(Role::SpinButton, "yw")
         .set_value_accesskit(-45.0);
     h.run();
-    assert_eq!(h.state().state.plane_angles_deg[4], -45.0);
+    assert!(
+        h.state()
+            .state
+            .orientation()
+            .approx_eq(&rot(Plane::Yw, -45.0), 1e-12)
+    );
     // The button is below the fold of the scrolling panel: press it as a screen reader would.
     h.get_by_label("Reset to defaults").click_accesskit();
     h.run();
-    assert_eq!(h.state().state.plane_angles_deg, [0.0; 6]);
+    assert_eq!(h.state().state.orientation(), Rot4::IDENTITY);
     h.get_by_label("identity");
 }
 
@@ -108,14 +146,18 @@ fn settings_persist_between_runs() {
     let Some(mut h) = harness("settings_persist_between_runs") else {
         return;
     };
-    h.get_by_role_and_label(Role::Slider, "zw")
+    h.get_by_role_and_label(Role::SpinButton, "zw")
         .set_value_accesskit(12.5);
     h.run();
     h.state_mut().state.view.style.edge_width = 4.0;
     let mut storage = MemoryStorage::default();
     eframe::App::save(h.state_mut(), &mut storage);
     let restored = ViewerApp::restore(Some(&storage));
-    assert_eq!(restored.plane_angles_deg[5], 12.5);
+    assert!(
+        restored
+            .orientation()
+            .approx_eq(&rot(Plane::Zw, 12.5), 1e-12)
+    );
     assert_eq!(restored.view.style.edge_width, 4.0);
     assert_eq!(restored, h.state().state);
     // Garbage in the settings gives the defaults, not a crash.
@@ -150,15 +192,21 @@ fn settings_saved_by_the_old_layout_keep_their_mesh_and_style() {
     // Before the state layer, the viewer stored a whole scene under "scene".
     let old = r#"{"scene": {"mesh": "24-cell", "style": {"edge_width": 6.5},
                   "camera": {"distance": 9.0}},
-                  "plane_angles_deg": [0, 0, 30, 0, 0, 0]}"#;
+                  "plane_angles_deg": [0, 0, 30, 0, 0, 0],
+                  "bookmarks": [{"name": "old", "pose": {"plane_angles_deg": [0, 0, 0, 0, 45, 0],
+                                 "base": {"p": [1, 0, 0, 0], "q": [1, 0, 0, 0]}}}]}"#;
     let state: hyperarc::state::ViewerState = serde_json::from_str(old).expect("old settings");
     let state = state.sanitized();
     assert_eq!(state.mesh, "24-cell");
     assert_eq!(state.view.style.edge_width, 6.5);
     assert_eq!(state.view.camera.distance, 9.0);
-    assert_eq!(state.plane_angles_deg[2], 30.0);
+    // The old sliders' angles are folded into the orientation.
+    assert!(state.orientation().approx_eq(&rot(Plane::Xw, 30.0), 1e-12));
+    let old_bookmark = state.bookmarks[0].pose.base.rot().expect("a rotation");
+    assert!(old_bookmark.approx_eq(&rot(Plane::Yw, 45.0), 1e-12));
     // Saving writes the new layout only.
     let saved = serde_json::to_string(&state).expect("json");
+    assert!(!saved.contains("plane_angles_deg"), "{saved}");
     assert!(!saved.contains("\"scene\":"), "{saved}");
     assert!(saved.contains("\"view\":"), "{saved}");
 }

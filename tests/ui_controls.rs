@@ -5,10 +5,11 @@ mod common;
 
 use egui::{Event, Modifiers, PointerButton, Pos2, pos2};
 use egui_kittest::Harness;
-use egui_kittest::kittest::Queryable;
+use egui_kittest::kittest::{NodeT, Queryable};
 use glam::DVec4;
 use hyperarc::app::ViewerApp;
 use hyperarc::control::ArcballMode;
+use hyperarc::math::Plane;
 use hyperarc::state::Controller;
 
 fn harness(test: &str) -> Option<Harness<'static, ViewerApp>> {
@@ -116,7 +117,10 @@ fn every_mode_turns_and_dragging_back_restores_the_press_exactly() {
         return;
     };
     // Start from a generic orientation so exactness is not trivial.
-    h.state_mut().state.plane_angles_deg = [10.0, -20.0, 30.0, 5.0, -15.0, 25.0];
+    h.state_mut().state.base =
+        hyperarc::math::Rot4::from_wxyz([0.8, 0.1, -0.3, 0.5], [0.6, -0.2, 0.4, 0.3])
+            .expect("nonzero")
+            .into();
     h.run();
     let cases = [
         (Modifiers::NONE, PointerButton::Primary, "3D"),
@@ -384,7 +388,6 @@ fn bookmarks_go_back_and_persist_in_the_state() {
 fn a_million_auto_rotate_frames_stay_normalised() {
     let mut s = hyperarc::state::ViewerState::default();
     s.auto_rotate.on = true;
-    s.plane_angles_deg = [3.0, 0.0, 20.0, 0.0, 0.0, 0.0];
     for mode in [
         hyperarc::state::AutoMode::Planes,
         hyperarc::state::AutoMode::Invariant,
@@ -397,11 +400,6 @@ fn a_million_auto_rotate_frames_stay_normalised() {
         assert!(
             (r.p().length() - 1.0).abs() < 1e-12 && (r.q().length() - 1.0).abs() < 1e-12,
             "{mode:?}"
-        );
-        assert!(
-            s.plane_angles_deg
-                .iter()
-                .all(|a| (-180.0..=180.0).contains(a))
         );
     }
 }
@@ -685,4 +683,90 @@ fn f12_saves_the_view_at_the_export_size() {
     let lit = img.pixels().filter(|p| p.0 != bg).count();
     assert!(lit > 500, "the tesseract is in it ({lit} pixels)");
     let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// A plane nudge dragged 40 px turns about 10° in its plane, shows the turn while held, is back
+/// at 0 when let go, and the whole drag is one undo step.
+#[test]
+fn dragging_a_nudge_turns_a_quarter_degree_a_pixel_and_returns_to_zero() {
+    let Some(mut h) = harness("dragging_a_nudge_turns_a_quarter_degree_a_pixel") else {
+        return;
+    };
+    let shown = |h: &Harness<'_, ViewerApp>| {
+        h.get_by_role_and_label(egui::accesskit::Role::SpinButton, "xz")
+            .accesskit_node()
+            .numeric_value()
+    };
+    let depth = h.state().controls.history.depth().0;
+    let c = h
+        .get_by_role_and_label(egui::accesskit::Role::SpinButton, "xz")
+        .rect()
+        .center();
+    let path: Vec<Pos2> = (1..=8)
+        .map(|i| c + egui::vec2(5.0 * i as f32, 0.0))
+        .collect();
+    drag(
+        &mut h,
+        c,
+        &path,
+        false,
+        Modifiers::NONE,
+        PointerButton::Primary,
+    );
+    // egui counts the move only once it is decidedly a drag (a few pixels in).
+    let held = shown(&h).expect("a value");
+    assert!((8.0..=10.0).contains(&held), "about 40 px × 0.25°: {held}");
+    let turned =
+        |deg: f64| hyperarc::math::Rot4::from_plane_angle(Plane::Xz, deg.to_radians()).expect("ok");
+    assert!(
+        orientation(&h).approx_eq(&turned(held), 1e-9),
+        "it shows the turn made"
+    );
+    button(
+        &h,
+        c + egui::vec2(40.0, 0.0),
+        PointerButton::Primary,
+        false,
+        Modifiers::NONE,
+    );
+    h.run();
+    h.run();
+    assert_eq!(shown(&h), Some(0.0), "back at 0 when let go");
+    assert!(
+        orientation(&h).approx_eq(&turned(held), 1e-9),
+        "{:?}",
+        orientation(&h)
+    );
+    assert_eq!(
+        h.state().controls.history.depth().0,
+        depth + 1,
+        "one undo step"
+    );
+    // The step buttons turn by the key step, each one undo step.
+    h.state_mut().state.controls.key_step_deg = 5.0;
+    h.run();
+    let plus = h.get_all_by_label("+").nth(1).expect("the xz + button");
+    plus.click();
+    h.run();
+    assert!(orientation(&h).approx_eq(&turned(held + 5.0), 1e-9));
+    assert_eq!(h.state().controls.history.depth().0, depth + 2);
+}
+
+/// Per-plane auto-rotate is one constant angular velocity: a single plane's speed turns
+/// exactly that plane, and two planes that commute (xy and zw) give their product.
+#[test]
+fn per_plane_auto_rotate_is_a_constant_angular_velocity() {
+    let mut s = hyperarc::state::ViewerState::default();
+    s.auto_rotate.on = true;
+    s.auto_rotate.speeds_deg_per_s = [6.0, 0.0, 0.0, 0.0, 0.0, -9.0];
+    for _ in 0..120 {
+        s.advance(1.0 / 60.0);
+    }
+    let want = hyperarc::math::Rot4::from_plane_angle(Plane::Xy, 12f64.to_radians()).expect("ok")
+        * hyperarc::math::Rot4::from_plane_angle(Plane::Zw, (-18f64).to_radians()).expect("ok");
+    assert!(
+        s.orientation().approx_eq(&want, 1e-9),
+        "{:?}",
+        s.orientation()
+    );
 }

@@ -178,7 +178,6 @@ impl Controls {
     pub fn home(&mut self, state: &mut ViewerState) {
         self.stop_motion();
         self.record(state);
-        state.plane_angles_deg = [0.0; 6];
         state.base = Rot4::IDENTITY.into();
     }
 

@@ -66,6 +66,30 @@ impl Rot4 {
         Self::from_pair(p, q)
     }
 
+    /// Where a constant angular velocity takes the identity after unit time: `rates` are
+    /// radians in xy, xz, xw, yz, yw, zw (the order of [`Plane::ALL`]), summed as one
+    /// generator, so the planes turn at once rather than one after another. With one
+    /// non-zero rate this is [`Self::from_plane_angle`].
+    pub fn from_plane_rates(rates: [f64; 6]) -> Result<Self, MathError> {
+        if rates.iter().any(|r| !r.is_finite()) {
+            return Err(MathError::NonFinite {
+                what: "angular velocity",
+            });
+        }
+        // so(4) = su(2) + su(2): a plane's generator is a pure quaternion on each side,
+        // linear in the angle, so the generators of the six planes simply add.
+        let (mut left, mut right) = (DVec3::ZERO, DVec3::ZERO);
+        for (&plane, rate) in Plane::ALL.iter().zip(rates) {
+            let (a, b) = plane.axes();
+            let (ea, eb) = (axis_quat(a), axis_quat(b));
+            let l = eb * ea.conjugate();
+            let r = eb.conjugate() * ea;
+            left += DVec3::new(l.x, l.y, l.z) * (rate / 2.0);
+            right += DVec3::new(r.x, r.y, r.z) * (rate / 2.0);
+        }
+        Self::from_pair(super::quat_exp(left), super::quat_exp(right))
+    }
+
     /// The left-isoclinic rotation v ↦ p v with p = exp(axis·angle): every point turns by
     /// `angle` (radians), in both invariant planes.
     pub fn left_isoclinic(axis: DVec3, angle: f64) -> Result<Self, MathError> {

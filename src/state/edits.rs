@@ -1,7 +1,7 @@
 //! Text being typed into the panels, kept between frames until it is applied.
 
 /// Text being typed in the panel, kept between frames.
-#[derive(Clone, Debug, Default, PartialEq, Eq)]
+#[derive(Clone, Debug, Default, PartialEq)]
 pub struct EditBuffers {
     /// p as typed, "w x y z".
     pub p: String,
@@ -13,4 +13,7 @@ pub struct EditBuffers {
     pub error: String,
     /// A mesh name, diagram, product or file path being typed.
     pub mesh: String,
+    /// The turn, in degrees, of each plane nudge being dragged or typed now (0 at rest:
+    /// the nudges hold no angle of their own).
+    pub nudge_deg: [f64; 6],
 }

@@ -27,11 +27,39 @@ pub enum Controller {
 
 /// The part of the state that undo and bookmarks restore: where the object is turned to.
 #[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(from = "PoseFile")]
 pub struct Pose {
-    /// Slider angles, degrees.
-    pub plane_angles_deg: [f64; 6],
-    /// The orientation the sliders act on.
+    /// The orientation.
     pub base: Orientation,
+}
+
+/// A pose as files hold it: builds before the plane controls became nudges also kept six
+/// slider angles, composed before the base; they are folded in when read.
+#[derive(serde::Deserialize)]
+struct PoseFile {
+    #[serde(default)]
+    plane_angles_deg: [f64; 6],
+    base: Orientation,
+}
+
+impl From<PoseFile> for Pose {
+    fn from(f: PoseFile) -> Self {
+        Self {
+            base: fold_slider_angles(f.plane_angles_deg, f.base),
+        }
+    }
+}
+
+/// `sliders ∘ base`, as the old sliders composed it: xy first, zw last. Angles that are not
+/// finite, or a base that is not a rotation, count as zero and the identity.
+fn fold_slider_angles(angles_deg: [f64; 6], base: Orientation) -> Orientation {
+    let sliders = Plane::ALL
+        .iter()
+        .zip(angles_deg)
+        .fold(Rot4::IDENTITY, |acc, (&plane, deg)| {
+            Rot4::from_plane_angle(plane, deg.to_radians()).map_or(acc, |r| r * acc)
+        });
+    (sliders * base.rot().unwrap_or(Rot4::IDENTITY)).into()
 }
 
 /// A named orientation.
@@ -133,9 +161,8 @@ pub struct ViewerState {
     pub mesh: String,
     /// Projection, camera and style.
     pub view: ViewSettings,
-    /// Slider angles in degrees for xy, xz, xw, yz, yw, zw.
-    pub plane_angles_deg: [f64; 6],
-    /// The orientation the sliders act on (identity unless a scene file set one).
+    /// The orientation: every control (drags, keys, the plane nudges, auto-rotate) turns
+    /// this one value.
     pub base: Orientation,
     /// Auto-rotation.
     pub auto_rotate: AutoRotate,
@@ -164,6 +191,10 @@ pub struct ViewerState {
     /// Settings saved by a build that kept a whole scene here (read, never written).
     #[serde(rename = "scene", skip_serializing)]
     legacy_scene: Option<Scene>,
+    /// Slider angles saved by a build whose sliders composed before the base (read, folded
+    /// into it by [`Self::sanitized`], never written).
+    #[serde(rename = "plane_angles_deg", skip_serializing)]
+    legacy_plane_angles_deg: Option<[f64; 6]>,
 }
 
 impl Default for ViewerState {
@@ -171,7 +202,6 @@ impl Default for ViewerState {
         Self {
             mesh: Scene::default().mesh,
             view: ViewSettings::default(),
-            plane_angles_deg: [0.0; 6],
             base: Orientation::default(),
             auto_rotate: AutoRotate::default(),
             scene_path: "scene.json".into(),
@@ -186,30 +216,20 @@ impl Default for ViewerState {
             preset_before_surface: None,
             preset_auto: false,
             legacy_scene: None,
+            legacy_plane_angles_deg: None,
         }
     }
 }
 
 impl ViewerState {
-    /// The orientation: the six plane rotations, xy first and zw last, after the base.
+    /// The orientation.
     pub fn orientation(&self) -> Rot4 {
-        self.sliders() * self.base.rot().unwrap_or(Rot4::IDENTITY)
+        self.base.rot().unwrap_or(Rot4::IDENTITY)
     }
 
-    /// The six slider rotations composed, xy first.
-    pub fn sliders(&self) -> Rot4 {
-        Plane::ALL
-            .iter()
-            .zip(self.plane_angles_deg)
-            .fold(Rot4::IDENTITY, |acc, (&plane, deg)| {
-                Rot4::from_plane_angle(plane, deg.to_radians()).map_or(acc, |r| r * acc)
-            })
-    }
-
-    /// Makes the whole orientation `target`, keeping the sliders where they are: the base
-    /// becomes S⁻¹ ∘ target.
+    /// Makes the orientation `target`.
     pub fn set_orientation(&mut self, target: Rot4) {
-        self.base = (self.sliders().inverse() * target).into();
+        self.base = target.into();
     }
 
     /// Turns the object by `r` in world coordinates: orientation ← r ∘ orientation.
@@ -228,31 +248,28 @@ impl ViewerState {
     /// What undo restores.
     #[must_use]
     pub fn pose(&self) -> Pose {
-        Pose {
-            plane_angles_deg: self.plane_angles_deg,
-            base: self.base,
-        }
+        Pose { base: self.base }
     }
 
     /// Restores a pose exactly.
     pub fn set_pose(&mut self, pose: Pose) {
-        self.plane_angles_deg = pose.plane_angles_deg;
         self.base = pose.base;
     }
 
-    /// Advances auto-rotation by `dt` seconds. Per-plane angles wrap into (−180°, 180°].
+    /// Advances auto-rotation by `dt` seconds.
     pub fn advance(&mut self, dt: f64) {
         if !self.auto_rotate.on || !dt.is_finite() {
             return;
         }
         match self.auto_rotate.mode {
             AutoMode::Planes => {
-                for (angle, speed) in self
-                    .plane_angles_deg
-                    .iter_mut()
-                    .zip(self.auto_rotate.speeds_deg_per_s)
-                {
-                    *angle = wrap_deg(*angle + f64::from(speed) * dt);
+                // One angular velocity, all planes at once, in world coordinates.
+                let rates = self
+                    .auto_rotate
+                    .speeds_deg_per_s
+                    .map(|s| f64::from(s).to_radians() * dt);
+                if let Ok(step) = Rot4::from_plane_rates(rates) {
+                    self.turn(step);
                 }
             }
             AutoMode::Invariant => {
@@ -322,10 +339,9 @@ impl ViewerState {
         }
     }
 
-    /// Takes a loaded scene: its orientation becomes the base, the sliders return to 0.
+    /// Takes a loaded scene, orientation included.
     pub fn load_scene(&mut self, scene: Scene) {
         self.base = scene.orientation;
-        self.plane_angles_deg = [0.0; 6];
         self.view = scene.view();
         self.mesh = scene.mesh;
     }
@@ -345,8 +361,8 @@ impl ViewerState {
             self.mesh = old.mesh;
         }
         self.view = self.view.sanitized();
-        for a in &mut self.plane_angles_deg {
-            *a = if a.is_finite() { wrap_deg(*a) } else { 0.0 };
+        if let Some(angles) = self.legacy_plane_angles_deg.take() {
+            self.base = fold_slider_angles(angles, self.base);
         }
         for s in &mut self.auto_rotate.speeds_deg_per_s {
             *s = if s.is_finite() {
@@ -363,9 +379,4 @@ impl ViewerState {
         }
         self
     }
-}
-
-fn wrap_deg(a: f64) -> f64 {
-    let w = (a + 180.0).rem_euclid(360.0) - 180.0;
-    if w == -180.0 { 180.0 } else { w }
 }

@@ -1,4 +1,4 @@
-//! The side panel: mesh, plane sliders and auto-rotate, readout, bookmarks, the view
+//! The side panel: mesh, plane nudges and auto-rotate, readout, bookmarks, the view
 //! settings (`view_settings`) and scene files, one function a section.
 
 use crate::math::{Plane, Rot4};
@@ -16,7 +16,7 @@ pub enum PanelAction {
     OpenRecent(usize),
     /// Open the file browser.
     Browse,
-    /// A plane slider started to move: one undo step.
+    /// A plane nudge started to turn the object: one undo step.
     SliderEdit,
     /// Apply the typed p and q.
     ApplyPq,
@@ -55,7 +55,7 @@ pub fn side_panel(
             mesh_section(ui, state, edits, file, &mut action);
         });
         section(ui, "Rotation", |ui| {
-            rotation_section(ui, state, &mut action)
+            rotation_section(ui, state, edits, &mut action)
         });
         section(ui, "Readout", |ui| {
             readout_section(ui, state.orientation(), edits, &mut action);
@@ -222,17 +222,26 @@ fn mesh_section(
     );
 }
 
-fn rotation_section(ui: &mut egui::Ui, state: &mut ViewerState, action: &mut Option<PanelAction>) {
-    for (plane, angle) in Plane::ALL.iter().zip(state.plane_angles_deg.iter_mut()) {
-        let r = ui.add(
-            egui::Slider::new(angle, -180.0..=180.0)
-                .suffix("°")
-                .text(plane.name()),
-        );
-        if r.drag_started() || r.gained_focus() || (r.changed() && !r.dragged()) {
-            *action = Some(PanelAction::SliderEdit);
+/// The keys that step each plane, in [`Plane::ALL`]'s order, for the tooltips.
+const PLANE_KEYS: [&str; 6] = ["Q / A", "W / S", "E / D", "R / F", "T / G", "Y / H"];
+
+/// Degrees a pixel of nudge drag: a full turn is 1,440 px, so a small drag is a small turn.
+const NUDGE_DEG_PER_PX: f64 = 0.25;
+
+fn rotation_section(
+    ui: &mut egui::Ui,
+    state: &mut ViewerState,
+    edits: &mut EditBuffers,
+    action: &mut Option<PanelAction>,
+) {
+    ui.label("Turn in a plane: drag a value sideways, type an angle, or step");
+    let step = f64::from(state.controls.key_step_deg);
+    egui::Grid::new("plane nudges").show(ui, |ui| {
+        for (i, &plane) in Plane::ALL.iter().enumerate() {
+            plane_nudge(ui, state, edits, action, (i, plane), step);
+            ui.end_row();
         }
-    }
+    });
     let AutoRotate {
         on,
         speeds_deg_per_s,
@@ -247,22 +256,74 @@ fn rotation_section(ui: &mut egui::Ui, state: &mut ViewerState, action: &mut Opt
         ui.selectable_value(mode, AutoMode::Invariant, "own planes")
             .on_hover_text("Spin in the current rotation's own invariant planes, keeping its kind");
     });
-    ui.horizontal(|ui| {
-        if ui
-            .button("Zero sliders")
-            .on_hover_text("Fold the sliders' angles into the orientation and set them to 0")
-            .clicked()
-        {
-            *action = Some(PanelAction::SliderEdit);
-            state.plane_angles_deg = [0.0; 6];
-        }
-    });
     ui.collapsing("Auto-rotate speeds (°/s)", |ui| {
         ui.add(egui::Slider::new(invariant_speed_deg_per_s, -90.0..=90.0).text("own planes"));
         for (plane, speed) in Plane::ALL.iter().zip(speeds_deg_per_s.iter_mut()) {
             ui.add(egui::Slider::new(speed, -90.0..=90.0).text(plane.name()));
         }
     });
+}
+
+/// One plane's nudge: it shows the turn being dragged or typed, turns the object by each
+/// change, and is back at 0 when let go, so it never disagrees with the orientation.
+fn plane_nudge(
+    ui: &mut egui::Ui,
+    state: &mut ViewerState,
+    edits: &mut EditBuffers,
+    action: &mut Option<PanelAction>,
+    (i, plane): (usize, Plane),
+    step: f64,
+) {
+    let name = plane.name();
+    let keys = PLANE_KEYS[i];
+    let mut stepped = 0.0;
+    if ui
+        .button("-")
+        .on_hover_text(format!("Turn {step}° back in {name} ({keys})"))
+        .clicked()
+    {
+        stepped -= step;
+    }
+    let label = ui.label(name);
+    let value = &mut edits.nudge_deg[i];
+    let before = *value;
+    let r = ui
+        .add_sized(
+            [64.0, ui.spacing().interact_size.y],
+            egui::DragValue::new(value)
+                .speed(NUDGE_DEG_PER_PX)
+                .range(-360.0..=360.0)
+                .fixed_decimals(1)
+                .suffix("°"),
+        )
+        .labelled_by(label.id)
+        .on_hover_text(format!(
+            "Turn in the {name} plane: drag sideways ({NUDGE_DEG_PER_PX}° a pixel) or click \
+             and type an angle; Shift drags slower. It shows this turn only, and returns to 0 after; the readout \
+             below shows the orientation. Keys {keys}"
+        ));
+    let dragged_or_typed = *value - before;
+    if !r.dragged() && !r.has_focus() {
+        *value = 0.0;
+    }
+    if ui
+        .button("+")
+        .on_hover_text(format!("Turn {step}° on in {name} ({keys})"))
+        .clicked()
+    {
+        stepped += step;
+    }
+    let turn = dragged_or_typed + stepped;
+    // A drag or a typed angle is one undo step from its start (the history drops a repeat
+    // of the same pose); a step button, or a value set by a screen reader, is one each.
+    if r.drag_started() || r.gained_focus() || (turn != 0.0 && !r.dragged() && !r.has_focus()) {
+        *action = Some(PanelAction::SliderEdit);
+    }
+    if turn != 0.0
+        && let Ok(rot) = Rot4::from_plane_angle(plane, turn.to_radians())
+    {
+        state.turn(rot);
+    }
 }
 
 fn readout_section(
