@@ -210,3 +210,36 @@ fn settings_saved_by_the_old_layout_keep_their_mesh_and_style() {
     assert!(!saved.contains("\"scene\":"), "{saved}");
     assert!(saved.contains("\"view\":"), "{saved}");
 }
+
+/// The theme follows the system's light or dark setting unless the user picks one.
+#[test]
+fn the_theme_follows_the_system_unless_chosen() {
+    let Some(mut h) = harness("the_theme_follows_the_system_unless_chosen") else {
+        return;
+    };
+    h.get_by_label("system").click_accesskit();
+    h.input_mut().system_theme = Some(egui::Theme::Light);
+    h.run();
+    assert_eq!(h.ctx.theme(), egui::Theme::Light, "the system says light");
+    h.input_mut().system_theme = Some(egui::Theme::Dark);
+    h.run();
+    assert_eq!(h.ctx.theme(), egui::Theme::Dark, "the system says dark");
+    h.input_mut().system_theme = Some(egui::Theme::Light);
+    h.get_by_label("dark").click_accesskit();
+    h.run();
+    assert_eq!(
+        h.ctx.theme(),
+        egui::Theme::Dark,
+        "chosen over the system's light"
+    );
+    // Light panels with the view still drawn.
+    h.get_by_label("light").click_accesskit();
+    h.run();
+    assert_eq!(h.ctx.theme(), egui::Theme::Light);
+    let img = h.render().expect("render");
+    let _ = img.save(std::env::temp_dir().join("hyperarc-light-theme.png"));
+    assert!(
+        lit_in_view(&img) > 20_000,
+        "the tesseract is drawn in the light theme"
+    );
+}

@@ -210,3 +210,94 @@ fn the_browser_goes_by_typed_path_filters_and_finds_meshes_without_extensions() 
     assert_eq!(h.state().mesh().vertices().len(), 3, "the SKEL opened");
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+/// The path box completes on Tab as a shell does: to what every match shares, with a
+/// slash after a lone folder, and says so when nothing matches.
+#[test]
+fn tab_completes_the_path_box() {
+    let dir = std::env::temp_dir().join(format!("hyperarc-complete-{}", std::process::id()));
+    std::fs::create_dir_all(dir.join("meshes")).expect("dir");
+    for f in ["klein1.mesh", "klein2.mesh", "torus.off", ".hidden"] {
+        std::fs::write(dir.join(f), "x").expect("file");
+    }
+    let d = dir.display().to_string();
+    let complete = hyperarc::files::complete_path;
+    assert_eq!(complete(&format!("{d}/kl")), Some(format!("{d}/klein")));
+    assert_eq!(complete(&format!("{d}/me")), Some(format!("{d}/meshes/")));
+    assert_eq!(complete(&format!("{d}/t")), Some(format!("{d}/torus.off")));
+    assert_eq!(complete(&format!("{d}/zz")), None);
+    assert_eq!(complete(&format!("{d}/.h")), Some(format!("{d}/.hidden")));
+    assert_eq!(complete(&format!("{d}/nowhere/x")), None);
+    assert_eq!(
+        hyperarc::files::common_prefix(["réseau", "rése", "résumé"].into_iter()),
+        Some("rés".to_owned()),
+        "on character boundaries"
+    );
+
+    let Some(mut h) = harness("tab_completes_the_path_box") else {
+        return;
+    };
+    h.key_press_modifiers(egui::Modifiers::COMMAND, egui::Key::O);
+    h.run();
+    let cwd = std::env::current_dir().expect("cwd").display().to_string();
+    let field = h
+        .get_all_by_role(egui::accesskit::Role::TextInput)
+        .find(|n| n.value().as_deref() == Some(cwd.as_str()))
+        .expect("the path box");
+    field.focus();
+    h.run();
+    h.key_press_modifiers(egui::Modifiers::COMMAND, egui::Key::A);
+    h.run();
+    h.event(egui::Event::Text(format!("{d}/kl")));
+    h.run();
+    h.key_press(egui::Key::Tab);
+    h.run();
+    let want = format!("{d}/klein");
+    let completed = h
+        .get_all_by_role(egui::accesskit::Role::TextInput)
+        .find(|n| n.value().as_deref() == Some(want.as_str()))
+        .expect("the path box completed");
+    assert!(completed.is_focused(), "Tab stays in the box");
+    // Typing goes on at the end, and Enter opens the file.
+    h.event(egui::Event::Text("2.mesh".into()));
+    h.run();
+    assert!(
+        h.query_all_by_role(egui::accesskit::Role::TextInput)
+            .any(|n| n.value() == Some(format!("{d}/klein2.mesh"))),
+        "the cursor was at the end"
+    );
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// The export dialog's Browse… chooses a folder and keeps the file name.
+#[test]
+fn export_browse_chooses_the_folder_and_keeps_the_name() {
+    let Some(mut h) = harness("export_browse_chooses_the_folder") else {
+        return;
+    };
+    let dir = std::env::temp_dir().join(format!("hyperarc-export-to-{}", std::process::id()));
+    std::fs::create_dir_all(dir.join("renders")).expect("dir");
+    h.state_mut().set_export_dir(Some(dir.clone()));
+    h.state_mut().export.path = "spin.gif".into();
+    h.get_by_label("Export…").click();
+    h.run();
+    h.get_by_label("Browse…").click();
+    h.run();
+    h.get_by_role_and_label(egui::accesskit::Role::Window, "Choose the export folder");
+    // It starts where the export goes, and lists folders only.
+    h.get_by_label("renders/").click();
+    h.run();
+    h.get_by_label("Use this folder").click();
+    h.run();
+    assert_eq!(
+        PathBuf::from(&h.state().export.path),
+        dir.join("renders").join("spin.gif")
+    );
+    assert!(
+        h.query_by_role_and_label(egui::accesskit::Role::Window, "Choose the export folder")
+            .is_none(),
+        "the browser closes"
+    );
+    h.get_by_role_and_label(egui::accesskit::Role::Window, "Export animation");
+    let _ = std::fs::remove_dir_all(&dir);
+}

@@ -86,7 +86,9 @@ impl ViewerApp {
                     self.open_path(std::path::Path::new(&p));
                 }
             }
-            PanelAction::Browse => self.browser.open = true,
+            PanelAction::Browse => self
+                .browser
+                .open_for(super::file_browser::Purpose::Open, None),
             PanelAction::ApplyPq => match parse_pq(&self.edits.p, &self.edits.q) {
                 Ok(r) => {
                     self.controls.record(&self.state);

@@ -161,6 +161,11 @@ impl super::ViewerApp {
                     job.cancel();
                 }
             }
+            Some(ExportAction::Browse) => {
+                let dir = self.export_target_dir();
+                self.browser
+                    .open_for(super::file_browser::Purpose::ExportFolder, dir.as_deref());
+            }
             Some(ExportAction::OpenFolder) => {
                 if let Some(dir) = &self.export_folder
                     && let Err(e) = crate::files::open_folder(dir)
@@ -174,6 +179,27 @@ impl super::ViewerApp {
 }
 
 impl super::ViewerApp {
+    /// The folder the export path points into now (a relative path from the export
+    /// folder), for the browser to start in.
+    fn export_target_dir(&self) -> Option<std::path::PathBuf> {
+        let typed = std::path::PathBuf::from(self.export.path.trim());
+        let full = match &self.export_dir {
+            Some(dir) if typed.is_relative() => dir.join(&typed),
+            _ => typed,
+        };
+        full.parent().map(std::path::Path::to_path_buf)
+    }
+
+    /// The export goes into `dir`, keeping its file (or frames folder) name.
+    pub(super) fn export_into(&mut self, dir: &std::path::Path) {
+        let typed = std::path::PathBuf::from(self.export.path.trim());
+        let name = typed
+            .file_name()
+            .map_or_else(|| "hyperarc".into(), std::ffi::OsStr::to_os_string);
+        self.export.path = dir.join(name).display().to_string();
+        self.export.open = true;
+    }
+
     /// F12: renders the view offscreen at the export dialog's size on a worker and saves
     /// it as a PNG in the Pictures folder (or home); the status line says where.
     pub(super) fn start_screenshot(&mut self) {

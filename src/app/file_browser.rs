@@ -1,14 +1,35 @@
-//! A small file browser window for opening meshes and scenes. Written here rather than
+//! A small file browser window for opening meshes and scenes, and for choosing the
+//! export folder. Written here rather than
 //! taken from a crate: egui-file-dialog needs egui 0.36 and rfd needs a desktop portal or
 //! GTK, neither of which an Xvfb machine has; this one is plain egui and works anywhere.
 
 use std::path::{Path, PathBuf};
+
+/// What the browser is choosing.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum Purpose {
+    /// A mesh, scene or animation file to open.
+    #[default]
+    Open,
+    /// The folder an export goes to.
+    ExportFolder,
+}
+
+/// What the user chose.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum Picked {
+    /// A file to open.
+    File(PathBuf),
+    /// The folder for exports.
+    ExportFolder(PathBuf),
+}
 
 /// The browser's state: where it is, and what it lists.
 #[derive(Debug)]
 pub struct FileBrowser {
     /// Open or closed.
     pub open: bool,
+    purpose: Purpose,
     dir: PathBuf,
     entries: Vec<(String, bool)>,
     error: String,
@@ -32,6 +53,7 @@ impl Default for FileBrowser {
         let dir = std::env::current_dir().unwrap_or_else(|_| PathBuf::from("/"));
         let mut b = Self {
             open: false,
+            purpose: Purpose::Open,
             dir,
             entries: Vec::new(),
             error: String::new(),
@@ -45,6 +67,16 @@ impl Default for FileBrowser {
 }
 
 impl FileBrowser {
+    /// Opens the window to choose for `purpose`, in `dir` when it is a folder.
+    pub fn open_for(&mut self, purpose: Purpose, dir: Option<&Path>) {
+        self.purpose = purpose;
+        self.open = true;
+        if let Some(d) = dir.filter(|d| d.is_dir()) {
+            self.dir = d.to_path_buf();
+        }
+        self.refresh();
+    }
+
     fn refresh(&mut self) {
         self.entries.clear();
         self.typed = self.dir.display().to_string();
@@ -66,7 +98,11 @@ impl FileBrowser {
                             crate::files::file_head(&e.path(), HEAD_BYTES)
                                 .is_some_and(|h| crate::mesh::looks_like_mesh_header(&h))
                         });
-                    if (is_dir || wanted || self.all_files) && !name.starts_with('.') {
+                    let shown = match self.purpose {
+                        Purpose::Open => is_dir || wanted || self.all_files,
+                        Purpose::ExportFolder => is_dir,
+                    };
+                    if shown && !name.starts_with('.') {
                         self.entries.push((name, is_dir));
                     }
                 }
@@ -78,12 +114,16 @@ impl FileBrowser {
         }
     }
 
-    /// Draws the window; returns the file the user picked.
-    pub fn show(&mut self, ctx: &egui::Context) -> Option<PathBuf> {
+    /// Draws the window; returns what the user picked.
+    pub fn show(&mut self, ctx: &egui::Context) -> Option<Picked> {
         let mut picked = None;
         let mut open = self.open;
         let mut go_to = None;
-        egui::Window::new("Open a mesh or scene")
+        let title = match self.purpose {
+            Purpose::Open => "Open a mesh or scene",
+            Purpose::ExportFolder => "Choose the export folder",
+        };
+        egui::Window::new(title)
             .open(&mut open)
             // One size whatever the folder: the window must not jump as you browse.
             .fixed_size([480.0, 380.0])
@@ -92,65 +132,24 @@ impl FileBrowser {
                     if ui.button("Up").on_hover_text("The parent folder").clicked() {
                         go_to = self.dir.parent().map(Path::to_path_buf);
                     }
-                    let r = ui
-                        .add(egui::TextEdit::singleline(&mut self.typed).desired_width(400.0))
-                        .on_hover_text("A folder to go to or a file to open; Enter goes");
-                    if r.lost_focus() && ui.input(|i| i.key_pressed(egui::Key::Enter)) {
-                        let p = PathBuf::from(self.typed.trim());
-                        if p.is_dir() {
-                            go_to = Some(p);
-                        } else if p.is_file() {
-                            picked = Some(p);
-                        } else {
-                            self.error = format!("no such file or folder: {}", p.display());
+                    self.path_box(ui, &mut go_to, &mut picked);
+                });
+                match self.purpose {
+                    Purpose::Open => self.filters(ui, &mut go_to),
+                    Purpose::ExportFolder => {
+                        if ui
+                            .button("Use this folder")
+                            .on_hover_text(format!("Export into {}", self.dir.display()))
+                            .clicked()
+                        {
+                            picked = Some(Picked::ExportFolder(self.dir.clone()));
                         }
                     }
-                });
-                ui.horizontal(|ui| {
-                    let l = ui.label("Filter");
-                    ui.add(egui::TextEdit::singleline(&mut self.filter).desired_width(160.0))
-                        .labelled_by(l.id)
-                        .on_hover_text("Only names containing this, in any case");
-                    if ui
-                        .checkbox(&mut self.all_files, "all files")
-                        .on_hover_text("Every file, not only meshes, scenes and animations")
-                        .changed()
-                    {
-                        go_to = Some(self.dir.clone());
-                    }
-                });
-                ui.weak(
-                    "Mesh files (4OFF, OFF, MESH, SKEL, LIST, FRAMES, …, also without an \
-                     extension) open as the mesh; .json files as a scene or an animation.",
-                );
-                if !self.error.is_empty() {
-                    ui.colored_label(egui::Color32::LIGHT_RED, &self.error);
                 }
-                // A solid scroll bar beside the names, not floating over them.
-                ui.style_mut().spacing.scroll = egui::style::ScrollStyle::solid();
-                let filter = self.filter.to_lowercase();
-                egui::ScrollArea::vertical()
-                    .auto_shrink([false, false])
-                    .show(ui, |ui| {
-                        for (name, is_dir) in &self.entries {
-                            if !filter.is_empty() && !name.to_lowercase().contains(&filter) {
-                                continue;
-                            }
-                            let label = if *is_dir {
-                                format!("{name}/")
-                            } else {
-                                name.clone()
-                            };
-                            if ui.selectable_label(false, label).clicked() {
-                                let path = self.dir.join(name);
-                                if *is_dir {
-                                    go_to = Some(path)
-                                } else {
-                                    picked = Some(path)
-                                }
-                            }
-                        }
-                    });
+                if !self.error.is_empty() {
+                    ui.colored_label(ui.visuals().error_fg_color, &self.error);
+                }
+                self.listing(ui, &mut go_to, &mut picked);
             });
         if let Some(d) = go_to {
             self.dir = d;
@@ -158,5 +157,106 @@ impl FileBrowser {
         }
         self.open = open && picked.is_none();
         picked
+    }
+
+    /// The path box: Enter goes to a folder or opens a file, Tab completes the name.
+    fn path_box(
+        &mut self,
+        ui: &mut egui::Ui,
+        go_to: &mut Option<PathBuf>,
+        picked: &mut Option<Picked>,
+    ) {
+        let r = egui::TextEdit::singleline(&mut self.typed)
+            .desired_width(400.0)
+            // Tab stays here, to complete, instead of moving on to the next widget.
+            .lock_focus(true)
+            .show(ui);
+        let response = r
+            .response
+            .response
+            .clone()
+            .on_hover_text("A folder to go to or a file to open: Enter goes, Tab completes");
+        if response.has_focus() && ui.input(|i| i.key_pressed(egui::Key::Tab)) {
+            match crate::files::complete_path(&self.typed) {
+                Some(done) => {
+                    self.typed = done;
+                    let mut state = r.state;
+                    let end = egui::text::CCursor::new(self.typed.chars().count());
+                    state
+                        .cursor
+                        .set_char_range(Some(egui::text::CCursorRange::one(end)));
+                    state.store(ui.ctx(), response.id);
+                    self.error.clear();
+                }
+                None => self.error = format!("nothing starts with {}", self.typed.trim()),
+            }
+        }
+        if response.lost_focus() && ui.input(|i| i.key_pressed(egui::Key::Enter)) {
+            let p = PathBuf::from(self.typed.trim());
+            if p.is_dir() {
+                *go_to = Some(p);
+            } else if p.is_file() && self.purpose == Purpose::Open {
+                *picked = Some(Picked::File(p));
+            } else {
+                self.error = format!("no such folder: {}", p.display());
+                if self.purpose == Purpose::Open {
+                    self.error = format!("no such file or folder: {}", p.display());
+                }
+            }
+        }
+    }
+
+    /// The name filter and the "all files" switch.
+    fn filters(&mut self, ui: &mut egui::Ui, go_to: &mut Option<PathBuf>) {
+        ui.horizontal(|ui| {
+            let l = ui.label("Filter");
+            ui.add(egui::TextEdit::singleline(&mut self.filter).desired_width(160.0))
+                .labelled_by(l.id)
+                .on_hover_text("Only names containing this, in any case");
+            if ui
+                .checkbox(&mut self.all_files, "all files")
+                .on_hover_text("Every file, not only meshes, scenes and animations")
+                .changed()
+            {
+                *go_to = Some(self.dir.clone());
+            }
+        });
+        ui.weak(
+            "Mesh files (4OFF, OFF, MESH, SKEL, LIST, FRAMES, …, also without an extension) \
+             open as the mesh; .json files as a scene or an animation.",
+        );
+    }
+
+    /// The folder's entries, folders first, under a solid scroll bar.
+    fn listing(&self, ui: &mut egui::Ui, go_to: &mut Option<PathBuf>, picked: &mut Option<Picked>) {
+        // A solid scroll bar beside the names, not floating over them.
+        ui.style_mut().spacing.scroll = egui::style::ScrollStyle::solid();
+        let filter = self.filter.to_lowercase();
+        egui::ScrollArea::vertical()
+            .auto_shrink([false, false])
+            .show(ui, |ui| {
+                for (name, is_dir) in &self.entries {
+                    if !filter.is_empty() && !name.to_lowercase().contains(&filter) {
+                        continue;
+                    }
+                    let (label, tip) = if *is_dir {
+                        (format!("{name}/"), format!("Go into {name}"))
+                    } else {
+                        (name.clone(), format!("Open {name}"))
+                    };
+                    if ui
+                        .selectable_label(false, label)
+                        .on_hover_text(tip)
+                        .clicked()
+                    {
+                        let path = self.dir.join(name);
+                        if *is_dir {
+                            *go_to = Some(path);
+                        } else {
+                            *picked = Some(Picked::File(path));
+                        }
+                    }
+                }
+            });
     }
 }

@@ -147,8 +147,10 @@ impl ViewerApp {
         if let Some(p) = dropped {
             self.open_path(&p);
         }
-        if let Some(p) = self.browser.show(ctx) {
-            self.open_path(&p);
+        match self.browser.show(ctx) {
+            Some(super::file_browser::Picked::File(p)) => self.open_path(&p),
+            Some(super::file_browser::Picked::ExportFolder(dir)) => self.export_into(&dir),
+            None => {}
         }
     }
 }

@@ -3,12 +3,14 @@
 
 mod animate;
 mod atomic;
+mod complete;
 mod read;
 
 pub use animate::{
     ExportOptions, ExportSummary, ExportTarget, animation_scene, export_animation, ffmpeg_available,
 };
 pub use atomic::{AtomicFile, check_destination, write_atomic};
+pub use complete::{common_prefix, complete_path};
 pub use read::{MAX_DOCUMENT_BYTES, MAX_MESH_FILE_BYTES, decode, file_head, read_text};
 
 use std::path::Path;

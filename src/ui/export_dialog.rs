@@ -12,6 +12,8 @@ pub enum ExportAction {
     Cancel,
     /// Show the finished export's folder in the file manager.
     OpenFolder,
+    /// Choose the folder to export into.
+    Browse,
 }
 
 /// The dialog. `progress` is (done, total) while an export runs; `status` is the last
@@ -31,12 +33,25 @@ pub fn export_window(
             let running = progress.is_some();
             ui.add_enabled_ui(!running, |ui| {
                 ui.horizontal(|ui| {
-                    for (f, name, ext) in [
-                        (ExportFormat::Gif, "GIF", "gif"),
-                        (ExportFormat::Frames, "PNG frames", ""),
-                        (ExportFormat::Mp4, "MP4 (ffmpeg)", "mp4"),
+                    for (f, name, ext, tip) in [
+                        (ExportFormat::Gif, "GIF", "gif", "An animated GIF, one file"),
+                        (
+                            ExportFormat::Frames,
+                            "PNG frames",
+                            "",
+                            "One PNG a frame in a folder, numbered from 00000",
+                        ),
+                        (
+                            ExportFormat::Mp4,
+                            "MP4 (ffmpeg)",
+                            "mp4",
+                            "An H.264 video, made by the ffmpeg program if it is installed",
+                        ),
                     ] {
-                        if ui.selectable_label(settings.format == f, name).clicked()
+                        if ui
+                            .selectable_label(settings.format == f, name)
+                            .on_hover_text(tip)
+                            .clicked()
                             && settings.format != f
                         {
                             settings.format = f;
@@ -63,24 +78,34 @@ pub fn export_window(
                         .on_hover_text(
                             "A relative path is taken from the Pictures folder (or home)",
                         );
+                    if ui
+                        .button("Browse…")
+                        .on_hover_text("Choose the folder to export into; the name stays")
+                        .clicked()
+                    {
+                        action = Some(ExportAction::Browse);
+                    }
                 });
                 ui.horizontal(|ui| {
                     ui.add(
                         egui::DragValue::new(&mut settings.width)
                             .range(16..=7680)
                             .suffix(" px"),
-                    );
+                    )
+                    .on_hover_text("Width of each frame, 16 to 7680 pixels (also F12's size)");
                     ui.label("×");
                     ui.add(
                         egui::DragValue::new(&mut settings.height)
                             .range(16..=4320)
                             .suffix(" px"),
-                    );
+                    )
+                    .on_hover_text("Height of each frame, 16 to 4320 pixels");
                     ui.add(
                         egui::DragValue::new(&mut settings.fps)
                             .range(1.0..=120.0)
                             .suffix(" fps"),
-                    );
+                    )
+                    .on_hover_text("Frames a second, 1 to 120");
                 });
             });
             match progress {
@@ -97,12 +122,20 @@ pub fn export_window(
                         format!("frame {done} of {total} ({:.0}%)", frac * 100.0)
                     };
                     ui.add(egui::ProgressBar::new(frac).text(text));
-                    if ui.button("Cancel").clicked() {
+                    if ui
+                        .button("Cancel")
+                        .on_hover_text("Stop after this frame: a GIF or MP4 is not written; PNG frames written stay")
+                        .clicked()
+                    {
                         action = Some(ExportAction::Cancel);
                     }
                 }
                 None => {
-                    if ui.button("Start export").clicked() {
+                    if ui
+                        .button("Start export")
+                        .on_hover_text("Render the animation at the playback settings, in the background")
+                        .clicked()
+                    {
                         action = Some(ExportAction::Start);
                     }
                 }

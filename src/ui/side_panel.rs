@@ -94,6 +94,7 @@ pub fn side_panel(
                 );
             ui.checkbox(&mut state.display.stats, "Stats in the status bar (F3)")
                 .on_hover_text("Frames per second, frame time and the graphics adapter");
+            theme_choice(ui);
         });
         let preset = state.preset;
         section(ui, "Style", |ui| {
@@ -117,7 +118,14 @@ pub fn side_panel(
             scene_file_section(ui, &mut state.scene_path, &mut action);
         });
         ui.separator();
-        if ui.button("Reset to defaults").clicked() {
+        if ui
+            .button("Reset to defaults")
+            .on_hover_text(
+                "Every setting back to a first start's, the orientation included (bookmarks, \
+                 recent files and the animation are kept; undo brings the orientation back)",
+            )
+            .clicked()
+        {
             action = Some(PanelAction::Reset);
         }
         if !status.is_empty() {
@@ -125,6 +133,45 @@ pub fn side_panel(
         }
     });
     action
+}
+
+/// Light, dark, or the system's (the default): egui keeps the choice between runs.
+fn theme_choice(ui: &mut egui::Ui) {
+    let mut pref = ui.ctx().options(|o| o.theme_preference);
+    let before = pref;
+    ui.horizontal(|ui| {
+        ui.label("Theme:");
+        for (p, name, tip) in [
+            (
+                egui::ThemePreference::System,
+                "system",
+                "Follow the desktop's light or dark setting",
+            ),
+            (
+                egui::ThemePreference::Light,
+                "light",
+                "Dark text on light panels",
+            ),
+            (
+                egui::ThemePreference::Dark,
+                "dark",
+                "Light text on dark panels",
+            ),
+        ] {
+            ui.selectable_value(&mut pref, p, name).on_hover_text(tip);
+        }
+    });
+    if pref != before {
+        ui.ctx().set_theme(pref);
+    }
+}
+
+fn ok_color(ui: &egui::Ui) -> egui::Color32 {
+    if ui.visuals().dark_mode {
+        egui::Color32::LIGHT_GREEN
+    } else {
+        egui::Color32::DARK_GREEN
+    }
 }
 
 fn section(ui: &mut egui::Ui, title: &str, body: impl FnOnce(&mut egui::Ui)) {
@@ -168,9 +215,10 @@ fn mesh_field(ui: &mut egui::Ui, text: &mut String, action: &mut Option<PanelAct
             .clicked();
     });
     match &verdict {
-        Ok(note) => ui.colored_label(egui::Color32::LIGHT_GREEN, *note),
+        // Green that reads on either theme.
+        Ok(note) => ui.colored_label(ok_color(ui), *note),
         Err(e) if trimmed.is_empty() => ui.weak(e),
-        Err(e) => ui.colored_label(egui::Color32::LIGHT_RED, e),
+        Err(e) => ui.colored_label(ui.visuals().error_fg_color, e),
     };
     if verdict.is_ok() && (enter || show) {
         *action = Some(PanelAction::LoadMesh);
@@ -190,7 +238,9 @@ fn mesh_section(
             for name in crate::mesh::builtin_names() {
                 ui.selectable_value(&mut state.mesh, name.to_owned(), name);
             }
-        });
+        })
+        .response
+        .on_hover_text("The built-in polytopes and shapes; or type any diagram below");
     mesh_field(ui, &mut edits.mesh, action);
     if ui
         .button("Open file…")
@@ -257,9 +307,14 @@ fn rotation_section(
             .on_hover_text("Spin in the current rotation's own invariant planes, keeping its kind");
     });
     ui.collapsing("Auto-rotate speeds (°/s)", |ui| {
-        ui.add(egui::Slider::new(invariant_speed_deg_per_s, -90.0..=90.0).text("own planes"));
+        ui.add(egui::Slider::new(invariant_speed_deg_per_s, -90.0..=90.0).text("own planes"))
+            .on_hover_text("Degrees a second of the larger angle, when spinning in own planes");
         for (plane, speed) in Plane::ALL.iter().zip(speeds_deg_per_s.iter_mut()) {
-            ui.add(egui::Slider::new(speed, -90.0..=90.0).text(plane.name()));
+            let name = plane.name();
+            ui.add(egui::Slider::new(speed, -90.0..=90.0).text(name))
+                .on_hover_text(format!(
+                    "Degrees a second in {name}, when spinning per plane"
+                ));
         }
     });
 }
@@ -334,24 +389,36 @@ fn readout_section(
 ) {
     super::rotation_readout(ui, &rot);
     ui.label("Type p and q (w x y z), normalised on Apply:");
-    for (name, buf) in [("p", &mut edits.p), ("q", &mut edits.q)] {
+    for (name, buf, side) in [("p", &mut edits.p, "left"), ("q", &mut edits.q, "right")] {
         ui.horizontal(|ui| {
             let l = ui.label(name);
-            ui.text_edit_singleline(buf).labelled_by(l.id);
+            ui.text_edit_singleline(buf)
+                .labelled_by(l.id)
+                .on_hover_text(format!(
+                    "The {side} quaternion as four numbers w x y z, e.g. 0.966 0 0 0.259"
+                ));
         });
     }
     ui.horizontal(|ui| {
-        if ui.button("Apply p, q").clicked() {
+        if ui
+            .button("Apply p, q")
+            .on_hover_text("Turn the object to the typed (p, q), normalised; one undo step")
+            .clicked()
+        {
             *action = Some(PanelAction::ApplyPq);
         }
-        if ui.button("Copy current").clicked() {
+        if ui
+            .button("Copy current")
+            .on_hover_text("Fill the p and q fields with the orientation shown now")
+            .clicked()
+        {
             let f = |q: glam::DQuat| format!("{:.6} {:.6} {:.6} {:.6}", q.w, q.x, q.y, q.z);
             edits.p = f(rot.p());
             edits.q = f(rot.q());
         }
     });
     if !edits.error.is_empty() {
-        ui.colored_label(egui::Color32::LIGHT_RED, &edits.error);
+        ui.colored_label(ui.visuals().error_fg_color, &edits.error);
     }
 }
 
@@ -364,17 +431,30 @@ fn bookmarks_section(
     ui.horizontal(|ui| {
         let l = ui.label("Name");
         ui.text_edit_singleline(&mut edits.bookmark_name)
-            .labelled_by(l.id);
-        if ui.button("Add").clicked() {
+            .labelled_by(l.id)
+            .on_hover_text("A name for the orientation to keep");
+        if ui
+            .button("Add")
+            .on_hover_text("Keep the current orientation under the typed name")
+            .clicked()
+        {
             *action = Some(PanelAction::AddBookmark);
         }
     });
     for (i, b) in state.bookmarks.iter().enumerate() {
         ui.horizontal(|ui| {
-            if ui.button("Go").clicked() {
+            if ui
+                .button("Go")
+                .on_hover_text("Turn back to this orientation (one undo step)")
+                .clicked()
+            {
                 *action = Some(PanelAction::GoBookmark(i));
             }
-            if ui.button("Delete").clicked() {
+            if ui
+                .button("Delete")
+                .on_hover_text("Forget this bookmark")
+                .clicked()
+            {
                 *action = Some(PanelAction::DeleteBookmark(i));
             }
             ui.label(&b.name);
@@ -385,13 +465,23 @@ fn bookmarks_section(
 fn scene_file_section(ui: &mut egui::Ui, path: &mut String, action: &mut Option<PanelAction>) {
     ui.horizontal(|ui| {
         let label = ui.label("Path");
-        ui.text_edit_singleline(path).labelled_by(label.id);
+        ui.text_edit_singleline(path)
+            .labelled_by(label.id)
+            .on_hover_text("The scene file (JSON: mesh, orientation, projection, camera, style)");
     });
     ui.horizontal(|ui| {
-        if ui.button("Save").clicked() {
+        if ui
+            .button("Save")
+            .on_hover_text("Write the scene to the path, atomically (Ctrl+S)")
+            .clicked()
+        {
             *action = Some(PanelAction::SaveScene);
         }
-        if ui.button("Open").clicked() {
+        if ui
+            .button("Open")
+            .on_hover_text("Read the scene at the path; a bad file changes nothing")
+            .clicked()
+        {
             *action = Some(PanelAction::OpenScene);
         }
     });

@@ -97,13 +97,16 @@ pub fn timeline_panel(
                 for m in PlayMode::ALL {
                     ui.selectable_value(&mut timeline.mode, m, m.name());
                 }
-            });
+            })
+            .response
+            .on_hover_text("What playback does at the last key: stop, loop or go back and forth");
         ui.add(
             egui::DragValue::new(&mut timeline.speed)
                 .range(0.05..=8.0)
                 .speed(0.01)
                 .prefix("speed ×"),
-        );
+        )
+        .on_hover_text("Playback speed, 0.05 to 8 times real time (drag or click and type)");
         ui.label(format!("{:.2} s / {:.2} s", timeline.playhead, anim.end()));
         ui.separator();
         if ui
@@ -155,7 +158,13 @@ pub fn timeline_panel(
                 for m in Interpolation::ALL {
                     ui.selectable_value(&mut method, m, m.name());
                 }
-            });
+            })
+            .response
+            .on_hover_text(
+                "How the orientation goes from key to key: slerp (constant speed, a corner at \
+                 each key) or a smooth quaternion spline (squad, Catmull-Rom, B-spline, \
+                 Bézier); p and q move together with one joint sign",
+            );
         if method != anim.interpolation {
             out.push(TimelineAction::SetInterpolation(method));
         }
@@ -192,14 +201,31 @@ pub fn timeline_panel(
         ui.separator();
         let label = ui.label("animation file");
         ui.add(egui::TextEdit::singleline(path).desired_width(180.0))
-            .labelled_by(label.id);
-        for (label, action) in [
-            ("New animation", TimelineAction::New),
-            ("Open animation", TimelineAction::Open),
-            ("Save animation", TimelineAction::Save),
-            ("Export…", TimelineAction::Export),
+            .labelled_by(label.id)
+            .on_hover_text("The animation file that Open and Save use (JSON)");
+        for (label, action, tip) in [
+            (
+                "New animation",
+                TimelineAction::New,
+                "Start an empty animation (undoable)",
+            ),
+            (
+                "Open animation",
+                TimelineAction::Open,
+                "Read the animation file named on the left; a bad file changes nothing",
+            ),
+            (
+                "Save animation",
+                TimelineAction::Save,
+                "Write the keys to the animation file named on the left, atomically",
+            ),
+            (
+                "Export…",
+                TimelineAction::Export,
+                "Render the animation to a GIF, PNG frames or an MP4",
+            ),
         ] {
-            if ui.button(label).clicked() {
+            if ui.button(label).on_hover_text(tip).clicked() {
                 out.push(action);
             }
         }

@@ -35,6 +35,10 @@ pub(super) fn ruler(
     let width = ui.available_width().max(40.0);
     let (rect, response) = ui.allocate_exact_size(vec2(width, 44.0), Sense::click_and_drag());
     response.widget_info(|| egui::WidgetInfo::labeled(egui::Role::Slider, true, "timeline ruler"));
+    let response = response.on_hover_text(
+        "Drag to scrub; click a key's marker to select it (Shift or Ctrl: several), drag a \
+         marker to retime it",
+    );
     let span = span(anim, timeline.playhead);
     let painter = ui.painter_at(rect);
     let visuals = ui.visuals();

@@ -28,8 +28,16 @@ pub fn toolbar(
     let mut action = None;
     ui.horizontal_wrapped(|ui| {
         let c = &mut state.controls;
-        ui.selectable_value(&mut c.controller, Controller::Arcball, "Arcball");
-        ui.selectable_value(&mut c.controller, Controller::RollingBall, "Rolling ball");
+        ui.selectable_value(&mut c.controller, Controller::Arcball, "Arcball")
+            .on_hover_text(
+                "The 4D Arcball: the turn depends only on where the drag started and where \
+                 it is now, so dragging back undoes it",
+            );
+        ui.selectable_value(&mut c.controller, Controller::RollingBall, "Rolling ball")
+            .on_hover_text(
+                "Hanson's rolling ball: each small move rolls the object on, like a ball under \
+                 the hand; it keeps spinning after a flick if Momentum is on",
+            );
         ui.separator();
         // Each label before its own control: "plain drag" had read as the ball's label.
         let drag_tip = "What a drag without modifier keys does (Help lists the modifiers)";

@@ -19,13 +19,26 @@ pub fn projection_ui(ui: &mut egui::Ui, projection: &mut Projection4) {
              from the pole; values between blend the two",
         );
     ui.horizontal(|ui| {
-        for (label, value) in [
-            ("Orthographic", 0.0),
-            ("Perspective", 1.0),
-            ("Stereographic", 2.0),
+        for (label, value, tip) in [
+            (
+                "Orthographic",
+                0.0,
+                "Drop w: parallel projection along the w axis",
+            ),
+            (
+                "Perspective",
+                1.0,
+                "Central projection from the 4D eye on the w axis: far in w is smaller",
+            ),
+            (
+                "Stereographic",
+                2.0,
+                "From the pole of the sphere through the vertices: angles are kept",
+            ),
         ] {
             if ui
                 .selectable_label((*blend - value).abs() < 1e-6, label)
+                .on_hover_text(tip)
                 .clicked()
             {
                 *blend = value;
@@ -36,7 +49,8 @@ pub fn projection_ui(ui: &mut egui::Ui, projection: &mut Projection4) {
         egui::Slider::new(eye_distance, 1.1..=20.0)
             .logarithmic(true)
             .text("4D eye distance"),
-    );
+    )
+    .on_hover_text("How far the 4D eye is on the w axis, in circumradii: nearer is stronger");
 }
 
 /// The 3D camera. Yaw and pitch have no widget: right-drag sets them.
@@ -48,17 +62,20 @@ pub fn camera_ui(ui: &mut egui::Ui, camera: &mut Camera3) {
         fov_deg,
         orthographic,
     } = camera;
-    ui.checkbox(orthographic, "Orthographic");
+    ui.checkbox(orthographic, "Orthographic")
+        .on_hover_text("A parallel 3D camera: no 3D perspective (the 4D projection is above)");
     ui.add(
         egui::Slider::new(fov_deg, 10.0..=90.0)
             .text("field of view")
             .suffix("°"),
-    );
+    )
+    .on_hover_text("The 3D camera's vertical angle of view");
     ui.add(
         egui::Slider::new(distance, 0.5..=30.0)
             .logarithmic(true)
             .text("distance"),
-    );
+    )
+    .on_hover_text("The 3D camera's distance from the object (the mouse wheel)");
     ui.weak("Right-drag orbits, the wheel zooms.");
 }
 
@@ -87,21 +104,27 @@ pub fn style_ui(ui: &mut egui::Ui, style: &mut Style, cell_types: &[String]) {
         solid,
     } = style;
     ui.horizontal(|ui| {
-        ui.checkbox(edges, "Edges");
-        ui.add(egui::Slider::new(edge_width, 0.5..=12.0).text("width px"));
+        ui.checkbox(edges, "Edges").on_hover_text("Draw the edges");
+        ui.add(egui::Slider::new(edge_width, 0.5..=12.0).text("width px"))
+            .on_hover_text("Edge width on screen, in pixels");
     });
     ui.horizontal(|ui| {
-        ui.checkbox(vertices, "Vertices");
-        ui.add(egui::Slider::new(vertex_size, 1.0..=30.0).text("size px"));
+        ui.checkbox(vertices, "Vertices")
+            .on_hover_text("Draw the vertices as dots");
+        ui.add(egui::Slider::new(vertex_size, 1.0..=30.0).text("size px"))
+            .on_hover_text("Dot diameter on screen, in pixels");
     });
     ui.checkbox(solid, "Solid cells").on_hover_text(
         "Cells opaque with a depth test: with shrink and back-cell culling, the solid view",
     );
     ui.horizontal(|ui| {
-        ui.checkbox(faces, "Faces");
-        ui.add(egui::Slider::new(face_opacity, 0.0..=1.0).text("opacity"));
+        ui.checkbox(faces, "Faces")
+            .on_hover_text("Draw the 2D faces");
+        ui.add(egui::Slider::new(face_opacity, 0.0..=1.0).text("opacity"))
+            .on_hover_text("How opaque the faces are: 0 is invisible, 1 hides what is behind");
     });
-    ui.checkbox(color_by_w, "Colour by 4D depth (w)");
+    ui.checkbox(color_by_w, "Colour by 4D depth (w)")
+        .on_hover_text("Colour each point by its w after the turn, with the palette below");
     if *color_by_w {
         egui::ComboBox::from_label("palette")
             .selected_text(palette.name())
@@ -109,15 +132,20 @@ pub fn style_ui(ui: &mut egui::Ui, style: &mut Style, cell_types: &[String]) {
                 for p in Palette::ALL {
                     ui.selectable_value(palette, p, p.name());
                 }
-            });
+            })
+            .response
+            .on_hover_text("The colours from w = -1 to w = +1 (the legend below)");
         super::palette_legend(ui, *palette);
     } else {
         ui.horizontal(|ui| {
-            ui.color_edit_button_rgb(edge_color);
+            ui.color_edit_button_rgb(edge_color)
+                .on_hover_text("The edges' colour");
             ui.label("edges");
-            ui.color_edit_button_rgb(face_color);
+            ui.color_edit_button_rgb(face_color)
+                .on_hover_text("The faces' colour");
             ui.label("faces");
-            ui.color_edit_button_rgb(vertex_color);
+            ui.color_edit_button_rgb(vertex_color)
+                .on_hover_text("The vertices' colour");
             ui.label("vertices");
         });
     }
@@ -129,7 +157,8 @@ pub fn style_ui(ui: &mut egui::Ui, style: &mut Style, cell_types: &[String]) {
     ui.collapsing("Cells", |ui| cells_ui(ui, cells, cell_types));
     ui.collapsing("Lighting", |ui| lighting_ui(ui, lighting));
     ui.horizontal(|ui| {
-        ui.color_edit_button_rgb(background);
+        ui.color_edit_button_rgb(background)
+            .on_hover_text("The view's background colour");
         ui.label("background");
     });
 }
@@ -144,8 +173,10 @@ fn cells_ui(ui: &mut egui::Ui, cells: &mut CellStyle, cell_types: &[String]) {
         cull_threshold,
         color_by_normal,
     } = cells;
-    ui.add(egui::Slider::new(shrink, 0.05..=1.0).text("shrink"));
-    ui.checkbox(cull_back, "Hide cells facing away from the 4D eye");
+    ui.add(egui::Slider::new(shrink, 0.05..=1.0).text("shrink"))
+        .on_hover_text("Shrink each cell toward its centre, so the cells come apart: 1 is off");
+    ui.checkbox(cull_back, "Hide cells facing away from the 4D eye")
+        .on_hover_text("4D back-face culling: the far half of the boundary is not drawn");
     ui.add_enabled(
         *cull_back,
         egui::Slider::new(cull_threshold, -1.0..=1.0).text("culling threshold"),
@@ -153,12 +184,19 @@ fn cells_ui(ui: &mut egui::Ui, cells: &mut CellStyle, cell_types: &[String]) {
     .on_hover_text(
         "Keep only cells whose normal makes more than this cosine with the direction to the \
          4D eye: raise it to see only the cells facing you most",
-    );
-    ui.checkbox(color_by_type, "Colour by cell type");
-    ui.checkbox(color_by_normal, "Colour by 4D normal");
+    )
+    .on_disabled_hover_text("Turn on hiding the cells facing away to set its threshold");
+    ui.checkbox(color_by_type, "Colour by cell type")
+        .on_hover_text("One colour for each kind of cell (the list below)");
+    ui.checkbox(color_by_normal, "Colour by 4D normal")
+        .on_hover_text("Each cell by the direction it faces in 4D");
     for (t, name) in cell_types.iter().enumerate().take(32) {
         let mut shown = *hidden_types & (1 << t) == 0;
-        if ui.checkbox(&mut shown, format!("show {name}")).changed() {
+        if ui
+            .checkbox(&mut shown, format!("show {name}"))
+            .on_hover_text(format!("Draw the {name} cells"))
+            .changed()
+        {
             *hidden_types ^= 1 << t;
         }
     }
@@ -194,8 +232,10 @@ pub fn slice_ui(
     )
     .on_hover_text("The hyperplane w = h after the turn, in circumradii ([ and ] step it)");
     ui.horizontal(|ui| {
-        ui.selectable_value(color, SliceColor::Cell, "by cell");
-        ui.selectable_value(color, SliceColor::Normal, "by 4D normal");
+        ui.selectable_value(color, SliceColor::Cell, "by cell")
+            .on_hover_text("Colour the slice's faces by the cell each comes from");
+        ui.selectable_value(color, SliceColor::Normal, "by 4D normal")
+            .on_hover_text("Colour the slice's faces by their cell's 4D normal");
     });
     ui.checkbox(trace, "Trace in the projection")
         .on_hover_text("Draw where the hyperplane cuts the object, in the projection");
