@@ -18,6 +18,11 @@ const FLAG_LIGHT_3D: u32 = 32u;
 // Cells coloured by their 4D normal after the turn; points by their Hopf fibre.
 const FLAG_COLOR_BY_NORMAL: u32 = 64u;
 const FLAG_COLOR_BY_HOPF: u32 = 128u;
+// Curves whose points come this near the 4D eye's limit in w take every subdivision they
+// may: there the picture stretches fast. Mirrored in `scene::curve::NEAR_EYE_W`.
+const NEAR_EYE_W: f32 = 0.2;
+// Faces fade to nothing over this last stretch of w before the eye's limit.
+const FACE_FADE_W: f32 = 0.35;
 // The lighting constants, mirrored in `scene::lighting`.
 const AMBIENT: f32 = 0.25;
 const SHININESS: f32 = 24.0;
@@ -70,9 +75,15 @@ struct Frame {
     // The 4D-depth window: only what lies in w_min ≤ w ≤ w_max after the turn is drawn.
     w_min: f32,
     w_max: f32,
+    // How far edges bend from chords toward great-circle arcs, 0..1 (0 unless the mesh
+    // lies on a sphere), and how finely: segments an edge and the face grid, at most.
+    curvature: f32,
+    edge_segments: u32,
+    face_grid: u32,
     // Padding to the struct's 16-byte alignment, mirrored in Rust.
     pad0: u32,
     pad1: u32,
+    pad2: u32,
 }
 
 @group(0) @binding(0) var<uniform> frame: Frame;
@@ -104,6 +115,16 @@ fn w_limit() -> f32 {
     return (1.0 - frame.eye_margin) / frame.k;
 }
 
+// 1, falling to 0 over the last FACE_FADE_W of w before the eye's limit (1 everywhere
+// when there is no eye). The twin of `scene::curve::eye_fade`.
+fn eye_fade(w: f32) -> f32 {
+    if frame.k <= 0.0 {
+        return 1.0;
+    }
+    let lim = w_limit();
+    return 1.0 - smoothstep(lim - FACE_FADE_W, lim, w);
+}
+
 // view3 from world4: the blended projection x·1/(1 − k w). k = 0 is orthographic, k = 1/d
 // perspective from an eye at w = d, k = 1 stereographic from the pole (0, 0, 0, 1).
 fn view3_from_world4(v: vec4<f32>) -> vec3<f32> {
@@ -112,6 +133,77 @@ fn view3_from_world4(v: vec4<f32>) -> vec3<f32> {
 
 fn clip_from_world4(v: vec4<f32>) -> vec4<f32> {
     return frame.clip_from_view3 * vec4<f32>(view3_from_world4(v), 1.0);
+}
+
+// The point at t (0..1) of the edge a–b (world4): on the ray of the great-circle arc's
+// point at angle t·Ω, at a radius from the chord's (curvature 0) to the arc's (1). The
+// twin of `scene::curve::edge_point`.
+fn edge_point(a: vec4<f32>, b: vec4<f32>, t: f32) -> vec4<f32> {
+    let la = length(a);
+    let lb = length(b);
+    let chord = mix(a, b, t);
+    if la <= 0.0 || lb <= 0.0 {
+        return chord;
+    }
+    let o = acos(clamp(dot(a, b) / (la * lb), -1.0, 1.0));
+    let s = sin(o);
+    if o < 1.0e-4 || s < 1.0e-4 {
+        return chord;
+    }
+    let dir = (a / la * sin((1.0 - t) * o) + b / lb * sin(t * o)) / s;
+    let r_arc = la + (lb - la) * t;
+    let r_chord = r_arc * cos(0.5 * o) / cos(o * (t - 0.5));
+    return dir * (r_chord + (r_arc - r_chord) * frame.curvature);
+}
+
+// The point of the face triangle a, b, c at barycentric (u, v) (weights 1 − u − v, u, v),
+// pushed from the flat triangle toward the sphere. The twin of `scene::curve::face_point`.
+fn face_point(a: vec4<f32>, b: vec4<f32>, c: vec4<f32>, uv: vec2<f32>) -> vec4<f32> {
+    let w = 1.0 - uv.x - uv.y;
+    let p = a * w + b * uv.x + c * uv.y;
+    let r = length(a) * w + length(b) * uv.x + length(c) * uv.y;
+    let lp = length(p);
+    if lp <= 0.0 {
+        return p;
+    }
+    return p * (1.0 + (r / lp - 1.0) * frame.curvature);
+}
+
+// Segments for a curve whose middle stands `sagitta_px` off its chord: n segments of an
+// arc stand about sagitta/n² off it, kept under a quarter pixel. The twin of
+// `scene::curve::segments_for_sagitta`.
+fn segments_for_sagitta(sagitta_px: f32, most: u32) -> u32 {
+    if !(sagitta_px > 0.0) {
+        return 1u;
+    }
+    let n = ceil(2.0 * sqrt(sagitta_px));
+    if n >= f32(most) {
+        return most;
+    }
+    return max(u32(n), 1u);
+}
+
+// Pixels from the picture's centre of a clip point (y up).
+fn pixels_from_clip(c: vec4<f32>) -> vec2<f32> {
+    return c.xy / c.w * 0.5 * frame.viewport_px;
+}
+
+// How many of its `most` subdivisions a curve needs, from its ends and middle (world4):
+// by how far the middle stands off the chord on screen. Near the 4D eye or behind the
+// camera, where the screen says nothing useful, all of them.
+fn subdivisions_needed(a: vec4<f32>, b: vec4<f32>, mid: vec4<f32>, flat_mid: vec4<f32>, most: u32) -> u32 {
+    if most <= 1u {
+        return 1u;
+    }
+    if max(max(a.w, b.w), mid.w) > w_limit() - NEAR_EYE_W {
+        return most;
+    }
+    let cm = clip_from_world4(mid);
+    let cf = clip_from_world4(flat_mid);
+    if min(cm.w, cf.w) <= 0.0 {
+        return most;
+    }
+    return segments_for_sagitta(length(pixels_from_clip(cm) - pixels_from_clip(cf)), most);
 }
 
 // The colour of a point at 4D depth w (unit circumradius: w in [−1, 1]).

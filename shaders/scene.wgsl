@@ -33,8 +33,11 @@ fn quad_corner(vi: u32) -> vec2<f32> {
     return vec2<f32>(f32(vi >> 1u), f32(vi & 1u));
 }
 
-fn pixels_from_clip(c: vec4<f32>) -> vec2<f32> {
-    return c.xy / c.w * 0.5 * frame.viewport_px;
+// Which strip corner (0..4) vertex `vi` of a quad drawn as a 6-vertex triangle list is:
+// the triangles 0 1 2 and 2 1 3.
+fn list_corner(vi: u32) -> u32 {
+    var corners = array<u32, 6>(0u, 1u, 2u, 2u, 1u, 3u);
+    return corners[vi % 6u];
 }
 
 // ---------------------------------------------------------------- edges
@@ -52,6 +55,12 @@ struct EdgeOut {
 // One corner of the screen-space quad of the segment a–b (already rotated into world4),
 // coloured from `base` by 4D depth.
 fn edge_quad(vi: u32, a_in: vec4<f32>, b_in: vec4<f32>, base: vec4<f32>) -> EdgeOut {
+    return edge_quad_capped(vi, a_in, b_in, base, vec2<f32>(1.0, 1.0));
+}
+
+// `edge_quad`, with a square cap of half the width at each end whose `caps` entry is 1:
+// the inner joints of a curved edge's polyline have none, so its segments do not overlap.
+fn edge_quad_capped(vi: u32, a_in: vec4<f32>, b_in: vec4<f32>, base: vec4<f32>, caps: vec2<f32>) -> EdgeOut {
     var out: EdgeOut;
     var a = a_in;
     var b = b_in;
@@ -67,12 +76,16 @@ fn edge_quad(vi: u32, a_in: vec4<f32>, b_in: vec4<f32>, base: vec4<f32>) -> Edge
     if b.w > lim {
         b = mix(a, b, (lim - a.w) / (b.w - a.w));
     }
-    return quad_from_clip(vi, clip_from_world4(a), clip_from_world4(b), a.w, b.w, base);
+    return quad_from_clip_capped(vi, clip_from_world4(a), clip_from_world4(b), a.w, b.w, base, caps);
 }
 
 // The screen-space quad of the segment between clip points `ca_in` and `cb_in` (4D depths
 // `wa` and `wb`, for colour), clipped at the camera's near plane.
 fn quad_from_clip(vi: u32, ca_in: vec4<f32>, cb_in: vec4<f32>, wa: f32, wb: f32, base: vec4<f32>) -> EdgeOut {
+    return quad_from_clip_capped(vi, ca_in, cb_in, wa, wb, base, vec2<f32>(1.0, 1.0));
+}
+
+fn quad_from_clip_capped(vi: u32, ca_in: vec4<f32>, cb_in: vec4<f32>, wa: f32, wb: f32, base: vec4<f32>, caps: vec2<f32>) -> EdgeOut {
     var out: EdgeOut;
     var ca = ca_in;
     var cb = cb_in;
@@ -100,7 +113,7 @@ fn quad_from_clip(vi: u32, ca_in: vec4<f32>, cb_in: vec4<f32>, wa: f32, wb: f32,
     let outer = half_width + 0.5;
     let side = corner.y * 2.0 - 1.0;
     let end = corner.x;
-    let offset = normal * side * outer + dir * (end * 2.0 - 1.0) * half_width;
+    let offset = normal * side * outer + dir * (end * 2.0 - 1.0) * half_width * mix(caps.x, caps.y, end);
     let c = mix(ca, cb, end);
     let w4 = mix(wa, wb, end);
     out.position = vec4<f32>(c.xy + offset * 2.0 / frame.viewport_px * c.w, c.z, c.w);
@@ -111,6 +124,8 @@ fn quad_from_clip(vi: u32, ca_in: vec4<f32>, cb_in: vec4<f32>, wa: f32, wb: f32,
     return out;
 }
 
+// One instance per edge, 6 vertices a segment: straight, one segment; curved, up to
+// `frame.edge_segments` along the arc, as many as its picture needs (the rest dropped).
 @vertex
 fn vs_edge(
     @builtin(vertex_index) vi: u32,
@@ -122,7 +137,23 @@ fn vs_edge(
     if has_flag(FLAG_COLOR_BY_HOPF) {
         base = vec4<f32>(hopf_color(a4 + b4), base.a);
     }
-    return edge_quad(vi, world4_from_model4(a4), world4_from_model4(b4), base);
+    let a = world4_from_model4(a4);
+    let b = world4_from_model4(b4);
+    let corner = list_corner(vi);
+    if frame.edge_segments <= 1u {
+        return edge_quad(corner, a, b, base);
+    }
+    let n = subdivisions_needed(a, b, edge_point(a, b, 0.5), mix(a, b, 0.5), frame.edge_segments);
+    let seg = vi / 6u;
+    if seg >= n {
+        var out: EdgeOut;
+        out.position = culled();
+        return out;
+    }
+    let caps = vec2<f32>(select(0.0, 1.0, seg == 0u), select(0.0, 1.0, seg + 1u == n));
+    let t0 = f32(seg) / f32(n);
+    let t1 = f32(seg + 1u) / f32(n);
+    return edge_quad_capped(corner, edge_point(a, b, t0), edge_point(a, b, t1), base, caps);
 }
 
 // ---------------------------------------------------------------- cells
@@ -297,11 +328,51 @@ fn face_corner(vi: u32, a: vec4<f32>, b: vec4<f32>, c: vec4<f32>, base: vec4<f32
             out.color = vec4<f32>(out.color.rgb * (0.35 + 0.65 * abs(dot(normalize(n3), toward))), out.color.a);
         }
     }
-    out.color.a = frame.face_opacity;
+    // Faces fade out toward the 4D eye: near the stereographic pole a face is magnified
+    // without bound and would flood the picture (edges stay: their arcs are the view).
+    out.color.a = frame.face_opacity * eye_fade(v.w);
     return out;
 }
 
-// One instance per triangle, so the whole triangle is at hand for the eye test.
+// Corner `corner` (0..3) of small triangle `small` of a triangle cut into an n × n grid,
+// as barycentric (u, v): row r (from edge a–b toward c) holds n − r upward triangles and
+// n − r − 1 downward ones between them, 2(n − r) − 1 in all.
+fn grid_corner(small: u32, corner: u32, n: u32) -> vec2<f32> {
+    var r = 0u;
+    var first = 0u;
+    loop {
+        let in_row = 2u * (n - r) - 1u;
+        if small < first + in_row || r + 1u >= n {
+            break;
+        }
+        first += in_row;
+        r += 1u;
+    }
+    let k = small - first;
+    let i = k / 2u;
+    var ij = vec2<u32>(i, r);
+    if k % 2u == 0u {
+        // Upward: (i, r), (i + 1, r), (i, r + 1).
+        if corner == 1u {
+            ij = vec2<u32>(i + 1u, r);
+        } else if corner == 2u {
+            ij = vec2<u32>(i, r + 1u);
+        }
+    } else {
+        // Downward: (i + 1, r), (i + 1, r + 1), (i, r + 1).
+        ij = vec2<u32>(i + 1u, r);
+        if corner == 1u {
+            ij = vec2<u32>(i + 1u, r + 1u);
+        } else if corner == 2u {
+            ij = vec2<u32>(i, r + 1u);
+        }
+    }
+    return vec2<f32>(ij) / f32(n);
+}
+
+// One instance per triangle, so the whole triangle is at hand for the eye test. Curved,
+// it is an n × n grid of small triangles on the sphere, n up to `frame.face_grid` as its
+// picture needs (3 vertices a small triangle; the rest dropped).
 @vertex
 fn vs_face(
     @builtin(vertex_index) vi: u32,
@@ -311,7 +382,25 @@ fn vs_face(
     if has_flag(FLAG_COLOR_BY_HOPF) {
         base = vec4<f32>(hopf_color(tri.a4 + tri.b4 + tri.c4), base.a);
     }
-    var out = face_corner(vi, world4_from_model4(tri.a4), world4_from_model4(tri.b4), world4_from_model4(tri.c4), base);
+    let a = world4_from_model4(tri.a4);
+    let b = world4_from_model4(tri.b4);
+    let c = world4_from_model4(tri.c4);
+    var out: FaceOut;
+    if frame.face_grid <= 1u {
+        out = face_corner(vi, a, b, c, base);
+    } else {
+        let third = vec2<f32>(1.0 / 3.0, 1.0 / 3.0);
+        let n = subdivisions_needed(a, b, face_point(a, b, c, third), (a + b + c) / 3.0, frame.face_grid);
+        let small = vi / 3u;
+        if small >= n * n {
+            out.position = culled();
+            return out;
+        }
+        let p0 = face_point(a, b, c, grid_corner(small, 0u, n));
+        let p1 = face_point(a, b, c, grid_corner(small, 1u, n));
+        let p2 = face_point(a, b, c, grid_corner(small, 2u, n));
+        out = face_corner(vi % 3u, p0, p1, p2, base);
+    }
     if has_flag(FLAG_LIGHT_4D) {
         // Drawn once, a face shared by two cells takes the mean of their two shadings: what
         // the two cells' faces would add up to, at the face's own opacity.

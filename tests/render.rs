@@ -37,6 +37,17 @@ fn plane(p: Plane, deg: f64) -> Rot4 {
     Rot4::from_plane_angle(p, deg.to_radians()).expect("finite")
 }
 
+/// The framed camera distance for `mesh` at [`generic`] in `scene`.
+fn framed(mesh: &Mesh4, scene: &Scene) -> f32 {
+    hyperarc::scene::framing::framed_distance(
+        mesh,
+        &generic(),
+        &scene.projection,
+        &scene.camera,
+        W as f32 / H as f32,
+    )
+}
+
 /// A generic orientation, so no two tesseract vertices overlap on screen.
 fn generic() -> Rot4 {
     plane(Plane::Xw, 25.0)
@@ -88,13 +99,14 @@ fn golden_images() {
         let mut s = scene.clone();
         s.projection = s.projection.with_kind(kind);
         if kind == ProjectionKind::Stereographic {
-            s.camera.distance = 7.0;
+            // Framed as the window and the CLI frame it (curved edges since this round).
+            s.camera.distance = framed(&tesseract, &s);
         }
         cases.push((format!("projection-{kind:?}").to_lowercase(), s, generic()));
     }
     let mut blend = scene.clone();
     blend.projection.blend = 1.5;
-    blend.camera.distance = 6.0;
+    blend.camera.distance = framed(&tesseract, &blend);
     cases.push(("projection-blend-1.5".into(), blend, generic()));
     let identity = r
         .render(&scene.view(), &Rot4::IDENTITY, [W, H])
@@ -267,9 +279,12 @@ fn geometry_behind_the_4d_eye_is_clipped_not_inverted() {
 fn an_edge_reaching_past_the_eye_stops_where_the_clip_says() {
     // One edge on the unit sphere, from a = (0.6, 0, 0, −0.8) to b near the pole, seen
     // stereographically (k = 1) through an orthographic 3D camera wide enough to show where
-    // b itself would project (x ≈ 14). The edge must end where it crosses the eye margin,
-    // w = 1 − EYE_MARGIN, which this test computes itself: removing the clip in the
-    // shader draws the edge on toward b and fails here.
+    // b itself would project (x ≈ 14). Both ends lie on the sphere, so the edge is drawn as
+    // its great-circle arc, the unit circle of the xw plane, whose image is the x axis. It
+    // must end where the arc crosses the eye margin, w = 1 − EYE_MARGIN, at
+    // x = √(1 − w²), which this test computes itself: removing the clip in the shader
+    // draws the edge on toward b and fails here, and so does a straight chord (its
+    // crossing is at x ≈ 3).
     let a = Vec4::new(0.6, 0.0, 0.0, -0.8);
     let b = Vec4::new((1.0f32 - 0.99 * 0.99).sqrt(), 0.0, 0.0, 0.99);
     let edge = Mesh4::new("edge", vec![a, b], vec![[0, 1]], Vec::new(), Vec::new()).expect("mesh");
@@ -294,8 +309,7 @@ fn an_edge_reaching_past_the_eye_stops_where_the_clip_says() {
     let half_w = 40.0 * (35f32.to_radians() / 2.0).tan() * (W as f32 / H as f32);
     let px = |x: f32| W as f32 / 2.0 + x / half_w * W as f32 / 2.0;
     let limit = 1.0 - hyperarc::scene::EYE_MARGIN; // w where 1 − k w = margin, k = 1
-    let t = (limit - a.w) / (b.w - a.w);
-    let cut = a + (b - a) * t;
+    let cut = Vec4::new((1.0 - limit * limit).sqrt(), 0.0, 0.0, limit);
     let (x_a, x_cut, x_b) = (
         px(a.x / (1.0 - a.w)),
         px(cut.x / (1.0 - cut.w)),

@@ -158,8 +158,12 @@ fn frame_uniform_matches_wgsl_frame() {
             cull_threshold,
             w_min,
             w_max,
+            curvature,
+            edge_segments,
+            face_grid,
             pad0,
             pad1,
+            pad2,
         ];
         assert_eq!(wgsl.len(), rust.len(), "member count");
         for ((wname, woff, wsize, wkind), (rname, roff, (rsize, rkind))) in wgsl.iter().zip(rust) {

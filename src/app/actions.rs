@@ -14,7 +14,11 @@ impl ViewerApp {
     pub(super) fn act_toolbar(&mut self, action: ToolbarAction) {
         let (st, co) = (&mut self.state, &mut self.controls);
         match action {
-            ToolbarAction::Home => co.home(st),
+            ToolbarAction::Home => {
+                co.home(st);
+                self.framer.requested = true;
+            }
+            ToolbarAction::Frame => self.framer.requested = true,
             ToolbarAction::Snap => co.snap(st),
             ToolbarAction::Undo => co.undo(st),
             ToolbarAction::Redo => co.redo(st),
@@ -130,6 +134,7 @@ impl ViewerApp {
                 self.state.animation = old.animation;
                 self.state.animation_path = old.animation_path;
                 self.status = "Defaults restored.".into();
+                self.framer.requested = true;
             }
             PanelAction::SaveScene => {
                 self.status = match crate::files::save_scene(&path, &self.state.scene()) {

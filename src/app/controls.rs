@@ -93,6 +93,8 @@ pub struct Controls {
     pub help_open: bool,
     /// The light's direction when a light-turning drag began.
     light_at_press: Option<[f32; 4]>,
+    /// The camera's distance gliding to a wheel step's or a framing's target.
+    pub zoom: Option<crate::control::ZoomGlide>,
 }
 
 impl Default for Controls {
@@ -107,6 +109,7 @@ impl Default for Controls {
             feedback: None,
             help_open: false,
             light_at_press: None,
+            zoom: None,
         }
     }
 }
@@ -211,7 +214,12 @@ impl Controls {
             state.turn(step);
             self.momentum = next;
         }
-        self.snap.is_some() || self.momentum.is_some()
+        if let Some(z) = self.zoom
+            && !z.step(&mut state.view.camera, dt as f32)
+        {
+            self.zoom = None;
+        }
+        self.snap.is_some() || self.momentum.is_some() || self.zoom.is_some()
     }
 
     /// Handles the pointer over the view: presses, drags and releases with the primary
@@ -375,9 +383,29 @@ impl Controls {
             crate::control::orbit(cam, d.x, d.y);
         }
         if response.hovered() {
-            let scroll = ui.input(|i| i.smooth_scroll_delta.y);
-            if scroll != 0.0 {
-                crate::control::zoom(cam, scroll);
+            // Raw wheel events, so every notch is the same step whatever the platform's
+            // line height; the glide makes it smooth.
+            let notches: f32 = ui.input(|i| {
+                i.raw
+                    .events
+                    .iter()
+                    .filter_map(|e| match e {
+                        egui::Event::MouseWheel { unit, delta, .. } => Some(match unit {
+                            egui::MouseWheelUnit::Point => {
+                                delta.y / crate::control::POINTS_PER_NOTCH
+                            }
+                            egui::MouseWheelUnit::Line => delta.y,
+                            egui::MouseWheelUnit::Page => delta.y * 10.0,
+                        }),
+                        _ => None,
+                    })
+                    .sum()
+            });
+            if notches != 0.0 {
+                let from = self.zoom.map_or(cam.distance, |z| z.target);
+                self.zoom = Some(crate::control::ZoomGlide {
+                    target: crate::control::zoomed(from, notches),
+                });
             }
         }
     }

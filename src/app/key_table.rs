@@ -22,6 +22,8 @@ pub enum KeyAction {
     Home,
     /// Snap to the nearest axis-aligned orientation.
     Snap,
+    /// Fit the camera to the projected object.
+    Frame,
     /// Pause or resume auto-rotate.
     ToggleAutoRotate,
     /// Step plane `Plane::ALL[plane]` by `sign` key steps (a fifth with Shift).
@@ -176,10 +178,17 @@ pub const KEY_BINDINGS: &[KeyBinding] = &[
     },
     KeyBinding {
         label: "Home",
-        help: "back to the identity",
+        help: "back to the identity, the camera fitted to the object",
         triggers: &[Trigger::Any(Key::Home)],
         action: KeyAction::Home,
         repeats: true,
+    },
+    KeyBinding {
+        label: "V",
+        help: "frame the view: fit the camera to the projected object",
+        triggers: &[Trigger::Plain(Key::V)],
+        action: KeyAction::Frame,
+        repeats: false,
     },
     KeyBinding {
         label: "N",

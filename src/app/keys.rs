@@ -97,7 +97,11 @@ impl ViewerApp {
             KeyAction::Undo => co.undo(st),
             KeyAction::Redo => co.redo(st),
             KeyAction::Help => co.help_open = !co.help_open,
-            KeyAction::Home => co.home(st),
+            KeyAction::Home => {
+                co.home(st);
+                self.framer.requested = true;
+            }
+            KeyAction::Frame => self.framer.requested = true,
             KeyAction::Snap => co.snap(st),
             KeyAction::ToggleAutoRotate => st.auto_rotate.on = !st.auto_rotate.on,
             KeyAction::Step { plane, sign } => {

@@ -12,6 +12,7 @@ mod controls;
 mod export;
 mod file_browser;
 mod frame_stats;
+mod framing;
 mod key_table;
 mod keys;
 mod layout;
@@ -78,6 +79,8 @@ pub struct ViewerApp {
     toggle_full_screen: bool,
     /// The window benchmark's driver, when this window is one.
     bench: Option<window_bench::WindowBench>,
+    /// When the camera was last fitted to the object.
+    framer: framing::Framer,
 }
 
 impl ViewerApp {
@@ -120,6 +123,7 @@ impl ViewerApp {
             adapter,
             bench: None,
             toggle_full_screen: false,
+            framer: framing::Framer::default(),
         };
         app.open.gpu_buffer_limit = gpu_buffer_limit;
         // Exports go to the Pictures folder (or home), not the process's working folder.
@@ -300,6 +304,15 @@ impl eframe::App for ViewerApp {
                 &self.state.view,
             );
         }
+        let view = ui.available_rect_before_wrap();
+        let both = self.state.view.slice.mode == crate::scene::ViewMode::Both;
+        let width = if both {
+            view.width() / 2.0
+        } else {
+            view.width()
+        };
+        self.framer.aspect = (view.height() > 0.0).then(|| width / view.height());
+        self.frame_if_changed();
         egui::CentralPanel::default()
             .frame(egui::Frame::NONE)
             .show(ui, |ui| {

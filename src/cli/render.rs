@@ -238,6 +238,17 @@ pub fn run(args: &RenderArgs) -> anyhow::Result<()> {
         (scene, rot)
     };
     let size = [args.width, args.height];
+    let mut scene = scene;
+    // Framed as the window frames it, unless a distance was given (by flag or scene file).
+    if args.scene.is_none() && args.distance.is_none() {
+        scene.camera.distance = crate::scene::framing::framed_distance(
+            &mesh,
+            &rot,
+            &scene.projection,
+            &scene.camera,
+            args.width as f32 / args.height.max(1) as f32,
+        );
+    }
     let renderer = HeadlessRender::new(scene.style.msaa, &mesh)?;
     for n in renderer.notes() {
         super::output::note(&format!("note: {n}"));

@@ -11,7 +11,7 @@ mod rolling_ball;
 mod snap;
 
 pub use arcball::{ArcballDrag, ArcballMode, Ball, ball_point};
-pub use camera::{orbit, zoom};
+pub use camera::{POINTS_PER_NOTCH, ZOOM_SECONDS, ZOOM_STEP, ZoomGlide, orbit, zoomed};
 pub use history::History;
 pub use rolling_ball::{Momentum, RollingMode, rolling_step};
 pub use snap::nearest_axis_aligned;

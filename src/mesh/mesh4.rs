@@ -543,6 +543,25 @@ impl Mesh4 {
         self.vertices.iter().map(|v| v.length()).fold(0.0, f32::max)
     }
 
+    /// Whether every vertex lies on the sphere of the circumradius about the origin,
+    /// within `tolerance` of it (a fraction): true of every polytope, false of most
+    /// surfaces and curves. Such meshes are drawn with curved edges in stereographic.
+    #[must_use]
+    pub fn on_sphere(&self, tolerance: f32) -> bool {
+        let r = self.circumradius();
+        r > 0.0
+            && self
+                .vertices
+                .iter()
+                .all(|v| v.length() >= r * (1.0 - tolerance))
+    }
+
+    /// The number of face triangles ([`Self::face_triangles`] over every face).
+    #[must_use]
+    pub fn triangle_count(&self) -> usize {
+        self.faces.iter().map(|f| f.len().saturating_sub(2)).sum()
+    }
+
     /// Face `f` cut into triangles: a fan from its first vertex (faces are convex).
     pub fn face_triangles(&self, f: usize) -> impl Iterator<Item = [u32; 3]> + '_ {
         let face = &self.faces[f];

@@ -27,6 +27,8 @@ pub struct GpuMesh {
     pub(crate) cell_edge_count: u32,
     /// The mesh's circumradius, for the uniform's scale.
     pub circumradius: f32,
+    /// Every vertex lies on the circumsphere: edges may be drawn as curved arcs.
+    pub on_sphere: bool,
     /// Bytes uploaded for this mesh.
     pub bytes: u64,
     /// The cell layers were left out: they do not fit the device's buffers.
@@ -160,6 +162,7 @@ impl GpuMesh {
             ),
             cell_edge_count: cell_edge_data.len() as u32,
             circumradius: mesh.circumradius(),
+            on_sphere: mesh.on_sphere(crate::scene::curve::ON_SPHERE_TOLERANCE),
             cells_dropped: !plan.cells && !mesh.cells().is_empty(),
         }
     }

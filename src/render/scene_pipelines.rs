@@ -76,7 +76,8 @@ impl Pipelines {
             "vs_edge",
             "fs_edge",
             layout_of(&a3, Instance),
-            TriangleStrip,
+            // Six vertices a segment: a curved edge's segments are separate quads.
+            TriangleList,
             ALPHA_OVER,
         ));
         let points = ctx.build(spec(

@@ -2,7 +2,7 @@
 //! into any render pass, the window's (egui paint callback) or an offscreen one.
 
 use std::num::NonZeroU64;
-use std::sync::atomic::{AtomicU64, Ordering};
+use std::sync::atomic::{AtomicU32, AtomicU64, Ordering};
 
 use super::gpu_mesh::GpuMesh;
 use super::guard::guarded;
@@ -12,6 +12,7 @@ use super::shaders::SCENE_WGSL;
 use super::uniform::{FRAME_UNIFORM_SIZE, FrameUniform};
 use super::{MeshBudget, RenderError};
 use crate::mesh::Mesh4;
+use crate::scene::curve::Subdivision;
 
 /// Which parts of the mesh to draw.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -78,6 +79,9 @@ pub struct SceneRenderer {
     meshes: Vec<GpuMesh>,
     mesh: Option<GpuMesh>,
     uploads: UploadCounters,
+    /// The subdivision the last prepared frame asked for (segments an edge, face grid),
+    /// which the draws' vertex counts follow.
+    subdivision: [AtomicU32; 2],
 }
 
 /// What the renderer has sent to the GPU: lets tests prove that a frame uploads only the
@@ -168,6 +172,7 @@ impl SceneRenderer {
             meshes: Vec::new(),
             mesh: None,
             uploads: UploadCounters::default(),
+            subdivision: [AtomicU32::new(1), AtomicU32::new(1)],
         }
     }
 
@@ -234,8 +239,39 @@ impl SceneRenderer {
         self.mesh.as_ref()
     }
 
+    /// `frame` subdivided for the uploaded mesh: curved only where the mesh lies on a
+    /// sphere and the projection bends chords, within the budgets.
+    #[must_use]
+    pub fn subdivided(&self, frame: &FrameUniform) -> FrameUniform {
+        let sub = match &self.mesh {
+            Some(m) => Subdivision::for_mesh(
+                frame.curvature,
+                m.on_sphere,
+                m.edge_count as usize,
+                m.triangle_count as usize,
+            ),
+            None => Subdivision::STRAIGHT,
+        };
+        FrameUniform {
+            edge_segments: sub.edge_segments,
+            face_grid: sub.face_grid,
+            ..*frame
+        }
+    }
+
+    /// The subdivision of the last frame prepared.
+    pub fn subdivision(&self) -> Subdivision {
+        Subdivision {
+            edge_segments: self.subdivision[0].load(Ordering::Relaxed).max(1),
+            face_grid: self.subdivision[1].load(Ordering::Relaxed).max(1),
+        }
+    }
+
     /// Writes this frame's uniform: the only per-frame upload.
     pub fn prepare(&self, queue: &wgpu::Queue, frame: &FrameUniform) {
+        let frame = &self.subdivided(frame);
+        self.subdivision[0].store(frame.edge_segments, Ordering::Relaxed);
+        self.subdivision[1].store(frame.face_grid, Ordering::Relaxed);
         queue.write_buffer(&self.uniform, 0, bytemuck::bytes_of(frame));
         self.uploads
             .frame_bytes
@@ -249,7 +285,7 @@ impl SceneRenderer {
             queue.write_buffer(
                 &self.uniform,
                 SLOT_STRIDE * (i as u64 + 1),
-                bytemuck::bytes_of(g),
+                bytemuck::bytes_of(&self.subdivided(g)),
             );
             self.uploads
                 .frame_bytes
@@ -269,7 +305,7 @@ impl SceneRenderer {
         for i in 0..count.min(GHOST_SLOTS) {
             let offset = (SLOT_STRIDE * (i as u64 + 1)) as u32;
             pass.set_bind_group(0, &self.bind_group, &[offset]);
-            pass.draw(0..4, 0..mesh.edge_count);
+            pass.draw(0..6 * self.subdivision().edge_segments, 0..mesh.edge_count);
         }
     }
 
@@ -295,17 +331,18 @@ impl SceneRenderer {
             pass.set_vertex_buffer(0, mesh.cell_edges.slice(..));
             pass.draw(0..4, 0..mesh.cell_edge_count);
         }
+        let sub = self.subdivision();
         if layers.faces && mesh.triangle_count > 0 && !cell_faces {
             pass.set_vertex_buffer(0, mesh.triangles.slice(..));
             for pipeline in [&self.pipes.face_attenuate, &self.pipes.face_add] {
                 pass.set_pipeline(pipeline);
-                pass.draw(0..3, 0..mesh.triangle_count);
+                pass.draw(0..3 * sub.face_grid * sub.face_grid, 0..mesh.triangle_count);
             }
         }
         if layers.edges && mesh.edge_count > 0 && !by_cell {
             pass.set_pipeline(&self.pipes.edge_quads);
             pass.set_vertex_buffer(0, mesh.edges.slice(..));
-            pass.draw(0..4, 0..mesh.edge_count);
+            pass.draw(0..6 * sub.edge_segments, 0..mesh.edge_count);
         }
         // Vertices are not per cell: with shrink on they would not sit on the shrunk cells.
         if layers.vertices && mesh.point_count > 0 && !by_cell {

@@ -68,10 +68,19 @@ pub struct FrameUniform {
     pub w_min: f32,
     /// The 4D-depth window's greatest w.
     pub w_max: f32,
+    /// How far edges bend from chords toward great-circle arcs, 0..1
+    /// ([`crate::scene::curve::curvature`]); 0 unless the mesh lies on a sphere.
+    pub curvature: f32,
+    /// Segments an edge may have at most (1: straight).
+    pub edge_segments: u32,
+    /// A face triangle is an n × n grid of small ones, n at most this (1: flat).
+    pub face_grid: u32,
     /// Padding to 16 bytes, as WGSL rounds the struct.
     pub pad0: u32,
     /// Padding.
     pub pad1: u32,
+    /// Padding.
+    pub pad2: u32,
 }
 
 /// Bits of [`FrameUniform::flags`], mirrored by the `FLAG_*` constants in the WGSL.
@@ -103,7 +112,7 @@ pub const SLICE_NUDGE: f32 = 1e-5;
 /// The size of [`FrameUniform`] in bytes.
 pub const FRAME_UNIFORM_SIZE: usize = std::mem::size_of::<FrameUniform>();
 
-const _: () = assert!(FRAME_UNIFORM_SIZE == 384);
+const _: () = assert!(FRAME_UNIFORM_SIZE == 400);
 
 impl FrameUniform {
     /// The uniform for `view` with the mesh turned to `rot`, on a target of
@@ -184,8 +193,13 @@ impl FrameUniform {
             cull_threshold: style.cells.cull_threshold,
             w_min: style.w_range[0],
             w_max: style.w_range[1],
+            curvature: crate::scene::curve::curvature(&view.projection),
+            // Straight until the renderer, which knows the mesh, subdivides.
+            edge_segments: 1,
+            face_grid: 1,
             pad0: 0,
             pad1: 0,
+            pad2: 0,
         }
     }
 

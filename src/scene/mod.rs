@@ -6,6 +6,8 @@
 //! fewer fields still load.
 
 mod camera;
+pub mod curve;
+pub mod framing;
 mod lighting;
 pub mod limits;
 mod palette;

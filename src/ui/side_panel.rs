@@ -121,8 +121,9 @@ pub fn side_panel(
         if ui
             .button("Reset to defaults")
             .on_hover_text(
-                "Every setting back to a first start's, the orientation included (bookmarks, \
-                 recent files and the animation are kept; undo brings the orientation back)",
+                "Every setting back to a first start's, with the camera fitted: orientation, \
+                 mesh, view, bookmarks and recent files (the animation and the file paths \
+                 are kept)",
             )
             .clicked()
         {

@@ -11,6 +11,8 @@ pub enum ToolbarAction {
     Home,
     /// Animate to the nearest axis-aligned orientation.
     Snap,
+    /// Fit the camera to the object.
+    Frame,
     /// Undo.
     Undo,
     /// Redo.
@@ -81,7 +83,13 @@ pub fn toolbar(
                 "Home",
                 ToolbarAction::Home,
                 true,
-                "Back to the identity (Home)",
+                "Back to the identity, with the camera fitted to the object (Home)",
+            ),
+            (
+                "Frame (V)",
+                ToolbarAction::Frame,
+                true,
+                "Fit the camera to the projected object, gliding there (V)",
             ),
             (
                 "Snap (N)",

@@ -11,8 +11,10 @@ use hyperarc::app::ViewerApp;
 /// render pass is not multisampled.
 pub fn harness(test: &str, size: [f32; 2]) -> Option<Harness<'static, ViewerApp>> {
     super::gpu::gpu_or_skip(test)?;
+    // Camera glides (framing, wheel zoom) take a few dozen frames to settle.
     let mut h = Harness::builder()
         .with_size(size)
+        .with_max_steps(64)
         .wgpu()
         .build_eframe(|cc| ViewerApp::new(cc, 1));
     h.run();
