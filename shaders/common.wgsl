@@ -22,7 +22,7 @@ const FLAG_COLOR_BY_HOPF: u32 = 128u;
 // may: there the picture stretches fast. Mirrored in `scene::curve::NEAR_EYE_W`.
 const NEAR_EYE_W: f32 = 0.2;
 // Faces fade to nothing over this last stretch of w before the eye's limit.
-const FACE_FADE_W: f32 = 0.35;
+const FACE_FADE_W: f32 = 0.5;
 // The lighting constants, mirrored in `scene::lighting`.
 const AMBIENT: f32 = 0.25;
 const SHININESS: f32 = 24.0;

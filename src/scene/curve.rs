@@ -149,7 +149,7 @@ pub fn pixels_from_view3(clip_from_view3: &Mat4, viewport_px: Vec2, p: glam::Vec
 }
 
 /// Faces fade to nothing over this last stretch of w before the 4D eye's limit.
-pub const FACE_FADE_W: f32 = 0.35;
+pub const FACE_FADE_W: f32 = 0.5;
 
 /// Curves whose points come this near the eye's limit in w take every subdivision.
 pub const NEAR_EYE_W: f32 = 0.2;

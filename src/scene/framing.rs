@@ -70,7 +70,8 @@ pub fn distance_to_fit(radius: f32, camera: &Camera3, aspect: f32) -> f32 {
 }
 
 /// The projected points framing uses: the vertices, and in a curved projection the middle
-/// of each edge's arc (an arc can bulge past both its ends), in view3.
+/// of each edge's arc and of each face's patch (both can bulge past the vertices), in
+/// view3.
 #[must_use]
 pub fn framing_points(mesh: &Mesh4, rot: &Rot4, projection: &Projection4) -> Vec<Vec3> {
     let scale = 1.0 / mesh.circumradius().max(f32::MIN_POSITIVE);
@@ -89,6 +90,28 @@ pub fn framing_points(mesh: &Mesh4, rot: &Rot4, projection: &Projection4) -> Vec
         out.extend(es.iter().step_by(step).filter_map(|&[a, b]| {
             let (a, b) = (world(vs[a as usize]), world(vs[b as usize]));
             projection.view3_from_world4(curve::edge_point(a, b, 0.5, c))
+        }));
+        // And a face's middle: the patches of the cells near the eye bulge outward.
+        let fs = mesh.faces();
+        let step = fs.len().div_ceil(MAX_POINTS).max(1);
+        out.extend(fs.iter().step_by(step).filter_map(|f| {
+            let n = f.len().max(1) as f32;
+            let mid = f.iter().map(|&i| world(vs[i as usize])).sum::<glam::Vec4>() / n;
+            let r = f
+                .iter()
+                .map(|&i| world(vs[i as usize]).length())
+                .sum::<f32>()
+                / n;
+            let len = mid.length();
+            let pushed = if len > 0.0 {
+                mid * (1.0 + (r / len - 1.0) * c)
+            } else {
+                mid
+            };
+            // Faded out near the eye, it does not count there.
+            (curve::eye_fade(pushed.w, projection.k()) > 0.25)
+                .then(|| projection.view3_from_world4(pushed))
+                .flatten()
         }));
     }
     out
