@@ -161,8 +161,10 @@ fn the_gpu_draws_the_arc_where_the_twin_puts_it() {
     let Some(r) = renderer("the_gpu_draws_the_arc_where_the_twin_puts_it", &edge) else {
         return;
     };
-    let mut scene = Scene::default();
-    scene.projection = stereographic();
+    let mut scene = Scene {
+        projection: stereographic(),
+        ..Scene::default()
+    };
     scene.camera.yaw_deg = 0.0;
     scene.camera.pitch_deg = 0.0;
     scene.camera.distance = 10.0;
@@ -335,8 +337,10 @@ fn framed_renders_fit_the_picture_in_every_projection() {
     let Some(r) = renderer("framed_renders_fit_the_picture_in_every_projection", &m) else {
         return;
     };
-    let mut scene = Scene::default();
-    scene.projection = stereographic();
+    let mut scene = Scene {
+        projection: stereographic(),
+        ..Scene::default()
+    };
     scene.camera.distance = framing::framed_distance(
         &m,
         &Rot4::IDENTITY,
@@ -363,8 +367,10 @@ fn curved_golden_images() {
         let Some(r) = renderer("curved_golden_images", &m) else {
             return;
         };
-        let mut scene = Scene::default();
-        scene.projection = stereographic();
+        let mut scene = Scene {
+            projection: stereographic(),
+            ..Scene::default()
+        };
         let rot = generic();
         scene.camera.distance =
             framing::framed_distance(&m, &rot, &scene.projection, &scene.camera, 1.6);
