@@ -271,7 +271,7 @@ fn lit_fraction_and_border(img: &[u8], background: [f32; 3]) -> (f32, usize) {
 
 /// Headless renders framed as the window frames them: the whole object inside the picture
 /// in every projection, at a sane size, when no edge's arc comes near the pole; with a
-/// vertex at the pole (the 24-cell at the identity), whose arcs run off to infinity, the
+/// vertex at the pole (the 16-cell at the identity), whose arcs run off to infinity, the
 /// robust bound keeps a sane size.
 #[test]
 fn framed_renders_fit_the_picture_in_every_projection() {
@@ -333,7 +333,16 @@ fn framed_renders_fit_the_picture_in_every_projection() {
         }
     }
     // A vertex at the pole: its edges run off to infinity, the rest keeps a sane size.
-    let m = mesh::builtin("24-cell").expect("mesh");
+    let m = mesh::builtin("16-cell").expect("mesh");
+    let top = m
+        .vertices()
+        .iter()
+        .map(|v| v.w / m.circumradius())
+        .fold(f32::MIN, f32::max);
+    assert!(
+        (top - 1.0).abs() < 1e-6,
+        "the 16-cell has a vertex at the pole"
+    );
     let Some(r) = renderer("framed_renders_fit_the_picture_in_every_projection", &m) else {
         return;
     };
@@ -354,7 +363,7 @@ fn framed_renders_fit_the_picture_in_every_projection() {
     let (fraction, _) = lit_fraction_and_border(&img, scene.style.background);
     assert!(
         (0.04..0.6).contains(&fraction),
-        "24-cell with a vertex at the pole: {:.1} % lit",
+        "16-cell with a vertex at the pole: {:.1} % lit",
         fraction * 100.0
     );
 }
@@ -377,4 +386,82 @@ fn curved_golden_images() {
         let img = r.render(&scene.view(), &rot, [480, 300]).expect("render");
         common::golden::check_golden(&format!("curved-{name}"), &img, [480, 300]);
     }
+}
+
+fn project_json(args: &[&str]) -> serde_json::Value {
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_hyperarc"))
+        .arg("project")
+        .args(args)
+        .output()
+        .expect("run hyperarc");
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    serde_json::from_slice(&out.stdout).expect("JSON")
+}
+
+fn point(v: &serde_json::Value) -> Vec3 {
+    let a: Vec<f32> = v
+        .as_array()
+        .expect("[x, y, z]")
+        .iter()
+        .map(|x| x.as_f64().expect("number") as f32)
+        .collect();
+    Vec3::new(a[0], a[1], a[2])
+}
+
+/// `hyperarc project --json`: each edge a polyline from its first vertex to its second,
+/// lying on the image of a great circle in stereographic, straight in perspective; bad
+/// values are refused with their range.
+#[test]
+fn project_prints_the_polylines_the_view_draws() {
+    let d = project_json(&[
+        "--mesh",
+        "24-cell",
+        "--plane",
+        "xw",
+        "--angle",
+        "20",
+        "--projection",
+        "stereographic",
+        "--segments",
+        "12",
+        "--json",
+    ]);
+    assert_eq!(d["projection"]["curved"], true);
+    let vertices = d["vertices"].as_array().expect("vertices");
+    assert_eq!(vertices.len(), 24);
+    let edges = d["edges"].as_array().expect("edges");
+    let edge_of = d["edge_of"].as_array().expect("edge_of");
+    assert_eq!(edges.len(), edge_of.len());
+    let mut whole = 0;
+    for e in edges {
+        let pts: Vec<Vec3> = e.as_array().expect("polyline").iter().map(point).collect();
+        // A whole edge has 13 points; one that nears the eye is cut into pieces.
+        assert!((2..=13).contains(&pts.len()));
+        whole += usize::from(pts.len() == 13);
+        let (a, b) = (lift(pts[0]), lift(pts[pts.len() - 1]));
+        for p in &pts {
+            assert!(off_plane(lift(*p), a, b) < 2e-5, "on the great circle");
+        }
+    }
+    assert!(whole >= 90, "{whole} of 96 edges whole");
+    let d = project_json(&["--mesh", "24-cell", "--projection", "perspective", "--json"]);
+    assert_eq!(d["projection"]["curved"], false);
+    assert!(
+        d["edges"]
+            .as_array()
+            .expect("edges")
+            .iter()
+            .all(|e| e.as_array().map(Vec::len) == Some(2)),
+        "straight: two points an edge"
+    );
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_hyperarc"))
+        .args(["project", "--segments", "0", "--json"])
+        .output()
+        .expect("run");
+    assert!(!out.status.success());
+    assert!(String::from_utf8_lossy(&out.stderr).contains("1 to 1024"));
 }

@@ -10,6 +10,7 @@ pub mod keyframes;
 pub mod look;
 pub mod mesh;
 pub mod output;
+pub mod project;
 pub mod render;
 pub mod rotation;
 pub mod slice;
@@ -82,6 +83,9 @@ pub enum Command {
     Animate(animate::AnimateArgs),
     /// The section of a mesh by the hyperplane w = h, as counts, JSON or a 3D model.
     Slice(slice::SliceArgs),
+    /// The mesh as the projection draws it, in 3D: vertices and edge polylines (curved in
+    /// stereographic), as JSON.
+    Project(project::ProjectArgs),
     /// Time the renderer offscreen against the 1-px and CPU-transform baselines.
     Bench(bench::BenchArgs),
 }

@@ -167,3 +167,59 @@ pub fn eye_fade(w: f32, k: f32) -> f32 {
     let t = ((w - (lim - FACE_FADE_W)) / FACE_FADE_W).clamp(0.0, 1.0);
     1.0 - t * t * (3.0 - 2.0 * t)
 }
+
+/// A mesh as the projection draws it, in view3 (the 3D space before the camera).
+#[derive(Clone, Debug, PartialEq)]
+pub struct ProjectedModel {
+    /// Each vertex's point; `None` at or behind the 4D eye.
+    pub vertices: Vec<Option<glam::Vec3>>,
+    /// Each edge as polylines from its first vertex toward its second: one polyline when
+    /// the edge is wholly in front of the 4D eye, the pieces in front of it when not.
+    pub edges: Vec<Vec<Vec<glam::Vec3>>>,
+}
+
+/// `mesh` turned by `rot`, scaled to unit circumradius and projected: its vertices, and its
+/// edges as polylines of `segments` steps, curved as `projection` curves them (straight
+/// unless the mesh lies on a sphere). The CPU twin of the shader's edges.
+#[must_use]
+pub fn projected_model(
+    mesh: &crate::mesh::Mesh4,
+    rot: &crate::math::Rot4,
+    projection: &Projection4,
+    segments: u32,
+) -> ProjectedModel {
+    let scale = 1.0 / mesh.circumradius().max(f32::MIN_POSITIVE);
+    let world: Vec<Vec4> = mesh
+        .vertices()
+        .iter()
+        .map(|&v| rot.rotate_f32(v * scale))
+        .collect();
+    let c = if mesh.on_sphere(ON_SPHERE_TOLERANCE) {
+        curvature(projection)
+    } else {
+        0.0
+    };
+    let n = if c > 0.0 { segments.max(1) } else { 1 };
+    let edges = mesh
+        .edges()
+        .iter()
+        .map(|&[a, b]| {
+            let mut pieces: Vec<Vec<glam::Vec3>> = vec![Vec::new()];
+            for x in edge_polyline(world[a as usize], world[b as usize], n, c) {
+                match projection.view3_from_world4(x) {
+                    Some(p) => pieces.last_mut().map_or((), |piece| piece.push(p)),
+                    None => pieces.push(Vec::new()),
+                }
+            }
+            pieces.retain(|p| p.len() >= 2);
+            pieces
+        })
+        .collect();
+    ProjectedModel {
+        vertices: world
+            .iter()
+            .map(|&v| projection.view3_from_world4(v))
+            .collect(),
+        edges,
+    }
+}

@@ -1,0 +1,117 @@
+//! `hyperarc project`: the mesh as the projection draws it, in the 3D space before the
+//! camera: vertices, and edges as polylines (curved arcs in stereographic), as JSON.
+
+use serde::Serialize;
+
+use crate::math::Rot4;
+use crate::scene::ProjectionKind;
+use crate::scene::curve;
+
+/// Arguments of `hyperarc project`.
+#[derive(Debug, clap::Args)]
+#[command(
+    after_help = "Examples:\n  hyperarc project --mesh 24-cell --projection stereographic \
+    --json\n  hyperarc project --mesh tesseract --plane xw --angle 30 --blend 1.5 --segments 8 --json"
+)]
+pub struct ProjectArgs {
+    /// The mesh: a name, diagram, product or file.
+    #[arg(long, default_value = "tesseract")]
+    pub mesh: String,
+    /// The orientation: --p/--q or --plane/--angle (the identity when neither).
+    #[command(flatten)]
+    pub orientation: super::rotation::OrientationArgs,
+    /// The projection's named point (perspective when neither this nor --blend is given).
+    #[arg(long, value_enum)]
+    pub projection: Option<ProjectionKind>,
+    /// The projection blend, 0 (orthographic) to 2 (stereographic).
+    #[arg(long)]
+    pub blend: Option<f32>,
+    /// The perspective eye's distance along w, in circumradii.
+    #[arg(long)]
+    pub eye_distance: Option<f32>,
+    /// Segments a curved edge, 1 to 1024 (default: what the viewer draws at most for this
+    /// mesh); straight edges are always one.
+    #[arg(long)]
+    pub segments: Option<u32>,
+    /// Print the JSON (the only output there is yet; kept for symmetry with the others).
+    #[arg(long)]
+    pub json: bool,
+}
+
+#[derive(Serialize)]
+struct Report<'a> {
+    mesh: &'a str,
+    projection: ProjectionReport,
+    vertices: Vec<Option<[f32; 3]>>,
+    edges: Vec<Vec<[f32; 3]>>,
+    /// For each entry of `edges`, the mesh edge it belongs to (a clipped edge has several
+    /// pieces, a wholly clipped one none).
+    edge_of: Vec<usize>,
+}
+
+#[derive(Serialize)]
+struct ProjectionReport {
+    blend: f32,
+    eye_distance: f32,
+    k: f32,
+    curvature: f32,
+    curved: bool,
+    segments: u32,
+}
+
+/// Runs `hyperarc project`.
+pub fn run(args: &ProjectArgs) -> anyhow::Result<()> {
+    use crate::scene::limits::{BLEND, EYE_DISTANCE, check};
+    let mut projection = crate::scene::Projection4::default();
+    if let Some(kind) = args.projection {
+        projection = projection.with_kind(kind);
+    }
+    if let Some(b) = args.blend {
+        check("--blend", b, &BLEND).map_err(anyhow::Error::msg)?;
+        projection.blend = b;
+    }
+    if let Some(d) = args.eye_distance {
+        check("--eye-distance", d, &EYE_DISTANCE).map_err(anyhow::Error::msg)?;
+        projection.eye_distance = d;
+    }
+    if let Some(n) = args.segments
+        && !(1..=1024).contains(&n)
+    {
+        anyhow::bail!("--segments takes 1 to 1024, got {n}");
+    }
+    let rot = args.orientation.rot()?.unwrap_or(Rot4::IDENTITY);
+    let mesh = crate::files::load_mesh(&args.mesh)?;
+    let on_sphere = mesh.on_sphere(curve::ON_SPHERE_TOLERANCE);
+    let c = curve::curvature(&projection);
+    let sub = curve::Subdivision::for_mesh(c, on_sphere, mesh.edges().len(), mesh.triangle_count());
+    let segments = args.segments.unwrap_or(sub.edge_segments);
+    let model = curve::projected_model(&mesh, &rot, &projection, segments);
+    let curved = on_sphere && c > 0.0;
+    let (mut edges, mut edge_of) = (Vec::new(), Vec::new());
+    for (i, pieces) in model.edges.iter().enumerate() {
+        for piece in pieces {
+            edges.push(piece.iter().map(|p| p.to_array()).collect());
+            edge_of.push(i);
+        }
+    }
+    let report = Report {
+        mesh: mesh.name(),
+        projection: ProjectionReport {
+            blend: projection.blend,
+            eye_distance: projection.eye_distance,
+            k: projection.k(),
+            curvature: if curved { c } else { 0.0 },
+            curved,
+            segments: if curved { segments } else { 1 },
+        },
+        vertices: model
+            .vertices
+            .iter()
+            .map(|v| v.map(|p| p.to_array()))
+            .collect(),
+        edges,
+        edge_of,
+    };
+    super::output::line(&serde_json::to_string(&report)?)?;
+    Ok(())
+}
