@@ -243,3 +243,54 @@ fn the_theme_follows_the_system_unless_chosen() {
         "the tesseract is drawn in the light theme"
     );
 }
+
+/// Choosing stereographic bends the edges (the panel says so) and reframes the camera;
+/// V frames on demand, and wheel notches are even steps that glide there.
+#[test]
+fn stereographic_curves_the_edges_and_reframes_the_camera() {
+    let Some(mut h) = harness("stereographic_curves_the_edges_and_reframes_the_camera") else {
+        return;
+    };
+    h.get_by_label_contains("Edges: straight (this projection");
+    let before = h.state().state.view.camera.distance;
+    h.get_by_label("Stereographic").click_accesskit();
+    h.run();
+    h.get_by_label_contains("Edges: great-circle arcs");
+    let framed = h.state().state.view.camera.distance;
+    assert!(
+        (framed - before).abs() > 0.5,
+        "reframed: {before} to {framed}"
+    );
+    // Eight notches in: 1.1⁸ closer, whatever the platform's line height.
+    let view = egui::pos2(800.0, 360.0);
+    h.hover_at(view);
+    h.run();
+    for _ in 0..8 {
+        h.event(egui::Event::MouseWheel {
+            unit: egui::MouseWheelUnit::Line,
+            delta: egui::vec2(0.0, 1.0),
+            modifiers: egui::Modifiers::NONE,
+            phase: egui::TouchPhase::Move,
+            source: egui::MouseWheelSource::Wheel,
+        });
+    }
+    h.step();
+    let gliding = h.state().state.view.camera.distance;
+    h.run();
+    let zoomed = h.state().state.view.camera.distance;
+    let want = framed / 1.1f32.powi(8);
+    assert!((zoomed - want).abs() < 1e-3 * want, "{zoomed} vs {want}");
+    assert!(gliding > zoomed && gliding < framed, "it glides: {gliding}");
+    // V frames again.
+    h.key_press(egui::Key::V);
+    h.run();
+    let again = h.state().state.view.camera.distance;
+    assert!(
+        (again - framed).abs() < 1e-3 * framed,
+        "{again} vs {framed}"
+    );
+    // Back to perspective: straight again.
+    h.get_by_label("Perspective").click_accesskit();
+    h.run();
+    h.get_by_label_contains("Edges: straight (this projection");
+}

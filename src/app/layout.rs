@@ -68,7 +68,10 @@ impl ViewerApp {
                     ui,
                     &mut self.state,
                     &mut self.edits,
-                    shown.cell_type_names(),
+                    crate::ui::PanelMesh {
+                        cell_types: shown.cell_type_names(),
+                        on_sphere: shown.on_sphere(crate::scene::curve::ON_SPHERE_TOLERANCE),
+                    },
                     &self.status,
                     &mut self.open.file_view,
                     slice_counts,

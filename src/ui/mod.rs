@@ -15,6 +15,6 @@ pub use export_dialog::{ExportAction, export_window};
 pub use legend::palette_legend;
 pub use mesh_file::mesh_file_details;
 pub use readout::rotation_readout;
-pub use side_panel::{PanelAction, side_panel};
+pub use side_panel::{PanelAction, PanelMesh, side_panel};
 pub use timeline::{TimelineAction, timeline_panel};
 pub use toolbar::{ToolbarAction, help_window, toolbar};

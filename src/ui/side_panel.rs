@@ -38,12 +38,21 @@ pub enum PanelAction {
     Preset(crate::scene::StylePreset),
 }
 
+/// What the panel shows of the open mesh.
+#[derive(Clone, Copy, Debug)]
+pub struct PanelMesh<'a> {
+    /// The names of its cell types.
+    pub cell_types: &'a [String],
+    /// Its vertices lie on a sphere: stereographic draws its edges curved.
+    pub on_sphere: bool,
+}
+
 /// Draws the panel's contents, editing `state`. `status` is shown at the bottom.
 pub fn side_panel(
     ui: &mut egui::Ui,
     state: &mut ViewerState,
     edits: &mut EditBuffers,
-    cell_types: &[String],
+    mesh: PanelMesh<'_>,
     status: &str,
     file: &mut MeshFileView,
     slice_counts: Option<(usize, usize, usize)>,
@@ -82,6 +91,7 @@ pub fn side_panel(
         });
         section(ui, "Projection 4D to 3D", |ui| {
             super::view_settings::projection_ui(ui, projection);
+            ui.label(curve_note(projection, mesh.on_sphere, style.cells.active()));
         });
         section(ui, "Camera", |ui| {
             super::view_settings::camera_ui(ui, camera)
@@ -112,7 +122,7 @@ pub fn side_panel(
                     }
                 }
             });
-            super::view_settings::style_ui(ui, style, cell_types);
+            super::view_settings::style_ui(ui, style, mesh.cell_types);
         });
         section(ui, "Scene file", |ui| {
             scene_file_section(ui, &mut state.scene_path, &mut action);
@@ -172,6 +182,23 @@ fn ok_color(ui: &egui::Ui) -> egui::Color32 {
         egui::Color32::LIGHT_GREEN
     } else {
         egui::Color32::DARK_GREEN
+    }
+}
+
+/// Which edges the view draws, and why: curved arcs or straight chords.
+fn curve_note(projection: &crate::scene::Projection4, on_sphere: bool, by_cell: bool) -> String {
+    let c = crate::scene::curve::curvature(projection);
+    if c <= 0.0 {
+        "Edges: straight (this projection keeps lines straight)".into()
+    } else if !on_sphere {
+        "Edges: straight chords (the mesh is not on a sphere: a surface or curve)".into()
+    } else if by_cell {
+        "Edges: straight chords (cells drawn one by one: shrink, culling or colour by cell)".into()
+    } else {
+        format!(
+            "Edges: great-circle arcs, faces spherical ({:.0} % bent)",
+            c * 100.0
+        )
     }
 }
 
