@@ -21,8 +21,10 @@ const FLAG_COLOR_BY_HOPF: u32 = 128u;
 // Curves whose points come this near the 4D eye's limit in w take every subdivision they
 // may: there the picture stretches fast. Mirrored in `scene::curve::NEAR_EYE_W`.
 const NEAR_EYE_W: f32 = 0.2;
-// Faces fade to nothing over this last stretch of w before the eye's limit.
+// Faces fade to nothing over this last stretch of w before the eye's limit; a triangle
+// fainter than FADE_CULL at every corner is not drawn.
 const FACE_FADE_W: f32 = 0.5;
+const FADE_CULL: f32 = 0.02;
 // The lighting constants, mirrored in `scene::lighting`.
 const AMBIENT: f32 = 0.25;
 const SHININESS: f32 = 24.0;

@@ -305,7 +305,10 @@ struct FaceOut {
 // triangle that reaches the 4D eye is dropped whole rather than drawn inverted.
 fn face_corner(vi: u32, a: vec4<f32>, b: vec4<f32>, c: vec4<f32>, base: vec4<f32>) -> FaceOut {
     var out: FaceOut;
-    if max(a.w, max(b.w, c.w)) > w_limit() {
+    // Past the eye, or faded to nothing at every corner: not drawn (near the pole such a
+    // triangle is huge, and its invisible pixels would still cost their fill).
+    let lowest = min(a.w, min(b.w, c.w));
+    if max(a.w, max(b.w, c.w)) > w_limit() || eye_fade(lowest) < FADE_CULL {
         out.position = culled();
         return out;
     }

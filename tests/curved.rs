@@ -125,9 +125,14 @@ fn curvature_follows_the_blend_and_the_budget() {
         Subdivision::for_mesh(1.0, false, 1, 0),
         Subdivision::STRAIGHT
     );
-    let big = Subdivision::for_mesh(1.0, true, 14_400, 28_800);
-    assert!(big.edge_segments * 14_400 <= curve::EDGE_SEGMENT_BUDGET);
-    assert!(big.face_grid.pow(2) * 28_800 <= curve::FACE_TRIANGLE_BUDGET.max(28_800));
+    // A big mesh: two segments an edge (the least that bends), faces flat.
+    let big = Subdivision::for_mesh(1.0, true, 28_800, 28_800);
+    assert_eq!((big.edge_segments, big.face_grid), (2, 1));
+    // A middling one: within the budgets.
+    let mid = Subdivision::for_mesh(1.0, true, 1200, 2160);
+    assert!(mid.edge_segments * 1200 <= curve::EDGE_SEGMENT_BUDGET);
+    assert!(mid.face_grid.pow(2) * 2160 <= curve::FACE_TRIANGLE_BUDGET);
+    assert!(mid.edge_segments >= 2 && mid.face_grid >= 2, "{mid:?}");
     let small = Subdivision::for_mesh(1.0, true, 32, 48);
     assert_eq!(small.edge_segments, curve::MAX_EDGE_SEGMENTS);
     assert_eq!(small.face_grid, curve::MAX_FACE_GRID);

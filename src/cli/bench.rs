@@ -172,6 +172,7 @@ pub fn run(args: &BenchArgs) -> anyhow::Result<()> {
 /// Generation time of the big polychora, and their frame times in the default style and
 /// drawn cell by cell (shrunk, coloured by type).
 fn mesh_table(gpu: &Gpu, size: [u32; 2], seconds: f64) -> anyhow::Result<()> {
+    let size_px = size;
     super::output::line(
         "| mesh | V, E, F, C | generate ms (median of 5) | style | CPU ms/frame | frame ms | frames |",
     )?;
@@ -197,6 +198,17 @@ fn mesh_table(gpu: &Gpu, size: [u32; 2], seconds: f64) -> anyhow::Result<()> {
         lit.lighting.mode = crate::scene::LightingMode::Both;
         let size = crate::scene::MeshSize::of(&mesh);
         let solid = crate::scene::StylePreset::Solid.style_for(size);
+        let curved = default.clone();
+        let straight = crate::scene::Style {
+            curved: false,
+            ..default.clone()
+        };
+        let edges_only = |s: &crate::scene::Style| crate::scene::Style {
+            faces: false,
+            vertices: false,
+            ..s.clone()
+        };
+        let (curved_edges, straight_edges) = (edges_only(&curved), edges_only(&straight));
         for (label, style, path) in [
             (
                 "default (faces, edges, vertices)",
@@ -210,8 +222,41 @@ fn mesh_table(gpu: &Gpu, size: [u32; 2], seconds: f64) -> anyhow::Result<()> {
                 solid,
                 Path::Quads,
             ),
-            ("slice view, h = 0.1", default, Path::Slice),
+            ("slice view, h = 0.1", default.clone(), Path::Slice),
+            (
+                "stereographic, straight chords",
+                straight.clone(),
+                Path::Quads,
+            ),
+            (
+                "stereographic, curved (arcs, spherical faces)",
+                curved.clone(),
+                Path::Quads,
+            ),
+            (
+                "stereographic, curved, edges only",
+                curved_edges,
+                Path::Quads,
+            ),
+            (
+                "stereographic, straight, edges only",
+                straight_edges,
+                Path::Quads,
+            ),
         ] {
+            // The last four rows are stereographic; the rest perspective.
+            scene.projection.blend = if label.starts_with("stereographic") {
+                2.0
+            } else {
+                1.0
+            };
+            scene.camera.distance = crate::scene::framing::framed_distance(
+                &mesh,
+                &Rot4::IDENTITY,
+                &scene.projection,
+                &Scene::default().camera,
+                size_px[0] as f32 / size_px[1].max(1) as f32,
+            );
             scene.style = style;
             scene.slice.offset = 0.1;
             let layers = Layers::from_style(&scene.style);

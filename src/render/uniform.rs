@@ -193,7 +193,11 @@ impl FrameUniform {
             cull_threshold: style.cells.cull_threshold,
             w_min: style.w_range[0],
             w_max: style.w_range[1],
-            curvature: crate::scene::curve::curvature(&view.projection),
+            curvature: if style.curved {
+                crate::scene::curve::curvature(&view.projection)
+            } else {
+                0.0
+            },
             // Straight until the renderer, which knows the mesh, subdivides.
             edge_segments: 1,
             face_grid: 1,

@@ -14,14 +14,17 @@ use glam::{Mat4, Vec2, Vec4};
 use super::Projection4;
 
 /// Edge segments a whole mesh may draw: the per-edge limit is this over the edge count.
-pub const EDGE_SEGMENT_BUDGET: u32 = 120_000;
+/// Every segment costs six vertex-shader runs whether the edge needs it or not, so the
+/// budget is what a software rasteriser affords (see BENCHMARKS.md).
+pub const EDGE_SEGMENT_BUDGET: u32 = 12_000;
 
 /// Segments one edge may have at most.
 pub const MAX_EDGE_SEGMENTS: u32 = 32;
 
 /// Small triangles a whole mesh's faces may draw: the grid of a face triangle is at most
-/// n × n small ones, with n² × triangles within this.
-pub const FACE_TRIANGLE_BUDGET: u32 = 100_000;
+/// n × n small ones, with n² × triangles within this (each drawn twice: the faces' two
+/// blending passes).
+pub const FACE_TRIANGLE_BUDGET: u32 = 12_000;
 
 /// The finest face grid, n (n² small triangles a face triangle).
 pub const MAX_FACE_GRID: u32 = 12;
@@ -64,7 +67,8 @@ impl Subdivision {
         let per =
             |budget: u32, count: usize| budget / u32::try_from(count.max(1)).unwrap_or(u32::MAX);
         Self {
-            edge_segments: per(EDGE_SEGMENT_BUDGET, edges).clamp(1, MAX_EDGE_SEGMENTS),
+            // Two at least: even a huge mesh's edges bend (a quarter of the sagitta off).
+            edge_segments: per(EDGE_SEGMENT_BUDGET, edges).clamp(2, MAX_EDGE_SEGMENTS),
             face_grid: per(FACE_TRIANGLE_BUDGET, triangles)
                 .isqrt()
                 .clamp(1, MAX_FACE_GRID),

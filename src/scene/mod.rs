@@ -226,6 +226,9 @@ pub struct Style {
     pub color_by_hopf: bool,
     /// Draw the cells opaque, with a depth test (the solid style).
     pub solid: bool,
+    /// In stereographic and blended projections, draw a mesh on a sphere with curved
+    /// edges and faces (great-circle arcs); off, straight chords.
+    pub curved: bool,
 }
 
 impl Default for Style {
@@ -250,6 +253,7 @@ impl Default for Style {
             w_range: [-limits::W_RANGE_END, limits::W_RANGE_END],
             color_by_hopf: false,
             solid: false,
+            curved: true,
         }
     }
 }

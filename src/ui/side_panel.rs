@@ -91,7 +91,7 @@ pub fn side_panel(
         });
         section(ui, "Projection 4D to 3D", |ui| {
             super::view_settings::projection_ui(ui, projection);
-            ui.label(curve_note(projection, mesh.on_sphere, style.cells.active()));
+            ui.label(curve_note(projection, mesh.on_sphere, style));
         });
         section(ui, "Camera", |ui| {
             super::view_settings::camera_ui(ui, camera)
@@ -186,10 +186,17 @@ fn ok_color(ui: &egui::Ui) -> egui::Color32 {
 }
 
 /// Which edges the view draws, and why: curved arcs or straight chords.
-fn curve_note(projection: &crate::scene::Projection4, on_sphere: bool, by_cell: bool) -> String {
+fn curve_note(
+    projection: &crate::scene::Projection4,
+    on_sphere: bool,
+    style: &crate::scene::Style,
+) -> String {
     let c = crate::scene::curve::curvature(projection);
+    let by_cell = style.cells.active();
     if c <= 0.0 {
         "Edges: straight (this projection keeps lines straight)".into()
+    } else if !style.curved {
+        "Edges: straight chords (curved edges are off, under Style)".into()
     } else if !on_sphere {
         "Edges: straight chords (the mesh is not on a sphere: a surface or curve)".into()
     } else if by_cell {

@@ -102,6 +102,7 @@ pub fn style_ui(ui: &mut egui::Ui, style: &mut Style, cell_types: &[String]) {
         w_range,
         color_by_hopf,
         solid,
+        curved,
     } = style;
     ui.horizontal(|ui| {
         ui.checkbox(edges, "Edges").on_hover_text("Draw the edges");
@@ -114,6 +115,11 @@ pub fn style_ui(ui: &mut egui::Ui, style: &mut Style, cell_types: &[String]) {
         ui.add(egui::Slider::new(vertex_size, 1.0..=30.0).text("size px"))
             .on_hover_text("Dot diameter on screen, in pixels");
     });
+    ui.checkbox(curved, "Curved edges in stereographic")
+        .on_hover_text(
+            "Draw each edge as the image of its great-circle arc, and faces as spherical \
+             patches, for meshes on a sphere; off, straight chords between the vertices",
+        );
     ui.checkbox(solid, "Solid cells").on_hover_text(
         "Cells opaque with a depth test: with shrink and back-cell culling, the solid view",
     );
