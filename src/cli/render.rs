@@ -115,6 +115,13 @@ pub struct RenderArgs {
     /// Lighting, culling, the 4D-depth window, colouring.
     #[command(flatten)]
     pub look: super::look::LookArgs,
+    /// A stereo pair: anaglyph (red left, cyan right, full size), side-by-side (left eye
+    /// on the left) or cross-eye (right eye on the left), each eye half the width.
+    #[arg(long, value_enum)]
+    pub stereo: Option<crate::scene::stereo::StereoMode>,
+    /// The angle between the two eyes at the origin, degrees (0 to 20; 4 by default).
+    #[arg(long)]
+    pub eye_angle: Option<f32>,
 }
 
 /// The scene and orientation the arguments describe.
@@ -238,6 +245,23 @@ pub fn run(args: &RenderArgs) -> anyhow::Result<()> {
         (scene, rot)
     };
     let size = [args.width, args.height];
+    use crate::scene::stereo::{self, StereoMode};
+    let mode = args.stereo.unwrap_or_default();
+    let angle = args.eye_angle.unwrap_or(stereo::DEFAULT_EYE_ANGLE_DEG);
+    if !stereo::EYE_ANGLE_DEG.contains(&angle) {
+        anyhow::bail!("--eye-angle takes 0 to 20 degrees, got {angle}");
+    }
+    if matches!(mode, StereoMode::SideBySide | StereoMode::CrossEye) && args.width < 2 {
+        anyhow::bail!(
+            "--stereo {mode:?} needs a width of 2 or more, got {}",
+            args.width
+        );
+    }
+    // Side by side, each eye has half the width.
+    let eye_size = match mode {
+        StereoMode::SideBySide | StereoMode::CrossEye => [args.width / 2, args.height],
+        _ => size,
+    };
     let mut scene = scene;
     // Framed as the window frames it, unless a distance was given (by flag or scene file).
     if args.scene.is_none() && args.distance.is_none() {
@@ -246,16 +270,36 @@ pub fn run(args: &RenderArgs) -> anyhow::Result<()> {
             &rot,
             &scene.projection,
             &scene.camera,
-            args.width as f32 / args.height.max(1) as f32,
+            eye_size[0] as f32 / eye_size[1].max(1) as f32,
         );
     }
     let renderer = HeadlessRender::new(scene.style.msaa, &mesh)?;
     for n in renderer.notes() {
         super::output::note(&format!("note: {n}"));
     }
-    let pixels = renderer
-        .render(&scene.view(), &rot, size)
-        .context("rendering failed")?;
+    let eye = |right: bool| {
+        let mut view = scene.view();
+        view.camera = stereo::eye_camera(&scene.camera, angle, right);
+        renderer
+            .render(&view, &rot, eye_size)
+            .context("rendering failed")
+    };
+    let pixels = match mode {
+        StereoMode::Off => renderer
+            .render(&scene.view(), &rot, size)
+            .context("rendering failed")?,
+        StereoMode::Anaglyph => stereo::anaglyph(&eye(false)?, &eye(true)?)
+            .context("the eyes' pictures differ in size")?,
+        StereoMode::SideBySide => stereo::side_by_side(&eye(false)?, &eye(true)?, eye_size)
+            .context("the eyes' pictures differ in size")?,
+        StereoMode::CrossEye => stereo::side_by_side(&eye(true)?, &eye(false)?, eye_size)
+            .context("the eyes' pictures differ in size")?,
+    };
+    // An odd width side by side leaves the last column out.
+    let size = match mode {
+        StereoMode::SideBySide | StereoMode::CrossEye => [eye_size[0] * 2, eye_size[1]],
+        _ => size,
+    };
     crate::files::save_png(&args.output, size, &pixels)?;
     super::output::line(&format!(
         "wrote {} ({}×{}, {})",

@@ -15,6 +15,7 @@ mod preset;
 pub mod preview;
 mod projection;
 mod slice;
+pub mod stereo;
 
 pub use camera::Camera3;
 pub use lighting::{AMBIENT, Lighting, LightingMode, SHININESS, cell_light, triangle_light};
