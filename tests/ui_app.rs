@@ -294,3 +294,46 @@ fn stereographic_curves_the_edges_and_reframes_the_camera() {
     h.run();
     h.get_by_label_contains("Edges: straight (this projection");
 }
+
+/// Side by side, the view shows the two eyes' pictures, each framed in its half.
+#[test]
+fn the_view_shows_a_side_by_side_stereo_pair() {
+    let Some(mut h) = harness("the_view_shows_a_side_by_side_stereo_pair") else {
+        return;
+    };
+    let single = h.state().state.view.camera.distance;
+    h.get_by_label("side by side").click_accesskit();
+    h.run();
+    h.key_press(egui::Key::V);
+    h.run();
+    assert_eq!(
+        h.state().state.display.stereo,
+        hyperarc::scene::stereo::StereoMode::SideBySide
+    );
+    assert!(
+        h.state().state.view.camera.distance > single * 1.2,
+        "framed for a half as wide"
+    );
+    let img = h.render().expect("render");
+    let _ = img.save(std::env::temp_dir().join("hyperarc-ui-side-by-side.png"));
+    // Hide the panels for a clean split: the view then spans the window.
+    h.key_press(egui::Key::Tab);
+    h.run();
+    let img = h.render().expect("render");
+    let bg = img.get_pixel(img.width() - 2, img.height() / 2).0;
+    let lit = |x0: u32, x1: u32| {
+        (40..img.height() - 40)
+            .flat_map(|y| (x0..x1).map(move |x| (x, y)))
+            .filter(|&(x, y)| {
+                let p = img.get_pixel(x, y).0;
+                (0..3).any(|c| p[c].abs_diff(bg[c]) > 12)
+            })
+            .count()
+    };
+    let half = img.width() / 2;
+    let (left, right) = (lit(0, half), lit(half, img.width()));
+    assert!(
+        left > 5000 && right > 5000,
+        "both eyes drawn: {left}, {right}"
+    );
+}

@@ -305,7 +305,14 @@ impl eframe::App for ViewerApp {
             );
         }
         let view = ui.available_rect_before_wrap();
-        let both = self.state.view.slice.mode == crate::scene::ViewMode::Both;
+        let pair = matches!(
+            self.state.display.stereo,
+            crate::scene::stereo::StereoMode::SideBySide
+                | crate::scene::stereo::StereoMode::CrossEye
+        );
+        let mode = self.state.view.slice.mode;
+        let both = mode == crate::scene::ViewMode::Both
+            || (pair && mode == crate::scene::ViewMode::Projection);
         let width = if both {
             view.width() / 2.0
         } else {

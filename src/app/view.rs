@@ -10,6 +10,7 @@ use super::view_texture::WindowScene;
 use crate::mesh::Mesh4;
 use crate::render::{FrameUniform, Layers, SceneRenderer};
 use crate::scene::ViewMode;
+use crate::scene::stereo::StereoMode;
 use crate::state::ViewerState;
 
 /// What one callback draws.
@@ -135,12 +136,28 @@ pub fn scene_view(
     let rot = state.orientation();
     let view = &state.view;
     let trace = view.slice.trace;
-    let panes = match view.slice.mode {
-        ViewMode::Projection => vec![(rect, Pane::Projection { trace })],
-        ViewMode::Slice => vec![(rect, Pane::Slice)],
+    // Each pane, and the eye it shows in a stereo pair (true: the right eye).
+    let panes: Vec<(egui::Rect, Pane, Option<bool>)> = match view.slice.mode {
+        ViewMode::Projection => match state.display.stereo {
+            StereoMode::SideBySide | StereoMode::CrossEye => {
+                let (left, right) = rect.split_left_right_at_fraction(0.5);
+                let cross = state.display.stereo == StereoMode::CrossEye;
+                vec![
+                    (left, Pane::Projection { trace }, Some(cross)),
+                    (right, Pane::Projection { trace }, Some(!cross)),
+                ]
+            }
+            StereoMode::Off | StereoMode::Anaglyph => {
+                vec![(rect, Pane::Projection { trace }, None)]
+            }
+        },
+        ViewMode::Slice => vec![(rect, Pane::Slice, None)],
         ViewMode::Both => {
             let (left, right) = rect.split_left_right_at_fraction(0.5);
-            vec![(left, Pane::Projection { trace }), (right, Pane::Slice)]
+            vec![
+                (left, Pane::Projection { trace }, None),
+                (right, Pane::Slice, None),
+            ]
         }
     };
     let mut layers = Layers::from_style(&view.style);
@@ -148,7 +165,16 @@ pub fn scene_view(
         layers.faces = false;
         layers.vertices = false;
     }
-    for (index, (pane_rect, pane)) in panes.into_iter().enumerate() {
+    for (index, (pane_rect, pane, eye)) in panes.into_iter().enumerate() {
+        let eye_view = eye.map(|right| crate::scene::ViewSettings {
+            camera: crate::scene::stereo::eye_camera(
+                &view.camera,
+                state.display.eye_angle_deg,
+                right,
+            ),
+            ..view.clone()
+        });
+        let view = eye_view.as_ref().unwrap_or(view);
         // Whole pixels, so the texture maps onto them one to one at full scale.
         let pane_rect = egui::Rect::from_min_max(
             (pane_rect.min.to_vec2() * ppp).round().to_pos2() / ppp,

@@ -114,6 +114,11 @@ pub struct DisplaySettings {
     pub side_panel: bool,
     /// The timeline is shown.
     pub timeline: bool,
+    /// A stereo pair in the view: off, side by side or cross-eye (the anaglyph is
+    /// `hyperarc render`'s).
+    pub stereo: crate::scene::stereo::StereoMode,
+    /// The angle between the eyes at the origin, degrees.
+    pub eye_angle_deg: f32,
 }
 
 impl Default for DisplaySettings {
@@ -123,6 +128,8 @@ impl Default for DisplaySettings {
             stats: false,
             side_panel: true,
             timeline: true,
+            stereo: crate::scene::stereo::StereoMode::Off,
+            eye_angle_deg: crate::scene::stereo::DEFAULT_EYE_ANGLE_DEG,
         }
     }
 }
@@ -361,6 +368,13 @@ impl ViewerState {
             self.mesh = old.mesh;
         }
         self.view = self.view.sanitized();
+        let eye = &mut self.display.eye_angle_deg;
+        let range = crate::scene::stereo::EYE_ANGLE_DEG;
+        *eye = if eye.is_finite() {
+            eye.clamp(*range.start(), *range.end())
+        } else {
+            crate::scene::stereo::DEFAULT_EYE_ANGLE_DEG
+        };
         if let Some(angles) = self.legacy_plane_angles_deg.take() {
             self.base = fold_slider_angles(angles, self.base);
         }

@@ -104,6 +104,7 @@ pub fn side_panel(
                 );
             ui.checkbox(&mut state.display.stats, "Stats in the status bar (F3)")
                 .on_hover_text("Frames per second, frame time and the graphics adapter");
+            stereo_choice(ui, &mut state.display);
             theme_choice(ui);
         });
         let preset = state.preset;
@@ -144,6 +145,35 @@ pub fn side_panel(
         }
     });
     action
+}
+
+/// The view as a stereo pair, and the eyes' angle.
+fn stereo_choice(ui: &mut egui::Ui, display: &mut crate::state::DisplaySettings) {
+    use crate::scene::stereo::{EYE_ANGLE_DEG, StereoMode};
+    ui.horizontal(|ui| {
+        ui.label("Stereo:");
+        for (m, tip) in [
+            (StereoMode::Off, "One picture"),
+            (
+                StereoMode::SideBySide,
+                "The left eye's picture on the left: look parallel, as into the distance",
+            ),
+            (
+                StereoMode::CrossEye,
+                "The right eye's picture on the left: cross your eyes until the two meet",
+            ),
+        ] {
+            ui.selectable_value(&mut display.stereo, m, m.name())
+                .on_hover_text(tip);
+        }
+    });
+    if display.stereo != StereoMode::Off {
+        ui.add(egui::Slider::new(&mut display.eye_angle_deg, EYE_ANGLE_DEG).text("eye angle °"))
+            .on_hover_text(
+                "The angle between the two eyes at the object's centre: more is deeper. \
+                 For red-cyan glasses: hyperarc render --stereo anaglyph",
+            );
+    }
 }
 
 /// Light, dark, or the system's (the default): egui keeps the choice between runs.
