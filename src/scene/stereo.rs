@@ -76,7 +76,7 @@ fn luma(p: &[u8]) -> u8 {
 /// green and blue the right eye's, alpha opaque. `None` when the sizes differ.
 #[must_use]
 pub fn anaglyph(left: &[u8], right: &[u8]) -> Option<Vec<u8>> {
-    if left.len() != right.len() || left.len() % 4 != 0 {
+    if left.len() != right.len() || !left.len().is_multiple_of(4) {
         return None;
     }
     Some(
