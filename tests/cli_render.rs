@@ -90,6 +90,7 @@ fn scene_file_and_flags_give_the_same_image() {
         s(&a),
     ]);
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    // The scene file keeps its camera distance (4); flags alone would frame the object.
     let o = render(&[
         "--plane",
         "xw",
@@ -97,6 +98,8 @@ fn scene_file_and_flags_give_the_same_image() {
         "30",
         "--projection",
         "orthographic",
+        "--distance",
+        "4",
         "--edge-width",
         "4",
         "--width",

@@ -1,10 +1,12 @@
 //! egui panels. They edit the plain state of `crate::state` and return what the user asked
 //! for as actions, which the app carries out; they never touch wgpu, files or the app.
 
+mod display_panel;
 mod export_dialog;
 mod legend;
 mod mesh_file;
 mod readout;
+mod rotation_panel;
 mod side_panel;
 mod timeline;
 mod timeline_axes;

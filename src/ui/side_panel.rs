@@ -1,9 +1,9 @@
-//! The side panel: mesh, plane nudges and auto-rotate, readout, bookmarks, the view
+//! The side panel: mesh, rotation (`rotation_panel`), readout, bookmarks, the view
 //! settings (`view_settings`) and scene files, one function a section.
 
-use crate::math::{Plane, Rot4};
+use crate::math::Rot4;
 use crate::scene::ViewSettings;
-use crate::state::{AutoMode, AutoRotate, EditBuffers, MeshFileView, ViewerState};
+use crate::state::{EditBuffers, MeshFileView, ViewerState};
 
 /// What the user asked for that the panel cannot do itself.
 #[derive(Clone, Debug, PartialEq, Eq)]
@@ -64,7 +64,7 @@ pub fn side_panel(
             mesh_section(ui, state, edits, file, &mut action);
         });
         section(ui, "Rotation", |ui| {
-            rotation_section(ui, state, edits, &mut action)
+            super::rotation_panel::rotation_section(ui, state, edits, &mut action)
         });
         section(ui, "Readout", |ui| {
             readout_section(ui, state.orientation(), edits, &mut action);
@@ -91,7 +91,11 @@ pub fn side_panel(
         });
         section(ui, "Projection 4D to 3D", |ui| {
             super::view_settings::projection_ui(ui, projection);
-            ui.label(curve_note(projection, mesh.on_sphere, style));
+            ui.label(super::display_panel::curve_note(
+                projection,
+                mesh.on_sphere,
+                style,
+            ));
         });
         section(ui, "Camera", |ui| {
             super::view_settings::camera_ui(ui, camera)
@@ -104,8 +108,8 @@ pub fn side_panel(
                 );
             ui.checkbox(&mut state.display.stats, "Stats in the status bar (F3)")
                 .on_hover_text("Frames per second, frame time and the graphics adapter");
-            stereo_choice(ui, &mut state.display);
-            theme_choice(ui);
+            super::display_panel::stereo_choice(ui, &mut state.display);
+            super::display_panel::theme_choice(ui);
         });
         let preset = state.preset;
         section(ui, "Style", |ui| {
@@ -147,95 +151,11 @@ pub fn side_panel(
     action
 }
 
-/// The view as a stereo pair, and the eyes' angle.
-fn stereo_choice(ui: &mut egui::Ui, display: &mut crate::state::DisplaySettings) {
-    use crate::scene::stereo::{EYE_ANGLE_DEG, StereoMode};
-    ui.horizontal(|ui| {
-        ui.label("Stereo:");
-        for (m, tip) in [
-            (StereoMode::Off, "One picture"),
-            (
-                StereoMode::SideBySide,
-                "The left eye's picture on the left: look parallel, as into the distance",
-            ),
-            (
-                StereoMode::CrossEye,
-                "The right eye's picture on the left: cross your eyes until the two meet",
-            ),
-        ] {
-            ui.selectable_value(&mut display.stereo, m, m.name())
-                .on_hover_text(tip);
-        }
-    });
-    if display.stereo != StereoMode::Off {
-        ui.add(egui::Slider::new(&mut display.eye_angle_deg, EYE_ANGLE_DEG).text("eye angle °"))
-            .on_hover_text(
-                "The angle between the two eyes at the object's centre: more is deeper. \
-                 For red-cyan glasses: hyperarc render --stereo anaglyph",
-            );
-    }
-}
-
-/// Light, dark, or the system's (the default): egui keeps the choice between runs.
-fn theme_choice(ui: &mut egui::Ui) {
-    let mut pref = ui.ctx().options(|o| o.theme_preference);
-    let before = pref;
-    ui.horizontal(|ui| {
-        ui.label("Theme:");
-        for (p, name, tip) in [
-            (
-                egui::ThemePreference::System,
-                "system",
-                "Follow the desktop's light or dark setting",
-            ),
-            (
-                egui::ThemePreference::Light,
-                "light",
-                "Dark text on light panels",
-            ),
-            (
-                egui::ThemePreference::Dark,
-                "dark",
-                "Light text on dark panels",
-            ),
-        ] {
-            ui.selectable_value(&mut pref, p, name).on_hover_text(tip);
-        }
-    });
-    if pref != before {
-        ui.ctx().set_theme(pref);
-    }
-}
-
 fn ok_color(ui: &egui::Ui) -> egui::Color32 {
     if ui.visuals().dark_mode {
         egui::Color32::LIGHT_GREEN
     } else {
         egui::Color32::DARK_GREEN
-    }
-}
-
-/// Which edges the view draws, and why: curved arcs or straight chords.
-fn curve_note(
-    projection: &crate::scene::Projection4,
-    on_sphere: bool,
-    style: &crate::scene::Style,
-) -> String {
-    let c = crate::scene::curve::curvature(projection);
-    let by_cell = style.cells.active();
-    if c <= 0.0 {
-        "Edges: straight (this projection keeps lines straight)".into()
-    } else if !style.curved {
-        "Edges: straight chords (curved edges are off, under Style)".into()
-    } else if !on_sphere {
-        "Edges: straight chords (the mesh is not on a sphere: a surface or curve)".into()
-    } else if by_cell {
-        "Edges: straight chords (cells drawn one by one: shrink, culling or colour by cell)".into()
-    } else {
-        format!(
-            "Edges: great-circle arcs, faces spherical ({:.0} % bent)",
-            c * 100.0
-        )
     }
 }
 
@@ -335,115 +255,6 @@ fn mesh_section(
          clifford-torus:32,32, hopf:grid,4, torus-knot:2,3. Files: 4OFF, nOFF, OFF, 4MESH and \
          the MESH family, nSKEL, VECT, DOT, LINE, LIST, FRAMES.",
     );
-}
-
-/// The keys that step each plane, in [`Plane::ALL`]'s order, for the tooltips.
-const PLANE_KEYS: [&str; 6] = ["Q / A", "W / S", "E / D", "R / F", "T / G", "Y / H"];
-
-/// Degrees a pixel of nudge drag: a full turn is 1,440 px, so a small drag is a small turn.
-const NUDGE_DEG_PER_PX: f64 = 0.25;
-
-fn rotation_section(
-    ui: &mut egui::Ui,
-    state: &mut ViewerState,
-    edits: &mut EditBuffers,
-    action: &mut Option<PanelAction>,
-) {
-    ui.label("Turn in a plane: drag a value sideways, type an angle, or step");
-    let step = f64::from(state.controls.key_step_deg);
-    egui::Grid::new("plane nudges").show(ui, |ui| {
-        for (i, &plane) in Plane::ALL.iter().enumerate() {
-            plane_nudge(ui, state, edits, action, (i, plane), step);
-            ui.end_row();
-        }
-    });
-    let AutoRotate {
-        on,
-        speeds_deg_per_s,
-        mode,
-        invariant_speed_deg_per_s,
-    } = &mut state.auto_rotate;
-    ui.horizontal(|ui| {
-        ui.checkbox(on, "Auto-rotate")
-            .on_hover_text("Spin by itself (Space)");
-        ui.selectable_value(mode, AutoMode::Planes, "per plane")
-            .on_hover_text("A constant speed in each coordinate plane (the speeds below)");
-        ui.selectable_value(mode, AutoMode::Invariant, "own planes")
-            .on_hover_text("Spin in the current rotation's own invariant planes, keeping its kind");
-    });
-    ui.collapsing("Auto-rotate speeds (°/s)", |ui| {
-        ui.add(egui::Slider::new(invariant_speed_deg_per_s, -90.0..=90.0).text("own planes"))
-            .on_hover_text("Degrees a second of the larger angle, when spinning in own planes");
-        for (plane, speed) in Plane::ALL.iter().zip(speeds_deg_per_s.iter_mut()) {
-            let name = plane.name();
-            ui.add(egui::Slider::new(speed, -90.0..=90.0).text(name))
-                .on_hover_text(format!(
-                    "Degrees a second in {name}, when spinning per plane"
-                ));
-        }
-    });
-}
-
-/// One plane's nudge: it shows the turn being dragged or typed, turns the object by each
-/// change, and is back at 0 when let go, so it never disagrees with the orientation.
-fn plane_nudge(
-    ui: &mut egui::Ui,
-    state: &mut ViewerState,
-    edits: &mut EditBuffers,
-    action: &mut Option<PanelAction>,
-    (i, plane): (usize, Plane),
-    step: f64,
-) {
-    let name = plane.name();
-    let keys = PLANE_KEYS[i];
-    let mut stepped = 0.0;
-    if ui
-        .button("-")
-        .on_hover_text(format!("Turn {step}° back in {name} ({keys})"))
-        .clicked()
-    {
-        stepped -= step;
-    }
-    let label = ui.label(name);
-    let value = &mut edits.nudge_deg[i];
-    let before = *value;
-    let r = ui
-        .add_sized(
-            [64.0, ui.spacing().interact_size.y],
-            egui::DragValue::new(value)
-                .speed(NUDGE_DEG_PER_PX)
-                .range(-360.0..=360.0)
-                .fixed_decimals(1)
-                .suffix("°"),
-        )
-        .labelled_by(label.id)
-        .on_hover_text(format!(
-            "Turn in the {name} plane: drag sideways ({NUDGE_DEG_PER_PX}° a pixel) or click \
-             and type an angle; Shift drags slower. It shows this turn only, and returns to 0 after; the readout \
-             below shows the orientation. Keys {keys}"
-        ));
-    let dragged_or_typed = *value - before;
-    if !r.dragged() && !r.has_focus() {
-        *value = 0.0;
-    }
-    if ui
-        .button("+")
-        .on_hover_text(format!("Turn {step}° on in {name} ({keys})"))
-        .clicked()
-    {
-        stepped += step;
-    }
-    let turn = dragged_or_typed + stepped;
-    // A drag or a typed angle is one undo step from its start (the history drops a repeat
-    // of the same pose); a step button, or a value set by a screen reader, is one each.
-    if r.drag_started() || r.gained_focus() || (turn != 0.0 && !r.dragged() && !r.has_focus()) {
-        *action = Some(PanelAction::SliderEdit);
-    }
-    if turn != 0.0
-        && let Ok(rot) = Rot4::from_plane_angle(plane, turn.to_radians())
-    {
-        state.turn(rot);
-    }
 }
 
 fn readout_section(

@@ -1,0 +1,116 @@
+//! The side panel's rotation section: a nudge for each coordinate plane (drag, type or
+//! step; it shows only the turn being made) and auto-rotate.
+
+use crate::math::{Plane, Rot4};
+use crate::state::{AutoMode, AutoRotate, EditBuffers, ViewerState};
+
+use super::PanelAction;
+
+/// The keys that step each plane, in [`Plane::ALL`]'s order, for the tooltips.
+const PLANE_KEYS: [&str; 6] = ["Q / A", "W / S", "E / D", "R / F", "T / G", "Y / H"];
+
+/// Degrees a pixel of nudge drag: a full turn is 1,440 px, so a small drag is a small turn.
+const NUDGE_DEG_PER_PX: f64 = 0.25;
+
+pub(super) fn rotation_section(
+    ui: &mut egui::Ui,
+    state: &mut ViewerState,
+    edits: &mut EditBuffers,
+    action: &mut Option<PanelAction>,
+) {
+    ui.label("Turn in a plane: drag a value sideways, type an angle, or step");
+    let step = f64::from(state.controls.key_step_deg);
+    egui::Grid::new("plane nudges").show(ui, |ui| {
+        for (i, &plane) in Plane::ALL.iter().enumerate() {
+            plane_nudge(ui, state, edits, action, (i, plane), step);
+            ui.end_row();
+        }
+    });
+    let AutoRotate {
+        on,
+        speeds_deg_per_s,
+        mode,
+        invariant_speed_deg_per_s,
+    } = &mut state.auto_rotate;
+    ui.horizontal(|ui| {
+        ui.checkbox(on, "Auto-rotate")
+            .on_hover_text("Spin by itself (Space)");
+        ui.selectable_value(mode, AutoMode::Planes, "per plane")
+            .on_hover_text("A constant speed in each coordinate plane (the speeds below)");
+        ui.selectable_value(mode, AutoMode::Invariant, "own planes")
+            .on_hover_text("Spin in the current rotation's own invariant planes, keeping its kind");
+    });
+    ui.collapsing("Auto-rotate speeds (°/s)", |ui| {
+        ui.add(egui::Slider::new(invariant_speed_deg_per_s, -90.0..=90.0).text("own planes"))
+            .on_hover_text("Degrees a second of the larger angle, when spinning in own planes");
+        for (plane, speed) in Plane::ALL.iter().zip(speeds_deg_per_s.iter_mut()) {
+            let name = plane.name();
+            ui.add(egui::Slider::new(speed, -90.0..=90.0).text(name))
+                .on_hover_text(format!(
+                    "Degrees a second in {name}, when spinning per plane"
+                ));
+        }
+    });
+}
+
+/// One plane's nudge: it shows the turn being dragged or typed, turns the object by each
+/// change, and is back at 0 when let go, so it never disagrees with the orientation.
+fn plane_nudge(
+    ui: &mut egui::Ui,
+    state: &mut ViewerState,
+    edits: &mut EditBuffers,
+    action: &mut Option<PanelAction>,
+    (i, plane): (usize, Plane),
+    step: f64,
+) {
+    let name = plane.name();
+    let keys = PLANE_KEYS[i];
+    let mut stepped = 0.0;
+    if ui
+        .button("-")
+        .on_hover_text(format!("Turn {step}° back in {name} ({keys})"))
+        .clicked()
+    {
+        stepped -= step;
+    }
+    let label = ui.label(name);
+    let value = &mut edits.nudge_deg[i];
+    let before = *value;
+    let r = ui
+        .add_sized(
+            [64.0, ui.spacing().interact_size.y],
+            egui::DragValue::new(value)
+                .speed(NUDGE_DEG_PER_PX)
+                .range(-360.0..=360.0)
+                .fixed_decimals(1)
+                .suffix("°"),
+        )
+        .labelled_by(label.id)
+        .on_hover_text(format!(
+            "Turn in the {name} plane: drag sideways ({NUDGE_DEG_PER_PX}° a pixel) or click \
+             and type an angle; Shift drags slower. It shows this turn only, and returns to 0 after; the readout \
+             below shows the orientation. Keys {keys}"
+        ));
+    let dragged_or_typed = *value - before;
+    if !r.dragged() && !r.has_focus() {
+        *value = 0.0;
+    }
+    if ui
+        .button("+")
+        .on_hover_text(format!("Turn {step}° on in {name} ({keys})"))
+        .clicked()
+    {
+        stepped += step;
+    }
+    let turn = dragged_or_typed + stepped;
+    // A drag or a typed angle is one undo step from its start (the history drops a repeat
+    // of the same pose); a step button, or a value set by a screen reader, is one each.
+    if r.drag_started() || r.gained_focus() || (turn != 0.0 && !r.dragged() && !r.has_focus()) {
+        *action = Some(PanelAction::SliderEdit);
+    }
+    if turn != 0.0
+        && let Ok(rot) = Rot4::from_plane_angle(plane, turn.to_radians())
+    {
+        state.turn(rot);
+    }
+}
