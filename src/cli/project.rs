@@ -1,6 +1,7 @@
 //! `hyperarc project`: the mesh as the projection draws it, in the 3D space before the
 //! camera: vertices, and edges as polylines (curved arcs in stereographic), as JSON.
 
+use anyhow::Context;
 use serde::Serialize;
 
 use crate::math::Rot4;
@@ -33,9 +34,19 @@ pub struct ProjectArgs {
     /// mesh); straight edges are always one.
     #[arg(long)]
     pub segments: Option<u32>,
-    /// Print the JSON (the only output there is yet; kept for symmetry with the others).
+    /// Print the JSON: {"mesh","projection","vertices","edges","edge_of"}.
     #[arg(long)]
     pub json: bool,
+    /// Write the projected model as closed 3D shells: .obj (with a .mtl beside it), .stl
+    /// or .glb; edges as tubes, vertices as spheres, in the JSON's units.
+    #[arg(short, long)]
+    pub output: Option<std::path::PathBuf>,
+    /// The tubes' radius, in the model's units.
+    #[arg(long, default_value_t = 0.02)]
+    pub tube_radius: f32,
+    /// The vertex spheres' radius (0 leaves them out).
+    #[arg(long, default_value_t = 0.045)]
+    pub vertex_radius: f32,
 }
 
 #[derive(Serialize)]
@@ -79,6 +90,9 @@ pub fn run(args: &ProjectArgs) -> anyhow::Result<()> {
     {
         anyhow::bail!("--segments takes 1 to 1024, got {n}");
     }
+    if let Some(path) = &args.output {
+        crate::files::check_destination(path)?;
+    }
     let rot = args.orientation.rot()?.unwrap_or(Rot4::IDENTITY);
     let mesh = crate::files::load_mesh(&args.mesh)?;
     let on_sphere = mesh.on_sphere(curve::ON_SPHERE_TOLERANCE);
@@ -112,6 +126,32 @@ pub fn run(args: &ProjectArgs) -> anyhow::Result<()> {
         edges,
         edge_of,
     };
-    super::output::line(&serde_json::to_string(&report)?)?;
+    if let Some(path) = &args.output {
+        let style = crate::scene::Style::default();
+        let opts = crate::scene::model3::ModelOptions {
+            tube_radius: args.tube_radius,
+            sphere_radius: args.vertex_radius,
+            edge_color: style.edge_color,
+            vertex_color: style.vertex_color,
+        };
+        let m = crate::scene::model3::model3(&model, &opts)?;
+        let written = crate::files::write_model(path, &m)
+            .with_context(|| format!("cannot write the model to {}", path.display()))?;
+        let names: Vec<String> = written.iter().map(|p| p.display().to_string()).collect();
+        let line = format!(
+            "wrote {} ({} triangles, {} parts)",
+            names.join(" and "),
+            m.triangles.len(),
+            m.parts.len()
+        );
+        if args.json {
+            super::output::note(&line);
+        } else {
+            super::output::line(&line)?;
+        }
+    }
+    if args.json || args.output.is_none() {
+        super::output::line(&serde_json::to_string(&report)?)?;
+    }
     Ok(())
 }

@@ -4,6 +4,7 @@
 mod animate;
 mod atomic;
 mod complete;
+mod model3;
 mod read;
 
 pub use animate::{
@@ -11,6 +12,7 @@ pub use animate::{
 };
 pub use atomic::{AtomicFile, check_destination, write_atomic};
 pub use complete::{common_prefix, complete_path};
+pub use model3::{model_glb, model_obj, model_stl, write_model};
 pub use read::{MAX_DOCUMENT_BYTES, MAX_MESH_FILE_BYTES, decode, file_head, read_text};
 
 use std::path::Path;

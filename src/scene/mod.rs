@@ -10,6 +10,7 @@ pub mod curve;
 pub mod framing;
 mod lighting;
 pub mod limits;
+pub mod model3;
 mod palette;
 mod preset;
 pub mod preview;
