@@ -337,3 +337,27 @@ fn the_view_shows_a_side_by_side_stereo_pair() {
         "both eyes drawn: {left}, {right}"
     );
 }
+
+/// The window saves the projected model as the CLI does: a glTF that loads, in the
+/// export folder, and the status line names it.
+#[test]
+fn the_window_saves_the_projected_model() {
+    let Some(mut h) = harness("the_window_saves_the_projected_model") else {
+        return;
+    };
+    let dir = std::env::temp_dir().join(format!("hyperarc-ui-model-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("dir");
+    h.state_mut().set_export_dir(Some(dir.clone()));
+    h.get_by_label("glTF").click_accesskit();
+    h.run();
+    let path = dir.join("hyperarc-tesseract.glb");
+    let bytes = std::fs::read(&path).expect("the model was written");
+    let g = gltf::Gltf::from_slice(&bytes).expect("valid glTF");
+    assert_eq!(g.meshes().count(), 1);
+    assert!(
+        h.state().status().contains("hyperarc-tesseract.glb"),
+        "{}",
+        h.state().status()
+    );
+    let _ = std::fs::remove_dir_all(&dir);
+}

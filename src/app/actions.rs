@@ -149,6 +149,7 @@ impl ViewerApp {
                 let size = crate::scene::MeshSize::of(self.open.shown());
                 self.state.switch_preset(p, size);
             }
+            PanelAction::SaveModel(ext) => self.save_model(ext),
             PanelAction::Sweep => {
                 let rot = self.state.orientation();
                 match crate::mesh::section(self.open.shown(), &rot, 0.0) {

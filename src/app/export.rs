@@ -253,3 +253,64 @@ impl super::ViewerApp {
         }
     }
 }
+
+impl super::ViewerApp {
+    /// Saves the projected model as `hyperarc-MESH.EXT` in the export folder, as
+    /// `hyperarc project -o` would, and says where in the status line.
+    pub(super) fn save_model(&mut self, ext: &str) {
+        let mesh = self.open.shown();
+        let view = &self.state.view;
+        let sub = crate::scene::curve::Subdivision::for_mesh(
+            crate::scene::curve::curvature(&view.projection),
+            mesh.on_sphere(crate::scene::curve::ON_SPHERE_TOLERANCE),
+            mesh.edges().len(),
+            mesh.triangle_count(),
+        );
+        let model = crate::scene::curve::projected_model(
+            mesh,
+            &self.state.orientation(),
+            &view.projection,
+            if view.style.curved {
+                sub.edge_segments
+            } else {
+                1
+            },
+        );
+        let opts = crate::scene::model3::ModelOptions {
+            tube_radius: 0.02,
+            sphere_radius: if view.style.vertices { 0.045 } else { 0.0 },
+            edge_color: view.style.edge_color,
+            vertex_color: view.style.vertex_color,
+        };
+        let stem: String = mesh
+            .name()
+            .chars()
+            .map(|c| {
+                if c.is_ascii_alphanumeric() || c == '-' {
+                    c
+                } else {
+                    '_'
+                }
+            })
+            .collect();
+        let name = format!("hyperarc-{stem}.{ext}");
+        let path = self
+            .export_dir
+            .as_ref()
+            .map_or_else(|| std::path::PathBuf::from(&name), |d| d.join(&name));
+        self.status = match crate::scene::model3::model3(&model, &opts)
+            .map_err(anyhow::Error::from)
+            .and_then(|m| crate::files::write_model(&path, &m).map(|w| (w, m.triangles.len())))
+        {
+            Ok((written, tris)) => format!(
+                "Saved the 3D model ({tris} triangles) to {}.",
+                written
+                    .iter()
+                    .map(|p| p.display().to_string())
+                    .collect::<Vec<_>>()
+                    .join(" and ")
+            ),
+            Err(e) => format!("Could not save the 3D model: {e:#}"),
+        };
+    }
+}

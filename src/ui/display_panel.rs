@@ -30,6 +30,44 @@ pub(super) fn stereo_choice(ui: &mut egui::Ui, display: &mut crate::state::Displ
     }
 }
 
+/// Buttons that save the projected model (tubes and spheres) as OBJ, STL or glTF; the
+/// extension of the one pressed.
+pub(super) fn model_buttons(ui: &mut egui::Ui) -> Option<&'static str> {
+    let mut asked = None;
+    ui.horizontal(|ui| {
+        ui.label("Save the 3D model:");
+        for (name, ext, tip) in [
+            (
+                "OBJ",
+                "obj",
+                "Wavefront OBJ with its MTL colours, for Blender and most 3D tools",
+            ),
+            (
+                "STL",
+                "stl",
+                "Binary STL for printing: every tube and sphere a closed shell",
+            ),
+            (
+                "glTF",
+                "glb",
+                "Binary glTF (.glb) with colours, for the web and Blender",
+            ),
+        ] {
+            if ui
+                .button(name)
+                .on_hover_text(format!(
+                    "{tip}; the projected model as the view shows it (edges as tubes, \
+                     vertices as spheres), saved in the export folder"
+                ))
+                .clicked()
+            {
+                asked = Some(ext);
+            }
+        }
+    });
+    asked
+}
+
 /// Light, dark, or the system's (the default): egui keeps the choice between runs.
 pub(super) fn theme_choice(ui: &mut egui::Ui) {
     let mut pref = ui.ctx().options(|o| o.theme_preference);

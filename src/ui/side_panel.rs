@@ -36,6 +36,8 @@ pub enum PanelAction {
     Sweep,
     /// Switch the style preset (the current style is kept under the old one).
     Preset(crate::scene::StylePreset),
+    /// Save the projected model as a 3D file with this extension (obj, stl, glb).
+    SaveModel(&'static str),
 }
 
 /// What the panel shows of the open mesh.
@@ -96,6 +98,9 @@ pub fn side_panel(
                 mesh.on_sphere,
                 style,
             ));
+            if let Some(ext) = super::display_panel::model_buttons(ui) {
+                action = Some(PanelAction::SaveModel(ext));
+            }
         });
         section(ui, "Camera", |ui| {
             super::view_settings::camera_ui(ui, camera)
