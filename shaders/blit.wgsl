@@ -25,3 +25,12 @@ fn vs_blit(@builtin(vertex_index) index: u32) -> BlitOut {
 fn fs_blit(in: BlitOut) -> @location(0) vec4<f32> {
     return textureSampleLevel(picture, picture_sampler, in.uv, 0.0);
 }
+
+// The picture's brightness (Rec. 709 luma) in every channel: an anaglyph's eye, drawn
+// through a write mask (red for the left eye, green and blue for the right).
+@fragment
+fn fs_luma(in: BlitOut) -> @location(0) vec4<f32> {
+    let c = textureSampleLevel(picture, picture_sampler, in.uv, 0.0);
+    let y = dot(c.rgb, vec3<f32>(0.2126, 0.7152, 0.0722));
+    return vec4<f32>(y, y, y, 1.0);
+}

@@ -361,3 +361,43 @@ fn the_window_saves_the_projected_model() {
     );
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+/// The window's stereo pairs: side by side, the two halves are two different eyes (each
+/// with its own uniform); as an anaglyph, red and cyan differ where the object is.
+#[test]
+fn the_windows_eyes_differ_and_the_anaglyph_splits_red_from_cyan() {
+    let Some(mut h) = harness("the_windows_eyes_differ_and_the_anaglyph_splits_red_from_cyan")
+    else {
+        return;
+    };
+    h.key_press(egui::Key::Tab);
+    h.run();
+    h.state_mut().state.display.eye_angle_deg = 10.0;
+    h.state_mut().state.display.stereo = hyperarc::scene::stereo::StereoMode::SideBySide;
+    h.run();
+    let img = h.render().expect("render");
+    let half = img.width() / 2;
+    let (y0, y1) = (60, img.height() - 40);
+    let differing = (y0..y1)
+        .flat_map(|y| (0..half).map(move |x| (x, y)))
+        .filter(|&(x, y)| img.get_pixel(x, y) != img.get_pixel(x + half, y))
+        .count();
+    assert!(differing > 2000, "the two eyes differ ({differing} pixels)");
+    h.state_mut().state.display.stereo = hyperarc::scene::stereo::StereoMode::Anaglyph;
+    h.run();
+    let img = h.render().expect("render");
+    let _ = img.save(std::env::temp_dir().join("hyperarc-ui-anaglyph.png"));
+    let fringe = (y0..y1)
+        .flat_map(|y| (0..img.width()).map(move |x| (x, y)))
+        .filter(|&(x, y)| {
+            let p = img.get_pixel(x, y).0;
+            p[0].abs_diff(p[1]) > 30
+        })
+        .count();
+    assert!(
+        fringe > 1000,
+        "red and cyan differ where the object is ({fringe})"
+    );
+    let p = img.get_pixel(img.width() / 2, y0 + 5).0;
+    assert_eq!(p[1], p[2], "cyan is green and blue alike: {p:?}");
+}

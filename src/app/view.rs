@@ -8,7 +8,7 @@ use super::Controls;
 use super::controls::view_ball;
 use super::view_texture::WindowScene;
 use crate::mesh::Mesh4;
-use crate::render::{FrameUniform, Layers, SceneRenderer};
+use crate::render::{BlitMask, FrameUniform, Layers, SceneRenderer};
 use crate::scene::ViewMode;
 use crate::scene::stereo::StereoMode;
 use crate::state::ViewerState;
@@ -36,6 +36,11 @@ struct SceneCallback {
     mesh_key: u64,
     /// Neighbouring keyframes drawn faintly behind the frame.
     ghosts: Vec<FrameUniform>,
+    /// A stereo pair's second eye: its own uniform slot, since both eyes' uniforms are
+    /// written before either pass runs.
+    second_eye: bool,
+    /// The channels its picture goes into (an anaglyph's eyes).
+    mask: BlitMask,
 }
 
 impl egui_wgpu::CallbackTrait for SceneCallback {
@@ -65,6 +70,9 @@ impl egui_wgpu::CallbackTrait for SceneCallback {
             log::warn!("{e}");
         }
         match self.pane {
+            Pane::Projection { .. } if self.second_eye => {
+                renderer.prepare_second_eye(queue, &self.frame);
+            }
             Pane::Projection { .. } => renderer.prepare(queue, &self.frame),
             Pane::Slice => renderer.prepare_slice(queue, &self.frame),
         }
@@ -74,6 +82,9 @@ impl egui_wgpu::CallbackTrait for SceneCallback {
         let renderer: &SceneRenderer = renderer;
         // Encoded before egui's own pass, which then shows the texture.
         target.encode_with(encoder, self.background, |pass| match self.pane {
+            Pane::Projection { .. } if self.second_eye => {
+                renderer.paint_second_eye(pass, self.layers);
+            }
             Pane::Projection { trace } => {
                 renderer.paint_ghosts(pass, self.ghosts.len());
                 renderer.paint(pass, self.layers);
@@ -94,7 +105,7 @@ impl egui_wgpu::CallbackTrait for SceneCallback {
     ) {
         // Drawn in `prepare`, into the pane's texture; egui set the viewport to the pane.
         if let Some(scene) = resources.get::<WindowScene>() {
-            scene.paint_pane(pass, self.index);
+            scene.paint_pane(pass, self.index, self.mask);
         }
     }
 }
@@ -147,9 +158,11 @@ pub fn scene_view(
                     (right, Pane::Projection { trace }, Some(!cross)),
                 ]
             }
-            StereoMode::Off | StereoMode::Anaglyph => {
-                vec![(rect, Pane::Projection { trace }, None)]
-            }
+            StereoMode::Anaglyph => vec![
+                (rect, Pane::Projection { trace }, Some(false)),
+                (rect, Pane::Projection { trace }, Some(true)),
+            ],
+            StereoMode::Off => vec![(rect, Pane::Projection { trace }, None)],
         },
         ViewMode::Slice => vec![(rect, Pane::Slice, None)],
         ViewMode::Both => {
@@ -192,6 +205,12 @@ pub fn scene_view(
                 .collect(),
             Pane::Slice => Vec::new(),
         };
+        let second_eye = eye.is_some() && index == 1;
+        let mask = match (state.display.stereo, eye) {
+            (StereoMode::Anaglyph, Some(false)) => BlitMask::Red,
+            (StereoMode::Anaglyph, Some(true)) => BlitMask::Cyan,
+            _ => BlitMask::All,
+        };
         let callback = SceneCallback {
             index,
             pane,
@@ -201,7 +220,10 @@ pub fn scene_view(
             layers,
             mesh: Arc::clone(mesh),
             mesh_key,
-            ghosts,
+            // The ghosts' slots are the first eye's.
+            ghosts: if second_eye { Vec::new() } else { ghosts },
+            second_eye,
+            mask,
         };
         ui.painter()
             .add(egui_wgpu::Callback::new_paint_callback(pane_rect, callback));

@@ -4,7 +4,7 @@
 //! (the preview). The blit is our own one-texel shader: on a software rasteriser egui's
 //! image shader costs several times more per pixel.
 
-use crate::render::{Blit, OFFSCREEN_FORMAT, Offscreen, RenderError, SceneRenderer};
+use crate::render::{Blit, BlitMask, OFFSCREEN_FORMAT, Offscreen, RenderError, SceneRenderer};
 
 /// Panes at most: the projection and the slice side by side.
 pub const MAX_PANES: usize = 2;
@@ -69,10 +69,11 @@ impl WindowScene {
         }
     }
 
-    /// Blits pane `index`'s picture over the pass's viewport, if it has one.
-    pub fn paint_pane(&self, pass: &mut wgpu::RenderPass<'_>, index: usize) {
+    /// Blits pane `index`'s picture over the pass's viewport, if it has one, into the
+    /// channels `mask` names (an anaglyph's eyes share one viewport).
+    pub fn paint_pane(&self, pass: &mut wgpu::RenderPass<'_>, index: usize, mask: BlitMask) {
         if let Some(Some(pane)) = self.panes.get(index) {
-            self.blit.paint(pass, &pane.picture);
+            self.blit.paint_masked(pass, &pane.picture, mask);
         }
     }
 }

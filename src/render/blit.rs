@@ -4,10 +4,24 @@
 
 use super::shaders::BLIT_WGSL;
 
-/// The pipeline and sampler of the blit, for one target format.
+/// Which channels a blit writes.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum BlitMask {
+    /// The picture as it is.
+    #[default]
+    All,
+    /// Its brightness into red only: an anaglyph's left eye.
+    Red,
+    /// Its brightness into green and blue: an anaglyph's right eye.
+    Cyan,
+}
+
+/// The pipelines and sampler of the blit, for one target format.
 #[derive(Debug)]
 pub struct Blit {
-    pipeline: wgpu::RenderPipeline,
+    /// Plain, the anaglyph's red (left eye) and its cyan (right eye), in [`BlitMask`]'s
+    /// order.
+    pipelines: [wgpu::RenderPipeline; 3],
     layout: wgpu::BindGroupLayout,
     sampler: wgpu::Sampler,
     target_srgb: bool,
@@ -47,31 +61,41 @@ impl Blit {
             bind_group_layouts: &[Some(&layout)],
             immediate_size: 0,
         });
-        let pipeline = device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
-            label: Some("blit"),
-            layout: Some(&pipeline_layout),
-            vertex: wgpu::VertexState {
-                module: &shader,
-                entry_point: Some("vs_blit"),
-                compilation_options: Default::default(),
-                buffers: &[],
-            },
-            fragment: Some(wgpu::FragmentState {
-                module: &shader,
-                entry_point: Some("fs_blit"),
-                compilation_options: Default::default(),
-                targets: &[Some(wgpu::ColorTargetState {
-                    format,
-                    blend: None,
-                    write_mask: wgpu::ColorWrites::ALL,
-                })],
-            }),
-            primitive: wgpu::PrimitiveState::default(),
-            depth_stencil: None,
-            multisample: wgpu::MultisampleState::default(),
-            multiview_mask: None,
-            cache: None,
-        });
+        let pipeline_for = |entry: &str, write_mask| {
+            device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+                label: Some("blit"),
+                layout: Some(&pipeline_layout),
+                vertex: wgpu::VertexState {
+                    module: &shader,
+                    entry_point: Some("vs_blit"),
+                    compilation_options: Default::default(),
+                    buffers: &[],
+                },
+                fragment: Some(wgpu::FragmentState {
+                    module: &shader,
+                    entry_point: Some(entry),
+                    compilation_options: Default::default(),
+                    targets: &[Some(wgpu::ColorTargetState {
+                        format,
+                        blend: None,
+                        write_mask,
+                    })],
+                }),
+                primitive: wgpu::PrimitiveState::default(),
+                depth_stencil: None,
+                multisample: wgpu::MultisampleState::default(),
+                multiview_mask: None,
+                cache: None,
+            })
+        };
+        let pipelines = [
+            pipeline_for("fs_blit", wgpu::ColorWrites::ALL),
+            pipeline_for("fs_luma", wgpu::ColorWrites::RED | wgpu::ColorWrites::ALPHA),
+            pipeline_for(
+                "fs_luma",
+                wgpu::ColorWrites::GREEN | wgpu::ColorWrites::BLUE,
+            ),
+        ];
         // Linear: a preview drawn at a lower scale is magnified smoothly; at full scale
         // every pixel samples its own texel's centre and comes out unchanged.
         let sampler = device.create_sampler(&wgpu::SamplerDescriptor {
@@ -81,7 +105,7 @@ impl Blit {
             ..Default::default()
         });
         Self {
-            pipeline,
+            pipelines,
             layout,
             sampler,
             target_srgb: format.is_srgb(),
@@ -116,7 +140,17 @@ impl Blit {
 
     /// Draws the picture bound by `picture` over the pass's viewport.
     pub fn paint(&self, pass: &mut wgpu::RenderPass<'_>, picture: &wgpu::BindGroup) {
-        pass.set_pipeline(&self.pipeline);
+        self.paint_masked(pass, picture, BlitMask::All);
+    }
+
+    /// Draws the picture into the channels `mask` names: all, or as an anaglyph's eye.
+    pub fn paint_masked(
+        &self,
+        pass: &mut wgpu::RenderPass<'_>,
+        picture: &wgpu::BindGroup,
+        mask: BlitMask,
+    ) {
+        pass.set_pipeline(&self.pipelines[mask as usize]);
         pass.set_bind_group(0, picture, &[]);
         pass.draw(0..3, 0..1);
     }

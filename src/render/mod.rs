@@ -22,7 +22,7 @@ mod shaders;
 mod uniform;
 
 pub use baseline::BaselineRenderer;
-pub use blit::Blit;
+pub use blit::{Blit, BlitMask};
 pub use budget::{MeshBudget, MeshPlan};
 pub use error::RenderError;
 pub use gpu::Gpu;

@@ -56,6 +56,10 @@ pub const GHOST_SLOTS: usize = 2;
 /// draw the projection and the slice side by side.
 pub const SLICE_SLOT: usize = 1 + GHOST_SLOTS;
 
+/// The uniform slot of a stereo pair's second eye: both eyes' frames are written before
+/// either pass runs, so each needs its own.
+pub const SECOND_EYE_SLOT: usize = SLICE_SLOT + 1;
+
 /// Bytes between uniform slots: a multiple of every adapter's uniform offset alignment
 /// (WebGPU allows at most 256) that holds a [`FrameUniform`].
 const SLOT_STRIDE: u64 = 512;
@@ -137,7 +141,7 @@ impl SceneRenderer {
         });
         let uniform = device.create_buffer(&wgpu::BufferDescriptor {
             label: Some("frame uniform"),
-            size: SLOT_STRIDE * (SLICE_SLOT as u64 + 1),
+            size: SLOT_STRIDE * (SECOND_EYE_SLOT as u64 + 1),
             usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
             mapped_at_creation: false,
         });
@@ -309,10 +313,31 @@ impl SceneRenderer {
         }
     }
 
+    /// Writes a stereo pair's second eye's uniform into [`SECOND_EYE_SLOT`].
+    pub fn prepare_second_eye(&self, queue: &wgpu::Queue, frame: &FrameUniform) {
+        queue.write_buffer(
+            &self.uniform,
+            SLOT_STRIDE * SECOND_EYE_SLOT as u64,
+            bytemuck::bytes_of(&self.subdivided(frame)),
+        );
+        self.uploads
+            .frame_bytes
+            .fetch_add(FRAME_UNIFORM_SIZE as u64, Ordering::Relaxed);
+    }
+
+    /// Draws the uploaded mesh as the second eye sees it (see [`Self::paint`]).
+    pub fn paint_second_eye(&self, pass: &mut wgpu::RenderPass<'_>, layers: Layers) {
+        self.paint_slot(pass, layers, SECOND_EYE_SLOT);
+    }
+
     /// Draws the uploaded mesh: faces, then edges, then vertices on top.
     pub fn paint(&self, pass: &mut wgpu::RenderPass<'_>, layers: Layers) {
+        self.paint_slot(pass, layers, 0);
+    }
+
+    fn paint_slot(&self, pass: &mut wgpu::RenderPass<'_>, layers: Layers, slot: usize) {
         let Some(mesh) = &self.mesh else { return };
-        pass.set_bind_group(0, &self.bind_group, &[0]);
+        pass.set_bind_group(0, &self.bind_group, &[(SLOT_STRIDE * slot as u64) as u32]);
         if layers.solid && mesh.cell_triangle_count > 0 {
             self.paint_solid(pass, mesh, layers);
             return;

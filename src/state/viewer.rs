@@ -114,8 +114,7 @@ pub struct DisplaySettings {
     pub side_panel: bool,
     /// The timeline is shown.
     pub timeline: bool,
-    /// A stereo pair in the view: off, side by side or cross-eye (the anaglyph is
-    /// `hyperarc render`'s).
+    /// A stereo pair in the view: off, anaglyph, side by side or cross-eye.
     pub stereo: crate::scene::stereo::StereoMode,
     /// The angle between the eyes at the origin, degrees.
     pub eye_angle_deg: f32,

@@ -9,6 +9,10 @@ pub(super) fn stereo_choice(ui: &mut egui::Ui, display: &mut crate::state::Displ
         for (m, tip) in [
             (StereoMode::Off, "One picture"),
             (
+                StereoMode::Anaglyph,
+                "Red for the left eye, cyan for the right: for red-cyan glasses",
+            ),
+            (
                 StereoMode::SideBySide,
                 "The left eye's picture on the left: look parallel, as into the distance",
             ),
@@ -23,10 +27,7 @@ pub(super) fn stereo_choice(ui: &mut egui::Ui, display: &mut crate::state::Displ
     });
     if display.stereo != StereoMode::Off {
         ui.add(egui::Slider::new(&mut display.eye_angle_deg, EYE_ANGLE_DEG).text("eye angle °"))
-            .on_hover_text(
-                "The angle between the two eyes at the object's centre: more is deeper. \
-                 For red-cyan glasses: hyperarc render --stereo anaglyph",
-            );
+            .on_hover_text("The angle between the two eyes at the object's centre: more is deeper");
     }
 }
 
