@@ -13,6 +13,57 @@ fn counts(m: &Mesh4) -> (usize, usize, usize, usize) {
     )
 }
 
+/// Euler's V − E + F − C = 0, edges all of length 2, one circumsphere, faces closed cycles
+/// of edges, and every cell closed (each of its edges on exactly two of its faces).
+fn assert_uniform(text: &str, m: &Mesh4) {
+    let (v, e, f, c) = counts(&m);
+    assert_eq!(
+        v as i64 - e as i64 + f as i64 - c as i64,
+        0,
+        "{text}: Euler ({v}, {e}, {f}, {c})"
+    );
+    // Uniform: every edge has length 2, every vertex is on one sphere.
+    let vs = m.vertices();
+    let r = vs[0].length();
+    for p in vs {
+        assert!((p.length() - r).abs() < 1e-3 * r, "{text}: not on a sphere");
+    }
+    for &[a, b] in m.edges() {
+        let len = (vs[a as usize] - vs[b as usize]).length();
+        assert!((len - 2.0).abs() < 1e-3, "{text}: edge of length {len}");
+    }
+    // Faces are closed cycles of edges; every face lies in a 2-plane.
+    let edge_set: std::collections::HashSet<(u32, u32)> = m
+        .edges()
+        .iter()
+        .map(|&[a, b]| (a.min(b), a.max(b)))
+        .collect();
+    for f in m.faces() {
+        for k in 0..f.len() {
+            let (a, b) = (f[k], f[(k + 1) % f.len()]);
+            assert!(
+                edge_set.contains(&(a.min(b), a.max(b))),
+                "{text}: face side is not an edge"
+            );
+        }
+    }
+    // Every cell is a closed polyhedron: each of its edges is on exactly two of its faces.
+    for cell in m.cells() {
+        let mut uses = std::collections::HashMap::new();
+        for &fi in cell {
+            let f = &m.faces()[fi as usize];
+            for k in 0..f.len() {
+                let (a, b) = (f[k], f[(k + 1) % f.len()]);
+                *uses.entry((a.min(b), a.max(b))).or_insert(0) += 1;
+            }
+        }
+        assert!(
+            uses.values().all(|&u| u == 2),
+            "{text}: a cell is not closed"
+        );
+    }
+}
+
 #[test]
 fn the_six_regular_polychora() {
     for (name, want) in [
@@ -57,52 +108,7 @@ fn every_ringing_of_a4_b4_f4_h4_satisfies_euler_and_is_uniform() {
                 node(3)
             );
             let m = mesh::builtin(&text).unwrap_or_else(|e| panic!("{text}: {e}"));
-            let (v, e, f, c) = counts(&m);
-            assert_eq!(
-                v as i64 - e as i64 + f as i64 - c as i64,
-                0,
-                "{text}: Euler ({v}, {e}, {f}, {c})"
-            );
-            // Uniform: every edge has length 2, every vertex is on one sphere.
-            let vs = m.vertices();
-            let r = vs[0].length();
-            for p in vs {
-                assert!((p.length() - r).abs() < 1e-3 * r, "{text}: not on a sphere");
-            }
-            for &[a, b] in m.edges() {
-                let len = (vs[a as usize] - vs[b as usize]).length();
-                assert!((len - 2.0).abs() < 1e-3, "{text}: edge of length {len}");
-            }
-            // Faces are closed cycles of edges; every face lies in a 2-plane.
-            let edge_set: std::collections::HashSet<(u32, u32)> = m
-                .edges()
-                .iter()
-                .map(|&[a, b]| (a.min(b), a.max(b)))
-                .collect();
-            for f in m.faces() {
-                for k in 0..f.len() {
-                    let (a, b) = (f[k], f[(k + 1) % f.len()]);
-                    assert!(
-                        edge_set.contains(&(a.min(b), a.max(b))),
-                        "{text}: face side is not an edge"
-                    );
-                }
-            }
-            // Every cell is a closed polyhedron: each of its edges is on exactly two of its faces.
-            for cell in m.cells() {
-                let mut uses = std::collections::HashMap::new();
-                for &fi in cell {
-                    let f = &m.faces()[fi as usize];
-                    for k in 0..f.len() {
-                        let (a, b) = (f[k], f[(k + 1) % f.len()]);
-                        *uses.entry((a.min(b), a.max(b))).or_insert(0) += 1;
-                    }
-                }
-                assert!(
-                    uses.values().all(|&u| u == 2),
-                    "{text}: a cell is not closed"
-                );
-            }
+            assert_uniform(&text, &m);
             built += 1;
         }
     }
@@ -194,5 +200,47 @@ fn surfaces_on_the_three_sphere() {
                 "one fibre, one base point"
             );
         }
+    }
+}
+
+/// Every ringing of the branched D4 diagram, in the virtual-node notation, against the
+/// published counts of the forms it repeats from B4 and F4 (each is uniform, and named).
+#[test]
+fn every_ringing_of_d4_has_the_published_counts() {
+    for (text, want, name) in [
+        ("x3o3o *b3o", (8, 24, 32, 16), "16-cell"),
+        ("o3x3o *b3o", (24, 96, 96, 24), "24-cell"),
+        ("x3x3o *b3o", (48, 120, 96, 24), "truncated 16-cell"),
+        ("x3o3x *b3o", (32, 96, 88, 24), "rectified tesseract"),
+        ("x3x3x *b3o", (96, 192, 120, 24), "bitruncated tesseract"),
+        ("x3o3x *b3x", (96, 288, 240, 48), "rectified 24-cell"),
+        ("x3x3x *b3x", (192, 384, 240, 48), "truncated 24-cell"),
+        // The same forms with the leaves written in another order.
+        ("o3o3x *b3o", (8, 24, 32, 16), "16-cell"),
+        ("o3x3o *b3x", (48, 120, 96, 24), "truncated 16-cell"),
+    ] {
+        let m = mesh::builtin(text).unwrap_or_else(|e| panic!("{text}: {e}"));
+        assert_eq!(counts(&m), want, "{text}");
+        assert_uniform(text, &m);
+        let d = Diagram::parse(text).expect("diagram");
+        let alias = d.d4_form().unwrap_or_else(|| panic!("{text} is a D4 form"));
+        assert!(alias.starts_with(name), "{text}: {alias}");
+        let (back, _) = mesh::parse_off4(&mesh::write_4off(&m), text).expect("4OFF round trip");
+        assert_eq!(counts(&back), want, "{text} through 4OFF");
+        // Cells of one shape are one type: D4's three leaves give the same sub-diagram.
+        let names = m.cell_type_names();
+        let unique: std::collections::HashSet<&String> = names.iter().collect();
+        assert_eq!(unique.len(), names.len(), "{text}: {names:?}");
+    }
+    // A linear diagram is not a D4 form; bad virtual nodes and loops are refused.
+    assert_eq!(Diagram::parse("x4o3o3o").expect("B4").d4_form(), None);
+    for bad in [
+        "x3o3o *e3o",
+        "x3o3o3o3*a",
+        "x3o3o *b3o3o",
+        "x3o3o *",
+        "x3o3o *b",
+    ] {
+        assert!(mesh::builtin(bad).is_err(), "{bad} is refused");
     }
 }

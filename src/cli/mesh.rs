@@ -133,7 +133,17 @@ pub fn run(args: &MeshArgs) -> anyhow::Result<()> {
                     crate::mesh::Reading::Homogeneous3D => "homogeneous",
                 }),
                 ambiguous: loaded.ambiguous,
-                notes: loaded.notes.clone(),
+                notes: {
+                    let mut notes = loaded.notes.clone();
+                    // A branched D4 diagram repeats a B4 or F4 form: say which.
+                    if let Some(form) = crate::mesh::Diagram::parse(mesh)
+                        .ok()
+                        .and_then(|d| d.d4_form())
+                    {
+                        notes.push(format!("a D4 form of the {form}"));
+                    }
+                    notes
+                },
             };
             if *json {
                 super::output::line(&serde_json::to_string(&info)?)?;

@@ -1,63 +1,113 @@
-//! Coxeter–Dynkin diagrams in the linear notation of Stella4D, Miratope and the polytope
-//! wikis: `x4o3o3o` is the tesseract. Nodes are `x` (ringed) or `o` (not); the numbers
-//! between them are branch labels (3, 4, 5; 2 means the nodes are not joined).
+//! Coxeter–Dynkin diagrams in the notation of Stella4D, Miratope and the polytope wikis:
+//! `x4o3o3o` is the tesseract. Nodes are `x` (ringed) or `o` (not); the numbers between
+//! them are branch labels (3, 4, 5; 2 means the nodes are not joined). A virtual node
+//! `*a` … `*d` makes the next branch start from that earlier node instead of the last, so
+//! branched diagrams are written too: `x3o3o *b3o` is D4, its fourth node joined to the
+//! second. A branch label followed by `*a` … closes a loop back to that node.
 
 use super::MeshError;
 
-/// A linear Coxeter–Dynkin diagram of a rank-4 group with its ringed nodes.
+/// A rank-4 Coxeter–Dynkin diagram with its ringed nodes.
 #[derive(Clone, Debug, PartialEq, Eq, Hash)]
 pub struct Diagram {
     /// Which nodes are ringed.
     pub ringed: [bool; 4],
-    /// The branch labels between node i and i + 1.
-    pub branches: [u32; 3],
+    /// The Coxeter matrix: branch labels between every two nodes (2: not joined).
+    matrix: [[u32; 4]; 4],
+    /// The text as parsed (spaces removed), which names the diagram.
+    text: String,
+}
+
+/// Reads the node a virtual-node letter names: `a` is the first.
+fn virtual_node(c: Option<char>, nodes: usize) -> Result<usize, String> {
+    match c.map(|c| c.to_ascii_lowercase()) {
+        Some(l @ 'a'..='d') if ((l as u8 - b'a') as usize) < nodes => Ok((l as u8 - b'a') as usize),
+        Some(l) => Err(format!(
+            "*{l} names no earlier node: use *a to *{} for the nodes so far",
+            (b'a' + nodes.saturating_sub(1) as u8) as char
+        )),
+        None => Err("a * must be followed by a node letter, a to d".into()),
+    }
 }
 
 impl Diagram {
-    /// Parses e.g. `x4o3o3o` or `o5o3o3x`. Spaces are ignored.
+    /// Parses e.g. `x4o3o3o`, `o5o3o3x` or the branched `x3o3o *b3o`. Spaces are ignored.
     pub fn parse(text: &str) -> Result<Self, MeshError> {
         let bad = |why: String| MeshError::BadDiagram {
             text: text.to_owned(),
             why,
         };
         let chars: Vec<char> = text.chars().filter(|c| !c.is_whitespace()).collect();
-        if chars.len() != 7 {
+        let mut ringed: Vec<bool> = Vec::new();
+        let mut matrix = [[2u32; 4]; 4];
+        // The node the next branch starts from, and a label waiting for its node.
+        let (mut from, mut label): (Option<usize>, Option<u32>) = (None, None);
+        let mut i = 0;
+        while i < chars.len() {
+            let c = chars[i];
+            match c.to_ascii_lowercase() {
+                'x' | 'o' => {
+                    let node = ringed.len();
+                    if node == 4 {
+                        return Err(bad("more than 4 nodes: a 4D polytope has 4".into()));
+                    }
+                    match (from, label.take()) {
+                        (Some(f), Some(m)) => (matrix[f][node], matrix[node][f]) = (m, m),
+                        (Some(_), None) => {
+                            return Err(bad(format!(
+                                "node {} follows another with no branch label between",
+                                node + 1
+                            )));
+                        }
+                        _ => {}
+                    }
+                    ringed.push(c.eq_ignore_ascii_case(&'x'));
+                    from = Some(node);
+                }
+                '*' => {
+                    i += 1;
+                    let target = virtual_node(chars.get(i).copied(), ringed.len()).map_err(&bad)?;
+                    match (from, label.take()) {
+                        // A label then *a closes a loop to node a.
+                        (Some(f), Some(m)) => (matrix[f][target], matrix[target][f]) = (m, m),
+                        _ => from = Some(target),
+                    }
+                }
+                d => {
+                    let m = match d.to_digit(10) {
+                        Some(m @ 2..=5) => m,
+                        _ => {
+                            return Err(bad(format!(
+                                "{c:?} is not a node (x or o), a branch label (2 to 5) or a \
+                                 virtual node (*a to *d)"
+                            )));
+                        }
+                    };
+                    if from.is_none() || label.is_some() {
+                        return Err(bad(format!("branch label {m} is not between two nodes")));
+                    }
+                    label = Some(m);
+                }
+            }
+            i += 1;
+        }
+        if ringed.len() != 4 || label.is_some() {
             return Err(bad(
-                "expected 4 nodes (x or o) and 3 branch labels, like x4o3o3o".into(),
+                "expected 4 nodes (x or o) joined by branch labels, like x4o3o3o or x3o3o *b3o"
+                    .into(),
             ));
         }
-        let mut ringed = [false; 4];
-        let mut branches = [0; 3];
-        for (i, c) in chars.iter().enumerate() {
-            if i % 2 == 0 {
-                ringed[i / 2] = match c.to_ascii_lowercase() {
-                    'x' => true,
-                    'o' => false,
-                    other => {
-                        return Err(bad(format!(
-                            "node {} is {other:?}; use x (ringed) or o",
-                            i / 2 + 1
-                        )));
-                    }
-                };
-            } else {
-                branches[i / 2] = match c.to_digit(10) {
-                    Some(m @ 2..=5) => m,
-                    _ => {
-                        return Err(bad(format!(
-                            "branch {} is {c:?}; use 2, 3, 4 or 5",
-                            i / 2 + 1
-                        )));
-                    }
-                };
-            }
-        }
+        let ringed = [ringed[0], ringed[1], ringed[2], ringed[3]];
         if !ringed.iter().any(|r| *r) {
             return Err(bad(
                 "no node is ringed, so the polytope is a single point".into()
             ));
         }
-        let d = Self { ringed, branches };
+        let d = Self {
+            ringed,
+            matrix,
+            text: chars.iter().map(char::to_ascii_lowercase).collect(),
+        };
         if !d.is_finite_group() {
             return Err(bad(
                 "that diagram's group is infinite (not a spherical 4D polytope)".into(),
@@ -72,13 +122,39 @@ impl Diagram {
         Ok(d)
     }
 
+    /// For a D4 diagram (one node joined by 3s to the three others, which are not joined
+    /// to one another), the B4 or F4 form it repeats, by how many of the three leaves and
+    /// whether the centre are ringed; `None` for any other diagram.
+    #[must_use]
+    pub fn d4_form(&self) -> Option<&'static str> {
+        let centre = (0..4).find(|&c| (0..4).filter(|&o| o != c).all(|o| self.m(c, o) == 3))?;
+        let leaves: Vec<usize> = (0..4).filter(|&o| o != centre).collect();
+        let apart = leaves
+            .iter()
+            .all(|&a| leaves.iter().all(|&b| a == b || self.m(a, b) == 2));
+        if !apart {
+            return None;
+        }
+        let ringed_leaves = leaves.iter().filter(|&&l| self.ringed[l]).count();
+        Some(match (ringed_leaves, self.ringed[centre]) {
+            (1, false) => "16-cell (the demitesseract)",
+            (0, true) => "24-cell (the rectified demitesseract)",
+            (1, true) => "truncated 16-cell (the cantic tesseract)",
+            (2, false) => "rectified tesseract (the runcic tesseract)",
+            (2, true) => "bitruncated tesseract (the runcicantic tesseract)",
+            (3, false) => "rectified 24-cell (the cantellated 16-cell)",
+            (3, true) => "truncated 24-cell (the cantitruncated 16-cell)",
+            _ => return None,
+        })
+    }
+
     /// The Coxeter matrix entry m_ij.
     #[must_use]
     pub fn m(&self, i: usize, j: usize) -> u32 {
-        match (i.min(j), i.max(j)) {
-            (a, b) if a == b => 1,
-            (a, b) if b == a + 1 => self.branches[a],
-            _ => 2,
+        if i == j {
+            1
+        } else {
+            self.matrix[i.min(3)][j.min(3)]
         }
     }
 
@@ -135,20 +211,10 @@ impl Diagram {
         })
     }
 
-    /// The diagram as text.
+    /// The diagram as text, as it was written (spaces removed).
     #[must_use]
     pub fn to_text(&self) -> String {
-        let n = |r: bool| if r { 'x' } else { 'o' };
-        format!(
-            "{}{}{}{}{}{}{}",
-            n(self.ringed[0]),
-            self.branches[0],
-            n(self.ringed[1]),
-            self.branches[1],
-            n(self.ringed[2]),
-            self.branches[2],
-            n(self.ringed[3])
-        )
+        self.text.clone()
     }
 
     /// The simple roots as the rows of the Cholesky factor of the Gram matrix, or `None` when
@@ -188,14 +254,23 @@ impl Diagram {
         self.unringed_part_of(&nodes).is_none()
     }
 
-    /// The diagram with node `k` removed, e.g. x4o3o3o without node 3 is the cube x4o3o.
+    /// The diagram with node `k` removed, e.g. x4o3o3o without node 3 is the cube x4o3o,
+    /// written as a line: its three nodes in the order that joins them (a 2 where two are
+    /// not joined).
     #[must_use]
     pub fn sub_diagram(&self, k: usize) -> String {
         let nodes: Vec<usize> = (0..4).filter(|&i| i != k).collect();
+        let (a, b, c) = (nodes[0], nodes[1], nodes[2]);
+        // A rank-3 diagram is a path (or has a 2 somewhere): put the node joined to both
+        // others, if one is, in the middle.
+        let order = [[a, b, c], [b, a, c], [a, c, b]]
+            .into_iter()
+            .find(|o| self.m(o[0], o[2]) == 2)
+            .unwrap_or([a, b, c]);
         let mut out = String::new();
-        for (n, &i) in nodes.iter().enumerate() {
+        for (n, &i) in order.iter().enumerate() {
             if n > 0 {
-                out.push_str(&self.m(nodes[n - 1], i).to_string());
+                out.push_str(&self.m(order[n - 1], i).to_string());
             }
             out.push(if self.ringed[i] { 'x' } else { 'o' });
         }

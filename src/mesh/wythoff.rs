@@ -173,8 +173,15 @@ pub fn wythoff(diagram: &Diagram) -> Result<Mesh4, MeshError> {
     let mut cell_types = Vec::new();
     let mut type_names = Vec::new();
     for k in (0..4).filter(|&k| diagram.cell_exists(k)) {
-        let t = type_names.len() as u32;
-        type_names.push(diagram.sub_diagram(k));
+        // Cells of the same sub-diagram are one type (D4's three leaves give the same).
+        let name = diagram.sub_diagram(k);
+        let t = match type_names.iter().position(|n| *n == name) {
+            Some(i) => i as u32,
+            None => {
+                type_names.push(name);
+                type_names.len() as u32 - 1
+            }
+        };
         let gens: Vec<usize> = (0..4).filter(|&i| i != k).collect();
         let sub_pairs: Vec<usize> = pairs
             .iter()
