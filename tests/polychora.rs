@@ -16,7 +16,7 @@ fn counts(m: &Mesh4) -> (usize, usize, usize, usize) {
 /// Euler's V − E + F − C = 0, edges all of length 2, one circumsphere, faces closed cycles
 /// of edges, and every cell closed (each of its edges on exactly two of its faces).
 fn assert_uniform(text: &str, m: &Mesh4) {
-    let (v, e, f, c) = counts(&m);
+    let (v, e, f, c) = counts(m);
     assert_eq!(
         v as i64 - e as i64 + f as i64 - c as i64,
         0,
