@@ -244,3 +244,38 @@ fn every_ringing_of_d4_has_the_published_counts() {
         assert!(mesh::builtin(bad).is_err(), "{bad} is refused");
     }
 }
+
+/// The grand antiprism, which Wythoff's construction does not give: the published counts
+/// (100, 500, 720 = 700 triangles + 20 pentagons, 320 = 300 tetrahedra + 20 pentagonal
+/// antiprisms), uniform and closed, by name and by Bowers's short name, through 4OFF.
+#[test]
+fn the_grand_antiprism() {
+    let m = mesh::builtin("grand-antiprism").expect("builtin");
+    assert_eq!(counts(&m), (100, 500, 720, 320));
+    assert_uniform("grand-antiprism", &m);
+    let sides = |n: usize| m.faces().iter().filter(|f| f.len() == n).count();
+    assert_eq!((sides(3), sides(5)), (700, 20));
+    let of_type = |t: u32| {
+        (0..m.cells().len())
+            .filter(|&c| m.cell_type(c) == t)
+            .count()
+    };
+    assert_eq!(m.cell_type_names(), ["pentagonal antiprism", "tetrahedron"]);
+    assert_eq!((of_type(0), of_type(1)), (20, 300));
+    // An antiprism: 10 vertices, 2 pentagons and 10 triangles.
+    let antiprism = (0..m.cells().len())
+        .find(|&c| m.cell_type(c) == 0)
+        .expect("one");
+    let faces: Vec<usize> = m.cells()[antiprism]
+        .iter()
+        .map(|&f| m.faces()[f as usize].len())
+        .collect();
+    assert_eq!(faces.iter().filter(|&&n| n == 5).count(), 2);
+    assert_eq!(faces.iter().filter(|&&n| n == 3).count(), 10);
+    assert_eq!(
+        counts(&mesh::builtin("gap").expect("alias")),
+        (100, 500, 720, 320)
+    );
+    let (back, _) = mesh::parse_off4(&mesh::write_4off(&m), "gap").expect("4OFF");
+    assert_eq!(counts(&back), (100, 500, 720, 320));
+}

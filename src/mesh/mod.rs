@@ -3,6 +3,7 @@
 //! Pure: no GPU, no file IO. Construction validates every index.
 
 mod coxeter;
+mod grand_antiprism;
 mod mesh4;
 mod names;
 mod off;
@@ -16,6 +17,7 @@ mod tesseract;
 mod wythoff;
 
 pub use coxeter::Diagram;
+pub use grand_antiprism::grand_antiprism;
 pub use mesh4::{Mesh4, MeshError, Part, cell_type_color, face_edges};
 pub use names::{
     MESH_EXTENSIONS, NAMED_MESHES, NamedMesh, PRODUCT_EXAMPLES, builtin_names, has_mesh_extension,
@@ -51,5 +53,6 @@ pub fn builtin(name: &str) -> Result<Mesh4, MeshError> {
         names::Builtin::Named(m) => Ok(wythoff(&Diagram::parse(m.diagram)?)?.renamed(m.name)),
         names::Builtin::Product(p) => p.build(),
         names::Builtin::Diagram(d) => wythoff(&d),
+        names::Builtin::GrandAntiprism => grand_antiprism(),
     }
 }

@@ -53,8 +53,15 @@ pub const PRODUCT_EXAMPLES: [&str; 5] = [
 
 /// Every built-in name to offer: the named meshes, then an example of each product.
 pub fn builtin_names() -> impl Iterator<Item = &'static str> {
-    NAMED_MESHES.iter().map(|m| m.name).chain(PRODUCT_EXAMPLES)
+    NAMED_MESHES
+        .iter()
+        .map(|m| m.name)
+        .chain([GRAND_ANTIPRISM[0]])
+        .chain(PRODUCT_EXAMPLES)
 }
+
+/// The grand antiprism's name and Bowers's short name.
+pub const GRAND_ANTIPRISM: [&str; 2] = ["grand-antiprism", "gap"];
 
 /// The named mesh `lower` (lower case) names, by its name or an alias.
 #[must_use]
@@ -226,6 +233,8 @@ pub(super) enum Builtin {
     Named(&'static NamedMesh),
     Product(Product),
     Diagram(Diagram),
+    /// The grand antiprism (not Wythoffian).
+    GrandAntiprism,
 }
 
 impl Builtin {
@@ -240,6 +249,9 @@ impl Builtin {
         }
         if let Some(m) = named_mesh(&lower) {
             return Ok(Self::Named(m));
+        }
+        if GRAND_ANTIPRISM.contains(&lower.as_str()) {
+            return Ok(Self::GrandAntiprism);
         }
         if lower.starts_with(['x', 'o']) && lower.len() >= 7 {
             return Diagram::parse(&lower).map(Self::Diagram);
