@@ -279,3 +279,36 @@ fn the_grand_antiprism() {
     let (back, _) = mesh::parse_off4(&mesh::write_4off(&m), "gap").expect("4OFF");
     assert_eq!(counts(&back), (100, 500, 720, 320));
 }
+
+/// The snub 24-cell, the alternated truncated 24-cell: the published counts (96, 432, 480,
+/// 144 = 24 icosahedra + 120 tetrahedra), uniform and closed, by its name, its diagram
+/// either way round and Bowers's short name; other alternations are refused by name.
+#[test]
+fn the_snub_24_cell() {
+    for name in ["snub-24-cell", "s3s4o3o", "o3o4s3s", "sadi", "S3S4O3O"] {
+        let m = mesh::builtin(name).unwrap_or_else(|e| panic!("{name}: {e}"));
+        assert_eq!(counts(&m), (96, 432, 480, 144), "{name}");
+    }
+    let m = mesh::builtin("snub-24-cell").expect("builtin");
+    assert_uniform("snub-24-cell", &m);
+    assert!(
+        m.faces().iter().all(|f| f.len() == 3),
+        "every face a triangle"
+    );
+    let of_type = |t: u32| {
+        (0..m.cells().len())
+            .filter(|&c| m.cell_type(c) == t)
+            .count()
+    };
+    assert_eq!(m.cell_type_names(), ["icosahedron", "tetrahedron"]);
+    assert_eq!((of_type(0), of_type(1)), (24, 120));
+    assert!(
+        (0..m.cells().len())
+            .all(|c| m.cells()[c].len() == if m.cell_type(c) == 0 { 20 } else { 4 })
+    );
+    let e = mesh::builtin("s3s3s3s").expect_err("not built");
+    assert!(
+        e.to_string().contains("s3s3s3s") && e.to_string().contains("s3s4o3o"),
+        "{e}"
+    );
+}

@@ -12,6 +12,7 @@ mod products;
 mod read;
 mod section;
 mod section_files;
+mod snub;
 mod synthetic;
 mod tesseract;
 mod wythoff;
@@ -34,6 +35,7 @@ pub use products::{
 pub use read::{ReadError, read};
 pub use section::{SECTION_EPSILON, Section, SectionError, SectionFace, section};
 pub use section_files::{section_obj, section_off, section_stl};
+pub use snub::snub_24_cell;
 pub use synthetic::random_edges;
 pub use tesseract::tesseract;
 pub use wythoff::wythoff;
@@ -54,5 +56,6 @@ pub fn builtin(name: &str) -> Result<Mesh4, MeshError> {
         names::Builtin::Product(p) => p.build(),
         names::Builtin::Diagram(d) => wythoff(&d),
         names::Builtin::GrandAntiprism => grand_antiprism(),
+        names::Builtin::Snub24Cell => snub_24_cell(),
     }
 }

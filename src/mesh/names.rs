@@ -56,9 +56,12 @@ pub fn builtin_names() -> impl Iterator<Item = &'static str> {
     NAMED_MESHES
         .iter()
         .map(|m| m.name)
-        .chain([GRAND_ANTIPRISM[0]])
+        .chain([GRAND_ANTIPRISM[0], SNUB_24_CELL[0]])
         .chain(PRODUCT_EXAMPLES)
 }
+
+/// The snub 24-cell's name, its diagram (both ways round) and Bowers's short name.
+pub const SNUB_24_CELL: [&str; 4] = ["snub-24-cell", "s3s4o3o", "o3o4s3s", "sadi"];
 
 /// The grand antiprism's name and Bowers's short name.
 pub const GRAND_ANTIPRISM: [&str; 2] = ["grand-antiprism", "gap"];
@@ -235,6 +238,8 @@ pub(super) enum Builtin {
     Diagram(Diagram),
     /// The grand antiprism (not Wythoffian).
     GrandAntiprism,
+    /// The snub 24-cell (an alternation).
+    Snub24Cell,
 }
 
 impl Builtin {
@@ -252,6 +257,18 @@ impl Builtin {
         }
         if GRAND_ANTIPRISM.contains(&lower.as_str()) {
             return Ok(Self::GrandAntiprism);
+        }
+        let compact: String = lower.chars().filter(|c| !c.is_whitespace()).collect();
+        if SNUB_24_CELL.contains(&compact.as_str()) {
+            return Ok(Self::Snub24Cell);
+        }
+        if compact.starts_with(['x', 'o', 's']) && compact.contains('s') && compact.len() >= 7 {
+            return Err(MeshError::BadDiagram {
+                text: name.to_owned(),
+                why: "of the alternated (s) diagrams only s3s4o3o, the snub 24-cell, is built \
+                      so far"
+                    .into(),
+            });
         }
         if lower.starts_with(['x', 'o']) && lower.len() >= 7 {
             return Diagram::parse(&lower).map(Self::Diagram);
