@@ -312,3 +312,40 @@ fn the_snub_24_cell() {
         "{e}"
     );
 }
+
+/// The library lists every family, and every form in it builds.
+#[test]
+fn the_library_lists_every_family_and_every_form_builds() {
+    let lib = mesh::library();
+    let count = |f: &str| lib.iter().filter(|e| e.family == f).count();
+    assert_eq!(
+        [
+            count("regular"),
+            count("A4"),
+            count("B4"),
+            count("D4"),
+            count("F4"),
+            count("H4")
+        ],
+        [6, 15, 15, 7, 15, 15]
+    );
+    assert_eq!(
+        (count("snub"), count("non-Wythoffian"), count("prisms")),
+        (1, 1, 5)
+    );
+    for e in &lib {
+        let m = mesh::builtin(&e.name).unwrap_or_else(|err| panic!("{}: {err}", e.name));
+        let (v, ed, f, c) = counts(&m);
+        assert_eq!(
+            v as i64 - ed as i64 + f as i64 - c as i64,
+            0,
+            "{}: Euler",
+            e.name
+        );
+    }
+    let d4: Vec<_> = lib
+        .iter()
+        .filter(|e| mesh::library_matches(e, "*B3"))
+        .collect();
+    assert_eq!(d4.len(), 7, "the filter finds the D4 forms, in any case");
+}

@@ -301,3 +301,38 @@ fn export_browse_chooses_the_folder_and_keeps_the_name() {
     h.get_by_role_and_label(egui::accesskit::Role::Window, "Export animation");
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+/// The library: open it, the facts arrive a few a frame, the filter narrows it, and a
+/// click opens the form.
+#[test]
+fn the_library_lists_forms_with_their_counts_and_opens_one() {
+    let Some(mut h) = harness("the_library_lists_forms") else {
+        return;
+    };
+    h.get_by_role_and_label(
+        egui::accesskit::Role::DisclosureTriangle,
+        "Library of forms",
+    )
+    .click_accesskit();
+    h.run_steps(4);
+    let find = h
+        .get_all_by_role(egui::accesskit::Role::TextInput)
+        .find(|n| n.accesskit_node().label().as_deref() == Some("Find"))
+        .expect("the filter");
+    find.focus();
+    h.run_steps(2);
+    h.event(egui::Event::Text("*b3x".into()));
+    h.run_steps(20);
+    h.get_by_label_contains("96 V, 288 E, 240 F, 48 C; 24 × x3o3x, 24 × x2x2x");
+    assert!(h.query_by_label("x3o3o *b3o").is_none(), "filtered out");
+    let _ = h
+        .render()
+        .map(|img| img.save(std::env::temp_dir().join("hyperarc-ui-library.png")));
+    h.get_by_label("x3o3x *b3x").click();
+    h.run();
+    assert_eq!(
+        h.state().mesh().vertices().len(),
+        96,
+        "the rectified 24-cell opened"
+    );
+}

@@ -77,6 +77,10 @@ impl ViewerApp {
                     slice_counts,
                 );
             });
+        // The library, while on screen, makes a few more forms' facts each frame.
+        if std::mem::take(&mut self.edits.library_shown) && self.edits.library.fill(2) {
+            ui.ctx().request_repaint();
+        }
         // Dragged shut or open by their edges.
         (self.state.display.timeline, self.state.display.side_panel) = (timeline_shown, side_shown);
         if let Some(a) = action {

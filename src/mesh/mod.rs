@@ -4,6 +4,7 @@
 
 mod coxeter;
 mod grand_antiprism;
+mod library;
 mod mesh4;
 mod names;
 mod off;
@@ -19,6 +20,7 @@ mod wythoff;
 
 pub use coxeter::Diagram;
 pub use grand_antiprism::grand_antiprism;
+pub use library::{LibraryEntry, library, matches as library_matches};
 pub use mesh4::{Mesh4, MeshError, Part, cell_type_color, face_edges};
 pub use names::{
     MESH_EXTENSIONS, NAMED_MESHES, NamedMesh, PRODUCT_EXAMPLES, builtin_names, has_mesh_extension,

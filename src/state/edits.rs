@@ -16,4 +16,8 @@ pub struct EditBuffers {
     /// The turn, in degrees, of each plane nudge being dragged or typed now (0 at rest:
     /// the nudges hold no angle of their own).
     pub nudge_deg: [f64; 6],
+    /// The library of built-in forms, its filter and the facts made so far.
+    pub library: super::LibraryView,
+    /// The library was on screen this frame: the app makes a few more facts.
+    pub library_shown: bool,
 }

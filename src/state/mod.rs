@@ -7,12 +7,14 @@
 
 mod edits;
 mod export;
+mod library;
 mod mesh_file;
 mod timeline;
 mod viewer;
 
 pub use edits::EditBuffers;
 pub use export::{ExportFormat, ExportSettings};
+pub use library::{LibraryFacts, LibraryView};
 pub use mesh_file::MeshFileView;
 pub use timeline::{PlayMode, TimelineView};
 pub use viewer::{

@@ -4,6 +4,7 @@
 mod display_panel;
 mod export_dialog;
 mod legend;
+mod library;
 mod mesh_file;
 mod readout;
 mod rotation_panel;

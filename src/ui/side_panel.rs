@@ -232,6 +232,11 @@ fn mesh_section(
         .response
         .on_hover_text("The built-in polytopes and shapes; or type any diagram below");
     mesh_field(ui, &mut edits.mesh, action);
+    if let Some(name) = super::library::library_ui(ui, &mut edits.library, &mut edits.library_shown)
+    {
+        edits.mesh = name;
+        *action = Some(PanelAction::LoadMesh);
+    }
     if ui
         .button("Open file…")
         .on_hover_text("Browse for a mesh, scene or animation file (Ctrl+O)")

@@ -1,0 +1,102 @@
+//! The library of built-in forms, family by family, for browsing: every ringing of the
+//! linear diagrams, the D4 forms, the snub and the grand antiprism, the prisms and some
+//! duoprisms. Names only; a form is built when it is shown or opened.
+
+use super::names::NAMED_MESHES;
+
+/// One form of the library.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct LibraryEntry {
+    /// Its family: "regular", "A4", "B4", "D4", "F4", "H4", "snub", "non-Wythoffian",
+    /// "prisms", "duoprisms".
+    pub family: &'static str,
+    /// What opens it: a name or a diagram.
+    pub name: String,
+    /// Its diagram, where it has one.
+    pub diagram: Option<String>,
+}
+
+fn entry(family: &'static str, name: impl Into<String>, diagram: Option<String>) -> LibraryEntry {
+    LibraryEntry {
+        family,
+        name: name.into(),
+        diagram,
+    }
+}
+
+/// Every ringing (1 to 15 as bits) of a linear diagram with branch labels `b`.
+fn ringings(family: &'static str, b: [char; 3]) -> impl Iterator<Item = LibraryEntry> {
+    (1u32..16).map(move |mask| {
+        let node = |i: u32| if mask >> i & 1 == 1 { 'x' } else { 'o' };
+        let d = format!(
+            "{}{}{}{}{}{}{}",
+            node(0),
+            b[0],
+            node(1),
+            b[1],
+            node(2),
+            b[2],
+            node(3)
+        );
+        entry(family, d.clone(), Some(d))
+    })
+}
+
+/// The whole library, in family order.
+#[must_use]
+pub fn library() -> Vec<LibraryEntry> {
+    let mut out: Vec<LibraryEntry> = NAMED_MESHES
+        .iter()
+        .take(6)
+        .map(|m| entry("regular", m.name, Some(m.diagram.to_owned())))
+        .collect();
+    out.extend(ringings("A4", ['3', '3', '3']));
+    out.extend(ringings("B4", ['4', '3', '3']));
+    for d in [
+        "x3o3o *b3o",
+        "o3x3o *b3o",
+        "x3x3o *b3o",
+        "x3o3x *b3o",
+        "x3x3x *b3o",
+        "x3o3x *b3x",
+        "x3x3x *b3x",
+    ] {
+        out.push(entry("D4", d, Some(d.to_owned())));
+    }
+    out.extend(ringings("F4", ['3', '4', '3']));
+    out.extend(ringings("H4", ['5', '3', '3']));
+    out.push(entry("snub", "snub-24-cell", Some("s3s4o3o".to_owned())));
+    out.push(entry("non-Wythoffian", "grand-antiprism", None));
+    out.extend(
+        NAMED_MESHES
+            .iter()
+            .skip(6)
+            .map(|m| entry("prisms", m.name, Some(m.diagram.to_owned()))),
+    );
+    for (p, q) in [
+        (3, 3),
+        (3, 4),
+        (4, 5),
+        (5, 5),
+        (5, 7),
+        (6, 8),
+        (8, 8),
+        (10, 10),
+    ] {
+        out.push(entry("duoprisms", format!("duoprism:{p},{q}"), None));
+    }
+    out
+}
+
+/// Whether `entry` matches the typed `filter` (any case, in its name, diagram or family).
+#[must_use]
+pub fn matches(entry: &LibraryEntry, filter: &str) -> bool {
+    let f = filter.trim().to_lowercase();
+    f.is_empty()
+        || entry.name.to_lowercase().contains(&f)
+        || entry.family.to_lowercase().contains(&f)
+        || entry
+            .diagram
+            .as_ref()
+            .is_some_and(|d| d.to_lowercase().contains(&f))
+}

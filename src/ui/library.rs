@@ -1,0 +1,58 @@
+//! The mesh library: every built-in form, family by family, with its diagram, counts and
+//! cell types, and a filter. A click opens the form.
+
+use crate::state::LibraryView;
+
+/// Draws the library (inside a collapsing header the caller gives); returns the form
+/// clicked, as what opens it. Sets `shown` while it is open, so facts keep coming.
+pub fn library_ui(ui: &mut egui::Ui, lib: &mut LibraryView, shown: &mut bool) -> Option<String> {
+    let mut open = None;
+    let header = egui::CollapsingHeader::new("Library of forms")
+        .default_open(false)
+        .show(ui, |ui| {
+            if lib.entries.is_empty() {
+                *lib = LibraryView::new();
+            }
+            ui.horizontal(|ui| {
+                let l = ui.label("Find");
+                ui.add(egui::TextEdit::singleline(&mut lib.filter).desired_width(160.0))
+                    .labelled_by(l.id)
+                    .on_hover_text("Only forms whose name, diagram or family holds this");
+            });
+            let mut family = "";
+            for (e, f) in lib.entries.iter().zip(&lib.facts) {
+                if !crate::mesh::library_matches(e, &lib.filter) {
+                    continue;
+                }
+                if e.family != family {
+                    family = e.family;
+                    ui.strong(family);
+                }
+                let facts = match f {
+                    Some(Ok(f)) => {
+                        let [v, ed, fa, c] = f.counts;
+                        format!("{v} V, {ed} E, {fa} F, {c} C; {}", f.cells)
+                    }
+                    Some(Err(e)) => e.clone(),
+                    None => "…".to_owned(),
+                };
+                ui.horizontal_wrapped(|ui| {
+                    if ui
+                        .button(&e.name)
+                        .on_hover_text(format!("Open {}", e.name))
+                        .clicked()
+                    {
+                        open = Some(e.name.clone());
+                    }
+                    if let Some(d) = &e.diagram
+                        && d != &e.name
+                    {
+                        ui.weak(d);
+                    }
+                    ui.weak(facts);
+                });
+            }
+        });
+    *shown = header.body_returned.is_some();
+    open
+}
