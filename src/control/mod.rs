@@ -6,12 +6,14 @@
 
 mod arcball;
 mod camera;
+mod device;
 mod history;
 mod rolling_ball;
 mod snap;
 
 pub use arcball::{ArcballDrag, ArcballMode, Ball, ball_point};
 pub use camera::{POINTS_PER_NOTCH, ZOOM_SECONDS, ZOOM_STEP, ZoomGlide, orbit, zoomed};
+pub use device::{Axes6, DeviceMode, DeviceSettings, device_step, moving, plane_rates};
 pub use history::History;
 pub use rolling_ball::{Momentum, RollingMode, rolling_step};
 pub use snap::nearest_axis_aligned;

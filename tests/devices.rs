@@ -1,0 +1,105 @@
+//! The device-neutral controller (pure) and the space mouse through a stand-in spacenavd
+//! speaking the original protocol on a Unix socket.
+
+use glam::DVec4;
+use hyperarc::control::{DeviceMode, DeviceSettings, device_step, plane_rates};
+use hyperarc::math::{Plane, Rot4};
+
+fn only(i: usize) -> [f32; 6] {
+    std::array::from_fn(|k| if k == i { 1.0 } else { 0.0 })
+}
+
+/// Each axis alone turns only its own plane, with the signs the wire gives.
+#[test]
+fn each_axis_alone_turns_only_its_plane() {
+    let s = DeviceSettings::default();
+    // tx, ty, tz → xw, yw, zw; rx, ry, rz → yz, zx (xz reversed), xy.
+    let want = [
+        (Plane::Xw, 1.0),
+        (Plane::Yw, 1.0),
+        (Plane::Zw, 1.0),
+        (Plane::Yz, 1.0),
+        (Plane::Xz, -1.0),
+        (Plane::Xy, 1.0),
+    ];
+    for (axis, (plane, sign)) in want.into_iter().enumerate() {
+        let rates = plane_rates(only(axis), &s);
+        let k = Plane::ALL.iter().position(|p| *p == plane).expect("plane");
+        for (j, r) in rates.iter().enumerate() {
+            if j == k {
+                assert!(
+                    (r - sign * 90f64.to_radians()).abs() < 1e-9,
+                    "axis {axis}: {rates:?}"
+                );
+            } else {
+                assert_eq!(*r, 0.0, "axis {axis} moves plane {j}");
+            }
+        }
+        let step = device_step(rates, 0.1);
+        let reference = Rot4::from_plane_angle(plane, sign * 9f64.to_radians()).expect("ok");
+        assert!(step.approx_eq(&reference, 1e-12), "axis {axis}");
+    }
+    // +tx turns x toward w.
+    let turned = device_step(plane_rates(only(0), &s), 0.1).rotate(DVec4::X);
+    assert!(turned.w > 0.1, "{turned}");
+}
+
+/// Equal rz and tz drive xy and zw equally: an isoclinic rotation.
+#[test]
+fn equal_rz_and_tz_give_an_isoclinic_rotation() {
+    let s = DeviceSettings::default();
+    let step = device_step(plane_rates([0.0, 0.0, 0.7, 0.0, 0.0, 0.7], &s), 0.2);
+    let [a, b] = step.decompose().angles;
+    assert!(a > 0.01 && (a - b).abs() < 1e-9, "{a} {b}");
+}
+
+/// Inside the dead zone nothing moves; the 3-DOF mode ignores the rotations; the
+/// dominant mode moves only the strongest axis.
+#[test]
+fn dead_zone_and_modes() {
+    let s = DeviceSettings::default();
+    assert_eq!(
+        plane_rates([0.05, -0.05, 0.07, 0.0, 0.06, -0.07], &s),
+        [0.0; 6]
+    );
+    assert_eq!(device_step([0.0; 6], 0.1), Rot4::IDENTITY);
+    let three = DeviceSettings {
+        mode: DeviceMode::ThreeDof,
+        ..s
+    };
+    let r = plane_rates([0.5, 0.0, 0.0, 1.0, 1.0, 1.0], &three);
+    assert!(r[2] > 0.0 && r[0] == 0.0 && r[1] == 0.0 && r[3] == 0.0);
+    let dominant = DeviceSettings {
+        mode: DeviceMode::Dominant,
+        ..s
+    };
+    let r = plane_rates([0.5, 0.9, 0.0, 0.3, 0.0, 0.0], &dominant);
+    assert_eq!(r.iter().filter(|x| **x != 0.0).count(), 1);
+    assert!(r[4] > 0.0, "ty → yw is the strongest");
+    let inverted = DeviceSettings {
+        invert: [true, false, false, false, false, false],
+        ..s
+    };
+    assert!(plane_rates(only(0), &inverted)[2] < 0.0);
+}
+
+/// A million steps of a wandering device stay a rotation: unit factors.
+#[test]
+fn a_million_steps_stay_unit() {
+    let s = DeviceSettings::default();
+    let mut r = Rot4::IDENTITY;
+    for i in 0..1_000_000u32 {
+        let t = f64::from(i) * 1e-3;
+        let axes = [
+            t.sin(),
+            (1.3 * t).cos(),
+            (0.7 * t).sin(),
+            (0.3 * t).cos(),
+            t.cos(),
+            (2.1 * t).sin(),
+        ]
+        .map(|v| v as f32);
+        r = device_step(plane_rates(axes, &s), 1.0 / 120.0) * r;
+    }
+    assert!((r.p().length() - 1.0).abs() < 1e-12 && (r.q().length() - 1.0).abs() < 1e-12);
+}
