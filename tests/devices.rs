@@ -103,3 +103,103 @@ fn a_million_steps_stay_unit() {
     }
     assert!((r.p().length() - 1.0).abs() < 1e-12 && (r.q().length() - 1.0).abs() < 1e-12);
 }
+
+fn event(words: [i32; 8]) -> Vec<u8> {
+    words.iter().flat_map(|w| w.to_le_bytes()).collect()
+}
+
+/// `hyperarc devices --watch` against a stand-in spacenavd: it reads motion and buttons,
+/// skips a garbage event, survives the daemon going away and coming back, and ends with
+/// the orientation the motion turned: 50 full pushes of tx, 10 ms each at 90°/s, is 45°
+/// in xw.
+#[test]
+fn devices_watch_reads_a_stand_in_spacenavd() {
+    use std::io::Write;
+    let dir = std::env::temp_dir().join(format!("hyperarc-spnav-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("dir");
+    let sock = dir.join("spnav.sock");
+    let _ = std::fs::remove_file(&sock);
+    let listener = std::os::unix::net::UnixListener::bind(&sock).expect("bind");
+    let server = std::thread::spawn(move || {
+        for round in 0..2 {
+            let (mut s, _) = listener.accept().expect("accept");
+            for _ in 0..25 {
+                s.write_all(&event([0, 350, 0, 0, 0, 0, 0, 10]))
+                    .expect("motion");
+                std::thread::sleep(std::time::Duration::from_millis(2));
+            }
+            if round == 0 {
+                s.write_all(&event([1, 3, 0, 0, 0, 0, 0, 0]))
+                    .expect("press");
+                s.write_all(&event([2, 3, 0, 0, 0, 0, 0, 0]))
+                    .expect("release");
+                // Garbage: an event kind the protocol does not have.
+                s.write_all(&[0xAB; 32]).expect("garbage");
+            }
+            std::thread::sleep(std::time::Duration::from_millis(100));
+            // Dropping the stream is the daemon going away.
+        }
+    });
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_hyperarc"))
+        .args(["devices", "--watch", "2.5", "--json"])
+        .env("SPNAV_SOCKET", &sock)
+        .output()
+        .expect("run");
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    server.join().expect("server");
+    let text = String::from_utf8_lossy(&out.stdout);
+    let lines: Vec<serde_json::Value> = text
+        .lines()
+        .map(|l| serde_json::from_str(l).expect("JSON line"))
+        .collect();
+    let motions = lines
+        .iter()
+        .filter(|l| l["event"]["Motion"].is_object())
+        .count();
+    let buttons = lines
+        .iter()
+        .filter(|l| l["event"]["Button"].is_object())
+        .count();
+    assert_eq!((motions, buttons), (50, 2), "{text}");
+    let o = &lines.last().expect("a last line")["orientation"];
+    let quat = |q: &serde_json::Value| ["w", "x", "y", "z"].map(|k| q[k].as_f64().expect("number"));
+    let got = Rot4::from_wxyz(quat(&o["p"]), quat(&o["q"])).expect("rotation");
+    let want = Rot4::from_plane_angle(Plane::Xw, 45f64.to_radians()).expect("ok");
+    assert!(got.approx_eq(&want, 1e-5), "{got:?}");
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(
+        stderr.matches("connected to spacenavd").count(),
+        2,
+        "reconnected: {stderr}"
+    );
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// With no daemon, `devices` says so quietly and `--watch` ends at the identity.
+#[test]
+fn no_daemon_is_quiet() {
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_hyperarc"))
+        .args(["devices", "--watch", "0.3", "--json"])
+        .env("SPNAV_SOCKET", "/nonexistent/spnav.sock")
+        .output()
+        .expect("run");
+    assert!(out.status.success());
+    assert!(
+        out.stderr.is_empty(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let text = String::from_utf8_lossy(&out.stdout);
+    assert_eq!(text.lines().count(), 1, "{text}");
+    assert!(text.contains("\"orientation\""));
+    let bad = std::process::Command::new(env!("CARGO_BIN_EXE_hyperarc"))
+        .args(["devices", "--watch", "0"])
+        .output()
+        .expect("run");
+    assert!(!bad.status.success());
+    assert!(String::from_utf8_lossy(&bad.stderr).contains("0.1 to 3600"));
+}

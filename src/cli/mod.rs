@@ -6,6 +6,7 @@
 pub mod animate;
 pub mod bench;
 mod bench_window;
+pub mod devices;
 pub mod keyframes;
 pub mod look;
 pub mod mesh;
@@ -86,6 +87,8 @@ pub enum Command {
     /// The mesh as the projection draws it, in 3D: vertices and edge polylines (curved in
     /// stereographic), as JSON.
     Project(project::ProjectArgs),
+    /// Input devices: the space mouse (spacenavd) and gamepads; --watch shows their events.
+    Devices(devices::DevicesArgs),
     /// Time the renderer offscreen against the 1-px and CPU-transform baselines.
     Bench(bench::BenchArgs),
 }

@@ -6,6 +6,7 @@ mod atomic;
 mod complete;
 mod model3;
 mod read;
+pub mod spacenav;
 
 pub use animate::{
     ExportOptions, ExportSummary, ExportTarget, animation_scene, export_animation, ffmpeg_available,

@@ -1,0 +1,100 @@
+//! `hyperarc devices`: what input devices there are, and `--watch` to see their events as
+//! they arrive (as `evtest` does) with the orientation they turn the identity to.
+
+use std::time::{Duration, Instant};
+
+use crate::control::{DeviceSettings, device_step, plane_rates};
+use crate::files::spacenav::{self, Spacenav, SpnavEvent};
+use crate::math::Rot4;
+
+/// Arguments of `hyperarc devices`.
+#[derive(Debug, clap::Args)]
+#[command(after_help = "Examples:\n  hyperarc devices\n  hyperarc devices --watch 10 --json")]
+pub struct DevicesArgs {
+    /// Print the events for this many seconds (0.1 to 3600), then the orientation they
+    /// turn the identity to with the default mapping.
+    #[arg(long)]
+    pub watch: Option<f64>,
+    /// One JSON object a line: each event, then {"orientation": {"p": …, "q": …}}.
+    #[arg(long)]
+    pub json: bool,
+}
+
+#[derive(serde::Serialize)]
+struct EventLine<'a> {
+    device: &'a str,
+    event: SpnavEvent,
+}
+
+#[derive(serde::Serialize)]
+struct OrientationLine {
+    orientation: crate::scene::Orientation,
+}
+
+/// Runs `hyperarc devices`.
+pub fn run(args: &DevicesArgs) -> anyhow::Result<()> {
+    let path = spacenav::socket_path();
+    let mut mouse = Spacenav::new(path.clone());
+    let Some(seconds) = args.watch else {
+        mouse.poll();
+        let state = if mouse.connected() {
+            "connected"
+        } else {
+            "no daemon answers"
+        };
+        super::output::line(&format!(
+            "space mouse: spacenavd at {} ({state})",
+            path.display()
+        ))?;
+        super::output::line("gamepads: not supported in this build yet")?;
+        return Ok(());
+    };
+    if !(0.1..=3600.0).contains(&seconds) {
+        anyhow::bail!("--watch takes 0.1 to 3600 seconds, got {seconds}");
+    }
+    let settings = DeviceSettings::default();
+    let mut rot = Rot4::IDENTITY;
+    let start = Instant::now();
+    let mut was_connected = false;
+    while start.elapsed().as_secs_f64() < seconds {
+        for e in mouse.poll() {
+            if let SpnavEvent::Motion { axes, period_ms } = e {
+                // The daemon's period, kept sane: a stall does not turn by seconds.
+                let dt = f64::from(period_ms.clamp(0, 100)) / 1000.0;
+                rot = device_step(plane_rates(spacenav::axes_of(axes), &settings), dt) * rot;
+            }
+            let line = if args.json {
+                serde_json::to_string(&EventLine {
+                    device: "spacenavd",
+                    event: e,
+                })?
+            } else {
+                format!("spacenavd: {e:?}")
+            };
+            super::output::line(&line)?;
+        }
+        if mouse.connected() != was_connected {
+            was_connected = mouse.connected();
+            let what = if was_connected {
+                "connected to"
+            } else {
+                "lost"
+            };
+            super::output::note(&format!("{what} spacenavd at {}", path.display()));
+        }
+        std::thread::sleep(Duration::from_millis(5));
+    }
+    let end = OrientationLine {
+        orientation: rot.into(),
+    };
+    if args.json {
+        super::output::line(&serde_json::to_string(&end)?)?;
+    } else {
+        super::output::line(&format!(
+            "orientation: p = {:?}, q = {:?}",
+            rot.p(),
+            rot.q()
+        ))?;
+    }
+    Ok(())
+}
