@@ -770,3 +770,73 @@ fn per_plane_auto_rotate_is_a_constant_angular_velocity() {
         s.orientation()
     );
 }
+
+/// The space mouse in the window, from a stand-in spacenavd: its pushes turn the view
+/// (20 full tx pushes of 10 ms at 90°/s: 18° in xw), as one undo step; when they stop the
+/// view stands still; button 2 goes home; the Devices section shows the daemon.
+#[test]
+fn the_space_mouse_turns_the_view_as_one_undo_step() {
+    use std::io::Write;
+    let Some(mut h) = harness("the_space_mouse_turns_the_view") else {
+        return;
+    };
+    let dir = std::env::temp_dir().join(format!("hyperarc-ui-spnav-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("dir");
+    let sock = dir.join("spnav.sock");
+    let _ = std::fs::remove_file(&sock);
+    let listener = std::os::unix::net::UnixListener::bind(&sock).expect("bind");
+    let (tx, rx) = std::sync::mpsc::channel::<()>();
+    let server = std::thread::spawn(move || {
+        let (mut s, _) = listener.accept().expect("accept");
+        let event = |w: [i32; 8]| -> Vec<u8> { w.iter().flat_map(|x| x.to_le_bytes()).collect() };
+        for _ in 0..20 {
+            s.write_all(&event([0, 350, 0, 0, 0, 0, 0, 10]))
+                .expect("motion");
+        }
+        // Wait for the test, then press button 2.
+        let _ = rx.recv();
+        s.write_all(&event([1, 2, 0, 0, 0, 0, 0, 0]))
+            .expect("press");
+        let _ = rx.recv();
+    });
+    let depth = h.state().controls.history.depth().0;
+    h.state_mut().set_spacenav_socket(sock.clone());
+    for _ in 0..30 {
+        h.step();
+        std::thread::sleep(std::time::Duration::from_millis(5));
+    }
+    let want = hyperarc::math::Rot4::from_plane_angle(Plane::Xw, 18f64.to_radians()).expect("ok");
+    assert!(
+        orientation(&h).approx_eq(&want, 1e-6),
+        "{:?}",
+        orientation(&h)
+    );
+    assert_eq!(
+        h.state().controls.history.depth().0,
+        depth + 1,
+        "one undo step"
+    );
+    h.get_by_label_contains("space mouse: connected");
+    // Stopped: it stands still.
+    let still = orientation(&h);
+    for _ in 0..10 {
+        h.step();
+    }
+    assert_eq!(orientation(&h), still, "still after the motion");
+    tx.send(()).expect("go on");
+    for _ in 0..30 {
+        h.step();
+        std::thread::sleep(std::time::Duration::from_millis(5));
+        if orientation(&h) == hyperarc::math::Rot4::IDENTITY {
+            break;
+        }
+    }
+    assert_eq!(
+        orientation(&h),
+        hyperarc::math::Rot4::IDENTITY,
+        "button 2 is Home"
+    );
+    let _ = tx.send(());
+    server.join().expect("server");
+    let _ = std::fs::remove_dir_all(&dir);
+}

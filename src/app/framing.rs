@@ -16,6 +16,28 @@ pub(super) struct Framer {
 }
 
 impl ViewerApp {
+    /// Notes the view's shape from its rectangle: a stereo pair side by side, or the
+    /// projection beside the slice, gives each picture half the width.
+    pub(super) fn set_view_aspect(&mut self, view: egui::Rect) {
+        use crate::scene::{ViewMode, stereo::StereoMode};
+        let pair = matches!(
+            self.state.display.stereo,
+            StereoMode::SideBySide | StereoMode::CrossEye
+        );
+        let mode = self.state.view.slice.mode;
+        let halves = mode == ViewMode::Both || (pair && mode == ViewMode::Projection);
+        let width = if halves {
+            view.width() / 2.0
+        } else {
+            view.width()
+        };
+        self.aspect_from(width, view.height());
+    }
+
+    fn aspect_from(&mut self, width: f32, height: f32) {
+        self.framer.aspect = (height > 0.0).then(|| width / height);
+    }
+
     /// Fits the camera if the projection or the mesh changed, or a fit was asked for.
     /// Waits for the first layout, which gives the view's shape.
     pub(super) fn frame_if_changed(&mut self) {

@@ -9,6 +9,7 @@
 
 mod actions;
 mod controls;
+mod devices;
 mod export;
 mod file_browser;
 mod frame_stats;
@@ -81,6 +82,8 @@ pub struct ViewerApp {
     bench: Option<window_bench::WindowBench>,
     /// When the camera was last fitted to the object.
     framer: framing::Framer,
+    /// The space mouse.
+    devices: devices::Devices,
 }
 
 impl ViewerApp {
@@ -124,6 +127,7 @@ impl ViewerApp {
             bench: None,
             toggle_full_screen: false,
             framer: framing::Framer::default(),
+            devices: devices::Devices::default(),
         };
         app.open.gpu_buffer_limit = gpu_buffer_limit;
         // Exports go to the Pictures folder (or home), not the process's working folder.
@@ -279,6 +283,7 @@ impl eframe::App for ViewerApp {
             ui.ctx().request_repaint();
         }
         self.keys(ui.ctx());
+        self.poll_devices(ui.ctx());
         self.poll_screenshot(ui.ctx());
         if std::mem::take(&mut self.toggle_full_screen) {
             let on = ui.input(|i| i.viewport().fullscreen).unwrap_or(false);
@@ -304,21 +309,7 @@ impl eframe::App for ViewerApp {
                 &self.state.view,
             );
         }
-        let view = ui.available_rect_before_wrap();
-        let pair = matches!(
-            self.state.display.stereo,
-            crate::scene::stereo::StereoMode::SideBySide
-                | crate::scene::stereo::StereoMode::CrossEye
-        );
-        let mode = self.state.view.slice.mode;
-        let both = mode == crate::scene::ViewMode::Both
-            || (pair && mode == crate::scene::ViewMode::Projection);
-        let width = if both {
-            view.width() / 2.0
-        } else {
-            view.width()
-        };
-        self.framer.aspect = (view.height() > 0.0).then(|| width / view.height());
+        self.set_view_aspect(ui.available_rect_before_wrap());
         self.frame_if_changed();
         egui::CentralPanel::default()
             .frame(egui::Frame::NONE)

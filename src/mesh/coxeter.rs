@@ -76,7 +76,10 @@ impl Diagram {
                 d => {
                     let m = match d.to_digit(10) {
                         Some(m @ 2..=5) => m,
-                        _ => {
+                        Some(_) => {
+                            return Err(bad(format!("branch label {c:?}; use 2, 3, 4 or 5")));
+                        }
+                        None => {
                             return Err(bad(format!(
                                 "{c:?} is not a node (x or o), a branch label (2 to 5) or a \
                                  virtual node (*a to *d)"

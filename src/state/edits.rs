@@ -20,4 +20,8 @@ pub struct EditBuffers {
     pub library: super::LibraryView,
     /// The library was on screen this frame: the app makes a few more facts.
     pub library_shown: bool,
+    /// The space mouse's last axes (−1..1), for the Devices section's bars.
+    pub device_axes: [f32; 6],
+    /// What the Devices section says of the space mouse.
+    pub device_status: String,
 }

@@ -87,6 +87,8 @@ pub struct ControlSettings {
     pub key_step_deg: f32,
     /// Arcball drags turn the 4D light instead of the object.
     pub turn_light: bool,
+    /// The space mouse's (and later the gamepad's) mapping to plane rates.
+    pub device: crate::control::DeviceSettings,
 }
 
 impl Default for ControlSettings {
@@ -98,6 +100,7 @@ impl Default for ControlSettings {
             momentum: true,
             key_step_deg: 5.0,
             turn_light: false,
+            device: crate::control::DeviceSettings::default(),
         }
     }
 }

@@ -1,6 +1,7 @@
 //! egui panels. They edit the plain state of `crate::state` and return what the user asked
 //! for as actions, which the app carries out; they never touch wgpu, files or the app.
 
+mod devices_panel;
 mod display_panel;
 mod export_dialog;
 mod legend;

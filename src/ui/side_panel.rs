@@ -116,6 +116,14 @@ pub fn side_panel(
             super::display_panel::stereo_choice(ui, &mut state.display);
             super::display_panel::theme_choice(ui);
         });
+        section(ui, "Devices", |ui| {
+            super::devices_panel::devices_ui(
+                ui,
+                &mut state.controls.device,
+                &edits.device_status,
+                edits.device_axes,
+            );
+        });
         let preset = state.preset;
         section(ui, "Style", |ui| {
             ui.horizontal(|ui| {
