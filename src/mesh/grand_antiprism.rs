@@ -26,22 +26,7 @@ pub fn grand_antiprism() -> Result<Mesh4, MeshError> {
     for &r in ring_a.iter().chain(&ring_b) {
         removed[r as usize] = true;
     }
-    // The kept vertices, renumbered.
-    let mut index = vec![u32::MAX; n];
-    let mut vertices = Vec::new();
-    for (i, v) in vs.iter().enumerate() {
-        if !removed[i] {
-            index[i] = vertices.len() as u32;
-            vertices.push(*v);
-        }
-    }
-    let kept = |v: u32| !removed[v as usize];
-    let edges: Vec<[u32; 2]> = c
-        .edges()
-        .iter()
-        .filter(|e| e.iter().all(|&v| kept(v)))
-        .map(|e| e.map(|v| index[v as usize]))
-        .collect();
+    let kept = super::diminish::Kept::new(&c, removed);
     // Faces: the 600-cell's triangles that keep their corners, then the pentagons.
     let mut faces: Vec<Vec<u32>> = Vec::new();
     let mut face_of: HashMap<Vec<u32>, u32> = HashMap::new();
@@ -56,20 +41,13 @@ pub fn grand_antiprism() -> Result<Mesh4, MeshError> {
     let mut cells: Vec<Vec<u32>> = Vec::new();
     let mut types: Vec<u32> = Vec::new();
     for cell in c.cells() {
-        let corners: BTreeSet<u32> = cell
+        if super::diminish::corners(&c, cell)
             .iter()
-            .flat_map(|&f| c.faces()[f as usize].clone())
-            .collect();
-        if corners.iter().all(|&v| kept(v)) {
+            .all(|&v| kept.kept(v))
+        {
             let fs = cell
                 .iter()
-                .map(|&f| {
-                    let f = c.faces()[f as usize]
-                        .iter()
-                        .map(|&v| index[v as usize])
-                        .collect();
-                    add_face(f, &mut faces)
-                })
+                .map(|&f| add_face(kept.renumber(&c.faces()[f as usize]), &mut faces))
                 .collect();
             cells.push(fs);
             types.push(1);
@@ -83,10 +61,7 @@ pub fn grand_antiprism() -> Result<Mesh4, MeshError> {
             for side in [prev, next] {
                 let pentagon = cycle(&near, near[r as usize].intersection(&near[side as usize]));
                 around.extend(pentagon.iter().copied());
-                fs.push(add_face(
-                    pentagon.iter().map(|&v| index[v as usize]).collect(),
-                    &mut faces,
-                ));
+                fs.push(add_face(kept.renumber(&pentagon), &mut faces));
             }
             // The lateral triangles: every three mutually adjacent vertices of the ten.
             let ten: Vec<u32> = around.iter().copied().collect();
@@ -95,7 +70,7 @@ pub fn grand_antiprism() -> Result<Mesh4, MeshError> {
                     for &t in &ten[j + 1..] {
                         let adj = |x: u32, y: u32| near[x as usize].contains(&y);
                         if adj(a, b) && adj(b, t) && adj(a, t) {
-                            let f = vec![index[a as usize], index[b as usize], index[t as usize]];
+                            let f = kept.renumber(&[a, b, t]);
                             fs.push(add_face(f, &mut faces));
                         }
                     }
@@ -105,7 +80,7 @@ pub fn grand_antiprism() -> Result<Mesh4, MeshError> {
             types.push(0);
         }
     }
-    Mesh4::new("grand-antiprism", vertices, edges, faces, cells)?.with_cell_types(
+    Mesh4::new("grand-antiprism", kept.vertices, kept.edges, faces, cells)?.with_cell_types(
         types,
         vec!["pentagonal antiprism".into(), "tetrahedron".into()],
     )

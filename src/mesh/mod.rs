@@ -3,6 +3,7 @@
 //! Pure: no GPU, no file IO. Construction validates every index.
 
 mod coxeter;
+mod diminish;
 mod grand_antiprism;
 mod library;
 mod mesh4;

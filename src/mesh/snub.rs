@@ -4,7 +4,7 @@
 //! the 600-cell's other tetrahedra stay. 96 vertices, 432 edges, 480 triangles, 144 cells
 //! (24 icosahedra, 120 tetrahedra).
 
-use std::collections::{BTreeSet, HashMap};
+use std::collections::HashMap;
 
 use glam::Vec4;
 
@@ -19,43 +19,25 @@ pub fn snub_24_cell() -> Result<Mesh4, MeshError> {
     for &r in &removed_set {
         removed[r as usize] = true;
     }
-    let mut index = vec![u32::MAX; vs.len()];
-    let mut vertices = Vec::new();
-    for (i, v) in vs.iter().enumerate() {
-        if !removed[i] {
-            index[i] = vertices.len() as u32;
-            vertices.push(*v);
-        }
-    }
-    let kept = |v: u32| !removed[v as usize];
-    let renumber = |f: &[u32]| -> Vec<u32> { f.iter().map(|&v| index[v as usize]).collect() };
-    let edges: Vec<[u32; 2]> = c
-        .edges()
-        .iter()
-        .filter(|e| e.iter().all(|&v| kept(v)))
-        .map(|e| e.map(|v| index[v as usize]))
-        .collect();
+    let k = super::diminish::Kept::new(&c, removed);
     // Every kept triangle is a face; cells: the kept tetrahedra, and an icosahedron for
     // each removed vertex (the triangles of its neighbours).
     let mut faces = Vec::new();
     let mut face_of: HashMap<Vec<u32>, u32> = HashMap::new();
     let mut face_ids_of_vertex: HashMap<u32, Vec<u32>> = HashMap::new();
     for f in c.faces() {
-        if f.iter().all(|&v| kept(v)) {
+        if f.iter().all(|&v| k.kept(v)) {
             let mut key = f.clone();
             key.sort_unstable();
             face_of.insert(key, faces.len() as u32);
-            faces.push(renumber(f));
+            faces.push(k.renumber(f));
         }
     }
     let mut cells: Vec<Vec<u32>> = Vec::new();
     let mut types = Vec::new();
     for cell in c.cells() {
-        let corners: BTreeSet<u32> = cell
-            .iter()
-            .flat_map(|&f| c.faces()[f as usize].clone())
-            .collect();
-        if corners.iter().all(|&v| kept(v)) {
+        let corners = super::diminish::corners(&c, cell);
+        if corners.iter().all(|&v| k.kept(v)) {
             let fs = cell
                 .iter()
                 .filter_map(|&f| {
@@ -66,7 +48,7 @@ pub fn snub_24_cell() -> Result<Mesh4, MeshError> {
                 .collect();
             cells.push(fs);
             types.push(1);
-        } else if let Some(&r) = corners.iter().find(|&&v| !kept(v)) {
+        } else if let Some(&r) = corners.iter().find(|&&v| !k.kept(v)) {
             // The tetrahedron's face opposite the removed vertex is the icosahedron's.
             let mut opposite: Vec<u32> = corners.iter().copied().filter(|&v| v != r).collect();
             opposite.sort_unstable();
@@ -81,7 +63,7 @@ pub fn snub_24_cell() -> Result<Mesh4, MeshError> {
             types.push(0);
         }
     }
-    Mesh4::new("snub-24-cell", vertices, edges, faces, cells)?
+    Mesh4::new("snub-24-cell", k.vertices, k.edges, faces, cells)?
         .with_cell_types(types, vec!["icosahedron".into(), "tetrahedron".into()])
 }
 
