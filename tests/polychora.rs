@@ -349,3 +349,35 @@ fn the_library_lists_every_family_and_every_form_builds() {
         .collect();
     assert_eq!(d4.len(), 7, "the filter finds the D4 forms, in any case");
 }
+
+/// Bowers's short names open the forms they name, with the published counts, and none
+/// shadows another name.
+#[test]
+fn bowers_short_names() {
+    for (short, want) in [
+        ("tat", (64, 128, 88, 24)),
+        ("rico", (96, 288, 240, 48)),
+        ("sidpith", (64, 192, 208, 80)),
+        ("gidpixhi", (14400, 28800, 17040, 2640)),
+        ("hex", (8, 24, 32, 16)),
+        ("tes", (16, 32, 24, 8)),
+        ("rap", (10, 30, 30, 10)),
+    ] {
+        assert_eq!(
+            counts(&mesh::builtin(short).expect("name")),
+            want,
+            "{short}"
+        );
+    }
+    for (short, diagram) in mesh::BOWERS_NAMES {
+        assert_eq!(
+            counts(&mesh::builtin(short).expect("short")),
+            counts(&mesh::builtin(diagram).expect("diagram")),
+            "{short}"
+        );
+        assert!(
+            mesh::named_mesh(short).is_none(),
+            "{short} shadows a named mesh"
+        );
+    }
+}

@@ -24,8 +24,8 @@ pub use grand_antiprism::grand_antiprism;
 pub use library::{LibraryEntry, library, matches as library_matches};
 pub use mesh4::{Mesh4, MeshError, Part, cell_type_color, face_edges};
 pub use names::{
-    MESH_EXTENSIONS, NAMED_MESHES, NamedMesh, PRODUCT_EXAMPLES, builtin_names, has_mesh_extension,
-    looks_like_file, looks_like_mesh_header, named_mesh, shown_name,
+    BOWERS_NAMES, MESH_EXTENSIONS, NAMED_MESHES, NamedMesh, PRODUCT_EXAMPLES, builtin_names,
+    has_mesh_extension, looks_like_file, looks_like_mesh_header, named_mesh, shown_name,
 };
 pub use off::{MAX_ELEMENTS, OffError, OffKind, parse_off4, write_4off};
 pub use oogl::{

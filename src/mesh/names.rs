@@ -17,12 +17,12 @@ pub struct NamedMesh {
 
 /// The six convex regular polychora and the prisms over the Platonic solids.
 pub const NAMED_MESHES: [NamedMesh; 11] = [
-    named("5-cell", &["simplex", "pentachoron"], "x3o3o3o"),
-    named("tesseract", &["8-cell", "hypercube"], "x4o3o3o"),
-    named("16-cell", &[], "o4o3o3x"),
-    named("24-cell", &[], "x3o4o3o"),
-    named("120-cell", &[], "x5o3o3o"),
-    named("600-cell", &[], "o5o3o3x"),
+    named("5-cell", &["simplex", "pentachoron", "pen"], "x3o3o3o"),
+    named("tesseract", &["8-cell", "hypercube", "tes"], "x4o3o3o"),
+    named("16-cell", &["hex"], "o4o3o3x"),
+    named("24-cell", &["ico"], "x3o4o3o"),
+    named("120-cell", &["hi"], "x5o3o3o"),
+    named("600-cell", &["ex"], "o5o3o3x"),
     named("tetrahedral-prism", &[], "x3o3o2x"),
     named("cubic-prism", &[], "x4o3o2x"),
     named("octahedral-prism", &[], "o4o3x2x"),
@@ -59,6 +59,30 @@ pub fn builtin_names() -> impl Iterator<Item = &'static str> {
         .chain([GRAND_ANTIPRISM[0], SNUB_24_CELL[0]])
         .chain(PRODUCT_EXAMPLES)
 }
+
+/// Bowers's short names of Wythoffian forms, with their diagrams: only the ones in wide
+/// use and unambiguous (the regular ones are aliases of the named meshes).
+pub const BOWERS_NAMES: [(&str, &str); 19] = [
+    ("rap", "o3x3o3o"),
+    ("tip", "x3x3o3o"),
+    ("deca", "o3x3x3o"),
+    ("spid", "x3o3o3x"),
+    ("gippid", "x3x3x3x"),
+    ("rit", "o4x3o3o"),
+    ("tat", "x4x3o3o"),
+    ("thex", "o4o3x3x"),
+    ("tah", "o4x3x3o"),
+    ("sidpith", "x4o3o3x"),
+    ("gidpith", "x4x3x3x"),
+    ("rico", "o3x4o3o"),
+    ("tico", "x3x4o3o"),
+    ("rahi", "o5x3o3o"),
+    ("rox", "o5o3x3o"),
+    ("thi", "x5x3o3o"),
+    ("tex", "o5o3x3x"),
+    ("sidpixhi", "x5o3o3x"),
+    ("gidpixhi", "x5x3x3x"),
+];
 
 /// The snub 24-cell's name, its diagram (both ways round) and Bowers's short name.
 pub const SNUB_24_CELL: [&str; 4] = ["snub-24-cell", "s3s4o3o", "o3o4s3s", "sadi"];
@@ -254,6 +278,9 @@ impl Builtin {
         }
         if let Some(m) = named_mesh(&lower) {
             return Ok(Self::Named(m));
+        }
+        if let Some((_, d)) = BOWERS_NAMES.iter().find(|(n, _)| *n == lower) {
+            return Diagram::parse(d).map(Self::Diagram);
         }
         if GRAND_ANTIPRISM.contains(&lower.as_str()) {
             return Ok(Self::GrandAntiprism);
