@@ -306,6 +306,9 @@ fn the_snub_24_cell() {
         (0..m.cells().len())
             .all(|c| m.cells()[c].len() == if m.cell_type(c) == 0 { 20 } else { 4 })
     );
+    // A word that merely starts with s is an unknown name, not an alternation.
+    let e = mesh::builtin("solidus").expect_err("unknown");
+    assert!(e.to_string().contains("unknown mesh"), "{e}");
     let e = mesh::builtin("s3s3s3s").expect_err("not built");
     assert!(
         e.to_string().contains("s3s3s3s") && e.to_string().contains("s3s4o3o"),

@@ -289,7 +289,8 @@ impl Builtin {
         if SNUB_24_CELL.contains(&compact.as_str()) {
             return Ok(Self::Snub24Cell);
         }
-        if compact.starts_with(['x', 'o', 's']) && compact.contains('s') && compact.len() >= 7 {
+        let diagram_like = compact.chars().all(|c| "xos2345*abcd".contains(c));
+        if diagram_like && compact.contains('s') && compact.len() >= 7 {
             return Err(MeshError::BadDiagram {
                 text: name.to_owned(),
                 why: "of the alternated (s) diagrams only s3s4o3o, the snub 24-cell, is built \
