@@ -77,7 +77,7 @@ impl ViewerApp {
         }
         if connected {
             ctx.request_repaint_after(Duration::from_millis(16));
-        } else if self.devices.mouse.connections == 0 && spacenav::socket_path().exists() {
+        } else if self.devices.mouse.connections == 0 && self.devices.mouse.path().exists() {
             // A daemon's socket is there but did not answer yet: look again shortly.
             ctx.request_repaint_after(Duration::from_millis(500));
         }

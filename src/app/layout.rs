@@ -44,6 +44,7 @@ impl ViewerApp {
         self.export_dialog(ui.ctx());
         let mut action = None;
         let shown = std::sync::Arc::clone(self.open.shown());
+        let on_sphere = self.open.shown_on_sphere();
         let now = ui.input(|i| i.time);
         let slicing = self.state.view.slice.mode != crate::scene::ViewMode::Projection
             || self.state.view.slice.trace;
@@ -70,7 +71,7 @@ impl ViewerApp {
                     &mut self.edits,
                     crate::ui::PanelMesh {
                         cell_types: shown.cell_type_names(),
-                        on_sphere: shown.on_sphere(crate::scene::curve::ON_SPHERE_TOLERANCE),
+                        on_sphere,
                     },
                     &self.status,
                     &mut self.open.file_view,

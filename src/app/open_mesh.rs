@@ -40,6 +40,8 @@ pub struct OpenMesh {
     key: u64,
     /// The window's GPU's largest buffer, to refuse a mesh it cannot hold before opening it.
     pub gpu_buffer_limit: Option<u64>,
+    /// Whether the shown mesh (by key) lies on a sphere: worked out once per mesh.
+    on_sphere: Option<(u64, bool)>,
 }
 
 impl Default for OpenMesh {
@@ -56,6 +58,7 @@ impl Default for OpenMesh {
             next_key: 2,
             key: 1,
             gpu_buffer_limit: None,
+            on_sphere: None,
         }
     }
 }
@@ -71,6 +74,21 @@ impl OpenMesh {
     #[must_use]
     pub fn key(&self) -> u64 {
         self.key
+    }
+
+    /// Whether the shown mesh's vertices lie on a sphere (its edges curve in
+    /// stereographic), worked out once per mesh rather than every frame.
+    pub fn shown_on_sphere(&mut self) -> bool {
+        match self.on_sphere {
+            Some((key, on)) if key == self.key => on,
+            _ => {
+                let on = self
+                    .shown
+                    .on_sphere(crate::scene::curve::ON_SPHERE_TOLERANCE);
+                self.on_sphere = Some((self.key, on));
+                on
+            }
+        }
     }
 
     /// The name or path the open mesh came from.

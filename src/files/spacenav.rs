@@ -93,6 +93,12 @@ impl Spacenav {
         }
     }
 
+    /// The socket it reads.
+    #[must_use]
+    pub fn path(&self) -> &std::path::Path {
+        &self.path
+    }
+
     /// Whether the daemon is connected now.
     #[must_use]
     pub fn connected(&self) -> bool {
