@@ -247,3 +247,56 @@ fn cell_and_vertex_colours_are_validated_and_kept() {
         "out of range"
     );
 }
+
+/// Cell types travel as comments other readers skip; ours reads them back and checks
+/// them: a type out of range, a misnumbered name or a wrong count names the problem.
+#[test]
+fn cell_types_are_kept_as_comments_and_checked() {
+    let m = mesh::builtin("x5o3o3x").expect("runcinated 120-cell");
+    let text = write_4off(&m);
+    assert_eq!(m.cell_type_names(), ["o3o3x", "x2o3x", "x5o2x", "x5o3o"]);
+    assert!(text.contains("# cell-type 3 x5o3o\n"));
+    let (back, _) = parse_off4(&text, "back").expect("reads");
+    assert_eq!(back.cell_type_names(), m.cell_type_names());
+    let types = |m: &mesh::Mesh4| {
+        (0..m.cells().len())
+            .map(|c| m.cell_type(c))
+            .collect::<Vec<_>>()
+    };
+    assert_eq!(types(&back), types(&m));
+    // A file without the comments still reads, with no types.
+    let bare: String = text
+        .lines()
+        .filter(|l| !l.starts_with("# cell-type"))
+        .map(|l| format!("{l}\n"))
+        .collect();
+    assert!(
+        parse_off4(&bare, "bare")
+            .expect("reads")
+            .0
+            .cell_type_names()
+            .is_empty()
+    );
+    let cell_line = "1 0\n";
+    let base = "4OFF\n3 1 3 1\n0 0 0 0\n1 0 0 0\n0 1 0 0\n3 0 1 2\n";
+    for (comments, why) in [
+        (
+            "# cell-type 0 a\n# cell-types 1\n",
+            "not one of the 1 types",
+        ),
+        ("# cell-type 1 a\n# cell-types 0\n", "0 was expected"),
+        (
+            "# cell-type 0 a\n# cell-types 0 0\n",
+            "more cell types than the 1 cells",
+        ),
+        ("# cell-type 0 a\n", "0 cell types for 1 cells"),
+        ("# cell-type 0 a\n# cell-types x\n", "\"x\" is not one of"),
+    ] {
+        let text = format!("{base}{comments}{cell_line}");
+        let err = parse_off4(&text, "bad").expect_err(comments).to_string();
+        assert!(err.contains(why), "{comments:?}: {err}");
+    }
+    let ok = format!("{base}# cell-type 0 triangle\n# cell-types 0\n{cell_line}");
+    let (m, _) = parse_off4(&ok, "ok").expect("reads");
+    assert_eq!(m.cell_type_names(), ["triangle"]);
+}

@@ -333,11 +333,19 @@ fn the_library_lists_every_family_and_every_form_builds() {
         [6, 15, 15, 7, 15, 15]
     );
     assert_eq!(
-        (count("snub"), count("non-Wythoffian"), count("prisms")),
-        (1, 1, 5)
+        (
+            count("snub"),
+            count("non-Wythoffian"),
+            count("star"),
+            count("prisms")
+        ),
+        (1, 1, 10, 5)
     );
     for e in &lib {
         let m = mesh::builtin(&e.name).unwrap_or_else(|err| panic!("{}: {err}", e.name));
+        if e.family == "star" {
+            continue; // Their counts are checked in tests/star_polychora.rs.
+        }
         let (v, ed, f, c) = counts(&m);
         assert_eq!(
             v as i64 - ed as i64 + f as i64 - c as i64,

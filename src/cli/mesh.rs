@@ -50,6 +50,8 @@ struct Info {
     euler_characteristic: i64,
     circumradius: f32,
     generate_ms: f64,
+    /// How many times the cells wind round the centre, where it is known (1: convex).
+    density: Option<u32>,
     /// Cell types (e.g. the Wythoffian cells) and how many cells of each.
     cell_types: Vec<(String, usize)>,
     /// The parts of a LIST: name, vertices, edges, faces.
@@ -95,7 +97,13 @@ pub fn run(args: &MeshArgs) -> anyhow::Result<()> {
                 m.faces().len(),
                 m.cells().len(),
             );
+            let diagram = if crate::files::is_mesh_path(mesh) {
+                None
+            } else {
+                crate::mesh::diagram_of(mesh)
+            };
             let info = Info {
+                density: diagram.as_ref().and_then(crate::mesh::density),
                 name: m.name().to_owned(),
                 vertices: v,
                 edges: e,
@@ -136,11 +144,15 @@ pub fn run(args: &MeshArgs) -> anyhow::Result<()> {
                 notes: {
                     let mut notes = loaded.notes.clone();
                     // A branched D4 diagram repeats a B4 or F4 form: say which.
-                    if let Some(form) = crate::mesh::Diagram::parse(mesh)
-                        .ok()
-                        .and_then(|d| d.d4_form())
-                    {
+                    if let Some(form) = diagram.as_ref().and_then(|d| d.d4_form()) {
                         notes.push(format!("a D4 form of the {form}"));
+                    }
+                    if diagram.as_ref().is_some_and(|d| d.is_star()) {
+                        notes.push(
+                            "a star polytope: its faces or cells pass through one another, and \
+                             the counts are those of the abstract polytope"
+                                .to_owned(),
+                        );
                     }
                     notes
                 },
@@ -152,6 +164,9 @@ pub fn run(args: &MeshArgs) -> anyhow::Result<()> {
                     "{}: {v} vertices, {e} edges, {f} faces, {c} cells (V - E + F - C = {}), circumradius {:.6}, made in {generate_ms:.1} ms",
                     info.name, info.euler_characteristic, info.circumradius
                 ))?;
+                if let Some(d) = info.density {
+                    super::output::line(&format!("  density {d}"))?;
+                }
                 for (t, (name, n)) in info.cell_types.iter().enumerate() {
                     super::output::line(&format!("  cell type {t}: {n} × {name}"))?;
                 }

@@ -1,6 +1,8 @@
 //! Coxeter–Dynkin diagrams in the notation of Stella4D, Miratope and the polytope wikis:
 //! `x4o3o3o` is the tesseract. Nodes are `x` (ringed) or `o` (not); the numbers between
-//! them are branch labels (3, 4, 5; 2 means the nodes are not joined). A virtual node
+//! them are branch labels (3, 4, 5; 2 means the nodes are not joined), or the rational
+//! marks of the star polytopes (`5/2`, `5/3`, `3/2`, `4/3`, `5/4`: mirrors at π·q/p, so
+//! `x5/2o5o3o` is the small stellated 120-cell). A virtual node
 //! `*a` … `*d` makes the next branch start from that earlier node instead of the last, so
 //! branched diagrams are written too: `x3o3o *b3o` is D4, its fourth node joined to the
 //! second. A branch label followed by `*a` … closes a loop back to that node.
@@ -12,10 +14,55 @@ use super::MeshError;
 pub struct Diagram {
     /// Which nodes are ringed.
     pub ringed: [bool; 4],
-    /// The Coxeter matrix: branch labels between every two nodes (2: not joined).
-    matrix: [[u32; 4]; 4],
+    /// The Coxeter matrix: branch marks p/q between every two nodes (2/1: not joined).
+    matrix: [[Mark; 4]; 4],
     /// The text as parsed (spaces removed), which names the diagram.
     text: String,
+}
+
+/// A branch mark p/q: the two mirrors meet at the angle π·q/p. A whole label m is m/1;
+/// a star mark has q > 1.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub struct Mark {
+    /// The numerator: the two mirrors generate a dihedral group of order 2p.
+    pub p: u32,
+    /// The denominator, prime to p and less than it.
+    pub q: u32,
+}
+
+impl Mark {
+    const UNJOINED: Self = Self { p: 2, q: 1 };
+
+    /// The mark as written: `3`, `5/2`.
+    #[must_use]
+    pub fn to_text(self) -> String {
+        if self.q == 1 {
+            self.p.to_string()
+        } else {
+            format!("{}/{}", self.p, self.q)
+        }
+    }
+
+    /// The angle between the two mirrors, π·q/p.
+    #[must_use]
+    pub fn angle(self) -> f64 {
+        std::f64::consts::PI * f64::from(self.q) / f64::from(self.p)
+    }
+}
+
+/// Reads a mark's denominator after its `/`: p/q with 1 ≤ q < p and q prime to p.
+fn denominator(p: u32, c: Option<char>) -> Result<u32, String> {
+    let q = c.and_then(|c| c.to_digit(10)).ok_or_else(|| {
+        format!("a / in a branch mark must be followed by a digit, as in 5/2 (after {p}/)")
+    })?;
+    let coprime = (2..=q).all(|d| !(p.is_multiple_of(d) && q.is_multiple_of(d)));
+    if q == 0 || q >= p || !coprime {
+        return Err(format!(
+            "branch mark {p}/{q}: use a fraction p/q with q less than p and prime to it: \
+             3/2, 4/3, 5/2, 5/3 or 5/4"
+        ));
+    }
+    Ok(q)
 }
 
 /// Reads the node a virtual-node letter names: `a` is the first.
@@ -39,9 +86,9 @@ impl Diagram {
         };
         let chars: Vec<char> = text.chars().filter(|c| !c.is_whitespace()).collect();
         let mut ringed: Vec<bool> = Vec::new();
-        let mut matrix = [[2u32; 4]; 4];
+        let mut matrix = [[Mark::UNJOINED; 4]; 4];
         // The node the next branch starts from, and a label waiting for its node.
-        let (mut from, mut label): (Option<usize>, Option<u32>) = (None, None);
+        let (mut from, mut label): (Option<usize>, Option<Mark>) = (None, None);
         let mut i = 0;
         while i < chars.len() {
             let c = chars[i];
@@ -86,10 +133,20 @@ impl Diagram {
                             )));
                         }
                     };
+                    let q = if chars.get(i + 1) == Some(&'/') {
+                        i += 2;
+                        denominator(m, chars.get(i).copied()).map_err(&bad)?
+                    } else {
+                        1
+                    };
+                    let mark = Mark { p: m, q };
                     if from.is_none() || label.is_some() {
-                        return Err(bad(format!("branch label {m} is not between two nodes")));
+                        return Err(bad(format!(
+                            "branch label {} is not between two nodes",
+                            mark.to_text()
+                        )));
                     }
-                    label = Some(m);
+                    label = Some(mark);
                 }
             }
             i += 1;
@@ -112,9 +169,13 @@ impl Diagram {
             text: chars.iter().map(char::to_ascii_lowercase).collect(),
         };
         if !d.is_finite_group() {
-            return Err(bad(
-                "that diagram's group is infinite (not a spherical 4D polytope)".into(),
-            ));
+            return Err(bad(if d.is_star() {
+                "its mirrors cannot meet at those angles on the 3-sphere (the Gram matrix is \
+                 not positive definite), so there is no 4D polytope"
+                    .into()
+            } else {
+                "that diagram's group is infinite (not a spherical 4D polytope)".into()
+            }));
         }
         if let Some(part) = d.unringed_part() {
             return Err(bad(format!(
@@ -130,6 +191,9 @@ impl Diagram {
     /// whether the centre are ringed; `None` for any other diagram.
     #[must_use]
     pub fn d4_form(&self) -> Option<&'static str> {
+        if self.is_star() {
+            return None;
+        }
         let centre = (0..4).find(|&c| (0..4).filter(|&o| o != c).all(|o| self.m(c, o) == 3))?;
         let leaves: Vec<usize> = (0..4).filter(|&o| o != centre).collect();
         let apart = leaves
@@ -151,14 +215,27 @@ impl Diagram {
         })
     }
 
-    /// The Coxeter matrix entry m_ij.
+    /// The numerator of the Coxeter matrix entry m_ij: the two mirrors generate a dihedral
+    /// group of order 2·m_ij.
     #[must_use]
     pub fn m(&self, i: usize, j: usize) -> u32 {
+        self.mark(i, j).p
+    }
+
+    /// The branch mark between nodes i and j (1/1 on the diagonal).
+    #[must_use]
+    pub fn mark(&self, i: usize, j: usize) -> Mark {
         if i == j {
-            1
+            Mark { p: 1, q: 1 }
         } else {
             self.matrix[i.min(3)][j.min(3)]
         }
+    }
+
+    /// Whether any branch has a star mark (p/q with q > 1): the polytope self-intersects.
+    #[must_use]
+    pub fn is_star(&self) -> bool {
+        self.matrix.iter().flatten().any(|m| m.q > 1)
     }
 
     /// The finite linear rank-4 groups: A4 (3,3,3), B4 (4,3,3), F4 (3,4,3), H4 (5,3,3),
@@ -214,6 +291,39 @@ impl Diagram {
         })
     }
 
+    /// Whether `other` is the same diagram with its nodes numbered otherwise (so the same
+    /// polytope): `x5/2o5o3o` and `o3o5o5/2x`.
+    #[must_use]
+    pub fn same_polytope(&self, other: &Self) -> bool {
+        let mut perm = [0, 1, 2, 3];
+        let same = |p: &[usize; 4]| {
+            (0..4).all(|i| {
+                self.ringed[i] == other.ringed[p[i]]
+                    && (0..4).all(|j| self.mark(i, j) == other.mark(p[i], p[j]))
+            })
+        };
+        // Heap's algorithm over the 24 orderings.
+        let mut c = [0usize; 4];
+        if same(&perm) {
+            return true;
+        }
+        let mut i = 1;
+        while i < 4 {
+            if c[i] < i {
+                perm.swap(if i % 2 == 0 { 0 } else { c[i] }, i);
+                if same(&perm) {
+                    return true;
+                }
+                c[i] += 1;
+                i = 1;
+            } else {
+                c[i] = 0;
+                i += 1;
+            }
+        }
+        false
+    }
+
     /// The diagram as text, as it was written (spaces removed).
     #[must_use]
     pub fn to_text(&self) -> String {
@@ -228,7 +338,7 @@ impl Diagram {
             if i == j {
                 1.0
             } else {
-                -(std::f64::consts::PI / f64::from(self.m(i, j))).cos()
+                -self.mark(i, j).angle().cos()
             }
         };
         let mut l = [[0.0; 4]; 4];
@@ -273,7 +383,7 @@ impl Diagram {
         let mut out = String::new();
         for (n, &i) in order.iter().enumerate() {
             if n > 0 {
-                out.push_str(&self.m(order[n - 1], i).to_string());
+                out.push_str(&self.mark(order[n - 1], i).to_text());
             }
             out.push(if self.ringed[i] { 'x' } else { 'o' });
         }

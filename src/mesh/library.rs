@@ -1,26 +1,54 @@
 //! The library of built-in forms, family by family, for browsing: every ringing of the
-//! linear diagrams, the D4 forms, the snub and the grand antiprism, the prisms and some
-//! duoprisms. Names only; a form is built when it is shown or opened.
+//! linear diagrams, the D4 forms, the snub and the grand antiprism, the ten regular star
+//! polychora, the prisms and some duoprisms. Names only; a form is built when it is shown or opened.
 
-use super::names::NAMED_MESHES;
+use super::names::{BOWERS_NAMES, GRAND_ANTIPRISM, NAMED_MESHES, SNUB_24_CELL};
 
 /// One form of the library.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct LibraryEntry {
     /// Its family: "regular", "A4", "B4", "D4", "F4", "H4", "snub", "non-Wythoffian",
-    /// "prisms", "duoprisms".
+    /// "star", "prisms", "duoprisms".
     pub family: &'static str,
     /// What opens it: a name or a diagram.
     pub name: String,
     /// Its diagram, where it has one.
     pub diagram: Option<String>,
+    /// Other names that open it: Bowers's short name, a Schläfli symbol.
+    pub aliases: Vec<&'static str>,
 }
 
 fn entry(family: &'static str, name: impl Into<String>, diagram: Option<String>) -> LibraryEntry {
+    let name = name.into();
+    let mut aliases: Vec<&'static str> = Vec::new();
+    if let Some(m) = super::named_mesh(&name) {
+        aliases.extend(m.aliases);
+    }
+    if let Some(s) = super::star::star_polychoron(&name) {
+        aliases.extend(s.mesh.aliases);
+    }
+    if let Some(d) = &diagram {
+        aliases.extend(
+            BOWERS_NAMES
+                .iter()
+                .filter(|(_, bd)| bd == d)
+                .map(|(short, _)| *short),
+        );
+    }
+    for names in [&SNUB_24_CELL[..], &GRAND_ANTIPRISM[..]] {
+        if names[0] == name {
+            aliases.extend(
+                names[1..]
+                    .iter()
+                    .filter(|a| diagram.as_deref() != Some(**a)),
+            );
+        }
+    }
     LibraryEntry {
         family,
-        name: name.into(),
+        name,
         diagram,
+        aliases,
     }
 }
 
@@ -68,6 +96,11 @@ pub fn library() -> Vec<LibraryEntry> {
     out.push(entry("snub", "snub-24-cell", Some("s3s4o3o".to_owned())));
     out.push(entry("non-Wythoffian", "grand-antiprism", None));
     out.extend(
+        super::star::STAR_POLYCHORA
+            .iter()
+            .map(|s| entry("star", s.mesh.name, Some(s.mesh.diagram.to_owned()))),
+    );
+    out.extend(
         NAMED_MESHES
             .iter()
             .skip(6)
@@ -88,12 +121,14 @@ pub fn library() -> Vec<LibraryEntry> {
     out
 }
 
-/// Whether `entry` matches the typed `filter` (any case, in its name, diagram or family).
+/// Whether `entry` matches the typed `filter` (any case, in its name, an alias, its
+/// diagram or its family).
 #[must_use]
 pub fn matches(entry: &LibraryEntry, filter: &str) -> bool {
     let f = filter.trim().to_lowercase();
     f.is_empty()
         || entry.name.to_lowercase().contains(&f)
+        || entry.aliases.iter().any(|a| a.contains(&f))
         || entry.family.to_lowercase().contains(&f)
         || entry
             .diagram

@@ -559,13 +559,65 @@ impl Mesh4 {
     /// The number of face triangles ([`Self::face_triangles`] over every face).
     #[must_use]
     pub fn triangle_count(&self) -> usize {
-        self.faces.iter().map(|f| f.len().saturating_sub(2)).sum()
+        (0..self.faces.len())
+            .map(|f| self.face_triangle_count(f))
+            .sum()
     }
 
-    /// Face `f` cut into triangles: a fan from its first vertex (faces are convex).
-    pub fn face_triangles(&self, f: usize) -> impl Iterator<Item = [u32; 3]> + '_ {
+    /// How many triangles [`Self::face_triangles`] cuts face `f` into.
+    #[must_use]
+    pub fn face_triangle_count(&self, f: usize) -> usize {
+        let n = self.faces.get(f).map_or(0, Vec::len);
+        if n >= 3 && self.face_winding(f) > 1 {
+            n
+        } else {
+            n.saturating_sub(2)
+        }
+    }
+
+    /// How many times face `f`'s sides wind round its centroid, in its own plane: 1 for a
+    /// convex polygon, 2 for a pentagram {5/2}, 3 for a decagram {10/3}.
+    #[must_use]
+    pub fn face_winding(&self, f: usize) -> u32 {
+        let Some(face) = self.faces.get(f).filter(|face| face.len() >= 3) else {
+            return 1;
+        };
+        let corners: Vec<Vec4> = face.iter().map(|&i| self.vertices[i as usize]).collect();
+        let c = corners.iter().copied().sum::<Vec4>() / corners.len() as f32;
+        let u = (corners[0] - c).normalize_or_zero();
+        let v1 = corners[1] - c;
+        let w = (v1 - u * v1.dot(u)).normalize_or_zero();
+        if u == Vec4::ZERO || w == Vec4::ZERO {
+            return 1;
+        }
+        let angle = |p: Vec4| (p - c).dot(w).atan2((p - c).dot(u));
+        let turn: f32 = (0..corners.len())
+            .map(|k| {
+                let d = angle(corners[(k + 1) % corners.len()]) - angle(corners[k]);
+                // Each side turns by less than half a turn.
+                (d + std::f32::consts::PI).rem_euclid(std::f32::consts::TAU) - std::f32::consts::PI
+            })
+            .sum();
+        ((turn.abs() / std::f32::consts::TAU).round() as u32).max(1)
+    }
+
+    /// Face `f` cut into triangles, as their corners. A convex face is a fan from its first
+    /// corner; a star polygon (which winds round its centre more than once) is a fan from
+    /// its centroid, one triangle a side, so it is filled as the star it is and not as its
+    /// convex hull.
+    pub fn face_triangles(&self, f: usize) -> Vec<[Vec4; 3]> {
         let face = &self.faces[f];
-        (1..face.len() - 1).map(move |i| [face[0], face[i], face[i + 1]])
+        let at = |i: u32| self.vertices[i as usize];
+        if face.len() >= 3 && self.face_winding(f) > 1 {
+            let c = face.iter().map(|&i| at(i)).sum::<Vec4>() / face.len() as f32;
+            crate::mesh::face_edges(face)
+                .map(|[a, b]| [c, at(a), at(b)])
+                .collect()
+        } else {
+            (1..face.len().saturating_sub(1))
+                .map(|i| [at(face[0]), at(face[i]), at(face[i + 1])])
+                .collect()
+        }
     }
 }
 

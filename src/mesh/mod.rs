@@ -9,12 +9,14 @@ mod library;
 mod mesh4;
 mod names;
 mod off;
+mod off_types;
 mod oogl;
 mod products;
 mod read;
 mod section;
 mod section_files;
 mod snub;
+mod star;
 mod synthetic;
 mod tesseract;
 mod wythoff;
@@ -39,6 +41,7 @@ pub use read::{ReadError, read};
 pub use section::{SECTION_EPSILON, Section, SectionError, SectionFace, section};
 pub use section_files::{section_obj, section_off, section_stl};
 pub use snub::snub_24_cell;
+pub use star::{STAR_POLYCHORA, StarPolychoron, density, schlafli_diagram};
 pub use synthetic::random_edges;
 pub use tesseract::tesseract;
 pub use wythoff::wythoff;
@@ -47,6 +50,17 @@ pub use wythoff::wythoff;
 /// on every keystroke).
 pub fn check_name(name: &str) -> Result<(), MeshError> {
     names::Builtin::parse(name).map(|_| ())
+}
+
+/// The Coxeter–Dynkin diagram a built-in name, alias, Schläfli symbol or diagram stands
+/// for; `None` for products, files and the forms that have none.
+#[must_use]
+pub fn diagram_of(name: &str) -> Option<Diagram> {
+    match names::Builtin::parse(name).ok()? {
+        names::Builtin::Named(m) => Diagram::parse(m.diagram).ok(),
+        names::Builtin::Diagram(d) => Some(d),
+        _ => None,
+    }
 }
 
 /// A built-in mesh by name: a regular polychoron's name or alias, a product such as

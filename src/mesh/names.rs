@@ -57,6 +57,7 @@ pub fn builtin_names() -> impl Iterator<Item = &'static str> {
         .iter()
         .map(|m| m.name)
         .chain([GRAND_ANTIPRISM[0], SNUB_24_CELL[0]])
+        .chain(super::star::STAR_POLYCHORA.iter().map(|s| s.mesh.name))
         .chain(PRODUCT_EXAMPLES)
 }
 
@@ -157,7 +158,24 @@ pub fn looks_like_mesh_header(head: &str) -> bool {
 /// a mesh extension; whether it exists is for the caller to find out.)
 #[must_use]
 pub fn looks_like_file(text: &str) -> bool {
-    text.contains('/') || text.contains('\\') || has_mesh_extension(text)
+    !looks_like_diagram(text)
+        && (text.contains('/') || text.contains('\\') || has_mesh_extension(text))
+}
+
+/// Does typed text read as a diagram (`x5/2o5o3o`) or a Schläfli symbol (`{5/2,5,3}`),
+/// whose star marks hold a `/` that is no path separator?
+fn looks_like_diagram(text: &str) -> bool {
+    let compact: String = text
+        .chars()
+        .filter(|c| !c.is_whitespace())
+        .map(|c| c.to_ascii_lowercase())
+        .collect();
+    let schlafli = compact.starts_with('{')
+        && compact.ends_with('}')
+        && compact.chars().all(|c| "{}0123456789/,".contains(c));
+    let diagram = compact.starts_with(['x', 'o', 's'])
+        && compact.chars().all(|c| "xos0123456789/*abcd".contains(c));
+    schlafli || diagram
 }
 
 /// How much of a typed name messages echo: enough to recognise it, never a whole pasted
@@ -267,9 +285,23 @@ pub(super) enum Builtin {
 }
 
 impl Builtin {
-    /// Resolves a name, alias, product or diagram; an unknown name is an error naming it.
+    /// Resolves a name, alias, product, diagram or Schläfli symbol; an unknown name is an
+    /// error naming it.
     pub(super) fn parse(name: &str) -> Result<Self, MeshError> {
         let lower = name.trim().to_ascii_lowercase();
+        let compact: String = lower.chars().filter(|c| !c.is_whitespace()).collect();
+        if let Some(s) = super::star::star_polychoron(&compact) {
+            return Ok(Self::Named(&s.mesh));
+        }
+        if let Some(text) = super::star::schlafli_diagram(&compact) {
+            let text = text?;
+            let d = Diagram::parse(&text)?;
+            let named = NAMED_MESHES
+                .iter()
+                .chain(super::star::STAR_POLYCHORA.iter().map(|s| &s.mesh))
+                .find(|m| Diagram::parse(m.diagram).is_ok_and(|n| n.same_polytope(&d)));
+            return Ok(named.map_or(Self::Diagram(d), Self::Named));
+        }
         if let Some(product) = Product::parse(&lower) {
             return product.map(Self::Product).map_err(|e| match e {
                 MeshError::UnknownName(_) => MeshError::UnknownName(name.to_owned()),
@@ -285,11 +317,10 @@ impl Builtin {
         if GRAND_ANTIPRISM.contains(&lower.as_str()) {
             return Ok(Self::GrandAntiprism);
         }
-        let compact: String = lower.chars().filter(|c| !c.is_whitespace()).collect();
         if SNUB_24_CELL.contains(&compact.as_str()) {
             return Ok(Self::Snub24Cell);
         }
-        let diagram_like = compact.chars().all(|c| "xos2345*abcd".contains(c));
+        let diagram_like = compact.chars().all(|c| "xos2345/*abcd".contains(c));
         if diagram_like && compact.contains('s') && compact.len() >= 7 {
             return Err(MeshError::BadDiagram {
                 text: name.to_owned(),

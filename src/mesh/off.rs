@@ -320,6 +320,9 @@ pub fn parse_off4(text: &str, name: &str) -> Result<(Mesh4, OffKind), OffError> 
         }
         mesh = mesh.with_cell_colors(all)?;
     }
+    if let Some((types, names)) = super::off_types::read_cell_types(text, mesh.cells().len())? {
+        mesh = mesh.with_cell_types(types, names)?;
+    }
     Ok((mesh, kind))
 }
 
@@ -364,6 +367,7 @@ pub fn write_4off(mesh: &Mesh4) -> String {
         out.push('\n');
     }
     let _ = writeln!(out, "\n# Cells");
+    out.push_str(&super::off_types::cell_type_comments(mesh));
     for (i, c) in mesh.cells().iter().enumerate() {
         let idx: Vec<String> = c.iter().map(u32::to_string).collect();
         let _ = write!(out, "{} {}", c.len(), idx.join(" "));

@@ -53,12 +53,26 @@ struct Group {
 /// The largest group built here (H4) has 14400 elements; anything bigger is a bug.
 const MAX_ORDER: usize = 14_400;
 
-fn group(roots: &[[f64; 4]; 4]) -> Result<Group, MeshError> {
+/// Mirrors at star angles can generate an infinite (dense) group: `x5/2o4o3o` mixes H4's
+/// angles with B4's.
+fn infinite(diagram: &Diagram) -> MeshError {
+    MeshError::BadDiagram {
+        text: diagram.to_text(),
+        why: format!(
+            "its mirrors generate an infinite group (more than {MAX_ORDER} elements, the \
+             order of H4, the largest finite one), so there is no polytope"
+        ),
+    }
+}
+
+fn group(diagram: &Diagram, roots: &[[f64; 4]; 4]) -> Result<Group, MeshError> {
     let mirrors: Vec<DMat4> = roots
         .iter()
         .map(|r| reflection(DVec4::from_array(*r)))
         .collect();
-    let generic = solve_lower(roots, [1.0, 1.1, 1.2, 1.3]);
+    // Far from every mirror of the group, whatever the diagram: the Schwarz simplex of a
+    // star diagram is crossed by mirrors not in the diagram, so no round numbers.
+    let generic = solve_lower(roots, [1.0, 1.137, 1.291, 1.413]);
     let mut elements = vec![DMat4::IDENTITY];
     let mut next = Vec::new();
     let mut index: HashMap<[i64; 4], u32> = HashMap::from([(key(generic), 0)]);
@@ -73,7 +87,7 @@ fn group(roots: &[[f64; 4]; 4]) -> Result<Group, MeshError> {
                 Some(&j) => j,
                 None => {
                     if elements.len() >= MAX_ORDER {
-                        return Err(MeshError::TooLarge(elements.len()));
+                        return Err(infinite(diagram));
                     }
                     let j = elements.len() as u32;
                     elements.push(h);
@@ -88,6 +102,74 @@ fn group(roots: &[[f64; 4]; 4]) -> Result<Group, MeshError> {
     Ok(Group { elements, next })
 }
 
+/// Whether a vertex cycle visits a vertex twice (a doubled polygon such as {10/2}).
+fn has_repeat(cycle: &[u32]) -> bool {
+    let mut sorted = cycle.to_vec();
+    sorted.sort_unstable();
+    sorted.windows(2).any(|w| w[0] == w[1])
+}
+
+/// A face's key: its cycle from its least vertex, in the direction of the lesser
+/// neighbour. A pentagon and a pentagram on the same five vertices are two faces.
+fn canonical_cycle(cycle: &[u32]) -> Vec<u32> {
+    let n = cycle.len();
+    let start = (0..n).min_by_key(|&k| cycle[k]).unwrap_or(0);
+    let forward = cycle[(start + 1) % n] <= cycle[(start + n - 1) % n];
+    (0..n)
+        .map(|k| {
+            let at = if forward { start + k } else { start + n - k };
+            cycle[at % n]
+        })
+        .collect()
+}
+
+fn degenerate(diagram: &Diagram, i: usize, j: usize) -> MeshError {
+    MeshError::BadDiagram {
+        text: diagram.to_text(),
+        why: format!(
+            "the faces of nodes {} and {} (mark {}) are doubled polygons whose corners \
+             coincide in pairs (as x5/2x is {{10/2}}, a pentagon traced twice), so the \
+             figure is not a uniform polytope",
+            i + 1,
+            j + 1,
+            diagram.mark(i, j).to_text()
+        ),
+    }
+}
+
+/// Vertices that coincide beyond the seed's own mirrors make a degenerate figure: the
+/// number of vertices must be the group's order over that of the unringed mirrors'
+/// subgroup (the seed's stabiliser).
+fn check_vertices_distinct(diagram: &Diagram, w: &Group, vertices: usize) -> Result<(), MeshError> {
+    let unringed: Vec<usize> = (0..4).filter(|&i| !diagram.ringed[i]).collect();
+    let mut seen = vec![false; w.elements.len()];
+    let mut stack = vec![0usize];
+    seen[0] = true;
+    let mut order = 1;
+    while let Some(e) = stack.pop() {
+        for &i in &unringed {
+            let nb = w.next[e][i] as usize;
+            if !seen[nb] {
+                seen[nb] = true;
+                order += 1;
+                stack.push(nb);
+            }
+        }
+    }
+    if vertices * order == w.elements.len() {
+        Ok(())
+    } else {
+        Err(MeshError::BadDiagram {
+            text: diagram.to_text(),
+            why: format!(
+                "its vertices coincide in groups ({vertices} distinct points where a uniform \
+                 polytope has {}), so the figure is degenerate, not a uniform polytope",
+                w.elements.len() / order
+            ),
+        })
+    }
+}
+
 /// The uniform polychoron of `diagram`.
 pub fn wythoff(diagram: &Diagram) -> Result<Mesh4, MeshError> {
     let roots = diagram
@@ -98,7 +180,7 @@ pub fn wythoff(diagram: &Diagram) -> Result<Mesh4, MeshError> {
         })?;
     let b = diagram.ringed.map(|r| if r { 1.0 } else { 0.0 });
     let v0 = solve_lower(&roots, b);
-    let w = group(&roots)?;
+    let w = group(diagram, &roots)?;
     let n = w.elements.len();
 
     // Vertices, and the vertex of each group element.
@@ -113,6 +195,8 @@ pub fn wythoff(diagram: &Diagram) -> Result<Mesh4, MeshError> {
         });
         vertex_of.push(id);
     }
+
+    check_vertices_distinct(diagram, &w, vertices.len())?;
 
     let mut edges = Vec::new();
     let mut seen_edges = std::collections::HashSet::new();
@@ -152,10 +236,11 @@ pub fn wythoff(diagram: &Diagram) -> Result<Mesh4, MeshError> {
             if cycle.len() > 1 && cycle.first() == cycle.last() {
                 cycle.pop();
             }
+            if has_repeat(&cycle) {
+                return Err(degenerate(diagram, i, j));
+            }
             let id = if cycle.len() >= 3 {
-                let mut sorted = cycle.clone();
-                sorted.sort_unstable();
-                *face_ids.entry(sorted).or_insert_with(|| {
+                *face_ids.entry(canonical_cycle(&cycle)).or_insert_with(|| {
                     faces.push(cycle);
                     faces.len() as u32 - 1
                 })

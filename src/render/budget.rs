@@ -37,13 +37,15 @@ impl MeshBudget {
     #[must_use]
     pub fn of(mesh: &Mesh4) -> Self {
         let n = |x: usize| x as u64;
-        let triangles_of = |f: &Vec<u32>| n(f.len().saturating_sub(2));
         let faces = mesh.faces();
+        let triangles_of: Vec<u64> = (0..faces.len())
+            .map(|f| n(mesh.face_triangle_count(f)))
+            .collect();
         let (mut cell_tris, mut cell_edges) = (0u64, 0u64);
         for cell in mesh.cells() {
             for &f in cell {
                 if let Some(face) = faces.get(f as usize) {
-                    cell_tris += triangles_of(face);
+                    cell_tris += triangles_of[f as usize];
                     cell_edges += n(face.len());
                 }
             }
@@ -51,7 +53,7 @@ impl MeshBudget {
         Self {
             edges: n(mesh.edges().len()) * 3 * VEC4,
             points: n(mesh.vertices().len()) * VEC4,
-            triangles: faces.iter().map(triangles_of).sum::<u64>() * 6 * VEC4,
+            triangles: triangles_of.iter().sum::<u64>() * 6 * VEC4,
             line_indices: n(mesh.edges().len()) * 8,
             cell_triangles: cell_tris * 7 * VEC4,
             cell_edges: cell_edges * 5 * VEC4,

@@ -50,7 +50,6 @@ impl GpuMesh {
                 [vs[a as usize].to_array(), vs[b as usize].to_array(), color]
             })
             .collect();
-        let corner = |i: u32| vs[i as usize].to_array();
         // Faces: three corners, the face's colour from the file (alpha 0: none), and the
         // 4D normals of the (up to two) cells it bounds (zero: none), so 4D lighting can
         // shade each face once rather than once per cell.
@@ -62,8 +61,16 @@ impl GpuMesh {
             .enumerate()
             .flat_map(|(fi, _)| {
                 let [n1, n2] = normals.get(fi).copied().unwrap_or([[0.0; 4]; 2]);
-                mesh.face_triangles(fi)
-                    .map(move |[a, b, c]| [corner(a), corner(b), corner(c), face_color(fi), n1, n2])
+                mesh.face_triangles(fi).into_iter().map(move |[a, b, c]| {
+                    [
+                        a.to_array(),
+                        b.to_array(),
+                        c.to_array(),
+                        face_color(fi),
+                        n1,
+                        n2,
+                    ]
+                })
             })
             .collect();
         let point_data: Vec<[f32; 4]> = vs.iter().map(|v| v.to_array()).collect();
@@ -88,7 +95,15 @@ impl GpuMesh {
                     .copied()
                     .unwrap_or_else(|| face_color(f as usize));
                 for [a, b, t] in mesh.face_triangles(f as usize) {
-                    cell_tri_data.push([corner(a), corner(b), corner(t), c, n, info, color]);
+                    cell_tri_data.push([
+                        a.to_array(),
+                        b.to_array(),
+                        t.to_array(),
+                        c,
+                        n,
+                        info,
+                        color,
+                    ]);
                 }
                 for [a, b] in crate::mesh::face_edges(face) {
                     if seen.insert((a.min(b), a.max(b))) {

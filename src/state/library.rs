@@ -11,6 +11,8 @@ pub struct LibraryFacts {
     pub counts: [usize; 4],
     /// Its cell types, as "n × name", joined.
     pub cells: String,
+    /// Its density, for a star polytope whose density is known.
+    pub star_density: Option<u32>,
 }
 
 /// The library's forms and facts.
@@ -77,5 +79,8 @@ fn facts_of(name: &str) -> Result<LibraryFacts, String> {
             m.cells().len(),
         ],
         cells,
+        star_density: crate::mesh::diagram_of(name)
+            .filter(crate::mesh::Diagram::is_star)
+            .and_then(|d| crate::mesh::density(&d)),
     })
 }

@@ -17,7 +17,9 @@ pub fn library_ui(ui: &mut egui::Ui, lib: &mut LibraryView, shown: &mut bool) ->
                 let l = ui.label("Find");
                 ui.add(egui::TextEdit::singleline(&mut lib.filter).desired_width(160.0))
                     .labelled_by(l.id)
-                    .on_hover_text("Only forms whose name, diagram or family holds this");
+                    .on_hover_text(
+                        "Only forms whose name, short name, diagram or family holds this",
+                    );
             });
             let mut family = "";
             for (e, f) in lib.entries.iter().zip(&lib.facts) {
@@ -31,7 +33,11 @@ pub fn library_ui(ui: &mut egui::Ui, lib: &mut LibraryView, shown: &mut bool) ->
                 let facts = match f {
                     Some(Ok(f)) => {
                         let [v, ed, fa, c] = f.counts;
-                        format!("{v} V, {ed} E, {fa} F, {c} C; {}", f.cells)
+                        let density = f
+                            .star_density
+                            .map(|d| format!("; density {d}"))
+                            .unwrap_or_default();
+                        format!("{v} V, {ed} E, {fa} F, {c} C; {}{density}", f.cells)
                     }
                     Some(Err(e)) => e.clone(),
                     None => "…".to_owned(),
@@ -48,6 +54,9 @@ pub fn library_ui(ui: &mut egui::Ui, lib: &mut LibraryView, shown: &mut bool) ->
                         && d != &e.name
                     {
                         ui.weak(d);
+                    }
+                    if !e.aliases.is_empty() {
+                        ui.weak(e.aliases.join(", "));
                     }
                     ui.weak(facts);
                 });
