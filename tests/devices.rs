@@ -203,3 +203,72 @@ fn no_daemon_is_quiet() {
     assert!(!bad.status.success());
     assert!(String::from_utf8_lossy(&bad.stderr).contains("0.1 to 3600"));
 }
+
+/// The gamepad's default mapping, through its pure state: each stick axis, trigger and
+/// shoulder alone pushes only its device axis, with the issue's planes (left stick xw
+/// and yw, right stick the 3D turn, triggers ±zw, shoulders ±xy); A, B and Start act
+/// once a press; values out of range or not finite are tamed.
+#[test]
+fn the_gamepad_default_mapping_pushes_the_documented_axes() {
+    use hyperarc::control::{PadAction, PadAxis, PadButton, PadEvent, PadMapping, PadState, Pads};
+    let m = PadMapping::default();
+    // Device axes: 0 tx (xw), 1 ty (yw), 2 tz (zw), 3 rx (yz), 4 ry (zx), 5 rz (xy).
+    for (event, axis, sign) in [
+        (PadEvent::Axis(PadAxis::LeftStickX, 1.0), 0, 1.0),
+        (PadEvent::Axis(PadAxis::LeftStickY, 1.0), 1, 1.0),
+        (PadEvent::Axis(PadAxis::RightStickX, 1.0), 4, 1.0),
+        (PadEvent::Axis(PadAxis::RightStickY, 1.0), 3, -1.0),
+        (PadEvent::Axis(PadAxis::RightTrigger, 1.0), 2, 1.0),
+        (PadEvent::Axis(PadAxis::LeftTrigger, 1.0), 2, -1.0),
+        (PadEvent::Button(PadButton::RightShoulder, true), 5, 1.0),
+        (PadEvent::Button(PadButton::LeftShoulder, true), 5, -1.0),
+    ] {
+        let mut s = PadState::default();
+        assert_eq!(s.apply(event, &m), None);
+        let want: [f32; 6] = std::array::from_fn(|k| if k == axis { sign } else { 0.0 });
+        assert_eq!(s.axes6(&m), want, "{event:?}");
+    }
+    // Both triggers cancel; a stick out of range is clamped, NaN is rest.
+    let mut s = PadState::default();
+    s.apply(PadEvent::Axis(PadAxis::LeftTrigger, 1.0), &m);
+    s.apply(PadEvent::Axis(PadAxis::RightTrigger, 1.0), &m);
+    s.apply(PadEvent::Axis(PadAxis::LeftStickX, 7.0), &m);
+    s.apply(PadEvent::Axis(PadAxis::LeftStickY, f32::NAN), &m);
+    assert_eq!(s.axes6(&m), [1.0, 0.0, 0.0, 0.0, 0.0, 0.0]);
+    // Actions fire on the press only, once.
+    let mut s = PadState::default();
+    let press = |s: &mut PadState, b, down| s.apply(PadEvent::Button(b, down), &m);
+    assert_eq!(
+        press(&mut s, PadButton::South, true),
+        Some(PadAction::AddKey)
+    );
+    assert_eq!(
+        press(&mut s, PadButton::South, true),
+        None,
+        "held, no repeat"
+    );
+    assert_eq!(press(&mut s, PadButton::South, false), None);
+    assert_eq!(press(&mut s, PadButton::East, true), Some(PadAction::Undo));
+    assert_eq!(press(&mut s, PadButton::Start, true), Some(PadAction::Play));
+    assert_eq!(press(&mut s, PadButton::North, true), None, "unbound");
+    // Two pads add up; an unplugged one lets go; a flood of pad ids is capped.
+    let mut pads = Pads::default();
+    pads.apply(1, PadEvent::Axis(PadAxis::LeftStickX, 0.5), &m);
+    pads.apply(2, PadEvent::Axis(PadAxis::LeftStickX, 0.25), &m);
+    assert_eq!(pads.axes6(&m)[0], 0.75);
+    pads.apply(1, PadEvent::Disconnected, &m);
+    assert_eq!(pads.axes6(&m)[0], 0.25);
+    for id in 100..10_000 {
+        pads.apply(id, PadEvent::Axis(PadAxis::LeftStickY, 1.0), &m);
+    }
+    assert_eq!(pads.axes6(&m)[1], 1.0, "clamped");
+    assert_eq!(pads.count(), 16, "the list stays small");
+    // The mapping round-trips through the settings' JSON.
+    let s = DeviceSettings::default();
+    let back: DeviceSettings =
+        serde_json::from_str(&serde_json::to_string(&s).expect("json")).expect("back");
+    assert_eq!(back, s);
+    // Old settings without a pad mapping get the default one.
+    let old: DeviceSettings = serde_json::from_str(r#"{"dead_zone":0.2}"#).expect("old");
+    assert_eq!(old.pad, PadMapping::default());
+}

@@ -3,7 +3,8 @@
 
 use std::time::{Duration, Instant};
 
-use crate::control::{DeviceSettings, device_step, plane_rates};
+use crate::control::{DeviceSettings, PadEvent, PadSource, Pads, device_step, plane_rates};
+use crate::files::gamepad::GilrsPads;
 use crate::files::spacenav::{self, Spacenav, SpnavEvent};
 use crate::math::Rot4;
 
@@ -27,6 +28,22 @@ struct EventLine<'a> {
 }
 
 #[derive(serde::Serialize)]
+struct PadLine {
+    device: &'static str,
+    pad: usize,
+    event: PadEvent,
+}
+
+/// The gamepads line: their names, none, or why they cannot be read.
+fn pads_line(pads: &GilrsPads) -> String {
+    match (pads.unavailable(), pads.pads()) {
+        (Some(why), _) => why,
+        (None, names) if names.is_empty() => "gamepads: none found".to_owned(),
+        (None, names) => format!("gamepads: {}", names.join(", ")),
+    }
+}
+
+#[derive(serde::Serialize)]
 struct OrientationLine {
     orientation: crate::scene::Orientation,
 }
@@ -35,6 +52,7 @@ struct OrientationLine {
 pub fn run(args: &DevicesArgs) -> anyhow::Result<()> {
     let path = spacenav::socket_path();
     let mut mouse = Spacenav::new(path.clone());
+    let mut pads = GilrsPads::open(None);
     let Some(seconds) = args.watch else {
         mouse.poll();
         let state = if mouse.connected() {
@@ -46,7 +64,7 @@ pub fn run(args: &DevicesArgs) -> anyhow::Result<()> {
             "space mouse: spacenavd at {} ({state})",
             path.display()
         ))?;
-        super::output::line("gamepads: not supported in this build yet")?;
+        super::output::line(&pads_line(&pads))?;
         return Ok(());
     };
     if !(0.1..=3600.0).contains(&seconds) {
@@ -56,7 +74,30 @@ pub fn run(args: &DevicesArgs) -> anyhow::Result<()> {
     let mut rot = Rot4::IDENTITY;
     let start = Instant::now();
     let mut was_connected = false;
+    let mut pad_state = Pads::default();
+    let mut last = Instant::now();
+    if !pads.pads().is_empty() {
+        super::output::note(&pads_line(&pads));
+    }
     while start.elapsed().as_secs_f64() < seconds {
+        for (pad, event) in pads.poll() {
+            pad_state.apply(pad, event, &settings.pad);
+            let line = if args.json {
+                serde_json::to_string(&PadLine {
+                    device: "gamepad",
+                    pad,
+                    event,
+                })?
+            } else {
+                format!("gamepad {pad}: {event:?}")
+            };
+            super::output::line(&line)?;
+        }
+        // Held sticks and triggers turn by the time they are held.
+        let dt = last.elapsed().as_secs_f64().min(0.1);
+        last = Instant::now();
+        let axes = pad_state.axes6(&settings.pad);
+        rot = device_step(plane_rates(axes, &settings), dt) * rot;
         for e in mouse.poll() {
             if let SpnavEvent::Motion { axes, period_ms } = e {
                 // The daemon's period, kept sane: a stall does not turn by seconds.

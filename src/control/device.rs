@@ -36,6 +36,8 @@ pub struct DeviceSettings {
     pub invert: [bool; 6],
     /// Swap the translations with the rotations (devices that report them the other way).
     pub swap: bool,
+    /// How a gamepad's sticks, triggers and buttons map onto the six axes and actions.
+    pub pad: super::gamepad::PadMapping,
 }
 
 impl Default for DeviceSettings {
@@ -47,6 +49,7 @@ impl Default for DeviceSettings {
             curve: 1.5,
             invert: [false; 6],
             swap: false,
+            pad: super::gamepad::PadMapping::default(),
         }
     }
 }

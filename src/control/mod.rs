@@ -7,6 +7,7 @@
 mod arcball;
 mod camera;
 mod device;
+mod gamepad;
 mod history;
 mod rolling_ball;
 mod snap;
@@ -14,6 +15,10 @@ mod snap;
 pub use arcball::{ArcballDrag, ArcballMode, Ball, ball_point};
 pub use camera::{POINTS_PER_NOTCH, ZOOM_SECONDS, ZOOM_STEP, ZoomGlide, orbit, zoomed};
 pub use device::{Axes6, DeviceMode, DeviceSettings, device_step, moving, plane_rates};
+pub use gamepad::{
+    AxisTarget, ButtonBinding, PAD_AXES, PAD_BUTTONS, PadAction, PadAxis, PadButton, PadEvent,
+    PadMapping, PadSource, PadState, Pads,
+};
 pub use history::History;
 pub use rolling_ball::{Momentum, RollingMode, rolling_step};
 pub use snap::nearest_axis_aligned;

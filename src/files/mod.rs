@@ -4,6 +4,7 @@
 mod animate;
 mod atomic;
 mod complete;
+pub mod gamepad;
 mod model3;
 mod read;
 pub mod spacenav;

@@ -24,4 +24,8 @@ pub struct EditBuffers {
     pub device_axes: [f32; 6],
     /// What the Devices section says of the space mouse.
     pub device_status: String,
+    /// The six axes the gamepads push now (−1..1).
+    pub pad_axes: [f32; 6],
+    /// What the Devices section says of the gamepads.
+    pub pad_status: String,
 }

@@ -117,12 +117,7 @@ pub fn side_panel(
             super::display_panel::theme_choice(ui);
         });
         section(ui, "Devices", |ui| {
-            super::devices_panel::devices_ui(
-                ui,
-                &mut state.controls.device,
-                &edits.device_status,
-                edits.device_axes,
-            );
+            super::devices_panel::devices_ui(ui, &mut state.controls.device, edits);
         });
         let preset = state.preset;
         section(ui, "Style", |ui| {
