@@ -87,7 +87,12 @@ fn every_interactive_widget_of_the_window_has_a_tooltip() {
     let Some(mut h) = tall("every_interactive_widget_of_the_window_has_a_tooltip", size) else {
         return;
     };
-    for section in ["Auto-rotate speeds (°/s)", "Cells", "Lighting", "Gamepad mapping"] {
+    for section in [
+        "Auto-rotate speeds (°/s)",
+        "Cells",
+        "Lighting",
+        "Gamepad mapping",
+    ] {
         h.get_by_role_and_label(Role::DisclosureTriangle, section)
             .click();
         h.run();

@@ -4,61 +4,16 @@
 //! Without Xvfb the test skips loudly, and fails with HYPERARC_REQUIRE_GPU=1 (CI
 //! installs it).
 
-use std::process::{Child, Command, Stdio};
-use std::time::{Duration, Instant};
+mod common;
 
-/// A private X server, killed on drop.
-struct Xvfb {
-    child: Child,
-    display: String,
-}
+use std::process::Command;
 
-impl Drop for Xvfb {
-    fn drop(&mut self) {
-        let _ = self.child.kill();
-        let _ = self.child.wait();
-    }
-}
-
-fn xvfb(test: &str) -> Option<Xvfb> {
-    // A display number of our own: several test binaries may run at once.
-    let n = 100 + std::process::id() % 800;
-    let child = Command::new("Xvfb")
-        .arg(format!(":{n}"))
-        .args(["-screen", "0", "1024x768x24", "-nolisten", "tcp"])
-        .stdout(Stdio::null())
-        .stderr(Stdio::null())
-        .spawn();
-    let child = match child {
-        Ok(c) => c,
-        Err(e) => {
-            assert!(
-                std::env::var("HYPERARC_REQUIRE_GPU").as_deref() != Ok("1"),
-                "{test}: Xvfb is required (HYPERARC_REQUIRE_GPU=1) but cannot start: {e}"
-            );
-            eprintln!("{test}: SKIPPED, no Xvfb: {e}");
-            return None;
-        }
-    };
-    let socket = format!("/tmp/.X11-unix/X{n}");
-    let start = Instant::now();
-    while !std::path::Path::new(&socket).exists() {
-        assert!(
-            start.elapsed() < Duration::from_secs(20),
-            "Xvfb :{n} did not start"
-        );
-        std::thread::sleep(Duration::from_millis(50));
-    }
-    Some(Xvfb {
-        child,
-        display: format!(":{n}"),
-    })
-}
+use common::xvfb::xvfb;
 
 #[test]
 fn the_window_benchmark_opens_on_the_mesh_and_prints_json() {
     let test = "the_window_benchmark_opens_on_the_mesh_and_prints_json";
-    let Some(x) = xvfb(test) else { return };
+    let Some(x) = xvfb(test, 0) else { return };
     let runtime = std::env::temp_dir().join(format!("hyperarc-xdg-{}", std::process::id()));
     std::fs::create_dir_all(&runtime).expect("runtime dir");
     let out = Command::new(env!("CARGO_BIN_EXE_hyperarc"))

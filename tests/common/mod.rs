@@ -83,3 +83,4 @@ pub mod approx;
 pub mod golden;
 pub mod gpu;
 pub mod ui;
+pub mod xvfb;
