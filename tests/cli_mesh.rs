@@ -178,3 +178,42 @@ fn info_and_render_read_meshview_and_geomview_files() {
         (160, 100)
     );
 }
+
+/// `bench --library` times every form of the library: one row each, in library order, with
+/// the form's own counts (timings are not checked).
+#[test]
+fn bench_library_has_a_row_for_every_form() {
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_hyperarc"))
+        .args(["bench", "--library"])
+        .output()
+        .expect("runs");
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let text = String::from_utf8(out.stdout).expect("utf-8");
+    let rows: Vec<&str> = text.lines().skip(2).collect();
+    let lib = hyperarc::mesh::library();
+    assert_eq!(rows.len(), lib.len(), "{text}");
+    for (row, e) in rows.iter().zip(&lib) {
+        let m = hyperarc::mesh::builtin(&e.name).expect("builds");
+        let counts = format!(
+            "| {} | {} | {}, {}, {}, {} |",
+            e.family,
+            e.name,
+            m.vertices().len(),
+            m.edges().len(),
+            m.faces().len(),
+            m.cells().len()
+        );
+        assert!(row.starts_with(&counts), "{row} vs {counts}");
+        let ms: f64 = row
+            .trim_end_matches(" |")
+            .rsplit("| ")
+            .next()
+            .and_then(|t| t.parse().ok())
+            .unwrap_or(-1.0);
+        assert!(ms >= 0.0, "a time in {row}");
+    }
+}

@@ -35,6 +35,9 @@ pub struct BenchArgs {
     /// Only the mesh library table (generation and polychoron frame times).
     #[arg(long)]
     pub meshes_only: bool,
+    /// Only how long each form of the library takes to build (no GPU needed).
+    #[arg(long, conflicts_with_all = ["window", "meshes_only"])]
+    pub library: bool,
     /// Time the real window instead: it opens on `--mesh`, turns continuously with
     /// continuous repaint for `--seconds`, and closes (needs a display).
     #[arg(long)]
@@ -91,6 +94,9 @@ pub fn run(args: &BenchArgs) -> anyhow::Result<()> {
     }
     if args.window {
         return super::bench_window::run(args, seconds);
+    }
+    if args.library {
+        return super::bench_library::run();
     }
     let gpu = Gpu::headless()?;
     let size = [args.width, args.height];

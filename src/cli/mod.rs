@@ -5,6 +5,7 @@
 
 pub mod animate;
 pub mod bench;
+mod bench_library;
 mod bench_window;
 pub mod devices;
 pub mod keyframes;
