@@ -392,3 +392,43 @@ fn bowers_short_names() {
         );
     }
 }
+
+/// The library's thumbnails: one segment an edge (spread out past the cap), every end in
+/// the −1..1 square, the farthest exactly on it, and each end the image of its vertex.
+#[test]
+fn thumbnails_draw_the_edges_in_a_unit_square() {
+    use hyperarc::scene::Projection4;
+    use hyperarc::scene::thumbnail::{MAX_SEGMENTS, thumbnail, thumbnail_rotation};
+    let pen = mesh::builtin("5-cell").expect("5-cell");
+    let t = thumbnail(&pen);
+    assert_eq!(t.len(), 10);
+    let reach = t.iter().flatten().map(|c| c.abs()).fold(0.0f32, f32::max);
+    assert!((reach - 1.0).abs() < 1e-6, "{reach}");
+    // Edge 0's first end, projected by hand: rotate, perspective, drop z, scale.
+    let rot = thumbnail_rotation();
+    let s = 1.0 / pen.circumradius();
+    let ends: Vec<glam::Vec2> = pen
+        .vertices()
+        .iter()
+        .map(|&v| {
+            let p = Projection4::default()
+                .view3_from_world4(rot.rotate_f32(v * s))
+                .expect("in front");
+            glam::Vec2::new(p.x, p.y)
+        })
+        .collect();
+    let far = ends
+        .iter()
+        .map(|e| e.abs().max_element())
+        .fold(0.0f32, f32::max);
+    let [a, _] = pen.edges()[0];
+    let want = ends[a as usize] / far;
+    assert!((t[0][0] - want.x).abs() < 1e-6 && (t[0][1] - want.y).abs() < 1e-6);
+    let big = thumbnail(&mesh::builtin("x5x3x3x").expect("big"));
+    assert!(
+        big.len() <= MAX_SEGMENTS && big.len() > MAX_SEGMENTS / 2,
+        "{}",
+        big.len()
+    );
+    assert!(big.iter().flatten().all(|c| c.abs() <= 1.0 + 1e-6));
+}

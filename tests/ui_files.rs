@@ -336,3 +336,34 @@ fn the_library_lists_forms_with_their_counts_and_opens_one() {
         "the rectified 24-cell opened"
     );
 }
+
+/// The star family in the library: found by a Bowers name, with its density, the
+/// abstract counts and a thumbnail (looked at in the saved picture).
+#[test]
+fn the_library_finds_star_polychora_by_bowers_name_with_their_density() {
+    let Some(mut h) = harness("the_library_finds_star_polychora") else {
+        return;
+    };
+    h.get_by_role_and_label(
+        egui::accesskit::Role::DisclosureTriangle,
+        "Library of forms",
+    )
+    .click_accesskit();
+    h.run_steps(4);
+    let find = h
+        .get_all_by_role(egui::accesskit::Role::TextInput)
+        .find(|n| n.accesskit_node().label().as_deref() == Some("Find"))
+        .expect("the filter");
+    find.focus();
+    h.run_steps(2);
+    h.event(egui::Event::Text("120-cell".into()));
+    h.run_steps(30);
+    h.get_by_label_contains("120 V, 720 E, 720 F, 120 C; 120 × x5/2o5o; density 66");
+    h.get_by_label_contains("gashi, {5/2,5,5/2}");
+    let _ = h
+        .render()
+        .map(|img| img.save(std::env::temp_dir().join("hyperarc-ui-library-star.png")));
+    h.get_by_label("grand-stellated-120-cell").click();
+    h.run();
+    assert_eq!(h.state().mesh().edges().len(), 720, "it opened");
+}

@@ -17,6 +17,7 @@ pub mod preview;
 mod projection;
 mod slice;
 pub mod stereo;
+pub mod thumbnail;
 
 pub use camera::Camera3;
 pub use lighting::{AMBIENT, Lighting, LightingMode, SHININESS, cell_light, triangle_light};

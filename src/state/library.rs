@@ -5,7 +5,7 @@
 use crate::mesh::LibraryEntry;
 
 /// What the library shows of a form once it is built.
-#[derive(Clone, Debug, PartialEq, Eq)]
+#[derive(Clone, Debug, PartialEq)]
 pub struct LibraryFacts {
     /// Vertices, edges, faces and cells.
     pub counts: [usize; 4],
@@ -13,10 +13,12 @@ pub struct LibraryFacts {
     pub cells: String,
     /// Its density, for a star polytope whose density is known.
     pub star_density: Option<u32>,
+    /// Its edges in a general view, as segments in a −1..1 square (y up).
+    pub thumbnail: Vec<[f32; 4]>,
 }
 
 /// The library's forms and facts.
-#[derive(Clone, Debug, Default, PartialEq, Eq)]
+#[derive(Clone, Debug, Default, PartialEq)]
 pub struct LibraryView {
     /// Every form, in family order.
     pub entries: Vec<LibraryEntry>,
@@ -79,6 +81,7 @@ fn facts_of(name: &str) -> Result<LibraryFacts, String> {
             m.cells().len(),
         ],
         cells,
+        thumbnail: crate::scene::thumbnail::thumbnail(&m),
         star_density: crate::mesh::diagram_of(name)
             .filter(crate::mesh::Diagram::is_star)
             .and_then(|d| crate::mesh::density(&d)),

@@ -30,6 +30,10 @@ pub fn library_ui(ui: &mut egui::Ui, lib: &mut LibraryView, shown: &mut bool) ->
                     family = e.family;
                     ui.strong(family);
                 }
+                let thumb = match f {
+                    Some(Ok(f)) => f.thumbnail.as_slice(),
+                    _ => &[],
+                };
                 let facts = match f {
                     Some(Ok(f)) => {
                         let [v, ed, fa, c] = f.counts;
@@ -43,6 +47,7 @@ pub fn library_ui(ui: &mut egui::Ui, lib: &mut LibraryView, shown: &mut bool) ->
                     None => "…".to_owned(),
                 };
                 ui.horizontal_wrapped(|ui| {
+                    draw_thumbnail(ui, thumb);
                     if ui
                         .button(&e.name)
                         .on_hover_text(format!("Open {}", e.name))
@@ -64,4 +69,20 @@ pub fn library_ui(ui: &mut egui::Ui, lib: &mut LibraryView, shown: &mut bool) ->
         });
     *shown = header.body_returned.is_some();
     open
+}
+
+/// The side of a thumbnail, in points.
+const THUMB: f32 = 40.0;
+
+/// A form's edges, small, in the weak text colour; an empty square until they are made.
+fn draw_thumbnail(ui: &mut egui::Ui, segments: &[[f32; 4]]) {
+    let (rect, _) = ui.allocate_exact_size(egui::vec2(THUMB, THUMB), egui::Sense::hover());
+    let painter = ui.painter_at(rect);
+    let c = rect.center();
+    let half = 0.5 * THUMB - 2.0;
+    let at = |x: f32, y: f32| egui::pos2(c.x + x * half, c.y - y * half);
+    let stroke = egui::Stroke::new(0.6, ui.visuals().weak_text_color());
+    for [x0, y0, x1, y1] in segments {
+        painter.line_segment([at(*x0, *y0), at(*x1, *y1)], stroke);
+    }
 }
