@@ -14,7 +14,6 @@ pub const MAX_SEGMENTS: usize = 600;
 
 /// The view every thumbnail is drawn from: turned off every axis and every cell's plane,
 /// so no edges line up behind one another (xw 20°, yz 25°, xy 15°).
-#[must_use]
 pub fn thumbnail_rotation() -> Rot4 {
     [(Plane::Xw, 20.0f64), (Plane::Yz, 25.0), (Plane::Xy, 15.0)]
         .into_iter()
