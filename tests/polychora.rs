@@ -309,11 +309,64 @@ fn the_snub_24_cell() {
     // A word that merely starts with s is an unknown name, not an alternation.
     let e = mesh::builtin("solidus").expect_err("unknown");
     assert!(e.to_string().contains("unknown mesh"), "{e}");
-    let e = mesh::builtin("s3s3s3s").expect_err("not built");
+    // Other alternations are refused with the reason, naming the diagram. The omnisnub
+    // 5-cell and 24-cell are the published non-uniform ones: no seed equalises their
+    // edges.
+    for (d, why) in [
+        ("s3s3s3s", "its edges are not all equal"),
+        ("s3s4s3s", "its edges are not all equal"),
+        ("s3o3o3o", "odd branch 3"),
+        ("o3s4s3o", "odd branch 3"),
+        ("s3s4x3o", "only a 2 may join them"),
+        // The half tesseract (the 16-cell) and the icosahedral prism as an alternation:
+        // equal edges are possible, but they are not built this way.
+        ("s4o3o3o", "only s3s4o3o, the snub 24-cell, is built"),
+        ("s3s3s2x", "only s3s4o3o, the snub 24-cell, is built"),
+    ] {
+        let e = mesh::builtin(d).expect_err(d).to_string();
+        assert!(e.contains(d) && e.contains(why), "{d}: {e}");
+    }
+}
+
+/// The alternation check against what is known: the snub 24-cell's diagram has a seed
+/// with equal edges, and at that seed its two edge classes (the snub triangles' and the
+/// ones across the removed vertices) agree; the omnisnub 5-cell's best seed leaves them
+/// unequal.
+#[test]
+fn the_alternation_check_finds_the_snub_seed() {
+    let d = Diagram::parse("x3x4o3o").expect("x3x4o3o");
+    let snub = [true, true, false, false];
+    let mesh::Alternation::Uniform(b) = mesh::check_alternation(&d, snub, "s3s4o3o").expect("ok")
+    else {
+        panic!("s3s4o3o is uniform");
+    };
+    // Gosset's snub 24-cell divides the truncated 24-cell's edges in the golden ratio:
+    // the seed's distances from the two ringed mirrors are 1 : φ.
+    let phi = (1.0 + 5f64.sqrt()) / 2.0;
+    assert!((b[1] / b[0] - phi).abs() < 1e-6, "{b:?}");
+    // Its classes: |v0 − R1 R2 v0| and 4 b2 cos(π/4). Recomputed here from the roots.
+    let roots = d.gram_cholesky().expect("finite");
+    let n = |i: usize| glam::DVec4::from_array(roots[i]);
+    let mut v = [0.0; 4];
+    for i in 0..4 {
+        let s: f64 = (0..i).map(|k| roots[i][k] * v[k]).sum();
+        v[i] = (b[i] - s) / roots[i][i];
+    }
+    let v0 = glam::DVec4::from_array(v);
+    let refl = |n: glam::DVec4, x: glam::DVec4| x - n * (2.0 * n.dot(x));
+    let snub_edge = (v0 - refl(n(0), refl(n(1), v0))).length();
+    let across = 4.0 * b[1] * std::f64::consts::FRAC_PI_4.cos();
     assert!(
-        e.to_string().contains("s3s3s3s") && e.to_string().contains("s3s4o3o"),
-        "{e}"
+        (snub_edge / across - 1.0).abs() < 1e-6,
+        "{snub_edge} {across}"
     );
+    let d5 = Diagram::parse("x3x3x3x").expect("x3x3x3x");
+    match mesh::check_alternation(&d5, [true; 4], "s3s3s3s").expect("ok") {
+        mesh::Alternation::UnequalEdges { shortest, longest } => {
+            assert!(shortest < 0.99 && longest > 1.01, "{shortest} {longest}");
+        }
+        other => panic!("s3s3s3s is not uniform: {other:?}"),
+    }
 }
 
 /// The library lists every family, and every form in it builds.

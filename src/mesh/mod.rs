@@ -2,6 +2,7 @@
 //!
 //! Pure: no GPU, no file IO. Construction validates every index.
 
+mod alternation;
 mod coxeter;
 mod diminish;
 mod grand_antiprism;
@@ -21,6 +22,7 @@ mod synthetic;
 mod tesseract;
 mod wythoff;
 
+pub use alternation::{Alternation, check as check_alternation};
 pub use coxeter::Diagram;
 pub use grand_antiprism::grand_antiprism;
 pub use library::{LibraryEntry, library, matches as library_matches};

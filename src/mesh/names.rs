@@ -322,16 +322,57 @@ impl Builtin {
         }
         let diagram_like = compact.chars().all(|c| "xos2345/*abcd".contains(c));
         if diagram_like && compact.contains('s') && compact.len() >= 7 {
-            return Err(MeshError::BadDiagram {
-                text: name.to_owned(),
-                why: "of the alternated (s) diagrams only s3s4o3o, the snub 24-cell, is built \
-                      so far"
-                    .into(),
-            });
+            return Err(refuse_alternation(&compact));
         }
         if lower.starts_with(['x', 'o']) && lower.len() >= 7 {
             return Diagram::parse(&lower).map(Self::Diagram);
         }
         Err(MeshError::UnknownName(name.to_owned()))
+    }
+}
+
+/// Why an alternated diagram other than the snub 24-cell's is not built: it cannot be
+/// alternated, its edges cannot all be equal, or (uniform after all) it is not built yet.
+fn refuse_alternation(compact: &str) -> MeshError {
+    let as_ringed = compact.replace('s', "x");
+    let d = match Diagram::parse(&as_ringed) {
+        Ok(d) => d,
+        Err(MeshError::BadDiagram { why, .. }) => {
+            return MeshError::BadDiagram {
+                text: compact.to_owned(),
+                why,
+            };
+        }
+        Err(e) => return e,
+    };
+    let mut snub = [false; 4];
+    let mut node = 0;
+    let mut chars = compact.chars();
+    while let Some(c) = chars.next() {
+        match c {
+            '*' => {
+                chars.next();
+            }
+            'x' | 'o' | 's' if node < 4 => {
+                snub[node] = c == 's';
+                node += 1;
+            }
+            _ => {}
+        }
+    }
+    let why = match super::alternation::check(&d, snub, compact) {
+        Err(e) => return e,
+        Ok(super::alternation::Alternation::UnequalEdges { shortest, longest }) => format!(
+            "alternating it does not give a uniform polytope: its edges are not all equal. \
+             Whatever the seed, the edge classes stay between {shortest:.3} and {longest:.3} \
+             of their mean length"
+        ),
+        Ok(super::alternation::Alternation::Uniform(_)) => "alternating it can give equal \
+             edges, but of the alternations only s3s4o3o, the snub 24-cell, is built so far"
+            .to_owned(),
+    };
+    MeshError::BadDiagram {
+        text: compact.to_owned(),
+        why,
     }
 }
