@@ -257,6 +257,7 @@ fn cell_types_are_kept_as_comments_and_checked() {
     assert_eq!(m.cell_type_names(), ["o3o3x", "x2o3x", "x5o2x", "x5o3o"]);
     assert!(text.contains("# cell-type 3 x5o3o\n"));
     let (back, _) = parse_off4(&text, "back").expect("reads");
+    assert!(!back.self_intersecting(), "a convex form is not marked");
     assert_eq!(back.cell_type_names(), m.cell_type_names());
     let types = |m: &mesh::Mesh4| {
         (0..m.cells().len())

@@ -182,3 +182,75 @@ fn golden_slices() {
     let img = r.render(&both.view(), &generic(), size).expect("render");
     common::golden::check_golden("both-120-cell-trace", &img, size);
 }
+
+/// A star polytope's slice: its cells pass through themselves, so the section is no
+/// convex hull. The CPU cuts each cell as the cones from its centre over its face
+/// triangles, as the GPU does; each pixel well inside one of the CPU's polygons is lit,
+/// each far from all of them dark.
+#[test]
+fn a_star_polytopes_slice_is_the_cones_the_gpu_fills() {
+    let test = "a_star_polytopes_slice_is_the_cones_the_gpu_fills";
+    for (name, h) in [("small-stellated-120-cell", 0.15), ("great-120-cell", -0.1)] {
+        let m = mesh::builtin(name).expect("mesh");
+        assert!(m.self_intersecting(), "{name}");
+        let Some(r) = renderer(test, &m) else {
+            return;
+        };
+        let mut scene = Scene::default();
+        scene.slice.mode = ViewMode::Slice;
+        scene.slice.offset = h;
+        let rot = generic();
+        let img = r.render(&scene.view(), &rot, [W, H]).expect("render");
+        let _ = image::save_buffer(
+            std::env::temp_dir().join(format!("hyperarc-star-slice-{name}.png")),
+            &img,
+            W,
+            H,
+            image::ExtendedColorType::Rgba8,
+        );
+        let s = mesh::section(&m, &rot, f64::from(h)).expect("finite");
+        assert!(
+            s.faces.len() > 100,
+            "{name}: the cones' pieces ({})",
+            s.faces.len()
+        );
+        let px = screen_points(&scene, &s);
+        let polys: Vec<Vec<DVec2>> = s
+            .faces
+            .iter()
+            .map(|f| {
+                let p: Vec<DVec2> = f.vertices.iter().map(|&i| px[i as usize]).collect();
+                hull(p)
+            })
+            .filter(|p| p.len() >= 3)
+            .collect();
+        let bg = scene.style.background;
+        let (mut inside, mut outside) = (0, 0);
+        for y in 0..H {
+            for x in 0..W {
+                let c = DVec2::new(f64::from(x) + 0.5, f64::from(y) + 0.5);
+                let depth = polys
+                    .iter()
+                    .map(|p| inside_by(p, c))
+                    .fold(f64::NEG_INFINITY, f64::max);
+                if depth > 2.0 {
+                    inside += 1;
+                    assert!(
+                        lit(&img, x, y, bg),
+                        "{name}: ({x}, {y}) is in the section but dark"
+                    );
+                } else if depth < -3.0 {
+                    outside += 1;
+                    assert!(
+                        !lit(&img, x, y, bg),
+                        "{name}: ({x}, {y}) is off the section but lit"
+                    );
+                }
+            }
+        }
+        assert!(
+            inside > 1000 && outside > 1000,
+            "{name}: {inside} in, {outside} out"
+        );
+    }
+}

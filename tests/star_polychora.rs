@@ -239,11 +239,14 @@ fn diagrams_with_no_uniform_polytope_are_refused_with_the_reason() {
 }
 
 #[test]
-fn star_forms_round_trip_through_4off_with_their_cell_types() {
-    for name in ["sishi", "gax", "x5/2o5o3x"] {
+fn star_forms_round_trip_through_4off_with_their_cell_types_and_mark() {
+    for name in ["sishi", "gax", "gohi", "x5/2o5o3x"] {
         let m = mesh::builtin(name).expect(name);
         let text = mesh::write_4off(&m);
         let (back, _) = mesh::parse_off4(&text, name).expect("reads back");
+        // The mark survives even where every face is convex (gohi's pentagons): its
+        // sections are cut as the cones the renderer fills.
+        assert!(back.self_intersecting(), "{name}");
         assert_eq!(counts(&back), counts(&m), "{name}");
         assert_eq!(back.faces(), m.faces(), "{name}: faces in order, as cycles");
         assert_eq!(back.cell_type_names(), m.cell_type_names(), "{name}");

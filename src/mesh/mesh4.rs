@@ -171,6 +171,9 @@ pub struct Mesh4 {
     cell_colors: Vec<[f32; 4]>,
     parts: Vec<Part>,
     frames: Vec<Vec<Vec4>>,
+    /// Its faces or cells pass through one another (a star polytope): sections cut the
+    /// cells as the cones from their centres that the renderer fills, not as convex hulls.
+    self_intersecting: bool,
 }
 
 impl Mesh4 {
@@ -262,6 +265,7 @@ impl Mesh4 {
             cell_colors: Vec::new(),
             parts: Vec::new(),
             frames: Vec::new(),
+            self_intersecting: false,
         })
     }
 
@@ -500,6 +504,20 @@ impl Mesh4 {
             })
             .collect()
     }
+
+    /// The mesh marked as a star polytope (faces or cells that pass through one another).
+    #[must_use]
+    pub fn marked_self_intersecting(mut self) -> Self {
+        self.self_intersecting = true;
+        self
+    }
+
+    /// Whether the mesh is a star polytope: marked so, or with a star polygon face.
+    #[must_use]
+    pub fn self_intersecting(&self) -> bool {
+        self.self_intersecting || (0..self.faces.len()).any(|f| self.face_winding(f) > 1)
+    }
+
     /// The same mesh under another name.
     #[must_use]
     pub fn renamed(mut self, name: &str) -> Self {

@@ -16,6 +16,7 @@ mod products;
 mod read;
 mod section;
 mod section_files;
+mod section_star;
 mod snub;
 mod star;
 mod synthetic;

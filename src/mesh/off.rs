@@ -320,6 +320,12 @@ pub fn parse_off4(text: &str, name: &str) -> Result<(Mesh4, OffKind), OffError> 
         }
         mesh = mesh.with_cell_colors(all)?;
     }
+    if text
+        .lines()
+        .any(|l| l.trim_end() == super::off_types::SELF_INTERSECTING)
+    {
+        mesh = mesh.marked_self_intersecting();
+    }
     if let Some((types, names)) = super::off_types::read_cell_types(text, mesh.cells().len())? {
         mesh = mesh.with_cell_types(types, names)?;
     }
@@ -353,6 +359,9 @@ pub fn write_4off(mesh: &Mesh4) -> String {
         mesh.edges().len(),
         mesh.cells().len()
     );
+    if mesh.self_intersecting() {
+        let _ = writeln!(out, "{}", super::off_types::SELF_INTERSECTING);
+    }
     let _ = writeln!(out, "\n# Vertices");
     for v in mesh.vertices() {
         let _ = writeln!(out, "{} {} {} {}", v.x, v.y, v.z, v.w);

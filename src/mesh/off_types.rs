@@ -15,6 +15,8 @@ use super::off::OffError;
 
 const TYPE: &str = "# cell-type ";
 const TYPES: &str = "# cell-types ";
+/// Marks a star polytope, whose cells pass through one another.
+pub const SELF_INTERSECTING: &str = "# self-intersecting";
 /// Cell types per `# cell-types` line, so no line grows without bound.
 const PER_LINE: usize = 40;
 

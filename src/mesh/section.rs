@@ -9,6 +9,10 @@
 //! merge into one. For surfaces and curves (no cells) the section is the set of segments
 //! where faces cross, and the points where lone edges cross.
 //!
+//! A star polytope's cells pass through themselves, so their sections are no convex hulls:
+//! they are cut as the renderer fills them, as cones from the cell's centre over its face
+//! triangles (`section_star`).
+//!
 //! Computed in f64 from the mesh's f32 coordinates; points within [`SECTION_EPSILON`] of
 //! each other, or of the hyperplane, count as one, or as on it.
 
@@ -73,8 +77,8 @@ pub enum SectionError {
 /// Points, merged when closer than [`SECTION_EPSILON`] (a grid of that size, searched with
 /// its neighbours).
 #[derive(Default)]
-struct PointSet {
-    points: Vec<DVec3>,
+pub(super) struct PointSet {
+    pub(super) points: Vec<DVec3>,
     grid: HashMap<[i64; 3], Vec<u32>>,
 }
 
@@ -84,7 +88,7 @@ impl PointSet {
         [k(p.x), k(p.y), k(p.z)]
     }
 
-    fn insert(&mut self, p: DVec3) -> u32 {
+    pub(super) fn insert(&mut self, p: DVec3) -> u32 {
         let [x, y, z] = Self::key(p);
         for dx in -1..=1 {
             for dy in -1..=1 {
@@ -178,6 +182,8 @@ pub fn section(mesh: &Mesh4, rot: &Rot4, offset: f64) -> Result<Section, Section
     };
     let (edges, faces) = if mesh.cells().is_empty() {
         (surface_segments(mesh, &mut cut), Vec::new())
+    } else if mesh.self_intersecting() {
+        super::section_star::star_section(mesh, rot, offset, &mut cut.points)
     } else {
         let faces = merge_coplanar(polytope_faces(mesh, rot, &mut cut), &cut.points.points);
         (sides_of(&faces), faces)

@@ -303,6 +303,11 @@ pub fn wythoff(diagram: &Diagram) -> Result<Mesh4, MeshError> {
             cell_types.push(t);
         }
     }
-    Mesh4::new(diagram.to_text(), vertices, edges, faces, cells)?
-        .with_cell_types(cell_types, type_names)
+    let mesh = Mesh4::new(diagram.to_text(), vertices, edges, faces, cells)?
+        .with_cell_types(cell_types, type_names)?;
+    Ok(if diagram.is_star() {
+        mesh.marked_self_intersecting()
+    } else {
+        mesh
+    })
 }
