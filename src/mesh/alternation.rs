@@ -47,16 +47,6 @@ fn reflect(n: DVec4, v: DVec4) -> DVec4 {
     v - n * (2.0 * n.dot(v))
 }
 
-/// The seed on the unringed mirrors at distances `b` from the others.
-fn seed(roots: &[[f64; 4]; 4], b: [f64; 4]) -> DVec4 {
-    let mut v = [0.0; 4];
-    for i in 0..4 {
-        let s: f64 = (0..i).map(|k| roots[i][k] * v[k]).sum();
-        v[i] = (b[i] - s) / roots[i][i];
-    }
-    DVec4::from_array(v)
-}
-
 /// One edge class's length for the seed distances `b`.
 #[derive(Clone, Copy, Debug)]
 enum Class {
@@ -119,7 +109,8 @@ fn classes(d: &Diagram, snub: [bool; 4], text: &str) -> Result<Vec<Class>, MeshE
 }
 
 fn lengths(roots: &[[f64; 4]; 4], classes: &[Class], b: [f64; 4]) -> Vec<f64> {
-    let v0 = seed(roots, b);
+    // The seed: on the unringed mirrors, at distances b from the others.
+    let v0 = super::wythoff::solve_lower(roots, b);
     let n = |i: usize| DVec4::from_array(roots[i]);
     classes
         .iter()

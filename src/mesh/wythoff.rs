@@ -30,7 +30,7 @@ fn reflection(n: DVec4) -> DMat4 {
 }
 
 /// The point with n_i · v = b_i (forward substitution: the roots are lower triangular).
-fn solve_lower(roots: &[[f64; 4]; 4], b: [f64; 4]) -> DVec4 {
+pub(super) fn solve_lower(roots: &[[f64; 4]; 4], b: [f64; 4]) -> DVec4 {
     let mut v = [0.0; 4];
     for i in 0..4 {
         let s: f64 = (0..i).map(|k| roots[i][k] * v[k]).sum();
