@@ -2,6 +2,8 @@
 //! omnitruncated 120-cell, Euler's V − E + F − C = 0 for every ringing of A4, B4, F4 and
 //! H4, and the geometry of the result (equal edges, planar faces, vertices on a sphere).
 
+mod common;
+
 use hyperarc::mesh::{self, Diagram, Mesh4, wythoff};
 
 fn counts(m: &Mesh4) -> (usize, usize, usize, usize) {
@@ -13,8 +15,8 @@ fn counts(m: &Mesh4) -> (usize, usize, usize, usize) {
     )
 }
 
-/// Euler's V − E + F − C = 0, edges all of length 2, one circumsphere, faces closed cycles
-/// of edges, and every cell closed (each of its edges on exactly two of its faces).
+/// Euler's V − E + F − C = 0, and the geometry of `common::polytope`: edges all of
+/// length 2, one circumsphere, flat faces closed by edges, every cell closed.
 fn assert_uniform(text: &str, m: &Mesh4) {
     let (v, e, f, c) = counts(m);
     assert_eq!(
@@ -22,46 +24,7 @@ fn assert_uniform(text: &str, m: &Mesh4) {
         0,
         "{text}: Euler ({v}, {e}, {f}, {c})"
     );
-    // Uniform: every edge has length 2, every vertex is on one sphere.
-    let vs = m.vertices();
-    let r = vs[0].length();
-    for p in vs {
-        assert!((p.length() - r).abs() < 1e-3 * r, "{text}: not on a sphere");
-    }
-    for &[a, b] in m.edges() {
-        let len = (vs[a as usize] - vs[b as usize]).length();
-        assert!((len - 2.0).abs() < 1e-3, "{text}: edge of length {len}");
-    }
-    // Faces are closed cycles of edges; every face lies in a 2-plane.
-    let edge_set: std::collections::HashSet<(u32, u32)> = m
-        .edges()
-        .iter()
-        .map(|&[a, b]| (a.min(b), a.max(b)))
-        .collect();
-    for f in m.faces() {
-        for k in 0..f.len() {
-            let (a, b) = (f[k], f[(k + 1) % f.len()]);
-            assert!(
-                edge_set.contains(&(a.min(b), a.max(b))),
-                "{text}: face side is not an edge"
-            );
-        }
-    }
-    // Every cell is a closed polyhedron: each of its edges is on exactly two of its faces.
-    for cell in m.cells() {
-        let mut uses = std::collections::HashMap::new();
-        for &fi in cell {
-            let f = &m.faces()[fi as usize];
-            for k in 0..f.len() {
-                let (a, b) = (f[k], f[(k + 1) % f.len()]);
-                *uses.entry((a.min(b), a.max(b))).or_insert(0) += 1;
-            }
-        }
-        assert!(
-            uses.values().all(|&u| u == 2),
-            "{text}: a cell is not closed"
-        );
-    }
+    common::polytope::assert_geometry(text, m);
 }
 
 #[test]

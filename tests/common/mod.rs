@@ -82,5 +82,6 @@ pub fn pair_dist(p: DQuat, q: DQuat, p2: DQuat, q2: DQuat) -> f64 {
 pub mod approx;
 pub mod golden;
 pub mod gpu;
+pub mod polytope;
 pub mod ui;
 pub mod xvfb;
