@@ -302,13 +302,11 @@ fn export_browse_chooses_the_folder_and_keeps_the_name() {
     let _ = std::fs::remove_dir_all(&dir);
 }
 
-/// The library: open it, the facts arrive a few a frame, the filter narrows it, and a
-/// click opens the form.
-#[test]
-fn the_library_lists_forms_with_their_counts_and_opens_one() {
-    let Some(mut h) = harness("the_library_lists_forms") else {
-        return;
-    };
+/// Opens the library and types `filter` into its Find field.
+fn open_library_and_find(
+    h: &mut egui_kittest::Harness<'_, hyperarc::app::ViewerApp>,
+    filter: &str,
+) {
     h.get_by_role_and_label(
         egui::accesskit::Role::DisclosureTriangle,
         "Library of forms",
@@ -321,7 +319,17 @@ fn the_library_lists_forms_with_their_counts_and_opens_one() {
         .expect("the filter");
     find.focus();
     h.run_steps(2);
-    h.event(egui::Event::Text("*b3x".into()));
+    h.event(egui::Event::Text(filter.into()));
+}
+
+/// The library: open it, the facts arrive a few a frame, the filter narrows it, and a
+/// click opens the form.
+#[test]
+fn the_library_lists_forms_with_their_counts_and_opens_one() {
+    let Some(mut h) = harness("the_library_lists_forms") else {
+        return;
+    };
+    open_library_and_find(&mut h, "*b3x");
     h.run_steps(20);
     h.get_by_label_contains("96 V, 288 E, 240 F, 48 C; 24 × x3o3x, 24 × x2x2x");
     assert!(h.query_by_label("x3o3o *b3o").is_none(), "filtered out");
@@ -344,19 +352,7 @@ fn the_library_finds_star_polychora_by_bowers_name_with_their_density() {
     let Some(mut h) = harness("the_library_finds_star_polychora") else {
         return;
     };
-    h.get_by_role_and_label(
-        egui::accesskit::Role::DisclosureTriangle,
-        "Library of forms",
-    )
-    .click_accesskit();
-    h.run_steps(4);
-    let find = h
-        .get_all_by_role(egui::accesskit::Role::TextInput)
-        .find(|n| n.accesskit_node().label().as_deref() == Some("Find"))
-        .expect("the filter");
-    find.focus();
-    h.run_steps(2);
-    h.event(egui::Event::Text("120-cell".into()));
+    open_library_and_find(&mut h, "120-cell");
     h.run_steps(30);
     h.get_by_label_contains("120 V, 720 E, 720 F, 120 C; 120 × x5/2o5o; density 66");
     h.get_by_label_contains("gashi, {5/2,5,5/2}");
