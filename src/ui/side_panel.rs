@@ -264,7 +264,8 @@ fn mesh_section(
         *action = Some(PanelAction::SwitchReading);
     }
     ui.weak(
-        "Diagrams: x4o3o3o (tesseract), o5o3o3x (600-cell), x5x3x3x … Products: duoprism:5,7, \
+        "Diagrams: x4o3o3o (tesseract), o5o3o3x (600-cell), x5x3x3x, x3o3o *b3o, star marks \
+         as in x5/2o5o3o, Schläfli symbols as in {5/2,5,3} … Products: duoprism:5,7, \
          clifford-torus:32,32, hopf:grid,4, torus-knot:2,3. Files: 4OFF, nOFF, OFF, 4MESH and \
          the MESH family, nSKEL, VECT, DOT, LINE, LIST, FRAMES.",
     );
