@@ -448,3 +448,46 @@ fn thumbnails_draw_the_edges_in_a_unit_square() {
     );
     assert!(big.iter().flatten().all(|c| c.abs() <= 1.0 + 1e-6));
 }
+
+proptest::proptest! {
+    #![proptest_config(proptest::prelude::ProptestConfig::with_cases(400))]
+    /// Any text in the diagrams' alphabet (nodes, marks, star marks, virtual nodes,
+    /// Schläfli braces) is checked and built without a panic: a mesh or an error that
+    /// names the text.
+    #[test]
+    fn diagram_like_text_never_panics(
+        nodes in proptest::collection::vec(proptest::sample::select(vec!["x", "o", "s"]), 4),
+        marks in proptest::collection::vec(proptest::sample::select(vec![
+            "2", "3", "4", "5", "5/2", "5/3", "3/2", "4/3", "5/4", "6", "5/5", "/", "",
+        ]), 3),
+        virtual_node in proptest::sample::select(vec!["", "", "*a", "*b", "*c", "*e"]),
+        junk in proptest::sample::select(vec!["", "", "", "x", "{", "}", ",", "3"]),
+        schlafli in proptest::bool::ANY,
+    ) {
+        // Mostly well-formed diagrams (4 nodes, 3 marks, maybe a virtual node), some
+        // with a stray token; or the same marks as a Schläfli symbol.
+        let text = if schlafli {
+            format!("{{{},{},{}}}{junk}", marks[0], marks[1], marks[2])
+        } else {
+            format!(
+                "{}{}{}{}{}{virtual_node}{}{}{junk}",
+                nodes[0], marks[0], nodes[1], marks[1], nodes[2], marks[2], nodes[3]
+            )
+        };
+        let checked = mesh::check_name(&text);
+        let built = mesh::builtin(&text);
+        // What the check refuses is never built; what it passes builds, or is refused
+        // by building alone (a group found infinite, vertices that coincide).
+        if checked.is_err() {
+            proptest::prop_assert!(built.is_err(), "{text:?}");
+        } else if let Err(e) = &built {
+            proptest::prop_assert!(
+                matches!(e, mesh::MeshError::BadDiagram { .. }),
+                "{text:?}: {e}"
+            );
+        }
+        if let Err(e) = built {
+            proptest::prop_assert!(!e.to_string().is_empty());
+        }
+    }
+}
