@@ -1,6 +1,7 @@
 //! Gamepads through gilrs (evdev and udev on Linux), turned into the device layer's
-//! [`PadEvent`]s on a thread that blocks on gilrs and wakes the window. With no input subsystem (a container, a remote session) there are just
-//! no gamepads: nothing is printed and nothing fails.
+//! [`PadEvent`]s on a thread that blocks on gilrs and wakes the window. With no input
+//! subsystem (a container, a remote session) there are just no gamepads: nothing is
+//! printed and nothing fails.
 
 use std::sync::{Arc, Mutex, mpsc};
 use std::time::Duration;

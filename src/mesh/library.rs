@@ -1,6 +1,7 @@
 //! The library of built-in forms, family by family, for browsing: every ringing of the
 //! linear diagrams, the D4 forms, the snub and the grand antiprism, the ten regular star
-//! polychora, the prisms and some duoprisms. Names only; a form is built when it is shown or opened.
+//! polychora, the prisms and some duoprisms. Names only; a form is built when it is shown
+//! or opened.
 
 use super::names::{BOWERS_NAMES, GRAND_ANTIPRISM, NAMED_MESHES, SNUB_24_CELL};
 

@@ -59,7 +59,8 @@ pub fn read_cell_types(text: &str, cells: usize) -> Result<Option<CellTypes>, Of
                 return Err(bad(
                     l,
                     format!(
-                        "cell type {t:?}: the types are numbered 0, 1, … in order, so {} was expected",
+                        "cell type {t:?}: the types are numbered 0, 1, … in order, so {} was \
+                         expected",
                         names.len()
                     ),
                 ));
