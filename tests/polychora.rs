@@ -281,10 +281,10 @@ fn the_snub_24_cell() {
         ("s3o3o3o", "odd branch 3"),
         ("o3s4s3o", "odd branch 3"),
         ("s3s4x3o", "only a 2 may join them"),
-        // The half tesseract (the 16-cell) and the icosahedral prism as an alternation:
-        // equal edges are possible, but they are not built this way.
-        ("s4o3o3o", "only s3s4o3o, the snub 24-cell, is built"),
+        // The icosahedral prism and the half cubic prism as alternations: equal edges are
+        // possible, but they are not built this way.
         ("s3s3s2x", "only s3s4o3o, the snub 24-cell, is built"),
+        ("s4o3o2x", "only s3s4o3o, the snub 24-cell, is built"),
     ] {
         let e = mesh::builtin(d).expect_err(d).to_string();
         assert!(e.contains(d) && e.contains(why), "{d}: {e}");
@@ -489,5 +489,32 @@ proptest::proptest! {
         if let Err(e) = built {
             proptest::prop_assert!(!e.to_string().is_empty());
         }
+    }
+}
+
+/// The tesseract's half forms, alternated at the 4 end, are the D4 forms: each has the
+/// counts of the B4 form it repeats (the demitesseract is the 16-cell, the cantic
+/// tesseract the truncated 16-cell, the runcic the rectified tesseract, the runcicantic
+/// the bitruncated tesseract), either way round, under the name typed.
+#[test]
+fn half_forms_of_the_tesseract_are_its_d4_forms() {
+    for (half, twin) in [
+        ("s4o3o3o", "16-cell"),
+        ("s4o3x3o", "thex"),
+        ("s4o3o3x", "rit"),
+        ("s4o3x3x", "tah"),
+        ("o3o3o4s", "16-cell"),
+        ("x3x3o4s", "tah"),
+    ] {
+        let m = mesh::builtin(half).expect(half);
+        assert_eq!(
+            counts(&m),
+            counts(&mesh::builtin(twin).expect(twin)),
+            "{half}"
+        );
+        assert_eq!(m.name(), half);
+        assert_uniform(half, &m);
+        let d = mesh::diagram_of(half).expect("a D4 diagram");
+        assert!(d.d4_form().is_some(), "{half}");
     }
 }

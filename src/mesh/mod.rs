@@ -61,7 +61,7 @@ pub fn check_name(name: &str) -> Result<(), MeshError> {
 pub fn diagram_of(name: &str) -> Option<Diagram> {
     match names::Builtin::parse(name).ok()? {
         names::Builtin::Named(m) => Diagram::parse(m.diagram).ok(),
-        names::Builtin::Diagram(d) => Some(d),
+        names::Builtin::Diagram(d) | names::Builtin::HalfForm(d, _) => Some(d),
         _ => None,
     }
 }
@@ -77,5 +77,6 @@ pub fn builtin(name: &str) -> Result<Mesh4, MeshError> {
         names::Builtin::Diagram(d) => wythoff(&d),
         names::Builtin::GrandAntiprism => grand_antiprism(),
         names::Builtin::Snub24Cell => snub_24_cell(),
+        names::Builtin::HalfForm(d, name) => Ok(wythoff(&d)?.renamed(&name)),
     }
 }
