@@ -281,10 +281,13 @@ fn the_snub_24_cell() {
         ("s3o3o3o", "odd branch 3"),
         ("o3s4s3o", "odd branch 3"),
         ("s3s4x3o", "only a 2 may join them"),
+        // Found by the property test below (it panicked once): a lone s node.
+        ("s2o3x*b3o", "joined to no other node"),
+        ("s2o3o3x", "joined to no other node"),
         // The icosahedral prism and the half cubic prism as alternations: equal edges are
         // possible, but they are not built this way.
         ("s3s3s2x", "only s3s4o3o, the snub 24-cell, is built"),
-        ("s4o3o2x", "only s3s4o3o, the snub 24-cell, is built"),
+        ("s4s3s2x", "only s3s4o3o, the snub 24-cell, is built"),
     ] {
         let e = mesh::builtin(d).expect_err(d).to_string();
         assert!(e.contains(d) && e.contains(why), "{d}: {e}");
@@ -450,7 +453,7 @@ fn thumbnails_draw_the_edges_in_a_unit_square() {
 }
 
 proptest::proptest! {
-    #![proptest_config(proptest::prelude::ProptestConfig::with_cases(400))]
+    #![proptest_config(proptest::prelude::ProptestConfig::with_cases(3000))]
     /// Any text in the diagrams' alphabet (nodes, marks, star marks, virtual nodes,
     /// Schläfli braces) is checked and built without a panic: a mesh or an error that
     /// names the text.
@@ -492,7 +495,8 @@ proptest::proptest! {
     }
 }
 
-/// The tesseract's half forms, alternated at the 4 end, are the D4 forms: each has the
+/// The tesseract's half forms, alternated at the 4 end, are the D4 forms (and the cube
+/// prism's are prisms over A3's): each has the
 /// counts of the B4 form it repeats (the demitesseract is the 16-cell, the cantic
 /// tesseract the truncated 16-cell, the runcic the rectified tesseract, the runcicantic
 /// the bitruncated tesseract), either way round, under the name typed.
@@ -505,6 +509,11 @@ fn half_forms_of_the_tesseract_are_its_d4_forms() {
         ("s4o3x3x", "tah"),
         ("o3o3o4s", "16-cell"),
         ("x3x3o4s", "tah"),
+        // The cube's half forms over a segment: prisms over the tetrahedron and the
+        // truncated tetrahedron.
+        ("s4o3o2x", "tetrahedral-prism"),
+        ("s4o3x2x", "x3x3o2x"),
+        ("x2o3o4s", "tetrahedral-prism"),
     ] {
         let m = mesh::builtin(half).expect(half);
         assert_eq!(
@@ -514,7 +523,11 @@ fn half_forms_of_the_tesseract_are_its_d4_forms() {
         );
         assert_eq!(m.name(), half);
         assert_uniform(half, &m);
-        let d = mesh::diagram_of(half).expect("a D4 diagram");
-        assert!(d.d4_form().is_some(), "{half}");
+        let d = mesh::diagram_of(half).expect("a diagram");
+        assert_eq!(
+            d.d4_form().is_some(),
+            half.contains('3') && !half.contains('2'),
+            "{half}"
+        );
     }
 }

@@ -60,6 +60,20 @@ enum Class {
 
 /// The edge classes of `d` with `s` nodes `snub`, after checking the parity exists.
 fn classes(d: &Diagram, snub: [bool; 4], text: &str) -> Result<Vec<Class>, MeshError> {
+    // A single s node joined to nothing: half the vertices of a prism's segment is one
+    // end, so the alternation is one copy of the base. (Several such nodes alternate
+    // together: s2s2s2s is the 16-cell.)
+    let lone = (0..4).find(|&i| snub[i] && (0..4).all(|j| j == i || d.m(i, j) == 2));
+    if let Some(lone) = lone.filter(|_| snub.iter().filter(|s| **s).count() == 1) {
+        return Err(bad(
+            text,
+            format!(
+                "node {} (s) is joined to no other node: alternating a segment leaves one of \
+                 its ends, so the figure is flat, not a 4D polytope",
+                lone + 1
+            ),
+        ));
+    }
     let mut out = Vec::new();
     for i in 0..4 {
         for j in i + 1..4 {
@@ -195,6 +209,9 @@ pub fn check(d: &Diagram, snub: [bool; 4], text: &str) -> Result<Alternation, Me
         .ok_or_else(|| bad(text, "its group is infinite".into()))?;
     let classes = classes(d, snub, text)?;
     let free: Vec<usize> = (0..4).filter(|&i| d.ringed[i]).collect();
+    if free.is_empty() {
+        return Err(bad(text, "no node is ringed or alternated".into()));
+    }
     let at = |t: &[f64]| {
         let mut b = [0.0; 4];
         b[free[0]] = 1.0;
@@ -203,16 +220,20 @@ pub fn check(d: &Diagram, snub: [bool; 4], text: &str) -> Result<Alternation, Me
         }
         b
     };
-    if classes.len() <= 1 || free.len() == 1 {
-        let ls = lengths(&roots, &classes, at(&[]));
+    if classes.is_empty() {
+        return Err(bad(text, "alternating it leaves no edges".into()));
+    }
+    let dims = free.len().saturating_sub(1);
+    if classes.len() == 1 || dims == 0 {
+        let unit = vec![0.0; dims];
+        let ls = lengths(&roots, &classes, at(&unit));
         return Ok(if spread(&ls) < EQUAL {
-            Alternation::Uniform(at(&[]))
+            Alternation::Uniform(at(&unit))
         } else {
             unequal(&ls)
         });
     }
     let f = |t: &[f64]| spread(&lengths(&roots, &classes, at(t)));
-    let dims = free.len() - 1;
     // Several starts: the surface can have more than one valley.
     let starts = [0.0, 0.7, -0.7, 1.5, -1.5];
     let (best, value) = starts
