@@ -188,13 +188,7 @@ fn the_gpu_draws_the_arc_where_the_twin_puts_it() {
         H,
         image::ExtendedColorType::Rgba8,
     );
-    let clip = scene.camera.clip_from_view3(W as f32 / H as f32);
-    let viewport = glam::Vec2::new(W as f32, H as f32);
-    let to_image = |x: Vec4| {
-        let p = scene.projection.view3_from_world4(x).expect("in front");
-        let px = curve::pixels_from_view3(&clip, viewport, p).expect("in front");
-        (W as f32 / 2.0 + px.x, H as f32 / 2.0 - px.y)
-    };
+    let to_image = |x: Vec4| common::screen::image_point(&scene, [W, H], x);
     let near_lit = |(x, y): (f32, f32)| {
         let (x, y) = (x.round() as i32, y.round() as i32);
         (-1..=1).any(|dx| (-1..=1).any(|dy| lit(&img, x + dx, y + dy)))

@@ -9,7 +9,7 @@ use glam::Vec4;
 use hyperarc::math::Rot4;
 use hyperarc::mesh::{self, Diagram, Mesh4};
 use hyperarc::render::HeadlessRender;
-use hyperarc::scene::{Projection4, ProjectionKind, Scene, curve};
+use hyperarc::scene::{Projection4, ProjectionKind, Scene};
 
 /// Name, Bowers's name, Schläfli symbol, (V, E, F, C), density: Coxeter's table IV
 /// (the same as the Wikipedia table of the Schläfli–Hess polychora).
@@ -254,13 +254,7 @@ fn a_pentagram_is_filled_as_a_star_not_as_its_hull() {
         H,
         image::ExtendedColorType::Rgba8,
     );
-    let clip = scene.camera.clip_from_view3(W as f32 / H as f32);
-    let viewport = glam::Vec2::new(W as f32, H as f32);
-    let to_image = |x: Vec4| {
-        let p = scene.projection.view3_from_world4(x).expect("in front");
-        let px = curve::pixels_from_view3(&clip, viewport, p).expect("in front");
-        (W as f32 / 2.0 + px.x, H as f32 / 2.0 - px.y)
-    };
+    let to_image = |x: Vec4| common::screen::image_point(&scene, [W, H], x);
     assert!(lit(&img, to_image(Vec4::ZERO)), "the centre is filled");
     for k in 0..5 {
         assert!(lit(&img, to_image(tip(k) * 0.8)), "tip {k} is filled");

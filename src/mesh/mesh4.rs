@@ -266,7 +266,15 @@ impl Mesh4 {
             parts: Vec::new(),
             frames: Vec::new(),
             self_intersecting: false,
-        })
+        }
+        .with_star_faces_marked())
+    }
+
+    /// Marks the mesh self-intersecting when a face is a star polygon, found once here so
+    /// that asking costs nothing.
+    fn with_star_faces_marked(mut self) -> Self {
+        self.self_intersecting = (0..self.faces.len()).any(|f| self.face_winding(f) > 1);
+        self
     }
 
     /// The same mesh made of named parts. The parts' ranges must lie inside the mesh.
@@ -515,7 +523,7 @@ impl Mesh4 {
     /// Whether the mesh is a star polytope: marked so, or with a star polygon face.
     #[must_use]
     pub fn self_intersecting(&self) -> bool {
-        self.self_intersecting || (0..self.faces.len()).any(|f| self.face_winding(f) > 1)
+        self.self_intersecting
     }
 
     /// The same mesh under another name.

@@ -83,5 +83,6 @@ pub mod approx;
 pub mod golden;
 pub mod gpu;
 pub mod polytope;
+pub mod screen;
 pub mod ui;
 pub mod xvfb;

@@ -1,0 +1,14 @@
+//! Where a 4D point lands in a rendered picture, by the scene's own projection and camera:
+//! the CPU twin the GPU pictures are checked against.
+
+use glam::Vec4;
+use hyperarc::scene::{Scene, curve};
+
+/// The pixel (x right, y down) of world point `x` in a picture of `w` × `h` of `scene`.
+pub fn image_point(scene: &Scene, [w, h]: [u32; 2], x: Vec4) -> (f32, f32) {
+    let clip = scene.camera.clip_from_view3(w as f32 / h as f32);
+    let viewport = glam::Vec2::new(w as f32, h as f32);
+    let p = scene.projection.view3_from_world4(x).expect("in front");
+    let px = curve::pixels_from_view3(&clip, viewport, p).expect("in front");
+    (w as f32 / 2.0 + px.x, h as f32 / 2.0 - px.y)
+}
