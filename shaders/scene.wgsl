@@ -126,6 +126,8 @@ fn quad_from_clip_capped(vi: u32, ca_in: vec4<f32>, cb_in: vec4<f32>, wa: f32, w
 
 // One instance per edge, 6 vertices a segment: straight, one segment; curved, up to
 // `frame.edge_segments` along the arc, as many as its picture needs (the rest dropped).
+// Straight edges may be drawn unrolled instead (6 vertices an edge, one instance), which
+// `list_corner`'s modulo and the one segment allow.
 @vertex
 fn vs_edge(
     @builtin(vertex_index) vi: u32,
@@ -271,7 +273,8 @@ fn vs_point(@builtin(vertex_index) vi: u32, @location(0) v4: vec4<f32>) -> Point
         return out;
     }
     let radius = 0.5 * frame.vertex_size * frame.pixels_per_point;
-    let local = (quad_corner(vi) * 2.0 - 1.0) * (radius + 0.5);
+    // Six vertices a sprite, two triangles of a list (instanced or unrolled).
+    let local = (quad_corner(list_corner(vi)) * 2.0 - 1.0) * (radius + 0.5);
     out.position = vec4<f32>(c.xy + local * 2.0 / frame.viewport_px * c.w, c.z, c.w);
     var base = frame.point_color;
     if has_flag(FLAG_COLOR_BY_HOPF) {
@@ -373,7 +376,8 @@ fn grid_corner(small: u32, corner: u32, n: u32) -> vec2<f32> {
     return vec2<f32>(ij) / f32(n);
 }
 
-// One instance per triangle, so the whole triangle is at hand for the eye test. Curved,
+// One instance per triangle, or flat ones unrolled (each vertex carrying the triangle),
+// so the whole triangle is at hand for the eye test. Curved,
 // it is an n × n grid of small triangles on the sphere, n up to `frame.face_grid` as its
 // picture needs (3 vertices a small triangle; the rest dropped).
 @vertex
@@ -390,7 +394,8 @@ fn vs_face(
     let c = world4_from_model4(tri.c4);
     var out: FaceOut;
     if frame.face_grid <= 1u {
-        out = face_corner(vi, a, b, c, base);
+        // vi % 3: drawn unrolled, the vertex index counts on across triangles.
+        out = face_corner(vi % 3u, a, b, c, base);
     } else {
         let third = vec2<f32>(1.0 / 3.0, 1.0 / 3.0);
         let n = subdivisions_needed(a, b, face_point(a, b, c, third), (a + b + c) / 3.0, frame.face_grid);

@@ -29,6 +29,8 @@ pub struct GpuMesh {
     pub circumradius: f32,
     /// Every vertex lies on the circumsphere: edges may be drawn as curved arcs.
     pub on_sphere: bool,
+    /// The straight layers unrolled for drawing without instancing, where they fit.
+    pub(crate) unrolled: Unrolled,
     /// Bytes uploaded for this mesh.
     pub bytes: u64,
     /// The cell layers were left out: they do not fit the device's buffers.
@@ -138,9 +140,11 @@ impl GpuMesh {
             + std::mem::size_of_val(line_data.as_slice())
             + std::mem::size_of_val(cell_tri_data.as_slice())
             + std::mem::size_of_val(cell_edge_data.as_slice())) as u64;
+        let unrolled = Unrolled::upload(device, &edge_data, &tri_data, &point_data);
         Self {
             key,
-            bytes,
+            bytes: bytes + unrolled.bytes,
+            unrolled,
             edges: buffer(
                 "edges",
                 bytemuck::cast_slice(&edge_data),
@@ -181,6 +185,77 @@ impl GpuMesh {
             cells_dropped: !plan.cells && !mesh.cells().is_empty(),
         }
     }
+}
+
+/// The largest unrolled buffer: beyond it a layer is drawn instanced (its records are
+/// repeated for every corner, so it is 3 to 6 times its instanced buffer).
+const UNROLL_MAX_BYTES: usize = 64 << 20;
+
+/// Straight edges, flat face triangles and vertex sprites as plain triangle lists: each
+/// corner a vertex carrying its primitive's whole record, drawn as one instance. llvmpipe,
+/// the software rasteriser many users have, runs its vertex pipeline once per instance,
+/// so 3 to 6 vertices an instance cost far more than the vertices themselves (the
+/// 120-cell's faces: 13.7 ms a frame instanced, 8.5 ms unrolled, at any picture size).
+/// Curved edges and faces keep the instanced buffers (their vertex count varies).
+#[derive(Debug, Default)]
+pub(crate) struct Unrolled {
+    /// Six vertices an edge (two triangles of its quad).
+    pub(crate) edges: Option<wgpu::Buffer>,
+    /// Three vertices a face triangle.
+    pub(crate) triangles: Option<wgpu::Buffer>,
+    /// Six vertices a vertex sprite.
+    pub(crate) points: Option<wgpu::Buffer>,
+    /// Their bytes.
+    pub(crate) bytes: u64,
+}
+
+impl Unrolled {
+    /// Unrolls the records that fit [`UNROLL_MAX_BYTES`].
+    fn upload(
+        device: &wgpu::Device,
+        edges: &[[[f32; 4]; 3]],
+        triangles: &[[[f32; 4]; 6]],
+        points: &[[f32; 4]],
+    ) -> Self {
+        let mut out = Self::default();
+        let mut make = |label: &str, bytes: Option<Vec<u8>>| {
+            let bytes = bytes.filter(|b| !b.is_empty())?;
+            out.bytes += bytes.len() as u64;
+            Some(
+                device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+                    label: Some(label),
+                    contents: &bytes,
+                    usage: wgpu::BufferUsages::VERTEX,
+                }),
+            )
+        };
+        let edges = make("edges unrolled", repeated(edges, 6));
+        let triangles = make("triangles unrolled", repeated(triangles, 3));
+        let points = make("points unrolled", repeated(points, 6));
+        Self {
+            edges,
+            triangles,
+            points,
+            ..out
+        }
+    }
+}
+
+/// The bytes of `records`, each repeated `times` times, if they fit [`UNROLL_MAX_BYTES`]
+/// (counted before anything is allocated).
+fn repeated<T: bytemuck::Pod>(records: &[T], times: usize) -> Option<Vec<u8>> {
+    let size = std::mem::size_of::<T>();
+    let total = records.len().checked_mul(times)?.checked_mul(size)?;
+    if total > UNROLL_MAX_BYTES {
+        return None;
+    }
+    let mut out = Vec::with_capacity(total);
+    for record in records {
+        for _ in 0..times {
+            out.extend_from_slice(bytemuck::bytes_of(record));
+        }
+    }
+    Some(out)
 }
 
 /// For each face, the outward 4D normals of the first two cells it bounds (zeros where

@@ -44,9 +44,20 @@ pub struct Pipelines {
     pub points: wgpu::RenderPipeline,
     pub face_attenuate: wgpu::RenderPipeline,
     pub face_add: wgpu::RenderPipeline,
+    /// The same four, reading unrolled vertex lists (see `gpu_mesh::Unrolled`).
+    pub unrolled: UnrolledPipelines,
     pub cell_edges: wgpu::RenderPipeline,
     pub cell_face_attenuate: wgpu::RenderPipeline,
     pub cell_face_add: wgpu::RenderPipeline,
+}
+
+/// Straight edges, flat faces and vertex sprites from unrolled vertex lists.
+#[derive(Debug)]
+pub struct UnrolledPipelines {
+    pub edge_quads: wgpu::RenderPipeline,
+    pub points: wgpu::RenderPipeline,
+    pub face_attenuate: wgpu::RenderPipeline,
+    pub face_add: wgpu::RenderPipeline,
 }
 
 impl Pipelines {
@@ -61,7 +72,7 @@ impl Pipelines {
             vec4_attributes(7),
         );
         use wgpu::PrimitiveTopology::{TriangleList, TriangleStrip};
-        use wgpu::VertexStepMode::Instance;
+        use wgpu::VertexStepMode::{Instance, Vertex};
         let spec = |label, vs, fs, buffer, topology, blend| PipelineSpec {
             label,
             vs,
@@ -85,7 +96,7 @@ impl Pipelines {
             "vs_point",
             "fs_point",
             layout_of(&a1, Instance),
-            TriangleStrip,
+            TriangleList,
             ALPHA_OVER,
         ));
         let face = |label, fs, attrs, blend| {
@@ -100,6 +111,28 @@ impl Pipelines {
         };
         let face_attenuate = face("faces ×(1−α)", "fs_face_attenuate", &a6, ATTENUATE);
         let face_add = face("faces +α·c", "fs_face_add", &a6, ADD);
+        let unrolled = |label, vs, fs, attrs, blend| {
+            ctx.build(spec(
+                label,
+                vs,
+                fs,
+                layout_of(attrs, Vertex),
+                TriangleList,
+                blend,
+            ))
+        };
+        let unrolled = UnrolledPipelines {
+            edge_quads: unrolled("edges unrolled", "vs_edge", "fs_edge", &a3, ALPHA_OVER),
+            points: unrolled("points unrolled", "vs_point", "fs_point", &a1, ALPHA_OVER),
+            face_attenuate: unrolled(
+                "faces unrolled ×(1−α)",
+                "vs_face",
+                "fs_face_attenuate",
+                &a6,
+                ATTENUATE,
+            ),
+            face_add: unrolled("faces unrolled +α·c", "vs_face", "fs_face_add", &a6, ADD),
+        };
         let cell_face = |label, fs, blend| {
             ctx.build(spec(
                 label,
@@ -182,6 +215,7 @@ impl Pipelines {
             points,
             face_attenuate,
             face_add,
+            unrolled,
             cell_edges,
             cell_face_attenuate,
             cell_face_add,

@@ -304,12 +304,10 @@ impl SceneRenderer {
         if mesh.edge_count == 0 {
             return;
         }
-        pass.set_pipeline(&self.pipes.edge_quads);
-        pass.set_vertex_buffer(0, mesh.edges.slice(..));
         for i in 0..count.min(GHOST_SLOTS) {
             let offset = (SLOT_STRIDE * (i as u64 + 1)) as u32;
             pass.set_bind_group(0, &self.bind_group, &[offset]);
-            pass.draw(0..6 * self.subdivision().edge_segments, 0..mesh.edge_count);
+            self.draw_edges(pass, mesh, self.subdivision());
         }
     }
 
@@ -358,23 +356,65 @@ impl SceneRenderer {
         }
         let sub = self.subdivision();
         if layers.faces && mesh.triangle_count > 0 && !cell_faces {
-            pass.set_vertex_buffer(0, mesh.triangles.slice(..));
-            for pipeline in [&self.pipes.face_attenuate, &self.pipes.face_add] {
-                pass.set_pipeline(pipeline);
-                pass.draw(0..3 * sub.face_grid * sub.face_grid, 0..mesh.triangle_count);
-            }
+            self.draw_faces(pass, mesh, sub);
         }
         if layers.edges && mesh.edge_count > 0 && !by_cell {
-            pass.set_pipeline(&self.pipes.edge_quads);
-            pass.set_vertex_buffer(0, mesh.edges.slice(..));
-            pass.draw(0..6 * sub.edge_segments, 0..mesh.edge_count);
+            self.draw_edges(pass, mesh, sub);
         }
         // Vertices are not per cell: with shrink on they would not sit on the shrunk cells.
         if layers.vertices && mesh.point_count > 0 && !by_cell {
-            pass.set_pipeline(&self.pipes.points);
-            pass.set_vertex_buffer(0, mesh.points.slice(..));
-            pass.draw(0..4, 0..mesh.point_count);
+            if let Some(points) = &mesh.unrolled.points {
+                pass.set_pipeline(&self.pipes.unrolled.points);
+                pass.set_vertex_buffer(0, points.slice(..));
+                pass.draw(0..6 * mesh.point_count, 0..1);
+            } else {
+                pass.set_pipeline(&self.pipes.points);
+                pass.set_vertex_buffer(0, mesh.points.slice(..));
+                pass.draw(0..6, 0..mesh.point_count);
+            }
         }
+    }
+
+    /// The translucent faces' two passes: unrolled when flat and they fit, instanced
+    /// otherwise (curved, each triangle takes the grid its picture needs).
+    fn draw_faces(&self, pass: &mut wgpu::RenderPass<'_>, mesh: &GpuMesh, sub: Subdivision) {
+        let unrolled = mesh
+            .unrolled
+            .triangles
+            .as_ref()
+            .filter(|_| sub.face_grid <= 1);
+        if let Some(triangles) = unrolled {
+            pass.set_vertex_buffer(0, triangles.slice(..));
+            let pipes = &self.pipes.unrolled;
+            for pipeline in [&pipes.face_attenuate, &pipes.face_add] {
+                pass.set_pipeline(pipeline);
+                pass.draw(0..3 * mesh.triangle_count, 0..1);
+            }
+            return;
+        }
+        pass.set_vertex_buffer(0, mesh.triangles.slice(..));
+        for pipeline in [&self.pipes.face_attenuate, &self.pipes.face_add] {
+            pass.set_pipeline(pipeline);
+            pass.draw(0..3 * sub.face_grid * sub.face_grid, 0..mesh.triangle_count);
+        }
+    }
+
+    /// The edges: unrolled when straight and they fit, instanced otherwise.
+    fn draw_edges(&self, pass: &mut wgpu::RenderPass<'_>, mesh: &GpuMesh, sub: Subdivision) {
+        let unrolled = mesh
+            .unrolled
+            .edges
+            .as_ref()
+            .filter(|_| sub.edge_segments <= 1);
+        if let Some(edges) = unrolled {
+            pass.set_pipeline(&self.pipes.unrolled.edge_quads);
+            pass.set_vertex_buffer(0, edges.slice(..));
+            pass.draw(0..6 * mesh.edge_count, 0..1);
+            return;
+        }
+        pass.set_pipeline(&self.pipes.edge_quads);
+        pass.set_vertex_buffer(0, mesh.edges.slice(..));
+        pass.draw(0..6 * sub.edge_segments, 0..mesh.edge_count);
     }
 
     /// The solid style: opaque cell faces with a depth test, then their edges tested
