@@ -39,13 +39,14 @@ fn a_step_that_does_not_help_is_undone_and_tried_again_only_much_later() {
     // Six frames settle the first judgement, which steps down on the sixth.
     assert_eq!(q[..5], [Quality::FULL; 5]);
     assert_eq!(q[5].scale, 0.75);
-    // Six frames on trial at 0.75, as slow as before: back to full scale for good.
-    let q = run_flat(&mut g, 6, SLOW);
+    // The first frame at 0.75 is not judged (it pays one-off costs), then six frames on
+    // trial, as slow as before: back to full scale for good.
+    let q = run_flat(&mut g, 7, SLOW);
     assert_eq!(
-        q[..5].iter().map(|q| q.scale).collect::<Vec<_>>(),
-        [0.75; 5]
+        q[..6].iter().map(|q| q.scale).collect::<Vec<_>>(),
+        [0.75; 6]
     );
-    assert_eq!(q[5], Quality::FULL);
+    assert_eq!(q[6], Quality::FULL);
     let q = run_flat(&mut g, 60, SLOW);
     assert!(q.iter().all(|q| *q == Quality::FULL), "{q:?}");
     // Frame times are noisy: after 90 more judged frames the step is tried again.
@@ -101,4 +102,49 @@ fn the_status_bar_names_what_the_preview_drops() {
     };
     assert_eq!(q.describe(), "preview (50 % scale, edges only)");
     assert!(q.is_preview() && !Quality::FULL.is_preview());
+}
+
+#[test]
+fn a_frame_far_over_budget_steps_down_at_once_but_a_trial_still_settles() {
+    let way_over = FRAME_BUDGET_S * 3.0;
+    let mut g = PreviewGovernor::default();
+    // The first slow frame is judged at once: the very next one is a preview.
+    let q = run_flat(&mut g, 1, way_over);
+    assert_eq!(q[0].scale, 0.75);
+    // On trial, the step settles (its first frame unjudged, then six) however slow.
+    let q = run_flat(&mut g, 6, way_over);
+    assert!(q.iter().all(|q| q.scale == 0.75), "{q:?}");
+    // No gain: undone, and a slow frame does not step again onto the step found useless.
+    let q = run_flat(&mut g, 20, way_over);
+    assert!(q.iter().all(|q| *q == Quality::FULL), "{q:?}");
+}
+
+#[test]
+fn twice_the_budget_or_less_waits_for_the_settled_time() {
+    let mut g = PreviewGovernor::default();
+    let q = run_flat(&mut g, 5, FRAME_BUDGET_S * 1.9);
+    assert!(q.iter().all(|q| *q == Quality::FULL), "{q:?}");
+}
+
+#[test]
+fn the_first_frame_at_a_new_step_is_not_judged() {
+    let mut g = PreviewGovernor::default();
+    assert_eq!(run_flat(&mut g, 1, FRAME_BUDGET_S * 3.0)[0].scale, 0.75);
+    // The new form's first frame compiles shaders and makes a target: a 0.45 s hitch.
+    // Were it judged, the step would look useless and be undone.
+    assert_eq!(g.next(true, 0.45, false, true).scale, 0.75);
+    let q = run_flat(&mut g, 12, FRAME_BUDGET_S * 0.8);
+    assert!(q.iter().all(|q| q.scale == 0.75), "kept: {q:?}");
+}
+
+#[test]
+fn a_step_is_judged_against_the_slow_frame_not_an_earlier_quick_one() {
+    // A window's first frames: one of 2 ms (nothing to draw yet), then the big mesh's
+    // 300 ms. The step down to 0.75 halves the frame: it must be kept, though the
+    // smoothed time of the two first frames was far below 300 ms.
+    let mut g = PreviewGovernor::default();
+    g.next(true, 0.002, true, true);
+    assert_eq!(g.next(true, 0.300, true, true).scale, 0.75);
+    let q: Vec<Quality> = (0..12).map(|_| g.next(true, 0.130, true, true)).collect();
+    assert!(q.iter().all(|q| q.scale < 1.0 && q.edges_only), "{q:?}");
 }

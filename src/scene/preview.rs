@@ -29,6 +29,10 @@ const RETRY_FRAMES: u32 = 90;
 /// Weight of the newest frame in the smoothed frame time.
 const SMOOTHING: f64 = 0.3;
 
+/// A frame this many times over the budget is judged at once, without settling: a big
+/// mesh on a software rasteriser (300 ms a frame in full) would otherwise spend the first
+/// six frames of every drag, nearly two seconds, at full quality.
+const WAY_OVER: f64 = 2.0;
 /// A gap longer than this between frames is idle time, not a slow frame.
 const IDLE_GAP_S: f64 = 0.5;
 
@@ -84,6 +88,10 @@ pub struct PreviewGovernor {
     /// The smoothed frame time of this motion, seconds.
     smoothed: Option<f64>,
     frames_at_step: u32,
+    /// The step changed for the frame whose time comes next: that frame pays one-off
+    /// costs (a target of the new size, shaders the new form uses for the first time, a
+    /// third of a second on lavapipe), so it is not judged.
+    fresh_step: bool,
     /// The smoothed time just before the last step down, while that step is on trial.
     before_step: Option<f64>,
     /// Steps past this one did not help, for this many more frames.
@@ -107,15 +115,21 @@ impl PreviewGovernor {
             self.smoothed = None;
             self.frames_at_step = 0;
             self.before_step = None;
+            // The first moving frame's time is a still frame's, drawn in full.
+            self.fresh_step = true;
             return Quality::FULL;
         }
-        if last_frame_s.is_finite() && (0.0..IDLE_GAP_S).contains(&last_frame_s) {
-            let t = self
-                .smoothed
-                .map_or(last_frame_s, |s| s + SMOOTHING * (last_frame_s - s));
+        let fresh = std::mem::take(&mut self.fresh_step);
+        if !fresh && last_frame_s.is_finite() && (0.0..IDLE_GAP_S).contains(&last_frame_s) {
+            let way_over = self.before_step.is_none() && last_frame_s > WAY_OVER * FRAME_BUDGET_S;
+            // Judged at once, the slow frame is the time a step down must beat.
+            let t = match self.smoothed {
+                Some(s) if !way_over => s + SMOOTHING * (last_frame_s - s),
+                _ => last_frame_s,
+            };
             self.smoothed = Some(t);
             self.frames_at_step += 1;
-            if self.frames_at_step >= SETTLE_FRAMES {
+            if self.frames_at_step >= SETTLE_FRAMES || way_over {
                 self.judge(t);
             }
         }
@@ -141,17 +155,22 @@ impl PreviewGovernor {
             if t > before * (1.0 - MIN_GAIN) {
                 // No gain: back up, and do not try this far down again for a while.
                 self.useless_from = Some((self.step, RETRY_FRAMES));
-                self.step -= 1;
-                self.frames_at_step = 0;
+                self.go_to(self.step - 1);
             }
         } else if t > FRAME_BUDGET_S && self.step < last {
             self.before_step = Some(t);
-            self.step += 1;
-            self.frames_at_step = 0;
+            self.go_to(self.step + 1);
         } else if t < FRAME_BUDGET_S * FAST_FRACTION && self.step > 0 {
-            self.step -= 1;
-            self.frames_at_step = 0;
+            self.go_to(self.step - 1);
         }
+    }
+
+    /// Moves to `step`, to be judged by its own frames alone, its first one left out.
+    fn go_to(&mut self, step: usize) {
+        self.step = step;
+        self.frames_at_step = 0;
+        self.fresh_step = true;
+        self.smoothed = None;
     }
 
     /// The render scale step now (0 is full scale).
