@@ -143,7 +143,7 @@ fn a_step_is_judged_against_the_slow_frame_not_an_earlier_quick_one() {
     // 300 ms. The step down to 0.75 halves the frame: it must be kept, though the
     // smoothed time of the two first frames was far below 300 ms.
     let mut g = PreviewGovernor::default();
-    g.next(true, 0.002, true, true);
+    assert_eq!(g.next(true, 0.002, true, true), Quality::FULL);
     assert_eq!(g.next(true, 0.300, true, true).scale, 0.75);
     let q: Vec<Quality> = (0..12).map(|_| g.next(true, 0.130, true, true)).collect();
     assert!(q.iter().all(|q| q.scale < 1.0 && q.edges_only), "{q:?}");
