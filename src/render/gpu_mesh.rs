@@ -143,7 +143,7 @@ impl GpuMesh {
         let unrolled = Unrolled::upload(device, &edge_data, &tri_data, &point_data);
         Self {
             key,
-            bytes: bytes + unrolled.bytes,
+            bytes: bytes + unrolled.bytes(),
             unrolled,
             edges: buffer(
                 "edges",
@@ -197,7 +197,7 @@ const UNROLL_MAX_BYTES: usize = 64 << 20;
 /// so 3 to 6 vertices an instance cost far more than the vertices themselves (the
 /// 120-cell's faces: 13.7 ms a frame instanced, 8.5 ms unrolled, at any picture size).
 /// Curved edges and faces keep the instanced buffers (their vertex count varies).
-#[derive(Debug, Default)]
+#[derive(Debug)]
 pub(crate) struct Unrolled {
     /// Six vertices an edge (two triangles of its quad).
     pub(crate) edges: Option<wgpu::Buffer>,
@@ -205,8 +205,6 @@ pub(crate) struct Unrolled {
     pub(crate) triangles: Option<wgpu::Buffer>,
     /// Six vertices a vertex sprite.
     pub(crate) points: Option<wgpu::Buffer>,
-    /// Their bytes.
-    pub(crate) bytes: u64,
 }
 
 impl Unrolled {
@@ -217,10 +215,8 @@ impl Unrolled {
         triangles: &[[[f32; 4]; 6]],
         points: &[[f32; 4]],
     ) -> Self {
-        let mut out = Self::default();
-        let mut make = |label: &str, bytes: Option<Vec<u8>>| {
+        let make = |label: &str, bytes: Option<Vec<u8>>| {
             let bytes = bytes.filter(|b| !b.is_empty())?;
-            out.bytes += bytes.len() as u64;
             Some(
                 device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
                     label: Some(label),
@@ -229,15 +225,20 @@ impl Unrolled {
                 }),
             )
         };
-        let edges = make("edges unrolled", repeated(edges, 6));
-        let triangles = make("triangles unrolled", repeated(triangles, 3));
-        let points = make("points unrolled", repeated(points, 6));
         Self {
-            edges,
-            triangles,
-            points,
-            ..out
+            edges: make("edges unrolled", repeated(edges, 6)),
+            triangles: make("triangles unrolled", repeated(triangles, 3)),
+            points: make("points unrolled", repeated(points, 6)),
         }
+    }
+
+    /// The bytes uploaded.
+    fn bytes(&self) -> u64 {
+        [&self.edges, &self.triangles, &self.points]
+            .into_iter()
+            .flatten()
+            .map(wgpu::Buffer::size)
+            .sum()
     }
 }
 
