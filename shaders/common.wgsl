@@ -63,7 +63,7 @@ struct Frame {
     face_opacity: f32,
     // Each cell scaled toward its centroid by this (1 = no shrink).
     cell_shrink: f32,
-    // FLAG_* bits.
+    // FLAG_* bits. The shaders read them as the pipeline constant FLAGS.
     flags: u32,
     // Bit t set hides cells of type t.
     hidden_types: u32,
@@ -90,8 +90,15 @@ struct Frame {
 
 @group(0) @binding(0) var<uniform> frame: Frame;
 
+// The frame's FLAG_* bits as the pipeline was built for them (`render::PipelineSets` builds
+// a set of pipelines for each value of `Frame.flags` it draws). A pipeline constant rather
+// than the uniform's field, so each pipeline's branches are settled when it is compiled:
+// llvmpipe runs both sides of every branch, and Mesa 22's lavapipe cuts the ones the uniform
+// steers by inlining it and recompiling the shader each time the pipeline is bound.
+override FLAGS: u32 = 0u;
+
 fn has_flag(bit: u32) -> bool {
-    return (frame.flags & bit) != 0u;
+    return (FLAGS & bit) != 0u;
 }
 
 fn qmul(a: vec4<f32>, b: vec4<f32>) -> vec4<f32> {
@@ -109,22 +116,20 @@ fn world4_from_model4(v: vec4<f32>) -> vec4<f32> {
     return rotate4(v * frame.mesh_scale);
 }
 
+// Choices steered by the frame's fields alone are `select`s, not branches, in every shader:
+// Mesa 22's lavapipe would inline the fields that steer a branch and recompile the shader
+// each time its pipeline is bound (see FLAGS).
+
 // The largest w the projection may see: beyond it a point is at or behind the 4D eye.
 fn w_limit() -> f32 {
-    if frame.k <= 0.0 {
-        return 3.0e38;
-    }
-    return (1.0 - frame.eye_margin) / frame.k;
+    return select((1.0 - frame.eye_margin) / max(frame.k, 1.0e-30), 3.0e38, frame.k <= 0.0);
 }
 
 // 1, falling to 0 over the last FACE_FADE_W of w before the eye's limit (1 everywhere
 // when there is no eye). The twin of `scene::curve::eye_fade`.
 fn eye_fade(w: f32) -> f32 {
-    if frame.k <= 0.0 {
-        return 1.0;
-    }
     let lim = w_limit();
-    return 1.0 - smoothstep(lim - FACE_FADE_W, lim, w);
+    return select(1.0 - smoothstep(lim - FACE_FADE_W, lim, w), 1.0, frame.k <= 0.0);
 }
 
 // view3 from world4: the blended projection x·1/(1 − k w). k = 0 is orthographic, k = 1/d
@@ -194,9 +199,11 @@ fn pixels_from_clip(c: vec4<f32>) -> vec2<f32> {
 // by how far the middle stands off the chord on screen. Near the 4D eye or behind the
 // camera, where the screen says nothing useful, all of them.
 fn subdivisions_needed(a: vec4<f32>, b: vec4<f32>, mid: vec4<f32>, flat_mid: vec4<f32>, most: u32) -> u32 {
-    if most <= 1u {
-        return 1u;
-    }
+    return select(subdivisions_on_screen(a, b, mid, flat_mid, most), 1u, most <= 1u);
+}
+
+// `subdivisions_needed` for a curve that may take more than one.
+fn subdivisions_on_screen(a: vec4<f32>, b: vec4<f32>, mid: vec4<f32>, flat_mid: vec4<f32>, most: u32) -> u32 {
     if max(max(a.w, b.w), mid.w) > w_limit() - NEAR_EYE_W {
         return most;
     }

@@ -40,6 +40,12 @@ fn list_corner(vi: u32) -> u32 {
     return corners[vi % 6u];
 }
 
+// Set by the pipelines that draw straight edges and flat faces (the unrolled ones, and the
+// instanced twins drawn when nothing is curved); the others draw arcs and grids, one piece
+// where the frame asks for one. A pipeline constant for the same reason as FLAGS: each
+// pipeline holds one of the two paths, not both.
+override STRAIGHT: bool = false;
+
 // ---------------------------------------------------------------- edges
 
 struct EdgeOut {
@@ -142,7 +148,7 @@ fn vs_edge(
     let a = world4_from_model4(a4);
     let b = world4_from_model4(b4);
     let corner = list_corner(vi);
-    if frame.edge_segments <= 1u {
+    if STRAIGHT {
         return edge_quad(corner, a, b, base);
     }
     let n = subdivisions_needed(a, b, edge_point(a, b, 0.5), mix(a, b, 0.5), frame.edge_segments);
@@ -177,10 +183,7 @@ fn cell_of(centroid4: vec4<f32>, normal4: vec4<f32>, info: vec4<f32>, flat_color
     cell.visible = (frame.hidden_types & (1u << min(t, 31u))) == 0u;
     if has_flag(FLAG_CULL_BACK) {
         let n = rotate4(normal4);
-        var to_eye = vec4<f32>(0.0, 0.0, 0.0, 1.0);
-        if frame.k > 0.0 {
-            to_eye = vec4<f32>(0.0, 0.0, 0.0, 1.0 / frame.k) - cell.centroid;
-        }
+        let to_eye = to_4d_eye(cell.centroid);
         let e = length(to_eye);
         cell.visible = cell.visible && e > 0.0 && dot(normalize(n), to_eye / e) > frame.cull_threshold;
     }
@@ -393,7 +396,7 @@ fn vs_face(
     let b = world4_from_model4(tri.b4);
     let c = world4_from_model4(tri.c4);
     var out: FaceOut;
-    if frame.face_grid <= 1u {
+    if STRAIGHT {
         // vi % 3: drawn unrolled, the vertex index counts on across triangles.
         out = face_corner(vi % 3u, a, b, c, base);
     } else {
@@ -464,10 +467,8 @@ fn vs_cell_face(
 // The direction from a point (world4) toward the 4D eye: at w = 1/k, or along +w for the
 // orthographic projection.
 fn to_4d_eye(p: vec4<f32>) -> vec4<f32> {
-    if frame.k > 0.0 {
-        return vec4<f32>(0.0, 0.0, 0.0, 1.0 / frame.k) - p;
-    }
-    return vec4<f32>(0.0, 0.0, 0.0, 1.0);
+    let eye = vec4<f32>(0.0, 0.0, 0.0, 1.0 / max(frame.k, 1.0e-30));
+    return select(vec4<f32>(0.0, 0.0, 0.0, 1.0), eye - p, frame.k > 0.0);
 }
 
 // A cell's colour lit by its unit 4D normal `n`: ambient plus diffuse against the 4D light,
@@ -586,10 +587,7 @@ fn view3_segment(vi: u32, x: Crossing, base: vec4<f32>) -> EdgeOut {
 
 // Whether a section face with outward normal `n3`, through `p`, faces the camera.
 fn faces_camera(n3: vec3<f32>, p: vec3<f32>) -> bool {
-    var to_eye = frame.eye3.xyz;
-    if frame.eye3.w > 0.5 {
-        to_eye = frame.eye3.xyz - p;
-    }
+    let to_eye = select(frame.eye3.xyz, frame.eye3.xyz - p, frame.eye3.w > 0.5);
     return dot(n3, to_eye) > 0.0;
 }
 

@@ -355,8 +355,9 @@ pub(super) fn time_path(
         })
     });
     let mut scratch: Vec<[f32; 4]> = Vec::with_capacity(mesh.vertices().len());
-    let baseline = BaselineRenderer::new(&gpu.device, renderer);
     let view = scene.view();
+    let flags = FrameUniform::new(&view, &Rot4::IDENTITY, target.size(), 1.0, radius).flags;
+    let baseline = BaselineRenderer::new(&gpu.device, renderer, flags);
     let (mut cpu, mut total) = (Vec::new(), Vec::new());
     let started = Instant::now();
     // One untimed warm-up frame compiles pipelines and touches the buffers.

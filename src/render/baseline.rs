@@ -15,9 +15,9 @@ pub struct BaselineRenderer {
 }
 
 impl BaselineRenderer {
-    /// Builds the pipelines for `renderer`'s targets.
+    /// Builds the pipelines for `renderer`'s targets and frames with these `flags`.
     #[must_use]
-    pub fn new(device: &wgpu::Device, renderer: &SceneRenderer) -> Self {
+    pub fn new(device: &wgpu::Device, renderer: &SceneRenderer, flags: u32) -> Self {
         let shader = device.create_shader_module(wgpu::ShaderModuleDescriptor {
             label: Some("baseline.wgsl"),
             source: wgpu::ShaderSource::Wgsl(BASELINE_WGSL.into()),
@@ -29,6 +29,7 @@ impl BaselineRenderer {
             format: renderer.format(),
             sample_count: renderer.sample_count(),
             depth: renderer.depth_format(),
+            flags,
         };
         let a1 = vec4_attributes(1);
         let lines = |label, vs| {
@@ -40,6 +41,7 @@ impl BaselineRenderer {
                 topology: wgpu::PrimitiveTopology::LineList,
                 blend: wgpu::BlendState::ALPHA_BLENDING,
                 depth: super::pipeline::DepthUse::Ignore,
+                straight: false,
             })
         };
         Self {

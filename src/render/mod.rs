@@ -15,6 +15,7 @@ mod guard;
 mod headless;
 mod offscreen;
 mod pipeline;
+mod pipeline_sets;
 mod readback;
 mod scene_pipelines;
 mod scene_renderer;

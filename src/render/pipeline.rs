@@ -1,5 +1,6 @@
 //! Building the render pipelines: every pipeline draws instanced or listed vec4 vertex data
-//! into one colour target with a blend, sharing the frame's bind group layout.
+//! into one colour target with a blend, sharing the frame's bind group layout, and is
+//! compiled for one value of the frame's flags.
 
 /// Bytes in one vec4 of f32.
 pub const VEC4: u64 = 16;
@@ -44,6 +45,8 @@ pub struct PipelineContext<'a> {
     /// The pass's depth attachment format, if it has one (offscreen, and the window;
     /// not egui_kittest's pass).
     pub depth: Option<wgpu::TextureFormat>,
+    /// The frame's flags the pipelines are for: the shaders' `FLAGS` constant.
+    pub flags: u32,
 }
 
 /// How a pipeline uses the depth buffer.
@@ -73,12 +76,18 @@ pub struct PipelineSpec<'a> {
     pub blend: wgpu::BlendState,
     /// Its use of the depth buffer.
     pub depth: DepthUse,
+    /// Whether it draws only straight edges and flat faces: the shader's `STRAIGHT`, which
+    /// compiles the arc and grid code out of its vertex stage.
+    pub straight: bool,
 }
 
 impl PipelineContext<'_> {
     /// Builds the pipeline `spec` describes.
     #[must_use]
     pub fn build(&self, spec: PipelineSpec<'_>) -> wgpu::RenderPipeline {
+        let flags = ("FLAGS", f64::from(self.flags));
+        let vertex_constants = [flags, ("STRAIGHT", 1.0)];
+        let vertex_constants = &vertex_constants[..if spec.straight { 2 } else { 1 }];
         self.device
             .create_render_pipeline(&wgpu::RenderPipelineDescriptor {
                 label: Some(spec.label),
@@ -86,7 +95,10 @@ impl PipelineContext<'_> {
                 vertex: wgpu::VertexState {
                     module: self.shader,
                     entry_point: Some(spec.vs),
-                    compilation_options: Default::default(),
+                    compilation_options: wgpu::PipelineCompilationOptions {
+                        constants: vertex_constants,
+                        ..Default::default()
+                    },
                     buffers: &[Some(spec.buffer)],
                 },
                 primitive: wgpu::PrimitiveState {
@@ -118,7 +130,10 @@ impl PipelineContext<'_> {
                 fragment: Some(wgpu::FragmentState {
                     module: self.shader,
                     entry_point: Some(spec.fs),
-                    compilation_options: Default::default(),
+                    compilation_options: wgpu::PipelineCompilationOptions {
+                        constants: &[flags],
+                        ..Default::default()
+                    },
                     targets: &[Some(wgpu::ColorTargetState {
                         format: self.format,
                         blend: Some(spec.blend),

@@ -1,5 +1,6 @@
-//! The scene's render pipelines for one target format and sample count: the projection's
-//! layers, the solid cells and the slice view, all sharing the frame's bind group layout.
+//! The scene's render pipelines for one target format, sample count and value of the frame's
+//! flags: the projection's layers, the solid cells and the slice view, all sharing the
+//! frame's bind group layout.
 
 use super::pipeline::{DepthUse, PipelineContext, PipelineSpec, layout_of, vec4_attributes};
 
@@ -29,26 +30,39 @@ const KEEP_ALPHA: wgpu::BlendComponent = wgpu::BlendComponent {
     operation: wgpu::BlendOperation::Add,
 };
 
-/// Every pipeline a [`super::SceneRenderer`] draws with, for one sample count.
+/// Every pipeline a [`super::SceneRenderer`] draws with, for one sample count and one value
+/// of the frame's flags.
 #[derive(Debug)]
 pub struct Pipelines {
-    /// The sample count they were built for.
-    pub sample_count: u32,
+    /// The frame's flags they were built for.
+    pub flags: u32,
     pub solid_cell_faces: wgpu::RenderPipeline,
     pub solid_cell_edges: wgpu::RenderPipeline,
     pub slice_faces: wgpu::RenderPipeline,
     pub slice_cell_edges: wgpu::RenderPipeline,
     pub slice_edges: wgpu::RenderPipeline,
     pub slice_trace: wgpu::RenderPipeline,
-    pub edge_quads: wgpu::RenderPipeline,
     pub points: wgpu::RenderPipeline,
-    pub face_attenuate: wgpu::RenderPipeline,
-    pub face_add: wgpu::RenderPipeline,
-    /// The same four, reading unrolled vertex lists (see `gpu_mesh::Unrolled`).
+    /// Edges and faces drawn one instance each, curved: each takes the segments or grid its
+    /// picture needs.
+    pub curved: InstancedLayers,
+    /// Their twins with the arc code compiled out, for straight edges and flat faces too big
+    /// to unroll.
+    pub straight: InstancedLayers,
+    /// Straight edges, flat faces and points again, reading unrolled vertex lists (see
+    /// `gpu_mesh::Unrolled`).
     pub unrolled: UnrolledPipelines,
     pub cell_edges: wgpu::RenderPipeline,
     pub cell_face_attenuate: wgpu::RenderPipeline,
     pub cell_face_add: wgpu::RenderPipeline,
+}
+
+/// The layers that may be curved, drawn one instance an edge or triangle.
+#[derive(Debug)]
+pub struct InstancedLayers {
+    pub edge_quads: wgpu::RenderPipeline,
+    pub face_attenuate: wgpu::RenderPipeline,
+    pub face_add: wgpu::RenderPipeline,
 }
 
 /// Straight edges, flat faces and vertex sprites from unrolled vertex lists.
@@ -81,16 +95,38 @@ impl Pipelines {
             topology,
             blend,
             depth: DepthUse::Ignore,
+            straight: false,
         };
-        let edge_quads = ctx.build(spec(
-            "edge quads",
-            "vs_edge",
-            "fs_edge",
-            layout_of(&a3, Instance),
-            // Six vertices a segment: a curved edge's segments are separate quads.
-            TriangleList,
-            ALPHA_OVER,
-        ));
+        let instanced = |straight| {
+            let built = |label, vs, fs, buffer, blend| {
+                // Six vertices a segment: a curved edge's segments are separate quads.
+                let spec = spec(label, vs, fs, buffer, TriangleList, blend);
+                ctx.build(PipelineSpec { straight, ..spec })
+            };
+            InstancedLayers {
+                edge_quads: built(
+                    "edge quads",
+                    "vs_edge",
+                    "fs_edge",
+                    layout_of(&a3, Instance),
+                    ALPHA_OVER,
+                ),
+                face_attenuate: built(
+                    "faces ×(1−α)",
+                    "vs_face",
+                    "fs_face_attenuate",
+                    layout_of(&a6, Instance),
+                    ATTENUATE,
+                ),
+                face_add: built(
+                    "faces +α·c",
+                    "vs_face",
+                    "fs_face_add",
+                    layout_of(&a6, Instance),
+                    ADD,
+                ),
+            }
+        };
         let points = ctx.build(spec(
             "points",
             "vs_point",
@@ -99,27 +135,12 @@ impl Pipelines {
             TriangleList,
             ALPHA_OVER,
         ));
-        let face = |label, fs, attrs, blend| {
-            ctx.build(spec(
-                label,
-                "vs_face",
-                fs,
-                layout_of(attrs, Instance),
-                TriangleList,
-                blend,
-            ))
-        };
-        let face_attenuate = face("faces ×(1−α)", "fs_face_attenuate", &a6, ATTENUATE);
-        let face_add = face("faces +α·c", "fs_face_add", &a6, ADD);
         let unrolled = |label, vs, fs, attrs, blend| {
-            ctx.build(spec(
-                label,
-                vs,
-                fs,
-                layout_of(attrs, Vertex),
-                TriangleList,
-                blend,
-            ))
+            let spec = spec(label, vs, fs, layout_of(attrs, Vertex), TriangleList, blend);
+            ctx.build(PipelineSpec {
+                straight: true,
+                ..spec
+            })
         };
         let unrolled = UnrolledPipelines {
             edge_quads: unrolled("edges unrolled", "vs_edge", "fs_edge", &a3, ALPHA_OVER),
@@ -204,17 +225,16 @@ impl Pipelines {
         let slice_edges = slice_edge("slice edges", "vs_slice_edge");
         let slice_trace = slice_edge("slice trace", "vs_slice_trace");
         Self {
-            sample_count: ctx.sample_count,
+            flags: ctx.flags,
             solid_cell_faces,
             solid_cell_edges,
             slice_faces,
             slice_cell_edges,
             slice_edges,
             slice_trace,
-            edge_quads,
             points,
-            face_attenuate,
-            face_add,
+            curved: instanced(false),
+            straight: instanced(true),
             unrolled,
             cell_edges,
             cell_face_attenuate,

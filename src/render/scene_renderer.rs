@@ -2,12 +2,14 @@
 //! into any render pass, the window's (egui paint callback) or an offscreen one.
 
 use std::num::NonZeroU64;
+use std::sync::Arc;
 use std::sync::atomic::{AtomicU32, AtomicU64, Ordering};
 
 use super::gpu_mesh::GpuMesh;
 use super::guard::guarded;
 use super::pipeline::PipelineContext;
-use super::scene_pipelines::Pipelines;
+use super::pipeline_sets::PipelineSets;
+use super::scene_pipelines::{InstancedLayers, Pipelines};
 use super::shaders::SCENE_WGSL;
 use super::uniform::{FRAME_UNIFORM_SIZE, FrameUniform};
 use super::{MeshBudget, RenderError};
@@ -67,6 +69,9 @@ const SLOT_STRIDE: u64 = 512;
 const _: () =
     assert!(SLOT_STRIDE as usize >= FRAME_UNIFORM_SIZE && SLOT_STRIDE.is_multiple_of(256));
 
+/// Uniform slots: the frame, the ghosts, the slice and the second eye.
+const SLOTS: usize = SECOND_EYE_SLOT + 1;
+
 /// Pipelines and buffers for drawing scenes into targets of one format and sample count.
 #[derive(Debug)]
 pub struct SceneRenderer {
@@ -75,9 +80,12 @@ pub struct SceneRenderer {
     uniform: wgpu::Buffer,
     bind_group: wgpu::BindGroup,
     layout: wgpu::PipelineLayout,
-    /// Every pipeline, for one sample count. (A renderer never switches: on lavapipe a
-    /// second set alive beside the first recompiled shaders every frame.)
-    pipes: Pipelines,
+    /// Every pipeline, for one sample count, a set for each value of the frame's flags.
+    /// (A renderer never switches sample counts: on lavapipe a second set alive beside the
+    /// first recompiled shaders every frame, before the flags were pipeline constants.)
+    pipes: PipelineSets,
+    /// The flags of the frame each uniform slot holds, which pick its pipeline set.
+    slot_flags: [AtomicU32; SLOTS],
     /// Uploaded meshes, the one drawn last: switching back to a cached one (a FRAMES
     /// morph, an undo) uploads nothing.
     meshes: Vec<GpuMesh>,
@@ -158,18 +166,20 @@ impl SceneRenderer {
             }],
         });
 
-        let pipes = Pipelines::build(&PipelineContext {
+        let pipes = PipelineSets::new(&PipelineContext {
             device,
             layout: &layout,
             shader: &shader,
             format,
             sample_count,
             depth,
+            flags: 0,
         });
         Self {
             format,
             depth,
             pipes,
+            slot_flags: std::array::from_fn(|_| AtomicU32::new(0)),
             layout,
             uniform,
             bind_group,
@@ -189,7 +199,24 @@ impl SceneRenderer {
     /// The sample count the pipelines were built for.
     #[must_use]
     pub fn sample_count(&self) -> u32 {
-        self.pipes.sample_count
+        self.pipes.sample_count()
+    }
+
+    /// The flags of the pipeline sets kept, least recently used first (for tests).
+    #[must_use]
+    pub fn pipeline_sets(&self) -> Vec<u32> {
+        self.pipes.kept()
+    }
+
+    /// Notes that uniform `slot` now holds a frame with these `flags`.
+    fn hold(&self, slot: usize, flags: u32) {
+        self.slot_flags[slot].store(flags, Ordering::Relaxed);
+    }
+
+    /// The pipelines for the frame in uniform `slot`.
+    fn pipes_for(&self, slot: usize) -> Arc<Pipelines> {
+        self.pipes
+            .for_flags(self.slot_flags[slot].load(Ordering::Relaxed))
     }
 
     /// Uploads `mesh` unless the mesh with this `key` is already on the GPU. Returns
@@ -274,6 +301,7 @@ impl SceneRenderer {
     /// Writes this frame's uniform: the only per-frame upload.
     pub fn prepare(&self, queue: &wgpu::Queue, frame: &FrameUniform) {
         let frame = &self.subdivided(frame);
+        self.hold(0, frame.flags);
         self.subdivision[0].store(frame.edge_segments, Ordering::Relaxed);
         self.subdivision[1].store(frame.face_grid, Ordering::Relaxed);
         queue.write_buffer(&self.uniform, 0, bytemuck::bytes_of(frame));
@@ -286,10 +314,12 @@ impl SceneRenderer {
     /// faintly, e.g. neighbouring keyframes). Only called while ghosts are shown.
     pub fn prepare_ghosts(&self, queue: &wgpu::Queue, ghosts: &[FrameUniform]) {
         for (i, g) in ghosts.iter().take(GHOST_SLOTS).enumerate() {
+            let g = self.subdivided(g);
+            self.hold(i + 1, g.flags);
             queue.write_buffer(
                 &self.uniform,
                 SLOT_STRIDE * (i as u64 + 1),
-                bytemuck::bytes_of(&self.subdivided(g)),
+                bytemuck::bytes_of(&g),
             );
             self.uploads
                 .frame_bytes
@@ -307,16 +337,18 @@ impl SceneRenderer {
         for i in 0..count.min(GHOST_SLOTS) {
             let offset = (SLOT_STRIDE * (i as u64 + 1)) as u32;
             pass.set_bind_group(0, &self.bind_group, &[offset]);
-            self.draw_edges(pass, mesh, self.subdivision());
+            Self::draw_edges(&self.pipes_for(i + 1), pass, mesh, self.subdivision());
         }
     }
 
     /// Writes a stereo pair's second eye's uniform into [`SECOND_EYE_SLOT`].
     pub fn prepare_second_eye(&self, queue: &wgpu::Queue, frame: &FrameUniform) {
+        let frame = self.subdivided(frame);
+        self.hold(SECOND_EYE_SLOT, frame.flags);
         queue.write_buffer(
             &self.uniform,
             SLOT_STRIDE * SECOND_EYE_SLOT as u64,
-            bytemuck::bytes_of(&self.subdivided(frame)),
+            bytemuck::bytes_of(&frame),
         );
         self.uploads
             .frame_bytes
@@ -336,39 +368,40 @@ impl SceneRenderer {
     fn paint_slot(&self, pass: &mut wgpu::RenderPass<'_>, layers: Layers, slot: usize) {
         let Some(mesh) = &self.mesh else { return };
         pass.set_bind_group(0, &self.bind_group, &[(SLOT_STRIDE * slot as u64) as u32]);
+        let pipes = &self.pipes_for(slot);
         if layers.solid && mesh.cell_triangle_count > 0 {
-            self.paint_solid(pass, mesh, layers);
+            Self::paint_solid(pipes, pass, mesh, layers);
             return;
         }
         let by_cell = layers.cells && mesh.cell_triangle_count > 0;
         let cell_faces = layers.cells && mesh.cell_triangle_count > 0;
         if layers.faces && cell_faces {
             pass.set_vertex_buffer(0, mesh.cell_triangles.slice(..));
-            for pipeline in [&self.pipes.cell_face_attenuate, &self.pipes.cell_face_add] {
+            for pipeline in [&pipes.cell_face_attenuate, &pipes.cell_face_add] {
                 pass.set_pipeline(pipeline);
                 pass.draw(0..3, 0..mesh.cell_triangle_count);
             }
         }
         if by_cell && layers.edges {
-            pass.set_pipeline(&self.pipes.cell_edges);
+            pass.set_pipeline(&pipes.cell_edges);
             pass.set_vertex_buffer(0, mesh.cell_edges.slice(..));
             pass.draw(0..4, 0..mesh.cell_edge_count);
         }
         let sub = self.subdivision();
         if layers.faces && mesh.triangle_count > 0 && !cell_faces {
-            self.draw_faces(pass, mesh, sub);
+            Self::draw_faces(pipes, pass, mesh, sub);
         }
         if layers.edges && mesh.edge_count > 0 && !by_cell {
-            self.draw_edges(pass, mesh, sub);
+            Self::draw_edges(pipes, pass, mesh, sub);
         }
         // Vertices are not per cell: with shrink on they would not sit on the shrunk cells.
         if layers.vertices && mesh.point_count > 0 && !by_cell {
             if let Some(points) = &mesh.unrolled.points {
-                pass.set_pipeline(&self.pipes.unrolled.points);
+                pass.set_pipeline(&pipes.unrolled.points);
                 pass.set_vertex_buffer(0, points.slice(..));
                 pass.draw(0..6 * mesh.point_count, 0..1);
             } else {
-                pass.set_pipeline(&self.pipes.points);
+                pass.set_pipeline(&pipes.points);
                 pass.set_vertex_buffer(0, mesh.points.slice(..));
                 pass.draw(0..6, 0..mesh.point_count);
             }
@@ -377,7 +410,12 @@ impl SceneRenderer {
 
     /// The translucent faces' two passes: unrolled when flat and they fit, instanced
     /// otherwise (curved, each triangle takes the grid its picture needs).
-    fn draw_faces(&self, pass: &mut wgpu::RenderPass<'_>, mesh: &GpuMesh, sub: Subdivision) {
+    fn draw_faces(
+        pipes: &Pipelines,
+        pass: &mut wgpu::RenderPass<'_>,
+        mesh: &GpuMesh,
+        sub: Subdivision,
+    ) {
         let unrolled = mesh
             .unrolled
             .triangles
@@ -385,48 +423,68 @@ impl SceneRenderer {
             .filter(|_| sub.face_grid <= 1);
         if let Some(triangles) = unrolled {
             pass.set_vertex_buffer(0, triangles.slice(..));
-            let pipes = &self.pipes.unrolled;
-            for pipeline in [&pipes.face_attenuate, &pipes.face_add] {
+            let unrolled = &pipes.unrolled;
+            for pipeline in [&unrolled.face_attenuate, &unrolled.face_add] {
                 pass.set_pipeline(pipeline);
                 pass.draw(0..3 * mesh.triangle_count, 0..1);
             }
             return;
         }
         pass.set_vertex_buffer(0, mesh.triangles.slice(..));
-        for pipeline in [&self.pipes.face_attenuate, &self.pipes.face_add] {
+        let instanced = Self::instanced(pipes, sub.face_grid);
+        for pipeline in [&instanced.face_attenuate, &instanced.face_add] {
             pass.set_pipeline(pipeline);
             pass.draw(0..3 * sub.face_grid * sub.face_grid, 0..mesh.triangle_count);
         }
     }
 
+    /// The instanced layers for `pieces` segments or grid rows: the straight twins for one.
+    fn instanced(pipes: &Pipelines, pieces: u32) -> &InstancedLayers {
+        if pieces <= 1 {
+            &pipes.straight
+        } else {
+            &pipes.curved
+        }
+    }
+
     /// The edges: unrolled when straight and they fit, instanced otherwise.
-    fn draw_edges(&self, pass: &mut wgpu::RenderPass<'_>, mesh: &GpuMesh, sub: Subdivision) {
+    fn draw_edges(
+        pipes: &Pipelines,
+        pass: &mut wgpu::RenderPass<'_>,
+        mesh: &GpuMesh,
+        sub: Subdivision,
+    ) {
         let unrolled = mesh
             .unrolled
             .edges
             .as_ref()
             .filter(|_| sub.edge_segments <= 1);
         if let Some(edges) = unrolled {
-            pass.set_pipeline(&self.pipes.unrolled.edge_quads);
+            pass.set_pipeline(&pipes.unrolled.edge_quads);
             pass.set_vertex_buffer(0, edges.slice(..));
             pass.draw(0..6 * mesh.edge_count, 0..1);
             return;
         }
-        pass.set_pipeline(&self.pipes.edge_quads);
+        pass.set_pipeline(&Self::instanced(pipes, sub.edge_segments).edge_quads);
         pass.set_vertex_buffer(0, mesh.edges.slice(..));
         pass.draw(0..6 * sub.edge_segments, 0..mesh.edge_count);
     }
 
     /// The solid style: opaque cell faces with a depth test, then their edges tested
     /// against them (no vertex dots: they would not sit on shrunk cells).
-    fn paint_solid(&self, pass: &mut wgpu::RenderPass<'_>, mesh: &GpuMesh, layers: Layers) {
+    fn paint_solid(
+        pipes: &Pipelines,
+        pass: &mut wgpu::RenderPass<'_>,
+        mesh: &GpuMesh,
+        layers: Layers,
+    ) {
         if layers.faces {
             pass.set_vertex_buffer(0, mesh.cell_triangles.slice(..));
-            pass.set_pipeline(&self.pipes.solid_cell_faces);
+            pass.set_pipeline(&pipes.solid_cell_faces);
             pass.draw(0..3, 0..mesh.cell_triangle_count);
         }
         if layers.edges {
-            pass.set_pipeline(&self.pipes.solid_cell_edges);
+            pass.set_pipeline(&pipes.solid_cell_edges);
             pass.set_vertex_buffer(0, mesh.cell_edges.slice(..));
             pass.draw(0..4, 0..mesh.cell_edge_count);
         }
@@ -440,6 +498,7 @@ impl SceneRenderer {
 
     /// Writes the slice view's uniform (its own viewport and camera) into [`SLICE_SLOT`].
     pub fn prepare_slice(&self, queue: &wgpu::Queue, frame: &FrameUniform) {
+        self.hold(SLICE_SLOT, frame.flags);
         queue.write_buffer(
             &self.uniform,
             SLOT_STRIDE * SLICE_SLOT as u64,
@@ -456,15 +515,16 @@ impl SceneRenderer {
         let Some(mesh) = &self.mesh else { return };
         let offset = (SLOT_STRIDE * SLICE_SLOT as u64) as u32;
         pass.set_bind_group(0, &self.bind_group, &[offset]);
+        let pipes = self.pipes_for(SLICE_SLOT);
         if mesh.cell_triangle_count > 0 {
             pass.set_vertex_buffer(0, mesh.cell_triangles.slice(..));
-            pass.set_pipeline(&self.pipes.slice_faces);
+            pass.set_pipeline(&pipes.slice_faces);
             pass.draw(0..6, 0..mesh.cell_triangle_count);
-            pass.set_pipeline(&self.pipes.slice_cell_edges);
+            pass.set_pipeline(&pipes.slice_cell_edges);
             pass.draw(0..4, 0..mesh.cell_triangle_count);
         } else if mesh.triangle_count > 0 {
             pass.set_vertex_buffer(0, mesh.triangles.slice(..));
-            pass.set_pipeline(&self.pipes.slice_edges);
+            pass.set_pipeline(&pipes.slice_edges);
             pass.draw(0..4, 0..mesh.triangle_count);
         }
     }
@@ -477,7 +537,7 @@ impl SceneRenderer {
         }
         pass.set_bind_group(0, &self.bind_group, &[0]);
         pass.set_vertex_buffer(0, mesh.triangles.slice(..));
-        pass.set_pipeline(&self.pipes.slice_trace);
+        pass.set_pipeline(&self.pipes_for(0).slice_trace);
         pass.draw(0..4, 0..mesh.triangle_count);
     }
 
