@@ -1,6 +1,6 @@
 //! The frame's flags are the shaders' pipeline constant: a renderer keeps a pipeline set for
 //! each value it draws, picks the set by the flags of the frame it draws, and keeps a
-//! bounded number of sets.
+//! bounded number of sets, whose pipelines are built as they are first drawn with.
 
 mod common;
 
@@ -104,4 +104,26 @@ fn the_renderer_keeps_at_most_eight_sets() {
         r.renderer.pipeline_sets(),
         (2..9).chain([0]).collect::<Vec<u32>>()
     );
+}
+
+/// A set's pipelines are built as they are first drawn with: the default style of the
+/// tesseract draws four (the faces' two passes, the edges and the vertex dots), and drawing
+/// it again builds none.
+#[test]
+fn a_style_builds_only_the_pipelines_it_draws() {
+    let tess = mesh::tesseract();
+    if common::gpu::gpu_or_skip("a_style_builds_only_the_pipelines_it_draws").is_none() {
+        return;
+    }
+    let scene = Scene::default();
+    let r = HeadlessRender::new(true, &tess).expect("renderer");
+    assert_eq!(
+        r.renderer.pipelines_built(),
+        0,
+        "none before the first frame"
+    );
+    r.render(&scene.view(), &generic(), SIZE).expect("render");
+    assert_eq!(r.renderer.pipelines_built(), 4);
+    r.render(&scene.view(), &generic(), SIZE).expect("render");
+    assert_eq!(r.renderer.pipelines_built(), 4);
 }

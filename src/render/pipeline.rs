@@ -1,6 +1,8 @@
 //! Building the render pipelines: every pipeline draws instanced or listed vec4 vertex data
 //! into one colour target with a blend, sharing the frame's bind group layout, and is
-//! compiled for one value of the frame's flags.
+//! compiled for one value of the frame's flags, on first use or at once.
+
+use std::sync::{Arc, OnceLock};
 
 /// Bytes in one vec4 of f32.
 pub const VEC4: u64 = 16;
@@ -143,5 +145,108 @@ impl PipelineContext<'_> {
                 multiview_mask: None,
                 cache: None,
             })
+    }
+}
+
+/// A [`PipelineSpec`] whose parts are all `'static`, its vertex buffer named by its count of
+/// vec4 attributes and its step: what a pipeline built later needs.
+#[derive(Clone, Copy, Debug)]
+pub struct Recipe {
+    pub label: &'static str,
+    pub vs: &'static str,
+    pub fs: &'static str,
+    pub attributes: u32,
+    pub step: wgpu::VertexStepMode,
+    pub topology: wgpu::PrimitiveTopology,
+    pub blend: wgpu::BlendState,
+    pub depth: DepthUse,
+    pub straight: bool,
+}
+
+/// A [`PipelineContext`] that owns its parts (handles, cheap to clone).
+#[derive(Debug)]
+struct OwnedContext {
+    device: wgpu::Device,
+    layout: wgpu::PipelineLayout,
+    shader: wgpu::ShaderModule,
+    format: wgpu::TextureFormat,
+    sample_count: u32,
+    depth: Option<wgpu::TextureFormat>,
+    flags: u32,
+}
+
+/// The shared part of the lazy pipelines of one set.
+#[derive(Clone, Debug)]
+pub struct LazyContext(Arc<OwnedContext>);
+
+impl LazyContext {
+    /// Keeps what `ctx` names, for pipelines built later.
+    #[must_use]
+    pub fn of(ctx: &PipelineContext<'_>) -> Self {
+        Self(Arc::new(OwnedContext {
+            device: ctx.device.clone(),
+            layout: ctx.layout.clone(),
+            shader: ctx.shader.clone(),
+            format: ctx.format,
+            sample_count: ctx.sample_count,
+            depth: ctx.depth,
+            flags: ctx.flags,
+        }))
+    }
+
+    /// The pipeline `recipe` describes, built the first time it is drawn with.
+    #[must_use]
+    pub fn pipeline(&self, recipe: Recipe) -> LazyPipeline {
+        LazyPipeline {
+            ctx: self.clone(),
+            recipe,
+            built: OnceLock::new(),
+        }
+    }
+}
+
+/// A pipeline built on first use: a software rasteriser compiles a pipeline's shaders in
+/// tens of milliseconds, and a style draws with a few of a set's twenty.
+#[derive(Debug)]
+pub struct LazyPipeline {
+    ctx: LazyContext,
+    recipe: Recipe,
+    built: OnceLock<wgpu::RenderPipeline>,
+}
+
+impl LazyPipeline {
+    /// The pipeline, built now if it is not yet.
+    #[must_use]
+    pub fn get(&self) -> &wgpu::RenderPipeline {
+        self.built.get_or_init(|| {
+            let c = &self.ctx.0;
+            let r = self.recipe;
+            let attributes = vec4_attributes(r.attributes);
+            let ctx = PipelineContext {
+                device: &c.device,
+                layout: &c.layout,
+                shader: &c.shader,
+                format: c.format,
+                sample_count: c.sample_count,
+                depth: c.depth,
+                flags: c.flags,
+            };
+            ctx.build(PipelineSpec {
+                label: r.label,
+                vs: r.vs,
+                fs: r.fs,
+                buffer: layout_of(&attributes, r.step),
+                topology: r.topology,
+                blend: r.blend,
+                depth: r.depth,
+                straight: r.straight,
+            })
+        })
+    }
+
+    /// Whether it has been built.
+    #[must_use]
+    pub fn is_built(&self) -> bool {
+        self.built.get().is_some()
     }
 }

@@ -50,8 +50,9 @@ impl PipelineSets {
         self.sample_count
     }
 
-    /// The set for frames with these `flags`, built now if it is not kept (tens of
-    /// milliseconds on a software rasteriser, once per value).
+    /// The set for frames with these `flags`, made now if it is not kept (its pipelines are
+    /// built as they are first drawn with: tens of milliseconds each on a software
+    /// rasteriser).
     #[must_use]
     pub fn for_flags(&self, flags: u32) -> Arc<Pipelines> {
         // A panic elsewhere cannot leave the list half-changed: every change is one push or
@@ -76,6 +77,13 @@ impl PipelineSets {
         }
         sets.push(Arc::clone(&set));
         set
+    }
+
+    /// How many pipelines of the sets kept have been built.
+    #[must_use]
+    pub fn built(&self) -> usize {
+        let sets = self.sets.lock().unwrap_or_else(PoisonError::into_inner);
+        sets.iter().map(|set| set.built()).sum()
     }
 
     /// The flags of the sets kept, least recently used first.

@@ -2,7 +2,7 @@
 //! flags: the projection's layers, the solid cells and the slice view, all sharing the
 //! frame's bind group layout.
 
-use super::pipeline::{DepthUse, PipelineContext, PipelineSpec, layout_of, vec4_attributes};
+use super::pipeline::{DepthUse, LazyContext, LazyPipeline, PipelineContext, Recipe};
 
 const ALPHA_OVER: wgpu::BlendState = wgpu::BlendState::ALPHA_BLENDING;
 
@@ -31,18 +31,18 @@ const KEEP_ALPHA: wgpu::BlendComponent = wgpu::BlendComponent {
 };
 
 /// Every pipeline a [`super::SceneRenderer`] draws with, for one sample count and one value
-/// of the frame's flags.
+/// of the frame's flags, each built the first time it is drawn with.
 #[derive(Debug)]
 pub struct Pipelines {
-    /// The frame's flags they were built for.
+    /// The frame's flags they are for.
     pub flags: u32,
-    pub solid_cell_faces: wgpu::RenderPipeline,
-    pub solid_cell_edges: wgpu::RenderPipeline,
-    pub slice_faces: wgpu::RenderPipeline,
-    pub slice_cell_edges: wgpu::RenderPipeline,
-    pub slice_edges: wgpu::RenderPipeline,
-    pub slice_trace: wgpu::RenderPipeline,
-    pub points: wgpu::RenderPipeline,
+    pub solid_cell_faces: LazyPipeline,
+    pub solid_cell_edges: LazyPipeline,
+    pub slice_faces: LazyPipeline,
+    pub slice_cell_edges: LazyPipeline,
+    pub slice_edges: LazyPipeline,
+    pub slice_trace: LazyPipeline,
+    pub points: LazyPipeline,
     /// Edges and faces drawn one instance each, curved: each takes the segments or grid its
     /// picture needs.
     pub curved: InstancedLayers,
@@ -52,193 +52,234 @@ pub struct Pipelines {
     /// Straight edges, flat faces and points again, reading unrolled vertex lists (see
     /// `gpu_mesh::Unrolled`).
     pub unrolled: UnrolledPipelines,
-    pub cell_edges: wgpu::RenderPipeline,
-    pub cell_face_attenuate: wgpu::RenderPipeline,
-    pub cell_face_add: wgpu::RenderPipeline,
+    pub cell_edges: LazyPipeline,
+    pub cell_face_attenuate: LazyPipeline,
+    pub cell_face_add: LazyPipeline,
 }
 
 /// The layers that may be curved, drawn one instance an edge or triangle.
 #[derive(Debug)]
 pub struct InstancedLayers {
-    pub edge_quads: wgpu::RenderPipeline,
-    pub face_attenuate: wgpu::RenderPipeline,
-    pub face_add: wgpu::RenderPipeline,
+    pub edge_quads: LazyPipeline,
+    pub face_attenuate: LazyPipeline,
+    pub face_add: LazyPipeline,
 }
 
 /// Straight edges, flat faces and vertex sprites from unrolled vertex lists.
 #[derive(Debug)]
 pub struct UnrolledPipelines {
-    pub edge_quads: wgpu::RenderPipeline,
-    pub points: wgpu::RenderPipeline,
-    pub face_attenuate: wgpu::RenderPipeline,
-    pub face_add: wgpu::RenderPipeline,
+    pub edge_quads: LazyPipeline,
+    pub points: LazyPipeline,
+    pub face_attenuate: LazyPipeline,
+    pub face_add: LazyPipeline,
+}
+
+use wgpu::PrimitiveTopology::{TriangleList, TriangleStrip};
+use wgpu::VertexStepMode::{Instance, Vertex};
+
+/// An instanced, unblended-depth pipeline's recipe; the others change a field or two.
+const fn recipe(
+    label: &'static str,
+    vs: &'static str,
+    fs: &'static str,
+    attributes: u32,
+    topology: wgpu::PrimitiveTopology,
+    blend: wgpu::BlendState,
+) -> Recipe {
+    Recipe {
+        label,
+        vs,
+        fs,
+        attributes,
+        step: Instance,
+        topology,
+        blend,
+        depth: DepthUse::Ignore,
+        straight: false,
+    }
+}
+
+/// Edges as six vertices a segment (a curved edge's segments are separate quads), and the
+/// faces' two passes, straight or curved.
+const fn instanced(straight: bool) -> [Recipe; 3] {
+    let edges = recipe(
+        "edge quads",
+        "vs_edge",
+        "fs_edge",
+        3,
+        TriangleList,
+        ALPHA_OVER,
+    );
+    let attenuate = recipe(
+        "faces ×(1−α)",
+        "vs_face",
+        "fs_face_attenuate",
+        6,
+        TriangleList,
+        ATTENUATE,
+    );
+    let add = recipe("faces +α·c", "vs_face", "fs_face_add", 6, TriangleList, ADD);
+    [
+        Recipe { straight, ..edges },
+        Recipe {
+            straight,
+            ..attenuate
+        },
+        Recipe { straight, ..add },
+    ]
+}
+
+/// The unrolled layers' recipe: straight, stepped per vertex.
+const fn unrolled(
+    label: &'static str,
+    vs: &'static str,
+    fs: &'static str,
+    attributes: u32,
+    blend: wgpu::BlendState,
+) -> Recipe {
+    Recipe {
+        step: Vertex,
+        straight: true,
+        ..recipe(label, vs, fs, attributes, TriangleList, blend)
+    }
 }
 
 impl Pipelines {
-    /// Builds them all (a few milliseconds each on a software rasteriser).
+    /// Names them all; each is built when first drawn with.
     #[must_use]
     pub fn build(ctx: &PipelineContext<'_>) -> Self {
-        let (a1, a3, a5, a6, a7) = (
-            vec4_attributes(1),
-            vec4_attributes(3),
-            vec4_attributes(5),
-            vec4_attributes(6),
-            vec4_attributes(7),
-        );
-        use wgpu::PrimitiveTopology::{TriangleList, TriangleStrip};
-        use wgpu::VertexStepMode::{Instance, Vertex};
-        let spec = |label, vs, fs, buffer, topology, blend| PipelineSpec {
-            label,
-            vs,
-            fs,
-            buffer,
-            topology,
-            blend,
-            depth: DepthUse::Ignore,
-            straight: false,
-        };
-        let instanced = |straight| {
-            let built = |label, vs, fs, buffer, blend| {
-                // Six vertices a segment: a curved edge's segments are separate quads.
-                let spec = spec(label, vs, fs, buffer, TriangleList, blend);
-                ctx.build(PipelineSpec { straight, ..spec })
-            };
+        let lazy = LazyContext::of(ctx);
+        let pipe = |r| lazy.pipeline(r);
+        let layers = |straight| {
+            let [edge_quads, face_attenuate, face_add] = instanced(straight).map(pipe);
             InstancedLayers {
-                edge_quads: built(
-                    "edge quads",
-                    "vs_edge",
-                    "fs_edge",
-                    layout_of(&a3, Instance),
-                    ALPHA_OVER,
-                ),
-                face_attenuate: built(
-                    "faces ×(1−α)",
-                    "vs_face",
-                    "fs_face_attenuate",
-                    layout_of(&a6, Instance),
-                    ATTENUATE,
-                ),
-                face_add: built(
-                    "faces +α·c",
-                    "vs_face",
-                    "fs_face_add",
-                    layout_of(&a6, Instance),
-                    ADD,
-                ),
+                edge_quads,
+                face_attenuate,
+                face_add,
             }
         };
-        let points = ctx.build(spec(
-            "points",
-            "vs_point",
-            "fs_point",
-            layout_of(&a1, Instance),
-            TriangleList,
-            ALPHA_OVER,
-        ));
-        let unrolled = |label, vs, fs, attrs, blend| {
-            let spec = spec(label, vs, fs, layout_of(attrs, Vertex), TriangleList, blend);
-            ctx.build(PipelineSpec {
-                straight: true,
-                ..spec
-            })
-        };
-        let unrolled = UnrolledPipelines {
-            edge_quads: unrolled("edges unrolled", "vs_edge", "fs_edge", &a3, ALPHA_OVER),
-            points: unrolled("points unrolled", "vs_point", "fs_point", &a1, ALPHA_OVER),
-            face_attenuate: unrolled(
-                "faces unrolled ×(1−α)",
-                "vs_face",
-                "fs_face_attenuate",
-                &a6,
-                ATTENUATE,
-            ),
-            face_add: unrolled("faces unrolled +α·c", "vs_face", "fs_face_add", &a6, ADD),
-        };
-        let cell_face = |label, fs, blend| {
-            ctx.build(spec(
-                label,
-                "vs_cell_face",
-                fs,
-                layout_of(&a7, Instance),
-                TriangleList,
-                blend,
-            ))
-        };
-        let cell_face_attenuate = cell_face("cell faces ×(1−α)", "fs_face_attenuate", ATTENUATE);
-        let cell_face_add = cell_face("cell faces +α·c", "fs_face_add", ADD);
-        let cell_edges = ctx.build(spec(
+        let cell_face =
+            |label, fs, blend| recipe(label, "vs_cell_face", fs, 7, TriangleList, blend);
+        let cell_edges = recipe(
             "cell edges",
             "vs_cell_edge",
             "fs_edge",
-            layout_of(&a5, Instance),
+            5,
             TriangleStrip,
             ALPHA_OVER,
-        ));
-        let solid_cell_faces = ctx.build(PipelineSpec {
-            depth: DepthUse::TestWrite,
-            ..spec(
-                "solid cell faces",
-                "vs_cell_face",
-                "fs_face_solid",
-                layout_of(&a7, Instance),
-                TriangleList,
-                wgpu::BlendState::REPLACE,
-            )
-        });
-        let solid_cell_edges = ctx.build(PipelineSpec {
-            depth: DepthUse::Test,
-            ..spec(
-                "solid cell edges",
-                "vs_cell_edge",
-                "fs_edge",
-                layout_of(&a5, Instance),
-                TriangleStrip,
-                ALPHA_OVER,
-            )
-        });
-        let slice_faces = ctx.build(spec(
-            "slice faces",
-            "vs_slice_face",
-            "fs_slice_face",
-            layout_of(&a7, Instance),
-            TriangleList,
-            wgpu::BlendState::REPLACE,
-        ));
-        let slice_cell_edges = ctx.build(spec(
-            "slice cell edges",
-            "vs_slice_cell_edge",
-            "fs_edge",
-            layout_of(&a7, Instance),
-            TriangleStrip,
-            ALPHA_OVER,
-        ));
-        let slice_edge = |label, vs| {
-            ctx.build(spec(
-                label,
-                vs,
-                "fs_edge",
-                layout_of(&a6, Instance),
-                TriangleStrip,
-                ALPHA_OVER,
-            ))
-        };
-        let slice_edges = slice_edge("slice edges", "vs_slice_edge");
-        let slice_trace = slice_edge("slice trace", "vs_slice_trace");
+        );
+        let slice_edge = |label, vs| recipe(label, vs, "fs_edge", 6, TriangleStrip, ALPHA_OVER);
         Self {
             flags: ctx.flags,
-            solid_cell_faces,
-            solid_cell_edges,
-            slice_faces,
-            slice_cell_edges,
-            slice_edges,
-            slice_trace,
-            points,
-            curved: instanced(false),
-            straight: instanced(true),
-            unrolled,
-            cell_edges,
-            cell_face_attenuate,
-            cell_face_add,
+            solid_cell_faces: pipe(Recipe {
+                depth: DepthUse::TestWrite,
+                ..cell_face(
+                    "solid cell faces",
+                    "fs_face_solid",
+                    wgpu::BlendState::REPLACE,
+                )
+            }),
+            solid_cell_edges: pipe(Recipe {
+                label: "solid cell edges",
+                depth: DepthUse::Test,
+                ..cell_edges
+            }),
+            slice_faces: pipe(recipe(
+                "slice faces",
+                "vs_slice_face",
+                "fs_slice_face",
+                7,
+                TriangleList,
+                wgpu::BlendState::REPLACE,
+            )),
+            slice_cell_edges: pipe(recipe(
+                "slice cell edges",
+                "vs_slice_cell_edge",
+                "fs_edge",
+                7,
+                TriangleStrip,
+                ALPHA_OVER,
+            )),
+            slice_edges: pipe(slice_edge("slice edges", "vs_slice_edge")),
+            slice_trace: pipe(slice_edge("slice trace", "vs_slice_trace")),
+            points: pipe(recipe(
+                "points",
+                "vs_point",
+                "fs_point",
+                1,
+                TriangleList,
+                ALPHA_OVER,
+            )),
+            curved: layers(false),
+            straight: layers(true),
+            unrolled: UnrolledPipelines {
+                edge_quads: pipe(unrolled(
+                    "edges unrolled",
+                    "vs_edge",
+                    "fs_edge",
+                    3,
+                    ALPHA_OVER,
+                )),
+                points: pipe(unrolled(
+                    "points unrolled",
+                    "vs_point",
+                    "fs_point",
+                    1,
+                    ALPHA_OVER,
+                )),
+                face_attenuate: pipe(unrolled(
+                    "faces unrolled ×(1−α)",
+                    "vs_face",
+                    "fs_face_attenuate",
+                    6,
+                    ATTENUATE,
+                )),
+                face_add: pipe(unrolled(
+                    "faces unrolled +α·c",
+                    "vs_face",
+                    "fs_face_add",
+                    6,
+                    ADD,
+                )),
+            },
+            cell_edges: pipe(cell_edges),
+            cell_face_attenuate: pipe(cell_face(
+                "cell faces ×(1−α)",
+                "fs_face_attenuate",
+                ATTENUATE,
+            )),
+            cell_face_add: pipe(cell_face("cell faces +α·c", "fs_face_add", ADD)),
         }
+    }
+
+    /// How many of them have been built.
+    #[must_use]
+    pub fn built(&self) -> usize {
+        let (c, s, u) = (&self.curved, &self.straight, &self.unrolled);
+        [
+            &self.solid_cell_faces,
+            &self.solid_cell_edges,
+            &self.slice_faces,
+            &self.slice_cell_edges,
+            &self.slice_edges,
+            &self.slice_trace,
+            &self.points,
+            &c.edge_quads,
+            &c.face_attenuate,
+            &c.face_add,
+            &s.edge_quads,
+            &s.face_attenuate,
+            &s.face_add,
+            &u.edge_quads,
+            &u.points,
+            &u.face_attenuate,
+            &u.face_add,
+            &self.cell_edges,
+            &self.cell_face_attenuate,
+            &self.cell_face_add,
+        ]
+        .iter()
+        .filter(|p| p.is_built())
+        .count()
     }
 }

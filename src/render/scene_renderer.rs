@@ -208,6 +208,12 @@ impl SceneRenderer {
         self.pipes.kept()
     }
 
+    /// How many pipelines have been built so far, over all the sets kept (for tests).
+    #[must_use]
+    pub fn pipelines_built(&self) -> usize {
+        self.pipes.built()
+    }
+
     /// Notes that uniform `slot` now holds a frame with these `flags`.
     fn hold(&self, slot: usize, flags: u32) {
         self.slot_flags[slot].store(flags, Ordering::Relaxed);
@@ -378,12 +384,12 @@ impl SceneRenderer {
         if layers.faces && cell_faces {
             pass.set_vertex_buffer(0, mesh.cell_triangles.slice(..));
             for pipeline in [&pipes.cell_face_attenuate, &pipes.cell_face_add] {
-                pass.set_pipeline(pipeline);
+                pass.set_pipeline(pipeline.get());
                 pass.draw(0..3, 0..mesh.cell_triangle_count);
             }
         }
         if by_cell && layers.edges {
-            pass.set_pipeline(&pipes.cell_edges);
+            pass.set_pipeline(pipes.cell_edges.get());
             pass.set_vertex_buffer(0, mesh.cell_edges.slice(..));
             pass.draw(0..4, 0..mesh.cell_edge_count);
         }
@@ -397,11 +403,11 @@ impl SceneRenderer {
         // Vertices are not per cell: with shrink on they would not sit on the shrunk cells.
         if layers.vertices && mesh.point_count > 0 && !by_cell {
             if let Some(points) = &mesh.unrolled.points {
-                pass.set_pipeline(&pipes.unrolled.points);
+                pass.set_pipeline(pipes.unrolled.points.get());
                 pass.set_vertex_buffer(0, points.slice(..));
                 pass.draw(0..6 * mesh.point_count, 0..1);
             } else {
-                pass.set_pipeline(&pipes.points);
+                pass.set_pipeline(pipes.points.get());
                 pass.set_vertex_buffer(0, mesh.points.slice(..));
                 pass.draw(0..6, 0..mesh.point_count);
             }
@@ -425,7 +431,7 @@ impl SceneRenderer {
             pass.set_vertex_buffer(0, triangles.slice(..));
             let unrolled = &pipes.unrolled;
             for pipeline in [&unrolled.face_attenuate, &unrolled.face_add] {
-                pass.set_pipeline(pipeline);
+                pass.set_pipeline(pipeline.get());
                 pass.draw(0..3 * mesh.triangle_count, 0..1);
             }
             return;
@@ -433,7 +439,7 @@ impl SceneRenderer {
         pass.set_vertex_buffer(0, mesh.triangles.slice(..));
         let instanced = Self::instanced(pipes, sub.face_grid);
         for pipeline in [&instanced.face_attenuate, &instanced.face_add] {
-            pass.set_pipeline(pipeline);
+            pass.set_pipeline(pipeline.get());
             pass.draw(0..3 * sub.face_grid * sub.face_grid, 0..mesh.triangle_count);
         }
     }
@@ -460,12 +466,12 @@ impl SceneRenderer {
             .as_ref()
             .filter(|_| sub.edge_segments <= 1);
         if let Some(edges) = unrolled {
-            pass.set_pipeline(&pipes.unrolled.edge_quads);
+            pass.set_pipeline(pipes.unrolled.edge_quads.get());
             pass.set_vertex_buffer(0, edges.slice(..));
             pass.draw(0..6 * mesh.edge_count, 0..1);
             return;
         }
-        pass.set_pipeline(&Self::instanced(pipes, sub.edge_segments).edge_quads);
+        pass.set_pipeline(Self::instanced(pipes, sub.edge_segments).edge_quads.get());
         pass.set_vertex_buffer(0, mesh.edges.slice(..));
         pass.draw(0..6 * sub.edge_segments, 0..mesh.edge_count);
     }
@@ -480,11 +486,11 @@ impl SceneRenderer {
     ) {
         if layers.faces {
             pass.set_vertex_buffer(0, mesh.cell_triangles.slice(..));
-            pass.set_pipeline(&pipes.solid_cell_faces);
+            pass.set_pipeline(pipes.solid_cell_faces.get());
             pass.draw(0..3, 0..mesh.cell_triangle_count);
         }
         if layers.edges {
-            pass.set_pipeline(&pipes.solid_cell_edges);
+            pass.set_pipeline(pipes.solid_cell_edges.get());
             pass.set_vertex_buffer(0, mesh.cell_edges.slice(..));
             pass.draw(0..4, 0..mesh.cell_edge_count);
         }
@@ -518,13 +524,13 @@ impl SceneRenderer {
         let pipes = self.pipes_for(SLICE_SLOT);
         if mesh.cell_triangle_count > 0 {
             pass.set_vertex_buffer(0, mesh.cell_triangles.slice(..));
-            pass.set_pipeline(&pipes.slice_faces);
+            pass.set_pipeline(pipes.slice_faces.get());
             pass.draw(0..6, 0..mesh.cell_triangle_count);
-            pass.set_pipeline(&pipes.slice_cell_edges);
+            pass.set_pipeline(pipes.slice_cell_edges.get());
             pass.draw(0..4, 0..mesh.cell_triangle_count);
         } else if mesh.triangle_count > 0 {
             pass.set_vertex_buffer(0, mesh.triangles.slice(..));
-            pass.set_pipeline(&pipes.slice_edges);
+            pass.set_pipeline(pipes.slice_edges.get());
             pass.draw(0..4, 0..mesh.triangle_count);
         }
     }
@@ -537,7 +543,7 @@ impl SceneRenderer {
         }
         pass.set_bind_group(0, &self.bind_group, &[0]);
         pass.set_vertex_buffer(0, mesh.triangles.slice(..));
-        pass.set_pipeline(&self.pipes_for(0).slice_trace);
+        pass.set_pipeline(self.pipes_for(0).slice_trace.get());
         pass.draw(0..4, 0..mesh.triangle_count);
     }
 
