@@ -11,63 +11,85 @@ use hyperarc::scene::Scene;
 
 const SIZE: [u32; 2] = [160, 120];
 
-fn generic() -> Rot4 {
-    let p = |plane, deg: f64| Rot4::from_plane_angle(plane, deg.to_radians()).expect("finite");
-    p(Plane::Xw, 25.0) * p(Plane::Yz, 35.0) * p(Plane::Zw, 15.0)
+/// The tesseract in the default style, at a generic orientation.
+struct Fixture {
+    frame: FrameUniform,
+    layers: Layers,
+    background: [f32; 3],
+}
+
+impl Fixture {
+    /// `None` after a loud skip where there is no GPU and none is required.
+    fn new(test: &str) -> Option<Self> {
+        common::gpu::gpu_or_skip(test)?;
+        let scene = Scene::default();
+        let p = |plane, deg: f64| Rot4::from_plane_angle(plane, deg.to_radians()).expect("finite");
+        let rot = p(Plane::Xw, 25.0) * p(Plane::Yz, 35.0) * p(Plane::Zw, 15.0);
+        let radius = mesh::tesseract().circumradius();
+        Some(Self {
+            frame: FrameUniform::new(&scene.view(), &rot, SIZE, 1.0, radius),
+            layers: Layers::from_style(&scene.style),
+            background: scene.style.background,
+        })
+    }
+
+    fn renderer() -> HeadlessRender {
+        HeadlessRender::new(true, &mesh::tesseract()).expect("renderer")
+    }
+
+    /// The frame drawn with these `flags` by `r`.
+    fn draw(&self, r: &HeadlessRender, flags: u32) -> Vec<u8> {
+        let frame = FrameUniform {
+            flags,
+            ..self.frame
+        };
+        let target = r.target(SIZE).expect("target");
+        target
+            .render(&r.gpu, &r.renderer, &frame, self.layers, self.background)
+            .expect("render")
+    }
 }
 
 /// Switching between styles whose flags differ draws, each time, the bytes a renderer that
 /// only ever drew that style draws.
 #[test]
 fn each_frame_is_drawn_with_the_pipelines_of_its_flags() {
-    let tess = mesh::tesseract();
-    if common::gpu::gpu_or_skip("each_frame_is_drawn_with_the_pipelines_of_its_flags").is_none() {
+    let Some(fx) = Fixture::new("each_frame_is_drawn_with_the_pipelines_of_its_flags") else {
         return;
-    }
-    let scene = Scene::default();
-    let frame = FrameUniform::new(&scene.view(), &generic(), SIZE, 1.0, tess.circumradius());
+    };
+    let default = fx.frame.flags;
     assert_ne!(
-        frame.flags & FrameFlags::COLOR_BY_W,
+        default & FrameFlags::COLOR_BY_W,
         0,
         "the default colours by w"
     );
-    let with = |flags| FrameUniform { flags, ..frame };
-    let frames = [
-        with(frame.flags),
-        with(frame.flags & !FrameFlags::COLOR_BY_W),
+    let flags = [
+        default,
+        default & !FrameFlags::COLOR_BY_W,
         // (Coloured by w, the Hopf colour would not show.)
-        with((frame.flags & !FrameFlags::COLOR_BY_W) | FrameFlags::COLOR_BY_HOPF),
+        (default & !FrameFlags::COLOR_BY_W) | FrameFlags::COLOR_BY_HOPF,
     ];
-    let layers = Layers::from_style(&scene.style);
-    let bg = scene.style.background;
-    let draw = |r: &HeadlessRender, f: &FrameUniform| {
-        let target = r.target(SIZE).expect("target");
-        target
-            .render(&r.gpu, &r.renderer, f, layers, bg)
-            .expect("render")
-    };
-    let alone: Vec<Vec<u8>> = frames
+    let alone: Vec<Vec<u8>> = flags
         .iter()
-        .map(|f| draw(&HeadlessRender::new(true, &tess).expect("renderer"), f))
+        .map(|f| fx.draw(&Fixture::renderer(), *f))
         .collect();
     // The three styles look different, so drawing one with another's pipelines would show.
     for (a, b) in [(0, 1), (0, 2), (1, 2)] {
         assert!(alone[a] != alone[b], "styles {a} and {b} look alike");
     }
-    let shared = HeadlessRender::new(true, &tess).expect("renderer");
+    let shared = Fixture::renderer();
     for round in 0..2 {
-        for (i, f) in frames.iter().enumerate() {
-            assert!(draw(&shared, f) == alone[i], "round {round}, style {i}");
+        for (i, f) in flags.iter().enumerate() {
+            assert!(fx.draw(&shared, *f) == alone[i], "round {round}, style {i}");
         }
     }
-    let flags: Vec<u32> = frames.iter().map(|f| f.flags).collect();
     assert_eq!(
         shared.renderer.pipeline_sets(),
         flags,
         "one set each, reused"
     );
     // Drawing the first again makes it the most recently used.
-    draw(&shared, &frames[0]);
+    fx.draw(&shared, flags[0]);
     assert_eq!(
         shared.renderer.pipeline_sets(),
         [flags[1], flags[2], flags[0]]
@@ -78,28 +100,16 @@ fn each_frame_is_drawn_with_the_pipelines_of_its_flags() {
 /// flags again builds it anew, drawing the same bytes.
 #[test]
 fn the_renderer_keeps_at_most_eight_sets() {
-    let tess = mesh::tesseract();
-    if common::gpu::gpu_or_skip("the_renderer_keeps_at_most_eight_sets").is_none() {
+    let Some(fx) = Fixture::new("the_renderer_keeps_at_most_eight_sets") else {
         return;
-    }
-    let scene = Scene::default();
-    let frame = FrameUniform::new(&scene.view(), &generic(), SIZE, 1.0, tess.circumradius());
-    let layers = Layers::from_style(&scene.style);
-    let bg = scene.style.background;
-    let r = HeadlessRender::new(true, &tess).expect("renderer");
-    let target = r.target(SIZE).expect("target");
-    let draw = |flags: u32| {
-        let f = FrameUniform { flags, ..frame };
-        target
-            .render(&r.gpu, &r.renderer, &f, layers, bg)
-            .expect("render")
     };
-    let first = draw(0);
+    let r = Fixture::renderer();
+    let first = fx.draw(&r, 0);
     for flags in 1..9 {
-        draw(flags);
+        fx.draw(&r, flags);
     }
     assert_eq!(r.renderer.pipeline_sets(), (1..9).collect::<Vec<u32>>());
-    assert!(draw(0) == first, "rebuilt, the set draws as before");
+    assert!(fx.draw(&r, 0) == first, "rebuilt, the set draws as before");
     assert_eq!(
         r.renderer.pipeline_sets(),
         (2..9).chain([0]).collect::<Vec<u32>>()
@@ -111,19 +121,14 @@ fn the_renderer_keeps_at_most_eight_sets() {
 /// it again builds none.
 #[test]
 fn a_style_builds_only_the_pipelines_it_draws() {
-    let tess = mesh::tesseract();
-    if common::gpu::gpu_or_skip("a_style_builds_only_the_pipelines_it_draws").is_none() {
+    let Some(fx) = Fixture::new("a_style_builds_only_the_pipelines_it_draws") else {
         return;
-    }
-    let scene = Scene::default();
-    let r = HeadlessRender::new(true, &tess).expect("renderer");
-    assert_eq!(
-        r.renderer.pipelines_built(),
-        0,
-        "none before the first frame"
-    );
-    r.render(&scene.view(), &generic(), SIZE).expect("render");
-    assert_eq!(r.renderer.pipelines_built(), 4);
-    r.render(&scene.view(), &generic(), SIZE).expect("render");
-    assert_eq!(r.renderer.pipelines_built(), 4);
+    };
+    let r = Fixture::renderer();
+    let built = || r.renderer.pipelines_built();
+    assert_eq!(built(), 0, "none before the first frame");
+    fx.draw(&r, fx.frame.flags);
+    assert_eq!(built(), 4);
+    fx.draw(&r, fx.frame.flags);
+    assert_eq!(built(), 4);
 }
