@@ -2,6 +2,9 @@
 //! flags: the projection's layers, the solid cells and the slice view, all sharing the
 //! frame's bind group layout.
 
+use wgpu::PrimitiveTopology::{TriangleList, TriangleStrip};
+use wgpu::VertexStepMode::{Instance, Vertex};
+
 use super::pipeline::{DepthUse, LazyContext, LazyPipeline, PipelineContext, Recipe};
 
 const ALPHA_OVER: wgpu::BlendState = wgpu::BlendState::ALPHA_BLENDING;
@@ -74,10 +77,8 @@ pub struct UnrolledPipelines {
     pub face_add: LazyPipeline,
 }
 
-use wgpu::PrimitiveTopology::{TriangleList, TriangleStrip};
-use wgpu::VertexStepMode::{Instance, Vertex};
-
-/// An instanced, unblended-depth pipeline's recipe; the others change a field or two.
+/// The recipe of an instanced pipeline that ignores the depth buffer; the others change a
+/// field or two.
 const fn recipe(
     label: &'static str,
     vs: &'static str,
