@@ -164,7 +164,7 @@ pub struct Recipe {
 }
 
 /// A [`PipelineContext`] that owns its parts (handles, cheap to clone).
-#[derive(Debug)]
+#[derive(Clone, Debug)]
 struct OwnedContext {
     device: wgpu::Device,
     layout: wgpu::PipelineLayout,
@@ -192,6 +192,27 @@ impl LazyContext {
             depth: ctx.depth,
             flags: ctx.flags,
         }))
+    }
+
+    /// The same, for frames with these `flags`.
+    #[must_use]
+    pub fn with_flags(&self, flags: u32) -> Self {
+        Self(Arc::new(OwnedContext {
+            flags,
+            ..(*self.0).clone()
+        }))
+    }
+
+    /// The frame's flags its pipelines are for.
+    #[must_use]
+    pub fn flags(&self) -> u32 {
+        self.0.flags
+    }
+
+    /// The sample count its pipelines are for.
+    #[must_use]
+    pub fn sample_count(&self) -> u32 {
+        self.0.sample_count
     }
 
     /// The pipeline `recipe` describes, built the first time it is drawn with.

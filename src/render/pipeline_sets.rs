@@ -8,7 +8,7 @@
 
 use std::sync::{Arc, Mutex, PoisonError};
 
-use super::pipeline::PipelineContext;
+use super::pipeline::LazyContext;
 use super::scene_pipelines::Pipelines;
 
 /// Sets kept at most: a style's flags, its ghosts' and its slice's, and a few toggled back
@@ -19,12 +19,8 @@ const MOST_SETS: usize = 8;
 /// depth format.
 #[derive(Debug)]
 pub struct PipelineSets {
-    device: wgpu::Device,
-    shader: wgpu::ShaderModule,
-    layout: wgpu::PipelineLayout,
-    format: wgpu::TextureFormat,
-    sample_count: u32,
-    depth: Option<wgpu::TextureFormat>,
+    /// What every set shares; each set takes it with its own flags.
+    template: LazyContext,
     /// The sets built, the most recently used last.
     sets: Mutex<Vec<Arc<Pipelines>>>,
 }
@@ -32,14 +28,9 @@ pub struct PipelineSets {
 impl PipelineSets {
     /// Holds what building a set needs; builds none yet.
     #[must_use]
-    pub fn new(ctx: &PipelineContext<'_>) -> Self {
+    pub fn new(template: LazyContext) -> Self {
         Self {
-            device: ctx.device.clone(),
-            shader: ctx.shader.clone(),
-            layout: ctx.layout.clone(),
-            format: ctx.format,
-            sample_count: ctx.sample_count,
-            depth: ctx.depth,
+            template,
             sets: Mutex::new(Vec::new()),
         }
     }
@@ -47,7 +38,7 @@ impl PipelineSets {
     /// The sample count every set is built for.
     #[must_use]
     pub fn sample_count(&self) -> u32 {
-        self.sample_count
+        self.template.sample_count()
     }
 
     /// The set for frames with these `flags`, made now if it is not kept (its pipelines are
@@ -63,15 +54,7 @@ impl PipelineSets {
             sets.push(Arc::clone(&set));
             return set;
         }
-        let set = Arc::new(Pipelines::build(&PipelineContext {
-            device: &self.device,
-            layout: &self.layout,
-            shader: &self.shader,
-            format: self.format,
-            sample_count: self.sample_count,
-            depth: self.depth,
-            flags,
-        }));
+        let set = Arc::new(Pipelines::build(&self.template.with_flags(flags)));
         if sets.len() >= MOST_SETS {
             sets.remove(0);
         }

@@ -5,7 +5,7 @@
 use wgpu::PrimitiveTopology::{TriangleList, TriangleStrip};
 use wgpu::VertexStepMode::{Instance, Vertex};
 
-use super::pipeline::{DepthUse, LazyContext, LazyPipeline, PipelineContext, Recipe};
+use super::pipeline::{DepthUse, LazyContext, LazyPipeline, Recipe};
 
 const ALPHA_OVER: wgpu::BlendState = wgpu::BlendState::ALPHA_BLENDING;
 
@@ -148,8 +148,7 @@ const fn unrolled(
 impl Pipelines {
     /// Names them all; each is built when first drawn with.
     #[must_use]
-    pub fn build(ctx: &PipelineContext<'_>) -> Self {
-        let lazy = LazyContext::of(ctx);
+    pub fn build(lazy: &LazyContext) -> Self {
         let pipe = |r| lazy.pipeline(r);
         let layers = |straight| {
             let [edge_quads, face_attenuate, face_add] = instanced(straight).map(pipe);
@@ -171,7 +170,7 @@ impl Pipelines {
         );
         let slice_edge = |label, vs| recipe(label, vs, "fs_edge", 6, TriangleStrip, ALPHA_OVER);
         Self {
-            flags: ctx.flags,
+            flags: lazy.flags(),
             solid_cell_faces: pipe(Recipe {
                 depth: DepthUse::TestWrite,
                 ..cell_face(

@@ -7,7 +7,7 @@ use std::sync::atomic::{AtomicU32, AtomicU64, Ordering};
 
 use super::gpu_mesh::GpuMesh;
 use super::guard::guarded;
-use super::pipeline::PipelineContext;
+use super::pipeline::{LazyContext, PipelineContext};
 use super::pipeline_sets::PipelineSets;
 use super::scene_pipelines::{InstancedLayers, Pipelines};
 use super::shaders::SCENE_WGSL;
@@ -166,7 +166,7 @@ impl SceneRenderer {
             }],
         });
 
-        let pipes = PipelineSets::new(&PipelineContext {
+        let pipes = PipelineSets::new(LazyContext::of(&PipelineContext {
             device,
             layout: &layout,
             shader: &shader,
@@ -174,7 +174,7 @@ impl SceneRenderer {
             sample_count,
             depth,
             flags: 0,
-        });
+        }));
         Self {
             format,
             depth,
