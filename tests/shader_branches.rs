@@ -9,7 +9,7 @@
 
 use std::collections::HashMap;
 
-use hyperarc::render::{BASELINE_WGSL, BLIT_WGSL, SCENE_WGSL};
+use hyperarc::render::{BASELINE_WGSL, BLIT_WGSL, SCENE_WGSL, UI_WGSL};
 use naga::{Block, Expression, Function, Handle, Statement};
 
 /// What a value depends on, from least to most.
@@ -262,6 +262,7 @@ fn no_branch_is_steered_by_the_uniform_alone() {
         ("scene", SCENE_WGSL),
         ("baseline", BASELINE_WGSL),
         ("blit", BLIT_WGSL),
+        ("ui", UI_WGSL),
     ] {
         let found = uniform_steered(source);
         assert!(found.is_empty(), "{name}: {found:#?}");

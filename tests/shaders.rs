@@ -2,7 +2,8 @@
 //! layout equals naga's layout of its WGSL mirror, so drift fails CI.
 
 use hyperarc::render::{
-    BASELINE_WGSL, BLIT_WGSL, COMMON_WGSL, FRAME_UNIFORM_SIZE, FrameFlags, FrameUniform, SCENE_WGSL,
+    BASELINE_WGSL, BLIT_WGSL, COMMON_WGSL, FRAME_UNIFORM_SIZE, FrameFlags, FrameUniform,
+    SCENE_WGSL, UI_WGSL, UiUniform, UiVertex,
 };
 
 fn parse_and_validate(name: &str, source: &str) -> (naga::Module, naga::valid::ModuleInfo) {
@@ -18,10 +19,11 @@ fn parse_and_validate(name: &str, source: &str) -> (naga::Module, naga::valid::M
 }
 
 /// The shader sources the renderer builds, each the common part followed by its own.
-const SOURCES: [(&str, &str); 3] = [
+const SOURCES: [(&str, &str); 4] = [
     ("scene", SCENE_WGSL),
     ("baseline", BASELINE_WGSL),
     ("blit", BLIT_WGSL),
+    ("ui", UI_WGSL),
 ];
 
 #[test]
@@ -40,6 +42,7 @@ fn the_sources_are_the_files_and_every_file_is_used() {
     assert_eq!(format!("{common}{}", read("scene.wgsl")), SCENE_WGSL);
     assert_eq!(format!("{common}{}", read("baseline.wgsl")), BASELINE_WGSL);
     assert_eq!(read("blit.wgsl"), BLIT_WGSL, "the blit stands alone");
+    assert_eq!(read("ui.wgsl"), UI_WGSL, "the panels' shader stands alone");
     let mut files: Vec<String> = std::fs::read_dir(dir)
         .expect("shaders/")
         .map(|e| e.expect("entry").file_name().to_string_lossy().into_owned())
@@ -48,7 +51,13 @@ fn the_sources_are_the_files_and_every_file_is_used() {
     files.sort();
     assert_eq!(
         files,
-        ["baseline.wgsl", "blit.wgsl", "common.wgsl", "scene.wgsl"]
+        [
+            "baseline.wgsl",
+            "blit.wgsl",
+            "common.wgsl",
+            "scene.wgsl",
+            "ui.wgsl"
+        ]
     );
 }
 
@@ -125,8 +134,11 @@ macro_rules! fields {
 
 #[test]
 fn frame_uniform_matches_wgsl_frame() {
-    // The blit has no uniform: it reads only its picture.
-    for (name, source) in SOURCES.into_iter().filter(|(n, _)| *n != "blit") {
+    // The blit has no uniform (it reads only its picture), and the panels' shader its own.
+    for (name, source) in SOURCES
+        .into_iter()
+        .filter(|(n, _)| !matches!(*n, "blit" | "ui"))
+    {
         let (module, _) = parse_and_validate(name, source);
         let (wgsl, size) = wgsl_struct(&module, "Frame");
         assert_eq!(size as usize, FRAME_UNIFORM_SIZE, "{name}");
@@ -256,4 +268,72 @@ fn vertex_inputs_match_the_buffer_layouts() {
             .sum();
         assert_eq!(vec4_inputs, want, "{entry}");
     }
+}
+
+#[test]
+fn ui_uniform_matches_wgsl_ui() {
+    let (module, _) = parse_and_validate("ui", UI_WGSL);
+    let (wgsl, size) = wgsl_struct(&module, "Ui");
+    assert_eq!(size as usize, std::mem::size_of::<UiUniform>());
+    let float = naga::ScalarKind::Float;
+    let rust = [
+        (
+            "screen_points",
+            std::mem::offset_of!(UiUniform, screen_points),
+            8,
+            float,
+        ),
+        ("pad", std::mem::offset_of!(UiUniform, pad), 8, float),
+    ];
+    assert_eq!(wgsl.len(), rust.len(), "member count");
+    for ((wname, woff, wsize, wkind), (rname, roff, rsize, rkind)) in wgsl.iter().zip(rust) {
+        assert_eq!(wname, rname, "member order");
+        assert_eq!(*woff as usize, roff, "offset of {rname}");
+        assert_eq!(*wsize as usize, rsize, "size of {rname}");
+        assert_eq!(*wkind, rkind, "scalar type of {rname}");
+    }
+}
+
+/// `vs_ui` takes a vec2 position, a vec2 texture coordinate and a u32 colour at locations
+/// 0, 1 and 2, and [`UiVertex`] holds them at offsets 0, 8 and 16 of 20 bytes, as the
+/// pipeline's `Float32x2, Float32x2, Uint32` attributes read them.
+#[test]
+fn ui_vertex_matches_vs_ui() {
+    let (module, _) = parse_and_validate("ui", UI_WGSL);
+    let ep = module
+        .entry_points
+        .iter()
+        .find(|e| e.name == "vs_ui")
+        .expect("vs_ui");
+    let inputs: Vec<(u32, String)> = ep
+        .function
+        .arguments
+        .iter()
+        .map(|a| {
+            let Some(naga::Binding::Location { location, .. }) = a.binding else {
+                panic!("unlocated input {:?}", a.name)
+            };
+            let ty = match &module.types[a.ty].inner {
+                naga::TypeInner::Vector {
+                    size: naga::VectorSize::Bi,
+                    scalar: naga::Scalar::F32,
+                } => "vec2<f32>",
+                naga::TypeInner::Scalar(naga::Scalar::U32) => "u32",
+                other => panic!("unexpected input {other:?}"),
+            };
+            (location, ty.to_owned())
+        })
+        .collect();
+    assert_eq!(
+        inputs,
+        [
+            (0, "vec2<f32>".to_owned()),
+            (1, "vec2<f32>".to_owned()),
+            (2, "u32".to_owned())
+        ]
+    );
+    assert_eq!(std::mem::offset_of!(UiVertex, pos), 0);
+    assert_eq!(std::mem::offset_of!(UiVertex, uv), 8);
+    assert_eq!(std::mem::offset_of!(UiVertex, color), 16);
+    assert_eq!(std::mem::size_of::<UiVertex>(), 20);
 }

@@ -19,6 +19,7 @@ mod keys;
 mod layout;
 mod open_mesh;
 mod pacing;
+mod panel_paint;
 mod slice;
 mod timeline;
 mod timeline_actions;
@@ -30,6 +31,7 @@ pub use actions::parse_pq;
 pub use controls::{Controls, UndoStep, mode_for};
 pub use keys::{CONSTRAIN_KEY, KEY_BINDINGS, KeyAction, KeyBinding, POINTER_BINDINGS, Trigger};
 pub use open_mesh::OpenMesh;
+pub use panel_paint::PanelPaint;
 pub use timeline::{AUTOSAVE_SECONDS, Timeline};
 pub use window_bench::WindowBenchReport;
 
@@ -97,6 +99,7 @@ impl ViewerApp {
             let scene = view_texture::WindowScene::new(&rs.device, rs.target_format, sample_count);
             rs.renderer.write().callback_resources.insert(scene);
         }
+        panel_paint::install(cc);
         let adapter = cc.wgpu_render_state.as_ref().map(|rs| {
             let info = rs.adapter.get_info();
             (info.name, info.device_type == wgpu::DeviceType::Cpu)

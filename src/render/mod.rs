@@ -20,6 +20,8 @@ mod readback;
 mod scene_pipelines;
 mod scene_renderer;
 mod shaders;
+mod ui_painter;
+mod ui_pipeline;
 mod uniform;
 
 pub use baseline::BaselineRenderer;
@@ -34,5 +36,6 @@ pub use offscreen::{
 };
 pub use readback::read_texture_rgba8;
 pub use scene_renderer::{GHOST_SLOTS, Layers, SLICE_SLOT, SceneRenderer, UploadCounters};
-pub use shaders::{BASELINE_WGSL, BLIT_WGSL, COMMON_WGSL, SCENE_WGSL};
+pub use shaders::{BASELINE_WGSL, BLIT_WGSL, COMMON_WGSL, SCENE_WGSL, UI_WGSL};
+pub use ui_painter::{UiDraw, UiPainter, UiSampling, UiTexels, UiUniform, UiVertex, UiWrap};
 pub use uniform::{FRAME_UNIFORM_SIZE, FrameFlags, FrameUniform};

@@ -18,3 +18,6 @@ pub const BASELINE_WGSL: &str = concat!(
 
 /// The window's blit of the 3D view's texture (standalone: no common part).
 pub const BLIT_WGSL: &str = include_str!("../../shaders/blit.wgsl");
+
+/// The window's panels on a software rasteriser (standalone: no common part).
+pub const UI_WGSL: &str = include_str!("../../shaders/ui.wgsl");

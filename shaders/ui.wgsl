@@ -1,0 +1,56 @@
+// The window's panels on a software rasteriser: egui's own meshes (positions in points,
+// a texture coordinate, an sRGB colour with premultiplied alpha) drawn with one texture
+// sample and no branch. egui-wgpu's shader branches on two uniforms (dithering and a
+// manual four-tap filter); llvmpipe runs both sides of every branch for every pixel, and
+// that cost most of the window's frame (BENCHMARKS.md). Standalone: it uses nothing of
+// common.wgsl. The framebuffer is gamma-encoded (Rgba8Unorm or Bgra8Unorm), so colours are
+// written as they come.
+
+struct Ui {
+    // The screen's size in points: positions arrive in points.
+    screen_points: vec2<f32>,
+    pad: vec2<f32>,
+};
+
+@group(0) @binding(0) var<uniform> ui: Ui;
+@group(1) @binding(0) var ui_texture: texture_2d<f32>;
+@group(1) @binding(1) var ui_sampler: sampler;
+
+struct UiOut {
+    @builtin(position) position: vec4<f32>,
+    @location(0) uv: vec2<f32>,
+    @location(1) color: vec4<f32>,
+};
+
+// [u8; 4] in r, g, b, a order, read as a little-endian u32.
+fn unpack_rgba8(c: u32) -> vec4<f32> {
+    return vec4<f32>(
+        f32(c & 255u),
+        f32((c >> 8u) & 255u),
+        f32((c >> 16u) & 255u),
+        f32((c >> 24u) & 255u),
+    ) / 255.0;
+}
+
+@vertex
+fn vs_ui(
+    @location(0) pos: vec2<f32>,
+    @location(1) uv: vec2<f32>,
+    @location(2) color: u32,
+) -> UiOut {
+    var out: UiOut;
+    out.position = vec4<f32>(
+        2.0 * pos.x / ui.screen_points.x - 1.0,
+        1.0 - 2.0 * pos.y / ui.screen_points.y,
+        0.0,
+        1.0,
+    );
+    out.uv = uv;
+    out.color = unpack_rgba8(color);
+    return out;
+}
+
+@fragment
+fn fs_ui(in: UiOut) -> @location(0) vec4<f32> {
+    return in.color * textureSample(ui_texture, ui_sampler, in.uv);
+}

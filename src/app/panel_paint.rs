@@ -1,0 +1,357 @@
+//! The window's panels drawn by [`UiPainter`] instead of egui-wgpu, on a software
+//! rasteriser. egui-wgpu's fragment shader branches on two uniforms (dithering and a
+//! manual four-tap filter for test snapshots); llvmpipe runs both sides of every branch for
+//! every pixel, which cost a third of the 120-cell's window frame (BENCHMARKS.md).
+//!
+//! An egui plugin's output hook, which egui calls after each pass and before the backend,
+//! tessellates each run of shapes between two paint callbacks (the 3D view's), and puts
+//! in its place one paint callback that draws it with [`UiPainter`]. It also copies every
+//! texture change egui sends, so the painter's textures follow egui's. A mesh whose
+//! texture the painter lacks goes back to egui as a mesh.
+
+use std::collections::HashSet;
+use std::sync::{Arc, Mutex, PoisonError};
+
+use egui::epaint::{self, ClippedShape, ImageDelta, Primitive, Shape, TextureId};
+
+use crate::render::{UiDraw, UiPainter, UiSampling, UiTexels, UiVertex, UiWrap};
+
+/// Installs the painter and the plugin when the window draws with a software
+/// rasteriser into a gamma-encoded target; elsewhere egui-wgpu's own pass is kept.
+pub(super) fn install(cc: &eframe::CreationContext<'_>) -> bool {
+    let Some(rs) = &cc.wgpu_render_state else {
+        return false;
+    };
+    let software = rs.adapter.get_info().device_type == wgpu::DeviceType::Cpu;
+    if !software || !UiPainter::supports(rs.target_format) {
+        return false;
+    }
+    let painter = UiPainter::new(&rs.device, rs.target_format);
+    rs.renderer.write().callback_resources.insert(painter);
+    cc.egui_ctx.add_plugin(PanelPaint::default());
+    true
+}
+
+/// A change to one of the painter's textures, in the order egui made them.
+enum TextureOp {
+    Set { id: u64, texels: OwnedTexels },
+    Free(u64),
+}
+
+struct OwnedTexels {
+    size: [u32; 2],
+    origin: Option<[u32; 2]>,
+    rgba: Vec<u8>,
+    sampling: UiSampling,
+}
+
+/// The texture changes not yet given to the painter: the first callback of a frame that
+/// is drawn applies them all before its upload.
+type PendingOps = Arc<Mutex<Vec<TextureOp>>>;
+
+/// The egui plugin: see the module's doc.
+#[derive(Default)]
+pub struct PanelPaint {
+    pending: PendingOps,
+    /// The textures the painter will hold once the pending changes are applied.
+    known: HashSet<u64>,
+    /// egui frees textures after the frame that names them is drawn: these go to the
+    /// painter with the next frame's changes.
+    free_next: Vec<u64>,
+}
+
+impl egui::Plugin for PanelPaint {
+    fn debug_name(&self) -> &'static str {
+        "hyperarc panel painter"
+    }
+
+    fn output_hook(&mut self, ctx: &egui::Context, output: &mut egui::FullOutput) {
+        self.queue_textures(&output.textures_delta);
+        let shapes = std::mem::take(&mut output.shapes);
+        output.shapes = self.replace_runs(ctx, shapes, output.pixels_per_point);
+    }
+}
+
+impl PanelPaint {
+    fn queue_textures(&mut self, delta: &epaint::textures::TexturesDelta) {
+        let mut ops = Vec::new();
+        for id in self.free_next.drain(..) {
+            self.known.remove(&id);
+            ops.push(TextureOp::Free(id));
+        }
+        for (id, images) in &delta.set {
+            let id = texture_key(*id);
+            for image in images {
+                if let Some(texels) = owned_texels(image) {
+                    if texels.origin.is_none() {
+                        self.known.insert(id);
+                    }
+                    ops.push(TextureOp::Set { id, texels });
+                } else {
+                    // A change we cannot copy: leave the texture to egui from now on.
+                    self.known.remove(&id);
+                    ops.push(TextureOp::Free(id));
+                }
+            }
+        }
+        self.free_next
+            .extend(delta.free.iter().map(|id| texture_key(*id)));
+        if !ops.is_empty() {
+            self.pending
+                .lock()
+                .unwrap_or_else(PoisonError::into_inner)
+                .extend(ops);
+        }
+    }
+
+    /// The shapes with each run between paint callbacks tessellated into one of ours.
+    fn replace_runs(
+        &self,
+        ctx: &egui::Context,
+        shapes: Vec<ClippedShape>,
+        pixels_per_point: f32,
+    ) -> Vec<ClippedShape> {
+        let screen = ctx.viewport_rect();
+        let mut frame = FrameUi::default();
+        let mut out = Vec::new();
+        let mut run = Vec::new();
+        for shape in shapes {
+            if matches!(shape.shape, Shape::Callback(_)) {
+                self.flush(ctx, &mut run, pixels_per_point, &mut frame, &mut out);
+                out.push(shape);
+            } else {
+                run.push(shape);
+            }
+        }
+        self.flush(ctx, &mut run, pixels_per_point, &mut frame, &mut out);
+        let frame = Arc::new(frame);
+        for shape in &mut out {
+            if let Shape::Callback(cb) = &mut shape.shape
+                && let Some(batch) = cb.callback.downcast_ref::<BatchSlot>()
+            {
+                let batch = BatchCallback {
+                    frame: Arc::clone(&frame),
+                    index: batch.0,
+                    pending: Arc::clone(&self.pending),
+                };
+                *cb = egui_wgpu::Callback::new_paint_callback(screen, batch);
+            }
+        }
+        out
+    }
+
+    /// Tessellates `run` into `frame` as one batch (a placeholder callback in `out`);
+    /// meshes with a texture the painter lacks go back to egui in their place.
+    fn flush(
+        &self,
+        ctx: &egui::Context,
+        run: &mut Vec<ClippedShape>,
+        pixels_per_point: f32,
+        frame: &mut FrameUi,
+        out: &mut Vec<ClippedShape>,
+    ) {
+        if run.is_empty() {
+            return;
+        }
+        let screen = ctx.viewport_rect();
+        let mut draws = Vec::new();
+        for prim in ctx.tessellate(std::mem::take(run), pixels_per_point) {
+            let Primitive::Mesh(mesh) = prim.primitive else {
+                continue;
+            };
+            let texture = texture_key(mesh.texture_id);
+            if !self.known.contains(&texture) {
+                frame.close_batch(&mut draws, screen, out);
+                out.push(ClippedShape::new(prim.clip_rect, Shape::mesh(mesh)));
+                continue;
+            }
+            if let Some(draw) = frame.push_mesh(&mesh, texture, prim.clip_rect, pixels_per_point) {
+                draws.push(draw);
+            }
+        }
+        frame.close_batch(&mut draws, screen, out);
+    }
+}
+
+/// Marks where batch `.0` goes until the frame's geometry is complete.
+struct BatchSlot(usize);
+
+/// One frame's panel geometry: every batch's vertices and indices in one upload.
+#[derive(Default)]
+struct FrameUi {
+    vertices: Vec<UiVertex>,
+    indices: Vec<u32>,
+    batches: Vec<Vec<UiDraw>>,
+}
+
+impl FrameUi {
+    /// Appends `mesh`; returns its draw, or `None` when it is empty or clipped away.
+    fn push_mesh(
+        &mut self,
+        mesh: &epaint::Mesh,
+        texture: u64,
+        clip: egui::Rect,
+        pixels_per_point: f32,
+    ) -> Option<UiDraw> {
+        let scissor = scissor_px(clip, pixels_per_point)?;
+        let base_vertex = i32::try_from(self.vertices.len()).ok()?;
+        let start = u32::try_from(self.indices.len()).ok()?;
+        let end = u32::try_from(self.indices.len() + mesh.indices.len()).ok()?;
+        if mesh.indices.is_empty() {
+            return None;
+        }
+        self.vertices.extend(mesh.vertices.iter().map(|v| UiVertex {
+            pos: [v.pos.x, v.pos.y],
+            uv: [v.uv.x, v.uv.y],
+            color: u32::from_le_bytes(v.color.to_array()),
+        }));
+        self.indices.extend_from_slice(&mesh.indices);
+        Some(UiDraw {
+            indices: start..end,
+            base_vertex,
+            texture,
+            scissor,
+        })
+    }
+
+    /// Ends the current batch: a placeholder callback over the screen in `out`.
+    fn close_batch(
+        &mut self,
+        draws: &mut Vec<UiDraw>,
+        screen: egui::Rect,
+        out: &mut Vec<ClippedShape>,
+    ) {
+        if draws.is_empty() {
+            return;
+        }
+        let index = self.batches.len();
+        self.batches.push(std::mem::take(draws));
+        let slot = epaint::PaintCallback {
+            rect: screen,
+            callback: Arc::new(BatchSlot(index)),
+        };
+        out.push(ClippedShape::new(screen, Shape::Callback(slot)));
+    }
+}
+
+/// Draws batch `index` of `frame`; the first batch also uploads the frame.
+struct BatchCallback {
+    frame: Arc<FrameUi>,
+    index: usize,
+    pending: PendingOps,
+}
+
+impl egui_wgpu::CallbackTrait for BatchCallback {
+    fn prepare(
+        &self,
+        device: &wgpu::Device,
+        queue: &wgpu::Queue,
+        screen: &egui_wgpu::ScreenDescriptor,
+        _encoder: &mut wgpu::CommandEncoder,
+        resources: &mut egui_wgpu::CallbackResources,
+    ) -> Vec<wgpu::CommandBuffer> {
+        let Some(painter) = resources.get_mut::<UiPainter>() else {
+            return Vec::new();
+        };
+        if self.index == 0 {
+            let ops =
+                std::mem::take(&mut *self.pending.lock().unwrap_or_else(PoisonError::into_inner));
+            apply(painter, device, queue, ops);
+            let ppp = screen.pixels_per_point.max(f32::MIN_POSITIVE);
+            let points = screen.size_in_pixels.map(|p| p as f32 / ppp);
+            if let Err(e) = painter.upload(
+                device,
+                queue,
+                points,
+                &self.frame.vertices,
+                &self.frame.indices,
+            ) {
+                log::warn!("panels not drawn: {e}");
+            }
+        }
+        Vec::new()
+    }
+
+    fn paint(
+        &self,
+        info: egui::PaintCallbackInfo,
+        pass: &mut wgpu::RenderPass<'static>,
+        resources: &egui_wgpu::CallbackResources,
+    ) {
+        if let (Some(painter), Some(draws)) = (
+            resources.get::<UiPainter>(),
+            self.frame.batches.get(self.index),
+        ) {
+            painter.paint(pass, draws, info.screen_size_px);
+        }
+    }
+}
+
+fn apply(painter: &mut UiPainter, device: &wgpu::Device, queue: &wgpu::Queue, ops: Vec<TextureOp>) {
+    for op in ops {
+        match op {
+            TextureOp::Set { id, texels } => {
+                let view = UiTexels {
+                    size: texels.size,
+                    origin: texels.origin,
+                    rgba: &texels.rgba,
+                    sampling: texels.sampling,
+                };
+                if let Err(e) = painter.update_texture(device, queue, id, &view) {
+                    log::warn!("a panel texture was not updated: {e}");
+                    painter.free_texture(id);
+                }
+            }
+            TextureOp::Free(id) => painter.free_texture(id),
+        }
+    }
+}
+
+/// egui's texture id as the painter's key: managed ids even, user ids odd.
+fn texture_key(id: TextureId) -> u64 {
+    match id {
+        TextureId::Managed(n) => n.wrapping_mul(2),
+        TextureId::User(n) => n.wrapping_mul(2) | 1,
+    }
+}
+
+/// The texels of an egui texture change, or `None` when its sizes do not add up.
+fn owned_texels(delta: &ImageDelta) -> Option<OwnedTexels> {
+    let epaint::ImageData::Color(image) = &delta.image;
+    let [w, h] = image.size;
+    if image.pixels.len() != w.checked_mul(h)? {
+        return None;
+    }
+    let size = [u32::try_from(w).ok()?, u32::try_from(h).ok()?];
+    let origin = match delta.pos {
+        Some([x, y]) => Some([u32::try_from(x).ok()?, u32::try_from(y).ok()?]),
+        None => None,
+    };
+    let rgba = image.pixels.iter().flat_map(|c| c.to_array()).collect();
+    let options = delta.options;
+    let nearest = |f| f == epaint::textures::TextureFilter::Nearest;
+    let wrap = match options.wrap_mode {
+        epaint::textures::TextureWrapMode::ClampToEdge => UiWrap::Clamp,
+        epaint::textures::TextureWrapMode::Repeat => UiWrap::Repeat,
+        epaint::textures::TextureWrapMode::MirroredRepeat => UiWrap::Mirror,
+    };
+    Some(OwnedTexels {
+        size,
+        origin,
+        rgba,
+        sampling: UiSampling {
+            nearest_magnify: nearest(options.magnification),
+            nearest_minify: nearest(options.minification),
+            wrap,
+        },
+    })
+}
+
+/// A clip rectangle in points as a scissor `[x, y, width, height]` in pixels, rounded
+/// as egui-wgpu rounds it; `None` when it is empty.
+fn scissor_px(clip: egui::Rect, pixels_per_point: f32) -> Option<[u32; 4]> {
+    let px = |v: f32| (v * pixels_per_point).round().max(0.0) as u32;
+    let (x0, y0) = (px(clip.min.x), px(clip.min.y));
+    let (x1, y1) = (px(clip.max.x).max(x0), px(clip.max.y).max(y0));
+    (x1 > x0 && y1 > y0).then_some([x0, y0, x1 - x0, y1 - y0])
+}
