@@ -20,6 +20,7 @@ mod readback;
 mod scene_pipelines;
 mod scene_renderer;
 mod shaders;
+mod texture_binding;
 mod ui_painter;
 mod ui_pipeline;
 mod uniform;

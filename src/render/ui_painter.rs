@@ -180,17 +180,7 @@ impl UiPainter {
         }
         let origin = match texels.origin {
             None => {
-                let texture = new_texture(device, [w, h]);
-                let group = self.bind(device, &texture, texels.sampling);
-                let sampling = texels.sampling;
-                self.textures.insert(
-                    id,
-                    UiTexture {
-                        texture,
-                        group,
-                        sampling,
-                    },
-                );
+                self.keep(device, id, new_texture(device, [w, h]), texels.sampling);
                 [0, 0]
             }
             Some(origin) => {
@@ -205,16 +195,7 @@ impl UiPainter {
                 }
                 if old.sampling != texels.sampling {
                     let texture = old.texture.clone();
-                    let group = self.bind(device, &texture, texels.sampling);
-                    let sampling = texels.sampling;
-                    self.textures.insert(
-                        id,
-                        UiTexture {
-                            texture,
-                            group,
-                            sampling,
-                        },
-                    );
+                    self.keep(device, id, texture, texels.sampling);
                 }
                 origin
             }
@@ -335,6 +316,25 @@ impl UiPainter {
         pass.set_scissor_rect(0, 0, tw, th);
     }
 
+    /// Keeps `texture` as texture `id`, bound with the sampler for `sampling`.
+    fn keep(
+        &mut self,
+        device: &wgpu::Device,
+        id: u64,
+        texture: wgpu::Texture,
+        sampling: UiSampling,
+    ) {
+        let group = self.bind(device, &texture, sampling);
+        self.textures.insert(
+            id,
+            UiTexture {
+                texture,
+                group,
+                sampling,
+            },
+        );
+    }
+
     fn bind(
         &mut self,
         device: &wgpu::Device,
@@ -346,20 +346,7 @@ impl UiPainter {
             .entry(sampling)
             .or_insert_with(|| super::ui_pipeline::sampler(device, sampling));
         let view = texture.create_view(&wgpu::TextureViewDescriptor::default());
-        device.create_bind_group(&wgpu::BindGroupDescriptor {
-            label: Some("ui texture"),
-            layout: &self.texture_layout,
-            entries: &[
-                wgpu::BindGroupEntry {
-                    binding: 0,
-                    resource: wgpu::BindingResource::TextureView(&view),
-                },
-                wgpu::BindGroupEntry {
-                    binding: 1,
-                    resource: wgpu::BindingResource::Sampler(sampler),
-                },
-            ],
-        })
+        super::texture_binding::bind(device, &self.texture_layout, &view, sampler, "ui texture")
     }
 }
 
