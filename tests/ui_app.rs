@@ -401,3 +401,37 @@ fn the_windows_eyes_differ_and_the_anaglyph_splits_red_from_cyan() {
     let p = img.get_pixel(img.width() / 2, y0 + 5).0;
     assert_eq!(p[1], p[2], "cyan is green and blue alike: {p:?}");
 }
+
+/// On a software adapter (lavapipe here) the panels go through the app's own painter: the
+/// plugin is installed, and the side panel's text and widgets are drawn (a painter that
+/// drew nothing would leave the panel its clear colour).
+#[test]
+fn the_panels_are_drawn_by_the_panel_painter_on_a_software_adapter() {
+    let Some(h) = harness("the_panels_are_drawn_by_the_panel_painter_on_a_software_adapter") else {
+        return;
+    };
+    let software = h.ctx.plugin_opt::<hyperarc::app::PanelPaint>().is_some();
+    let gpu = common::gpu::gpu_or_skip("adapter type").expect("a GPU, as the harness had one");
+    let cpu = gpu.adapter.get_info().device_type == wgpu::DeviceType::Cpu;
+    assert_eq!(
+        software, cpu,
+        "the plugin is installed exactly on a CPU adapter"
+    );
+    let mut h = h;
+    let img = h.render().expect("render");
+    // The side panel: the left fifth of the window, below the toolbar.
+    let panel_bg = img.get_pixel(2, img.height() / 2).0;
+    let mut drawn = 0;
+    for y in 30..img.height() / 2 {
+        for x in 0..img.width() / 5 {
+            let p = img.get_pixel(x, y).0;
+            if (0..3).any(|c| p[c].abs_diff(panel_bg[c]) > 40) {
+                drawn += 1;
+            }
+        }
+    }
+    assert!(
+        drawn > 2_000,
+        "the side panel's text and widgets ({drawn} pixels)"
+    );
+}
