@@ -129,19 +129,26 @@ fn draw(
     if let Some(p) = painter {
         renderer.callback_resources.insert(p);
     }
-    let ppp = output.pixels_per_point;
+    let egui::FullOutput {
+        mut textures_delta,
+        shapes,
+        pixels_per_point: ppp,
+        ..
+    } = output;
     let size_px = ctx.viewport_rect().size() * ppp;
     let size = [size_px.x.round() as u32, size_px.y.round() as u32];
     let screen = egui_wgpu::ScreenDescriptor {
         size_in_pixels: size,
         pixels_per_point: ppp,
     };
-    for (id, deltas) in &output.textures_delta.set {
+    for (id, deltas) in &textures_delta.set {
         for delta in deltas {
             renderer.update_texture(device, queue, *id, delta);
         }
     }
-    let prims = ctx.tessellate(output.shapes, ppp);
+    // Applied: epaint checks, in debug builds, that no delta is dropped unapplied.
+    textures_delta.clear();
+    let prims = ctx.tessellate(shapes, ppp);
     let target = device.create_texture(&wgpu::TextureDescriptor {
         label: Some("ui test"),
         size: wgpu::Extent3d {
