@@ -5,7 +5,8 @@
 //! bindings table and its dispatcher), `controls` (pointer, motion, undo), `actions` and
 //! `timeline_actions` (carrying out panel actions), `layout` (the panels), `view` (the 3D
 //! view and its paint callback), `timeline` (playback and edits), `export` (the export
-//! worker and dialog) and `file_browser`.
+//! worker and dialog), `file_browser` and `panel_paint` (the panels drawn by the renderer's
+//! `UiPainter` on a software rasteriser).
 
 mod actions;
 mod controls;

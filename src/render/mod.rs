@@ -3,7 +3,8 @@
 //! [`SceneRenderer`] draws a scene into any render pass: the window's, through an egui
 //! paint callback (`app::view`), or an [`Offscreen`] target (headless CLI, tests,
 //! benchmarks). Per frame only the [`FrameUniform`] is written; a mesh's buffers
-//! ([`GpuMesh`]) are uploaded once.
+//! ([`GpuMesh`]) are uploaded once. [`UiPainter`] draws plain 2D UI meshes with one
+//! texture sample a pixel: the window's panels on a software rasteriser (`app::panel_paint`).
 
 mod baseline;
 mod blit;
