@@ -8,8 +8,9 @@
 //! made lavapipe recompile shaders every frame).
 
 /// The frame time the preview aims for, seconds (24 fps: the rate below which turning
-/// an object stops looking continuous). A tighter budget only blurred the view on
-/// lavapipe, where egui's panels alone take some 25 ms of it.
+/// an object stops looking continuous). A tighter budget only blurs the view: on lavapipe
+/// 1/30 s gained nothing counted from outside, even with the panels drawn cheaply
+/// (BENCHMARKS.md, "The panels drawn by our own painter").
 pub const FRAME_BUDGET_S: f64 = 1.0 / 24.0;
 
 /// A smoothed frame time under this fraction of the budget steps quality back up.
