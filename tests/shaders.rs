@@ -103,6 +103,20 @@ fn wgsl_struct(
     (fields, layouter[handle].size)
 }
 
+/// naga's members (name, offset, size, scalar kind) equal the Rust struct's, in order.
+fn assert_members(
+    wgsl: &[(String, u32, u32, naga::ScalarKind)],
+    rust: &[(&str, usize, usize, naga::ScalarKind)],
+) {
+    assert_eq!(wgsl.len(), rust.len(), "member count");
+    for ((wname, woff, wsize, wkind), (rname, roff, rsize, rkind)) in wgsl.iter().zip(rust) {
+        assert_eq!(wname, rname, "member order");
+        assert_eq!(*woff as usize, *roff, "offset of {rname}");
+        assert_eq!(*wsize as usize, *rsize, "size of {rname}");
+        assert_eq!(wkind, rkind, "scalar type of {rname}");
+    }
+}
+
 /// The scalar a Rust field is made of, for comparing with naga's member types.
 trait ScalarOf {
     const KIND: naga::ScalarKind;
@@ -177,13 +191,8 @@ fn frame_uniform_matches_wgsl_frame() {
             pad1,
             pad2,
         ];
-        assert_eq!(wgsl.len(), rust.len(), "member count");
-        for ((wname, woff, wsize, wkind), (rname, roff, (rsize, rkind))) in wgsl.iter().zip(rust) {
-            assert_eq!(wname, rname, "member order");
-            assert_eq!(*woff as usize, roff, "offset of {rname}");
-            assert_eq!(*wsize as usize, rsize, "size of {rname}");
-            assert_eq!(*wkind, rkind, "scalar type of {rname}");
-        }
+        let rust = rust.map(|(name, offset, (size, kind))| (name, offset, size, kind));
+        assert_members(&wgsl, &rust);
     }
 }
 
@@ -285,13 +294,7 @@ fn ui_uniform_matches_wgsl_ui() {
         ),
         ("pad", std::mem::offset_of!(UiUniform, pad), 8, float),
     ];
-    assert_eq!(wgsl.len(), rust.len(), "member count");
-    for ((wname, woff, wsize, wkind), (rname, roff, rsize, rkind)) in wgsl.iter().zip(rust) {
-        assert_eq!(wname, rname, "member order");
-        assert_eq!(*woff as usize, roff, "offset of {rname}");
-        assert_eq!(*wsize as usize, rsize, "size of {rname}");
-        assert_eq!(*wkind, rkind, "scalar type of {rname}");
-    }
+    assert_members(&wgsl, &rust);
 }
 
 /// `vs_ui` takes a vec2 position, a vec2 texture coordinate and a u32 colour at locations

@@ -112,7 +112,7 @@ impl PanelPaint {
         pixels_per_point: f32,
     ) -> Vec<ClippedShape> {
         let screen = ctx.viewport_rect();
-        let mut frame = FrameUi::default();
+        let mut frame = FrameUi::over(screen);
         let mut out = Vec::new();
         let mut run = Vec::new();
         for shape in shapes {
@@ -153,7 +153,6 @@ impl PanelPaint {
         if run.is_empty() {
             return;
         }
-        let screen = ctx.viewport_rect();
         let mut draws = Vec::new();
         for prim in ctx.tessellate(std::mem::take(run), pixels_per_point) {
             let Primitive::Mesh(mesh) = prim.primitive else {
@@ -161,7 +160,7 @@ impl PanelPaint {
             };
             let texture = texture_key(mesh.texture_id);
             if !self.known.contains(&texture) {
-                frame.close_batch(&mut draws, screen, out);
+                frame.close_batch(&mut draws, out);
                 out.push(ClippedShape::new(prim.clip_rect, Shape::mesh(mesh)));
                 continue;
             }
@@ -169,7 +168,7 @@ impl PanelPaint {
                 draws.push(draw);
             }
         }
-        frame.close_batch(&mut draws, screen, out);
+        frame.close_batch(&mut draws, out);
     }
 }
 
@@ -177,14 +176,24 @@ impl PanelPaint {
 struct BatchSlot(usize);
 
 /// One frame's panel geometry: every batch's vertices and indices in one upload.
-#[derive(Default)]
 struct FrameUi {
+    /// The screen in points: every batch's callback covers it.
+    screen: egui::Rect,
     vertices: Vec<UiVertex>,
     indices: Vec<u32>,
     batches: Vec<Vec<UiDraw>>,
 }
 
 impl FrameUi {
+    fn over(screen: egui::Rect) -> Self {
+        Self {
+            screen,
+            vertices: Vec::new(),
+            indices: Vec::new(),
+            batches: Vec::new(),
+        }
+    }
+
     /// Appends `mesh`; returns its draw, or `None` when it is empty or clipped away.
     fn push_mesh(
         &mut self,
@@ -215,22 +224,17 @@ impl FrameUi {
     }
 
     /// Ends the current batch: a placeholder callback over the screen in `out`.
-    fn close_batch(
-        &mut self,
-        draws: &mut Vec<UiDraw>,
-        screen: egui::Rect,
-        out: &mut Vec<ClippedShape>,
-    ) {
+    fn close_batch(&mut self, draws: &mut Vec<UiDraw>, out: &mut Vec<ClippedShape>) {
         if draws.is_empty() {
             return;
         }
         let index = self.batches.len();
         self.batches.push(std::mem::take(draws));
         let slot = epaint::PaintCallback {
-            rect: screen,
+            rect: self.screen,
             callback: Arc::new(BatchSlot(index)),
         };
-        out.push(ClippedShape::new(screen, Shape::Callback(slot)));
+        out.push(ClippedShape::new(self.screen, Shape::Callback(slot)));
     }
 }
 
