@@ -340,11 +340,21 @@ fn autosave_writes_edits_and_a_new_app_recovers_them() {
     h.state_mut().set_autosave_path(Some(path.clone()));
     h.key_press(egui::Key::K);
     h.run();
-    // Autosave waits AUTOSAVE_SECONDS of frames (each step is at most 0.1 s here).
-    for _ in 0..30 {
-        h.step();
-    }
-    let saved = hyperarc::files::load_animation(&path).expect("autosaved");
+    assert!(!path.exists(), "not before its time");
+    // By the clock, not by frames: one frame after AUTOSAVE_SECONDS hands the write to
+    // its thread, however few frames came before.
+    std::thread::sleep(std::time::Duration::from_secs_f64(
+        hyperarc::app::AUTOSAVE_SECONDS + 0.1,
+    ));
+    h.step();
+    let start = std::time::Instant::now();
+    let saved = loop {
+        match hyperarc::files::load_animation(&path) {
+            Ok(a) if !a.keyframes.is_empty() => break a,
+            _ if start.elapsed().as_secs() < 5 => std::thread::sleep(std::time::Duration::from_millis(20)),
+            other => panic!("not autosaved within 5 s of its deadline: {other:?}"),
+        }
+    };
     assert_eq!(saved.keyframes, h.state().state.animation.keyframes);
     let Some(mut h2) = harness("autosave recovery") else {
         return;

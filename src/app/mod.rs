@@ -21,6 +21,7 @@ mod layout;
 mod open_mesh;
 mod pacing;
 mod panel_paint;
+mod persist;
 mod slice;
 mod timeline;
 mod timeline_actions;
@@ -33,7 +34,8 @@ pub use controls::{Controls, UndoStep, mode_for};
 pub use keys::{CONSTRAIN_KEY, KEY_BINDINGS, KeyAction, KeyBinding, POINTER_BINDINGS, Trigger};
 pub use open_mesh::OpenMesh;
 pub use panel_paint::PanelPaint;
-pub use timeline::{AUTOSAVE_SECONDS, Timeline};
+pub use persist::AUTOSAVE_SECONDS;
+pub use timeline::Timeline;
 pub use window_bench::WindowBenchReport;
 
 use std::io::Write as _;
@@ -87,6 +89,8 @@ pub struct ViewerApp {
     framer: framing::Framer,
     /// The space mouse.
     devices: devices::Devices,
+    /// What must survive a crash, written by the clock.
+    persist: persist::Persist,
 }
 
 impl ViewerApp {
@@ -95,7 +99,28 @@ impl ViewerApp {
     /// window: [`WINDOW_MSAA`]); the view draws into its own textures, so it need not
     /// match egui's pass.
     pub fn new(cc: &eframe::CreationContext<'_>, sample_count: u32) -> Self {
-        let state = Self::restore(cc.storage);
+        let dir = cc.storage.and_then(|_| eframe::storage_dir("Hyperarc"));
+        Self::with_storage(cc, sample_count, dir)
+    }
+
+    /// [`Self::new`] keeping its settings and autosave in `dir` (none: kept nowhere, as
+    /// in the window benchmark).
+    pub fn with_storage(
+        cc: &eframe::CreationContext<'_>,
+        sample_count: u32,
+        dir: Option<std::path::PathBuf>,
+    ) -> Self {
+        // The settings file is written by the clock and atomically; eframe's store (every
+        // 30 s) is the fallback.
+        let settings_path = dir.as_ref().map(|d| d.join("settings.json"));
+        let state = settings_path
+            .as_deref()
+            .and_then(persist::read_settings)
+            .unwrap_or_else(|| Self::restore(cc.storage));
+        let ctx = cc.egui_ctx.clone();
+        let mut persist = persist::Persist::new(Box::new(move || ctx.request_repaint()));
+        persist.settings.path = settings_path;
+        persist.settings.mark_written(&state);
         if let Some(rs) = &cc.wgpu_render_state {
             let scene = view_texture::WindowScene::new(&rs.device, rs.target_format, sample_count);
             rs.renderer.write().callback_resources.insert(scene);
@@ -132,6 +157,7 @@ impl ViewerApp {
             toggle_full_screen: false,
             framer: framing::Framer::default(),
             devices: devices::Devices::default(),
+            persist,
         };
         app.open.gpu_buffer_limit = gpu_buffer_limit;
         // Exports go to the Pictures folder (or home), not the process's working folder.
@@ -139,10 +165,8 @@ impl ViewerApp {
             app.set_export_dir(crate::files::default_export_dir());
         }
         // Autosave only for a real window (with storage): tests choose their own path.
-        if cc.storage.is_some() {
-            app.set_autosave_path(
-                eframe::storage_dir("Hyperarc").map(|d| d.join("autosave.anim.json")),
-            );
+        if let Some(d) = &dir {
+            app.set_autosave_path(Some(d.join("autosave.anim.json")));
         }
         app.load_mesh();
         app.edits.mesh = app.open.source_name().to_owned();
@@ -168,8 +192,8 @@ impl ViewerApp {
                 Err(e) => self.timeline.view.message = format!("Autosave not recovered: {e:#}"),
             }
         }
-        self.timeline.autosave_path = path;
-        self.timeline.mark_autosaved(&self.state.animation);
+        self.persist.animation.path = path;
+        self.persist.animation.mark_written(&self.state.animation);
     }
 
     /// Where relative export paths and screenshots go (tests choose their own); the
@@ -269,10 +293,28 @@ impl ViewerApp {
         let animating = self.controls.animate(&mut self.state, dt);
         let playing = self.timeline.advance(&mut self.state, dt);
         let morphing = self.open.advance_frames(dt, self.timeline.view.playhead);
-        if let Some(msg) = self.timeline.autosave_tick(&self.state.animation, dt) {
-            self.timeline.view.message = msg;
-        }
         self.state.auto_rotate.on || animating || playing || morphing
+    }
+
+    /// Hands what is due to the autosave writer, by the clock: within
+    /// [`AUTOSAVE_SECONDS`] of the first unsaved change, at once when the window loses
+    /// focus. An idle window is woken for it.
+    fn keep(&mut self, ctx: &egui::Context) {
+        let focus_lost = ctx.input(|i| {
+            i.events
+                .iter()
+                .any(|e| matches!(e, egui::Event::WindowFocused(false)))
+        });
+        let (failures, wait) =
+            self.persist
+                .tick(&self.state, std::time::Instant::now(), focus_lost);
+        if let Some(wait) = wait {
+            ctx.request_repaint_after(wait);
+        }
+        if let Some(last) = failures.into_iter().last() {
+            self.timeline.view.message.clone_from(&last);
+            self.status = last;
+        }
     }
 }
 
@@ -335,6 +377,7 @@ impl eframe::App for ViewerApp {
         }
         // The policy: turning the view by hand pauses playback.
         self.timeline.pause_if_turned(&self.state);
+        self.keep(ui.ctx());
         if let Some(line) = self
             .frame_stats
             .as_mut()
@@ -352,6 +395,11 @@ impl eframe::App for ViewerApp {
 
     fn save(&mut self, storage: &mut dyn eframe::Storage) {
         eframe::set_value(storage, STORAGE_KEY, &self.state);
+    }
+
+    /// At exit everything changed is written, and the app waits until it is on disk.
+    fn on_exit(&mut self) {
+        self.persist.finish(&self.state);
     }
 }
 
@@ -409,8 +457,7 @@ pub fn run_bench(
         "Hyperarc",
         options,
         Box::new(move |cc| {
-            let mut app = ViewerApp::new(cc, samples_for(cc));
-            app.set_autosave_path(None);
+            let mut app = ViewerApp::with_storage(cc, samples_for(cc), None);
             app.open_target(&open);
             app.bench = Some(window_bench::WindowBench::new(seconds, sink));
             Ok(Box::new(app))

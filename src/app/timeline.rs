@@ -1,5 +1,5 @@
 //! The timeline's runtime state and its edits: playhead, playback, selection, clipboard,
-//! keyframe editing with undo, ghost frames, the α/β plot, and autosave. The keyframes
+//! keyframe editing with undo, ghost frames, the α/β plot, and the recovered animation. The keyframes
 //! themselves live in [`ViewerState::animation`], so they persist and undo like the pose.
 //!
 //! Playback and the pointer: turning the view (a drag or a key) while playing pauses
@@ -7,7 +7,6 @@
 //! next key.
 
 use std::collections::BTreeSet;
-use std::path::PathBuf;
 
 use crate::anim::{Animation, Keyframe, MIN_GAP, Player};
 use crate::math::Rot4;
@@ -15,14 +14,11 @@ use crate::state::{PlayMode, TimelineView, ViewerState};
 
 mod edit;
 
-/// Seconds of unsaved edits autosave allows.
-pub const AUTOSAVE_SECONDS: f64 = 2.0;
-
 /// Samples in the α/β plot.
 const PLOT_SAMPLES: usize = 240;
 
 /// The timeline while the app runs: its plain view, plus the player, the clipboard and the
-/// autosave bookkeeping.
+/// recovered animation.
 #[derive(Debug)]
 pub struct Timeline {
     /// What the panel shows and edits.
@@ -30,10 +26,6 @@ pub struct Timeline {
     direction: f64,
     clipboard: Vec<Keyframe>,
     cache: Option<(Animation, Player, Vec<[f64; 3]>)>,
-    /// Where edits are autosaved (none: no autosave, as in tests).
-    pub autosave_path: Option<PathBuf>,
-    autosaved: Option<Animation>,
-    since_autosave: f64,
     retime_from: Option<Animation>,
     /// The orientation playback last showed: a different one means the user turned it.
     shown: Option<Rot4>,
@@ -48,9 +40,6 @@ impl Default for Timeline {
             direction: 1.0,
             clipboard: Vec::new(),
             cache: None,
-            autosave_path: None,
-            autosaved: None,
-            since_autosave: 0.0,
             retime_from: None,
             shown: None,
             recovered_over: None,
@@ -210,26 +199,6 @@ impl Timeline {
             .chain(after)
             .filter_map(|k| k.rot().ok())
             .collect()
-    }
-
-    /// Writes the animation to the autosave file when it changed and
-    /// [`AUTOSAVE_SECONDS`] have passed. Returns an error message to show.
-    pub fn autosave_tick(&mut self, anim: &Animation, dt: f64) -> Option<String> {
-        let path = self.autosave_path.as_ref()?;
-        self.since_autosave += dt.max(0.0);
-        if self.autosaved.as_ref() == Some(anim) || self.since_autosave < AUTOSAVE_SECONDS {
-            return None;
-        }
-        self.since_autosave = 0.0;
-        self.autosaved = Some(anim.clone());
-        crate::files::save_animation(path, anim)
-            .err()
-            .map(|e| format!("Autosave failed: {e:#}"))
-    }
-
-    /// Marks `anim` as already autosaved (after loading it).
-    pub fn mark_autosaved(&mut self, anim: &Animation) {
-        self.autosaved = Some(anim.clone());
     }
 }
 
