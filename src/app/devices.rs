@@ -56,11 +56,20 @@ impl ViewerApp {
     pub(super) fn poll_devices(&mut self, ctx: &egui::Context) {
         let events = self.devices.mouse.poll();
         let connected = self.devices.mouse.connected();
-        self.edits.device_status = if connected {
-            "space mouse: connected (spacenavd)".into()
-        } else {
-            "space mouse: no spacenavd running".into()
+        self.edits.device_status = match self.devices.mouse.absent() {
+            _ if connected => "space mouse: connected (spacenavd)".into(),
+            spacenav::Absent::NoDaemon | spacenav::Absent::NotTried => {
+                "space mouse: no spacenavd running".into()
+            }
+            why => format!(
+                "space mouse: spacenavd at {}: {why}",
+                self.devices.mouse.path().display()
+            ),
         };
+        if self.devices.mouse.trying() {
+            // The attempt's answer is read on a later frame: ask for one.
+            ctx.request_repaint_after(Duration::from_millis(100));
+        }
         for e in events {
             match e {
                 SpnavEvent::Motion { axes, period_ms } => {

@@ -54,11 +54,11 @@ pub fn run(args: &DevicesArgs) -> anyhow::Result<()> {
     let mut mouse = Spacenav::new(path.clone());
     let mut pads = GilrsPads::open(None);
     let Some(seconds) = args.watch else {
-        mouse.poll();
+        mouse.connect_within_deadline();
         let state = if mouse.connected() {
-            "connected"
+            "connected".to_owned()
         } else {
-            "no daemon answers"
+            mouse.absent().to_string()
         };
         super::output::line(&format!(
             "space mouse: spacenavd at {} ({state})",
@@ -74,6 +74,7 @@ pub fn run(args: &DevicesArgs) -> anyhow::Result<()> {
     let mut rot = Rot4::IDENTITY;
     let start = Instant::now();
     let mut was_connected = false;
+    let mut last_absent = spacenav::Absent::NotTried;
     let mut pad_state = Pads::default();
     let mut last = Instant::now();
     if !pads.pads().is_empty() {
@@ -89,7 +90,7 @@ pub fn run(args: &DevicesArgs) -> anyhow::Result<()> {
                     event,
                 })?
             } else {
-                format!("gamepad {pad}: {event:?}")
+                format!("gamepad {pad}: {}", pad_text(event))
             };
             super::output::line(&line)?;
         }
@@ -110,9 +111,15 @@ pub fn run(args: &DevicesArgs) -> anyhow::Result<()> {
                     event: e,
                 })?
             } else {
-                format!("spacenavd: {e:?}")
+                format!("spacenavd: {}", spnav_text(e))
             };
             super::output::line(&line)?;
+        }
+        if !mouse.connected() && !mouse.trying() && *mouse.absent() != last_absent {
+            last_absent = mouse.absent().clone();
+            if last_absent != spacenav::Absent::NoDaemon {
+                super::output::note(&format!("spacenavd at {}: {last_absent}", path.display()));
+            }
         }
         if mouse.connected() != was_connected {
             was_connected = mouse.connected();
@@ -131,11 +138,35 @@ pub fn run(args: &DevicesArgs) -> anyhow::Result<()> {
     if args.json {
         super::output::line(&serde_json::to_string(&end)?)?;
     } else {
-        super::output::line(&format!(
-            "orientation: p = {:?}, q = {:?}",
-            rot.p(),
-            rot.q()
-        ))?;
+        super::output::line(&orientation_text(&end.orientation))?;
     }
     Ok(())
+}
+
+/// A space mouse event in words.
+fn spnav_text(e: SpnavEvent) -> String {
+    match e {
+        SpnavEvent::Motion { axes, period_ms } => format!(
+            "motion tx {} ty {} tz {} rx {} ry {} rz {} ({period_ms} ms since the last)",
+            axes[0], axes[1], axes[2], axes[3], axes[4], axes[5]
+        ),
+        SpnavEvent::Button { button, pressed } => {
+            format!("button {button} {}", if pressed { "pressed" } else { "released" })
+        }
+    }
+}
+
+/// A gamepad event in words.
+fn pad_text(e: PadEvent) -> String {
+    match e {
+        PadEvent::Axis(axis, v) => format!("{axis:?} at {v:.3}"),
+        PadEvent::Button(b, down) => format!("{b:?} {}", if down { "pressed" } else { "released" }),
+        PadEvent::Disconnected => "unplugged".to_owned(),
+    }
+}
+
+/// The orientation as the other commands print it: p and q real part first.
+fn orientation_text(o: &crate::scene::Orientation) -> String {
+    let q = |q: &crate::math::QuatWxyz| format!("({:.6}, {:.6}, {:.6}, {:.6})", q.w, q.x, q.y, q.z);
+    format!("orientation: p = {}, q = {} (w x y z, real part first)", q(&o.p), q(&o.q))
 }
