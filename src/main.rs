@@ -16,6 +16,10 @@ fn main() -> ExitCode {
     )
     .init();
     let cli = Cli::parse();
+    // Ctrl-C or SIGTERM mid-export leaves no temporary file behind.
+    if let Err(e) = hyperarc::files::on_interrupt_remove_temporaries() {
+        log::warn!("interrupts will not clean up temporary files: {e}");
+    }
     let result = match &cli.command {
         Some(Command::Rotation(args)) => hyperarc::cli::rotation::run(args),
         Some(Command::Render(args)) => hyperarc::cli::render::run(args),

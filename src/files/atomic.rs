@@ -73,9 +73,12 @@ pub struct AtomicFile {
 }
 
 impl AtomicFile {
-    /// Starts writing `dest`: checks it, and creates a new temporary file beside it.
+    /// Starts writing `dest`: checks it, and creates a new temporary file beside it. A
+    /// symbolic link is written through: its target is replaced (atomically, in the
+    /// target's folder) and the link stays a link.
     pub fn create(dest: &Path) -> anyhow::Result<Self> {
         static NEXT: AtomicU64 = AtomicU64::new(0);
+        let dest = &resolve_links(dest)?;
         check_destination(dest)?;
         let name = dest
             .file_name()
@@ -90,6 +93,8 @@ impl AtomicFile {
         for _ in 0..64 {
             let n = NEXT.fetch_add(1, Ordering::Relaxed);
             let tmp = dir.join(format!(".{name}.{}-{n}-{nanos:x}.tmp", std::process::id()));
+            // Registered before it exists, so an interrupt never leaves it behind.
+            super::cleanup::register(&tmp);
             match OpenOptions::new().write(true).create_new(true).open(&tmp) {
                 Ok(file) => {
                     return Ok(Self {
@@ -98,8 +103,12 @@ impl AtomicFile {
                         file: Some(file),
                     });
                 }
-                Err(e) if e.kind() == std::io::ErrorKind::AlreadyExists => last = Some(e),
+                Err(e) if e.kind() == std::io::ErrorKind::AlreadyExists => {
+                    super::cleanup::unregister(&tmp);
+                    last = Some(e);
+                }
                 Err(e) => {
+                    super::cleanup::unregister(&tmp);
                     return Err(e).with_context(|| format!("cannot write {}", dest.display()));
                 }
             }
@@ -143,6 +152,7 @@ impl AtomicFile {
             // The destination may have become a device or a folder meanwhile.
             check_destination(&dest)?;
             std::fs::rename(&self.tmp, &dest)?;
+            super::cleanup::unregister(&self.tmp);
             if let Ok(dir) = File::open(folder_of(&dest)) {
                 let _ = dir.sync_all();
             }
@@ -170,7 +180,70 @@ impl Drop for AtomicFile {
         // Committed files were renamed away; anything still here is a leftover.
         drop(self.file.take());
         let _ = std::fs::remove_file(&self.tmp);
+        super::cleanup::unregister(&self.tmp);
     }
+}
+
+/// The file a path finally names, following symbolic links (a dangling one names the
+/// file it would create); more than 40 hops is a loop.
+fn resolve_links(path: &Path) -> anyhow::Result<PathBuf> {
+    let mut p = path.to_path_buf();
+    for _ in 0..40 {
+        match std::fs::symlink_metadata(&p) {
+            Ok(m) if m.file_type().is_symlink() => {
+                let target = std::fs::read_link(&p)
+                    .with_context(|| format!("cannot read the link {}", p.display()))?;
+                p = if target.is_relative() {
+                    folder_of(&p).join(target)
+                } else {
+                    target
+                };
+            }
+            _ => return Ok(p),
+        }
+    }
+    anyhow::bail!(
+        "cannot write {}: its symbolic links loop (more than 40 hops)",
+        path.display()
+    )
+}
+
+/// Writes two files as one: both are complete on disk before either is renamed, and when
+/// the second rename fails the first destination gets its old file back, so the pair is
+/// never mixed (an OBJ and its MTL).
+pub fn commit_pair(first: AtomicFile, second: AtomicFile) -> anyhow::Result<()> {
+    for f in [&first, &second] {
+        if let Some(file) = &f.file {
+            file.sync_all()
+                .with_context(|| format!("cannot write {}", f.dest.display()))?;
+        }
+    }
+    // The first destination's old file, kept under a temporary name until the second
+    // rename is done (a hard link: nothing is copied).
+    let first_dest = first.dest.clone();
+    let backup = first.tmp.with_extension("old");
+    super::cleanup::register(&backup);
+    let kept = first_dest.is_file() && std::fs::hard_link(&first_dest, &backup).is_ok();
+    let drop_backup = || {
+        let _ = std::fs::remove_file(&backup);
+        super::cleanup::unregister(&backup);
+    };
+    if let Err(e) = first.commit() {
+        drop_backup();
+        return Err(e);
+    }
+    if let Err(e) = second.commit() {
+        if kept {
+            let _ = std::fs::rename(&backup, &first_dest);
+        } else {
+            // There was no old file: the new one alone would be half a pair.
+            let _ = std::fs::remove_file(&first_dest);
+        }
+        drop_backup();
+        return Err(e);
+    }
+    drop_backup();
+    Ok(())
 }
 
 /// Writes `bytes` to `path` atomically (see the module docs).
