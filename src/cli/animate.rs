@@ -106,13 +106,21 @@ pub fn run(args: &AnimateArgs) -> anyhow::Result<()> {
             true
         })?;
     bar.finish_and_clear();
+    let [w, h] = [args.width, args.height];
+    // H.264's 4:2:0 needs even sizes: ffmpeg pads the frames (see `Sink::open`).
+    let size = match opts.target {
+        ExportTarget::Mp4(_) if w % 2 == 1 || h % 2 == 1 => format!(
+            "{}×{}, padded from {w}×{h} to even sizes for H.264",
+            w.next_multiple_of(2),
+            h.next_multiple_of(2)
+        ),
+        _ => format!("{w}×{h}"),
+    };
     super::output::line(&format!(
-        "wrote {} frames to {} ({}×{}, {} fps)",
+        "wrote {} frames to {} ({size}, {} fps)",
         summary.frames,
         opts.target.path().display(),
-        args.width,
-        args.height,
-        args.fps
+        crate::scene::limits::shown_number(args.fps)
     ))?;
     Ok(())
 }

@@ -90,12 +90,13 @@ pub fn ffmpeg_available() -> bool {
 /// A frame sink: PNG folder, GIF or ffmpeg pipe. The GIF and MP4 go to a uniquely named
 /// temporary file beside the target ([`AtomicFile`]), renamed over it only when complete.
 enum Sink {
-    Frames(PathBuf),
+    /// The folder, and its lock (held until the sink is dropped).
+    Frames(PathBuf, #[allow(dead_code)] FolderLock),
     Gif(
         image::codecs::gif::GifEncoder<Latched>,
         AtomicFile,
         Latch,
-        u32,
+        f64,
     ),
     Mp4(std::process::Child, AtomicFile),
 }
@@ -142,6 +143,62 @@ impl Drop for Latched {
     }
 }
 
+/// The lock file an export holds in its frames folder, so two exports never mix.
+const FRAMES_LOCK: &str = ".hyperarc-export.lock";
+
+/// A frames folder held by this export: its lock file (holding our process id) is made
+/// with `O_EXCL` and removed when the export ends, however it ends.
+struct FolderLock(PathBuf);
+
+impl FolderLock {
+    fn take(dir: &Path) -> anyhow::Result<Self> {
+        let path = dir.join(FRAMES_LOCK);
+        for _ in 0..2 {
+            super::cleanup::register(&path);
+            match std::fs::OpenOptions::new()
+                .write(true)
+                .create_new(true)
+                .open(&path)
+            {
+                Ok(mut f) => {
+                    let _ = write!(f, "{}", std::process::id());
+                    return Ok(Self(path));
+                }
+                Err(e) if e.kind() == std::io::ErrorKind::AlreadyExists => {
+                    super::cleanup::unregister(&path);
+                    let holder = std::fs::read_to_string(&path).unwrap_or_default();
+                    let alive = holder
+                        .trim()
+                        .parse::<u32>()
+                        .is_ok_and(|pid| Path::new(&format!("/proc/{pid}")).exists());
+                    if alive {
+                        anyhow::bail!(
+                            "another export (process {}) is writing frames into {}; wait for it \
+                             to end or choose another folder",
+                            holder.trim(),
+                            dir.display()
+                        );
+                    }
+                    // Left by an export that was killed: take it over.
+                    let _ = std::fs::remove_file(&path);
+                }
+                Err(e) => {
+                    super::cleanup::unregister(&path);
+                    return Err(e).with_context(|| format!("cannot lock {}", dir.display()));
+                }
+            }
+        }
+        anyhow::bail!("cannot lock {}: its lock file keeps coming back", dir.display())
+    }
+}
+
+impl Drop for FolderLock {
+    fn drop(&mut self) {
+        let _ = std::fs::remove_file(&self.0);
+        super::cleanup::unregister(&self.0);
+    }
+}
+
 /// Refuses a frames folder that is a file, or that holds files already (unless `force`):
 /// older frames mixed into a new set would make a wrong movie.
 fn check_frames_folder(dir: &Path, force: bool) -> anyhow::Result<()> {
@@ -154,6 +211,8 @@ fn check_frames_folder(dir: &Path, force: bool) -> anyhow::Result<()> {
     if dir.is_dir() && !force {
         let count = std::fs::read_dir(dir)
             .with_context(|| format!("cannot list {}", dir.display()))?
+            .flatten()
+            .filter(|e| e.file_name() != FRAMES_LOCK)
             .count();
         if count > 0 {
             anyhow::bail!(
@@ -166,6 +225,31 @@ fn check_frames_folder(dir: &Path, force: bool) -> anyhow::Result<()> {
     Ok(())
 }
 
+/// GIF frame delays are whole hundredths of a second, at most 65 535.
+const GIF_FPS: std::ops::RangeInclusive<f64> = (100.0 / 65_535.0)..=100.0;
+
+/// Refuses a frame rate a GIF cannot play: its delays are whole hundredths of a second
+/// (so at most 100 fps) and at most 655.35 s.
+fn check_gif_fps(fps: f64) -> anyhow::Result<()> {
+    if !GIF_FPS.contains(&fps) {
+        anyhow::bail!(
+            "a GIF plays 0.0016 to 100 fps (its frame delays are whole hundredths of a second, \
+             at most 655 s), got {}; export PNG frames or an MP4 for {}",
+            crate::scene::limits::shown_number(fps),
+            if fps > 100.0 { "higher rates" } else { "slower ones" }
+        );
+    }
+    Ok(())
+}
+
+/// Frame `i`'s delay in hundredths of a second: the rounding remainder is carried, so the
+/// first `n` frames last `round(100 n / fps)` in all, within 1 cs of `n / fps`.
+#[must_use]
+pub fn gif_delay_cs(i: usize, fps: f64) -> u32 {
+    let at = |k: usize| (100.0 * k as f64 / fps).round();
+    (at(i + 1) - at(i)).clamp(1.0, 65_535.0) as u32
+}
+
 impl Sink {
     fn open(opts: &ExportOptions) -> anyhow::Result<Self> {
         let [w, h] = opts.size;
@@ -174,11 +258,14 @@ impl Sink {
                 check_frames_folder(dir, opts.force)?;
                 std::fs::create_dir_all(dir)
                     .with_context(|| format!("cannot make the folder {}", dir.display()))?;
-                Self::Frames(dir.clone())
+                // Locked, then checked again: two exports started at once both saw an
+                // empty folder, but only one holds the lock.
+                let lock = FolderLock::take(dir)?;
+                check_frames_folder(dir, opts.force)?;
+                Self::Frames(dir.clone(), lock)
             }
             ExportTarget::Gif(path) => {
-                // GIF delays are in hundredths of a second.
-                let delay_cs = (100.0 / opts.fps).round().max(1.0) as u32;
+                check_gif_fps(opts.fps)?;
                 // Written beside the target and renamed at the end, like every save.
                 let file = AtomicFile::create(path)?;
                 let latch = Latch::default();
@@ -189,7 +276,7 @@ impl Sink {
                 let mut enc = image::codecs::gif::GifEncoder::new_with_speed(writer, 10);
                 enc.set_repeat(image::codecs::gif::Repeat::Infinite)
                     .context("GIF encoding failed")?;
-                Self::Gif(enc, file, latch, delay_cs)
+                Self::Gif(enc, file, latch, opts.fps)
             }
             ExportTarget::Mp4(path) => {
                 if !ffmpeg_available() {
@@ -226,13 +313,13 @@ impl Sink {
 
     fn push(&mut self, index: usize, size: [u32; 2], rgba: Vec<u8>) -> anyhow::Result<()> {
         match self {
-            Self::Frames(dir) => {
+            Self::Frames(dir, _) => {
                 super::save_png(&dir.join(format!("frame_{index:05}.png")), size, &rgba)
             }
-            Self::Gif(enc, _, _, delay_cs) => {
+            Self::Gif(enc, _, _, fps) => {
                 let img = image::RgbaImage::from_raw(size[0], size[1], rgba)
                     .context("frame has the wrong size")?;
-                let delay = image::Delay::from_numer_denom_ms(*delay_cs * 10, 1);
+                let delay = image::Delay::from_numer_denom_ms(gif_delay_cs(index, *fps) * 10, 1);
                 enc.encode_frame(image::Frame::from_parts(img, 0, 0, delay))
                     .context("GIF encoding failed")
             }
@@ -247,7 +334,7 @@ impl Sink {
 
     fn finish(self, completed: bool) -> anyhow::Result<()> {
         match self {
-            Self::Frames(_) => Ok(()),
+            Self::Frames(..) => Ok(()),
             Self::Gif(enc, file, latch, _) => {
                 // Dropping the encoder writes the GIF trailer and flushes the file; a write
                 // error then (a full disk) is in the latch.

@@ -1,14 +1,19 @@
 //! Gamepads through gilrs (evdev and udev on Linux), turned into the device layer's
 //! [`PadEvent`]s on a thread that blocks on gilrs and wakes the window. With no input
 //! subsystem (a container, a remote session) there are just no gamepads: nothing is
-//! printed and nothing fails.
+//! printed and nothing fails. Without the `gamepad` feature (`--no-default-features`,
+//! which needs no libudev to build) there are none either, and the reason says so.
 
 use std::sync::{Arc, Mutex, mpsc};
+#[cfg(feature = "gamepad")]
 use std::time::Duration;
 
+#[cfg(feature = "gamepad")]
 use gilrs::{Axis, Button, EventType, Gilrs};
 
-use crate::control::{PadAxis, PadButton, PadEvent, PadSource};
+#[cfg(feature = "gamepad")]
+use crate::control::{PadAxis, PadButton};
+use crate::control::{PadEvent, PadSource};
 
 /// Called from the reading thread when events arrive (the window asks for a frame).
 pub type Waker = Box<dyn Fn() + Send>;
@@ -31,15 +36,33 @@ impl std::fmt::Debug for GilrsPads {
 }
 
 /// How long the thread waits for an event before it looks whether it is still wanted.
+#[cfg(feature = "gamepad")]
 const WAIT: Duration = Duration::from_millis(200);
 
+#[cfg(feature = "gamepad")]
 fn names_of(g: &Gilrs) -> Vec<String> {
     g.gamepads().map(|(_, p)| p.name().to_owned()).collect()
 }
 
 impl GilrsPads {
+    /// A build without the `gamepad` feature: no pads, and the reason.
+    #[cfg(not(feature = "gamepad"))]
+    #[must_use]
+    pub fn open(_wake: Option<Waker>) -> Self {
+        Self {
+            events: None,
+            names: Arc::default(),
+            why_not: Some(
+                "gamepads: this build has no gamepad support (built without the `gamepad` \
+                 feature)"
+                    .to_owned(),
+            ),
+        }
+    }
+
     /// Opens gilrs and starts its reading thread, which calls `wake` after each event; a
     /// failure is kept as the reason there are no pads.
+    #[cfg(feature = "gamepad")]
     #[must_use]
     pub fn open(wake: Option<Waker>) -> Self {
         let mut gilrs = match Gilrs::new() {
@@ -102,6 +125,7 @@ impl GilrsPads {
     }
 }
 
+#[cfg(feature = "gamepad")]
 fn axis(a: Axis) -> Option<PadAxis> {
     Some(match a {
         Axis::LeftStickX => PadAxis::LeftStickX,
@@ -112,6 +136,7 @@ fn axis(a: Axis) -> Option<PadAxis> {
     })
 }
 
+#[cfg(feature = "gamepad")]
 fn button(b: Button) -> Option<PadButton> {
     Some(match b {
         Button::South => PadButton::South,
@@ -130,6 +155,7 @@ fn button(b: Button) -> Option<PadButton> {
     })
 }
 
+#[cfg(feature = "gamepad")]
 /// gilrs's event as ours: the analog triggers (LeftTrigger2, RightTrigger2) come as
 /// button values 0..1.
 fn event(e: EventType) -> Option<PadEvent> {

@@ -1,6 +1,7 @@
 //! The projected model's files: OBJ with its MTL, binary STL (stl_io) and binary glTF
 //! (the gltf crate's JSON and GLB container), written atomically.
 
+use std::io::Write as _;
 use std::path::Path;
 
 use anyhow::Context;
@@ -210,14 +211,25 @@ pub fn write_model(path: &Path, m: &Model3) -> anyhow::Result<Vec<std::path::Pat
         .map(str::to_ascii_lowercase);
     match ext.as_deref() {
         Some("obj") => {
-            let mtl = path.with_extension("mtl");
-            let mtl_name = mtl
-                .file_name()
-                .map_or_else(|| "model.mtl".into(), |n| n.to_string_lossy().into_owned());
+            // `mtllib` takes names separated by spaces and OBJ has no quoting: the MTL's
+            // name has none.
+            let stem = path
+                .file_stem()
+                .map_or_else(|| "model".into(), |n| n.to_string_lossy().into_owned());
+            let mtl_name = format!("{}.mtl", stem.replace(char::is_whitespace, "_"));
+            let mtl = path.with_file_name(&mtl_name);
             let (obj_text, mtl_text) = model_obj(m, &mtl_name);
             super::check_destination(&mtl)?;
-            super::write_atomic(&mtl, mtl_text.as_bytes())?;
-            super::write_atomic(path, obj_text.as_bytes())?;
+            // Both are written in full before either replaces an old file.
+            let mut obj_file = super::AtomicFile::create(path)?;
+            let mut mtl_file = super::AtomicFile::create(&mtl)?;
+            obj_file
+                .write_all(obj_text.as_bytes())
+                .with_context(|| format!("cannot write {}", path.display()))?;
+            mtl_file
+                .write_all(mtl_text.as_bytes())
+                .with_context(|| format!("cannot write {}", mtl.display()))?;
+            super::atomic::commit_pair(obj_file, mtl_file)?;
             Ok(vec![path.to_path_buf(), mtl])
         }
         Some("stl") => {
