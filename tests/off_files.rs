@@ -124,7 +124,37 @@ fn every_bad_file_names_its_line() {
             "three coordinates",
             "nOFF 4\n1 0 0\n0 0 0\n".into(),
             3,
-            "expected 4",
+            "vertex 0 has 3 numbers; a 4D OFF vertex has exactly 4 coordinates",
+        ),
+        (
+            "five coordinates",
+            "nOFF 4\n1 0 0\n0 0 0 0 7\n".into(),
+            3,
+            "vertex 0 has 5 numbers; a 4D OFF vertex has exactly 4",
+        ),
+        (
+            "a thousand coordinates",
+            format!("nOFF 4\n1 0 0\n{}\n", vec!["0"; 1000].join(" ")),
+            3,
+            "vertex 0 has 1000 numbers",
+        ),
+        (
+            "a cell of one face",
+            "4OFF\n4 4 6 1\n0 0 0 0\n1 0 0 0\n0 1 0 0\n0 0 1 0\n3 0 1 2\n3 0 1 3\n3 0 2 3\n3 1 2 3\n1 0\n".into(),
+            11,
+            "cell 0 has 1 face; a cell (a polyhedron) has at least 4",
+        ),
+        (
+            "a repeated face",
+            "4OFF\n4 4 6 1\n0 0 0 0\n1 0 0 0\n0 1 0 0\n0 0 1 0\n3 0 1 2\n3 0 1 3\n3 0 2 3\n3 1 2 3\n4 0 1 2 2\n".into(),
+            11,
+            "cell 0 lists face 2 twice",
+        ),
+        (
+            "a cell that does not close",
+            "4OFF\n5 5 0 1\n0 0 0 0\n1 0 0 0\n0 1 0 0\n0 0 1 0\n1 1 1 0\n3 0 1 2\n3 0 1 3\n3 0 2 3\n3 1 2 4\n3 0 1 4\n4 0 1 2 3\n".into(),
+            13,
+            "cell 0 does not close: its edge 1–3 is on 1 of its faces, not 2",
         ),
         (
             "short face",
@@ -219,14 +249,14 @@ fn face_colours_are_kept() {
 
 #[test]
 fn cell_and_vertex_colours_are_validated_and_kept() {
-    let text = "4OFF\n3 1 3 1\n0 0 0 0\n1 0 0 0\n0 1 0 0\n3 0 1 2\n1 0 0.5 0.5 1\n";
+    let text = "4OFF\n4 4 6 1\n0 0 0 0\n1 0 0 0\n0 1 0 0\n0 0 1 0\n3 0 1 2\n3 0 1 3\n3 0 2 3\n3 1 2 3\n4 0 1 2 3 0.5 0.5 1\n";
     let (m, _) = parse_off4(text, "c").expect("reads");
     assert_eq!(m.cell_colors(), &[[0.5, 0.5, 1.0, 1.0]]);
     let (back, _) = parse_off4(&write_4off(&m), "again").expect("reads");
     assert_eq!(back.cell_colors(), m.cell_colors());
     assert!(
         parse_off4(
-            "4OFF\n3 1 3 1\n0 0 0 0\n1 0 0 0\n0 1 0 0\n3 0 1 2 -1 0 0\n1 0\n",
+            "4OFF\n4 4 6 1\n0 0 0 0\n1 0 0 0\n0 1 0 0\n0 0 1 0\n3 0 1 2\n3 0 1 3\n3 0 2 3\n3 1 2 3\n4 0 1 2 3 -1 0 0\n",
             "bad"
         )
         .is_err(),
@@ -278,26 +308,43 @@ fn cell_types_are_kept_as_comments_and_checked() {
             .cell_type_names()
             .is_empty()
     );
-    let cell_line = "1 0\n";
-    let base = "4OFF\n3 1 3 1\n0 0 0 0\n1 0 0 0\n0 1 0 0\n3 0 1 2\n";
+    let cell_line = "4 0 1 2 3\n";
+    let base = "4OFF\n4 4 6 1\n0 0 0 0\n1 0 0 0\n0 1 0 0\n0 0 1 0\n3 0 1 2\n3 0 1 3\n3 0 2 3\n3 1 2 3\n";
     for (comments, why) in [
         (
-            "# cell-type 0 a\n# cell-types 1\n",
-            "not one of the 1 types",
+            "# cell-type 0 tetrahedron\n# cell-types 1\n",
+            "cell type \"1\" is not named: only type 0 is named above it",
         ),
+        ("# cell-types 0\n", "no cell type is named above it"),
         ("# cell-type 1 a\n# cell-types 0\n", "0 was expected"),
         (
             "# cell-type 0 a\n# cell-types 0 0\n",
             "more cell types than the 1 cells",
         ),
         ("# cell-type 0 a\n", "0 cell types for 1 cells"),
-        ("# cell-type 0 a\n# cell-types x\n", "\"x\" is not one of"),
+        ("# cell-type 0 a\n# cell-types x\n", "\"x\" is not named"),
+        // Names are checked against the geometry.
+        (
+            "# cell-type 0 banana\n# cell-types 0\n",
+            "named \"banana\", which is no cell name Hyperarc knows",
+        ),
+        (
+            "# cell-type 0 x5x3o\n# cell-types 0\n",
+            "cell 0 is typed 0 (x5x3o), which has 60 vertices, 20 3-gons and 12 10-gons, but \
+             the cell has 4 vertices, 4 3-gons",
+        ),
+        (
+            "# cell-type 0 cube\n# cell-types 0\n",
+            "which has 8 vertices, 6 4-gons",
+        ),
     ] {
         let text = format!("{base}{comments}{cell_line}");
         let err = parse_off4(&text, "bad").expect_err(comments).to_string();
         assert!(err.contains(why), "{comments:?}: {err}");
     }
-    let ok = format!("{base}# cell-type 0 triangle\n# cell-types 0\n{cell_line}");
-    let (m, _) = parse_off4(&ok, "ok").expect("reads");
-    assert_eq!(m.cell_type_names(), ["triangle"]);
+    for name in ["tetrahedron", "x3o3o", "o3o3x"] {
+        let ok = format!("{base}# cell-type 0 {name}\n# cell-types 0\n{cell_line}");
+        let (m, _) = parse_off4(&ok, "ok").expect("reads");
+        assert_eq!(m.cell_type_names(), [name]);
+    }
 }

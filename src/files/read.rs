@@ -35,7 +35,8 @@ pub fn read_text(path: &Path, what: &str, limit: u64) -> anyhow::Result<String> 
     }
     let file = std::fs::File::open(path)
         .with_context(|| format!("cannot read {what} {}", path.display()))?;
-    let mut bytes = Vec::new();
+    // Its size, known: growing a buffer by doubling would hold up to twice the file.
+    let mut bytes = Vec::with_capacity(usize::try_from(meta.len().min(limit) + 1).unwrap_or(0));
     // A file that grows while it is read still stops at the limit.
     file.take(limit + 1)
         .read_to_end(&mut bytes)
@@ -47,7 +48,18 @@ pub fn read_text(path: &Path, what: &str, limit: u64) -> anyhow::Result<String> 
             limit >> 20
         );
     }
-    Ok(decode(&bytes))
+    Ok(decode_owned(bytes))
+}
+
+/// [`decode`] without a copy of UTF-8 text: the file's bytes become the string.
+fn decode_owned(mut bytes: Vec<u8>) -> String {
+    if bytes.starts_with(b"\xEF\xBB\xBF") {
+        bytes.drain(..3);
+    }
+    match String::from_utf8(bytes) {
+        Ok(s) => s,
+        Err(e) => e.into_bytes().iter().map(|&b| char::from(b)).collect(),
+    }
 }
 
 /// Text from bytes: UTF-8 (a leading byte-order mark dropped), else Latin-1, where every

@@ -16,7 +16,7 @@ use super::{Mesh4, MeshError};
 
 /// Why an OFF text could not be read.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
-#[error("line {line}: {message}")]
+#[error("{}", self.describe())]
 pub struct OffError {
     /// 1-based line number (0 for the whole file).
     pub line: usize,
@@ -32,31 +32,53 @@ pub const MAX_ELEMENTS: usize = 50_000_000;
 /// splitting (comments, `appearance` blocks, Meshview's run-together numbers), so OFF and
 /// OOGL files read their text one way.
 struct Lines<'a> {
-    lines: Vec<(usize, Vec<&'a str>)>,
-    at: usize,
+    tokens: super::oogl::Tokens<'a>,
 }
 
 impl<'a> Lines<'a> {
     fn new(text: &'a str) -> Result<Self, OffError> {
         let tokens = super::oogl::Tokens::new("", text).map_err(|e| err(e.line, e.message))?;
-        Ok(Self {
-            lines: tokens.into_lines(),
-            at: 0,
-        })
+        Ok(Self { tokens })
     }
 
+    /// At most how many lines of tokens follow.
     fn remaining(&self) -> usize {
-        self.lines.len() - self.at
+        self.tokens.lines_left()
     }
 
     fn next(&mut self, expected: &str) -> Result<(usize, Vec<&'a str>), OffError> {
-        let last = self.lines.last().map_or(0, |l| l.0);
-        let l = self.lines.get(self.at).cloned().ok_or_else(|| OffError {
-            line: last,
+        if let Some(l) = self.tokens.next_line() {
+            return Ok(l);
+        }
+        if let Some(e) = self.tokens.take_error() {
+            return Err(err(e.line, e.message));
+        }
+        Err(OffError {
+            line: self.tokens.line(),
             message: format!("the file ends early: expected {expected}"),
-        })?;
-        self.at += 1;
-        Ok(l)
+        })
+    }
+
+    /// Whether any token is left; an error the text ends with comes out here.
+    fn at_end(&mut self) -> Result<bool, OffError> {
+        if self.tokens.peek().is_some() {
+            return Ok(false);
+        }
+        match self.tokens.take_error() {
+            Some(e) => Err(err(e.line, e.message)),
+            None => Ok(true),
+        }
+    }
+}
+
+impl OffError {
+    /// "line N: …", or the message alone for the whole file (line 0).
+    fn describe(&self) -> String {
+        if self.line == 0 {
+            self.message.clone()
+        } else {
+            format!("line {}: {}", self.line, self.message)
+        }
     }
 }
 
@@ -243,10 +265,13 @@ pub fn parse_off4(text: &str, name: &str) -> Result<(Mesh4, OffKind), OffError> 
     let mut vertices = Vec::with_capacity(nv);
     for i in 0..nv {
         let (l, t) = lines.next(&format!("vertex {i}"))?;
-        if t.len() < 4 {
+        if t.len() != 4 {
             return Err(err(
                 l,
-                format!("vertex {i} has {} coordinates; expected 4", t.len()),
+                format!(
+                    "vertex {i} has {} numbers; a 4D OFF vertex has exactly 4 coordinates",
+                    t.len()
+                ),
             ));
         }
         vertices.push(Vec4::new(
@@ -277,15 +302,13 @@ pub fn parse_off4(text: &str, name: &str) -> Result<(Mesh4, OffKind), OffError> 
     for i in 0..nc {
         let (l, t) = lines.next(&format!("cell {i}"))?;
         let c = index_list(l, &t, nf, "cell")?;
-        if c.is_empty() {
-            return Err(err(l, format!("cell {i} has no faces")));
-        }
+        check_cell(l, i, &c, &faces)?;
         if let Some(col) = trailing_color(l, &t[c.len() + 1..])? {
             cell_colors.push((i, col));
         }
         cells.push(c);
     }
-    if lines.remaining() > 0 {
+    if !lines.at_end()? {
         let (l, _) = lines.next("nothing")?;
         return Err(err(
             l,
@@ -327,9 +350,47 @@ pub fn parse_off4(text: &str, name: &str) -> Result<(Mesh4, OffKind), OffError> 
         mesh = mesh.marked_self_intersecting();
     }
     if let Some((types, names)) = super::off_types::read_cell_types(text, mesh.cells().len())? {
+        super::off_types::check_cell_types(&mesh, &types, &names)?;
         mesh = mesh.with_cell_types(types, names)?;
     }
     Ok((mesh, kind))
+}
+
+/// A cell is a closed polyhedron: at least 4 faces, none twice, and every edge of its
+/// faces in exactly two of them.
+fn check_cell(line: usize, i: usize, cell: &[u32], faces: &[Vec<u32>]) -> Result<(), OffError> {
+    if cell.len() < 4 {
+        let n = cell.len();
+        return Err(err(
+            line,
+            format!(
+                "cell {i} has {n} face{}; a cell (a polyhedron) has at least 4",
+                if n == 1 { "" } else { "s" }
+            ),
+        ));
+    }
+    let mut seen = std::collections::HashSet::new();
+    if let Some(f) = cell.iter().find(|f| !seen.insert(**f)) {
+        return Err(err(line, format!("cell {i} lists face {f} twice")));
+    }
+    let mut uses: std::collections::HashMap<(u32, u32), u32> = std::collections::HashMap::new();
+    for &f in cell {
+        for [a, b] in super::face_edges(&faces[f as usize]) {
+            *uses.entry((a.min(b), a.max(b))).or_insert(0) += 1;
+        }
+    }
+    let mut open: Vec<_> = uses.into_iter().filter(|&(_, n)| n != 2).collect();
+    open.sort_unstable();
+    if let Some(&((a, b), n)) = open.first() {
+        return Err(err(
+            line,
+            format!(
+                "cell {i} does not close: its edge {a}–{b} is on {n} of its faces, not 2 \
+                 (every edge of a cell's faces joins exactly two of them)"
+            ),
+        ));
+    }
+    Ok(())
 }
 
 /// The edges of a face list: each consecutive pair, once.

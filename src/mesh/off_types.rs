@@ -39,6 +39,42 @@ pub fn cell_type_comments(mesh: &Mesh4) -> String {
     out
 }
 
+/// Checks named cell types against the geometry: each name must be one Hyperarc knows
+/// (see [`super::cell_shape`]) and every cell of the type must have its shape.
+pub fn check_cell_types(mesh: &Mesh4, types: &[u32], names: &[String]) -> Result<(), OffError> {
+    let promises: Vec<_> = names
+        .iter()
+        .enumerate()
+        .map(|(t, name)| {
+            super::cell_shape::promised(name).ok_or_else(|| {
+                bad(
+                    0,
+                    format!(
+                        "cell type {t} is named {name:?}, which is no cell name Hyperarc knows (a \
+                         rank-3 diagram such as x3x3o, a Platonic solid, or an n-gonal prism or \
+                         antiprism)"
+                    ),
+                )
+            })
+        })
+        .collect::<Result<_, _>>()?;
+    for (c, &t) in types.iter().enumerate() {
+        let faces = mesh.cells()[c].iter().map(|&f| mesh.faces()[f as usize].as_slice());
+        let shape = super::cell_shape::CellShape::of(faces);
+        let promise: &super::cell_shape::Promise = &promises[t as usize];
+        if !promise.kept_by(&shape) {
+            return Err(bad(
+                0,
+                format!(
+                    "cell {c} is typed {t} ({}), which has {promise}, but the cell has {shape}",
+                    names[t as usize]
+                ),
+            ));
+        }
+    }
+    Ok(())
+}
+
 /// Each cell's type, and the types' names.
 pub type CellTypes = (Vec<u32>, Vec<String>);
 
@@ -73,14 +109,12 @@ pub fn read_cell_types(text: &str, cells: usize) -> Result<Option<CellTypes>, Of
                     .ok()
                     .filter(|&t| (t as usize) < names.len())
                     .ok_or_else(|| {
-                        bad(
-                            l,
-                            format!(
-                                "cell type {word:?} is not one of the {} types named above (0 to {})",
-                                names.len(),
-                                names.len().saturating_sub(1)
-                            ),
-                        )
+                        let named = match names.len() {
+                            0 => "no cell type is named above it (# cell-type 0 NAME)".to_owned(),
+                            1 => "only type 0 is named above it".to_owned(),
+                            n => format!("the types named above it are 0 to {}", n - 1),
+                        };
+                        bad(l, format!("cell type {word:?} is not named: {named}"))
                     })?;
                 if types.len() == cells {
                     return Err(bad(l, format!("more cell types than the {cells} cells")));

@@ -149,7 +149,7 @@ pub struct OoglMesh {
 /// The keyword of an OOGL text (after comments and appearance blocks), if it has one.
 #[must_use]
 pub fn first_keyword(text: &str) -> Option<Keyword> {
-    let t = Tokens::new("", text).ok()?;
+    let mut t = Tokens::new("", text).ok()?;
     let mut i = 0;
     loop {
         let tok = t.peek_at(i)?;
@@ -230,6 +230,9 @@ fn parse_text(
         return Err(OoglError::new(file, 0, "the file is empty"));
     }
     let pieces = object(&mut t, ctx, name)?;
+    if let Some(e) = t.take_error() {
+        return Err(e);
+    }
     // Meshview's own files sometimes carry data its reader skips (QMeshData's S3.orig): say
     // so, but read the object.
     if t.peek().is_some() {

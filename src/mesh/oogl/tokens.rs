@@ -1,39 +1,38 @@
 //! OOGL text as tokens with line numbers: `#` comments dropped, braces and `<` split off,
 //! and `appearance { … }` blocks skipped (they have no meaning for Hyperarc).
 
+use std::collections::VecDeque;
+
 use super::OoglError;
 
 /// The largest count a header may promise (as for 4OFF): refused before allocating.
 pub const MAX_COUNT: usize = 50_000_000;
 
-/// A cursor over a file's tokens.
+/// A cursor over a file's tokens, read as a stream: a line is split only when its tokens
+/// are needed, and at most a line's tokens plus a few of lookahead are held, so reading a
+/// file costs memory for what it builds, not for its tokens.
 pub struct Tokens<'a> {
     file: &'a str,
-    toks: Vec<(usize, &'a str)>,
-    at: usize,
+    /// The text not yet split.
+    rest: &'a str,
+    /// What is left of the line being split (its comment dropped).
+    cur: &'a str,
+    /// Lines taken from `rest` so far.
+    line_no: usize,
+    /// The pieces of the last token split (Meshview's run-together numbers), before
+    /// `appearance` blocks are dropped.
+    raw: VecDeque<(usize, &'a str)>,
+    /// Tokens ready to hand out: always at least one while any is left.
+    ahead: VecDeque<(usize, &'a str)>,
+    /// The line of the last token handed out.
+    last_line: usize,
+    /// An `appearance` block that never closes: reported where the tokens end.
+    error: Option<OoglError>,
 }
 
-fn split_line(line: &str) -> Vec<&str> {
-    let mut out = Vec::new();
-    let mut start = None;
-    for (i, c) in line.char_indices() {
-        let special = matches!(c, '{' | '}' | '<');
-        if c.is_whitespace() || special {
-            if let Some(s) = start.take() {
-                out.push(&line[s..i]);
-            }
-            if special {
-                out.push(&line[i..i + 1]);
-            }
-        } else if start.is_none() {
-            start = Some(i);
-        }
-    }
-    if let Some(s) = start {
-        out.push(&line[s..]);
-    }
-    out
-}
+/// The longest token read: no number, keyword or file name comes near it, and a longer
+/// one is a binary or garbled file (refused, rather than echoed or split).
+pub const MAX_TOKEN: usize = 4096;
 
 /// Meshview reads numbers with C's scanf, so `0.0-1.0` is two numbers, 0.0 and −1.0;
 /// some of its example files rely on that. Splits such a run of number characters before
@@ -59,53 +58,145 @@ fn split_numbers(tok: &str) -> Vec<&str> {
 }
 
 impl<'a> Tokens<'a> {
-    /// Tokenises `text`; `file` names it in errors.
+    /// A cursor at the start of `text`; `file` names it in errors. Fails only when the
+    /// text holds nothing but an unclosed `appearance` block.
     pub fn new(file: &'a str, text: &'a str) -> Result<Self, OoglError> {
-        let mut toks = Vec::new();
-        for (i, line) in text.lines().enumerate() {
-            let line = line.split('#').next().unwrap_or("");
-            for t in split_line(line) {
-                for n in split_numbers(t) {
-                    toks.push((i + 1, n));
-                }
-            }
-        }
-        // Drop appearance blocks, nested braces included.
-        let mut out = Vec::with_capacity(toks.len());
-        let mut k = 0;
-        while k < toks.len() {
-            if toks[k].1 == "appearance" && toks.get(k + 1).is_some_and(|t| t.1 == "{") {
-                let open_line = toks[k].0;
-                let mut depth = 0usize;
-                k += 1;
-                loop {
-                    let Some(&(_, t)) = toks.get(k) else {
-                        return Err(OoglError::new(
-                            file,
-                            open_line,
-                            "the appearance block is never closed with }",
-                        ));
-                    };
-                    k += 1;
-                    if t == "{" {
-                        depth += 1;
-                    } else if t == "}" {
-                        depth -= 1;
-                        if depth == 0 {
-                            break;
-                        }
-                    }
-                }
-            } else {
-                out.push(toks[k]);
-                k += 1;
-            }
-        }
-        Ok(Self {
+        let mut t = Self {
             file,
-            toks: out,
-            at: 0,
-        })
+            rest: text,
+            cur: "",
+            line_no: 0,
+            raw: VecDeque::new(),
+            ahead: VecDeque::new(),
+            last_line: 0,
+            error: None,
+        };
+        t.fill(1);
+        match t.error.take() {
+            Some(e) if t.ahead.is_empty() => Err(e),
+            e => {
+                t.error = e;
+                Ok(t)
+            }
+        }
+    }
+
+    /// The next raw token: braces and `<` split off, comments dropped.
+    fn raw_next(&mut self) -> Option<(usize, &'a str)> {
+        loop {
+            if let Some(t) = self.raw.pop_front() {
+                return Some(t);
+            }
+            if self.error.is_some() {
+                return None;
+            }
+            let cur = self.cur.trim_start();
+            if cur.is_empty() {
+                if self.rest.is_empty() {
+                    self.cur = "";
+                    return None;
+                }
+                let (line, rest) = self.rest.split_once('\n').unwrap_or((self.rest, ""));
+                self.rest = rest;
+                self.line_no += 1;
+                self.cur = line.split('#').next().unwrap_or("");
+                continue;
+            }
+            if cur.starts_with(['{', '}', '<']) {
+                self.cur = &cur[1..];
+                return Some((self.line_no, &cur[..1]));
+            }
+            let end = cur
+                .find(|c: char| c.is_whitespace() || matches!(c, '{' | '}' | '<'))
+                .unwrap_or(cur.len());
+            if end > MAX_TOKEN {
+                self.error = Some(OoglError::new(
+                    self.file,
+                    self.line_no,
+                    format!(
+                        "a word of more than {MAX_TOKEN} characters; no number or keyword is \
+                         that long (a binary or garbled file?)"
+                    ),
+                ));
+                return None;
+            }
+            let (tok, after) = cur.split_at(end);
+            self.cur = after;
+            for n in split_numbers(tok) {
+                self.raw.push_back((self.line_no, n));
+            }
+        }
+    }
+
+    /// The next token after `appearance { … }` blocks (nested braces included) are
+    /// dropped; they have no meaning for Hyperarc.
+    fn filtered_next(&mut self) -> Option<(usize, &'a str)> {
+        let tok = self.raw_next()?;
+        if tok.1 != "appearance" {
+            return Some(tok);
+        }
+        // The `{` may be on a later line.
+        match self.raw_next() {
+            Some((_, "{")) => {}
+            Some(next) => {
+                self.raw.push_front(next);
+                return Some(tok);
+            }
+            None => return Some(tok),
+        }
+        let mut depth = 1usize;
+        while depth > 0 {
+            match self.raw_next() {
+                Some((_, "{")) => depth += 1,
+                Some((_, "}")) => depth -= 1,
+                Some(_) => {}
+                None => {
+                    self.error = Some(OoglError::new(
+                        self.file,
+                        tok.0,
+                        "the appearance block is never closed with }",
+                    ));
+                    return None;
+                }
+            }
+        }
+        self.filtered_next()
+    }
+
+    /// Reads ahead until `n` tokens are ready or the text ends.
+    fn fill(&mut self, n: usize) {
+        while self.ahead.len() < n {
+            match self.filtered_next() {
+                Some(t) => self.ahead.push_back(t),
+                None => break,
+            }
+        }
+    }
+
+    /// The error the text ends with, if any (an unclosed `appearance` block).
+    pub fn take_error(&mut self) -> Option<OoglError> {
+        if self.ahead.is_empty() {
+            self.error.take()
+        } else {
+            None
+        }
+    }
+
+    /// How many more lines have anything but a comment on them (a bound on the lines of
+    /// tokens to come, for refusing a header's promise before allocating).
+    #[must_use]
+    pub fn lines_left(&self) -> usize {
+        let mut pending: Vec<usize> = self.ahead.iter().chain(&self.raw).map(|t| t.0).collect();
+        if !self.cur.trim().is_empty() {
+            pending.push(self.line_no);
+        }
+        pending.dedup();
+        pending.len()
+            + self
+                .rest
+                .lines()
+                .filter(|l| !l.split('#').next().unwrap_or("").trim().is_empty())
+                .count()
     }
 
     /// The file's name, for errors.
@@ -120,32 +211,34 @@ impl<'a> Tokens<'a> {
 
     /// The line of the next token (or of the last one at the end).
     pub fn line(&self) -> usize {
-        self.toks
-            .get(self.at)
-            .or_else(|| self.toks.last())
-            .map_or(0, |t| t.0)
+        self.ahead.front().map_or(self.last_line, |t| t.0)
     }
 
     /// The token `i` places ahead, not consumed.
-    pub fn peek_at(&self, i: usize) -> Option<&'a str> {
-        self.toks.get(self.at + i).map(|t| t.1)
+    pub fn peek_at(&mut self, i: usize) -> Option<&'a str> {
+        self.fill(i + 1);
+        self.ahead.get(i).map(|t| t.1)
     }
 
     /// The next token, not consumed.
     pub fn peek(&self) -> Option<&'a str> {
-        self.toks.get(self.at).map(|t| t.1)
+        self.ahead.front().map(|t| t.1)
     }
 
     /// The next token, consumed; `expected` says what was wanted if the file ends.
     pub fn next(&mut self, expected: &str) -> Result<(usize, &'a str), OoglError> {
-        let t = self.toks.get(self.at).copied().ok_or_else(|| {
-            OoglError::new(
+        let Some(t) = self.ahead.pop_front() else {
+            if let Some(e) = self.error.take() {
+                return Err(e);
+            }
+            return Err(OoglError::new(
                 self.file,
                 self.line(),
                 format!("the file ends early: expected {expected}"),
-            )
-        })?;
-        self.at += 1;
+            ));
+        };
+        self.last_line = t.0;
+        self.fill(1);
         Ok(t)
     }
 
@@ -209,28 +302,34 @@ impl<'a> Tokens<'a> {
         }
     }
 
-    /// Every remaining token grouped by line: (line, tokens), for line-based formats.
-    #[must_use]
-    pub fn into_lines(self) -> Vec<(usize, Vec<&'a str>)> {
-        let mut out: Vec<(usize, Vec<&'a str>)> = Vec::new();
-        for &(line, t) in &self.toks[self.at..] {
-            match out.last_mut() {
-                Some((l, toks)) if *l == line => toks.push(t),
-                _ => out.push((line, vec![t])),
+    /// The next line's remaining tokens, consumed; `None` at the end (or at an error,
+    /// which [`Self::take_error`] then gives), for line-based formats.
+    pub fn next_line(&mut self) -> Option<(usize, Vec<&'a str>)> {
+        let line = self.ahead.front()?.0;
+        let mut out = Vec::new();
+        while let Some(&(l, t)) = self.ahead.front() {
+            if l != line {
+                break;
             }
+            out.push(t);
+            self.ahead.pop_front();
+            self.last_line = l;
+            self.fill(1);
         }
-        out
+        Some((line, out))
     }
 
     /// The remaining tokens on `line`, consumed.
     pub fn rest_of_line(&mut self, line: usize) -> Vec<&'a str> {
         let mut out = Vec::new();
-        while let Some(&(l, t)) = self.toks.get(self.at) {
+        while let Some(&(l, t)) = self.ahead.front() {
             if l != line || t == "}" || t == "{" {
                 break;
             }
             out.push(t);
-            self.at += 1;
+            self.ahead.pop_front();
+            self.last_line = l;
+            self.fill(1);
         }
         out
     }
