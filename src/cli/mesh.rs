@@ -29,11 +29,12 @@ pub enum MeshCommand {
         #[arg(long, value_parser = ["4d", "homogeneous"])]
         reading: Option<String>,
     },
-    /// Write a mesh as Stella4D's 4OFF (atomically).
+    /// Write a mesh (atomically) as Stella4D's 4OFF (.4off, .off: faces and cells) or
+    /// Geomview's nSKEL 4 (.skel: edges with no faces), by the output's extension.
     Export {
         /// As for `info`.
         mesh: String,
-        /// The output file.
+        /// The output file: .4off, .off or .skel.
         #[arg(short, long)]
         output: PathBuf,
     },
@@ -182,15 +183,21 @@ pub fn run(args: &MeshArgs) -> anyhow::Result<()> {
             }
         }
         MeshCommand::Export { mesh, output } => {
+            let format = crate::mesh::MeshFormat::from_path(output)?;
             crate::files::check_destination(output)?;
             let m = crate::files::load_mesh(mesh)?;
-            crate::files::write_atomic(output, crate::mesh::write_4off(&m).as_bytes())
+            let text = format.write(&m)?;
+            crate::files::write_atomic(output, text.as_bytes())
                 .with_context(|| format!("cannot export {}", m.name()))?;
             super::output::line(&format!(
-                "wrote {} (4OFF) to {}",
+                "wrote {} ({}) to {}",
                 m.name(),
+                format.name(),
                 output.display()
             ))?;
+            if !m.vertex_colors().is_empty() {
+                super::output::note("note: the vertex colours are not written (the format has none)");
+            }
         }
     }
     Ok(())

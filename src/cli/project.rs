@@ -70,6 +70,32 @@ struct ProjectionReport {
     segments: u32,
 }
 
+/// The most points the projection may hold (vertices and every edge's polyline): about
+/// 140 MB of JSON, or 48 MB of model before its tubes. The JSON and the model files share
+/// it, and it is checked before anything is built.
+pub const MAX_POINTS: usize = 4_000_000;
+
+/// Refuses a projection whose points would pass [`MAX_POINTS`], naming the most segments
+/// that fit.
+fn check_points(edges: usize, vertices: usize, curved: bool, segments: u32) -> anyhow::Result<()> {
+    let per_edge = if curved { segments as usize + 1 } else { 2 };
+    let points = edges.saturating_mul(per_edge).saturating_add(vertices);
+    if points <= MAX_POINTS {
+        return Ok(());
+    }
+    let fit = (MAX_POINTS.saturating_sub(vertices) / edges.max(1)).saturating_sub(1);
+    if curved && fit >= 1 {
+        anyhow::bail!(
+            "the projection would hold {points} points ({edges} edges of {segments} segments), \
+             more than the {MAX_POINTS} allowed; --segments {fit} or fewer fits this mesh"
+        );
+    }
+    anyhow::bail!(
+        "the projection would hold {points} points, more than the {MAX_POINTS} allowed, \
+         even with straight edges: this mesh is too large to project"
+    );
+}
+
 /// Runs `hyperarc project`.
 pub fn run(args: &ProjectArgs) -> anyhow::Result<()> {
     use crate::scene::limits::{BLEND, EYE_DISTANCE, check};
@@ -99,8 +125,9 @@ pub fn run(args: &ProjectArgs) -> anyhow::Result<()> {
     let c = curve::curvature(&projection);
     let sub = curve::Subdivision::for_mesh(c, on_sphere, mesh.edges().len(), mesh.triangle_count());
     let segments = args.segments.unwrap_or(sub.edge_segments);
-    let model = curve::projected_model(&mesh, &rot, &projection, segments);
     let curved = on_sphere && c > 0.0;
+    check_points(mesh.edges().len(), mesh.vertices().len(), curved, segments)?;
+    let model = curve::projected_model(&mesh, &rot, &projection, segments);
     let (mut edges, mut edge_of) = (Vec::new(), Vec::new());
     for (i, pieces) in model.edges.iter().enumerate() {
         for piece in pieces {

@@ -224,8 +224,19 @@ fn set<T: Copy>(slot: &mut T, value: Option<T>) {
 
 /// Renders and saves the PNG, printing where.
 pub fn run(args: &RenderArgs) -> anyhow::Result<()> {
-    // Before any work: a destination that is a device, a FIFO or a folder is refused.
+    // Before any work: a destination that is a device, a FIFO or a folder is refused, and
+    // so is a name that promises another format than the PNG written.
     crate::files::check_destination(&args.output)?;
+    let is_png = args
+        .output
+        .extension()
+        .is_some_and(|e| e.eq_ignore_ascii_case("png"));
+    if !is_png {
+        anyhow::bail!(
+            "{}: render writes a PNG picture; give a file name ending in .png",
+            args.output.display()
+        );
+    }
     let (scene, rot) = scene_from_args(args, None)?;
     let mesh = match (&args.scene, &args.mesh) {
         (Some(file), None) => crate::files::load_mesh(&scene.mesh)
@@ -251,10 +262,22 @@ pub fn run(args: &RenderArgs) -> anyhow::Result<()> {
     if !stereo::EYE_ANGLE_DEG.contains(&angle) {
         anyhow::bail!("--eye-angle takes 0 to 20 degrees, got {angle}");
     }
-    if matches!(mode, StereoMode::SideBySide | StereoMode::CrossEye) && args.width < 2 {
+    if matches!(mode, StereoMode::SideBySide | StereoMode::CrossEye)
+        && (args.width < 2 || args.width % 2 == 1)
+    {
+        let name = if mode == StereoMode::SideBySide {
+            "side-by-side"
+        } else {
+            "cross-eye"
+        };
+        let w = args.width;
         anyhow::bail!(
-            "--stereo {mode:?} needs a width of 2 or more, got {}",
-            args.width
+            "--stereo {name} needs an even --width of 2 or more (each eye gets half), got {w}{}",
+            if w > 2 {
+                format!(": use {} or {}", w - 1, w + 1)
+            } else {
+                String::new()
+            }
         );
     }
     // Side by side, each eye has half the width.
@@ -294,11 +317,6 @@ pub fn run(args: &RenderArgs) -> anyhow::Result<()> {
             .context("the eyes' pictures differ in size")?,
         StereoMode::CrossEye => stereo::side_by_side(&eye(true)?, &eye(false)?, eye_size)
             .context("the eyes' pictures differ in size")?,
-    };
-    // An odd width side by side leaves the last column out.
-    let size = match mode {
-        StereoMode::SideBySide | StereoMode::CrossEye => [eye_size[0] * 2, eye_size[1]],
-        _ => size,
     };
     crate::files::save_png(&args.output, size, &pixels)?;
     super::output::line(&format!(

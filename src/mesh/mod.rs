@@ -3,8 +3,10 @@
 //! Pure: no GPU, no file IO. Construction validates every index.
 
 mod alternation;
+mod cell_shape;
 mod coxeter;
 mod diminish;
+mod export;
 mod grand_antiprism;
 mod library;
 mod mesh4;
@@ -24,7 +26,9 @@ mod tesseract;
 mod wythoff;
 
 pub use alternation::{Alternation, check as check_alternation};
+pub use cell_shape::{CellShape, Promise, promised as promised_cell_shape};
 pub use coxeter::Diagram;
+pub use export::{ExportError, MeshFormat, write_nskel4};
 pub use grand_antiprism::grand_antiprism;
 pub use library::{LibraryEntry, library, matches as library_matches};
 pub use mesh4::{Mesh4, MeshError, Part, cell_type_color, face_edges};
