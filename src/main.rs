@@ -15,7 +15,19 @@ fn main() -> ExitCode {
             .default_filter_or("warn,wgpu_hal::gles=off,eframe::native::run=off"),
     )
     .init();
-    let cli = Cli::parse();
+    let cli = match Cli::try_parse() {
+        Ok(cli) => cli,
+        Err(e) => {
+            let _ = e.print();
+            // A value that does not parse is a bad value like any other (status 1); other
+            // usage errors keep clap's 2, and --help and --version 0.
+            let code = match e.kind() {
+                clap::error::ErrorKind::ValueValidation | clap::error::ErrorKind::InvalidValue => 1,
+                _ => e.exit_code(),
+            };
+            return ExitCode::from(u8::try_from(code).unwrap_or(2));
+        }
+    };
     // Ctrl-C or SIGTERM mid-export leaves no temporary file behind.
     if let Err(e) = hyperarc::files::on_interrupt_remove_temporaries() {
         log::warn!("interrupts will not clean up temporary files: {e}");

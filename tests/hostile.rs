@@ -6,6 +6,8 @@
 //! message that names the problem, and destinations left as they were.
 
 mod common;
+#[path = "hostile/round2.rs"]
+mod round2;
 
 use std::io::Write;
 use std::os::unix::fs::FileTypeExt;

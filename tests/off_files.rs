@@ -348,3 +348,115 @@ fn cell_types_are_kept_as_comments_and_checked() {
         assert_eq!(m.cell_type_names(), [name]);
     }
 }
+
+/// `m` written as `format` and read back through the one reader every file goes through,
+/// or the export's refusal.
+fn through(m: &mesh::Mesh4, format: mesh::MeshFormat) -> Result<mesh::Mesh4, String> {
+    let text = format.write(m).map_err(|e| e.to_string())?;
+    let file = match format {
+        mesh::MeshFormat::Off4 => "back.4off",
+        mesh::MeshFormat::Skel4 => "back.skel",
+    };
+    let mut no_includes =
+        |_: &str, _: &str| -> Result<(String, String), String> { Err("no includes".into()) };
+    let read = mesh::read(&text, file, None, &mut no_includes)
+        .unwrap_or_else(|e| panic!("{} as {format:?} does not read back: {e}", m.name()));
+    Ok(read.mesh)
+}
+
+/// Everything an export keeps, compared exactly (the writer prints floats in their
+/// shortest round-trip form).
+fn assert_same(a: &mesh::Mesh4, b: &mesh::Mesh4, what: &str) {
+    assert_eq!(a.vertices(), b.vertices(), "{what}: vertices");
+    assert_eq!(a.faces(), b.faces(), "{what}: faces");
+    assert_eq!(a.cells(), b.cells(), "{what}: cells");
+    let set = |m: &mesh::Mesh4| {
+        m.edges()
+            .iter()
+            .map(|&[x, y]| (x.min(y), x.max(y)))
+            .collect::<std::collections::BTreeSet<_>>()
+    };
+    assert_eq!(set(a), set(b), "{what}: edges");
+    assert_eq!(a.face_colors(), b.face_colors(), "{what}: face colours");
+    assert_eq!(a.cell_colors(), b.cell_colors(), "{what}: cell colours");
+    assert_eq!(a.cell_type_names(), b.cell_type_names(), "{what}: cell types");
+}
+
+/// Each mesh goes through each format: it reads back the same, or the export is refused
+/// naming the format that holds it. At least one format holds every mesh.
+fn round_trips_or_refuses(m: &mesh::Mesh4) {
+    let mut held = 0;
+    for format in [mesh::MeshFormat::Off4, mesh::MeshFormat::Skel4] {
+        match through(m, format) {
+            Ok(back) => {
+                assert_same(m, &back, &format!("{} as {format:?}", m.name()));
+                held += 1;
+            }
+            Err(e) => assert!(
+                e.contains("export it as .skel") || e.contains("export it as .4off"),
+                "{}: {e}",
+                m.name()
+            ),
+        }
+    }
+    assert_eq!(held, 1, "{}: exactly one format holds it", m.name());
+}
+
+#[test]
+fn every_built_in_mesh_exports_to_a_format_that_reads_back() {
+    let names: Vec<&str> = mesh::builtin_names()
+        .chain(mesh::BOWERS_NAMES.iter().map(|(n, _)| *n))
+        .collect();
+    for name in names {
+        let m = mesh::builtin(name).unwrap_or_else(|e| panic!("{name}: {e}"));
+        round_trips_or_refuses(&m);
+    }
+}
+
+#[test]
+fn edge_only_meshes_go_to_skel_and_4off_refuses_them_by_name() {
+    let knot = mesh::builtin("torus-knot:2,3").expect("knot");
+    let e = mesh::MeshFormat::Off4.write(&knot).expect_err("4OFF cannot hold it");
+    assert!(
+        e.to_string().contains(
+            "lie on no face, and 4OFF keeps only the edges of faces; export it as .skel"
+        ),
+        "{e}"
+    );
+    let back = through(&knot, mesh::MeshFormat::Skel4).expect("SKEL holds it");
+    assert_eq!(back.edges().len(), knot.edges().len());
+    let cube = mesh::builtin("tesseract").expect("tesseract");
+    let e = mesh::MeshFormat::Skel4.write(&cube).expect_err("SKEL has no faces");
+    assert!(e.to_string().contains("it has 24 faces, and SKEL holds only edges"), "{e}");
+    for bad in ["x.stl", "x", "x.obj"] {
+        let e = mesh::MeshFormat::from_path(std::path::Path::new(bad)).expect_err(bad);
+        assert!(e.to_string().contains("names no 4D mesh format: use .4off"), "{e}");
+    }
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(48))]
+
+    /// The mesh families, over their parameters.
+    #[test]
+    fn every_family_round_trips(kind in 0usize..5, a in 3u32..9, b in 3u32..9, ring in 1u8..16) {
+        let name = match kind {
+            0 => format!("duoprism:{a},{b}"),
+            1 => format!("clifford-torus:{a},{b}"),
+            2 => format!("torus-knot:{},{}", a, if (a + 1) % 2 == 0 { a + 2 } else { a + 1 }),
+            3 => format!("hopf:grid,{}", a.min(5)),
+            _ => {
+                let n = |bit: u8| if ring & bit != 0 { 'x' } else { 'o' };
+                let family = ["3o3o3", "4o3o3", "3o4o3", "5o3o3"][(a % 4) as usize];
+                let marks: Vec<char> = family.chars().filter(|c| c.is_ascii_digit()).collect();
+                format!("{}{}{}{}{}{}{}", n(1), marks[0], n(2), marks[1], n(4), marks[2], n(8))
+            }
+        };
+        let m = match mesh::builtin(&name) {
+            Ok(m) => m,
+            // Some parameters are refused by the builder (with a message): nothing to export.
+            Err(e) => { prop_assert!(!e.to_string().is_empty()); return Ok(()); }
+        };
+        round_trips_or_refuses(&m);
+    }
+}

@@ -9,6 +9,10 @@ use super::Interpolation;
 /// The animation file format version this build writes and reads.
 pub const ANIMATION_VERSION: u32 = 1;
 
+/// The largest key time or hold, in seconds (about 115 days): beyond it, f64 frame times
+/// 1 ms apart start to coincide.
+pub const MAX_KEY_TIME: f64 = 1e7;
+
 /// The smallest time between two keys, and the least motion left after a hold (seconds).
 pub const MIN_GAP: f64 = 1e-3;
 
@@ -330,8 +334,24 @@ impl Animation {
                     format!("time {} is not a number of seconds", k.time),
                 ));
             }
-            if !(k.hold.is_finite() && k.hold >= 0.0) {
-                return Err(bad(i, format!("hold {} must be 0 or more seconds", k.hold)));
+            if k.time.abs() > MAX_KEY_TIME {
+                return Err(bad(
+                    i,
+                    format!(
+                        "time {} s is beyond ±{MAX_KEY_TIME:e} s, where frame times at 1000 fps \
+                         would no longer be told apart",
+                        crate::scene::limits::shown_number(k.time)
+                    ),
+                ));
+            }
+            if !(k.hold.is_finite() && (0.0..=MAX_KEY_TIME).contains(&k.hold)) {
+                return Err(bad(
+                    i,
+                    format!(
+                        "hold {} must be 0 to {MAX_KEY_TIME:e} seconds",
+                        crate::scene::limits::shown_number(k.hold)
+                    ),
+                ));
             }
             for (name, e) in [("ease_in", k.ease_in), ("ease_out", k.ease_out)] {
                 if !(0.0..=1.0).contains(&e) {

@@ -430,11 +430,34 @@ fn samples_for(cc: &eframe::CreationContext<'_>) -> u32 {
 
 /// What eframe's error means for the user.
 fn window_error(e: &eframe::Error) -> anyhow::Error {
-    let text = e.to_string();
+    let text = without_source_location(&e.to_string());
+    if text.contains("DISPLAY") && text.contains("not set") {
+        return anyhow::anyhow!(
+            "cannot open the viewer window: there is no display (neither DISPLAY nor \
+             WAYLAND_DISPLAY is set). Run it in a desktop session, or headless under Xvfb: \
+             xvfb-run -a hyperarc"
+        );
+    }
     if text.to_lowercase().contains("adapter") || matches!(e, eframe::Error::Wgpu(_)) {
         anyhow::anyhow!("{}", crate::render::RenderError::NoAdapter(text))
     } else {
         anyhow::anyhow!("cannot open the viewer window: {text}")
+    }
+}
+
+/// winit's "os error at /path/to/registry/…/file.rs:765: why" without the path, which
+/// means nothing to the user.
+fn without_source_location(text: &str) -> String {
+    match text.find(" os error at ") {
+        Some(at) => {
+            let rest = &text[at + " os error at ".len()..];
+            let why = rest
+                .find(".rs:")
+                .and_then(|i| rest[i..].find(": ").map(|j| &rest[i + j + 2..]))
+                .unwrap_or(rest);
+            format!("{} {why}", &text[..at])
+        }
+        None => text.to_owned(),
     }
 }
 

@@ -2,6 +2,8 @@
 
 use std::path::PathBuf;
 
+use anyhow::Context;
+
 use crate::files::{ExportOptions, ExportTarget};
 use crate::scene::Scene;
 
@@ -16,7 +18,7 @@ pub struct AnimateArgs {
     /// The animation file (JSON).
     pub file: PathBuf,
     /// Frames per second.
-    #[arg(long, default_value_t = 30.0)]
+    #[arg(value_parser = super::number::f64_arg, long, default_value_t = 30.0)]
     pub fps: f64,
     /// Frame width in pixels.
     #[arg(long, default_value_t = 1280)]
@@ -69,7 +71,12 @@ pub fn run(args: &AnimateArgs) -> anyhow::Result<()> {
         scene.slice.mode = v;
     }
     scene.slice.trace |= args.trace;
-    let mesh = crate::files::load_mesh(&scene.mesh)?;
+    let mesh = if args.mesh.is_some() {
+        crate::files::load_mesh(&scene.mesh)?
+    } else {
+        crate::files::load_mesh(&scene.mesh)
+            .with_context(|| format!("the mesh of animation file {}", args.file.display()))?
+    };
     if let Some(p) = args.look.style {
         scene.style = p.style_for(crate::scene::MeshSize::of(&mesh));
     }

@@ -27,7 +27,7 @@ pub struct BenchArgs {
     pub height: u32,
     /// Time spent per measurement, seconds (at least 3 frames are timed); with
     /// `--window`, how long the window turns [default: 1.5, with --window 5].
-    #[arg(long)]
+    #[arg(value_parser = super::number::f64_arg, long)]
     pub seconds: Option<f64>,
     /// Largest synthetic mesh, edges.
     #[arg(long, default_value_t = 1_000_000)]

@@ -14,7 +14,7 @@ use crate::math::Rot4;
 pub struct DevicesArgs {
     /// Print the events for this many seconds (0.1 to 3600), then the orientation they
     /// turn the identity to with the default mapping.
-    #[arg(long)]
+    #[arg(value_parser = super::number::f64_arg, long)]
     pub watch: Option<f64>,
     /// One JSON object a line: each event, then {"orientation": {"p": …, "q": …}}.
     #[arg(long)]
@@ -115,9 +115,9 @@ pub fn run(args: &DevicesArgs) -> anyhow::Result<()> {
             };
             super::output::line(&line)?;
         }
-        if !mouse.connected() && !mouse.trying() && *mouse.absent() != last_absent {
+        if !mouse.connected() && *mouse.absent() != last_absent {
             last_absent = mouse.absent().clone();
-            if last_absent != spacenav::Absent::NoDaemon {
+            if !matches!(last_absent, spacenav::Absent::NoDaemon | spacenav::Absent::NotTried) {
                 super::output::note(&format!("spacenavd at {}: {last_absent}", path.display()));
             }
         }
@@ -131,6 +131,14 @@ pub fn run(args: &DevicesArgs) -> anyhow::Result<()> {
             super::output::note(&format!("{what} spacenavd at {}", path.display()));
         }
         std::thread::sleep(Duration::from_millis(5));
+    }
+    if mouse.trying() && mouse.absent() == &spacenav::Absent::NotTried {
+        // Shorter than the connect deadline: say what was seen.
+        super::output::note(&format!(
+            "spacenavd at {}: something listens there but did not accept in the {} s watched",
+            path.display(),
+            crate::scene::limits::shown_number(seconds)
+        ));
     }
     let end = OrientationLine {
         orientation: rot.into(),

@@ -28,17 +28,17 @@ pub struct LookArgs {
     #[arg(long, value_enum)]
     pub lighting: Option<LightingMode>,
     /// The direction toward the light in the 4D view frame, w x y z (normalised).
-    #[arg(long, num_args = 4, value_names = ["W", "X", "Y", "Z"], allow_negative_numbers = true)]
+    #[arg(value_parser = super::number::f32_arg, long, num_args = 4, value_names = ["W", "X", "Y", "Z"], allow_negative_numbers = true)]
     pub light: Option<Vec<f32>>,
     /// Specular strength against the 4D eye, 0..1.
-    #[arg(long)]
+    #[arg(value_parser = super::number::f32_arg, long)]
     pub specular: Option<f32>,
     /// Hide cells facing away from the 4D eye, keeping those whose normal makes more than
     /// this cosine (−1..1) with the direction to the eye.
-    #[arg(long, value_name = "T", allow_negative_numbers = true)]
+    #[arg(value_parser = super::number::f32_arg, long, value_name = "T", allow_negative_numbers = true)]
     pub cull: Option<f32>,
     /// Draw only what lies between these w values after the turn (unit circumradius).
-    #[arg(long, num_args = 2, value_names = ["A", "B"], allow_negative_numbers = true)]
+    #[arg(value_parser = super::number::f32_arg, long, num_args = 2, value_names = ["A", "B"], allow_negative_numbers = true)]
     pub w_range: Option<Vec<f32>>,
     /// Colour by cell type, 4D normal, w, or Hopf fibre.
     #[arg(long, value_enum)]

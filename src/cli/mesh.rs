@@ -183,8 +183,8 @@ pub fn run(args: &MeshArgs) -> anyhow::Result<()> {
             }
         }
         MeshCommand::Export { mesh, output } => {
-            let format = crate::mesh::MeshFormat::from_path(output)?;
             crate::files::check_destination(output)?;
+            let format = crate::mesh::MeshFormat::from_path(output)?;
             let m = crate::files::load_mesh(mesh)?;
             let text = format.write(&m)?;
             crate::files::write_atomic(output, text.as_bytes())

@@ -25,10 +25,10 @@ pub struct ProjectArgs {
     #[arg(long, value_enum)]
     pub projection: Option<ProjectionKind>,
     /// The projection blend, 0 (orthographic) to 2 (stereographic).
-    #[arg(long)]
+    #[arg(value_parser = super::number::f32_arg, long)]
     pub blend: Option<f32>,
     /// The perspective eye's distance along w, in circumradii.
-    #[arg(long)]
+    #[arg(value_parser = super::number::f32_arg, long)]
     pub eye_distance: Option<f32>,
     /// Segments a curved edge, 1 to 1024 (default: what the viewer draws at most for this
     /// mesh); straight edges are always one.
@@ -42,10 +42,10 @@ pub struct ProjectArgs {
     #[arg(short, long)]
     pub output: Option<std::path::PathBuf>,
     /// The tubes' radius, in the model's units.
-    #[arg(long, default_value_t = 0.02)]
+    #[arg(value_parser = super::number::f32_arg, long, default_value_t = 0.02)]
     pub tube_radius: f32,
     /// The vertex spheres' radius (0 leaves them out).
-    #[arg(long, default_value_t = 0.045)]
+    #[arg(value_parser = super::number::f32_arg, long, default_value_t = 0.045)]
     pub vertex_radius: f32,
 }
 

@@ -40,22 +40,22 @@ pub struct RenderArgs {
     pub projection: Option<ProjectionKind>,
     /// A point on the continuous projection blend: 0 orthographic, 1 perspective, 2
     /// stereographic.
-    #[arg(long)]
+    #[arg(value_parser = super::number::f32_arg, long)]
     pub blend: Option<f32>,
     /// Perspective eye distance along w, in circumradii.
-    #[arg(long)]
+    #[arg(value_parser = super::number::f32_arg, long)]
     pub eye_distance: Option<f32>,
     /// Edge width in pixels.
-    #[arg(long)]
+    #[arg(value_parser = super::number::f32_arg, long)]
     pub edge_width: Option<f32>,
     /// Vertex diameter in pixels.
-    #[arg(long)]
+    #[arg(value_parser = super::number::f32_arg, long)]
     pub vertex_size: Option<f32>,
     /// Face opacity 0..1.
-    #[arg(long)]
+    #[arg(value_parser = super::number::f32_arg, long)]
     pub face_opacity: Option<f32>,
     /// Depth-cue strength 0..1.
-    #[arg(long)]
+    #[arg(value_parser = super::number::f32_arg, long)]
     pub depth_cue: Option<f32>,
     /// Palette for 4D depth.
     #[arg(long, value_parser = ["viridis", "plasma", "rainbow"])]
@@ -79,13 +79,13 @@ pub struct RenderArgs {
     #[arg(long)]
     pub camera_orthographic: bool,
     /// Camera yaw in degrees.
-    #[arg(long, allow_negative_numbers = true)]
+    #[arg(value_parser = super::number::f32_arg, long, allow_negative_numbers = true)]
     pub yaw: Option<f32>,
     /// Camera pitch in degrees.
-    #[arg(long, allow_negative_numbers = true)]
+    #[arg(value_parser = super::number::f32_arg, long, allow_negative_numbers = true)]
     pub pitch: Option<f32>,
     /// Shrink each cell toward its centroid by this factor (1 = none).
-    #[arg(long)]
+    #[arg(value_parser = super::number::f32_arg, long)]
     pub shrink: Option<f32>,
     /// Hide cells that face away from the 4D eye.
     #[arg(long)]
@@ -97,11 +97,11 @@ pub struct RenderArgs {
     #[arg(long)]
     pub hide_type: Vec<u32>,
     /// Camera distance.
-    #[arg(long)]
+    #[arg(value_parser = super::number::f32_arg, long)]
     pub distance: Option<f32>,
     /// Draw the section by the hyperplane w = H after the turn (shows the slice view
     /// unless --view says otherwise).
-    #[arg(long, value_name = "H", allow_negative_numbers = true)]
+    #[arg(value_parser = super::number::f32_arg, long, value_name = "H", allow_negative_numbers = true)]
     pub slice: Option<f32>,
     /// The view: the projection, the slice, or both side by side (each half the width).
     #[arg(long, value_enum)]
@@ -120,7 +120,7 @@ pub struct RenderArgs {
     #[arg(long, value_enum)]
     pub stereo: Option<crate::scene::stereo::StereoMode>,
     /// The angle between the two eyes at the origin, degrees (0 to 20; 4 by default).
-    #[arg(long)]
+    #[arg(value_parser = super::number::f32_arg, long)]
     pub eye_angle: Option<f32>,
 }
 
@@ -222,6 +222,28 @@ fn set<T: Copy>(slot: &mut T, value: Option<T>) {
     }
 }
 
+/// Refuses a `--hide-type` the mesh has no cells of.
+fn check_hidden_types(types: &[u32], mesh: &crate::mesh::Mesh4) -> anyhow::Result<()> {
+    let n = mesh.cell_type_names().len();
+    for &t in types {
+        if n == 0 {
+            anyhow::bail!(
+                "--hide-type {t}: {} has no cell types to hide (its cells are not typed)",
+                mesh.name()
+            );
+        }
+        if t as usize >= n {
+            anyhow::bail!(
+                "--hide-type {t}: {} has {n} cell type{} ({})",
+                mesh.name(),
+                if n == 1 { "" } else { "s" },
+                if n == 1 { "0 only".to_owned() } else { format!("0 to {}", n - 1) }
+            );
+        }
+    }
+    Ok(())
+}
+
 /// Renders and saves the PNG, printing where.
 pub fn run(args: &RenderArgs) -> anyhow::Result<()> {
     // Before any work: a destination that is a device, a FIFO or a folder is refused, and
@@ -243,6 +265,7 @@ pub fn run(args: &RenderArgs) -> anyhow::Result<()> {
             .with_context(|| format!("the mesh of scene file {}", file.display()))?,
         _ => crate::files::load_mesh(&scene.mesh)?,
     };
+    check_hidden_types(&args.hide_type, &mesh)?;
     // Without a scene file's style, the style is a preset's defaults for this mesh.
     let (scene, rot) = if args.scene.is_none() || args.look.style.is_some() {
         let preset = args.look.style.unwrap_or_else(|| {

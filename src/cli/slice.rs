@@ -23,7 +23,7 @@ pub struct SliceArgs {
     pub orientation: super::rotation::OrientationArgs,
     /// The hyperplane w = OFFSET after the turn, in circumradii (the object spans −1..1 at
     /// most).
-    #[arg(long, allow_negative_numbers = true)]
+    #[arg(value_parser = super::number::f64_arg, long, allow_negative_numbers = true)]
     pub offset: f64,
     /// Print JSON: {"offset","vertices","edges","faces","empty","w_range"}.
     #[arg(long)]

@@ -89,6 +89,14 @@ impl Diagram {
         let mut matrix = [[Mark::UNJOINED; 4]; 4];
         // The node the next branch starts from, and a label waiting for its node.
         let (mut from, mut label): (Option<usize>, Option<Mark>) = (None, None);
+        // A jump to a virtual node (`*b`) that no branch has followed yet.
+        let mut jump: Option<char> = None;
+        let dangling = |l: char| {
+            bad(format!(
+                "*{l} starts no branch: a virtual node is followed by a branch label and a node, \
+                 as in x3o3o *b3o"
+            ))
+        };
         let mut i = 0;
         while i < chars.len() {
             let c = chars[i];
@@ -117,7 +125,13 @@ impl Diagram {
                     match (from, label.take()) {
                         // A label then *a closes a loop to node a.
                         (Some(f), Some(m)) => (matrix[f][target], matrix[target][f]) = (m, m),
-                        _ => from = Some(target),
+                        _ => {
+                            if let Some(l) = jump {
+                                return Err(dangling(l));
+                            }
+                            jump = chars.get(i).map(char::to_ascii_lowercase);
+                            from = Some(target);
+                        }
                     }
                 }
                 d => {
@@ -147,9 +161,13 @@ impl Diagram {
                         )));
                     }
                     label = Some(mark);
+                    jump = None;
                 }
             }
             i += 1;
+        }
+        if let Some(l) = jump {
+            return Err(dangling(l));
         }
         if ringed.len() != 4 || label.is_some() {
             return Err(bad(

@@ -21,7 +21,9 @@ pub fn grand_antiprism() -> Result<Mesh4, MeshError> {
         near[a as usize].insert(b);
         near[b as usize].insert(a);
     }
-    let (ring_a, ring_b) = orthogonal_decagons(vs, &near).ok_or(MeshError::Overflow)?;
+    let (ring_a, ring_b) = orthogonal_decagons(vs, &near).ok_or_else(|| {
+        MeshError::BadParameters("no two orthogonal decagons found in the 600-cell (a bug)".into())
+    })?;
     let mut removed = vec![false; n];
     for &r in ring_a.iter().chain(&ring_b) {
         removed[r as usize] = true;

@@ -51,11 +51,24 @@ pub enum MeshError {
         "all {0} vertices are the same point (circumradius 0 about it): the mesh has no extent"
     )]
     OnePoint(usize),
-    /// Coordinates so large that their distance from the origin overflows.
+    /// A coordinate whose square overflows 32-bit floats, so no length can be measured.
     #[error(
-        "the coordinates are so large that their distance from the origin overflows 32-bit floats"
+        "vertex {index} has the coordinate {value:e}, whose square overflows 32-bit floats \
+         (lengths are measured from squares): coordinates must be within ±1.8e19; scale the \
+         mesh down"
     )]
-    Overflow,
+    Overflow {
+        /// Which vertex.
+        index: usize,
+        /// The coordinate.
+        value: f32,
+    },
+    /// Coordinates so small that their squares underflow to 0.
+    #[error(
+        "the largest coordinate is {0:e}, whose square underflows 32-bit floats to 0 (lengths \
+         are measured from squares): some coordinate must reach 1e-19; scale the mesh up"
+    )]
+    Underflow(f32),
     /// An edge from a vertex to itself.
     #[error("edge {index} joins vertex {vertex} to itself")]
     LoopEdge {
@@ -195,10 +208,21 @@ impl Mesh4 {
         // The renderer scales by the circumradius: it must be a positive finite number.
         let radius = vertices.iter().map(|v| v.length()).fold(0.0, f32::max);
         if !radius.is_finite() {
-            return Err(MeshError::Overflow);
+            let (index, value) = vertices
+                .iter()
+                .enumerate()
+                .flat_map(|(i, v)| v.to_array().map(|c| (i, c)))
+                .find(|(_, c)| !(c * c).is_finite())
+                .unwrap_or((0, f32::MAX));
+            return Err(MeshError::Overflow { index, value });
         }
         if n > 0 && radius == 0.0 {
-            return Err(MeshError::ZeroSize);
+            let largest = vertices.iter().map(|v| v.abs().max_element()).fold(0.0, f32::max);
+            return Err(if largest > 0.0 {
+                MeshError::Underflow(largest)
+            } else {
+                MeshError::ZeroSize
+            });
         }
         if n > 1 && vertices.iter().all(|v| *v == vertices[0]) {
             return Err(MeshError::OnePoint(n));

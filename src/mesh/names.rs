@@ -159,6 +159,7 @@ pub fn looks_like_mesh_header(head: &str) -> bool {
 #[must_use]
 pub fn looks_like_file(text: &str) -> bool {
     !looks_like_diagram(text)
+        && !looks_like_product(text)
         && (text.contains('/') || text.contains('\\') || has_mesh_extension(text))
 }
 
@@ -174,8 +175,17 @@ fn looks_like_diagram(text: &str) -> bool {
         && compact.ends_with('}')
         && compact.chars().all(|c| "{}0123456789/,".contains(c));
     let diagram = compact.starts_with(['x', 'o', 's'])
-        && compact.chars().all(|c| "xos0123456789/*abcd".contains(c));
+        && compact.chars().all(|c| "xos0123456789/.*abcd".contains(c));
     schlafli || diagram
+}
+
+/// Does typed text start as a product does (`duoprism:5/2,3`), whose arguments may hold
+/// a `/` that is no path separator?
+fn looks_like_product(text: &str) -> bool {
+    let lower = text.trim().to_ascii_lowercase();
+    ["duoprism:", "clifford-torus:", "hopf:", "torus-knot:"]
+        .iter()
+        .any(|p| lower.starts_with(p))
 }
 
 /// How much of a typed name messages echo: enough to recognise it, never a whole pasted
@@ -240,7 +250,19 @@ impl Product {
             "clifford-torus" | "flat-torus" => {
                 numbers(name, &args).map(|[u, v]| Self::CliffordTorus(u, v))
             }
-            "torus-knot" => numbers(name, &args).map(|[p, q]| Self::TorusKnot(p, q)),
+            "torus-knot" => numbers(name, &args).and_then(|[p, q]| {
+                if gcd(p, q) == 1 {
+                    Ok(Self::TorusKnot(p, q))
+                } else {
+                    // Not coprime: the curve closes after 1/gcd of the way and would be
+                    // traced gcd times (a torus link, not a knot).
+                    Err(MeshError::BadParameters(format!(
+                        "torus-knot:{p},{q}: p and q must be coprime (they share the factor {}); \
+                         a (p, q) torus knot needs gcd(p, q) = 1, e.g. 2,3 or 3,5",
+                        gcd(p, q)
+                    )))
+                }
+            }),
             "hopf" => match args.split_first() {
                 Some((&"latitude", rest)) => numbers(name, rest).map(|[count]| {
                     Self::Hopf(HopfBase::Latitude {
@@ -271,6 +293,11 @@ impl Product {
             Self::Hopf(base) => super::hopf_fibration(base, 96),
         }
     }
+}
+
+/// The greatest common divisor.
+fn gcd(a: u32, b: u32) -> u32 {
+    if b == 0 { a } else { gcd(b, a % b) }
 }
 
 /// What a built-in name stands for, checked but not built.

@@ -12,8 +12,14 @@ pub const MAX_GENERATED_VERTICES: usize = 2_000_000;
 
 fn check_size(what: &str, n: usize) -> Result<(), MeshError> {
     if n > MAX_GENERATED_VERTICES {
+        // A count that saturated is no count: say only that it is too many.
+        let count = if n == usize::MAX {
+            format!("more than {}", usize::MAX)
+        } else {
+            n.to_string()
+        };
         return Err(MeshError::BadParameters(format!(
-            "{what} would have {n} vertices; at most {MAX_GENERATED_VERTICES}"
+            "{what} would have {count} vertices; at most {MAX_GENERATED_VERTICES}"
         )));
     }
     Ok(())

@@ -8,12 +8,14 @@ use super::oogl::{Base, Dim, OoglError, OoglMesh, Reading, Resolve, first_keywor
 #[derive(Debug, thiserror::Error)]
 pub enum ReadError {
     /// A malformed 4OFF or nOFF file.
-    #[error("{file}: {source}")]
+    // Not named `source`: thiserror would make it the error's cause as well, and a chain
+    // printer (anyhow's `{:#}`) would then print it twice.
+    #[error("{file}: {problem}")]
     Off {
         /// The file.
         file: String,
         /// What was wrong.
-        source: OffError,
+        problem: OffError,
     },
     /// A malformed OOGL file (the error names the file and line).
     #[error(transparent)]
@@ -50,9 +52,9 @@ pub fn read(
     }
     if stella {
         // Stella4D/Miratope 4OFF: V F E C on the counts line.
-        return as_off(text).map_err(|source| ReadError::Off {
+        return as_off(text).map_err(|problem| ReadError::Off {
             file: file.to_owned(),
-            source,
+            problem,
         });
     }
     let mut read = parse_oogl(file, text, reading, resolve)?;

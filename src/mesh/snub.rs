@@ -14,7 +14,9 @@ use super::{Mesh4, MeshError};
 pub fn snub_24_cell() -> Result<Mesh4, MeshError> {
     let c = super::builtin("600-cell")?;
     let vs = c.vertices();
-    let removed_set = inscribed_24_cell(vs).ok_or(MeshError::Overflow)?;
+    let removed_set = inscribed_24_cell(vs).ok_or_else(|| {
+        MeshError::BadParameters("no inscribed 24-cell found in the 600-cell (a bug)".into())
+    })?;
     let mut removed = vec![false; vs.len()];
     for &r in &removed_set {
         removed[r as usize] = true;

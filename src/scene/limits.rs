@@ -37,20 +37,29 @@ pub const YAW_DEG: RangeInclusive<f32> = -36_000.0..=36_000.0;
 /// when it is huge or tiny (1e30, not thirty-one digits).
 #[must_use]
 pub fn shown_number(x: f64) -> String {
-    if x != 0.0 && x.is_finite() && !(1e-4..1e6).contains(&x.abs()) {
-        format!("{x:e}")
+    if !x.is_finite() || x == 0.0 {
+        return format!("{x}");
+    }
+    // At most 6 significant digits: a value typed with 300 is not echoed with 300.
+    let e = format!("{x:.5e}");
+    let (mantissa, exp) = e.split_once('e').unwrap_or((&e, "0"));
+    let mantissa = if mantissa.contains('.') {
+        mantissa.trim_end_matches('0').trim_end_matches('.')
     } else {
-        format!("{x}")
+        mantissa
+    };
+    let exp: i32 = exp.parse().unwrap_or(0);
+    if (-4..6).contains(&exp) {
+        let rounded: f64 = format!("{mantissa}e{exp}").parse().unwrap_or(x);
+        format!("{rounded}")
+    } else {
+        format!("{mantissa}e{exp}")
     }
 }
 
 /// [`shown_number`] for an `f32`, in its own shortest digits.
 fn shown_f32(x: f32) -> String {
-    if x != 0.0 && x.is_finite() && !(1e-4..1e6).contains(&x.abs()) {
-        format!("{x:e}")
-    } else {
-        format!("{x}")
-    }
+    shown_number(format!("{x}").parse().unwrap_or(f64::from(x)))
 }
 
 /// `value` if it is finite and in `range`, else a message naming `name`, the value and

@@ -16,11 +16,20 @@ const STACKS: u32 = 6;
 /// Triangles a model may have at most: larger models are refused before any is made.
 pub const MAX_TRIANGLES: usize = 4_000_000;
 
+/// The tubes' and spheres' radius, in the model's units (the object's circumradius is
+/// about 1): smaller tubes have degenerate triangles, larger ones swallow the object.
+pub const RADIUS: std::ops::RangeInclusive<f32> = 1e-4..=10.0;
+
 /// Why a model could not be made.
 #[derive(Debug, thiserror::Error, PartialEq)]
 pub enum ModelError {
-    /// A radius that is not a positive finite number.
-    #[error("the {what} radius must be a positive number, got {value}")]
+    /// A radius outside [`RADIUS`].
+    #[error(
+        "the {what} radius takes {} to {} (the object's radius is about 1), got {}",
+        RADIUS.start(),
+        RADIUS.end(),
+        crate::scene::limits::shown_number(f64::from(*value))
+    )]
     Radius {
         /// Which radius.
         what: &'static str,
@@ -83,7 +92,8 @@ fn sphere_triangles() -> usize {
 /// `model` as tubes and spheres.
 pub fn model3(model: &ProjectedModel, opts: &ModelOptions) -> Result<Model3, ModelError> {
     let positive = |what, value: f32| {
-        if value.is_finite() && value > 0.0 {
+        // Below this a tube's triangles are degenerate in f32 at the model's unit scale.
+        if value.is_finite() && RADIUS.contains(&value) {
             Ok(())
         } else {
             Err(ModelError::Radius { what, value })
