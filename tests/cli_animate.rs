@@ -237,3 +237,47 @@ fn bad_input_fails_plainly_and_writes_nothing() {
         assert!(!mp4.exists());
     }
 }
+
+/// The GIF plays for as long as its frames are: each delay carries the rounding
+/// remainder, so n frames at `fps` last round(100 n / fps) hundredths, within 1 cs of
+/// n / fps (where whole-hundredth delays alone made the 9 s tour 8.68 s at 24 fps and
+/// 10.82 s at 60 fps).
+#[test]
+fn gif_delays_add_up_to_the_animations_length() {
+    for (fps, frames, want_cs) in [(24.0, 217, 904), (60.0, 541, 902), (30.0, 271, 903)] {
+        let total: u32 = (0..frames).map(|i| hyperarc::files::gif_delay_cs(i, fps)).sum();
+        assert_eq!(total, want_cs, "{fps} fps");
+        let exact = 100.0 * frames as f64 / fps;
+        assert!((f64::from(total) - exact).abs() <= 1.0, "{fps} fps: {total} vs {exact}");
+        // Every delay is a whole number of hundredths a GIF can hold.
+        assert!((0..frames).all(|i| hyperarc::files::gif_delay_cs(i, fps) >= 1));
+    }
+    if common::gpu::gpu_or_skip("gif_delays_add_up_to_the_animations_length").is_none() {
+        return;
+    }
+    // And the file written holds those delays: the 9 s tour at 24 fps, 217 frames.
+    let tour = Path::new(env!("CARGO_MANIFEST_DIR")).join("assets/tour.anim.json");
+    let gif = tmp("tour.gif");
+    let o = run(&[
+        "animate", s(&tour), "--fps", "24", "--width", "16", "--height", "12", "--gif",
+        s(&gif), "-q",
+    ]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    use image::AnimationDecoder;
+    let frames = image::codecs::gif::GifDecoder::new(std::io::Cursor::new(
+        std::fs::read(&gif).expect("gif"),
+    ))
+    .expect("a GIF")
+    .into_frames()
+    .collect_frames()
+    .expect("frames");
+    assert_eq!(frames.len(), 217);
+    let ms: u32 = frames
+        .iter()
+        .map(|f| {
+            let (n, d) = f.delay().numer_denom_ms();
+            n / d
+        })
+        .sum();
+    assert_eq!(ms, 9040, "217 frames at 24 fps: 9.04 s");
+}

@@ -320,12 +320,12 @@ fn sizes_and_meshes_beyond_the_limits_are_refused_before_allocating() {
         case(
             "bench NaN",
             &["bench", "--seconds", "NaN"],
-            End::Fails("outside"),
+            End::Fails("for '--seconds <SECONDS>': NaN is not a finite number"),
         ),
         case(
             "bench inf",
             &["bench", "--seconds", "inf"],
-            End::Fails("outside"),
+            End::Fails("inf is not a finite number"),
         ),
         case(
             "bench negative",
@@ -622,7 +622,7 @@ fn nonsense_values_name_the_value_and_its_range() {
         case(
             "--slice NaN",
             &["render", "--slice", "NaN", "-o", &out],
-            End::Fails("--slice NaN is not a finite number"),
+            End::Fails("for '--slice <H>': NaN is not a finite number"),
         ),
         case(
             "slice --offset inf",
