@@ -245,10 +245,15 @@ fn bad_input_fails_plainly_and_writes_nothing() {
 #[test]
 fn gif_delays_add_up_to_the_animations_length() {
     for (fps, frames, want_cs) in [(24.0, 217, 904), (60.0, 541, 902), (30.0, 271, 903)] {
-        let total: u32 = (0..frames).map(|i| hyperarc::files::gif_delay_cs(i, fps)).sum();
+        let total: u32 = (0..frames)
+            .map(|i| hyperarc::files::gif_delay_cs(i, fps))
+            .sum();
         assert_eq!(total, want_cs, "{fps} fps");
         let exact = 100.0 * frames as f64 / fps;
-        assert!((f64::from(total) - exact).abs() <= 1.0, "{fps} fps: {total} vs {exact}");
+        assert!(
+            (f64::from(total) - exact).abs() <= 1.0,
+            "{fps} fps: {total} vs {exact}"
+        );
         // Every delay is a whole number of hundredths a GIF can hold.
         assert!((0..frames).all(|i| hyperarc::files::gif_delay_cs(i, fps) >= 1));
     }
@@ -259,8 +264,17 @@ fn gif_delays_add_up_to_the_animations_length() {
     let tour = Path::new(env!("CARGO_MANIFEST_DIR")).join("assets/tour.anim.json");
     let gif = tmp("tour.gif");
     let o = run(&[
-        "animate", s(&tour), "--fps", "24", "--width", "16", "--height", "12", "--gif",
-        s(&gif), "-q",
+        "animate",
+        s(&tour),
+        "--fps",
+        "24",
+        "--width",
+        "16",
+        "--height",
+        "12",
+        "--gif",
+        s(&gif),
+        "-q",
     ]);
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     use image::AnimationDecoder;

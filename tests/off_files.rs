@@ -309,7 +309,8 @@ fn cell_types_are_kept_as_comments_and_checked() {
             .is_empty()
     );
     let cell_line = "4 0 1 2 3\n";
-    let base = "4OFF\n4 4 6 1\n0 0 0 0\n1 0 0 0\n0 1 0 0\n0 0 1 0\n3 0 1 2\n3 0 1 3\n3 0 2 3\n3 1 2 3\n";
+    let base =
+        "4OFF\n4 4 6 1\n0 0 0 0\n1 0 0 0\n0 1 0 0\n0 0 1 0\n3 0 1 2\n3 0 1 3\n3 0 2 3\n3 1 2 3\n";
     for (comments, why) in [
         (
             "# cell-type 0 tetrahedron\n# cell-types 1\n",
@@ -379,7 +380,11 @@ fn assert_same(a: &mesh::Mesh4, b: &mesh::Mesh4, what: &str) {
     assert_eq!(set(a), set(b), "{what}: edges");
     assert_eq!(a.face_colors(), b.face_colors(), "{what}: face colours");
     assert_eq!(a.cell_colors(), b.cell_colors(), "{what}: cell colours");
-    assert_eq!(a.cell_type_names(), b.cell_type_names(), "{what}: cell types");
+    assert_eq!(
+        a.cell_type_names(),
+        b.cell_type_names(),
+        "{what}: cell types"
+    );
 }
 
 /// Each mesh goes through each format: it reads back the same, or the export is refused
@@ -416,21 +421,31 @@ fn every_built_in_mesh_exports_to_a_format_that_reads_back() {
 #[test]
 fn edge_only_meshes_go_to_skel_and_4off_refuses_them_by_name() {
     let knot = mesh::builtin("torus-knot:2,3").expect("knot");
-    let e = mesh::MeshFormat::Off4.write(&knot).expect_err("4OFF cannot hold it");
+    let e = mesh::MeshFormat::Off4
+        .write(&knot)
+        .expect_err("4OFF cannot hold it");
     assert!(
-        e.to_string().contains(
-            "lie on no face, and 4OFF keeps only the edges of faces; export it as .skel"
-        ),
+        e.to_string()
+            .contains("lie on no face, and 4OFF keeps only the edges of faces; export it as .skel"),
         "{e}"
     );
     let back = through(&knot, mesh::MeshFormat::Skel4).expect("SKEL holds it");
     assert_eq!(back.edges().len(), knot.edges().len());
     let cube = mesh::builtin("tesseract").expect("tesseract");
-    let e = mesh::MeshFormat::Skel4.write(&cube).expect_err("SKEL has no faces");
-    assert!(e.to_string().contains("it has 24 faces, and SKEL holds only edges"), "{e}");
+    let e = mesh::MeshFormat::Skel4
+        .write(&cube)
+        .expect_err("SKEL has no faces");
+    assert!(
+        e.to_string()
+            .contains("it has 24 faces, and SKEL holds only edges"),
+        "{e}"
+    );
     for bad in ["x.stl", "x", "x.obj"] {
         let e = mesh::MeshFormat::from_path(std::path::Path::new(bad)).expect_err(bad);
-        assert!(e.to_string().contains("names no 4D mesh format: use .4off"), "{e}");
+        assert!(
+            e.to_string().contains("names no 4D mesh format: use .4off"),
+            "{e}"
+        );
     }
 }
 

@@ -351,7 +351,9 @@ fn autosave_writes_edits_and_a_new_app_recovers_them() {
     let saved = loop {
         match hyperarc::files::load_animation(&path) {
             Ok(a) if !a.keyframes.is_empty() => break a,
-            _ if start.elapsed().as_secs() < 5 => std::thread::sleep(std::time::Duration::from_millis(20)),
+            _ if start.elapsed().as_secs() < 5 => {
+                std::thread::sleep(std::time::Duration::from_millis(20))
+            }
             other => panic!("not autosaved within 5 s of its deadline: {other:?}"),
         }
     };

@@ -46,23 +46,24 @@ fn xdotool(display: &str, args: &[&str]) -> String {
     String::from_utf8_lossy(&out.stdout).into_owned()
 }
 
-/// Waits until the window is mapped and has drawn, then puts the pointer over its view
-/// (with no window manager, keys go to the window under the pointer).
+/// Waits until the window is mapped and has drawn, then gives it the keyboard (with no
+/// window manager nobody else does).
 fn wait_for_window(display: &str) {
     let start = Instant::now();
-    while xdotool(display, &["search", "--onlyvisible", "--name", "Hyperarc"])
-        .trim()
-        .is_empty()
-    {
+    let id = loop {
+        let found = xdotool(display, &["search", "--onlyvisible", "--name", "Hyperarc"]);
+        if let Some(id) = found.split_whitespace().next() {
+            break id.to_owned();
+        }
         assert!(
             start.elapsed() < Duration::from_secs(60),
             "no window in 60 s"
         );
         std::thread::sleep(Duration::from_millis(100));
-    }
+    };
     // The first frames (shaders built on lavapipe) come after the map.
     std::thread::sleep(Duration::from_secs(3));
-    xdotool(display, &["mousemove", "600", "300"]);
+    xdotool(display, &["windowfocus", "--sync", &id]);
     std::thread::sleep(Duration::from_millis(300));
 }
 

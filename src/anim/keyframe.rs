@@ -26,12 +26,14 @@ pub enum AnimError {
     #[error("{0}")]
     Kind(String),
     /// A key's (p, q) is not a rotation.
-    #[error("keyframe {index}: {source}")]
+    // Not named `source`, which thiserror would also make the cause: a chain printer
+    // (anyhow's `{:#}`) would then say it twice.
+    #[error("keyframe {index}: {problem}")]
     Orientation {
         /// Which key (0-based).
         index: usize,
         /// What is wrong with it.
-        source: MathError,
+        problem: MathError,
     },
     /// A key's time, hold or easing is unusable.
     #[error("keyframe {index}: {message}")]
@@ -327,7 +329,7 @@ impl Animation {
         for (i, k) in self.keyframes.iter().enumerate() {
             let _checked = k
                 .rot()
-                .map_err(|source| AnimError::Orientation { index: i, source })?;
+                .map_err(|problem| AnimError::Orientation { index: i, problem })?;
             if !k.time.is_finite() {
                 return Err(bad(
                     i,

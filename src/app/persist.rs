@@ -247,8 +247,7 @@ pub fn read_settings(path: &std::path::Path) -> Option<crate::state::ViewerState
         return None;
     }
     let text =
-        crate::files::read_text(path, "settings file", crate::files::MAX_DOCUMENT_BYTES)
-            .ok()?;
+        crate::files::read_text(path, "settings file", crate::files::MAX_DOCUMENT_BYTES).ok()?;
     serde_json::from_str::<crate::state::ViewerState>(&text)
         .ok()
         .map(crate::state::ViewerState::sanitized)

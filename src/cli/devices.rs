@@ -117,7 +117,10 @@ pub fn run(args: &DevicesArgs) -> anyhow::Result<()> {
         }
         if !mouse.connected() && *mouse.absent() != last_absent {
             last_absent = mouse.absent().clone();
-            if !matches!(last_absent, spacenav::Absent::NoDaemon | spacenav::Absent::NotTried) {
+            if !matches!(
+                last_absent,
+                spacenav::Absent::NoDaemon | spacenav::Absent::NotTried
+            ) {
                 super::output::note(&format!("spacenavd at {}: {last_absent}", path.display()));
             }
         }
@@ -159,7 +162,10 @@ fn spnav_text(e: SpnavEvent) -> String {
             axes[0], axes[1], axes[2], axes[3], axes[4], axes[5]
         ),
         SpnavEvent::Button { button, pressed } => {
-            format!("button {button} {}", if pressed { "pressed" } else { "released" })
+            format!(
+                "button {button} {}",
+                if pressed { "pressed" } else { "released" }
+            )
         }
     }
 }
@@ -176,5 +182,9 @@ fn pad_text(e: PadEvent) -> String {
 /// The orientation as the other commands print it: p and q real part first.
 fn orientation_text(o: &crate::scene::Orientation) -> String {
     let q = |q: &crate::math::QuatWxyz| format!("({:.6}, {:.6}, {:.6}, {:.6})", q.w, q.x, q.y, q.z);
-    format!("orientation: p = {}, q = {} (w x y z, real part first)", q(&o.p), q(&o.q))
+    format!(
+        "orientation: p = {}, q = {} (w x y z, real part first)",
+        q(&o.p),
+        q(&o.q)
+    )
 }

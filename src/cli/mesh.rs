@@ -196,7 +196,9 @@ pub fn run(args: &MeshArgs) -> anyhow::Result<()> {
                 output.display()
             ))?;
             if !m.vertex_colors().is_empty() {
-                super::output::note("note: the vertex colours are not written (the format has none)");
+                super::output::note(
+                    "note: the vertex colours are not written (the format has none)",
+                );
             }
         }
     }

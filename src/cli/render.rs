@@ -237,7 +237,11 @@ fn check_hidden_types(types: &[u32], mesh: &crate::mesh::Mesh4) -> anyhow::Resul
                 "--hide-type {t}: {} has {n} cell type{} ({})",
                 mesh.name(),
                 if n == 1 { "" } else { "s" },
-                if n == 1 { "0 only".to_owned() } else { format!("0 to {}", n - 1) }
+                if n == 1 {
+                    "0 only".to_owned()
+                } else {
+                    format!("0 to {}", n - 1)
+                }
             );
         }
     }

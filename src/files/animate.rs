@@ -188,7 +188,10 @@ impl FolderLock {
                 }
             }
         }
-        anyhow::bail!("cannot lock {}: its lock file keeps coming back", dir.display())
+        anyhow::bail!(
+            "cannot lock {}: its lock file keeps coming back",
+            dir.display()
+        )
     }
 }
 
@@ -236,7 +239,11 @@ fn check_gif_fps(fps: f64) -> anyhow::Result<()> {
             "a GIF plays 0.0016 to 100 fps (its frame delays are whole hundredths of a second, \
              at most 655 s), got {}; export PNG frames or an MP4 for {}",
             crate::scene::limits::shown_number(fps),
-            if fps > 100.0 { "higher rates" } else { "slower ones" }
+            if fps > 100.0 {
+                "higher rates"
+            } else {
+                "slower ones"
+            }
         );
     }
     Ok(())

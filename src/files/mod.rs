@@ -11,8 +11,8 @@ mod read;
 pub mod spacenav;
 
 pub use animate::{
-    ExportOptions, ExportSummary, ExportTarget, animation_scene, export_animation, ffmpeg_available,
-    gif_delay_cs,
+    ExportOptions, ExportSummary, ExportTarget, animation_scene, export_animation,
+    ffmpeg_available, gif_delay_cs,
 };
 pub use atomic::{AtomicFile, check_destination, write_atomic};
 pub use cleanup::on_interrupt_remove_temporaries;

@@ -51,7 +51,10 @@ impl std::fmt::Display for Absent {
             Self::NotTried => write!(f, "not looked for yet"),
             Self::NoDaemon => write!(f, "no daemon answers"),
             Self::NotASocket(kind) => write!(f, "it is {kind}, not a socket"),
-            Self::EmptyPath => write!(f, "SPNAV_SOCKET is set but empty; unset it or name the socket"),
+            Self::EmptyPath => write!(
+                f,
+                "SPNAV_SOCKET is set but empty; unset it or name the socket"
+            ),
             Self::NoAnswer => write!(
                 f,
                 "something listens there but did not accept within {} s",

@@ -173,14 +173,21 @@ fn parse_diagram(name: &str) -> Option<([bool; 3], [Mark; 2])> {
 /// faces), |G| / 2m of them, and there are |G| / |stabiliser| vertices.
 fn diagram_shape(name: &str) -> Option<Promise> {
     let (ringed, marks) = parse_diagram(name)?;
-    let pairs = [(0, 1, marks[0]), (1, 2, marks[1]), (0, 2, Mark { n: 2, d: 1 })];
+    let pairs = [
+        (0, 1, marks[0]),
+        (1, 2, marks[1]),
+        (0, 2, Mark { n: 2, d: 1 }),
+    ];
     let sides = |i: usize, j: usize, m: Mark| -> Option<usize> {
         let k = usize::from(ringed[i]) + usize::from(ringed[j]);
         let s = m.n as usize * k;
         (k > 0 && s >= 3).then_some(s)
     };
     if marks.iter().any(|m| m.d > 1) {
-        let mut sizes: Vec<usize> = pairs.iter().filter_map(|&(i, j, m)| sides(i, j, m)).collect();
+        let mut sizes: Vec<usize> = pairs
+            .iter()
+            .filter_map(|&(i, j, m)| sides(i, j, m))
+            .collect();
         sizes.sort_unstable();
         sizes.dedup();
         return Some(Promise::FaceSizes(sizes));
@@ -236,11 +243,7 @@ mod tests {
             ("icosahedron", 12, vec![(3, 20)]),
         ];
         for (name, v, faces) in want {
-            assert_eq!(
-                promised(name),
-                Some(shape(v, &faces)),
-                "{name}"
-            );
+            assert_eq!(promised(name), Some(shape(v, &faces)), "{name}");
         }
         assert_eq!(promised("x5/2o5o"), Some(Promise::FaceSizes(vec![5])));
         for unknown in ["banana", "x5x3", "x6o3o", "x3o3o3o", "", "7-gonal thing"] {

@@ -217,7 +217,10 @@ impl Mesh4 {
             return Err(MeshError::Overflow { index, value });
         }
         if n > 0 && radius == 0.0 {
-            let largest = vertices.iter().map(|v| v.abs().max_element()).fold(0.0, f32::max);
+            let largest = vertices
+                .iter()
+                .map(|v| v.abs().max_element())
+                .fold(0.0, f32::max);
             return Err(if largest > 0.0 {
                 MeshError::Underflow(largest)
             } else {

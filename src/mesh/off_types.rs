@@ -59,7 +59,9 @@ pub fn check_cell_types(mesh: &Mesh4, types: &[u32], names: &[String]) -> Result
         })
         .collect::<Result<_, _>>()?;
     for (c, &t) in types.iter().enumerate() {
-        let faces = mesh.cells()[c].iter().map(|&f| mesh.faces()[f as usize].as_slice());
+        let faces = mesh.cells()[c]
+            .iter()
+            .map(|&f| mesh.faces()[f as usize].as_slice());
         let shape = super::cell_shape::CellShape::of(faces);
         let promise: &super::cell_shape::Promise = &promises[t as usize];
         if !promise.kept_by(&shape) {

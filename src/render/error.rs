@@ -13,7 +13,7 @@ pub enum RenderError {
     NoAdapter(String),
     /// The adapter refused to give a device.
     #[error("the graphics adapter refused to create a device: {0}")]
-    Device(#[from] wgpu::RequestDeviceError),
+    Device(wgpu::RequestDeviceError),
     /// A requested image size the adapter cannot hold.
     #[error(
         "an image of {width}×{height} is not possible here: each side must be 1 to {max} pixels"
@@ -66,4 +66,11 @@ pub enum RenderError {
     /// Reading the rendered image back from the GPU failed.
     #[error("reading the image back from the GPU failed: {0}")]
     Readback(String),
+}
+
+// Not `#[from]`: that would also make it the cause, and a chain printer would say it twice.
+impl From<wgpu::RequestDeviceError> for RenderError {
+    fn from(e: wgpu::RequestDeviceError) -> Self {
+        Self::Device(e)
+    }
 }

@@ -41,8 +41,16 @@ pub enum SceneError {
     #[error("{0}")]
     Kind(String),
     /// The orientation is not a rotation.
+    // No `#[from]`: that would also make it the cause, and a chain printer would say it
+    // twice.
     #[error("the scene's orientation is not a rotation: {0}")]
-    Orientation(#[from] MathError),
+    Orientation(MathError),
+}
+
+impl From<MathError> for SceneError {
+    fn from(e: MathError) -> Self {
+        Self::Orientation(e)
+    }
 }
 
 /// serde's message with the names of our Rust types taken out ("expected struct

@@ -71,11 +71,7 @@ fn deaf_socket(f: &Fixtures) -> (std::os::fd::OwnedFd, Vec<UnixStream>) {
             *d = *s as libc::c_char;
         }
         let len = std::mem::size_of::<libc::sockaddr_un>() as libc::socklen_t;
-        assert_eq!(
-            libc::bind(fd, (&raw const addr).cast(), len),
-            0,
-            "bind"
-        );
+        assert_eq!(libc::bind(fd, (&raw const addr).cast(), len), 0, "bind");
         assert_eq!(libc::listen(fd, 0), 0, "listen");
         std::os::fd::OwnedFd::from_raw_fd(fd)
     };
@@ -109,9 +105,14 @@ fn a_spacenav_socket_that_never_accepts_hangs_nothing() {
     let o = devices(&["devices", "--watch", "0.5"], sock.as_os_str());
     let long = devices(&["devices", "--watch", "1.5"], sock.as_os_str());
     assert_eq!(long.code, Some(0), "{}", long.stderr);
-    assert!(long.elapsed < Duration::from_secs(6), "--watch 1.5 took {:?}", long.elapsed);
     assert!(
-        long.stderr.contains("something listens there but did not accept within 1 s"),
+        long.elapsed < Duration::from_secs(6),
+        "--watch 1.5 took {:?}",
+        long.elapsed
+    );
+    assert!(
+        long.stderr
+            .contains("something listens there but did not accept within 1 s"),
         "{}",
         long.stderr
     );
@@ -131,7 +132,11 @@ fn a_spacenav_socket_that_never_accepts_hangs_nothing() {
     let o = devices(&["devices"], sock.as_os_str());
     assert_eq!(o.code, Some(0), "{}", o.stderr);
     assert!(o.elapsed < Duration::from_secs(5), "took {:?}", o.elapsed);
-    assert!(o.stdout.contains("did not accept within 1 s"), "{}", o.stdout);
+    assert!(
+        o.stdout.contains("did not accept within 1 s"),
+        "{}",
+        o.stdout
+    );
 }
 
 #[test]
@@ -147,7 +152,11 @@ fn a_spacenav_path_that_is_not_a_socket_is_named_as_such() {
     ] {
         let o = devices(&["devices"], path);
         assert_eq!(o.code, Some(0), "{path:?}: {}", o.stderr);
-        assert!(o.elapsed < Duration::from_secs(5), "{path:?}: {:?}", o.elapsed);
+        assert!(
+            o.elapsed < Duration::from_secs(5),
+            "{path:?}: {:?}",
+            o.elapsed
+        );
         assert!(o.stdout.contains(needle), "{path:?}: {}", o.stdout);
     }
 }
@@ -180,7 +189,8 @@ fn reading_a_mesh_takes_memory_in_proportion_to_its_size() {
     let o = run(&["mesh", "info", &big], &[], limit);
     assert_eq!(o.code, Some(0), "under {limit} KiB: {}", o.stderr);
     assert!(
-        o.stdout.contains("1600000 vertices, 3199997 edges, 1599998 faces"),
+        o.stdout
+            .contains("1600000 vertices, 3199997 edges, 1599998 faces"),
         "{}",
         o.stdout
     );
@@ -201,8 +211,16 @@ fn reading_a_mesh_takes_memory_in_proportion_to_its_size() {
     let word = f.write("word.off", &"7".repeat(5_000_000));
     let o = run(&["mesh", "info", &word], &[], CPU_MEMORY);
     assert_eq!(o.code, Some(1), "{}", o.stderr);
-    assert!(o.stderr.contains("a word of more than 4096 characters"), "{}", o.stderr);
-    assert!(o.stderr.len() < 400, "the word is not echoed: {} bytes", o.stderr.len());
+    assert!(
+        o.stderr.contains("a word of more than 4096 characters"),
+        "{}",
+        o.stderr
+    );
+    assert!(
+        o.stderr.len() < 400,
+        "the word is not echoed: {} bytes",
+        o.stderr.len()
+    );
 }
 
 #[test]
@@ -223,7 +241,8 @@ fn project_json_has_the_budget_of_its_files() {
     );
     assert_eq!(o.code, Some(1), "{}", o.stderr);
     assert!(
-        o.stderr.contains("more than the 4000000 allowed; --segments 137 or fewer fits this mesh"),
+        o.stderr
+            .contains("more than the 4000000 allowed; --segments 137 or fewer fits this mesh"),
         "{}",
         o.stderr
     );
@@ -265,7 +284,10 @@ fn finish(mut child: std::process::Child) -> (Option<i32>, String) {
             assert_eq!(s.signal(), None, "killed by a signal: {err}");
             return (s.code(), err);
         }
-        assert!(start.elapsed() < DEADLINE, "still running after {DEADLINE:?}");
+        assert!(
+            start.elapsed() < DEADLINE,
+            "still running after {DEADLINE:?}"
+        );
         std::thread::sleep(Duration::from_millis(20));
     }
 }
@@ -290,8 +312,8 @@ fn two_frame_exports_into_one_folder_never_mix() {
     let out = f.path("frames");
     let run_one = |size: &'static str| {
         spawn(&[
-            "animate", &anim, "--fps", "30", "--width", size, "--height", size, "--quiet",
-            "--out", &out,
+            "animate", &anim, "--fps", "30", "--width", size, "--height", size, "--quiet", "--out",
+            &out,
         ])
     };
     let (a, b) = (run_one("64"), run_one("96"));
@@ -301,8 +323,7 @@ fn two_frame_exports_into_one_folder_never_mix() {
     let loser = if ra.0 == Some(0) { &rb } else { &ra };
     assert_eq!(loser.0, Some(1), "{loser:?}");
     assert!(
-        loser.1.contains("another export (process")
-            || loser.1.contains("already holds"),
+        loser.1.contains("another export (process") || loser.1.contains("already holds"),
         "the other is refused by name: {}",
         loser.1
     );
@@ -332,24 +353,43 @@ fn an_interrupted_export_leaves_no_temporary_file() {
         ];
         let target: Vec<String> = target
             .iter()
-            .map(|t| if t.starts_with("--") { (*t).to_owned() } else { f.path(t) })
+            .map(|t| {
+                if t.starts_with("--") {
+                    (*t).to_owned()
+                } else {
+                    f.path(t)
+                }
+            })
             .collect();
         args.extend(target.iter().map(String::as_str));
         let child = spawn(&args);
         // Interrupted while it writes: once its temporary file (or lock) is there.
         let start = Instant::now();
         while leftovers(&f.0).is_empty() && (!frames.is_dir() || leftovers(&frames).is_empty()) {
-            assert!(start.elapsed() < DEADLINE, "no temporary file ever appeared");
+            assert!(
+                start.elapsed() < DEADLINE,
+                "no temporary file ever appeared"
+            );
             std::thread::sleep(Duration::from_millis(5));
         }
         let pid = child.id().to_string();
-        let sent = Command::new("kill").args([&format!("-{signal}"), &pid]).status();
+        let sent = Command::new("kill")
+            .args([&format!("-{signal}"), &pid])
+            .status();
         assert!(sent.is_ok_and(|s| s.success()), "kill -{signal}");
         let (got, err) = finish(child);
         assert_eq!(got, Some(code), "SIG{signal} exits with {code}: {err}");
-        assert!(leftovers(&f.0).is_empty(), "SIG{signal}: {:?}", leftovers(&f.0));
+        assert!(
+            leftovers(&f.0).is_empty(),
+            "SIG{signal}: {:?}",
+            leftovers(&f.0)
+        );
         if frames.is_dir() {
-            assert!(leftovers(&frames).is_empty(), "SIG{signal}: {:?}", leftovers(&frames));
+            assert!(
+                leftovers(&frames).is_empty(),
+                "SIG{signal}: {:?}",
+                leftovers(&frames)
+            );
         }
         assert!(!f.0.join("x.gif").exists(), "no half GIF");
     }
@@ -373,20 +413,36 @@ fn an_obj_and_its_mtl_are_replaced_together_or_not_at_all() {
     for locked in [&obj, &mtl] {
         let locked = std::path::Path::new(locked);
         if !immutable(locked, true) {
-            eprintln!("\n!!!!! SKIPPED the OBJ/MTL pair check: chattr +i does not work here !!!!!\n");
+            eprintln!(
+                "\n!!!!! SKIPPED the OBJ/MTL pair check: chattr +i does not work here !!!!!\n"
+            );
             return;
         }
-        let o = run(&["project", "--mesh", "tesseract", "-o", &obj], &[], CPU_MEMORY);
+        let o = run(
+            &["project", "--mesh", "tesseract", "-o", &obj],
+            &[],
+            CPU_MEMORY,
+        );
         immutable(locked, false);
         assert_eq!(o.code, Some(1), "{}", o.stderr);
         assert!(o.stderr.contains("cannot write"), "{}", o.stderr);
-        assert_eq!(std::fs::read_to_string(&obj).expect("obj"), "the user's obj");
-        assert_eq!(std::fs::read_to_string(&mtl).expect("mtl"), "the user's mtl");
+        assert_eq!(
+            std::fs::read_to_string(&obj).expect("obj"),
+            "the user's obj"
+        );
+        assert_eq!(
+            std::fs::read_to_string(&mtl).expect("mtl"),
+            "the user's mtl"
+        );
         assert!(leftovers(&f.0).is_empty(), "{:?}", leftovers(&f.0));
     }
     // And with nothing in the way both are written, the MTL named without spaces.
     let spaced = f.path("my model.obj");
-    let o = run(&["project", "--mesh", "tesseract", "-o", &spaced], &[], CPU_MEMORY);
+    let o = run(
+        &["project", "--mesh", "tesseract", "-o", &spaced],
+        &[],
+        CPU_MEMORY,
+    );
     assert_eq!(o.code, Some(0), "{}", o.stderr);
     let text = std::fs::read_to_string(&spaced).expect("obj");
     assert!(text.contains("\nmtllib my_model.mtl\n"), "{}", &text[..80]);
@@ -400,21 +456,40 @@ fn a_symlink_destination_is_written_through_to_its_target() {
     let link = f.0.join("link.4off");
     std::os::unix::fs::symlink("real.4off", &link).expect("symlink");
     let o = run(
-        &["mesh", "export", "tesseract", "-o", &link.display().to_string()],
+        &[
+            "mesh",
+            "export",
+            "tesseract",
+            "-o",
+            &link.display().to_string(),
+        ],
         &[],
         CPU_MEMORY,
     );
     assert_eq!(o.code, Some(0), "{}", o.stderr);
     assert!(
-        std::fs::symlink_metadata(&link).expect("link").file_type().is_symlink(),
+        std::fs::symlink_metadata(&link)
+            .expect("link")
+            .file_type()
+            .is_symlink(),
         "the link stays a link"
     );
-    assert!(std::fs::read_to_string(&real).expect("target").starts_with("4OFF"));
+    assert!(
+        std::fs::read_to_string(&real)
+            .expect("target")
+            .starts_with("4OFF")
+    );
     // A dangling link makes its target.
     let dangling = f.0.join("dangling.4off");
     std::os::unix::fs::symlink("made.4off", &dangling).expect("symlink");
     let o = run(
-        &["mesh", "export", "5-cell", "-o", &dangling.display().to_string()],
+        &[
+            "mesh",
+            "export",
+            "5-cell",
+            "-o",
+            &dangling.display().to_string(),
+        ],
         &[],
         CPU_MEMORY,
     );
@@ -442,17 +517,37 @@ fn silent_accepts_are_refused_by_name() {
         "bad.4off",
         "4OFF\n4 4 6 1\n0 0 0\n1 0 0 0\n0 1 0 0\n0 0 1 0\n3 0 1 2\n3 0 1 3\n3 0 2 3\n3 1 2 3\n4 0 1 2 3\n",
     );
+    let zero_p = f.write(
+        "zero.anim.json",
+        &KEYS.replacen("\"p\": {\"w\": 1,", "\"p\": {\"w\": 0,", 1),
+    );
     let squares = f.write("big.off", "nOFF 4\n2 0 0\n2e19 0 0 0\n1 0 0 0\n");
     let tiny = f.write("tiny.off", "nOFF 4\n2 0 0\n1e-23 0 0 0\n0 1e-23 0 0\n");
     let gpu = super::common::gpu::gpu_or_skip("silent_accepts").is_some();
     let cases: Vec<(Vec<&str>, bool, &str)> = vec![
         (
-            vec!["render", "--stereo", "side-by-side", "--width", "801", "-o", &png],
+            vec![
+                "render",
+                "--stereo",
+                "side-by-side",
+                "--width",
+                "801",
+                "-o",
+                &png,
+            ],
             true,
             "--stereo side-by-side needs an even --width of 2 or more (each eye gets half), got 801: use 800 or 802",
         ),
         (
-            vec!["render", "--stereo", "cross-eye", "--width", "3", "-o", &png],
+            vec![
+                "render",
+                "--stereo",
+                "cross-eye",
+                "--width",
+                "3",
+                "-o",
+                &png,
+            ],
             true,
             "needs an even --width",
         ),
@@ -477,12 +572,28 @@ fn silent_accepts_are_refused_by_name() {
             "the tube radius takes 0.0001 to 10 (the object's radius is about 1), got 1e-30",
         ),
         (
-            vec!["render", "--mesh", "x3o3o3o", "--hide-type", "5", "-o", &png],
+            vec![
+                "render",
+                "--mesh",
+                "x3o3o3o",
+                "--hide-type",
+                "5",
+                "-o",
+                &png,
+            ],
             true,
             "--hide-type 5: x3o3o3o has 1 cell type (0 only)",
         ),
         (
-            vec!["render", "--mesh", "torus-knot:2,3", "--hide-type", "0", "-o", &png],
+            vec![
+                "render",
+                "--mesh",
+                "torus-knot:2,3",
+                "--hide-type",
+                "0",
+                "-o",
+                &png,
+            ],
             true,
             "has no cell types to hide",
         ),
@@ -513,6 +624,11 @@ fn silent_accepts_are_refused_by_name() {
         ),
         // Messages fixed at their root.
         (
+            vec!["keyframes", "sample", &zero_p],
+            false,
+            "keyframe 0: the quaternion p is zero, so it has no direction to normalise",
+        ),
+        (
             vec!["mesh", "info", &bad_off],
             false,
             "line 3: vertex 0 has 3 numbers; a 4D OFF vertex has exactly 4 coordinates",
@@ -523,12 +639,26 @@ fn silent_accepts_are_refused_by_name() {
             "1e308 is beyond the largest 32-bit number (±3.4e38)",
         ),
         (
-            vec!["render", "--blend", "2.50000000000000000000000000000000000000000000001", "-o", &png],
+            vec![
+                "render",
+                "--blend",
+                "2.50000000000000000000000000000000000000000000001",
+                "-o",
+                &png,
+            ],
             false,
             "--blend 2.5 is outside its range 0..=2",
         ),
-        (vec!["mesh", "info", "x5/2.0o3o3o"], false, "is not a node (x or o)"),
-        (vec!["mesh", "info", "duoprism:5/2,3"], false, "\"5/2\" is not a whole number"),
+        (
+            vec!["mesh", "info", "x5/2.0o3o3o"],
+            false,
+            "is not a node (x or o)",
+        ),
+        (
+            vec!["mesh", "info", "duoprism:5/2,3"],
+            false,
+            "\"5/2\" is not a whole number",
+        ),
         (
             vec!["mesh", "info", "duoprism:99999999999,99999999999"],
             false,
@@ -552,14 +682,53 @@ fn silent_accepts_are_refused_by_name() {
         let memory = if needs_gpu { 4 << 20 } else { CPU_MEMORY };
         let o = run(&args, &[], memory);
         assert_eq!(o.code, Some(1), "{args:?}: {}", o.stderr);
-        assert!(o.stderr.contains(needle), "{args:?}: lacks {needle:?}:\n{}", o.stderr);
+        assert!(
+            o.stderr.contains(needle),
+            "{args:?}: lacks {needle:?}:\n{}",
+            o.stderr
+        );
         // Said once: no message repeats itself down its chain.
         let first = o.stderr.lines().next().unwrap_or("");
-        let half = &first[first.len() / 2..];
-        assert!(
-            half.len() < 20 || first.matches(half).count() == 1,
+        assert_eq!(
+            first.matches(needle).count(),
+            1,
             "{args:?}: repeats itself: {first}"
         );
         assert!(!o.stderr.contains("No such file"), "{args:?}: {}", o.stderr);
     }
+}
+
+#[test]
+fn errors_name_their_source_and_no_internal_path() {
+    let f = Fixtures::new("sources");
+    let anim = f.write(
+        "a.anim.json",
+        &KEYS.replacen(
+            "{\"version\": 1,",
+            "{\"version\": 1, \"mesh\": \"missing.4off\",",
+            1,
+        ),
+    );
+    let gif = f.path("x.gif");
+    let o = run(&["animate", &anim, "--gif", &gif, "--quiet"], &[], 4 << 20);
+    assert_eq!(o.code, Some(1), "{}", o.stderr);
+    assert!(
+        o.stderr
+            .contains(&format!("the mesh of animation file {anim}")),
+        "{}",
+        o.stderr
+    );
+    // No display: the fix, not a path inside the cargo registry.
+    let out = Command::new(env!("CARGO_BIN_EXE_hyperarc"))
+        .env_remove("DISPLAY")
+        .env_remove("WAYLAND_DISPLAY")
+        .env_remove("WAYLAND_SOCKET")
+        .stdin(Stdio::null())
+        .output()
+        .expect("spawn");
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(1), "{err}");
+    assert!(err.contains("there is no display"), "{err}");
+    assert!(err.contains("xvfb-run -a hyperarc"), "{err}");
+    assert!(!err.contains(".cargo") && !err.contains(".rs:"), "{err}");
 }
