@@ -732,3 +732,47 @@ fn errors_name_their_source_and_no_internal_path() {
     assert!(err.contains("xvfb-run -a hyperarc"), "{err}");
     assert!(!err.contains(".cargo") && !err.contains(".rs:"), "{err}");
 }
+
+/// An odd-size MP4 is padded to even sizes (H.264's 4:2:0 needs them), and the message
+/// names the size written. A stand-in ffmpeg on PATH takes the frames.
+#[test]
+fn an_odd_size_mp4_names_its_padded_size() {
+    if super::common::gpu::gpu_or_skip("an_odd_size_mp4").is_none() {
+        return;
+    }
+    use std::os::unix::fs::PermissionsExt;
+    let f = Fixtures::new("mp4");
+    let bin = f.0.join("bin");
+    std::fs::create_dir_all(&bin).expect("bin");
+    let ffmpeg = bin.join("ffmpeg");
+    std::fs::write(
+        &ffmpeg,
+        "#!/bin/sh\n[ \"$1\" = -version ] && exit 0\ncat > /dev/null\nfor a; do last=$a; done\necho mp4 > \"$last\"\n",
+    )
+    .expect("stand-in");
+    std::fs::set_permissions(&ffmpeg, std::fs::Permissions::from_mode(0o755)).expect("chmod");
+    let anim = f.write("a.anim.json", KEYS);
+    let mp4 = f.path("x.mp4");
+    let path = format!(
+        "{}:{}",
+        bin.display(),
+        std::env::var("PATH").unwrap_or_default()
+    );
+    let o = run(
+        &[
+            "animate", &anim, "--fps", "4", "--width", "65", "--height", "47", "--mp4", &mp4,
+            "--quiet",
+        ],
+        &[("PATH", OsStr::new(&path))],
+        4 << 20,
+    );
+    assert_eq!(o.code, Some(0), "{}", o.stderr);
+    assert!(
+        o.stdout
+            .contains("(66×48, padded from 65×47 to even sizes for H.264, 4 fps)"),
+        "{}",
+        o.stdout
+    );
+    assert!(std::path::Path::new(&mp4).is_file());
+    assert!(leftovers(&f.0).is_empty());
+}
