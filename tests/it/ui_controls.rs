@@ -1,0 +1,842 @@
+//! The controls through the real app under egui_kittest: drags in every arcball mode, the
+//! drag-back identity, keys, undo, typed edits, help.
+
+use crate::common;
+
+use egui::{Event, Modifiers, PointerButton, Pos2, pos2};
+use egui_kittest::Harness;
+use egui_kittest::kittest::{NodeT, Queryable};
+use glam::DVec4;
+use hyperarc::app::ViewerApp;
+use hyperarc::control::ArcballMode;
+use hyperarc::math::Plane;
+use hyperarc::state::Controller;
+
+fn harness(test: &str) -> Option<Harness<'static, ViewerApp>> {
+    common::ui::harness(test, [1200.0, 800.0])
+}
+
+/// A point in the 3D view, right of the side panel: offset from its centre.
+fn view(dx: f32, dy: f32) -> Pos2 {
+    pos2(780.0 + dx, 410.0 + dy)
+}
+
+fn button(
+    h: &Harness<'_, ViewerApp>,
+    pos: Pos2,
+    button: PointerButton,
+    pressed: bool,
+    modifiers: Modifiers,
+) {
+    h.event(Event::PointerButton {
+        pos,
+        button,
+        pressed,
+        modifiers,
+    });
+}
+
+/// Press at `from`, move through `path`, optionally release, with `modifiers` held.
+fn drag(
+    h: &mut Harness<'_, ViewerApp>,
+    from: Pos2,
+    path: &[Pos2],
+    release: bool,
+    modifiers: Modifiers,
+    b: PointerButton,
+) {
+    h.event(Event::ModifiersChanged(modifiers));
+    h.hover_at(from);
+    h.run();
+    button(h, from, b, true, modifiers);
+    h.run();
+    for p in path {
+        h.hover_at(*p);
+        h.run();
+    }
+    if release {
+        let last = *path.last().unwrap_or(&from);
+        button(h, last, b, false, modifiers);
+        h.run();
+    }
+    h.event(Event::ModifiersChanged(Modifiers::NONE));
+    h.run();
+}
+
+fn orientation(h: &Harness<'_, ViewerApp>) -> hyperarc::math::Rot4 {
+    h.state().state.orientation()
+}
+
+#[test]
+fn plain_drag_is_3d_and_fixes_w_shift_drag_is_4d() {
+    let Some(mut h) = harness("plain_drag_is_3d_and_fixes_w_shift_drag_is_4d") else {
+        return;
+    };
+    drag(
+        &mut h,
+        view(0.0, 0.0),
+        &[view(40.0, 10.0), view(90.0, 30.0)],
+        true,
+        Modifiers::NONE,
+        PointerButton::Primary,
+    );
+    let r = orientation(&h);
+    assert!(r.decompose().angles[0] > 0.1, "the drag turned it");
+    assert!(
+        (r.rotate(DVec4::W) - DVec4::W).length() < 1e-12,
+        "3D mode fixes w"
+    );
+
+    h.key_press(egui::Key::Home);
+    h.run();
+    assert_eq!(orientation(&h), hyperarc::math::Rot4::IDENTITY);
+    drag(
+        &mut h,
+        view(0.0, 0.0),
+        &[view(40.0, 0.0), view(100.0, 0.0)],
+        true,
+        Modifiers::SHIFT,
+        PointerButton::Primary,
+    );
+    let r = orientation(&h);
+    let w = r.rotate(DVec4::W);
+    assert!(
+        w.x > 0.1,
+        "Shift+drag right from the centre turns w toward x: {w}"
+    );
+    assert!(
+        (r.rotate(DVec4::Z) - DVec4::Z).length() < 1e-9,
+        "z is untouched"
+    );
+}
+
+#[test]
+fn every_mode_turns_and_dragging_back_restores_the_press_exactly() {
+    let Some(mut h) = harness("every_mode_turns_and_dragging_back_restores_the_press_exactly")
+    else {
+        return;
+    };
+    // Start from a generic orientation so exactness is not trivial.
+    h.state_mut().state.base =
+        hyperarc::math::Rot4::from_wxyz([0.8, 0.1, -0.3, 0.5], [0.6, -0.2, 0.4, 0.3])
+            .expect("nonzero")
+            .into();
+    h.run();
+    let cases = [
+        (Modifiers::NONE, PointerButton::Primary, "3D"),
+        (Modifiers::SHIFT, PointerButton::Primary, "4D"),
+        (
+            Modifiers::SHIFT | Modifiers::CTRL,
+            PointerButton::Primary,
+            "4D depth",
+        ),
+        (Modifiers::NONE, PointerButton::Middle, "4D depth (middle)"),
+        (Modifiers::ALT, PointerButton::Primary, "left-isoclinic"),
+        (
+            Modifiers::ALT | Modifiers::SHIFT,
+            PointerButton::Primary,
+            "right-isoclinic",
+        ),
+    ];
+    for (mods, b, name) in cases {
+        let before = h.state().state.pose();
+        let start = orientation(&h);
+        let press = view(-30.0, 20.0);
+        // Out and about, not yet released: the orientation moved...
+        drag(
+            &mut h,
+            press,
+            &[view(20.0, -10.0), view(80.0, -60.0), view(60.0, 40.0)],
+            false,
+            mods,
+            b,
+        );
+        let moved = orientation(&h);
+        assert!(
+            !moved.approx_eq(&start, 1e-3),
+            "{name}: the drag turned nothing"
+        );
+        // (The app keeps sliders ∘ base, so the other factor is recomputed: equal to
+        // rounding here; tests/control.rs proves it bit for bit in the pure module.)
+        match name {
+            "left-isoclinic" => {
+                assert!((moved.q() - start.q()).length() < 1e-12, "{name}: q moved")
+            }
+            "right-isoclinic" => {
+                assert!((moved.p() - start.p()).length() < 1e-12, "{name}: p moved")
+            }
+            _ => {}
+        }
+        // ...and back at the press point it is exactly the press pose.
+        h.hover_at(press);
+        h.run();
+        button(&h, press, b, false, mods);
+        h.run();
+        assert_eq!(
+            h.state().state.pose(),
+            before,
+            "{name}: not restored exactly"
+        );
+    }
+}
+
+#[test]
+fn two_ball_and_rolling_ball() {
+    let Some(mut h) = harness("two_ball_and_rolling_ball") else {
+        return;
+    };
+    h.state_mut().state.controls.default_mode = ArcballMode::TwoBall;
+    h.run();
+    let start = orientation(&h);
+    // The left disc drives p only.
+    drag(
+        &mut h,
+        view(-150.0, 0.0),
+        &[view(-120.0, -20.0), view(-90.0, -40.0)],
+        true,
+        Modifiers::NONE,
+        PointerButton::Primary,
+    );
+    let r = orientation(&h);
+    assert!((r.q() - start.q()).length() < 1e-12, "q stays");
+    assert!((r.p() - start.p()).length() > 1e-3, "p moves");
+
+    h.state_mut().state.controls.controller = Controller::RollingBall;
+    h.state_mut().state.controls.momentum = false;
+    let before = orientation(&h);
+    drag(
+        &mut h,
+        view(0.0, 0.0),
+        &[view(30.0, 0.0), view(60.0, 0.0)],
+        true,
+        Modifiers::SHIFT,
+        PointerButton::Primary,
+    );
+    let after = orientation(&h);
+    assert!(
+        !after.approx_eq(&before, 1e-3),
+        "the rolling ball turned it"
+    );
+    let (bw, aw) = (before.rotate(DVec4::W), after.rotate(DVec4::W));
+    assert!((aw - bw).length() > 0.05, "the 4D rolling ball moved w");
+}
+
+#[test]
+fn keys_undo_redo_home_and_help() {
+    let Some(mut h) = harness("keys_undo_redo_home_and_help") else {
+        return;
+    };
+    let start = h.state().state.pose();
+    h.key_press(egui::Key::E);
+    h.run();
+    let stepped = h.state().state.pose();
+    let r = orientation(&h);
+    let d = r.decompose();
+    assert!(
+        (d.angles[0] - 5f64.to_radians()).abs() < 1e-9,
+        "E turns 5° in xw"
+    );
+    assert!(
+        (r.rotate(DVec4::X).w - 5f64.to_radians().sin()).abs() < 1e-12,
+        "x toward w"
+    );
+    h.key_press(egui::Key::S);
+    h.run();
+    h.key_press_modifiers(Modifiers::COMMAND, egui::Key::Z);
+    h.run();
+    assert_eq!(h.state().state.pose(), stepped, "undo restores exactly");
+    h.key_press_modifiers(Modifiers::COMMAND, egui::Key::Z);
+    h.run();
+    assert_eq!(h.state().state.pose(), start);
+    h.key_press_modifiers(Modifiers::COMMAND | Modifiers::SHIFT, egui::Key::Z);
+    h.run();
+    assert_eq!(h.state().state.pose(), stepped, "redo");
+    h.key_press(egui::Key::Home);
+    h.run();
+    assert_eq!(orientation(&h), hyperarc::math::Rot4::IDENTITY);
+    h.key_press(egui::Key::F1);
+    h.run();
+    h.get_by_label("Hyperarc controls");
+    h.get_by_label_contains("snap to the nearest coordinate plane");
+}
+
+#[test]
+fn snap_animates_to_an_axis_aligned_orientation() {
+    let Some(mut h) = harness("snap_animates_to_an_axis_aligned_orientation") else {
+        return;
+    };
+    h.key_press(egui::Key::E);
+    h.key_press(egui::Key::R);
+    h.run();
+    h.key_press(egui::Key::N);
+    for _ in 0..60 {
+        h.step();
+    }
+    h.run();
+    let m = orientation(&h).to_mat4();
+    for c in 0..4 {
+        assert!(
+            m.col(c).abs().max_element() > 1.0 - 1e-9,
+            "column {c} is axis-aligned: {m}"
+        );
+    }
+    h.key_press_modifiers(Modifiers::COMMAND, egui::Key::Z);
+    h.run();
+    assert!(
+        orientation(&h).decompose().angles[0] > 0.05,
+        "the snap is one undo step"
+    );
+}
+
+#[test]
+fn typed_p_q_apply_and_invalid_entries_change_nothing() {
+    let Some(mut h) = harness("typed_p_q_apply_and_invalid_entries_change_nothing") else {
+        return;
+    };
+    h.key_press(egui::Key::T);
+    h.run();
+    let before = h.state().state.pose();
+    for (p, q) in [
+        ("0 0 0 0", "1 0 0 0"),
+        ("1 0 0", "1 0 0 0"),
+        ("NaN 0 0 0", "1 0 0 0"),
+        ("one 0 0 0", "1 0 0 0"),
+    ] {
+        let edits = hyperarc::app::parse_pq(p, q);
+        assert!(edits.is_err(), "{p} / {q} must be refused");
+    }
+    // Through the panel: type a zero p and apply; the orientation stays.
+    h.get_by_label("p").focus();
+    h.get_by_label("p").type_text("0 0 0 0");
+    h.get_by_label("q").focus();
+    h.get_by_label("q").type_text("1 0 0 0");
+    h.get_by_label("Apply p, q").click_accesskit();
+    h.run();
+    assert_eq!(
+        h.state().state.pose(),
+        before,
+        "a refused entry changes nothing"
+    );
+    h.get_by_label_contains("zero");
+    // A valid, unnormalised entry is normalised and applied: (2,0,0,2)/|.| = 90° isoclinic.
+    h.get_by_label("p").focus();
+    h.key_press_modifiers(Modifiers::COMMAND, egui::Key::A);
+    h.get_by_label("p").type_text("2 0 0 2");
+    h.run();
+    h.get_by_label("Apply p, q").click_accesskit();
+    h.run();
+    let r = orientation(&h);
+    assert!(
+        (r.p().w - std::f64::consts::FRAC_1_SQRT_2).abs() < 1e-12
+            && (r.p().z - std::f64::consts::FRAC_1_SQRT_2).abs() < 1e-12,
+        "{r:?}"
+    );
+    assert_eq!(r.q(), glam::DQuat::IDENTITY);
+}
+
+#[test]
+fn holding_c_constrains_the_drag_to_a_coordinate_plane() {
+    let Some(mut h) = harness("holding_c_constrains_the_drag_to_a_coordinate_plane") else {
+        return;
+    };
+    h.key_down(egui::Key::C);
+    h.run();
+    drag(
+        &mut h,
+        view(-20.0, 10.0),
+        &[view(30.0, -5.0), view(70.0, -30.0)],
+        true,
+        Modifiers::SHIFT,
+        PointerButton::Primary,
+    );
+    h.key_up(egui::Key::C);
+    h.run();
+    let r = orientation(&h);
+    let fixed = [DVec4::X, DVec4::Y, DVec4::Z, DVec4::W]
+        .iter()
+        .filter(|e| (r.rotate(**e) - **e).length() < 1e-9)
+        .count();
+    assert!(r.decompose().angles[0] > 0.05, "it turned");
+    assert_eq!(fixed, 2, "a constrained drag turns in one coordinate plane");
+}
+
+#[test]
+fn bookmarks_go_back_and_persist_in_the_state() {
+    let Some(mut h) = harness("bookmarks_go_back_and_persist_in_the_state") else {
+        return;
+    };
+    h.key_press(egui::Key::E);
+    h.key_press(egui::Key::Y);
+    h.run();
+    let saved = h.state().state.pose();
+    h.get_by_label("Name").focus();
+    h.get_by_label("Name").type_text("corner view");
+    h.get_by_label("Add").click_accesskit();
+    h.run();
+    // The name field still has the keyboard, so keys go to it: use the toolbar.
+    h.get_by_label("Home").click_accesskit();
+    h.run();
+    assert_ne!(h.state().state.pose(), saved);
+    h.get_by_label("Go").click_accesskit();
+    h.run();
+    assert_eq!(h.state().state.pose(), saved);
+    let b = &h.state().state.bookmarks;
+    assert_eq!((b.len(), b[0].name.as_str()), (1, "corner view"));
+}
+
+#[test]
+fn a_million_auto_rotate_frames_stay_normalised() {
+    let mut s = hyperarc::state::ViewerState::default();
+    s.auto_rotate.on = true;
+    for mode in [
+        hyperarc::state::AutoMode::Planes,
+        hyperarc::state::AutoMode::Invariant,
+    ] {
+        s.auto_rotate.mode = mode;
+        for _ in 0..500_000 {
+            s.advance(1.0 / 60.0);
+        }
+        let r = s.orientation();
+        assert!(
+            (r.p().length() - 1.0).abs() < 1e-12 && (r.q().length() - 1.0).abs() < 1e-12,
+            "{mode:?}"
+        );
+    }
+}
+
+#[test]
+fn the_ball_shows_in_the_frame_of_the_press_and_a_click_changes_nothing() {
+    let Some(mut h) = harness("the_ball_shows_in_the_frame_of_the_press") else {
+        return;
+    };
+    let start = h.state().state.pose();
+    let depth = h.state().controls.history.depth();
+    h.hover_at(view(40.0, 10.0));
+    h.run();
+    assert!(
+        h.state().controls.feedback.is_none(),
+        "no ball before the press"
+    );
+    button(
+        &h,
+        view(40.0, 10.0),
+        PointerButton::Primary,
+        true,
+        Modifiers::NONE,
+    );
+    h.step();
+    assert!(
+        h.state().controls.feedback.is_some(),
+        "the ball is drawn in the press's own frame, before any motion"
+    );
+    button(
+        &h,
+        view(40.0, 10.0),
+        PointerButton::Primary,
+        false,
+        Modifiers::NONE,
+    );
+    h.run();
+    assert!(h.state().controls.feedback.is_none(), "gone at the release");
+    assert_eq!(h.state().state.pose(), start, "a click turns nothing");
+    assert_eq!(
+        h.state().controls.history.depth(),
+        depth,
+        "and records no undo"
+    );
+}
+
+#[test]
+fn the_status_bar_names_the_mesh_and_f3_shows_the_stats() {
+    let Some(mut h) = harness("the_status_bar_names_the_mesh_and_f3_shows_the_stats") else {
+        return;
+    };
+    h.get_by_label("tesseract: 16 vertices, 32 edges, 24 faces, 8 cells");
+    assert!(
+        h.query_by_label_contains(" fps").is_none(),
+        "stats start hidden"
+    );
+    h.key_press(egui::Key::F3);
+    h.run();
+    assert!(h.state().state.display.stats);
+    let stats = h.get_by_label_contains(" fps");
+    let text = format!("{stats:?}");
+    assert!(text.contains(" · "), "rate and adapter: {text}");
+    h.key_press(egui::Key::F3);
+    h.run();
+    assert!(
+        h.query_by_label_contains(" fps").is_none(),
+        "F3 hides them again"
+    );
+}
+
+#[test]
+fn tab_hides_both_panels_esc_closes_help_and_ctrl_o_opens_the_browser() {
+    let Some(mut h) = harness("tab_hides_both_panels") else {
+        return;
+    };
+    h.get_by_label("Hyperarc");
+    h.get_by_label("Add key (K)");
+    h.key_press(egui::Key::Tab);
+    h.run();
+    assert!(
+        h.query_by_label("Hyperarc").is_none(),
+        "the side panel is hidden"
+    );
+    assert!(
+        h.query_by_label("Add key (K)").is_none(),
+        "the timeline is hidden"
+    );
+    // The single-key shortcuts still work: Tab moved no focus onto a button.
+    h.key_press(egui::Key::E);
+    h.run();
+    let d = orientation(&h).decompose();
+    assert!(
+        (d.angles[0] - 5f64.to_radians()).abs() < 1e-9,
+        "E still turns"
+    );
+    h.key_press(egui::Key::Tab);
+    h.run();
+    h.get_by_label("Hyperarc");
+    h.get_by_label("Add key (K)");
+    h.key_press(egui::Key::F1);
+    h.run();
+    h.get_by_label("Hyperarc controls");
+    h.key_press(egui::Key::Escape);
+    h.run();
+    assert!(
+        h.query_by_label("Hyperarc controls").is_none(),
+        "Esc closed help"
+    );
+    h.key_press_modifiers(Modifiers::COMMAND, egui::Key::O);
+    h.run();
+    assert!(h.state().state.display.side_panel);
+    h.get_by_label("Open a mesh or scene");
+    h.key_press(egui::Key::Escape);
+    h.run();
+    assert!(
+        h.query_by_label("Open a mesh or scene").is_none(),
+        "Esc closed the browser"
+    );
+}
+
+#[test]
+fn dragging_the_side_panels_edge_resizes_it_and_turns_nothing() {
+    let Some(mut h) = harness("dragging_the_side_panels_edge") else {
+        return;
+    };
+    let start = h.state().state.pose();
+    // Find the panel's edge as the user does: coming from the view, where the pointer
+    // first becomes a resize cursor (sliders inside the panel show one too).
+    let y = 400.0;
+    let resize = |h: &mut Harness<'_, ViewerApp>, x: f32| {
+        h.hover_at(pos2(x, y));
+        h.run();
+        matches!(
+            h.output().platform_output.cursor_icon,
+            egui::CursorIcon::ResizeHorizontal
+                | egui::CursorIcon::ResizeColumn
+                | egui::CursorIcon::ResizeEast
+                | egui::CursorIcon::ResizeWest
+        )
+    };
+    let edge = (150..800)
+        .rev()
+        .map(|x| x as f32)
+        .find(|&x| resize(&mut h, x))
+        .expect("a resize cursor over the side panel's edge");
+    let width_before = h.get_by_label("Hyperarc").rect().left();
+    drag(
+        &mut h,
+        pos2(edge, y),
+        &[pos2(edge + 40.0, y), pos2(edge + 80.0, y)],
+        true,
+        Modifiers::NONE,
+        PointerButton::Primary,
+    );
+    assert_eq!(
+        h.state().state.pose(),
+        start,
+        "the edge's drag turned nothing"
+    );
+    assert!(
+        resize(&mut h, edge + 80.0) || resize(&mut h, edge + 79.0) || resize(&mut h, edge + 81.0),
+        "the edge moved with the drag"
+    );
+    assert_eq!(h.get_by_label("Hyperarc").rect().left(), width_before);
+}
+
+#[test]
+fn ctrl_s_saves_the_scene_and_plain_s_still_turns() {
+    let Some(mut h) = harness("ctrl_s_saves_the_scene") else {
+        return;
+    };
+    let dir = std::env::temp_dir().join(format!("hyperarc-ctrl-s-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("dir");
+    let path = dir.join("saved.json");
+    h.state_mut().state.scene_path = path.to_string_lossy().into_owned();
+    h.key_press(egui::Key::S);
+    h.run();
+    assert!(!path.exists(), "plain S is a key step, not a save");
+    let turned = h.state().state.pose();
+    h.key_press_modifiers(Modifiers::COMMAND, egui::Key::S);
+    h.run();
+    let text = std::fs::read_to_string(&path).expect("Ctrl+S wrote the scene");
+    let scene = hyperarc::scene::Scene::from_json(&text).expect("a scene file");
+    assert_eq!(scene.mesh, "tesseract");
+    assert_eq!(h.state().state.pose(), turned, "Ctrl+S turned nothing");
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn undo_and_redo_say_what_they_did_and_opening_names_the_counts() {
+    let Some(mut h) = harness("undo_and_redo_say_what_they_did") else {
+        return;
+    };
+    h.state_mut().open_target("5-cell");
+    h.run();
+    h.get_by_label_contains(": 5 vertices, 10 edges, 10 faces, 5 cells in ");
+    h.key_press_modifiers(Modifiers::COMMAND, egui::Key::Z);
+    h.run();
+    h.get_by_label("Nothing to undo.");
+    for _ in 0..6 {
+        h.key_press(egui::Key::E);
+        h.run();
+    }
+    // Six presses are six steps of 5°: undo takes back the last one.
+    h.key_press_modifiers(Modifiers::COMMAND, egui::Key::Z);
+    h.run();
+    h.get_by_label("Undid a turn of 5.0°.");
+    h.key_press_modifiers(Modifiers::COMMAND | Modifiers::SHIFT, egui::Key::Z);
+    h.run();
+    h.get_by_label("Redid a turn of 5.0°.");
+}
+
+#[test]
+fn named_controls_explain_themselves_on_hover() {
+    let Some(mut h) = harness("named_controls_explain_themselves_on_hover") else {
+        return;
+    };
+    for (control, tip) in [
+        ("Snap (N)", "Snap to the nearest"),
+        ("own planes", "own invariant planes"),
+        ("Ball size:", "arcball's radius"),
+        ("Plain drag:", "without modifier keys"),
+        ("Replace", "take the current view"),
+        ("Side panel", "Tab hides"),
+    ] {
+        let at = h
+            .get_all_by_label(control)
+            .next()
+            .expect("the control")
+            .rect()
+            .center();
+        h.hover_at(at);
+        for _ in 0..30 {
+            h.step();
+            if h.query_by_label_contains(tip).is_some() {
+                break;
+            }
+        }
+        assert!(
+            h.query_by_label_contains(tip).is_some(),
+            "{control:?} shows a tooltip with {tip:?}"
+        );
+        h.hover_at(pos2(5.0, 790.0));
+        h.run();
+    }
+}
+
+#[test]
+fn f12_saves_the_view_at_the_export_size() {
+    let Some(mut h) = harness("f12_saves_the_view_at_the_export_size") else {
+        return;
+    };
+    let dir = std::env::temp_dir().join(format!("hyperarc-f12-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("dir");
+    h.state_mut().set_export_dir(Some(dir.clone()));
+    h.state_mut().export.width = 120;
+    h.state_mut().export.height = 80;
+    h.key_press(egui::Key::F12);
+    h.run();
+    let start = std::time::Instant::now();
+    while !h.state().status().starts_with("Saved the view") {
+        assert!(start.elapsed().as_secs() < 60, "{}", h.state().status());
+        std::thread::sleep(std::time::Duration::from_millis(50));
+        h.step();
+    }
+    let status = h.state().status().to_owned();
+    assert!(
+        status.starts_with("Saved the view (120×80) to "),
+        "{status}"
+    );
+    let png = std::fs::read_dir(&dir)
+        .expect("dir")
+        .filter_map(Result::ok)
+        .map(|e| e.path())
+        .find(|p| p.extension().is_some_and(|e| e == "png"))
+        .expect("a PNG in the folder");
+    assert!(status.contains(&png.display().to_string()), "{status}");
+    let img = image::open(&png).expect("a PNG").to_rgba8();
+    assert_eq!(img.dimensions(), (120, 80));
+    let bg = img.get_pixel(0, 0).0;
+    let lit = img.pixels().filter(|p| p.0 != bg).count();
+    assert!(lit > 500, "the tesseract is in it ({lit} pixels)");
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// A plane nudge dragged 40 px turns about 10° in its plane, shows the turn while held, is back
+/// at 0 when let go, and the whole drag is one undo step.
+#[test]
+fn dragging_a_nudge_turns_a_quarter_degree_a_pixel_and_returns_to_zero() {
+    let Some(mut h) = harness("dragging_a_nudge_turns_a_quarter_degree_a_pixel") else {
+        return;
+    };
+    let shown = |h: &Harness<'_, ViewerApp>| {
+        h.get_by_role_and_label(egui::accesskit::Role::SpinButton, "xz")
+            .accesskit_node()
+            .numeric_value()
+    };
+    let depth = h.state().controls.history.depth().0;
+    let c = h
+        .get_by_role_and_label(egui::accesskit::Role::SpinButton, "xz")
+        .rect()
+        .center();
+    let path: Vec<Pos2> = (1..=8)
+        .map(|i| c + egui::vec2(5.0 * i as f32, 0.0))
+        .collect();
+    drag(
+        &mut h,
+        c,
+        &path,
+        false,
+        Modifiers::NONE,
+        PointerButton::Primary,
+    );
+    // egui counts the move only once it is decidedly a drag (a few pixels in).
+    let held = shown(&h).expect("a value");
+    assert!((8.0..=10.0).contains(&held), "about 40 px × 0.25°: {held}");
+    let turned =
+        |deg: f64| hyperarc::math::Rot4::from_plane_angle(Plane::Xz, deg.to_radians()).expect("ok");
+    assert!(
+        orientation(&h).approx_eq(&turned(held), 1e-9),
+        "it shows the turn made"
+    );
+    button(
+        &h,
+        c + egui::vec2(40.0, 0.0),
+        PointerButton::Primary,
+        false,
+        Modifiers::NONE,
+    );
+    h.run();
+    h.run();
+    assert_eq!(shown(&h), Some(0.0), "back at 0 when let go");
+    assert!(
+        orientation(&h).approx_eq(&turned(held), 1e-9),
+        "{:?}",
+        orientation(&h)
+    );
+    assert_eq!(
+        h.state().controls.history.depth().0,
+        depth + 1,
+        "one undo step"
+    );
+    // The step buttons turn by the key step, each one undo step.
+    h.state_mut().state.controls.key_step_deg = 5.0;
+    h.run();
+    let plus = h.get_all_by_label("+").nth(1).expect("the xz + button");
+    plus.click();
+    h.run();
+    assert!(orientation(&h).approx_eq(&turned(held + 5.0), 1e-9));
+    assert_eq!(h.state().controls.history.depth().0, depth + 2);
+}
+
+/// Per-plane auto-rotate is one constant angular velocity: a single plane's speed turns
+/// exactly that plane, and two planes that commute (xy and zw) give their product.
+#[test]
+fn per_plane_auto_rotate_is_a_constant_angular_velocity() {
+    let mut s = hyperarc::state::ViewerState::default();
+    s.auto_rotate.on = true;
+    s.auto_rotate.speeds_deg_per_s = [6.0, 0.0, 0.0, 0.0, 0.0, -9.0];
+    for _ in 0..120 {
+        s.advance(1.0 / 60.0);
+    }
+    let want = hyperarc::math::Rot4::from_plane_angle(Plane::Xy, 12f64.to_radians()).expect("ok")
+        * hyperarc::math::Rot4::from_plane_angle(Plane::Zw, (-18f64).to_radians()).expect("ok");
+    assert!(
+        s.orientation().approx_eq(&want, 1e-9),
+        "{:?}",
+        s.orientation()
+    );
+}
+
+/// The space mouse in the window, from a stand-in spacenavd: its pushes turn the view
+/// (20 full tx pushes of 10 ms at 90°/s: 18° in xw), as one undo step; when they stop the
+/// view stands still; button 2 goes home; the Devices section shows the daemon.
+#[test]
+fn the_space_mouse_turns_the_view_as_one_undo_step() {
+    use std::io::Write;
+    let Some(mut h) = harness("the_space_mouse_turns_the_view") else {
+        return;
+    };
+    let dir = std::env::temp_dir().join(format!("hyperarc-ui-spnav-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("dir");
+    let sock = dir.join("spnav.sock");
+    let _ = std::fs::remove_file(&sock);
+    let listener = std::os::unix::net::UnixListener::bind(&sock).expect("bind");
+    let (tx, rx) = std::sync::mpsc::channel::<()>();
+    let server = std::thread::spawn(move || {
+        let (mut s, _) = listener.accept().expect("accept");
+        let event = |w: [i32; 8]| -> Vec<u8> { w.iter().flat_map(|x| x.to_le_bytes()).collect() };
+        for _ in 0..20 {
+            s.write_all(&event([0, 350, 0, 0, 0, 0, 0, 10]))
+                .expect("motion");
+        }
+        // Wait for the test, then press button 2.
+        let _ = rx.recv();
+        s.write_all(&event([1, 2, 0, 0, 0, 0, 0, 0]))
+            .expect("press");
+        let _ = rx.recv();
+    });
+    let depth = h.state().controls.history.depth().0;
+    h.state_mut().set_spacenav_socket(sock.clone());
+    for _ in 0..30 {
+        h.step();
+        std::thread::sleep(std::time::Duration::from_millis(5));
+    }
+    let want = hyperarc::math::Rot4::from_plane_angle(Plane::Xw, 18f64.to_radians()).expect("ok");
+    assert!(
+        orientation(&h).approx_eq(&want, 1e-6),
+        "{:?}",
+        orientation(&h)
+    );
+    assert_eq!(
+        h.state().controls.history.depth().0,
+        depth + 1,
+        "one undo step"
+    );
+    h.get_by_label_contains("space mouse: connected");
+    // Stopped: it stands still.
+    let still = orientation(&h);
+    for _ in 0..10 {
+        h.step();
+    }
+    assert_eq!(orientation(&h), still, "still after the motion");
+    tx.send(()).expect("go on");
+    for _ in 0..30 {
+        h.step();
+        std::thread::sleep(std::time::Duration::from_millis(5));
+        if orientation(&h) == hyperarc::math::Rot4::IDENTITY {
+            break;
+        }
+    }
+    assert_eq!(
+        orientation(&h),
+        hyperarc::math::Rot4::IDENTITY,
+        "button 2 is Home"
+    );
+    let _ = tx.send(());
+    server.join().expect("server");
+    let _ = std::fs::remove_dir_all(&dir);
+}

@@ -1,0 +1,365 @@
+//! Opening meshes in the app: drag and drop, the file browser, recent files, a bad file
+//! that leaves the open mesh, and the mesh field's live validation.
+
+use crate::common;
+
+use common::ui::drop_file;
+
+use std::path::{Path, PathBuf};
+
+use egui_kittest::Harness;
+use egui_kittest::kittest::{NodeT as _, Queryable};
+use hyperarc::app::ViewerApp;
+
+fn harness(test: &str) -> Option<Harness<'static, ViewerApp>> {
+    common::ui::harness(test, [1200.0, 900.0])
+}
+
+fn asset(name: &str) -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("assets")
+        .join(name)
+}
+
+#[test]
+fn dropping_a_mesh_opens_it_and_a_bad_one_keeps_the_open_mesh() {
+    let Some(mut h) = harness("dropping_a_mesh_opens_it_and_a_bad_one_keeps_the_open_mesh") else {
+        return;
+    };
+    drop_file(&mut h, &asset("24-cell.4off"));
+    assert_eq!(h.state().mesh().vertices().len(), 24);
+    assert_eq!(h.state().mesh().cells().len(), 24);
+    assert_eq!(
+        h.state().state.recent.first().map(String::as_str),
+        Some(asset("24-cell.4off").to_str().expect("utf-8"))
+    );
+
+    let bad = std::env::temp_dir().join(format!("hyperarc-bad-drop-{}.4off", std::process::id()));
+    std::fs::write(&bad, "4OFF\n1 0 0 0\n0 0 NaN 0\n").expect("write");
+    drop_file(&mut h, &bad);
+    assert_eq!(h.state().mesh().vertices().len(), 24, "the open mesh stays");
+    h.get_by_label_contains("line 3");
+}
+
+#[test]
+fn the_file_browser_opens_a_sample() {
+    let Some(mut h) = harness("the_file_browser_opens_a_sample") else {
+        return;
+    };
+    h.get_by_label("Open file…").click_accesskit();
+    h.run();
+    h.get_by_label("assets/").click();
+    h.run();
+    h.get_by_label("duoprism-5-7.4off").click();
+    h.run();
+    assert_eq!(h.state().mesh().vertices().len(), 35);
+    assert_eq!(
+        h.state().mesh().cell_type_names().len(),
+        0,
+        "a file's cells carry no types"
+    );
+}
+
+#[test]
+fn the_mesh_field_validates_as_you_type() {
+    let Some(mut h) = harness("the_mesh_field_validates_as_you_type") else {
+        return;
+    };
+    let field = h.get_by_label("Diagram, product or file");
+    field.focus();
+    // The field starts with the open mesh's name: replace it.
+    h.key_press_modifiers(egui::Modifiers::COMMAND, egui::Key::A);
+    h.get_by_label("Diagram, product or file")
+        .type_text("x6o3o3o");
+    h.run();
+    h.get_by_label_contains("use 2, 3, 4 or 5");
+    let field = h.get_by_label("Diagram, product or file");
+    field.focus();
+    h.key_press_modifiers(egui::Modifiers::COMMAND, egui::Key::A);
+    h.get_by_label("Diagram, product or file")
+        .type_text("x3o4o3o");
+    h.run();
+    h.get_by_label("valid");
+    h.get_by_label("Show").click_accesskit();
+    h.run();
+    assert_eq!(h.state().mesh().vertices().len(), 24, "the 24-cell");
+}
+
+#[test]
+fn enter_opens_the_typed_mesh_show_waits_for_valid_text_and_the_field_names_what_is_open() {
+    let Some(mut h) = harness("enter_opens_the_typed_mesh") else {
+        return;
+    };
+    let field_text =
+        |h: &Harness<'_, ViewerApp>| h.get_by_label("Diagram, product or file").value();
+    assert_eq!(
+        field_text(&h).as_deref(),
+        Some("tesseract"),
+        "names the open mesh"
+    );
+    let field = h.get_by_label("Diagram, product or file");
+    field.focus();
+    h.key_press_modifiers(egui::Modifiers::COMMAND, egui::Key::A);
+    h.get_by_label("Diagram, product or file")
+        .type_text("x7o3o3o");
+    h.run();
+    assert!(
+        h.get_by_label("Show").accesskit_node().is_disabled(),
+        "invalid text: Show is off"
+    );
+    h.key_press(egui::Key::Enter);
+    h.run();
+    assert_eq!(
+        h.state().mesh().vertices().len(),
+        16,
+        "Enter on invalid text opens nothing"
+    );
+    let field = h.get_by_label("Diagram, product or file");
+    field.focus();
+    h.key_press_modifiers(egui::Modifiers::COMMAND, egui::Key::A);
+    h.get_by_label("Diagram, product or file")
+        .type_text("5-cell");
+    h.run();
+    assert!(!h.get_by_label("Show").accesskit_node().is_disabled());
+    h.key_press(egui::Key::Enter);
+    h.run();
+    assert_eq!(
+        h.state().mesh().vertices().len(),
+        5,
+        "Enter opens the 5-cell"
+    );
+    // Opened another way (a dropped file), the field follows.
+    let dir = std::env::temp_dir().join(format!("hyperarc-field-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("dir");
+    let path = dir.join("cube.4off");
+    std::fs::write(
+        &path,
+        hyperarc::mesh::write_4off(&hyperarc::mesh::tesseract()),
+    )
+    .expect("file");
+    drop_file(&mut h, &path);
+    assert_eq!(
+        field_text(&h).as_deref(),
+        path.to_str(),
+        "the field shows the file"
+    );
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn the_browser_goes_by_typed_path_filters_and_finds_meshes_without_extensions() {
+    let Some(mut h) = harness("the_browser_goes_by_typed_path") else {
+        return;
+    };
+    let dir = std::env::temp_dir().join(format!("hyperarc-browse-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("dir");
+    // A Geomview-style SKEL file with no extension, and a text file that is not a mesh.
+    std::fs::write(
+        dir.join("triangle"),
+        "# a comment first\nSKEL\n3 1\n0 0 0\n1 0 0\n0 1 0\n4 0 1 2 0\n",
+    )
+    .expect("skel");
+    std::fs::write(dir.join("notes"), "hello, not a mesh\n").expect("notes");
+    std::fs::write(
+        dir.join("tri-copy.skel"),
+        "SKEL\n3 1\n0 0 0\n1 0 0\n0 1 0\n4 0 1 2 0\n",
+    )
+    .expect("skel copy");
+    h.key_press_modifiers(egui::Modifiers::COMMAND, egui::Key::O);
+    h.run();
+    // The path box shows the folder the browser is in: type another and press Enter.
+    let cwd = std::env::current_dir().expect("cwd").display().to_string();
+    let path_box = |h: &Harness<'_, ViewerApp>| {
+        h.get_all_by_role(egui::accesskit::Role::TextInput)
+            .find(|n| n.value().as_deref() == Some(cwd.as_str()))
+            .map(|n| n.rect().center())
+            .expect("the path box")
+    };
+    let at = path_box(&h);
+    h.hover_at(at);
+    for pressed in [true, false] {
+        h.event(egui::Event::PointerButton {
+            pos: at,
+            button: egui::PointerButton::Primary,
+            pressed,
+            modifiers: egui::Modifiers::NONE,
+        });
+        h.run();
+    }
+    h.key_press_modifiers(egui::Modifiers::COMMAND, egui::Key::A);
+    h.run();
+    h.event(egui::Event::Text(dir.display().to_string()));
+    h.key_press(egui::Key::Enter);
+    h.run();
+    h.get_by_label("triangle");
+    h.get_by_label("tri-copy.skel");
+    assert!(
+        h.query_by_label("notes").is_none(),
+        "not a mesh, not listed"
+    );
+    h.get_all_by_label("Filter")
+        .find(|n| n.accesskit_node().role() == egui::accesskit::Role::TextInput)
+        .expect("the filter field")
+        .focus();
+    h.run();
+    h.event(egui::Event::Text("copy".into()));
+    h.run();
+    assert!(h.query_by_label("triangle").is_none(), "filtered out");
+    h.get_by_label("tri-copy.skel").click();
+    h.run();
+    assert_eq!(h.state().mesh().vertices().len(), 3, "the SKEL opened");
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// The path box completes on Tab as a shell does: to what every match shares, with a
+/// slash after a lone folder, and says so when nothing matches.
+#[test]
+fn tab_completes_the_path_box() {
+    let dir = std::env::temp_dir().join(format!("hyperarc-complete-{}", std::process::id()));
+    std::fs::create_dir_all(dir.join("meshes")).expect("dir");
+    for f in ["klein1.mesh", "klein2.mesh", "torus.off", ".hidden"] {
+        std::fs::write(dir.join(f), "x").expect("file");
+    }
+    let d = dir.display().to_string();
+    let complete = hyperarc::files::complete_path;
+    assert_eq!(complete(&format!("{d}/kl")), Some(format!("{d}/klein")));
+    assert_eq!(complete(&format!("{d}/me")), Some(format!("{d}/meshes/")));
+    assert_eq!(complete(&format!("{d}/t")), Some(format!("{d}/torus.off")));
+    assert_eq!(complete(&format!("{d}/zz")), None);
+    assert_eq!(complete(&format!("{d}/.h")), Some(format!("{d}/.hidden")));
+    assert_eq!(complete(&format!("{d}/nowhere/x")), None);
+    assert_eq!(
+        hyperarc::files::common_prefix(["réseau", "rése", "résumé"].into_iter()),
+        Some("rés".to_owned()),
+        "on character boundaries"
+    );
+
+    let Some(mut h) = harness("tab_completes_the_path_box") else {
+        return;
+    };
+    h.key_press_modifiers(egui::Modifiers::COMMAND, egui::Key::O);
+    h.run();
+    let cwd = std::env::current_dir().expect("cwd").display().to_string();
+    let field = h
+        .get_all_by_role(egui::accesskit::Role::TextInput)
+        .find(|n| n.value().as_deref() == Some(cwd.as_str()))
+        .expect("the path box");
+    field.focus();
+    h.run();
+    h.key_press_modifiers(egui::Modifiers::COMMAND, egui::Key::A);
+    h.run();
+    h.event(egui::Event::Text(format!("{d}/kl")));
+    h.run();
+    h.key_press(egui::Key::Tab);
+    h.run();
+    let want = format!("{d}/klein");
+    let completed = h
+        .get_all_by_role(egui::accesskit::Role::TextInput)
+        .find(|n| n.value().as_deref() == Some(want.as_str()))
+        .expect("the path box completed");
+    assert!(completed.is_focused(), "Tab stays in the box");
+    // Typing goes on at the end, and Enter opens the file.
+    h.event(egui::Event::Text("2.mesh".into()));
+    h.run();
+    assert!(
+        h.query_all_by_role(egui::accesskit::Role::TextInput)
+            .any(|n| n.value() == Some(format!("{d}/klein2.mesh"))),
+        "the cursor was at the end"
+    );
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// The export dialog's Browse… chooses a folder and keeps the file name.
+#[test]
+fn export_browse_chooses_the_folder_and_keeps_the_name() {
+    let Some(mut h) = harness("export_browse_chooses_the_folder") else {
+        return;
+    };
+    let dir = std::env::temp_dir().join(format!("hyperarc-export-to-{}", std::process::id()));
+    std::fs::create_dir_all(dir.join("renders")).expect("dir");
+    h.state_mut().set_export_dir(Some(dir.clone()));
+    h.state_mut().export.path = "spin.gif".into();
+    h.get_by_label("Export…").click();
+    h.run();
+    h.get_by_label("Browse…").click();
+    h.run();
+    h.get_by_role_and_label(egui::accesskit::Role::Window, "Choose the export folder");
+    // It starts where the export goes, and lists folders only.
+    h.get_by_label("renders/").click();
+    h.run();
+    h.get_by_label("Use this folder").click();
+    h.run();
+    assert_eq!(
+        PathBuf::from(&h.state().export.path),
+        dir.join("renders").join("spin.gif")
+    );
+    assert!(
+        h.query_by_role_and_label(egui::accesskit::Role::Window, "Choose the export folder")
+            .is_none(),
+        "the browser closes"
+    );
+    h.get_by_role_and_label(egui::accesskit::Role::Window, "Export animation");
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// Opens the library and types `filter` into its Find field.
+fn open_library_and_find(
+    h: &mut egui_kittest::Harness<'_, hyperarc::app::ViewerApp>,
+    filter: &str,
+) {
+    h.get_by_role_and_label(
+        egui::accesskit::Role::DisclosureTriangle,
+        "Library of forms",
+    )
+    .click_accesskit();
+    h.run_steps(4);
+    let find = h
+        .get_all_by_role(egui::accesskit::Role::TextInput)
+        .find(|n| n.accesskit_node().label().as_deref() == Some("Find"))
+        .expect("the filter");
+    find.focus();
+    h.run_steps(2);
+    h.event(egui::Event::Text(filter.into()));
+}
+
+/// The library: open it, the facts arrive a few a frame, the filter narrows it, and a
+/// click opens the form.
+#[test]
+fn the_library_lists_forms_with_their_counts_and_opens_one() {
+    let Some(mut h) = harness("the_library_lists_forms") else {
+        return;
+    };
+    open_library_and_find(&mut h, "*b3x");
+    h.run_steps(20);
+    h.get_by_label_contains("96 V, 288 E, 240 F, 48 C; 24 × x3o3x, 24 × x2x2x");
+    assert!(h.query_by_label("x3o3o *b3o").is_none(), "filtered out");
+    let _ = h
+        .render()
+        .map(|img| img.save(std::env::temp_dir().join("hyperarc-ui-library.png")));
+    h.get_by_label("x3o3x *b3x").click();
+    h.run();
+    assert_eq!(
+        h.state().mesh().vertices().len(),
+        96,
+        "the rectified 24-cell opened"
+    );
+}
+
+/// The star family in the library: found by a Bowers name, with its density, the
+/// abstract counts and a thumbnail (looked at in the saved picture).
+#[test]
+fn the_library_finds_star_polychora_by_bowers_name_with_their_density() {
+    let Some(mut h) = harness("the_library_finds_star_polychora") else {
+        return;
+    };
+    open_library_and_find(&mut h, "120-cell");
+    h.run_steps(30);
+    h.get_by_label_contains("120 V, 720 E, 720 F, 120 C; 120 × x5/2o5o; density 66");
+    h.get_by_label_contains("gashi, {5/2,5,5/2}");
+    let _ = h
+        .render()
+        .map(|img| img.save(std::env::temp_dir().join("hyperarc-ui-library-star.png")));
+    h.get_by_label("grand-stellated-120-cell").click();
+    h.run();
+    assert_eq!(h.state().mesh().edges().len(), 720, "it opened");
+}

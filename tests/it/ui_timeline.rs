@@ -1,0 +1,395 @@
+//! The timeline through the real app under egui_kittest: add keys with K and the button,
+//! play, scrub the ruler, retime a marker, select several, copy and paste, undo and redo,
+//! the playback policy (a turn pauses), ghosts, and a short GIF export from the dialog.
+
+use crate::common;
+
+use egui::{Event, Modifiers, PointerButton, Pos2, pos2};
+use egui_kittest::Harness;
+use egui_kittest::kittest::Queryable;
+use hyperarc::app::ViewerApp;
+use hyperarc::math::{Plane, Rot4};
+
+fn harness(test: &str) -> Option<Harness<'static, ViewerApp>> {
+    common::ui::harness(test, [1280.0, 800.0])
+}
+
+fn tmp(name: &str) -> std::path::PathBuf {
+    let dir = std::env::temp_dir().join(format!("hyperarc-ui-timeline-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("temp dir");
+    dir.join(name)
+}
+
+fn click_at(h: &mut Harness<'_, ViewerApp>, pos: Pos2, modifiers: Modifiers) {
+    h.event(Event::ModifiersChanged(modifiers));
+    h.hover_at(pos);
+    h.step();
+    for pressed in [true, false] {
+        h.event(Event::PointerButton {
+            pos,
+            button: PointerButton::Primary,
+            pressed,
+            modifiers,
+        });
+        h.step();
+    }
+    h.event(Event::ModifiersChanged(Modifiers::NONE));
+    h.step();
+}
+
+fn drag_path(h: &mut Harness<'_, ViewerApp>, from: Pos2, to: Pos2) {
+    h.hover_at(from);
+    h.step();
+    h.event(Event::PointerButton {
+        pos: from,
+        button: PointerButton::Primary,
+        pressed: true,
+        modifiers: Modifiers::NONE,
+    });
+    h.step();
+    for k in 1..=6 {
+        let t = k as f32 / 6.0;
+        h.hover_at(from + (to - from) * t);
+        h.step();
+    }
+    h.event(Event::PointerButton {
+        pos: to,
+        button: PointerButton::Primary,
+        pressed: false,
+        modifiers: Modifiers::NONE,
+    });
+    h.step();
+    h.step();
+}
+
+/// The ruler's x for time `t`, from its drawn layout: 8 px margins, span as the panel
+/// computes it (the animation's end × 1.15 + 1, at least 5 s).
+fn ruler_x(h: &Harness<'_, ViewerApp>, t: f64) -> (f32, f32) {
+    let r = h.get_by_label("timeline ruler").rect();
+    let anim = &h.state().state.animation;
+    let span = (anim.end().max(h.state().timeline.view.playhead) * 1.15 + 1.0).max(5.0);
+    (
+        r.left() + 8.0 + (r.width() - 16.0) * (t / span) as f32,
+        r.top() + 14.0,
+    )
+}
+
+fn turn(h: &mut Harness<'_, ViewerApp>, key: egui::Key, times: usize) {
+    for _ in 0..times {
+        h.key_press(key);
+        h.step();
+    }
+}
+
+#[test]
+fn author_play_scrub_undo_and_export_a_gif() {
+    let Some(mut h) = harness("author_play_scrub_undo_and_export_a_gif") else {
+        return;
+    };
+    // Key 1 at 0 s with K; the playhead then moves a second on.
+    let k0 = h.state().state.orientation();
+    h.key_press(egui::Key::K);
+    h.run();
+    assert_eq!(h.state().state.animation.keyframes.len(), 1);
+    assert_eq!(h.state().timeline.view.playhead, 1.0);
+    // Turn 30° in xw (E steps 5°), then key 2 with the button.
+    turn(&mut h, egui::Key::E, 6);
+    let k1 = h.state().state.orientation();
+    let want = Rot4::from_plane_angle(Plane::Xw, 30f64.to_radians()).expect("plane") * k0;
+    assert!(k1.approx_eq(&want, 1e-9));
+    h.get_by_label("Add key (K)").click();
+    h.run();
+    let keys = h.state().state.animation.keyframes.clone();
+    assert_eq!(keys.len(), 2);
+    assert_eq!((keys[0].time, keys[1].time), (0.0, 1.0));
+    assert!(keys[0].rot().expect("rot").approx_eq(&k0, 1e-12));
+    assert!(keys[1].rot().expect("rot").approx_eq(&k1, 1e-12));
+
+    // Scrub: a click on the ruler at 0.5 s shows the slerp midpoint (the default method).
+    let (x, y) = ruler_x(&h, 0.5);
+    click_at(&mut h, pos2(x, y + 12.0), Modifiers::NONE);
+    let t = h.state().timeline.view.playhead;
+    assert!((t - 0.5).abs() < 0.01, "playhead at {t}");
+    let mid = k0.slerp(k1, t);
+    assert!(h.state().state.orientation().approx_eq(&mid, 1e-9));
+
+    // Play from the start: each step is 0.1 s (the app clamps dt), so after 3 steps the
+    // playhead is near 0.3 s and the view between the keys.
+    h.state_mut().timeline.view.playhead = 0.0;
+    h.key_press(egui::Key::P);
+    for _ in 0..3 {
+        h.step();
+    }
+    assert!(h.state().timeline.view.playing);
+    let t = h.state().timeline.view.playhead;
+    assert!(t > 0.15 && t < 0.45, "playhead {t}");
+    assert!(
+        h.state()
+            .state
+            .orientation()
+            .approx_eq(&k0.slerp(k1, t), 1e-9)
+    );
+    // The policy: turning the view pauses playback, and the timeline says so.
+    h.key_press(egui::Key::Q);
+    h.step();
+    h.step();
+    assert!(!h.state().timeline.view.playing);
+    assert!(h.state().timeline.view.message.contains("paused"));
+
+    // Retime key 2 by dragging its marker from 1 s to about 2 s.
+    let (x1, y1) = ruler_x(&h, 1.0);
+    let (x2, _) = ruler_x(&h, 2.0);
+    drag_path(&mut h, pos2(x1, y1), pos2(x2, y1));
+    let t1 = h.state().state.animation.keyframes[1].time;
+    assert!((t1 - 2.0).abs() < 0.05, "retimed to {t1}");
+
+    // Undo: first the retime, then the added key; redo brings the key back.
+    let cmd_z = |h: &mut Harness<'_, ViewerApp>, shift: bool| {
+        let m = if shift {
+            Modifiers::COMMAND | Modifiers::SHIFT
+        } else {
+            Modifiers::COMMAND
+        };
+        h.key_press_modifiers(m, egui::Key::Z);
+        h.step();
+        h.step();
+    };
+    // One history, newest first: the retime, the Q turn, then key 2.
+    cmd_z(&mut h, false);
+    assert_eq!(h.state().state.animation.keyframes[1].time, 1.0);
+    let before_q = h.state().state.orientation();
+    cmd_z(&mut h, false);
+    assert!(!h.state().state.orientation().approx_eq(&before_q, 1e-6));
+    cmd_z(&mut h, false);
+    assert_eq!(h.state().state.animation.keyframes.len(), 1);
+    cmd_z(&mut h, true);
+    assert_eq!(h.state().state.animation.keyframes.len(), 2);
+
+    // Select both (Shift-click), copy, paste at 3 s: four keys, spacing kept.
+    let (xa, ya) = ruler_x(&h, 0.0);
+    click_at(&mut h, pos2(xa, ya), Modifiers::NONE);
+    let (xb, yb) = ruler_x(&h, 1.0);
+    click_at(&mut h, pos2(xb, yb), Modifiers::SHIFT);
+    assert_eq!(h.state().timeline.view.selected.len(), 2);
+    h.get_by_label("Copy").click_accesskit();
+    h.run();
+    assert_eq!(h.state().timeline.view.message, "Copied 2 key(s).");
+    h.state_mut().timeline.view.playhead = 3.0;
+    h.get_by_label("Paste").click_accesskit();
+    h.run();
+    let times: Vec<f64> = h
+        .state()
+        .state
+        .animation
+        .keyframes
+        .iter()
+        .map(|k| k.time)
+        .collect();
+    assert_eq!(
+        times,
+        vec![0.0, 1.0, 3.0, 4.0],
+        "{}",
+        h.state().timeline.view.message
+    );
+    h.get_by_label("Delete").click();
+    h.run();
+    assert_eq!(h.state().state.animation.keyframes.len(), 2);
+
+    // Ghosts: the neighbouring keys are drawn, and the picture changes.
+    h.state_mut().timeline.view.playhead = 0.5;
+    h.get_by_label("Ghosts").click();
+    h.run();
+    assert_eq!(h.state().timeline.ghost_rots(&h.state().state).len(), 2);
+
+    // Export a short GIF through the dialog.
+    let gif = tmp("ui.gif");
+    let _ = std::fs::remove_file(&gif);
+    h.get_by_label("Export…").click();
+    h.run();
+    {
+        let e = &mut h.state_mut().export;
+        e.path = gif.display().to_string();
+        e.width = 96;
+        e.height = 64;
+        e.fps = 10.0;
+    }
+    h.run();
+    h.get_by_label("Start export").click();
+    h.step();
+    let start = std::time::Instant::now();
+    while h.state().exporting() {
+        assert!(start.elapsed().as_secs() < 120, "export did not finish");
+        std::thread::sleep(std::time::Duration::from_millis(50));
+        h.step();
+    }
+    let status = h.state().export_status().to_owned();
+    assert_eq!(
+        status,
+        format!("Exported 11 frames to {}.", gif.display()),
+        "names the absolute path"
+    );
+    h.run();
+    h.get_by_label("Open folder");
+    use image::AnimationDecoder;
+    let frames = image::codecs::gif::GifDecoder::new(std::io::BufReader::new(
+        std::fs::File::open(&gif).expect("the GIF"),
+    ))
+    .expect("a GIF")
+    .into_frames()
+    .collect_frames()
+    .expect("frames");
+    assert_eq!(frames.len(), 11, "0 to 1 s at 10 fps, inclusive");
+    assert_eq!(frames[0].buffer().dimensions(), (96, 64));
+}
+
+#[test]
+fn export_can_be_cancelled_and_writes_nothing() {
+    let Some(mut h) = harness("export_can_be_cancelled_and_writes_nothing") else {
+        return;
+    };
+    h.key_press(egui::Key::K);
+    h.run();
+    turn(&mut h, egui::Key::T, 4);
+    h.state_mut().timeline.view.playhead = 60.0;
+    h.key_press(egui::Key::K);
+    h.run();
+    let gif = tmp("cancelled.gif");
+    let _ = std::fs::remove_file(&gif);
+    h.get_by_label("Export…").click();
+    h.run();
+    {
+        let e = &mut h.state_mut().export;
+        e.path = gif.display().to_string();
+        (e.width, e.height, e.fps) = (64, 48, 30.0);
+    }
+    h.run();
+    h.get_by_label("Start export").click();
+    h.step();
+    // The UI keeps running while the worker renders: the progress bar and Cancel show.
+    let start = std::time::Instant::now();
+    while h.state().exporting() && start.elapsed().as_secs() < 2 {
+        h.step();
+    }
+    assert!(
+        h.state().exporting(),
+        "1800 frames should take longer than 2 s"
+    );
+    h.get_by_label("Cancel").click();
+    h.step();
+    while h.state().exporting() {
+        assert!(
+            start.elapsed().as_secs() < 60,
+            "cancel did not stop the export"
+        );
+        std::thread::sleep(std::time::Duration::from_millis(20));
+        h.step();
+    }
+    assert!(
+        h.state().export_status().starts_with("Cancelled"),
+        "{}",
+        h.state().export_status()
+    );
+    assert!(!gif.exists());
+}
+
+#[test]
+fn bad_animation_files_leave_the_open_animation() {
+    let Some(mut h) = harness("bad_animation_files_leave_the_open_animation") else {
+        return;
+    };
+    h.key_press(egui::Key::K);
+    h.run();
+    let before = h.state().state.animation.clone();
+    let path = tmp("bad.json");
+    for text in [
+        "{\"version\": 1, \"keyframes\": [",
+        "{\"version\": 99, \"keyframes\": []}",
+        "\u{0}\u{1}",
+    ] {
+        std::fs::write(&path, text).expect("write");
+        h.state_mut().state.animation_path = path.display().to_string();
+        h.get_by_label("Open animation").click();
+        h.run();
+        assert_eq!(h.state().state.animation, before, "{text:?}");
+        assert!(
+            h.state().timeline.view.message.starts_with("Not opened"),
+            "{}",
+            h.state().timeline.view.message
+        );
+    }
+    // Save, then open the saved file: the same keys.
+    let good = tmp("good.json");
+    h.state_mut().state.animation_path = good.display().to_string();
+    h.get_by_label("Save animation").click();
+    h.run();
+    h.get_by_label("New animation").click();
+    h.run();
+    assert!(h.state().state.animation.keyframes.is_empty());
+    h.get_by_label("Open animation").click();
+    h.run();
+    assert_eq!(h.state().state.animation.keyframes, before.keyframes);
+}
+
+#[test]
+fn autosave_writes_edits_and_a_new_app_recovers_them() {
+    let Some(mut h) = harness("autosave_writes_edits_and_a_new_app_recovers_them") else {
+        return;
+    };
+    let path = tmp("autosave.json");
+    let _ = std::fs::remove_file(&path);
+    h.state_mut().set_autosave_path(Some(path.clone()));
+    h.key_press(egui::Key::K);
+    h.run();
+    assert!(!path.exists(), "not before its time");
+    // By the clock, not by frames: one frame after AUTOSAVE_SECONDS hands the write to
+    // its thread, however few frames came before.
+    std::thread::sleep(std::time::Duration::from_secs_f64(
+        hyperarc::app::AUTOSAVE_SECONDS + 0.1,
+    ));
+    h.step();
+    let start = std::time::Instant::now();
+    let saved = loop {
+        match hyperarc::files::load_animation(&path) {
+            Ok(a) if !a.keyframes.is_empty() => break a,
+            _ if start.elapsed().as_secs() < 5 => {
+                std::thread::sleep(std::time::Duration::from_millis(20))
+            }
+            other => panic!("not autosaved within 5 s of its deadline: {other:?}"),
+        }
+    };
+    assert_eq!(saved.keyframes, h.state().state.animation.keyframes);
+    let Some(mut h2) = harness("autosave recovery") else {
+        return;
+    };
+    assert!(h2.state().state.animation.keyframes.is_empty());
+    h2.state_mut().set_autosave_path(Some(path));
+    h2.run();
+    assert_eq!(h2.state().state.animation.keyframes, saved.keyframes);
+    assert!(h2.state().timeline.view.message.contains("Recovered"));
+    // The recovery can be refused: the animation saved with the settings comes back.
+    h2.get_by_label("Discard the recovered animation").click();
+    h2.run();
+    assert!(h2.state().state.animation.keyframes.is_empty(), "discarded");
+    assert!(
+        h2.query_by_label("Discard the recovered animation")
+            .is_none()
+    );
+    // And the discard is one undo step.
+    h2.key_press_modifiers(egui::Modifiers::COMMAND, egui::Key::Z);
+    h2.run();
+    assert_eq!(h2.state().state.animation.keyframes, saved.keyframes);
+}
+
+#[test]
+fn a_dropped_animation_file_opens_on_the_timeline() {
+    let Some(mut h) = harness("a_dropped_animation_file_opens_on_the_timeline") else {
+        return;
+    };
+    let tour = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("assets/tour.anim.json");
+    common::ui::drop_file(&mut h, &tour);
+    let want = hyperarc::files::load_animation(&tour).expect("the tour");
+    assert_eq!(h.state().state.animation.keyframes, want.keyframes);
+    // The view shows the first key.
+    let k0 = want.keyframes[0].rot().expect("rot");
+    assert!(h.state().state.orientation().approx_eq(&k0, 1e-9));
+}

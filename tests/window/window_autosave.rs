@@ -1,0 +1,157 @@
+//! The real window under a private Xvfb, keys typed with `xdotool` (which `.ci/run`
+//! installs): keyframes added and then left alone reach the autosave by the clock, though
+//! an idle window draws no frames; after a `kill -9` a new window takes them back.
+
+use crate::common;
+
+use std::path::Path;
+use std::process::{Child, Command, Stdio};
+use std::time::{Duration, Instant};
+
+use common::xvfb::xvfb;
+
+/// The viewer, killed (as by `kill -9`) on drop.
+struct Viewer(Child);
+
+impl Drop for Viewer {
+    fn drop(&mut self) {
+        let _ = self.0.kill();
+        let _ = self.0.wait();
+    }
+}
+
+fn viewer(display: &str, home: &Path) -> Viewer {
+    let child = Command::new(env!("CARGO_BIN_EXE_hyperarc"))
+        .env("DISPLAY", display)
+        .env_remove("WAYLAND_DISPLAY")
+        .env("HOME", home)
+        .env("XDG_DATA_HOME", home)
+        .env("XDG_CONFIG_HOME", home)
+        .stdout(Stdio::null())
+        .stderr(Stdio::null())
+        .spawn()
+        .expect("the viewer starts");
+    Viewer(child)
+}
+
+fn xdotool(display: &str, args: &[&str]) -> String {
+    let out = Command::new("xdotool")
+        .args(args)
+        .env("DISPLAY", display)
+        .output();
+    let out = match out {
+        Ok(o) => o,
+        Err(e) => panic!("xdotool runs (apt-get install xdotool): {e}"),
+    };
+    String::from_utf8_lossy(&out.stdout).into_owned()
+}
+
+/// Waits until the window is mapped and has drawn, then gives it the keyboard (with no
+/// window manager nobody else does).
+fn wait_for_window(display: &str) {
+    let start = Instant::now();
+    let id = loop {
+        let found = xdotool(display, &["search", "--onlyvisible", "--name", "Hyperarc"]);
+        if let Some(id) = found.split_whitespace().next() {
+            break id.to_owned();
+        }
+        assert!(
+            start.elapsed() < Duration::from_secs(60),
+            "no window in 60 s"
+        );
+        std::thread::sleep(Duration::from_millis(100));
+    };
+    // The first frames (shaders built on lavapipe) come after the map.
+    std::thread::sleep(Duration::from_secs(3));
+    xdotool(display, &["windowfocus", "--sync", &id]);
+    std::thread::sleep(Duration::from_millis(300));
+}
+
+/// The keyframe count in the animation file at `path` once it has at least `want`, polled
+/// until `limit` has passed since `from`.
+fn keys_in(path: &Path, want: usize, from: Instant, limit: Duration) -> Option<usize> {
+    loop {
+        if let Ok(a) = hyperarc::files::load_animation(path)
+            && a.keyframes.len() >= want
+        {
+            return Some(a.keyframes.len());
+        }
+        if from.elapsed() > limit {
+            return None;
+        }
+        std::thread::sleep(Duration::from_millis(50));
+    }
+}
+
+/// The settings file's keyframe count, polled as [`keys_in`].
+fn settings_keys(path: &Path, want: usize, from: Instant, limit: Duration) -> Option<usize> {
+    loop {
+        if let Ok(text) = std::fs::read_to_string(path)
+            && let Ok(s) = serde_json::from_str::<hyperarc::state::ViewerState>(&text)
+            && s.animation.keyframes.len() >= want
+        {
+            return Some(s.animation.keyframes.len());
+        }
+        if from.elapsed() > limit {
+            return None;
+        }
+        std::thread::sleep(Duration::from_millis(50));
+    }
+}
+
+#[test]
+fn keys_reach_the_autosave_while_the_window_idles_and_survive_kill_9() {
+    let Some(x) = xvfb("keys_reach_the_autosave", 3) else {
+        return;
+    };
+    if common::gpu::gpu_or_skip("keys_reach_the_autosave").is_none() {
+        return;
+    }
+    let dir = std::env::temp_dir().join(format!("hyperarc-autosave-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).expect("a scratch folder");
+    let store = dir.join("hyperarc");
+    let autosave = store.join("autosave.anim.json");
+    let settings = store.join("settings.json");
+
+    let first = viewer(&x.display, &dir);
+    wait_for_window(&x.display);
+    for _ in 0..4 {
+        xdotool(&x.display, &["key", "k"]);
+        std::thread::sleep(Duration::from_millis(150));
+    }
+    // Now the window is left alone: no pointer, no keys, no frames asked for.
+    let idle = Instant::now();
+    let got = keys_in(&autosave, 4, idle, Duration::from_secs(3));
+    assert_eq!(
+        got,
+        Some(4),
+        "the four keys reach {} within 3 s of the last edit",
+        autosave.display()
+    );
+    assert_eq!(
+        settings_keys(&settings, 4, idle, Duration::from_secs(3)),
+        Some(4),
+        "and the settings file holds them too"
+    );
+    drop(first); // kill -9: no exit hook runs
+
+    // A crash before the settings were kept: only the autosave has the keys, and the new
+    // window takes them back (and keeps them in its own settings within the deadline).
+    std::fs::remove_file(&settings).expect("the settings file is there to remove");
+    let _second = viewer(&x.display, &dir);
+    let start = Instant::now();
+    assert_eq!(
+        settings_keys(&settings, 4, start, Duration::from_secs(60)),
+        Some(4),
+        "the new window recovered the four keys from the autosave"
+    );
+    assert!(
+        std::fs::read_dir(&store)
+            .expect("the store")
+            .flatten()
+            .all(|e| !e.file_name().to_string_lossy().ends_with(".tmp")),
+        "no temporary file left in the store"
+    );
+    let _ = std::fs::remove_dir_all(&dir);
+}
