@@ -43,7 +43,7 @@ pub struct AnimateArgs {
     pub quiet: bool,
     /// The view to export: the projection, the slice, or both side by side (else the
     /// animation file's, else the projection).
-    #[arg(long, value_enum)]
+    #[arg(long, value_parser = super::number::named::<crate::scene::ViewMode>())]
     pub view: Option<crate::scene::ViewMode>,
     /// Draw the hyperplane's trace in the projection.
     #[arg(long)]

@@ -21,11 +21,11 @@ pub enum ColorBy {
 #[derive(Debug, Default, clap::Args)]
 pub struct LookArgs {
     /// A style preset to start from, scaled to the mesh (the other flags then apply).
-    #[arg(long, value_enum)]
+    #[arg(long, value_parser = super::number::named::<crate::scene::StylePreset>())]
     pub style: Option<crate::scene::StylePreset>,
     /// Lighting: 4d (each cell's faces by its 4D normal), 3d (projected triangles by their
     /// 3D normals), both, or none.
-    #[arg(long, value_enum)]
+    #[arg(long, value_parser = super::number::named::<LightingMode>())]
     pub lighting: Option<LightingMode>,
     /// The direction toward the light in the 4D view frame, w x y z (normalised).
     #[arg(value_parser = super::number::f32_arg, long, num_args = 4, value_names = ["W", "X", "Y", "Z"], allow_negative_numbers = true)]

@@ -11,7 +11,7 @@ pub mod devices;
 pub mod keyframes;
 pub mod look;
 pub mod mesh;
-mod number;
+pub(crate) mod number;
 pub mod output;
 pub mod project;
 pub mod render;

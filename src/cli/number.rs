@@ -31,3 +31,12 @@ pub fn f64_arg(text: &str) -> Result<f64, String> {
         Err(_) => Err(format!("{} is not a number", shown(text))),
     }
 }
+
+/// The parser of a [`Named`](crate::scene::Named) enum: its names are the possible
+/// values clap lists in help and in errors.
+pub fn named<T: crate::scene::Named + Send + Sync>()
+-> impl clap::builder::TypedValueParser<Value = T> {
+    use clap::builder::TypedValueParser as _;
+    let names: Vec<&'static str> = T::NAMES.iter().map(|(n, _)| *n).collect();
+    clap::builder::PossibleValuesParser::new(names).try_map(|s| T::from_name(&s))
+}

@@ -22,7 +22,7 @@ pub struct ProjectArgs {
     #[command(flatten)]
     pub orientation: super::rotation::OrientationArgs,
     /// The projection's named point (perspective when neither this nor --blend is given).
-    #[arg(long, value_enum)]
+    #[arg(long, value_parser = super::number::named::<ProjectionKind>())]
     pub projection: Option<ProjectionKind>,
     /// The projection blend, 0 (orthographic) to 2 (stereographic).
     #[arg(value_parser = super::number::f32_arg, long)]

@@ -36,7 +36,7 @@ pub struct RenderArgs {
     #[arg(long, default_value_t = 800)]
     pub height: u32,
     /// The 4D → 3D projection.
-    #[arg(long, value_enum)]
+    #[arg(long, value_parser = super::number::named::<ProjectionKind>())]
     pub projection: Option<ProjectionKind>,
     /// A point on the continuous projection blend: 0 orthographic, 1 perspective, 2
     /// stereographic.
@@ -104,7 +104,7 @@ pub struct RenderArgs {
     #[arg(value_parser = super::number::f32_arg, long, value_name = "H", allow_negative_numbers = true)]
     pub slice: Option<f32>,
     /// The view: the projection, the slice, or both side by side (each half the width).
-    #[arg(long, value_enum)]
+    #[arg(long, value_parser = super::number::named::<crate::scene::ViewMode>())]
     pub view: Option<crate::scene::ViewMode>,
     /// Draw the hyperplane's trace (the section's outline) in the projection.
     #[arg(long)]
@@ -117,7 +117,7 @@ pub struct RenderArgs {
     pub look: super::look::LookArgs,
     /// A stereo pair: anaglyph (red left, cyan right, full size), side-by-side (left eye
     /// on the left) or cross-eye (right eye on the left), each eye half the width.
-    #[arg(long, value_enum)]
+    #[arg(long, value_parser = super::number::named::<crate::scene::stereo::StereoMode>())]
     pub stereo: Option<crate::scene::stereo::StereoMode>,
     /// The angle between the two eyes at the origin, degrees (0 to 20; 4 by default).
     #[arg(value_parser = super::number::f32_arg, long)]

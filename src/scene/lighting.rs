@@ -7,17 +7,7 @@
 use glam::{Vec3, Vec4};
 
 /// Which shading the faces get.
-#[derive(
-    Clone,
-    Copy,
-    Debug,
-    Default,
-    PartialEq,
-    Eq,
-    serde::Serialize,
-    serde::Deserialize,
-    clap::ValueEnum,
-)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
 #[serde(rename_all = "lowercase")]
 pub enum LightingMode {
     /// Flat colours (as before lighting existed).
@@ -25,15 +15,22 @@ pub enum LightingMode {
     None,
     /// By each cell's 4D normal against the 4D light.
     #[serde(rename = "4d")]
-    #[value(name = "4d")]
     FourD,
     /// By each projected triangle's 3D normal against a light at the camera.
     #[serde(rename = "3d")]
-    #[value(name = "3d")]
     ThreeD,
     /// Both, multiplied: depth in both senses shows.
     Both,
 }
+
+super::names::named_enum!(
+    LightingMode,
+    [
+        ("none", LightingMode::None),
+        ("4d", LightingMode::FourD),
+        ("3d", LightingMode::ThreeD)
+    ]
+);
 
 impl LightingMode {
     /// Every mode, in menu order.

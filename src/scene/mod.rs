@@ -11,6 +11,7 @@ pub mod framing;
 mod lighting;
 pub mod limits;
 pub mod model3;
+mod names;
 mod palette;
 mod preset;
 pub mod preview;
@@ -21,6 +22,7 @@ pub mod thumbnail;
 
 pub use camera::Camera3;
 pub use lighting::{AMBIENT, Lighting, LightingMode, SHININESS, cell_light, triangle_light};
+pub use names::Named;
 pub use palette::Palette;
 pub use preset::{BIG_MESH_EDGES, BIG_MESH_VERTICES, MeshSize, StylePreset};
 pub use projection::{EYE_MARGIN, Projection4, ProjectionKind};

@@ -8,17 +8,7 @@
 use super::{LightingMode, Style};
 
 /// A named starting point for the style.
-#[derive(
-    Clone,
-    Copy,
-    Debug,
-    Default,
-    PartialEq,
-    Eq,
-    serde::Serialize,
-    serde::Deserialize,
-    clap::ValueEnum,
-)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
 #[serde(rename_all = "lowercase")]
 pub enum StylePreset {
     /// Translucent faces, edges and vertex dots, coloured by 4D depth.
@@ -31,6 +21,16 @@ pub enum StylePreset {
     /// For surfaces from files: translucent faces and thin grid lines, no dots.
     Surface,
 }
+
+super::names::named_enum!(
+    StylePreset,
+    [
+        ("translucent", StylePreset::Translucent),
+        ("solid", StylePreset::Solid),
+        ("wire", StylePreset::Wire),
+        ("surface", StylePreset::Surface)
+    ]
+);
 
 /// The size of a mesh, as the presets scale to it.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]

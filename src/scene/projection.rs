@@ -2,9 +2,7 @@
 //! stereographic.
 
 /// The named points of the blend.
-#[derive(
-    Clone, Copy, Debug, PartialEq, Eq, serde::Serialize, serde::Deserialize, clap::ValueEnum,
-)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
 #[serde(rename_all = "lowercase")]
 pub enum ProjectionKind {
     /// Drop w.
@@ -14,6 +12,15 @@ pub enum ProjectionKind {
     /// From the pole (0, 0, 0, 1) of the unit 3-sphere.
     Stereographic,
 }
+
+super::names::named_enum!(
+    ProjectionKind,
+    [
+        ("orthographic", ProjectionKind::Orthographic),
+        ("perspective", ProjectionKind::Perspective),
+        ("stereographic", ProjectionKind::Stereographic)
+    ]
+);
 
 /// The projection as a point on the blend, like ESVE's inversion slider.
 ///

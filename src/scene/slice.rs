@@ -3,17 +3,7 @@
 //! whether the projection shows the hyperplane's trace.
 
 /// Which view the picture shows.
-#[derive(
-    Clone,
-    Copy,
-    Debug,
-    Default,
-    PartialEq,
-    Eq,
-    serde::Serialize,
-    serde::Deserialize,
-    clap::ValueEnum,
-)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
 #[serde(rename_all = "lowercase")]
 pub enum ViewMode {
     /// The 4D → 3D projection.
@@ -24,6 +14,15 @@ pub enum ViewMode {
     /// Both, side by side: the projection left, the slice right.
     Both,
 }
+
+super::names::named_enum!(
+    ViewMode,
+    [
+        ("projection", ViewMode::Projection),
+        ("slice", ViewMode::Slice),
+        ("both", ViewMode::Both)
+    ]
+);
 
 impl ViewMode {
     /// Every mode, in menu order.

@@ -5,17 +5,7 @@
 use super::Camera3;
 
 /// How a stereo pair is shown.
-#[derive(
-    Clone,
-    Copy,
-    Debug,
-    Default,
-    PartialEq,
-    Eq,
-    serde::Serialize,
-    serde::Deserialize,
-    clap::ValueEnum,
-)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
 #[serde(rename_all = "kebab-case")]
 pub enum StereoMode {
     /// One eye: no stereo.
@@ -30,6 +20,16 @@ pub enum StereoMode {
     /// (crossed eyes).
     CrossEye,
 }
+
+super::names::named_enum!(
+    StereoMode,
+    [
+        ("off", StereoMode::Off),
+        ("anaglyph", StereoMode::Anaglyph),
+        ("side-by-side", StereoMode::SideBySide),
+        ("cross-eye", StereoMode::CrossEye)
+    ]
+);
 
 impl StereoMode {
     /// Every mode, in menu order.

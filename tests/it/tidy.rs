@@ -1,31 +1,159 @@
 //! The architecture invariants of the README's code map, as tests over `src/` (as
-//! rust-analyzer's `tidy` does): pure layers stay pure, `ui` stays off wgpu and the app, the
-//! top-level modules form no import loop, every module has a `//!` doc, and the app and ui
-//! files stay small. Each check is also run on a made-up tree that breaks it, so none of
-//! them can pass by finding nothing.
+//! rust-analyzer's `tidy` does), on the files' syntax trees (`tidy/imports.rs`), not their
+//! text: each top-level module uses only what the one "may use" table [`RULES`] allows
+//! (modules of the crate and external crates), no pure layer reaches IO or the GPU through
+//! another module, the top-level modules form no import loop, every module has a `//!`
+//! doc, and the app and ui files stay small. Each check is also run on made-up trees that
+//! break it, so none of them can pass by finding nothing; a failure names each file, its
+//! line and the import that breaks the rule.
+
+mod imports;
 
 use std::collections::{BTreeMap, BTreeSet};
 use std::path::Path;
 
+use imports::{Import, Target, imports};
+
 /// The most lines a file under `src/app` or `src/ui` may have.
 const MAX_APP_UI_LINES: usize = 450;
 
-/// Layers that hold no toolkit, GPU or IO: they compute, and fail only with errors.
-const PURE: [&str; 6] = ["math", "mesh", "control", "anim", "scene", "state"];
+/// What one top-level module may use.
+struct Rule {
+    module: &'static str,
+    /// Pure: no GPU, no toolkit, no IO, not even through another module.
+    pure: bool,
+    /// Modules of this crate.
+    modules: &'static [&'static str],
+    /// External crates, and `std::fs`, `std::net`, `std::process`.
+    crates: &'static [&'static str],
+}
 
-/// What a pure layer may not name: the GPU, the window toolkits, and the file system,
-/// network and processes.
-const IMPURE: [&str; 10] = [
-    "wgpu::",
-    "egui::",
-    "eframe::",
-    "winit::",
-    "egui_wgpu::",
+/// The "may use" table, written once (the README's code map shows it).
+const RULES: [Rule; 11] = [
+    Rule {
+        module: "math",
+        pure: true,
+        modules: &[],
+        crates: &["glam", "serde", "thiserror"],
+    },
+    Rule {
+        module: "mesh",
+        pure: true,
+        modules: &["math"],
+        crates: &["glam", "serde", "thiserror"],
+    },
+    Rule {
+        module: "scene",
+        pure: true,
+        modules: &["math", "mesh"],
+        crates: &["glam", "serde", "serde_json", "thiserror"],
+    },
+    Rule {
+        module: "control",
+        pure: true,
+        modules: &["math", "scene"],
+        crates: &["glam", "serde", "thiserror"],
+    },
+    Rule {
+        module: "anim",
+        pure: true,
+        modules: &["math", "scene"],
+        crates: &["glam", "serde", "serde_json", "thiserror"],
+    },
+    Rule {
+        module: "state",
+        pure: true,
+        modules: &["math", "mesh", "scene", "anim", "control"],
+        crates: &["glam", "serde", "serde_json", "thiserror"],
+    },
+    Rule {
+        module: "render",
+        pure: false,
+        modules: &["math", "mesh", "scene"],
+        crates: &["wgpu", "bytemuck", "pollster", "glam", "thiserror", "log"],
+    },
+    Rule {
+        module: "ui",
+        pure: false,
+        modules: &["math", "mesh", "scene", "anim", "control", "state"],
+        crates: &["egui", "glam", "serde"],
+    },
+    Rule {
+        module: "files",
+        pure: false,
+        modules: &["math", "mesh", "scene", "anim", "control", "render"],
+        crates: &[
+            "std::fs",
+            "std::process",
+            "anyhow",
+            "image",
+            "gltf",
+            "stl_io",
+            "gilrs",
+            "serde",
+            "serde_json",
+            "signal_hook",
+            "glam",
+            "thiserror",
+            "log",
+        ],
+    },
+    Rule {
+        module: "app",
+        pure: false,
+        modules: &[
+            "math", "mesh", "scene", "anim", "control", "state", "render", "ui", "files",
+        ],
+        crates: &[
+            "std::fs",
+            "std::process",
+            "anyhow",
+            "eframe",
+            "egui",
+            "egui_wgpu",
+            "wgpu",
+            "glam",
+            "serde",
+            "serde_json",
+            "log",
+            "bytemuck",
+        ],
+    },
+    Rule {
+        module: "cli",
+        pure: false,
+        modules: &[
+            "math", "mesh", "scene", "anim", "control", "state", "render", "files", "app",
+        ],
+        crates: &[
+            "std::fs",
+            "std::process",
+            "anyhow",
+            "clap",
+            "serde",
+            "serde_json",
+            "indicatif",
+            "glam",
+            "wgpu",
+            "bytemuck",
+            "thiserror",
+            "log",
+            "pollster",
+        ],
+    },
+];
+
+/// What no pure layer may reach, directly or through another module: the GPU, the
+/// window toolkits, and the file system, network and processes.
+const IMPURE: [&str; 8] = [
+    "wgpu",
+    "egui",
+    "eframe",
+    "winit",
+    "egui_wgpu",
     "std::fs",
-    "File::",
     "std::net",
     "std::process",
-    "OpenOptions",
 ];
 
 /// One source file: its path under `src/` (with `/`) and its text.
@@ -43,15 +171,6 @@ impl Source {
             "lib.rs" | "main.rs" => None,
             f => Some(f.trim_end_matches(".rs")),
         }
-    }
-
-    /// Its lines that are code, not comments.
-    fn code_lines(&self) -> impl Iterator<Item = (usize, &str)> {
-        self.text
-            .lines()
-            .enumerate()
-            .filter(|(_, l)| !l.trim_start().starts_with("//"))
-            .map(|(i, l)| (i + 1, l))
     }
 }
 
@@ -80,6 +199,26 @@ fn sources() -> Vec<Source> {
     out
 }
 
+/// The crate's external dependencies, as code names them (`egui_wgpu`), from Cargo.toml.
+fn crates() -> BTreeSet<String> {
+    let toml = std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("Cargo.toml"))
+        .expect("Cargo.toml");
+    let mut out = BTreeSet::new();
+    let mut in_deps = false;
+    for line in toml.lines() {
+        let l = line.trim();
+        if l.starts_with('[') {
+            in_deps = l == "[dependencies]";
+            continue;
+        }
+        if in_deps && let Some((name, _)) = l.split_once('=') {
+            out.insert(name.trim().replace('-', "_"));
+        }
+    }
+    assert!(out.contains("wgpu") && out.contains("egui"), "{out:?}");
+    out
+}
+
 fn src(path: &str, text: &str) -> Source {
     Source {
         path: path.into(),
@@ -87,77 +226,119 @@ fn src(path: &str, text: &str) -> Source {
     }
 }
 
+/// Each file's imports, parsed.
+fn parsed(
+    files: &[Source],
+    crates: &BTreeSet<String>,
+) -> Vec<(String, Option<String>, Vec<Import>)> {
+    files
+        .iter()
+        .map(|f| {
+            let imports = imports(&f.path, &f.text, crates).unwrap_or_else(|e| panic!("{e}"));
+            (f.path.clone(), f.module().map(str::to_owned), imports)
+        })
+        .collect()
+}
+
 // ------------------------------------------------------------------ the checks
 
-/// Pure layers naming the GPU, a toolkit or IO: "file:line: what".
-fn impure_uses(files: &[Source]) -> Vec<String> {
+/// Imports the table does not allow: "file:line: module may not use target".
+fn forbidden(files: &[Source], crates: &BTreeSet<String>) -> Vec<String> {
     let mut out = Vec::new();
-    for f in files {
-        if !f.module().is_some_and(|m| PURE.contains(&m)) {
+    for (path, module, imports) in parsed(files, crates) {
+        let Some(module) = module else { continue };
+        let Some(rule) = RULES.iter().find(|r| r.module == module) else {
+            out.push(format!(
+                "{path}: the module {module} has no row in the may-use table"
+            ));
             continue;
-        }
-        for (n, line) in f.code_lines() {
-            for bad in IMPURE {
-                if line.contains(bad) {
-                    out.push(format!("{}:{n}: {bad}", f.path));
-                }
-            }
-        }
-    }
-    out
-}
-
-/// `ui` naming wgpu, the file system or the app; `render` naming egui.
-fn layer_breaks(files: &[Source]) -> Vec<String> {
-    let mut out = Vec::new();
-    for f in files {
-        let banned: &[&str] = match f.module() {
-            Some("ui") => &["wgpu::", "egui_wgpu::", "crate::app", "std::fs"],
-            Some("render") => &["egui::", "eframe::", "crate::ui", "crate::app"],
-            _ => continue,
         };
-        for (n, line) in f.code_lines() {
-            for bad in banned {
-                if line.contains(bad) {
-                    out.push(format!("{}:{n}: {bad}", f.path));
-                }
+        for i in imports {
+            let allowed = match &i.target {
+                Target::Module(m) => *m == module || rule.modules.contains(&m.as_str()),
+                Target::Crate(c) => rule.crates.contains(&c.as_str()),
+            };
+            if !allowed {
+                out.push(format!(
+                    "{path}:{}: {module} may not use {}",
+                    i.line, i.target
+                ));
             }
         }
     }
     out
 }
 
-/// Which top-level modules each one imports (`crate::other`).
-fn module_graph(files: &[Source]) -> BTreeMap<String, BTreeSet<String>> {
-    let modules: BTreeSet<String> = files
-        .iter()
-        .filter_map(|f| f.module().map(str::to_owned))
-        .collect();
-    let mut graph: BTreeMap<String, BTreeSet<String>> = BTreeMap::new();
-    for f in files {
-        let Some(m) = f.module() else { continue };
-        let deps = graph.entry(m.to_owned()).or_default();
-        for (_, line) in f.code_lines() {
-            for (i, _) in line.match_indices("crate::") {
-                let rest = &line[i + "crate::".len()..];
-                let name: String = rest
-                    .chars()
-                    .take_while(|c| c.is_ascii_alphanumeric() || *c == '_')
-                    .collect();
-                if name != m && modules.contains(&name) {
-                    deps.insert(name);
+/// Which top-level modules each one imports, and which impure crates each names directly
+/// (with the first place it does).
+type Graph = BTreeMap<String, BTreeSet<String>>;
+
+fn graph(files: &[Source], crates: &BTreeSet<String>) -> (Graph, BTreeMap<String, String>) {
+    let mut graph: Graph = BTreeMap::new();
+    let mut impure: BTreeMap<String, String> = BTreeMap::new();
+    for (path, module, imports) in parsed(files, crates) {
+        let Some(module) = module else { continue };
+        let deps = graph.entry(module.clone()).or_default();
+        for i in imports {
+            match i.target {
+                Target::Module(m) if m != module => {
+                    deps.insert(m);
                 }
+                Target::Crate(c) if IMPURE.contains(&c.as_str()) => {
+                    impure
+                        .entry(module.clone())
+                        .or_insert_with(|| format!("{path}:{}: {c}", i.line));
+                }
+                _ => {}
             }
         }
     }
-    graph
+    (graph, impure)
+}
+
+/// Pure layers that reach the GPU, a toolkit or IO through other modules.
+fn reaches_impurity(files: &[Source], crates: &BTreeSet<String>) -> Vec<String> {
+    let (graph, impure) = graph(files, crates);
+    let mut out = Vec::new();
+    for rule in RULES.iter().filter(|r| r.pure) {
+        // Breadth first, remembering the way.
+        let mut way: BTreeMap<String, String> = BTreeMap::new();
+        let mut queue = vec![rule.module.to_owned()];
+        while let Some(m) = queue.pop() {
+            for d in graph.get(&m).into_iter().flatten() {
+                if d != rule.module && !way.contains_key(d) {
+                    way.insert(d.clone(), m.clone());
+                    queue.push(d.clone());
+                }
+            }
+        }
+        for reached in way.keys() {
+            if let Some(place) = impure.get(reached) {
+                let mut chain = vec![reached.clone()];
+                while let Some(prev) = way.get(chain.last().expect("non-empty")) {
+                    chain.push(prev.clone());
+                    if prev == rule.module {
+                        break;
+                    }
+                }
+                chain.reverse();
+                out.push(format!(
+                    "{} reaches {} ({place}) through {}",
+                    rule.module,
+                    place.rsplit(": ").next().unwrap_or(""),
+                    chain.join(" → ")
+                ));
+            }
+        }
+    }
+    out
 }
 
 /// The first import loop among the top-level modules, as "a → b → … → a".
-fn import_loop(graph: &BTreeMap<String, BTreeSet<String>>) -> Option<String> {
+fn import_loop(graph: &Graph) -> Option<String> {
     fn visit(
         m: &str,
-        graph: &BTreeMap<String, BTreeSet<String>>,
+        graph: &Graph,
         path: &mut Vec<String>,
         done: &mut BTreeSet<String>,
     ) -> Option<String> {
@@ -212,20 +393,23 @@ fn oversized(files: &[Source]) -> Vec<String> {
 // ------------------------------------------------------------------ the tree as it is
 
 #[test]
-fn pure_layers_use_no_gpu_toolkit_or_io() {
-    let bad = impure_uses(&sources());
-    assert!(bad.is_empty(), "pure layers that are not: {bad:#?}");
+fn every_module_uses_only_what_the_table_allows() {
+    let bad = forbidden(&sources(), &crates());
+    assert!(
+        bad.is_empty(),
+        "imports the may-use table forbids: {bad:#?}"
+    );
 }
 
 #[test]
-fn ui_stays_off_wgpu_files_and_the_app_and_render_off_egui() {
-    let bad = layer_breaks(&sources());
-    assert!(bad.is_empty(), "layer breaks: {bad:#?}");
+fn no_pure_layer_reaches_io_or_the_gpu_through_another() {
+    let bad = reaches_impurity(&sources(), &crates());
+    assert!(bad.is_empty(), "{bad:#?}");
 }
 
 #[test]
 fn the_top_level_modules_import_no_loop() {
-    let graph = module_graph(&sources());
+    let (graph, _) = graph(&sources(), &crates());
     // The graph is not empty: the app uses the renderer, the ui uses the state.
     assert!(graph["app"].contains("render"), "{graph:?}");
     assert!(graph["ui"].contains("state"), "{graph:?}");
@@ -249,32 +433,92 @@ fn app_and_ui_files_stay_small() {
 
 // ------------------------------------------------------------------ each check can fail
 
+fn made_up_crates() -> BTreeSet<String> {
+    [
+        "wgpu",
+        "egui",
+        "egui_wgpu",
+        "clap",
+        "glam",
+        "gilrs",
+        "image",
+    ]
+    .map(str::to_owned)
+    .into()
+}
+
 #[test]
 fn the_checks_catch_made_up_breaks() {
     let tree = vec![
+        // The three plants of the issue, and forms a text search missed.
+        src("ui/panel.rs", "//! Doc.\nuse crate::{app, state};\n"),
+        src("scene/x.rs", "//! Doc.\nuse std::{fs, path::Path};\n"),
+        src("state/y.rs", "//! Doc.\nuse crate::render;\n"),
         src(
             "mesh/read.rs",
-            "//! Doc.\nuse std::fs;\n// wgpu:: in a comment is fine\n",
+            "//! Doc.\nuse std::{\n    collections::BTreeMap,\n    fs::File,\n};\n// wgpu:: in a comment is fine\nfn f() { let _ = std::process::id(); }\n",
         ),
-        src("ui/panel.rs", "//! Doc.\nuse crate::app::ViewerApp;\n"),
-        src("render/x.rs", "//! Doc.\nfn f(_: egui::Ui) {}\n"),
-        src("app/mod.rs", "//! Doc.\nuse crate::ui::panel;\n"),
-        src("state/mod.rs", "no doc here\n"),
+        src(
+            "scene/derive.rs",
+            "//! Doc.\n#[derive(Clone, clap::ValueEnum)]\nenum E { A }\n",
+        ),
+        src("control/pad.rs", "//! Doc.\nfn f(_: gilrs::Gilrs) {}\n"),
+        src(
+            "render/x.rs",
+            "//! Doc.\nuse egui_wgpu::Renderer;\nfn f(_: egui::Ui) {}\n",
+        ),
+        src(
+            "ui/files.rs",
+            "//! Doc.\nfn f() { crate::files::save(); }\n",
+        ),
+        src(
+            "app/mod.rs",
+            "//! Doc.\nmod inner { use super::super::ui::panel; }\n",
+        ),
+        src(
+            "files/mod.rs",
+            "//! Doc.\nextern crate image;\nuse self::x::*;\n",
+        ),
+        src("state/mod.rs", "// no doc here\n"),
         src("app/big.rs", &"//! Doc.\n".repeat(MAX_APP_UI_LINES + 1)),
     ];
-    assert_eq!(impure_uses(&tree), ["mesh/read.rs:2: std::fs"]);
+    let crates = made_up_crates();
     assert_eq!(
-        layer_breaks(&tree),
-        ["ui/panel.rs:2: crate::app", "render/x.rs:2: egui::"]
+        forbidden(&tree, &crates),
+        [
+            "ui/panel.rs:2: ui may not use crate::app",
+            "scene/x.rs:2: scene may not use std::fs",
+            "state/y.rs:2: state may not use crate::render",
+            "mesh/read.rs:4: mesh may not use std::fs",
+            "mesh/read.rs:7: mesh may not use std::process",
+            "scene/derive.rs:2: scene may not use clap",
+            "control/pad.rs:2: control may not use gilrs",
+            "render/x.rs:2: render may not use egui_wgpu",
+            "render/x.rs:3: render may not use egui",
+            "ui/files.rs:2: ui may not use crate::files",
+        ]
     );
-    let graph = module_graph(&tree);
-    assert_eq!(
-        import_loop(&graph).as_deref(),
-        Some("app → ui → app"),
-        "{graph:?}"
-    );
+    // The file's own module (`self::x`) and a crate it may use (image in files) pass.
+    let (g, _) = graph(&tree, &crates);
+    assert_eq!(import_loop(&g).as_deref(), Some("app → ui → app"), "{g:?}");
     assert_eq!(undocumented(&tree), ["state/mod.rs"]);
     assert_eq!(oversized(&tree).len(), 1);
+    // Reaching IO round another module: state → files, anim → render, control → render.
+    let around = vec![
+        src("state/a.rs", "use crate::files::save;"),
+        src("anim/a.rs", "use crate::render::Gpu;"),
+        src("control/a.rs", "fn f() { crate::render::go(); }"),
+        src("files/a.rs", "use std::fs;"),
+        src("render/a.rs", "use wgpu::Device;"),
+    ];
+    assert_eq!(
+        reaches_impurity(&around, &crates),
+        [
+            "control reaches wgpu (render/a.rs:1: wgpu) through control → render",
+            "anim reaches wgpu (render/a.rs:1: wgpu) through anim → render",
+            "state reaches std::fs (files/a.rs:1: std::fs) through state → files",
+        ]
+    );
     // A loop round three modules is found too, and a tree without one has none.
     let three = vec![
         src("a/mod.rs", "use crate::b::X;"),
@@ -282,7 +526,7 @@ fn the_checks_catch_made_up_breaks() {
         src("c/mod.rs", "use crate::a::X;"),
     ];
     assert_eq!(
-        import_loop(&module_graph(&three)).as_deref(),
+        import_loop(&graph(&three, &crates).0).as_deref(),
         Some("a → b → c → a")
     );
     let line = vec![
@@ -290,5 +534,5 @@ fn the_checks_catch_made_up_breaks() {
         src("b/mod.rs", "use crate::c::X;"),
         src("c/mod.rs", ""),
     ];
-    assert_eq!(import_loop(&module_graph(&line)), None);
+    assert_eq!(import_loop(&graph(&line, &crates).0), None);
 }
