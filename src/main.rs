@@ -54,7 +54,8 @@ fn main() -> ExitCode {
         },
     };
     match result {
-        Ok(()) => ExitCode::SUCCESS,
+        // A window closed by an interrupt exits as the interrupt asks (130, 143).
+        Ok(()) => hyperarc::files::interrupted().map_or(ExitCode::SUCCESS, ExitCode::from),
         // A closed pipe (`hyperarc … | head`) ends quietly, as Unix tools do.
         Err(e) if matches!(e.downcast_ref(), Some(OutputError::BrokenPipe)) => {
             ExitCode::from(BROKEN_PIPE_STATUS)

@@ -185,15 +185,17 @@ impl Animation {
     pub fn sample_times(&self, fps: f64) -> Result<Vec<f64>, AnimError> {
         if !(fps.is_finite() && fps > 0.0 && fps <= 1000.0) {
             return Err(AnimError::Argument(format!(
-                "frame rate {fps} must be more than 0 and at most 1000 frames per second"
+                "frame rate {} must be more than 0 and at most 1000 frames per second",
+                crate::scene::limits::shown_number(fps)
             )));
         }
         let (start, end) = (self.start(), self.end());
         let steps = ((end - start) * fps + 1e-9).floor();
         if steps >= MAX_FRAMES as f64 {
             return Err(AnimError::Argument(format!(
-                "{:.0} s at {fps} fps is more than {MAX_FRAMES} frames",
-                end - start
+                "{} s at {} fps is more than {MAX_FRAMES} frames",
+                crate::scene::limits::shown_number(end - start),
+                crate::scene::limits::shown_number(fps)
             )));
         }
         let mut times: Vec<f64> = (0..=steps as usize)

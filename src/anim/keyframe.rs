@@ -9,8 +9,9 @@ use super::Interpolation;
 /// The animation file format version this build writes and reads.
 pub const ANIMATION_VERSION: u32 = 1;
 
-/// The largest key time or hold, in seconds (about 115 days): beyond it, f64 frame times
-/// 1 ms apart start to coincide.
+/// The largest key time or hold, in seconds (about 115 days): longer than any animation
+/// needs, and far from where f64 frame times 1 ms apart coincide (about 4.5e12 s, where
+/// the issue's 1e15 s repeated sample times).
 pub const MAX_KEY_TIME: f64 = 1e7;
 
 /// The smallest time between two keys, and the least motion left after a hold (seconds).
@@ -340,8 +341,8 @@ impl Animation {
                 return Err(bad(
                     i,
                     format!(
-                        "time {} s is beyond ±{MAX_KEY_TIME:e} s, where frame times at 1000 fps \
-                         would no longer be told apart",
+                        "time {} s is beyond ±{MAX_KEY_TIME:e} s (115 days), longer than any \
+                         animation; far out, frame times 1 ms apart would coincide",
                         crate::scene::limits::shown_number(k.time)
                     ),
                 ));

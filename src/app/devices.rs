@@ -66,7 +66,8 @@ impl ViewerApp {
                 self.devices.mouse.path().display()
             ),
         };
-        if self.devices.mouse.trying() {
+        if self.devices.mouse.trying() && self.devices.mouse.absent() != &spacenav::Absent::NoAnswer
+        {
             // The attempt's answer is read on a later frame: ask for one.
             ctx.request_repaint_after(Duration::from_millis(100));
         }

@@ -102,6 +102,13 @@ pub fn run(open: Option<&str>) -> anyhow::Result<()> {
         native_options([1280.0, 800.0]),
         Box::new(move |cc| {
             let mut app = ViewerApp::new(cc, samples_for(cc));
+            // Ctrl-C or SIGTERM closes the window as its close button does, so the last
+            // autosave is written.
+            let ctx = cc.egui_ctx.clone();
+            crate::files::on_interrupt_close_with(Box::new(move || {
+                ctx.send_viewport_cmd(egui::ViewportCommand::Close);
+                ctx.request_repaint();
+            }));
             app.frame_stats = frame_stats::FrameStats::from_env();
             if let Some(target) = &open {
                 app.open_target(target);

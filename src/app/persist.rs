@@ -21,29 +21,40 @@ use std::time::{Duration, Instant};
 /// Seconds from the first unsaved change to its write.
 pub const AUTOSAVE_SECONDS: f64 = 1.0;
 
+/// Seconds from a change of the orientation alone to its write: while auto-rotate or
+/// playback turns the view, the settings are not rewritten every second.
+pub const POSE_SECONDS: f64 = 10.0;
+
 /// When a kept state's write is due: [`AUTOSAVE_SECONDS`] after its first unsaved change.
 #[derive(Debug, Default, Clone, Copy)]
 pub struct Deadline {
     since: Option<Instant>,
+    /// Seconds from `since` to the write.
+    after: f64,
 }
 
 impl Deadline {
-    /// Notes whether the state has unsaved changes at `now`; true when its write is due
-    /// (`now_please`: at once, as on focus loss or exit).
-    pub fn due(&mut self, dirty: bool, now: Instant, now_please: bool) -> bool {
+    /// Notes whether the state has unsaved changes at `now`; true when its write is due,
+    /// `after` seconds from the first change (the smallest asked for since then wins), or
+    /// at once with `now_please` (focus loss, exit).
+    pub fn due_after(&mut self, dirty: bool, now: Instant, now_please: bool, after: f64) -> bool {
         if !dirty {
             self.since = None;
             return false;
         }
+        if self.since.is_none() {
+            self.after = after;
+        }
+        self.after = self.after.min(after);
         let since = *self.since.get_or_insert(now);
-        now_please || now.saturating_duration_since(since).as_secs_f64() >= AUTOSAVE_SECONDS
+        now_please || now.saturating_duration_since(since).as_secs_f64() >= self.after
     }
 
     /// How long until the pending write is due; `None` with nothing pending.
     #[must_use]
     pub fn wait(&self, now: Instant) -> Option<Duration> {
         let since = self.since?;
-        let due = since + Duration::from_secs_f64(AUTOSAVE_SECONDS);
+        let due = since + Duration::from_secs_f64(self.after.max(0.0));
         Some(due.saturating_duration_since(now))
     }
 
@@ -64,7 +75,7 @@ struct Job {
 /// over, so an exit never cuts a write short.
 pub struct Writer {
     jobs: Option<mpsc::Sender<Job>>,
-    failures: mpsc::Receiver<String>,
+    failures: mpsc::Receiver<(&'static str, String)>,
     thread: Option<std::thread::JoinHandle<()>>,
 }
 
@@ -79,7 +90,7 @@ impl Writer {
             .spawn(move || {
                 for job in inbox {
                     if let Err(e) = write(&job) {
-                        let _ = report.send(format!("{} not saved: {e:#}", job.what));
+                        let _ = report.send((job.what, format!("{} not saved: {e:#}", job.what)));
                         wake();
                     }
                 }
@@ -97,7 +108,13 @@ impl Writer {
     }
 
     /// Hands `bytes` over to be written to `path`; `what` names the state in messages.
-    pub fn send(&self, path: PathBuf, bytes: Vec<u8>, what: &'static str) -> Option<String> {
+    /// A failure when no thread runs comes back at once.
+    pub fn send(
+        &self,
+        path: PathBuf,
+        bytes: Vec<u8>,
+        what: &'static str,
+    ) -> Option<(&'static str, String)> {
         let job = Job { path, bytes, what };
         let job = match &self.jobs {
             Some(tx) => match tx.send(job) {
@@ -106,13 +123,16 @@ impl Writer {
             },
             None => job,
         };
-        write(&job)
-            .err()
-            .map(|e| format!("{what} not saved: {e:#}", what = job.what))
+        write(&job).err().map(|e| {
+            (
+                job.what,
+                format!("{what} not saved: {e:#}", what = job.what),
+            )
+        })
     }
 
-    /// The failures reported since the last call.
-    pub fn failures(&self) -> Vec<String> {
+    /// The failures reported since the last call: the state and the message.
+    pub fn failures(&self) -> Vec<(&'static str, String)> {
         self.failures.try_iter().collect()
     }
 
@@ -168,13 +188,34 @@ impl<T: Clone + PartialEq> Kept<T> {
 
     /// The value to write now, if it changed and its write is due; marks it as handed over.
     pub fn take_due(&mut self, value: &T, now: Instant, now_please: bool) -> Option<PathBuf> {
+        self.take_due_after(value, now, now_please, |_, _| AUTOSAVE_SECONDS)
+    }
+
+    /// [`Self::take_due`] with the delay a change deserves: `after(written, value)`.
+    pub fn take_due_after(
+        &mut self,
+        value: &T,
+        now: Instant,
+        now_please: bool,
+        after: impl Fn(&T, &T) -> f64,
+    ) -> Option<PathBuf> {
         let path = self.path.clone()?;
         let dirty = self.written.as_ref() != Some(value);
-        if !self.deadline.due(dirty, now, now_please) {
+        let seconds = self
+            .written
+            .as_ref()
+            .filter(|_| dirty)
+            .map_or(AUTOSAVE_SECONDS, |w| after(w, value));
+        if !self.deadline.due_after(dirty, now, now_please, seconds) {
             return None;
         }
         self.mark_written(value);
         Some(path)
+    }
+
+    /// The last write failed: the value counts as unsaved again, and is retried.
+    pub fn forget(&mut self) {
+        self.written = None;
     }
 
     /// How long until a pending write is due.
@@ -213,24 +254,40 @@ impl Persist {
         now: Instant,
         now_please: bool,
     ) -> (Vec<String>, Option<Duration>) {
-        let mut failures = self.writer.failures();
+        let mut failed = self.writer.failures();
         if let Some(path) = self.animation.take_due(&state.animation, now, now_please) {
             match state.animation.to_json() {
-                Ok(json) => failures.extend(self.writer.send(path, json.into_bytes(), "Autosave")),
-                Err(e) => failures.push(format!("Autosave not saved: {e}")),
+                Ok(json) => failed.extend(self.writer.send(path, json.into_bytes(), "Autosave")),
+                Err(e) => failed.push(("Autosave", format!("Autosave not saved: {e}"))),
             }
         }
-        if let Some(path) = self.settings.take_due(state, now, now_please) {
+        let after = |written: &crate::state::ViewerState, now: &crate::state::ViewerState| {
+            let mut same_but_pose = written.clone();
+            same_but_pose.base = now.base;
+            if same_but_pose == *now {
+                POSE_SECONDS
+            } else {
+                AUTOSAVE_SECONDS
+            }
+        };
+        if let Some(path) = self.settings.take_due_after(state, now, now_please, after) {
             match serde_json::to_vec(state) {
-                Ok(json) => failures.extend(self.writer.send(path, json, "Settings")),
-                Err(e) => failures.push(format!("Settings not saved: {e}")),
+                Ok(json) => failed.extend(self.writer.send(path, json, "Settings")),
+                Err(e) => failed.push(("Settings", format!("Settings not saved: {e}"))),
+            }
+        }
+        // What failed is unsaved still: it is tried again at its next deadline.
+        for (what, _) in &failed {
+            match *what {
+                "Autosave" => self.animation.forget(),
+                _ => self.settings.forget(),
             }
         }
         let wait = [self.animation.wait(now), self.settings.wait(now)]
             .into_iter()
             .flatten()
             .min();
-        (failures, wait)
+        (failed.into_iter().map(|(_, m)| m).collect(), wait)
     }
 
     /// Writes everything changed and waits until it is on disk (at exit).
@@ -261,20 +318,71 @@ mod tests {
     fn the_write_is_due_by_the_clock_from_the_first_change() {
         let t0 = Instant::now();
         let mut d = Deadline::default();
-        assert!(!d.due(false, t0, false));
+        assert!(!d.due_after(false, t0, false, AUTOSAVE_SECONDS));
         assert_eq!(d.wait(t0), None);
-        assert!(!d.due(true, t0, false));
+        assert!(!d.due_after(true, t0, false, AUTOSAVE_SECONDS));
         let later = t0 + Duration::from_millis(500);
         // Further changes do not push the deadline back.
-        assert!(!d.due(true, later, false));
+        assert!(!d.due_after(true, later, false, AUTOSAVE_SECONDS));
         assert_eq!(
             d.wait(later),
             Some(Duration::from_secs_f64(AUTOSAVE_SECONDS) - Duration::from_millis(500))
         );
-        assert!(d.due(true, t0 + Duration::from_secs_f64(AUTOSAVE_SECONDS), false));
+        assert!(d.due_after(
+            true,
+            t0 + Duration::from_secs_f64(AUTOSAVE_SECONDS),
+            false,
+            AUTOSAVE_SECONDS
+        ));
         // Focus loss or exit: at once.
         let mut e = Deadline::default();
-        assert!(e.due(true, t0, true));
+        assert!(e.due_after(true, t0, true, AUTOSAVE_SECONDS));
+    }
+
+    #[test]
+    fn a_change_of_the_orientation_alone_waits_longer() {
+        let t0 = Instant::now();
+        let mut k = Kept::<(u32, u32)> {
+            path: Some(PathBuf::from("x")),
+            ..Kept::default()
+        };
+        // The second field plays the pose: changing it alone waits POSE_SECONDS.
+        let after = |w: &(u32, u32), v: &(u32, u32)| {
+            if w.0 == v.0 {
+                POSE_SECONDS
+            } else {
+                AUTOSAVE_SECONDS
+            }
+        };
+        k.mark_written(&(1, 1));
+        let just_after = t0 + Duration::from_secs_f64(AUTOSAVE_SECONDS + 0.1);
+        assert_eq!(k.take_due_after(&(1, 2), t0, false, after), None);
+        assert_eq!(
+            k.take_due_after(&(1, 3), just_after, false, after),
+            None,
+            "pose only"
+        );
+        let later = t0 + Duration::from_secs_f64(POSE_SECONDS);
+        assert!(k.take_due_after(&(1, 3), later, false, after).is_some());
+        // Any other change is due after AUTOSAVE_SECONDS, counted from the first change.
+        assert_eq!(k.take_due_after(&(1, 4), later, false, after), None);
+        assert_eq!(
+            k.take_due_after(&(2, 4), later + Duration::from_secs_f64(0.5), false, after),
+            None
+        );
+        assert!(
+            k.take_due_after(
+                &(2, 4),
+                later + Duration::from_secs_f64(AUTOSAVE_SECONDS),
+                false,
+                after
+            )
+            .is_some()
+        );
+        // A failed write is retried: the value counts as unsaved.
+        k.forget();
+        assert_eq!(k.take_due_after(&(2, 4), later, false, after), None);
+        assert!(k.take_due_after(&(2, 4), later, true, after).is_some());
     }
 
     #[test]

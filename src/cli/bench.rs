@@ -25,8 +25,8 @@ pub struct BenchArgs {
     /// Target height.
     #[arg(long, default_value_t = 800)]
     pub height: u32,
-    /// Time spent per measurement, seconds (at least 3 frames are timed); with
-    /// `--window`, how long the window turns [default: 1.5, with --window 5].
+    /// Time spent per measurement, seconds (at least 3 frames are timed, 1 below 0.1 s);
+    /// with `--window`, how long the window turns [default: 1.5, with --window 5].
     #[arg(value_parser = super::number::f64_arg, long)]
     pub seconds: Option<f64>,
     /// Largest synthetic mesh, edges.
@@ -50,7 +50,7 @@ pub struct BenchArgs {
     pub json: bool,
 }
 
-/// The shortest time per measurement `--seconds` takes (at least 3 frames are timed anyway).
+/// The shortest time per measurement `--seconds` takes (a frame is timed anyway).
 const MIN_SECONDS: f64 = 0.01;
 
 /// The longest: ten minutes a row is already longer than any honest benchmark needs.
@@ -89,7 +89,8 @@ pub fn run(args: &BenchArgs) -> anyhow::Result<()> {
     let seconds = args.seconds.unwrap_or(if args.window { 5.0 } else { 1.5 });
     if !(MIN_SECONDS..=MAX_SECONDS).contains(&seconds) {
         anyhow::bail!(
-            "--seconds {seconds} is outside {MIN_SECONDS}..={MAX_SECONDS} (the time per measurement)"
+            "--seconds {} is outside {MIN_SECONDS}..={MAX_SECONDS} (the time per measurement)",
+            crate::scene::limits::shown_number(seconds)
         );
     }
     if args.window {
@@ -405,7 +406,14 @@ pub(super) fn time_path(
             cpu.push((t1 - t0).as_secs_f64() * 1e3);
             total.push((t2 - t0).as_secs_f64() * 1e3);
         }
-        if cpu.len() >= 3 && started.elapsed() > budget {
+        // A median of 3 frames at least, except for a smoke run (--seconds under 0.1),
+        // which times one: 3 frames of a million edges on lavapipe take seconds each.
+        let least = if budget < Duration::from_millis(100) {
+            1
+        } else {
+            3
+        };
+        if cpu.len() >= least && started.elapsed() > budget {
             break;
         }
     }

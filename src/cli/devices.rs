@@ -68,7 +68,10 @@ pub fn run(args: &DevicesArgs) -> anyhow::Result<()> {
         return Ok(());
     };
     if !(0.1..=3600.0).contains(&seconds) {
-        anyhow::bail!("--watch takes 0.1 to 3600 seconds, got {seconds}");
+        anyhow::bail!(
+            "--watch takes 0.1 to 3600 seconds, got {}",
+            crate::scene::limits::shown_number(seconds)
+        );
     }
     let settings = DeviceSettings::default();
     let mut rot = Rot4::IDENTITY;

@@ -1,24 +1,12 @@
 //! Numbers typed on the command line, read so that messages can echo what was typed: a
 //! value too large for the type is refused as typed ("1e308"), not after it became `inf`.
-
-/// The typed text as messages echo it: at most 24 characters.
-fn shown(text: &str) -> String {
-    let t = text.trim();
-    if t.chars().count() > 24 {
-        format!("{}…", t.chars().take(24).collect::<String>())
-    } else {
-        t.to_owned()
-    }
-}
+//! clap's message already quotes the value, so these reasons do not repeat it.
 
 /// A finite number that fits a 32-bit float.
 pub fn f32_arg(text: &str) -> Result<f32, String> {
     let x = f64_arg(text)?;
     if x.abs() > f64::from(f32::MAX) {
-        return Err(format!(
-            "{} is beyond the largest 32-bit number (±3.4e38)",
-            shown(text)
-        ));
+        return Err("beyond the largest 32-bit number (±3.4e38)".to_owned());
     }
     Ok(x as f32)
 }
@@ -27,8 +15,8 @@ pub fn f32_arg(text: &str) -> Result<f32, String> {
 pub fn f64_arg(text: &str) -> Result<f64, String> {
     match text.trim().parse::<f64>() {
         Ok(x) if x.is_finite() => Ok(x),
-        Ok(_) => Err(format!("{} is not a finite number", shown(text))),
-        Err(_) => Err(format!("{} is not a number", shown(text))),
+        Ok(_) => Err("not a finite number".to_owned()),
+        Err(_) => Err("not a number".to_owned()),
     }
 }
 

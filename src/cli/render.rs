@@ -287,7 +287,10 @@ pub fn run(args: &RenderArgs) -> anyhow::Result<()> {
     let mode = args.stereo.unwrap_or_default();
     let angle = args.eye_angle.unwrap_or(stereo::DEFAULT_EYE_ANGLE_DEG);
     if !stereo::EYE_ANGLE_DEG.contains(&angle) {
-        anyhow::bail!("--eye-angle takes 0 to 20 degrees, got {angle}");
+        anyhow::bail!(
+            "--eye-angle takes 0 to 20 degrees, got {}",
+            crate::scene::limits::shown_number(f64::from(angle))
+        );
     }
     if matches!(mode, StereoMode::SideBySide | StereoMode::CrossEye)
         && (args.width < 2 || args.width % 2 == 1)

@@ -167,15 +167,24 @@ impl FolderLock {
                 Err(e) if e.kind() == std::io::ErrorKind::AlreadyExists => {
                     super::cleanup::unregister(&path);
                     let holder = std::fs::read_to_string(&path).unwrap_or_default();
-                    let alive = holder
-                        .trim()
-                        .parse::<u32>()
-                        .is_ok_and(|pid| Path::new(&format!("/proc/{pid}")).exists());
+                    let alive = match holder.trim().parse::<u32>() {
+                        Ok(pid) => Path::new(&format!("/proc/{pid}")).exists(),
+                        // Made but not yet written by the export that made it: held, unless
+                        // it has been so for a while (its export died first).
+                        Err(_) => std::fs::metadata(&path)
+                            .and_then(|m| m.modified())
+                            .ok()
+                            .and_then(|t| t.elapsed().ok())
+                            .is_none_or(|age| age < std::time::Duration::from_secs(10)),
+                    };
                     if alive {
+                        let who = match holder.trim() {
+                            "" => "another export".to_owned(),
+                            pid => format!("another export (process {pid})"),
+                        };
                         anyhow::bail!(
-                            "another export (process {}) is writing frames into {}; wait for it \
-                             to end or choose another folder",
-                            holder.trim(),
+                            "{who} is writing frames into {}; wait for it to end or choose \
+                             another folder",
                             dir.display()
                         );
                     }
@@ -236,7 +245,7 @@ const GIF_FPS: std::ops::RangeInclusive<f64> = (100.0 / 65_535.0)..=100.0;
 fn check_gif_fps(fps: f64) -> anyhow::Result<()> {
     if !GIF_FPS.contains(&fps) {
         anyhow::bail!(
-            "a GIF plays 0.0016 to 100 fps (its frame delays are whole hundredths of a second, \
+            "a GIF plays 0.00153 to 100 fps (its frame delays are whole hundredths of a second, \
              at most 655 s), got {}; export PNG frames or an MP4 for {}",
             crate::scene::limits::shown_number(fps),
             if fps > 100.0 {

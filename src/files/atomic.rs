@@ -223,7 +223,18 @@ pub fn commit_pair(first: AtomicFile, second: AtomicFile) -> anyhow::Result<()> 
     let first_dest = first.dest.clone();
     let backup = first.tmp.with_extension("old");
     super::cleanup::register(&backup);
-    let kept = first_dest.is_file() && std::fs::hard_link(&first_dest, &backup).is_ok();
+    let old = first_dest.is_file();
+    // A hard link where the file system has them, else a copy.
+    let kept = old
+        && (std::fs::hard_link(&first_dest, &backup).is_ok()
+            || std::fs::copy(&first_dest, &backup).is_ok());
+    if old && !kept {
+        super::cleanup::unregister(&backup);
+        anyhow::bail!(
+            "cannot write {}: no copy of the old file could be kept to write the pair safely",
+            first_dest.display()
+        );
+    }
     let drop_backup = || {
         let _ = std::fs::remove_file(&backup);
         super::cleanup::unregister(&backup);

@@ -15,7 +15,7 @@ pub use animate::{
     ffmpeg_available, gif_delay_cs,
 };
 pub use atomic::{AtomicFile, check_destination, write_atomic};
-pub use cleanup::on_interrupt_remove_temporaries;
+pub use cleanup::{interrupted, on_interrupt_close_with, on_interrupt_remove_temporaries};
 pub use complete::{common_prefix, complete_path};
 pub use model3::{model_glb, model_obj, model_stl, write_model};
 pub use read::{MAX_DOCUMENT_BYTES, MAX_MESH_FILE_BYTES, decode, file_head, read_text};

@@ -36,7 +36,7 @@ impl std::fmt::Display for CellShape {
         let faces: Vec<String> = self
             .faces
             .iter()
-            .map(|(sides, n)| format!("{n} {sides}-gons"))
+            .map(|(sides, n)| format!("{n} {sides}-gon{}", if *n == 1 { "" } else { "s" }))
             .collect();
         write!(f, "{} vertices, {}", self.vertices, faces.join(" and "))
     }

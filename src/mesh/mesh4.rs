@@ -6,7 +6,10 @@ use glam::Vec4;
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum MeshError {
     /// An edge or face names a vertex that does not exist.
-    #[error("{what} {index} refers to vertex {vertex}, but there are only {count} vertices")]
+    #[error(
+        "{what} {index} refers to vertex {vertex}, but there {}",
+        if *count == 1 { "is only 1 vertex".to_owned() } else { format!("are only {count} vertices") }
+    )]
     VertexOutOfRange {
         /// "edge" or "face".
         what: &'static str,

@@ -289,7 +289,11 @@ pub fn parse_off4(text: &str, name: &str) -> Result<(Mesh4, OffKind), OffError> 
         if f.len() < 3 {
             return Err(err(
                 l,
-                format!("face {i} has {} vertices; a face needs at least 3", f.len()),
+                format!(
+                    "face {i} has {} vert{}; a face needs at least 3",
+                    f.len(),
+                    if f.len() == 1 { "ex" } else { "ices" }
+                ),
             ));
         }
         if let Some(c) = trailing_color(l, &t[f.len() + 1..])? {

@@ -46,9 +46,15 @@ pub fn read(
             ambiguous: false,
         })
     };
-    // Geomview's nOFF 4 reads as OFF with cells when it has them; else as OOGL.
-    if n_off && let Ok(m) = as_off(text) {
-        return Ok(m);
+    // Geomview's nOFF 4 reads as OFF with cells when it has them; else as OOGL, whose
+    // reader is not line-based. When the OOGL reading leaves data unread (a vertex line
+    // of 5 numbers shifts everything after it), the OFF reader's error is the one to give.
+    let mut off_error = None;
+    if n_off {
+        match as_off(text) {
+            Ok(m) => return Ok(m),
+            Err(e) => off_error = Some(e),
+        }
     }
     if stella {
         // Stella4D/Miratope 4OFF: V F E C on the counts line.
@@ -57,7 +63,22 @@ pub fn read(
             problem,
         });
     }
-    let mut read = parse_oogl(file, text, reading, resolve)?;
+    let read = parse_oogl(file, text, reading, resolve);
+    let mut read = match (read, off_error) {
+        (Ok(r), Some(problem)) if r.notes.iter().any(|n| n.contains("was not read")) => {
+            return Err(ReadError::Off {
+                file: file.to_owned(),
+                problem,
+            });
+        }
+        (Err(_), Some(problem)) => {
+            return Err(ReadError::Off {
+                file: file.to_owned(),
+                problem,
+            });
+        }
+        (r, _) => r?,
+    };
     read.mesh = read.mesh.renamed(&stem);
     Ok(read)
 }

@@ -320,12 +320,12 @@ fn sizes_and_meshes_beyond_the_limits_are_refused_before_allocating() {
         case(
             "bench NaN",
             &["bench", "--seconds", "NaN"],
-            End::Fails("for '--seconds <SECONDS>': NaN is not a finite number"),
+            End::Fails("invalid value 'NaN' for '--seconds <SECONDS>': not a finite number"),
         ),
         case(
             "bench inf",
             &["bench", "--seconds", "inf"],
-            End::Fails("inf is not a finite number"),
+            End::Fails("'inf' for '--seconds <SECONDS>': not a finite number"),
         ),
         case(
             "bench negative",
@@ -622,7 +622,7 @@ fn nonsense_values_name_the_value_and_its_range() {
         case(
             "--slice NaN",
             &["render", "--slice", "NaN", "-o", &out],
-            End::Fails("for '--slice <H>': NaN is not a finite number"),
+            End::Fails("invalid value 'NaN' for '--slice <H>': not a finite number"),
         ),
         case(
             "slice --offset inf",

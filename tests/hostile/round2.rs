@@ -163,7 +163,9 @@ fn a_spacenav_path_that_is_not_a_socket_is_named_as_such() {
 
 /// The memory rule of the README: reading an accepted mesh file takes at most
 /// [`MESH_MEMORY_FACTOR`] times its size plus [`MESH_MEMORY_BASE`] KiB of address space.
-const MESH_MEMORY_FACTOR: u64 = 8;
+/// The worst case is a file of short face lines (`3 0 1 2`: 8 bytes, and a vector of its
+/// own in the mesh, about 56 bytes with the allocator's).
+const MESH_MEMORY_FACTOR: u64 = 24;
 const MESH_MEMORY_BASE: u64 = 64 << 10;
 
 /// An nOFF 4 strip of `n` vertices and `n - 2` triangles.
@@ -194,6 +196,23 @@ fn reading_a_mesh_takes_memory_in_proportion_to_its_size() {
         "{}",
         o.stdout
     );
+    // The worst case: a million faces of one short line each (8 MB).
+    let mut faces = String::from("nOFF 4\n4 1000000 0\n0 0 0 1\n1 0 0 0\n0 1 0 0\n0 0 1 0\n");
+    faces.push_str(&"3 0 1 2\n".repeat(1_000_000));
+    let faces = f.write("faces.off", &faces);
+    let size_kib = std::fs::metadata(&faces).expect("size").len() >> 10;
+    let limit = MESH_MEMORY_FACTOR * size_kib + MESH_MEMORY_BASE;
+    let o = run(&["mesh", "info", &faces], &[], limit);
+    assert_eq!(o.code, Some(0), "under {limit} KiB: {}", o.stderr);
+    assert!(o.stdout.contains("1000000 faces"), "{}", o.stdout);
+    // 600 000 empty appearance blocks: skipped in a loop, not one nested call each.
+    let blocks = format!(
+        "OFF\n3 1 3\n{}0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n",
+        "appearance {}\n".repeat(600_000)
+    );
+    let blocks = f.write("blocks.off", &blocks);
+    let o = run(&["mesh", "info", &blocks], &[], CPU_MEMORY);
+    assert_eq!(o.code, Some(0), "{}", o.stderr);
     // 120 MB of one-character tokens: sniffing the format reads the first word only, so
     // the error comes in about the file's own size, where tokenising it all took 2.9 GB.
     let ones = f.0.join("ones.txt");
@@ -323,7 +342,7 @@ fn two_frame_exports_into_one_folder_never_mix() {
     let loser = if ra.0 == Some(0) { &rb } else { &ra };
     assert_eq!(loser.0, Some(1), "{loser:?}");
     assert!(
-        loser.1.contains("another export (process") || loser.1.contains("already holds"),
+        loser.1.contains("another export") || loser.1.contains("already holds"),
         "the other is refused by name: {}",
         loser.1
     );
@@ -522,6 +541,7 @@ fn silent_accepts_are_refused_by_name() {
         &KEYS.replacen("\"p\": {\"w\": 1,", "\"p\": {\"w\": 0,", 1),
     );
     let squares = f.write("big.off", "nOFF 4\n2 0 0\n2e19 0 0 0\n1 0 0 0\n");
+    let five = f.write("five.off", "nOFF 4\n1 0 0\n0 0 0 1 7\n");
     let tiny = f.write("tiny.off", "nOFF 4\n2 0 0\n1e-23 0 0 0\n0 1e-23 0 0\n");
     let gpu = super::common::gpu::gpu_or_skip("silent_accepts").is_some();
     let cases: Vec<(Vec<&str>, bool, &str)> = vec![
@@ -554,7 +574,7 @@ fn silent_accepts_are_refused_by_name() {
         (
             vec!["animate", &anim, "--fps", "1000", "--gif", &gif, "--quiet"],
             true,
-            "a GIF plays 0.0016 to 100 fps (its frame delays are whole hundredths of a second, at most 655 s), got 1000",
+            "a GIF plays 0.00153 to 100 fps (its frame delays are whole hundredths of a second, at most 655 s), got 1000",
         ),
         (
             vec!["animate", &anim, "--fps", "0.001", "--gif", &gif, "--quiet"],
@@ -622,6 +642,12 @@ fn silent_accepts_are_refused_by_name() {
             false,
             "keyframe 1: time 1e15 s is beyond ±1e7 s",
         ),
+        // An nOFF 4 vertex line of 5 numbers, through the reader every file goes through.
+        (
+            vec!["mesh", "info", &five],
+            false,
+            "line 3: vertex 0 has 5 numbers; a 4D OFF vertex has exactly 4 coordinates",
+        ),
         // Messages fixed at their root.
         (
             vec!["keyframes", "sample", &zero_p],
@@ -636,7 +662,7 @@ fn silent_accepts_are_refused_by_name() {
         (
             vec!["render", "--blend", "1e308", "-o", &png],
             false,
-            "1e308 is beyond the largest 32-bit number (±3.4e38)",
+            "invalid value '1e308' for '--blend <BLEND>': beyond the largest 32-bit number (±3.4e38)",
         ),
         (
             vec![

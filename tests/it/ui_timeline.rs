@@ -358,6 +358,22 @@ fn autosave_writes_edits_and_a_new_app_recovers_them() {
         }
     };
     assert_eq!(saved.keyframes, h.state().state.animation.keyframes);
+    // Losing focus writes at once: the second key reaches the file with no frame after
+    // the one that lost focus.
+    h.key_press(egui::Key::K);
+    h.input_mut().events.push(egui::Event::WindowFocused(false));
+    h.step();
+    let start = std::time::Instant::now();
+    let saved = loop {
+        match hyperarc::files::load_animation(&path) {
+            Ok(a) if a.keyframes.len() == 2 => break a,
+            _ if start.elapsed().as_secs() < 5 => {
+                std::thread::sleep(std::time::Duration::from_millis(20))
+            }
+            other => panic!("focus loss did not write the autosave: {other:?}"),
+        }
+    };
+    assert_eq!(saved.keyframes, h.state().state.animation.keyframes);
     let Some(mut h2) = harness("autosave recovery") else {
         return;
     };

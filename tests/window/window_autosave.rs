@@ -139,6 +139,12 @@ fn keys_reach_the_autosave_while_the_window_idles_and_survive_kill_9() {
     // A crash before the settings were kept: only the autosave has the keys, and the new
     // window takes them back (and keeps them in its own settings within the deadline).
     std::fs::remove_file(&settings).expect("the settings file is there to remove");
+    // eframe's own store too, if it was written: only the autosave may bring the keys back.
+    for e in std::fs::read_dir(&store).expect("the store").flatten() {
+        if e.file_name() != "autosave.anim.json" {
+            let _ = std::fs::remove_file(e.path());
+        }
+    }
     let _second = viewer(&x.display, &dir);
     let start = Instant::now();
     assert_eq!(
@@ -152,6 +158,51 @@ fn keys_reach_the_autosave_while_the_window_idles_and_survive_kill_9() {
             .flatten()
             .all(|e| !e.file_name().to_string_lossy().ends_with(".tmp")),
         "no temporary file left in the store"
+    );
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn sigterm_closes_the_window_as_its_close_button_does_and_keeps_the_keys() {
+    let Some(x) = xvfb("sigterm_closes_the_window", 5) else {
+        return;
+    };
+    if common::gpu::gpu_or_skip("sigterm_closes_the_window").is_none() {
+        return;
+    }
+    let dir = std::env::temp_dir().join(format!("hyperarc-sigterm-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).expect("a scratch folder");
+    let autosave = dir.join("hyperarc").join("autosave.anim.json");
+    let mut v = viewer(&x.display, &dir);
+    wait_for_window(&x.display);
+    xdotool(&x.display, &["key", "k"]);
+    std::thread::sleep(Duration::from_millis(150));
+    xdotool(&x.display, &["key", "k"]);
+    // At once, before the autosave's deadline.
+    let pid = v.0.id().to_string();
+    let sent = Command::new("kill").args(["-TERM", &pid]).status();
+    assert!(sent.is_ok_and(|s| s.success()), "kill -TERM");
+    let start = Instant::now();
+    let status = loop {
+        if let Some(s) = v.0.try_wait().expect("wait") {
+            break s;
+        }
+        assert!(
+            start.elapsed() < Duration::from_secs(20),
+            "still running 20 s after SIGTERM"
+        );
+        std::thread::sleep(Duration::from_millis(50));
+    };
+    assert_eq!(
+        status.code(),
+        Some(143),
+        "SIGTERM exits with 143: {status:?}"
+    );
+    assert_eq!(
+        keys_in(&autosave, 2, Instant::now(), Duration::from_secs(1)),
+        Some(2),
+        "the keys were written as the window closed"
     );
     let _ = std::fs::remove_dir_all(&dir);
 }

@@ -131,36 +131,39 @@ impl<'a> Tokens<'a> {
     /// The next token after `appearance { … }` blocks (nested braces included) are
     /// dropped; they have no meaning for Hyperarc.
     fn filtered_next(&mut self) -> Option<(usize, &'a str)> {
-        let tok = self.raw_next()?;
-        if tok.1 != "appearance" {
-            return Some(tok);
-        }
-        // The `{` may be on a later line.
-        match self.raw_next() {
-            Some((_, "{")) => {}
-            Some(next) => {
-                self.raw.push_front(next);
+        // A loop, not a call after each block: a file of a million `appearance {}` must
+        // not nest a million calls.
+        loop {
+            let tok = self.raw_next()?;
+            if tok.1 != "appearance" {
                 return Some(tok);
             }
-            None => return Some(tok),
-        }
-        let mut depth = 1usize;
-        while depth > 0 {
+            // The `{` may be on a later line.
             match self.raw_next() {
-                Some((_, "{")) => depth += 1,
-                Some((_, "}")) => depth -= 1,
-                Some(_) => {}
-                None => {
-                    self.error = Some(OoglError::new(
-                        self.file,
-                        tok.0,
-                        "the appearance block is never closed with }",
-                    ));
-                    return None;
+                Some((_, "{")) => {}
+                Some(next) => {
+                    self.raw.push_front(next);
+                    return Some(tok);
+                }
+                None => return Some(tok),
+            }
+            let mut depth = 1usize;
+            while depth > 0 {
+                match self.raw_next() {
+                    Some((_, "{")) => depth += 1,
+                    Some((_, "}")) => depth -= 1,
+                    Some(_) => {}
+                    None => {
+                        self.error = Some(OoglError::new(
+                            self.file,
+                            tok.0,
+                            "the appearance block is never closed with }",
+                        ));
+                        return None;
+                    }
                 }
             }
         }
-        self.filtered_next()
     }
 
     /// Reads ahead until `n` tokens are ready or the text ends.
