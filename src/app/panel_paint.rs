@@ -49,10 +49,15 @@ struct OwnedTexels {
 /// is drawn applies them all before its upload.
 type PendingOps = Arc<Mutex<Vec<TextureOp>>>;
 
+/// Textures the painter failed to take (and so does not hold): the plugin forgets them at
+/// its next frame, and their meshes go back to egui.
+type Failed = Arc<Mutex<HashSet<u64>>>;
+
 /// The egui plugin: see the module's doc.
 #[derive(Default)]
 pub struct PanelPaint {
     pending: PendingOps,
+    failed: Failed,
     /// The textures the painter will hold once the pending changes are applied.
     known: HashSet<u64>,
     /// egui frees textures after the frame that names them is drawn: these go to the
@@ -74,6 +79,14 @@ impl egui::Plugin for PanelPaint {
 
 impl PanelPaint {
     fn queue_textures(&mut self, delta: &epaint::textures::TexturesDelta) {
+        for id in self
+            .failed
+            .lock()
+            .unwrap_or_else(PoisonError::into_inner)
+            .drain()
+        {
+            self.known.remove(&id);
+        }
         let mut ops = Vec::new();
         for id in self.free_next.drain(..) {
             self.known.remove(&id);
@@ -133,6 +146,7 @@ impl PanelPaint {
                     frame: Arc::clone(&frame),
                     index: batch.0,
                     pending: Arc::clone(&self.pending),
+                    failed: Arc::clone(&self.failed),
                 };
                 *cb = egui_wgpu::Callback::new_paint_callback(screen, batch);
             }
@@ -243,6 +257,7 @@ struct BatchCallback {
     frame: Arc<FrameUi>,
     index: usize,
     pending: PendingOps,
+    failed: Failed,
 }
 
 impl egui_wgpu::CallbackTrait for BatchCallback {
@@ -260,7 +275,7 @@ impl egui_wgpu::CallbackTrait for BatchCallback {
         if self.index == 0 {
             let ops =
                 std::mem::take(&mut *self.pending.lock().unwrap_or_else(PoisonError::into_inner));
-            apply(painter, device, queue, ops);
+            apply(painter, device, queue, ops, &self.failed);
             let ppp = screen.pixels_per_point.max(f32::MIN_POSITIVE);
             let points = screen.size_in_pixels.map(|p| p as f32 / ppp);
             if let Err(e) = painter.upload(
@@ -291,7 +306,13 @@ impl egui_wgpu::CallbackTrait for BatchCallback {
     }
 }
 
-fn apply(painter: &mut UiPainter, device: &wgpu::Device, queue: &wgpu::Queue, ops: Vec<TextureOp>) {
+fn apply(
+    painter: &mut UiPainter,
+    device: &wgpu::Device,
+    queue: &wgpu::Queue,
+    ops: Vec<TextureOp>,
+    failed: &Failed,
+) {
     for op in ops {
         match op {
             TextureOp::Set { id, texels } => {
@@ -302,8 +323,14 @@ fn apply(painter: &mut UiPainter, device: &wgpu::Device, queue: &wgpu::Queue, op
                     sampling: texels.sampling,
                 };
                 if let Err(e) = painter.update_texture(device, queue, id, &view) {
-                    log::warn!("a panel texture was not updated: {e}");
+                    log::warn!("a panel texture was not updated, egui draws it: {e}");
                     painter.free_texture(id);
+                    // The plugin still counts it as held: it must hear, or the texture's
+                    // meshes would be skipped in silence.
+                    failed
+                        .lock()
+                        .unwrap_or_else(PoisonError::into_inner)
+                        .insert(id);
                 }
             }
             TextureOp::Free(id) => painter.free_texture(id),

@@ -368,3 +368,50 @@ fn the_painter_refuses_bad_texels() {
         .poll(wgpu::PollType::wait_indefinitely())
         .expect("the GPU finishes");
 }
+
+/// A texture the painter cannot take (here wider than the device allows) is freed by the
+/// painter, the plugin hears of it, and from the next frame on the meshes on it go back to
+/// egui instead of being skipped in silence.
+#[test]
+fn a_texture_the_painter_cannot_take_goes_back_to_egui() {
+    let Some(gpu) = gpu_or_skip("a_texture_the_painter_cannot_take_goes_back_to_egui") else {
+        return;
+    };
+    let wide = gpu.device.limits().max_texture_dimension_2d as usize + 1;
+    let ctx = egui::Context::default();
+    ctx.add_plugin(PanelPaint::default());
+    let raw = || {
+        let mut raw = input([200.0, 100.0], 1.0);
+        raw.max_texture_side = Some(wide);
+        raw
+    };
+    // egui checks a texture against the last frame's input: one frame first.
+    ctx.run_ui(raw(), |_| {}).textures_delta.clear();
+    let texture = ctx.load_texture(
+        "too wide",
+        egui::ColorImage::filled([wide, 1], Color32::RED),
+        egui::TextureOptions::default(),
+    );
+    let ui = |ui: &mut egui::Ui| {
+        ui.image((texture.id(), vec2(100.0, 10.0)));
+    };
+    let mut first = ctx.run_ui(raw(), ui);
+    // Every shape is ours while the plugin believes the painter holds the texture.
+    assert_eq!(
+        shape_kinds(&first).1,
+        0,
+        "all shapes are the painter's at first"
+    );
+    // egui-wgpu never gets the texture either (wgpu would refuse it); the painter's copy
+    // is tried in the callbacks' prepare, and fails.
+    let key = texture.id();
+    first.textures_delta.set.retain(|id, _| *id != key);
+    let _ = draw(&gpu, &ctx, first, Some(UiPainter::new(&gpu.device, FORMAT)));
+    let mut second = ctx.run_ui(raw(), ui);
+    second.textures_delta.clear();
+    let (_, egui_shapes) = shape_kinds(&second);
+    assert!(
+        egui_shapes >= 1,
+        "the image's mesh goes back to egui: {egui_shapes} plain shapes"
+    );
+}
