@@ -370,6 +370,7 @@ fn framed_renders_fit_the_picture_in_every_projection() {
 /// Golden images of the curved 24-cell and 120-cell, framed, which a person has looked at.
 #[test]
 fn curved_golden_images() {
+    let mut g = common::golden::Goldens::default();
     for name in ["24-cell", "120-cell"] {
         let m = mesh::builtin(name).expect("mesh");
         let Some(r) = renderer("curved_golden_images", &m) else {
@@ -383,8 +384,9 @@ fn curved_golden_images() {
         scene.camera.distance =
             framing::framed_distance(&m, &rot, &scene.projection, &scene.camera, 1.6);
         let img = r.render(&scene.view(), &rot, [480, 300]).expect("render");
-        common::golden::check_golden(&format!("curved-{name}"), &img, [480, 300]);
+        g.check(&format!("curved-{name}"), &img, [480, 300]);
     }
+    g.finish();
 }
 
 fn project_json(args: &[&str]) -> serde_json::Value {

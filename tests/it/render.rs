@@ -25,6 +25,11 @@ fn check_golden(name: &str, rgba: &[u8]) {
     common::golden::check_golden(name, rgba, [W, H]);
 }
 
+/// A test's golden cases, each reported on its own.
+fn goldens() -> common::golden::Goldens {
+    common::golden::Goldens::default()
+}
+
 /// Pixels that are not the background.
 fn lit_pixels(rgba: &[u8], background: [f32; 3]) -> usize {
     let bg = background.map(|c| (c * 255.0).round() as i32);
@@ -111,13 +116,14 @@ fn golden_images() {
     let identity = r
         .render(&scene.view(), &Rot4::IDENTITY, [W, H])
         .expect("render");
+    let mut g = goldens();
     for (name, s, rot) in cases {
         let img = r.render(&s.view(), &rot, [W, H]).expect("render");
         assert!(
             lit_pixels(&img, s.style.background) > 2000,
             "{name}: the image is (nearly) empty"
         );
-        check_golden(&name, &img);
+        g.check(&name, &img, [W, H]);
         if name.ends_with("-90") {
             // The symmetry itself, not only each picture against its own golden file:
             // only the order edges blend in (and f32 rounding) may differ.
@@ -128,6 +134,7 @@ fn golden_images() {
             );
         }
     }
+    g.finish();
     // And the check can fail: a turn that is not a symmetry differs from the identity.
     let turned = r
         .render(&scene.view(), &plane(Plane::Xw, 30.0), [W, H])
@@ -647,4 +654,64 @@ fn the_windows_shown_targets_draw_the_same_bytes_as_plain_ones() {
             differing_pixels(&a, &b)
         );
     }
+}
+
+/// The golden comparison counts against what is drawn, not the whole picture, and lists
+/// every case that failed (with its images written), not only the first.
+#[test]
+fn golden_tolerance_is_relative_to_the_drawing_and_every_failure_is_listed() {
+    let (w, h) = (100usize, 100usize);
+    let bg = [10u8, 10, 10, 255];
+    let mut expected: Vec<u8> = bg.repeat(w * h);
+    // A 10 × 10 square drawn: 100 foreground pixels.
+    for y in 0..10 {
+        for x in 0..10 {
+            expected[4 * (y * w + x)..4 * (y * w + x) + 4].copy_from_slice(&[200, 200, 200, 255]);
+        }
+    }
+    let mut two_off = expected.clone();
+    for i in [0, 1] {
+        two_off[4 * i] = 0;
+    }
+    let size = [w as u32, h as u32];
+    assert_eq!(
+        common::golden::compare("same", &expected, &expected, size),
+        None
+    );
+    // One of 100 drawn pixels may differ, not one of 10 000 pixels in all.
+    let mut one_off = expected.clone();
+    one_off[0] = 0;
+    assert_eq!(
+        common::golden::compare("one", &expected, &one_off, size),
+        None
+    );
+    let why = common::golden::compare("two", &expected, &two_off, size).expect("fails");
+    assert!(
+        why.contains("2 pixels differ (allowed 1, 1 % of the 100 drawn)"),
+        "{why}"
+    );
+    let dir = why.rsplit(" are in ").next().expect("a folder");
+    for suffix in ["expected", "actual", "diff"] {
+        assert!(
+            std::path::Path::new(dir)
+                .join(format!("two-{suffix}.png"))
+                .is_file(),
+            "{suffix} written"
+        );
+    }
+    if std::env::var("HYPERARC_UPDATE_GOLDEN").as_deref() == Ok("1") {
+        return; // It would write these made-up cases as golden images.
+    }
+    let mut g = common::golden::Goldens::default();
+    g.check("no-such-golden-a", &expected, size);
+    g.check("no-such-golden-b", &expected, size);
+    let listed = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| g.finish()))
+        .expect_err("two failures");
+    let text = listed.downcast_ref::<String>().cloned().unwrap_or_default();
+    assert!(
+        text.contains("2 golden case(s) failed")
+            && text.contains("no-such-golden-a")
+            && text.contains("no-such-golden-b"),
+        "{text}"
+    );
 }

@@ -164,14 +164,15 @@ fn golden_slices() {
     let Some(mut r) = renderer("golden_slices", &c24) else {
         return;
     };
+    let mut g = common::golden::Goldens::default();
     let mut scene = Scene::default();
     scene.slice.mode = ViewMode::Slice;
     scene.slice.offset = 0.1;
     let img = r.render(&scene.view(), &generic(), [W, H]).expect("render");
-    common::golden::check_golden("slice-24-cell", &img, [W, H]);
+    g.check("slice-24-cell", &img, [W, H]);
     scene.slice.color = hyperarc::scene::SliceColor::Normal;
     let img = r.render(&scene.view(), &generic(), [W, H]).expect("render");
-    common::golden::check_golden("slice-24-cell-by-normal", &img, [W, H]);
+    g.check("slice-24-cell-by-normal", &img, [W, H]);
     let c120 = mesh::builtin("120-cell").expect("120-cell");
     r.set_mesh(&c120).expect("upload");
     let mut both = Scene::default();
@@ -180,7 +181,8 @@ fn golden_slices() {
     both.slice.offset = 0.0;
     let size = [2 * W, H];
     let img = r.render(&both.view(), &generic(), size).expect("render");
-    common::golden::check_golden("both-120-cell-trace", &img, size);
+    g.check("both-120-cell-trace", &img, size);
+    g.finish();
 }
 
 /// A star polytope's slice: its cells pass through themselves, so the section is no

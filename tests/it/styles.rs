@@ -120,9 +120,10 @@ fn golden_styles() {
     let size = [400, 250];
     let r = |p, deg: f64| Rot4::from_plane_angle(p, deg.to_radians()).expect("finite");
     let rot = r(Plane::Xw, 25.0) * r(Plane::Yz, 35.0) * r(Plane::Zw, 15.0);
-    let draw = |name: &str, m: &mesh::Mesh4, scene: &Scene| {
+    let mut g = common::golden::Goldens::default();
+    let mut draw = |name: &str, m: &mesh::Mesh4, scene: &Scene| {
         let h = HeadlessRender::new(true, m).expect("renderer");
-        common::golden::check_golden(
+        g.check(
             name,
             &h.render(&scene.view(), &rot, size).expect("render"),
             size,
@@ -147,6 +148,7 @@ fn golden_styles() {
     };
     assert!(first.style.cells.cull_back, "culled on first open");
     draw("x5x3x3x-first-open", &omni, &first);
+    g.finish();
 }
 
 #[test]
