@@ -355,7 +355,7 @@ pub(super) fn time_path(
             mapped_at_creation: false,
         })
     });
-    let mut scratch: Vec<[f32; 4]> = Vec::with_capacity(mesh.vertices().len());
+    let mut scratch: Vec<crate::render::View3Vertex> = Vec::with_capacity(mesh.vertices().len());
     let view = scene.view();
     let flags = FrameUniform::new(&view, &Rot4::IDENTITY, target.size(), 1.0, radius).flags;
     let baseline = BaselineRenderer::new(&gpu.device, renderer, flags);
@@ -433,7 +433,12 @@ pub(super) fn median(v: &mut [f64]) -> f64 {
 
 /// What a CPU-side viewer does every frame: rotate every vertex by the 4×4 matrix,
 /// project it to 3D, keep w for colour.
-fn cpu_transform(mesh: &Mesh4, rot: &Rot4, scene: &Scene, out: &mut Vec<[f32; 4]>) {
+fn cpu_transform(
+    mesh: &Mesh4,
+    rot: &Rot4,
+    scene: &Scene,
+    out: &mut Vec<crate::render::View3Vertex>,
+) {
     let m = rot.to_mat4_f32();
     let scale = 1.0 / mesh.circumradius().max(f32::MIN_POSITIVE);
     let k = scene.projection.k();
@@ -441,6 +446,8 @@ fn cpu_transform(mesh: &Mesh4, rot: &Rot4, scene: &Scene, out: &mut Vec<[f32; 4]
     out.extend(mesh.vertices().iter().map(|v| {
         let r = m * (*v * scale);
         let denom = (1.0 - k * r.w).max(crate::scene::EYE_MARGIN);
-        [r.x / denom, r.y / denom, r.z / denom, r.w]
+        crate::render::View3Vertex {
+            v3: [r.x / denom, r.y / denom, r.z / denom, r.w],
+        }
     }));
 }

@@ -31,7 +31,7 @@ impl BaselineRenderer {
             depth: renderer.depth_format(),
             flags,
         };
-        let a1 = vec4_attributes(1);
+        let a1 = vec4_attributes(super::vertex::PointVertex::ATTRIBUTES);
         let lines = |label, vs| {
             ctx.build(PipelineSpec {
                 label,

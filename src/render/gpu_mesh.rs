@@ -3,6 +3,7 @@
 use wgpu::util::DeviceExt;
 
 use super::MeshPlan;
+use super::vertex::{CellEdge, CellTriangle, EdgeVertex, FaceTriangle, PointVertex};
 use crate::mesh::Mesh4;
 
 /// The vertex buffers of one mesh: edge instances (both ends, colour), vertex positions, triangle
@@ -43,13 +44,14 @@ impl GpuMesh {
     pub fn upload(device: &wgpu::Device, key: u64, mesh: &Mesh4, plan: MeshPlan) -> Self {
         let vs = mesh.vertices();
         // Edges: both ends and the edge's colour from the file (alpha 0: none).
-        let edge_data: Vec<[[f32; 4]; 3]> = mesh
+        let edge_data: Vec<EdgeVertex> = mesh
             .edges()
             .iter()
             .enumerate()
-            .map(|(i, &[a, b])| {
-                let color = mesh.edge_colors().get(i).copied().unwrap_or([0.0; 4]);
-                [vs[a as usize].to_array(), vs[b as usize].to_array(), color]
+            .map(|(i, &[a, b])| EdgeVertex {
+                a4: vs[a as usize].to_array(),
+                b4: vs[b as usize].to_array(),
+                color: mesh.edge_colors().get(i).copied().unwrap_or([0.0; 4]),
             })
             .collect();
         // Faces: three corners, the face's colour from the file (alpha 0: none), and the
@@ -57,28 +59,31 @@ impl GpuMesh {
         // shade each face once rather than once per cell.
         let face_color = |f: usize| mesh.face_colors().get(f).copied().unwrap_or([0.0; 4]);
         let normals = face_cell_normals(mesh);
-        let tri_data: Vec<[[f32; 4]; 6]> = mesh
+        let tri_data: Vec<FaceTriangle> = mesh
             .faces()
             .iter()
             .enumerate()
             .flat_map(|(fi, _)| {
                 let [n1, n2] = normals.get(fi).copied().unwrap_or([[0.0; 4]; 2]);
-                mesh.face_triangles(fi).into_iter().map(move |[a, b, c]| {
-                    [
-                        a.to_array(),
-                        b.to_array(),
-                        c.to_array(),
-                        face_color(fi),
+                mesh.face_triangles(fi)
+                    .into_iter()
+                    .map(move |[a, b, c]| FaceTriangle {
+                        a4: a.to_array(),
+                        b4: b.to_array(),
+                        c4: c.to_array(),
+                        color: face_color(fi),
                         n1,
                         n2,
-                    ]
-                })
+                    })
             })
             .collect();
-        let point_data: Vec<[f32; 4]> = vs.iter().map(|v| v.to_array()).collect();
+        let point_data: Vec<PointVertex> = vs
+            .iter()
+            .map(|v| PointVertex { v4: v.to_array() })
+            .collect();
         // Cells: each face once per cell it bounds, so each cell can shrink on its own.
-        let mut cell_tri_data: Vec<[[f32; 4]; 7]> = Vec::new();
-        let mut cell_edge_data: Vec<[[f32; 4]; 5]> = Vec::new();
+        let mut cell_tri_data: Vec<CellTriangle> = Vec::new();
+        let mut cell_edge_data: Vec<CellEdge> = Vec::new();
         let cells = if plan.cells { mesh.cells() } else { &[] };
         let frames = if plan.cells {
             mesh.cell_frames()
@@ -97,25 +102,25 @@ impl GpuMesh {
                     .copied()
                     .unwrap_or_else(|| face_color(f as usize));
                 for [a, b, t] in mesh.face_triangles(f as usize) {
-                    cell_tri_data.push([
-                        a.to_array(),
-                        b.to_array(),
-                        t.to_array(),
-                        c,
-                        n,
+                    cell_tri_data.push(CellTriangle {
+                        a4: a.to_array(),
+                        b4: b.to_array(),
+                        c4: t.to_array(),
+                        centroid4: c,
+                        normal4: n,
                         info,
                         color,
-                    ]);
+                    });
                 }
                 for [a, b] in crate::mesh::face_edges(face) {
                     if seen.insert((a.min(b), a.max(b))) {
-                        cell_edge_data.push([
-                            vs[a as usize].to_array(),
-                            vs[b as usize].to_array(),
-                            c,
-                            n,
+                        cell_edge_data.push(CellEdge {
+                            a4: vs[a as usize].to_array(),
+                            b4: vs[b as usize].to_array(),
+                            centroid4: c,
+                            normal4: n,
                             info,
-                        ]);
+                        });
                     }
                 }
             }
@@ -211,9 +216,9 @@ impl Unrolled {
     /// Unrolls the records that fit [`UNROLL_MAX_BYTES`].
     fn upload(
         device: &wgpu::Device,
-        edges: &[[[f32; 4]; 3]],
-        triangles: &[[[f32; 4]; 6]],
-        points: &[[f32; 4]],
+        edges: &[EdgeVertex],
+        triangles: &[FaceTriangle],
+        points: &[PointVertex],
     ) -> Self {
         let make = |label: &str, bytes: Option<Vec<u8>>| {
             let bytes = bytes.filter(|b| !b.is_empty())?;

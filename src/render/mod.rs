@@ -25,6 +25,7 @@ mod texture_binding;
 mod ui_painter;
 mod ui_pipeline;
 mod uniform;
+mod vertex;
 
 pub use baseline::BaselineRenderer;
 pub use blit::{Blit, BlitMask};
@@ -41,3 +42,6 @@ pub use scene_renderer::{GHOST_SLOTS, Layers, SLICE_SLOT, SceneRenderer, UploadC
 pub use shaders::{BASELINE_WGSL, BLIT_WGSL, COMMON_WGSL, SCENE_WGSL, UI_WGSL};
 pub use ui_painter::{UiDraw, UiPainter, UiSampling, UiTexels, UiUniform, UiVertex, UiWrap};
 pub use uniform::{FRAME_UNIFORM_SIZE, FrameFlags, FrameUniform};
+pub use vertex::{
+    CellEdge, CellTriangle, ENTRY_RECORDS, EdgeVertex, FaceTriangle, PointVertex, View3Vertex,
+};

@@ -2,6 +2,7 @@
 //! flags: the projection's layers, the solid cells and the slice view, all sharing the
 //! frame's bind group layout.
 
+use super::vertex::{CellEdge, CellTriangle, EdgeVertex, FaceTriangle, PointVertex};
 use wgpu::PrimitiveTopology::{TriangleList, TriangleStrip};
 use wgpu::VertexStepMode::{Instance, Vertex};
 
@@ -107,7 +108,7 @@ const fn instanced(straight: bool) -> [Recipe; 3] {
         "edge quads",
         "vs_edge",
         "fs_edge",
-        3,
+        EdgeVertex::ATTRIBUTES,
         TriangleList,
         ALPHA_OVER,
     );
@@ -115,11 +116,18 @@ const fn instanced(straight: bool) -> [Recipe; 3] {
         "faces ×(1−α)",
         "vs_face",
         "fs_face_attenuate",
-        6,
+        FaceTriangle::ATTRIBUTES,
         TriangleList,
         ATTENUATE,
     );
-    let add = recipe("faces +α·c", "vs_face", "fs_face_add", 6, TriangleList, ADD);
+    let add = recipe(
+        "faces +α·c",
+        "vs_face",
+        "fs_face_add",
+        FaceTriangle::ATTRIBUTES,
+        TriangleList,
+        ADD,
+    );
     [
         Recipe { straight, ..edges },
         Recipe {
@@ -158,17 +166,34 @@ impl Pipelines {
                 face_add,
             }
         };
-        let cell_face =
-            |label, fs, blend| recipe(label, "vs_cell_face", fs, 7, TriangleList, blend);
+        let cell_face = |label, fs, blend| {
+            recipe(
+                label,
+                "vs_cell_face",
+                fs,
+                CellTriangle::ATTRIBUTES,
+                TriangleList,
+                blend,
+            )
+        };
         let cell_edges = recipe(
             "cell edges",
             "vs_cell_edge",
             "fs_edge",
-            5,
+            CellEdge::ATTRIBUTES,
             TriangleStrip,
             ALPHA_OVER,
         );
-        let slice_edge = |label, vs| recipe(label, vs, "fs_edge", 6, TriangleStrip, ALPHA_OVER);
+        let slice_edge = |label, vs| {
+            recipe(
+                label,
+                vs,
+                "fs_edge",
+                FaceTriangle::ATTRIBUTES,
+                TriangleStrip,
+                ALPHA_OVER,
+            )
+        };
         Self {
             flags: lazy.flags(),
             solid_cell_faces: pipe(Recipe {
@@ -188,7 +213,7 @@ impl Pipelines {
                 "slice faces",
                 "vs_slice_face",
                 "fs_slice_face",
-                7,
+                CellTriangle::ATTRIBUTES,
                 TriangleList,
                 wgpu::BlendState::REPLACE,
             )),
@@ -196,7 +221,7 @@ impl Pipelines {
                 "slice cell edges",
                 "vs_slice_cell_edge",
                 "fs_edge",
-                7,
+                CellTriangle::ATTRIBUTES,
                 TriangleStrip,
                 ALPHA_OVER,
             )),
@@ -206,7 +231,7 @@ impl Pipelines {
                 "points",
                 "vs_point",
                 "fs_point",
-                1,
+                PointVertex::ATTRIBUTES,
                 TriangleList,
                 ALPHA_OVER,
             )),
@@ -217,28 +242,28 @@ impl Pipelines {
                     "edges unrolled",
                     "vs_edge",
                     "fs_edge",
-                    3,
+                    EdgeVertex::ATTRIBUTES,
                     ALPHA_OVER,
                 )),
                 points: pipe(unrolled(
                     "points unrolled",
                     "vs_point",
                     "fs_point",
-                    1,
+                    PointVertex::ATTRIBUTES,
                     ALPHA_OVER,
                 )),
                 face_attenuate: pipe(unrolled(
                     "faces unrolled ×(1−α)",
                     "vs_face",
                     "fs_face_attenuate",
-                    6,
+                    FaceTriangle::ATTRIBUTES,
                     ATTENUATE,
                 )),
                 face_add: pipe(unrolled(
                     "faces unrolled +α·c",
                     "vs_face",
                     "fs_face_add",
-                    6,
+                    FaceTriangle::ATTRIBUTES,
                     ADD,
                 )),
             },

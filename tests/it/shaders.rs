@@ -34,15 +34,18 @@ fn every_shader_validates() {
 }
 
 #[test]
-fn the_sources_are_the_files_and_every_file_is_used() {
+fn the_sources_are_assembled_and_every_file_is_used() {
     let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/shaders");
-    let read = |name: &str| std::fs::read_to_string(format!("{dir}/{name}")).expect("readable");
-    let common = read("common.wgsl");
-    assert_eq!(common, COMMON_WGSL);
-    assert_eq!(format!("{common}{}", read("scene.wgsl")), SCENE_WGSL);
-    assert_eq!(format!("{common}{}", read("baseline.wgsl")), BASELINE_WGSL);
-    assert_eq!(read("blit.wgsl"), BLIT_WGSL, "the blit stands alone");
-    assert_eq!(read("ui.wgsl"), UI_WGSL, "the panels' shader stands alone");
+    // How the sources are put together: each is the common part and its own, or stands
+    // alone (the blit, the panels' shader). Not a byte comparison with the files, which
+    // `include_str!` already is.
+    assert!(SCENE_WGSL.starts_with(COMMON_WGSL) && SCENE_WGSL.len() > COMMON_WGSL.len());
+    assert!(BASELINE_WGSL.starts_with(COMMON_WGSL) && BASELINE_WGSL.len() > COMMON_WGSL.len());
+    assert!(!BLIT_WGSL.contains("struct Frame"), "the blit stands alone");
+    assert!(
+        !UI_WGSL.contains("struct Frame"),
+        "the panels' shader stands alone"
+    );
     let mut files: Vec<String> = std::fs::read_dir(dir)
         .expect("shaders/")
         .map(|e| e.expect("entry").file_name().to_string_lossy().into_owned())
@@ -227,30 +230,26 @@ fn frame_flags_match_the_wgsl_constants() {
     assert_eq!(constant("FLAG_COLOR_BY_HOPF"), FrameFlags::COLOR_BY_HOPF);
 }
 
+/// Every vertex entry point reads its named record field by field: input `i` (an argument
+/// or a member of an input struct) is at location `i`, a `vec4<f32>`, named as the Rust
+/// record's field `i`; and each record is those vec4s packed.
 #[test]
-fn vertex_inputs_match_the_buffer_layouts() {
-    // Edge instances are two vec4 (32 bytes), faces four (corners and colour), points and lines one:
-    // the entry points must take exactly that many vec4 inputs.
+fn vertex_inputs_match_the_vertex_records() {
+    use hyperarc::render::{
+        CellEdge, CellTriangle, ENTRY_RECORDS, EdgeVertex, FaceTriangle, PointVertex, View3Vertex,
+    };
     let scene = parse_and_validate("scene", SCENE_WGSL).0;
     let baseline = parse_and_validate("baseline", BASELINE_WGSL).0;
-    for (module, entry, want) in [
-        (&scene, "vs_edge", 3),
-        (&scene, "vs_face", 6),
-        (&scene, "vs_point", 1),
-        (&scene, "vs_cell_edge", 5),
-        (&scene, "vs_cell_face", 7),
-        (&scene, "vs_slice_face", 7),
-        (&scene, "vs_slice_cell_edge", 7),
-        (&scene, "vs_slice_edge", 6),
-        (&scene, "vs_slice_trace", 6),
-        (&baseline, "vs_line", 1),
-        (&baseline, "vs_line_view3", 1),
-    ] {
-        let ep = module
-            .entry_points
-            .iter()
-            .find(|e| e.name == entry)
-            .expect("entry point");
+    for (entry, fields) in ENTRY_RECORDS {
+        let (module, ep) = [&scene, &baseline]
+            .into_iter()
+            .find_map(|m| {
+                m.entry_points
+                    .iter()
+                    .find(|e| e.name == entry)
+                    .map(|e| (m, e))
+            })
+            .unwrap_or_else(|| panic!("no entry point {entry}"));
         let is_vec4 = |ty: naga::Handle<naga::Type>| {
             matches!(
                 module.types[ty].inner,
@@ -260,23 +259,75 @@ fn vertex_inputs_match_the_buffer_layouts() {
                 }
             )
         };
-        let located = |b: &Option<naga::Binding>| matches!(b, Some(naga::Binding::Location { .. }));
-        // Inputs are vec4 arguments at locations, or the located vec4 members of an input
-        // struct.
-        let vec4_inputs: usize = ep
-            .function
-            .arguments
+        let location = |b: &Option<naga::Binding>| match b {
+            Some(naga::Binding::Location { location, .. }) => Some(*location),
+            _ => None,
+        };
+        // (location, name, vec4) of each located input, from arguments and struct members.
+        let mut inputs: Vec<(u32, String, bool)> = Vec::new();
+        for a in &ep.function.arguments {
+            match &module.types[a.ty].inner {
+                naga::TypeInner::Struct { members, .. } if a.binding.is_none() => {
+                    for m in members {
+                        if let Some(l) = location(&m.binding) {
+                            inputs.push((l, m.name.clone().unwrap_or_default(), is_vec4(m.ty)));
+                        }
+                    }
+                }
+                _ => {
+                    if let Some(l) = location(&a.binding) {
+                        inputs.push((l, a.name.clone().unwrap_or_default(), is_vec4(a.ty)));
+                    }
+                }
+            }
+        }
+        inputs.sort();
+        let want: Vec<(u32, String, bool)> = fields
             .iter()
-            .map(|a| match &module.types[a.ty].inner {
-                naga::TypeInner::Struct { members, .. } if a.binding.is_none() => members
-                    .iter()
-                    .filter(|m| located(&m.binding) && is_vec4(m.ty))
-                    .count(),
-                _ => usize::from(located(&a.binding) && is_vec4(a.ty)),
-            })
-            .sum();
-        assert_eq!(vec4_inputs, want, "{entry}");
+            .enumerate()
+            .map(|(i, f)| (i as u32, (*f).to_owned(), true))
+            .collect();
+        assert_eq!(inputs, want, "{entry}");
     }
+    // The records: their fields are the vec4s at 16-byte steps, nothing else.
+    for (name, size, n) in [
+        (
+            "EdgeVertex",
+            std::mem::size_of::<EdgeVertex>(),
+            EdgeVertex::FIELDS.len(),
+        ),
+        (
+            "PointVertex",
+            std::mem::size_of::<PointVertex>(),
+            PointVertex::FIELDS.len(),
+        ),
+        (
+            "View3Vertex",
+            std::mem::size_of::<View3Vertex>(),
+            View3Vertex::FIELDS.len(),
+        ),
+        (
+            "FaceTriangle",
+            std::mem::size_of::<FaceTriangle>(),
+            FaceTriangle::FIELDS.len(),
+        ),
+        (
+            "CellTriangle",
+            std::mem::size_of::<CellTriangle>(),
+            CellTriangle::FIELDS.len(),
+        ),
+        (
+            "CellEdge",
+            std::mem::size_of::<CellEdge>(),
+            CellEdge::FIELDS.len(),
+        ),
+    ] {
+        assert_eq!(size, 16 * n, "{name}");
+    }
+    assert_eq!(std::mem::offset_of!(FaceTriangle, n2), 80);
+    assert_eq!(std::mem::offset_of!(CellTriangle, color), 96);
+    assert_eq!(std::mem::offset_of!(CellEdge, info), 64);
+    assert_eq!(std::mem::offset_of!(EdgeVertex, color), 32);
 }
 
 #[test]
