@@ -100,7 +100,7 @@ impl ViewerApp {
                     self.edits.error.clear();
                 }
                 // The orientation stays as it was.
-                Err(e) => self.edits.error = e,
+                Err(e) => self.edits.error = e.to_string(),
             },
             PanelAction::AddBookmark => {
                 let name = self.edits.bookmark_name.trim();
@@ -149,7 +149,7 @@ impl ViewerApp {
                 let size = crate::scene::MeshSize::of(self.open.shown());
                 self.state.switch_preset(p, size);
             }
-            PanelAction::SaveModel(ext) => self.save_model(ext),
+            PanelAction::SaveModel(format) => self.save_model(format),
             PanelAction::Sweep => {
                 let rot = self.state.orientation();
                 match crate::mesh::section(self.open.shown(), &rot, 0.0) {
@@ -168,16 +168,45 @@ impl ViewerApp {
 
 /// Parses typed p and q ("w x y z" each, commas allowed). Zero, NaN or a wrong count is
 /// refused with a message.
-pub fn parse_pq(p: &str, q: &str) -> Result<crate::math::Rot4, String> {
-    let four = |name: &str, s: &str| -> Result<[f64; 4], String> {
+pub fn parse_pq(p: &str, q: &str) -> Result<crate::math::Rot4, PqError> {
+    let four = |which: &'static str, s: &str| -> Result<[f64; 4], PqError> {
         let nums: Result<Vec<f64>, _> = s
             .split(|c: char| c.is_whitespace() || c == ',')
             .filter(|t| !t.is_empty())
             .map(str::parse)
             .collect();
-        let nums = nums.map_err(|_| format!("{name}: not a number in {s:?}"))?;
-        <[f64; 4]>::try_from(nums.as_slice())
-            .map_err(|_| format!("{name}: give 4 numbers (w x y z), got {}", nums.len()))
+        let nums = nums.map_err(|_| PqError::NotANumber {
+            which,
+            text: s.to_owned(),
+        })?;
+        <[f64; 4]>::try_from(nums.as_slice()).map_err(|_| PqError::Count {
+            which,
+            got: nums.len(),
+        })
     };
-    crate::math::Rot4::from_wxyz(four("p", p)?, four("q", q)?).map_err(|e| e.to_string())
+    crate::math::Rot4::from_wxyz(four("p", p)?, four("q", q)?).map_err(PqError::Rotation)
+}
+
+/// Why typed p and q were refused.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum PqError {
+    /// A word that is not a number.
+    #[error("{which}: not a number in {text:?}")]
+    NotANumber {
+        /// "p" or "q".
+        which: &'static str,
+        /// What was typed.
+        text: String,
+    },
+    /// Not four numbers.
+    #[error("{which}: give 4 numbers (w x y z), got {got}")]
+    Count {
+        /// "p" or "q".
+        which: &'static str,
+        /// How many there were.
+        got: usize,
+    },
+    /// Four numbers that are no rotation (a zero quaternion, NaN).
+    #[error("{0}")]
+    Rotation(crate::math::MathError),
 }

@@ -257,7 +257,8 @@ impl super::ViewerApp {
 impl super::ViewerApp {
     /// Saves the projected model as `hyperarc-MESH.EXT` in the export folder, as
     /// `hyperarc project -o` would, and says where in the status line.
-    pub(super) fn save_model(&mut self, ext: &str) {
+    pub(super) fn save_model(&mut self, format: crate::scene::model3::ModelFormat) {
+        let ext = format.extension();
         let mesh = self.open.shown();
         let view = &self.state.view;
         let sub = crate::scene::curve::Subdivision::for_mesh(

@@ -30,19 +30,25 @@ fn samples_for(cc: &eframe::CreationContext<'_>) -> u32 {
 }
 
 /// What eframe's error means for the user.
+/// Decided by the error's kind and the environment, not by searching its text.
 fn window_error(e: &eframe::Error) -> anyhow::Error {
     let text = without_source_location(&e.to_string());
-    if text.contains("DISPLAY") && (text.contains("not set") || text.contains("neither")) {
-        return anyhow::anyhow!(
-            "cannot open the viewer window: there is no display (neither DISPLAY nor \
-             WAYLAND_DISPLAY is set). Run it in a desktop session, or headless under Xvfb: \
-             xvfb-run -a hyperarc"
-        );
-    }
-    if text.to_lowercase().contains("adapter") || matches!(e, eframe::Error::Wgpu(_)) {
-        anyhow::anyhow!("{}", crate::render::RenderError::NoAdapter(text))
-    } else {
-        anyhow::anyhow!("cannot open the viewer window: {text}")
+    let unset = |v: &str| std::env::var_os(v).is_none_or(|s| s.is_empty());
+    let no_display = ["DISPLAY", "WAYLAND_DISPLAY", "WAYLAND_SOCKET"]
+        .into_iter()
+        .all(unset);
+    match e {
+        eframe::Error::WinitEventLoop(_) | eframe::Error::Winit(_) if no_display => {
+            anyhow::anyhow!(
+                "cannot open the viewer window: there is no display (neither DISPLAY nor \
+                 WAYLAND_DISPLAY is set). Run it in a desktop session, or headless under \
+                 Xvfb: xvfb-run -a hyperarc"
+            )
+        }
+        eframe::Error::Wgpu(_) => {
+            anyhow::anyhow!("{}", crate::render::RenderError::NoAdapter(text))
+        }
+        _ => anyhow::anyhow!("cannot open the viewer window: {text}"),
     }
 }
 

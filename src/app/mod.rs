@@ -30,7 +30,7 @@ mod view;
 mod view_texture;
 mod window_bench;
 
-pub use actions::parse_pq;
+pub use actions::{PqError, parse_pq};
 pub use controls::{Controls, UndoStep, mode_for};
 pub use keys::{CONSTRAIN_KEY, KEY_BINDINGS, KeyAction, KeyBinding, POINTER_BINDINGS, Trigger};
 pub use launch::{run, run_bench};

@@ -58,8 +58,8 @@ pub struct RenderArgs {
     #[arg(value_parser = super::number::f32_arg, long)]
     pub depth_cue: Option<f32>,
     /// Palette for 4D depth.
-    #[arg(long, value_parser = ["viridis", "plasma", "rainbow"])]
-    pub palette: Option<String>,
+    #[arg(long, value_parser = super::number::named::<Palette>())]
+    pub palette: Option<Palette>,
     /// Flat colours instead of colouring by 4D depth.
     #[arg(long)]
     pub flat: bool,
@@ -178,11 +178,8 @@ pub fn scene_from_args(
     set(&mut st.vertex_size, args.vertex_size);
     set(&mut st.face_opacity, args.face_opacity);
     set(&mut st.depth_cue, args.depth_cue);
-    if let Some(p) = &args.palette {
-        st.palette = Palette::ALL
-            .into_iter()
-            .find(|x| x.name() == p)
-            .unwrap_or_default();
+    if let Some(p) = args.palette {
+        st.palette = p;
     }
     st.color_by_w &= !args.flat;
     st.faces &= !args.no_faces;

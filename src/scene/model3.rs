@@ -20,6 +20,34 @@ pub const MAX_TRIANGLES: usize = 4_000_000;
 /// about 1): smaller tubes have degenerate triangles, larger ones swallow the object.
 pub const RADIUS: std::ops::RangeInclusive<f32> = 1e-4..=10.0;
 
+/// A 3D model file format the projected model is saved as.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ModelFormat {
+    /// Wavefront OBJ, with its MTL.
+    Obj,
+    /// Binary STL.
+    Stl,
+    /// Binary glTF.
+    Glb,
+}
+
+super::names::named_enum!(
+    ModelFormat,
+    [
+        ("obj", ModelFormat::Obj),
+        ("stl", ModelFormat::Stl),
+        ("glb", ModelFormat::Glb)
+    ]
+);
+
+impl ModelFormat {
+    /// The file name's extension.
+    #[must_use]
+    pub fn extension(self) -> &'static str {
+        super::Named::name(self)
+    }
+}
+
 /// Why a model could not be made.
 #[derive(Debug, thiserror::Error, PartialEq)]
 pub enum ModelError {

@@ -20,6 +20,15 @@ pub enum Palette {
     Rainbow,
 }
 
+super::names::named_enum!(
+    Palette,
+    [
+        ("viridis", Palette::Viridis),
+        ("plasma", Palette::Plasma),
+        ("rainbow", Palette::Rainbow)
+    ]
+);
+
 impl Palette {
     /// All palettes, for menus.
     pub const ALL: [Self; 3] = [Self::Viridis, Self::Plasma, Self::Rainbow];

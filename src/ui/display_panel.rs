@@ -33,24 +33,25 @@ pub(super) fn stereo_choice(ui: &mut egui::Ui, display: &mut crate::state::Displ
 
 /// Buttons that save the projected model (tubes and spheres) as OBJ, STL or glTF; the
 /// extension of the one pressed.
-pub(super) fn model_buttons(ui: &mut egui::Ui) -> Option<&'static str> {
+pub(super) fn model_buttons(ui: &mut egui::Ui) -> Option<crate::scene::model3::ModelFormat> {
+    use crate::scene::model3::ModelFormat;
     let mut asked = None;
     ui.horizontal(|ui| {
         ui.label("Save the 3D model:");
-        for (name, ext, tip) in [
+        for (name, format, tip) in [
             (
                 "OBJ",
-                "obj",
+                ModelFormat::Obj,
                 "Wavefront OBJ with its MTL colours, for Blender and most 3D tools",
             ),
             (
                 "STL",
-                "stl",
+                ModelFormat::Stl,
                 "Binary STL for printing: every tube and sphere a closed shell",
             ),
             (
                 "glTF",
-                "glb",
+                ModelFormat::Glb,
                 "Binary glTF (.glb) with colours, for the web and Blender",
             ),
         ] {
@@ -62,7 +63,7 @@ pub(super) fn model_buttons(ui: &mut egui::Ui) -> Option<&'static str> {
                 ))
                 .clicked()
             {
-                asked = Some(ext);
+                asked = Some(format);
             }
         }
     });

@@ -37,7 +37,7 @@ pub enum PanelAction {
     /// Switch the style preset (the current style is kept under the old one).
     Preset(crate::scene::StylePreset),
     /// Save the projected model as a 3D file with this extension (obj, stl, glb).
-    SaveModel(&'static str),
+    SaveModel(crate::scene::model3::ModelFormat),
 }
 
 /// What the panel shows of the open mesh.
@@ -98,8 +98,8 @@ pub fn side_panel(
                 mesh.on_sphere,
                 style,
             ));
-            if let Some(ext) = super::display_panel::model_buttons(ui) {
-                action = Some(PanelAction::SaveModel(ext));
+            if let Some(format) = super::display_panel::model_buttons(ui) {
+                action = Some(PanelAction::SaveModel(format));
             }
         });
         section(ui, "Camera", |ui| {

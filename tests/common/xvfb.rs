@@ -12,23 +12,39 @@ pub struct Xvfb {
 
 impl Drop for Xvfb {
     fn drop(&mut self) {
+        // SIGTERM, so it removes its lock file and socket; SIGKILL only if it lingers.
+        let pid = self.child.id().to_string();
+        let _ = Command::new("kill").args(["-TERM", &pid]).status();
+        let start = Instant::now();
+        while start.elapsed() < Duration::from_secs(3) {
+            if self.child.try_wait().ok().flatten().is_some() {
+                return;
+            }
+            std::thread::sleep(Duration::from_millis(20));
+        }
         let _ = self.child.kill();
         let _ = self.child.wait();
     }
 }
 
-/// Starts one on a display of this test binary's own; `None` after a loud skip when
-/// there is no Xvfb and HYPERARC_REQUIRE_GPU is not 1.
-pub fn xvfb(test: &str, offset: u32) -> Option<Xvfb> {
-    // A display number of our own: several test binaries may run at once.
-    let n = 100 + (std::process::id() + offset) % 800;
+/// Starts one on a free display that Xvfb picks itself (`-displayfd`: a fixed number can
+/// collide with another test's server or with the lock file a killed one left behind);
+/// `None` after a loud skip when there is no Xvfb and HYPERARC_REQUIRE_GPU is not 1.
+pub fn xvfb(test: &str) -> Option<Xvfb> {
     let child = Command::new("Xvfb")
-        .arg(format!(":{n}"))
-        .args(["-screen", "0", "1024x768x24", "-nolisten", "tcp"])
-        .stdout(Stdio::null())
+        .args([
+            "-displayfd",
+            "1",
+            "-screen",
+            "0",
+            "1024x768x24",
+            "-nolisten",
+            "tcp",
+        ])
+        .stdout(Stdio::piped())
         .stderr(Stdio::null())
         .spawn();
-    let child = match child {
+    let mut child = match child {
         Ok(c) => c,
         Err(e) => {
             assert!(
@@ -39,9 +55,27 @@ pub fn xvfb(test: &str, offset: u32) -> Option<Xvfb> {
             return None;
         }
     };
-    let socket = format!("/tmp/.X11-unix/X{n}");
+    // Xvfb writes its display number, then a newline, once it accepts connections.
+    let mut out = child.stdout.take().expect("Xvfb's standard output");
+    let (tx, rx) = std::sync::mpsc::channel();
+    std::thread::spawn(move || {
+        let mut line = String::new();
+        let mut byte = [0u8; 1];
+        while std::io::Read::read(&mut out, &mut byte).is_ok_and(|n| n == 1) && byte[0] != b'\n' {
+            line.push(char::from(byte[0]));
+        }
+        let _ = tx.send(line);
+    });
+    let n = rx
+        .recv_timeout(Duration::from_secs(20))
+        .ok()
+        .and_then(|l| l.trim().parse::<u32>().ok())
+        .unwrap_or_else(|| {
+            let _ = child.kill();
+            panic!("{test}: Xvfb did not say which display it took within 20 s")
+        });
     let start = Instant::now();
-    while !std::path::Path::new(&socket).exists() {
+    while !std::path::Path::new(&format!("/tmp/.X11-unix/X{n}")).exists() {
         assert!(
             start.elapsed() < Duration::from_secs(20),
             "Xvfb :{n} did not start"

@@ -117,6 +117,7 @@ const RULES: [Rule; 11] = [
             "serde_json",
             "log",
             "bytemuck",
+            "thiserror",
         ],
     },
     Rule {

@@ -296,14 +296,21 @@ fn typed_p_q_apply_and_invalid_entries_change_nothing() {
     h.key_press(egui::Key::T);
     h.run();
     let before = h.state().state.pose();
-    for (p, q) in [
-        ("0 0 0 0", "1 0 0 0"),
-        ("1 0 0", "1 0 0 0"),
-        ("NaN 0 0 0", "1 0 0 0"),
-        ("one 0 0 0", "1 0 0 0"),
+    use hyperarc::app::PqError;
+    for (p, q, why) in [
+        ("0 0 0 0", "1 0 0 0", "rotation"),
+        ("1 0 0", "1 0 0 0", "count"),
+        ("NaN 0 0 0", "1 0 0 0", "rotation"),
+        ("one 0 0 0", "1 0 0 0", "number"),
     ] {
-        let edits = hyperarc::app::parse_pq(p, q);
-        assert!(edits.is_err(), "{p} / {q} must be refused");
+        let e = hyperarc::app::parse_pq(p, q).expect_err("refused");
+        let kind = match e {
+            PqError::Rotation(_) => "rotation",
+            PqError::Count { which: "p", got: 3 } => "count",
+            PqError::NotANumber { which: "p", .. } => "number",
+            other => panic!("{p} / {q}: {other:?}"),
+        };
+        assert_eq!(kind, why, "{p} / {q}");
     }
     // Through the panel: type a zero p and apply; the orientation stays.
     h.get_by_label("p").focus();

@@ -101,7 +101,7 @@ fn settings_keys(path: &Path, want: usize, from: Instant, limit: Duration) -> Op
 
 #[test]
 fn keys_reach_the_autosave_while_the_window_idles_and_survive_kill_9() {
-    let Some(x) = xvfb("keys_reach_the_autosave", 3) else {
+    let Some(x) = xvfb("keys_reach_the_autosave") else {
         return;
     };
     if common::gpu::gpu_or_skip("keys_reach_the_autosave").is_none() {
@@ -164,7 +164,7 @@ fn keys_reach_the_autosave_while_the_window_idles_and_survive_kill_9() {
 
 #[test]
 fn sigterm_closes_the_window_as_its_close_button_does_and_keeps_the_keys() {
-    let Some(x) = xvfb("sigterm_closes_the_window", 5) else {
+    let Some(x) = xvfb("sigterm_closes_the_window") else {
         return;
     };
     if common::gpu::gpu_or_skip("sigterm_closes_the_window").is_none() {

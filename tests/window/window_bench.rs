@@ -13,7 +13,7 @@ use common::xvfb::xvfb;
 #[test]
 fn the_window_benchmark_opens_on_the_mesh_and_prints_json() {
     let test = "the_window_benchmark_opens_on_the_mesh_and_prints_json";
-    let Some(x) = xvfb(test, 0) else { return };
+    let Some(x) = xvfb(test) else { return };
     let runtime = std::env::temp_dir().join(format!("hyperarc-xdg-{}", std::process::id()));
     std::fs::create_dir_all(&runtime).expect("runtime dir");
     let out = Command::new(env!("CARGO_BIN_EXE_hyperarc"))

@@ -119,7 +119,7 @@ fn motion(tx: i32) -> Vec<u8> {
 #[test]
 fn the_window_turns_while_the_space_mouse_pushes_and_stands_still_after() {
     let test = "the_window_turns_while_the_space_mouse_pushes_and_stands_still_after";
-    let Some(x) = xvfb(test, 400) else { return };
+    let Some(x) = xvfb(test) else { return };
     let dir = std::env::temp_dir().join(format!("hyperarc-window-spnav-{}", std::process::id()));
     let _ = std::fs::remove_dir_all(&dir);
     std::fs::create_dir_all(dir.join("home")).expect("dir");
