@@ -3,6 +3,7 @@
 
 use super::ViewerApp;
 use super::controls::UndoStep;
+use crate::state::Message;
 use crate::state::{Bookmark, Pose};
 use crate::ui::{PanelAction, TimelineAction, ToolbarAction};
 
@@ -33,11 +34,11 @@ impl ViewerApp {
             Ok(scene) => {
                 self.controls.record(&self.state);
                 self.state.load_scene(scene);
-                self.status = format!("Opened {}.", path.display());
+                self.status = Message::info(format!("Opened {}.", path.display()));
                 true
             }
             Err(e) => {
-                self.status = format!("Not opened: {e:#}");
+                self.status = Message::error(format!("Not opened: {e:#}"));
                 false
             }
         }
@@ -58,8 +59,8 @@ impl ViewerApp {
         if is_animation {
             // An animation file: open it on the timeline, as its Open button does.
             self.state.animation_path = path.display().to_string();
+            // Its result goes to the status bar too (see `act_timeline`).
             self.act_timeline(TimelineAction::Open);
-            self.status.clone_from(&self.timeline.view.message);
         } else if is_scene {
             if self.open_scene(path) {
                 self.state.scene_path = path.display().to_string();
@@ -67,7 +68,7 @@ impl ViewerApp {
         } else {
             self.open.forced_reading = None;
             self.state.mesh = path.display().to_string();
-            self.status.clear();
+            self.status = Message::default();
         }
     }
 
@@ -133,13 +134,13 @@ impl ViewerApp {
                 self.state.scene_path = old.scene_path;
                 self.state.animation = old.animation;
                 self.state.animation_path = old.animation_path;
-                self.status = "Defaults restored.".into();
+                self.status = Message::info("Defaults restored.");
                 self.framer.requested = true;
             }
             PanelAction::SaveScene => {
                 self.status = match crate::files::save_scene(&path, &self.state.scene()) {
-                    Ok(()) => format!("Saved {}.", path.display()),
-                    Err(e) => format!("Not saved: {e:#}"),
+                    Ok(()) => Message::info(format!("Saved {}.", path.display())),
+                    Err(e) => Message::error(format!("Not saved: {e:#}")),
                 };
             }
             PanelAction::OpenScene => {
@@ -159,7 +160,7 @@ impl ViewerApp {
                         s.w_range,
                         SWEEP_SECONDS,
                     ),
-                    Err(e) => self.status = format!("No sweep: {e}"),
+                    Err(e) => self.status = Message::error(format!("No sweep: {e}")),
                 }
             }
         }

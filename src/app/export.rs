@@ -1,6 +1,7 @@
 //! The window's animation export, on a worker thread with its own offscreen GPU device,
 //! so the UI stays responsive; progress and cancel go through atomics.
 
+use crate::state::Message;
 use std::sync::Arc;
 use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 use std::sync::mpsc;
@@ -221,16 +222,16 @@ impl super::ViewerApp {
                 .map_err(anyhow::Error::from)
                 .and_then(|rgba| crate::files::save_png(&path, size, &rgba));
             let _ = tx.send(match r {
-                Ok(()) => format!(
+                Ok(()) => Message::info(format!(
                     "Saved the view ({}×{}) to {}.",
                     size[0],
                     size[1],
                     path.display()
-                ),
-                Err(e) => format!("Screenshot not saved: {e:#}"),
+                )),
+                Err(e) => Message::error(format!("Screenshot not saved: {e:#}")),
             });
         });
-        self.status = "Saving a screenshot…".into();
+        self.status = Message::info("Saving a screenshot…");
         self.screenshot = Some(rx);
     }
 
@@ -246,7 +247,7 @@ impl super::ViewerApp {
                     ctx.request_repaint_after(std::time::Duration::from_millis(100));
                 }
                 Err(mpsc::TryRecvError::Disconnected) => {
-                    self.status = "Screenshot not saved: the worker stopped.".into();
+                    self.status = Message::error("Screenshot not saved: the worker stopped.");
                     self.screenshot = None;
                 }
             }
@@ -303,15 +304,15 @@ impl super::ViewerApp {
             .map_err(anyhow::Error::from)
             .and_then(|m| crate::files::write_model(&path, &m).map(|w| (w, m.triangles.len())))
         {
-            Ok((written, tris)) => format!(
+            Ok((written, tris)) => Message::info(format!(
                 "Saved the 3D model ({tris} triangles) to {}.",
                 written
                     .iter()
                     .map(|p| p.display().to_string())
                     .collect::<Vec<_>>()
                     .join(" and ")
-            ),
-            Err(e) => format!("Could not save the 3D model: {e:#}"),
+            )),
+            Err(e) => Message::error(format!("Could not save the 3D model: {e:#}")),
         };
     }
 }

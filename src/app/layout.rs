@@ -73,7 +73,6 @@ impl ViewerApp {
                         cell_types: shown.cell_type_names(),
                         on_sphere,
                     },
-                    &self.status,
                     &mut self.open.file_view,
                     slice_counts,
                 );
@@ -106,6 +105,11 @@ impl ViewerApp {
                 self.controls.status.clone()
             };
             ui.label(first);
+            // What the user's last action did (opened, saved, refused), where they look.
+            if !self.status.is_empty() {
+                ui.separator();
+                crate::ui::message_label(ui, &self.status);
+            }
             if !self.controls.said.is_empty() {
                 ui.separator();
                 ui.label(&self.controls.said);

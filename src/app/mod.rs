@@ -62,7 +62,7 @@ pub struct ViewerApp {
     pub open: OpenMesh,
     /// False until `new` has restored the saved mesh: styles are the user's until then.
     started: bool,
-    status: String,
+    status: crate::state::Message,
     edits: EditBuffers,
     browser: file_browser::FileBrowser,
     /// The timeline's playhead, playback and selection (public for tests).
@@ -75,7 +75,7 @@ pub struct ViewerApp {
     /// (or home) in the window; `None` (the working folder) until set.
     export_dir: Option<std::path::PathBuf>,
     /// The F12 screenshot's worker, while it runs.
-    screenshot: Option<std::sync::mpsc::Receiver<String>>,
+    screenshot: Option<std::sync::mpsc::Receiver<crate::state::Message>>,
     /// Where the last finished export went, for "Open folder".
     export_folder: Option<std::path::PathBuf>,
     slice_readout: slice::SliceReadout,
@@ -141,7 +141,7 @@ impl ViewerApp {
             controls: Controls::default(),
             open: OpenMesh::default(),
             started: false,
-            status: String::new(),
+            status: crate::state::Message::default(),
             edits: EditBuffers::default(),
             browser: file_browser::FileBrowser::default(),
             timeline: Timeline::default(),
@@ -212,6 +212,12 @@ impl ViewerApp {
     /// The side panel's status line (what was opened, saved or refused).
     #[must_use]
     pub fn status(&self) -> &str {
+        &self.status.text
+    }
+
+    /// The status line with its level.
+    #[must_use]
+    pub fn status_message(&self) -> &crate::state::Message {
         &self.status
     }
 
@@ -315,7 +321,7 @@ impl ViewerApp {
         }
         if let Some(last) = failures.into_iter().last() {
             self.timeline.view.message.clone_from(&last);
-            self.status = last;
+            self.status = crate::state::Message::error(last);
         }
     }
 }

@@ -106,11 +106,18 @@ impl OpenMesh {
     /// switch the style to faces (off while the saved state is restored: the style is the
     /// user's then). Returns what the status bar should say. A failed load keeps the open
     /// mesh and puts its name back into the state.
-    pub fn load(&mut self, state: &mut ViewerState, restyle: bool) -> Option<String> {
+    pub fn load(
+        &mut self,
+        state: &mut ViewerState,
+        restyle: bool,
+    ) -> Option<crate::state::Message> {
         if self.source_name == state.mesh {
             return None;
         }
-        let mut status = None;
+        let status: Option<crate::state::Message>;
+        // A note about the look or the GPU's limits, said after what was opened.
+        let mut note: Option<String> = None;
+        let mut cells_dropped = false;
         let started = std::time::Instant::now();
         match crate::files::load_mesh_with(&state.mesh, self.forced_reading) {
             Ok(loaded) => {
@@ -120,13 +127,14 @@ impl OpenMesh {
                 let plan = self.gpu_buffer_limit.map(|max| (max, budget.plan(max)));
                 if let Some((_, Err(e))) = &plan {
                     state.mesh.clone_from(&self.source_name);
-                    return Some(format!("Not opened: {e}"));
+                    return Some(crate::state::Message::error(format!("Not opened: {e}")));
                 }
                 if let Some((max, Ok(p))) = &plan
                     && !p.cells
                     && !m.cells().is_empty()
                 {
-                    status = Some(budget.cells_note(*max));
+                    note = Some(budget.cells_note(*max));
+                    cells_dropped = true;
                 }
                 let is_file = crate::files::is_mesh_path(&state.mesh);
                 // Surfaces from files (Meshview's, Geomview's) read best as translucent
@@ -140,7 +148,7 @@ impl OpenMesh {
                         surface,
                     );
                     if surface {
-                        status = Some(
+                        note = Some(
                             "Surface look (the Style preset): your own style is kept for the next \
                              polytope."
                                 .into(),
@@ -176,14 +184,18 @@ impl OpenMesh {
                     self.source.name(),
                     counts(&self.source)
                 );
-                // A note about the look or the GPU's limits comes after what was opened.
-                status = Some(match status {
-                    Some(note) => format!("{opened} {note}"),
-                    None => opened,
+                // A note about the look or the GPU's limits comes after what was opened; the
+                // cells left out for the GPU's limits make it a warning.
+                status = Some(match (note.take(), cells_dropped) {
+                    (Some(note), true) => {
+                        crate::state::Message::warning(format!("{opened} {note}"))
+                    }
+                    (Some(note), false) => crate::state::Message::info(format!("{opened} {note}")),
+                    (None, _) => crate::state::Message::info(opened),
                 });
             }
             Err(e) => {
-                status = Some(format!("Not opened: {e:#}"));
+                status = Some(crate::state::Message::error(format!("Not opened: {e:#}")));
                 state.mesh.clone_from(&self.source_name);
             }
         }

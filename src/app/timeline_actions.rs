@@ -2,6 +2,7 @@
 //! animation file's New, Open and Save.
 
 use super::ViewerApp;
+use crate::state::Message;
 use crate::ui::TimelineAction;
 
 impl ViewerApp {
@@ -9,6 +10,7 @@ impl ViewerApp {
     pub(super) fn act_timeline(&mut self, action: TimelineAction) {
         use TimelineAction as A;
         let (tl, st, co) = (&mut self.timeline, &mut self.state, &mut self.controls);
+        let status = &mut self.status;
         match action {
             A::TogglePlay => tl.toggle_play(st),
             A::PrevKey => tl.jump_key(st, -1),
@@ -63,7 +65,7 @@ impl ViewerApp {
             A::Open => {
                 let path = std::path::PathBuf::from(st.animation_path.trim());
                 // A failed load leaves the open animation as it was.
-                tl.view.message = match crate::files::load_animation(&path) {
+                let said = match crate::files::load_animation(&path) {
                     Ok(a) => {
                         co.record_timeline(st);
                         if let Some(m) = &a.mesh {
@@ -76,20 +78,25 @@ impl ViewerApp {
                         tl.view.selected.clear();
                         tl.view.playhead = st.animation.start();
                         tl.show_playhead(st);
-                        format!("Opened {}.", path.display())
+                        Message::info(format!("Opened {}.", path.display()))
                     }
-                    Err(e) => format!("Not opened: {e:#}"),
+                    Err(e) => Message::error(format!("Not opened: {e:#}")),
                 };
+                // Said in the timeline and in the status bar, where the eye is.
+                tl.view.message.clone_from(&said.text);
+                *status = said;
             }
             A::Save => {
                 let path = std::path::PathBuf::from(st.animation_path.trim());
                 let mut a = st.animation.clone();
                 a.mesh = Some(st.mesh.clone());
                 a.style = Some(st.view.style.clone());
-                tl.view.message = match crate::files::save_animation(&path, &a) {
-                    Ok(()) => format!("Saved {}.", path.display()),
-                    Err(e) => format!("Not saved: {e:#}"),
+                let said = match crate::files::save_animation(&path, &a) {
+                    Ok(()) => Message::info(format!("Saved {}.", path.display())),
+                    Err(e) => Message::error(format!("Not saved: {e:#}")),
                 };
+                tl.view.message.clone_from(&said.text);
+                *status = said;
             }
             A::Export => self.export.open = true,
         }

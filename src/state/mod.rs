@@ -9,6 +9,7 @@ mod edits;
 mod export;
 mod library;
 mod mesh_file;
+mod message;
 mod timeline;
 mod viewer;
 
@@ -16,6 +17,7 @@ pub use edits::EditBuffers;
 pub use export::{ExportFormat, ExportSettings};
 pub use library::{LibraryFacts, LibraryView};
 pub use mesh_file::MeshFileView;
+pub use message::{Level, Message};
 pub use timeline::{PlayMode, TimelineView};
 pub use viewer::{
     AutoMode, AutoRotate, Bookmark, ControlSettings, Controller, DisplaySettings, Pose, ViewerState,

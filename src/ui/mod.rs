@@ -22,3 +22,15 @@ pub use readout::rotation_readout;
 pub use side_panel::{PanelAction, PanelMesh, side_panel};
 pub use timeline::{TimelineAction, timeline_panel};
 pub use toolbar::{ToolbarAction, help_window, toolbar};
+
+/// A message coloured by its level: errors in the theme's error colour, warnings in its
+/// warning colour.
+pub fn message_label(ui: &mut egui::Ui, m: &crate::state::Message) -> egui::Response {
+    use crate::state::Level;
+    let color = match m.level {
+        Level::Info => ui.visuals().text_color(),
+        Level::Warning => ui.visuals().warn_fg_color,
+        Level::Error => ui.visuals().error_fg_color,
+    };
+    ui.label(egui::RichText::new(&m.text).color(color))
+}

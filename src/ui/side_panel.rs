@@ -49,13 +49,12 @@ pub struct PanelMesh<'a> {
     pub on_sphere: bool,
 }
 
-/// Draws the panel's contents, editing `state`. `status` is shown at the bottom.
+/// Draws the panel's contents, editing `state` (what the app says is in the status bar).
 pub fn side_panel(
     ui: &mut egui::Ui,
     state: &mut ViewerState,
     edits: &mut EditBuffers,
     mesh: PanelMesh<'_>,
-    status: &str,
     file: &mut MeshFileView,
     slice_counts: Option<(usize, usize, usize)>,
 ) -> Option<PanelAction> {
@@ -151,9 +150,6 @@ pub fn side_panel(
             .clicked()
         {
             action = Some(PanelAction::Reset);
-        }
-        if !status.is_empty() {
-            ui.label(status);
         }
     });
     action

@@ -29,6 +29,13 @@ fn dropping_a_mesh_opens_it_and_a_bad_one_keeps_the_open_mesh() {
     drop_file(&mut h, &asset("24-cell.4off"));
     assert_eq!(h.state().mesh().vertices().len(), 24);
     assert_eq!(h.state().mesh().cells().len(), 24);
+    use hyperarc::state::Level;
+    assert_eq!(h.state().status_message().level, Level::Info);
+    assert!(
+        h.state().status().starts_with("Opened"),
+        "{}",
+        h.state().status()
+    );
     assert_eq!(
         h.state().state.recent.first().map(String::as_str),
         Some(asset("24-cell.4off").to_str().expect("utf-8"))
@@ -38,7 +45,15 @@ fn dropping_a_mesh_opens_it_and_a_bad_one_keeps_the_open_mesh() {
     std::fs::write(&bad, "4OFF\n1 0 0 0\n0 0 NaN 0\n").expect("write");
     drop_file(&mut h, &bad);
     assert_eq!(h.state().mesh().vertices().len(), 24, "the open mesh stays");
+    // The refusal is in the status bar (the only place the app's messages go), as an
+    // error, in the theme's error colour.
     h.get_by_label_contains("line 3");
+    assert_eq!(h.state().status_message().level, Level::Error);
+    assert!(
+        h.state().status().starts_with("Not opened"),
+        "{}",
+        h.state().status()
+    );
 }
 
 #[test]
