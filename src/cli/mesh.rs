@@ -26,8 +26,8 @@ pub enum MeshCommand {
         json: bool,
         /// How to read a leading 4 in an OOGL keyword (4OFF, 4MESH): 4d (Meshview) or
         /// homogeneous (Geomview's homogeneous 3D). By default, the likeliest.
-        #[arg(long, value_parser = ["4d", "homogeneous"])]
-        reading: Option<String>,
+        #[arg(long, value_enum)]
+        reading: Option<ReadingArg>,
     },
     /// Write a mesh (atomically) as Stella4D's 4OFF (.4off, .off: faces and cells) or
     /// Geomview's nSKEL 4 (.skel: edges with no faces), by the output's extension.
@@ -38,6 +38,25 @@ pub enum MeshCommand {
         #[arg(short, long)]
         output: PathBuf,
     },
+}
+
+/// How a leading `4` in an OOGL keyword is read, as `--reading` names it.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub enum ReadingArg {
+    /// Meshview's: four coordinates.
+    #[value(name = "4d")]
+    FourD,
+    /// Geomview's: homogeneous 3D.
+    Homogeneous,
+}
+
+impl From<ReadingArg> for crate::mesh::Reading {
+    fn from(r: ReadingArg) -> Self {
+        match r {
+            ReadingArg::FourD => Self::FourD,
+            ReadingArg::Homogeneous => Self::Homogeneous3D,
+        }
+    }
 }
 
 /// The JSON of `mesh info --json`.
@@ -76,13 +95,7 @@ pub fn run(args: &MeshArgs) -> anyhow::Result<()> {
             reading,
         } => {
             let t = Instant::now();
-            let forced = reading.as_deref().map(|r| {
-                if r == "homogeneous" {
-                    crate::mesh::Reading::Homogeneous3D
-                } else {
-                    crate::mesh::Reading::FourD
-                }
-            });
+            let forced = reading.map(crate::mesh::Reading::from);
             if forced.is_some() && !crate::files::is_mesh_path(mesh) {
                 anyhow::bail!(
                     "--reading applies to a file whose keyword has a leading 4; {:?} is a built-in mesh",
