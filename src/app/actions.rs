@@ -1,32 +1,15 @@
-//! Carrying out the side panel's and the toolbar's actions, and opening dropped or picked
-//! files. A failed open or typed edit leaves what was there.
+//! Carrying out the side panel's actions, and opening dropped or picked files. A failed open or typed edit leaves what was there.
 
 use super::ViewerApp;
 use super::controls::UndoStep;
 use crate::state::Message;
 use crate::state::{Bookmark, Pose};
-use crate::ui::{PanelAction, TimelineAction, ToolbarAction};
+use crate::ui::{PanelAction, TimelineAction};
 
 /// How long the slice sweep takes.
 const SWEEP_SECONDS: f64 = 6.0;
 
 impl ViewerApp {
-    /// Carries out a toolbar button.
-    pub(super) fn act_toolbar(&mut self, action: ToolbarAction) {
-        let (st, co) = (&mut self.state, &mut self.controls);
-        match action {
-            ToolbarAction::Home => {
-                co.home(st);
-                self.framer.requested = true;
-            }
-            ToolbarAction::Frame => self.framer.requested = true,
-            ToolbarAction::Snap => co.snap(st),
-            ToolbarAction::Undo => co.undo(st),
-            ToolbarAction::Redo => co.redo(st),
-            ToolbarAction::Help => co.help_open = !co.help_open,
-        }
-    }
-
     /// Opens a scene file (one undo step), says how it went in the status, and returns
     /// whether it opened. A failed load leaves the open scene as it was.
     fn open_scene(&mut self, path: &std::path::Path) -> bool {

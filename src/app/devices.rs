@@ -151,19 +151,23 @@ impl ViewerApp {
             PadAction::Undo => self.device_button(1),
             PadAction::Home => self.device_button(2),
             PadAction::ToggleMode => self.device_button(3),
-            PadAction::Play => self.act_timeline(crate::ui::TimelineAction::TogglePlay),
+            PadAction::Play => self.dispatch(
+                crate::ui::Action::Timeline(crate::ui::TimelineAction::TogglePlay),
+                false,
+            ),
         }
     }
 
     /// Button 0 adds a key, 1 undoes, 2 goes home, 3 switches six axes and three.
     fn device_button(&mut self, button: i32) {
         match button {
-            0 => self.act_timeline(crate::ui::TimelineAction::AddKey),
-            1 => self.controls.undo(&mut self.state),
-            2 => {
-                self.controls.home(&mut self.state);
-                self.framer.requested = true;
-            }
+            // The same actions as the keys and the toolbar, through the one dispatcher.
+            0 => self.dispatch(
+                crate::ui::Action::Timeline(crate::ui::TimelineAction::AddKey),
+                false,
+            ),
+            1 => self.dispatch(crate::ui::Action::Undo, false),
+            2 => self.dispatch(crate::ui::Action::Home, false),
             3 => {
                 let d = &mut self.state.controls.device;
                 d.mode = match d.mode {

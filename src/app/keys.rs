@@ -1,11 +1,10 @@
-//! The keyboard's dispatcher and the help window's rows, both read from the one table in
-//! `key_table`.
+//! The one dispatcher of [`Action`]s (keys, the toolbar, devices; panel and timeline
+//! actions through it), and the help window's rows, read from the one bindings table in
+//! `ui::bindings`.
 
 use super::ViewerApp;
-pub use super::key_table::{
-    CONSTRAIN_KEY, KEY_BINDINGS, KeyAction, KeyBinding, POINTER_BINDINGS, Trigger,
-};
 use crate::math::Plane;
+pub use crate::ui::{Action, CONSTRAIN_KEY, KEY_BINDINGS, KeyBinding, POINTER_BINDINGS, Trigger};
 
 /// The slice offset's key step, in circumradii.
 const SLICE_STEP: f32 = 0.02;
@@ -20,8 +19,8 @@ pub fn help_rows() -> Vec<(String, String)> {
         .collect();
     let mut keys = KEY_BINDINGS.iter().peekable();
     while let Some(b) = keys.next() {
-        if let KeyAction::Step { plane, sign: 1 } = b.action
-            && let Some(minus) = keys.next_if(|n| n.action == KeyAction::Step { plane, sign: -1 })
+        if let Action::Step { plane, sign: 1 } = b.action
+            && let Some(minus) = keys.next_if(|n| n.action == Action::Step { plane, sign: -1 })
             && let Some(p) = Plane::ALL.get(plane)
         {
             rows.push((
@@ -82,68 +81,74 @@ impl ViewerApp {
                 continue;
             };
             let shift = matches!(event, egui::Event::Key { modifiers, .. } if modifiers.shift);
-            if binding.action == KeyAction::TogglePanels {
+            if binding.action == Action::TogglePanels {
                 // Tab is ours while nothing has the keyboard: egui would otherwise move
                 // focus to a button, which then swallows the single-key shortcuts.
                 ctx.memory_mut(|m| m.move_focus(egui::FocusDirection::None));
             }
-            self.act_key(binding.action.clone(), shift);
+            self.dispatch(binding.action.clone(), shift);
         }
     }
 
-    fn act_key(&mut self, action: KeyAction, shift: bool) {
+    /// The one dispatcher: every key, toolbar button and (through `Panel` and `Timeline`)
+    /// panel action ends here.
+    pub(super) fn dispatch(&mut self, action: Action, shift: bool) {
         let (st, co) = (&mut self.state, &mut self.controls);
         match action {
-            KeyAction::Undo => co.undo(st),
-            KeyAction::Redo => co.redo(st),
-            KeyAction::Help => co.help_open = !co.help_open,
-            KeyAction::Home => {
+            Action::Undo => co.undo(st),
+            Action::Redo => co.redo(st),
+            Action::Help => co.help_open = !co.help_open,
+            Action::Home => {
                 co.home(st);
                 self.framer.requested = true;
             }
-            KeyAction::Frame => self.framer.requested = true,
-            KeyAction::Snap => co.snap(st),
-            KeyAction::ToggleAutoRotate => st.auto_rotate.on = !st.auto_rotate.on,
-            KeyAction::Step { plane, sign } => {
+            Action::Frame => self.framer.requested = true,
+            Action::Snap => co.snap(st),
+            Action::ToggleAutoRotate => st.auto_rotate.on = !st.auto_rotate.on,
+            Action::Step { plane, sign } => {
                 let fine = if shift { 0.2 } else { 1.0 };
                 let deg = f64::from(st.controls.key_step_deg) * fine * f64::from(sign);
                 if let Some(&p) = Plane::ALL.get(plane) {
                     co.key_step(st, p, deg);
                 }
             }
-            KeyAction::SliceStep { sign } => {
+            Action::SliceStep { sign } => {
                 let step = if shift { 0.005 } else { SLICE_STEP };
                 let slice = &mut st.view.slice;
                 slice.offset = (slice.offset + step * f32::from(sign)).clamp(-1.5, 1.5);
             }
-            KeyAction::Timeline(a) => self.act_timeline(a),
-            KeyAction::Stats => st.display.stats = !st.display.stats,
-            KeyAction::TogglePanels => {
+            Action::Timeline(a) => self.act_timeline(a),
+            Action::Panel(a) => {
+                let pose = self.state.pose();
+                self.act(a, pose);
+            }
+            Action::Stats => st.display.stats = !st.display.stats,
+            Action::TogglePanels => {
                 let d = &mut st.display;
                 let show = !(d.side_panel || d.timeline);
                 (d.side_panel, d.timeline) = (show, show);
             }
-            KeyAction::CloseDialogs
-            | KeyAction::FullScreen
-            | KeyAction::OpenFile
-            | KeyAction::SaveScene
-            | KeyAction::Screenshot => self.act_window_key(&action),
+            Action::CloseDialogs
+            | Action::FullScreen
+            | Action::OpenFile
+            | Action::SaveScene
+            | Action::Screenshot => self.act_window_key(&action),
         }
     }
 
     /// The keys that act on the window and its dialogs rather than the state.
-    fn act_window_key(&mut self, action: &KeyAction) {
+    fn act_window_key(&mut self, action: &Action) {
         let pose = self.state.pose();
         match action {
-            KeyAction::CloseDialogs => {
+            Action::CloseDialogs => {
                 self.controls.help_open = false;
                 self.export.open = false;
                 self.browser.open = false;
             }
-            KeyAction::FullScreen => self.toggle_full_screen = true,
-            KeyAction::OpenFile => self.act(crate::ui::PanelAction::Browse, pose),
-            KeyAction::SaveScene => self.act(crate::ui::PanelAction::SaveScene, pose),
-            KeyAction::Screenshot => self.start_screenshot(),
+            Action::FullScreen => self.toggle_full_screen = true,
+            Action::OpenFile => self.act(crate::ui::PanelAction::Browse, pose),
+            Action::SaveScene => self.act(crate::ui::PanelAction::SaveScene, pose),
+            Action::Screenshot => self.start_screenshot(),
             _ => {}
         }
     }

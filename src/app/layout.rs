@@ -14,7 +14,7 @@ impl ViewerApp {
                 tool = crate::ui::toolbar(ui, &mut self.state, self.controls.history.depth());
             });
         if let Some(t) = tool {
-            self.act_toolbar(t);
+            self.dispatch(t, false);
         }
         egui::Panel::bottom("status bar")
             .frame(unfilled(ui, egui::Frame::side_top_panel))

@@ -15,7 +15,6 @@ mod export;
 mod file_browser;
 mod frame_stats;
 mod framing;
-mod key_table;
 mod keys;
 mod launch;
 mod layout;
@@ -32,7 +31,7 @@ mod window_bench;
 
 pub use actions::{PqError, parse_pq};
 pub use controls::{Controls, UndoStep, mode_for};
-pub use keys::{CONSTRAIN_KEY, KEY_BINDINGS, KeyAction, KeyBinding, POINTER_BINDINGS, Trigger};
+pub use keys::{Action, CONSTRAIN_KEY, KEY_BINDINGS, KeyBinding, POINTER_BINDINGS, Trigger};
 pub use launch::{run, run_bench};
 pub use open_mesh::OpenMesh;
 pub use panel_paint::PanelPaint;

@@ -1,6 +1,7 @@
 //! egui panels. They edit the plain state of `crate::state` and return what the user asked
 //! for as actions, which the app carries out; they never touch wgpu, files or the app.
 
+mod bindings;
 mod devices_panel;
 mod display_panel;
 mod export_dialog;
@@ -15,13 +16,17 @@ mod timeline_axes;
 mod toolbar;
 mod view_settings;
 
+pub use bindings::{
+    Action, CONSTRAIN_KEY, KEY_BINDINGS, KeyBinding, POINTER_BINDINGS, Trigger, shortcut,
+    with_shortcut,
+};
 pub use export_dialog::{ExportAction, export_window};
 pub use legend::palette_legend;
 pub use mesh_file::mesh_file_details;
 pub use readout::rotation_readout;
 pub use side_panel::{PanelAction, PanelMesh, side_panel};
 pub use timeline::{TimelineAction, timeline_panel};
-pub use toolbar::{ToolbarAction, help_window, toolbar};
+pub use toolbar::{help_window, toolbar};
 
 /// A message coloured by its level: errors in the theme's error colour, warnings in its
 /// warning colour.

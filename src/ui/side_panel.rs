@@ -110,8 +110,11 @@ pub fn side_panel(
                     "While the view moves and frames run over 1/24 s, draw it cheaper \
                      (no MSAA, a lower scale, edges only for big meshes); full again when it stops",
                 );
-            ui.checkbox(&mut state.display.stats, "Stats in the status bar (F3)")
-                .on_hover_text("Frames per second, frame time and the graphics adapter");
+            ui.checkbox(
+                &mut state.display.stats,
+                super::with_shortcut("Stats in the status bar", &super::Action::Stats),
+            )
+            .on_hover_text("Frames per second, frame time and the graphics adapter");
             super::display_panel::stereo_choice(ui, &mut state.display);
             super::display_panel::theme_choice(ui);
         });
@@ -238,7 +241,10 @@ fn mesh_section(
     }
     if ui
         .button("Open file…")
-        .on_hover_text("Browse for a mesh, scene or animation file (Ctrl+O)")
+        .on_hover_text(super::with_shortcut(
+            "Browse for a mesh, scene or animation file",
+            &super::Action::OpenFile,
+        ))
         .clicked()
     {
         *action = Some(PanelAction::Browse);
@@ -358,7 +364,10 @@ fn scene_file_section(ui: &mut egui::Ui, path: &mut String, action: &mut Option<
     ui.horizontal(|ui| {
         if ui
             .button("Save")
-            .on_hover_text("Write the scene to the path, atomically (Ctrl+S)")
+            .on_hover_text(super::with_shortcut(
+                "Write the scene to the path, atomically",
+                &super::Action::SaveScene,
+            ))
             .clicked()
         {
             *action = Some(PanelAction::SaveScene);

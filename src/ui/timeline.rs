@@ -110,7 +110,10 @@ pub fn timeline_panel(
         ui.label(format!("{:.2} s / {:.2} s", timeline.playhead, anim.end()));
         ui.separator();
         if ui
-            .button("Add key (K)")
+            .button(super::with_shortcut(
+                "Add key",
+                &super::Action::Timeline(TimelineAction::AddKey),
+            ))
             .on_hover_text("A key of the current view at the playhead")
             .clicked()
         {
@@ -123,20 +126,14 @@ pub fn timeline_panel(
                 TimelineAction::Replace,
                 "The selected keys take the current view",
             ),
-            (
-                "Delete",
-                TimelineAction::Delete,
-                "Delete the selected keys (Delete)",
-            ),
-            (
-                "Copy",
-                TimelineAction::Copy,
-                "Copy the selected keys (Ctrl+C)",
-            ),
+            ("Delete", TimelineAction::Delete, "Delete the selected keys"),
+            ("Copy", TimelineAction::Copy, "Copy the selected keys"),
         ] {
+            // The key, if one is bound, from the one bindings table.
+            let tip = super::with_shortcut(tip, &super::Action::Timeline(action.clone()));
             if ui
                 .add_enabled(some, egui::Button::new(label))
-                .on_hover_text(tip)
+                .on_hover_text(&tip)
                 .on_disabled_hover_text(format!("{tip}: select a key first"))
                 .clicked()
             {
@@ -145,7 +142,10 @@ pub fn timeline_panel(
         }
         if ui
             .button("Paste")
-            .on_hover_text("Paste the copied keys at the playhead (Ctrl+V)")
+            .on_hover_text(super::with_shortcut(
+                "Paste the copied keys at the playhead",
+                &super::Action::Timeline(TimelineAction::Paste),
+            ))
             .clicked()
         {
             out.push(TimelineAction::Paste);

@@ -1,32 +1,16 @@
 //! The toolbar above the view (controller, default drag mode, home, snap, undo) and the
 //! help window, which lists the bindings the app gives it.
 
+use super::Action;
 use crate::control::ArcballMode;
 use crate::state::{Controller, ViewerState};
-
-/// Toolbar buttons the app acts on.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum ToolbarAction {
-    /// Back to the identity.
-    Home,
-    /// Animate to the nearest axis-aligned orientation.
-    Snap,
-    /// Fit the camera to the object.
-    Frame,
-    /// Undo.
-    Undo,
-    /// Redo.
-    Redo,
-    /// Toggle help.
-    Help,
-}
 
 /// The toolbar contents. `undo_redo` says how many steps each way exist.
 pub fn toolbar(
     ui: &mut egui::Ui,
     state: &mut ViewerState,
     undo_redo: (usize, usize),
-) -> Option<ToolbarAction> {
+) -> Option<Action> {
     let mut action = None;
     ui.horizontal_wrapped(|ui| {
         let c = &mut state.controls;
@@ -81,45 +65,42 @@ pub fn toolbar(
         for (label, a, enabled, tip) in [
             (
                 "Home",
-                ToolbarAction::Home,
+                Action::Home,
                 true,
-                "Back to the identity, with the camera fitted to the object (Home)",
+                "Back to the identity, with the camera fitted to the object",
             ),
             (
-                "Frame (V)",
-                ToolbarAction::Frame,
+                "Frame",
+                Action::Frame,
                 true,
-                "Fit the camera to the projected object, gliding there (V)",
+                "Fit the camera to the projected object, gliding there",
             ),
             (
-                "Snap (N)",
-                ToolbarAction::Snap,
+                "Snap",
+                Action::Snap,
                 true,
-                "Snap to the nearest axis-aligned orientation, animated (N)",
+                "Snap to the nearest axis-aligned orientation, animated",
             ),
             (
                 "Undo",
-                ToolbarAction::Undo,
+                Action::Undo,
                 undo_redo.0 > 0,
-                "Undo the last turn or timeline edit (Ctrl+Z)",
+                "Undo the last turn or timeline edit",
             ),
-            (
-                "Redo",
-                ToolbarAction::Redo,
-                undo_redo.1 > 0,
-                "Redo (Ctrl+Shift+Z)",
-            ),
-            (
-                "Help (F1)",
-                ToolbarAction::Help,
-                true,
-                "Every key and pointer binding (F1)",
-            ),
+            ("Redo", Action::Redo, undo_redo.1 > 0, "Redo"),
+            ("Help", Action::Help, true, "Every key and pointer binding"),
         ] {
+            // The key, from the one bindings table: on the button where it fits the old
+            // label (Frame, Snap, Help), and in every tooltip.
+            let label = match (label, super::shortcut(&a)) {
+                ("Frame" | "Snap" | "Help", Some(k)) => format!("{label} ({k})"),
+                _ => label.to_owned(),
+            };
+            let tip = super::with_shortcut(tip, &a);
             if ui
                 .add_enabled(enabled, egui::Button::new(label))
-                .on_hover_text(tip)
-                .on_disabled_hover_text(tip)
+                .on_hover_text(&tip)
+                .on_disabled_hover_text(&tip)
                 .clicked()
             {
                 action = Some(a);

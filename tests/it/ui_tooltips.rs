@@ -167,3 +167,38 @@ fn every_interactive_widget_of_the_dialogs_has_a_tooltip() {
         );
     }
 }
+
+/// Tooltips take their key from the one bindings table: the first key of its row, and no
+/// brackets for an action no key is bound to.
+#[test]
+fn tooltips_name_the_key_the_bindings_table_binds() {
+    use hyperarc::ui::{Action, TimelineAction, with_shortcut};
+    for (action, want) in [
+        (Action::Undo, "Undo (Ctrl+Z)"),
+        (Action::Redo, "Undo (Ctrl+Shift+Z)"),
+        (Action::Help, "Undo (F1)"),
+        (Action::Home, "Undo (Home)"),
+        (Action::Timeline(TimelineAction::AddKey), "Undo (K)"),
+        (Action::Timeline(TimelineAction::Copy), "Undo (Ctrl+C)"),
+        (Action::Timeline(TimelineAction::Replace), "Undo"),
+    ] {
+        assert_eq!(with_shortcut("Undo", &action), want, "{action:?}");
+    }
+    // Every binding's action names its own first key.
+    for b in hyperarc::ui::KEY_BINDINGS {
+        let first = b.label.split(" or ").next().expect("a label");
+        let found = hyperarc::ui::shortcut(&b.action).expect("bound");
+        // Several rows may share an action (Delete and Backspace); the first row names it.
+        let first_row = hyperarc::ui::KEY_BINDINGS
+            .iter()
+            .find(|r| r.action == b.action)
+            .expect("itself");
+        assert_eq!(
+            found,
+            first_row.label.split(" or ").next().expect("a label")
+        );
+        if std::ptr::eq(first_row, b) {
+            assert_eq!(found, first);
+        }
+    }
+}

@@ -1,17 +1,19 @@
-//! The keyboard's one table of bindings, and the pointer's rows for help: data only. The
-//! dispatcher (`keys`) acts on it and the help window lists it, so a key cannot work
-//! without being documented or be documented without working.
+//! The one `Action` every control asks for (keys, the toolbar, the panels, the timeline),
+//! the keyboard's one table of bindings, and the pointer's rows for help: data only. The
+//! app's dispatcher acts on it, the help window lists it and tooltips take their shortcut
+//! from it ([`shortcut`]), so a key cannot work without being documented, be documented
+//! without working, or be named wrongly in a tooltip.
 
 use egui::Key;
 
-use crate::ui::TimelineAction;
+use super::{PanelAction, TimelineAction};
 
 /// The key held to snap a drag to the nearest coordinate plane (or axis).
 pub const CONSTRAIN_KEY: Key = Key::C;
 
-/// What a key does.
+/// What a control asks the app to do.
 #[derive(Clone, Debug, PartialEq)]
-pub enum KeyAction {
+pub enum Action {
     /// Undo the last turn or timeline edit.
     Undo,
     /// Redo it.
@@ -40,6 +42,8 @@ pub enum KeyAction {
     },
     /// A timeline action.
     Timeline(TimelineAction),
+    /// A side panel action.
+    Panel(PanelAction),
     /// Show or hide the stats in the status bar.
     Stats,
     /// Hide both panels (side and timeline), or show them again.
@@ -85,7 +89,7 @@ pub struct KeyBinding {
     /// What sets it off.
     pub triggers: &'static [Trigger],
     /// What it does.
-    pub action: KeyAction,
+    pub action: Action,
     /// Whether a held key repeats it.
     pub repeats: bool,
 }
@@ -96,119 +100,119 @@ pub const KEY_BINDINGS: &[KeyBinding] = &[
         label: "Q",
         help: "xy plane +",
         triggers: &[Trigger::Plain(Key::Q)],
-        action: KeyAction::Step { plane: 0, sign: 1 },
+        action: Action::Step { plane: 0, sign: 1 },
         repeats: true,
     },
     KeyBinding {
         label: "A",
         help: "xy plane −",
         triggers: &[Trigger::Plain(Key::A)],
-        action: KeyAction::Step { plane: 0, sign: -1 },
+        action: Action::Step { plane: 0, sign: -1 },
         repeats: true,
     },
     KeyBinding {
         label: "W",
         help: "xz plane +",
         triggers: &[Trigger::Plain(Key::W)],
-        action: KeyAction::Step { plane: 1, sign: 1 },
+        action: Action::Step { plane: 1, sign: 1 },
         repeats: true,
     },
     KeyBinding {
         label: "S",
         help: "xz plane −",
         triggers: &[Trigger::Plain(Key::S)],
-        action: KeyAction::Step { plane: 1, sign: -1 },
+        action: Action::Step { plane: 1, sign: -1 },
         repeats: true,
     },
     KeyBinding {
         label: "E",
         help: "xw plane +",
         triggers: &[Trigger::Plain(Key::E)],
-        action: KeyAction::Step { plane: 2, sign: 1 },
+        action: Action::Step { plane: 2, sign: 1 },
         repeats: true,
     },
     KeyBinding {
         label: "D",
         help: "xw plane −",
         triggers: &[Trigger::Plain(Key::D)],
-        action: KeyAction::Step { plane: 2, sign: -1 },
+        action: Action::Step { plane: 2, sign: -1 },
         repeats: true,
     },
     KeyBinding {
         label: "R",
         help: "yz plane +",
         triggers: &[Trigger::Plain(Key::R)],
-        action: KeyAction::Step { plane: 3, sign: 1 },
+        action: Action::Step { plane: 3, sign: 1 },
         repeats: true,
     },
     KeyBinding {
         label: "F",
         help: "yz plane −",
         triggers: &[Trigger::Plain(Key::F)],
-        action: KeyAction::Step { plane: 3, sign: -1 },
+        action: Action::Step { plane: 3, sign: -1 },
         repeats: true,
     },
     KeyBinding {
         label: "T",
         help: "yw plane +",
         triggers: &[Trigger::Plain(Key::T)],
-        action: KeyAction::Step { plane: 4, sign: 1 },
+        action: Action::Step { plane: 4, sign: 1 },
         repeats: true,
     },
     KeyBinding {
         label: "G",
         help: "yw plane −",
         triggers: &[Trigger::Plain(Key::G)],
-        action: KeyAction::Step { plane: 4, sign: -1 },
+        action: Action::Step { plane: 4, sign: -1 },
         repeats: true,
     },
     KeyBinding {
         label: "Y",
         help: "zw plane +",
         triggers: &[Trigger::Plain(Key::Y)],
-        action: KeyAction::Step { plane: 5, sign: 1 },
+        action: Action::Step { plane: 5, sign: 1 },
         repeats: true,
     },
     KeyBinding {
         label: "H",
         help: "zw plane −",
         triggers: &[Trigger::Plain(Key::H)],
-        action: KeyAction::Step { plane: 5, sign: -1 },
+        action: Action::Step { plane: 5, sign: -1 },
         repeats: true,
     },
     KeyBinding {
         label: "Home",
         help: "back to the identity, the camera fitted to the object",
         triggers: &[Trigger::Any(Key::Home)],
-        action: KeyAction::Home,
+        action: Action::Home,
         repeats: true,
     },
     KeyBinding {
         label: "V",
         help: "frame the view: fit the camera to the projected object",
         triggers: &[Trigger::Plain(Key::V)],
-        action: KeyAction::Frame,
+        action: Action::Frame,
         repeats: false,
     },
     KeyBinding {
         label: "N",
         help: "snap to the nearest axis-aligned orientation",
         triggers: &[Trigger::Plain(Key::N)],
-        action: KeyAction::Snap,
+        action: Action::Snap,
         repeats: true,
     },
     KeyBinding {
         label: "Space",
         help: "pause or resume auto-rotate",
         triggers: &[Trigger::Any(Key::Space)],
-        action: KeyAction::ToggleAutoRotate,
+        action: Action::ToggleAutoRotate,
         repeats: true,
     },
     KeyBinding {
         label: "Ctrl+Z",
         help: "undo the orientation or a timeline edit",
         triggers: &[Trigger::Command(Key::Z)],
-        action: KeyAction::Undo,
+        action: Action::Undo,
         repeats: true,
     },
     KeyBinding {
@@ -219,126 +223,126 @@ pub const KEY_BINDINGS: &[KeyBinding] = &[
             Trigger::Command(Key::Y),
             Trigger::CommandShift(Key::Y),
         ],
-        action: KeyAction::Redo,
+        action: Action::Redo,
         repeats: true,
     },
     KeyBinding {
         label: "[",
         help: "slice offset h down (Shift: finer)",
         triggers: &[Trigger::Plain(Key::OpenBracket)],
-        action: KeyAction::SliceStep { sign: -1 },
+        action: Action::SliceStep { sign: -1 },
         repeats: true,
     },
     KeyBinding {
         label: "]",
         help: "slice offset h up (Shift: finer)",
         triggers: &[Trigger::Plain(Key::CloseBracket)],
-        action: KeyAction::SliceStep { sign: 1 },
+        action: Action::SliceStep { sign: 1 },
         repeats: true,
     },
     KeyBinding {
         label: "K",
         help: "add a keyframe at the playhead from the view (at the end, the playhead then moves 1 s on)",
         triggers: &[Trigger::Plain(Key::K)],
-        action: KeyAction::Timeline(TimelineAction::AddKey),
+        action: Action::Timeline(TimelineAction::AddKey),
         repeats: false,
     },
     KeyBinding {
         label: "P",
         help: "play or pause the timeline (turning the view pauses it)",
         triggers: &[Trigger::Plain(Key::P)],
-        action: KeyAction::Timeline(TimelineAction::TogglePlay),
+        action: Action::Timeline(TimelineAction::TogglePlay),
         repeats: false,
     },
     KeyBinding {
         label: ",",
         help: "previous keyframe",
         triggers: &[Trigger::Plain(Key::Comma)],
-        action: KeyAction::Timeline(TimelineAction::PrevKey),
+        action: Action::Timeline(TimelineAction::PrevKey),
         repeats: false,
     },
     KeyBinding {
         label: ".",
         help: "next keyframe",
         triggers: &[Trigger::Plain(Key::Period)],
-        action: KeyAction::Timeline(TimelineAction::NextKey),
+        action: Action::Timeline(TimelineAction::NextKey),
         repeats: false,
     },
     KeyBinding {
         label: "Delete",
         help: "delete the selected keyframes",
         triggers: &[Trigger::Plain(Key::Delete)],
-        action: KeyAction::Timeline(TimelineAction::Delete),
+        action: Action::Timeline(TimelineAction::Delete),
         repeats: false,
     },
     KeyBinding {
         label: "Ctrl+C",
         help: "copy the selected keyframes",
         triggers: &[Trigger::Copy],
-        action: KeyAction::Timeline(TimelineAction::Copy),
+        action: Action::Timeline(TimelineAction::Copy),
         repeats: false,
     },
     KeyBinding {
         label: "Ctrl+V",
         help: "paste the copied keyframes at the playhead",
         triggers: &[Trigger::Paste],
-        action: KeyAction::Timeline(TimelineAction::Paste),
+        action: Action::Timeline(TimelineAction::Paste),
         repeats: false,
     },
     KeyBinding {
         label: "F1 or ?",
         help: "this help",
         triggers: &[Trigger::Any(Key::F1), Trigger::Text("?")],
-        action: KeyAction::Help,
+        action: Action::Help,
         repeats: true,
     },
     KeyBinding {
         label: "Tab",
         help: "hide both panels for the whole window as view, or show them again",
         triggers: &[Trigger::Plain(Key::Tab)],
-        action: KeyAction::TogglePanels,
+        action: Action::TogglePanels,
         repeats: false,
     },
     KeyBinding {
         label: "Esc",
         help: "close help, the export dialog and the file browser",
         triggers: &[Trigger::Any(Key::Escape)],
-        action: KeyAction::CloseDialogs,
+        action: Action::CloseDialogs,
         repeats: false,
     },
     KeyBinding {
         label: "F11",
         help: "full screen on or off",
         triggers: &[Trigger::Any(Key::F11)],
-        action: KeyAction::FullScreen,
+        action: Action::FullScreen,
         repeats: false,
     },
     KeyBinding {
         label: "Ctrl+O",
         help: "open a mesh, scene or animation file",
         triggers: &[Trigger::Command(Key::O)],
-        action: KeyAction::OpenFile,
+        action: Action::OpenFile,
         repeats: false,
     },
     KeyBinding {
         label: "Ctrl+S",
         help: "save the scene to the side panel's scene path",
         triggers: &[Trigger::Command(Key::S)],
-        action: KeyAction::SaveScene,
+        action: Action::SaveScene,
         repeats: false,
     },
     KeyBinding {
         label: "F12",
         help: "save a PNG of the view, at the export dialog's size, in Pictures",
         triggers: &[Trigger::Any(Key::F12)],
-        action: KeyAction::Screenshot,
+        action: Action::Screenshot,
         repeats: false,
     },
     KeyBinding {
         label: "F3",
         help: "stats in the status bar: fps, frame time, counts, adapter",
         triggers: &[Trigger::Any(Key::F3)],
-        action: KeyAction::Stats,
+        action: Action::Stats,
         repeats: false,
     },
 ];
@@ -372,3 +376,21 @@ pub const POINTER_BINDINGS: &[(&str, &str)] = &[
         "select a key, select several, retime a key or scrub",
     ),
 ];
+
+/// The first key bound to `action`, as help shows it (`Ctrl+Z`), for tooltips.
+#[must_use]
+pub fn shortcut(action: &Action) -> Option<&'static str> {
+    KEY_BINDINGS
+        .iter()
+        .find(|b| b.action == *action)
+        .map(|b| b.label.split(" or ").next().unwrap_or(b.label))
+}
+
+/// `text` with the shortcut of `action` after it in brackets, as every tooltip ends.
+#[must_use]
+pub fn with_shortcut(text: &str, action: &Action) -> String {
+    match shortcut(action) {
+        Some(k) => format!("{text} ({k})"),
+        None => text.to_owned(),
+    }
+}
