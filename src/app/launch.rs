@@ -89,8 +89,8 @@ pub fn run_bench(
         Box::new(move |cc| {
             let mut app = ViewerApp::with_storage(cc, samples_for(cc), None);
             app.open_target(&open);
-            app.bench = Some(window_bench::WindowBench::new(seconds, sink));
-            Ok(Box::new(app))
+            let bench = window_bench::WindowBench::new(seconds, sink);
+            Ok(Box::new(window_bench::BenchApp::new(app, bench)))
         }),
     )
     .map_err(|e| window_error(&e))?;

@@ -37,7 +37,7 @@ pub use open_mesh::OpenMesh;
 pub use panel_paint::PanelPaint;
 pub use persist::AUTOSAVE_SECONDS;
 pub use timeline::Timeline;
-pub use window_bench::WindowBenchReport;
+pub use window_bench::{BenchApp, WindowBenchReport};
 
 use std::io::Write as _;
 
@@ -84,8 +84,12 @@ pub struct ViewerApp {
     adapter: Option<(String, bool)>,
     /// F11 asked to switch full screen, until the window has been told.
     toggle_full_screen: bool,
-    /// The window benchmark's driver, when this window is one.
-    bench: Option<window_bench::WindowBench>,
+    /// Something outside turns the view every frame (the window benchmark's `BenchApp`):
+    /// the app runs and previews as it does while moving.
+    driven: bool,
+    /// What this frame drew, for that driver: the 3D view's size in pixels and the
+    /// preview's description (recorded only while driven).
+    frame_facts: ([u32; 2], String),
     /// When the camera was last fitted to the object.
     framer: framing::Framer,
     /// The space mouse.
@@ -154,7 +158,8 @@ impl ViewerApp {
             frame_stats: None,
             pacing: pacing::Pacing::new(),
             adapter,
-            bench: None,
+            driven: false,
+            frame_facts: ([0, 0], String::new()),
             toggle_full_screen: false,
             framer: framing::Framer::default(),
             devices: devices::Devices::default(),
@@ -329,7 +334,7 @@ impl eframe::App for ViewerApp {
     fn ui(&mut self, ui: &mut egui::Ui, _frame: &mut eframe::Frame) {
         let dt = ui.input(|i| f64::from(i.stable_dt).min(0.1));
         let mut running = self.advance(dt);
-        if self.bench.is_some() {
+        if self.driven {
             running = true;
         }
         if running {
@@ -349,18 +354,11 @@ impl eframe::App for ViewerApp {
         self.load_mesh();
         let ghosts = self.timeline.ghost_rots(&self.state);
         let quality = self.pace(ui.ctx(), running);
-        if let Some(b) = &mut self.bench {
+        if self.driven {
             let ppp = ui.ctx().pixels_per_point();
             let r = ui.available_rect_before_wrap();
             let px = [r.width(), r.height()].map(|v| (v * ppp).round().max(0.0) as u32);
-            let q = quality.describe();
-            b.describe(
-                px,
-                self.adapter.as_ref(),
-                q,
-                self.open.shown(),
-                &self.state.view,
-            );
+            self.frame_facts = (px, quality.describe());
         }
         self.set_view_aspect(ui.available_rect_before_wrap());
         self.frame_if_changed();
@@ -377,11 +375,6 @@ impl eframe::App for ViewerApp {
                     quality,
                 );
             });
-        if let Some(b) = &mut self.bench {
-            // Last, as a drag's turn lands: turning before the panels were drawn made
-            // lavapipe recompile shaders every frame (see BENCHMARKS.md).
-            b.drive(ui.ctx(), &mut self.state);
-        }
         // The policy: turning the view by hand pauses playback.
         self.timeline.pause_if_turned(&self.state);
         self.keep(ui.ctx());

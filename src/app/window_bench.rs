@@ -1,7 +1,8 @@
 //! `hyperarc bench --window`: the real window, driven by a scripted continuous turn with
 //! continuous repaint for a fixed time, then closed. It records every frame's interval,
 //! as the frame meter does, so the figures are the window's own, egui and presentation
-//! included.
+//! included. `BenchApp` wraps the viewer: the benchmark lives around the app, not in its
+//! update loop.
 
 use std::sync::{Arc, Mutex};
 use std::time::{Duration, Instant};
@@ -112,5 +113,50 @@ impl WindowBench {
             mesh.edges().len(),
         );
         r.view = view.clone();
+    }
+}
+
+/// The viewer with the benchmark around it: each frame the viewer draws, then the driver
+/// reads what it drew and turns the view for the next frame.
+pub struct BenchApp {
+    app: super::ViewerApp,
+    bench: WindowBench,
+}
+
+impl BenchApp {
+    /// `app` driven by `bench`.
+    #[must_use]
+    pub fn new(mut app: super::ViewerApp, bench: WindowBench) -> Self {
+        app.driven = true;
+        Self { app, bench }
+    }
+}
+
+impl eframe::App for BenchApp {
+    fn ui(&mut self, ui: &mut egui::Ui, frame: &mut eframe::Frame) {
+        self.app.ui(ui, frame);
+        let (px, quality) = self.app.frame_facts.clone();
+        self.bench.describe(
+            px,
+            self.app.adapter.as_ref(),
+            quality,
+            self.app.open.shown(),
+            &self.app.state.view,
+        );
+        // Last, as a drag's turn lands: turning before the panels were drawn made
+        // lavapipe recompile shaders every frame (see BENCHMARKS.md).
+        self.bench.drive(ui.ctx(), &mut self.app.state);
+    }
+
+    fn clear_color(&self, visuals: &egui::Visuals) -> [f32; 4] {
+        self.app.clear_color(visuals)
+    }
+
+    fn save(&mut self, storage: &mut dyn eframe::Storage) {
+        self.app.save(storage);
+    }
+
+    fn on_exit(&mut self) {
+        self.app.on_exit();
     }
 }
