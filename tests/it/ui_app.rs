@@ -417,6 +417,25 @@ fn the_panels_are_drawn_by_the_panel_painter_on_a_software_adapter() {
         software, cpu,
         "the plugin is installed exactly on a CPU adapter"
     );
+    // Which painter draws the panels, told apart by what egui-wgpu is handed: on a CPU
+    // adapter only paint callbacks (the panel painter's batches and the 3D view), else
+    // egui's own shapes.
+    let shapes = &h.output().shapes;
+    let callbacks = shapes
+        .iter()
+        .filter(|s| matches!(s.shape, egui::Shape::Callback(_)))
+        .count();
+    if cpu {
+        assert_eq!(
+            callbacks,
+            shapes.len(),
+            "the panel painter draws every panel: {} of {} shapes are egui's",
+            shapes.len() - callbacks,
+            shapes.len()
+        );
+    } else {
+        assert!(callbacks < shapes.len(), "egui draws the panels on a GPU");
+    }
     let mut h = h;
     let img = h.render().expect("render");
     // The side panel: the left fifth of the window, below the toolbar.
