@@ -97,18 +97,21 @@ impl ExportJob {
     }
 
     /// The outcome as a message, and whether it wrote everything, once the worker has
-    /// finished.
-    pub fn finished(&self) -> Option<(String, bool)> {
+    /// finished: the message, and whether the export completed.
+    pub fn finished(&self) -> Option<(Message, bool)> {
         match self.result.try_recv() {
             Ok(Ok(s)) if s.completed => Some((
-                format!("Exported {} frames to {}.", s.frames, self.path),
+                Message::info(format!("Exported {} frames to {}.", s.frames, self.path)),
                 true,
             )),
-            Ok(Ok(s)) => Some((format!("Cancelled after {} frames.", s.frames), false)),
-            Ok(Err(e)) => Some((format!("Export failed: {e}"), false)),
+            Ok(Ok(s)) => Some((
+                Message::warning(format!("Cancelled after {} frames.", s.frames)),
+                false,
+            )),
+            Ok(Err(e)) => Some((Message::error(format!("Export failed: {e}")), false)),
             Err(mpsc::TryRecvError::Empty) => None,
             Err(mpsc::TryRecvError::Disconnected) => {
-                Some(("Export failed: the worker stopped.".into(), false))
+                Some((Message::error("Export failed: the worker stopped."), false))
             }
         }
     }
@@ -119,7 +122,9 @@ impl super::ViewerApp {
     pub(super) fn export_dialog(&mut self, ctx: &egui::Context) {
         if let Some(job) = &self.export_job {
             if let Some((msg, ok)) = job.finished() {
-                self.export_status = msg;
+                // In the dialog, and in the status bar where the eye is.
+                self.export_status.clone_from(&msg.text);
+                self.status = msg;
                 // The folder the export went into (a frames export is a folder itself).
                 self.export_folder = ok.then(|| {
                     let p = std::path::PathBuf::from(job.path());
@@ -172,6 +177,7 @@ impl super::ViewerApp {
                     && let Err(e) = crate::files::open_folder(dir)
                 {
                     self.export_status = format!("{e:#}");
+                    self.status = Message::error(format!("{e:#}"));
                 }
             }
             None => {}

@@ -96,6 +96,9 @@ pub struct ViewerApp {
     devices: devices::Devices,
     /// What must survive a crash, written by the clock.
     persist: persist::Persist,
+    /// An animation file opened this frame: its message stays the status after the mesh
+    /// it names is opened.
+    opened_animation: Option<crate::state::Message>,
 }
 
 impl ViewerApp {
@@ -164,6 +167,7 @@ impl ViewerApp {
             framer: framing::Framer::default(),
             devices: devices::Devices::default(),
             persist,
+            opened_animation: None,
         };
         app.open.gpu_buffer_limit = gpu_buffer_limit;
         // Exports go to the Pictures folder (or home), not the process's working folder.
@@ -271,8 +275,18 @@ impl ViewerApp {
         let before = self.open.key();
         let source_before = self.open.source_name().to_owned();
         if let Some(msg) = self.open.load(&mut self.state, self.started) {
-            self.status = msg;
+            // After an animation file opened this frame its message stays, unless its
+            // mesh failed, which is said after it.
+            self.status = match self.opened_animation.take() {
+                Some(anim) if msg.level == crate::state::Level::Info => anim,
+                Some(anim) => crate::state::Message {
+                    level: msg.level,
+                    text: format!("{} {}", anim.text, msg.text),
+                },
+                None => msg,
+            };
         }
+        self.opened_animation = None;
         self.open.refresh();
         if self.open.key() != before {
             // Another mesh costs differently: the preview learns it again.

@@ -53,11 +53,16 @@ type PendingOps = Arc<Mutex<Vec<TextureOp>>>;
 /// its next frame, and their meshes go back to egui.
 type Failed = Arc<Mutex<HashSet<u64>>>;
 
+/// Set when the painter could not upload a frame's geometry (more than its device's
+/// buffers hold): from then on egui draws the panels again, rather than none being drawn.
+type GaveUp = Arc<std::sync::atomic::AtomicBool>;
+
 /// The egui plugin: see the module's doc.
 #[derive(Default)]
 pub struct PanelPaint {
     pending: PendingOps,
     failed: Failed,
+    gave_up: GaveUp,
     /// The textures the painter will hold once the pending changes are applied.
     known: HashSet<u64>,
     /// egui frees textures after the frame that names them is drawn: these go to the
@@ -71,6 +76,9 @@ impl egui::Plugin for PanelPaint {
     }
 
     fn output_hook(&mut self, ctx: &egui::Context, output: &mut egui::FullOutput) {
+        if self.gave_up.load(std::sync::atomic::Ordering::Relaxed) {
+            return; // egui's own shapes, drawn by egui-wgpu.
+        }
         self.queue_textures(&output.textures_delta);
         let shapes = std::mem::take(&mut output.shapes);
         output.shapes = self.replace_runs(ctx, shapes, output.pixels_per_point);
@@ -98,6 +106,10 @@ impl PanelPaint {
                 if let Some(texels) = owned_texels(image) {
                     if texels.origin.is_none() {
                         self.known.insert(id);
+                    } else if !self.known.contains(&id) {
+                        // A patch of a texture the painter does not hold (it failed to
+                        // take it): egui draws with it, the painter has nothing to patch.
+                        continue;
                     }
                     ops.push(TextureOp::Set { id, texels });
                 } else {
@@ -147,6 +159,8 @@ impl PanelPaint {
                     index: batch.0,
                     pending: Arc::clone(&self.pending),
                     failed: Arc::clone(&self.failed),
+                    gave_up: Arc::clone(&self.gave_up),
+                    ctx: ctx.clone(),
                 };
                 *cb = egui_wgpu::Callback::new_paint_callback(screen, batch);
             }
@@ -258,6 +272,9 @@ struct BatchCallback {
     index: usize,
     pending: PendingOps,
     failed: Failed,
+    gave_up: GaveUp,
+    /// To ask for the next frame after a failure, which draws what this one could not.
+    ctx: egui::Context,
 }
 
 impl egui_wgpu::CallbackTrait for BatchCallback {
@@ -275,7 +292,9 @@ impl egui_wgpu::CallbackTrait for BatchCallback {
         if self.index == 0 {
             let ops =
                 std::mem::take(&mut *self.pending.lock().unwrap_or_else(PoisonError::into_inner));
-            apply(painter, device, queue, ops, &self.failed);
+            if apply(painter, device, queue, ops, &self.failed) {
+                self.ctx.request_repaint();
+            }
             let ppp = screen.pixels_per_point.max(f32::MIN_POSITIVE);
             let points = screen.size_in_pixels.map(|p| p as f32 / ppp);
             if let Err(e) = painter.upload(
@@ -285,7 +304,10 @@ impl egui_wgpu::CallbackTrait for BatchCallback {
                 &self.frame.vertices,
                 &self.frame.indices,
             ) {
-                log::warn!("panels not drawn: {e}");
+                log::warn!("the panel painter cannot draw this interface, egui draws it: {e}");
+                self.gave_up
+                    .store(true, std::sync::atomic::Ordering::Relaxed);
+                self.ctx.request_repaint();
             }
         }
         Vec::new()
@@ -306,13 +328,16 @@ impl egui_wgpu::CallbackTrait for BatchCallback {
     }
 }
 
+/// Applies the texture changes; true when one failed (the next frame draws its meshes
+/// through egui).
 fn apply(
     painter: &mut UiPainter,
     device: &wgpu::Device,
     queue: &wgpu::Queue,
     ops: Vec<TextureOp>,
     failed: &Failed,
-) {
+) -> bool {
+    let mut any = false;
     for op in ops {
         match op {
             TextureOp::Set { id, texels } => {
@@ -331,11 +356,13 @@ fn apply(
                         .lock()
                         .unwrap_or_else(PoisonError::into_inner)
                         .insert(id);
+                    any = true;
                 }
             }
             TextureOp::Free(id) => painter.free_texture(id),
         }
     }
+    any
 }
 
 /// egui's texture id as the painter's key: managed ids even, user ids odd.

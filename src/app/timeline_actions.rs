@@ -11,6 +11,7 @@ impl ViewerApp {
         use TimelineAction as A;
         let (tl, st, co) = (&mut self.timeline, &mut self.state, &mut self.controls);
         let status = &mut self.status;
+        let opened_animation = &mut self.opened_animation;
         match action {
             A::TogglePlay => tl.toggle_play(st),
             A::PrevKey => tl.jump_key(st, -1),
@@ -82,9 +83,11 @@ impl ViewerApp {
                     }
                     Err(e) => Message::error(format!("Not opened: {e:#}")),
                 };
-                // Said in the timeline and in the status bar, where the eye is.
+                // Said in the timeline and in the status bar, where the eye is; a mesh the
+                // file names is opened later this frame and says so then, after this.
                 tl.view.message.clone_from(&said.text);
-                *status = said;
+                *status = said.clone();
+                *opened_animation = Some(said);
             }
             A::Save => {
                 let path = std::path::PathBuf::from(st.animation_path.trim());

@@ -31,13 +31,13 @@ impl BaselineRenderer {
             depth: renderer.depth_format(),
             flags,
         };
-        let a1 = vec4_attributes(super::vertex::PointVertex::ATTRIBUTES);
         let lines = |label, vs| {
+            let attributes = vec4_attributes(super::vertex::attributes_for(vs));
             ctx.build(PipelineSpec {
                 label,
                 vs,
                 fs: "fs_line",
-                buffer: layout_of(&a1, wgpu::VertexStepMode::Vertex),
+                buffer: layout_of(&attributes, wgpu::VertexStepMode::Vertex),
                 topology: wgpu::PrimitiveTopology::LineList,
                 blend: wgpu::BlendState::ALPHA_BLENDING,
                 depth: super::pipeline::DepthUse::Ignore,

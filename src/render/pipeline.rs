@@ -155,7 +155,6 @@ pub struct Recipe {
     pub label: &'static str,
     pub vs: &'static str,
     pub fs: &'static str,
-    pub attributes: u32,
     pub step: wgpu::VertexStepMode,
     pub topology: wgpu::PrimitiveTopology,
     pub blend: wgpu::BlendState,
@@ -242,7 +241,7 @@ impl LazyPipeline {
         self.built.get_or_init(|| {
             let c = &self.ctx.0;
             let r = self.recipe;
-            let attributes = vec4_attributes(r.attributes);
+            let attributes = vec4_attributes(super::vertex::attributes_for(r.vs));
             let ctx = PipelineContext {
                 device: &c.device,
                 layout: &c.layout,

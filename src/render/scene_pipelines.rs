@@ -2,7 +2,6 @@
 //! flags: the projection's layers, the solid cells and the slice view, all sharing the
 //! frame's bind group layout.
 
-use super::vertex::{CellEdge, CellTriangle, EdgeVertex, FaceTriangle, PointVertex};
 use wgpu::PrimitiveTopology::{TriangleList, TriangleStrip};
 use wgpu::VertexStepMode::{Instance, Vertex};
 
@@ -84,7 +83,6 @@ const fn recipe(
     label: &'static str,
     vs: &'static str,
     fs: &'static str,
-    attributes: u32,
     topology: wgpu::PrimitiveTopology,
     blend: wgpu::BlendState,
 ) -> Recipe {
@@ -92,7 +90,6 @@ const fn recipe(
         label,
         vs,
         fs,
-        attributes,
         step: Instance,
         topology,
         blend,
@@ -104,30 +101,15 @@ const fn recipe(
 /// Edges as six vertices a segment (a curved edge's segments are separate quads), and the
 /// faces' two passes, straight or curved.
 const fn instanced(straight: bool) -> [Recipe; 3] {
-    let edges = recipe(
-        "edge quads",
-        "vs_edge",
-        "fs_edge",
-        EdgeVertex::ATTRIBUTES,
-        TriangleList,
-        ALPHA_OVER,
-    );
+    let edges = recipe("edge quads", "vs_edge", "fs_edge", TriangleList, ALPHA_OVER);
     let attenuate = recipe(
         "faces ×(1−α)",
         "vs_face",
         "fs_face_attenuate",
-        FaceTriangle::ATTRIBUTES,
         TriangleList,
         ATTENUATE,
     );
-    let add = recipe(
-        "faces +α·c",
-        "vs_face",
-        "fs_face_add",
-        FaceTriangle::ATTRIBUTES,
-        TriangleList,
-        ADD,
-    );
+    let add = recipe("faces +α·c", "vs_face", "fs_face_add", TriangleList, ADD);
     [
         Recipe { straight, ..edges },
         Recipe {
@@ -143,13 +125,12 @@ const fn unrolled(
     label: &'static str,
     vs: &'static str,
     fs: &'static str,
-    attributes: u32,
     blend: wgpu::BlendState,
 ) -> Recipe {
     Recipe {
         step: Vertex,
         straight: true,
-        ..recipe(label, vs, fs, attributes, TriangleList, blend)
+        ..recipe(label, vs, fs, TriangleList, blend)
     }
 }
 
@@ -166,34 +147,15 @@ impl Pipelines {
                 face_add,
             }
         };
-        let cell_face = |label, fs, blend| {
-            recipe(
-                label,
-                "vs_cell_face",
-                fs,
-                CellTriangle::ATTRIBUTES,
-                TriangleList,
-                blend,
-            )
-        };
+        let cell_face = |label, fs, blend| recipe(label, "vs_cell_face", fs, TriangleList, blend);
         let cell_edges = recipe(
             "cell edges",
             "vs_cell_edge",
             "fs_edge",
-            CellEdge::ATTRIBUTES,
             TriangleStrip,
             ALPHA_OVER,
         );
-        let slice_edge = |label, vs| {
-            recipe(
-                label,
-                vs,
-                "fs_edge",
-                FaceTriangle::ATTRIBUTES,
-                TriangleStrip,
-                ALPHA_OVER,
-            )
-        };
+        let slice_edge = |label, vs| recipe(label, vs, "fs_edge", TriangleStrip, ALPHA_OVER);
         Self {
             flags: lazy.flags(),
             solid_cell_faces: pipe(Recipe {
@@ -213,7 +175,6 @@ impl Pipelines {
                 "slice faces",
                 "vs_slice_face",
                 "fs_slice_face",
-                CellTriangle::ATTRIBUTES,
                 TriangleList,
                 wgpu::BlendState::REPLACE,
             )),
@@ -221,7 +182,6 @@ impl Pipelines {
                 "slice cell edges",
                 "vs_slice_cell_edge",
                 "fs_edge",
-                CellTriangle::ATTRIBUTES,
                 TriangleStrip,
                 ALPHA_OVER,
             )),
@@ -231,39 +191,29 @@ impl Pipelines {
                 "points",
                 "vs_point",
                 "fs_point",
-                PointVertex::ATTRIBUTES,
                 TriangleList,
                 ALPHA_OVER,
             )),
             curved: layers(false),
             straight: layers(true),
             unrolled: UnrolledPipelines {
-                edge_quads: pipe(unrolled(
-                    "edges unrolled",
-                    "vs_edge",
-                    "fs_edge",
-                    EdgeVertex::ATTRIBUTES,
-                    ALPHA_OVER,
-                )),
+                edge_quads: pipe(unrolled("edges unrolled", "vs_edge", "fs_edge", ALPHA_OVER)),
                 points: pipe(unrolled(
                     "points unrolled",
                     "vs_point",
                     "fs_point",
-                    PointVertex::ATTRIBUTES,
                     ALPHA_OVER,
                 )),
                 face_attenuate: pipe(unrolled(
                     "faces unrolled ×(1−α)",
                     "vs_face",
                     "fs_face_attenuate",
-                    FaceTriangle::ATTRIBUTES,
                     ATTENUATE,
                 )),
                 face_add: pipe(unrolled(
                     "faces unrolled +α·c",
                     "vs_face",
                     "fs_face_add",
-                    FaceTriangle::ATTRIBUTES,
                     ADD,
                 )),
             },

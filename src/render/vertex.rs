@@ -120,3 +120,13 @@ pub const ENTRY_RECORDS: [(&str, &[&str]); 11] = [
     ("vs_line", PointVertex::FIELDS),
     ("vs_line_view3", View3Vertex::FIELDS),
 ];
+
+/// The vec4 attributes entry point `vs` reads, from [`ENTRY_RECORDS`]; 0 for a name not
+/// there (pipeline creation then fails validation, and the shader test names it).
+#[must_use]
+pub fn attributes_for(vs: &str) -> u32 {
+    ENTRY_RECORDS
+        .iter()
+        .find(|(e, _)| *e == vs)
+        .map_or(0, |(_, fields)| fields.len() as u32)
+}

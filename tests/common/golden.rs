@@ -132,6 +132,12 @@ impl Goldens {
             .extend(compare(name, golden.as_raw(), rgba, [w, h]));
     }
 
+    /// Records a failed check of the same test (an empty picture), listed with the rest
+    /// instead of hiding them.
+    pub fn fail(&mut self, why: String) {
+        self.failures.push(why);
+    }
+
     /// Fails listing every case that differed.
     pub fn finish(self) {
         assert!(

@@ -86,3 +86,11 @@ pub mod polytope;
 pub mod screen;
 pub mod ui;
 pub mod xvfb;
+
+/// Sends `sig` (`libc::SIGTERM`, …) to `child`, without depending on a `kill` program.
+pub fn signal(child: &std::process::Child, sig: i32) {
+    let pid = i32::try_from(child.id()).expect("a pid");
+    // SAFETY: a signal to our own child, whose pid is reserved until it is waited for.
+    let sent = unsafe { libc::kill(pid, sig) };
+    assert_eq!(sent, 0, "kill({pid}, {sig})");
+}

@@ -3,9 +3,14 @@
 use std::process::{Child, Command, Stdio};
 use std::time::{Duration, Instant};
 
-/// A private X server, killed on drop.
+/// One window test at a time in this process: four lavapipe windows at once on two cores
+/// would race the tests' deadlines.
+static ONE_AT_A_TIME: std::sync::Mutex<()> = std::sync::Mutex::new(());
+
+/// A private X server, stopped on drop.
 pub struct Xvfb {
     child: Child,
+    _turn: std::sync::MutexGuard<'static, ()>,
     /// Its display, as `DISPLAY` takes it: `:123`.
     pub display: String,
 }
@@ -13,8 +18,12 @@ pub struct Xvfb {
 impl Drop for Xvfb {
     fn drop(&mut self) {
         // SIGTERM, so it removes its lock file and socket; SIGKILL only if it lingers.
-        let pid = self.child.id().to_string();
-        let _ = Command::new("kill").args(["-TERM", &pid]).status();
+        if let Ok(pid) = i32::try_from(self.child.id()) {
+            // SAFETY: a signal to our own child, whose pid is still reserved (not waited).
+            unsafe {
+                libc::kill(pid, libc::SIGTERM);
+            }
+        }
         let start = Instant::now();
         while start.elapsed() < Duration::from_secs(3) {
             if self.child.try_wait().ok().flatten().is_some() {
@@ -31,6 +40,9 @@ impl Drop for Xvfb {
 /// collide with another test's server or with the lock file a killed one left behind);
 /// `None` after a loud skip when there is no Xvfb and HYPERARC_REQUIRE_GPU is not 1.
 pub fn xvfb(test: &str) -> Option<Xvfb> {
+    let turn = ONE_AT_A_TIME
+        .lock()
+        .unwrap_or_else(std::sync::PoisonError::into_inner);
     let child = Command::new("Xvfb")
         .args([
             "-displayfd",
@@ -72,18 +84,13 @@ pub fn xvfb(test: &str) -> Option<Xvfb> {
         .and_then(|l| l.trim().parse::<u32>().ok())
         .unwrap_or_else(|| {
             let _ = child.kill();
+            let _ = child.wait();
             panic!("{test}: Xvfb did not say which display it took within 20 s")
         });
-    let start = Instant::now();
-    while !std::path::Path::new(&format!("/tmp/.X11-unix/X{n}")).exists() {
-        assert!(
-            start.elapsed() < Duration::from_secs(20),
-            "Xvfb :{n} did not start"
-        );
-        std::thread::sleep(Duration::from_millis(50));
-    }
+    // It writes the number once it accepts connections: nothing more to wait for.
     Some(Xvfb {
         child,
+        _turn: turn,
         display: format!(":{n}"),
     })
 }

@@ -391,11 +391,12 @@ fn an_interrupted_export_leaves_no_temporary_file() {
             );
             std::thread::sleep(Duration::from_millis(5));
         }
-        let pid = child.id().to_string();
-        let sent = Command::new("kill")
-            .args([&format!("-{signal}"), &pid])
-            .status();
-        assert!(sent.is_ok_and(|s| s.success()), "kill -{signal}");
+        let sig = if signal == "TERM" {
+            libc::SIGTERM
+        } else {
+            libc::SIGINT
+        };
+        super::common::signal(&child, sig);
         let (got, err) = finish(child);
         assert_eq!(got, Some(code), "SIG{signal} exits with {code}: {err}");
         assert!(

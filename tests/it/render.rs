@@ -119,19 +119,19 @@ fn golden_images() {
     let mut g = goldens();
     for (name, s, rot) in cases {
         let img = r.render(&s.view(), &rot, [W, H]).expect("render");
-        assert!(
-            lit_pixels(&img, s.style.background) > 2000,
-            "{name}: the image is (nearly) empty"
-        );
+        if lit_pixels(&img, s.style.background) <= 2000 {
+            g.fail(format!("{name}: the image is (nearly) empty"));
+        }
         g.check(&name, &img, [W, H]);
         if name.ends_with("-90") {
             // The symmetry itself, not only each picture against its own golden file:
             // only the order edges blend in (and f32 rounding) may differ.
             let differing = differing_pixels(&img, &identity);
-            assert!(
-                differing <= (W * H) as usize / 100,
-                "{name}: {differing} pixels differ from the identity"
-            );
+            if differing > (W * H) as usize / 100 {
+                g.fail(format!(
+                    "{name}: {differing} pixels differ from the identity"
+                ));
+            }
         }
     }
     g.finish();
@@ -381,6 +381,7 @@ fn cell_golden_images() {
     let mut scene = Scene::default();
     scene.style.vertices = false;
     scene.style.edge_width = 1.5;
+    let mut g = goldens();
     for name in ["24-cell", "120-cell"] {
         let m = mesh::builtin(name).expect("mesh");
         let Some(r) = renderer("cell_golden_images", &m) else {
@@ -391,13 +392,13 @@ fn cell_golden_images() {
             s.style.cells.shrink = shrink;
             s.style.cells.color_by_type = shrink < 1.0;
             let img = r.render(&s.view(), &generic(), [W, H]).expect("render");
-            assert!(
-                lit_pixels(&img, s.style.background) > 2000,
-                "{name} {label}"
-            );
-            check_golden(&format!("{name}-{label}"), &img);
+            if lit_pixels(&img, s.style.background) <= 2000 {
+                g.fail(format!("{name} {label}: the image is (nearly) empty"));
+            }
+            g.check(&format!("{name}-{label}"), &img, [W, H]);
         }
     }
+    g.finish();
 }
 
 #[test]
@@ -567,6 +568,7 @@ fn classic_data_set_golden_images() {
     surface.style.vertices = false;
     surface.style.edge_width = 1.0;
     surface.style.face_opacity = 0.3;
+    let mut g = goldens();
     for (name, file, scene) in [
         ("classic-flat-torus", "geomview/flattorus", &surface),
         ("classic-torus-knot", "oogl/torus-knot-2-3.4mesh", &surface),
@@ -581,12 +583,12 @@ fn classic_data_set_golden_images() {
             return;
         };
         let rgba = r.render(&scene.view(), &generic(), [W, H]).expect("render");
-        assert!(
-            lit_pixels(&rgba, scene.style.background) > 4000,
-            "{name} is empty"
-        );
-        check_golden(name, &rgba);
+        if lit_pixels(&rgba, scene.style.background) <= 4000 {
+            g.fail(format!("{name} is empty"));
+        }
+        g.check(name, &rgba, [W, H]);
     }
+    g.finish();
 }
 
 /// Edge colours from a file are drawn when the picture is not coloured by 4D depth:

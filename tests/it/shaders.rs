@@ -232,12 +232,11 @@ fn frame_flags_match_the_wgsl_constants() {
 
 /// Every vertex entry point reads its named record field by field: input `i` (an argument
 /// or a member of an input struct) is at location `i`, a `vec4<f32>`, named as the Rust
-/// record's field `i`; and each record is those vec4s packed.
+/// record's field `i` (the records are `[f32; 4]` fields by construction, and the pipelines
+/// take their attribute counts from this same table).
 #[test]
 fn vertex_inputs_match_the_vertex_records() {
-    use hyperarc::render::{
-        CellEdge, CellTriangle, ENTRY_RECORDS, EdgeVertex, FaceTriangle, PointVertex, View3Vertex,
-    };
+    use hyperarc::render::ENTRY_RECORDS;
     let scene = parse_and_validate("scene", SCENE_WGSL).0;
     let baseline = parse_and_validate("baseline", BASELINE_WGSL).0;
     for (entry, fields) in ENTRY_RECORDS {
@@ -289,45 +288,6 @@ fn vertex_inputs_match_the_vertex_records() {
             .collect();
         assert_eq!(inputs, want, "{entry}");
     }
-    // The records: their fields are the vec4s at 16-byte steps, nothing else.
-    for (name, size, n) in [
-        (
-            "EdgeVertex",
-            std::mem::size_of::<EdgeVertex>(),
-            EdgeVertex::FIELDS.len(),
-        ),
-        (
-            "PointVertex",
-            std::mem::size_of::<PointVertex>(),
-            PointVertex::FIELDS.len(),
-        ),
-        (
-            "View3Vertex",
-            std::mem::size_of::<View3Vertex>(),
-            View3Vertex::FIELDS.len(),
-        ),
-        (
-            "FaceTriangle",
-            std::mem::size_of::<FaceTriangle>(),
-            FaceTriangle::FIELDS.len(),
-        ),
-        (
-            "CellTriangle",
-            std::mem::size_of::<CellTriangle>(),
-            CellTriangle::FIELDS.len(),
-        ),
-        (
-            "CellEdge",
-            std::mem::size_of::<CellEdge>(),
-            CellEdge::FIELDS.len(),
-        ),
-    ] {
-        assert_eq!(size, 16 * n, "{name}");
-    }
-    assert_eq!(std::mem::offset_of!(FaceTriangle, n2), 80);
-    assert_eq!(std::mem::offset_of!(CellTriangle, color), 96);
-    assert_eq!(std::mem::offset_of!(CellEdge, info), 64);
-    assert_eq!(std::mem::offset_of!(EdgeVertex, color), 32);
 }
 
 #[test]

@@ -85,6 +85,8 @@ const RULES: [Rule; 11] = [
         crates: &[
             "std::fs",
             "std::process",
+            "std::os",
+            "std::env",
             "anyhow",
             "image",
             "gltf",
@@ -107,6 +109,8 @@ const RULES: [Rule; 11] = [
         crates: &[
             "std::fs",
             "std::process",
+            "std::env",
+            "std::io::stdio",
             "anyhow",
             "eframe",
             "egui",
@@ -129,6 +133,8 @@ const RULES: [Rule; 11] = [
         crates: &[
             "std::fs",
             "std::process",
+            "std::env",
+            "std::io::stdio",
             "anyhow",
             "clap",
             "serde",
@@ -145,8 +151,8 @@ const RULES: [Rule; 11] = [
 ];
 
 /// What no pure layer may reach, directly or through another module: the GPU, the
-/// window toolkits, and the file system, network and processes.
-const IMPURE: [&str; 8] = [
+/// window toolkits, and the file system, network, processes, environment and streams.
+const IMPURE: [&str; 11] = [
     "wgpu",
     "egui",
     "eframe",
@@ -155,6 +161,9 @@ const IMPURE: [&str; 8] = [
     "std::fs",
     "std::net",
     "std::process",
+    "std::os",
+    "std::env",
+    "std::io::stdio",
 ];
 
 /// One source file: its path under `src/` (with `/`) and its text.
@@ -208,15 +217,24 @@ fn crates() -> BTreeSet<String> {
     let mut in_deps = false;
     for line in toml.lines() {
         let l = line.trim();
-        if l.starts_with('[') {
-            in_deps = l == "[dependencies]";
+        if let Some(section) = l.strip_prefix('[').and_then(|s| s.strip_suffix(']')) {
+            // `[dependencies]`, `[target.'cfg(…)'.dependencies]`, `[dependencies.name]`.
+            in_deps = section == "dependencies" || section.ends_with(".dependencies");
+            if let Some(name) = section.strip_prefix("dependencies.") {
+                out.insert(name.trim().replace('-', "_"));
+            }
             continue;
         }
         if in_deps && let Some((name, _)) = l.split_once('=') {
             out.insert(name.trim().replace('-', "_"));
         }
     }
-    assert!(out.contains("wgpu") && out.contains("egui"), "{out:?}");
+    for must in ["wgpu", "egui", "eframe", "gilrs", "clap", "image"] {
+        assert!(
+            out.contains(must),
+            "{must} not found in Cargo.toml: {out:?}"
+        );
+    }
     out
 }
 
@@ -481,6 +499,19 @@ fn the_checks_catch_made_up_breaks() {
             "//! Doc.\nextern crate image;\nuse self::x::*;\n",
         ),
         src("state/mod.rs", "// no doc here\n"),
+        // Inside macros and attributes, through an alias, and std's other IO.
+        src(
+            "math/m.rs",
+            "//! Doc.\nfn f() { let _ = format!(\"{}\", crate::files::x()); println!(\"hi\"); }\n",
+        ),
+        src(
+            "anim/a.rs",
+            "//! Doc.\n#[cfg_attr(test, derive(clap::ValueEnum))]\nenum E { A }\nuse crate as c;\nfn g() { c::render::go(); }\n",
+        ),
+        src(
+            "control/io.rs",
+            "//! Doc.\nuse std::os::unix::net::UnixStream;\nfn h() { let _ = std::env::var(\"X\"); let _ = std::io::stdin(); }\nmacro_rules! m { () => { wgpu::Device } }\n",
+        ),
         src("app/big.rs", &"//! Doc.\n".repeat(MAX_APP_UI_LINES + 1)),
     ];
     let crates = made_up_crates();
@@ -497,6 +528,14 @@ fn the_checks_catch_made_up_breaks() {
             "render/x.rs:2: render may not use egui_wgpu",
             "render/x.rs:3: render may not use egui",
             "ui/files.rs:2: ui may not use crate::files",
+            "math/m.rs:2: math may not use crate::files",
+            "math/m.rs:2: math may not use std::io::stdio",
+            "anim/a.rs:2: anim may not use clap",
+            "anim/a.rs:5: anim may not use crate::render",
+            "control/io.rs:2: control may not use std::os",
+            "control/io.rs:3: control may not use std::env",
+            "control/io.rs:3: control may not use std::io::stdio",
+            "control/io.rs:4: control may not use wgpu",
         ]
     );
     // The file's own module (`self::x`) and a crate it may use (image in files) pass.

@@ -401,10 +401,19 @@ fn a_dropped_animation_file_opens_on_the_timeline() {
     let Some(mut h) = harness("a_dropped_animation_file_opens_on_the_timeline") else {
         return;
     };
+    // Another mesh open first: the tour names the tesseract, which opens with it.
+    h.state_mut().open_target("5-cell");
+    h.run();
     let tour = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("assets/tour.anim.json");
     common::ui::drop_file(&mut h, &tour);
     let want = hyperarc::files::load_animation(&tour).expect("the tour");
     assert_eq!(h.state().state.animation.keyframes, want.keyframes);
+    // The status bar says the animation opened, not only the mesh it names.
+    assert!(
+        h.state().status().contains("tour.anim.json"),
+        "{}",
+        h.state().status()
+    );
     // The view shows the first key.
     let k0 = want.keyframes[0].rot().expect("rot");
     assert!(h.state().state.orientation().approx_eq(&k0, 1e-9));

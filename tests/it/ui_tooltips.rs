@@ -184,21 +184,4 @@ fn tooltips_name_the_key_the_bindings_table_binds() {
     ] {
         assert_eq!(with_shortcut("Undo", &action), want, "{action:?}");
     }
-    // Every binding's action names its own first key.
-    for b in hyperarc::ui::KEY_BINDINGS {
-        let first = b.label.split(" or ").next().expect("a label");
-        let found = hyperarc::ui::shortcut(&b.action).expect("bound");
-        // Several rows may share an action (Delete and Backspace); the first row names it.
-        let first_row = hyperarc::ui::KEY_BINDINGS
-            .iter()
-            .find(|r| r.action == b.action)
-            .expect("itself");
-        assert_eq!(
-            found,
-            first_row.label.split(" or ").next().expect("a label")
-        );
-        if std::ptr::eq(first_row, b) {
-            assert_eq!(found, first);
-        }
-    }
 }

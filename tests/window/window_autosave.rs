@@ -180,9 +180,7 @@ fn sigterm_closes_the_window_as_its_close_button_does_and_keeps_the_keys() {
     std::thread::sleep(Duration::from_millis(150));
     xdotool(&x.display, &["key", "k"]);
     // At once, before the autosave's deadline.
-    let pid = v.0.id().to_string();
-    let sent = Command::new("kill").args(["-TERM", &pid]).status();
-    assert!(sent.is_ok_and(|s| s.success()), "kill -TERM");
+    common::signal(&v.0, libc::SIGTERM);
     let start = Instant::now();
     let status = loop {
         if let Some(s) = v.0.try_wait().expect("wait") {

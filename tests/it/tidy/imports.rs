@@ -1,7 +1,9 @@
 //! What a source file names, read from its syntax tree with `syn`: every `use` tree
 //! (grouped, nested, renamed, globbed, over several lines, through `self` and `super`),
 //! every `extern crate`, and every path written inline (`std::fs::read(…)`,
-//! `crate::files::save(…)`), each resolved to a top-level module of the crate or to an
+//! `crate::files::save(…)`), also inside macro calls, `macro_rules!` bodies and attributes
+//! (`cfg_attr(…, derive(clap::ValueEnum))`), whose tokens syn leaves unparsed, and through
+//! aliases (`use crate as c;`), each resolved to a top-level module of the crate or to an
 //! external crate.
 
 use std::collections::BTreeSet;
@@ -36,8 +38,12 @@ pub struct Import {
     pub target: Target,
 }
 
-/// The parts of std that reach the file system, the network or other processes.
-const STD_IO: [&str; 3] = ["fs", "net", "process"];
+/// The parts of std that reach the file system, the network, other processes or the
+/// environment (`std::os` holds Unix sockets and file types).
+const STD_IO: [&str; 5] = ["fs", "net", "process", "os", "env"];
+
+/// std's standard streams: `std::io::stdin()` and the like are IO, `std::io::Write` is not.
+const STD_STREAMS: [&str; 6] = ["stdin", "stdout", "stderr", "Stdin", "Stdout", "Stderr"];
 
 /// Resolves paths as the file's module sees them.
 struct Resolver<'a> {
@@ -46,6 +52,8 @@ struct Resolver<'a> {
     module: Vec<String>,
     /// External crates the crate depends on (`egui_wgpu`, not `egui-wgpu`).
     crates: &'a BTreeSet<String>,
+    /// Names bound to a path by `use … as name` (`c` for `use crate as c`).
+    aliases: std::collections::BTreeMap<String, Vec<String>>,
     out: BTreeSet<Import>,
 }
 
@@ -55,6 +63,13 @@ impl Resolver<'_> {
         let Some(first) = segments.first() else {
             return;
         };
+        if let Some(target) = self.aliases.get(first) {
+            let expanded: Vec<String> = target.iter().chain(&segments[1..]).cloned().collect();
+            if expanded.first() != segments.first() {
+                self.resolve(&expanded, line);
+            }
+            return;
+        }
         let absolute: Vec<String> = match first.as_str() {
             "crate" => segments[1..].to_vec(),
             "self" => self.module.iter().chain(&segments[1..]).cloned().collect(),
@@ -68,10 +83,20 @@ impl Resolver<'_> {
                     .collect()
             }
             "std" | "core" | "alloc" => {
-                if let Some(part) = segments.get(1).filter(|p| STD_IO.contains(&p.as_str())) {
+                let part = segments.get(1).map(String::as_str);
+                let streams = part == Some("io")
+                    && segments
+                        .get(2)
+                        .is_some_and(|s| STD_STREAMS.contains(&s.as_str()));
+                let target = match part {
+                    Some(p) if STD_IO.contains(&p) => Some(format!("std::{p}")),
+                    _ if streams => Some("std::io::stdio".to_owned()),
+                    _ => None,
+                };
+                if let Some(t) = target {
                     self.out.insert(Import {
                         line,
-                        target: Target::Crate(format!("std::{part}")),
+                        target: Target::Crate(t),
                     });
                 }
                 return;
@@ -114,6 +139,8 @@ impl Resolver<'_> {
             syn::UseTree::Rename(r) => {
                 prefix.push(r.ident.to_string());
                 self.resolve(prefix, line);
+                // Paths through the new name resolve as through the old.
+                self.aliases.insert(r.rename.to_string(), prefix.clone());
                 prefix.pop();
             }
             syn::UseTree::Glob(_) => self.resolve(prefix, line),
@@ -134,7 +161,68 @@ fn first_line(tree: &syn::UseTree) -> Option<usize> {
     Some(tree.span().start().line)
 }
 
+impl Resolver<'_> {
+    /// Every path spelled in raw tokens (a macro's arguments, an attribute): runs of
+    /// `ident :: ident …`, also inside groups.
+    fn tokens(&mut self, tokens: proc_macro2::TokenStream) {
+        use proc_macro2::TokenTree;
+        let mut run: Vec<String> = Vec::new();
+        let mut line = 0;
+        let mut colons = 0;
+        let flush = |run: &mut Vec<String>, line: usize, me: &mut Self| {
+            if run.len() > 1 {
+                me.resolve(run, line);
+            }
+            run.clear();
+        };
+        for t in tokens {
+            match t {
+                TokenTree::Ident(i) => {
+                    if run.is_empty() || colons == 2 {
+                        if run.is_empty() {
+                            line = i.span().start().line;
+                        }
+                        run.push(i.to_string());
+                    } else {
+                        flush(&mut run, line, self);
+                        line = i.span().start().line;
+                        run.push(i.to_string());
+                    }
+                    colons = 0;
+                }
+                TokenTree::Punct(p) if p.as_char() == ':' && !run.is_empty() && colons < 2 => {
+                    colons += 1;
+                }
+                TokenTree::Group(g) => {
+                    flush(&mut run, line, self);
+                    colons = 0;
+                    self.tokens(g.stream());
+                }
+                _ => {
+                    flush(&mut run, line, self);
+                    colons = 0;
+                }
+            }
+        }
+        flush(&mut run, line, self);
+    }
+}
+
 impl<'ast> Visit<'ast> for Resolver<'_> {
+    fn visit_macro(&mut self, m: &'ast syn::Macro) {
+        use syn::spanned::Spanned;
+        // The printing macros write to the standard streams.
+        let printing = ["print", "println", "eprint", "eprintln", "dbg"];
+        if printing.iter().any(|p| m.path.is_ident(p)) {
+            self.out.insert(Import {
+                line: m.path.span().start().line,
+                target: Target::Crate("std::io::stdio".to_owned()),
+            });
+        }
+        self.tokens(m.tokens.clone());
+        syn::visit::visit_macro(self, m);
+    }
+
     fn visit_item_use(&mut self, u: &'ast syn::ItemUse) {
         use syn::spanned::Spanned;
         let line = u.span().start().line;
@@ -158,6 +246,12 @@ impl<'ast> Visit<'ast> for Resolver<'_> {
     fn visit_attribute(&mut self, a: &'ast syn::Attribute) {
         use syn::spanned::Spanned;
         // A derive's paths (`#[derive(clap::ValueEnum)]`) are tokens to syn: read them.
+        if !a.path().is_ident("derive") && !a.path().is_ident("doc") {
+            // `cfg_attr(…, derive(clap::ValueEnum))`, `arg(value_parser = x::y)`: tokens.
+            if let syn::Meta::List(list) = &a.meta {
+                self.tokens(list.tokens.clone());
+            }
+        }
         if a.path().is_ident("derive") {
             let line = a.span().start().line;
             let mut paths = Vec::new();
@@ -212,6 +306,7 @@ pub fn imports(file: &str, text: &str, crates: &BTreeSet<String>) -> Result<Vec<
     let mut r = Resolver {
         module: module_path(file),
         crates,
+        aliases: std::collections::BTreeMap::new(),
         out: BTreeSet::new(),
     };
     r.visit_file(&ast);
