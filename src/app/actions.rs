@@ -17,11 +17,13 @@ impl ViewerApp {
             Ok(scene) => {
                 self.controls.record(&self.state);
                 self.state.load_scene(scene);
-                self.status = Message::info(format!("Opened {}.", path.display()));
+                self.messages
+                    .say(Message::info(format!("Opened {}.", path.display())));
                 true
             }
             Err(e) => {
-                self.status = Message::error(format!("Not opened: {e:#}"));
+                self.messages
+                    .say(Message::error(format!("Not opened: {e:#}")));
                 false
             }
         }
@@ -50,8 +52,8 @@ impl ViewerApp {
             }
         } else {
             self.open.forced_reading = None;
-            self.state.mesh = path.display().to_string();
-            self.status = Message::default();
+            self.state.mesh = crate::scene::MeshSource::File(path.to_path_buf());
+            self.messages.clear();
         }
     }
 
@@ -61,7 +63,7 @@ impl ViewerApp {
             PanelAction::SliderEdit => self.controls.history.record(UndoStep::Pose(pose_before)),
             PanelAction::LoadMesh => {
                 self.open.forced_reading = None;
-                self.state.mesh = self.edits.mesh.trim().to_owned();
+                self.state.mesh = crate::files::source_of(self.edits.mesh.trim());
             }
             PanelAction::SwitchReading => {
                 if let Some(r) = self.open.file_view.reading {
@@ -71,7 +73,7 @@ impl ViewerApp {
             }
             PanelAction::OpenRecent(i) => {
                 if let Some(p) = self.state.recent.get(i).cloned() {
-                    self.open_path(std::path::Path::new(&p));
+                    self.open_path(&p);
                 }
             }
             PanelAction::Browse => self
@@ -117,14 +119,15 @@ impl ViewerApp {
                 self.state.scene_path = old.scene_path;
                 self.state.animation = old.animation;
                 self.state.animation_path = old.animation_path;
-                self.status = Message::info("Defaults restored.");
+                self.messages.say(Message::info("Defaults restored."));
                 self.framer.requested = true;
             }
             PanelAction::SaveScene => {
-                self.status = match crate::files::save_scene(&path, &self.state.scene()) {
-                    Ok(()) => Message::info(format!("Saved {}.", path.display())),
-                    Err(e) => Message::error(format!("Not saved: {e:#}")),
-                };
+                self.messages
+                    .say(match crate::files::save_scene(&path, &self.state.scene()) {
+                        Ok(()) => Message::info(format!("Saved {}.", path.display())),
+                        Err(e) => Message::error(format!("Not saved: {e:#}")),
+                    });
             }
             PanelAction::OpenScene => {
                 self.open_scene(&path);
@@ -143,7 +146,7 @@ impl ViewerApp {
                         s.w_range,
                         SWEEP_SECONDS,
                     ),
-                    Err(e) => self.status = Message::error(format!("No sweep: {e}")),
+                    Err(e) => self.messages.say(Message::error(format!("No sweep: {e}"))),
                 }
             }
         }

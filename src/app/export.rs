@@ -117,80 +117,148 @@ impl ExportJob {
     }
 }
 
-impl super::ViewerApp {
-    /// The export dialog, and the running export's progress and result.
-    pub(super) fn export_dialog(&mut self, ctx: &egui::Context) {
-        if let Some(job) = &self.export_job {
-            if let Some((msg, ok)) = job.finished() {
-                // In the dialog, and in the status bar where the eye is.
-                self.export_status.clone_from(&msg.text);
-                self.status = msg;
-                // The folder the export went into (a frames export is a folder itself).
-                self.export_folder = ok.then(|| {
-                    let p = std::path::PathBuf::from(job.path());
-                    match self.export.format {
-                        crate::state::ExportFormat::Frames => p,
-                        _ => p.parent().map(std::path::Path::to_path_buf).unwrap_or(p),
-                    }
-                });
-                self.export_job = None;
-            } else {
-                ctx.request_repaint_after(std::time::Duration::from_millis(100));
-            }
+/// The export dialog and the F12 screenshot: their settings, the running job and where
+/// results go.
+#[derive(Debug, Default)]
+pub struct Exporter {
+    /// The export dialog's fields.
+    settings: ExportSettings,
+    job: Option<ExportJob>,
+    /// The dialog's line: the export's last result or error.
+    status: String,
+    /// Where exports and screenshots go when their path is relative: the Pictures folder
+    /// (or home) in the window; `None` (the working folder) until set.
+    dir: Option<std::path::PathBuf>,
+    /// The F12 screenshot's worker, while it runs.
+    screenshot: Option<mpsc::Receiver<Message>>,
+    /// Where the last finished export went, for "Open folder".
+    folder: Option<std::path::PathBuf>,
+}
+
+/// What the exporter asks of the app.
+#[derive(Debug)]
+pub enum ExportEvent {
+    /// Say this in the status bar.
+    Said(Message),
+    /// Open the folder browser for the export's folder, starting here.
+    Browse(Option<std::path::PathBuf>),
+}
+
+impl Exporter {
+    /// The dialog's fields.
+    #[must_use]
+    pub fn settings(&self) -> &ExportSettings {
+        &self.settings
+    }
+
+    /// The dialog's fields, as the dialog edits them.
+    pub fn settings_mut(&mut self) -> &mut ExportSettings {
+        &mut self.settings
+    }
+
+    /// True while an export runs in the background.
+    #[must_use]
+    pub fn running(&self) -> bool {
+        self.job.is_some()
+    }
+
+    /// The export's last result or error.
+    #[must_use]
+    pub fn status(&self) -> &str {
+        &self.status
+    }
+
+    /// The folder relative paths go into.
+    #[must_use]
+    pub fn dir(&self) -> Option<&std::path::Path> {
+        self.dir.as_deref()
+    }
+
+    /// Where relative export paths and screenshots go; the dialog's path becomes
+    /// absolute in it.
+    pub fn set_dir(&mut self, dir: Option<std::path::PathBuf>) {
+        if let Some(d) = &dir
+            && std::path::Path::new(&self.settings.path).is_relative()
+        {
+            self.settings.path = d.join(&self.settings.path).display().to_string();
         }
-        let progress = self.export_job.as_ref().map(ExportJob::progress);
-        let folder = self.export_folder.is_some();
-        match crate::ui::export_window(
-            ctx,
-            &mut self.export,
-            progress,
-            (&self.export_status, folder),
-        ) {
+        self.dir = dir;
+    }
+
+    /// Opens or closes the dialog.
+    pub fn show_dialog(&mut self, open: bool) {
+        self.settings.open = open;
+    }
+
+    /// The export dialog, and the running export's progress and result. `scene` is the
+    /// view to export, `animation` and `mesh` what it plays.
+    pub fn dialog(
+        &mut self,
+        ctx: &egui::Context,
+        scene: &Scene,
+        animation: &Animation,
+        mesh: &Arc<Mesh4>,
+    ) -> Option<ExportEvent> {
+        let mut event = self.poll_job(ctx);
+        let progress = self.job.as_ref().map(ExportJob::progress);
+        let folder = self.folder.is_some();
+        match crate::ui::export_window(ctx, &mut self.settings, progress, (&self.status, folder)) {
             Some(ExportAction::Start) => {
-                let scene = Scene::new(
-                    self.open.source_name(),
-                    self.state.orientation(),
-                    &self.state.view,
-                );
-                self.export_status.clear();
-                self.export_folder = None;
-                self.export_job = Some(ExportJob::start(
-                    &self.state.animation,
-                    Arc::clone(self.open.shown()),
-                    &scene,
-                    &self.export,
-                    self.export_dir.as_deref(),
+                self.status.clear();
+                self.folder = None;
+                self.job = Some(ExportJob::start(
+                    animation,
+                    Arc::clone(mesh),
+                    scene,
+                    &self.settings,
+                    self.dir.as_deref(),
                 ));
             }
             Some(ExportAction::Cancel) => {
-                if let Some(job) = &self.export_job {
+                if let Some(job) = &self.job {
                     job.cancel();
                 }
             }
-            Some(ExportAction::Browse) => {
-                let dir = self.export_target_dir();
-                self.browser
-                    .open_for(super::file_browser::Purpose::ExportFolder, dir.as_deref());
-            }
+            Some(ExportAction::Browse) => event = Some(ExportEvent::Browse(self.target_dir())),
             Some(ExportAction::OpenFolder) => {
-                if let Some(dir) = &self.export_folder
+                if let Some(dir) = &self.folder
                     && let Err(e) = crate::files::open_folder(dir)
                 {
-                    self.export_status = format!("{e:#}");
-                    self.status = Message::error(format!("{e:#}"));
+                    self.status = format!("{e:#}");
+                    event = Some(ExportEvent::Said(Message::error(format!("{e:#}"))));
                 }
             }
             None => {}
         }
+        event
     }
-}
 
-impl super::ViewerApp {
+    /// The running export's result, once it has one (said in the dialog, and returned for
+    /// the status bar, where the eye is).
+    fn poll_job(&mut self, ctx: &egui::Context) -> Option<ExportEvent> {
+        let job = self.job.as_ref()?;
+        let Some((msg, ok)) = job.finished() else {
+            ctx.request_repaint_after(std::time::Duration::from_millis(100));
+            return None;
+        };
+        self.status.clone_from(&msg.text);
+        // The folder the export went into (a frames export is a folder itself).
+        self.folder = ok.then(|| {
+            let p = std::path::PathBuf::from(job.path());
+            match self.settings.format {
+                crate::state::ExportFormat::Frames => p,
+                _ => p.parent().map(std::path::Path::to_path_buf).unwrap_or(p),
+            }
+        });
+        self.job = None;
+        Some(ExportEvent::Said(msg))
+    }
+
     /// The folder the export path points into now (a relative path from the export
     /// folder), for the browser to start in.
-    fn export_target_dir(&self) -> Option<std::path::PathBuf> {
-        let typed = std::path::PathBuf::from(self.export.path.trim());
-        let full = match &self.export_dir {
+    fn target_dir(&self) -> Option<std::path::PathBuf> {
+        let typed = std::path::PathBuf::from(self.settings.path.trim());
+        let full = match &self.dir {
             Some(dir) if typed.is_relative() => dir.join(&typed),
             _ => typed,
         };
@@ -198,28 +266,30 @@ impl super::ViewerApp {
     }
 
     /// The export goes into `dir`, keeping its file (or frames folder) name.
-    pub(super) fn export_into(&mut self, dir: &std::path::Path) {
-        let typed = std::path::PathBuf::from(self.export.path.trim());
+    pub fn export_into(&mut self, dir: &std::path::Path) {
+        let typed = std::path::PathBuf::from(self.settings.path.trim());
         let name = typed
             .file_name()
             .map_or_else(|| "hyperarc".into(), std::ffi::OsStr::to_os_string);
-        self.export.path = dir.join(name).display().to_string();
-        self.export.open = true;
+        self.settings.path = dir.join(name).display().to_string();
+        self.settings.open = true;
     }
 
-    /// F12: renders the view offscreen at the export dialog's size on a worker and saves
-    /// it as a PNG in the Pictures folder (or home); the status line says where.
-    pub(super) fn start_screenshot(&mut self) {
-        let view = self.state.view.clone();
-        let rot = self.state.orientation();
-        let mesh = Arc::clone(self.open.shown());
-        let size = [self.export.width, self.export.height];
+    /// F12: renders `mesh` seen as `view` and `rot` offscreen at the export dialog's size
+    /// on a worker and saves it as a PNG in the export folder. Returns the status line.
+    pub fn start_screenshot(
+        &mut self,
+        view: crate::scene::ViewSettings,
+        rot: crate::math::Rot4,
+        mesh: Arc<Mesh4>,
+    ) -> Message {
+        let size = [self.settings.width, self.settings.height];
         let secs = std::time::SystemTime::now()
             .duration_since(std::time::UNIX_EPOCH)
             .map_or(0, |d| d.as_secs());
         let name = format!("hyperarc-{secs}.png");
         let path = self
-            .export_dir
+            .dir
             .as_ref()
             .map_or_else(|| std::path::PathBuf::from(&name), |d| d.join(&name));
         let (tx, rx) = mpsc::channel();
@@ -237,26 +307,64 @@ impl super::ViewerApp {
                 Err(e) => Message::error(format!("Screenshot not saved: {e:#}")),
             });
         });
-        self.status = Message::info("Saving a screenshot…");
         self.screenshot = Some(rx);
+        Message::info("Saving a screenshot…")
     }
 
     /// The screenshot worker's result, once it has one.
-    pub(super) fn poll_screenshot(&mut self, ctx: &egui::Context) {
-        if let Some(rx) = &self.screenshot {
-            match rx.try_recv() {
-                Ok(msg) => {
-                    self.status = msg;
-                    self.screenshot = None;
-                }
-                Err(mpsc::TryRecvError::Empty) => {
-                    ctx.request_repaint_after(std::time::Duration::from_millis(100));
-                }
-                Err(mpsc::TryRecvError::Disconnected) => {
-                    self.status = Message::error("Screenshot not saved: the worker stopped.");
-                    self.screenshot = None;
-                }
+    pub fn poll_screenshot(&mut self, ctx: &egui::Context) -> Option<Message> {
+        let rx = self.screenshot.as_ref()?;
+        match rx.try_recv() {
+            Ok(msg) => {
+                self.screenshot = None;
+                Some(msg)
             }
+            Err(mpsc::TryRecvError::Empty) => {
+                ctx.request_repaint_after(std::time::Duration::from_millis(100));
+                None
+            }
+            Err(mpsc::TryRecvError::Disconnected) => {
+                self.screenshot = None;
+                Some(Message::error("Screenshot not saved: the worker stopped."))
+            }
+        }
+    }
+}
+
+impl super::ViewerApp {
+    /// The export dialog; what it says goes to the status bar, a browse to the browser.
+    pub(super) fn export_dialog(&mut self, ctx: &egui::Context) {
+        let scene = Scene::new(
+            &self.open.source().to_string(),
+            self.state.orientation(),
+            &self.state.view,
+        );
+        let event = self
+            .exporter
+            .dialog(ctx, &scene, &self.state.animation, self.open.shown());
+        match event {
+            Some(ExportEvent::Said(msg)) => self.messages.say(msg),
+            Some(ExportEvent::Browse(dir)) => self
+                .browser
+                .open_for(super::file_browser::Purpose::ExportFolder, dir.as_deref()),
+            None => {}
+        }
+    }
+
+    /// F12's screenshot of the view as it is.
+    pub(super) fn start_screenshot(&mut self) {
+        let said = self.exporter.start_screenshot(
+            self.state.view.clone(),
+            self.state.orientation(),
+            Arc::clone(self.open.shown()),
+        );
+        self.messages.say(said);
+    }
+
+    /// The screenshot's result, into the status bar.
+    pub(super) fn poll_screenshot(&mut self, ctx: &egui::Context) {
+        if let Some(msg) = self.exporter.poll_screenshot(ctx) {
+            self.messages.say(msg);
         }
     }
 }
@@ -303,10 +411,10 @@ impl super::ViewerApp {
             .collect();
         let name = format!("hyperarc-{stem}.{ext}");
         let path = self
-            .export_dir
-            .as_ref()
+            .exporter
+            .dir()
             .map_or_else(|| std::path::PathBuf::from(&name), |d| d.join(&name));
-        self.status = match crate::scene::model3::model3(&model, &opts)
+        let said = match crate::scene::model3::model3(&model, &opts)
             .map_err(anyhow::Error::from)
             .and_then(|m| crate::files::write_model(&path, &m).map(|w| (w, m.triangles.len())))
         {
@@ -320,5 +428,6 @@ impl super::ViewerApp {
             )),
             Err(e) => Message::error(format!("Could not save the 3D model: {e:#}")),
         };
+        self.messages.say(said);
     }
 }

@@ -142,10 +142,10 @@ impl ViewerApp {
         match action {
             Action::CloseDialogs => {
                 self.controls.help_open = false;
-                self.export.open = false;
+                self.exporter.show_dialog(false);
                 self.browser.open = false;
             }
-            Action::FullScreen => self.toggle_full_screen = true,
+            Action::FullScreen => self.window.toggle_full_screen = true,
             Action::OpenFile => self.act(crate::ui::PanelAction::Browse, pose),
             Action::SaveScene => self.act(crate::ui::PanelAction::SaveScene, pose),
             Action::Screenshot => self.start_screenshot(),

@@ -115,7 +115,7 @@ pub fn run(open: Option<&str>) -> anyhow::Result<()> {
                 ctx.send_viewport_cmd(egui::ViewportCommand::Close);
                 ctx.request_repaint();
             }));
-            app.frame_stats = frame_stats::FrameStats::from_env();
+            app.window.frame_stats = frame_stats::FrameStats::from_env();
             if let Some(target) = &open {
                 app.open_target(target);
             }

@@ -106,9 +106,9 @@ impl ViewerApp {
             };
             ui.label(first);
             // What the user's last action did (opened, saved, refused), where they look.
-            if !self.status.is_empty() {
+            if !self.messages.status().is_empty() {
                 ui.separator();
-                crate::ui::message_label(ui, &self.status);
+                crate::ui::message_label(ui, self.messages.status());
             }
             if !self.controls.said.is_empty() {
                 ui.separator();
@@ -139,7 +139,7 @@ impl ViewerApp {
             || "– fps".to_owned(),
             |(fps, ms)| format!("{fps:.1} fps, {ms:.1} ms a frame"),
         );
-        let adapter = match &self.adapter {
+        let adapter = match &self.window.adapter {
             Some((name, true)) => format!("{name} (software rasteriser)"),
             Some((name, false)) => name.clone(),
             None => "no GPU adapter".to_owned(),
@@ -161,7 +161,7 @@ impl ViewerApp {
         }
         match self.browser.show(ctx) {
             Some(super::file_browser::Picked::File(p)) => self.open_path(&p),
-            Some(super::file_browser::Picked::ExportFolder(dir)) => self.export_into(&dir),
+            Some(super::file_browser::Picked::ExportFolder(dir)) => self.exporter.export_into(&dir),
             None => {}
         }
     }

@@ -18,6 +18,7 @@ mod framing;
 mod keys;
 mod launch;
 mod layout;
+mod messages;
 mod open_mesh;
 mod pacing;
 mod panel_paint;
@@ -28,6 +29,7 @@ mod timeline_actions;
 mod view;
 mod view_texture;
 mod window_bench;
+mod window_facts;
 
 pub use actions::{PqError, parse_pq};
 pub use controls::{Controls, UndoStep, mode_for};
@@ -42,7 +44,7 @@ pub use window_bench::{BenchApp, WindowBenchReport};
 use std::io::Write as _;
 
 use crate::mesh::Mesh4;
-use crate::state::{EditBuffers, ExportSettings, ViewerState};
+use crate::state::{EditBuffers, ViewerState};
 
 /// The 3D view's MSAA on a GPU (none on a software rasteriser). The view draws into its
 /// own texture, so egui's pass over the whole window needs none. WebGPU guarantees 4× for
@@ -53,52 +55,32 @@ const STORAGE_KEY: &str = "hyperarc-viewer-state";
 
 /// The viewer.
 pub struct ViewerApp {
-    /// The editable state (public for tests).
-    pub state: ViewerState,
-    /// Drags, undo history, animations (public for tests).
-    pub controls: Controls,
-    /// The open mesh and the file's view (public for tests).
-    pub open: OpenMesh,
+    /// The editable state, which the panels edit.
+    state: ViewerState,
+    /// Drags, undo history, animations.
+    controls: Controls,
+    /// The open mesh and the file's view.
+    open: OpenMesh,
     /// False until `new` has restored the saved mesh: styles are the user's until then.
     started: bool,
-    status: crate::state::Message,
+    /// The status bar's message.
+    messages: messages::Messages,
     edits: EditBuffers,
     browser: file_browser::FileBrowser,
-    /// The timeline's playhead, playback and selection (public for tests).
-    pub timeline: Timeline,
-    /// The export dialog's fields (public for tests).
-    pub export: ExportSettings,
-    export_job: Option<export::ExportJob>,
-    export_status: String,
-    /// Where exports and screenshots go when their path is relative: the Pictures folder
-    /// (or home) in the window; `None` (the working folder) until set.
-    export_dir: Option<std::path::PathBuf>,
-    /// The F12 screenshot's worker, while it runs.
-    screenshot: Option<std::sync::mpsc::Receiver<crate::state::Message>>,
-    /// Where the last finished export went, for "Open folder".
-    export_folder: Option<std::path::PathBuf>,
+    /// The timeline's playhead, playback and selection.
+    timeline: Timeline,
+    /// The export dialog, its job and the screenshot.
+    exporter: export::Exporter,
     slice_readout: slice::SliceReadout,
-    frame_stats: Option<frame_stats::FrameStats>,
     pacing: pacing::Pacing,
-    /// The adapter's name and whether it is a software rasteriser (the stats line).
-    adapter: Option<(String, bool)>,
-    /// F11 asked to switch full screen, until the window has been told.
-    toggle_full_screen: bool,
-    /// Something outside turns the view every frame (the window benchmark's `BenchApp`):
-    /// the app runs and previews as it does while moving.
-    driven: bool,
-    /// What this frame drew, for that driver: the 3D view's size in pixels and the
-    /// preview's description (recorded only while driven).
-    frame_facts: ([u32; 2], String),
+    /// The adapter, the frame meter, full screen, the benchmark's driving.
+    window: window_facts::WindowFacts,
     /// When the camera was last fitted to the object.
     framer: framing::Framer,
     /// The space mouse.
     devices: devices::Devices,
     /// What must survive a crash, written by the clock.
     persist: persist::Persist,
-    /// An animation file opened this frame: its message stays the status after the mesh
-    /// it names is opened.
-    opened_animation: Option<crate::state::Message>,
 }
 
 impl ViewerApp {
@@ -147,27 +129,20 @@ impl ViewerApp {
             controls: Controls::default(),
             open: OpenMesh::default(),
             started: false,
-            status: crate::state::Message::default(),
+            messages: messages::Messages::default(),
             edits: EditBuffers::default(),
             browser: file_browser::FileBrowser::default(),
             timeline: Timeline::default(),
-            export: ExportSettings::default(),
-            export_job: None,
-            export_status: String::new(),
-            export_folder: None,
-            screenshot: None,
-            export_dir: None,
+            exporter: export::Exporter::default(),
             slice_readout: slice::SliceReadout::default(),
-            frame_stats: None,
             pacing: pacing::Pacing::new(),
-            adapter,
-            driven: false,
-            frame_facts: ([0, 0], String::new()),
-            toggle_full_screen: false,
+            window: window_facts::WindowFacts {
+                adapter,
+                ..window_facts::WindowFacts::default()
+            },
             framer: framing::Framer::default(),
             devices: devices::Devices::default(),
             persist,
-            opened_animation: None,
         };
         app.open.gpu_buffer_limit = gpu_buffer_limit;
         // Exports go to the Pictures folder (or home), not the process's working folder.
@@ -179,7 +154,7 @@ impl ViewerApp {
             app.set_autosave_path(Some(d.join("autosave.anim.json")));
         }
         app.load_mesh();
-        app.edits.mesh = app.open.source_name().to_owned();
+        app.edits.mesh = app.open.source().to_string();
         app.started = true;
         app
     }
@@ -209,36 +184,82 @@ impl ViewerApp {
     /// Where relative export paths and screenshots go (tests choose their own); the
     /// export dialog's path becomes absolute in it.
     pub fn set_export_dir(&mut self, dir: Option<std::path::PathBuf>) {
-        if let Some(d) = &dir
-            && std::path::Path::new(&self.export.path).is_relative()
-        {
-            self.export.path = d.join(&self.export.path).display().to_string();
-        }
-        self.export_dir = dir;
+        self.exporter.set_dir(dir);
+    }
+
+    /// The state, as the panels show it.
+    #[must_use]
+    pub fn state(&self) -> &ViewerState {
+        &self.state
+    }
+
+    /// The state as the panels edit it: each widget writes it in place, and the app
+    /// carries out what follows (a new mesh, a new style) on its next frame.
+    pub fn state_mut(&mut self) -> &mut ViewerState {
+        &mut self.state
+    }
+
+    /// Drags, undo history and the help window.
+    #[must_use]
+    pub fn controls(&self) -> &Controls {
+        &self.controls
+    }
+
+    /// The open mesh and its file's view.
+    #[must_use]
+    pub fn open_mesh(&self) -> &OpenMesh {
+        &self.open
+    }
+
+    /// The open file's view (parts, frames) as its panel edits it.
+    pub fn file_view_mut(&mut self) -> &mut crate::state::MeshFileView {
+        &mut self.open.file_view
+    }
+
+    /// The timeline's playhead, playback and selection.
+    #[must_use]
+    pub fn timeline(&self) -> &Timeline {
+        &self.timeline
+    }
+
+    /// The export dialog's fields.
+    #[must_use]
+    pub fn export_settings(&self) -> &crate::state::ExportSettings {
+        self.exporter.settings()
+    }
+
+    /// The export dialog's fields as the dialog edits them.
+    pub fn export_settings_mut(&mut self) -> &mut crate::state::ExportSettings {
+        self.exporter.settings_mut()
+    }
+
+    /// Carries out `action` as its key, button or menu entry would.
+    pub fn apply(&mut self, action: Action) {
+        self.dispatch(action, false);
     }
 
     /// The side panel's status line (what was opened, saved or refused).
     #[must_use]
     pub fn status(&self) -> &str {
-        &self.status.text
+        &self.messages.status().text
     }
 
     /// The status line with its level.
     #[must_use]
     pub fn status_message(&self) -> &crate::state::Message {
-        &self.status
+        self.messages.status()
     }
 
     /// True while an export runs in the background.
     #[must_use]
     pub fn exporting(&self) -> bool {
-        self.export_job.is_some()
+        self.exporter.running()
     }
 
     /// The export's last result or error.
     #[must_use]
     pub fn export_status(&self) -> &str {
-        &self.export_status
+        self.exporter.status()
     }
 
     /// The state saved by [`eframe::App::save`] in a previous run, or the defaults (also
@@ -265,7 +286,7 @@ impl ViewerApp {
             self.open_path(path);
         } else {
             self.open.forced_reading = None;
-            self.state.mesh = target.to_owned();
+            self.state.mesh = crate::scene::MeshSource::typed(target);
         }
         self.load_mesh();
     }
@@ -273,28 +294,17 @@ impl ViewerApp {
     /// Loads the state's mesh if it changed, and rebuilds the shown mesh.
     fn load_mesh(&mut self) {
         let before = self.open.key();
-        let source_before = self.open.source_name().to_owned();
-        if let Some(msg) = self.open.load(&mut self.state, self.started) {
-            // After an animation file opened this frame its message stays, unless its
-            // mesh failed, which is said after it.
-            self.status = match self.opened_animation.take() {
-                Some(anim) if msg.level == crate::state::Level::Info => anim,
-                Some(anim) => crate::state::Message {
-                    level: msg.level,
-                    text: format!("{} {}", anim.text, msg.text),
-                },
-                None => msg,
-            };
-        }
-        self.opened_animation = None;
+        let source_before = self.open.source().clone();
+        let said = self.open.load(&mut self.state, self.started);
+        self.messages.mesh_opened(said);
         self.open.refresh();
         if self.open.key() != before {
             // Another mesh costs differently: the preview learns it again.
             self.pacing.reset();
         }
-        if self.open.source_name() != source_before {
+        if *self.open.source() != source_before {
             // The field names what is open, however it was opened (browser, drop, Enter).
-            self.edits.mesh = self.open.source_name().to_owned();
+            self.edits.mesh = self.open.source().to_string();
         }
     }
 
@@ -339,7 +349,7 @@ impl ViewerApp {
         }
         if let Some(last) = failures.into_iter().last() {
             self.timeline.view.message.clone_from(&last);
-            self.status = crate::state::Message::error(last);
+            self.messages.say(crate::state::Message::error(last));
         }
     }
 }
@@ -348,7 +358,7 @@ impl eframe::App for ViewerApp {
     fn ui(&mut self, ui: &mut egui::Ui, _frame: &mut eframe::Frame) {
         let dt = ui.input(|i| f64::from(i.stable_dt).min(0.1));
         let mut running = self.advance(dt);
-        if self.driven {
+        if self.window.driven {
             running = true;
         }
         if running {
@@ -357,7 +367,7 @@ impl eframe::App for ViewerApp {
         self.keys(ui.ctx());
         self.poll_devices(ui.ctx());
         self.poll_screenshot(ui.ctx());
-        if std::mem::take(&mut self.toggle_full_screen) {
+        if std::mem::take(&mut self.window.toggle_full_screen) {
             let on = ui.input(|i| i.viewport().fullscreen).unwrap_or(false);
             ui.ctx()
                 .send_viewport_cmd(egui::ViewportCommand::Fullscreen(!on));
@@ -368,11 +378,11 @@ impl eframe::App for ViewerApp {
         self.load_mesh();
         let ghosts = self.timeline.ghost_rots(&self.state);
         let quality = self.pace(ui.ctx(), running);
-        if self.driven {
+        if self.window.driven {
             let ppp = ui.ctx().pixels_per_point();
             let r = ui.available_rect_before_wrap();
             let px = [r.width(), r.height()].map(|v| (v * ppp).round().max(0.0) as u32);
-            self.frame_facts = (px, quality.describe());
+            self.window.frame_facts = (px, quality.describe());
         }
         self.set_view_aspect(ui.available_rect_before_wrap());
         self.frame_if_changed();
@@ -392,11 +402,7 @@ impl eframe::App for ViewerApp {
         // The policy: turning the view by hand pauses playback.
         self.timeline.pause_if_turned(&self.state);
         self.keep(ui.ctx());
-        if let Some(line) = self
-            .frame_stats
-            .as_mut()
-            .and_then(frame_stats::FrameStats::tick)
-        {
+        if let Some(line) = self.window.tick() {
             // A closed stderr must not stop the viewer.
             let _ = writeln!(std::io::stderr(), "{line}");
         }

@@ -26,8 +26,8 @@ pub struct OpenMesh {
     shown: Arc<Mesh4>,
     /// The mesh as loaded.
     source: Arc<Mesh4>,
-    /// The name or path the source came from.
-    source_name: String,
+    /// Where the source came from.
+    source_of: crate::scene::MeshSource,
     /// The file's parts, frames, notes and reading (public for tests).
     pub file_view: MeshFileView,
     /// The reading of a leading `4` the user chose, if any.
@@ -50,7 +50,7 @@ impl Default for OpenMesh {
         Self {
             shown: Arc::clone(&tesseract),
             source: tesseract,
-            source_name: "tesseract".into(),
+            source_of: crate::scene::MeshSource::default(),
             file_view: MeshFileView::default(),
             forced_reading: None,
             derived_keys: HashMap::new(),
@@ -91,15 +91,15 @@ impl OpenMesh {
         }
     }
 
-    /// The name or path the open mesh came from.
+    /// Where the open mesh came from.
     #[must_use]
-    pub fn source_name(&self) -> &str {
-        &self.source_name
+    pub fn source(&self) -> &crate::scene::MeshSource {
+        &self.source_of
     }
 
     /// Reads the same source again on the next [`Self::load`] (after a reading change).
     pub fn reload(&mut self) {
-        self.source_name.clear();
+        self.source_of = crate::scene::MeshSource::Builtin(String::new());
     }
 
     /// Loads `state.mesh` if it is not what is open. `restyle` lets a surface from a file
@@ -111,7 +111,7 @@ impl OpenMesh {
         state: &mut ViewerState,
         restyle: bool,
     ) -> Option<crate::state::Message> {
-        if self.source_name == state.mesh {
+        if self.source_of == state.mesh {
             return None;
         }
         let status: Option<crate::state::Message>;
@@ -119,14 +119,14 @@ impl OpenMesh {
         let mut note: Option<String> = None;
         let mut cells_dropped = false;
         let started = std::time::Instant::now();
-        match crate::files::load_mesh_with(&state.mesh, self.forced_reading) {
+        match crate::files::load_source(&state.mesh, self.forced_reading) {
             Ok(loaded) => {
                 let m = loaded.mesh;
                 let took = started.elapsed().as_secs_f64() * 1000.0;
                 let budget = crate::render::MeshBudget::of(&m);
                 let plan = self.gpu_buffer_limit.map(|max| (max, budget.plan(max)));
                 if let Some((_, Err(e))) = &plan {
-                    state.mesh.clone_from(&self.source_name);
+                    state.mesh.clone_from(&self.source_of);
                     return Some(crate::state::Message::error(format!("Not opened: {e}")));
                 }
                 if let Some((max, Ok(p))) = &plan
@@ -136,7 +136,7 @@ impl OpenMesh {
                     note = Some(budget.cells_note(*max));
                     cells_dropped = true;
                 }
-                let is_file = crate::files::is_mesh_path(&state.mesh);
+                let is_file = state.mesh.path().is_some();
                 // Surfaces from files (Meshview's, Geomview's) read best as translucent
                 // faces and thin grid lines: the surface preset, which keeps the user's
                 // style aside until a polytope comes back. Big meshes scale the defaults.
@@ -174,9 +174,11 @@ impl OpenMesh {
                     visible: Vec::new(),
                     step: -1,
                 };
-                self.source_name.clone_from(&state.mesh);
-                if is_file && std::path::Path::new(&self.source_name).is_file() {
-                    state.remember_recent(&self.source_name);
+                self.source_of.clone_from(&state.mesh);
+                if let Some(path) = self.source_of.path()
+                    && path.is_file()
+                {
+                    state.remember_recent(path);
                 }
                 self.refresh();
                 let opened = format!(
@@ -196,7 +198,7 @@ impl OpenMesh {
             }
             Err(e) => {
                 status = Some(crate::state::Message::error(format!("Not opened: {e:#}")));
-                state.mesh.clone_from(&self.source_name);
+                state.mesh.clone_from(&self.source_of);
             }
         }
         status

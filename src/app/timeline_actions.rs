@@ -10,8 +10,7 @@ impl ViewerApp {
     pub(super) fn act_timeline(&mut self, action: TimelineAction) {
         use TimelineAction as A;
         let (tl, st, co) = (&mut self.timeline, &mut self.state, &mut self.controls);
-        let status = &mut self.status;
-        let opened_animation = &mut self.opened_animation;
+        let messages = &mut self.messages;
         match action {
             A::TogglePlay => tl.toggle_play(st),
             A::PrevKey => tl.jump_key(st, -1),
@@ -70,7 +69,7 @@ impl ViewerApp {
                     Ok(a) => {
                         co.record_timeline(st);
                         if let Some(m) = &a.mesh {
-                            st.mesh.clone_from(m);
+                            st.mesh = crate::files::source_of(m);
                         }
                         if let Some(style) = &a.style {
                             st.view.style = style.clone();
@@ -86,22 +85,21 @@ impl ViewerApp {
                 // Said in the timeline and in the status bar, where the eye is; a mesh the
                 // file names is opened later this frame and says so then, after this.
                 tl.view.message.clone_from(&said.text);
-                *status = said.clone();
-                *opened_animation = Some(said);
+                messages.animation_opened(said);
             }
             A::Save => {
                 let path = std::path::PathBuf::from(st.animation_path.trim());
                 let mut a = st.animation.clone();
-                a.mesh = Some(st.mesh.clone());
+                a.mesh = Some(st.mesh.to_string());
                 a.style = Some(st.view.style.clone());
                 let said = match crate::files::save_animation(&path, &a) {
                     Ok(()) => Message::info(format!("Saved {}.", path.display())),
                     Err(e) => Message::error(format!("Not saved: {e:#}")),
                 };
                 tl.view.message.clone_from(&said.text);
-                *status = said;
+                messages.say(said);
             }
-            A::Export => self.export.open = true,
+            A::Export => self.exporter.show_dialog(true),
         }
     }
 }

@@ -127,7 +127,7 @@ impl BenchApp {
     /// `app` driven by `bench`.
     #[must_use]
     pub fn new(mut app: super::ViewerApp, bench: WindowBench) -> Self {
-        app.driven = true;
+        app.window.driven = true;
         Self { app, bench }
     }
 }
@@ -135,10 +135,10 @@ impl BenchApp {
 impl eframe::App for BenchApp {
     fn ui(&mut self, ui: &mut egui::Ui, frame: &mut eframe::Frame) {
         self.app.ui(ui, frame);
-        let (px, quality) = self.app.frame_facts.clone();
+        let (px, quality) = self.app.window.frame_facts.clone();
         self.bench.describe(
             px,
-            self.app.adapter.as_ref(),
+            self.app.window.adapter.as_ref(),
             quality,
             self.app.open.shown(),
             &self.app.state.view,

@@ -116,15 +116,32 @@ pub fn load_mesh_with(
     name_or_path: &str,
     reading: Option<crate::mesh::Reading>,
 ) -> anyhow::Result<LoadedMesh> {
-    if !is_mesh_path(name_or_path) {
+    load_source(&source_of(name_or_path), reading)
+}
+
+/// What command-line or typed text names: an existing file first, else by its form.
+#[must_use]
+pub fn source_of(name_or_path: &str) -> crate::scene::MeshSource {
+    if Path::new(name_or_path).exists() {
+        crate::scene::MeshSource::File(name_or_path.into())
+    } else {
+        crate::scene::MeshSource::typed(name_or_path)
+    }
+}
+
+/// The mesh a source names, with the reader's notes for a file.
+pub fn load_source(
+    source: &crate::scene::MeshSource,
+    reading: Option<crate::mesh::Reading>,
+) -> anyhow::Result<LoadedMesh> {
+    let Some(path) = source.path() else {
         return Ok(LoadedMesh {
-            mesh: crate::mesh::builtin(name_or_path)?,
+            mesh: crate::mesh::builtin(source.builtin_text().unwrap_or_default())?,
             notes: Vec::new(),
             reading: None,
             ambiguous: false,
         });
-    }
-    let path = Path::new(name_or_path);
+    };
     let text = read_text(path, "mesh file", MAX_MESH_FILE_BYTES)?;
     let mut resolve = |reference: &str, from: &str| -> Result<(String, String), String> {
         let base = Path::new(from).parent().unwrap_or(Path::new("."));

@@ -34,7 +34,8 @@ pub use library::{LibraryEntry, library, matches as library_matches};
 pub use mesh4::{Mesh4, MeshError, Part, cell_type_color, face_edges};
 pub use names::{
     BOWERS_NAMES, MESH_EXTENSIONS, NAMED_MESHES, NamedMesh, PRODUCT_EXAMPLES, builtin_names,
-    has_mesh_extension, looks_like_file, looks_like_mesh_header, named_mesh, shown_name,
+    has_mesh_extension, looks_like_diagram, looks_like_file, looks_like_mesh_header,
+    looks_like_product, named_mesh, shown_name,
 };
 pub use off::{MAX_ELEMENTS, OffError, OffKind, parse_off4, write_4off};
 pub use oogl::{

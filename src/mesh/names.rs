@@ -165,7 +165,8 @@ pub fn looks_like_file(text: &str) -> bool {
 
 /// Does typed text read as a diagram (`x5/2o5o3o`) or a Schläfli symbol (`{5/2,5,3}`),
 /// whose star marks hold a `/` that is no path separator?
-fn looks_like_diagram(text: &str) -> bool {
+#[must_use]
+pub fn looks_like_diagram(text: &str) -> bool {
     let compact: String = text
         .chars()
         .filter(|c| !c.is_whitespace())
@@ -181,7 +182,8 @@ fn looks_like_diagram(text: &str) -> bool {
 
 /// Does typed text start as a product does (`duoprism:5/2,3`), whose arguments may hold
 /// a `/` that is no path separator?
-fn looks_like_product(text: &str) -> bool {
+#[must_use]
+pub fn looks_like_product(text: &str) -> bool {
     let lower = text.trim().to_ascii_lowercase();
     ["duoprism:", "clifford-torus:", "hopf:", "torus-knot:"]
         .iter()

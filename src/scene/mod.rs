@@ -10,6 +10,7 @@ pub mod curve;
 pub mod framing;
 mod lighting;
 pub mod limits;
+mod mesh_source;
 pub mod model3;
 mod names;
 mod palette;
@@ -22,6 +23,7 @@ pub mod thumbnail;
 
 pub use camera::Camera3;
 pub use lighting::{AMBIENT, Lighting, LightingMode, SHININESS, cell_light, triangle_light};
+pub use mesh_source::MeshSource;
 pub use names::Named;
 pub use palette::Palette;
 pub use preset::{BIG_MESH_EDGES, BIG_MESH_VERTICES, MeshSize, StylePreset};

@@ -166,8 +166,8 @@ impl Default for AutoRotate {
 #[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 #[serde(default)]
 pub struct ViewerState {
-    /// The mesh: a built-in name, diagram, product or file path.
-    pub mesh: String,
+    /// The mesh: a built-in name, diagram, product or file.
+    pub mesh: crate::scene::MeshSource,
     /// Projection, camera and style.
     pub view: ViewSettings,
     /// The orientation: every control (drags, keys, the plane nudges, auto-rotate) turns
@@ -184,7 +184,8 @@ pub struct ViewerState {
     /// Named orientations.
     pub bookmarks: Vec<Bookmark>,
     /// Mesh files opened lately, newest first.
-    pub recent: Vec<String>,
+    #[serde(with = "lossy_paths")]
+    pub recent: Vec<std::path::PathBuf>,
     /// The keyframes being authored.
     pub animation: crate::anim::Animation,
     /// The path in the animation file field.
@@ -209,7 +210,7 @@ pub struct ViewerState {
 impl Default for ViewerState {
     fn default() -> Self {
         Self {
-            mesh: Scene::default().mesh,
+            mesh: crate::scene::MeshSource::typed(&Scene::default().mesh),
             view: ViewSettings::default(),
             base: Orientation::default(),
             auto_rotate: AutoRotate::default(),
@@ -248,9 +249,9 @@ impl ViewerState {
     }
 
     /// Puts `path` first in the recent files (at most 8, no repeats).
-    pub fn remember_recent(&mut self, path: &str) {
+    pub fn remember_recent(&mut self, path: &std::path::Path) {
         self.recent.retain(|p| p != path);
-        self.recent.insert(0, path.to_owned());
+        self.recent.insert(0, path.to_path_buf());
         self.recent.truncate(8);
     }
 
@@ -352,13 +353,13 @@ impl ViewerState {
     pub fn load_scene(&mut self, scene: Scene) {
         self.base = scene.orientation;
         self.view = scene.view();
-        self.mesh = scene.mesh;
+        self.mesh = crate::scene::MeshSource::typed(&scene.mesh);
     }
 
     /// The scene as a file holds it: the only place the orientation is written out.
     #[must_use]
     pub fn scene(&self) -> Scene {
-        Scene::new(&self.mesh, self.orientation(), &self.view)
+        Scene::new(&self.mesh.to_string(), self.orientation(), &self.view)
     }
 
     /// The state with every number in range, for state restored from storage.
@@ -367,7 +368,7 @@ impl ViewerState {
         // The pose fields kept their names; only the mesh and view moved out of `scene`.
         if let Some(old) = self.legacy_scene.take() {
             self.view = old.view();
-            self.mesh = old.mesh;
+            self.mesh = crate::scene::MeshSource::typed(&old.mesh);
         }
         self.view = self.view.sanitized();
         let eye = &mut self.display.eye_angle_deg;
@@ -394,5 +395,19 @@ impl ViewerState {
             self.animation = crate::anim::Animation::default();
         }
         self
+    }
+}
+
+/// Paths saved as text: a path that is not UTF-8 is kept exactly while the viewer runs and
+/// lossily in the JSON settings, rather than failing the whole save.
+mod lossy_paths {
+    use std::path::PathBuf;
+
+    pub fn serialize<S: serde::Serializer>(paths: &[PathBuf], s: S) -> Result<S::Ok, S::Error> {
+        s.collect_seq(paths.iter().map(|p| p.to_string_lossy()))
+    }
+
+    pub fn deserialize<'de, D: serde::Deserializer<'de>>(d: D) -> Result<Vec<PathBuf>, D::Error> {
+        <Vec<PathBuf> as serde::Deserialize>::deserialize(d)
     }
 }

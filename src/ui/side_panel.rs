@@ -225,10 +225,11 @@ fn mesh_section(
     action: &mut Option<PanelAction>,
 ) {
     egui::ComboBox::from_label("mesh")
-        .selected_text(state.mesh.clone())
+        .selected_text(state.mesh.to_string())
         .show_ui(ui, |ui| {
             for name in crate::mesh::builtin_names() {
-                ui.selectable_value(&mut state.mesh, name.to_owned(), name);
+                let source = crate::scene::MeshSource::Builtin(name.to_owned());
+                ui.selectable_value(&mut state.mesh, source, name);
             }
         })
         .response
@@ -254,10 +255,15 @@ fn mesh_section(
     if !state.recent.is_empty() {
         ui.label("Recent:");
         for (i, p) in state.recent.iter().enumerate() {
-            let name = std::path::Path::new(p)
-                .file_name()
-                .map_or(p.clone(), |n| n.to_string_lossy().into_owned());
-            if ui.small_button(name).on_hover_text(p).clicked() {
+            let name = p.file_name().map_or_else(
+                || p.display().to_string(),
+                |n| n.to_string_lossy().into_owned(),
+            );
+            if ui
+                .small_button(name)
+                .on_hover_text(p.display().to_string())
+                .clicked()
+            {
                 *action = Some(PanelAction::OpenRecent(i));
             }
         }

@@ -6,7 +6,9 @@ use crate::common;
 
 use egui_kittest::kittest::Queryable;
 use hyperarc::anim::{Animation, Interpolation, Keyframe, Player};
+use hyperarc::app::Action;
 use hyperarc::math::{Plane, Rot4};
+use hyperarc::ui::TimelineAction;
 
 fn key(t: f64, deg: f64, h: Option<f64>) -> Keyframe {
     let mut k = Keyframe::new(
@@ -94,28 +96,32 @@ fn the_sweep_button_makes_and_plays_the_slice_movie() {
     // It plays, so the app keeps repainting: a few frames, not "until it settles".
     h.run_steps(3);
     let app = h.state();
-    assert_eq!(app.state.animation.keyframes.len(), 2);
-    assert!(app.timeline.view.playing, "it plays");
-    assert_eq!(app.state.view.slice.mode, hyperarc::scene::ViewMode::Slice);
+    assert_eq!(app.state().animation.keyframes.len(), 2);
+    assert!(app.timeline().view.playing, "it plays");
+    assert_eq!(
+        app.state().view.slice.mode,
+        hyperarc::scene::ViewMode::Slice
+    );
     let (a, b) = (
-        app.state.animation.keyframes[0]
+        app.state().animation.keyframes[0]
             .slice_offset
             .expect("keyed"),
-        app.state.animation.keyframes[1]
+        app.state().animation.keyframes[1]
             .slice_offset
             .expect("keyed"),
     );
     // The tesseract at the identity spans w = −½..½.
     assert!(a < -0.5 && b > 0.5, "{a} .. {b}");
     // Half way, the view shows the middle of the sweep.
-    h.state_mut().timeline.view.playing = false;
-    let player = Player::new(&h.state().state.animation).expect("valid");
+    h.state_mut()
+        .apply(Action::Timeline(TimelineAction::TogglePlay));
+    let player = Player::new(&h.state().state().animation).expect("valid");
     let mid = player.frame(3.0).slice_offset.expect("keyed");
     assert!(mid.abs() < 1e-6, "{mid}");
     // Undo takes the sweep back.
     h.key_press_modifiers(egui::Modifiers::COMMAND, egui::Key::Z);
     h.run_steps(3);
-    assert!(h.state().state.animation.keyframes.is_empty());
+    assert!(h.state().state().animation.keyframes.is_empty());
 }
 
 #[test]

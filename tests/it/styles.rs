@@ -83,17 +83,17 @@ fn the_preset_buttons_and_the_culling_slider_work_in_the_window() {
     else {
         return;
     };
-    h.state_mut().state.view.style.edge_width = 4.0;
+    h.state_mut().state_mut().view.style.edge_width = 4.0;
     h.get_by_label("Solid").click_accesskit();
     h.run();
-    assert_eq!(h.state().state.preset, StylePreset::Solid);
-    assert!(h.state().state.view.style.solid);
+    assert_eq!(h.state().state().preset, StylePreset::Solid);
+    assert!(h.state().state().view.style.solid);
     h.get_by_label("Translucent").click_accesskit();
     h.run();
-    assert_eq!(h.state().state.view.style.edge_width, 4.0);
+    assert_eq!(h.state().state().view.style.edge_width, 4.0);
     // The culling threshold changes what is drawn.
     h.state_mut().open_target("120-cell");
-    h.state_mut().state.view.style.cells.cull_back = true;
+    h.state_mut().state_mut().view.style.cells.cull_back = true;
     h.run();
     let before = h.render().expect("render");
     h.get_by_label("Cells").click_accesskit();
@@ -101,7 +101,7 @@ fn the_preset_buttons_and_the_culling_slider_work_in_the_window() {
     h.get_by_role_and_label(egui::accesskit::Role::Slider, "culling threshold")
         .set_value_accesskit(0.8);
     h.run();
-    assert!((h.state().state.view.style.cells.cull_threshold - 0.8).abs() < 1e-6);
+    assert!((h.state().state().view.style.cells.cull_threshold - 0.8).abs() < 1e-6);
     let after = h.render().expect("render");
     let differing = before
         .as_raw()
@@ -158,17 +158,17 @@ fn a_drag_turns_the_light_when_asked_and_leaves_the_object() {
     else {
         return;
     };
-    h.state_mut().state.controls.turn_light = true;
-    h.state_mut().state.view.style.lighting.mode = LightingMode::FourD;
+    h.state_mut().state_mut().controls.turn_light = true;
+    h.state_mut().state_mut().view.style.lighting.mode = LightingMode::FourD;
     let light_before = h
         .state()
-        .state
+        .state()
         .view
         .style
         .lighting
         .direction()
         .expect("light");
-    let pose_before = h.state().state.pose();
+    let pose_before = h.state().state().pose();
     // A Shift-drag (the 4D arcball) across the view.
     let (from, to) = (pos2(880.0, 320.0), pos2(960.0, 300.0));
     h.event(Event::ModifiersChanged(Modifiers::SHIFT));
@@ -193,7 +193,7 @@ fn a_drag_turns_the_light_when_asked_and_leaves_the_object() {
     h.run();
     let light_after = h
         .state()
-        .state
+        .state()
         .view
         .style
         .lighting
@@ -208,7 +208,7 @@ fn a_drag_turns_the_light_when_asked_and_leaves_the_object() {
         "still a unit direction"
     );
     assert_eq!(
-        h.state().state.pose(),
+        h.state().state().pose(),
         pose_before,
         "the object did not turn"
     );

@@ -45,7 +45,7 @@ fn starts_draws_and_a_nudge_turns_the_tesseract() {
     let Some(mut h) = harness("starts_draws_and_a_nudge_turns_the_tesseract") else {
         return;
     };
-    assert!(!h.state().state.auto_rotate.on, "starts still");
+    assert!(!h.state().state().auto_rotate.on, "starts still");
     h.get_by_label("identity");
     let before = h.render().expect("render");
     let lit = lit_in_view(&before);
@@ -57,7 +57,7 @@ fn starts_draws_and_a_nudge_turns_the_tesseract() {
     h.run();
     assert!(
         h.state()
-            .state
+            .state()
             .orientation()
             .approx_eq(&rot(Plane::Xw, 30.0), 1e-12)
     );
@@ -70,12 +70,12 @@ fn starts_draws_and_a_nudge_turns_the_tesseract() {
         .set_value_accesskit(-20.0);
     h.run();
     let want = rot(Plane::Yw, -20.0) * rot(Plane::Xw, 30.0);
-    assert!(h.state().state.orientation().approx_eq(&want, 1e-12));
+    assert!(h.state().state().orientation().approx_eq(&want, 1e-12));
     h.key_press_modifiers(egui::Modifiers::COMMAND, egui::Key::Z);
     h.run();
     assert!(
         h.state()
-            .state
+            .state()
             .orientation()
             .approx_eq(&rot(Plane::Xw, 30.0), 1e-12)
     );
@@ -113,14 +113,14 @@ fn reset_restores_the_defaults() {
     h.run();
     assert!(
         h.state()
-            .state
+            .state()
             .orientation()
             .approx_eq(&rot(Plane::Yw, -45.0), 1e-12)
     );
     // The button is below the fold of the scrolling panel: press it as a screen reader would.
     h.get_by_label("Reset to defaults").click_accesskit();
     h.run();
-    assert_eq!(h.state().state.orientation(), Rot4::IDENTITY);
+    assert_eq!(h.state().state().orientation(), Rot4::IDENTITY);
     h.get_by_label("identity");
 }
 
@@ -149,7 +149,7 @@ fn settings_persist_between_runs() {
     h.get_by_role_and_label(Role::SpinButton, "zw")
         .set_value_accesskit(12.5);
     h.run();
-    h.state_mut().state.view.style.edge_width = 4.0;
+    h.state_mut().state_mut().view.style.edge_width = 4.0;
     let mut storage = MemoryStorage::default();
     eframe::App::save(h.state_mut(), &mut storage);
     let restored = ViewerApp::restore(Some(&storage));
@@ -159,7 +159,7 @@ fn settings_persist_between_runs() {
             .approx_eq(&rot(Plane::Zw, 12.5), 1e-12)
     );
     assert_eq!(restored.view.style.edge_width, 4.0);
-    assert_eq!(restored, h.state().state);
+    assert_eq!(&restored, h.state().state());
     // Garbage in the settings gives the defaults, not a crash.
     storage.0.values_mut().for_each(|v| *v = "garbage(".into());
     assert_eq!(
@@ -197,7 +197,10 @@ fn settings_saved_by_the_old_layout_keep_their_mesh_and_style() {
                                  "base": {"p": [1, 0, 0, 0], "q": [1, 0, 0, 0]}}}]}"#;
     let state: hyperarc::state::ViewerState = serde_json::from_str(old).expect("old settings");
     let state = state.sanitized();
-    assert_eq!(state.mesh, "24-cell");
+    assert_eq!(
+        state.mesh,
+        hyperarc::scene::MeshSource::Builtin("24-cell".into())
+    );
     assert_eq!(state.view.style.edge_width, 6.5);
     assert_eq!(state.view.camera.distance, 9.0);
     // The old sliders' angles are folded into the orientation.
@@ -252,11 +255,11 @@ fn stereographic_curves_the_edges_and_reframes_the_camera() {
         return;
     };
     h.get_by_label_contains("Edges: straight (this projection");
-    let before = h.state().state.view.camera.distance;
+    let before = h.state().state().view.camera.distance;
     h.get_by_label("Stereographic").click_accesskit();
     h.run();
     h.get_by_label_contains("Edges: great-circle arcs");
-    let framed = h.state().state.view.camera.distance;
+    let framed = h.state().state().view.camera.distance;
     assert!(
         (framed - before).abs() > 0.5,
         "reframed: {before} to {framed}"
@@ -275,16 +278,16 @@ fn stereographic_curves_the_edges_and_reframes_the_camera() {
         });
     }
     h.step();
-    let gliding = h.state().state.view.camera.distance;
+    let gliding = h.state().state().view.camera.distance;
     h.run();
-    let zoomed = h.state().state.view.camera.distance;
+    let zoomed = h.state().state().view.camera.distance;
     let want = framed / 1.1f32.powi(8);
     assert!((zoomed - want).abs() < 1e-3 * want, "{zoomed} vs {want}");
     assert!(gliding > zoomed && gliding < framed, "it glides: {gliding}");
     // V frames again.
     h.key_press(egui::Key::V);
     h.run();
-    let again = h.state().state.view.camera.distance;
+    let again = h.state().state().view.camera.distance;
     assert!(
         (again - framed).abs() < 1e-3 * framed,
         "{again} vs {framed}"
@@ -301,17 +304,17 @@ fn the_view_shows_a_side_by_side_stereo_pair() {
     let Some(mut h) = harness("the_view_shows_a_side_by_side_stereo_pair") else {
         return;
     };
-    let single = h.state().state.view.camera.distance;
+    let single = h.state().state().view.camera.distance;
     h.get_by_label("side by side").click_accesskit();
     h.run();
     h.key_press(egui::Key::V);
     h.run();
     assert_eq!(
-        h.state().state.display.stereo,
+        h.state().state().display.stereo,
         hyperarc::scene::stereo::StereoMode::SideBySide
     );
     assert!(
-        h.state().state.view.camera.distance > single * 1.2,
+        h.state().state().view.camera.distance > single * 1.2,
         "framed for a half as wide"
     );
     let img = h.render().expect("render");
@@ -372,8 +375,8 @@ fn the_windows_eyes_differ_and_the_anaglyph_splits_red_from_cyan() {
     };
     h.key_press(egui::Key::Tab);
     h.run();
-    h.state_mut().state.display.eye_angle_deg = 10.0;
-    h.state_mut().state.display.stereo = hyperarc::scene::stereo::StereoMode::SideBySide;
+    h.state_mut().state_mut().display.eye_angle_deg = 10.0;
+    h.state_mut().state_mut().display.stereo = hyperarc::scene::stereo::StereoMode::SideBySide;
     h.run();
     let img = h.render().expect("render");
     let half = img.width() / 2;
@@ -383,7 +386,7 @@ fn the_windows_eyes_differ_and_the_anaglyph_splits_red_from_cyan() {
         .filter(|&(x, y)| img.get_pixel(x, y) != img.get_pixel(x + half, y))
         .count();
     assert!(differing > 2000, "the two eyes differ ({differing} pixels)");
-    h.state_mut().state.display.stereo = hyperarc::scene::stereo::StereoMode::Anaglyph;
+    h.state_mut().state_mut().display.stereo = hyperarc::scene::stereo::StereoMode::Anaglyph;
     h.run();
     let img = h.render().expect("render");
     let _ = img.save(std::env::temp_dir().join("hyperarc-ui-anaglyph.png"));

@@ -64,7 +64,7 @@ fn drag(
 }
 
 fn orientation(h: &Harness<'_, ViewerApp>) -> hyperarc::math::Rot4 {
-    h.state().state.orientation()
+    h.state().state().orientation()
 }
 
 #[test]
@@ -117,7 +117,7 @@ fn every_mode_turns_and_dragging_back_restores_the_press_exactly() {
         return;
     };
     // Start from a generic orientation so exactness is not trivial.
-    h.state_mut().state.base =
+    h.state_mut().state_mut().base =
         hyperarc::math::Rot4::from_wxyz([0.8, 0.1, -0.3, 0.5], [0.6, -0.2, 0.4, 0.3])
             .expect("nonzero")
             .into();
@@ -139,7 +139,7 @@ fn every_mode_turns_and_dragging_back_restores_the_press_exactly() {
         ),
     ];
     for (mods, b, name) in cases {
-        let before = h.state().state.pose();
+        let before = h.state().state().pose();
         let start = orientation(&h);
         let press = view(-30.0, 20.0);
         // Out and about, not yet released: the orientation moved...
@@ -173,7 +173,7 @@ fn every_mode_turns_and_dragging_back_restores_the_press_exactly() {
         button(&h, press, b, false, mods);
         h.run();
         assert_eq!(
-            h.state().state.pose(),
+            h.state().state().pose(),
             before,
             "{name}: not restored exactly"
         );
@@ -185,7 +185,7 @@ fn two_ball_and_rolling_ball() {
     let Some(mut h) = harness("two_ball_and_rolling_ball") else {
         return;
     };
-    h.state_mut().state.controls.default_mode = ArcballMode::TwoBall;
+    h.state_mut().state_mut().controls.default_mode = ArcballMode::TwoBall;
     h.run();
     let start = orientation(&h);
     // The left disc drives p only.
@@ -201,8 +201,8 @@ fn two_ball_and_rolling_ball() {
     assert!((r.q() - start.q()).length() < 1e-12, "q stays");
     assert!((r.p() - start.p()).length() > 1e-3, "p moves");
 
-    h.state_mut().state.controls.controller = Controller::RollingBall;
-    h.state_mut().state.controls.momentum = false;
+    h.state_mut().state_mut().controls.controller = Controller::RollingBall;
+    h.state_mut().state_mut().controls.momentum = false;
     let before = orientation(&h);
     drag(
         &mut h,
@@ -226,10 +226,10 @@ fn keys_undo_redo_home_and_help() {
     let Some(mut h) = harness("keys_undo_redo_home_and_help") else {
         return;
     };
-    let start = h.state().state.pose();
+    let start = h.state().state().pose();
     h.key_press(egui::Key::E);
     h.run();
-    let stepped = h.state().state.pose();
+    let stepped = h.state().state().pose();
     let r = orientation(&h);
     let d = r.decompose();
     assert!(
@@ -244,13 +244,13 @@ fn keys_undo_redo_home_and_help() {
     h.run();
     h.key_press_modifiers(Modifiers::COMMAND, egui::Key::Z);
     h.run();
-    assert_eq!(h.state().state.pose(), stepped, "undo restores exactly");
+    assert_eq!(h.state().state().pose(), stepped, "undo restores exactly");
     h.key_press_modifiers(Modifiers::COMMAND, egui::Key::Z);
     h.run();
-    assert_eq!(h.state().state.pose(), start);
+    assert_eq!(h.state().state().pose(), start);
     h.key_press_modifiers(Modifiers::COMMAND | Modifiers::SHIFT, egui::Key::Z);
     h.run();
-    assert_eq!(h.state().state.pose(), stepped, "redo");
+    assert_eq!(h.state().state().pose(), stepped, "redo");
     h.key_press(egui::Key::Home);
     h.run();
     assert_eq!(orientation(&h), hyperarc::math::Rot4::IDENTITY);
@@ -295,7 +295,7 @@ fn typed_p_q_apply_and_invalid_entries_change_nothing() {
     };
     h.key_press(egui::Key::T);
     h.run();
-    let before = h.state().state.pose();
+    let before = h.state().state().pose();
     use hyperarc::app::PqError;
     for (p, q, why) in [
         ("0 0 0 0", "1 0 0 0", "rotation"),
@@ -320,7 +320,7 @@ fn typed_p_q_apply_and_invalid_entries_change_nothing() {
     h.get_by_label("Apply p, q").click_accesskit();
     h.run();
     assert_eq!(
-        h.state().state.pose(),
+        h.state().state().pose(),
         before,
         "a refused entry changes nothing"
     );
@@ -375,7 +375,7 @@ fn bookmarks_go_back_and_persist_in_the_state() {
     h.key_press(egui::Key::E);
     h.key_press(egui::Key::Y);
     h.run();
-    let saved = h.state().state.pose();
+    let saved = h.state().state().pose();
     h.get_by_label("Name").focus();
     h.get_by_label("Name").type_text("corner view");
     h.get_by_label("Add").click_accesskit();
@@ -383,11 +383,11 @@ fn bookmarks_go_back_and_persist_in_the_state() {
     // The name field still has the keyboard, so keys go to it: use the toolbar.
     h.get_by_label("Home").click_accesskit();
     h.run();
-    assert_ne!(h.state().state.pose(), saved);
+    assert_ne!(h.state().state().pose(), saved);
     h.get_by_label("Go").click_accesskit();
     h.run();
-    assert_eq!(h.state().state.pose(), saved);
-    let b = &h.state().state.bookmarks;
+    assert_eq!(h.state().state().pose(), saved);
+    let b = &h.state().state().bookmarks;
     assert_eq!((b.len(), b[0].name.as_str()), (1, "corner view"));
 }
 
@@ -416,12 +416,12 @@ fn the_ball_shows_in_the_frame_of_the_press_and_a_click_changes_nothing() {
     let Some(mut h) = harness("the_ball_shows_in_the_frame_of_the_press") else {
         return;
     };
-    let start = h.state().state.pose();
-    let depth = h.state().controls.history.depth();
+    let start = h.state().state().pose();
+    let depth = h.state().controls().history.depth();
     h.hover_at(view(40.0, 10.0));
     h.run();
     assert!(
-        h.state().controls.feedback.is_none(),
+        h.state().controls().feedback.is_none(),
         "no ball before the press"
     );
     button(
@@ -433,7 +433,7 @@ fn the_ball_shows_in_the_frame_of_the_press_and_a_click_changes_nothing() {
     );
     h.step();
     assert!(
-        h.state().controls.feedback.is_some(),
+        h.state().controls().feedback.is_some(),
         "the ball is drawn in the press's own frame, before any motion"
     );
     button(
@@ -444,10 +444,13 @@ fn the_ball_shows_in_the_frame_of_the_press_and_a_click_changes_nothing() {
         Modifiers::NONE,
     );
     h.run();
-    assert!(h.state().controls.feedback.is_none(), "gone at the release");
-    assert_eq!(h.state().state.pose(), start, "a click turns nothing");
+    assert!(
+        h.state().controls().feedback.is_none(),
+        "gone at the release"
+    );
+    assert_eq!(h.state().state().pose(), start, "a click turns nothing");
     assert_eq!(
-        h.state().controls.history.depth(),
+        h.state().controls().history.depth(),
         depth,
         "and records no undo"
     );
@@ -465,7 +468,7 @@ fn the_status_bar_names_the_mesh_and_f3_shows_the_stats() {
     );
     h.key_press(egui::Key::F3);
     h.run();
-    assert!(h.state().state.display.stats);
+    assert!(h.state().state().display.stats);
     let stats = h.get_by_label_contains(" fps");
     let text = format!("{stats:?}");
     assert!(text.contains(" · "), "rate and adapter: {text}");
@@ -517,7 +520,7 @@ fn tab_hides_both_panels_esc_closes_help_and_ctrl_o_opens_the_browser() {
     );
     h.key_press_modifiers(Modifiers::COMMAND, egui::Key::O);
     h.run();
-    assert!(h.state().state.display.side_panel);
+    assert!(h.state().state().display.side_panel);
     h.get_by_label("Open a mesh or scene");
     h.key_press(egui::Key::Escape);
     h.run();
@@ -532,7 +535,7 @@ fn dragging_the_side_panels_edge_resizes_it_and_turns_nothing() {
     let Some(mut h) = harness("dragging_the_side_panels_edge") else {
         return;
     };
-    let start = h.state().state.pose();
+    let start = h.state().state().pose();
     // Find the panel's edge as the user does: coming from the view, where the pointer
     // first becomes a resize cursor (sliders inside the panel show one too).
     let y = 400.0;
@@ -562,7 +565,7 @@ fn dragging_the_side_panels_edge_resizes_it_and_turns_nothing() {
         PointerButton::Primary,
     );
     assert_eq!(
-        h.state().state.pose(),
+        h.state().state().pose(),
         start,
         "the edge's drag turned nothing"
     );
@@ -581,17 +584,17 @@ fn ctrl_s_saves_the_scene_and_plain_s_still_turns() {
     let dir = std::env::temp_dir().join(format!("hyperarc-ctrl-s-{}", std::process::id()));
     std::fs::create_dir_all(&dir).expect("dir");
     let path = dir.join("saved.json");
-    h.state_mut().state.scene_path = path.to_string_lossy().into_owned();
+    h.state_mut().state_mut().scene_path = path.to_string_lossy().into_owned();
     h.key_press(egui::Key::S);
     h.run();
     assert!(!path.exists(), "plain S is a key step, not a save");
-    let turned = h.state().state.pose();
+    let turned = h.state().state().pose();
     h.key_press_modifiers(Modifiers::COMMAND, egui::Key::S);
     h.run();
     let text = std::fs::read_to_string(&path).expect("Ctrl+S wrote the scene");
     let scene = hyperarc::scene::Scene::from_json(&text).expect("a scene file");
     assert_eq!(scene.mesh, "tesseract");
-    assert_eq!(h.state().state.pose(), turned, "Ctrl+S turned nothing");
+    assert_eq!(h.state().state().pose(), turned, "Ctrl+S turned nothing");
     let _ = std::fs::remove_dir_all(&dir);
 }
 
@@ -662,8 +665,8 @@ fn f12_saves_the_view_at_the_export_size() {
     let dir = std::env::temp_dir().join(format!("hyperarc-f12-{}", std::process::id()));
     std::fs::create_dir_all(&dir).expect("dir");
     h.state_mut().set_export_dir(Some(dir.clone()));
-    h.state_mut().export.width = 120;
-    h.state_mut().export.height = 80;
+    h.state_mut().export_settings_mut().width = 120;
+    h.state_mut().export_settings_mut().height = 80;
     h.key_press(egui::Key::F12);
     h.run();
     let start = std::time::Instant::now();
@@ -704,7 +707,7 @@ fn dragging_a_nudge_turns_a_quarter_degree_a_pixel_and_returns_to_zero() {
             .accesskit_node()
             .numeric_value()
     };
-    let depth = h.state().controls.history.depth().0;
+    let depth = h.state().controls().history.depth().0;
     let c = h
         .get_by_role_and_label(egui::accesskit::Role::SpinButton, "xz")
         .rect()
@@ -745,18 +748,18 @@ fn dragging_a_nudge_turns_a_quarter_degree_a_pixel_and_returns_to_zero() {
         orientation(&h)
     );
     assert_eq!(
-        h.state().controls.history.depth().0,
+        h.state().controls().history.depth().0,
         depth + 1,
         "one undo step"
     );
     // The step buttons turn by the key step, each one undo step.
-    h.state_mut().state.controls.key_step_deg = 5.0;
+    h.state_mut().state_mut().controls.key_step_deg = 5.0;
     h.run();
     let plus = h.get_all_by_label("+").nth(1).expect("the xz + button");
     plus.click();
     h.run();
     assert!(orientation(&h).approx_eq(&turned(held + 5.0), 1e-9));
-    assert_eq!(h.state().controls.history.depth().0, depth + 2);
+    assert_eq!(h.state().controls().history.depth().0, depth + 2);
 }
 
 /// Per-plane auto-rotate is one constant angular velocity: a single plane's speed turns
@@ -806,7 +809,7 @@ fn the_space_mouse_turns_the_view_as_one_undo_step() {
             .expect("press");
         let _ = rx.recv();
     });
-    let depth = h.state().controls.history.depth().0;
+    let depth = h.state().controls().history.depth().0;
     h.state_mut().set_spacenav_socket(sock.clone());
     for _ in 0..30 {
         h.step();
@@ -819,7 +822,7 @@ fn the_space_mouse_turns_the_view_as_one_undo_step() {
         orientation(&h)
     );
     assert_eq!(
-        h.state().controls.history.depth().0,
+        h.state().controls().history.depth().0,
         depth + 1,
         "one undo step"
     );

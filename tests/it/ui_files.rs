@@ -37,8 +37,8 @@ fn dropping_a_mesh_opens_it_and_a_bad_one_keeps_the_open_mesh() {
         h.state().status()
     );
     assert_eq!(
-        h.state().state.recent.first().map(String::as_str),
-        Some(asset("24-cell.4off").to_str().expect("utf-8"))
+        h.state().state().recent.first(),
+        Some(&asset("24-cell.4off"))
     );
 
     let bad = std::env::temp_dir().join(format!("hyperarc-bad-drop-{}.4off", std::process::id()));
@@ -293,7 +293,7 @@ fn export_browse_chooses_the_folder_and_keeps_the_name() {
     let dir = std::env::temp_dir().join(format!("hyperarc-export-to-{}", std::process::id()));
     std::fs::create_dir_all(dir.join("renders")).expect("dir");
     h.state_mut().set_export_dir(Some(dir.clone()));
-    h.state_mut().export.path = "spin.gif".into();
+    h.state_mut().export_settings_mut().path = "spin.gif".into();
     h.get_by_label("Export…").click();
     h.run();
     h.get_by_label("Browse…").click();
@@ -305,7 +305,7 @@ fn export_browse_chooses_the_folder_and_keeps_the_name() {
     h.get_by_label("Use this folder").click();
     h.run();
     assert_eq!(
-        PathBuf::from(&h.state().export.path),
+        PathBuf::from(&h.state().export_settings().path),
         dir.join("renders").join("spin.gif")
     );
     assert!(
@@ -377,4 +377,54 @@ fn the_library_finds_star_polychora_by_bowers_name_with_their_density() {
     h.get_by_label("grand-stellated-120-cell").click();
     h.run();
     assert_eq!(h.state().mesh().edges().len(), 720, "it opened");
+}
+
+#[test]
+fn a_file_whose_name_is_not_utf8_or_reads_as_a_diagram_opens_as_a_file() {
+    use std::os::unix::ffi::OsStrExt as _;
+    if common::gpu::gpu_or_skip(
+        "a_file_whose_name_is_not_utf8_or_reads_as_a_diagram_opens_as_a_file",
+    )
+    .is_none()
+    {
+        return;
+    }
+    // The name is shown lossily, with U+FFFD, which egui's fonts draw as a box: kittest
+    // panics on that unless told it is expected.
+    let mut h = Harness::builder()
+        .with_size([1200.0, 900.0])
+        .with_max_steps(64)
+        .allow_missing_glyphs()
+        .wgpu()
+        .build_eframe(|cc| ViewerApp::new(cc, 1));
+    h.run();
+    let dir = std::env::temp_dir().join(format!("hyperarc-names-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("dir");
+    // A Latin-1 "é": not UTF-8, so no string holds this path.
+    let odd = dir.join(std::ffi::OsStr::from_bytes(b"caf\xe9.4off"));
+    std::fs::copy(asset("24-cell.4off"), &odd).expect("copy");
+    drop_file(&mut h, &odd);
+    assert_eq!(
+        h.state().mesh().vertices().len(),
+        24,
+        "{}",
+        h.state().status()
+    );
+    assert_eq!(
+        h.state().state().mesh,
+        hyperarc::scene::MeshSource::File(odd.clone())
+    );
+    assert_eq!(h.state().state().recent.first(), Some(&odd));
+    // A file named like a diagram is read as the file (the 24-cell), not built as the
+    // diagram's 120-cell.
+    let diagram_named = dir.join("x5o3o3o");
+    std::fs::copy(asset("24-cell.4off"), &diagram_named).expect("copy");
+    drop_file(&mut h, &diagram_named);
+    assert_eq!(
+        h.state().mesh().vertices().len(),
+        24,
+        "{}",
+        h.state().status()
+    );
+    let _ = std::fs::remove_dir_all(&dir);
 }

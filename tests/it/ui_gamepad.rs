@@ -43,7 +43,7 @@ fn harness(test: &str) -> Option<(Harness<'static, ViewerApp>, Script)> {
 }
 
 fn orientation(h: &Harness<'_, ViewerApp>) -> Rot4 {
-    h.state().state.orientation()
+    h.state().state().orientation()
 }
 
 /// The planes a rotation moves: the entries of R − I off the diagonal, largest first.
@@ -66,7 +66,7 @@ fn the_left_stick_turns_xw_as_one_undo_step_and_stops_when_let_go() {
         return;
     };
     h.get_by_label_contains("gamepads: Scripted Pad");
-    let depth = h.state().controls.history.depth().0;
+    let depth = h.state().controls().history.depth().0;
     pad.push(PadEvent::Axis(PadAxis::LeftStickX, 1.0));
     for _ in 0..10 {
         h.step();
@@ -76,7 +76,7 @@ fn the_left_stick_turns_xw_as_one_undo_step_and_stops_when_let_go() {
     // +x toward +w: the matrix takes x to a vector with positive w.
     assert!(turned.to_mat4().col(0)[3] > 0.05, "{turned:?}");
     assert_eq!(
-        h.state().controls.history.depth().0,
+        h.state().controls().history.depth().0,
         depth + 1,
         "one undo step"
     );
@@ -106,7 +106,7 @@ fn a_adds_a_key_start_plays_and_a_shoulder_turns_xy() {
     let Some((mut h, pad)) = harness("a_adds_a_key_start_plays") else {
         return;
     };
-    let keys = h.state().state.animation.keyframes.len();
+    let keys = h.state().state().animation.keyframes.len();
     pad.push(PadEvent::Button(PadButton::South, true));
     h.step();
     // Held down, it adds no more.
@@ -114,7 +114,7 @@ fn a_adds_a_key_start_plays_and_a_shoulder_turns_xy() {
     pad.push(PadEvent::Button(PadButton::South, false));
     h.step();
     assert_eq!(
-        h.state().state.animation.keyframes.len(),
+        h.state().state().animation.keyframes.len(),
         keys + 1,
         "A adds one key"
     );
@@ -130,16 +130,16 @@ fn a_adds_a_key_start_plays_and_a_shoulder_turns_xy() {
     pad.push(PadEvent::Button(PadButton::South, true));
     pad.push(PadEvent::Button(PadButton::South, false));
     h.step();
-    assert!(!h.state().timeline.view.playing);
+    assert!(!h.state().timeline().view.playing);
     pad.push(PadEvent::Button(PadButton::Start, true));
     pad.push(PadEvent::Button(PadButton::Start, false));
     h.step();
-    assert!(h.state().timeline.view.playing, "Start plays");
+    assert!(h.state().timeline().view.playing, "Start plays");
     // Turning while playing pauses, as a drag does.
     pad.push(PadEvent::Axis(PadAxis::RightStickX, 1.0));
     h.step();
     h.step();
-    assert!(!h.state().timeline.view.playing, "a turn pauses playback");
+    assert!(!h.state().timeline().view.playing, "a turn pauses playback");
 }
 
 #[test]
@@ -148,7 +148,7 @@ fn a_remapped_stick_drives_its_new_plane_and_unplugging_releases_it() {
         return;
     };
     // Left stick x onto −tz, which turns zw.
-    h.state_mut().state.controls.device.pad.axes[0] = Some(AxisTarget {
+    h.state_mut().state_mut().controls.device.pad.axes[0] = Some(AxisTarget {
         axis: 2,
         negative: true,
     });

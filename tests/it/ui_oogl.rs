@@ -31,11 +31,14 @@ fn a_dropped_list_shows_parts_that_can_be_hidden() {
     };
     drop_file(&mut h, &data("oogl/inline.list"));
     assert_eq!(h.state().mesh().parts().len(), 3);
-    assert_eq!(h.state().open.file_view.parts.len(), 3);
+    assert_eq!(h.state().open_mesh().file_view.parts.len(), 3);
     let before = h.render().expect("render");
     h.get_by_label("square.skel").click();
     h.run();
-    assert_eq!(h.state().open.file_view.visible, vec![true, true, false]);
+    assert_eq!(
+        h.state().open_mesh().file_view.visible,
+        vec![true, true, false]
+    );
     assert_eq!(
         h.state().mesh().edges().len(),
         5,
@@ -49,7 +52,10 @@ fn a_dropped_list_shows_parts_that_can_be_hidden() {
         .expect("the second part's button")
         .click();
     h.run();
-    assert_eq!(h.state().open.file_view.visible, vec![false, true, false]);
+    assert_eq!(
+        h.state().open_mesh().file_view.visible,
+        vec![false, true, false]
+    );
     assert_eq!(h.state().mesh().edges().len(), 1);
     h.get_by_label("Show all").click();
     h.run();
@@ -57,7 +63,7 @@ fn a_dropped_list_shows_parts_that_can_be_hidden() {
     h.run();
     // A list that includes itself is refused, and the list stays open.
     drop_file(&mut h, &data("oogl/self.list"));
-    assert_eq!(h.state().open.file_view.parts.len(), 3);
+    assert_eq!(h.state().open_mesh().file_view.parts.len(), 3);
     assert_eq!(h.state().mesh().edges().len(), 5);
 }
 
@@ -67,12 +73,12 @@ fn frames_morph_with_the_slider_and_play() {
         return;
     };
     drop_file(&mut h, &data("oogl/morph.frm"));
-    assert_eq!(h.state().open.file_view.frames, 3);
+    assert_eq!(h.state().open_mesh().file_view.frames, 3);
     assert_eq!(
         h.state().mesh().vertices()[3],
         Vec4::new(1.0, 1.0, 0.0, 0.0)
     );
-    h.state_mut().open.file_view.frame = 1.5;
+    h.state_mut().file_view_mut().frame = 1.5;
     h.run();
     assert_eq!(
         h.state().mesh().vertices()[3],
@@ -82,12 +88,12 @@ fn frames_morph_with_the_slider_and_play() {
     for _ in 0..10 {
         h.step();
     }
-    assert!(h.state().open.file_view.frame_playing);
-    let f = h.state().open.file_view.frame;
+    assert!(h.state().open_mesh().file_view.frame_playing);
+    let f = h.state().open_mesh().file_view.frame;
     assert!((0.0..=2.0).contains(&f));
     h.get_by_label("Pause frames").click();
     h.run();
-    assert!(!h.state().open.file_view.frame_playing);
+    assert!(!h.state().open_mesh().file_view.frame_playing);
 }
 
 #[test]
@@ -96,7 +102,7 @@ fn an_ambiguous_4off_offers_the_other_reading() {
         return;
     };
     drop_file(&mut h, &data("oogl/homogeneous.off"));
-    assert!(h.state().open.file_view.ambiguous);
+    assert!(h.state().open_mesh().file_view.ambiguous);
     assert_eq!(
         h.state().mesh().vertices()[0],
         Vec4::new(2.0, 0.0, 0.0, 2.0)
@@ -108,7 +114,7 @@ fn an_ambiguous_4off_offers_the_other_reading() {
         Vec4::new(1.0, 0.0, 0.0, 0.0)
     );
     assert_eq!(
-        h.state().open.file_view.reading,
+        h.state().open_mesh().file_view.reading,
         Some(hyperarc::mesh::Reading::Homogeneous3D)
     );
     h.get_by_label("Read as 4D instead").click();

@@ -54,7 +54,7 @@ fn the_window_opens_on_what_was_named() {
     h.run();
     assert_eq!(h.state().mesh().vertices().len(), 24);
     assert_eq!(
-        h.state().state.view.slice.mode,
+        h.state().state().view.slice.mode,
         hyperarc::scene::ViewMode::Both
     );
     let anim = dir.join("a.anim.json");
@@ -65,7 +65,7 @@ fn the_window_opens_on_what_was_named() {
     .expect("animation");
     h.state_mut().open_target(anim.to_str().expect("utf-8"));
     h.run();
-    assert_eq!(h.state().state.animation.keyframes.len(), 1);
+    assert_eq!(h.state().state().animation.keyframes.len(), 1);
     assert_eq!(h.state().mesh().vertices().len(), 5);
     // A name that does not exist leaves what was open.
     h.state_mut().open_target("no-such-mesh");

@@ -7,8 +7,9 @@ use crate::common;
 use egui::{Event, Modifiers, PointerButton, Pos2, pos2};
 use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable;
-use hyperarc::app::ViewerApp;
+use hyperarc::app::{Action, ViewerApp};
 use hyperarc::math::{Plane, Rot4};
+use hyperarc::ui::TimelineAction;
 
 fn harness(test: &str) -> Option<Harness<'static, ViewerApp>> {
     common::ui::harness(test, [1280.0, 800.0])
@@ -66,8 +67,8 @@ fn drag_path(h: &mut Harness<'_, ViewerApp>, from: Pos2, to: Pos2) {
 /// computes it (the animation's end × 1.15 + 1, at least 5 s).
 fn ruler_x(h: &Harness<'_, ViewerApp>, t: f64) -> (f32, f32) {
     let r = h.get_by_label("timeline ruler").rect();
-    let anim = &h.state().state.animation;
-    let span = (anim.end().max(h.state().timeline.view.playhead) * 1.15 + 1.0).max(5.0);
+    let anim = &h.state().state().animation;
+    let span = (anim.end().max(h.state().timeline().view.playhead) * 1.15 + 1.0).max(5.0);
     (
         r.left() + 8.0 + (r.width() - 16.0) * (t / span) as f32,
         r.top() + 14.0,
@@ -87,19 +88,19 @@ fn author_play_scrub_undo_and_export_a_gif() {
         return;
     };
     // Key 1 at 0 s with K; the playhead then moves a second on.
-    let k0 = h.state().state.orientation();
+    let k0 = h.state().state().orientation();
     h.key_press(egui::Key::K);
     h.run();
-    assert_eq!(h.state().state.animation.keyframes.len(), 1);
-    assert_eq!(h.state().timeline.view.playhead, 1.0);
+    assert_eq!(h.state().state().animation.keyframes.len(), 1);
+    assert_eq!(h.state().timeline().view.playhead, 1.0);
     // Turn 30° in xw (E steps 5°), then key 2 with the button.
     turn(&mut h, egui::Key::E, 6);
-    let k1 = h.state().state.orientation();
+    let k1 = h.state().state().orientation();
     let want = Rot4::from_plane_angle(Plane::Xw, 30f64.to_radians()).expect("plane") * k0;
     assert!(k1.approx_eq(&want, 1e-9));
     h.get_by_label("Add key (K)").click();
     h.run();
-    let keys = h.state().state.animation.keyframes.clone();
+    let keys = h.state().state().animation.keyframes.clone();
     assert_eq!(keys.len(), 2);
     assert_eq!((keys[0].time, keys[1].time), (0.0, 1.0));
     assert!(keys[0].rot().expect("rot").approx_eq(&k0, 1e-12));
@@ -108,24 +109,25 @@ fn author_play_scrub_undo_and_export_a_gif() {
     // Scrub: a click on the ruler at 0.5 s shows the slerp midpoint (the default method).
     let (x, y) = ruler_x(&h, 0.5);
     click_at(&mut h, pos2(x, y + 12.0), Modifiers::NONE);
-    let t = h.state().timeline.view.playhead;
+    let t = h.state().timeline().view.playhead;
     assert!((t - 0.5).abs() < 0.01, "playhead at {t}");
     let mid = k0.slerp(k1, t);
-    assert!(h.state().state.orientation().approx_eq(&mid, 1e-9));
+    assert!(h.state().state().orientation().approx_eq(&mid, 1e-9));
 
     // Play from the start: each step is 0.1 s (the app clamps dt), so after 3 steps the
     // playhead is near 0.3 s and the view between the keys.
-    h.state_mut().timeline.view.playhead = 0.0;
+    h.state_mut()
+        .apply(Action::Timeline(TimelineAction::Scrub(0.0)));
     h.key_press(egui::Key::P);
     for _ in 0..3 {
         h.step();
     }
-    assert!(h.state().timeline.view.playing);
-    let t = h.state().timeline.view.playhead;
+    assert!(h.state().timeline().view.playing);
+    let t = h.state().timeline().view.playhead;
     assert!(t > 0.15 && t < 0.45, "playhead {t}");
     assert!(
         h.state()
-            .state
+            .state()
             .orientation()
             .approx_eq(&k0.slerp(k1, t), 1e-9)
     );
@@ -133,14 +135,14 @@ fn author_play_scrub_undo_and_export_a_gif() {
     h.key_press(egui::Key::Q);
     h.step();
     h.step();
-    assert!(!h.state().timeline.view.playing);
-    assert!(h.state().timeline.view.message.contains("paused"));
+    assert!(!h.state().timeline().view.playing);
+    assert!(h.state().timeline().view.message.contains("paused"));
 
     // Retime key 2 by dragging its marker from 1 s to about 2 s.
     let (x1, y1) = ruler_x(&h, 1.0);
     let (x2, _) = ruler_x(&h, 2.0);
     drag_path(&mut h, pos2(x1, y1), pos2(x2, y1));
-    let t1 = h.state().state.animation.keyframes[1].time;
+    let t1 = h.state().state().animation.keyframes[1].time;
     assert!((t1 - 2.0).abs() < 0.05, "retimed to {t1}");
 
     // Undo: first the retime, then the added key; redo brings the key back.
@@ -156,30 +158,31 @@ fn author_play_scrub_undo_and_export_a_gif() {
     };
     // One history, newest first: the retime, the Q turn, then key 2.
     cmd_z(&mut h, false);
-    assert_eq!(h.state().state.animation.keyframes[1].time, 1.0);
-    let before_q = h.state().state.orientation();
+    assert_eq!(h.state().state().animation.keyframes[1].time, 1.0);
+    let before_q = h.state().state().orientation();
     cmd_z(&mut h, false);
-    assert!(!h.state().state.orientation().approx_eq(&before_q, 1e-6));
+    assert!(!h.state().state().orientation().approx_eq(&before_q, 1e-6));
     cmd_z(&mut h, false);
-    assert_eq!(h.state().state.animation.keyframes.len(), 1);
+    assert_eq!(h.state().state().animation.keyframes.len(), 1);
     cmd_z(&mut h, true);
-    assert_eq!(h.state().state.animation.keyframes.len(), 2);
+    assert_eq!(h.state().state().animation.keyframes.len(), 2);
 
     // Select both (Shift-click), copy, paste at 3 s: four keys, spacing kept.
     let (xa, ya) = ruler_x(&h, 0.0);
     click_at(&mut h, pos2(xa, ya), Modifiers::NONE);
     let (xb, yb) = ruler_x(&h, 1.0);
     click_at(&mut h, pos2(xb, yb), Modifiers::SHIFT);
-    assert_eq!(h.state().timeline.view.selected.len(), 2);
+    assert_eq!(h.state().timeline().view.selected.len(), 2);
     h.get_by_label("Copy").click_accesskit();
     h.run();
-    assert_eq!(h.state().timeline.view.message, "Copied 2 key(s).");
-    h.state_mut().timeline.view.playhead = 3.0;
+    assert_eq!(h.state().timeline().view.message, "Copied 2 key(s).");
+    h.state_mut()
+        .apply(Action::Timeline(TimelineAction::Scrub(3.0)));
     h.get_by_label("Paste").click_accesskit();
     h.run();
     let times: Vec<f64> = h
         .state()
-        .state
+        .state()
         .animation
         .keyframes
         .iter()
@@ -189,17 +192,18 @@ fn author_play_scrub_undo_and_export_a_gif() {
         times,
         vec![0.0, 1.0, 3.0, 4.0],
         "{}",
-        h.state().timeline.view.message
+        h.state().timeline().view.message
     );
     h.get_by_label("Delete").click();
     h.run();
-    assert_eq!(h.state().state.animation.keyframes.len(), 2);
+    assert_eq!(h.state().state().animation.keyframes.len(), 2);
 
     // Ghosts: the neighbouring keys are drawn, and the picture changes.
-    h.state_mut().timeline.view.playhead = 0.5;
+    h.state_mut()
+        .apply(Action::Timeline(TimelineAction::Scrub(0.5)));
     h.get_by_label("Ghosts").click();
     h.run();
-    assert_eq!(h.state().timeline.ghost_rots(&h.state().state).len(), 2);
+    assert_eq!(h.state().timeline().ghost_rots(h.state().state()).len(), 2);
 
     // Export a short GIF through the dialog.
     let gif = tmp("ui.gif");
@@ -207,7 +211,7 @@ fn author_play_scrub_undo_and_export_a_gif() {
     h.get_by_label("Export…").click();
     h.run();
     {
-        let e = &mut h.state_mut().export;
+        let e = h.state_mut().export_settings_mut();
         e.path = gif.display().to_string();
         e.width = 96;
         e.height = 64;
@@ -249,8 +253,10 @@ fn export_can_be_cancelled_and_writes_nothing() {
     };
     h.key_press(egui::Key::K);
     h.run();
+    // The playhead moves first: scrubbing shows the animation's pose there.
+    h.state_mut()
+        .apply(Action::Timeline(TimelineAction::Scrub(60.0)));
     turn(&mut h, egui::Key::T, 4);
-    h.state_mut().timeline.view.playhead = 60.0;
     h.key_press(egui::Key::K);
     h.run();
     let gif = tmp("cancelled.gif");
@@ -258,7 +264,7 @@ fn export_can_be_cancelled_and_writes_nothing() {
     h.get_by_label("Export…").click();
     h.run();
     {
-        let e = &mut h.state_mut().export;
+        let e = h.state_mut().export_settings_mut();
         e.path = gif.display().to_string();
         (e.width, e.height, e.fps) = (64, 48, 30.0);
     }
@@ -299,7 +305,7 @@ fn bad_animation_files_leave_the_open_animation() {
     };
     h.key_press(egui::Key::K);
     h.run();
-    let before = h.state().state.animation.clone();
+    let before = h.state().state().animation.clone();
     let path = tmp("bad.json");
     for text in [
         "{\"version\": 1, \"keyframes\": [",
@@ -307,27 +313,27 @@ fn bad_animation_files_leave_the_open_animation() {
         "\u{0}\u{1}",
     ] {
         std::fs::write(&path, text).expect("write");
-        h.state_mut().state.animation_path = path.display().to_string();
+        h.state_mut().state_mut().animation_path = path.display().to_string();
         h.get_by_label("Open animation").click();
         h.run();
-        assert_eq!(h.state().state.animation, before, "{text:?}");
+        assert_eq!(h.state().state().animation, before, "{text:?}");
         assert!(
-            h.state().timeline.view.message.starts_with("Not opened"),
+            h.state().timeline().view.message.starts_with("Not opened"),
             "{}",
-            h.state().timeline.view.message
+            h.state().timeline().view.message
         );
     }
     // Save, then open the saved file: the same keys.
     let good = tmp("good.json");
-    h.state_mut().state.animation_path = good.display().to_string();
+    h.state_mut().state_mut().animation_path = good.display().to_string();
     h.get_by_label("Save animation").click();
     h.run();
     h.get_by_label("New animation").click();
     h.run();
-    assert!(h.state().state.animation.keyframes.is_empty());
+    assert!(h.state().state().animation.keyframes.is_empty());
     h.get_by_label("Open animation").click();
     h.run();
-    assert_eq!(h.state().state.animation.keyframes, before.keyframes);
+    assert_eq!(h.state().state().animation.keyframes, before.keyframes);
 }
 
 #[test]
@@ -357,7 +363,7 @@ fn autosave_writes_edits_and_a_new_app_recovers_them() {
             other => panic!("not autosaved within 5 s of its deadline: {other:?}"),
         }
     };
-    assert_eq!(saved.keyframes, h.state().state.animation.keyframes);
+    assert_eq!(saved.keyframes, h.state().state().animation.keyframes);
     // Losing focus writes at once: the second key reaches the file with no frame after
     // the one that lost focus.
     h.key_press(egui::Key::K);
@@ -373,19 +379,22 @@ fn autosave_writes_edits_and_a_new_app_recovers_them() {
             other => panic!("focus loss did not write the autosave: {other:?}"),
         }
     };
-    assert_eq!(saved.keyframes, h.state().state.animation.keyframes);
+    assert_eq!(saved.keyframes, h.state().state().animation.keyframes);
     let Some(mut h2) = harness("autosave recovery") else {
         return;
     };
-    assert!(h2.state().state.animation.keyframes.is_empty());
+    assert!(h2.state().state().animation.keyframes.is_empty());
     h2.state_mut().set_autosave_path(Some(path));
     h2.run();
-    assert_eq!(h2.state().state.animation.keyframes, saved.keyframes);
-    assert!(h2.state().timeline.view.message.contains("Recovered"));
+    assert_eq!(h2.state().state().animation.keyframes, saved.keyframes);
+    assert!(h2.state().timeline().view.message.contains("Recovered"));
     // The recovery can be refused: the animation saved with the settings comes back.
     h2.get_by_label("Discard the recovered animation").click();
     h2.run();
-    assert!(h2.state().state.animation.keyframes.is_empty(), "discarded");
+    assert!(
+        h2.state().state().animation.keyframes.is_empty(),
+        "discarded"
+    );
     assert!(
         h2.query_by_label("Discard the recovered animation")
             .is_none()
@@ -393,7 +402,7 @@ fn autosave_writes_edits_and_a_new_app_recovers_them() {
     // And the discard is one undo step.
     h2.key_press_modifiers(egui::Modifiers::COMMAND, egui::Key::Z);
     h2.run();
-    assert_eq!(h2.state().state.animation.keyframes, saved.keyframes);
+    assert_eq!(h2.state().state().animation.keyframes, saved.keyframes);
 }
 
 #[test]
@@ -407,7 +416,7 @@ fn a_dropped_animation_file_opens_on_the_timeline() {
     let tour = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("assets/tour.anim.json");
     common::ui::drop_file(&mut h, &tour);
     let want = hyperarc::files::load_animation(&tour).expect("the tour");
-    assert_eq!(h.state().state.animation.keyframes, want.keyframes);
+    assert_eq!(h.state().state().animation.keyframes, want.keyframes);
     // The status bar says the animation opened, not only the mesh it names.
     assert!(
         h.state().status().contains("tour.anim.json"),
@@ -416,5 +425,5 @@ fn a_dropped_animation_file_opens_on_the_timeline() {
     );
     // The view shows the first key.
     let k0 = want.keyframes[0].rot().expect("rot");
-    assert!(h.state().state.orientation().approx_eq(&k0, 1e-9));
+    assert!(h.state().state().orientation().approx_eq(&k0, 1e-9));
 }
