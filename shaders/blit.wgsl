@@ -34,3 +34,25 @@ fn fs_luma(in: BlitOut) -> @location(0) vec4<f32> {
     let y = dot(c.rgb, vec3<f32>(0.2126, 0.7152, 0.0722));
     return vec4<f32>(y, y, y, 1.0);
 }
+
+// The same two, for a picture only an sRGB texture could hold (an adapter without sRGB
+// views, as GL's) shown in a plain target: sampling decoded it, so it is encoded again and
+// the bytes come out as the scene's shaders wrote them.
+fn encode_srgb(c: vec3<f32>) -> vec3<f32> {
+    let low = c * 12.92;
+    let high = 1.055 * pow(c, vec3<f32>(1.0 / 2.4)) - 0.055;
+    return select(high, low, c <= vec3<f32>(0.0031308));
+}
+
+@fragment
+fn fs_blit_encoded(in: BlitOut) -> @location(0) vec4<f32> {
+    let c = textureSampleLevel(picture, picture_sampler, in.uv, 0.0);
+    return vec4<f32>(encode_srgb(c.rgb), c.a);
+}
+
+@fragment
+fn fs_luma_encoded(in: BlitOut) -> @location(0) vec4<f32> {
+    let c = encode_srgb(textureSampleLevel(picture, picture_sampler, in.uv, 0.0).rgb);
+    let y = dot(c, vec3<f32>(0.2126, 0.7152, 0.0722));
+    return vec4<f32>(y, y, y, 1.0);
+}

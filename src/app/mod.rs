@@ -111,8 +111,15 @@ impl ViewerApp {
         let mut persist = persist::Persist::new(Box::new(move || ctx.request_repaint()));
         persist.settings.path = settings_path;
         persist.settings.mark_written(&state);
+        let view_failure = view_texture::ViewFailure::new(cc.egui_ctx.clone());
         if let Some(rs) = &cc.wgpu_render_state {
-            let scene = view_texture::WindowScene::new(&rs.device, rs.target_format, sample_count);
+            let scene = view_texture::WindowScene::new(
+                &rs.adapter,
+                &rs.device,
+                rs.target_format,
+                sample_count,
+                view_failure.clone(),
+            );
             rs.renderer.write().callback_resources.insert(scene);
         }
         panel_paint::install(cc);
@@ -138,6 +145,7 @@ impl ViewerApp {
             pacing: pacing::Pacing::new(),
             window: window_facts::WindowFacts {
                 adapter,
+                view_failure,
                 ..window_facts::WindowFacts::default()
             },
             framer: framing::Framer::default(),
@@ -398,6 +406,9 @@ impl eframe::App for ViewerApp {
                     &ghosts,
                     quality,
                 );
+                if let Some(reason) = self.window.view_failure.reason() {
+                    view::say_view_failed(ui, &reason);
+                }
             });
         // The policy: turning the view by hand pauses playback.
         self.timeline.pause_if_turned(&self.state);

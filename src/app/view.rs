@@ -55,11 +55,13 @@ impl egui_wgpu::CallbackTrait for SceneCallback {
         let Some(scene) = resources.get_mut::<WindowScene>() else {
             return Vec::new();
         };
+        let failure = scene.failure();
         let (renderer, target) = match scene.prepare_pane(device, self.index, self.size) {
             Ok(parts) => parts,
             Err(e) => {
-                // Bigger than the GPU allows: the view stays its background.
+                // The app says why in the view itself; the log keeps it too.
                 log::warn!("{e}");
+                failure.set(Some(e.to_string()));
                 return Vec::new();
             }
         };
@@ -80,6 +82,7 @@ impl egui_wgpu::CallbackTrait for SceneCallback {
             renderer.prepare_ghosts(queue, &self.ghosts);
         }
         let renderer: &SceneRenderer = renderer;
+        failure.set(None);
         // Encoded before egui's own pass, which then shows the texture.
         target.encode_with(encoder, self.background, |pass| match self.pane {
             Pane::Projection { .. } if self.second_eye => {
@@ -272,4 +275,21 @@ fn draw_feedback(
             );
         }
     }
+}
+
+/// Says in the view itself why it could not be drawn, and what to try.
+pub fn say_view_failed(ui: &mut egui::Ui, reason: &str) {
+    let text = format!(
+        "The 3D view could not be drawn: {reason}\n\nTry another graphics backend \
+         (WGPU_BACKEND=vulkan or WGPU_BACKEND=gl), a smaller window, or \
+         `hyperarc render` for pictures without a window."
+    );
+    let rect = ui.max_rect().shrink(24.0);
+    let label = egui::Label::new(
+        egui::RichText::new(text)
+            .size(15.0)
+            .color(ui.visuals().error_fg_color),
+    )
+    .wrap();
+    ui.put(rect, label);
 }

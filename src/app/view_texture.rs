@@ -16,6 +16,50 @@ pub struct WindowScene {
     pub renderer: SceneRenderer,
     blit: Blit,
     panes: [Option<PaneTarget>; MAX_PANES],
+    /// Whether the adapter has sRGB views of plain textures (GL's lack them).
+    srgb_views: bool,
+    /// Why the view could not be drawn last, shared with the app, which says it in the
+    /// view itself.
+    failure: ViewFailure,
+}
+
+/// Why the 3D view could not be drawn (`None` while it is), written by the paint
+/// callback and read by the app.
+#[derive(Clone, Default)]
+pub struct ViewFailure {
+    reason: std::sync::Arc<std::sync::Mutex<Option<String>>>,
+    /// Woken when the reason changes: an idle window would not draw it otherwise.
+    ctx: Option<egui::Context>,
+}
+
+impl ViewFailure {
+    /// A slot that wakes `ctx` when the reason changes.
+    #[must_use]
+    pub fn new(ctx: egui::Context) -> Self {
+        Self {
+            reason: std::sync::Arc::default(),
+            ctx: Some(ctx),
+        }
+    }
+
+    /// The reason the last frame's view was not drawn.
+    #[must_use]
+    pub fn reason(&self) -> Option<String> {
+        self.reason.lock().ok().and_then(|r| r.clone())
+    }
+
+    /// Records this frame's outcome.
+    pub fn set(&self, reason: Option<String>) {
+        let Ok(mut slot) = self.reason.lock() else {
+            return;
+        };
+        if *slot != reason {
+            *slot = reason;
+            if let Some(ctx) = &self.ctx {
+                ctx.request_repaint();
+            }
+        }
+    }
 }
 
 /// One pane's target and the bind group the blit shows it with.
@@ -29,15 +73,26 @@ impl WindowScene {
     /// `target_format`.
     #[must_use]
     pub fn new(
+        adapter: &wgpu::Adapter,
         device: &wgpu::Device,
         target_format: wgpu::TextureFormat,
         sample_count: u32,
+        failure: ViewFailure,
     ) -> Self {
+        let srgb_views = crate::render::srgb_views(adapter);
         Self {
             renderer: SceneRenderer::new(device, OFFSCREEN_FORMAT, sample_count),
-            blit: Blit::new(device, target_format),
+            blit: Blit::new(device, target_format, srgb_views),
             panes: [None, None],
+            srgb_views,
+            failure,
         }
+    }
+
+    /// Where the paint callback says why the view could not be drawn.
+    #[must_use]
+    pub fn failure(&self) -> ViewFailure {
+        self.failure.clone()
     }
 
     /// Makes pane `index`'s target `size` pixels (remade only when that changes), with
@@ -55,7 +110,7 @@ impl WindowScene {
             .is_some_and(|p| p.target.size() == size && p.target.sample_count() == sample_count);
         if !fits {
             *slot = None;
-            let target = Offscreen::shown_on(device, size, sample_count)?;
+            let target = Offscreen::shown_on(device, size, sample_count, self.srgb_views)?;
             let picture = self.blit.bind(device, &target);
             *slot = Some(PaneTarget { target, picture });
         }

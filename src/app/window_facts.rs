@@ -7,6 +7,8 @@
 pub struct WindowFacts {
     /// The adapter's name and whether it is a software rasteriser (the stats line).
     pub adapter: Option<(String, bool)>,
+    /// Why the 3D view could not be drawn, said in the view.
+    pub view_failure: super::view_texture::ViewFailure,
     /// `HYPERARC_FRAME_STATS=1`'s meter.
     pub frame_stats: Option<super::frame_stats::FrameStats>,
     /// F11 asked to switch full screen, until the window has been told.

@@ -28,9 +28,10 @@ pub struct Blit {
 }
 
 impl Blit {
-    /// A blit into single-sampled targets of `format` without depth (egui's pass).
+    /// A blit into single-sampled targets of `format` without depth (egui's pass), of
+    /// pictures made with `srgb_views` ([`super::srgb_views`] of the adapter).
     #[must_use]
-    pub fn new(device: &wgpu::Device, format: wgpu::TextureFormat) -> Self {
+    pub fn new(device: &wgpu::Device, format: wgpu::TextureFormat, srgb_views: bool) -> Self {
         let shader = device.create_shader_module(wgpu::ShaderModuleDescriptor {
             label: Some("blit.wgsl"),
             source: wgpu::ShaderSource::Wgsl(BLIT_WGSL.into()),
@@ -68,13 +69,17 @@ impl Blit {
                 cache: None,
             })
         };
+        // A plain target showing a picture that only has an sRGB view encodes it again.
+        let encoded = !format.is_srgb() && !srgb_views;
+        let (blit, luma) = if encoded {
+            ("fs_blit_encoded", "fs_luma_encoded")
+        } else {
+            ("fs_blit", "fs_luma")
+        };
         let pipelines = [
-            pipeline_for("fs_blit", wgpu::ColorWrites::ALL),
-            pipeline_for("fs_luma", wgpu::ColorWrites::RED | wgpu::ColorWrites::ALPHA),
-            pipeline_for(
-                "fs_luma",
-                wgpu::ColorWrites::GREEN | wgpu::ColorWrites::BLUE,
-            ),
+            pipeline_for(blit, wgpu::ColorWrites::ALL),
+            pipeline_for(luma, wgpu::ColorWrites::RED | wgpu::ColorWrites::ALPHA),
+            pipeline_for(luma, wgpu::ColorWrites::GREEN | wgpu::ColorWrites::BLUE),
         ];
         // Linear: a preview drawn at a lower scale is magnified smoothly; at full scale
         // every pixel samples its own texel's centre and comes out unchanged.
@@ -100,7 +105,9 @@ impl Blit {
         let view = if self.target_srgb {
             picture.display_view()
         } else {
-            picture.plain_view()
+            picture
+                .plain_view()
+                .unwrap_or_else(|| picture.display_view())
         };
         super::texture_binding::bind(device, &self.layout, &view, &self.sampler, "blit")
     }

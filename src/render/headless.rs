@@ -80,7 +80,22 @@ impl HeadlessRender {
     /// A target of `size` that can also be shown, as the window's view uses
     /// ([`Offscreen::shown_on`]).
     pub fn shown_target(&self, size: [u32; 2]) -> Result<Offscreen, RenderError> {
-        Offscreen::shown_on(&self.gpu.device, size, self.renderer.sample_count())
+        self.shown_target_as(size, super::srgb_views(&self.gpu.adapter))
+    }
+
+    /// [`Self::shown_target`] made as on an adapter with or without sRGB views (the GL
+    /// backend has none), to check both kinds on one adapter.
+    pub fn shown_target_as(
+        &self,
+        size: [u32; 2],
+        srgb_views: bool,
+    ) -> Result<Offscreen, RenderError> {
+        Offscreen::shown_on(
+            &self.gpu.device,
+            size,
+            self.renderer.sample_count(),
+            srgb_views,
+        )
     }
 
     /// Renders into `target` and reads it back (RGBA8, rows top first).

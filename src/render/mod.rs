@@ -35,7 +35,7 @@ pub use gpu::Gpu;
 pub use gpu_mesh::GpuMesh;
 pub use headless::{HeadlessRender, render_scene_rgba};
 pub use offscreen::{
-    MAX_IMAGE_PIXELS, OFFSCREEN_DEPTH, OFFSCREEN_FORMAT, Offscreen, sample_count_for,
+    MAX_IMAGE_PIXELS, OFFSCREEN_DEPTH, OFFSCREEN_FORMAT, Offscreen, sample_count_for, srgb_views,
 };
 pub use readback::read_texture_rgba8;
 pub use scene_renderer::{GHOST_SLOTS, Layers, SLICE_SLOT, SceneRenderer, UploadCounters};

@@ -16,6 +16,17 @@ pub const OFFSCREEN_DEPTH: wgpu::TextureFormat = wgpu::TextureFormat::Depth32Flo
 /// already 1.3 GB of targets, and more exhausts the memory of ordinary machines.
 pub const MAX_IMAGE_PIXELS: u64 = 8192 * 8192;
 
+/// Can textures on this adapter be viewed in another format (an sRGB view of a plain
+/// one)? WebGPU guarantees it; GL adapters (llvmpipe's, old GPUs') lack the downlevel flag
+/// `VIEW_FORMATS`, and a texture asking for one is an error that draws nothing.
+#[must_use]
+pub fn srgb_views(adapter: &wgpu::Adapter) -> bool {
+    adapter
+        .get_downlevel_capabilities()
+        .flags
+        .contains(wgpu::DownlevelFlags::VIEW_FORMATS)
+}
+
 /// An offscreen colour target (with its multisampled twin when MSAA is on).
 #[derive(Debug)]
 pub struct Offscreen {
@@ -23,6 +34,10 @@ pub struct Offscreen {
     /// Where the pass draws when that is not `resolve`: the multisampled twin, or for a
     /// shown target with one sample a plain twin copied over after the pass.
     draw: Option<wgpu::Texture>,
+    /// Where a multisampled pass resolves when `resolve` cannot take it: a shown target
+    /// on an adapter without sRGB views (see [`srgb_views`]) keeps `resolve` sRGB, and
+    /// the resolve is copied over.
+    resolve_plain: Option<wgpu::Texture>,
     depth: wgpu::Texture,
     size: [u32; 2],
     sample_count: u32,
@@ -32,27 +47,30 @@ impl Offscreen {
     /// A `width × height` target with `sample_count` samples; refuses sizes of 0 or over
     /// the adapter's limit.
     pub fn new(gpu: &Gpu, size: [u32; 2], sample_count: u32) -> Result<Self, RenderError> {
-        Self::build(&gpu.device, size, sample_count, false)
+        Self::build(&gpu.device, size, sample_count, None)
     }
 
     /// As [`Self::new`], on any device, for a picture that is also shown: its texture can
     /// be bound, through an sRGB view too ([`Self::display_view`]). The pass never draws
     /// into that texture itself: on lavapipe drawing into a bindable texture with an
     /// sRGB view ran the scene three times slower, so a single-sampled one is drawn
-    /// beside it and copied over.
+    /// beside it and copied over. `srgb_views` is [`srgb_views`] of the adapter: without
+    /// them the shown texture is sRGB itself, and the bytes are copied into it unchanged.
     pub fn shown_on(
         device: &wgpu::Device,
         size: [u32; 2],
         sample_count: u32,
+        srgb_views: bool,
     ) -> Result<Self, RenderError> {
-        Self::build(device, size, sample_count, true)
+        Self::build(device, size, sample_count, Some(srgb_views))
     }
 
+    /// `shown`: `None` for a picture only read back, else whether sRGB views exist.
     fn build(
         device: &wgpu::Device,
         size: [u32; 2],
         sample_count: u32,
-        shown: bool,
+        shown: Option<bool>,
     ) -> Result<Self, RenderError> {
         let max = device.limits().max_texture_dimension_2d;
         let [width, height] = size;
@@ -84,26 +102,31 @@ impl Offscreen {
             })
         };
         // A picture the adapter allows may still not fit in memory: that is an error.
-        let (resolve, draw, depth) = super::guard::guarded(device, "image", || {
-            let resolve = if shown {
-                texture(
+        let shown_usage = wgpu::TextureUsages::RENDER_ATTACHMENT
+            | wgpu::TextureUsages::COPY_SRC
+            | wgpu::TextureUsages::COPY_DST
+            | wgpu::TextureUsages::TEXTURE_BINDING;
+        let (resolve, draw, resolve_plain, depth) = super::guard::guarded(device, "image", || {
+            let resolve = match shown {
+                Some(true) => texture(1, shown_usage, OFFSCREEN_FORMAT, &srgb),
+                // Copies between a format and its sRGB twin keep the bytes.
+                Some(false) => texture(1, shown_usage, srgb[0], &[]),
+                None => texture(
                     1,
-                    wgpu::TextureUsages::RENDER_ATTACHMENT
-                        | wgpu::TextureUsages::COPY_SRC
-                        | wgpu::TextureUsages::COPY_DST
-                        | wgpu::TextureUsages::TEXTURE_BINDING,
+                    wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC,
                     OFFSCREEN_FORMAT,
-                    &srgb,
-                )
-            } else {
+                    &[],
+                ),
+            };
+            let resolve_plain = (sample_count > 1 && shown == Some(false)).then(|| {
                 texture(
                     1,
                     wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC,
                     OFFSCREEN_FORMAT,
                     &[],
                 )
-            };
-            let draw = (sample_count > 1 || shown).then(|| {
+            });
+            let draw = (sample_count > 1 || shown.is_some()).then(|| {
                 texture(
                     sample_count,
                     wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC,
@@ -117,11 +140,12 @@ impl Offscreen {
                 OFFSCREEN_DEPTH,
                 &[],
             );
-            (resolve, draw, depth)
+            (resolve, draw, resolve_plain, depth)
         })?;
         Ok(Self {
             resolve,
             draw,
+            resolve_plain,
             depth,
             size,
             sample_count,
@@ -138,10 +162,11 @@ impl Offscreen {
         })
     }
 
-    /// The finished picture through a view of its own format (its bytes as written).
+    /// The finished picture through a plain view (its bytes as written), where the
+    /// adapter allows one: an sRGB texture made for lack of views has none.
     #[must_use]
-    pub fn plain_view(&self) -> wgpu::TextureView {
-        self.resolve.create_view(&Default::default())
+    pub fn plain_view(&self) -> Option<wgpu::TextureView> {
+        (!self.resolve.format().is_srgb()).then(|| self.resolve.create_view(&Default::default()))
     }
 
     /// The sample count it draws with.
@@ -184,8 +209,14 @@ impl Offscreen {
             .draw
             .as_ref()
             .map(|t| t.create_view(&Default::default()));
+        let plain_view = self
+            .resolve_plain
+            .as_ref()
+            .map(|t| t.create_view(&Default::default()));
         let (view, resolve_target) = match &draw_view {
-            Some(m) if self.sample_count > 1 => (m, Some(&resolve_view)),
+            Some(m) if self.sample_count > 1 => {
+                (m, Some(plain_view.as_ref().unwrap_or(&resolve_view)))
+            }
             Some(m) => (m, None),
             None => (&resolve_view, None),
         };
@@ -216,7 +247,11 @@ impl Offscreen {
         });
         draw(&mut pass);
         drop(pass);
-        if let Some(plain) = self.draw.as_ref().filter(|_| self.sample_count == 1) {
+        let copied = match &self.resolve_plain {
+            Some(plain) => Some(plain),
+            None => self.draw.as_ref().filter(|_| self.sample_count == 1),
+        };
+        if let Some(plain) = copied {
             let extent = wgpu::Extent3d {
                 width: self.size[0],
                 height: self.size[1],

@@ -86,6 +86,7 @@ pub mod polytope;
 pub mod screen;
 pub mod ui;
 pub mod xvfb;
+pub mod xwd;
 
 /// Sends `sig` (`libc::SIGTERM`, …) to `child`, without depending on a `kill` program.
 pub fn signal(child: &std::process::Child, sig: i32) {

@@ -639,22 +639,26 @@ fn the_windows_shown_targets_draw_the_same_bytes_as_plain_ones() {
         };
         let scene = Scene::default();
         let plain = r.target([W, H]).expect("target");
-        let shown = r.shown_target([W, H]).expect("shown target");
         let a = r
             .render_on(&plain, &scene.view(), &generic())
-            .expect("render");
-        let b = r
-            .render_on(&shown, &scene.view(), &generic())
             .expect("render");
         assert!(
             lit_pixels(&a, scene.style.background) > 2000,
             "msaa {msaa}: drawn"
         );
-        assert!(
-            a == b,
-            "msaa {msaa}: {} pixels differ",
-            differing_pixels(&a, &b)
-        );
+        // With sRGB views, and as on GL without them (an sRGB texture the bytes are
+        // copied into).
+        for views in [true, false] {
+            let shown = r.shown_target_as([W, H], views).expect("shown target");
+            let b = r
+                .render_on(&shown, &scene.view(), &generic())
+                .expect("render");
+            assert!(
+                a == b,
+                "msaa {msaa}, sRGB views {views}: {} pixels differ",
+                differing_pixels(&a, &b)
+            );
+        }
     }
 }
 

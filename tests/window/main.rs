@@ -8,3 +8,4 @@ mod common;
 mod window_autosave;
 mod window_bench;
 mod window_devices;
+mod window_gl;

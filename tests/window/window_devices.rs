@@ -12,6 +12,7 @@ use std::sync::mpsc;
 use std::time::{Duration, Instant};
 
 use common::xvfb::xvfb;
+use common::xwd::{capture, colours, differing, save};
 
 /// The viewer, killed on drop.
 struct Viewer(Child);
@@ -21,92 +22,6 @@ impl Drop for Viewer {
         let _ = self.0.kill();
         let _ = self.0.wait();
     }
-}
-
-/// The screen as `xwd -root` writes it: the pixel rows after the header and colour map.
-struct Screen {
-    width: usize,
-    height: usize,
-    bytes_per_line: usize,
-    bytes_per_pixel: usize,
-    pixels: Vec<u8>,
-}
-
-fn capture(display: &str) -> Screen {
-    let out = Command::new("xwd")
-        .args(["-root", "-silent"])
-        .env("DISPLAY", display)
-        .output()
-        .expect("xwd runs (x11-apps)");
-    assert!(
-        out.status.success(),
-        "xwd: {}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    let b = out.stdout;
-    let word = |i: usize| {
-        u32::from_be_bytes([b[4 * i], b[4 * i + 1], b[4 * i + 2], b[4 * i + 3]]) as usize
-    };
-    let (header, width, height) = (word(0), word(4), word(5));
-    let (bits_per_pixel, bytes_per_line, ncolors) = (word(11), word(12), word(19));
-    let start = header + 12 * ncolors;
-    assert!(
-        b.len() >= start + bytes_per_line * height,
-        "a whole xwd image"
-    );
-    Screen {
-        width,
-        height,
-        bytes_per_line,
-        bytes_per_pixel: bits_per_pixel / 8,
-        pixels: b[start..start + bytes_per_line * height].to_vec(),
-    }
-}
-
-impl Screen {
-    /// The 3D view's middle: right of the side panel, above the timeline.
-    fn view(&self) -> Vec<[u8; 4]> {
-        let (x0, x1) = (self.width * 45 / 100, self.width * 95 / 100);
-        let (y0, y1) = (self.height * 10 / 100, self.height * 65 / 100);
-        let mut out = Vec::new();
-        for y in y0..y1 {
-            for x in x0..x1 {
-                let i = y * self.bytes_per_line + x * self.bytes_per_pixel;
-                let mut p = [0u8; 4];
-                p[..self.bytes_per_pixel.min(4)]
-                    .copy_from_slice(&self.pixels[i..i + self.bytes_per_pixel.min(4)]);
-                out.push(p);
-            }
-        }
-        out
-    }
-}
-
-/// Saves a view crop as a PNG in the temporary folder, to look at (xwd's 32-bit pixels
-/// are blue, green, red on this byte order).
-fn save(name: &str, s: &Screen, v: &[[u8; 4]]) {
-    let w = (s.width * 95 / 100 - s.width * 45 / 100) as u32;
-    let h = (v.len() as u32) / w.max(1);
-    let rgb: Vec<u8> = v.iter().flat_map(|p| [p[2], p[1], p[0]]).collect();
-    let _ = image::save_buffer(
-        std::env::temp_dir().join(format!("hyperarc-window-spnav-{name}.png")),
-        &rgb,
-        w,
-        h,
-        image::ExtendedColorType::Rgb8,
-    );
-}
-
-fn differing(a: &[[u8; 4]], b: &[[u8; 4]]) -> usize {
-    a.iter().zip(b).filter(|(x, y)| x != y).count()
-}
-
-/// Distinct colours in the view: a drawn mesh has many, a blank window few.
-fn colours(v: &[[u8; 4]]) -> usize {
-    let mut c: Vec<[u8; 4]> = v.to_vec();
-    c.sort_unstable();
-    c.dedup();
-    c.len()
 }
 
 fn motion(tx: i32) -> Vec<u8> {
@@ -182,8 +97,8 @@ fn the_window_turns_while_the_space_mouse_pushes_and_stands_still_after() {
     std::thread::sleep(Duration::from_millis(500));
     let shot = capture(&x.display);
     let pushing_1 = shot.view();
-    save("before", &shot, &before);
-    save("pushing", &shot, &pushing_1);
+    save("spnav-before", &shot, &before);
+    save("spnav-pushing", &shot, &pushing_1);
     std::thread::sleep(Duration::from_millis(500));
     let pushing_2 = capture(&x.display).view();
     assert!(
@@ -199,7 +114,7 @@ fn the_window_turns_while_the_space_mouse_pushes_and_stands_still_after() {
     let after = capture(&x.display).view();
     std::thread::sleep(Duration::from_millis(1000));
     let later = capture(&x.display).view();
-    save("after", &shot, &after);
+    save("spnav-after", &shot, &after);
     assert!(colours(&after) > 20, "still drawn");
     assert!(differing(&before, &after) > 500, "it stays turned");
     assert_eq!(
