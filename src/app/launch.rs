@@ -83,13 +83,14 @@ pub fn run_bench(
     options.persistence_path = Some(scratch.join("bench-storage.ron"));
     let open = open.to_owned();
     let sink = std::sync::Arc::clone(&out);
+    let launched = std::time::Instant::now();
     eframe::run_native(
         "Hyperarc",
         options,
         Box::new(move |cc| {
             let mut app = ViewerApp::with_storage(cc, samples_for(cc), None);
             app.open_target(&open);
-            let bench = window_bench::WindowBench::new(seconds, sink);
+            let bench = window_bench::WindowBench::new(seconds, sink, launched);
             Ok(Box::new(window_bench::BenchApp::new(app, bench)))
         }),
     )

@@ -140,8 +140,8 @@ impl ViewerApp {
             |(fps, ms)| format!("{fps:.1} fps, {ms:.1} ms a frame"),
         );
         let adapter = match &self.window.adapter {
-            Some((name, true)) => format!("{name} (software rasteriser)"),
-            Some((name, false)) => name.clone(),
+            Some(a) if a.software => format!("{} (software rasteriser, {})", a.name, a.backend),
+            Some(a) => format!("{} ({})", a.name, a.backend),
             None => "no GPU adapter".to_owned(),
         };
         format!("{rate} · {adapter}")

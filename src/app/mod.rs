@@ -123,10 +123,10 @@ impl ViewerApp {
             rs.renderer.write().callback_resources.insert(scene);
         }
         panel_paint::install(cc);
-        let adapter = cc.wgpu_render_state.as_ref().map(|rs| {
-            let info = rs.adapter.get_info();
-            (info.name, info.device_type == wgpu::DeviceType::Cpu)
-        });
+        let adapter = cc
+            .wgpu_render_state
+            .as_ref()
+            .map(|rs| window_facts::AdapterFacts::of(&rs.adapter.get_info()));
         let gpu_buffer_limit = cc
             .wgpu_render_state
             .as_ref()
@@ -320,11 +320,10 @@ impl ViewerApp {
     /// slow, full quality (one more frame, refined) once it is still.
     fn pace(&mut self, ctx: &egui::Context, running: bool) -> crate::scene::preview::Quality {
         let moving = running || self.controls.dragging();
-        let big = crate::scene::MeshSize::of(self.open.shown()).is_big();
         let enabled = self.state.display.preview;
         let (q, refine) = self
             .pacing
-            .frame(std::time::Instant::now(), moving, big, enabled);
+            .frame(std::time::Instant::now(), moving, enabled);
         if refine {
             ctx.request_repaint();
         }
@@ -390,7 +389,10 @@ impl eframe::App for ViewerApp {
             let ppp = ui.ctx().pixels_per_point();
             let r = ui.available_rect_before_wrap();
             let px = [r.width(), r.height()].map(|v| (v * ppp).round().max(0.0) as u32);
-            self.window.frame_facts = (px, quality.describe());
+            self.window.frame_facts = window_facts::FrameFacts {
+                view_px: px,
+                quality,
+            };
         }
         self.set_view_aspect(ui.available_rect_before_wrap());
         self.frame_if_changed();

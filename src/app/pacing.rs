@@ -36,7 +36,6 @@ impl Pacing {
         &mut self,
         now: Instant,
         moving: bool,
-        big_mesh: bool,
         enabled: bool,
     ) -> (Quality, bool) {
         let last = self.last_frame.replace(now);
@@ -47,7 +46,7 @@ impl Pacing {
             }
             self.intervals.push_back(now - t);
         }
-        let quality = self.governor.next(moving, dt, big_mesh, enabled);
+        let quality = self.governor.next(moving, dt, enabled);
         let refine = !moving && self.quality.is_preview();
         self.quality = quality;
         (quality, refine)

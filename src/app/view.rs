@@ -176,11 +176,7 @@ pub fn scene_view(
             ]
         }
     };
-    let mut layers = Layers::from_style(&view.style);
-    if quality.edges_only {
-        layers.faces = false;
-        layers.vertices = false;
-    }
+    let layers = Layers::from_style(&view.style);
     for (index, (pane_rect, pane, eye)) in panes.into_iter().enumerate() {
         let eye_view = eye.map(|right| crate::scene::ViewSettings {
             camera: crate::scene::stereo::eye_camera(

@@ -9,13 +9,18 @@ use crate::render::{Blit, BlitMask, OFFSCREEN_FORMAT, Offscreen, RenderError, Sc
 /// Panes at most: the projection and the slice side by side.
 pub const MAX_PANES: usize = 2;
 
+/// Targets kept per pane: full scale and the preview's two scales, so a drag that starts
+/// at the last drag's scale, and the still frame after it, make no texture.
+const TARGETS_KEPT: usize = 3;
+
 /// The renderer, the blit and the panes' targets, kept in egui's callback resources so
 /// the paint callbacks can draw into them and show them.
 pub struct WindowScene {
     /// Draws every pane.
     pub renderer: SceneRenderer,
     blit: Blit,
-    panes: [Option<PaneTarget>; MAX_PANES],
+    /// Each pane's targets, the one drawn last at the end.
+    panes: [Vec<PaneTarget>; MAX_PANES],
     /// Whether the adapter has sRGB views of plain textures (GL's lack them).
     srgb_views: bool,
     /// Why the view could not be drawn last, shared with the app, which says it in the
@@ -83,7 +88,7 @@ impl WindowScene {
         Self {
             renderer: SceneRenderer::new(device, OFFSCREEN_FORMAT, sample_count),
             blit: Blit::new(device, target_format, srgb_views),
-            panes: [None, None],
+            panes: [Vec::new(), Vec::new()],
             srgb_views,
             failure,
         }
@@ -95,8 +100,8 @@ impl WindowScene {
         self.failure.clone()
     }
 
-    /// Makes pane `index`'s target `size` pixels (remade only when that changes), with
-    /// the renderer's sample count. Returns the renderer and the target to draw into.
+    /// Makes pane `index`'s target `size` pixels with the renderer's sample count, or
+    /// takes the one kept of that size. Returns the renderer and the target to draw into.
     pub fn prepare_pane(
         &mut self,
         device: &wgpu::Device,
@@ -104,17 +109,28 @@ impl WindowScene {
         size: [u32; 2],
     ) -> Result<(&mut SceneRenderer, &Offscreen), RenderError> {
         let sample_count = self.renderer.sample_count();
-        let slot = &mut self.panes[index.min(MAX_PANES - 1)];
-        let fits = slot
-            .as_ref()
-            .is_some_and(|p| p.target.size() == size && p.target.sample_count() == sample_count);
-        if !fits {
-            *slot = None;
-            let target = Offscreen::shown_on(device, size, sample_count, self.srgb_views)?;
-            let picture = self.blit.bind(device, &target);
-            *slot = Some(PaneTarget { target, picture });
-        }
-        match slot {
+        let kept = &mut self.panes[index.min(MAX_PANES - 1)];
+        let found = kept
+            .iter()
+            .position(|p| p.target.size() == size && p.target.sample_count() == sample_count);
+        let pane = match found {
+            Some(i) => kept.remove(i),
+            None => {
+                let target = Offscreen::shown_on(device, size, sample_count, self.srgb_views)?;
+                let picture = self.blit.bind(device, &target);
+                // Larger than every kept one: the window grew, and they are stale.
+                let area = |s: [u32; 2]| u64::from(s[0]) * u64::from(s[1]);
+                if kept.iter().all(|p| area(p.target.size()) < area(size)) {
+                    kept.clear();
+                }
+                if kept.len() >= TARGETS_KEPT {
+                    kept.remove(0);
+                }
+                PaneTarget { target, picture }
+            }
+        };
+        kept.push(pane);
+        match kept.last() {
             Some(pane) => Ok((&mut self.renderer, &pane.target)),
             None => Err(RenderError::BadSize {
                 width: size[0],
@@ -124,10 +140,10 @@ impl WindowScene {
         }
     }
 
-    /// Blits pane `index`'s picture over the pass's viewport, if it has one, into the
-    /// channels `mask` names (an anaglyph's eyes share one viewport).
+    /// Blits pane `index`'s picture (the one drawn last) over the pass's viewport, if it
+    /// has one, into the channels `mask` names (an anaglyph's eyes share one viewport).
     pub fn paint_pane(&self, pass: &mut wgpu::RenderPass<'_>, index: usize, mask: BlitMask) {
-        if let Some(Some(pane)) = self.panes.get(index) {
+        if let Some(pane) = self.panes.get(index).and_then(|kept| kept.last()) {
             self.blit.paint_masked(pass, &pane.picture, mask);
         }
     }

@@ -20,10 +20,20 @@ pub struct WindowBenchReport {
     pub seconds: f64,
     /// The 3D view's size in pixels (the window less its panels).
     pub view_px: [u32; 2],
-    /// The adapter's name, and whether it is a software rasteriser.
-    pub adapter: (String, bool),
+    /// The adapter: its name, whether it is a software rasteriser, its backend.
+    pub adapter: super::window_facts::AdapterFacts,
     /// What the status bar said of the preview at the end ("" at full quality).
     pub quality: String,
+    /// The preview's render scale at the end.
+    pub preview_scale: f32,
+    /// Each change of the preview's scale: seconds since the first frame, and the new
+    /// scale (the governor's record: it should settle, not oscillate).
+    pub scale_changes: Vec<(f64, f32)>,
+    /// The longest frame interval in the first second, warm-up included: what a user
+    /// sees as the first drag's stall, ms.
+    pub worst_first_second_ms: f64,
+    /// From opening the window to its first frame, ms.
+    pub first_frame_ms: f64,
     /// The mesh drawn: name, vertices, edges.
     pub mesh: (String, usize, usize),
     /// The view drawn, for the offscreen comparison.
@@ -42,13 +52,21 @@ pub struct WindowBench {
     done: bool,
     report: WindowBenchReport,
     out: Arc<Mutex<Option<WindowBenchReport>>>,
+    /// When the window was asked for.
+    launched: Instant,
 }
 
 impl WindowBench {
-    /// A run of `seconds` that leaves its report in `out` when the window closes.
+    /// A run of `seconds` that leaves its report in `out` when the window closes; the
+    /// window was asked for at `launched`.
     #[must_use]
-    pub fn new(seconds: f64, out: Arc<Mutex<Option<WindowBenchReport>>>) -> Self {
+    pub fn new(
+        seconds: f64,
+        out: Arc<Mutex<Option<WindowBenchReport>>>,
+        launched: Instant,
+    ) -> Self {
         Self {
+            launched,
             started: None,
             last: None,
             seconds,
@@ -65,8 +83,17 @@ impl WindowBench {
             return;
         }
         let now = Instant::now();
+        if self.started.is_none() {
+            self.report.first_frame_ms = (now - self.launched).as_secs_f64() * 1000.0;
+        }
         let started = *self.started.get_or_insert(now);
         let t = (now - started).as_secs_f64();
+        if t <= 1.0
+            && let Some(last) = self.last
+        {
+            let ms = (now - last).as_secs_f64() * 1000.0;
+            self.report.worst_first_second_ms = self.report.worst_first_second_ms.max(ms);
+        }
         // A steady turn in two absolutely perpendicular planes: every frame differs.
         if let (Ok(a), Ok(b)) = (
             Rot4::from_plane_angle(Plane::Xw, 0.9 * t),
@@ -97,16 +124,23 @@ impl WindowBench {
     /// Fills in what the app knows at the end of each frame.
     pub fn describe(
         &mut self,
-        view_px: [u32; 2],
-        adapter: Option<&(String, bool)>,
-        quality: String,
+        facts: &super::window_facts::FrameFacts,
+        adapter: Option<&super::window_facts::AdapterFacts>,
         mesh: &crate::mesh::Mesh4,
         view: &ViewSettings,
     ) {
+        let t = self
+            .started
+            .map_or(0.0, |s| (Instant::now() - s).as_secs_f64());
         let r = &mut self.report;
-        r.view_px = view_px;
+        let scale = facts.quality.scale;
+        if r.scale_changes.last().map_or(scale < 1.0, |&(_, s)| s != scale) {
+            r.scale_changes.push((t, scale));
+        }
+        r.preview_scale = scale;
+        r.view_px = facts.view_px;
         r.adapter = adapter.cloned().unwrap_or_default();
-        r.quality = quality;
+        r.quality = facts.quality.describe();
         r.mesh = (
             mesh.name().to_owned(),
             mesh.vertices().len(),
@@ -135,11 +169,9 @@ impl BenchApp {
 impl eframe::App for BenchApp {
     fn ui(&mut self, ui: &mut egui::Ui, frame: &mut eframe::Frame) {
         self.app.ui(ui, frame);
-        let (px, quality) = self.app.window.frame_facts.clone();
         self.bench.describe(
-            px,
+            &self.app.window.frame_facts,
             self.app.window.adapter.as_ref(),
-            quality,
             self.app.open.shown(),
             &self.app.state.view,
         );

@@ -2,11 +2,52 @@
 //! meter, a full-screen request, and whether something outside drives the view (the
 //! window benchmark), with what each frame drew for it.
 
+/// The adapter the window draws with, as F3's line and the benchmark name it.
+#[derive(Clone, Debug, Default, PartialEq, Eq)]
+pub struct AdapterFacts {
+    /// Its name ("llvmpipe (LLVM 15.0.6, 256 bits)").
+    pub name: String,
+    /// A software rasteriser (lavapipe, llvmpipe).
+    pub software: bool,
+    /// wgpu's backend: "vulkan", "gl", "metal", "dx12".
+    pub backend: String,
+}
+
+impl AdapterFacts {
+    /// The facts of `info`.
+    #[must_use]
+    pub fn of(info: &wgpu::AdapterInfo) -> Self {
+        Self {
+            name: info.name.clone(),
+            software: info.device_type == wgpu::DeviceType::Cpu,
+            backend: info.backend.to_str().to_owned(),
+        }
+    }
+}
+
+/// What one frame drew, for the window benchmark.
+#[derive(Clone, Debug)]
+pub struct FrameFacts {
+    /// The 3D view's size in pixels.
+    pub view_px: [u32; 2],
+    /// The quality it was drawn at.
+    pub quality: crate::scene::preview::Quality,
+}
+
+impl Default for FrameFacts {
+    fn default() -> Self {
+        Self {
+            view_px: [0, 0],
+            quality: crate::scene::preview::Quality::FULL,
+        }
+    }
+}
+
 /// The window's own facts.
 #[derive(Default)]
 pub struct WindowFacts {
-    /// The adapter's name and whether it is a software rasteriser (the stats line).
-    pub adapter: Option<(String, bool)>,
+    /// The adapter (the stats line).
+    pub adapter: Option<AdapterFacts>,
     /// Why the 3D view could not be drawn, said in the view.
     pub view_failure: super::view_texture::ViewFailure,
     /// `HYPERARC_FRAME_STATS=1`'s meter.
@@ -16,9 +57,8 @@ pub struct WindowFacts {
     /// Something outside turns the view every frame (the window benchmark's `BenchApp`):
     /// the app runs and previews as it does while moving.
     pub driven: bool,
-    /// What this frame drew, for that driver: the 3D view's size in pixels and the
-    /// preview's description (recorded only while driven).
-    pub frame_facts: ([u32; 2], String),
+    /// What this frame drew, for that driver (recorded only while driven).
+    pub frame_facts: FrameFacts,
 }
 
 impl WindowFacts {

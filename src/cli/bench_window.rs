@@ -50,21 +50,31 @@ pub fn run(args: &BenchArgs, seconds: f64) -> anyhow::Result<()> {
         "vertices": report.mesh.1,
         "edges": report.mesh.2,
         "preview": report.quality,
-        "adapter": report.adapter.0,
-        "software": report.adapter.1,
+        "preview_scale": report.preview_scale,
+        "preview_scale_changes": report.scale_changes.iter()
+            .map(|&(t, s)| serde_json::json!({"t_s": t, "scale": s}))
+            .collect::<Vec<_>>(),
+        "worst_first_second_ms": report.worst_first_second_ms,
+        "first_frame_ms": report.first_frame_ms,
+        "adapter": report.adapter.name,
+        "software": report.adapter.software,
+        "backend": report.adapter.backend,
     });
     let text = if args.json {
         json.to_string()
     } else {
         format!(
-            "{} in a {}×{} window ({}×{} view) on {}: {frames} frames, {fps:.1} fps, \
-             frame p50 {p50:.1} ms, p95 {p95:.1} ms; offscreen {offscreen_ms:.1} ms; {}",
+            "{} in a {}×{} window ({}×{} view) on {} ({}): {frames} frames, {fps:.1} fps, \
+             frame p50 {p50:.1} ms, p95 {p95:.1} ms, worst in the first second {:.0} ms; \
+             offscreen {offscreen_ms:.1} ms; {}",
             args.mesh,
             size[0],
             size[1],
             report.view_px[0],
             report.view_px[1],
-            report.adapter.0,
+            report.adapter.name,
+            report.adapter.backend,
+            report.worst_first_second_ms,
             if report.quality.is_empty() {
                 "full quality"
             } else {

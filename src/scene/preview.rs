@@ -1,7 +1,8 @@
 //! The preview: while the view moves (a drag, auto-rotate, playback, a device), the window
-//! draws it cheaper when frames run over budget (a lower render scale, and edges only for
-//! big meshes), and draws it in full again once it is still. Pure policy: it sees only
-//! frame times, so tests can drive it exactly.
+//! draws it at a lower render scale when frames run over budget, and in full again once it
+//! is still. Only the scale changes: the same style, lighting and curves, so the picture
+//! keeps its look (a solid object once turned into a tangle of edges while it moved).
+//! Pure policy: it sees only frame times, so tests can drive it exactly.
 //!
 //! MSAA is not one of its steps: the window picks the sample count once, by adapter (on a
 //! software rasteriser none: there 4× cost ten times the scene, and switching counts
@@ -37,8 +38,9 @@ const WAY_OVER: f64 = 2.0;
 /// A gap longer than this between frames is idle time, not a slow frame.
 const IDLE_GAP_S: f64 = 0.5;
 
-/// The preview's render scales. Step 0 is full quality.
-const STEPS: [f32; 4] = [1.0, 0.75, 0.5, 0.35];
+/// The preview's render scales. Step 0 is full quality. Half scale is the floor: below it
+/// lines break into steps and a played animation looks jagged.
+const STEPS: [f32; 3] = [1.0, 0.75, 0.5];
 
 /// How one frame of the view is drawn.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -46,16 +48,11 @@ const STEPS: [f32; 4] = [1.0, 0.75, 0.5, 0.35];
 pub struct Quality {
     /// Texture pixels per window pixel, in (0, 1].
     pub scale: f32,
-    /// Only the edges: faces and vertex dots left out.
-    pub edges_only: bool,
 }
 
 impl Quality {
     /// Everything, at full resolution.
-    pub const FULL: Self = Self {
-        scale: 1.0,
-        edges_only: false,
-    };
+    pub const FULL: Self = Self { scale: 1.0 };
 
     /// True when anything is left out or reduced.
     #[must_use]
@@ -63,20 +60,13 @@ impl Quality {
         *self != Self::FULL
     }
 
-    /// What the status bar says: empty at full quality, else what the preview drops.
+    /// What the status bar says: empty at full quality, else the preview's scale.
     #[must_use]
     pub fn describe(&self) -> String {
         if !self.is_preview() {
             return String::new();
         }
-        let mut parts = Vec::new();
-        if self.scale < 1.0 {
-            parts.push(format!("{:.0} % scale", self.scale * 100.0));
-        }
-        if self.edges_only {
-            parts.push("edges only".to_owned());
-        }
-        format!("preview ({})", parts.join(", "))
+        format!("preview ({:.0} % scale)", self.scale * 100.0)
     }
 }
 
@@ -101,13 +91,12 @@ pub struct PreviewGovernor {
 
 impl PreviewGovernor {
     /// The quality of the next frame. `moving`: the view changes every frame;
-    /// `last_frame_s`: the time the last frame took; `big_mesh`: edges only in preview;
+    /// `last_frame_s`: the time the last frame took;
     /// `enabled`: the user's switch (off: always full quality).
     pub fn next(
         &mut self,
         moving: bool,
         last_frame_s: f64,
-        big_mesh: bool,
         enabled: bool,
     ) -> Quality {
         if !enabled || !moving {
@@ -136,7 +125,6 @@ impl PreviewGovernor {
         }
         Quality {
             scale: STEPS[self.step],
-            edges_only: big_mesh && self.step > 0,
         }
     }
 

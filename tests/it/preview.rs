@@ -8,16 +8,16 @@ const SLOW: f64 = 0.080;
 
 /// Frames at a time that does not depend on the scale (the panels take it all).
 fn run_flat(g: &mut PreviewGovernor, frames: usize, dt: f64) -> Vec<Quality> {
-    (0..frames).map(|_| g.next(true, dt, false, true)).collect()
+    (0..frames).map(|_| g.next(true, dt, true)).collect()
 }
 
 #[test]
 fn a_still_or_disabled_view_is_drawn_in_full() {
     let mut g = PreviewGovernor::default();
     for _ in 0..50 {
-        assert_eq!(g.next(false, SLOW, true, true), Quality::FULL, "still");
+        assert_eq!(g.next(false, SLOW, true), Quality::FULL, "still");
         assert_eq!(
-            g.next(true, SLOW, true, false),
+            g.next(true, SLOW, false),
             Quality::FULL,
             "switched off"
         );
@@ -61,46 +61,40 @@ fn scales_down_until_the_scene_fits_the_budget() {
     let mut g = PreviewGovernor::default();
     let mut q = Quality::FULL;
     for _ in 0..200 {
-        q = g.next(true, cost(q.scale), false, true);
+        q = g.next(true, cost(q.scale), true);
     }
     // 0.75 costs 54 ms, 0.5 costs 35 ms: under the 41.7 ms budget.
     assert_eq!(q.scale, 0.5, "{q:?}");
     assert!(cost(0.5) < FRAME_BUDGET_S && cost(0.75) > FRAME_BUDGET_S);
     // The next motion starts where this one ended.
-    assert_eq!(g.next(false, 0.0, false, true), Quality::FULL);
-    assert_eq!(g.next(true, f64::INFINITY, false, true).scale, 0.5);
+    assert_eq!(g.next(false, 0.0, true), Quality::FULL);
+    assert_eq!(g.next(true, f64::INFINITY, true).scale, 0.5);
     g.reset();
-    assert_eq!(g.next(true, f64::INFINITY, false, true), Quality::FULL);
+    assert_eq!(g.next(true, f64::INFINITY, true), Quality::FULL);
 }
 
 #[test]
-fn big_meshes_drop_faces_in_preview_and_idle_gaps_are_not_slow_frames() {
+fn idle_gaps_are_not_slow_frames() {
     let mut g = PreviewGovernor::default();
     for _ in 0..30 {
         assert_eq!(
-            g.next(true, 2.0, true, true),
+            g.next(true, 2.0, true),
             Quality::FULL,
             "a 2 s gap is idle"
         );
     }
-    let q = (0..6).map(|_| g.next(true, SLOW, true, true)).last();
+    let q = (0..6).map(|_| g.next(true, SLOW, true)).last();
     assert_eq!(
         q,
-        Some(Quality {
-            scale: 0.75,
-            edges_only: true
-        })
+        Some(Quality { scale: 0.75 })
     );
 }
 
 #[test]
 fn the_status_bar_names_what_the_preview_drops() {
     assert_eq!(Quality::FULL.describe(), "");
-    let q = Quality {
-        scale: 0.5,
-        edges_only: true,
-    };
-    assert_eq!(q.describe(), "preview (50 % scale, edges only)");
+    let q = Quality { scale: 0.5 };
+    assert_eq!(q.describe(), "preview (50 % scale)");
     assert!(q.is_preview() && !Quality::FULL.is_preview());
 }
 
@@ -132,7 +126,7 @@ fn the_first_frame_at_a_new_step_is_not_judged() {
     assert_eq!(run_flat(&mut g, 1, FRAME_BUDGET_S * 3.0)[0].scale, 0.75);
     // The new form's first frame compiles shaders and makes a target: a 0.45 s hitch.
     // Were it judged, the step would look useless and be undone.
-    assert_eq!(g.next(true, 0.45, false, true).scale, 0.75);
+    assert_eq!(g.next(true, 0.45, true).scale, 0.75);
     let q = run_flat(&mut g, 12, FRAME_BUDGET_S * 0.8);
     assert!(q.iter().all(|q| q.scale == 0.75), "kept: {q:?}");
 }
@@ -143,8 +137,8 @@ fn a_step_is_judged_against_the_slow_frame_not_an_earlier_quick_one() {
     // 300 ms. The step down to 0.75 halves the frame: it must be kept, though the
     // smoothed time of the two first frames was far below 300 ms.
     let mut g = PreviewGovernor::default();
-    assert_eq!(g.next(true, 0.002, true, true), Quality::FULL);
-    assert_eq!(g.next(true, 0.300, true, true).scale, 0.75);
-    let q: Vec<Quality> = (0..12).map(|_| g.next(true, 0.130, true, true)).collect();
-    assert!(q.iter().all(|q| q.scale < 1.0 && q.edges_only), "{q:?}");
+    assert_eq!(g.next(true, 0.002, true), Quality::FULL);
+    assert_eq!(g.next(true, 0.300, true).scale, 0.75);
+    let q: Vec<Quality> = (0..12).map(|_| g.next(true, 0.130, true)).collect();
+    assert!(q.iter().all(|q| q.scale < 1.0), "{q:?}");
 }

@@ -43,6 +43,17 @@ fn the_window_benchmark_opens_on_the_mesh_and_prints_json() {
         num("frame_ms_p50") > 0.0 && num("frame_ms_p50") <= num("frame_ms_p95"),
         "{v}"
     );
+    // The figures: the first second's worst frame is one of its frames (at
+    // least the median), the scale is a preview's or full, the backend is named.
+    assert!(num("worst_first_second_ms") >= num("frame_ms_p50") * 0.5, "{v}");
+    assert!(num("first_frame_ms") > 0.0, "{v}");
+    let scale = num("preview_scale");
+    assert!([0.5, 0.75, 1.0].contains(&scale), "{v}");
+    assert!(v["preview_scale_changes"].is_array(), "{v}");
+    assert!(
+        ["vulkan", "gl", "metal", "dx12"].contains(&v["backend"].as_str().unwrap_or("")),
+        "{v}"
+    );
     let (vw, vh) = (num("view_width"), num("view_height"));
     assert!(
         vw > 0.0 && vw <= 640.0 && vh > 0.0 && vh <= 480.0,
