@@ -6,12 +6,12 @@ use std::sync::Arc;
 use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 use std::sync::mpsc;
 
+use super::exporter::ExportEvent;
 use crate::anim::Animation;
 use crate::files::{ExportOptions, ExportSummary, ExportTarget};
 use crate::mesh::Mesh4;
 use crate::scene::Scene;
 use crate::state::{ExportFormat, ExportSettings};
-use crate::ui::ExportAction;
 
 /// A running export.
 #[derive(Debug)]
@@ -117,220 +117,6 @@ impl ExportJob {
     }
 }
 
-/// The export dialog and the F12 screenshot: their settings, the running job and where
-/// results go.
-#[derive(Debug, Default)]
-pub struct Exporter {
-    /// The export dialog's fields.
-    settings: ExportSettings,
-    job: Option<ExportJob>,
-    /// The dialog's line: the export's last result or error.
-    status: String,
-    /// Where exports and screenshots go when their path is relative: the Pictures folder
-    /// (or home) in the window; `None` (the working folder) until set.
-    dir: Option<std::path::PathBuf>,
-    /// The F12 screenshot's worker, while it runs.
-    screenshot: Option<mpsc::Receiver<Message>>,
-    /// Where the last finished export went, for "Open folder".
-    folder: Option<std::path::PathBuf>,
-}
-
-/// What the exporter asks of the app.
-#[derive(Debug)]
-pub enum ExportEvent {
-    /// Say this in the status bar.
-    Said(Message),
-    /// Open the folder browser for the export's folder, starting here.
-    Browse(Option<std::path::PathBuf>),
-}
-
-impl Exporter {
-    /// The dialog's fields.
-    #[must_use]
-    pub fn settings(&self) -> &ExportSettings {
-        &self.settings
-    }
-
-    /// The dialog's fields, as the dialog edits them.
-    pub fn settings_mut(&mut self) -> &mut ExportSettings {
-        &mut self.settings
-    }
-
-    /// True while an export runs in the background.
-    #[must_use]
-    pub fn running(&self) -> bool {
-        self.job.is_some()
-    }
-
-    /// The export's last result or error.
-    #[must_use]
-    pub fn status(&self) -> &str {
-        &self.status
-    }
-
-    /// The folder relative paths go into.
-    #[must_use]
-    pub fn dir(&self) -> Option<&std::path::Path> {
-        self.dir.as_deref()
-    }
-
-    /// Where relative export paths and screenshots go; the dialog's path becomes
-    /// absolute in it.
-    pub fn set_dir(&mut self, dir: Option<std::path::PathBuf>) {
-        if let Some(d) = &dir
-            && std::path::Path::new(&self.settings.path).is_relative()
-        {
-            self.settings.path = d.join(&self.settings.path).display().to_string();
-        }
-        self.dir = dir;
-    }
-
-    /// Opens or closes the dialog.
-    pub fn show_dialog(&mut self, open: bool) {
-        self.settings.open = open;
-    }
-
-    /// The export dialog, and the running export's progress and result. `scene` is the
-    /// view to export, `animation` and `mesh` what it plays.
-    pub fn dialog(
-        &mut self,
-        ctx: &egui::Context,
-        scene: &Scene,
-        animation: &Animation,
-        mesh: &Arc<Mesh4>,
-    ) -> Option<ExportEvent> {
-        let mut event = self.poll_job(ctx);
-        let progress = self.job.as_ref().map(ExportJob::progress);
-        let folder = self.folder.is_some();
-        match crate::ui::export_window(ctx, &mut self.settings, progress, (&self.status, folder)) {
-            Some(ExportAction::Start) => {
-                self.status.clear();
-                self.folder = None;
-                self.job = Some(ExportJob::start(
-                    animation,
-                    Arc::clone(mesh),
-                    scene,
-                    &self.settings,
-                    self.dir.as_deref(),
-                ));
-            }
-            Some(ExportAction::Cancel) => {
-                if let Some(job) = &self.job {
-                    job.cancel();
-                }
-            }
-            Some(ExportAction::Browse) => event = Some(ExportEvent::Browse(self.target_dir())),
-            Some(ExportAction::OpenFolder) => {
-                if let Some(dir) = &self.folder
-                    && let Err(e) = crate::files::open_folder(dir)
-                {
-                    self.status = format!("{e:#}");
-                    event = Some(ExportEvent::Said(Message::error(format!("{e:#}"))));
-                }
-            }
-            None => {}
-        }
-        event
-    }
-
-    /// The running export's result, once it has one (said in the dialog, and returned for
-    /// the status bar, where the eye is).
-    fn poll_job(&mut self, ctx: &egui::Context) -> Option<ExportEvent> {
-        let job = self.job.as_ref()?;
-        let Some((msg, ok)) = job.finished() else {
-            ctx.request_repaint_after(std::time::Duration::from_millis(100));
-            return None;
-        };
-        self.status.clone_from(&msg.text);
-        // The folder the export went into (a frames export is a folder itself).
-        self.folder = ok.then(|| {
-            let p = std::path::PathBuf::from(job.path());
-            match self.settings.format {
-                crate::state::ExportFormat::Frames => p,
-                _ => p.parent().map(std::path::Path::to_path_buf).unwrap_or(p),
-            }
-        });
-        self.job = None;
-        Some(ExportEvent::Said(msg))
-    }
-
-    /// The folder the export path points into now (a relative path from the export
-    /// folder), for the browser to start in.
-    fn target_dir(&self) -> Option<std::path::PathBuf> {
-        let typed = std::path::PathBuf::from(self.settings.path.trim());
-        let full = match &self.dir {
-            Some(dir) if typed.is_relative() => dir.join(&typed),
-            _ => typed,
-        };
-        full.parent().map(std::path::Path::to_path_buf)
-    }
-
-    /// The export goes into `dir`, keeping its file (or frames folder) name.
-    pub fn export_into(&mut self, dir: &std::path::Path) {
-        let typed = std::path::PathBuf::from(self.settings.path.trim());
-        let name = typed
-            .file_name()
-            .map_or_else(|| "hyperarc".into(), std::ffi::OsStr::to_os_string);
-        self.settings.path = dir.join(name).display().to_string();
-        self.settings.open = true;
-    }
-
-    /// F12: renders `mesh` seen as `view` and `rot` offscreen at the export dialog's size
-    /// on a worker and saves it as a PNG in the export folder. Returns the status line.
-    pub fn start_screenshot(
-        &mut self,
-        view: crate::scene::ViewSettings,
-        rot: crate::math::Rot4,
-        mesh: Arc<Mesh4>,
-    ) -> Message {
-        let size = [self.settings.width, self.settings.height];
-        let secs = std::time::SystemTime::now()
-            .duration_since(std::time::UNIX_EPOCH)
-            .map_or(0, |d| d.as_secs());
-        let name = format!("hyperarc-{secs}.png");
-        let path = self
-            .dir
-            .as_ref()
-            .map_or_else(|| std::path::PathBuf::from(&name), |d| d.join(&name));
-        let (tx, rx) = mpsc::channel();
-        std::thread::spawn(move || {
-            let r = crate::render::render_scene_rgba(&view, &rot, &mesh, size)
-                .map_err(anyhow::Error::from)
-                .and_then(|rgba| crate::files::save_png(&path, size, &rgba));
-            let _ = tx.send(match r {
-                Ok(()) => Message::info(format!(
-                    "Saved the view ({}×{}) to {}.",
-                    size[0],
-                    size[1],
-                    path.display()
-                )),
-                Err(e) => Message::error(format!("Screenshot not saved: {e:#}")),
-            });
-        });
-        self.screenshot = Some(rx);
-        Message::info("Saving a screenshot…")
-    }
-
-    /// The screenshot worker's result, once it has one.
-    pub fn poll_screenshot(&mut self, ctx: &egui::Context) -> Option<Message> {
-        let rx = self.screenshot.as_ref()?;
-        match rx.try_recv() {
-            Ok(msg) => {
-                self.screenshot = None;
-                Some(msg)
-            }
-            Err(mpsc::TryRecvError::Empty) => {
-                ctx.request_repaint_after(std::time::Duration::from_millis(100));
-                None
-            }
-            Err(mpsc::TryRecvError::Disconnected) => {
-                self.screenshot = None;
-                Some(Message::error("Screenshot not saved: the worker stopped."))
-            }
-        }
-    }
-}
-
 impl super::ViewerApp {
     /// The export dialog; what it says goes to the status bar, a browse to the browser.
     pub(super) fn export_dialog(&mut self, ctx: &egui::Context) {
@@ -357,6 +143,7 @@ impl super::ViewerApp {
             self.state.view.clone(),
             self.state.orientation(),
             Arc::clone(self.open.shown()),
+            self.window.frame_facts.view_px,
         );
         self.messages.say(said);
     }
@@ -398,18 +185,7 @@ impl super::ViewerApp {
             edge_color: view.style.edge_color,
             vertex_color: view.style.vertex_color,
         };
-        let stem: String = mesh
-            .name()
-            .chars()
-            .map(|c| {
-                if c.is_ascii_alphanumeric() || c == '-' {
-                    c
-                } else {
-                    '_'
-                }
-            })
-            .collect();
-        let name = format!("hyperarc-{stem}.{ext}");
+        let name = format!("hyperarc-{}.{ext}", file_stem(mesh.name()));
         let path = self
             .exporter
             .dir()
@@ -429,5 +205,56 @@ impl super::ViewerApp {
             Err(e) => Message::error(format!("Could not save the 3D model: {e:#}")),
         };
         self.messages.say(said);
+    }
+}
+
+/// A mesh's name as part of a file name: letters, digits and `-`, the rest `_`.
+pub(super) fn file_stem(name: &str) -> String {
+    name.chars()
+        .map(|c| {
+            if c.is_ascii_alphanumeric() || c == '-' {
+                c
+            } else {
+                '_'
+            }
+        })
+        .collect()
+}
+
+/// `secs` since the Unix epoch as `YYYY-MM-DD-HHMMSS` in UTC (Howard Hinnant's
+/// days-to-civil algorithm), so screenshots sort by when they were taken.
+pub(super) fn utc_stamp(secs: u64) -> String {
+    let days = (secs / 86_400) as i64;
+    let rest = secs % 86_400;
+    let z = days + 719_468;
+    let era = z.div_euclid(146_097);
+    let doe = z.rem_euclid(146_097);
+    let yoe = (doe - doe / 1460 + doe / 36_524 - doe / 146_096) / 365;
+    let doy = doe - (365 * yoe + yoe / 4 - yoe / 100);
+    let mp = (5 * doy + 2) / 153;
+    let day = doy - (153 * mp + 2) / 5 + 1;
+    let month = if mp < 10 { mp + 3 } else { mp - 9 };
+    let year = yoe + era * 400 + i64::from(month <= 2);
+    format!(
+        "{year:04}-{month:02}-{day:02}-{:02}{:02}{:02}",
+        rest / 3600,
+        rest / 60 % 60,
+        rest % 60
+    )
+}
+
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn screenshot_names_carry_the_utc_date_and_time() {
+        assert_eq!(super::utc_stamp(0), "1970-01-01-000000");
+        // `date -u -d @1797723296`: Sat Dec 19 23:34:56 UTC 2026.
+        assert_eq!(super::utc_stamp(1_797_723_296), "2026-12-19-233456");
+        // A leap day: `date -u -d @951782400` is Tue Feb 29 00:00:00 UTC 2000.
+        assert_eq!(super::utc_stamp(951_782_400), "2000-02-29-000000");
+        assert_eq!(
+            super::file_stem("great 120-cell {5,5/2}"),
+            "great_120-cell__5_5_2_"
+        );
     }
 }

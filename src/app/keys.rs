@@ -31,6 +31,11 @@ pub fn help_rows() -> Vec<(String, String)> {
             rows.push((b.label.to_owned(), b.help.to_owned()));
         }
     }
+    rows.extend(
+        crate::ui::EGUI_BINDINGS
+            .iter()
+            .map(|&(k, v)| (k.to_owned(), v.to_owned())),
+    );
     rows
 }
 
@@ -132,7 +137,8 @@ impl ViewerApp {
             | Action::FullScreen
             | Action::OpenFile
             | Action::SaveScene
-            | Action::Screenshot => self.act_window_key(&action),
+            | Action::Screenshot
+            | Action::Quit => self.act_window_key(&action),
         }
     }
 
@@ -149,6 +155,7 @@ impl ViewerApp {
             Action::OpenFile => self.act(crate::ui::PanelAction::Browse, pose),
             Action::SaveScene => self.act(crate::ui::PanelAction::SaveScene, pose),
             Action::Screenshot => self.start_screenshot(),
+            Action::Quit => self.window.quit = true,
             _ => {}
         }
     }

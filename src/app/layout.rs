@@ -87,6 +87,11 @@ impl ViewerApp {
             self.act(a, pose_before);
         }
         self.dropped_and_browsed(ui.ctx());
+        if self.messages.log_open {
+            let mut open = true;
+            crate::ui::messages_window(ui.ctx(), &mut open, self.messages.log());
+            self.messages.log_open = open;
+        }
         if self.controls.help_open {
             let mut help_open = true;
             crate::ui::help_window(ui.ctx(), &mut help_open, &super::keys::help_rows());
@@ -96,8 +101,16 @@ impl ViewerApp {
 
     /// The status bar: the drag's mode while dragging, else the mesh and its counts;
     /// then auto-rotate, the preview and, with F3, the stats.
-    fn status_bar(&self, ui: &mut egui::Ui) {
+    fn status_bar(&mut self, ui: &mut egui::Ui) {
         ui.horizontal(|ui| {
+            let log = format!("Messages ({})", self.messages.log().len());
+            if ui
+                .small_button(log)
+                .on_hover_text("Everything the viewer said, newest first")
+                .clicked()
+            {
+                self.messages.log_open = !self.messages.log_open;
+            }
             let mesh = self.open.shown();
             let first = if self.controls.status.is_empty() {
                 format!("{}: {}", mesh.name(), super::open_mesh::counts(mesh))

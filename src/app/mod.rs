@@ -9,9 +9,11 @@
 //! `UiPainter` on a software rasteriser).
 
 mod actions;
+mod api;
 mod controls;
 mod devices;
 mod export;
+mod exporter;
 mod file_browser;
 mod frame_stats;
 mod framing;
@@ -33,7 +35,9 @@ mod window_facts;
 
 pub use actions::{PqError, parse_pq};
 pub use controls::{Controls, UndoStep, mode_for};
-pub use keys::{Action, CONSTRAIN_KEY, KEY_BINDINGS, KeyBinding, POINTER_BINDINGS, Trigger};
+pub use keys::{
+    Action, CONSTRAIN_KEY, KEY_BINDINGS, KeyBinding, POINTER_BINDINGS, Trigger, help_rows,
+};
 pub use launch::{run, run_bench};
 pub use open_mesh::OpenMesh;
 pub use panel_paint::PanelPaint;
@@ -43,7 +47,6 @@ pub use window_bench::{BenchApp, WindowBenchReport};
 
 use std::io::Write as _;
 
-use crate::mesh::Mesh4;
 use crate::state::{EditBuffers, ViewerState};
 
 /// The 3D view's MSAA on a GPU (none on a software rasteriser). The view draws into its
@@ -70,7 +73,7 @@ pub struct ViewerApp {
     /// The timeline's playhead, playback and selection.
     timeline: Timeline,
     /// The export dialog, its job and the screenshot.
-    exporter: export::Exporter,
+    exporter: exporter::Exporter,
     slice_readout: slice::SliceReadout,
     pacing: pacing::Pacing,
     /// The adapter, the frame meter, full screen, the benchmark's driving.
@@ -140,7 +143,7 @@ impl ViewerApp {
             edits: EditBuffers::default(),
             browser: file_browser::FileBrowser::default(),
             timeline: Timeline::default(),
-            exporter: export::Exporter::default(),
+            exporter: exporter::Exporter::default(),
             slice_readout: slice::SliceReadout::default(),
             pacing: pacing::Pacing::new(),
             window: window_facts::WindowFacts {
@@ -164,7 +167,31 @@ impl ViewerApp {
         app.load_mesh();
         app.edits.mesh = app.open.source().to_string();
         app.started = true;
+        if let Some(rs) = &cc.wgpu_render_state {
+            app.warm_up(rs);
+        }
         app
+    }
+
+    /// Starts building the pipelines the first frames will draw with, on a worker: the
+    /// view's style as restored, and its ghosts'.
+    fn warm_up(&self, rs: &egui_wgpu::RenderState) {
+        let frame = crate::render::FrameUniform::new(
+            &self.state.view,
+            &self.state.orientation(),
+            [1, 1],
+            1.0,
+            self.open.shown().circumradius(),
+        );
+        let flags = vec![frame.flags, frame.ghost().flags];
+        if let Some(scene) = rs
+            .renderer
+            .read()
+            .callback_resources
+            .get::<view_texture::WindowScene>()
+        {
+            scene.renderer.warm_up(flags);
+        }
     }
 
     /// Where timeline edits are autosaved. An autosave found there that differs from the
@@ -178,11 +205,15 @@ impl ViewerApp {
                     let saved = std::mem::replace(&mut self.state.animation, a);
                     self.timeline.recovered_over = Some(saved);
                     self.timeline.view.can_discard_recovered = true;
-                    self.timeline.view.message =
-                        format!("Recovered the autosaved animation from {}.", p.display());
+                    self.timeline.tell(crate::state::Message::info(format!(
+                        "Recovered the autosaved animation from {}.",
+                        p.display()
+                    )));
                 }
                 Ok(_) => {}
-                Err(e) => self.timeline.view.message = format!("Autosave not recovered: {e:#}"),
+                Err(e) => self.timeline.tell(crate::state::Message::error(format!(
+                    "Autosave not recovered: {e:#}"
+                ))),
             }
         }
         self.persist.animation.path = path;
@@ -195,81 +226,6 @@ impl ViewerApp {
         self.exporter.set_dir(dir);
     }
 
-    /// The state, as the panels show it.
-    #[must_use]
-    pub fn state(&self) -> &ViewerState {
-        &self.state
-    }
-
-    /// The state as the panels edit it: each widget writes it in place, and the app
-    /// carries out what follows (a new mesh, a new style) on its next frame.
-    pub fn state_mut(&mut self) -> &mut ViewerState {
-        &mut self.state
-    }
-
-    /// Drags, undo history and the help window.
-    #[must_use]
-    pub fn controls(&self) -> &Controls {
-        &self.controls
-    }
-
-    /// The open mesh and its file's view.
-    #[must_use]
-    pub fn open_mesh(&self) -> &OpenMesh {
-        &self.open
-    }
-
-    /// The open file's view (parts, frames) as its panel edits it.
-    pub fn file_view_mut(&mut self) -> &mut crate::state::MeshFileView {
-        &mut self.open.file_view
-    }
-
-    /// The timeline's playhead, playback and selection.
-    #[must_use]
-    pub fn timeline(&self) -> &Timeline {
-        &self.timeline
-    }
-
-    /// The export dialog's fields.
-    #[must_use]
-    pub fn export_settings(&self) -> &crate::state::ExportSettings {
-        self.exporter.settings()
-    }
-
-    /// The export dialog's fields as the dialog edits them.
-    pub fn export_settings_mut(&mut self) -> &mut crate::state::ExportSettings {
-        self.exporter.settings_mut()
-    }
-
-    /// Carries out `action` as its key, button or menu entry would.
-    pub fn apply(&mut self, action: Action) {
-        self.dispatch(action, false);
-    }
-
-    /// The side panel's status line (what was opened, saved or refused).
-    #[must_use]
-    pub fn status(&self) -> &str {
-        &self.messages.status().text
-    }
-
-    /// The status line with its level.
-    #[must_use]
-    pub fn status_message(&self) -> &crate::state::Message {
-        self.messages.status()
-    }
-
-    /// True while an export runs in the background.
-    #[must_use]
-    pub fn exporting(&self) -> bool {
-        self.exporter.running()
-    }
-
-    /// The export's last result or error.
-    #[must_use]
-    pub fn export_status(&self) -> &str {
-        self.exporter.status()
-    }
-
     /// The state saved by [`eframe::App::save`] in a previous run, or the defaults (also
     /// when the saved state is unreadable: a bad settings file never stops the viewer).
     #[must_use]
@@ -278,12 +234,6 @@ impl ViewerApp {
             .and_then(|s| eframe::get_value::<ViewerState>(s, STORAGE_KEY))
             .map(ViewerState::sanitized)
             .unwrap_or_default()
-    }
-
-    /// The mesh shown.
-    #[must_use]
-    pub fn mesh(&self) -> &Mesh4 {
-        self.open.shown()
     }
 
     /// Opens what the command line named: an existing file as a dropped one would be, else a
@@ -374,6 +324,10 @@ impl eframe::App for ViewerApp {
         self.keys(ui.ctx());
         self.poll_devices(ui.ctx());
         self.poll_screenshot(ui.ctx());
+        if std::mem::take(&mut self.window.quit) {
+            // As the close button: `on_exit` saves what changed.
+            ui.ctx().send_viewport_cmd(egui::ViewportCommand::Close);
+        }
         if std::mem::take(&mut self.window.toggle_full_screen) {
             let on = ui.input(|i| i.viewport().fullscreen).unwrap_or(false);
             ui.ctx()
@@ -381,19 +335,21 @@ impl eframe::App for ViewerApp {
         }
         let pose_before = self.state.pose();
         self.layout(ui, pose_before);
+        for said in self.timeline.take_said() {
+            self.messages.say(said);
+        }
         self.state.view = std::mem::take(&mut self.state.view).sanitized();
         self.load_mesh();
         let ghosts = self.timeline.ghost_rots(&self.state);
         let quality = self.pace(ui.ctx(), running);
-        if self.window.driven {
-            let ppp = ui.ctx().pixels_per_point();
-            let r = ui.available_rect_before_wrap();
-            let px = [r.width(), r.height()].map(|v| (v * ppp).round().max(0.0) as u32);
-            self.window.frame_facts = window_facts::FrameFacts {
-                view_px: px,
-                quality,
-            };
-        }
+        // The view's size (F12 saves at it) and quality (the benchmark reads them).
+        let ppp = ui.ctx().pixels_per_point();
+        let r = ui.available_rect_before_wrap();
+        let px = [r.width(), r.height()].map(|v| (v * ppp).round().max(0.0) as u32);
+        self.window.frame_facts = window_facts::FrameFacts {
+            view_px: px,
+            quality,
+        };
         self.set_view_aspect(ui.available_rect_before_wrap());
         self.frame_if_changed();
         egui::CentralPanel::default()
@@ -410,6 +366,11 @@ impl eframe::App for ViewerApp {
                 );
                 if let Some(reason) = self.window.view_failure.reason() {
                     view::say_view_failed(ui, &reason);
+                }
+                if let Some(toast) = self.messages.toast()
+                    && crate::ui::error_toast(ui.ctx(), ui.max_rect(), toast)
+                {
+                    self.messages.dismiss_toast();
                 }
             });
         // The policy: turning the view by hand pauses playback.

@@ -32,12 +32,7 @@ impl Pacing {
 
     /// Counts a frame begun `now` and chooses its quality. Returns it, and whether one
     /// more frame must follow: the refined still frame after a preview.
-    pub fn frame(
-        &mut self,
-        now: Instant,
-        moving: bool,
-        enabled: bool,
-    ) -> (Quality, bool) {
+    pub fn frame(&mut self, now: Instant, moving: bool, enabled: bool) -> (Quality, bool) {
         let last = self.last_frame.replace(now);
         let dt = last.map_or(f64::INFINITY, |t| (now - t).as_secs_f64());
         if let Some(t) = last {

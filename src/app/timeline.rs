@@ -31,6 +31,8 @@ pub struct Timeline {
     shown: Option<Rot4>,
     /// The animation an autosave recovery replaced, until it is discarded or kept.
     pub recovered_over: Option<Animation>,
+    /// What it said since the app last asked: the app puts it in the status bar too.
+    said: Vec<crate::state::Message>,
 }
 
 impl Default for Timeline {
@@ -43,11 +45,23 @@ impl Default for Timeline {
             retime_from: None,
             shown: None,
             recovered_over: None,
+            said: Vec::new(),
         }
     }
 }
 
 impl Timeline {
+    /// Says `message` in the timeline's line and, through the app, the status bar.
+    pub fn tell(&mut self, message: crate::state::Message) {
+        self.view.message.clone_from(&message.text);
+        self.said.push(message);
+    }
+
+    /// What it said since the last call.
+    pub fn take_said(&mut self) -> Vec<crate::state::Message> {
+        std::mem::take(&mut self.said)
+    }
+
     /// The player for `anim`, rebuilt only when it changed; `None` when it is invalid.
     pub fn player(&mut self, anim: &Animation) -> Option<&Player> {
         if self.cache.as_ref().is_none_or(|(a, ..)| a != anim) {
@@ -102,7 +116,9 @@ impl Timeline {
             return;
         }
         if state.animation.keyframes.len() < 2 {
-            self.view.message = "Add at least two keys to play.".into();
+            self.tell(crate::state::Message::warning(
+                "Add at least two keys to play.",
+            ));
             return;
         }
         if self.view.mode == PlayMode::Once && self.view.playhead >= state.animation.end() {
@@ -159,7 +175,9 @@ impl Timeline {
             && !shown.approx_eq(&state.orientation(), 1e-9)
         {
             self.view.playing = false;
-            self.view.message = "Playback paused: you turned the view.".into();
+            self.tell(crate::state::Message::info(
+                "Playback paused: you turned the view.",
+            ));
         }
     }
 

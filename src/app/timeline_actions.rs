@@ -26,9 +26,14 @@ impl ViewerApp {
                     co.history
                         .record(super::UndoStep::Timeline(Box::new(st.animation.clone())));
                     st.animation = saved;
-                    tl.view.message = "Discarded the recovered animation.".into();
+                    tl.tell(Message::info(if tl.view.replaced_by_sweep {
+                        "Put back the animation the sweep replaced."
+                    } else {
+                        "Discarded the recovered animation."
+                    }));
                 }
                 tl.view.can_discard_recovered = false;
+                tl.view.replaced_by_sweep = false;
             }
             A::Replace => tl.replace_selected(st, co),
             A::Delete => tl.delete_selected(st, co),

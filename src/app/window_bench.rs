@@ -134,7 +134,10 @@ impl WindowBench {
             .map_or(0.0, |s| (Instant::now() - s).as_secs_f64());
         let r = &mut self.report;
         let scale = facts.quality.scale;
-        if r.scale_changes.last().map_or(scale < 1.0, |&(_, s)| s != scale) {
+        if r.scale_changes
+            .last()
+            .map_or(scale < 1.0, |&(_, s)| s != scale)
+        {
             r.scale_changes.push((t, scale));
         }
         r.preview_scale = scale;

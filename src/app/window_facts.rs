@@ -54,10 +54,12 @@ pub struct WindowFacts {
     pub frame_stats: Option<super::frame_stats::FrameStats>,
     /// F11 asked to switch full screen, until the window has been told.
     pub toggle_full_screen: bool,
+    /// Ctrl+Q asked to close the window, until it has been told.
+    pub quit: bool,
     /// Something outside turns the view every frame (the window benchmark's `BenchApp`):
     /// the app runs and previews as it does while moving.
     pub driven: bool,
-    /// What this frame drew, for that driver (recorded only while driven).
+    /// What this frame drew: the view's size and quality (F12 and the benchmark read it).
     pub frame_facts: FrameFacts,
 }
 

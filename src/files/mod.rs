@@ -197,5 +197,17 @@ pub fn open_folder(folder: &Path) -> anyhow::Result<()> {
         .stderr(std::process::Stdio::null())
         .spawn()
         .map(drop)
-        .map_err(|e| anyhow::anyhow!("cannot run {opener} to open {}: {e}", folder.display()))
+        .map_err(|e| match e.kind() {
+            // The folder is there: what is missing is the program that shows folders.
+            std::io::ErrorKind::NotFound => anyhow::anyhow!(
+                "no program to open folders ({opener} is not installed{}); the files are in {}",
+                if opener == "xdg-open" {
+                    ": install xdg-utils"
+                } else {
+                    ""
+                },
+                folder.display()
+            ),
+            _ => anyhow::anyhow!("could not run {opener} to show {}: {e}", folder.display()),
+        })
 }

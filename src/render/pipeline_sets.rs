@@ -62,6 +62,13 @@ impl PipelineSets {
         set
     }
 
+    /// Builds every pipeline of the set for `flags` now, so the frames that first draw
+    /// with it wait for none (run on a worker: tens of milliseconds a pipeline on a
+    /// software rasteriser).
+    pub fn warm(&self, flags: u32) {
+        self.for_flags(flags).build_all();
+    }
+
     /// How many pipelines of the sets kept have been built.
     #[must_use]
     pub fn built(&self) -> usize {

@@ -230,6 +230,17 @@ impl Pipelines {
     /// How many of them have been built.
     #[must_use]
     pub fn built(&self) -> usize {
+        self.all().iter().filter(|p| p.is_built()).count()
+    }
+
+    /// Builds every one of them now (a worker's warm-up before the view needs them).
+    pub fn build_all(&self) {
+        for p in self.all() {
+            let _ = p.get();
+        }
+    }
+
+    fn all(&self) -> [&LazyPipeline; 20] {
         let (c, s, u) = (&self.curved, &self.straight, &self.unrolled);
         [
             &self.solid_cell_faces,
@@ -253,8 +264,5 @@ impl Pipelines {
             &self.cell_face_attenuate,
             &self.cell_face_add,
         ]
-        .iter()
-        .filter(|p| p.is_built())
-        .count()
     }
 }

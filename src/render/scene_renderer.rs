@@ -83,7 +83,7 @@ pub struct SceneRenderer {
     /// Every pipeline, for one sample count, a set for each value of the frame's flags.
     /// (A renderer never switches sample counts: on lavapipe a second set alive beside the
     /// first recompiled shaders every frame, before the flags were pipeline constants.)
-    pipes: PipelineSets,
+    pipes: Arc<PipelineSets>,
     /// The flags of the frame each uniform slot holds, which pick its pipeline set.
     slot_flags: [AtomicU32; SLOTS],
     /// Uploaded meshes, the one drawn last: switching back to a cached one (a FRAMES
@@ -166,7 +166,7 @@ impl SceneRenderer {
             }],
         });
 
-        let pipes = PipelineSets::new(LazyContext::of(&PipelineContext {
+        let pipes = Arc::new(PipelineSets::new(LazyContext::of(&PipelineContext {
             device,
             layout: &layout,
             shader: &shader,
@@ -174,7 +174,7 @@ impl SceneRenderer {
             sample_count,
             depth,
             flags: 0,
-        }));
+        })));
         Self {
             format,
             depth,
@@ -206,6 +206,22 @@ impl SceneRenderer {
     #[must_use]
     pub fn pipeline_sets(&self) -> Vec<u32> {
         self.pipes.kept()
+    }
+
+    /// Builds, on a worker thread, every pipeline that frames with these `flags` can
+    /// draw with, so no frame waits for one: the view's own flags at start-up, before its
+    /// first frame. A frame that needs one meanwhile waits only for that one.
+    pub fn warm_up(&self, flags: Vec<u32>) {
+        let pipes = Arc::clone(&self.pipes);
+        let spawned = std::thread::Builder::new()
+            .name("pipelines".into())
+            .spawn(move || {
+                for f in flags {
+                    pipes.warm(f);
+                }
+            });
+        // No thread: the pipelines are built as first drawn with, as without a warm-up.
+        drop(spawned);
     }
 
     /// How many pipelines have been built so far, over all the sets kept (for tests).

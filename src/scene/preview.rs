@@ -93,12 +93,7 @@ impl PreviewGovernor {
     /// The quality of the next frame. `moving`: the view changes every frame;
     /// `last_frame_s`: the time the last frame took;
     /// `enabled`: the user's switch (off: always full quality).
-    pub fn next(
-        &mut self,
-        moving: bool,
-        last_frame_s: f64,
-        enabled: bool,
-    ) -> Quality {
+    pub fn next(&mut self, moving: bool, last_frame_s: f64, enabled: bool) -> Quality {
         if !enabled || !moving {
             // Still: full quality. The step is kept, so the next motion starts where
             // this one ended instead of learning the budget again.

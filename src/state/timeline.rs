@@ -50,6 +50,10 @@ pub struct TimelineView {
     pub message: String,
     /// An autosave was recovered over the saved animation, which can still come back.
     pub can_discard_recovered: bool,
+    /// The animation that can come back is the one a sweep replaced, not a saved one.
+    pub replaced_by_sweep: bool,
+    /// Keys have been copied, so Paste has something to paste.
+    pub can_paste: bool,
 }
 
 impl Default for TimelineView {
@@ -63,6 +67,8 @@ impl Default for TimelineView {
             ghosts: false,
             message: String::new(),
             can_discard_recovered: false,
+            replaced_by_sweep: false,
+            can_paste: false,
         }
     }
 }

@@ -56,8 +56,10 @@ pub enum Action {
     OpenFile,
     /// Save the scene to the side panel's scene path.
     SaveScene,
-    /// Save a PNG of the view at the export dialog's size.
+    /// Save a PNG of the view at its own size.
     Screenshot,
+    /// Close the window (what changed is saved first).
+    Quit,
 }
 
 /// What sets a binding off.
@@ -333,7 +335,7 @@ pub const KEY_BINDINGS: &[KeyBinding] = &[
     },
     KeyBinding {
         label: "F12",
-        help: "save a PNG of the view, at the export dialog's size, in Pictures",
+        help: "save a PNG of the view, at its own size, in Pictures",
         triggers: &[Trigger::Any(Key::F12)],
         action: Action::Screenshot,
         repeats: false,
@@ -343,6 +345,13 @@ pub const KEY_BINDINGS: &[KeyBinding] = &[
         help: "stats in the status bar: fps, frame time, counts, adapter",
         triggers: &[Trigger::Any(Key::F3)],
         action: Action::Stats,
+        repeats: false,
+    },
+    KeyBinding {
+        label: "Ctrl+Q",
+        help: "quit (what changed is saved first)",
+        triggers: &[Trigger::Command(Key::Q)],
+        action: Action::Quit,
         repeats: false,
     },
 ];
@@ -366,6 +375,10 @@ pub const POINTER_BINDINGS: &[(&str, &str)] = &[
     ),
     ("Alt + Shift + drag", "right-isoclinic: only q moves"),
     (
+        "two-ball mode (toolbar)",
+        "left disc drives p, right disc drives q, each like the 3D ball",
+    ),
+    (
         "hold C while dragging",
         "snap to the nearest coordinate plane (isoclinic: nearest axis)",
     ),
@@ -376,6 +389,13 @@ pub const POINTER_BINDINGS: &[(&str, &str)] = &[
         "select a key, select several, retime a key or scrub",
     ),
 ];
+
+/// Keys egui answers itself, listed in help after the app's own so help names every key
+/// the window answers to.
+pub const EGUI_BINDINGS: &[(&str, &str)] = &[(
+    "Ctrl + / Ctrl − / Ctrl 0",
+    "zoom the whole interface in, out, back (egui's own)",
+)];
 
 /// The first key bound to `action`, as help shows it (`Ctrl+Z`), for tooltips.
 #[must_use]

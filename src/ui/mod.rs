@@ -8,6 +8,7 @@ mod export_dialog;
 mod legend;
 mod library;
 mod mesh_file;
+mod messages;
 mod readout;
 mod rotation_panel;
 mod side_panel;
@@ -17,25 +18,14 @@ mod toolbar;
 mod view_settings;
 
 pub use bindings::{
-    Action, CONSTRAIN_KEY, KEY_BINDINGS, KeyBinding, POINTER_BINDINGS, Trigger, shortcut,
-    with_shortcut,
+    Action, CONSTRAIN_KEY, EGUI_BINDINGS, KEY_BINDINGS, KeyBinding, POINTER_BINDINGS, Trigger,
+    shortcut, with_shortcut,
 };
 pub use export_dialog::{ExportAction, export_window};
 pub use legend::palette_legend;
 pub use mesh_file::mesh_file_details;
+pub use messages::{error_toast, message_label, messages_window};
 pub use readout::rotation_readout;
 pub use side_panel::{PanelAction, PanelMesh, side_panel};
 pub use timeline::{TimelineAction, timeline_panel};
 pub use toolbar::{help_window, toolbar};
-
-/// A message coloured by its level: errors in the theme's error colour, warnings in its
-/// warning colour.
-pub fn message_label(ui: &mut egui::Ui, m: &crate::state::Message) -> egui::Response {
-    use crate::state::Level;
-    let color = match m.level {
-        Level::Info => ui.visuals().text_color(),
-        Level::Warning => ui.visuals().warn_fg_color,
-        Level::Error => ui.visuals().error_fg_color,
-    };
-    ui.label(egui::RichText::new(&m.text).color(color))
-}

@@ -174,13 +174,15 @@ fn section(ui: &mut egui::Ui, title: &str, body: impl FnOnce(&mut egui::Ui)) {
 
 /// The typed mesh: Enter or Show opens it; Show is enabled only on a valid name or a path,
 /// and the line under the field is always there, so nothing moves while typing.
-fn mesh_field(ui: &mut egui::Ui, text: &mut String, action: &mut Option<PanelAction>) {
+fn mesh_field(ui: &mut egui::Ui, text: &mut String, open: &str, action: &mut Option<PanelAction>) {
     let (mut enter, mut show) = (false, false);
     let trimmed = text.trim().to_owned();
     // Live validation: names and diagrams are checked as they are typed; a file is
     // checked when it is opened.
     let verdict = if trimmed.is_empty() {
         Err("type a name, diagram, product or file path".to_owned())
+    } else if trimmed == open {
+        Ok("open now")
     } else {
         match crate::mesh::check_name(&trimmed) {
             Ok(()) => Ok("valid"),
@@ -234,7 +236,7 @@ fn mesh_section(
         })
         .response
         .on_hover_text("The built-in polytopes and shapes; or type any diagram below");
-    mesh_field(ui, &mut edits.mesh, action);
+    mesh_field(ui, &mut edits.mesh, &state.mesh.to_string(), action);
     if let Some(name) = super::library::library_ui(ui, &mut edits.library, &mut edits.library_shown)
     {
         edits.mesh = name;

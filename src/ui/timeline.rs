@@ -140,12 +140,14 @@ pub fn timeline_panel(
                 out.push(action);
             }
         }
-        if ui
-            .button("Paste")
-            .on_hover_text(super::with_shortcut(
-                "Paste the copied keys at the playhead",
-                &super::Action::Timeline(TimelineAction::Paste),
-            ))
+        let paste = ui.add_enabled(timeline.can_paste, egui::Button::new("Paste"));
+        let tip = super::with_shortcut(
+            "Paste the copied keys at the playhead",
+            &super::Action::Timeline(TimelineAction::Paste),
+        );
+        if paste
+            .on_hover_text(&tip)
+            .on_disabled_hover_text(format!("{tip}. Nothing copied yet: select keys and Copy."))
             .clicked()
         {
             out.push(TimelineAction::Paste);
@@ -233,12 +235,18 @@ pub fn timeline_panel(
     if !timeline.message.is_empty() {
         ui.horizontal(|ui| {
             ui.label(egui::RichText::new(&timeline.message).color(ui.visuals().warn_fg_color));
-            if timeline.can_discard_recovered
-                && ui
-                    .button("Discard the recovered animation")
-                    .on_hover_text("Put back the animation saved with the settings")
-                    .clicked()
-            {
+            let (label, tip) = if timeline.replaced_by_sweep {
+                (
+                    "Put back the animation the sweep replaced",
+                    "The keys you had before the sweep",
+                )
+            } else {
+                (
+                    "Discard the recovered animation",
+                    "Put back the animation saved with the settings",
+                )
+            };
+            if timeline.can_discard_recovered && ui.button(label).on_hover_text(tip).clicked() {
                 out.push(TimelineAction::DiscardRecovered);
             }
         });

@@ -112,14 +112,26 @@ pub fn toolbar(
 
 /// The help window, listing `rows` of (input, what it does).
 pub fn help_window(ctx: &egui::Context, open: &mut bool, rows: &[(String, String)]) {
-    egui::Window::new("Hyperarc controls").open(open).resizable(false).show(ctx, |ui| {
-        egui::Grid::new("bindings").striped(true).show(ui, |ui| {
-            for (k, v) in rows {
-                ui.strong(k);
-                ui.label(v);
-                ui.end_row();
-            }
+    // Never taller than the window: it scrolls, so every key can be read at any size.
+    let room = ctx.content_rect().size() - egui::vec2(40.0, 80.0);
+    egui::Window::new("Hyperarc controls")
+        .open(open)
+        .resizable(true)
+        .max_height(room.y.max(120.0))
+        .max_width(room.x.max(200.0))
+        .show(ctx, |ui| {
+            egui::ScrollArea::vertical().show(ui, |ui| {
+                egui::Grid::new("bindings").striped(true).show(ui, |ui| {
+                    for (k, v) in rows {
+                        ui.strong(k);
+                        ui.label(v);
+                        ui.end_row();
+                    }
+                });
+                ui.weak(
+                    "The rolling ball (toolbar) composes per pointer event; the arcball \
+                     depends only on the press and the current point.",
+                );
+            });
         });
-        ui.weak("The rolling ball (toolbar) composes per pointer event; the arcball depends only on the press and the current point.");
-    });
 }

@@ -41,6 +41,7 @@ mod ui_app;
 mod ui_controls;
 mod ui_files;
 mod ui_gamepad;
+mod ui_help;
 mod ui_oogl;
 mod ui_open;
 mod ui_paint;

@@ -16,11 +16,7 @@ fn a_still_or_disabled_view_is_drawn_in_full() {
     let mut g = PreviewGovernor::default();
     for _ in 0..50 {
         assert_eq!(g.next(false, SLOW, true), Quality::FULL, "still");
-        assert_eq!(
-            g.next(true, SLOW, false),
-            Quality::FULL,
-            "switched off"
-        );
+        assert_eq!(g.next(true, SLOW, false), Quality::FULL, "switched off");
     }
     assert_eq!(g.step(), 0);
 }
@@ -77,17 +73,10 @@ fn scales_down_until_the_scene_fits_the_budget() {
 fn idle_gaps_are_not_slow_frames() {
     let mut g = PreviewGovernor::default();
     for _ in 0..30 {
-        assert_eq!(
-            g.next(true, 2.0, true),
-            Quality::FULL,
-            "a 2 s gap is idle"
-        );
+        assert_eq!(g.next(true, 2.0, true), Quality::FULL, "a 2 s gap is idle");
     }
     let q = (0..6).map(|_| g.next(true, SLOW, true)).last();
-    assert_eq!(
-        q,
-        Some(Quality { scale: 0.75 })
-    );
+    assert_eq!(q, Some(Quality { scale: 0.75 }));
 }
 
 #[test]

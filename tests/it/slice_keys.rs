@@ -125,6 +125,48 @@ fn the_sweep_button_makes_and_plays_the_slice_movie() {
 }
 
 #[test]
+fn a_sweep_keeps_the_users_keys_one_click_from_coming_back() {
+    let Some(mut h) = common::ui::harness(
+        "a_sweep_keeps_the_users_keys_one_click_from_coming_back",
+        [1280.0, 800.0],
+    ) else {
+        return;
+    };
+    // Three keys of the user's.
+    for t in [0.0, 1.0, 2.0] {
+        h.state_mut()
+            .apply(Action::Timeline(TimelineAction::Scrub(t)));
+        h.state_mut()
+            .apply(Action::Timeline(TimelineAction::AddKey));
+    }
+    h.run();
+    let mine = h.state().state().animation.clone();
+    assert_eq!(mine.keyframes.len(), 3);
+    h.get_by_label("Sweep h across the object")
+        .click_accesskit();
+    h.run_steps(3);
+    assert_eq!(h.state().state().animation.keyframes.len(), 2, "the sweep");
+    // The status bar says the keys are kept, and how to bring them back.
+    assert!(
+        h.state().status().contains("Your 3 key(s) are kept"),
+        "{}",
+        h.state().status()
+    );
+    h.get_by_label("Put back the animation the sweep replaced")
+        .click_accesskit();
+    h.run_steps(3);
+    assert_eq!(h.state().state().animation, mine);
+    assert_eq!(
+        h.state().status(),
+        "Put back the animation the sweep replaced."
+    );
+    assert!(
+        h.query_by_label("Put back the animation the sweep replaced")
+            .is_none()
+    );
+}
+
+#[test]
 fn an_exported_sweep_shows_the_section_moving() {
     if common::gpu::gpu_or_skip("an_exported_sweep_shows_the_section_moving").is_none() {
         return;

@@ -658,8 +658,8 @@ fn named_controls_explain_themselves_on_hover() {
 }
 
 #[test]
-fn f12_saves_the_view_at_the_export_size() {
-    let Some(mut h) = harness("f12_saves_the_view_at_the_export_size") else {
+fn f12_saves_the_view_at_its_own_size_named_by_mesh_and_time() {
+    let Some(mut h) = harness("f12_saves_the_view_at_its_own_size_named_by_mesh_and_time") else {
         return;
     };
     let dir = std::env::temp_dir().join(format!("hyperarc-f12-{}", std::process::id()));
@@ -677,8 +677,8 @@ fn f12_saves_the_view_at_the_export_size() {
     }
     let status = h.state().status().to_owned();
     assert!(
-        status.starts_with("Saved the view (120×80) to "),
-        "{status}"
+        !status.contains("(120×80)"),
+        "not the export size: {status}"
     );
     let png = std::fs::read_dir(&dir)
         .expect("dir")
@@ -687,8 +687,28 @@ fn f12_saves_the_view_at_the_export_size() {
         .find(|p| p.extension().is_some_and(|e| e == "png"))
         .expect("a PNG in the folder");
     assert!(status.contains(&png.display().to_string()), "{status}");
+    // hyperarc-<mesh>-<YYYY-MM-DD>-<HHMMSS>.png
+    let name = png.file_name().and_then(|n| n.to_str()).expect("a name");
+    let stamp = name
+        .strip_prefix("hyperarc-tesseract-")
+        .and_then(|s| s.strip_suffix(".png"))
+        .unwrap_or_else(|| panic!("{name}"));
+    let digits: String = stamp.chars().filter(char::is_ascii_digit).collect();
+    assert!(
+        stamp.len() == 17 && digits.len() == 14 && stamp.starts_with("20"),
+        "{name}"
+    );
     let img = image::open(&png).expect("a PNG").to_rgba8();
-    assert_eq!(img.dimensions(), (120, 80));
+    // The view: the window (1200 × 800 points, one pixel each) less its panels.
+    let (w, hgt) = img.dimensions();
+    assert!(
+        (500..1200).contains(&w) && (300..800).contains(&hgt),
+        "the view's own size: {w}×{hgt}"
+    );
+    assert!(
+        status.contains(&format!("({w}×{hgt})")),
+        "the status names the size: {status}"
+    );
     let bg = img.get_pixel(0, 0).0;
     let lit = img.pixels().filter(|p| p.0 != bg).count();
     assert!(lit > 500, "the tesseract is in it ({lit} pixels)");

@@ -45,10 +45,38 @@ fn dropping_a_mesh_opens_it_and_a_bad_one_keeps_the_open_mesh() {
     std::fs::write(&bad, "4OFF\n1 0 0 0\n0 0 NaN 0\n").expect("write");
     drop_file(&mut h, &bad);
     assert_eq!(h.state().mesh().vertices().len(), 24, "the open mesh stays");
-    // The refusal is in the status bar (the only place the app's messages go), as an
-    // error, in the theme's error colour.
-    h.get_by_label_contains("line 3");
+    // The refusal is in the status bar, as an error in the theme's error colour, and in
+    // a toast by the view, which stays until closed.
+    assert_eq!(h.get_all_by_label_contains("line 3").count(), 2);
     assert_eq!(h.state().status_message().level, Level::Error);
+    for _ in 0..3 {
+        h.step();
+    }
+    assert_eq!(
+        h.get_all_by_label_contains("line 3").count(),
+        2,
+        "the toast stays"
+    );
+    h.get_by_label("Close").click();
+    h.run();
+    assert_eq!(
+        h.get_all_by_label_contains("line 3").count(),
+        1,
+        "closed, the status bar keeps it"
+    );
+    // The log keeps both messages, newest first.
+    h.get_by_label_contains("Messages (").click();
+    h.run();
+    let log: Vec<String> = h
+        .get_all_by_label_contains("pened")
+        .filter_map(|n| {
+            n.accesskit_node()
+                .label()
+                .or_else(|| n.accesskit_node().value())
+        })
+        .collect();
+    assert!(log.iter().any(|l| l.starts_with("Opened")), "{log:?}");
+    assert!(log.iter().any(|l| l.starts_with("Not opened")), "{log:?}");
     assert!(
         h.state().status().starts_with("Not opened"),
         "{}",

@@ -45,7 +45,10 @@ fn the_window_benchmark_opens_on_the_mesh_and_prints_json() {
     );
     // The figures: the first second's worst frame is one of its frames (at
     // least the median), the scale is a preview's or full, the backend is named.
-    assert!(num("worst_first_second_ms") >= num("frame_ms_p50") * 0.5, "{v}");
+    assert!(
+        num("worst_first_second_ms") >= num("frame_ms_p50") * 0.5,
+        "{v}"
+    );
     assert!(num("first_frame_ms") > 0.0, "{v}");
     let scale = num("preview_scale");
     assert!([0.5, 0.75, 1.0].contains(&scale), "{v}");

@@ -45,6 +45,7 @@ impl Timeline {
             shown.mode = crate::scene::ViewMode::Slice;
         }
         shown.offset = lo as f32;
+        let before = state.animation.clone();
         let done = self.edit(state, controls, |a, sel| {
             *a = Animation::new(Interpolation::Slerp, vec![first, last]);
             a.slice = Some(shown);
@@ -54,9 +55,20 @@ impl Timeline {
             state.view.slice.mode = shown.mode;
             self.view.playhead = 0.0;
             self.toggle_play(state);
-            self.view.message = format!(
-                "Sweep: w = {lo:.2} to {hi:.2} in {seconds:.0} s (an ordinary animation: edit, save or export it)."
-            );
+            let kept = if before.keyframes.is_empty() {
+                String::new()
+            } else {
+                // The user's keys are kept aside, one click from coming back.
+                let n = before.keyframes.len();
+                self.recovered_over = Some(before);
+                self.view.can_discard_recovered = true;
+                self.view.replaced_by_sweep = true;
+                format!(" Your {n} key(s) are kept: \"Put back\" brings them back.")
+            };
+            self.tell(crate::state::Message::info(format!(
+                "Sweep: w = {lo:.2} to {hi:.2} in {seconds:.0} s (an ordinary animation: edit, \
+                 save or export it).{kept}"
+            )));
         }
     }
 
@@ -82,7 +94,7 @@ impl Timeline {
                 true
             }
             Err(e) => {
-                self.view.message = format!("Not changed: {e}");
+                self.tell(crate::state::Message::error(format!("Not changed: {e}")));
                 false
             }
         }
@@ -99,7 +111,9 @@ impl Timeline {
             .position(|k| (k.time - t).abs() < MIN_GAP)
         {
             self.view.selected = BTreeSet::from([k]);
-            self.view.message = format!("A key is already at {t:.2} s: Replace updates it.");
+            self.tell(crate::state::Message::warning(format!(
+                "A key is already at {t:.2} s: Replace updates it."
+            )));
             return;
         }
         let key = Self::key_from_view(state, t);
@@ -118,7 +132,7 @@ impl Timeline {
     /// Replaces the selected keys' orientation, projection and camera with the view's.
     pub fn replace_selected(&mut self, state: &mut ViewerState, controls: &mut Controls) {
         if self.view.selected.is_empty() {
-            self.view.message = "Select a key to replace.".into();
+            self.tell(crate::state::Message::warning("Select a key to replace."));
             return;
         }
         let view = Self::key_from_view(state, 0.0);
@@ -155,13 +169,17 @@ impl Timeline {
             .iter()
             .filter_map(|&i| state.animation.keyframes.get(i).cloned())
             .collect();
-        self.view.message = format!("Copied {} key(s).", self.clipboard.len());
+        self.view.can_paste = !self.clipboard.is_empty();
+        self.tell(crate::state::Message::info(format!(
+            "Copied {} key(s).",
+            self.clipboard.len()
+        )));
     }
 
     /// Pastes the copied keys with the first at the playhead, keeping their spacing.
     pub fn paste(&mut self, state: &mut ViewerState, controls: &mut Controls) {
         let Some(first) = self.clipboard.first().map(|k| k.time) else {
-            self.view.message = "Nothing copied.".into();
+            self.tell(crate::state::Message::warning("Nothing copied."));
             return;
         };
         let shift = self.view.playhead - first;

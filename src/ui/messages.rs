@@ -1,0 +1,91 @@
+//! How messages look: a line marked and coloured by its level, the error toast by the
+//! view, and the log window.
+
+use crate::state::{Level, Message};
+
+/// The level's colour in the current theme.
+fn color(ui: &egui::Ui, level: Level) -> egui::Color32 {
+    match level {
+        Level::Info => ui.visuals().text_color(),
+        Level::Warning => ui.visuals().warn_fg_color,
+        Level::Error => ui.visuals().error_fg_color,
+    }
+}
+
+/// The level's mark: a letter on its colour (the default fonts have no emoji).
+fn mark(ui: &mut egui::Ui, level: Level) {
+    let (letter, fill) = match level {
+        Level::Info => ("i", ui.visuals().selection.bg_fill),
+        Level::Warning => ("!", ui.visuals().warn_fg_color),
+        Level::Error => ("×", ui.visuals().error_fg_color),
+    };
+    ui.label(
+        egui::RichText::new(format!(" {letter} "))
+            .strong()
+            .color(egui::Color32::BLACK)
+            .background_color(fill),
+    );
+}
+
+/// A message marked and coloured by its level: errors in the theme's error colour,
+/// warnings in its warning colour.
+pub fn message_label(ui: &mut egui::Ui, m: &Message) -> egui::Response {
+    ui.horizontal(|ui| {
+        ui.spacing_mut().item_spacing.x = 4.0;
+        mark(ui, m.level);
+        ui.label(egui::RichText::new(&m.text).color(color(ui, m.level)))
+    })
+    .inner
+}
+
+/// An error by the view, at the top of `view`, until the user closes it (true) or a
+/// later message replaces it.
+pub fn error_toast(ctx: &egui::Context, view: egui::Rect, m: &Message) -> bool {
+    let mut closed = false;
+    let width = (view.width() - 32.0).clamp(120.0, 560.0);
+    egui::Area::new(egui::Id::unique("error toast"))
+        .order(egui::Order::Foreground)
+        .fixed_pos(egui::pos2(view.center().x - width / 2.0, view.top() + 12.0))
+        .show(ctx, |ui| {
+            egui::Frame::popup(ui.style()).show(ui, |ui| {
+                ui.set_width(width);
+                ui.horizontal(|ui| {
+                    mark(ui, m.level);
+                    ui.add(
+                        egui::Label::new(egui::RichText::new(&m.text).color(color(ui, m.level)))
+                            .wrap(),
+                    );
+                });
+                ui.horizontal(|ui| {
+                    closed = ui
+                        .button("Close")
+                        .on_hover_text("Close this message (the message log keeps it)")
+                        .clicked();
+                });
+            });
+        });
+    closed
+}
+
+/// The message log, newest first.
+pub fn messages_window<'a>(
+    ctx: &egui::Context,
+    open: &mut bool,
+    log: impl DoubleEndedIterator<Item = &'a Message>,
+) {
+    egui::Window::new("Messages")
+        .open(open)
+        .default_size([520.0, 320.0])
+        .show(ctx, |ui| {
+            egui::ScrollArea::vertical().show(ui, |ui| {
+                let mut any = false;
+                for m in log.rev() {
+                    message_label(ui, m);
+                    any = true;
+                }
+                if !any {
+                    ui.weak("Nothing said yet.");
+                }
+            });
+        });
+}
