@@ -144,14 +144,11 @@ pub fn style_ui(ui: &mut egui::Ui, style: &mut Style, cell_types: &[String]) {
         super::palette_legend(ui, *palette);
     } else {
         ui.horizontal(|ui| {
-            ui.color_edit_button_rgb(edge_color)
-                .on_hover_text("The edges' colour");
+            color_button(ui, edge_color).on_hover_text("The edges' colour");
             ui.label("edges");
-            ui.color_edit_button_rgb(face_color)
-                .on_hover_text("The faces' colour");
+            color_button(ui, face_color).on_hover_text("The faces' colour");
             ui.label("faces");
-            ui.color_edit_button_rgb(vertex_color)
-                .on_hover_text("The vertices' colour");
+            color_button(ui, vertex_color).on_hover_text("The vertices' colour");
             ui.label("vertices");
         });
     }
@@ -163,8 +160,7 @@ pub fn style_ui(ui: &mut egui::Ui, style: &mut Style, cell_types: &[String]) {
     ui.collapsing("Cells", |ui| cells_ui(ui, cells, cell_types));
     ui.collapsing("Lighting", |ui| lighting_ui(ui, lighting));
     ui.horizontal(|ui| {
-        ui.color_edit_button_rgb(background)
-            .on_hover_text("The view's background colour");
+        color_button(ui, background).on_hover_text("The view's background colour");
         ui.label("background");
     });
 }
@@ -308,4 +304,16 @@ fn depth_window_ui(ui: &mut egui::Ui, w_range: &mut [f32; 2]) {
         *hi = (*lo + 0.01).min(end);
         *lo = (*hi - 0.01).min(*lo);
     }
+}
+
+/// A colour button that writes the colour back only when the user changed it: egui's own
+/// writes back its HSVA round trip every frame (0.06 came back 0.060000010), so an
+/// untouched style no longer equalled its preset's and a big mesh kept the translucent look.
+fn color_button(ui: &mut egui::Ui, rgb: &mut [f32; 3]) -> egui::Response {
+    let mut edited = *rgb;
+    let response = ui.color_edit_button_rgb(&mut edited);
+    if response.changed() {
+        *rgb = edited;
+    }
+    response
 }

@@ -39,6 +39,7 @@ mod styles;
 mod tidy;
 mod ui_app;
 mod ui_controls;
+mod ui_defaults;
 mod ui_files;
 mod ui_gamepad;
 mod ui_help;
