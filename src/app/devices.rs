@@ -56,6 +56,11 @@ impl ViewerApp {
     pub(super) fn poll_devices(&mut self, ctx: &egui::Context) {
         let events = self.devices.mouse.poll();
         let connected = self.devices.mouse.connected();
+        self.edits.devices_seen |= connected
+            || !matches!(
+                self.devices.mouse.absent(),
+                spacenav::Absent::NoDaemon | spacenav::Absent::NotTried
+            );
         self.edits.device_status = match self.devices.mouse.absent() {
             _ if connected => "space mouse: connected (spacenavd)".into(),
             spacenav::Absent::NoDaemon | spacenav::Absent::NotTried => {
@@ -119,6 +124,7 @@ impl ViewerApp {
         });
         let events = pads.poll();
         let names = pads.pads();
+        self.edits.devices_seen |= !names.is_empty();
         self.edits.pad_status = match (pads.unavailable(), names.is_empty()) {
             (Some(why), _) => why,
             (None, true) => "gamepads: none plugged in".into(),

@@ -28,4 +28,8 @@ pub struct EditBuffers {
     pub pad_axes: [f32; 6],
     /// What the Devices section says of the gamepads.
     pub pad_status: String,
+    /// A space mouse daemon or a gamepad has been seen: the Devices section shows.
+    pub devices_seen: bool,
+    /// The side panel has been drawn once this run (it opens at the top).
+    pub panel_drawn: bool,
 }

@@ -59,38 +59,27 @@ pub fn side_panel(
     slice_counts: Option<(usize, usize, usize)>,
 ) -> Option<PanelAction> {
     let mut action = None;
-    egui::ScrollArea::vertical().show(ui, |ui| {
+    // A new run opens the panel at the top, wherever the last one left it.
+    let mut scroll = egui::ScrollArea::vertical();
+    if !std::mem::replace(&mut edits.panel_drawn, true) {
+        scroll = scroll.vertical_scroll_offset(0.0);
+    }
+    scroll.show(ui, |ui| {
         ui.heading("Hyperarc");
-        section(ui, "Mesh", |ui| {
+        // In the order of use; only Mesh and Rotation start open (egui remembers the rest).
+        section(ui, "Mesh", true, |ui| {
             mesh_section(ui, state, edits, file, &mut action);
         });
-        section(ui, "Rotation", |ui| {
+        section(ui, "Rotation", true, |ui| {
             super::rotation_panel::rotation_section(ui, state, edits, &mut action)
-        });
-        section(ui, "Readout", |ui| {
-            readout_section(ui, state.orientation(), edits, &mut action);
-            let lighting = &state.view.style.lighting;
-            if lighting.mode != crate::scene::LightingMode::None {
-                ui.label(super::view_settings::lighting_direction_text(
-                    &lighting.light,
-                ));
-            }
-        });
-        section(ui, "Bookmarks", |ui| {
-            bookmarks_section(ui, state, edits, &mut action);
         });
         let ViewSettings {
             projection,
-            camera,
+            camera: _,
             style,
             slice,
         } = &mut state.view;
-        section(ui, "Slice", |ui| {
-            if super::view_settings::slice_ui(ui, slice, slice_counts) {
-                action = Some(PanelAction::Sweep);
-            }
-        });
-        section(ui, "Projection 4D to 3D", |ui| {
+        section(ui, "Projection 4D to 3D", false, |ui| {
             super::view_settings::projection_ui(ui, projection);
             ui.label(super::display_panel::curve_note(
                 projection,
@@ -101,28 +90,8 @@ pub fn side_panel(
                 action = Some(PanelAction::SaveModel(format));
             }
         });
-        section(ui, "Camera", |ui| {
-            super::view_settings::camera_ui(ui, camera)
-        });
-        section(ui, "Display", |ui| {
-            ui.checkbox(&mut state.display.preview, "Preview while moving")
-                .on_hover_text(
-                    "While the view moves and frames run over 1/24 s, draw it cheaper \
-                     (no MSAA, a lower scale, edges only for big meshes); full again when it stops",
-                );
-            ui.checkbox(
-                &mut state.display.stats,
-                super::with_shortcut("Stats in the status bar", &super::Action::Stats),
-            )
-            .on_hover_text("Frames per second, frame time and the graphics adapter");
-            super::display_panel::stereo_choice(ui, &mut state.display);
-            super::display_panel::theme_choice(ui);
-        });
-        section(ui, "Devices", |ui| {
-            super::devices_panel::devices_ui(ui, &mut state.controls.device, edits);
-        });
         let preset = state.preset;
-        section(ui, "Style", |ui| {
+        section(ui, "Style", false, |ui| {
             ui.horizontal(|ui| {
                 for p in crate::scene::StylePreset::CHOICES {
                     if ui
@@ -139,7 +108,47 @@ pub fn side_panel(
             });
             super::view_settings::style_ui(ui, style, mesh.cell_types);
         });
-        section(ui, "Scene file", |ui| {
+        section(ui, "Slice", false, |ui| {
+            if super::view_settings::slice_ui(ui, slice, slice_counts) {
+                action = Some(PanelAction::Sweep);
+            }
+        });
+        section(ui, "Readout", false, |ui| {
+            readout_section(ui, state.orientation(), edits, &mut action);
+            let lighting = &state.view.style.lighting;
+            if lighting.mode != crate::scene::LightingMode::None {
+                ui.label(super::view_settings::lighting_direction_text(
+                    &lighting.light,
+                ));
+            }
+        });
+        section(ui, "Bookmarks", false, |ui| {
+            bookmarks_section(ui, state, edits, &mut action);
+        });
+        section(ui, "Camera", false, |ui| {
+            super::view_settings::camera_ui(ui, &mut state.view.camera)
+        });
+        section(ui, "Display", false, |ui| {
+            ui.checkbox(&mut state.display.preview, "Preview while moving")
+                .on_hover_text(
+                    "While the view moves and frames run over 1/24 s, draw it at a lower \
+                     scale (the same look); full again when it stops",
+                );
+            ui.checkbox(
+                &mut state.display.stats,
+                super::with_shortcut("Stats in the status bar", &super::Action::Stats),
+            )
+            .on_hover_text("Frames per second, frame time and the graphics adapter");
+            super::display_panel::stereo_choice(ui, &mut state.display);
+            super::display_panel::theme_choice(ui);
+        });
+        // Only with hardware to set up: a space mouse daemon or a gamepad seen.
+        if edits.devices_seen {
+            section(ui, "Devices", true, |ui| {
+                super::devices_panel::devices_ui(ui, &mut state.controls.device, edits);
+            });
+        }
+        section(ui, "Scene file", false, |ui| {
             scene_file_section(ui, &mut state.scene_path, &mut action);
         });
         ui.separator();
@@ -166,9 +175,9 @@ fn ok_color(ui: &egui::Ui) -> egui::Color32 {
     }
 }
 
-fn section(ui: &mut egui::Ui, title: &str, body: impl FnOnce(&mut egui::Ui)) {
+fn section(ui: &mut egui::Ui, title: &str, open: bool, body: impl FnOnce(&mut egui::Ui)) {
     egui::CollapsingHeader::new(title)
-        .default_open(true)
+        .default_open(open)
         .show(ui, body);
 }
 

@@ -41,3 +41,38 @@ pub fn drop_file(h: &mut Harness<'_, ViewerApp>, path: &Path) {
         .push(Arc::new(Dropped(path.to_path_buf())));
     h.run();
 }
+
+/// Opens the side panel's section `title` (only Mesh and Rotation start open) and runs
+/// until it settles; an open one stays open.
+pub fn open_section(h: &mut Harness<'_, ViewerApp>, title: &str) {
+    use egui_kittest::kittest::{NodeT as _, Queryable as _};
+    let clicked = match h
+        .get_all_by_label(title)
+        .find(|n| n.accesskit_node().data().is_expanded() == Some(false))
+    {
+        Some(n) => {
+            n.click_accesskit();
+            true
+        }
+        None => false,
+    };
+    if clicked {
+        h.run();
+    }
+}
+
+/// Opens every section of the side panel.
+pub fn open_all_sections(h: &mut Harness<'_, ViewerApp>) {
+    for title in [
+        "Projection 4D to 3D",
+        "Style",
+        "Slice",
+        "Readout",
+        "Bookmarks",
+        "Camera",
+        "Display",
+        "Scene file",
+    ] {
+        open_section(h, title);
+    }
+}

@@ -46,6 +46,7 @@ mod ui_help;
 mod ui_oogl;
 mod ui_open;
 mod ui_paint;
+mod ui_panel;
 mod ui_timeline;
 mod ui_tooltips;
 mod vectors;

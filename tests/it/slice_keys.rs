@@ -91,6 +91,7 @@ fn the_sweep_button_makes_and_plays_the_slice_movie() {
     ) else {
         return;
     };
+    common::ui::open_all_sections(&mut h);
     h.get_by_label("Sweep h across the object")
         .click_accesskit();
     // It plays, so the app keeps repainting: a few frames, not "until it settles".
@@ -132,6 +133,7 @@ fn a_sweep_keeps_the_users_keys_one_click_from_coming_back() {
     ) else {
         return;
     };
+    common::ui::open_all_sections(&mut h);
     // Three keys of the user's.
     for t in [0.0, 1.0, 2.0] {
         h.state_mut()

@@ -83,6 +83,7 @@ fn the_preset_buttons_and_the_culling_slider_work_in_the_window() {
     else {
         return;
     };
+    common::ui::open_all_sections(&mut h);
     h.state_mut().state_mut().view.style.edge_width = 4.0;
     h.get_by_label("Solid").click_accesskit();
     h.run();

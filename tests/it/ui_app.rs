@@ -45,6 +45,7 @@ fn starts_draws_and_a_nudge_turns_the_tesseract() {
     let Some(mut h) = harness("starts_draws_and_a_nudge_turns_the_tesseract") else {
         return;
     };
+    common::ui::open_all_sections(&mut h);
     assert!(!h.state().state().auto_rotate.on, "starts still");
     h.get_by_label("identity");
     let before = h.render().expect("render");
@@ -108,6 +109,7 @@ fn reset_restores_the_defaults() {
     let Some(mut h) = harness("reset_restores_the_defaults") else {
         return;
     };
+    common::ui::open_all_sections(&mut h);
     h.get_by_role_and_label(Role::SpinButton, "yw")
         .set_value_accesskit(-45.0);
     h.run();
@@ -220,6 +222,7 @@ fn the_theme_follows_the_system_unless_chosen() {
     let Some(mut h) = harness("the_theme_follows_the_system_unless_chosen") else {
         return;
     };
+    common::ui::open_all_sections(&mut h);
     h.get_by_label("system").click_accesskit();
     h.input_mut().system_theme = Some(egui::Theme::Light);
     h.run();
@@ -254,6 +257,7 @@ fn stereographic_curves_the_edges_and_reframes_the_camera() {
     let Some(mut h) = harness("stereographic_curves_the_edges_and_reframes_the_camera") else {
         return;
     };
+    common::ui::open_all_sections(&mut h);
     h.get_by_label_contains("Edges: straight (this projection");
     let before = h.state().state().view.camera.distance;
     h.get_by_label("Stereographic").click_accesskit();
@@ -304,6 +308,7 @@ fn the_view_shows_a_side_by_side_stereo_pair() {
     let Some(mut h) = harness("the_view_shows_a_side_by_side_stereo_pair") else {
         return;
     };
+    common::ui::open_all_sections(&mut h);
     let single = h.state().state().view.camera.distance;
     h.get_by_label("side by side").click_accesskit();
     h.run();
@@ -348,6 +353,7 @@ fn the_window_saves_the_projected_model() {
     let Some(mut h) = harness("the_window_saves_the_projected_model") else {
         return;
     };
+    common::ui::open_all_sections(&mut h);
     let dir = std::env::temp_dir().join(format!("hyperarc-ui-model-{}", std::process::id()));
     std::fs::create_dir_all(&dir).expect("dir");
     h.state_mut().set_export_dir(Some(dir.clone()));

@@ -293,6 +293,7 @@ fn typed_p_q_apply_and_invalid_entries_change_nothing() {
     let Some(mut h) = harness("typed_p_q_apply_and_invalid_entries_change_nothing") else {
         return;
     };
+    common::ui::open_all_sections(&mut h);
     h.key_press(egui::Key::T);
     h.run();
     let before = h.state().state().pose();
@@ -372,6 +373,7 @@ fn bookmarks_go_back_and_persist_in_the_state() {
     let Some(mut h) = harness("bookmarks_go_back_and_persist_in_the_state") else {
         return;
     };
+    common::ui::open_all_sections(&mut h);
     h.key_press(egui::Key::E);
     h.key_press(egui::Key::Y);
     h.run();
