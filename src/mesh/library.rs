@@ -17,6 +17,8 @@ pub struct LibraryEntry {
     pub diagram: Option<String>,
     /// Other names that open it: Bowers's short name, a Schläfli symbol.
     pub aliases: Vec<&'static str>,
+    /// Its English name ("rectified 600-cell"), where it has one beside its name.
+    pub english: Option<String>,
 }
 
 fn entry(family: &'static str, name: impl Into<String>, diagram: Option<String>) -> LibraryEntry {
@@ -50,7 +52,46 @@ fn entry(family: &'static str, name: impl Into<String>, diagram: Option<String>)
         name,
         diagram,
         aliases,
+        english: None,
     }
+}
+
+/// The regular polychoron a family's first node makes and the one its last node makes
+/// (its dual), in the names ringings are called by.
+fn family_bases(family: &str) -> Option<(&'static str, &'static str)> {
+    Some(match family {
+        "A4" => ("5-cell", "5-cell"),
+        "B4" => ("tesseract", "16-cell"),
+        "F4" => ("24-cell", "24-cell"),
+        "H4" => ("120-cell", "600-cell"),
+        _ => return None,
+    })
+}
+
+/// The English name of a ringing (`mask`, node 0 the lowest bit) of a linear family:
+/// Coxeter's and Johnson's operations on the first node's polychoron `p` or its dual `d`
+/// (for the self-dual 5-cell and 24-cell, `d` is `p`).
+fn ringing_name(family: &str, mask: u32) -> Option<String> {
+    // Reversed, a self-dual family's diagram is the same, so its ringings' names are.
+    let (p, d) = family_bases(family)?;
+    Some(match mask {
+        0b0001 => p.to_owned(),
+        0b1000 => d.to_owned(),
+        0b0010 => format!("rectified {p}"),
+        0b0100 => format!("rectified {d}"),
+        0b0011 => format!("truncated {p}"),
+        0b1100 => format!("truncated {d}"),
+        0b0101 => format!("cantellated {p}"),
+        0b1010 => format!("cantellated {d}"),
+        0b1001 => format!("runcinated {p}"),
+        0b0110 => format!("bitruncated {p}"),
+        0b0111 => format!("cantitruncated {p}"),
+        0b1110 => format!("cantitruncated {d}"),
+        0b1011 => format!("runcitruncated {p}"),
+        0b1101 => format!("runcitruncated {d}"),
+        0b1111 => format!("omnitruncated {p}"),
+        _ => return None,
+    })
 }
 
 /// Every ringing (1 to 15 as bits) of a linear diagram with branch labels `b`.
@@ -67,7 +108,9 @@ fn ringings(family: &'static str, b: [char; 3]) -> impl Iterator<Item = LibraryE
             b[2],
             node(3)
         );
-        entry(family, d.clone(), Some(d))
+        let mut e = entry(family, d.clone(), Some(d));
+        e.english = ringing_name(family, mask);
+        e
     })
 }
 
@@ -122,12 +165,14 @@ pub fn library() -> Vec<LibraryEntry> {
     out
 }
 
-/// Whether `entry` matches the typed `filter` (any case, in its name, an alias, its
-/// diagram or its family).
+/// Whether `entry` matches the typed `filter`, in any case: held in its name, an alias,
+/// its diagram or its family, or every typed word the start of a word of its names
+/// ("rect 600" finds the rectified 600-cell; "great grand stellated" its star form).
 #[must_use]
 pub fn matches(entry: &LibraryEntry, filter: &str) -> bool {
     let f = filter.trim().to_lowercase();
     f.is_empty()
+        || words_match(entry, &f)
         || entry.name.to_lowercase().contains(&f)
         || entry.aliases.iter().any(|a| a.contains(&f))
         || entry.family.to_lowercase().contains(&f)
@@ -135,4 +180,24 @@ pub fn matches(entry: &LibraryEntry, filter: &str) -> bool {
             .diagram
             .as_ref()
             .is_some_and(|d| d.to_lowercase().contains(&f))
+}
+
+/// Every word of `filter` (lower case) starts a word of the entry's names, English
+/// name and aliases, words split at spaces, hyphens and commas.
+fn words_match(entry: &LibraryEntry, filter: &str) -> bool {
+    let text = format!(
+        "{} {} {}",
+        entry.name,
+        entry.english.as_deref().unwrap_or(""),
+        entry.aliases.join(" ")
+    )
+    .to_lowercase();
+    let words: Vec<&str> = text
+        .split(|c: char| c.is_whitespace() || c == '-' || c == ',' || c == '(' || c == ')')
+        .filter(|w| !w.is_empty())
+        .collect();
+    filter
+        .split(|c: char| c.is_whitespace() || c == '-')
+        .filter(|w| !w.is_empty())
+        .all(|typed| words.iter().any(|w| w.starts_with(typed)))
 }

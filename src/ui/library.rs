@@ -18,14 +18,17 @@ pub fn library_ui(ui: &mut egui::Ui, lib: &mut LibraryView, shown: &mut bool) ->
                 ui.add(egui::TextEdit::singleline(&mut lib.filter).desired_width(160.0))
                     .labelled_by(l.id)
                     .on_hover_text(
-                        "Only forms whose name, short name, diagram or family holds this",
+                        "Forms by English name (word starts: \"rect 600\"), Bowers's short \
+                         name, diagram or family",
                     );
             });
             let mut family = "";
+            let mut any = false;
             for (e, f) in lib.entries.iter().zip(&lib.facts) {
                 if !crate::mesh::library_matches(e, &lib.filter) {
                     continue;
                 }
+                any = true;
                 if e.family != family {
                     family = e.family;
                     ui.strong(family);
@@ -55,6 +58,9 @@ pub fn library_ui(ui: &mut egui::Ui, lib: &mut LibraryView, shown: &mut bool) ->
                     {
                         open = Some(e.name.clone());
                     }
+                    if let Some(english) = &e.english {
+                        ui.label(english);
+                    }
                     if let Some(d) = &e.diagram
                         && d != &e.name
                     {
@@ -65,6 +71,9 @@ pub fn library_ui(ui: &mut egui::Ui, lib: &mut LibraryView, shown: &mut bool) ->
                     }
                     ui.weak(facts);
                 });
+            }
+            if !any {
+                ui.weak("No forms match: try an English name (\"rectified\", \"trunc\"), a short name or a diagram.");
             }
         });
     *shown = header.body_returned.is_some();

@@ -531,3 +531,32 @@ fn half_forms_of_the_tesseract_are_its_d4_forms() {
         );
     }
 }
+
+/// The library finds forms by their English names, by word starts, and names them.
+#[test]
+fn the_library_finds_forms_by_english_name_and_word_start() {
+    let lib = mesh::library();
+    let find = |f: &str| -> Vec<String> {
+        lib.iter()
+            .filter(|e| mesh::library_matches(e, f))
+            .map(|e| e.name.clone())
+            .collect()
+    };
+    let rox = lib.iter().find(|e| e.name == "o5o3x3o").expect("rox");
+    assert_eq!(rox.english.as_deref(), Some("rectified 600-cell"));
+    assert!(rox.aliases.contains(&"rox"), "{:?}", rox.aliases);
+    assert_eq!(find("rectified 600-cell"), ["o5o3x3o"]);
+    assert_eq!(find("rect 600"), ["o5o3x3o"]);
+    assert_eq!(find("truncated tesseract"), ["x4x3o3o"]);
+    // The 24-cell is self-dual: its diagram read backwards is the same form.
+    assert_eq!(find("cantellated 24-cell"), ["x3o4x3o", "o3x4o3x"]);
+    assert_eq!(find("omnitruncated 120"), ["x5x3x3x"]);
+    assert_eq!(
+        find("great grand stellated 120-cell"),
+        ["great-grand-stellated-120-cell"]
+    );
+    // "rect" and "trunc" find whole families of forms (they found nothing before).
+    assert!(find("rect").len() >= 8, "{:?}", find("rect"));
+    assert_eq!(find("trunc").len(), 8, "{:?}", find("trunc"));
+    assert!(find("no such form").is_empty());
+}

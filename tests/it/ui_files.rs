@@ -395,7 +395,7 @@ fn the_library_finds_star_polychora_by_bowers_name_with_their_density() {
     let Some(mut h) = harness("the_library_finds_star_polychora") else {
         return;
     };
-    open_library_and_find(&mut h, "120-cell");
+    open_library_and_find(&mut h, "stellated 120");
     h.run_steps(30);
     h.get_by_label_contains("120 V, 720 E, 720 F, 120 C; 120 × x5/2o5o; density 66");
     h.get_by_label_contains("gashi, {5/2,5,5/2}");
@@ -455,4 +455,35 @@ fn a_file_whose_name_is_not_utf8_or_reads_as_a_diagram_opens_as_a_file() {
         h.state().status()
     );
     let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// The library finds forms by English word starts, names them beside their Bowers names,
+/// and says so when nothing matches.
+#[test]
+fn the_library_finds_by_english_words_and_says_when_nothing_matches() {
+    let Some(mut h) = harness("the_library_finds_by_english_words") else {
+        return;
+    };
+    open_library_and_find(&mut h, "rect 600");
+    // The facts and thumbnail arrive over a few frames; the row settles after them.
+    h.run_steps(20);
+    h.get_by_label("rectified 600-cell");
+    h.get_by_label("o5o3x3o").click();
+    h.run();
+    assert_eq!(
+        h.state().mesh().vertices().len(),
+        720,
+        "the rectified 600-cell: {}",
+        h.state().status()
+    );
+    let find = h
+        .get_all_by_role(egui::accesskit::Role::TextInput)
+        .find(|n| n.accesskit_node().label().as_deref() == Some("Find"))
+        .expect("the filter");
+    find.focus();
+    h.run_steps(2);
+    h.key_press_modifiers(egui::Modifiers::COMMAND, egui::Key::A);
+    h.event(egui::Event::Text("no such form".into()));
+    h.run();
+    h.get_by_label_contains("No forms match");
 }
