@@ -62,7 +62,8 @@ impl ViewerApp {
         egui::Panel::left("side panel")
             .frame(unfilled(ui, egui::Frame::side_top_panel))
             .resizable(true)
-            .default_size(340.0)
+            // Narrower on a small window, so the view keeps most of it.
+            .default_size((ui.available_width() * 0.3).clamp(220.0, 340.0))
             .max_size(room.x.max(120.0))
             .show_collapsible(ui, &mut side_shown, |ui| {
                 action = crate::ui::side_panel(

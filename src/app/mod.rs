@@ -56,6 +56,9 @@ pub const WINDOW_MSAA: u32 = 4;
 
 const STORAGE_KEY: &str = "hyperarc-viewer-state";
 
+/// Windows less high than this start without an empty timeline, points.
+const SMALL_WINDOW_POINTS: f32 = 700.0;
+
 /// The viewer.
 pub struct ViewerApp {
     /// The editable state, which the panels edit.
@@ -266,6 +269,19 @@ impl ViewerApp {
         }
     }
 
+    /// A small window (under 700 points high) starts without the timeline while it holds
+    /// no keys, so the view keeps most of the window; the status bar says how to show it.
+    fn fit_small_window(&mut self, size: egui::Vec2) {
+        let d = &mut self.state.display;
+        if size.y < SMALL_WINDOW_POINTS && d.timeline && self.state.animation.keyframes.is_empty() {
+            d.timeline = false;
+            self.messages.say(crate::state::Message::info(
+                "A small window: the timeline is hidden for the view (the toolbar's Timeline, \
+                 or Tab twice, shows it).",
+            ));
+        }
+    }
+
     /// Chooses this frame's quality: the preview while the view moves and frames run
     /// slow, full quality (one more frame, refined) once it is still.
     fn pace(&mut self, ctx: &egui::Context, running: bool) -> crate::scene::preview::Quality {
@@ -333,6 +349,9 @@ impl eframe::App for ViewerApp {
             ui.ctx()
                 .send_viewport_cmd(egui::ViewportCommand::Fullscreen(!on));
         }
+        if !std::mem::replace(&mut self.window.laid_out, true) {
+            self.fit_small_window(ui.ctx().content_rect().size());
+        }
         let pose_before = self.state.pose();
         self.layout(ui, pose_before);
         for said in self.timeline.take_said() {
@@ -366,6 +385,12 @@ impl eframe::App for ViewerApp {
                 );
                 if let Some(reason) = self.window.view_failure.reason() {
                     view::say_view_failed(ui, &reason);
+                }
+                // Until dismissed (it is saved with the settings).
+                if !self.state.display.hint_dismissed
+                    && crate::ui::first_start_hint(ui.ctx(), ui.max_rect())
+                {
+                    self.state.display.hint_dismissed = true;
                 }
                 if let Some(toast) = self.messages.toast()
                     && crate::ui::error_toast(ui.ctx(), ui.max_rect(), toast)

@@ -56,6 +56,8 @@ pub struct WindowFacts {
     pub toggle_full_screen: bool,
     /// Ctrl+Q asked to close the window, until it has been told.
     pub quit: bool,
+    /// The first frame has been laid out (a small window's first look is chosen then).
+    pub laid_out: bool,
     /// Something outside turns the view every frame (the window benchmark's `BenchApp`):
     /// the app runs and previews as it does while moving.
     pub driven: bool,

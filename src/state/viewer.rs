@@ -97,7 +97,9 @@ impl Default for ControlSettings {
             controller: Controller::Arcball,
             default_mode: ArcballMode::Rot3,
             ball_radius: 0.9,
-            momentum: true,
+            // Off: a flick that keeps spinning surprised newcomers and made drags hard to
+            // teach with.
+            momentum: false,
             key_step_deg: 5.0,
             turn_light: false,
             device: crate::control::DeviceSettings::default(),
@@ -121,6 +123,8 @@ pub struct DisplaySettings {
     pub stereo: crate::scene::stereo::StereoMode,
     /// The angle between the eyes at the origin, degrees.
     pub eye_angle_deg: f32,
+    /// The first start's hint on the view (how to turn in 4D) was dismissed.
+    pub hint_dismissed: bool,
 }
 
 impl Default for DisplaySettings {
@@ -132,6 +136,7 @@ impl Default for DisplaySettings {
             timeline: true,
             stereo: crate::scene::stereo::StereoMode::Off,
             eye_angle_deg: crate::scene::stereo::DEFAULT_EYE_ANGLE_DEG,
+            hint_dismissed: false,
         }
     }
 }

@@ -89,3 +89,32 @@ pub fn messages_window<'a>(
             });
         });
 }
+
+/// The hint a first start shows on the view; true when the user dismissed it.
+pub fn first_start_hint(ctx: &egui::Context, view: egui::Rect) -> bool {
+    let mut dismissed = false;
+    let width = (view.width() - 32.0).clamp(160.0, 520.0);
+    egui::Area::new(egui::Id::unique("first start hint"))
+        .order(egui::Order::Foreground)
+        .fixed_pos(egui::pos2(
+            view.center().x - width / 2.0,
+            view.bottom() - 96.0,
+        ))
+        .show(ctx, |ui| {
+            egui::Frame::popup(ui.style()).show(ui, |ui| {
+                ui.set_width(width);
+                ui.add(
+                    egui::Label::new(
+                        "Drag: turn in 3D. Shift-drag: turn in 4D (w). Space: spin. \
+                         F1: every key.",
+                    )
+                    .wrap(),
+                );
+                dismissed = ui
+                    .button("Got it")
+                    .on_hover_text("Hide this hint (Help, F1, has it all)")
+                    .clicked();
+            });
+        });
+    dismissed
+}

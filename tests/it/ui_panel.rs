@@ -72,3 +72,53 @@ fn the_panel_opens_on_mesh_and_rotation_in_the_order_of_use() {
     assert!(open, "a pad plugged in: its section shows, open");
     h.get_by_label_contains("gamepads: Quiet Pad");
 }
+
+#[test]
+fn a_first_start_shows_how_to_turn_in_4d_until_dismissed() {
+    let Some(mut h) = common::ui::harness(
+        "a_first_start_shows_how_to_turn_in_4d_until_dismissed",
+        [1280.0, 800.0],
+    ) else {
+        return;
+    };
+    h.get_by_label_contains("Shift-drag: turn in 4D (w)");
+    h.get_by_label("Got it").click();
+    h.run();
+    assert!(
+        h.query_by_label_contains("Shift-drag: turn in 4D")
+            .is_none()
+    );
+    assert!(
+        h.state().state().display.hint_dismissed,
+        "kept with the settings"
+    );
+}
+
+#[test]
+fn a_small_window_starts_without_the_empty_timeline_and_says_so() {
+    let Some(h) = common::ui::harness(
+        "a_small_window_starts_without_the_empty_timeline_and_says_so",
+        [900.0, 600.0],
+    ) else {
+        return;
+    };
+    assert!(
+        !h.state().state().display.timeline,
+        "the view gets the room"
+    );
+    assert!(
+        h.state().status().contains("timeline is hidden"),
+        "{}",
+        h.state().status()
+    );
+    let Some(big) = common::ui::harness(
+        "a_small_window_starts_without_the_empty_timeline_and_says_so (1280 × 800)",
+        [1280.0, 800.0],
+    ) else {
+        return;
+    };
+    assert!(
+        big.state().state().display.timeline,
+        "a big window keeps it"
+    );
+}
