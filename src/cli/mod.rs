@@ -7,6 +7,7 @@ pub mod animate;
 pub mod bench;
 mod bench_library;
 mod bench_window;
+pub mod center;
 pub mod devices;
 pub mod keyframes;
 pub mod look;
@@ -89,6 +90,9 @@ pub enum Command {
     /// The mesh as the projection draws it, in 3D: vertices and edge polylines (curved in
     /// stereographic), as JSON.
     Project(project::ProjectArgs),
+    /// The orientation that brings a cell, face, edge or vertex to the 4D eye (the
+    /// shortest turn onto +w), as p and q.
+    Center(center::CenterArgs),
     /// Input devices: the space mouse (spacenavd) and gamepads; --watch shows their events.
     Devices(devices::DevicesArgs),
     /// Time the renderer offscreen against the 1-px and CPU-transform baselines.

@@ -27,6 +27,7 @@ mod matrix;
 mod plane;
 mod quat;
 mod rot4;
+mod turn_onto;
 mod wire;
 
 pub use arcball_maps::{arcball_doubled, arcball_simple};

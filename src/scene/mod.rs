@@ -14,6 +14,7 @@ mod mesh_source;
 pub mod model3;
 mod names;
 mod palette;
+pub mod pick;
 mod preset;
 pub mod preview;
 mod projection;

@@ -22,6 +22,7 @@ mod lighting;
 mod model3;
 mod off_files;
 mod oogl_files;
+mod pick;
 mod pipeline_sets;
 mod polychora;
 mod preview;

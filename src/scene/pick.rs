@@ -1,0 +1,355 @@
+//! Pointing at the object: which vertex, edge, face or cell of a mesh is drawn under a
+//! pixel, by the scene's own projection and camera (the CPU twin of the picture), what it
+//! is, and where its centre lies, for the turn that brings it to the 4D eye.
+//!
+//! Elements are numbered as `mesh export`'s 4OFF writes them: vertices, faces and cells in
+//! file order, edges in the mesh's edge order (each edge once, as `Mesh4::edges`).
+
+use glam::{Mat4, Vec2, Vec3, Vec4};
+
+use crate::math::Rot4;
+use crate::mesh::Mesh4;
+
+use super::ViewSettings;
+
+/// One element of a mesh.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Element {
+    /// A vertex, by index.
+    Vertex(usize),
+    /// An edge, by index.
+    Edge(usize),
+    /// A face (polygon), by index.
+    Face(usize),
+    /// A cell (polyhedron), by index.
+    Cell(usize),
+}
+
+impl Element {
+    /// "vertex", "edge", "face" or "cell".
+    #[must_use]
+    pub fn kind(&self) -> &'static str {
+        match self {
+            Self::Vertex(_) => "vertex",
+            Self::Edge(_) => "edge",
+            Self::Face(_) => "face",
+            Self::Cell(_) => "cell",
+        }
+    }
+
+    /// Its index among its kind.
+    #[must_use]
+    pub fn index(&self) -> usize {
+        match *self {
+            Self::Vertex(i) | Self::Edge(i) | Self::Face(i) | Self::Cell(i) => i,
+        }
+    }
+}
+
+/// Why an element cannot be named or turned to.
+#[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
+pub enum PickError {
+    /// The index is past the mesh's elements of that kind.
+    #[error("{kind} {index} does not exist: the mesh has {count} {kind}s (0 to {last})", last = count.saturating_sub(1))]
+    NoSuch {
+        /// vertex, edge, face or cell.
+        kind: &'static str,
+        /// The index asked for.
+        index: usize,
+        /// How many there are.
+        count: usize,
+    },
+    /// The element's centre is the origin, so it has no direction to turn to the eye.
+    #[error("the {0}'s centre is the centre of the object: it has no direction to turn to the eye")]
+    AtCentre(&'static str),
+}
+
+/// Checks that `e` exists in `mesh`.
+pub fn check(mesh: &Mesh4, e: Element) -> Result<(), PickError> {
+    let count = match e {
+        Element::Vertex(_) => mesh.vertices().len(),
+        Element::Edge(_) => mesh.edges().len(),
+        Element::Face(_) => mesh.faces().len(),
+        Element::Cell(_) => mesh.cells().len(),
+    };
+    if e.index() < count {
+        Ok(())
+    } else {
+        Err(PickError::NoSuch {
+            kind: e.kind(),
+            index: e.index(),
+            count,
+        })
+    }
+}
+
+/// The distinct vertices of face `f`'s polygon.
+fn face_vertices(mesh: &Mesh4, f: usize) -> &[u32] {
+    mesh.faces().get(f).map_or(&[], Vec::as_slice)
+}
+
+/// The distinct vertex indices of cell `c`.
+fn cell_vertices(mesh: &Mesh4, c: usize) -> Vec<u32> {
+    let mut ids: Vec<u32> = mesh
+        .cells()
+        .get(c)
+        .into_iter()
+        .flatten()
+        .flat_map(|&f| face_vertices(mesh, f as usize).iter().copied())
+        .collect();
+    ids.sort_unstable();
+    ids.dedup();
+    ids
+}
+
+fn mean(mesh: &Mesh4, ids: &[u32]) -> Vec4 {
+    let v = mesh.vertices();
+    ids.iter()
+        .filter_map(|&i| v.get(i as usize))
+        .copied()
+        .sum::<Vec4>()
+        / ids.len().max(1) as f32
+}
+
+/// The element's centre in the mesh's own coordinates: the vertex, the edge's midpoint,
+/// the mean of a face's or a cell's vertices.
+pub fn centre(mesh: &Mesh4, e: Element) -> Result<Vec4, PickError> {
+    check(mesh, e)?;
+    Ok(match e {
+        Element::Vertex(i) => mesh.vertices()[i],
+        Element::Edge(i) => {
+            let [a, b] = mesh.edges()[i];
+            mean(mesh, &[a, b])
+        }
+        Element::Face(i) => mean(mesh, face_vertices(mesh, i)),
+        Element::Cell(i) => mean(mesh, &cell_vertices(mesh, i)),
+    })
+}
+
+/// The shortest turn, applied after `rot`, that brings the element's centre onto the +w
+/// axis (toward the perspective eye), and its angle in degrees: a simple rotation in the
+/// plane of the rotated centre and +w.
+pub fn turn_to_eye(mesh: &Mesh4, e: Element, rot: &Rot4) -> Result<(Rot4, f64), PickError> {
+    let c = centre(mesh, e)?;
+    let world = rot.rotate(c.as_dvec4());
+    if world.length() < 1e-9 * f64::from(mesh.circumradius().max(1e-30)) {
+        return Err(PickError::AtCentre(e.kind()));
+    }
+    let (turn, angle) =
+        Rot4::turn_onto(world, glam::DVec4::W).map_err(|_| PickError::AtCentre(e.kind()))?;
+    Ok((turn, angle.to_degrees()))
+}
+
+/// The cells each face belongs to.
+fn face_cells(mesh: &Mesh4) -> Vec<Vec<usize>> {
+    let mut out = vec![Vec::new(); mesh.faces().len()];
+    for (c, cell) in mesh.cells().iter().enumerate() {
+        for &f in cell {
+            if let Some(list) = out.get_mut(f as usize) {
+                list.push(c);
+            }
+        }
+    }
+    out
+}
+
+/// What a sentence says of the element: its kind and index, then its facts.
+pub fn describe(mesh: &Mesh4, e: Element) -> Result<String, PickError> {
+    let c = centre(mesh, e)?;
+    let at = format!("({:.3}, {:.3}, {:.3}, {:.3})", c.x, c.y, c.z, c.w);
+    Ok(match e {
+        Element::Vertex(i) => {
+            let degree = mesh
+                .edges()
+                .iter()
+                .filter(|[a, b]| *a as usize == i || *b as usize == i)
+                .count();
+            format!("vertex {i} at {at}, on {degree} edges")
+        }
+        Element::Edge(i) => {
+            let [a, b] = mesh.edges()[i];
+            let v = mesh.vertices();
+            let length = (v[a as usize] - v[b as usize]).length();
+            format!("edge {i} from vertex {a} to {b}, length {length:.4}, centre {at}")
+        }
+        Element::Face(i) => {
+            let n = face_vertices(mesh, i).len();
+            let cells = face_cells(mesh).get(i).cloned().unwrap_or_default();
+            let of = match cells.as_slice() {
+                [] => String::new(),
+                [a] => format!(", of cell {a}"),
+                [a, b, ..] => format!(", between cells {a} and {b}"),
+            };
+            format!("face {i}, a {n}-gon{of}, centre {at}")
+        }
+        Element::Cell(i) => {
+            let frames = mesh.cell_frames();
+            let n = frames.get(i).map_or(Vec4::ZERO, |f| f.1);
+            let t = mesh.cell_type(i) as usize;
+            let type_name = mesh
+                .cell_type_names()
+                .get(t)
+                .map_or_else(|| format!("type {t}"), Clone::clone);
+            let faces = mesh.cells()[i].len();
+            let per_face = face_cells(mesh);
+            let mut neighbours: Vec<usize> = mesh.cells()[i]
+                .iter()
+                .filter_map(|&f| per_face.get(f as usize))
+                .flatten()
+                .copied()
+                .filter(|&c| c != i)
+                .collect();
+            neighbours.sort_unstable();
+            neighbours.dedup();
+            format!(
+                "cell {i}, a {type_name} ({faces} faces), centre {at}, normal ({:.3}, {:.3}, \
+                 {:.3}, {:.3}), {} neighbours",
+                n.x,
+                n.y,
+                n.z,
+                n.w,
+                neighbours.len()
+            )
+        }
+    })
+}
+
+/// A vertex as the picture has it: its pixel (x right, y down) and its depth (smaller is
+/// nearer), or `None` behind the 4D or the 3D eye.
+fn screen_point(view: &ViewSettings, clip: &Mat4, size: Vec2, world: Vec4) -> Option<(Vec2, f32)> {
+    let p: Vec3 = view.projection.view3_from_world4(world)?;
+    let c = *clip * p.extend(1.0);
+    if c.w <= 0.0 {
+        return None;
+    }
+    let ndc = Vec2::new(c.x, c.y) / c.w;
+    Some((
+        Vec2::new((ndc.x + 1.0) * 0.5 * size.x, (1.0 - ndc.y) * 0.5 * size.y),
+        c.z / c.w,
+    ))
+}
+
+/// The distance from `p` to the segment `a`–`b`, and where along it (0 to 1).
+fn segment_distance(p: Vec2, a: Vec2, b: Vec2) -> (f32, f32) {
+    let d = b - a;
+    let t = if d.length_squared() > 0.0 {
+        ((p - a).dot(d) / d.length_squared()).clamp(0.0, 1.0)
+    } else {
+        0.0
+    };
+    ((a + d * t - p).length(), t)
+}
+
+/// Barycentric weights of `p` in triangle `a b c`, when it is inside.
+fn inside(p: Vec2, a: Vec2, b: Vec2, c: Vec2) -> Option<[f32; 3]> {
+    let area = (b - a).perp_dot(c - a);
+    if area.abs() < 1e-12 {
+        return None;
+    }
+    let wa = (b - p).perp_dot(c - p) / area;
+    let wb = (c - p).perp_dot(a - p) / area;
+    let wc = 1.0 - wa - wb;
+    (wa >= 0.0 && wb >= 0.0 && wc >= 0.0).then_some([wa, wb, wc])
+}
+
+/// The element drawn under pixel `at` (x right, y down, in the picture's pixels) of a
+/// `size` picture of `mesh` seen as `view` at `rot`, with `ppp` pixels per point (line
+/// widths and dots are in points): the nearest vertex within reach when vertices are drawn,
+/// else the nearest edge within reach when edges are, else the front-most face under the
+/// pixel, named by its front cell when the mesh has cells. Edges are taken straight (a
+/// curved edge's chord). `None` over the background.
+#[must_use]
+pub fn pick(
+    mesh: &Mesh4,
+    rot: &Rot4,
+    view: &ViewSettings,
+    size: [u32; 2],
+    ppp: f32,
+    at: Vec2,
+) -> Option<Element> {
+    let size_v = Vec2::new(size[0].max(1) as f32, size[1].max(1) as f32);
+    let clip = view.camera.clip_from_view3(size_v.x / size_v.y);
+    let scale = 1.0 / mesh.circumradius().max(f32::MIN_POSITIVE);
+    let screen: Vec<Option<(Vec2, f32)>> = mesh
+        .vertices()
+        .iter()
+        .map(|&v| screen_point(view, &clip, size_v, rot.rotate_f32(v * scale)))
+        .collect();
+    let style = &view.style;
+    let ppp = if ppp.is_finite() && ppp > 0.0 {
+        ppp
+    } else {
+        1.0
+    };
+    if style.vertices {
+        let reach = (0.5 * style.vertex_size * ppp + 3.0).max(6.0);
+        let nearest = screen
+            .iter()
+            .enumerate()
+            .filter_map(|(i, s)| s.map(|(p, z)| (i, (p - at).length(), z)))
+            .filter(|&(_, d, _)| d <= reach)
+            .min_by(|a, b| a.1.total_cmp(&b.1).then(a.2.total_cmp(&b.2)));
+        if let Some((i, _, _)) = nearest {
+            return Some(Element::Vertex(i));
+        }
+    }
+    if style.edges {
+        let reach = (0.5 * style.edge_width * ppp + 3.0).max(4.0);
+        let nearest = mesh
+            .edges()
+            .iter()
+            .enumerate()
+            .filter_map(|(i, &[a, b])| {
+                let (pa, za) = screen.get(a as usize).copied().flatten()?;
+                let (pb, zb) = screen.get(b as usize).copied().flatten()?;
+                let (d, t) = segment_distance(at, pa, pb);
+                (d <= reach).then_some((i, d, za + (zb - za) * t))
+            })
+            .min_by(|a, b| a.1.total_cmp(&b.1).then(a.2.total_cmp(&b.2)));
+        if let Some((i, _, _)) = nearest {
+            return Some(Element::Edge(i));
+        }
+    }
+    let front = front_face(mesh, &screen, at)?;
+    if mesh.cells().is_empty() {
+        return Some(Element::Face(front));
+    }
+    // Of the face's cells, the one whose centre is nearer the camera is in front.
+    let cells = face_cells(mesh);
+    let depth_of = |c: usize| {
+        let centre = mean(mesh, &cell_vertices(mesh, c));
+        screen_point(view, &clip, size_v, rot.rotate_f32(centre * scale)).map_or(f32::MAX, |s| s.1)
+    };
+    cells
+        .get(front)
+        .into_iter()
+        .flatten()
+        .copied()
+        .min_by(|&a, &b| depth_of(a).total_cmp(&depth_of(b)))
+        .map_or(Some(Element::Face(front)), |c| Some(Element::Cell(c)))
+}
+
+/// The face whose projection covers `at` nearest the camera.
+fn front_face(mesh: &Mesh4, screen: &[Option<(Vec2, f32)>], at: Vec2) -> Option<usize> {
+    let mut best: Option<(usize, f32)> = None;
+    for (f, face) in mesh.faces().iter().enumerate() {
+        let pts: Option<Vec<(Vec2, f32)>> = face
+            .iter()
+            .map(|&i| screen.get(i as usize).copied().flatten())
+            .collect();
+        let Some(pts) = pts else { continue };
+        let Some(&(a, za)) = pts.first() else {
+            continue;
+        };
+        for w in pts.windows(2).skip(1) {
+            let [(b, zb), (c, zc)] = [w[0], w[1]];
+            if let Some([wa, wb, wc]) = inside(at, a, b, c) {
+                let z = wa * za + wb * zb + wc * zc;
+                if best.is_none_or(|(_, bz)| z < bz) {
+                    best = Some((f, z));
+                }
+            }
+        }
+    }
+    best.map(|(f, _)| f)
+}

@@ -1,0 +1,289 @@
+//! Pointing at the object: the CPU pick names the vertex, edge or cell under a pixel and
+//! agrees with the GPU picture about what is drawn; `center` brings an element to the 4D
+//! eye by the shortest, simple turn, checked against a reference computed here.
+
+use crate::common;
+
+use glam::{DVec4, Vec2, Vec4};
+use hyperarc::math::{Plane, Rot4, RotationKind};
+use hyperarc::mesh::{self, Mesh4};
+use hyperarc::render::HeadlessRender;
+use hyperarc::scene::Scene;
+use hyperarc::scene::pick::{self, Element};
+
+const W: u32 = 320;
+const H: u32 = 240;
+
+fn generic() -> Rot4 {
+    let r = |p, d: f64| Rot4::from_plane_angle(p, d.to_radians()).expect("finite");
+    r(Plane::Xw, 25.0) * r(Plane::Yz, 35.0) * r(Plane::Zw, 15.0)
+}
+
+/// A scene framed on `mesh` at `rot`, as the window frames it.
+fn framed_scene(mesh: &Mesh4, rot: &Rot4) -> Scene {
+    let mut scene = Scene::default();
+    scene.camera.distance = hyperarc::scene::framing::framed_distance(
+        mesh,
+        rot,
+        &scene.projection,
+        &scene.camera,
+        W as f32 / H as f32,
+    );
+    scene
+}
+
+/// Where the test's own projection (tests/common/screen.rs) puts model point `v`.
+fn pixel_of(scene: &Scene, mesh: &Mesh4, rot: &Rot4, v: Vec4) -> Vec2 {
+    let world = rot.rotate_f32(v / mesh.circumradius());
+    let (x, y) = common::screen::image_point(scene, [W, H], world);
+    Vec2::new(x, y)
+}
+
+#[test]
+fn a_vertex_and_an_edge_are_picked_where_they_are_drawn() {
+    let m = mesh::tesseract();
+    let rot = generic();
+    let scene = framed_scene(&m, &rot);
+    let view = scene.view();
+    for (i, &v) in m.vertices().iter().enumerate() {
+        let at = pixel_of(&scene, &m, &rot, v) + Vec2::new(1.5, -1.0);
+        assert_eq!(
+            pick::pick(&m, &rot, &view, [W, H], 1.0, at),
+            Some(Element::Vertex(i))
+        );
+    }
+    // An edge at its middle (far from its ends), when no other edge crosses there.
+    let mut checked = 0;
+    for (i, &[a, b]) in m.edges().iter().enumerate() {
+        let mid = (m.vertices()[a as usize] + m.vertices()[b as usize]) * 0.5;
+        let at = pixel_of(&scene, &m, &rot, mid);
+        let hit = pick::pick(&m, &rot, &view, [W, H], 1.0, at);
+        // A vertex drawn over this edge's middle takes the click, as it should.
+        if let Some(Element::Vertex(v)) = hit {
+            let pv = pixel_of(&scene, &m, &rot, m.vertices()[v]);
+            assert!((pv - at).length() < 8.0, "vertex {v} at edge {i}'s middle");
+            continue;
+        }
+        if matches!(hit, Some(Element::Edge(_))) {
+            checked += 1;
+            let Some(Element::Edge(j)) = hit else {
+                unreachable!()
+            };
+            if j != i {
+                // Another edge crosses this midpoint on screen: both must pass it.
+                let [c, d] = m.edges()[j];
+                let (pc, pd) = (
+                    pixel_of(&scene, &m, &rot, m.vertices()[c as usize]),
+                    pixel_of(&scene, &m, &rot, m.vertices()[d as usize]),
+                );
+                let t = ((at - pc).dot(pd - pc) / (pd - pc).length_squared()).clamp(0.0, 1.0);
+                assert!(
+                    (pc + (pd - pc) * t - at).length() < 6.0,
+                    "edge {j} at edge {i}'s middle"
+                );
+                continue;
+            }
+        }
+        assert_eq!(hit, Some(Element::Edge(i)), "edge {i}'s middle");
+    }
+    assert!(checked >= 24, "{checked} of 32 edges checked");
+}
+
+#[test]
+fn the_cpu_pick_agrees_with_the_gpu_picture_on_what_is_drawn() {
+    for name in ["tesseract", "24-cell", "x3o3x3o"] {
+        let m = mesh::builtin(name).expect("mesh");
+        let Some(r) = common::gpu::gpu_or_skip("the_cpu_pick_agrees_with_the_gpu_picture")
+            .map(|_| HeadlessRender::new(false, &m).expect("renderer"))
+        else {
+            return;
+        };
+        let rot = generic();
+        let scene = framed_scene(&m, &rot);
+        let view = scene.view();
+        let rgba = r.render(&view, &rot, [W, H]).expect("render");
+        let bg = scene.style.background.map(|c| (c * 255.0).round() as i32);
+        let drawn = |x: u32, y: u32| {
+            let i = 4 * (y * W + x) as usize;
+            (0..3).any(|c| (i32::from(rgba[i + c]) - bg[c]).abs() > 12)
+        };
+        // Pixels on a grid, away from the antialiased rims of what is drawn: a pixel is
+        // judged where its whole 5 × 5 neighbourhood agrees on the GPU.
+        let (mut judged, mut wrong) = (0, 0);
+        for y in (4..H - 4).step_by(7) {
+            for x in (4..W - 4).step_by(7) {
+                let here = drawn(x, y);
+                let uniform = (x - 2..=x + 2).all(|a| (y - 2..=y + 2).all(|b| drawn(a, b) == here));
+                if !uniform {
+                    continue;
+                }
+                judged += 1;
+                let at = Vec2::new(x as f32 + 0.5, y as f32 + 0.5);
+                let hit = pick::pick(&m, &rot, &view, [W, H], 1.0, at);
+                if hit.is_some() != here {
+                    wrong += 1;
+                }
+            }
+        }
+        assert!(judged > 500, "{name}: {judged} pixels judged");
+        assert!(
+            wrong * 100 <= judged,
+            "{name}: the pick and the picture disagree on {wrong} of {judged} pixels"
+        );
+    }
+}
+
+#[test]
+fn a_face_pick_names_the_front_cell_and_the_background_nothing() {
+    let m = mesh::tesseract();
+    let rot = generic();
+    let scene = framed_scene(&m, &rot);
+    let view = scene.view();
+    // Inside the projected tesseract, away from its edges and dots, a cell is named.
+    let mut cells = std::collections::BTreeSet::new();
+    for y in (0..H).step_by(5) {
+        for x in (0..W).step_by(5) {
+            let at = Vec2::new(x as f32, y as f32);
+            if let Some(Element::Cell(c)) = pick::pick(&m, &rot, &view, [W, H], 1.0, at) {
+                assert!(c < 8);
+                cells.insert(c);
+            }
+        }
+    }
+    // A generic 3D view of the projected hull shows three of its faces, one cell each.
+    assert!(cells.len() >= 3, "the front cells are found: {cells:?}");
+    assert_eq!(
+        pick::pick(&m, &rot, &view, [W, H], 1.0, Vec2::new(1.0, 1.0)),
+        None,
+        "the corner is background"
+    );
+}
+
+#[test]
+fn center_lands_the_element_on_plus_w_by_the_shortest_simple_turn() {
+    let meshes = ["tesseract", "120-cell", "x3o3x3o", "24-cell"];
+    let starts = [Rot4::IDENTITY, generic(), generic() * generic()];
+    for name in meshes {
+        let m = mesh::builtin(name).expect("mesh");
+        let picks = [
+            Element::Cell(m.cells().len() - 1),
+            Element::Face(m.faces().len() / 2),
+            Element::Edge(m.edges().len() / 3),
+            Element::Vertex(1),
+        ];
+        for rot in &starts {
+            for e in picks {
+                let (turn, angle_deg) = pick::turn_to_eye(&m, e, rot).expect("turn");
+                // The reference: the centre as the test computes it, rotated, and the
+                // angle between it and +w.
+                let ids: Vec<u32> = match e {
+                    Element::Vertex(i) => vec![i as u32],
+                    Element::Edge(i) => m.edges()[i].to_vec(),
+                    Element::Face(i) => m.faces()[i].clone(),
+                    Element::Cell(i) => {
+                        let mut v: Vec<u32> = m.cells()[i]
+                            .iter()
+                            .flat_map(|&f| m.faces()[f as usize].clone())
+                            .collect();
+                        v.sort_unstable();
+                        v.dedup();
+                        v
+                    }
+                };
+                let c: DVec4 = ids
+                    .iter()
+                    .map(|&i| m.vertices()[i as usize].as_dvec4())
+                    .sum::<DVec4>()
+                    / ids.len() as f64;
+                let seen = rot.rotate(c).normalize();
+                let want_deg = seen.w.clamp(-1.0, 1.0).acos().to_degrees();
+                // The centre is summed in f32, as the mesh stores it.
+                assert!(
+                    (angle_deg - want_deg).abs() < 1e-4,
+                    "{name} {e:?}: {angle_deg} against {want_deg}"
+                );
+                let landed = (turn * *rot).rotate(c).normalize();
+                assert!(
+                    (landed - DVec4::W).length() < 1e-6,
+                    "{name} {e:?}: the centre lands on +w ({landed:?})"
+                );
+                let d = turn.decompose();
+                assert!(
+                    matches!(d.kind, RotationKind::Simple | RotationKind::Identity),
+                    "{name} {e:?}: a simple turn ({:?})",
+                    d.kind
+                );
+                assert!(
+                    (d.angles[0].to_degrees() - want_deg).abs() < 1e-4 && d.angles[1].abs() < 1e-6,
+                    "{name} {e:?}: by the angle between them ({:?})",
+                    d.angles
+                );
+            }
+        }
+    }
+}
+
+#[test]
+fn bad_elements_are_refused_with_the_valid_range() {
+    let m = mesh::tesseract();
+    let e = pick::turn_to_eye(&m, Element::Cell(8), &Rot4::IDENTITY).expect_err("no cell 8");
+    assert_eq!(
+        e.to_string(),
+        "cell 8 does not exist: the mesh has 8 cells (0 to 7)"
+    );
+    assert!(pick::describe(&m, Element::Edge(32)).is_err());
+    let d = pick::describe(&m, Element::Cell(0)).expect("cell 0");
+    assert!(d.starts_with("cell 0, a "), "{d}");
+    assert!(d.contains("6 faces") && d.contains("6 neighbours"), "{d}");
+}
+
+#[test]
+fn the_center_command_prints_p_q_and_the_angle_and_refuses_bad_input() {
+    let bin = env!("CARGO_BIN_EXE_hyperarc");
+    let out = std::process::Command::new(bin)
+        .args(["center", "--mesh", "tesseract", "--vertex", "0", "--json"])
+        .output()
+        .expect("runs");
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).expect("one JSON object");
+    // Vertex 0 of the tesseract is (−½, −½, −½, −½): 120° from +w.
+    assert!(
+        (v["angle_deg"].as_f64().expect("angle") - 120.0).abs() < 1e-9,
+        "{v}"
+    );
+    let q = |k: &str| {
+        let o = &v[k];
+        glam::DQuat::from_xyzw(
+            o["x"].as_f64().expect("x"),
+            o["y"].as_f64().expect("y"),
+            o["z"].as_f64().expect("z"),
+            o["w"].as_f64().expect("w"),
+        )
+    };
+    let r = Rot4::from_pair(q("p"), q("q")).expect("unit");
+    let landed = r.rotate(DVec4::new(-0.5, -0.5, -0.5, -0.5)).normalize();
+    assert!((landed - DVec4::W).length() < 1e-9, "{landed:?}");
+    for (args, says) in [
+        (
+            vec!["--cell", "9"],
+            "cell 9 does not exist: the mesh has 8 cells (0 to 7)",
+        ),
+        (vec![], "name the element"),
+        (vec!["--cell", "1", "--vertex", "2"], "name one element"),
+    ] {
+        let out = std::process::Command::new(bin)
+            .args(["center", "--mesh", "tesseract"])
+            .args(&args)
+            .output()
+            .expect("runs");
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert!(
+            !out.status.success() && err.contains(says),
+            "{args:?}: {err}"
+        );
+    }
+}
