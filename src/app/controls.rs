@@ -192,6 +192,13 @@ impl Controls {
         self.snap = Some((from, nearest_axis_aligned(&from), 0.0));
     }
 
+    /// Glides, animated as the snap is, to `to` (one undo step).
+    pub fn glide_to(&mut self, state: &ViewerState, to: Rot4) {
+        self.momentum = None;
+        self.record(state);
+        self.snap = Some((state.orientation(), to, 0.0));
+    }
+
     /// Turns by `step_deg` in `plane` (a key press; one undo step).
     pub fn key_step(&mut self, state: &mut ViewerState, plane: Plane, step_deg: f64) {
         self.stop_motion();

@@ -25,6 +25,7 @@ mod open_mesh;
 mod pacing;
 mod panel_paint;
 mod persist;
+mod point;
 mod slice;
 mod timeline;
 mod timeline_actions;
@@ -374,7 +375,7 @@ impl eframe::App for ViewerApp {
         egui::CentralPanel::default()
             .frame(egui::Frame::NONE)
             .show(ui, |ui| {
-                view::scene_view(
+                let click = view::scene_view(
                     ui,
                     &mut self.state,
                     &mut self.controls,
@@ -383,6 +384,9 @@ impl eframe::App for ViewerApp {
                     &ghosts,
                     quality,
                 );
+                if let Some(click) = click {
+                    self.point_at(click);
+                }
                 if let Some(reason) = self.window.view_failure.reason() {
                     view::say_view_failed(ui, &reason);
                 }

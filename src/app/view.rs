@@ -113,7 +113,20 @@ impl egui_wgpu::CallbackTrait for SceneCallback {
     }
 }
 
-/// The 3D view filling the given ui.
+/// A click on the view without a drag: where, in the picture's pixels at full scale.
+#[derive(Clone, Copy, Debug)]
+pub struct ViewClick {
+    /// The pixel (x right, y down) in the view's picture.
+    pub at_px: glam::Vec2,
+    /// The picture's size in pixels.
+    pub size_px: [u32; 2],
+    /// Pixels per point.
+    pub ppp: f32,
+    /// Ctrl (Cmd) was held: bring what is there to the 4D eye.
+    pub command: bool,
+}
+
+/// The 3D view filling the given ui; returns a click on it, if there was one.
 pub fn scene_view(
     ui: &mut egui::Ui,
     state: &mut ViewerState,
@@ -122,7 +135,7 @@ pub fn scene_view(
     mesh_key: u64,
     ghosts: &[crate::math::Rot4],
     quality: crate::scene::preview::Quality,
-) {
+) -> Option<ViewClick> {
     let rect = ui.available_rect_before_wrap();
     // The view's edges belong to the panels' resize handles: a drag there resizes a
     // panel instead of turning the object.
@@ -145,8 +158,18 @@ pub fn scene_view(
     ];
     if size_px[0] == 0 || size_px[1] == 0 {
         // Minimised or squeezed to nothing: there is nothing to draw into.
-        return;
+        return None;
     }
+    let click = response
+        .clicked()
+        .then(|| response.interact_pointer_pos())
+        .flatten()
+        .map(|pos| ViewClick {
+            at_px: glam::Vec2::new((pos.x - rect.min.x) * ppp, (pos.y - rect.min.y) * ppp),
+            size_px,
+            ppp,
+            command: ui.input(|i| i.modifiers.command),
+        });
     let rot = state.orientation();
     let view = &state.view;
     let trace = view.slice.trace;
@@ -228,6 +251,7 @@ pub fn scene_view(
             .add(egui_wgpu::Callback::new_paint_callback(pane_rect, callback));
     }
     draw_feedback(ui, state, controls, ball);
+    click
 }
 
 /// The arcball's circle(s) and the arc from the press point while dragging, and the two

@@ -382,6 +382,14 @@ pub const POINTER_BINDINGS: &[(&str, &str)] = &[
         "hold C while dragging",
         "snap to the nearest coordinate plane (isoclinic: nearest axis)",
     ),
+    (
+        "click",
+        "name the vertex, edge or cell under the pointer, in the status bar",
+    ),
+    (
+        "Ctrl + click",
+        "bring it to the 4D eye: the shortest turn that puts its centre on +w (one undo step)",
+    ),
     ("right drag", "orbit the 3D camera"),
     ("wheel", "zoom the 3D camera"),
     (

@@ -105,8 +105,8 @@ pub fn first_start_hint(ctx: &egui::Context, view: egui::Rect) -> bool {
                 ui.set_width(width);
                 ui.add(
                     egui::Label::new(
-                        "Drag: turn in 3D. Shift-drag: turn in 4D (w). Space: spin. \
-                         F1: every key.",
+                        "Drag: turn in 3D. Shift-drag: turn in 4D (w). Space: spin. Click: \
+                         what it is; Ctrl+click: bring it to the 4D eye. F1: every key.",
                     )
                     .wrap(),
                 );

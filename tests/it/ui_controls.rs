@@ -872,3 +872,61 @@ fn the_space_mouse_turns_the_view_as_one_undo_step() {
     server.join().expect("server");
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+/// A click names what is under the pointer; Ctrl+click turns it to the 4D eye, animated,
+/// as one undo step.
+#[test]
+fn a_click_names_the_cell_and_ctrl_click_brings_it_to_the_eye() {
+    let Some(mut h) = harness("a_click_names_the_cell_and_ctrl_click_brings_it_to_the_eye") else {
+        return;
+    };
+    let at = view(12.0, 9.0);
+    h.hover_at(at);
+    h.run();
+    button(&h, at, PointerButton::Primary, true, Modifiers::NONE);
+    button(&h, at, PointerButton::Primary, false, Modifiers::NONE);
+    h.run();
+    let said = h.state().status().to_owned();
+    assert!(
+        said.starts_with("cell ") && said.contains("Ctrl+click brings it"),
+        "{said}"
+    );
+    let cell: usize = said["cell ".len()..]
+        .split(',')
+        .next()
+        .and_then(|n| n.parse().ok())
+        .expect("the cell's index");
+    assert_eq!(
+        orientation(&h),
+        hyperarc::math::Rot4::IDENTITY,
+        "a click does not turn"
+    );
+
+    h.event(Event::ModifiersChanged(Modifiers::COMMAND));
+    button(&h, at, PointerButton::Primary, true, Modifiers::COMMAND);
+    button(&h, at, PointerButton::Primary, false, Modifiers::COMMAND);
+    h.event(Event::ModifiersChanged(Modifiers::NONE));
+    h.run();
+    assert!(
+        h.state()
+            .status()
+            .starts_with(&format!("Turning cell {cell} to the 4D eye")),
+        "{}",
+        h.state().status()
+    );
+    for _ in 0..40 {
+        h.step();
+    }
+    let mesh = hyperarc::mesh::tesseract();
+    let c = hyperarc::scene::pick::centre(&mesh, hyperarc::scene::pick::Element::Cell(cell))
+        .expect("cell");
+    let landed = orientation(&h).rotate(c.as_dvec4()).normalize();
+    assert!((landed - DVec4::W).length() < 1e-6, "on +w: {landed:?}");
+    h.key_press_modifiers(Modifiers::COMMAND, egui::Key::Z);
+    h.run();
+    assert_eq!(
+        orientation(&h),
+        hyperarc::math::Rot4::IDENTITY,
+        "one undo step"
+    );
+}
