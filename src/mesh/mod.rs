@@ -6,6 +6,7 @@ mod alternation;
 mod cell_shape;
 mod coxeter;
 mod diminish;
+pub mod equation;
 mod export;
 mod grand_antiprism;
 mod library;
@@ -83,5 +84,6 @@ pub fn builtin(name: &str) -> Result<Mesh4, MeshError> {
         names::Builtin::GrandAntiprism => grand_antiprism(),
         names::Builtin::Snub24Cell => snub_24_cell(),
         names::Builtin::HalfForm(d, name) => Ok(wythoff(&d)?.renamed(&name)),
+        names::Builtin::Equation(text) => equation::build(&text),
     }
 }

@@ -188,6 +188,7 @@ pub fn looks_like_product(text: &str) -> bool {
     ["duoprism:", "clifford-torus:", "hopf:", "torus-knot:"]
         .iter()
         .any(|p| lower.starts_with(p))
+        || super::equation::is_equation(text)
 }
 
 /// How much of a typed name messages echo: enough to recognise it, never a whole pasted
@@ -314,12 +315,18 @@ pub(super) enum Builtin {
     /// A half form of the tesseract's family (`s4o3o3o`), built as the D4 diagram it is,
     /// under the name it was given.
     HalfForm(Diagram, String),
+    /// An object typed as an equation (`surface:`, `curve:`, `complex:`), as typed.
+    Equation(String),
 }
 
 impl Builtin {
     /// Resolves a name, alias, product, diagram or Schläfli symbol; an unknown name is an
     /// error naming it.
     pub(super) fn parse(name: &str) -> Result<Self, MeshError> {
+        if super::equation::is_equation(name) {
+            // Checked by building it, so live validation names a bad formula.
+            return super::equation::check(name).map(|()| Self::Equation(name.trim().to_owned()));
+        }
         let lower = name.trim().to_ascii_lowercase();
         let compact: String = lower.chars().filter(|c| !c.is_whitespace()).collect();
         if let Some(s) = super::star::star_polychoron(&compact) {

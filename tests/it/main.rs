@@ -16,6 +16,7 @@ mod clutter;
 mod control;
 mod curved;
 mod devices;
+mod equations;
 mod gpu_smoke;
 mod keyframes;
 mod lighting;

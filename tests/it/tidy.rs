@@ -40,7 +40,7 @@ const RULES: [Rule; 11] = [
         module: "mesh",
         pure: true,
         modules: &["math"],
-        crates: &["glam", "serde", "thiserror"],
+        crates: &["glam", "serde", "thiserror", "exmex", "num_complex"],
     },
     Rule {
         module: "scene",

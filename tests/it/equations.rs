@@ -1,0 +1,163 @@
+//! Objects typed as equations: parametric surfaces (the welded Clifford torus is closed),
+//! curves, graphs of complex functions (poles left out), and clean refusals of bad
+//! formulas. Every vertex is checked against its equation, computed here.
+
+use glam::Vec4;
+use hyperarc::mesh::{self, Mesh4};
+use num_complex::Complex64;
+
+fn build(text: &str) -> Mesh4 {
+    mesh::builtin(text).unwrap_or_else(|e| panic!("{text}: {e}"))
+}
+
+/// How many faces hold each edge.
+fn faces_per_edge(m: &Mesh4) -> std::collections::HashMap<[u32; 2], usize> {
+    let mut count = std::collections::HashMap::new();
+    for f in m.faces() {
+        for i in 0..f.len() {
+            let (a, b) = (f[i], f[(i + 1) % f.len()]);
+            *count.entry([a.min(b), a.max(b)]).or_insert(0) += 1;
+        }
+    }
+    count
+}
+
+#[test]
+fn the_welded_clifford_torus_is_closed_with_euler_characteristic_zero() {
+    let m =
+        build("surface: u in [0, 2*pi], v in [0, 2*pi]; (cos(u), sin(u), cos(v), sin(v)) @ 40x40");
+    assert_eq!(m.vertices().len(), 40 * 40, "the seams are welded");
+    for v in m.vertices() {
+        // f32 storage: 1e-6.
+        assert!((v.x * v.x + v.y * v.y - 1.0).abs() < 1e-6, "{v}");
+        assert!((v.z * v.z + v.w * v.w - 1.0).abs() < 1e-6, "{v}");
+    }
+    let per_edge = faces_per_edge(&m);
+    assert!(
+        per_edge.values().all(|&n| n == 2),
+        "every edge in two faces"
+    );
+    assert_eq!(per_edge.len(), m.edges().len());
+    let euler = m.vertices().len() as i64 - m.edges().len() as i64 + m.faces().len() as i64;
+    assert_eq!(euler, 0);
+}
+
+#[test]
+fn a_closed_curve_closes_and_lies_on_its_torus() {
+    let m = build("curve: t in [0, 2*pi]; (cos(3*t), sin(3*t), cos(2*t), sin(2*t)) @ 120");
+    assert_eq!(m.vertices().len(), 120, "the ends meet");
+    assert_eq!(m.edges().len(), 120, "a closed loop");
+    for v in m.vertices() {
+        assert!((v.x.hypot(v.y) - 1.0).abs() < 1e-6 && (v.z.hypot(v.w) - 1.0).abs() < 1e-6);
+    }
+}
+
+#[test]
+fn a_complex_graph_satisfies_w_equals_f_of_z() {
+    for (text, f) in [
+        (
+            "complex: z^2",
+            (|z: Complex64| z * z) as fn(Complex64) -> Complex64,
+        ),
+        ("complex: exp(z) in 2 @ 30", |z: Complex64| z.exp()),
+        ("complex: z^3 - 2*z + conj(z)", |z: Complex64| {
+            z * z * z - 2.0 * z + z.conj()
+        }),
+    ] {
+        let m = build(text);
+        assert!(m.faces().len() > 500, "{text}");
+        for v in m.vertices() {
+            let z = Complex64::new(f64::from(v.x), f64::from(v.y));
+            let w = f(z);
+            let got = Complex64::new(f64::from(v.z), f64::from(v.w));
+            assert!(
+                (got - w).norm() <= 1e-5 * (1.0 + w.norm()),
+                "{text}: {v} against {w}"
+            );
+        }
+    }
+}
+
+#[test]
+fn a_pole_leaves_a_hole_and_no_non_finite_vertex() {
+    let m = build("complex: 1/z @ 40");
+    assert!(m.vertices().iter().all(|v: &Vec4| v.is_finite()));
+    let euler = m.vertices().len() as i64 - m.edges().len() as i64 + m.faces().len() as i64;
+    assert_eq!(euler, 0, "a square with a hole: an annulus");
+    let grid = build("complex: z @ 40");
+    assert!(
+        m.faces().len() < grid.faces().len(),
+        "the cells by the pole are left out"
+    );
+}
+
+#[test]
+fn bad_formulas_are_refused_naming_what_is_wrong() {
+    for (text, says) in [
+        ("complex: z + foo(z)", "unknown function 'foo' at 5"),
+        ("complex: z + x", "unknown variable or function 'x'"),
+        ("complex: (z + 1", "cannot read the formula"),
+        (
+            "surface: u in [1, 0], v in [0, 1]; (u, v, 0, 0)",
+            "empty or reversed",
+        ),
+        (
+            "surface: u in [0, 1], v in [0, 1]; (u, v, 0, 0) @ 5000x5000",
+            "too large",
+        ),
+        ("surface: u in [0, 1], v in [0, 1]; (u, v, 0)", "needs 4"),
+        ("curve: t in [0, 1]; (t, t, t, t) @ 0", "resolution of 0"),
+    ] {
+        let e = mesh::builtin(text).expect_err(text).to_string();
+        assert!(e.contains(says), "{text}: {e}");
+        assert!(mesh::check_name(text).is_err(), "the field refuses {text}");
+    }
+}
+
+#[test]
+fn typed_objects_round_trip_through_4off() {
+    let m = build("complex: z^2 @ 20");
+    let text = mesh::write_4off(&m);
+    let (back, _) = mesh::parse_off4(&text, "z2").expect("reads back");
+    assert_eq!(back.vertices().len(), m.vertices().len());
+    assert_eq!(back.edges().len(), m.edges().len());
+    assert_eq!(back.faces().len(), m.faces().len());
+    for (a, b) in back.vertices().iter().zip(m.vertices()) {
+        assert!((*a - *b).length() < 1e-5, "{a} {b}");
+    }
+}
+
+#[test]
+fn the_mesh_field_opens_a_typed_equation_and_refuses_a_bad_one() {
+    let Some(mut h) = crate::common::ui::harness(
+        "the_mesh_field_opens_a_typed_equation_and_refuses_a_bad_one",
+        [1280.0, 800.0],
+    ) else {
+        return;
+    };
+    use egui_kittest::kittest::Queryable;
+    let field = h.get_by_label("Diagram, product or file");
+    field.focus();
+    h.key_press_modifiers(egui::Modifiers::COMMAND, egui::Key::A);
+    h.get_by_label("Diagram, product or file")
+        .type_text("complex: z^2 @ 16");
+    h.run();
+    h.get_by_label("valid");
+    h.key_press(egui::Key::Enter);
+    h.run();
+    assert_eq!(
+        h.state().mesh().vertices().len(),
+        17 * 17,
+        "{}",
+        h.state().status()
+    );
+    // A bad one is refused as it is typed, naming the problem, and nothing changes.
+    let field = h.get_by_label("Diagram, product or file");
+    field.focus();
+    h.key_press_modifiers(egui::Modifiers::COMMAND, egui::Key::A);
+    h.get_by_label("Diagram, product or file")
+        .type_text("complex: z + foo(z)");
+    h.run();
+    h.get_by_label_contains("unknown function 'foo' at 5");
+    assert_eq!(h.state().mesh().vertices().len(), 17 * 17);
+}
