@@ -161,3 +161,23 @@ fn the_mesh_field_opens_a_typed_equation_and_refuses_a_bad_one() {
     h.get_by_label_contains("unknown function 'foo' at 5");
     assert_eq!(h.state().mesh().vertices().len(), 17 * 17);
 }
+
+#[test]
+fn every_vertex_of_a_fermat_surface_satisfies_its_equation() {
+    for n in [2u32, 3, 5] {
+        let m = build(&format!("fermat:{n} @ 12"));
+        assert_eq!(m.parts().len(), (n * n) as usize, "n² patches");
+        for v in m.vertices() {
+            let z1 = Complex64::new(f64::from(v.x), f64::from(v.y));
+            let z2 = Complex64::new(f64::from(v.z), f64::from(v.w));
+            let sum = z1.powu(n) + z2.powu(n);
+            // The vertices are stored in f32: the sum is 1 to f32's precision.
+            let scale = 1.0 + z1.norm().powi(n as i32) + z2.norm().powi(n as i32);
+            assert!(
+                (sum - 1.0).norm() < 1e-6 * scale,
+                "fermat:{n}: {v} gives {sum}"
+            );
+        }
+    }
+    assert!(mesh::builtin("fermat:1").is_err() && mesh::builtin("fermat:x").is_err());
+}

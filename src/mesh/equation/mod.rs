@@ -4,11 +4,13 @@
 //!   seam welded where a periodic parameter meets itself;
 //! - `curve: t in [A, B]; (X, Y, Z, W) [@ N]`: a parametric curve;
 //! - `complex: F [in R] [@ N]`: the graph (Re z, Im z, Re F, Im F) of a complex function
-//!   over |Re z|, |Im z| ≤ R, the grid cells at poles left out.
+//!   over |Re z|, |Im z| ≤ R, the grid cells at poles left out;
+//! - `fermat:N [@ M]`: Hanson's Fermat surface z₁ⁿ + z₂ⁿ = 1 (`fermat`).
 //!
 //! Bounds are formulas too (`2*pi`). Sizes are checked before anything is allocated.
 
 mod expr;
+mod fermat;
 
 pub use expr::{ExprError, Formula};
 
@@ -32,7 +34,7 @@ const HUGE: f64 = 1e3;
 #[must_use]
 pub fn is_equation(text: &str) -> bool {
     let t = text.trim_start().to_ascii_lowercase();
-    ["surface:", "curve:", "complex:"]
+    ["surface:", "curve:", "complex:", "fermat:"]
         .iter()
         .any(|p| t.starts_with(p))
 }
@@ -65,6 +67,7 @@ fn read(text: &str, make: bool) -> Result<Option<Mesh4>, MeshError> {
         "surface" => surface(t, rest, make),
         "curve" => curve(t, rest, make),
         "complex" => complex(t, rest, make),
+        "fermat" => fermat_surface(rest, make),
         other => Err(bad(format!("unknown kind of equation {other:?}"))),
     }
 }
@@ -367,6 +370,29 @@ fn complex(name: &str, rest: &str, make: bool) -> Result<Option<Mesh4>, MeshErro
     }
     let edges = face_edges(&faces);
     finish(name, weld, edges, faces).map(Some)
+}
+
+/// `fermat:N [@ M]`: Hanson's Fermat surface, M × M a patch (16 by default).
+fn fermat_surface(rest: &str, make: bool) -> Result<Option<Mesh4>, MeshError> {
+    let (body, res) = resolution(rest)?;
+    let n: u32 = body.trim().parse().map_err(|_| {
+        bad(format!(
+            "fermat:N takes a whole number N, not {:?}",
+            body.trim()
+        ))
+    })?;
+    let m = match res.as_deref() {
+        None => 16,
+        Some([m]) => *m,
+        Some(_) => return Err(bad("a Fermat surface's resolution reads M")),
+    };
+    if !make {
+        return (2..=fermat::MAX_N)
+            .contains(&n)
+            .then_some(None)
+            .ok_or_else(|| bad(format!("fermat:{n}: n is 2 to {}", fermat::MAX_N)));
+    }
+    fermat::fermat(n, m).map(Some)
 }
 
 /// The mesh of the vertices the faces and edges use, renumbered compactly.
