@@ -181,3 +181,88 @@ fn every_vertex_of_a_fermat_surface_satisfies_its_equation() {
     }
     assert!(mesh::builtin("fermat:1").is_err() && mesh::builtin("fermat:x").is_err());
 }
+
+/// Euler's V − E + F of the slice w = `h` of a tetrahedral mesh, cut here: each
+/// tetrahedron the hyperplane crosses gives a triangle or a quad, whose corners are the
+/// crossed mesh edges (shared between cells) and whose sides are the crossed triangles.
+fn section_euler(m: &Mesh4, h: f32) -> i64 {
+    let v = m.vertices();
+    let above = |i: u32| v[i as usize].w > h;
+    let mut points = std::collections::BTreeSet::new();
+    let mut sides = std::collections::BTreeSet::new();
+    let mut polygons = 0i64;
+    for cell in m.cells() {
+        let mut ids: Vec<u32> = cell
+            .iter()
+            .flat_map(|&f| m.faces()[f as usize].clone())
+            .collect();
+        ids.sort_unstable();
+        ids.dedup();
+        let (up, down): (Vec<u32>, Vec<u32>) = ids.iter().partition(|&&i| above(i));
+        if up.is_empty() || down.is_empty() {
+            continue;
+        }
+        let edge = |a: u32, b: u32| (a.min(b), a.max(b));
+        // The crossed edges in the cyclic order of the polygon they bound.
+        let ring: Vec<(u32, u32)> = match (up.as_slice(), down.as_slice()) {
+            ([a], [b, c, d]) | ([b, c, d], [a]) => vec![edge(*a, *b), edge(*a, *c), edge(*a, *d)],
+            ([a, b], [c, d]) => vec![edge(*a, *c), edge(*a, *d), edge(*b, *d), edge(*b, *c)],
+            _ => unreachable!("four vertices"),
+        };
+        polygons += 1;
+        for k in 0..ring.len() {
+            points.insert(ring[k]);
+            let (p, q) = (ring[k], ring[(k + 1) % ring.len()]);
+            sides.insert((p.min(q), p.max(q)));
+        }
+    }
+    points.len() as i64 - sides.len() as i64 + polygons
+}
+
+#[test]
+fn the_implicit_glome_is_a_closed_3_manifold_whose_slice_is_a_sphere() {
+    let m = build("implicit: glome @ 12");
+    // Every triangle in exactly two tetrahedra.
+    let mut uses = vec![0usize; m.faces().len()];
+    for c in m.cells() {
+        assert_eq!(c.len(), 4, "a tetrahedron");
+        for &f in c {
+            uses[f as usize] += 1;
+        }
+    }
+    assert!(
+        uses.iter().all(|&u| u == 2),
+        "closed: every triangle in two cells"
+    );
+    assert!(m.faces().iter().all(|f| f.len() == 3));
+    // On the unit 3-sphere, to the grid's linear interpolation (h = 2.6 / 12).
+    for v in m.vertices() {
+        assert!((v.length() - 1.0).abs() < 0.03, "{v}");
+    }
+    assert_eq!(section_euler(&m, 0.031), 2, "the slice of S³ is a sphere");
+    let st = build("implicit: spheritorus @ 16");
+    assert_eq!(
+        section_euler(&st, 0.021),
+        4,
+        "the spheritorus's slice is two spheres"
+    );
+}
+
+#[test]
+fn implicit_objects_refuse_empty_domains_and_huge_grids() {
+    for (text, says) in [
+        ("implicit: glome @ 60", "too large"),
+        (
+            "implicit: x^2 + y^2 + z^2 + w^2 + 1 in [-1, 1]^4 @ 4",
+            "does not cross",
+        ),
+        ("implicit: glome in [1, -1]^4", "empty or reversed"),
+        (
+            "implicit: x + q in [-1, 1]^4",
+            "unknown variable or function 'q'",
+        ),
+    ] {
+        let e = mesh::builtin(text).expect_err(text).to_string();
+        assert!(e.contains(says), "{text}: {e}");
+    }
+}

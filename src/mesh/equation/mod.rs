@@ -5,12 +5,15 @@
 //! - `curve: t in [A, B]; (X, Y, Z, W) [@ N]`: a parametric curve;
 //! - `complex: F [in R] [@ N]`: the graph (Re z, Im z, Re F, Im F) of a complex function
 //!   over |Re z|, |Im z| ≤ R, the grid cells at poles left out;
-//! - `fermat:N [@ M]`: Hanson's Fermat surface z₁ⁿ + z₂ⁿ = 1 (`fermat`).
+//! - `fermat:N [@ M]`: Hanson's Fermat surface z₁ⁿ + z₂ⁿ = 1 (`fermat`);
+//! - `implicit: F in [A, B]^4 [@ N]`, or a named shape (`implicit: glome`): the closed
+//!   3-manifold of tetrahedra where F(x, y, z, w) = 0 (`implicit`).
 //!
 //! Bounds are formulas too (`2*pi`). Sizes are checked before anything is allocated.
 
 mod expr;
 mod fermat;
+mod implicit;
 
 pub use expr::{ExprError, Formula};
 
@@ -34,7 +37,7 @@ const HUGE: f64 = 1e3;
 #[must_use]
 pub fn is_equation(text: &str) -> bool {
     let t = text.trim_start().to_ascii_lowercase();
-    ["surface:", "curve:", "complex:", "fermat:"]
+    ["surface:", "curve:", "complex:", "fermat:", "implicit:"]
         .iter()
         .any(|p| t.starts_with(p))
 }
@@ -68,6 +71,7 @@ fn read(text: &str, make: bool) -> Result<Option<Mesh4>, MeshError> {
         "curve" => curve(t, rest, make),
         "complex" => complex(t, rest, make),
         "fermat" => fermat_surface(rest, make),
+        "implicit" => implicit_object(t, rest, make),
         other => Err(bad(format!("unknown kind of equation {other:?}"))),
     }
 }
@@ -370,6 +374,51 @@ fn complex(name: &str, rest: &str, make: bool) -> Result<Option<Mesh4>, MeshErro
     }
     let edges = face_edges(&faces);
     finish(name, weld, edges, faces).map(Some)
+}
+
+/// `implicit: F in [A, B]^4 [@ N]` or `implicit: NAME [in …] [@ N]`: N⁴ grid cubes (10
+/// by default).
+fn implicit_object(name: &str, rest: &str, make: bool) -> Result<Option<Mesh4>, MeshError> {
+    let (body, res) = resolution(rest)?;
+    let (formula, range) = match body.rsplit_once(" in ") {
+        Some((f, r)) => (f.trim(), Some(r.trim())),
+        None => (body.trim(), None),
+    };
+    let preset = implicit::PRESETS
+        .iter()
+        .find(|(n, _, _)| n.eq_ignore_ascii_case(formula));
+    let (formula, half) = preset.map_or((formula, 1.5), |&(_, f, h)| (f, h));
+    let (lo, hi) = match range {
+        None => (-half, half),
+        Some(r) => {
+            let inner = r
+                .strip_suffix("^4")
+                .ok_or_else(|| bad(format!("an implicit domain reads [A, B]^4, not {r:?}")))?;
+            let (_, a, b) = domain(&format!("x in {}", inner.trim()))?;
+            (a, b)
+        }
+    };
+    // 10⁴ cubes make some 60,000 tetrahedra for the glome: what a software rasteriser
+    // still turns.
+    let n = match res.as_deref() {
+        None => 10,
+        Some([n]) => *n,
+        Some(_) => return Err(bad("an implicit object's resolution reads N")),
+    };
+    if (n + 1)
+        .checked_pow(4)
+        .is_none_or(|p| p > implicit::MAX_GRID_POINTS)
+    {
+        return Err(bad(format!(
+            "an implicit grid of {n}⁴ is too large: at most 40⁴ ({} points)",
+            implicit::MAX_GRID_POINTS
+        )));
+    }
+    let f = Formula::parse(formula, &["x", "y", "z", "w"]).map_err(from_expr)?;
+    if !make {
+        return Ok(None);
+    }
+    implicit::implicit(&super::shown_name(name), &f, lo, hi, n).map(Some)
 }
 
 /// `fermat:N [@ M]`: Hanson's Fermat surface, M × M a patch (16 by default).
