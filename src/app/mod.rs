@@ -72,6 +72,8 @@ pub struct ViewerApp {
     started: bool,
     /// The status bar's message.
     messages: messages::Messages,
+    /// The element last clicked, for its card.
+    pointing: point::Pointing,
     edits: EditBuffers,
     browser: file_browser::FileBrowser,
     /// The timeline's playhead, playback and selection.
@@ -144,6 +146,7 @@ impl ViewerApp {
             open: OpenMesh::default(),
             started: false,
             messages: messages::Messages::default(),
+            pointing: point::Pointing::default(),
             edits: EditBuffers::default(),
             browser: file_browser::FileBrowser::default(),
             timeline: Timeline::default(),
@@ -261,8 +264,10 @@ impl ViewerApp {
         self.messages.mesh_opened(said);
         self.open.refresh();
         if self.open.key() != before {
-            // Another mesh costs differently: the preview learns it again.
+            // Another mesh costs differently: the preview learns it again; what was
+            // picked on the old one is gone.
             self.pacing.reset();
+            self.pointing.forget();
         }
         if *self.open.source() != source_before {
             // The field names what is open, however it was opened (browser, drop, Enter).
@@ -387,6 +392,7 @@ impl eframe::App for ViewerApp {
                 if let Some(click) = click {
                     self.point_at(click);
                 }
+                self.element_card(ui.ctx(), ui.max_rect());
                 if let Some(reason) = self.window.view_failure.reason() {
                     view::say_view_failed(ui, &reason);
                 }

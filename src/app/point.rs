@@ -4,8 +4,21 @@
 
 use super::ViewerApp;
 use super::view::ViewClick;
-use crate::scene::pick;
+use crate::scene::pick::{self, Element};
 use crate::state::Message;
+
+/// The element the user last clicked, and its facts, for the card by the view.
+#[derive(Debug, Default)]
+pub struct Pointing {
+    picked: Option<(Element, String)>,
+}
+
+impl Pointing {
+    /// Another mesh: its elements are not these.
+    pub fn forget(&mut self) {
+        self.picked = None;
+    }
+}
 
 impl ViewerApp {
     /// Names what the click is on, or with Ctrl turns it to the eye.
@@ -37,8 +50,16 @@ impl ViewerApp {
             self.messages.say(Message::info(format!(
                 "{facts}. Ctrl+click brings it to the 4D eye."
             )));
+            self.pointing.picked = Some((e, facts));
             return;
         }
+        self.bring_to_eye(e);
+    }
+
+    /// Glides `e` to the 4D eye, as one undo step.
+    fn bring_to_eye(&mut self, e: Element) {
+        let mesh = std::sync::Arc::clone(self.open.shown());
+        let rot = self.state.orientation();
         match pick::turn_to_eye(&mesh, e, &rot) {
             Ok((turn, angle)) => {
                 self.controls.glide_to(&self.state, turn * rot);
@@ -51,6 +72,60 @@ impl ViewerApp {
             Err(err) => self
                 .messages
                 .say(Message::warning(format!("Not turned: {err}."))),
+        }
+    }
+}
+
+impl ViewerApp {
+    /// The picked element's card over the view, and what it asks for.
+    pub(super) fn element_card(&mut self, ctx: &egui::Context, view: egui::Rect) {
+        let Some((e, facts)) = self.pointing.picked.clone() else {
+            return;
+        };
+        let mesh = std::sync::Arc::clone(self.open.shown());
+        let cell_type = match e {
+            Element::Cell(i) if i < mesh.cells().len() => Some(mesh.cell_type(i)),
+            _ => None,
+        };
+        let type_name = cell_type.map(|t| {
+            mesh.cell_type_names()
+                .get(t as usize)
+                .cloned()
+                .unwrap_or_else(|| format!("type {t} cell"))
+        });
+        let Some(action) = crate::ui::element_card(ctx, view, &facts, type_name.as_deref()) else {
+            return;
+        };
+        let cells = &mut self.state.view.style.cells;
+        let bit = cell_type.map_or(0, |t| 1u32.checked_shl(t).unwrap_or(0));
+        match action {
+            crate::ui::CardAction::HideType => cells.hidden_types |= bit,
+            crate::ui::CardAction::OnlyType => cells.hidden_types = !bit,
+            crate::ui::CardAction::ShowAll => cells.hidden_types = 0,
+            crate::ui::CardAction::ToEye => self.bring_to_eye(e),
+            crate::ui::CardAction::Copy => {
+                ctx.copy_text(facts.clone());
+                self.messages.say(Message::info("Copied the facts."));
+            }
+            crate::ui::CardAction::Close => self.pointing.picked = None,
+        }
+        if matches!(
+            action,
+            crate::ui::CardAction::HideType
+                | crate::ui::CardAction::OnlyType
+                | crate::ui::CardAction::ShowAll
+        ) {
+            self.messages.say(Message::info(match action {
+                crate::ui::CardAction::ShowAll => "Every cell is shown.".to_owned(),
+                _ => format!(
+                    "Cells by type: {} (Style, Cells, or Show all cells brings them back).",
+                    if action == crate::ui::CardAction::HideType {
+                        "its type hidden"
+                    } else {
+                        "only its type shown"
+                    }
+                ),
+            }));
         }
     }
 }

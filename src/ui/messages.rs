@@ -118,3 +118,87 @@ pub fn first_start_hint(ctx: &egui::Context, view: egui::Rect) -> bool {
         });
     dismissed
 }
+
+/// What the card of a picked element asks for.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum CardAction {
+    /// Hide every cell of the picked cell's type.
+    HideType,
+    /// Hide every other type of cell.
+    OnlyType,
+    /// Show every cell again.
+    ShowAll,
+    /// Bring the element to the 4D eye.
+    ToEye,
+    /// Copy the facts.
+    Copy,
+    /// Close the card.
+    Close,
+}
+
+/// The card of a picked element at the view's top left: its facts, and for a cell what
+/// can be done with its type.
+pub fn element_card(
+    ctx: &egui::Context,
+    view: egui::Rect,
+    facts: &str,
+    cell_type: Option<&str>,
+) -> Option<CardAction> {
+    let mut out = None;
+    egui::Area::new(egui::Id::unique("element card"))
+        .order(egui::Order::Foreground)
+        .fixed_pos(view.left_top() + egui::vec2(12.0, 12.0))
+        .show(ctx, |ui| {
+            egui::Frame::popup(ui.style()).show(ui, |ui| {
+                ui.set_max_width((view.width() * 0.5).clamp(200.0, 420.0));
+                ui.add(egui::Label::new(facts).wrap());
+                ui.horizontal_wrapped(|ui| {
+                    if ui
+                        .button("To the eye")
+                        .on_hover_text("The shortest turn that puts it on +w (Ctrl+click)")
+                        .clicked()
+                    {
+                        out = Some(CardAction::ToEye);
+                    }
+                    if let Some(t) = cell_type {
+                        if ui
+                            .button("Hide its type")
+                            .on_hover_text(format!("Hide every {t} (Style, Cells)"))
+                            .clicked()
+                        {
+                            out = Some(CardAction::HideType);
+                        }
+                        if ui
+                            .button("Only its type")
+                            .on_hover_text(format!("Hide every cell that is not a {t}"))
+                            .clicked()
+                        {
+                            out = Some(CardAction::OnlyType);
+                        }
+                        if ui
+                            .button("Show all cells")
+                            .on_hover_text("Show every cell type again")
+                            .clicked()
+                        {
+                            out = Some(CardAction::ShowAll);
+                        }
+                    }
+                    if ui
+                        .button("Copy")
+                        .on_hover_text("Copy these facts")
+                        .clicked()
+                    {
+                        out = Some(CardAction::Copy);
+                    }
+                    if ui
+                        .button("Close")
+                        .on_hover_text("Close this card")
+                        .clicked()
+                    {
+                        out = Some(CardAction::Close);
+                    }
+                });
+            });
+        });
+    out
+}

@@ -24,7 +24,9 @@ pub use bindings::{
 pub use export_dialog::{ExportAction, export_window};
 pub use legend::palette_legend;
 pub use mesh_file::mesh_file_details;
-pub use messages::{error_toast, first_start_hint, message_label, messages_window};
+pub use messages::{
+    CardAction, element_card, error_toast, first_start_hint, message_label, messages_window,
+};
 pub use readout::rotation_readout;
 pub use side_panel::{PanelAction, PanelMesh, side_panel};
 pub use timeline::{TimelineAction, timeline_panel};

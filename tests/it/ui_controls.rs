@@ -901,6 +901,17 @@ fn a_click_names_the_cell_and_ctrl_click_brings_it_to_the_eye() {
         hyperarc::math::Rot4::IDENTITY,
         "a click does not turn"
     );
+    // Its card: hide its type, then show all again.
+    h.get_by_label("Hide its type").click();
+    h.run();
+    assert_eq!(
+        h.state().state().view.style.cells.hidden_types,
+        1,
+        "the cubes hidden"
+    );
+    h.get_by_label("Show all cells").click();
+    h.run();
+    assert_eq!(h.state().state().view.style.cells.hidden_types, 0);
 
     h.event(Event::ModifiersChanged(Modifiers::COMMAND));
     button(&h, at, PointerButton::Primary, true, Modifiers::COMMAND);
