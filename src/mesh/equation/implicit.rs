@@ -13,8 +13,10 @@ use super::Formula;
 use super::expr::C;
 use crate::mesh::{Mesh4, MeshError};
 
-/// The most grid points an implicit object may sample: 41⁴.
-pub const MAX_GRID_POINTS: usize = 2_825_761;
+/// The most grid points an implicit object may sample: 25⁴. A 24⁴ glome is about 900,000
+/// tetrahedra and takes some seconds and a few hundred MB to build; more would hang the
+/// window that typed it.
+pub const MAX_GRID_POINTS: usize = 390_625;
 
 /// The named shapes: their formula and their default domain's half side.
 pub const PRESETS: [(&str, &str, f64); 5] = [
@@ -48,7 +50,7 @@ pub fn implicit(name: &str, f: &Formula, lo: f64, hi: f64, n: usize) -> Result<M
         .filter(|&p| p <= MAX_GRID_POINTS)
         .ok_or_else(|| {
             MeshError::BadParameters(format!(
-                "an implicit grid of {n}⁴ is too large: at most {MAX_GRID_POINTS} points (40⁴)"
+                "an implicit grid of {n}⁴ is too large: at most {MAX_GRID_POINTS} points (24⁴)"
             ))
         })?;
     let side = n + 1;

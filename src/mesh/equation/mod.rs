@@ -410,7 +410,7 @@ fn implicit_object(name: &str, rest: &str, make: bool) -> Result<Option<Mesh4>, 
         .is_none_or(|p| p > implicit::MAX_GRID_POINTS)
     {
         return Err(bad(format!(
-            "an implicit grid of {n}⁴ is too large: at most 40⁴ ({} points)",
+            "an implicit grid of {n}⁴ is too large: at most 24⁴ ({} points)",
             implicit::MAX_GRID_POINTS
         )));
     }
