@@ -14,6 +14,7 @@ pub mod look;
 pub mod mesh;
 pub(crate) mod number;
 pub mod output;
+pub mod pick;
 pub mod project;
 pub mod render;
 pub mod rotation;
@@ -93,6 +94,9 @@ pub enum Command {
     /// The orientation that brings a cell, face, edge or vertex to the 4D eye (the
     /// shortest turn onto +w), as p and q.
     Center(center::CenterArgs),
+    /// What a picture drawn as `render` would show at one pixel: a vertex, edge, face or
+    /// cell, by index (for scripts and tests).
+    Pick(pick::PickArgs),
     /// Input devices: the space mouse (spacenavd) and gamepads; --watch shows their events.
     Devices(devices::DevicesArgs),
     /// Time the renderer offscreen against the 1-px and CPU-transform baselines.

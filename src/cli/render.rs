@@ -16,9 +16,9 @@ use crate::scene::{Palette, ProjectionKind, Scene};
     --width 1920 --height 1080 --projection perspective -o out.png"
 )]
 pub struct RenderArgs {
-    /// The output PNG (written atomically).
+    /// The output PNG (written atomically); `render` needs it.
     #[arg(short, long)]
-    pub output: PathBuf,
+    pub output: Option<PathBuf>,
     /// A scene file (JSON) as the window saves it.
     #[arg(long)]
     pub scene: Option<PathBuf>,
@@ -247,38 +247,21 @@ fn check_hidden_types(types: &[u32], mesh: &crate::mesh::Mesh4) -> anyhow::Resul
 
 /// Renders and saves the PNG, printing where.
 pub fn run(args: &RenderArgs) -> anyhow::Result<()> {
+    let Some(output) = &args.output else {
+        anyhow::bail!("give the picture to write: -o FILE.png");
+    };
     // Before any work: a destination that is a device, a FIFO or a folder is refused, and
     // so is a name that promises another format than the PNG written.
-    crate::files::check_destination(&args.output)?;
-    let is_png = args
-        .output
+    crate::files::check_destination(output)?;
+    let is_png = output
         .extension()
         .is_some_and(|e| e.eq_ignore_ascii_case("png"));
     if !is_png {
         anyhow::bail!(
             "{}: render writes a PNG picture; give a file name ending in .png",
-            args.output.display()
+            output.display()
         );
     }
-    let (scene, rot) = scene_from_args(args, None)?;
-    let mesh = match (&args.scene, &args.mesh) {
-        (Some(file), None) => crate::files::load_mesh(&scene.mesh)
-            .with_context(|| format!("the mesh of scene file {}", file.display()))?,
-        _ => crate::files::load_mesh(&scene.mesh)?,
-    };
-    check_hidden_types(&args.hide_type, &mesh)?;
-    // Without a scene file's style, the style is a preset's defaults for this mesh.
-    let (scene, rot) = if args.scene.is_none() || args.look.style.is_some() {
-        let preset = args.look.style.unwrap_or_else(|| {
-            crate::scene::StylePreset::default_for(crate::scene::MeshSize::of(&mesh))
-        });
-        scene_from_args(
-            args,
-            Some(preset.style_for(crate::scene::MeshSize::of(&mesh))),
-        )?
-    } else {
-        (scene, rot)
-    };
     let size = [args.width, args.height];
     use crate::scene::stereo::{self, StereoMode};
     let mode = args.stereo.unwrap_or_default();
@@ -312,17 +295,7 @@ pub fn run(args: &RenderArgs) -> anyhow::Result<()> {
         StereoMode::SideBySide | StereoMode::CrossEye => [args.width / 2, args.height],
         _ => size,
     };
-    let mut scene = scene;
-    // Framed as the window frames it, unless a distance was given (by flag or scene file).
-    if args.scene.is_none() && args.distance.is_none() {
-        scene.camera.distance = crate::scene::framing::framed_distance(
-            &mesh,
-            &rot,
-            &scene.projection,
-            &scene.camera,
-            eye_size[0] as f32 / eye_size[1].max(1) as f32,
-        );
-    }
+    let (scene, rot, mesh) = framed_scene(args, eye_size)?;
     let renderer = HeadlessRender::new(scene.style.msaa, &mesh)?;
     for n in renderer.notes() {
         super::output::note(&format!("note: {n}"));
@@ -345,13 +318,51 @@ pub fn run(args: &RenderArgs) -> anyhow::Result<()> {
         StereoMode::CrossEye => stereo::side_by_side(&eye(true)?, &eye(false)?, eye_size)
             .context("the eyes' pictures differ in size")?,
     };
-    crate::files::save_png(&args.output, size, &pixels)?;
+    crate::files::save_png(output, size, &pixels)?;
     super::output::line(&format!(
         "wrote {} ({}×{}, {})",
-        args.output.display(),
+        output.display(),
         size[0],
         size[1],
         renderer.gpu.describe()
     ))?;
     Ok(())
+}
+
+/// The scene, orientation and mesh the flags describe, the camera framed for a picture of
+/// `size` as the window frames it (unless a distance was given, by flag or scene file):
+/// what `render` draws and `pick` points into.
+pub fn framed_scene(
+    args: &RenderArgs,
+    size: [u32; 2],
+) -> anyhow::Result<(Scene, Rot4, crate::mesh::Mesh4)> {
+    let (scene, rot) = scene_from_args(args, None)?;
+    let mesh = match (&args.scene, &args.mesh) {
+        (Some(file), None) => crate::files::load_mesh(&scene.mesh)
+            .with_context(|| format!("the mesh of scene file {}", file.display()))?,
+        _ => crate::files::load_mesh(&scene.mesh)?,
+    };
+    check_hidden_types(&args.hide_type, &mesh)?;
+    // Without a scene file's style, the style is a preset's defaults for this mesh.
+    let (mut scene, rot) = if args.scene.is_none() || args.look.style.is_some() {
+        let preset = args.look.style.unwrap_or_else(|| {
+            crate::scene::StylePreset::default_for(crate::scene::MeshSize::of(&mesh))
+        });
+        scene_from_args(
+            args,
+            Some(preset.style_for(crate::scene::MeshSize::of(&mesh))),
+        )?
+    } else {
+        (scene, rot)
+    };
+    if args.scene.is_none() && args.distance.is_none() {
+        scene.camera.distance = crate::scene::framing::framed_distance(
+            &mesh,
+            &rot,
+            &scene.projection,
+            &scene.camera,
+            size[0] as f32 / size[1].max(1) as f32,
+        );
+    }
+    Ok((scene, rot, mesh))
 }

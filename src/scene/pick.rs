@@ -189,7 +189,7 @@ pub fn describe(mesh: &Mesh4, e: Element) -> Result<String, PickError> {
             let type_name = mesh
                 .cell_type_names()
                 .get(t)
-                .map_or_else(|| format!("type {t}"), Clone::clone);
+                .map_or_else(|| format!("cell of type {t}"), Clone::clone);
             let faces = mesh.cells()[i].len();
             let per_face = face_cells(mesh);
             let mut neighbours: Vec<usize> = mesh.cells()[i]

@@ -287,3 +287,85 @@ fn the_center_command_prints_p_q_and_the_angle_and_refuses_bad_input() {
         );
     }
 }
+
+/// Runs `hyperarc pick` and returns its JSON.
+fn cli_pick(args: &[&str]) -> serde_json::Value {
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_hyperarc"))
+        .arg("pick")
+        .args(args)
+        .arg("--json")
+        .output()
+        .expect("runs");
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    serde_json::from_slice(&out.stdout).expect("one JSON object")
+}
+
+#[test]
+fn the_pick_command_names_what_render_draws_at_a_pixel() {
+    if common::gpu::gpu_or_skip("the_pick_command_names_what_render_draws_at_a_pixel").is_none() {
+        return;
+    }
+    let dir = std::env::temp_dir().join(format!("hyperarc-pick-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("dir");
+    let png = dir.join("p.png");
+    let view = [
+        "--mesh", "24-cell", "--plane", "xw", "--angle", "20", "--width", "160", "--height", "120",
+    ];
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_hyperarc"))
+        .arg("render")
+        .args(view)
+        .arg("-o")
+        .arg(&png)
+        .output()
+        .expect("runs");
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let img = image::open(&png).expect("png").to_rgba8();
+    let bg = *img.get_pixel(0, 0);
+    let drawn = |x: u32, y: u32| {
+        let p = img.get_pixel(x, y);
+        (0..3).any(|c| p[c].abs_diff(bg[c]) > 12)
+    };
+    let (mut judged, mut wrong) = (0, 0);
+    for y in (6..114).step_by(12) {
+        for x in (6..154).step_by(12) {
+            let here = drawn(x, y);
+            if !(x - 2..=x + 2).all(|a| (y - 2..=y + 2).all(|b| drawn(a, b) == here)) {
+                continue;
+            }
+            judged += 1;
+            let (xs, ys) = (x.to_string(), y.to_string());
+            let mut args = view.to_vec();
+            args.extend(["--x", &xs, "--y", &ys]);
+            let v = cli_pick(&args);
+            if (v["kind"] != "none") != here {
+                wrong += 1;
+            }
+        }
+    }
+    assert!(judged >= 40, "{judged} pixels judged");
+    assert!(
+        wrong * 20 <= judged,
+        "pick and render disagree on {wrong} of {judged} pixels"
+    );
+    // Off the picture: refused with the range.
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_hyperarc"))
+        .args([
+            "pick", "--width", "160", "--height", "120", "--x", "160", "--y", "5",
+        ])
+        .output()
+        .expect("runs");
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        !out.status.success() && err.contains("x is 0 to 159"),
+        "{err}"
+    );
+    let _ = std::fs::remove_dir_all(&dir);
+}

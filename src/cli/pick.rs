@@ -1,0 +1,79 @@
+//! `hyperarc pick`: what a picture drawn as `render` would draw it shows at one pixel (a
+//! vertex, edge, face or cell), for scripts and tests: the CPU twin the window's clicks use.
+
+use serde::Serialize;
+
+use crate::scene::pick;
+
+/// Arguments of `hyperarc pick`: the pixel, and `render`'s options (without `-o`).
+#[derive(Debug, clap::Args)]
+#[command(
+    after_help = "Example:\n  hyperarc pick --mesh 24-cell --plane xw --angle 20 --width 640 --height 480 \
+    --x 320 --y 240 --json"
+)]
+pub struct PickArgs {
+    /// The pixel's column, 0 at the left.
+    #[arg(long)]
+    pub x: u32,
+    /// The pixel's row, 0 at the top.
+    #[arg(long)]
+    pub y: u32,
+    /// Print exactly one JSON object: {"kind","index","facts"}.
+    #[arg(long)]
+    pub json: bool,
+    /// The picture, as `render` takes it.
+    #[command(flatten)]
+    pub render: super::render::RenderArgs,
+}
+
+#[derive(Serialize)]
+struct Report {
+    kind: &'static str,
+    index: Option<usize>,
+    facts: Option<String>,
+}
+
+/// Prints what is drawn at the pixel.
+pub fn run(args: &PickArgs) -> anyhow::Result<()> {
+    let size = [args.render.width, args.render.height];
+    if args.x >= size[0] || args.y >= size[1] {
+        anyhow::bail!(
+            "--x {} --y {} is outside the {}×{} picture: x is 0 to {}, y 0 to {}",
+            args.x,
+            args.y,
+            size[0],
+            size[1],
+            size[0].saturating_sub(1),
+            size[1].saturating_sub(1)
+        );
+    }
+    if args
+        .render
+        .stereo
+        .is_some_and(|s| s != crate::scene::stereo::StereoMode::Off)
+    {
+        anyhow::bail!("pick points into one picture: leave --stereo out");
+    }
+    let (scene, rot, mesh) = super::render::framed_scene(&args.render, size)?;
+    // The pixel's centre.
+    let at = glam::Vec2::new(args.x as f32 + 0.5, args.y as f32 + 0.5);
+    let hit = pick::pick(&mesh, &rot, &scene.view(), size, 1.0, at);
+    let report = match hit {
+        Some(e) => Report {
+            kind: e.kind(),
+            index: Some(e.index()),
+            facts: pick::describe(&mesh, e).ok(),
+        },
+        None => Report {
+            kind: "none",
+            index: None,
+            facts: None,
+        },
+    };
+    if args.json {
+        super::output::line(&serde_json::to_string(&report)?)?;
+    } else {
+        super::output::line(report.facts.as_deref().unwrap_or("none: the background"))?;
+    }
+    Ok(())
+}
