@@ -365,6 +365,11 @@ impl eframe::App for ViewerApp {
         }
         self.state.view = std::mem::take(&mut self.state.view).sanitized();
         self.load_mesh();
+        if self.open.building() {
+            // A worker builds the next mesh: look for it again soon.
+            ui.ctx()
+                .request_repaint_after(std::time::Duration::from_millis(50));
+        }
         let ghosts = self.timeline.ghost_rots(&self.state);
         let quality = self.pace(ui.ctx(), running);
         // The view's size (F12 saves at it) and quality (the benchmark reads them).

@@ -42,6 +42,17 @@ pub struct OpenMesh {
     pub gpu_buffer_limit: Option<u64>,
     /// Whether the shown mesh (by key) lies on a sphere: worked out once per mesh.
     on_sphere: Option<(u64, bool)>,
+    /// A big object being built on a worker: its source, the result to come, and when it
+    /// was asked for. The open mesh stays until it arrives.
+    pending: Option<Pending>,
+}
+
+/// A build running on a worker thread.
+#[derive(Debug)]
+struct Pending {
+    source: crate::scene::MeshSource,
+    result: std::sync::mpsc::Receiver<anyhow::Result<crate::files::LoadedMesh>>,
+    started: std::time::Instant,
 }
 
 impl Default for OpenMesh {
@@ -59,6 +70,7 @@ impl Default for OpenMesh {
             key: 1,
             gpu_buffer_limit: None,
             on_sphere: None,
+            pending: None,
         }
     }
 }
@@ -112,14 +124,74 @@ impl OpenMesh {
         restyle: bool,
     ) -> Option<crate::state::Message> {
         if self.source_of == state.mesh {
+            self.pending = None;
             return None;
         }
+        if let Some(p) = &self.pending
+            && p.source == state.mesh
+        {
+            let result = match p.result.try_recv() {
+                Ok(result) => result,
+                Err(std::sync::mpsc::TryRecvError::Empty) => return None,
+                Err(std::sync::mpsc::TryRecvError::Disconnected) => {
+                    Err(anyhow::anyhow!("the worker building it stopped"))
+                }
+            };
+            let started = p.started;
+            self.pending = None;
+            return Some(self.take_loaded(state, restyle, result, started));
+        }
+        let started = std::time::Instant::now();
+        // A big typed object is built on a worker, so the window does not stall; the
+        // open mesh stays drawn until it is there.
+        if let Some(text) = state.mesh.builtin_text()
+            && crate::mesh::equation::is_large(text)
+        {
+            let (tx, rx) = std::sync::mpsc::channel();
+            let source = state.mesh.clone();
+            let reading = self.forced_reading;
+            let worker = source.clone();
+            let spawned = std::thread::Builder::new()
+                .name("mesh builder".into())
+                .spawn(move || {
+                    let _ = tx.send(crate::files::load_source(&worker, reading));
+                });
+            if spawned.is_ok() {
+                self.pending = Some(Pending {
+                    source,
+                    result: rx,
+                    started,
+                });
+                return Some(crate::state::Message::info(format!(
+                    "Building {}…",
+                    crate::mesh::shown_name(text)
+                )));
+            }
+        }
+        let result = crate::files::load_source(&state.mesh, self.forced_reading);
+        Some(self.take_loaded(state, restyle, result, started))
+    }
+
+    /// True while a big object is being built on a worker (the app keeps polling).
+    #[must_use]
+    pub fn building(&self) -> bool {
+        self.pending.is_some()
+    }
+
+    /// Takes the result of loading `state.mesh`, begun at `started`: the new mesh, or the
+    /// open one kept and the state's source put back. Returns what the status bar says.
+    fn take_loaded(
+        &mut self,
+        state: &mut ViewerState,
+        restyle: bool,
+        result: anyhow::Result<crate::files::LoadedMesh>,
+        started: std::time::Instant,
+    ) -> crate::state::Message {
         let status: Option<crate::state::Message>;
         // A note about the look or the GPU's limits, said after what was opened.
         let mut note: Option<String> = None;
         let mut cells_dropped = false;
-        let started = std::time::Instant::now();
-        match crate::files::load_source(&state.mesh, self.forced_reading) {
+        match result {
             Ok(loaded) => {
                 let m = loaded.mesh;
                 let took = started.elapsed().as_secs_f64() * 1000.0;
@@ -127,7 +199,7 @@ impl OpenMesh {
                 let plan = self.gpu_buffer_limit.map(|max| (max, budget.plan(max)));
                 if let Some((_, Err(e))) = &plan {
                     state.mesh.clone_from(&self.source_of);
-                    return Some(crate::state::Message::error(format!("Not opened: {e}")));
+                    return crate::state::Message::error(format!("Not opened: {e}"));
                 }
                 if let Some((max, Ok(p))) = &plan
                     && !p.cells
@@ -201,7 +273,7 @@ impl OpenMesh {
                 state.mesh.clone_from(&self.source_of);
             }
         }
-        status
+        status.unwrap_or_default()
     }
 
     /// Rebuilds the shown mesh when part visibility or the frame changed.

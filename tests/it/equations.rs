@@ -266,3 +266,31 @@ fn implicit_objects_refuse_empty_domains_and_huge_grids() {
         assert!(e.contains(says), "{text}: {e}");
     }
 }
+
+#[test]
+fn a_big_typed_object_is_built_off_the_window_thread() {
+    let Some(mut h) = crate::common::ui::harness(
+        "a_big_typed_object_is_built_off_the_window_thread",
+        [1280.0, 800.0],
+    ) else {
+        return;
+    };
+    h.state_mut().open_target("implicit: glome @ 14");
+    h.step();
+    // The frame that asked for it is not the frame that builds it: the tesseract stays
+    // drawn meanwhile, and the status bar says what is coming.
+    assert_eq!(h.state().mesh().vertices().len(), 16);
+    assert!(
+        h.state().status().starts_with("Building implicit: glome"),
+        "{}",
+        h.state().status()
+    );
+    let start = std::time::Instant::now();
+    while !h.state().status().starts_with("Opened") {
+        assert!(start.elapsed().as_secs() < 120, "{}", h.state().status());
+        std::thread::sleep(std::time::Duration::from_millis(50));
+        h.step();
+    }
+    let m = h.state().mesh();
+    assert!(m.cells().len() > 10_000 && m.cells().iter().all(|c| c.len() == 4));
+}

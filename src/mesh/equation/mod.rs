@@ -50,6 +50,39 @@ fn from_expr(e: ExprError) -> MeshError {
     bad(e.to_string())
 }
 
+/// Grid samples (weighted by the work each costs) above which the window builds an object
+/// on a worker rather than in the frame that asked for it.
+const LARGE_WORK: usize = 300_000;
+
+/// Whether `text` is an equation big enough to build off the window's thread: its grid,
+/// as written or by default, and for implicit objects the 24 pentatopes a cube.
+#[must_use]
+pub fn is_large(text: &str) -> bool {
+    if !is_equation(text) {
+        return false;
+    }
+    let Some((kind, rest)) = text.trim().split_once(':') else {
+        return false;
+    };
+    let Ok((_, res)) = resolution(rest) else {
+        return false;
+    };
+    let res = res.unwrap_or_default();
+    let first = res.first().copied();
+    let work = match kind.trim().to_ascii_lowercase().as_str() {
+        "surface" => {
+            let n = first.unwrap_or(48);
+            n.saturating_mul(res.get(1).copied().unwrap_or(n))
+        }
+        "curve" => first.unwrap_or(256),
+        "complex" => first.unwrap_or(64).saturating_pow(2),
+        "fermat" => first.unwrap_or(16).saturating_pow(2).saturating_mul(144),
+        "implicit" => first.unwrap_or(10).saturating_pow(4).saturating_mul(24),
+        _ => 0,
+    };
+    work > LARGE_WORK
+}
+
 /// Builds the object `text` describes.
 pub fn build(text: &str) -> Result<Mesh4, MeshError> {
     read(text, true)?.ok_or_else(|| bad("nothing was built"))
