@@ -78,7 +78,11 @@ impl ViewerApp {
             }
             PanelAction::Browse => self
                 .browser
-                .open_for(super::file_browser::Purpose::Open, None),
+                // In the folder of the file opened last, when there is one.
+                .open_for(
+                    super::file_browser::Purpose::Open,
+                    self.state.recent.first().and_then(|p| p.parent()),
+                ),
             PanelAction::ApplyPq => match parse_pq(&self.edits.p, &self.edits.q) {
                 Ok(r) => {
                     self.controls.record(&self.state);

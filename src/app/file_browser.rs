@@ -50,7 +50,12 @@ const HEAD_BYTES: usize = 256;
 
 impl Default for FileBrowser {
     fn default() -> Self {
-        let dir = std::env::current_dir().unwrap_or_else(|_| PathBuf::from("/"));
+        // The home folder, not the process's working folder (a desktop launcher's is `/`).
+        let dir = std::env::var_os("HOME")
+            .map(PathBuf::from)
+            .filter(|h| h.is_dir())
+            .or_else(|| std::env::current_dir().ok())
+            .unwrap_or_else(|| PathBuf::from("/"));
         let mut b = Self {
             open: false,
             purpose: Purpose::Open,
@@ -125,8 +130,9 @@ impl FileBrowser {
         };
         egui::Window::new(title)
             .open(&mut open)
-            // One size whatever the folder: the window must not jump as you browse.
-            .fixed_size([480.0, 380.0])
+            // It does not jump as you browse, and the list grows with the window.
+            .default_size([480.0, 380.0])
+            .resizable(true)
             .show(ctx, |ui| {
                 ui.horizontal(|ui| {
                     if ui.button("Up").on_hover_text("The parent folder").clicked() {
@@ -152,6 +158,8 @@ impl FileBrowser {
                 self.listing(ui, &mut go_to, &mut picked);
             });
         if let Some(d) = go_to {
+            // Another folder: the filter was for the names of this one.
+            self.filter.clear();
             self.dir = d;
             self.refresh();
         }

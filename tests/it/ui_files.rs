@@ -15,6 +15,17 @@ fn harness(test: &str) -> Option<Harness<'static, ViewerApp>> {
     common::ui::harness(test, [1200.0, 900.0])
 }
 
+/// Where the browser starts with nothing opened yet: the home folder.
+fn browser_start() -> String {
+    std::env::var_os("HOME")
+        .map(PathBuf::from)
+        .filter(|h| h.is_dir())
+        .or_else(|| std::env::current_dir().ok())
+        .expect("a folder")
+        .display()
+        .to_string()
+}
+
 fn asset(name: &str) -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR"))
         .join("assets")
@@ -89,9 +100,9 @@ fn the_file_browser_opens_a_sample() {
     let Some(mut h) = harness("the_file_browser_opens_a_sample") else {
         return;
     };
+    // The browser opens in the folder of the file opened last.
+    drop_file(&mut h, &asset("24-cell.4off"));
     h.get_by_label("Open file…").click_accesskit();
-    h.run();
-    h.get_by_label("assets/").click();
     h.run();
     h.get_by_label("duoprism-5-7.4off").click();
     h.run();
@@ -211,7 +222,7 @@ fn the_browser_goes_by_typed_path_filters_and_finds_meshes_without_extensions() 
     h.key_press_modifiers(egui::Modifiers::COMMAND, egui::Key::O);
     h.run();
     // The path box shows the folder the browser is in: type another and press Enter.
-    let cwd = std::env::current_dir().expect("cwd").display().to_string();
+    let cwd = browser_start();
     let path_box = |h: &Harness<'_, ViewerApp>| {
         h.get_all_by_role(egui::accesskit::Role::TextInput)
             .find(|n| n.value().as_deref() == Some(cwd.as_str()))
@@ -282,7 +293,7 @@ fn tab_completes_the_path_box() {
     };
     h.key_press_modifiers(egui::Modifiers::COMMAND, egui::Key::O);
     h.run();
-    let cwd = std::env::current_dir().expect("cwd").display().to_string();
+    let cwd = browser_start();
     let field = h
         .get_all_by_role(egui::accesskit::Role::TextInput)
         .find(|n| n.value().as_deref() == Some(cwd.as_str()))
