@@ -136,6 +136,9 @@ fn every_interactive_widget_of_the_dialogs_has_a_tooltip() {
     ) else {
         return;
     };
+    // A file opened first: the browser then opens in its folder, which has entries.
+    let asset = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("assets/24-cell.4off");
+    common::ui::drop_file(&mut h, &asset);
     // Each dialog, how it opens, and how many controls it has at least (Help is text).
     type Open = dyn Fn(&mut Harness<'_, ViewerApp>);
     let dialogs: [(&str, &Open, usize); 4] = [
