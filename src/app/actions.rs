@@ -141,6 +141,7 @@ impl ViewerApp {
                 self.state.switch_preset(p, size);
             }
             PanelAction::SaveModel(format) => self.save_model(format),
+            PanelAction::ViewFrom(kind) => self.view_from(kind),
             PanelAction::Sweep => {
                 let rot = self.state.orientation();
                 match crate::mesh::section(self.open.shown(), &rot, 0.0) {

@@ -11,12 +11,15 @@ use crate::state::Message;
 #[derive(Debug, Default)]
 pub struct Pointing {
     picked: Option<(Element, String)>,
+    /// The index *View from* brings next, per kind (cell, face, edge, vertex).
+    next: [usize; 4],
 }
 
 impl Pointing {
     /// Another mesh: its elements are not these.
     pub fn forget(&mut self) {
         self.picked = None;
+        self.next = [0; 4];
     }
 }
 
@@ -127,5 +130,28 @@ impl ViewerApp {
                 ),
             }));
         }
+    }
+}
+
+impl ViewerApp {
+    /// *View from*: the next element of `kind` to the 4D eye, cycling through them.
+    pub(super) fn view_from(&mut self, kind: &str) {
+        let mesh = std::sync::Arc::clone(self.open.shown());
+        let (slot, count, make): (usize, usize, fn(usize) -> Element) = match kind {
+            "cell" => (0, mesh.cells().len(), Element::Cell),
+            "face" => (1, mesh.faces().len(), Element::Face),
+            "edge" => (2, mesh.edges().len(), Element::Edge),
+            _ => (3, mesh.vertices().len(), Element::Vertex),
+        };
+        if count == 0 {
+            self.messages.say(Message::warning(format!(
+                "{} has no {kind}s to view from.",
+                mesh.name()
+            )));
+            return;
+        }
+        let i = self.pointing.next[slot] % count;
+        self.pointing.next[slot] = (i + 1) % count;
+        self.bring_to_eye(make(i));
     }
 }

@@ -26,6 +26,21 @@ pub(super) fn rotation_section(
             ui.end_row();
         }
     });
+    ui.horizontal_wrapped(|ui| {
+        ui.label("View from the next:");
+        for kind in ["cell", "face", "edge", "vertex"] {
+            if ui
+                .button(kind)
+                .on_hover_text(format!(
+                    "Turn the next {kind} to the 4D eye (the shortest turn onto +w); press \
+                     again for the one after"
+                ))
+                .clicked()
+            {
+                *action = Some(PanelAction::ViewFrom(kind));
+            }
+        }
+    });
     let AutoRotate {
         on,
         speeds_deg_per_s,

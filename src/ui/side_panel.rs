@@ -38,6 +38,9 @@ pub enum PanelAction {
     Preset(crate::scene::StylePreset),
     /// Save the projected model as a 3D file with this extension (obj, stl, glb).
     SaveModel(crate::scene::model3::ModelFormat),
+    /// Bring the next element of this kind to the 4D eye: "cell", "face", "edge" or
+    /// "vertex" (Schlegel-like views, stepped through).
+    ViewFrom(&'static str),
 }
 
 /// What the panel shows of the open mesh.

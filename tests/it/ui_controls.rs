@@ -941,3 +941,34 @@ fn a_click_names_the_cell_and_ctrl_click_brings_it_to_the_eye() {
         "one undo step"
     );
 }
+
+/// View from: each press brings the next cell to the 4D eye.
+#[test]
+fn view_from_steps_through_the_cells() {
+    let Some(mut h) = harness("view_from_steps_through_the_cells") else {
+        return;
+    };
+    let mesh = hyperarc::mesh::tesseract();
+    for i in 0..2 {
+        h.get_by_role_and_label(egui::accesskit::Role::Button, "cell")
+            .click_accesskit();
+        h.run();
+        assert!(
+            h.state()
+                .status()
+                .starts_with(&format!("Turning cell {i} to the 4D eye")),
+            "{}",
+            h.state().status()
+        );
+        for _ in 0..40 {
+            h.step();
+        }
+        let c = hyperarc::scene::pick::centre(&mesh, hyperarc::scene::pick::Element::Cell(i))
+            .expect("cell");
+        let landed = orientation(&h).rotate(c.as_dvec4()).normalize();
+        assert!(
+            (landed - DVec4::W).length() < 1e-6,
+            "cell {i} on +w: {landed:?}"
+        );
+    }
+}
