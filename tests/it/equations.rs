@@ -294,3 +294,39 @@ fn a_big_typed_object_is_built_off_the_window_thread() {
     let m = h.state().mesh();
     assert!(m.cells().len() > 10_000 && m.cells().iter().all(|c| c.len() == 4));
 }
+
+/// Golden images of typed objects, which a person has looked at: z², fermat:3 and the
+/// tiger projected, and the glome's slice (a sphere).
+#[test]
+fn typed_objects_golden_images() {
+    use hyperarc::math::{Plane, Rot4};
+    use hyperarc::scene::{Scene, StylePreset, ViewMode, framing};
+    let mut g = crate::common::golden::Goldens::default();
+    let rot = Rot4::from_plane_angle(Plane::Xw, 0.5).expect("finite")
+        * Rot4::from_plane_angle(Plane::Yz, 0.4).expect("finite");
+    for (name, text, slice) in [
+        ("equation-z2", "complex: z^2 @ 32", false),
+        ("equation-fermat-3", "fermat:3 @ 12", false),
+        ("equation-tiger", "implicit: tiger @ 10", false),
+        ("equation-glome-slice", "implicit: glome @ 10", true),
+    ] {
+        let m = build(text);
+        let Some(r) = crate::common::gpu::gpu_or_skip("typed_objects_golden_images")
+            .map(|_| hyperarc::render::HeadlessRender::new(true, &m).expect("renderer"))
+        else {
+            return;
+        };
+        let mut scene = Scene::default();
+        scene.style = StylePreset::default_for(hyperarc::scene::MeshSize::of(&m))
+            .style_for(hyperarc::scene::MeshSize::of(&m));
+        if slice {
+            scene.slice.mode = ViewMode::Slice;
+            scene.slice.offset = 0.03;
+        }
+        scene.camera.distance =
+            framing::framed_distance(&m, &rot, &scene.projection, &scene.camera, 1.6);
+        let img = r.render(&scene.view(), &rot, [320, 200]).expect("render");
+        g.check(name, &img, [320, 200]);
+    }
+    g.finish();
+}
