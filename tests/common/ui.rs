@@ -76,3 +76,16 @@ pub fn open_all_sections(h: &mut Harness<'_, ViewerApp>) {
         open_section(h, title);
     }
 }
+
+/// A gamepad that is plugged in and does nothing: the Devices section shows for it.
+#[derive(Debug)]
+pub struct QuietPad;
+
+impl hyperarc::control::PadSource for QuietPad {
+    fn poll(&mut self) -> Vec<(usize, hyperarc::control::PadEvent)> {
+        Vec::new()
+    }
+    fn pads(&self) -> Vec<String> {
+        vec!["Quiet Pad".to_owned()]
+    }
+}

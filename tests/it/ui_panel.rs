@@ -5,19 +5,6 @@ use crate::common;
 
 use egui_kittest::kittest::{NodeT as _, Queryable};
 
-/// A gamepad that is plugged in and does nothing.
-#[derive(Debug)]
-struct OnePad;
-
-impl hyperarc::control::PadSource for OnePad {
-    fn poll(&mut self) -> Vec<(usize, hyperarc::control::PadEvent)> {
-        Vec::new()
-    }
-    fn pads(&self) -> Vec<String> {
-        vec!["Quiet Pad".to_owned()]
-    }
-}
-
 const ORDER: [&str; 10] = [
     "Mesh",
     "Rotation",
@@ -66,7 +53,7 @@ fn the_panel_opens_on_mesh_and_rotation_in_the_order_of_use() {
         h.query_by_label("Devices").is_none(),
         "no device, no Devices section"
     );
-    h.state_mut().set_pad_source(Box::new(OnePad));
+    h.state_mut().set_pad_source(Box::new(common::ui::QuietPad));
     h.run();
     let (_, open) = header(&h, "Devices");
     assert!(open, "a pad plugged in: its section shows, open");

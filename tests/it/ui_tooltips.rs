@@ -80,19 +80,6 @@ fn tall(test: &str, size: egui::Vec2) -> Option<Harness<'static, ViewerApp>> {
     Some(h)
 }
 
-/// A gamepad that is plugged in and does nothing.
-#[derive(Debug)]
-struct OnePad;
-
-impl hyperarc::control::PadSource for OnePad {
-    fn poll(&mut self) -> Vec<(usize, hyperarc::control::PadEvent)> {
-        Vec::new()
-    }
-    fn pads(&self) -> Vec<String> {
-        vec!["Quiet Pad".to_owned()]
-    }
-}
-
 /// The whole window: toolbar, side panel (every section opened), timeline and status bar.
 #[test]
 fn every_interactive_widget_of_the_window_has_a_tooltip() {
@@ -101,7 +88,7 @@ fn every_interactive_widget_of_the_window_has_a_tooltip() {
         return;
     };
     // A pad plugged in, so the Devices section (shown only with hardware) is there too.
-    h.state_mut().set_pad_source(Box::new(OnePad));
+    h.state_mut().set_pad_source(Box::new(common::ui::QuietPad));
     h.run();
     common::ui::open_all_sections(&mut h);
     for section in [
