@@ -120,14 +120,12 @@ impl ExportJob {
 impl super::ViewerApp {
     /// The export dialog; what it says goes to the status bar, a browse to the browser.
     pub(super) fn export_dialog(&mut self, ctx: &egui::Context) {
-        let scene = Scene::new(
-            &self.open.source().to_string(),
-            self.state.orientation(),
-            &self.state.view,
-        );
+        // The scene exported, made only when an export starts (not every frame).
+        let (open, state) = (&self.open, &self.state);
+        let scene = || Scene::new(&open.source().to_string(), state.orientation(), &state.view);
         let event = self
             .exporter
-            .dialog(ctx, &scene, &self.state.animation, self.open.shown());
+            .dialog(ctx, scene, &state.animation, open.shown());
         match event {
             Some(ExportEvent::Said(msg)) => self.messages.say(msg),
             Some(ExportEvent::Browse(dir)) => self

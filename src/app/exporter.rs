@@ -84,12 +84,12 @@ impl Exporter {
         self.settings.open = open;
     }
 
-    /// The export dialog, and the running export's progress and result. `scene` is the
-    /// view to export, `animation` and `mesh` what it plays.
+    /// The export dialog, and the running export's progress and result. `scene` makes the
+    /// view to export when one starts; `animation` and `mesh` are what it plays.
     pub fn dialog(
         &mut self,
         ctx: &egui::Context,
-        scene: &Scene,
+        scene: impl FnOnce() -> Scene,
         animation: &Animation,
         mesh: &Arc<Mesh4>,
     ) -> Option<ExportEvent> {
@@ -103,7 +103,7 @@ impl Exporter {
                 self.job = Some(ExportJob::start(
                     animation,
                     Arc::clone(mesh),
-                    scene,
+                    &scene(),
                     &self.settings,
                     self.dir.as_deref(),
                 ));

@@ -61,18 +61,24 @@ pub fn open_section(h: &mut Harness<'_, ViewerApp>, title: &str) {
     }
 }
 
+/// The side panel's sections in their order (Devices, shown only with hardware, aside);
+/// the first two start open.
+pub const SECTIONS: [&str; 10] = [
+    "Mesh",
+    "Rotation",
+    "Projection 4D to 3D",
+    "Style",
+    "Slice",
+    "Readout",
+    "Bookmarks",
+    "Camera",
+    "Display",
+    "Scene file",
+];
+
 /// Opens every section of the side panel.
 pub fn open_all_sections(h: &mut Harness<'_, ViewerApp>) {
-    for title in [
-        "Projection 4D to 3D",
-        "Style",
-        "Slice",
-        "Readout",
-        "Bookmarks",
-        "Camera",
-        "Display",
-        "Scene file",
-    ] {
+    for title in &SECTIONS[2..] {
         open_section(h, title);
     }
 }

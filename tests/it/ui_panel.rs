@@ -5,19 +5,6 @@ use crate::common;
 
 use egui_kittest::kittest::{NodeT as _, Queryable};
 
-const ORDER: [&str; 10] = [
-    "Mesh",
-    "Rotation",
-    "Projection 4D to 3D",
-    "Style",
-    "Slice",
-    "Readout",
-    "Bookmarks",
-    "Camera",
-    "Display",
-    "Scene file",
-];
-
 #[test]
 fn the_panel_opens_on_mesh_and_rotation_in_the_order_of_use() {
     let Some(mut h) = common::ui::harness(
@@ -38,7 +25,7 @@ fn the_panel_opens_on_mesh_and_rotation_in_the_order_of_use() {
     };
     let mut last = f32::NEG_INFINITY;
     // Closed, every header is on screen: their order is their height.
-    for (i, title) in ORDER.iter().enumerate() {
+    for (i, title) in common::ui::SECTIONS.iter().enumerate() {
         let (y, open) = header(&h, title);
         assert_eq!(
             open,
