@@ -12,6 +12,7 @@ pub mod devices;
 pub mod keyframes;
 pub mod look;
 pub mod mesh;
+pub mod net;
 pub(crate) mod number;
 pub mod output;
 pub mod pick;
@@ -97,6 +98,9 @@ pub enum Command {
     /// What a picture drawn as `render` would show at one pixel: a vertex, edge, face or
     /// cell, by index (for scripts and tests).
     Pick(pick::PickArgs),
+    /// A polychoron's net: the tree, every cell at a fold (0 folded, 1 flat) as JSON, or
+    /// the flat net as a 3D model (OBJ, STL, OFF).
+    Net(net::NetArgs),
     /// Input devices: the space mouse (spacenavd) and gamepads; --watch shows their events.
     Devices(devices::DevicesArgs),
     /// Time the renderer offscreen against the 1-px and CPU-transform baselines.

@@ -12,6 +12,7 @@ mod grand_antiprism;
 mod library;
 mod mesh4;
 mod names;
+pub mod net;
 mod off;
 mod off_types;
 mod oogl;

@@ -9,6 +9,7 @@ mod common;
 
 mod cli_animate;
 mod cli_mesh;
+mod cli_net;
 mod cli_render;
 mod cli_rotation;
 mod cli_slice;
@@ -21,6 +22,7 @@ mod gpu_smoke;
 mod keyframes;
 mod lighting;
 mod model3;
+mod net;
 mod off_files;
 mod oogl_files;
 mod pick;

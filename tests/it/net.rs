@@ -1,0 +1,359 @@
+//! Nets: for the regular polychora and several uniform ones, the tree spans the cells and
+//! joins only cells that share a face, every cell stays congruent at every fold, parent
+//! and child keep their shared vertices together, t = 0 is the polychoron, and at t = 1
+//! every vertex lies in the root's 3-flat and no cell pokes into another. The flat
+//! coordinates, the root's 3-flat and the inside tests are all computed here, from the
+//! mesh, not by the net code.
+
+use glam::{DVec3, DVec4};
+use hyperarc::mesh::net::{Net, NetError, NetOptions, TreeKind};
+use hyperarc::mesh::{self, Mesh4};
+
+const FORMS: [&str; 10] = [
+    "5-cell",
+    "tesseract",
+    "16-cell",
+    "24-cell",
+    "120-cell",
+    "600-cell",
+    "x3x3o3o",
+    "x4o3o3x",
+    "o4x3x3o",
+    "duoprism:5,7",
+];
+
+const FOLDS: [f64; 5] = [0.0, 0.25, 0.5, 0.9, 1.0];
+
+fn build(name: &str) -> Mesh4 {
+    mesh::builtin(name).unwrap_or_else(|e| panic!("{name}: {e}"))
+}
+
+fn net(m: &Mesh4, options: &NetOptions) -> Net {
+    Net::new(m, options).unwrap_or_else(|e| panic!("{}: {e}", m.name()))
+}
+
+/// Each cell's distinct vertex ids, sorted, from the mesh.
+fn cell_ids(m: &Mesh4, c: usize) -> Vec<u32> {
+    let mut ids: Vec<u32> = m.cells()[c]
+        .iter()
+        .flat_map(|&f| m.faces()[f as usize].iter().copied())
+        .collect();
+    ids.sort_unstable();
+    ids.dedup();
+    ids
+}
+
+/// The faces of cell `c` as sorted vertex sets.
+fn face_sets(m: &Mesh4, c: usize) -> Vec<Vec<u32>> {
+    m.cells()[c]
+        .iter()
+        .map(|&f| {
+            let mut s = m.faces()[f as usize].clone();
+            s.sort_unstable();
+            s
+        })
+        .collect()
+}
+
+fn original(m: &Mesh4, c: usize) -> Vec<DVec4> {
+    cell_ids(m, c)
+        .iter()
+        .map(|&v| m.vertices()[v as usize].as_dvec4())
+        .collect()
+}
+
+#[test]
+fn the_tree_spans_the_cells_and_joins_only_cells_that_share_a_face() {
+    for name in FORMS {
+        let m = build(name);
+        let n = net(&m, &NetOptions::default());
+        let tree = n.tree();
+        assert_eq!(tree.len(), m.cells().len() - 1, "{name}: a spanning tree");
+        let mut reached = vec![false; m.cells().len()];
+        reached[n.root()] = true;
+        for [parent, child] in &tree {
+            assert!(
+                reached[*parent],
+                "{name}: parent {parent} comes before child {child}"
+            );
+            assert!(!reached[*child], "{name}: cell {child} joined twice");
+            reached[*child] = true;
+            let shared = face_sets(&m, *parent)
+                .iter()
+                .filter(|f| face_sets(&m, *child).contains(f))
+                .count();
+            assert!(
+                shared >= 1,
+                "{name}: cells {parent} and {child} share no face"
+            );
+        }
+        assert!(
+            reached.iter().all(|r| *r),
+            "{name}: every cell is in the tree"
+        );
+    }
+}
+
+#[test]
+fn every_cell_stays_congruent_and_joined_to_its_parent_at_every_fold() {
+    for name in FORMS {
+        let m = build(name);
+        let n = net(&m, &NetOptions::default());
+        let ids: Vec<Vec<u32>> = (0..m.cells().len()).map(|c| cell_ids(&m, c)).collect();
+        let scale = f64::from(m.circumradius());
+        for t in FOLDS {
+            let rows = n.cell_vertices(t).expect("a fold in range");
+            for (c, row) in rows.iter().enumerate() {
+                assert_eq!(
+                    n.cell_ids()[c],
+                    ids[c].as_slice(),
+                    "{name}: rows are the ids"
+                );
+                let before = original(&m, c);
+                for i in 0..row.len() {
+                    for j in i + 1..row.len() {
+                        let d0 = before[i].distance(before[j]);
+                        let d = row[i].distance(row[j]);
+                        assert!(
+                            (d - d0).abs() < 1e-5 * scale,
+                            "{name} t={t}: cell {c} changed shape ({d0} → {d})"
+                        );
+                    }
+                }
+            }
+            for [p, c] in n.tree() {
+                let mut together = 0;
+                for (i, v) in ids[c].iter().enumerate() {
+                    if let Ok(j) = ids[p].binary_search(v) {
+                        together += 1;
+                        assert!(
+                            rows[c][i].distance(rows[p][j]) < 1e-5 * scale,
+                            "{name} t={t}: cells {p} and {c} come apart at vertex {v}"
+                        );
+                    }
+                }
+                assert!(together >= 3, "{name}: a whole face is shared");
+            }
+        }
+    }
+}
+
+#[test]
+fn fold_zero_is_the_polychoron_exactly() {
+    for name in FORMS {
+        let m = build(name);
+        let n = net(&m, &NetOptions::default());
+        for (c, row) in n
+            .cell_vertices(0.0)
+            .expect("0 is a fold")
+            .iter()
+            .enumerate()
+        {
+            assert_eq!(row, &original(&m, c), "{name}: cell {c} at t = 0");
+        }
+    }
+}
+
+/// An orthonormal basis of the root cell's 3-flat and its normal, from the mesh's own
+/// vertices (Gram–Schmidt here, not the net's).
+fn root_flat(m: &Mesh4, root: usize) -> (DVec4, [DVec4; 3], DVec4) {
+    let pts = original(m, root);
+    let o = pts[0];
+    let mut basis: Vec<DVec4> = Vec::new();
+    for p in &pts[1..] {
+        let mut r = *p - o;
+        for e in &basis {
+            r -= r.dot(*e) * *e;
+        }
+        if r.length() > 1e-6 && basis.len() < 3 {
+            basis.push(r.normalize());
+        }
+    }
+    let mut normal = DVec4::ZERO;
+    for mut a in [DVec4::X, DVec4::Y, DVec4::Z, DVec4::W] {
+        for e in &basis {
+            a -= a.dot(*e) * *e;
+        }
+        if a.length() > normal.length() {
+            normal = a;
+        }
+    }
+    (o, [basis[0], basis[1], basis[2]], normal.normalize())
+}
+
+/// The flat net's cells in 3D coordinates of the root's 3-flat.
+fn flat(m: &Mesh4, n: &Net) -> Vec<Vec<DVec3>> {
+    let (o, [e1, e2, e3], normal) = root_flat(m, n.root());
+    let scale = f64::from(m.circumradius());
+    n.cell_vertices(1.0)
+        .expect("1 is a fold")
+        .iter()
+        .map(|row| {
+            row.iter()
+                .map(|v| {
+                    let d = *v - o;
+                    assert!(
+                        d.dot(normal).abs() < 1e-5 * scale,
+                        "{v} is off the root's 3-flat"
+                    );
+                    DVec3::new(d.dot(e1), d.dot(e2), d.dot(e3))
+                })
+                .collect()
+        })
+        .collect()
+}
+
+/// Whether `p` is inside cell `c` (all its face planes) by more than `margin`.
+fn inside(m: &Mesh4, cells: &[Vec<DVec3>], c: usize, p: DVec3, margin: f64) -> bool {
+    let ids = cell_ids(m, c);
+    let pts = &cells[c];
+    let centre = pts.iter().copied().sum::<DVec3>() / pts.len() as f64;
+    face_sets(m, c).iter().all(|f| {
+        let at = |v: u32| pts[ids.binary_search(&v).expect("a vertex of the cell")];
+        let (a, b, d) = (at(f[0]), at(f[1]), at(f[2]));
+        let mut normal = (b - a).cross(d - a).normalize();
+        if normal.dot(centre - a) < 0.0 {
+            normal = -normal;
+        }
+        (p - a).dot(normal) > margin
+    })
+}
+
+/// Points well inside each cell: its centroid and its corners pulled a fifth of the way in.
+fn samples(cell: &[DVec3]) -> Vec<DVec3> {
+    let centre = cell.iter().copied().sum::<DVec3>() / cell.len() as f64;
+    std::iter::once(centre)
+        .chain(cell.iter().map(|p| centre + (*p - centre) * 0.8))
+        .collect()
+}
+
+/// Pairs (i, j) where a sample point of i lies inside j.
+fn poking(m: &Mesh4, cells: &[Vec<DVec3>]) -> Vec<(usize, usize)> {
+    let margin = 1e-6 * f64::from(m.circumradius());
+    let mut out = Vec::new();
+    for i in 0..cells.len() {
+        for j in 0..cells.len() {
+            if i != j
+                && samples(&cells[i])
+                    .iter()
+                    .any(|&p| inside(m, cells, j, p, margin))
+            {
+                out.push((i, j));
+            }
+        }
+    }
+    out
+}
+
+#[test]
+fn the_flat_net_lies_in_the_roots_flat_and_no_cell_pokes_into_another() {
+    for name in FORMS {
+        let m = build(name);
+        let n = net(&m, &NetOptions::default());
+        assert_eq!(
+            n.search().overlaps,
+            Some(0),
+            "{name}: {}",
+            n.search().describe()
+        );
+        let cells = flat(&m, &n);
+        assert_eq!(poking(&m, &cells), Vec::new(), "{name}");
+    }
+}
+
+#[test]
+fn every_root_gives_a_net_in_that_roots_flat() {
+    let m = build("24-cell");
+    for root in [0, 5, 23] {
+        let n = net(
+            &m,
+            &NetOptions {
+                root: Some(root),
+                ..NetOptions::default()
+            },
+        );
+        assert_eq!(n.root(), root);
+        // `flat` asserts every vertex is in the root's 3-flat.
+        let cells = flat(&m, &n);
+        assert_eq!(poking(&m, &cells), Vec::new(), "root {root}");
+    }
+}
+
+#[test]
+fn an_overlapping_tree_is_found_out_and_a_better_one_is_searched_for() {
+    // Random tree 2 of the omnitruncated 5-cell folds two cells into each other.
+    let m = build("x3x3x3x");
+    let one = NetOptions {
+        seed: 2,
+        tries: 1,
+        ..NetOptions::default()
+    };
+    let bad = net(&m, &one);
+    assert_eq!(bad.search().tree, TreeKind::Random(2));
+    let reported = bad.search().overlaps.expect("convex cells are checked");
+    assert!(reported > 0, "{}", bad.search().describe());
+    assert!(
+        !poking(&m, &flat(&m, &bad)).is_empty(),
+        "the overlap is real"
+    );
+    assert!(
+        bad.search()
+            .describe()
+            .contains("no overlap-free net found in 1 try")
+    );
+    // Given more tries, the search goes on to a tree whose net is clean.
+    let n = net(
+        &m,
+        &NetOptions {
+            seed: 2,
+            tries: 20,
+            ..NetOptions::default()
+        },
+    );
+    assert_eq!(n.search().overlaps, Some(0));
+    assert!(n.search().tries > 1);
+    assert_eq!(poking(&m, &flat(&m, &n)), Vec::new());
+}
+
+#[test]
+fn bad_values_fail_with_a_message_naming_the_range() {
+    let m = build("tesseract");
+    let n = net(&m, &NetOptions::default());
+    for t in [-0.1, 1.5, f64::NAN] {
+        let e = n.cell_vertices(t).expect_err("out of range");
+        assert!(
+            e.to_string()
+                .contains("0 (the polychoron) to 1 (the flat net)"),
+            "{e}"
+        );
+    }
+    let e = Net::new(
+        &m,
+        &NetOptions {
+            root: Some(8),
+            ..NetOptions::default()
+        },
+    )
+    .expect_err("no cell 8");
+    assert_eq!(
+        e,
+        NetError::RootOutOfRange {
+            root: 8,
+            count: 8,
+            name: m.name().into()
+        }
+    );
+    assert!(e.to_string().contains("cells 0 to 7"), "{e}");
+    let e = Net::new(
+        &m,
+        &NetOptions {
+            tries: 0,
+            ..NetOptions::default()
+        },
+    )
+    .expect_err("0 tries");
+    assert!(e.to_string().contains("1 to 10000"), "{e}");
+    let torus = build("clifford-torus:16,16");
+    let e = Net::new(&torus, &NetOptions::default()).expect_err("no cells");
+    assert!(e.to_string().contains("has no cells"), "{e}");
+}
