@@ -20,6 +20,8 @@ pub struct AnimFrame {
     pub camera: Camera3,
     /// The slice's offset, when the keys set one.
     pub slice_offset: Option<f32>,
+    /// The net's fold, when the keys set one (0 folded, 1 flat).
+    pub net_fold: Option<f32>,
 }
 
 /// The eased local parameter: a cubic Hermite from 0 to 1 whose end slopes are 1 − ease
@@ -118,7 +120,12 @@ impl Player {
         let proj = |j: usize| keys.get(j).and_then(|k| k.projection).unwrap_or(base_proj);
         let cam = |j: usize| keys.get(j).and_then(|k| k.camera).unwrap_or(base_cam);
         let (s32, j) = (s as f32, (i + 1).min(keys.len().saturating_sub(1)));
-        let slice_offset = self.slice_offset(i, s);
+        let base_offset = self.anim.slice.map(|sl| f64::from(sl.offset));
+        let slice_offset = self.channel(i, s, |k| k.slice_offset, base_offset);
+        // The fold stays in 0..1: Catmull–Rom may overshoot between keys.
+        let net_fold = self
+            .channel(i, s, |k| k.net_fold, None)
+            .map(|f| f.clamp(0.0, 1.0));
         let (p0, p1) = (proj(i), proj(j));
         let (c0, c1) = (cam(i), cam(j));
         let lerp = |a: f32, b: f32| a + (b - a) * s32;
@@ -140,19 +147,26 @@ impl Player {
                 },
             },
             slice_offset,
+            net_fold,
         }
     }
 
-    /// The slice offset in segment `i` at eased parameter `s`: a cubic through the keys'
-    /// offsets with Catmull–Rom tangents (C¹, and straight for a two-key sweep); keys
-    /// without one take the animation's. `None` when no key and no default set one.
-    fn slice_offset(&self, i: usize, s: f64) -> Option<f32> {
+    /// A keyed channel (the slice offset, the net's fold) in segment `i` at eased
+    /// parameter `s`: a cubic through the keys' values with Catmull–Rom tangents (C¹, and
+    /// straight for a two-key sweep); keys without one take `base`, else 0. `None` when no
+    /// key sets one.
+    fn channel(
+        &self,
+        i: usize,
+        s: f64,
+        get: impl Fn(&super::Keyframe) -> Option<f64>,
+        base: Option<f64>,
+    ) -> Option<f32> {
         let keys = &self.anim.keyframes;
-        let base = self.anim.slice.map(|sl| f64::from(sl.offset));
-        if keys.iter().all(|k| k.slice_offset.is_none()) {
+        if keys.iter().all(|k| get(k).is_none()) {
             return None;
         }
-        let h = |j: usize| keys[j].slice_offset.or(base).unwrap_or(0.0);
+        let h = |j: usize| get(&keys[j]).or(base).unwrap_or(0.0);
         let last = keys.len().saturating_sub(1);
         let (j0, j1) = (i.min(last), (i + 1).min(last));
         let tangent = |j: usize| {

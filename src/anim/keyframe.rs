@@ -89,6 +89,8 @@ pub struct Keyframe {
     pub interpolation: Option<Interpolation>,
     /// The slice's offset h at this key: a channel interpolated with the orientation.
     pub slice_offset: Option<f64>,
+    /// The net's fold at this key (0 folded, 1 flat): a channel like the slice offset.
+    pub net_fold: Option<f64>,
 }
 
 /// A keyframe as the file spells it: p and q beside the time. A field of its own rather
@@ -126,6 +128,9 @@ pub struct KeyframeFields {
     /// The slice's offset h at this key.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub slice_offset: Option<f64>,
+    /// The net's fold at this key (0 folded, 1 flat).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub net_fold: Option<f64>,
 }
 
 impl From<KeyframeFields> for Keyframe {
@@ -141,6 +146,7 @@ impl From<KeyframeFields> for Keyframe {
             camera: k.camera,
             interpolation: k.interpolation,
             slice_offset: k.slice_offset,
+            net_fold: k.net_fold,
         }
     }
 }
@@ -159,6 +165,7 @@ impl From<Keyframe> for KeyframeFields {
             camera: k.camera,
             interpolation: k.interpolation,
             slice_offset: k.slice_offset,
+            net_fold: k.net_fold,
         }
     }
 }
@@ -183,6 +190,7 @@ impl Keyframe {
             camera: None,
             interpolation: None,
             slice_offset: None,
+            net_fold: None,
         }
     }
 
@@ -229,6 +237,9 @@ pub struct Animation {
     /// The slice: view mode, colouring, and the offset of keys that do not set their own.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub slice: Option<crate::scene::SliceSettings>,
+    /// The net's settings (shown, fold where keys set none, root, tree).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub net: Option<crate::scene::NetSettings>,
 }
 
 impl Default for Animation {
@@ -242,6 +253,7 @@ impl Default for Animation {
             style: None,
             camera: None,
             slice: None,
+            net: None,
         }
     }
 }
@@ -297,12 +309,22 @@ impl Animation {
         if let Some(s) = &self.slice {
             s.validate("slice.")?;
         }
+        if let Some(n) = &self.net {
+            n.validate("net.")?;
+        }
         for (i, k) in self.keyframes.iter().enumerate() {
             if let Some(p) = &k.projection {
                 p.validate(&format!("keyframe {i}: projection."))?;
             }
             if let Some(c) = &k.camera {
                 c.validate(&format!("keyframe {i}: camera."))?;
+            }
+            if let Some(fold) = k.net_fold {
+                crate::scene::limits::check(
+                    &format!("keyframe {i}: net_fold"),
+                    fold as f32,
+                    &crate::scene::net::FOLD,
+                )?;
             }
             if let Some(h) = k.slice_offset {
                 crate::scene::limits::check(

@@ -142,6 +142,12 @@ impl ViewerApp {
             }
             PanelAction::SaveModel(format) => self.save_model(format),
             PanelAction::ViewFrom(kind) => self.view_from(kind),
+            PanelAction::NetUnfold(unfold) => {
+                let net = &mut self.state.view.net;
+                net.shown = true;
+                let target = if unfold { 1.0 } else { 0.0 };
+                self.net_motion.start(net.fold, target);
+            }
             PanelAction::Sweep => {
                 let rot = self.state.orientation();
                 match crate::mesh::section(self.open.shown(), &rot, 0.0) {

@@ -59,6 +59,8 @@ impl ViewerApp {
         } else {
             None
         };
+        let net_status = self.open.net_status();
+        let cells = self.open.source_cells();
         egui::Panel::left("side panel")
             .frame(unfilled(ui, egui::Frame::side_top_panel))
             .resizable(true)
@@ -73,6 +75,10 @@ impl ViewerApp {
                     crate::ui::PanelMesh {
                         cell_types: shown.cell_type_names(),
                         on_sphere,
+                        net: crate::ui::PanelNet {
+                            cells,
+                            status: net_status.as_deref(),
+                        },
                     },
                     &mut self.open.file_view,
                     slice_counts,

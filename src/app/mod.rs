@@ -21,6 +21,7 @@ mod keys;
 mod launch;
 mod layout;
 mod messages;
+mod net_motion;
 mod open_mesh;
 mod pacing;
 mod panel_paint;
@@ -90,6 +91,8 @@ pub struct ViewerApp {
     devices: devices::Devices,
     /// What must survive a crash, written by the clock.
     persist: persist::Persist,
+    /// The net's Fold and Unfold.
+    net_motion: net_motion::NetMotion,
 }
 
 impl ViewerApp {
@@ -161,6 +164,7 @@ impl ViewerApp {
             framer: framing::Framer::default(),
             devices: devices::Devices::default(),
             persist,
+            net_motion: net_motion::NetMotion::default(),
         };
         app.open.gpu_buffer_limit = gpu_buffer_limit;
         // Exports go to the Pictures folder (or home), not the process's working folder.
@@ -262,6 +266,9 @@ impl ViewerApp {
         let source_before = self.open.source().clone();
         let said = self.open.load(&mut self.state, self.started);
         self.messages.mesh_opened(said);
+        if let Some(said) = self.open.follow_net(&mut self.state.view.net) {
+            self.messages.say(said);
+        }
         self.open.refresh();
         if self.open.key() != before {
             // Another mesh costs differently: the preview learns it again; what was
@@ -308,7 +315,8 @@ impl ViewerApp {
         let animating = self.controls.animate(&mut self.state, dt);
         let playing = self.timeline.advance(&mut self.state, dt);
         let morphing = self.open.advance_frames(dt, self.timeline.view.playhead);
-        self.state.auto_rotate.on || animating || playing || morphing
+        let folding = self.net_motion.advance(dt, &mut self.state.view.net.fold);
+        self.state.auto_rotate.on || animating || playing || morphing || folding
     }
 
     /// Hands what is due to the autosave writer, by the clock: within

@@ -12,11 +12,26 @@ use crate::state::{MeshFileView, ViewerState};
 /// interval, each uploaded once and then reused from the renderer's cache.
 const FRAME_STEPS: f32 = 8.0;
 
-/// Which derived mesh is shown: the visible parts and the morph's sub-step.
+/// Steps of the net's fold from 0 to 1: the fold is drawn from this many meshes, each
+/// made and uploaded when first shown (a still net uploads nothing).
+const FOLD_STEPS: f64 = 240.0;
+
+/// Which derived mesh is shown: the visible parts and the morph's sub-step, or the net's
+/// root, tree and fold step.
 #[derive(Clone, Debug, Default, PartialEq, Eq, Hash)]
 struct DerivedKey {
     visible: Vec<bool>,
     step: i64,
+    net: Option<(Option<u32>, u64, i64)>,
+}
+
+/// The open mesh's net, built once per source, root and tree.
+#[derive(Debug)]
+struct NetCache {
+    source: usize,
+    root: Option<u32>,
+    seed: u64,
+    built: Result<Arc<crate::mesh::net::Net>, String>,
 }
 
 /// The open mesh and what is derived from it.
@@ -45,6 +60,10 @@ pub struct OpenMesh {
     /// A big object being built on a worker: its source, the result to come, and when it
     /// was asked for. The open mesh stays until it arrives.
     pending: Option<Pending>,
+    /// The net, when one was asked for.
+    net: Option<NetCache>,
+    /// The net settings followed.
+    net_view: crate::scene::NetSettings,
 }
 
 /// A build running on a worker thread.
@@ -71,6 +90,8 @@ impl Default for OpenMesh {
             gpu_buffer_limit: None,
             on_sphere: None,
             pending: None,
+            net: None,
+            net_view: crate::scene::NetSettings::default(),
         }
     }
 }
@@ -101,6 +122,12 @@ impl OpenMesh {
                 on
             }
         }
+    }
+
+    /// The open mesh's cells (before any net), for the Net section.
+    #[must_use]
+    pub fn source_cells(&self) -> usize {
+        self.source.cells().len()
     }
 
     /// Where the open mesh came from.
@@ -245,6 +272,7 @@ impl OpenMesh {
                 self.shown_key = DerivedKey {
                     visible: Vec::new(),
                     step: -1,
+                    net: None,
                 };
                 self.source_of.clone_from(&state.mesh);
                 if let Some(path) = self.source_of.path()
@@ -284,19 +312,27 @@ impl OpenMesh {
         } else {
             0
         };
+        let net = self.shown_net();
+        let fold_step = (f64::from(self.net_view.fold) * FOLD_STEPS).round() as i64;
         let want = DerivedKey {
             visible: v.visible.clone(),
             step,
+            net: net
+                .as_ref()
+                .map(|_| (self.net_view.root, self.net_view.seed, fold_step)),
         };
         if want == self.shown_key {
             return;
         }
-        let mut m = if v.frames > 1 {
+        let net_mesh = net.and_then(|n| n.mesh(fold_step as f64 / FOLD_STEPS).ok());
+        let mut m = if let Some(m) = net_mesh {
+            m
+        } else if v.frames > 1 {
             self.source.at_frame(step as f32 / FRAME_STEPS)
         } else {
             (*self.source).clone()
         };
-        if v.visible.iter().any(|s| !s) {
+        if want.net.is_none() && v.visible.iter().any(|s| !s) {
             m = m.with_visible_parts(&v.visible);
         }
         let key = *self.derived_keys.entry(want.clone()).or_insert_with(|| {
@@ -306,6 +342,73 @@ impl OpenMesh {
         self.shown = Arc::new(m);
         self.key = key;
         self.shown_key = want;
+    }
+
+    /// The net to show, when the settings show one and it could be made.
+    fn shown_net(&self) -> Option<Arc<crate::mesh::net::Net>> {
+        if !self.net_view.shown {
+            return None;
+        }
+        self.net.as_ref()?.built.as_ref().ok().cloned()
+    }
+
+    /// Follows the net settings: the net is made again when the mesh, the root or the
+    /// tree changed. Returns what the search found, or why there is no net (and then
+    /// turns the net off).
+    pub fn follow_net(
+        &mut self,
+        settings: &mut crate::scene::NetSettings,
+    ) -> Option<crate::state::Message> {
+        self.net_view = *settings;
+        if !settings.shown {
+            return None;
+        }
+        let source = Arc::as_ptr(&self.source) as usize;
+        let fresh = self.net.as_ref().is_some_and(|n| {
+            n.source == source && n.root == settings.root && n.seed == settings.seed
+        });
+        if fresh {
+            return None;
+        }
+        let mut options = settings.options();
+        // A few tries for the biggest forms, so the window never waits long.
+        if self.source.cells().len() > 1000 {
+            options.tries = 4;
+        }
+        let built = crate::mesh::net::Net::new(&self.source, &options).map(Arc::new);
+        let said = match &built {
+            Ok(n) if n.search().overlaps.unwrap_or(0) > 0 => crate::state::Message::warning(
+                format!("Net of {}: {}.", self.source.name(), n.search().describe()),
+            ),
+            Ok(n) => crate::state::Message::info(format!(
+                "Net of {}, from cell {}: {}.",
+                self.source.name(),
+                n.root(),
+                n.search().describe()
+            )),
+            Err(e) => {
+                settings.shown = false;
+                self.net_view.shown = false;
+                crate::state::Message::error(format!("No net: {e}."))
+            }
+        };
+        self.net = Some(NetCache {
+            source,
+            root: settings.root,
+            seed: settings.seed,
+            built: built.map_err(|e| e.to_string()),
+        });
+        Some(said)
+    }
+
+    /// What the net's search found, or why there is no net, for the Net section.
+    #[must_use]
+    pub fn net_status(&self) -> Option<String> {
+        let n = self.net.as_ref()?;
+        Some(match &n.built {
+            Ok(net) => format!("Root cell {}: {}.", net.root(), net.search().describe()),
+            Err(e) => format!("No net: {e}."),
+        })
     }
 
     /// Advances a FRAMES morph by `dt`: on its own, or following the timeline's

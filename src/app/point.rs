@@ -106,6 +106,11 @@ impl ViewerApp {
             crate::ui::CardAction::OnlyType => cells.hidden_types = !bit,
             crate::ui::CardAction::ShowAll => cells.hidden_types = 0,
             crate::ui::CardAction::ToEye => self.bring_to_eye(e),
+            crate::ui::CardAction::UnfoldHere => {
+                let net = &mut self.state.view.net;
+                net.shown = true;
+                net.root = u32::try_from(e.index()).ok();
+            }
             crate::ui::CardAction::Copy => {
                 ctx.copy_text(facts.clone());
                 self.messages.say(Message::info("Copied the facts."));

@@ -97,6 +97,10 @@ impl Timeline {
             if let Some(h) = f.slice_offset {
                 state.view.slice.offset = h;
             }
+            if let Some(fold) = f.net_fold {
+                state.view.net.fold = fold;
+                state.view.net.shown = true;
+            }
             self.shown = Some(state.orientation());
         }
     }

@@ -41,10 +41,13 @@ pub struct AnimateArgs {
     /// No progress bar.
     #[arg(long, short)]
     pub quiet: bool,
-    /// The view to export: the projection, the slice, or both side by side (else the
-    /// animation file's, else the projection).
-    #[arg(long, value_parser = super::number::named::<crate::scene::ViewMode>())]
-    pub view: Option<crate::scene::ViewMode>,
+    /// The view to export: the projection, the slice, both side by side, or the net
+    /// (else the animation file's, else the projection; keys with a fold show the net).
+    #[arg(long, value_enum)]
+    pub view: Option<super::view_arg::ViewArg>,
+    /// The net: its fold (where keys set none), root and tree.
+    #[command(flatten)]
+    pub net: super::view_arg::NetViewArgs,
     /// Draw the hyperplane's trace in the projection.
     #[arg(long)]
     pub trace: bool,
@@ -67,9 +70,7 @@ pub fn run(args: &AnimateArgs) -> anyhow::Result<()> {
     if let Some(m) = &args.mesh {
         scene.mesh.clone_from(m);
     }
-    if let Some(v) = args.view {
-        scene.slice.mode = v;
-    }
+    args.net.apply(args.view, &mut scene)?;
     scene.slice.trace |= args.trace;
     let mesh = if args.mesh.is_some() {
         crate::files::load_mesh(&scene.mesh)?

@@ -20,6 +20,7 @@ pub mod project;
 pub mod render;
 pub mod rotation;
 pub mod slice;
+pub mod view_arg;
 
 use clap::{Parser, Subcommand};
 

@@ -103,9 +103,13 @@ pub struct RenderArgs {
     /// unless --view says otherwise).
     #[arg(value_parser = super::number::f32_arg, long, value_name = "H", allow_negative_numbers = true)]
     pub slice: Option<f32>,
-    /// The view: the projection, the slice, or both side by side (each half the width).
-    #[arg(long, value_parser = super::number::named::<crate::scene::ViewMode>())]
-    pub view: Option<crate::scene::ViewMode>,
+    /// The view: the projection, the slice, both side by side (each half the width), or
+    /// the net (the projection of the cells unfolded by --fold).
+    #[arg(long, value_enum)]
+    pub view: Option<super::view_arg::ViewArg>,
+    /// The net: its fold, root and tree.
+    #[command(flatten)]
+    pub net: super::view_arg::NetViewArgs,
     /// Draw the hyperplane's trace (the section's outline) in the projection.
     #[arg(long)]
     pub trace: bool,
@@ -204,11 +208,11 @@ pub fn scene_from_args(
         slice.offset = h;
         slice.mode = crate::scene::ViewMode::Slice;
     }
-    set(&mut slice.mode, args.view);
     slice.trace |= args.trace;
     if args.slice_by_normal {
         slice.color = crate::scene::SliceColor::Normal;
     }
+    args.net.apply(args.view, &mut scene)?;
     args.look.apply(&mut scene.style)?;
     Ok((scene.sanitized(), rot))
 }
@@ -343,6 +347,10 @@ pub fn framed_scene(
         _ => crate::files::load_mesh(&scene.mesh)?,
     };
     check_hidden_types(&args.hide_type, &mesh)?;
+    let mesh = match crate::scene::net::shown_mesh(&mesh, &scene.net)? {
+        Some(net) => net,
+        None => mesh,
+    };
     // Without a scene file's style, the style is a preset's defaults for this mesh.
     let (mut scene, rot) = if args.scene.is_none() || args.look.style.is_some() {
         let preset = args.look.style.unwrap_or_else(|| {

@@ -73,6 +73,11 @@ pub fn animation_scene(anim: &Animation, base: &Scene) -> Scene {
     if let Some(s) = anim.slice {
         scene.slice = s;
     }
+    if let Some(n) = anim.net {
+        scene.net = n;
+    }
+    // Keys with a fold show the net.
+    scene.net.shown |= anim.keyframes.iter().any(|k| k.net_fold.is_some());
     scene
 }
 
@@ -393,7 +398,14 @@ pub fn export_animation(
     }
     let player = Player::new(anim)?;
     let times = anim.sample_times(opts.fps)?;
-    let renderer = HeadlessRender::new(scene.style.msaa, mesh)?;
+    // The net is rebuilt only when the fold moves; a still net is uploaded once.
+    let net = if scene.net.shown {
+        Some(crate::mesh::net::Net::new(mesh, &scene.net.options())?)
+    } else {
+        None
+    };
+    let mut shown_fold = None;
+    let mut renderer = HeadlessRender::new(scene.style.msaa, mesh)?;
     let target = renderer
         .target(opts.size)
         .with_context(|| format!("bad frame size {}×{}", opts.size[0], opts.size[1]))?;
@@ -402,6 +414,13 @@ pub fn export_animation(
     let mut completed = true;
     for (i, &t) in times.iter().enumerate() {
         let f = player.frame(t);
+        if let Some(net) = &net {
+            let fold = f.net_fold.unwrap_or(scene.net.fold);
+            if shown_fold != Some(fold) {
+                renderer.set_mesh(&net.mesh(f64::from(fold))?)?;
+                shown_fold = Some(fold);
+            }
+        }
         // The animation drives projection and camera; the scene gives the style.
         let view = crate::scene::ViewSettings {
             projection: f.projection,
@@ -410,6 +429,10 @@ pub fn export_animation(
             slice: crate::scene::SliceSettings {
                 offset: f.slice_offset.unwrap_or(scene.slice.offset),
                 ..scene.slice
+            },
+            net: crate::scene::NetSettings {
+                fold: f.net_fold.unwrap_or(scene.net.fold),
+                ..scene.net
             },
         };
         let rgba = renderer

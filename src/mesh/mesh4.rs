@@ -187,6 +187,10 @@ pub struct Mesh4 {
     cell_colors: Vec<[f32; 4]>,
     parts: Vec<Part>,
     frames: Vec<Vec<Vec4>>,
+    /// Each cell's outward unit normal where the maker knows it better than the vertices
+    /// say (a flat net's cells all share one 3-flat, so "away from the centre" cannot
+    /// orient them); empty: worked out from the vertices.
+    cell_normals: Vec<Vec4>,
     /// Its faces or cells pass through one another (a star polytope): sections cut the
     /// cells as the cones from their centres that the renderer fills, not as convex hulls.
     self_intersecting: bool,
@@ -295,6 +299,7 @@ impl Mesh4 {
             cell_colors: Vec::new(),
             parts: Vec::new(),
             frames: Vec::new(),
+            cell_normals: Vec::new(),
             self_intersecting: false,
         }
         .with_star_faces_marked())
@@ -357,6 +362,7 @@ impl Mesh4 {
         // Cells refer to faces by index; a part-filtered mesh has none (LIST files have
         // no cells), and the parts no longer match the new ranges.
         out.cells.clear();
+        out.cell_normals.clear();
         out.cell_types.clear();
         out.cell_colors.clear();
         out.parts.clear();
@@ -397,6 +403,8 @@ impl Mesh4 {
         let n = self.frames.len();
         let mut out = self.clone();
         out.frames.clear();
+        // The vertices move: the normals are worked out from them again.
+        out.cell_normals.clear();
         if n == 0 {
             return out;
         }
@@ -501,15 +509,40 @@ impl Mesh4 {
         &self.type_names
     }
 
+    /// The same mesh with each cell's outward unit normal given, not worked out from the
+    /// vertices: one finite, non-zero vector per cell.
+    pub fn with_cell_normals(mut self, normals: Vec<Vec4>) -> Result<Self, MeshError> {
+        if normals.len() != self.cells.len() {
+            return Err(MeshError::BadParameters(format!(
+                "{} cell normals for {} cells",
+                normals.len(),
+                self.cells.len()
+            )));
+        }
+        let Some(unit) = normals
+            .iter()
+            .map(|n| n.try_normalize())
+            .collect::<Option<Vec<Vec4>>>()
+        else {
+            return Err(MeshError::BadParameters(
+                "a cell normal is zero or not finite".into(),
+            ));
+        };
+        self.cell_normals = unit;
+        Ok(self)
+    }
+
     /// Each cell's centroid (the mean of its distinct vertices) and outward unit normal
-    /// (orthogonal to the cell's hyperplane, pointing away from the mesh's centre).
+    /// (orthogonal to the cell's hyperplane, pointing away from the mesh's centre, unless
+    /// the mesh was given its normals).
     #[must_use]
     pub fn cell_frames(&self) -> Vec<(Vec4, Vec4)> {
         let centre =
             self.vertices.iter().copied().sum::<Vec4>() / self.vertices.len().max(1) as f32;
         self.cells
             .iter()
-            .map(|cell| {
+            .enumerate()
+            .map(|(k, cell)| {
                 let mut ids: Vec<u32> = cell
                     .iter()
                     .flat_map(|&f| self.faces[f as usize].iter().copied())
@@ -537,6 +570,12 @@ impl Mesh4 {
                     .unwrap_or_else(|| (c - centre).normalize_or(Vec4::W));
                 if n.dot(c - centre) < 0.0 {
                     n = -n;
+                }
+                if let Some(given) = self.cell_normals.get(k) {
+                    // The given normal says which side is out; the vertices say the 3-flat.
+                    if n.dot(*given) < 0.0 {
+                        n = -n;
+                    }
                 }
                 (c, n)
             })

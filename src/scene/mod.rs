@@ -13,6 +13,7 @@ pub mod limits;
 mod mesh_source;
 pub mod model3;
 mod names;
+pub mod net;
 mod palette;
 pub mod pick;
 mod preset;
@@ -26,6 +27,7 @@ pub use camera::Camera3;
 pub use lighting::{AMBIENT, Lighting, LightingMode, SHININESS, cell_light, triangle_light};
 pub use mesh_source::MeshSource;
 pub use names::Named;
+pub use net::NetSettings;
 pub use palette::Palette;
 pub use preset::{BIG_MESH_EDGES, BIG_MESH_VERTICES, MeshSize, StylePreset};
 pub use projection::{EYE_MARGIN, Projection4, ProjectionKind};
@@ -360,6 +362,8 @@ pub struct ViewSettings {
     pub style: Style,
     /// The slice: view mode, offset, colouring, trace.
     pub slice: SliceSettings,
+    /// The net: shown or not, its fold, root and tree.
+    pub net: NetSettings,
 }
 
 impl ViewSettings {
@@ -368,6 +372,7 @@ impl ViewSettings {
         self.projection.validate("projection.")?;
         self.camera.validate("camera.")?;
         self.slice.validate("slice.")?;
+        self.net.validate("net.")?;
         self.style.validate("style.")
     }
 
@@ -379,6 +384,7 @@ impl ViewSettings {
             camera: self.camera.sanitized(),
             style: self.style.sanitized(),
             slice: self.slice.sanitized(),
+            net: self.net.sanitized(),
         }
     }
 }
@@ -401,6 +407,8 @@ pub struct Scene {
     pub style: Style,
     /// The slice settings.
     pub slice: SliceSettings,
+    /// The net settings.
+    pub net: NetSettings,
 }
 
 impl Default for Scene {
@@ -413,6 +421,7 @@ impl Default for Scene {
             camera: Camera3::default(),
             style: Style::default(),
             slice: SliceSettings::default(),
+            net: NetSettings::default(),
         }
     }
 }
@@ -444,6 +453,7 @@ impl Scene {
             orientation: rot.into(),
             projection: view.projection,
             camera: view.camera,
+            net: view.net,
             style: view.style.clone(),
             slice: view.slice,
         }
@@ -457,6 +467,7 @@ impl Scene {
             camera: self.camera,
             style: self.style.clone(),
             slice: self.slice,
+            net: self.net,
         }
     }
 
@@ -473,6 +484,7 @@ impl Scene {
         self.projection = self.projection.sanitized();
         self.camera = self.camera.sanitized();
         self.slice = self.slice.sanitized();
+        self.net = self.net.sanitized();
         self
     }
 }

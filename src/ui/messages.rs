@@ -130,6 +130,8 @@ pub enum CardAction {
     ShowAll,
     /// Bring the element to the 4D eye.
     ToEye,
+    /// Unfold the net from the picked cell.
+    UnfoldHere,
     /// Copy the facts.
     Copy,
     /// Close the card.
@@ -174,6 +176,13 @@ pub fn element_card(
                             .clicked()
                         {
                             out = Some(CardAction::OnlyType);
+                        }
+                        if ui
+                            .button("Unfold from here")
+                            .on_hover_text("Show the net with this cell as its root (Net)")
+                            .clicked()
+                        {
+                            out = Some(CardAction::UnfoldHere);
                         }
                         if ui
                             .button("Show all cells")

@@ -9,6 +9,7 @@ mod legend;
 mod library;
 mod mesh_file;
 mod messages;
+mod net_panel;
 mod readout;
 mod rotation_panel;
 mod side_panel;
@@ -27,6 +28,7 @@ pub use mesh_file::mesh_file_details;
 pub use messages::{
     CardAction, element_card, error_toast, first_start_hint, message_label, messages_window,
 };
+pub use net_panel::PanelNet;
 pub use readout::rotation_readout;
 pub use side_panel::{PanelAction, PanelMesh, side_panel};
 pub use timeline::{TimelineAction, timeline_panel};

@@ -41,6 +41,8 @@ pub enum PanelAction {
     /// Bring the next element of this kind to the 4D eye: "cell", "face", "edge" or
     /// "vertex" (Schlegel-like views, stepped through).
     ViewFrom(&'static str),
+    /// Unfold the net flat (true) or fold it back (false), animated.
+    NetUnfold(bool),
 }
 
 /// What the panel shows of the open mesh.
@@ -50,6 +52,8 @@ pub struct PanelMesh<'a> {
     pub cell_types: &'a [String],
     /// Its vertices lie on a sphere: stereographic draws its edges curved.
     pub on_sphere: bool,
+    /// Its cells and its net's state.
+    pub net: super::PanelNet<'a>,
 }
 
 /// Draws the panel's contents, editing `state` (what the app says is in the status bar).
@@ -81,6 +85,7 @@ pub fn side_panel(
             camera: _,
             style,
             slice,
+            net,
         } = &mut state.view;
         section(ui, "Projection 4D to 3D", false, |ui| {
             super::view_settings::projection_ui(ui, projection);
@@ -115,6 +120,9 @@ pub fn side_panel(
             if super::view_settings::slice_ui(ui, slice, slice_counts) {
                 action = Some(PanelAction::Sweep);
             }
+        });
+        section(ui, "Net", false, |ui| {
+            super::net_panel::net_ui(ui, net, mesh.net, &mut action);
         });
         section(ui, "Readout", false, |ui| {
             readout_section(ui, state.orientation(), edits, &mut action);

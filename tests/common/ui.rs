@@ -63,12 +63,13 @@ pub fn open_section(h: &mut Harness<'_, ViewerApp>, title: &str) {
 
 /// The side panel's sections in their order (Devices, shown only with hardware, aside);
 /// the first two start open.
-pub const SECTIONS: [&str; 10] = [
+pub const SECTIONS: [&str; 11] = [
     "Mesh",
     "Rotation",
     "Projection 4D to 3D",
     "Style",
     "Slice",
+    "Net",
     "Readout",
     "Bookmarks",
     "Camera",

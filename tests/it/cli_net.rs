@@ -203,3 +203,23 @@ fn bad_values_are_refused_with_the_range() {
     );
     refused(&["net", "-o", "net.png"], "name it .obj, .stl or .off");
 }
+
+#[test]
+fn render_draws_the_net_and_refuses_a_bad_fold() {
+    refused(
+        &["render", "--view", "net", "--fold", "2", "-o", "x.png"],
+        "--fold 2 is outside its range 0..=1",
+    );
+    refused(
+        &[
+            "render",
+            "--mesh",
+            "clifford-torus:8,8",
+            "--view",
+            "net",
+            "-o",
+            "x.png",
+        ],
+        "has no cells, so it has no net",
+    );
+}

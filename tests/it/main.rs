@@ -47,6 +47,7 @@ mod ui_defaults;
 mod ui_files;
 mod ui_gamepad;
 mod ui_help;
+mod ui_net;
 mod ui_oogl;
 mod ui_open;
 mod ui_paint;

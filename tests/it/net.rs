@@ -357,3 +357,74 @@ fn bad_values_fail_with_a_message_naming_the_range() {
     let e = Net::new(&torus, &NetOptions::default()).expect_err("no cells");
     assert!(e.to_string().contains("has no cells"), "{e}");
 }
+
+/// Golden images, which a person has looked at: the tesseract unfolding (t = 0, ½, 1:
+/// the Dalí cross) and the flat 120-cell net, each drawn as `render --view net` draws it.
+#[test]
+fn net_golden_images() {
+    use hyperarc::math::Rot4;
+    use hyperarc::scene::{NetSettings, Scene, StylePreset, framing, net::shown_mesh};
+    let mut g = crate::common::golden::Goldens::default();
+    let rot = Rot4::IDENTITY;
+    for (name, form, fold) in [
+        ("net-tesseract-0", "tesseract", 0.0),
+        ("net-tesseract-half", "tesseract", 0.5),
+        ("net-tesseract-1", "tesseract", 1.0),
+        ("net-120-cell-1", "120-cell", 1.0),
+    ] {
+        let source = build(form);
+        let settings = NetSettings {
+            shown: true,
+            fold,
+            ..NetSettings::default()
+        };
+        let m = shown_mesh(&source, &settings)
+            .expect("a net")
+            .expect("shown");
+        let Some(r) = crate::common::gpu::gpu_or_skip("net_golden_images")
+            .map(|_| hyperarc::render::HeadlessRender::new(true, &m).expect("renderer"))
+        else {
+            return;
+        };
+        let mut scene = Scene::default();
+        scene.style = StylePreset::default_for(hyperarc::scene::MeshSize::of(&m))
+            .style_for(hyperarc::scene::MeshSize::of(&m));
+        scene.camera.distance =
+            framing::framed_distance(&m, &rot, &scene.projection, &scene.camera, 1.6);
+        let img = r.render(&scene.view(), &rot, [320, 200]).expect("render");
+        g.check(name, &img, [320, 200]);
+    }
+    g.finish();
+}
+
+#[test]
+fn the_fold_is_a_keyframe_channel_straight_between_two_keys() {
+    use hyperarc::anim::{Animation, Interpolation, Keyframe, Player};
+    use hyperarc::math::Rot4;
+    let mut a = Keyframe::new(0.0, Rot4::IDENTITY);
+    a.net_fold = Some(0.0);
+    let mut b = Keyframe::new(4.0, Rot4::IDENTITY);
+    b.net_fold = Some(1.0);
+    let anim = Animation::new(Interpolation::Slerp, vec![a, b.clone()]);
+    let player = Player::new(&anim).expect("valid");
+    for (t, want) in [(0.0, 0.0), (1.0, 0.25), (2.0, 0.5), (4.0, 1.0)] {
+        let got = player.frame(t).net_fold.expect("keys set a fold");
+        assert!((got - want).abs() < 1e-6, "t = {t}: {got}");
+    }
+    // It survives the file, and a fold out of range is refused with its name.
+    let text = anim.to_json().expect("JSON");
+    assert!(text.contains("\"net_fold\": 1.0"), "{text}");
+    b.net_fold = Some(1.5);
+    let bad = Animation::new(
+        Interpolation::Slerp,
+        vec![Keyframe::new(0.0, Rot4::IDENTITY), b],
+    );
+    let text = bad.to_json().expect("JSON");
+    let e = Animation::from_json(&text)
+        .expect_err("1.5 is no fold")
+        .to_string();
+    assert!(
+        e.contains("keyframe 1: net_fold 1.5 is outside its range 0..=1"),
+        "{e}"
+    );
+}

@@ -20,6 +20,10 @@ impl Timeline {
         if slice.mode != crate::scene::ViewMode::Projection || slice.trace {
             k.slice_offset = Some(f64::from(slice.offset));
         }
+        // So is the net's fold while the net is shown: a folding movie is two keys.
+        if state.view.net.shown {
+            k.net_fold = Some(f64::from(state.view.net.fold));
+        }
         k
     }
 

@@ -90,9 +90,12 @@ impl Net {
         let mut edges = Vec::new();
         let mut edge_colors = Vec::new();
         let mut cells = Vec::new();
+        let mut normals = Vec::new();
         for (c, g) in self.geometry.iter().enumerate() {
             let base = vertices.len() as u32;
             let motion = frame.after(&motions[c]);
+            let n = motion.m * g.normal;
+            normals.push(Vec4::new(n.x as f32, n.y as f32, n.z as f32, n.w as f32));
             vertices.extend(g.ids.iter().map(|&v| {
                 let p = motion.apply(self.vertices[v as usize]);
                 Vec4::new(p.x as f32, p.y as f32, p.z as f32, p.w as f32)
@@ -126,6 +129,7 @@ impl Net {
             cells,
         )
         .and_then(|m| m.with_edge_colors(edge_colors))
+        .and_then(|m| m.with_cell_normals(normals))
         .and_then(|m| {
             if self.type_names.is_empty() {
                 Ok(m)

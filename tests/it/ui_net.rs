@@ -1,0 +1,109 @@
+//! The Net section in the window: Unfold opens every hinge over time (the fold reaches 1
+//! and the view draws the net's 64 vertices), the status bar says what the search found,
+//! Fold closes it again, "Unfold from here" on a picked cell roots the net there, and a
+//! mesh without cells says it has no net.
+
+use crate::common;
+
+use egui_kittest::kittest::Queryable;
+
+fn fold(h: &egui_kittest::Harness<'_, hyperarc::app::ViewerApp>) -> f32 {
+    h.state().state().view.net.fold
+}
+
+/// Steps frames (kittest's clock advances each step) until `done` or 600 frames.
+fn step_until(
+    h: &mut egui_kittest::Harness<'_, hyperarc::app::ViewerApp>,
+    done: impl Fn(&egui_kittest::Harness<'_, hyperarc::app::ViewerApp>) -> bool,
+) {
+    for _ in 0..600 {
+        if done(h) {
+            return;
+        }
+        h.step();
+    }
+    panic!("not done after 600 frames: fold {}", fold(h));
+}
+
+#[test]
+fn unfold_and_fold_move_the_net_over_time() {
+    let Some(mut h) =
+        common::ui::harness("unfold_and_fold_move_the_net_over_time", [1280.0, 800.0])
+    else {
+        return;
+    };
+    common::ui::open_section(&mut h, "Net");
+    h.get_by_label("Unfold").click_accesskit();
+    h.step();
+    h.step();
+    let early = fold(&h);
+    assert!(early > 0.0 && early < 0.5, "it moves, not jumps: {early}");
+    assert!(h.state().state().view.net.shown);
+    assert!(
+        h.state()
+            .status()
+            .contains("Net of tesseract, from cell 0: no cells overlap"),
+        "{}",
+        h.state().status()
+    );
+    step_until(&mut h, |h| fold(h) == 1.0);
+    assert_eq!(
+        h.state().mesh().vertices().len(),
+        64,
+        "8 cubes of 8 corners each"
+    );
+    h.get_by_label("Fold").click_accesskit();
+    step_until(&mut h, |h| fold(h) == 0.0);
+    assert!(
+        h.state().state().view.net.shown,
+        "folded, the net is still the net"
+    );
+}
+
+#[test]
+fn a_mesh_without_cells_has_no_net() {
+    let Some(mut h) = common::ui::harness("a_mesh_without_cells_has_no_net", [1280.0, 800.0])
+    else {
+        return;
+    };
+    h.state_mut().state_mut().view.net.shown = true;
+    h.state_mut().open_target("clifford-torus:8,8");
+    h.run();
+    assert!(!h.state().state().view.net.shown, "turned off");
+    common::ui::open_section(&mut h, "Net");
+    h.get_by_label("This mesh has no cells, so it has no net.");
+}
+
+#[test]
+fn another_root_and_another_tree_rebuild_the_net_and_say_so() {
+    let Some(mut h) = common::ui::harness(
+        "another_root_and_another_tree_rebuild_the_net_and_say_so",
+        [1280.0, 800.0],
+    ) else {
+        return;
+    };
+    h.state_mut().open_target("24-cell");
+    h.run();
+    {
+        let net = &mut h.state_mut().state_mut().view.net;
+        net.shown = true;
+        net.root = Some(5);
+        net.fold = 1.0;
+    }
+    h.run();
+    assert!(
+        h.state().status().contains("from cell 5"),
+        "{}",
+        h.state().status()
+    );
+    common::ui::open_section(&mut h, "Net");
+    h.get_by_label("Another tree").click_accesskit();
+    h.run();
+    assert_eq!(h.state().state().view.net.seed, 1);
+    assert!(
+        h.state().status().contains("random tree 1"),
+        "{}",
+        h.state().status()
+    );
+    assert_eq!(h.state().mesh().cells().len(), 24);
+}
