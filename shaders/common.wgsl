@@ -82,6 +82,14 @@ struct Frame {
     curvature: f32,
     edge_segments: u32,
     face_grid: u32,
+    // The retina: layer i is the plane a·r = retina_start + (i + ½) retina_step in view3,
+    // with a = retina_axis.xyz; retina_axis.w is each layer's opacity; retina_mode 1 keeps
+    // only the cells' boundaries.
+    retina_start: f32,
+    retina_step: f32,
+    retina_layers: u32,
+    retina_axis: vec4<f32>,
+    retina_mode: u32,
     // Padding to the struct's 16-byte alignment, mirrored in Rust.
     pad0: u32,
     pad1: u32,

@@ -16,7 +16,7 @@ struct FaceTriangle {
 }
 
 // A triangle of a cell's face: three corners, the cell's centroid, outward normal and type
-// (info.x), and its colour from the file (alpha 0: none).
+// (info.x), the cell's index (info.y), and its colour from the file (alpha 0: none).
 struct CellTriangle {
     @location(0) a4: vec4<f32>,
     @location(1) b4: vec4<f32>,
@@ -725,4 +725,142 @@ fn vs_slice_face(
 @fragment
 fn fs_slice_face(in: SliceOut) -> @location(0) vec4<f32> {
     return in.color;
+}
+
+// ---------------------------------------------------------------- the retina
+
+// The 4D eye's retina is cut into layers along the 3D camera's axis a. Layer i is the
+// plane a·r = c in view3; since r = v.xyz / (1 − k v.w), it is the image of the 4D
+// hyperplane a·v.xyz + c k v.w = c. Each cell's tetrahedra are cut by that hyperplane, and
+// the 4D depth test keeps, at each point of the layer, the cell nearest the 4D eye (the
+// largest w): true 4D occlusion.
+
+struct RetinaOut {
+    @builtin(position) position: vec4<f32>,
+    @location(0) color: vec4<f32>,
+    @location(1) @interpolate(flat) cell: u32,
+}
+
+struct RetinaTexel {
+    @location(0) color: vec4<f32>,
+    @location(1) cell: u32,
+}
+
+// The side of layer plane c that the world4 point v is on (the sign), and how far.
+fn retina_side(v: vec4<f32>, c: f32) -> f32 {
+    return dot(frame.retina_axis.xyz, v.xyz) + c * frame.k * v.w - c;
+}
+
+// Where segment a–b crosses the layer's hyperplane, given each end's side.
+fn retina_cross(a: vec4<f32>, b: vec4<f32>, sa: f32, sb: f32) -> vec4<f32> {
+    return mix(a, b, sa / (sa - sb));
+}
+
+// Corner `corner_index` (0..6: two triangles) of the section of the tetrahedron `v`
+// (world4: centroid, a, b, c) of a cell by layer `layer`'s hyperplane: a triangle or a
+// quadrilateral. Its depth is the 4D depth, 0 at w = 1 (nearest the 4D eye) to 1 at
+// w = −1. `info`, `normal4` and `file_color` are the cell's (as `CellTriangle`'s).
+fn retina_corner(
+    layer: u32,
+    corner_index: u32,
+    v: array<vec4<f32>, 4>,
+    normal4: vec4<f32>,
+    info: vec4<f32>,
+    file_color: vec4<f32>,
+) -> RetinaOut {
+    var out: RetinaOut;
+    out.position = culled();
+    let t = u32(max(info.x, 0.0));
+    if layer >= frame.retina_layers || (frame.hidden_types & (1u << min(t, 31u))) != 0u {
+        return out;
+    }
+    let c = frame.retina_start + (f32(layer) + 0.5) * frame.retina_step;
+    var s: array<f32, 4>;
+    var above: array<u32, 4>;
+    var below: array<u32, 4>;
+    var na = 0u;
+    var nb = 0u;
+    for (var i = 0u; i < 4u; i++) {
+        s[i] = retina_side(v[i], c);
+        if s[i] > 0.0 {
+            above[na] = i;
+            na++;
+        } else {
+            below[nb] = i;
+            nb++;
+        }
+    }
+    if na == 0u || nb == 0u {
+        return out;
+    }
+    var poly: array<vec4<f32>, 4>;
+    var count = 3u;
+    if na == 1u || nb == 1u {
+        var lone = above[0];
+        var others = below;
+        if nb == 1u {
+            lone = below[0];
+            others = above;
+        }
+        for (var k = 0u; k < 3u; k++) {
+            poly[k] = retina_cross(v[lone], v[others[k]], s[lone], s[others[k]]);
+        }
+    } else {
+        poly[0] = retina_cross(v[above[0]], v[below[0]], s[above[0]], s[below[0]]);
+        poly[1] = retina_cross(v[above[0]], v[below[1]], s[above[0]], s[below[1]]);
+        poly[2] = retina_cross(v[above[1]], v[below[1]], s[above[1]], s[below[1]]);
+        poly[3] = retina_cross(v[above[1]], v[below[0]], s[above[1]], s[below[0]]);
+        count = 4u;
+    }
+    if corner_index >= 3u && count == 3u {
+        return out;
+    }
+    var corners = array<u32, 6>(0u, 1u, 2u, 0u, 2u, 3u);
+    let p4 = poly[corners[min(corner_index, 5u)]];
+    if p4.w > w_limit() {
+        return out;
+    }
+    let clip = frame.clip_from_view3 * vec4<f32>(view3_from_world4(p4), 1.0);
+    let depth = clamp(0.5 - 0.5 * p4.w, 0.0, 1.0);
+    out.position = vec4<f32>(clip.xy, depth * clip.w, clip.w);
+    let n4 = normalize(rotate4(normal4));
+    // By type when asked, else the file's colour, else the 4D normal: the retina shows
+    // cells next to cells, and one colour for all of them would hide where they meet.
+    var base = 0.5 + 0.5 * n4.xyz;
+    if has_flag(FLAG_COLOR_BY_TYPE) {
+        base = type_color(t);
+    } else if file_color.a > 0.0 && !has_flag(FLAG_COLOR_BY_NORMAL) {
+        base = file_color.rgb;
+    }
+    var lit = base;
+    if has_flag(FLAG_LIGHT_4D) {
+        lit = cell_light(n4, to_4d_eye(v[0]), base);
+    }
+    out.color = vec4<f32>(lit, 1.0);
+    out.cell = u32(max(info.y, 0.0)) + 1u;
+    return out;
+}
+
+// Every cell triangle's tetrahedron, in layer vi / 6 (the draw's vertex range picks the
+// layer): the path for devices without compute binning.
+@vertex
+fn vs_retina(
+    @builtin(vertex_index) vi: u32,
+    tri: CellTriangle,
+) -> RetinaOut {
+    let v = array<vec4<f32>, 4>(
+        world4_from_model4(tri.centroid4),
+        world4_from_model4(tri.a4),
+        world4_from_model4(tri.b4),
+        world4_from_model4(tri.c4),
+    );
+    return retina_corner(vi / 6u, vi % 6u, v, tri.normal4, tri.info, tri.color);
+}
+
+@fragment
+fn fs_retina(in: RetinaOut) -> RetinaTexel {
+    var out: RetinaTexel;
+    out.color = in.color;
+    out.cell = in.cell;
+    return out;
 }

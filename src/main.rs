@@ -41,6 +41,7 @@ fn main() -> ExitCode {
         Some(Command::Center(args)) => hyperarc::cli::center::run(args),
         Some(Command::Pick(args)) => hyperarc::cli::pick::run(args),
         Some(Command::Net(args)) => hyperarc::cli::net::run(args),
+        Some(Command::Retina(args)) => hyperarc::cli::retina::run(args),
         Some(Command::Devices(args)) => hyperarc::cli::devices::run(args),
         Some(Command::Mesh(args)) => hyperarc::cli::mesh::run(args),
         Some(Command::Keyframes(args)) => hyperarc::cli::keyframes::run(args),

@@ -74,6 +74,7 @@ fn without_source_location(text: &str) -> String {
 /// state is untouched.
 pub fn run_bench(
     open: &str,
+    view: crate::scene::ViewMode,
     seconds: f64,
     size: [u32; 2],
     scratch: &std::path::Path,
@@ -90,6 +91,7 @@ pub fn run_bench(
         Box::new(move |cc| {
             let mut app = ViewerApp::with_storage(cc, samples_for(cc), None);
             app.open_target(&open);
+            app.state_mut().view.slice.mode = view;
             let bench = window_bench::WindowBench::new(seconds, sink, launched);
             Ok(Box::new(window_bench::BenchApp::new(app, bench)))
         }),

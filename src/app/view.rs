@@ -20,6 +20,8 @@ enum Pane {
     Projection { trace: bool },
     /// The section by the hyperplane.
     Slice,
+    /// The 4D eye's retina, composited in layers.
+    Retina,
 }
 
 /// One pane's draw, as egui's paint callback.
@@ -56,6 +58,22 @@ impl egui_wgpu::CallbackTrait for SceneCallback {
             return Vec::new();
         };
         let failure = scene.failure();
+        if self.pane == Pane::Retina {
+            if let Err(e) = scene.set_mesh(device, self.mesh_key, &self.mesh) {
+                log::warn!("{e}");
+            }
+            let drawn = scene.encode_retina(
+                device,
+                queue,
+                encoder,
+                self.index,
+                self.size,
+                &self.frame,
+                self.background,
+            );
+            failure.set(drawn.err().map(|e| e.to_string()));
+            return Vec::new();
+        }
         let (renderer, target) = match scene.prepare_pane(device, self.index, self.size) {
             Ok(parts) => parts,
             Err(e) => {
@@ -77,6 +95,7 @@ impl egui_wgpu::CallbackTrait for SceneCallback {
             }
             Pane::Projection { .. } => renderer.prepare(queue, &self.frame),
             Pane::Slice => renderer.prepare_slice(queue, &self.frame),
+            Pane::Retina => {}
         }
         if !self.ghosts.is_empty() {
             renderer.prepare_ghosts(queue, &self.ghosts);
@@ -96,6 +115,7 @@ impl egui_wgpu::CallbackTrait for SceneCallback {
                 }
             }
             Pane::Slice => renderer.paint_slice(pass),
+            Pane::Retina => {}
         });
         Vec::new()
     }
@@ -191,6 +211,7 @@ pub fn scene_view(
             StereoMode::Off => vec![(rect, Pane::Projection { trace }, None)],
         },
         ViewMode::Slice => vec![(rect, Pane::Slice, None)],
+        ViewMode::Retina => vec![(rect, Pane::Retina, None)],
         ViewMode::Both => {
             let (left, right) = rect.split_left_right_at_fraction(0.5);
             vec![
@@ -219,13 +240,28 @@ pub fn scene_view(
             .map(|w| (w * ppp * quality.scale).round().max(1.0) as u32);
         // Line widths and dot sizes are in points: they scale with the texture.
         let tex_ppp = ppp * quality.scale;
-        let frame = FrameUniform::new(view, &rot, px, tex_ppp, mesh.circumradius());
+        let mut frame = FrameUniform::new(view, &rot, px, tex_ppp, mesh.circumradius());
+        if pane == Pane::Retina {
+            // The preview also halves the layers: each keeps its share of the opacity,
+            // so the volume looks the same, only coarser in depth.
+            let layers = if quality.scale < 1.0 {
+                (view.retina.layers / 2).max(8)
+            } else {
+                view.retina.layers
+            };
+            let layering = crate::scene::retina::Layering::facing(
+                &view.camera,
+                crate::scene::retina::unit_extent(&view.projection),
+                layers,
+            );
+            frame = frame.with_retina(&layering, view.retina.boundaries);
+        }
         let ghosts = match pane {
             Pane::Projection { .. } => ghosts
                 .iter()
                 .map(|g| FrameUniform::new(view, g, px, tex_ppp, mesh.circumradius()).ghost())
                 .collect(),
-            Pane::Slice => Vec::new(),
+            Pane::Slice | Pane::Retina => Vec::new(),
         };
         let second_eye = eye.is_some() && index == 1;
         let mask = match (state.display.stereo, eye) {

@@ -26,6 +26,8 @@ pub struct WindowScene {
     /// Why the view could not be drawn last, shared with the app, which says it in the
     /// view itself.
     failure: ViewFailure,
+    /// The retina's pipelines and its layer targets, made when the retina is first shown.
+    retina: Option<(crate::render::Retina, Option<crate::render::RetinaTargets>)>,
 }
 
 /// Why the 3D view could not be drawn (`None` while it is), written by the paint
@@ -91,6 +93,7 @@ impl WindowScene {
             panes: [Vec::new(), Vec::new()],
             srgb_views,
             failure,
+            retina: None,
         }
     }
 
@@ -138,6 +141,54 @@ impl WindowScene {
                 max: 0,
             }),
         }
+    }
+
+    /// Uploads `mesh` unless it is the one uploaded (by key).
+    pub fn set_mesh(
+        &mut self,
+        device: &wgpu::Device,
+        key: u64,
+        mesh: &crate::mesh::Mesh4,
+    ) -> Result<(), RenderError> {
+        self.renderer.set_mesh(device, key, mesh).map(|_| ())
+    }
+
+    /// Draws the retina into pane `index`'s target of `size`: the frame's layers, back to
+    /// front, over `background`.
+    #[allow(clippy::too_many_arguments)] // One pane's draw: each is part of it.
+    pub fn encode_retina(
+        &mut self,
+        device: &wgpu::Device,
+        queue: &wgpu::Queue,
+        encoder: &mut wgpu::CommandEncoder,
+        index: usize,
+        size: [u32; 2],
+        frame: &crate::render::FrameUniform,
+        background: [f32; 3],
+    ) -> Result<(), RenderError> {
+        self.prepare_pane(device, index, size)?;
+        self.renderer.prepare(queue, frame);
+        let (retina, targets) = self
+            .retina
+            .get_or_insert_with(|| (crate::render::Retina::new(device, &self.renderer), None));
+        if targets.as_ref().is_none_or(|t| t.size() != size) {
+            *targets = Some(retina.targets(size)?);
+        }
+        let (Some(targets), Some(pane)) = (
+            targets.as_ref(),
+            self.panes[index.min(MAX_PANES - 1)].last(),
+        ) else {
+            return Ok(());
+        };
+        retina.encode_picture(
+            encoder,
+            &self.renderer,
+            targets,
+            frame,
+            pane.target.resolve_texture(),
+            background,
+        );
+        Ok(())
     }
 
     /// Blits pane `index`'s picture (the one drawn last) over the pass's viewport, if it

@@ -48,6 +48,9 @@ pub struct AnimateArgs {
     /// The net: its fold (where keys set none), root and tree.
     #[command(flatten)]
     pub net: super::view_arg::NetViewArgs,
+    /// The retina: its layers and look.
+    #[command(flatten)]
+    pub retina: super::view_arg::RetinaArgs,
     /// Draw the hyperplane's trace in the projection.
     #[arg(long)]
     pub trace: bool,
@@ -71,6 +74,7 @@ pub fn run(args: &AnimateArgs) -> anyhow::Result<()> {
         scene.mesh.clone_from(m);
     }
     args.net.apply(args.view, &mut scene)?;
+    args.retina.apply(&mut scene)?;
     scene.slice.trace |= args.trace;
     let mesh = if args.mesh.is_some() {
         crate::files::load_mesh(&scene.mesh)?

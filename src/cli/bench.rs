@@ -38,6 +38,9 @@ pub struct BenchArgs {
     /// Only how long each form of the library takes to build (no GPU needed).
     #[arg(long, conflicts_with_all = ["window", "meshes_only"])]
     pub library: bool,
+    /// Only the retina frame against the projection frame (120-cell, x5x3x3x).
+    #[arg(long, conflicts_with_all = ["window", "meshes_only", "library"])]
+    pub retina: bool,
     /// Time the real window instead: it opens on `--mesh`, turns continuously with
     /// continuous repaint for `--seconds`, and closes (needs a display).
     #[arg(long)]
@@ -45,6 +48,9 @@ pub struct BenchArgs {
     /// With `--window`: the mesh (a name, diagram or file).
     #[arg(long, default_value = "tesseract", requires = "window")]
     pub mesh: String,
+    /// With `--window`: the view (projection, slice, both, retina).
+    #[arg(long, default_value = "projection", requires = "window", value_parser = super::number::named::<crate::scene::ViewMode>())]
+    pub view: crate::scene::ViewMode,
     /// With `--window`: print one JSON object instead of a line.
     #[arg(long, requires = "window")]
     pub json: bool,
@@ -99,8 +105,11 @@ pub fn run(args: &BenchArgs) -> anyhow::Result<()> {
     if args.library {
         return super::bench_library::run();
     }
-    let gpu = Gpu::headless()?;
     let size = [args.width, args.height];
+    if args.retina {
+        return super::bench_retina::run(size, seconds);
+    }
+    let gpu = Gpu::headless()?;
     super::output::line(&format!("adapter: {}", gpu.describe()))?;
     super::output::line(&format!(
         "target: {}×{} {:?}; {:.1} s per row\n",

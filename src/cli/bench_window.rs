@@ -24,7 +24,7 @@ pub fn run(args: &BenchArgs, seconds: f64) -> anyhow::Result<()> {
     super::check_open(&args.mesh)?;
     let scratch = std::env::temp_dir().join(format!("hyperarc-bench-{}", std::process::id()));
     std::fs::create_dir_all(&scratch)?;
-    let report = crate::app::run_bench(&args.mesh, seconds, size, &scratch);
+    let report = crate::app::run_bench(&args.mesh, args.view, seconds, size, &scratch);
     let _ = std::fs::remove_dir_all(&scratch);
     let report = report?;
     if report.frame_ms.is_empty() {
@@ -38,6 +38,7 @@ pub fn run(args: &BenchArgs, seconds: f64) -> anyhow::Result<()> {
     let fps = frames as f64 / report.seconds.max(f64::MIN_POSITIVE);
     let json = serde_json::json!({
         "mesh": args.mesh,
+        "view": crate::scene::Named::name(args.view),
         "width": size[0],
         "height": size[1],
         "frames": frames,

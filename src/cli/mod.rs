@@ -6,6 +6,7 @@
 pub mod animate;
 pub mod bench;
 mod bench_library;
+mod bench_retina;
 mod bench_window;
 pub mod center;
 pub mod devices;
@@ -18,6 +19,7 @@ pub mod output;
 pub mod pick;
 pub mod project;
 pub mod render;
+pub mod retina;
 pub mod rotation;
 pub mod slice;
 pub mod view_arg;
@@ -102,6 +104,9 @@ pub enum Command {
     /// A polychoron's net: the tree, every cell at a fold (0 folded, 1 flat) as JSON, or
     /// the flat net as a 3D model (OBJ, STL, OFF).
     Net(net::NetArgs),
+    /// Which cell the GPU's retina (the 4D eye's view, true 4D occlusion) holds at given
+    /// retina points, as JSON (for tests and scripts).
+    Retina(retina::RetinaArgs),
     /// Input devices: the space mouse (spacenavd) and gamepads; --watch shows their events.
     Devices(devices::DevicesArgs),
     /// Time the renderer offscreen against the 1-px and CPU-transform baselines.

@@ -110,6 +110,9 @@ pub struct RenderArgs {
     /// The net: its fold, root and tree.
     #[command(flatten)]
     pub net: super::view_arg::NetViewArgs,
+    /// The retina: its layers and look.
+    #[command(flatten)]
+    pub retina: super::view_arg::RetinaArgs,
     /// Draw the hyperplane's trace (the section's outline) in the projection.
     #[arg(long)]
     pub trace: bool,
@@ -213,6 +216,7 @@ pub fn scene_from_args(
         slice.color = crate::scene::SliceColor::Normal;
     }
     args.net.apply(args.view, &mut scene)?;
+    args.retina.apply(&mut scene)?;
     args.look.apply(&mut scene.style)?;
     Ok((scene.sanitized(), rot))
 }

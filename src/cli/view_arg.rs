@@ -14,6 +14,36 @@ pub enum ViewArg {
     Both,
     /// The projection of the net: the cells unfolded by --fold (0 folded, 1 flat).
     Net,
+    /// The 4D eye's retina: each point shows the first cell its 4D ray meets, in --layers
+    /// layers.
+    Retina,
+}
+
+/// The retina's flags.
+#[derive(Debug, Default, clap::Args)]
+pub struct RetinaArgs {
+    /// The retina's layers along the camera's axis (2 to 256; 32 by default).
+    #[arg(long)]
+    pub layers: Option<u32>,
+    /// The retina shows only where one seen cell meets another (thin shells).
+    #[arg(long)]
+    pub retina_boundaries: bool,
+}
+
+impl RetinaArgs {
+    /// Puts the flags into `scene`, refusing a layer count out of range.
+    pub fn apply(&self, scene: &mut Scene) -> anyhow::Result<()> {
+        if let Some(layers) = self.layers {
+            let settings = crate::scene::retina::RetinaSettings {
+                layers,
+                ..scene.retina
+            };
+            settings.validate("--").map_err(anyhow::Error::msg)?;
+            scene.retina = settings;
+        }
+        scene.retina.boundaries |= self.retina_boundaries;
+        Ok(())
+    }
 }
 
 /// The net's flags.
@@ -38,6 +68,7 @@ impl NetViewArgs {
             Some(ViewArg::Projection) => scene.slice.mode = ViewMode::Projection,
             Some(ViewArg::Slice) => scene.slice.mode = ViewMode::Slice,
             Some(ViewArg::Both) => scene.slice.mode = ViewMode::Both,
+            Some(ViewArg::Retina) => scene.slice.mode = ViewMode::Retina,
             Some(ViewArg::Net) => {
                 scene.slice.mode = ViewMode::Projection;
                 scene.net.shown = true;

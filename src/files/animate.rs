@@ -434,6 +434,7 @@ pub fn export_animation(
                 fold: f.net_fold.unwrap_or(scene.net.fold),
                 ..scene.net
             },
+            retina: scene.retina,
         };
         let rgba = renderer
             .render_on(&target, &view, &f.orientation)

@@ -91,7 +91,9 @@ impl GpuMesh {
             Vec::new()
         };
         for (i, (cell, (centroid, normal))) in cells.iter().zip(frames).enumerate() {
-            let info = [mesh.cell_type(i) as f32, 0.0, 0.0, 0.0];
+            // The type in x, the cell's index in y (exact in f32 below 2²⁴ cells), for
+            // the retina's cell ids.
+            let info = [mesh.cell_type(i) as f32, i as f32, 0.0, 0.0];
             let (c, n) = (centroid.to_array(), normal.to_array());
             let mut seen = std::collections::HashSet::new();
             for &f in cell {
@@ -176,7 +178,12 @@ impl GpuMesh {
             cell_triangles: buffer(
                 "cell triangles",
                 bytemuck::cast_slice(&cell_tri_data),
-                wgpu::BufferUsages::VERTEX,
+                // The retina's binning reads them as storage, where the device has it.
+                if super::retina_bins::supported(device) {
+                    wgpu::BufferUsages::VERTEX | wgpu::BufferUsages::STORAGE
+                } else {
+                    wgpu::BufferUsages::VERTEX
+                },
             ),
             cell_triangle_count: cell_tri_data.len() as u32,
             cell_edges: buffer(

@@ -18,6 +18,8 @@ pub struct HeadlessRender {
     pub renderer: SceneRenderer,
     circumradius: f32,
     mesh_key: u64,
+    /// The retina's pipelines, made when a retina is first drawn.
+    retina: std::sync::OnceLock<super::Retina>,
 }
 
 impl HeadlessRender {
@@ -31,6 +33,7 @@ impl HeadlessRender {
             renderer,
             circumradius: 1.0,
             mesh_key: 0,
+            retina: std::sync::OnceLock::new(),
         };
         this.set_mesh(mesh)?;
         Ok(this)
@@ -122,6 +125,14 @@ impl HeadlessRender {
                     }
                 })
             }
+            ViewMode::Retina => {
+                let layering = crate::scene::retina::Layering::facing(
+                    &view.camera,
+                    crate::scene::retina::unit_extent(&view.projection),
+                    view.retina.layers,
+                );
+                self.render_retina_on(target, view, rot, &layering)
+            }
             ViewMode::Slice => {
                 r.prepare_slice(&self.gpu.queue, &frame(size));
                 target.render_with(&self.gpu, style.background, |pass| r.paint_slice(pass))
@@ -145,6 +156,120 @@ impl HeadlessRender {
                 })
             }
         }
+    }
+}
+
+impl HeadlessRender {
+    /// The retina drawn without compute binning, as on devices that lack it (for tests of
+    /// that path); call before the first retina.
+    #[must_use]
+    pub fn without_retina_binning(self) -> Self {
+        let retina = super::Retina::new(&self.gpu.device, &self.renderer).unbinned();
+        let _ = self.retina.set(retina);
+        self
+    }
+
+    fn retina(&self) -> &super::Retina {
+        self.retina
+            .get_or_init(|| super::Retina::new(&self.gpu.device, &self.renderer))
+    }
+
+    /// The frame for a retina of `layering`.
+    fn retina_frame(
+        &self,
+        view: &ViewSettings,
+        rot: &Rot4,
+        size: [u32; 2],
+        layering: &crate::scene::retina::Layering,
+    ) -> FrameUniform {
+        FrameUniform::new(view, rot, size, 1.0, self.circumradius)
+            .with_retina(layering, view.retina.boundaries)
+    }
+
+    /// The retina of `layering` drawn into `target` with `view`'s camera, read back.
+    pub fn render_retina_on(
+        &self,
+        target: &Offscreen,
+        view: &ViewSettings,
+        rot: &Rot4,
+        layering: &crate::scene::retina::Layering,
+    ) -> Result<Vec<u8>, RenderError> {
+        let size = target.size();
+        let frame = self.retina_frame(view, rot, size, layering);
+        self.renderer.prepare(&self.gpu.queue, &frame);
+        let retina = self.retina();
+        let targets = retina.targets(size)?;
+        let mut encoder = self.gpu.device.create_command_encoder(&Default::default());
+        retina.encode_picture(
+            &mut encoder,
+            &self.renderer,
+            &targets,
+            &frame,
+            target.resolve_texture(),
+            view.style.background,
+        );
+        self.gpu.queue.submit([encoder.finish()]);
+        super::read_texture_rgba8(&self.gpu.device, &self.gpu.queue, target.resolve_texture())
+    }
+
+    /// The cell ids the GPU's retina holds in a voxel grid: `layering`'s layers, each
+    /// `grid` × `grid` texels over the square ±`extent` of the plane, looking down the
+    /// axis (x right, y up). Each layer's ids, rows top first: the cell's index + 1, or 0.
+    pub fn retina_cells(
+        &self,
+        view: &ViewSettings,
+        rot: &Rot4,
+        layering: &crate::scene::retina::Layering,
+        grid: u32,
+        extent: f32,
+    ) -> Result<Vec<Vec<u32>>, RenderError> {
+        let mut frame = self.retina_frame(view, rot, [grid, grid], layering);
+        // Orthographic down the axis: x and y of the plane onto the grid.
+        let (u, v) = layering.axis.any_orthonormal_pair();
+        let (u, v) = if layering.axis == glam::Vec3::Z {
+            (glam::Vec3::X, glam::Vec3::Y)
+        } else {
+            (u, v)
+        };
+        let s = 1.0 / extent.max(f32::MIN_POSITIVE);
+        frame.clip_from_view3 = glam::Mat4::from_cols(
+            glam::Vec4::new(u.x * s, v.x * s, 0.0, 0.0),
+            glam::Vec4::new(u.y * s, v.y * s, 0.0, 0.0),
+            glam::Vec4::new(u.z * s, v.z * s, 0.0, 0.0),
+            glam::Vec4::new(0.0, 0.0, 0.5, 1.0),
+        )
+        .to_cols_array_2d();
+        self.renderer.prepare(&self.gpu.queue, &frame);
+        let retina = self.retina();
+        let targets = retina.targets([grid, grid])?;
+        let mut out = Vec::with_capacity(layering.count as usize);
+        let mut encoder = self.gpu.device.create_command_encoder(&Default::default());
+        let binned = retina.encode_binning(&mut encoder, &self.renderer, layering.count);
+        self.gpu.queue.submit([encoder.finish()]);
+        for layer in 0..layering.count {
+            let mut encoder = self.gpu.device.create_command_encoder(&Default::default());
+            retina.encode_layer(
+                &mut encoder,
+                &self.renderer,
+                &targets,
+                layer,
+                frame.flags,
+                binned,
+            );
+            self.gpu.queue.submit([encoder.finish()]);
+            let bytes = super::read_texture_rgba8(
+                &self.gpu.device,
+                &self.gpu.queue,
+                targets.cell_texture(),
+            )?;
+            out.push(
+                bytes
+                    .chunks_exact(4)
+                    .map(|b| u32::from_le_bytes([b[0], b[1], b[2], b[3]]))
+                    .collect(),
+            );
+        }
+        Ok(out)
     }
 }
 

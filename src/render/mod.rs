@@ -18,6 +18,8 @@ mod offscreen;
 mod pipeline;
 mod pipeline_sets;
 mod readback;
+mod retina;
+mod retina_bins;
 mod scene_pipelines;
 mod scene_renderer;
 mod shaders;
@@ -38,8 +40,11 @@ pub use offscreen::{
     MAX_IMAGE_PIXELS, OFFSCREEN_DEPTH, OFFSCREEN_FORMAT, Offscreen, sample_count_for, srgb_views,
 };
 pub use readback::read_texture_rgba8;
+pub use retina::{Retina, RetinaTargets};
 pub use scene_renderer::{GHOST_SLOTS, Layers, SLICE_SLOT, SceneRenderer, UploadCounters};
-pub use shaders::{BASELINE_WGSL, BLIT_WGSL, COMMON_WGSL, SCENE_WGSL, UI_WGSL};
+pub use shaders::{
+    BASELINE_WGSL, BLIT_WGSL, COMMON_WGSL, RETINA_BINS_WGSL, RETINA_WGSL, SCENE_WGSL, UI_WGSL,
+};
 pub use ui_painter::{UiDraw, UiPainter, UiSampling, UiTexels, UiUniform, UiVertex, UiWrap};
 pub use uniform::{FRAME_UNIFORM_SIZE, FrameFlags, FrameUniform};
 pub use vertex::{

@@ -169,6 +169,13 @@ impl Offscreen {
         (!self.resolve.format().is_srgb()).then(|| self.resolve.create_view(&Default::default()))
     }
 
+    /// The finished picture's own texture (single-sampled), for passes of its own such as
+    /// the retina's compositing, and its readback.
+    #[must_use]
+    pub fn resolve_texture(&self) -> &wgpu::Texture {
+        &self.resolve
+    }
+
     /// The sample count it draws with.
     #[must_use]
     pub fn sample_count(&self) -> u32 {

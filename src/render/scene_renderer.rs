@@ -79,6 +79,7 @@ pub struct SceneRenderer {
     depth: Option<wgpu::TextureFormat>,
     uniform: wgpu::Buffer,
     bind_group: wgpu::BindGroup,
+    bind_layout: wgpu::BindGroupLayout,
     layout: wgpu::PipelineLayout,
     /// Every pipeline, for one sample count, a set for each value of the frame's flags.
     /// (A renderer never switches sample counts: on lavapipe a second set alive beside the
@@ -183,6 +184,7 @@ impl SceneRenderer {
             layout,
             uniform,
             bind_group,
+            bind_layout,
             meshes: Vec::new(),
             mesh: None,
             uploads: UploadCounters::default(),
@@ -567,6 +569,18 @@ impl SceneRenderer {
     #[must_use]
     pub fn pipeline_layout(&self) -> &wgpu::PipelineLayout {
         &self.layout
+    }
+
+    /// The frame uniform's buffer (slot 0 at offset 0), for passes of their own.
+    #[must_use]
+    pub fn frame_buffer(&self) -> &wgpu::Buffer {
+        &self.uniform
+    }
+
+    /// The frame uniform's bind group layout (group 0 of every scene pipeline).
+    #[must_use]
+    pub fn frame_layout(&self) -> &wgpu::BindGroupLayout {
+        &self.bind_layout
     }
 
     /// Binds slot 0 of the frame uniform (what [`Self::prepare`] wrote) to group 0.

@@ -16,6 +16,20 @@ pub const BASELINE_WGSL: &str = concat!(
     include_str!("../../shaders/baseline.wgsl")
 );
 
+/// The retina's compositing of its layers.
+pub const RETINA_WGSL: &str = concat!(
+    include_str!("../../shaders/common.wgsl"),
+    include_str!("../../shaders/retina_composite.wgsl")
+);
+
+/// The retina's binning: the viewer's shader and the compute pass and vertex stage that
+/// draw each layer from its own list of tetrahedra.
+pub const RETINA_BINS_WGSL: &str = concat!(
+    include_str!("../../shaders/common.wgsl"),
+    include_str!("../../shaders/scene.wgsl"),
+    include_str!("../../shaders/retina_bins.wgsl")
+);
+
 /// The window's blit of the 3D view's texture (standalone: no common part).
 pub const BLIT_WGSL: &str = include_str!("../../shaders/blit.wgsl");
 

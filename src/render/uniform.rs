@@ -75,6 +75,16 @@ pub struct FrameUniform {
     pub edge_segments: u32,
     /// A face triangle is an n × n grid of small ones, n at most this (1: flat).
     pub face_grid: u32,
+    /// The retina's first layer plane: a·r = retina_start + ½ retina_step in view3.
+    pub retina_start: f32,
+    /// The retina's layer spacing, in view3 units.
+    pub retina_step: f32,
+    /// The retina's layer count.
+    pub retina_layers: u32,
+    /// The retina's slicing axis a in view3 (xyz, unit), and each layer's opacity (w).
+    pub retina_axis: [f32; 4],
+    /// 0: the retina's cells filled; 1: only their boundaries.
+    pub retina_mode: u32,
     /// Padding to 16 bytes, as WGSL rounds the struct.
     pub pad0: u32,
     /// Padding.
@@ -112,7 +122,7 @@ pub const SLICE_NUDGE: f32 = 1e-5;
 /// The size of [`FrameUniform`] in bytes.
 pub const FRAME_UNIFORM_SIZE: usize = std::mem::size_of::<FrameUniform>();
 
-const _: () = assert!(FRAME_UNIFORM_SIZE == 400);
+const _: () = assert!(FRAME_UNIFORM_SIZE == 432);
 
 impl FrameUniform {
     /// The uniform for `view` with the mesh turned to `rot`, on a target of
@@ -201,10 +211,33 @@ impl FrameUniform {
             // Straight until the renderer, which knows the mesh, subdivides.
             edge_segments: 1,
             face_grid: 1,
+            // No retina until `render::retina` sets its layers.
+            retina_start: 0.0,
+            retina_step: 0.0,
+            retina_layers: 0,
+            retina_axis: [0.0, 0.0, 1.0, 1.0],
+            retina_mode: 0,
             pad0: 0,
             pad1: 0,
             pad2: 0,
         }
+    }
+
+    /// This frame cutting the retina into `layering`'s layers; `boundaries` keeps only
+    /// where one seen cell meets another.
+    #[must_use]
+    pub fn with_retina(
+        mut self,
+        layering: &crate::scene::retina::Layering,
+        boundaries: bool,
+    ) -> Self {
+        self.retina_start = layering.start;
+        self.retina_step = layering.step;
+        self.retina_layers = layering.count;
+        let a = layering.axis;
+        self.retina_axis = [a.x, a.y, a.z, layering.opacity()];
+        self.retina_mode = u32::from(boundaries);
+        self
     }
 
     /// This frame as a ghost: thin, flat, translucent edges, so a neighbouring keyframe

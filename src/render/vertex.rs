@@ -107,13 +107,14 @@ vertex_record! {
 }
 
 /// Which record each vertex entry point of the shaders reads.
-pub const ENTRY_RECORDS: [(&str, &[&str]); 11] = [
+pub const ENTRY_RECORDS: [(&str, &[&str]); 12] = [
     ("vs_edge", EdgeVertex::FIELDS),
     ("vs_point", PointVertex::FIELDS),
     ("vs_face", FaceTriangle::FIELDS),
     ("vs_cell_face", CellTriangle::FIELDS),
     ("vs_cell_edge", CellEdge::FIELDS),
     ("vs_slice_face", CellTriangle::FIELDS),
+    ("vs_retina", CellTriangle::FIELDS),
     ("vs_slice_cell_edge", CellTriangle::FIELDS),
     ("vs_slice_edge", FaceTriangle::FIELDS),
     ("vs_slice_trace", FaceTriangle::FIELDS),

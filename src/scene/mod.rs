@@ -19,6 +19,7 @@ pub mod pick;
 mod preset;
 pub mod preview;
 mod projection;
+pub mod retina;
 mod slice;
 pub mod stereo;
 pub mod thumbnail;
@@ -364,6 +365,8 @@ pub struct ViewSettings {
     pub slice: SliceSettings,
     /// The net: shown or not, its fold, root and tree.
     pub net: NetSettings,
+    /// The retina view: its layers and look.
+    pub retina: retina::RetinaSettings,
 }
 
 impl ViewSettings {
@@ -373,6 +376,7 @@ impl ViewSettings {
         self.camera.validate("camera.")?;
         self.slice.validate("slice.")?;
         self.net.validate("net.")?;
+        self.retina.validate("retina.")?;
         self.style.validate("style.")
     }
 
@@ -385,6 +389,7 @@ impl ViewSettings {
             style: self.style.sanitized(),
             slice: self.slice.sanitized(),
             net: self.net.sanitized(),
+            retina: self.retina.sanitized(),
         }
     }
 }
@@ -409,6 +414,8 @@ pub struct Scene {
     pub slice: SliceSettings,
     /// The net settings.
     pub net: NetSettings,
+    /// The retina view's settings.
+    pub retina: retina::RetinaSettings,
 }
 
 impl Default for Scene {
@@ -422,6 +429,7 @@ impl Default for Scene {
             style: Style::default(),
             slice: SliceSettings::default(),
             net: NetSettings::default(),
+            retina: retina::RetinaSettings::default(),
         }
     }
 }
@@ -454,6 +462,7 @@ impl Scene {
             projection: view.projection,
             camera: view.camera,
             net: view.net,
+            retina: view.retina,
             style: view.style.clone(),
             slice: view.slice,
         }
@@ -468,6 +477,7 @@ impl Scene {
             style: self.style.clone(),
             slice: self.slice,
             net: self.net,
+            retina: self.retina,
         }
     }
 
@@ -485,6 +495,7 @@ impl Scene {
         self.camera = self.camera.sanitized();
         self.slice = self.slice.sanitized();
         self.net = self.net.sanitized();
+        self.retina = self.retina.sanitized();
         self
     }
 }

@@ -13,6 +13,9 @@ pub enum ViewMode {
     Slice,
     /// Both, side by side: the projection left, the slice right.
     Both,
+    /// The 4D eye's retina: the volume where each point shows the first cell its 4D ray
+    /// meets, as layers composited in the 3D camera.
+    Retina,
 }
 
 super::names::named_enum!(
@@ -20,13 +23,14 @@ super::names::named_enum!(
     [
         ("projection", ViewMode::Projection),
         ("slice", ViewMode::Slice),
-        ("both", ViewMode::Both)
+        ("both", ViewMode::Both),
+        ("retina", ViewMode::Retina)
     ]
 );
 
 impl ViewMode {
     /// Every mode, in menu order.
-    pub const ALL: [Self; 3] = [Self::Projection, Self::Slice, Self::Both];
+    pub const ALL: [Self; 4] = [Self::Projection, Self::Slice, Self::Both, Self::Retina];
 
     /// The menu name.
     #[must_use]
@@ -35,6 +39,7 @@ impl ViewMode {
             Self::Projection => "Projection",
             Self::Slice => "Slice",
             Self::Both => "Both",
+            Self::Retina => "Retina",
         }
     }
 }

@@ -86,6 +86,7 @@ pub fn side_panel(
             style,
             slice,
             net,
+            retina,
         } = &mut state.view;
         section(ui, "Projection 4D to 3D", false, |ui| {
             super::view_settings::projection_ui(ui, projection);
@@ -119,6 +120,9 @@ pub fn side_panel(
         section(ui, "Slice", false, |ui| {
             if super::view_settings::slice_ui(ui, slice, slice_counts) {
                 action = Some(PanelAction::Sweep);
+            }
+            if slice.mode == crate::scene::ViewMode::Retina {
+                super::view_settings::retina_ui(ui, retina);
             }
         });
         section(ui, "Net", false, |ui| {

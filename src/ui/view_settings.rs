@@ -317,3 +317,21 @@ fn color_button(ui: &mut egui::Ui, rgb: &mut [f32; 3]) -> egui::Response {
     }
     response
 }
+
+/// The retina view's layers and look.
+pub fn retina_ui(ui: &mut egui::Ui, retina: &mut crate::scene::retina::RetinaSettings) {
+    let crate::scene::retina::RetinaSettings { layers, boundaries } = retina;
+    ui.add(
+        egui::Slider::new(layers, crate::scene::retina::LAYERS)
+            .logarithmic(true)
+            .text("retina layers"),
+    )
+    .on_hover_text(
+        "Layers the 4D eye's retina is cut into along the camera's axis: more is finer and \
+         slower (32 suits a software rasteriser)",
+    );
+    ui.checkbox(boundaries, "Cell boundaries only")
+        .on_hover_text(
+            "Show only where one seen cell meets another: the 4D surface as thin shells",
+        );
+}

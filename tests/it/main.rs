@@ -32,6 +32,7 @@ mod preview;
 mod properties;
 mod render;
 mod render_slice;
+mod retina;
 mod shader_branches;
 mod shaders;
 mod slice;

@@ -3,7 +3,7 @@
 
 use hyperarc::render::{
     BASELINE_WGSL, BLIT_WGSL, COMMON_WGSL, FRAME_UNIFORM_SIZE, FrameFlags, FrameUniform,
-    SCENE_WGSL, UI_WGSL, UiUniform, UiVertex,
+    RETINA_BINS_WGSL, RETINA_WGSL, SCENE_WGSL, UI_WGSL, UiUniform, UiVertex,
 };
 
 fn parse_and_validate(name: &str, source: &str) -> (naga::Module, naga::valid::ModuleInfo) {
@@ -19,8 +19,10 @@ fn parse_and_validate(name: &str, source: &str) -> (naga::Module, naga::valid::M
 }
 
 /// The shader sources the renderer builds, each the common part followed by its own.
-const SOURCES: [(&str, &str); 4] = [
+const SOURCES: [(&str, &str); 6] = [
     ("scene", SCENE_WGSL),
+    ("retina", RETINA_WGSL),
+    ("retina bins", RETINA_BINS_WGSL),
     ("baseline", BASELINE_WGSL),
     ("blit", BLIT_WGSL),
     ("ui", UI_WGSL),
@@ -41,6 +43,11 @@ fn the_sources_are_assembled_and_every_file_is_used() {
     // `include_str!` already is.
     assert!(SCENE_WGSL.starts_with(COMMON_WGSL) && SCENE_WGSL.len() > COMMON_WGSL.len());
     assert!(BASELINE_WGSL.starts_with(COMMON_WGSL) && BASELINE_WGSL.len() > COMMON_WGSL.len());
+    assert!(RETINA_WGSL.starts_with(COMMON_WGSL) && RETINA_WGSL.len() > COMMON_WGSL.len());
+    assert!(
+        RETINA_BINS_WGSL.starts_with(SCENE_WGSL) && RETINA_BINS_WGSL.len() > SCENE_WGSL.len(),
+        "the binning builds on the scene's shader"
+    );
     assert!(!BLIT_WGSL.contains("struct Frame"), "the blit stands alone");
     assert!(
         !UI_WGSL.contains("struct Frame"),
@@ -58,6 +65,8 @@ fn the_sources_are_assembled_and_every_file_is_used() {
             "baseline.wgsl",
             "blit.wgsl",
             "common.wgsl",
+            "retina_bins.wgsl",
+            "retina_composite.wgsl",
             "scene.wgsl",
             "ui.wgsl"
         ]
@@ -190,6 +199,11 @@ fn frame_uniform_matches_wgsl_frame() {
             curvature,
             edge_segments,
             face_grid,
+            retina_start,
+            retina_step,
+            retina_layers,
+            retina_axis,
+            retina_mode,
             pad0,
             pad1,
             pad2,
