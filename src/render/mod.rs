@@ -20,6 +20,7 @@ mod pipeline_sets;
 mod readback;
 mod retina;
 mod retina_bins;
+mod retina_targets;
 mod scene_pipelines;
 mod scene_renderer;
 mod shaders;
@@ -40,7 +41,8 @@ pub use offscreen::{
     MAX_IMAGE_PIXELS, OFFSCREEN_DEPTH, OFFSCREEN_FORMAT, Offscreen, sample_count_for, srgb_views,
 };
 pub use readback::read_texture_rgba8;
-pub use retina::{Retina, RetinaTargets};
+pub use retina::Retina;
+pub use retina_targets::RetinaTargets;
 pub use scene_renderer::{GHOST_SLOTS, Layers, SLICE_SLOT, SceneRenderer, UploadCounters};
 pub use shaders::{
     BASELINE_WGSL, BLIT_WGSL, COMMON_WGSL, RETINA_BINS_WGSL, RETINA_WGSL, SCENE_WGSL, UI_WGSL,

@@ -10,12 +10,12 @@ use std::sync::Mutex;
 
 use super::offscreen::{OFFSCREEN_DEPTH, OFFSCREEN_FORMAT};
 use super::pipeline::{layout_of, vec4_attributes};
+use super::retina_targets::RetinaTargets;
 use super::scene_renderer::SceneRenderer;
 use super::uniform::FrameUniform;
 use super::{RETINA_WGSL, RenderError, SCENE_WGSL};
 
-/// The id target's format: the cell's index + 1 (0: no cell).
-const CELL_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::R32Uint;
+use super::retina_targets::CELL_FORMAT;
 
 /// The retina's pipelines.
 pub struct Retina {
@@ -36,29 +36,6 @@ pub struct Retina {
 impl std::fmt::Debug for Retina {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         f.write_str("Retina")
-    }
-}
-
-/// One layer's targets: colour, cell id and 4D depth, reused for every layer.
-pub struct RetinaTargets {
-    color: wgpu::Texture,
-    cell: wgpu::Texture,
-    depth: wgpu::Texture,
-    bind: wgpu::BindGroup,
-    size: [u32; 2],
-}
-
-impl RetinaTargets {
-    /// Size in pixels.
-    #[must_use]
-    pub fn size(&self) -> [u32; 2] {
-        self.size
-    }
-
-    /// The cell-id texture (R32Uint: index + 1, 0 for none).
-    #[must_use]
-    pub fn cell_texture(&self) -> &wgpu::Texture {
-        &self.cell
     }
 }
 
@@ -267,66 +244,7 @@ impl Retina {
 
     /// One layer's targets of `size` pixels.
     pub fn targets(&self, size: [u32; 2]) -> Result<RetinaTargets, RenderError> {
-        let [width, height] = size;
-        let max = self.device.limits().max_texture_dimension_2d;
-        if width == 0 || height == 0 || width > max || height > max {
-            return Err(RenderError::BadSize { width, height, max });
-        }
-        let texture = |label, format, usage| {
-            self.device.create_texture(&wgpu::TextureDescriptor {
-                label: Some(label),
-                size: wgpu::Extent3d {
-                    width,
-                    height,
-                    depth_or_array_layers: 1,
-                },
-                mip_level_count: 1,
-                sample_count: 1,
-                dimension: wgpu::TextureDimension::D2,
-                format,
-                usage,
-                view_formats: &[],
-            })
-        };
-        let sampled = wgpu::TextureUsages::RENDER_ATTACHMENT
-            | wgpu::TextureUsages::TEXTURE_BINDING
-            | wgpu::TextureUsages::COPY_SRC;
-        let (color, cell, depth) = super::guard::guarded(&self.device, "retina layer", || {
-            (
-                texture("retina colour", OFFSCREEN_FORMAT, sampled),
-                texture("retina cell", CELL_FORMAT, sampled),
-                texture(
-                    "retina depth",
-                    OFFSCREEN_DEPTH,
-                    wgpu::TextureUsages::RENDER_ATTACHMENT,
-                ),
-            )
-        })?;
-        let bind = self.device.create_bind_group(&wgpu::BindGroupDescriptor {
-            label: Some("retina layer"),
-            layout: &self.textures_layout,
-            entries: &[
-                wgpu::BindGroupEntry {
-                    binding: 0,
-                    resource: wgpu::BindingResource::TextureView(
-                        &color.create_view(&Default::default()),
-                    ),
-                },
-                wgpu::BindGroupEntry {
-                    binding: 1,
-                    resource: wgpu::BindingResource::TextureView(
-                        &cell.create_view(&Default::default()),
-                    ),
-                },
-            ],
-        });
-        Ok(RetinaTargets {
-            color,
-            cell,
-            depth,
-            bind,
-            size,
-        })
+        RetinaTargets::new(&self.device, &self.textures_layout, size)
     }
 
     /// Encodes layer `layer` into `targets` (cleared first), with the frame `renderer`
@@ -432,7 +350,14 @@ impl Retina {
             multiview_mask: None,
         });
         pass.set_pipeline(&self.composite_pipeline(format, frame.retina_mode == 1));
-        if let Some([x, y, w, h]) = layer_rect(frame, layer, targets.size) {
+        let layering = crate::scene::retina::Layering {
+            axis: glam::Vec3::from_slice(&frame.retina_axis[..3]),
+            start: frame.retina_start,
+            step: frame.retina_step,
+            count: frame.retina_layers,
+        };
+        let clip = glam::Mat4::from_cols_array_2d(&frame.clip_from_view3);
+        if let Some([x, y, w, h]) = layering.screen_rect(layer, &clip, targets.size()) {
             pass.set_scissor_rect(x, y, w, h);
         } else {
             return;
@@ -481,37 +406,4 @@ impl Retina {
             self.encode_composite(encoder, renderer, targets, into, format, frame, layer);
         }
     }
-}
-
-/// The pixels layer `layer` can cover in a `size` picture: the screen box of its disk in
-/// the ball the layers span (radius half their total thickness). `None`: none at all;
-/// the whole picture where a corner falls behind the camera.
-fn layer_rect(frame: &FrameUniform, layer: u32, size: [u32; 2]) -> Option<[u32; 4]> {
-    let whole = Some([0, 0, size[0], size[1]]);
-    let axis = glam::Vec3::from_slice(&frame.retina_axis[..3]);
-    let radius = frame.retina_layers as f32 * frame.retina_step * 0.5;
-    let c = frame.retina_start + (layer as f32 + 0.5) * frame.retina_step;
-    let rho = (radius * radius - c * c).max(0.0).sqrt() * 1.05;
-    let (u, v) = axis.any_orthonormal_pair();
-    let clip = glam::Mat4::from_cols_array_2d(&frame.clip_from_view3);
-    let (mut lo, mut hi) = (
-        glam::Vec2::splat(f32::INFINITY),
-        glam::Vec2::splat(f32::NEG_INFINITY),
-    );
-    for (du, dv) in [(-1.0, -1.0), (-1.0, 1.0), (1.0, -1.0), (1.0, 1.0)] {
-        let p = clip * (axis * c + (u * du + v * dv) * rho).extend(1.0);
-        if p.w <= 1e-6 {
-            return whole;
-        }
-        let ndc = glam::Vec2::new(p.x, p.y) / p.w;
-        lo = lo.min(ndc);
-        hi = hi.max(ndc);
-    }
-    let [w, h] = size.map(|s| s as f32);
-    // NDC y up, pixel rows down.
-    let x0 = ((lo.x + 1.0) * 0.5 * w).floor().clamp(0.0, w);
-    let x1 = ((hi.x + 1.0) * 0.5 * w).ceil().clamp(0.0, w);
-    let y0 = ((1.0 - hi.y) * 0.5 * h).floor().clamp(0.0, h);
-    let y1 = ((1.0 - lo.y) * 0.5 * h).ceil().clamp(0.0, h);
-    (x1 > x0 && y1 > y0).then_some([x0 as u32, y0 as u32, (x1 - x0) as u32, (y1 - y0) as u32])
 }

@@ -101,6 +101,38 @@ impl Layering {
         (i >= 0.0 && i < self.count as f32).then_some(i as u32)
     }
 
+    /// The pixels layer `layer` can cover in a `size` picture seen through `clip` (view3
+    /// to clip space): the screen box of its disk in the ball the layers span. `None`:
+    /// none at all; the whole picture where a corner falls behind the camera.
+    #[must_use]
+    pub fn screen_rect(&self, layer: u32, clip: &glam::Mat4, size: [u32; 2]) -> Option<[u32; 4]> {
+        let whole = Some([0, 0, size[0], size[1]]);
+        let radius = self.count as f32 * self.step * 0.5;
+        let c = self.start + (layer as f32 + 0.5) * self.step;
+        let rho = (radius * radius - c * c).max(0.0).sqrt() * 1.05;
+        let (u, v) = self.axis.any_orthonormal_pair();
+        let (mut lo, mut hi) = (
+            glam::Vec2::splat(f32::INFINITY),
+            glam::Vec2::splat(f32::NEG_INFINITY),
+        );
+        for (du, dv) in [(-1.0, -1.0), (-1.0, 1.0), (1.0, -1.0), (1.0, 1.0)] {
+            let p = *clip * (self.axis * c + (u * du + v * dv) * rho).extend(1.0);
+            if p.w <= 1e-6 {
+                return whole;
+            }
+            let ndc = glam::Vec2::new(p.x, p.y) / p.w;
+            lo = lo.min(ndc);
+            hi = hi.max(ndc);
+        }
+        let [w, h] = size.map(|s| s as f32);
+        // NDC y up, pixel rows down.
+        let x0 = ((lo.x + 1.0) * 0.5 * w).floor().clamp(0.0, w);
+        let x1 = ((hi.x + 1.0) * 0.5 * w).ceil().clamp(0.0, w);
+        let y0 = ((1.0 - hi.y) * 0.5 * h).floor().clamp(0.0, h);
+        let y1 = ((1.0 - lo.y) * 0.5 * h).ceil().clamp(0.0, h);
+        (x1 > x0 && y1 > y0).then_some([x0 as u32, y0 as u32, (x1 - x0) as u32, (y1 - y0) as u32])
+    }
+
     /// Each layer's opacity: a slab of a 32nd of the volume's width lets 75 % through, a
     /// thinner one proportionally more, so the volume looks the same at any count.
     #[must_use]
