@@ -32,4 +32,6 @@ pub struct EditBuffers {
     pub devices_seen: bool,
     /// The side panel has been drawn once this run (it opens at the top).
     pub panel_drawn: bool,
+    /// The Equation section's text.
+    pub equation: String,
 }

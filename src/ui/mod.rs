@@ -4,6 +4,7 @@
 mod bindings;
 mod devices_panel;
 mod display_panel;
+mod equation_panel;
 mod export_dialog;
 mod legend;
 mod library;
@@ -22,6 +23,7 @@ pub use bindings::{
     Action, CONSTRAIN_KEY, EGUI_BINDINGS, KEY_BINDINGS, KeyBinding, POINTER_BINDINGS, Trigger,
     shortcut, with_shortcut,
 };
+pub use equation_panel::EQUATION_PRESETS;
 pub use export_dialog::{ExportAction, export_window};
 pub use legend::palette_legend;
 pub use mesh_file::mesh_file_details;

@@ -85,7 +85,8 @@ pub fn side_panel(
             camera: _,
             style,
             slice,
-            net,
+            // Drawn after the Readout, which reads the orientation.
+            net: _,
             retina,
         } = &mut state.view;
         section(ui, "Projection 4D to 3D", false, |ui| {
@@ -125,9 +126,6 @@ pub fn side_panel(
                 super::view_settings::retina_ui(ui, retina);
             }
         });
-        section(ui, "Net", false, |ui| {
-            super::net_panel::net_ui(ui, net, mesh.net, &mut action);
-        });
         section(ui, "Readout", false, |ui| {
             readout_section(ui, state.orientation(), edits, &mut action);
             let lighting = &state.view.style.lighting;
@@ -136,6 +134,20 @@ pub fn side_panel(
                     &lighting.light,
                 ));
             }
+        });
+        section(ui, "Net", false, |ui| {
+            super::net_panel::net_ui(ui, &mut state.view.net, mesh.net, &mut action);
+        });
+        section(ui, "Equation", false, |ui| {
+            if edits.equation.is_empty() {
+                super::EQUATION_PRESETS[0].1.clone_into(&mut edits.equation);
+            }
+            super::equation_panel::equation_ui(
+                ui,
+                &mut edits.equation,
+                &mut edits.mesh,
+                &mut action,
+            );
         });
         section(ui, "Bookmarks", false, |ui| {
             bookmarks_section(ui, state, edits, &mut action);

@@ -63,14 +63,15 @@ pub fn open_section(h: &mut Harness<'_, ViewerApp>, title: &str) {
 
 /// The side panel's sections in their order (Devices, shown only with hardware, aside);
 /// the first two start open.
-pub const SECTIONS: [&str; 11] = [
+pub const SECTIONS: [&str; 12] = [
     "Mesh",
     "Rotation",
     "Projection 4D to 3D",
     "Style",
     "Slice",
-    "Net",
     "Readout",
+    "Net",
+    "Equation",
     "Bookmarks",
     "Camera",
     "Display",

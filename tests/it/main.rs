@@ -45,6 +45,7 @@ mod tidy;
 mod ui_app;
 mod ui_controls;
 mod ui_defaults;
+mod ui_equation;
 mod ui_files;
 mod ui_gamepad;
 mod ui_help;
