@@ -70,6 +70,7 @@ impl egui_wgpu::CallbackTrait for SceneCallback {
                 self.size,
                 &self.frame,
                 self.background,
+                self.second_eye,
             );
             failure.set(drawn.err().map(|e| e.to_string()));
             return Vec::new();
@@ -211,7 +212,22 @@ pub fn scene_view(
             StereoMode::Off => vec![(rect, Pane::Projection { trace }, None)],
         },
         ViewMode::Slice => vec![(rect, Pane::Slice, None)],
-        ViewMode::Retina => vec![(rect, Pane::Retina, None)],
+        ViewMode::Retina => match state.display.stereo {
+            // A volume is where stereo helps most.
+            StereoMode::SideBySide | StereoMode::CrossEye => {
+                let (left, right) = rect.split_left_right_at_fraction(0.5);
+                let cross = state.display.stereo == StereoMode::CrossEye;
+                vec![
+                    (left, Pane::Retina, Some(cross)),
+                    (right, Pane::Retina, Some(!cross)),
+                ]
+            }
+            StereoMode::Anaglyph => vec![
+                (rect, Pane::Retina, Some(false)),
+                (rect, Pane::Retina, Some(true)),
+            ],
+            StereoMode::Off => vec![(rect, Pane::Retina, None)],
+        },
         ViewMode::Both => {
             let (left, right) = rect.split_left_right_at_fraction(0.5);
             vec![

@@ -165,9 +165,17 @@ impl WindowScene {
         size: [u32; 2],
         frame: &crate::render::FrameUniform,
         background: [f32; 3],
+        second_eye: bool,
     ) -> Result<(), RenderError> {
         self.prepare_pane(device, index, size)?;
-        self.renderer.prepare(queue, frame);
+        // A stereo pair's eyes are both written before either is drawn: each its slot.
+        let slot = if second_eye {
+            self.renderer.prepare_second_eye(queue, frame);
+            crate::render::SECOND_EYE_SLOT
+        } else {
+            self.renderer.prepare(queue, frame);
+            0
+        };
         let (retina, targets) = self
             .retina
             .get_or_insert_with(|| (crate::render::Retina::new(device, &self.renderer), None));
@@ -187,6 +195,7 @@ impl WindowScene {
             frame,
             pane.target.resolve_texture(),
             background,
+            slot,
         );
         Ok(())
     }

@@ -207,6 +207,7 @@ impl HeadlessRender {
             &frame,
             target.resolve_texture(),
             view.style.background,
+            0,
         );
         self.gpu.queue.submit([encoder.finish()]);
         super::read_texture_rgba8(&self.gpu.device, &self.gpu.queue, target.resolve_texture())
@@ -244,7 +245,7 @@ impl HeadlessRender {
         let targets = retina.targets([grid, grid])?;
         let mut out = Vec::with_capacity(layering.count as usize);
         let mut encoder = self.gpu.device.create_command_encoder(&Default::default());
-        let binned = retina.encode_binning(&mut encoder, &self.renderer, layering.count);
+        let binned = retina.encode_binning(&mut encoder, &self.renderer, layering.count, 0);
         self.gpu.queue.submit([encoder.finish()]);
         for layer in 0..layering.count {
             let mut encoder = self.gpu.device.create_command_encoder(&Default::default());
@@ -255,6 +256,7 @@ impl HeadlessRender {
                 layer,
                 frame.flags,
                 binned,
+                0,
             );
             self.gpu.queue.submit([encoder.finish()]);
             let bytes = super::read_texture_rgba8(

@@ -43,7 +43,9 @@ pub use offscreen::{
 pub use readback::read_texture_rgba8;
 pub use retina::Retina;
 pub use retina_targets::RetinaTargets;
-pub use scene_renderer::{GHOST_SLOTS, Layers, SLICE_SLOT, SceneRenderer, UploadCounters};
+pub use scene_renderer::{
+    GHOST_SLOTS, Layers, SECOND_EYE_SLOT, SLICE_SLOT, SceneRenderer, UploadCounters, slot_offset,
+};
 pub use shaders::{
     BASELINE_WGSL, BLIT_WGSL, COMMON_WGSL, RETINA_BINS_WGSL, RETINA_WGSL, SCENE_WGSL, UI_WGSL,
 };

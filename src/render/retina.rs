@@ -227,6 +227,7 @@ impl Retina {
         encoder: &mut wgpu::CommandEncoder,
         renderer: &SceneRenderer,
         layers: u32,
+        slot: usize,
     ) -> bool {
         let mut bins = self
             .bins
@@ -238,7 +239,7 @@ impl Retina {
         if !b.prepare(renderer, layers) {
             return false;
         }
-        b.encode_binning(encoder, layers);
+        b.encode_binning(encoder, layers, slot);
         true
     }
 
@@ -257,6 +258,7 @@ impl Retina {
         layer: u32,
         flags: u32,
         binned: bool,
+        slot: usize,
     ) {
         let color = targets.color.create_view(&Default::default());
         let cell = targets.cell.create_view(&Default::default());
@@ -308,13 +310,13 @@ impl Retina {
                 pass.set_pipeline(&b.draw_pipeline(flags, |layout, shader, vs, flags| {
                     layer_pipeline(&self.device, layout, shader, vs, flags)
                 }));
-                renderer.bind_frame(&mut pass);
+                renderer.bind_frame_at(&mut pass, slot);
                 b.draw_layer(&mut pass, layer);
             }
             return;
         }
         pass.set_pipeline(&self.draw_pipeline(flags));
-        renderer.bind_frame(&mut pass);
+        renderer.bind_frame_at(&mut pass, slot);
         pass.set_vertex_buffer(0, mesh.cell_triangles.slice(..));
         let first = layer * 6;
         pass.draw(first..first + 6, 0..mesh.cell_triangle_count);
@@ -332,6 +334,7 @@ impl Retina {
         format: wgpu::TextureFormat,
         frame: &FrameUniform,
         layer: u32,
+        slot: usize,
     ) {
         let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
             label: Some("retina composite"),
@@ -362,7 +365,7 @@ impl Retina {
         } else {
             return;
         }
-        renderer.bind_frame(&mut pass);
+        renderer.bind_frame_at(&mut pass, slot);
         pass.set_bind_group(1, &targets.bind, &[]);
         pass.draw(0..3, 0..1);
     }
@@ -378,6 +381,7 @@ impl Retina {
         frame: &FrameUniform,
         into: &wgpu::Texture,
         background: [f32; 3],
+        slot: usize,
     ) {
         let (layers, flags) = (frame.retina_layers, frame.flags);
         let format = into.format();
@@ -399,11 +403,11 @@ impl Retina {
             occlusion_query_set: None,
             multiview_mask: None,
         }));
-        let binned = self.encode_binning(encoder, renderer, layers);
+        let binned = self.encode_binning(encoder, renderer, layers, slot);
         // The axis points away from the camera: the last layer is the farthest.
         for layer in (0..layers).rev() {
-            self.encode_layer(encoder, renderer, targets, layer, flags, binned);
-            self.encode_composite(encoder, renderer, targets, into, format, frame, layer);
+            self.encode_layer(encoder, renderer, targets, layer, flags, binned, slot);
+            self.encode_composite(encoder, renderer, targets, into, format, frame, layer, slot);
         }
     }
 }

@@ -102,7 +102,7 @@ impl RetinaBins {
                     visibility: c,
                     ty: wgpu::BindingType::Buffer {
                         ty: wgpu::BufferBindingType::Uniform,
-                        has_dynamic_offset: false,
+                        has_dynamic_offset: true,
                         min_binding_size: std::num::NonZeroU64::new(
                             super::FRAME_UNIFORM_SIZE as u64,
                         ),
@@ -251,7 +251,7 @@ impl RetinaBins {
     }
 
     /// Encodes this frame's binning (after the frame uniform was written).
-    pub fn encode_binning(&self, encoder: &mut wgpu::CommandEncoder, layers: u32) {
+    pub fn encode_binning(&self, encoder: &mut wgpu::CommandEncoder, layers: u32, slot: usize) {
         let Some(b) = &self.buffers else {
             return;
         };
@@ -259,7 +259,7 @@ impl RetinaBins {
             label: Some("retina binning"),
             timestamp_writes: None,
         });
-        pass.set_bind_group(0, &self.compute_frame, &[]);
+        pass.set_bind_group(0, &self.compute_frame, &[super::slot_offset(slot)]);
         pass.set_bind_group(1, &b.compute, &[]);
         pass.set_pipeline(&self.reset);
         pass.dispatch_workgroups(layers.div_ceil(64), 1, 1);

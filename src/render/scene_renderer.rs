@@ -72,6 +72,12 @@ const _: () =
 /// Uniform slots: the frame, the ghosts, the slice and the second eye.
 const SLOTS: usize = SECOND_EYE_SLOT + 1;
 
+/// The byte offset of uniform slot `slot`.
+#[must_use]
+pub fn slot_offset(slot: usize) -> u32 {
+    (SLOT_STRIDE * slot.min(SLOTS - 1) as u64) as u32
+}
+
 /// Pipelines and buffers for drawing scenes into targets of one format and sample count.
 #[derive(Debug)]
 pub struct SceneRenderer {
@@ -586,5 +592,11 @@ impl SceneRenderer {
     /// Binds slot 0 of the frame uniform (what [`Self::prepare`] wrote) to group 0.
     pub fn bind_frame(&self, pass: &mut wgpu::RenderPass<'_>) {
         pass.set_bind_group(0, &self.bind_group, &[0]);
+    }
+
+    /// Binds uniform slot `slot` (0: the frame, [`SECOND_EYE_SLOT`]: a stereo pair's
+    /// second eye) to group 0.
+    pub fn bind_frame_at(&self, pass: &mut wgpu::RenderPass<'_>, slot: usize) {
+        pass.set_bind_group(0, &self.bind_group, &[slot_offset(slot)]);
     }
 }

@@ -333,3 +333,65 @@ fn the_path_without_compute_binning_sees_the_same_cells() {
         "{differ} of {seen} voxels differ between the paths"
     );
 }
+
+/// Pixels in columns `xs` of the view (right of the side panel) that differ from the
+/// background, and where they are.
+fn lit(img: &image::RgbaImage, xs: std::ops::Range<u32>) -> Vec<(u32, u32)> {
+    let bg = [13u8, 13, 17];
+    let mut out = Vec::new();
+    for y in 60..img.height().saturating_sub(160) {
+        for x in xs.clone() {
+            let p = img.get_pixel(x, y).0;
+            if (0..3).any(|c| p[c].abs_diff(bg[c]) > 40) {
+                out.push((x, y));
+            }
+        }
+    }
+    out
+}
+
+#[test]
+fn the_window_draws_the_retina_and_its_stereo_pair() {
+    let Some(mut h) = crate::common::ui::harness(
+        "the_window_draws_the_retina_and_its_stereo_pair",
+        [1280.0, 800.0],
+    ) else {
+        return;
+    };
+    let rot = Rot4::from_plane_angle(Plane::Xw, 30f64.to_radians()).expect("finite");
+    {
+        let s = h.state_mut().state_mut();
+        s.set_orientation(rot);
+        s.view.slice.mode = ViewMode::Retina;
+        s.display.hint_dismissed = true;
+    }
+    h.run();
+    let one = h.render().expect("render");
+    let _ = one.save(std::env::temp_dir().join("hyperarc-window-retina.png"));
+    let (w, _) = one.dimensions();
+    let single = lit(&one, 360..w);
+    assert!(
+        single.len() > 20_000,
+        "the retina is drawn: {} pixels",
+        single.len()
+    );
+    h.state_mut().state_mut().display.stereo = hyperarc::scene::stereo::StereoMode::SideBySide;
+    h.run();
+    let pair = h.render().expect("render");
+    let _ = pair.save(std::env::temp_dir().join("hyperarc-window-retina-stereo.png"));
+    // Two eyes side by side: a picture in each half of the view, and not the same one
+    // (the eyes are apart), both drawn (each eye its own uniform slot).
+    let mid = 360 + (w - 360) / 2;
+    let left = lit(&pair, 360..mid);
+    let right = lit(&pair, mid..w);
+    assert!(
+        left.len() > 5_000 && right.len() > 5_000,
+        "{} and {}",
+        left.len(),
+        right.len()
+    );
+    let shifted: std::collections::HashSet<(u32, u32)> =
+        right.iter().map(|&(x, y)| (x - (mid - 360), y)).collect();
+    let same = left.iter().filter(|p| shifted.contains(p)).count();
+    assert!(same < left.len(), "the eyes see from two places");
+}
