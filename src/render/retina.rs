@@ -250,6 +250,7 @@ impl Retina {
 
     /// Encodes layer `layer` into `targets` (cleared first), with the frame `renderer`
     /// last prepared (its flags `flags`).
+    #[allow(clippy::too_many_arguments)] // One layer's pass: each is part of it.
     pub fn encode_layer(
         &self,
         encoder: &mut wgpu::CommandEncoder,
