@@ -66,7 +66,8 @@ fn cs_retina_bin(@builtin(global_invocation_id) id: vec3<u32>) {
         hi = max(hi, d);
     }
     let kind = u32(max(tri.info.x, 0.0));
-    if (frame.hidden_types & (1u << min(kind, 31u))) != 0u || frame.retina_step <= 0.0 {
+    let hidden = (frame.hidden_types & (1u << min(kind, 31u))) != 0u || tri.info.z > 0.5;
+    if hidden || frame.retina_step <= 0.0 {
         return;
     }
     // Layer i's plane is at start + (i + ½) step: the ones strictly inside (lo, hi).

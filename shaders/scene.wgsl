@@ -16,7 +16,8 @@ struct FaceTriangle {
 }
 
 // A triangle of a cell's face: three corners, the cell's centroid, outward normal and type
-// (info.x), the cell's index (info.y), and its colour from the file (alpha 0: none).
+// (info.x), the cell's index (info.y), the user's marks (info.z: hidden, info.w:
+// highlighted), and its colour from the file (alpha 0: none).
 struct CellTriangle {
     @location(0) a4: vec4<f32>,
     @location(1) b4: vec4<f32>,
@@ -166,6 +167,9 @@ fn vs_edge(
 
 // ---------------------------------------------------------------- cells
 
+// The colour of highlighted cells.
+const HIGHLIGHT: vec3<f32> = vec3<f32>(1.0, 0.8, 0.25);
+
 // A cell, rotated: its centroid and outward normal in world4, and whether it is drawn.
 struct Cell {
     centroid: vec4<f32>,
@@ -180,7 +184,7 @@ fn cell_of(centroid4: vec4<f32>, normal4: vec4<f32>, info: vec4<f32>, flat_color
     var cell: Cell;
     cell.centroid = world4_from_model4(centroid4);
     let t = u32(max(info.x, 0.0));
-    cell.visible = (frame.hidden_types & (1u << min(t, 31u))) == 0u;
+    cell.visible = (frame.hidden_types & (1u << min(t, 31u))) == 0u && info.z < 0.5;
     if has_flag(FLAG_CULL_BACK) {
         let n = rotate4(normal4);
         let to_eye = to_4d_eye(cell.centroid);
@@ -241,7 +245,14 @@ fn vs_cell_edge(
         out.position = culled();
         return out;
     }
-    return edge_quad(vi, shrink(a4, cell), shrink(b4, cell), cell.base);
+    var out = edge_quad(vi, shrink(a4, cell), shrink(b4, cell), cell.base);
+    out.color = highlighted(out.color, info);
+    return out;
+}
+
+// A highlighted cell's colour: gold, whatever colours the others (the palette included).
+fn highlighted(color: vec4<f32>, info: vec4<f32>) -> vec4<f32> {
+    return select(color, vec4<f32>(mix(color.rgb, HIGHLIGHT, 0.75), max(color.a, 0.6)), info.w > 0.5);
 }
 
 @fragment
@@ -461,6 +472,7 @@ fn vs_cell_face(
         let n = normalize(rotate4(tri.normal4));
         out.color = vec4<f32>(cell_light(n, to_4d_eye(cell.centroid), out.color.rgb), out.color.a);
     }
+    out.color = highlighted(out.color, tri.info);
     return out;
 }
 
@@ -600,7 +612,7 @@ fn vs_slice_cell_edge(
 ) -> EdgeOut {
     let x = triangle_crossing(world4_from_model4(tri.a4), world4_from_model4(tri.b4), world4_from_model4(tri.c4));
     let t = u32(max(tri.info.x, 0.0));
-    let hidden = (frame.hidden_types & (1u << min(t, 31u))) != 0u;
+    let hidden = (frame.hidden_types & (1u << min(t, 31u))) != 0u || tri.info.z > 0.5;
     if !x.found || hidden || !faces_camera(normalize(rotate4(tri.normal4).xyz), x.a.xyz) {
         var out: EdgeOut;
         out.position = culled();
@@ -702,7 +714,7 @@ fn vs_slice_face(
         return out;
     }
     let t = u32(max(tri.info.x, 0.0));
-    if (frame.hidden_types & (1u << min(t, 31u))) != 0u {
+    if (frame.hidden_types & (1u << min(t, 31u))) != 0u || tri.info.z > 0.5 {
         return out;
     }
     out.position = frame.clip_from_view3 * vec4<f32>(p, 1.0);
@@ -711,6 +723,9 @@ fn vs_slice_face(
         base = 0.5 + 0.5 * normalize(rotate4(tri.normal4)).xyz;
     } else if tri.color.a <= 0.0 {
         base = type_color(t);
+    }
+    if tri.info.w > 0.5 {
+        base = mix(base, HIGHLIGHT, 0.7);
     }
     var lit = base * slice_light(n3);
     if has_flag(FLAG_LIGHT_4D) {
@@ -771,7 +786,8 @@ fn retina_corner(
     var out: RetinaOut;
     out.position = culled();
     let t = u32(max(info.x, 0.0));
-    if layer >= frame.retina_layers || (frame.hidden_types & (1u << min(t, 31u))) != 0u {
+    let hidden = (frame.hidden_types & (1u << min(t, 31u))) != 0u || info.z > 0.5;
+    if layer >= frame.retina_layers || hidden {
         return out;
     }
     let c = frame.retina_start + (f32(layer) + 0.5) * frame.retina_step;
@@ -831,6 +847,9 @@ fn retina_corner(
         base = type_color(t);
     } else if file_color.a > 0.0 && !has_flag(FLAG_COLOR_BY_NORMAL) {
         base = file_color.rgb;
+    }
+    if info.w > 0.5 {
+        base = mix(base, HIGHLIGHT, 0.7);
     }
     var lit = base;
     if has_flag(FLAG_LIGHT_4D) {

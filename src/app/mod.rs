@@ -262,17 +262,19 @@ impl ViewerApp {
 
     /// Loads the state's mesh if it changed, and rebuilds the shown mesh.
     fn load_mesh(&mut self) {
-        let before = self.open.key();
+        let before = self.open.source_id();
         let source_before = self.open.source().clone();
         let said = self.open.load(&mut self.state, self.started);
         self.messages.mesh_opened(said);
         if let Some(said) = self.open.follow_net(&mut self.state.view.net) {
             self.messages.say(said);
         }
+        self.open.follow_marks(&self.state.view.style.marks);
         self.open.refresh();
-        if self.open.key() != before {
+        if self.open.source_id() != before {
             // Another mesh costs differently: the preview learns it again; what was
-            // picked on the old one is gone.
+            // picked on the old one is gone. (A mesh derived from the same one, for a
+            // mark or a fold, keeps its cells' numbers: the pick stays.)
             self.pacing.reset();
             self.pointing.forget();
         }

@@ -8,6 +8,9 @@ use std::sync::Arc;
 use crate::mesh::{self, Mesh4, Reading};
 use crate::state::{MeshFileView, ViewerState};
 
+mod net;
+use net::NetCache;
+
 /// Sub-steps per FRAMES keyframe: the morph is drawn from this many meshes per keyframe
 /// interval, each uploaded once and then reused from the renderer's cache.
 const FRAME_STEPS: f32 = 8.0;
@@ -23,15 +26,7 @@ struct DerivedKey {
     visible: Vec<bool>,
     step: i64,
     net: Option<(Option<u32>, u64, i64)>,
-}
-
-/// The open mesh's net, built once per source, root and tree.
-#[derive(Debug)]
-struct NetCache {
-    source: usize,
-    root: Option<u32>,
-    seed: u64,
-    built: Result<Arc<crate::mesh::net::Net>, String>,
+    marks: crate::scene::CellMarks,
 }
 
 /// The open mesh and what is derived from it.
@@ -64,6 +59,8 @@ pub struct OpenMesh {
     net: Option<NetCache>,
     /// The net settings followed.
     net_view: crate::scene::NetSettings,
+    /// The cells the user hid or highlighted.
+    marks: crate::scene::CellMarks,
 }
 
 /// A build running on a worker thread.
@@ -92,6 +89,7 @@ impl Default for OpenMesh {
             pending: None,
             net: None,
             net_view: crate::scene::NetSettings::default(),
+            marks: crate::scene::CellMarks::default(),
         }
     }
 }
@@ -122,6 +120,12 @@ impl OpenMesh {
                 on
             }
         }
+    }
+
+    /// Which mesh is open (not which is derived from it): changes when another loads.
+    #[must_use]
+    pub fn source_id(&self) -> usize {
+        Arc::as_ptr(&self.source) as usize
     }
 
     /// The open mesh's cells (before any net), for the Net section.
@@ -273,6 +277,7 @@ impl OpenMesh {
                     visible: Vec::new(),
                     step: -1,
                     net: None,
+                    marks: crate::scene::CellMarks::default(),
                 };
                 self.source_of.clone_from(&state.mesh);
                 if let Some(path) = self.source_of.path()
@@ -320,6 +325,7 @@ impl OpenMesh {
             net: net
                 .as_ref()
                 .map(|_| (self.net_view.root, self.net_view.seed, fold_step)),
+            marks: self.marks.clone(),
         };
         if want == self.shown_key {
             return;
@@ -335,6 +341,9 @@ impl OpenMesh {
         if want.net.is_none() && v.visible.iter().any(|s| !s) {
             m = m.with_visible_parts(&v.visible);
         }
+        if self.marks.any() {
+            m = m.with_cell_marks(&self.marks.hidden, &self.marks.highlighted);
+        }
         let key = *self.derived_keys.entry(want.clone()).or_insert_with(|| {
             self.next_key += 1;
             self.next_key
@@ -342,73 +351,6 @@ impl OpenMesh {
         self.shown = Arc::new(m);
         self.key = key;
         self.shown_key = want;
-    }
-
-    /// The net to show, when the settings show one and it could be made.
-    fn shown_net(&self) -> Option<Arc<crate::mesh::net::Net>> {
-        if !self.net_view.shown {
-            return None;
-        }
-        self.net.as_ref()?.built.as_ref().ok().cloned()
-    }
-
-    /// Follows the net settings: the net is made again when the mesh, the root or the
-    /// tree changed. Returns what the search found, or why there is no net (and then
-    /// turns the net off).
-    pub fn follow_net(
-        &mut self,
-        settings: &mut crate::scene::NetSettings,
-    ) -> Option<crate::state::Message> {
-        self.net_view = *settings;
-        if !settings.shown {
-            return None;
-        }
-        let source = Arc::as_ptr(&self.source) as usize;
-        let fresh = self.net.as_ref().is_some_and(|n| {
-            n.source == source && n.root == settings.root && n.seed == settings.seed
-        });
-        if fresh {
-            return None;
-        }
-        let mut options = settings.options();
-        // A few tries for the biggest forms, so the window never waits long.
-        if self.source.cells().len() > 1000 {
-            options.tries = 4;
-        }
-        let built = crate::mesh::net::Net::new(&self.source, &options).map(Arc::new);
-        let said = match &built {
-            Ok(n) if n.search().overlaps.unwrap_or(0) > 0 => crate::state::Message::warning(
-                format!("Net of {}: {}.", self.source.name(), n.search().describe()),
-            ),
-            Ok(n) => crate::state::Message::info(format!(
-                "Net of {}, from cell {}: {}.",
-                self.source.name(),
-                n.root(),
-                n.search().describe()
-            )),
-            Err(e) => {
-                settings.shown = false;
-                self.net_view.shown = false;
-                crate::state::Message::error(format!("No net: {e}."))
-            }
-        };
-        self.net = Some(NetCache {
-            source,
-            root: settings.root,
-            seed: settings.seed,
-            built: built.map_err(|e| e.to_string()),
-        });
-        Some(said)
-    }
-
-    /// What the net's search found, or why there is no net, for the Net section.
-    #[must_use]
-    pub fn net_status(&self) -> Option<String> {
-        let n = self.net.as_ref()?;
-        Some(match &n.built {
-            Ok(net) => format!("Root cell {}: {}.", net.root(), net.search().describe()),
-            Err(e) => format!("No net: {e}."),
-        })
     }
 
     /// Advances a FRAMES morph by `dt`: on its own, or following the timeline's

@@ -104,8 +104,14 @@ impl ViewerApp {
         match action {
             crate::ui::CardAction::HideType => cells.hidden_types |= bit,
             crate::ui::CardAction::OnlyType => cells.hidden_types = !bit,
-            crate::ui::CardAction::ShowAll => cells.hidden_types = 0,
+            crate::ui::CardAction::ShowAll => {
+                cells.hidden_types = 0;
+                self.state.view.style.marks.hidden.clear();
+            }
             crate::ui::CardAction::ToEye => self.bring_to_eye(e),
+            crate::ui::CardAction::HideCell | crate::ui::CardAction::Highlight => {
+                self.mark_cell(e, action == crate::ui::CardAction::HideCell);
+            }
             crate::ui::CardAction::UnfoldHere => {
                 let net = &mut self.state.view.net;
                 net.shown = true;
@@ -158,5 +164,35 @@ impl ViewerApp {
         let i = self.pointing.next[slot] % count;
         self.pointing.next[slot] = (i + 1) % count;
         self.bring_to_eye(make(i));
+    }
+
+    /// Hides the picked cell (`hide`), or toggles its highlight; says so.
+    fn mark_cell(&mut self, e: crate::scene::pick::Element, hide: bool) {
+        let crate::scene::pick::Element::Cell(i) = e else {
+            return;
+        };
+        let Ok(cell) = u32::try_from(i) else {
+            return;
+        };
+        let marks = &mut self.state.view.style.marks;
+        let said = if hide {
+            if !marks.hidden.contains(&cell) {
+                marks.hidden.push(cell);
+            }
+            self.pointing.picked = None;
+            format!(
+                "Cell {i} hidden ({} hidden; the card's Show all cells, or Style's Clear marks, \
+                 brings them back).",
+                marks.hidden.len()
+            )
+        } else if crate::scene::CellMarks::toggle(&mut marks.highlighted, cell) {
+            format!(
+                "Cell {i} highlighted ({} highlighted).",
+                marks.highlighted.len()
+            )
+        } else {
+            format!("Cell {i} no longer highlighted.")
+        };
+        self.messages.say(Message::info(said));
     }
 }

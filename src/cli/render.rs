@@ -355,6 +355,8 @@ pub fn framed_scene(
         Some(net) => net,
         None => mesh,
     };
+    let marks = &scene.style.marks;
+    let mesh = mesh.with_cell_marks(&marks.hidden, &marks.highlighted);
     // Without a scene file's style, the style is a preset's defaults for this mesh.
     let (mut scene, rot) = if args.scene.is_none() || args.look.style.is_some() {
         let preset = args.look.style.unwrap_or_else(|| {

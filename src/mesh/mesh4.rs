@@ -154,6 +154,12 @@ fn cross4(a: Vec4, b: Vec4, c: Vec4) -> Vec4 {
     )
 }
 
+/// [`Mesh4::cell_mark`]'s bit of a hidden cell.
+pub const CELL_HIDDEN: u8 = 1;
+
+/// [`Mesh4::cell_mark`]'s bit of a highlighted cell.
+pub const CELL_HIGHLIGHTED: u8 = 2;
+
 /// A named piece of a mesh, as a `LIST` file's objects are: its own ranges of vertices,
 /// edges and faces, and optionally its own colour.
 #[derive(Clone, Debug, PartialEq)]
@@ -191,6 +197,8 @@ pub struct Mesh4 {
     /// say (a flat net's cells all share one 3-flat, so "away from the centre" cannot
     /// orient them); empty: worked out from the vertices.
     cell_normals: Vec<Vec4>,
+    /// Per cell: bit 0 hidden, bit 1 highlighted, as the user marked them (empty: none).
+    cell_marks: Vec<u8>,
     /// Its faces or cells pass through one another (a star polytope): sections cut the
     /// cells as the cones from their centres that the renderer fills, not as convex hulls.
     self_intersecting: bool,
@@ -300,6 +308,7 @@ impl Mesh4 {
             parts: Vec::new(),
             frames: Vec::new(),
             cell_normals: Vec::new(),
+            cell_marks: Vec::new(),
             self_intersecting: false,
         }
         .with_star_faces_marked())
@@ -363,6 +372,7 @@ impl Mesh4 {
         // no cells), and the parts no longer match the new ranges.
         out.cells.clear();
         out.cell_normals.clear();
+        out.cell_marks.clear();
         out.cell_types.clear();
         out.cell_colors.clear();
         out.parts.clear();
@@ -507,6 +517,32 @@ impl Mesh4 {
     #[must_use]
     pub fn cell_type_names(&self) -> &[String] {
         &self.type_names
+    }
+
+    /// The same mesh with cells `hidden` hidden and `highlighted` highlighted (indices past
+    /// the cells are ignored: marks saved for another mesh mark nothing).
+    #[must_use]
+    pub fn with_cell_marks(mut self, hidden: &[u32], highlighted: &[u32]) -> Self {
+        if hidden.is_empty() && highlighted.is_empty() {
+            self.cell_marks.clear();
+            return self;
+        }
+        let mut marks = vec![0u8; self.cells.len()];
+        for (list, bit) in [(hidden, CELL_HIDDEN), (highlighted, CELL_HIGHLIGHTED)] {
+            for &c in list {
+                if let Some(m) = marks.get_mut(c as usize) {
+                    *m |= bit;
+                }
+            }
+        }
+        self.cell_marks = marks;
+        self
+    }
+
+    /// Cell `i`'s marks: [`CELL_HIDDEN`], [`CELL_HIGHLIGHTED`] (0: none).
+    #[must_use]
+    pub fn cell_mark(&self, i: usize) -> u8 {
+        self.cell_marks.get(i).copied().unwrap_or(0)
     }
 
     /// The same mesh with each cell's outward unit normal given, not worked out from the

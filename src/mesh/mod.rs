@@ -33,7 +33,9 @@ pub use coxeter::Diagram;
 pub use export::{ExportError, MeshFormat, write_nskel4};
 pub use grand_antiprism::grand_antiprism;
 pub use library::{LibraryEntry, library, matches as library_matches};
-pub use mesh4::{Mesh4, MeshError, Part, cell_type_color, face_edges};
+pub use mesh4::{
+    CELL_HIDDEN, CELL_HIGHLIGHTED, Mesh4, MeshError, Part, cell_type_color, face_edges,
+};
 pub use names::{
     BOWERS_NAMES, MESH_EXTENSIONS, NAMED_MESHES, NamedMesh, PRODUCT_EXAMPLES, builtin_names,
     has_mesh_extension, looks_like_diagram, looks_like_file, looks_like_mesh_header,

@@ -92,8 +92,16 @@ impl GpuMesh {
         };
         for (i, (cell, (centroid, normal))) in cells.iter().zip(frames).enumerate() {
             // The type in x, the cell's index in y (exact in f32 below 2²⁴ cells), for
-            // the retina's cell ids.
-            let info = [mesh.cell_type(i) as f32, i as f32, 0.0, 0.0];
+            // the retina's cell ids,
+            // and the user's marks: z hidden, w highlighted.
+            let mark = mesh.cell_mark(i);
+            let flag = |bit: u8| if mark & bit != 0 { 1.0 } else { 0.0 };
+            let info = [
+                mesh.cell_type(i) as f32,
+                i as f32,
+                flag(crate::mesh::CELL_HIDDEN),
+                flag(crate::mesh::CELL_HIGHLIGHTED),
+            ];
             let (c, n) = (centroid.to_array(), normal.to_array());
             let mut seen = std::collections::HashSet::new();
             for &f in cell {

@@ -39,7 +39,7 @@ impl Layers {
             faces: style.faces,
             edges: style.edges,
             vertices: style.vertices,
-            cells: style.cells.active(),
+            cells: style.cells.active() || style.marks.any(),
             solid: style.solid,
         }
     }

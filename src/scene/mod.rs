@@ -202,6 +202,38 @@ impl CellStyle {
     }
 }
 
+/// Cells the user marked by index (as `mesh export` numbers them): hidden, or highlighted.
+#[derive(Clone, Debug, Default, PartialEq, Eq, Hash, serde::Serialize, serde::Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct CellMarks {
+    /// Cells not drawn.
+    pub hidden: Vec<u32>,
+    /// Cells drawn in gold (several at once).
+    pub highlighted: Vec<u32>,
+}
+
+impl CellMarks {
+    /// Cells a list may name at most (more than any mesh Hyperarc draws has).
+    pub const MAX: usize = 1_000_000;
+
+    /// Whether any cell is marked.
+    #[must_use]
+    pub fn any(&self) -> bool {
+        !self.hidden.is_empty() || !self.highlighted.is_empty()
+    }
+
+    /// Adds `cell` to `list` or takes it out; true when it is now in.
+    pub fn toggle(list: &mut Vec<u32>, cell: u32) -> bool {
+        if let Some(i) = list.iter().position(|&c| c == cell) {
+            list.remove(i);
+            false
+        } else {
+            list.push(cell);
+            true
+        }
+    }
+}
+
 /// How the mesh is drawn.
 #[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 #[serde(default, deny_unknown_fields)]
@@ -236,6 +268,8 @@ pub struct Style {
     pub msaa: bool,
     /// Cell shrink, culling, colouring and hiding.
     pub cells: CellStyle,
+    /// Cells hidden or highlighted one by one.
+    pub marks: CellMarks,
     /// 4D and 3D lighting.
     pub lighting: Lighting,
     /// The 4D-depth window: only what lies between these w values after the turn (unit
@@ -268,6 +302,7 @@ impl Default for Style {
             vertex_color: [1.0, 0.85, 0.4],
             msaa: true,
             cells: CellStyle::default(),
+            marks: CellMarks::default(),
             lighting: Lighting::default(),
             w_range: [-limits::W_RANGE_END, limits::W_RANGE_END],
             color_by_hopf: false,
@@ -291,6 +326,18 @@ impl Style {
         check(&format!("{prefix}face_opacity"), self.face_opacity, &UNIT)?;
         check(&format!("{prefix}depth_cue"), self.depth_cue, &UNIT)?;
         check(&format!("{prefix}cells.shrink"), self.cells.shrink, &SHRINK)?;
+        for (list, what) in [
+            (&self.marks.hidden, "hidden"),
+            (&self.marks.highlighted, "highlighted"),
+        ] {
+            if list.len() > CellMarks::MAX {
+                return Err(format!(
+                    "{prefix}marks.{what} lists {} cells; at most {} are kept",
+                    list.len(),
+                    CellMarks::MAX
+                ));
+            }
+        }
         check(
             &format!("{prefix}cells.cull_threshold"),
             self.cells.cull_threshold,

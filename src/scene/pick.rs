@@ -310,12 +310,44 @@ pub fn pick(
             return Some(Element::Edge(i));
         }
     }
-    let front = front_face(mesh, &screen, at)?;
+    // Hidden cells (one by one, by type, or culled as facing away from the 4D eye, as
+    // the shader culls them) are not there to point at.
+    let frames = if style.cells.cull_back {
+        mesh.cell_frames()
+    } else {
+        Vec::new()
+    };
+    let k = view.projection.k();
+    let culled = |c: usize| {
+        frames.get(c).is_some_and(|&(centre, normal)| {
+            let p = rot.rotate_f32(centre * scale);
+            let n = rot.rotate_f32(normal).normalize_or_zero();
+            let to_eye = if k > 0.0 {
+                Vec4::new(0.0, 0.0, 0.0, 1.0 / k) - p
+            } else {
+                Vec4::W
+            };
+            let e = to_eye.length();
+            !(e > 0.0 && n.dot(to_eye / e) > style.cells.cull_threshold)
+        })
+    };
+    let hidden = |c: usize| {
+        mesh.cell_mark(c) & crate::mesh::CELL_HIDDEN != 0
+            || style.cells.hidden_types & 1u32.checked_shl(mesh.cell_type(c)).unwrap_or(0) != 0
+            || culled(c)
+    };
+    let cells = face_cells(mesh);
+    let shown = |f: usize| {
+        mesh.cells().is_empty()
+            || cells
+                .get(f)
+                .is_some_and(|cs| cs.iter().any(|&c| !hidden(c)))
+    };
+    let front = front_face(mesh, &screen, at, &shown)?;
     if mesh.cells().is_empty() {
         return Some(Element::Face(front));
     }
     // Of the face's cells, the one whose centre is nearer the camera is in front.
-    let cells = face_cells(mesh);
     let depth_of = |c: usize| {
         let centre = mean(mesh, &cell_vertices(mesh, c));
         screen_point(view, &clip, size_v, rot.rotate_f32(centre * scale)).map_or(f32::MAX, |s| s.1)
@@ -325,14 +357,23 @@ pub fn pick(
         .into_iter()
         .flatten()
         .copied()
+        .filter(|&c| !hidden(c))
         .min_by(|&a, &b| depth_of(a).total_cmp(&depth_of(b)))
         .map_or(Some(Element::Face(front)), |c| Some(Element::Cell(c)))
 }
 
 /// The face whose projection covers `at` nearest the camera.
-fn front_face(mesh: &Mesh4, screen: &[Option<(Vec2, f32)>], at: Vec2) -> Option<usize> {
+fn front_face(
+    mesh: &Mesh4,
+    screen: &[Option<(Vec2, f32)>],
+    at: Vec2,
+    shown: &dyn Fn(usize) -> bool,
+) -> Option<usize> {
     let mut best: Option<(usize, f32)> = None;
     for (f, face) in mesh.faces().iter().enumerate() {
+        if !shown(f) {
+            continue;
+        }
         let pts: Option<Vec<(Vec2, f32)>> = face
             .iter()
             .map(|&i| screen.get(i as usize).copied().flatten())

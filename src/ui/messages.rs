@@ -132,6 +132,10 @@ pub enum CardAction {
     ToEye,
     /// Unfold the net from the picked cell.
     UnfoldHere,
+    /// Hide the picked cell.
+    HideCell,
+    /// Highlight the picked cell, or stop highlighting it.
+    Highlight,
     /// Copy the facts.
     Copy,
     /// Close the card.
@@ -163,6 +167,20 @@ pub fn element_card(
                         out = Some(CardAction::ToEye);
                     }
                     if let Some(t) = cell_type {
+                        if ui
+                            .button("Highlight")
+                            .on_hover_text("Draw this cell in gold, or no longer (several at once)")
+                            .clicked()
+                        {
+                            out = Some(CardAction::Highlight);
+                        }
+                        if ui
+                            .button("Hide it")
+                            .on_hover_text("Hide this cell (Show all cells brings it back)")
+                            .clicked()
+                        {
+                            out = Some(CardAction::HideCell);
+                        }
                         if ui
                             .button("Hide its type")
                             .on_hover_text(format!("Hide every {t} (Style, Cells)"))

@@ -98,12 +98,29 @@ pub fn style_ui(ui: &mut egui::Ui, style: &mut Style, cell_types: &[String]) {
         vertex_color,
         msaa: _,
         cells,
+        marks,
         lighting,
         w_range,
         color_by_hopf,
         solid,
         curved,
     } = style;
+    if marks.any() {
+        ui.horizontal(|ui| {
+            ui.label(format!(
+                "{} cells hidden, {} highlighted (click a cell to mark it)",
+                marks.hidden.len(),
+                marks.highlighted.len()
+            ));
+            if ui
+                .button("Clear marks")
+                .on_hover_text("Show every hidden cell and highlight none")
+                .clicked()
+            {
+                *marks = crate::scene::CellMarks::default();
+            }
+        });
+    }
     ui.horizontal(|ui| {
         ui.checkbox(edges, "Edges").on_hover_text("Draw the edges");
         ui.add(egui::Slider::new(edge_width, 0.5..=12.0).text("width px"))

@@ -369,3 +369,90 @@ fn the_pick_command_names_what_render_draws_at_a_pixel() {
     );
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+/// Pixels whose colour is the highlight's gold (red high, green a little lower, blue low).
+fn gold(img: &[u8]) -> usize {
+    img.chunks(4)
+        .filter(|p| p[0] > 150 && p[1] > 90 && f32::from(p[1]) < 0.9 * f32::from(p[0]) && p[2] < 90)
+        .count()
+}
+
+#[test]
+fn hidden_and_highlighted_cells_are_drawn_so_and_saved_in_the_scene() {
+    use hyperarc::scene::{CellMarks, StylePreset};
+    let m = mesh::tesseract();
+    let rot = generic();
+    let mut scene = framed_scene(&m, &rot);
+    scene.style = StylePreset::Solid.style_for(hyperarc::scene::MeshSize::of(&m));
+    // Shrunk, each cell stands on its own: a hidden one leaves a gap (unshrunk, its
+    // neighbours' copies of its faces would close it).
+    scene.style.cells.shrink = 0.75;
+    // The cell the pick names at the picture's middle: the one in front there.
+    let Some(Element::Cell(front)) = pick::pick(
+        &m,
+        &rot,
+        &scene.view(),
+        [W, H],
+        1.0,
+        Vec2::new(W as f32 / 2.0, H as f32 / 2.0),
+    ) else {
+        panic!("a cell at the middle");
+    };
+    let Some(mut r) = common::gpu::gpu_or_skip("hidden_and_highlighted_cells")
+        .map(|_| hyperarc::render::HeadlessRender::new(false, &m).expect("renderer"))
+    else {
+        return;
+    };
+    let mut draw = |hidden: &[u32], lit: &[u32]| {
+        r.set_mesh(&m.clone().with_cell_marks(hidden, lit))
+            .expect("upload");
+        r.render(&scene.view(), &rot, [W, H]).expect("render")
+    };
+    let c = u32::try_from(front).expect("small");
+    let plain = draw(&[], &[]);
+    let lit = draw(&[], &[c]);
+
+    let hidden = draw(&[c], &[]);
+    for (name, img) in [("plain", &plain), ("lit", &lit), ("hidden", &hidden)] {
+        let _ = image::save_buffer(
+            std::env::temp_dir().join(format!("hyperarc-marks-{name}.png")),
+            img,
+            W,
+            H,
+            image::ExtendedColorType::Rgba8,
+        );
+    }
+    assert!(
+        gold(&lit) > gold(&plain) + 500,
+        "highlighted: {} gold pixels, before {}",
+        gold(&lit),
+        gold(&plain)
+    );
+    let changed = common::golden::differing_pixels(&plain, &hidden);
+    assert!(
+        changed > 500,
+        "hiding the front cell changes {changed} pixels"
+    );
+    // The pick looks past it.
+    let marked = m.clone().with_cell_marks(&[c], &[]);
+    let behind = pick::pick(
+        &marked,
+        &rot,
+        &scene.view(),
+        [W, H],
+        1.0,
+        Vec2::new(W as f32 / 2.0, H as f32 / 2.0),
+    );
+    assert!(
+        matches!(behind, Some(Element::Cell(b)) if b != front),
+        "{behind:?}"
+    );
+    // Marks are part of the scene file.
+    scene.style.marks = CellMarks {
+        hidden: vec![c],
+        highlighted: vec![1, 2],
+    };
+    let text = scene.to_json().expect("JSON");
+    let back = hyperarc::scene::Scene::from_json(&text).expect("a scene");
+    assert_eq!(back.style.marks, scene.style.marks);
+}

@@ -912,6 +912,45 @@ fn a_click_names_the_cell_and_ctrl_click_brings_it_to_the_eye() {
     h.get_by_label("Show all cells").click();
     h.run();
     assert_eq!(h.state().state().view.style.cells.hidden_types, 0);
+    // Highlight it (sticky), then hide it alone: the shown mesh marks it, and a click at
+    // the same place names the cell behind it.
+    h.get_by_label("Highlight").click();
+    h.run();
+    let index = u32::try_from(cell).expect("small");
+    assert_eq!(h.state().state().view.style.marks.highlighted, vec![index]);
+    assert!(
+        h.state().status().contains("highlighted"),
+        "{}",
+        h.state().status()
+    );
+    assert_eq!(
+        h.state().mesh().cell_mark(cell),
+        hyperarc::mesh::CELL_HIGHLIGHTED
+    );
+    h.get_by_label("Hide it").click();
+    h.run();
+    assert_eq!(h.state().state().view.style.marks.hidden, vec![index]);
+    assert_ne!(
+        h.state().mesh().cell_mark(cell) & hyperarc::mesh::CELL_HIDDEN,
+        0
+    );
+    button(&h, at, PointerButton::Primary, true, Modifiers::NONE);
+    button(&h, at, PointerButton::Primary, false, Modifiers::NONE);
+    h.run();
+    let behind = h.state().status().to_owned();
+    assert!(
+        behind.starts_with("cell ") && !behind.starts_with(&format!("cell {cell},")),
+        "the hidden cell is not picked: {behind}"
+    );
+    h.get_by_label("Show all cells").click();
+    h.run();
+    assert!(h.state().state().view.style.marks.hidden.is_empty());
+    assert_eq!(
+        h.state().mesh().cell_mark(cell),
+        hyperarc::mesh::CELL_HIGHLIGHTED
+    );
+    h.state_mut().state_mut().view.style.marks = hyperarc::scene::CellMarks::default();
+    h.run();
 
     h.event(Event::ModifiersChanged(Modifiers::COMMAND));
     button(&h, at, PointerButton::Primary, true, Modifiers::COMMAND);

@@ -1,0 +1,91 @@
+//! The open mesh's net: made again when the mesh, the root or the tree changes, what its
+//! search found, and the net mesh the view shows.
+
+use std::sync::Arc;
+
+use super::OpenMesh;
+
+/// The open mesh's net, built once per source, root and tree.
+#[derive(Debug)]
+pub(super) struct NetCache {
+    pub(super) source: usize,
+    pub(super) root: Option<u32>,
+    pub(super) seed: u64,
+    pub(super) built: Result<Arc<crate::mesh::net::Net>, String>,
+}
+
+impl OpenMesh {
+    /// The net to show, when the settings show one and it could be made.
+    pub(super) fn shown_net(&self) -> Option<Arc<crate::mesh::net::Net>> {
+        if !self.net_view.shown {
+            return None;
+        }
+        self.net.as_ref()?.built.as_ref().ok().cloned()
+    }
+
+    /// Follows the net settings: the net is made again when the mesh, the root or the
+    /// tree changed. Returns what the search found, or why there is no net (and then
+    /// turns the net off).
+    pub fn follow_net(
+        &mut self,
+        settings: &mut crate::scene::NetSettings,
+    ) -> Option<crate::state::Message> {
+        self.net_view = *settings;
+        if !settings.shown {
+            return None;
+        }
+        let source = Arc::as_ptr(&self.source) as usize;
+        let fresh = self.net.as_ref().is_some_and(|n| {
+            n.source == source && n.root == settings.root && n.seed == settings.seed
+        });
+        if fresh {
+            return None;
+        }
+        let mut options = settings.options();
+        // A few tries for the biggest forms, so the window never waits long.
+        if self.source.cells().len() > 1000 {
+            options.tries = 4;
+        }
+        let built = crate::mesh::net::Net::new(&self.source, &options).map(Arc::new);
+        let said = match &built {
+            Ok(n) if n.search().overlaps.unwrap_or(0) > 0 => crate::state::Message::warning(
+                format!("Net of {}: {}.", self.source.name(), n.search().describe()),
+            ),
+            Ok(n) => crate::state::Message::info(format!(
+                "Net of {}, from cell {}: {}.",
+                self.source.name(),
+                n.root(),
+                n.search().describe()
+            )),
+            Err(e) => {
+                settings.shown = false;
+                self.net_view.shown = false;
+                crate::state::Message::error(format!("No net: {e}."))
+            }
+        };
+        self.net = Some(NetCache {
+            source,
+            root: settings.root,
+            seed: settings.seed,
+            built: built.map_err(|e| e.to_string()),
+        });
+        Some(said)
+    }
+
+    /// Follows the cells the user hid or highlighted (drawn from the next refresh).
+    pub fn follow_marks(&mut self, marks: &crate::scene::CellMarks) {
+        if self.marks != *marks {
+            self.marks.clone_from(marks);
+        }
+    }
+
+    /// What the net's search found, or why there is no net, for the Net section.
+    #[must_use]
+    pub fn net_status(&self) -> Option<String> {
+        let n = self.net.as_ref()?;
+        Some(match &n.built {
+            Ok(net) => format!("Root cell {}: {}.", net.root(), net.search().describe()),
+            Err(e) => format!("No net: {e}."),
+        })
+    }
+}
