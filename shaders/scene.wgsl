@@ -584,9 +584,11 @@ fn slice_edge(vi: u32, a4: vec4<f32>, b4: vec4<f32>, c4: vec4<f32>, in_view3: bo
     if in_view3 {
         return view3_segment(vi, x, frame.edge_color);
     }
-    // The trace stands out from the projection's own edges: one colour, not the palette.
+    // The trace stands out from the projection's own edges: one colour, not the palette,
+    // and magenta, away from the solid cells' orange and the depth palette's blues,
+    // greens and yellows.
     var out = edge_quad(vi, x.a, x.b, frame.edge_color);
-    out.color = vec4<f32>(1.0, 0.62, 0.2, 1.0);
+    out.color = vec4<f32>(1.0, 0.2, 0.85, 1.0);
     return out;
 }
 

@@ -302,8 +302,25 @@ pub fn scene_view(
         ui.painter()
             .add(egui_wgpu::Callback::new_paint_callback(pane_rect, callback));
     }
+    if state.view.slice.mode == ViewMode::Both {
+        label_panes(ui, rect);
+    }
     draw_feedback(ui, state, controls, ball);
     click
+}
+
+/// The side-by-side panes' names at their top left, so the two pictures are told apart.
+fn label_panes(ui: &egui::Ui, rect: egui::Rect) {
+    let (left, right) = rect.split_left_right_at_fraction(0.5);
+    for (pane, name) in [(left, "Projection"), (right, "Slice w = h")] {
+        ui.painter().text(
+            pane.left_top() + egui::vec2(8.0, 6.0),
+            egui::Align2::LEFT_TOP,
+            name,
+            egui::FontId::proportional(13.0),
+            ui.visuals().weak_text_color(),
+        );
+    }
 }
 
 /// The arcball's circle(s) and the arc from the press point while dragging, and the two
