@@ -269,7 +269,7 @@ impl ViewerApp {
         if let Some(said) = self.open.follow_net(&mut self.state.view.net) {
             self.messages.say(said);
         }
-        self.open.follow_marks(&self.state.view.style.marks);
+        self.open.follow_marks(&self.shown_marks());
         self.open.refresh();
         if self.open.source_id() != before {
             // Another mesh costs differently: the preview learns it again; what was

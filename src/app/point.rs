@@ -16,6 +16,16 @@ pub struct Pointing {
 }
 
 impl Pointing {
+    /// The cell whose card is open, if a cell was picked: drawn highlighted meanwhile, in
+    /// every view, so the card and the picture point at the same thing.
+    #[must_use]
+    pub fn picked_cell(&self) -> Option<u32> {
+        match self.picked {
+            Some((Element::Cell(i), _)) => u32::try_from(i).ok(),
+            _ => None,
+        }
+    }
+
     /// Another mesh: its elements are not these.
     pub fn forget(&mut self) {
         self.picked = None;
@@ -194,5 +204,19 @@ impl ViewerApp {
             format!("Cell {i} no longer highlighted.")
         };
         self.messages.say(Message::info(said));
+    }
+
+    /// The marks the view draws: the style's, and the picked cell highlighted while its card
+    /// is open.
+    pub(super) fn shown_marks(&self) -> crate::scene::CellMarks {
+        let mut marks = self.state.view.style.marks.clone();
+        if let Some(c) = self
+            .pointing
+            .picked_cell()
+            .filter(|c| !marks.highlighted.contains(c))
+        {
+            marks.highlighted.push(c);
+        }
+        marks
     }
 }

@@ -901,6 +901,11 @@ fn a_click_names_the_cell_and_ctrl_click_brings_it_to_the_eye() {
         hyperarc::math::Rot4::IDENTITY,
         "a click does not turn"
     );
+    assert_eq!(
+        h.state().mesh().cell_mark(cell),
+        hyperarc::mesh::CELL_HIGHLIGHTED,
+        "the picked cell is drawn highlighted while its card is open"
+    );
     // Its card: hide its type, then show all again.
     h.get_by_label("Hide its type").click();
     h.run();
