@@ -36,26 +36,34 @@ impl Pointing {
 impl ViewerApp {
     /// Names what the click is on, or with Ctrl turns it to the eye.
     pub(super) fn point_at(&mut self, click: ViewClick) {
-        let slice = &self.state.view.slice;
-        if slice.mode != crate::scene::ViewMode::Projection
+        let mode = self.state.view.slice.mode;
+        let retina = mode == crate::scene::ViewMode::Retina;
+        if !(mode == crate::scene::ViewMode::Projection || retina)
             || self.state.display.stereo != crate::scene::stereo::StereoMode::Off
         {
             self.messages.say(Message::info(
-                "Pointing works in the projection view alone, for now (not the slice or a \\
-                 stereo pair).",
+                "Pointing works in the projection and the retina, for now (not the slice or \
+                 a stereo pair).",
             ));
             return;
         }
         let mesh = std::sync::Arc::clone(self.open.shown());
         let rot = self.state.orientation();
-        let Some(e) = pick::pick(
-            &mesh,
-            &rot,
-            &self.state.view,
-            click.size_px,
-            click.ppp,
-            click.at_px,
-        ) else {
+        let view = &self.state.view;
+        let picked = if retina {
+            // The cell the volume shows there: the first layer along the pixel's ray.
+            let twin = crate::scene::retina::RetinaTwin::new(&mesh, &rot, &view.projection);
+            let layering = crate::scene::retina::Layering::facing(
+                &view.camera,
+                crate::scene::retina::unit_extent(&view.projection),
+                view.retina.layers,
+            );
+            crate::scene::retina::pick(&twin, &layering, &view.camera, click.size_px, click.at_px)
+                .map(Element::Cell)
+        } else {
+            pick::pick(&mesh, &rot, view, click.size_px, click.ppp, click.at_px)
+        };
+        let Some(e) = picked else {
             return;
         };
         let facts = pick::describe(&mesh, e).unwrap_or_default();

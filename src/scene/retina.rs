@@ -293,3 +293,39 @@ pub fn extent(mesh: &Mesh4, rot: &Rot4, projection: &Projection4) -> f32 {
 pub fn unit_extent(projection: &Projection4) -> f32 {
     1.0 / (1.0 - projection.k()).max(0.1)
 }
+
+/// The cell a retina picture shows at pixel `at` (x right, y down) of a `size` picture seen
+/// through `camera`: along the pixel's ray, the first layer plane (nearest the camera)
+/// crossed at a retina point that sees a cell, as the layers composite. `None` where
+/// every layer is empty.
+#[must_use]
+pub fn pick(
+    twin: &RetinaTwin,
+    layering: &Layering,
+    camera: &Camera3,
+    size: [u32; 2],
+    at: glam::Vec2,
+) -> Option<usize> {
+    let [w, h] = size.map(|v| v.max(1) as f32);
+    let inverse = camera.clip_from_view3(w / h).inverse();
+    let ndc = glam::Vec2::new(2.0 * at.x / w - 1.0, 1.0 - 2.0 * at.y / h);
+    let unproject = |z: f32| {
+        let p = inverse * glam::Vec4::new(ndc.x, ndc.y, z, 1.0);
+        p.truncate() / p.w
+    };
+    let (near, far) = (unproject(0.0), unproject(1.0));
+    let dir = far - near;
+    let along = layering.axis.dot(dir);
+    if along.abs() < 1e-12 || !along.is_finite() {
+        return None;
+    }
+    // The axis points away from the camera: layer 0 is the nearest.
+    (0..layering.count).find_map(|i| {
+        let c = layering.start + (i as f32 + 0.5) * layering.step;
+        let t = (c - layering.axis.dot(near)) / along;
+        (t >= 0.0)
+            .then(|| twin.seen(near + dir * t))
+            .flatten()
+            .map(|(cell, _)| cell)
+    })
+}

@@ -395,3 +395,84 @@ fn the_window_draws_the_retina_and_its_stereo_pair() {
     let same = left.iter().filter(|p| shifted.contains(p)).count();
     assert!(same < left.len(), "the eyes see from two places");
 }
+
+#[test]
+fn a_click_on_the_retina_names_the_cell_the_picture_shows_there() {
+    use hyperarc::scene::retina::{pick, unit_extent};
+    let mesh = hyperarc::mesh::builtin("tesseract").expect("a form");
+    let rot = Rot4::from_plane_angle(Plane::Xw, 30f64.to_radians()).expect("finite")
+        * Rot4::from_plane_angle(Plane::Yz, 0.4).expect("finite");
+    let Some(r) = crate::common::gpu::gpu_or_skip("retina pick")
+        .map(|_| HeadlessRender::new(false, &mesh).expect("renderer"))
+    else {
+        return;
+    };
+    let (w, h) = (320u32, 200u32);
+    let mut scene = Scene::default();
+    scene.slice.mode = ViewMode::Retina;
+    scene.camera.distance = hyperarc::scene::framing::framed_distance(
+        &mesh,
+        &rot,
+        &scene.projection,
+        &scene.camera,
+        w as f32 / h as f32,
+    );
+    let img = r.render(&scene.view(), &rot, [w, h]).expect("render");
+    let twin = RetinaTwin::new(&mesh, &rot, &scene.projection);
+    let layering = Layering::facing(
+        &scene.camera,
+        unit_extent(&scene.projection),
+        scene.retina.layers,
+    );
+    let bg = scene.style.background.map(|c| (c * 255.0).round() as i32);
+    let mut sums: std::collections::BTreeMap<usize, ([i64; 3], i64)> = Default::default();
+    let (mut agree, mut total) = (0, 0);
+    for y in (4..h - 4).step_by(6) {
+        for x in (4..w - 4).step_by(6) {
+            let at = glam::Vec2::new(x as f32 + 0.5, y as f32 + 0.5);
+            let named = pick(&twin, &layering, &scene.camera, [w, h], at);
+            // Only where the neighbours agree: away from silhouettes and cell boundaries.
+            let near = [(-3.0, 0.0), (3.0, 0.0), (0.0, -3.0), (0.0, 3.0)].map(|(dx, dy)| {
+                pick(
+                    &twin,
+                    &layering,
+                    &scene.camera,
+                    [w, h],
+                    at + glam::Vec2::new(dx, dy),
+                )
+            });
+            if near.iter().any(|n| *n != named) {
+                continue;
+            }
+            let i = ((y * w + x) * 4) as usize;
+            let px = [img[i], img[i + 1], img[i + 2]].map(i32::from);
+            let drawn = (0..3).any(|c| (px[c] - bg[c]).abs() > 24);
+            total += 1;
+            agree += usize::from(drawn == named.is_some());
+            if let Some(c) = named {
+                let e = sums.entry(c).or_default();
+                for k in 0..3 {
+                    e.0[k] += i64::from(px[k]);
+                }
+                e.1 += 1;
+            }
+        }
+    }
+    assert!(total > 500, "{total} pixels compared");
+    assert!(
+        agree as f64 >= 0.98 * total as f64,
+        "drawn where a cell is named: {agree} of {total}"
+    );
+    assert_eq!(
+        sums.len(),
+        2,
+        "the two cells the eye sees are named: {:?}",
+        sums.keys()
+    );
+    let means: Vec<[i64; 3]> = sums.values().map(|(s, n)| s.map(|v| v / n)).collect();
+    let apart: i64 = (0..3).map(|k| (means[0][k] - means[1][k]).abs()).sum();
+    assert!(
+        apart > 60,
+        "each named cell has its own colour in the picture: {means:?}"
+    );
+}
