@@ -451,8 +451,8 @@ fn a_click_on_the_retina_names_the_cell_the_picture_shows_there() {
             agree += usize::from(drawn == named.is_some());
             if let Some(c) = named {
                 let e = sums.entry(c).or_default();
-                for k in 0..3 {
-                    e.0[k] += i64::from(px[k]);
+                for (sum, v) in e.0.iter_mut().zip(px) {
+                    *sum += i64::from(v);
                 }
                 e.1 += 1;
             }
