@@ -31,10 +31,16 @@ impl Messages {
         if message.is_empty() {
             return;
         }
-        if self.log.len() == LOG_LENGTH {
-            self.log.pop_front();
+        if message.continues
+            && let Some(last) = self.log.back_mut()
+        {
+            last.clone_from(&message);
+        } else {
+            if self.log.len() == LOG_LENGTH {
+                self.log.pop_front();
+            }
+            self.log.push_back(message.clone());
         }
-        self.log.push_back(message.clone());
         self.toast = (message.level == Level::Error).then(|| message.clone());
         self.status = message;
     }
@@ -60,6 +66,7 @@ impl Messages {
             Some(anim) => self.say(Message {
                 level: msg.level,
                 text: format!("{} {}", anim.text, msg.text),
+                continues: false,
             }),
             None => self.say(msg),
         }
@@ -120,5 +127,29 @@ mod tests {
         assert_eq!(m.log().len(), LOG_LENGTH);
         assert_eq!(m.log().next().map(|l| l.text.as_str()), Some("50"));
         assert_eq!(m.log().last().map(|l| l.text.as_str()), Some("149"));
+    }
+
+    #[test]
+    fn progress_takes_the_last_line_of_the_log_and_a_result_adds_its_own() {
+        let mut m = Messages::default();
+        m.say(Message::info("Building implicit: glome @ 20…"));
+        for p in [10, 40, 90] {
+            m.say(Message::progress(format!(
+                "Building implicit: glome @ 20… {p} %"
+            )));
+            assert_eq!(
+                m.status().text,
+                format!("Building implicit: glome @ 20… {p} %")
+            );
+        }
+        m.say(Message::info("Opened implicit: glome @ 20."));
+        let lines: Vec<&str> = m.log().map(|l| l.text.as_str()).collect();
+        assert_eq!(
+            lines,
+            [
+                "Building implicit: glome @ 20… 90 %",
+                "Opened implicit: glome @ 20."
+            ]
+        );
     }
 }

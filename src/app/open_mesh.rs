@@ -69,6 +69,9 @@ struct Pending {
     source: crate::scene::MeshSource,
     result: std::sync::mpsc::Receiver<anyhow::Result<crate::files::LoadedMesh>>,
     started: std::time::Instant,
+    /// How far the worker is, in thousandths, and the percentage last said.
+    progress: Arc<std::sync::atomic::AtomicU32>,
+    said: u32,
 }
 
 impl Default for OpenMesh {
@@ -158,12 +161,23 @@ impl OpenMesh {
             self.pending = None;
             return None;
         }
-        if let Some(p) = &self.pending
+        if let Some(p) = &mut self.pending
             && p.source == state.mesh
         {
             let result = match p.result.try_recv() {
                 Ok(result) => result,
-                Err(std::sync::mpsc::TryRecvError::Empty) => return None,
+                Err(std::sync::mpsc::TryRecvError::Empty) => {
+                    // Said again only when the percentage moves, in the same log line.
+                    let percent = p.progress.load(std::sync::atomic::Ordering::Relaxed) / 10;
+                    if percent == p.said {
+                        return None;
+                    }
+                    p.said = percent;
+                    return Some(crate::state::Message::progress(format!(
+                        "Building {}… {percent} %",
+                        crate::mesh::shown_name(p.source.builtin_text().unwrap_or_default())
+                    )));
+                }
                 Err(std::sync::mpsc::TryRecvError::Disconnected) => {
                     Err(anyhow::anyhow!("the worker building it stopped"))
                 }
@@ -180,18 +194,33 @@ impl OpenMesh {
         {
             let (tx, rx) = std::sync::mpsc::channel();
             let source = state.mesh.clone();
-            let reading = self.forced_reading;
-            let worker = source.clone();
+            let progress = Arc::new(std::sync::atomic::AtomicU32::new(0));
+            let (worker, reached) = (text.to_owned(), Arc::clone(&progress));
             let spawned = std::thread::Builder::new()
                 .name("mesh builder".into())
                 .spawn(move || {
-                    let _ = tx.send(crate::files::load_source(&worker, reading));
+                    // An equation needs no file: built here, saying how far it is.
+                    let tell = |f: f32| {
+                        let thousandths = (f.clamp(0.0, 1.0) * 1000.0) as u32;
+                        reached.store(thousandths, std::sync::atomic::Ordering::Relaxed);
+                    };
+                    let built = crate::mesh::equation::build_with_progress(&worker, &tell)
+                        .map(|mesh| crate::files::LoadedMesh {
+                            mesh,
+                            notes: Vec::new(),
+                            reading: None,
+                            ambiguous: false,
+                        })
+                        .map_err(anyhow::Error::from);
+                    let _ = tx.send(built);
                 });
             if spawned.is_ok() {
                 self.pending = Some(Pending {
                     source,
                     result: rx,
                     started,
+                    progress,
+                    said: 0,
                 });
                 return Some(crate::state::Message::info(format!(
                     "Building {}…",

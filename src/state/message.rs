@@ -20,6 +20,9 @@ pub struct Message {
     pub level: Level,
     /// What it says.
     pub text: String,
+    /// It carries on the message before it (a build's progress): it takes that one's
+    /// place in the log rather than adding a line.
+    pub continues: bool,
 }
 
 impl Message {
@@ -29,6 +32,7 @@ impl Message {
         Self {
             level: Level::Info,
             text: text.into(),
+            continues: false,
         }
     }
 
@@ -38,6 +42,7 @@ impl Message {
         Self {
             level: Level::Warning,
             text: text.into(),
+            continues: false,
         }
     }
 
@@ -47,6 +52,16 @@ impl Message {
         Self {
             level: Level::Error,
             text: text.into(),
+            continues: false,
+        }
+    }
+
+    /// A step of work under way (a build's progress), carrying on the last message.
+    #[must_use]
+    pub fn progress(text: impl Into<String>) -> Self {
+        Self {
+            continues: true,
+            ..Self::info(text)
         }
     }
 

@@ -286,11 +286,28 @@ fn a_big_typed_object_is_built_off_the_window_thread() {
         h.state().status()
     );
     let start = std::time::Instant::now();
+    let mut percents = Vec::new();
     while !h.state().status().starts_with("Opened") {
         assert!(start.elapsed().as_secs() < 120, "{}", h.state().status());
-        std::thread::sleep(std::time::Duration::from_millis(50));
+        std::thread::sleep(std::time::Duration::from_millis(20));
         h.step();
+        // The status bar says how far the build is, as it goes.
+        let said = h.state().status();
+        if let Some(p) = said
+            .strip_prefix("Building implicit: glome @ 14… ")
+            .and_then(|rest| rest.strip_suffix(" %"))
+        {
+            percents.push(p.parse::<u32>().expect("a percentage"));
+        }
     }
+    assert!(!percents.is_empty(), "progress was said");
+    assert!(
+        percents.windows(2).all(|w| w[0] <= w[1]),
+        "it only moves on: {percents:?}"
+    );
+    percents.dedup();
+    assert!(percents.len() >= 2, "it moves as it goes: {percents:?}");
+    assert!(percents.iter().all(|&p| p <= 100), "{percents:?}");
     let m = h.state().mesh();
     assert!(m.cells().len() > 10_000 && m.cells().iter().all(|c| c.len() == 4));
 }

@@ -44,7 +44,13 @@ pub const PRESETS: [(&str, &str, f64); 5] = [
 ];
 
 /// Samples `f` on an `n`⁴ grid over [lo, hi]⁴ and builds the manifold F = 0.
-pub fn implicit(name: &str, f: &Formula, lo: f64, hi: f64, n: usize) -> Result<Mesh4, MeshError> {
+pub fn implicit(
+    name: &str,
+    f: &Formula,
+    [lo, hi]: [f64; 2],
+    n: usize,
+    progress: &dyn Fn(f32),
+) -> Result<Mesh4, MeshError> {
     let points = (n + 1)
         .checked_pow(4)
         .filter(|&p| p <= MAX_GRID_POINTS)
@@ -57,6 +63,10 @@ pub fn implicit(name: &str, f: &Formula, lo: f64, hi: f64, n: usize) -> Result<M
     let coord = |i: usize| lo + (hi - lo) * i as f64 / n as f64;
     let mut value = vec![0f32; points];
     for (idx, slot) in value.iter_mut().enumerate() {
+        // Sampling F is a fifth of the work, marching the cubes the rest.
+        if idx % (side * side * side) == 0 {
+            progress(0.2 * idx as f32 / points as f32);
+        }
         let [i, j, k, l] = [
             idx % side,
             idx / side % side,
@@ -84,6 +94,7 @@ pub fn implicit(name: &str, f: &Formula, lo: f64, hi: f64, n: usize) -> Result<M
     let mut builder = Builder::default();
     let perms = permutations();
     for l in 0..n {
+        progress(0.2 + 0.75 * l as f32 / n as f32);
         for k in 0..n {
             for j in 0..n {
                 for i in 0..n {
@@ -115,6 +126,7 @@ pub fn implicit(name: &str, f: &Formula, lo: f64, hi: f64, n: usize) -> Result<M
             }
         }
     }
+    progress(0.95);
     builder.finish(name)
 }
 

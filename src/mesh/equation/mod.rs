@@ -85,16 +85,27 @@ pub fn is_large(text: &str) -> bool {
 
 /// Builds the object `text` describes.
 pub fn build(text: &str) -> Result<Mesh4, MeshError> {
-    read(text, true)?.ok_or_else(|| bad("nothing was built"))
+    build_with_progress(text, &|_| {})
+}
+
+/// [`build`], telling `progress` how far it is (0 to 1) as it goes: implicit grids, the
+/// slow kind, say it slice by slice.
+pub fn build_with_progress(text: &str, progress: &dyn Fn(f32)) -> Result<Mesh4, MeshError> {
+    let made = read(text, Some(progress))?.ok_or_else(|| bad("nothing was built"));
+    progress(1.0);
+    made
 }
 
 /// Checks `text` as [`build`] would, without making its grid (the mesh field checks each
 /// keystroke).
 pub fn check(text: &str) -> Result<(), MeshError> {
-    read(text, false).map(drop)
+    read(text, None).map(drop)
 }
 
-fn read(text: &str, make: bool) -> Result<Option<Mesh4>, MeshError> {
+/// Reads `text`, and builds it when `make` is given (its progress goes there).
+fn read(text: &str, make: Option<&dyn Fn(f32)>) -> Result<Option<Mesh4>, MeshError> {
+    let progress = make.unwrap_or(&|_| {});
+    let make = make.is_some();
     let t = text.trim();
     let (kind, rest) = t
         .split_once(':')
@@ -104,7 +115,7 @@ fn read(text: &str, make: bool) -> Result<Option<Mesh4>, MeshError> {
         "curve" => curve(t, rest, make),
         "complex" => complex(t, rest, make),
         "fermat" => fermat_surface(rest, make),
-        "implicit" => implicit_object(t, rest, make),
+        "implicit" => implicit_object(t, rest, make, progress),
         other => Err(bad(format!("unknown kind of equation {other:?}"))),
     }
 }
@@ -411,7 +422,12 @@ fn complex(name: &str, rest: &str, make: bool) -> Result<Option<Mesh4>, MeshErro
 
 /// `implicit: F in [A, B]^4 [@ N]` or `implicit: NAME [in …] [@ N]`: N⁴ grid cubes (10
 /// by default).
-fn implicit_object(name: &str, rest: &str, make: bool) -> Result<Option<Mesh4>, MeshError> {
+fn implicit_object(
+    name: &str,
+    rest: &str,
+    make: bool,
+    progress: &dyn Fn(f32),
+) -> Result<Option<Mesh4>, MeshError> {
     let (body, res) = resolution(rest)?;
     let (formula, range) = match body.rsplit_once(" in ") {
         Some((f, r)) => (f.trim(), Some(r.trim())),
@@ -451,7 +467,7 @@ fn implicit_object(name: &str, rest: &str, make: bool) -> Result<Option<Mesh4>, 
     if !make {
         return Ok(None);
     }
-    implicit::implicit(&super::shown_name(name), &f, lo, hi, n).map(Some)
+    implicit::implicit(&super::shown_name(name), &f, [lo, hi], n, progress).map(Some)
 }
 
 /// `fermat:N [@ M]`: Hanson's Fermat surface, M × M a patch (16 by default).
