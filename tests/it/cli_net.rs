@@ -223,3 +223,50 @@ fn render_draws_the_net_and_refuses_a_bad_fold() {
         "has no cells, so it has no net",
     );
 }
+
+#[test]
+fn the_retina_and_the_nets_scene_fields_are_checked_too() {
+    refused(
+        &["render", "--view", "retina", "--layers", "1", "-o", "x.png"],
+        "--layers 1 is outside its range 2..=256",
+    );
+    refused(
+        &["retina", "--points", "nowhere.json", "--grid", "5"],
+        "--grid 5 is outside its range 16..=2048",
+    );
+    let dir = std::env::temp_dir().join(format!("hyperarc-net-scene-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("a temp dir");
+    for (name, text, says) in [
+        (
+            "fold.json",
+            r#"{"version": 1, "net": {"shown": true, "fold": 2}}"#,
+            "net.fold 2 is outside its range 0..=1",
+        ),
+        (
+            "layers.json",
+            r#"{"version": 1, "retina": {"layers": 9999}}"#,
+            "retina.layers 9999 is outside its range 2..=256",
+        ),
+        (
+            "marks.json",
+            r#"{"version": 1, "style": {"marks": {"hidden": [-1]}}}"#,
+            "not a valid scene file",
+        ),
+    ] {
+        let path = dir.join(name);
+        std::fs::write(&path, text).expect("write");
+        let out = dir.join("out.png");
+        refused(
+            &[
+                "render",
+                "--scene",
+                path.to_str().expect("utf-8"),
+                "-o",
+                out.to_str().expect("utf-8"),
+            ],
+            says,
+        );
+        assert!(!out.exists(), "{name}: nothing written");
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+}
