@@ -650,6 +650,58 @@ fn slice_light(n3: vec3<f32>) -> f32 {
     return 0.3 + 0.7 * max(dot(n3, toward), 0.0);
 }
 
+// The section of the tetrahedron `v` (world4) by a hyperplane, given each corner's signed
+// side `s` of it: a triangle when one corner is on its own side, a quadrilateral when two
+// are (corners in order round the boundary), nothing (count 0) when it is not cut.
+struct TetSection {
+    poly: array<vec4<f32>, 4>,
+    count: u32,
+}
+
+fn tet_section(v: array<vec4<f32>, 4>, s: array<f32, 4>) -> TetSection {
+    var out: TetSection;
+    out.count = 0u;
+    var above: array<u32, 4>;
+    var below: array<u32, 4>;
+    var na = 0u;
+    var nb = 0u;
+    for (var i = 0u; i < 4u; i++) {
+        if s[i] > 0.0 {
+            above[na] = i;
+            na++;
+        } else {
+            below[nb] = i;
+            nb++;
+        }
+    }
+    if na == 0u || nb == 0u {
+        return out;
+    }
+    if na == 1u || nb == 1u {
+        var lone = above[0];
+        var others = below;
+        if nb == 1u {
+            lone = below[0];
+            others = above;
+        }
+        for (var k = 0u; k < 3u; k++) {
+            out.poly[k] = mix(v[lone], v[others[k]], s[lone] / (s[lone] - s[others[k]]));
+        }
+        out.count = 3u;
+    } else {
+        let a0 = above[0];
+        let a1 = above[1];
+        let b0 = below[0];
+        let b1 = below[1];
+        out.poly[0] = mix(v[a0], v[b0], s[a0] / (s[a0] - s[b0]));
+        out.poly[1] = mix(v[a0], v[b1], s[a0] / (s[a0] - s[b1]));
+        out.poly[2] = mix(v[a1], v[b1], s[a1] / (s[a1] - s[b1]));
+        out.poly[3] = mix(v[a1], v[b0], s[a1] / (s[a1] - s[b0]));
+        out.count = 4u;
+    }
+    return out;
+}
+
 // One corner (vi = 0..6: two triangles) of the section of the tetrahedron (centroid, a,
 // b, c) of a cell by the hyperplane: a triangle when one corner is on its own side, a
 // quadrilateral when two are. Only faces toward the camera are drawn: the section of a
@@ -668,42 +720,12 @@ fn vs_slice_face(
         world4_from_model4(tri.b4),
         world4_from_model4(tri.c4),
     );
-    var above: array<u32, 4>;
-    var below: array<u32, 4>;
-    var na = 0u;
-    var nb = 0u;
-    for (var i = 0u; i < 4u; i++) {
-        if v[i].w > h {
-            above[na] = i;
-            na++;
-        } else {
-            below[nb] = i;
-            nb++;
-        }
-    }
-    if na == 0u || nb == 0u {
+    let section = tet_section(v, array<f32, 4>(v[0].w - h, v[1].w - h, v[2].w - h, v[3].w - h));
+    if section.count == 0u {
         return out;
     }
-    // The section polygon, in order round its boundary.
-    var poly: array<vec4<f32>, 4>;
-    var count = 3u;
-    if na == 1u || nb == 1u {
-        var lone = above[0];
-        var others = below;
-        if nb == 1u {
-            lone = below[0];
-            others = above;
-        }
-        for (var k = 0u; k < 3u; k++) {
-            poly[k] = cross_point(v[lone], v[others[k]]);
-        }
-    } else {
-        poly[0] = cross_point(v[above[0]], v[below[0]]);
-        poly[1] = cross_point(v[above[0]], v[below[1]]);
-        poly[2] = cross_point(v[above[1]], v[below[1]]);
-        poly[3] = cross_point(v[above[1]], v[below[0]]);
-        count = 4u;
-    }
+    var poly = section.poly;
+    let count = section.count;
     // Two triangles (0, 1, 2) and (0, 2, 3); the second only for a quadrilateral.
     if vi >= 3u && count == 3u {
         return out;
@@ -768,11 +790,6 @@ fn retina_side(v: vec4<f32>, c: f32) -> f32 {
     return dot(frame.retina_axis.xyz, v.xyz) + c * frame.k * v.w - c;
 }
 
-// Where segment a–b crosses the layer's hyperplane, given each end's side.
-fn retina_cross(a: vec4<f32>, b: vec4<f32>, sa: f32, sb: f32) -> vec4<f32> {
-    return mix(a, b, sa / (sa - sb));
-}
-
 // Corner `corner_index` (0..6: two triangles) of the section of the tetrahedron `v`
 // (world4: centroid, a, b, c) of a cell by layer `layer`'s hyperplane: a triangle or a
 // quadrilateral. Its depth is the 4D depth, 0 at w = 1 (nearest the 4D eye) to 1 at
@@ -793,43 +810,15 @@ fn retina_corner(
         return out;
     }
     let c = frame.retina_start + (f32(layer) + 0.5) * frame.retina_step;
-    var s: array<f32, 4>;
-    var above: array<u32, 4>;
-    var below: array<u32, 4>;
-    var na = 0u;
-    var nb = 0u;
-    for (var i = 0u; i < 4u; i++) {
-        s[i] = retina_side(v[i], c);
-        if s[i] > 0.0 {
-            above[na] = i;
-            na++;
-        } else {
-            below[nb] = i;
-            nb++;
-        }
-    }
-    if na == 0u || nb == 0u {
+    let section = tet_section(
+        v,
+        array<f32, 4>(retina_side(v[0], c), retina_side(v[1], c), retina_side(v[2], c), retina_side(v[3], c)),
+    );
+    if section.count == 0u {
         return out;
     }
-    var poly: array<vec4<f32>, 4>;
-    var count = 3u;
-    if na == 1u || nb == 1u {
-        var lone = above[0];
-        var others = below;
-        if nb == 1u {
-            lone = below[0];
-            others = above;
-        }
-        for (var k = 0u; k < 3u; k++) {
-            poly[k] = retina_cross(v[lone], v[others[k]], s[lone], s[others[k]]);
-        }
-    } else {
-        poly[0] = retina_cross(v[above[0]], v[below[0]], s[above[0]], s[below[0]]);
-        poly[1] = retina_cross(v[above[0]], v[below[1]], s[above[0]], s[below[1]]);
-        poly[2] = retina_cross(v[above[1]], v[below[1]], s[above[1]], s[below[1]]);
-        poly[3] = retina_cross(v[above[1]], v[below[0]], s[above[1]], s[below[0]]);
-        count = 4u;
-    }
+    var poly = section.poly;
+    let count = section.count;
     if corner_index >= 3u && count == 3u {
         return out;
     }
