@@ -155,3 +155,19 @@ pub fn check_golden(name: &str, rgba: &[u8], size: [u32; 2]) {
     g.check(name, rgba, size);
     g.finish();
 }
+
+/// The scene a golden image of `mesh` at `rot` is drawn with: the default style preset for
+/// the mesh's size, the camera framed for a 320 × 200 picture as the window frames it.
+pub fn preset_scene(
+    mesh: &hyperarc::mesh::Mesh4,
+    rot: &hyperarc::math::Rot4,
+) -> hyperarc::scene::Scene {
+    use hyperarc::scene::{MeshSize, Scene, StylePreset, framing};
+    let mut scene = Scene {
+        style: StylePreset::default_for(MeshSize::of(mesh)).style_for(MeshSize::of(mesh)),
+        ..Scene::default()
+    };
+    scene.camera.distance =
+        framing::framed_distance(mesh, rot, &scene.projection, &scene.camera, 1.6);
+    scene
+}

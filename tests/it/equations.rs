@@ -317,7 +317,7 @@ fn a_big_typed_object_is_built_off_the_window_thread() {
 #[test]
 fn typed_objects_golden_images() {
     use hyperarc::math::{Plane, Rot4};
-    use hyperarc::scene::{Scene, StylePreset, ViewMode, framing};
+    use hyperarc::scene::ViewMode;
     let mut g = crate::common::golden::Goldens::default();
     let rot = Rot4::from_plane_angle(Plane::Xw, 0.5).expect("finite")
         * Rot4::from_plane_angle(Plane::Yz, 0.4).expect("finite");
@@ -333,15 +333,11 @@ fn typed_objects_golden_images() {
         else {
             return;
         };
-        let mut scene = Scene::default();
-        scene.style = StylePreset::default_for(hyperarc::scene::MeshSize::of(&m))
-            .style_for(hyperarc::scene::MeshSize::of(&m));
+        let mut scene = crate::common::golden::preset_scene(&m, &rot);
         if slice {
             scene.slice.mode = ViewMode::Slice;
             scene.slice.offset = 0.03;
         }
-        scene.camera.distance =
-            framing::framed_distance(&m, &rot, &scene.projection, &scene.camera, 1.6);
         let img = r.render(&scene.view(), &rot, [320, 200]).expect("render");
         g.check(name, &img, [320, 200]);
     }

@@ -363,7 +363,7 @@ fn bad_values_fail_with_a_message_naming_the_range() {
 #[test]
 fn net_golden_images() {
     use hyperarc::math::Rot4;
-    use hyperarc::scene::{NetSettings, Scene, StylePreset, framing, net::shown_mesh};
+    use hyperarc::scene::{NetSettings, net::shown_mesh};
     let mut g = crate::common::golden::Goldens::default();
     let rot = Rot4::IDENTITY;
     for (name, form, fold) in [
@@ -386,11 +386,7 @@ fn net_golden_images() {
         else {
             return;
         };
-        let mut scene = Scene::default();
-        scene.style = StylePreset::default_for(hyperarc::scene::MeshSize::of(&m))
-            .style_for(hyperarc::scene::MeshSize::of(&m));
-        scene.camera.distance =
-            framing::framed_distance(&m, &rot, &scene.projection, &scene.camera, 1.6);
+        let scene = crate::common::golden::preset_scene(&m, &rot);
         let img = r.render(&scene.view(), &rot, [320, 200]).expect("render");
         g.check(name, &img, [320, 200]);
     }
