@@ -710,7 +710,8 @@ impl Mesh4 {
     /// convex polygon, 2 for a pentagram {5/2}, 3 for a decagram {10/3}.
     #[must_use]
     pub fn face_winding(&self, f: usize) -> u32 {
-        let Some(face) = self.faces.get(f).filter(|face| face.len() >= 3) else {
+        // Fewer than five corners cannot wind twice ({5/2} is the least star polygon).
+        let Some(face) = self.faces.get(f).filter(|face| face.len() >= 5) else {
             return 1;
         };
         let corners: Vec<Vec4> = face.iter().map(|&i| self.vertices[i as usize]).collect();

@@ -220,6 +220,16 @@ fn section_euler(m: &Mesh4, h: f32) -> i64 {
 }
 
 #[test]
+fn an_implicit_object_built_on_every_core_is_the_same_each_time() {
+    // The slabs are marched and the triangles merged on several threads: the order of the
+    // vertices, faces and cells must not depend on which thread finished first.
+    let a = build("implicit: tiger @ 12");
+    for _ in 0..3 {
+        assert!(build("implicit: tiger @ 12") == a, "a second build differs");
+    }
+}
+
+#[test]
 fn the_implicit_glome_is_a_closed_3_manifold_whose_slice_is_a_sphere() {
     let m = build("implicit: glome @ 12");
     // Every triangle in exactly two tetrahedra.
@@ -251,7 +261,7 @@ fn the_implicit_glome_is_a_closed_3_manifold_whose_slice_is_a_sphere() {
 #[test]
 fn implicit_objects_refuse_empty_domains_and_huge_grids() {
     for (text, says) in [
-        ("implicit: glome @ 60", "too large"),
+        ("implicit: glome @ 65", "out of range: 1 to 64"),
         (
             "implicit: x^2 + y^2 + z^2 + w^2 + 1 in [-1, 1]^4 @ 4",
             "does not cross",

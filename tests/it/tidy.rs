@@ -40,7 +40,14 @@ const RULES: [Rule; 11] = [
         module: "mesh",
         pure: true,
         modules: &["math"],
-        crates: &["glam", "serde", "thiserror", "exmex", "num_complex"],
+        crates: &[
+            "glam",
+            "serde",
+            "thiserror",
+            "exmex",
+            "num_complex",
+            "rayon",
+        ],
     },
     Rule {
         module: "scene",

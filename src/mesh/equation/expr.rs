@@ -202,12 +202,19 @@ impl Formula {
     /// none (a pole, a bad branch).
     #[must_use]
     pub fn eval(&self, values: &[C]) -> C {
-        let args: Vec<C> = self
-            .order
-            .iter()
-            .map(|&i| values.get(i).copied().unwrap_or_default())
-            .collect();
-        self.expr.eval(&args).unwrap_or(C::new(f64::NAN, f64::NAN))
+        let arg = |i: usize| values.get(i).copied().unwrap_or_default();
+        // Millions of samples: the arguments go on the stack where they fit.
+        let mut few = [C::default(); 8];
+        let result = if self.order.len() <= few.len() {
+            for (slot, &i) in few.iter_mut().zip(&self.order) {
+                *slot = arg(i);
+            }
+            self.expr.eval(&few[..self.order.len()])
+        } else {
+            let args: Vec<C> = self.order.iter().map(|&i| arg(i)).collect();
+            self.expr.eval(&args)
+        };
+        result.unwrap_or(C::new(f64::NAN, f64::NAN))
     }
 }
 

@@ -4,19 +4,27 @@
 //! prism, and each prism into three tetrahedra by the rule that every quad is split along
 //! the diagonal through its least vertex (Dompierre et al. 1999), so neighbouring
 //! pentatopes agree and every triangle lies in exactly two cells.
+//!
+//! The work runs on every core (rayon): F is sampled slab by slab, the slabs are marched
+//! apart, each surface vertex named by its grid edge so that no slab needs another's
+//! numbering, and the names are then numbered, and the triangles merged, by parallel sorts.
 
-use std::collections::HashMap;
+use std::sync::atomic::{AtomicBool, AtomicU16, AtomicUsize, Ordering};
 
 use glam::Vec4;
+use rayon::prelude::*;
 
 use super::Formula;
 use super::expr::C;
 use crate::mesh::{Mesh4, MeshError};
 
-/// The most grid points an implicit object may sample: 25⁴. A 24⁴ glome is about 900,000
-/// tetrahedra and takes some seconds and a few hundred MB to build; more would hang the
-/// window that typed it.
-pub const MAX_GRID_POINTS: usize = 390_625;
+/// The finest grid an implicit object may sample: 64⁴ cubes (65⁴ samples, 71 MB).
+pub const MAX_GRID: usize = 64;
+
+/// The most tetrahedra an implicit object may have. The 3-sphere on a 32⁴ grid has about
+/// 2,000,000; each cell costs the window some 300 bytes, so more would exhaust memory
+/// rather than show anything. Counted while marching, before the mesh is made.
+pub const MAX_CELLS: usize = 2_500_000;
 
 /// The named shapes: their formula and their default domain's half side.
 pub const PRESETS: [(&str, &str, f64); 5] = [
@@ -47,87 +55,363 @@ pub const PRESETS: [(&str, &str, f64); 5] = [
 pub fn implicit(
     name: &str,
     f: &Formula,
+    domain: [f64; 2],
+    n: usize,
+    progress: &(dyn Fn(f32) + Sync),
+) -> Result<Mesh4, MeshError> {
+    implicit_capped(name, f, domain, n, MAX_CELLS, progress)
+}
+
+fn implicit_capped(
+    name: &str,
+    f: &Formula,
     [lo, hi]: [f64; 2],
     n: usize,
-    progress: &dyn Fn(f32),
+    max_cells: usize,
+    progress: &(dyn Fn(f32) + Sync),
 ) -> Result<Mesh4, MeshError> {
-    let points = (n + 1)
-        .checked_pow(4)
-        .filter(|&p| p <= MAX_GRID_POINTS)
-        .ok_or_else(|| {
-            MeshError::BadParameters(format!(
-                "an implicit grid of {n}⁴ is too large: at most {MAX_GRID_POINTS} points (24⁴)"
-            ))
-        })?;
-    let side = n + 1;
-    let coord = |i: usize| lo + (hi - lo) * i as f64 / n as f64;
-    let mut value = vec![0f32; points];
-    for (idx, slot) in value.iter_mut().enumerate() {
-        // Sampling F is a fifth of the work, marching the cubes the rest.
-        if idx % (side * side * side) == 0 {
-            progress(0.2 * idx as f32 / points as f32);
-        }
-        let [i, j, k, l] = [
-            idx % side,
-            idx / side % side,
-            idx / side / side % side,
-            idx / side / side / side,
-        ];
-        let v = f.eval(&[coord(i), coord(j), coord(k), coord(l)].map(|c| C::new(c, 0.0)));
-        // Out of the function's domain: outside the object.
-        *slot = if v.re.is_finite() {
-            v.re as f32
-        } else {
-            f32::MAX
-        };
+    if n == 0 || n > MAX_GRID {
+        return Err(MeshError::BadParameters(format!(
+            "an implicit grid of {n}⁴ is out of range: 1 to {MAX_GRID} cubes a side"
+        )));
     }
-    let index = |p: [usize; 4]| p[0] + side * (p[1] + side * (p[2] + side * p[3]));
-    let position = |g: usize| {
-        let [i, j, k, l] = [
-            g % side,
-            g / side % side,
-            g / side / side % side,
-            g / side / side / side,
-        ];
-        [coord(i), coord(j), coord(k), coord(l)]
-    };
-    let mut builder = Builder::default();
+    let grid = Grid::new(lo, hi, n);
+    let value = grid.sample(f, progress);
+    let keys = march(&grid, &value, max_cells, progress)?;
+    if keys.is_empty() {
+        return Err(MeshError::BadParameters(format!(
+            "{name}: F = 0 does not cross the domain (F has one sign on every grid point)"
+        )));
+    }
+    progress(0.7);
+    let (vertices, tets) = number_vertices(&grid, &value, &keys);
+    drop(keys);
+    progress(0.8);
+    let (triangles, cell_faces) = merge_faces(vertices.len(), &tets);
+    drop(tets);
+    progress(0.9);
+    // The sides' counting sort runs on one core while the other makes the lists.
+    let (edges, (faces, cells)) = rayon::join(
+        || face_edges(vertices.len(), &triangles),
+        || {
+            (
+                triangles.par_iter().map(|t| t.to_vec()).collect(),
+                cell_faces.par_chunks(4).map(<[u32]>::to_vec).collect(),
+            )
+        },
+    );
+    Mesh4::new(name, vertices, edges, faces, cells)
+}
+
+/// The sample lattice: (n + 1)⁴ points, x fastest.
+struct Grid {
+    lo: f64,
+    step: f64,
+    n: usize,
+    side: usize,
+    /// The index step along each axis.
+    stride: [usize; 4],
+}
+
+impl Grid {
+    fn new(lo: f64, hi: f64, n: usize) -> Self {
+        let side = n + 1;
+        Self {
+            lo,
+            step: (hi - lo) / n as f64,
+            n,
+            side,
+            stride: [1, side, side * side, side * side * side],
+        }
+    }
+
+    fn point(&self, g: usize) -> [f64; 4] {
+        let s = self.side;
+        [g % s, g / s % s, g / s / s % s, g / s / s / s].map(|i| self.lo + self.step * i as f64)
+    }
+
+    /// The index step of a set of axes (bit a: axis a).
+    fn offset(&self, mask: u64) -> usize {
+        (0..4)
+            .filter(|a| mask >> a & 1 == 1)
+            .map(|a| self.stride[a])
+            .sum()
+    }
+
+    /// F at every grid point; out of F's domain counts as outside.
+    fn sample(&self, f: &Formula, progress: &(dyn Fn(f32) + Sync)) -> Vec<f32> {
+        let slab = self.stride[3];
+        let mut value = vec![0f32; slab * self.side];
+        let done = AtomicUsize::new(0);
+        value
+            .par_chunks_mut(slab)
+            .enumerate()
+            .for_each(|(l, chunk)| {
+                for (i, slot) in chunk.iter_mut().enumerate() {
+                    let p = self.point(l * slab + i);
+                    let v = f.eval(&p.map(|c| C::new(c, 0.0)));
+                    *slot = if v.re.is_finite() {
+                        v.re as f32
+                    } else {
+                        f32::MAX
+                    };
+                }
+                // Sampling F is about a fifth of the work.
+                let d = done.fetch_add(1, Ordering::Relaxed) + 1;
+                progress(0.2 * d as f32 / self.side as f32);
+            });
+        value
+    }
+}
+
+/// A surface vertex's name: the grid edge it lies on, as its lower end's index (times 16)
+/// and the axes the edge steps along (a Kuhn edge steps +1 along each). Every pentatope
+/// that meets the edge names it alike, and the names order the vertices the same way
+/// everywhere, which the prisms' split needs.
+type Key = u64;
+
+/// The tetrahedra of F = 0, their corners named by grid edge, slab by slab on every core.
+/// Fails once more than `max_cells` are found, without making the rest.
+fn march(
+    grid: &Grid,
+    value: &[f32],
+    max_cells: usize,
+    progress: &(dyn Fn(f32) + Sync),
+) -> Result<Vec<[Key; 4]>, MeshError> {
+    let (found, over, done) = (
+        AtomicUsize::new(0),
+        AtomicBool::new(false),
+        AtomicUsize::new(0),
+    );
     let perms = permutations();
-    for l in 0..n {
-        progress(0.2 + 0.75 * l as f32 / n as f32);
-        for k in 0..n {
-            for j in 0..n {
-                for i in 0..n {
-                    let base = [i, j, k, l];
-                    let corners: Vec<usize> = (0..16)
-                        .map(|b| {
-                            index([
-                                i + (b & 1),
-                                j + (b >> 1 & 1),
-                                k + (b >> 2 & 1),
-                                l + (b >> 3 & 1),
-                            ])
-                        })
-                        .collect();
-                    let inside = corners.iter().filter(|&&c| value[c] <= 0.0).count();
-                    if inside == 0 || inside == 16 {
-                        continue;
-                    }
-                    for perm in &perms {
-                        let mut p = base;
-                        let mut simplex = [index(p); 5];
-                        for (s, &axis) in perm.iter().enumerate() {
-                            p[axis] += 1;
-                            simplex[s + 1] = index(p);
+    let corner: [usize; 16] = std::array::from_fn(|b| grid.offset(b as u64));
+    let slabs: Vec<Vec<[Key; 4]>> = (0..grid.n)
+        .into_par_iter()
+        .map(|l| {
+            let mut tets = Vec::new();
+            for k in 0..grid.n {
+                if over.load(Ordering::Relaxed) {
+                    return tets;
+                }
+                for j in 0..grid.n {
+                    for i in 0..grid.n {
+                        let base = i + grid.stride[1] * j + grid.stride[2] * k + grid.stride[3] * l;
+                        let inside = corner.iter().filter(|&&c| value[base + c] <= 0.0).count();
+                        if inside == 0 || inside == 16 {
+                            continue;
                         }
-                        builder.cut(&simplex, &value, &position);
+                        for perm in &perms {
+                            cut_pentatope(grid, value, base, perm, &mut tets);
+                        }
                     }
                 }
             }
+            if found.fetch_add(tets.len(), Ordering::Relaxed) + tets.len() > max_cells {
+                over.store(true, Ordering::Relaxed);
+            }
+            let d = done.fetch_add(1, Ordering::Relaxed) + 1;
+            progress(0.2 + 0.5 * d as f32 / grid.n as f32);
+            tets
+        })
+        .collect();
+    if over.load(Ordering::Relaxed) {
+        return Err(MeshError::BadParameters(format!(
+            "an implicit object of more than {max_cells} cells: F = 0 crosses too many of \
+             the {}⁴ grid's cubes; use a coarser grid (@ N) or a smaller domain",
+            grid.n
+        )));
+    }
+    Ok(slabs.concat())
+}
+
+/// Cuts the pentatope from grid point `base` stepping along the axes in `perm`'s order.
+fn cut_pentatope(
+    grid: &Grid,
+    value: &[f32],
+    base: usize,
+    perm: &[usize; 4],
+    out: &mut Vec<[Key; 4]>,
+) {
+    // Its corners: grid index and the axes stepped from `base`.
+    let mut at = [(base, 0u64); 5];
+    for (s, &axis) in perm.iter().enumerate() {
+        let (g, m) = at[s];
+        at[s + 1] = (g + grid.stride[axis], m | 1 << axis);
+    }
+    // The edge between two corners, lower first (corners are in increasing order).
+    let key = |a: usize, b: usize| {
+        let (a, b) = (a.min(b), a.max(b));
+        (at[a].0 as u64) << 4 | (at[b].1 ^ at[a].1)
+    };
+    let (mut outside, mut inside) = ([0usize; 5], [0usize; 5]);
+    let (mut no, mut ni) = (0, 0);
+    for (s, &(g, _)) in at.iter().enumerate() {
+        if value[g] > 0.0 {
+            outside[no] = s;
+            no += 1;
+        } else {
+            inside[ni] = s;
+            ni += 1;
         }
     }
-    progress(0.95);
-    builder.finish(name)
+    match (no, ni) {
+        (0, _) | (_, 0) => {}
+        (1, 4) | (4, 1) => {
+            let (one, many) = if no == 1 {
+                (outside[0], inside)
+            } else {
+                (inside[0], outside)
+            };
+            out.push(std::array::from_fn(|i| key(one, many[i])));
+        }
+        _ => {
+            // Two on one side, three on the other: a prism, V0..V2 from the first of the
+            // two, V3..V5 from the second, V(i+3) above V(i).
+            let (two, three) = if no == 2 {
+                (outside, inside)
+            } else {
+                (inside, outside)
+            };
+            let v: [Key; 6] = std::array::from_fn(|i| key(two[i / 3], three[i % 3]));
+            prism(v, out);
+        }
+    }
+}
+
+/// Three tetrahedra of a prism, each quad split through its least vertex.
+fn prism(v: [Key; 6], out: &mut Vec<[Key; 4]>) {
+    // The prism's symmetry that brings its least vertex to position 0.
+    let least = (0..6).min_by_key(|&i| v[i]).unwrap_or(0);
+    let (k, flip) = (least % 3, least / 3);
+    let w: [Key; 6] = std::array::from_fn(|j| v[(j % 3 + k) % 3 + 3 * ((j / 3) ^ flip)]);
+    if w[1].min(w[5]) < w[2].min(w[4]) {
+        out.push([w[0], w[1], w[2], w[5]]);
+        out.push([w[0], w[1], w[5], w[4]]);
+    } else {
+        out.push([w[0], w[1], w[2], w[4]]);
+        out.push([w[0], w[4], w[2], w[5]]);
+    }
+    out.push([w[0], w[4], w[5], w[3]]);
+}
+
+/// The vertices (each named grid edge once, where F = 0 on it by linear interpolation)
+/// and the tetrahedra as vertex indices. The names are numbered in their own order
+/// without a sort: each grid point keeps a bit for each of its 15 edges that carries a
+/// vertex, and a vertex's number is the count of bits before its own.
+fn number_vertices(grid: &Grid, value: &[f32], tets: &[[Key; 4]]) -> (Vec<Vec4>, Vec<[u32; 4]>) {
+    let points = value.len();
+    let marks: Vec<AtomicU16> = (0..points).map(|_| AtomicU16::new(0)).collect();
+    tets.par_iter().flatten().for_each(|&key| {
+        marks[(key >> 4) as usize].fetch_or(1 << (key & 15), Ordering::Relaxed);
+    });
+    let marks: Vec<u16> = marks.into_iter().map(AtomicU16::into_inner).collect();
+    let mut first = Vec::with_capacity(points);
+    let mut total = 0u32;
+    for m in &marks {
+        first.push(total);
+        total += m.count_ones();
+    }
+    let vertices = marks
+        .par_iter()
+        .enumerate()
+        .flat_map_iter(|(a, &m)| {
+            (1..16u64).filter(move |&e| m >> e & 1 == 1).map(move |e| {
+                let b = a + grid.offset(e);
+                let (fa, fb) = (f64::from(value[a]), f64::from(value[b]));
+                let t = (fa / (fa - fb)).clamp(0.0, 1.0);
+                let (pa, pb) = (grid.point(a), grid.point(b));
+                let p: [f64; 4] = std::array::from_fn(|c| pa[c] + (pb[c] - pa[c]) * t);
+                Vec4::new(p[0] as f32, p[1] as f32, p[2] as f32, p[3] as f32)
+            })
+        })
+        .collect();
+    let number = |key: &Key| {
+        let (a, e) = ((key >> 4) as usize, key & 15);
+        first[a] + (marks[a] & ((1u16 << e) - 1)).count_ones()
+    };
+    let tets = tets.par_iter().map(|t| t.each_ref().map(number)).collect();
+    (vertices, tets)
+}
+
+/// A counting sort: the items `visit` gives (bucket, value), grouped by bucket and sorted
+/// within it; `start[b]..start[b + 1]` is bucket b's range. Linear, where one sort of
+/// millions of items would be most of the build.
+fn bucketed<T: Ord + Copy + Default + Send>(
+    buckets: usize,
+    visit: impl Fn(&mut dyn FnMut(u32, T)),
+) -> (Vec<usize>, Vec<T>) {
+    let mut start = vec![0usize; buckets + 1];
+    visit(&mut |b, _| start[b as usize + 1] += 1);
+    for b in 0..buckets {
+        start[b + 1] += start[b];
+    }
+    let mut items = vec![T::default(); start[buckets]];
+    let mut next = start.clone();
+    visit(&mut |b, v| {
+        items[next[b as usize]] = v;
+        next[b as usize] += 1;
+    });
+    let mut rest = items.as_mut_slice();
+    let mut groups = Vec::with_capacity(buckets);
+    for b in 0..buckets {
+        let (group, tail) = rest.split_at_mut(start[b + 1] - start[b]);
+        groups.push(group);
+        rest = tail;
+    }
+    groups.into_par_iter().for_each(|g| g.sort_unstable());
+    (start, items)
+}
+
+/// The tetrahedra's triangles, each once (sorted corners), and each cell's four faces
+/// (four numbers a cell, in one list).
+fn merge_faces(vertex_count: usize, tets: &[[u32; 4]]) -> (Vec<[u32; 3]>, Vec<u32>) {
+    // Each triangle, by its least corner, with the cell slot (cell × 4 + the corner it
+    // leaves out) it bounds.
+    let (start, sides) = bucketed(vertex_count, |put| {
+        for (c, t) in tets.iter().enumerate() {
+            for skip in 0..4 {
+                let mut tri = [0u32; 3];
+                for (slot, i) in (0..4).filter(|&i| i != skip).enumerate() {
+                    tri[slot] = t[i];
+                }
+                tri.sort_unstable();
+                put(tri[0], (tri[1], tri[2], (c * 4 + skip) as u32));
+            }
+        }
+    });
+    let mut faces = Vec::new();
+    let mut slot_face = vec![0u32; sides.len()];
+    for a in 0..vertex_count {
+        let group = &sides[start[a]..start[a + 1]];
+        for (k, &(b, c, slot)) in group.iter().enumerate() {
+            if k == 0 || (group[k - 1].0, group[k - 1].1) != (b, c) {
+                faces.push([a as u32, b, c]);
+            }
+            slot_face[slot as usize] = (faces.len() - 1) as u32;
+        }
+    }
+    (faces, slot_face)
+}
+
+/// The triangles' sides, each once.
+fn face_edges(vertex_count: usize, faces: &[[u32; 3]]) -> Vec<[u32; 2]> {
+    let (start, ends) = bucketed(vertex_count, |put| {
+        for f in faces {
+            put(f[0], f[1]);
+            put(f[0], f[2]);
+            put(f[1], f[2]);
+        }
+    });
+    let mut edges = Vec::new();
+    for a in 0..vertex_count {
+        let group = &ends[start[a]..start[a + 1]];
+        for (k, &b) in group.iter().enumerate() {
+            if k == 0 || group[k - 1] != b {
+                edges.push([a as u32, b]);
+            }
+        }
+    }
+    edges
 }
 
 /// The 24 orders of the four axes.
@@ -147,140 +431,31 @@ fn permutations() -> Vec<[usize; 4]> {
     out
 }
 
-#[derive(Default)]
-struct Builder {
-    vertices: Vec<Vec4>,
-    /// The vertex on each grid edge the surface crosses.
-    on_edge: HashMap<(usize, usize), u32>,
-    tets: Vec<[u32; 4]>,
-}
+#[cfg(test)]
+mod tests {
+    use super::*;
 
-impl Builder {
-    /// The vertex where F = 0 on the grid edge a–b (F(a) > 0 ≥ F(b)).
-    fn crossing(
-        &mut self,
-        a: usize,
-        b: usize,
-        value: &[f32],
-        position: &impl Fn(usize) -> [f64; 4],
-    ) -> u32 {
-        let key = (a.min(b), a.max(b));
-        if let Some(&v) = self.on_edge.get(&key) {
-            return v;
-        }
-        let (fa, fb) = (f64::from(value[a]), f64::from(value[b]));
-        let t = (fa / (fa - fb)).clamp(0.0, 1.0);
-        let (pa, pb) = (position(a), position(b));
-        let p: [f64; 4] = std::array::from_fn(|c| pa[c] + (pb[c] - pa[c]) * t);
-        let id = self.vertices.len() as u32;
-        self.vertices.push(Vec4::new(
-            p[0] as f32,
-            p[1] as f32,
-            p[2] as f32,
-            p[3] as f32,
-        ));
-        self.on_edge.insert(key, id);
-        id
+    #[test]
+    fn more_cells_than_the_cap_are_refused_while_marching() {
+        let f = Formula::parse("x^2 + y^2 + z^2 + w^2 - 1", &["x", "y", "z", "w"]).expect("parses");
+        let made =
+            implicit_capped("glome", &f, [-1.3, 1.3], 8, 1_000_000, &|_| {}).expect("builds");
+        let cells = made.cells().len();
+        let e = implicit_capped("glome", &f, [-1.3, 1.3], 8, cells - 1, &|_| {})
+            .expect_err("over the cap")
+            .to_string();
+        assert!(e.contains(&format!("more than {}", cells - 1)), "{e}");
+        assert!(implicit_capped("glome", &f, [-1.3, 1.3], 8, cells, &|_| {}).is_ok());
     }
 
-    /// Cuts one pentatope (grid point indices) by F = 0.
-    fn cut(&mut self, simplex: &[usize; 5], value: &[f32], position: &impl Fn(usize) -> [f64; 4]) {
-        let (outside, inside): (Vec<usize>, Vec<usize>) =
-            simplex.iter().partition(|&&g| value[g] > 0.0);
-        match (outside.len(), inside.len()) {
-            (0, _) | (_, 0) => {}
-            (1, 4) | (4, 1) => {
-                let (one, many) = if outside.len() == 1 {
-                    (&outside, &inside)
-                } else {
-                    (&inside, &outside)
-                };
-                let t: Vec<u32> = many
-                    .iter()
-                    .map(|&m| self.edge_point(one[0], m, value, position))
-                    .collect();
-                self.tets.push([t[0], t[1], t[2], t[3]]);
-            }
-            _ => {
-                // Two on one side, three on the other: a prism, V0..V2 from the first of
-                // the two, V3..V5 from the second, V(i+3) above V(i).
-                let (two, three) = if outside.len() == 2 {
-                    (&outside, &inside)
-                } else {
-                    (&inside, &outside)
-                };
-                let mut v = [0u32; 6];
-                for (i, &x) in three.iter().enumerate() {
-                    v[i] = self.edge_point(two[0], x, value, position);
-                    v[i + 3] = self.edge_point(two[1], x, value, position);
-                }
-                self.prism(v);
-            }
+    #[test]
+    fn grids_out_of_range_are_refused_before_sampling() {
+        let f = Formula::parse("x", &["x", "y", "z", "w"]).expect("parses");
+        for n in [0, MAX_GRID + 1, usize::MAX] {
+            let e = implicit("x", &f, [-1.0, 1.0], n, &|_| {})
+                .expect_err("refused")
+                .to_string();
+            assert!(e.contains("1 to 64"), "{n}: {e}");
         }
-    }
-
-    fn edge_point(
-        &mut self,
-        a: usize,
-        b: usize,
-        value: &[f32],
-        position: &impl Fn(usize) -> [f64; 4],
-    ) -> u32 {
-        if value[a] > 0.0 {
-            self.crossing(a, b, value, position)
-        } else {
-            self.crossing(b, a, value, position)
-        }
-    }
-
-    /// Three tetrahedra of a prism, each quad split through its least vertex.
-    fn prism(&mut self, v: [u32; 6]) {
-        // The prism's symmetry that brings its least vertex to position 0.
-        let least = (0..6).min_by_key(|&i| v[i]).unwrap_or(0);
-        let (k, flip) = (least % 3, least / 3);
-        let at = |j: usize| v[(j % 3 + k) % 3 + 3 * ((j / 3) ^ flip)];
-        let w: [u32; 6] = std::array::from_fn(at);
-        if w[1].min(w[5]) < w[2].min(w[4]) {
-            self.tets.push([w[0], w[1], w[2], w[5]]);
-            self.tets.push([w[0], w[1], w[5], w[4]]);
-        } else {
-            self.tets.push([w[0], w[1], w[2], w[4]]);
-            self.tets.push([w[0], w[4], w[2], w[5]]);
-        }
-        self.tets.push([w[0], w[4], w[5], w[3]]);
-    }
-
-    /// The mesh: the tetrahedra as cells, their triangles as faces, once each.
-    fn finish(self, name: &str) -> Result<Mesh4, MeshError> {
-        if self.tets.is_empty() {
-            return Err(MeshError::BadParameters(format!(
-                "{name}: F = 0 does not cross the domain (F has one sign on every grid point)"
-            )));
-        }
-        let mut face_of: HashMap<[u32; 3], u32> = HashMap::new();
-        let mut faces: Vec<Vec<u32>> = Vec::new();
-        let mut cells = Vec::with_capacity(self.tets.len());
-        for t in &self.tets {
-            let mut cell = Vec::with_capacity(4);
-            for skip in 0..4 {
-                let mut tri: Vec<u32> = (0..4).filter(|&i| i != skip).map(|i| t[i]).collect();
-                tri.sort_unstable();
-                let key = [tri[0], tri[1], tri[2]];
-                let next = faces.len() as u32;
-                let f = *face_of.entry(key).or_insert_with(|| {
-                    faces.push(tri.clone());
-                    next
-                });
-                cell.push(f);
-            }
-            cells.push(cell);
-        }
-        let mut edges: Vec<[u32; 2]> = faces
-            .iter()
-            .flat_map(|f| [[f[0], f[1]], [f[1], f[2]], [f[0], f[2]]])
-            .collect();
-        edges.sort_unstable();
-        edges.dedup();
-        Mesh4::new(name, self.vertices, edges, faces, cells)
     }
 }

@@ -90,7 +90,10 @@ pub fn build(text: &str) -> Result<Mesh4, MeshError> {
 
 /// [`build`], telling `progress` how far it is (0 to 1) as it goes: implicit grids, the
 /// slow kind, say it slice by slice.
-pub fn build_with_progress(text: &str, progress: &dyn Fn(f32)) -> Result<Mesh4, MeshError> {
+pub fn build_with_progress(
+    text: &str,
+    progress: &(dyn Fn(f32) + Sync),
+) -> Result<Mesh4, MeshError> {
     let made = read(text, Some(progress))?.ok_or_else(|| bad("nothing was built"));
     progress(1.0);
     made
@@ -103,7 +106,7 @@ pub fn check(text: &str) -> Result<(), MeshError> {
 }
 
 /// Reads `text`, and builds it when `make` is given (its progress goes there).
-fn read(text: &str, make: Option<&dyn Fn(f32)>) -> Result<Option<Mesh4>, MeshError> {
+fn read(text: &str, make: Option<&(dyn Fn(f32) + Sync)>) -> Result<Option<Mesh4>, MeshError> {
     let progress = make.unwrap_or(&|_| {});
     let make = make.is_some();
     let t = text.trim();
@@ -426,7 +429,7 @@ fn implicit_object(
     name: &str,
     rest: &str,
     make: bool,
-    progress: &dyn Fn(f32),
+    progress: &(dyn Fn(f32) + Sync),
 ) -> Result<Option<Mesh4>, MeshError> {
     let (body, res) = resolution(rest)?;
     let (formula, range) = match body.rsplit_once(" in ") {
@@ -454,13 +457,10 @@ fn implicit_object(
         Some([n]) => *n,
         Some(_) => return Err(bad("an implicit object's resolution reads N")),
     };
-    if (n + 1)
-        .checked_pow(4)
-        .is_none_or(|p| p > implicit::MAX_GRID_POINTS)
-    {
+    if n == 0 || n > implicit::MAX_GRID {
         return Err(bad(format!(
-            "an implicit grid of {n}⁴ is too large: at most 24⁴ ({} points)",
-            implicit::MAX_GRID_POINTS
+            "an implicit grid of {n}⁴ is out of range: 1 to {} cubes a side",
+            implicit::MAX_GRID
         )));
     }
     let f = Formula::parse(formula, &["x", "y", "z", "w"]).map_err(from_expr)?;
