@@ -14,6 +14,7 @@
 mod expr;
 mod fermat;
 mod implicit;
+mod tet_faces;
 
 pub use expr::{ExprError, Formula};
 
