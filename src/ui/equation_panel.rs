@@ -5,12 +5,17 @@
 use super::PanelAction;
 
 /// Presets: a label and the text it puts in the area.
-pub const EQUATION_PRESETS: [(&str, &str); 12] = [
+pub const EQUATION_PRESETS: [(&str, &str); 14] = [
     ("glome (the 3-sphere)", "implicit: glome @ 12"),
     ("spheritorus", "implicit: spheritorus @ 12"),
     ("torisphere", "implicit: torisphere @ 12"),
     ("tiger", "implicit: tiger @ 12"),
     ("ditorus", "implicit: ditorus @ 12"),
+    ("duocylinder", "implicit: duocylinder @ 12"),
+    (
+        "a thin tiger (sizes typed)",
+        "implicit: tiger(1, 1, 0.25) @ 16",
+    ),
     (
         "Clifford torus (surface)",
         "surface: u in [0, 2*pi], v in [0, 2*pi]; (cos(u), sin(u), cos(v), sin(v)) @ 40x40",

@@ -220,6 +220,38 @@ fn section_euler(m: &Mesh4, h: f32) -> i64 {
 }
 
 #[test]
+fn named_shapes_take_their_sizes_and_the_duocylinder_is_two_discs() {
+    // The duocylinder: on it, the larger of |xy| − a and |zw| − b is 0.
+    let (a, b) = (1.0f32, 0.5f32);
+    let m = build("implicit: duocylinder(1, 0.5) @ 16");
+    // The grid's step is 2.6 / 16; interpolating along a grid edge across the ridge cuts
+    // the corner, by less than a step.
+    let h = 2.6 / 16.0;
+    for v in m.vertices() {
+        let (p, q) = (v.x.hypot(v.y) - a, v.z.hypot(v.w) - b);
+        assert!(p.max(q).abs() < h, "{v}: {p} {q}");
+    }
+    // Both discs reach their rims.
+    let reach = |f: fn(&glam::Vec4) -> f32| m.vertices().iter().map(f).fold(0.0, f32::max);
+    assert!((reach(|v| v.x.hypot(v.y)) - a).abs() < 0.02);
+    assert!((reach(|v| v.z.hypot(v.w)) - b).abs() < 0.02);
+    // A sized glome is a 3-sphere of that radius, in a domain grown to hold it.
+    for v in build("implicit: glome(2) @ 8").vertices() {
+        assert!((v.length() - 2.0).abs() < 0.12, "{v}");
+    }
+    for (text, says) in [
+        ("implicit: glome(0)", "a size is a number above 0"),
+        ("implicit: tiger(1, x)", "not \"x\""),
+        ("implicit: tiger(1, 2, 3, 4)", "at most 3 sizes"),
+        ("implicit: tiger(1", "end with ')'"),
+        ("implicit: glome(inf)", "at most 1e6"),
+    ] {
+        let e = mesh::builtin(text).expect_err(text).to_string();
+        assert!(e.contains(says), "{text}: {e}");
+    }
+}
+
+#[test]
 fn an_implicit_object_built_on_every_core_is_the_same_each_time() {
     // The slabs are marched and the triangles merged on several threads: the order of the
     // vertices, faces and cells must not depend on which thread finished first.

@@ -27,31 +27,6 @@ pub const MAX_GRID: usize = 64;
 /// rather than show anything. Counted while marching, before the mesh is made.
 pub const MAX_CELLS: usize = 2_500_000;
 
-/// The named shapes: their formula and their default domain's half side.
-pub const PRESETS: [(&str, &str, f64); 5] = [
-    ("glome", "x^2 + y^2 + z^2 + w^2 - 1", 1.3),
-    (
-        "spheritorus",
-        "(sqrt(x^2 + y^2 + z^2) - 1)^2 + w^2 - 0.16",
-        1.6,
-    ),
-    (
-        "torisphere",
-        "(sqrt(x^2 + y^2) - 1)^2 + z^2 + w^2 - 0.16",
-        1.6,
-    ),
-    (
-        "tiger",
-        "(sqrt(x^2 + y^2) - 1)^2 + (sqrt(z^2 + w^2) - 1)^2 - 0.16",
-        1.6,
-    ),
-    (
-        "ditorus",
-        "(sqrt((sqrt(x^2 + y^2) - 1)^2 + z^2) - 0.5)^2 + w^2 - 0.04",
-        1.7,
-    ),
-];
-
 /// Samples `f` on an `n`⁴ grid over [lo, hi]⁴ and builds the manifold F = 0.
 pub fn implicit(
     name: &str,

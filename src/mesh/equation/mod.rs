@@ -14,6 +14,7 @@
 mod expr;
 mod fermat;
 mod implicit;
+mod shapes;
 mod tet_faces;
 
 pub use expr::{ExprError, Formula};
@@ -424,8 +425,8 @@ fn complex(name: &str, rest: &str, make: bool) -> Result<Option<Mesh4>, MeshErro
     finish(name, weld, edges, faces).map(Some)
 }
 
-/// `implicit: F in [A, B]^4 [@ N]` or `implicit: NAME [in …] [@ N]`: N⁴ grid cubes (10
-/// by default).
+/// `implicit: F in [A, B]^4 [@ N]` or `implicit: NAME[(SIZES)] [in …] [@ N]`: N⁴ grid
+/// cubes (10 by default).
 fn implicit_object(
     name: &str,
     rest: &str,
@@ -437,10 +438,10 @@ fn implicit_object(
         Some((f, r)) => (f.trim(), Some(r.trim())),
         None => (body.trim(), None),
     };
-    let preset = implicit::PRESETS
-        .iter()
-        .find(|(n, _, _)| n.eq_ignore_ascii_case(formula));
-    let (formula, half) = preset.map_or((formula, 1.5), |&(_, f, h)| (f, h));
+    let (formula, half) = match shapes::shape(formula)? {
+        Some((shape, sizes)) => (shape.formula(&sizes), shape.half_side(&sizes)),
+        None => (formula.to_owned(), 1.5),
+    };
     let (lo, hi) = match range {
         None => (-half, half),
         Some(r) => {
@@ -464,7 +465,7 @@ fn implicit_object(
             implicit::MAX_GRID
         )));
     }
-    let f = Formula::parse(formula, &["x", "y", "z", "w"]).map_err(from_expr)?;
+    let f = Formula::parse(&formula, &["x", "y", "z", "w"]).map_err(from_expr)?;
     if !make {
         return Ok(None);
     }
