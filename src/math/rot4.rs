@@ -90,6 +90,29 @@ impl Rot4 {
         Self::from_pair(super::quat_exp(left), super::quat_exp(right))
     }
 
+    /// The inverse of [`Self::from_plane_rates`]: the angles (radians, in the order of
+    /// [`Plane::ALL`]) of the one constant angular velocity that takes the identity here in
+    /// unit time, the shortest such (of (p, q) and (−p, −q), the pair nearer the identity).
+    /// A simple rotation by θ in one plane (|θ| < π) gives θ there and 0 in the others:
+    /// what the rotation panel shows as each plane's turn since Home.
+    #[must_use]
+    pub fn plane_angles(&self) -> [f64; 6] {
+        let (p, q) = if self.p.w + self.q.w >= 0.0 {
+            (self.p, self.q)
+        } else {
+            (-self.p, -self.q)
+        };
+        let (left, right) = (super::quat_log(p), super::quat_log(q));
+        // The planes' generators (l, r) are orthogonal in R³ × R³, each of squared length
+        // 2, and an angle enters each side halved: the angle is l·left + r·right.
+        Plane::ALL.map(|plane| {
+            let (a, b) = plane.axes();
+            let (ea, eb) = (axis_quat(a), axis_quat(b));
+            let (l, r) = (eb * ea.conjugate(), eb.conjugate() * ea);
+            DVec3::new(l.x, l.y, l.z).dot(left) + DVec3::new(r.x, r.y, r.z).dot(right)
+        })
+    }
+
     /// The left-isoclinic rotation v ↦ p v with p = exp(axis·angle): every point turns by
     /// `angle` (radians), in both invariant planes.
     pub fn left_isoclinic(axis: DVec3, angle: f64) -> Result<Self, MathError> {

@@ -13,9 +13,12 @@ pub struct EditBuffers {
     pub error: String,
     /// A mesh name, diagram, product or file path being typed.
     pub mesh: String,
-    /// The turn, in degrees, of each plane nudge being dragged or typed now (0 at rest:
-    /// the nudges hold no angle of their own).
+    /// The angle, in degrees, each plane nudge shows: the orientation's angle in its
+    /// plane at rest, that plus the turn being made while dragged or typed.
     pub nudge_deg: [f64; 6],
+    /// Which nudges are being dragged or typed in (their value is the user's, not the
+    /// orientation's).
+    pub nudging: [bool; 6],
     /// The library of built-in forms, its filter and the facts made so far.
     pub library: super::LibraryView,
     /// The library was on screen this frame: the app makes a few more facts.

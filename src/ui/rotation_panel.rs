@@ -1,5 +1,6 @@
 //! The side panel's rotation section: a nudge for each coordinate plane (drag, type or
-//! step; it shows only the turn being made) and auto-rotate.
+//! step; at rest it shows the orientation's angle in its plane, the turn there since Home)
+//! and auto-rotate.
 
 use crate::math::{Plane, Rot4};
 use crate::state::{AutoMode, AutoRotate, EditBuffers, ViewerState};
@@ -20,9 +21,11 @@ pub(super) fn rotation_section(
 ) {
     ui.label("Turn in a plane: drag a value sideways, type an angle, or step");
     let step = f64::from(state.controls.key_step_deg);
+    // Each plane's angle of the orientation (Home is the identity), read once a frame.
+    let since_home = state.orientation().plane_angles().map(f64::to_degrees);
     egui::Grid::new("plane nudges").show(ui, |ui| {
         for (i, &plane) in Plane::ALL.iter().enumerate() {
-            plane_nudge(ui, state, edits, action, (i, plane), step);
+            plane_nudge(ui, state, edits, action, (i, plane, since_home[i]), step);
             ui.end_row();
         }
     });
@@ -68,14 +71,15 @@ pub(super) fn rotation_section(
     });
 }
 
-/// One plane's nudge: it shows the turn being dragged or typed, turns the object by each
-/// change, and is back at 0 when let go, so it never disagrees with the orientation.
+/// One plane's nudge: at rest it shows the orientation's angle in its plane (the turn
+/// there since Home, so a 64° xw drag reads 64° in xw); dragged or typed, it turns the
+/// object by each change, and it takes up the orientation's angle again when let go.
 fn plane_nudge(
     ui: &mut egui::Ui,
     state: &mut ViewerState,
     edits: &mut EditBuffers,
     action: &mut Option<PanelAction>,
-    (i, plane): (usize, Plane),
+    (i, plane, rest): (usize, Plane, f64),
     step: f64,
 ) {
     let name = plane.name();
@@ -90,6 +94,9 @@ fn plane_nudge(
     }
     let label = ui.label(name);
     let value = &mut edits.nudge_deg[i];
+    if !edits.nudging[i] {
+        *value = rest;
+    }
     let before = *value;
     let r = ui
         .add_sized(
@@ -103,13 +110,12 @@ fn plane_nudge(
         .labelled_by(label.id)
         .on_hover_text(format!(
             "Turn in the {name} plane: drag sideways ({NUDGE_DEG_PER_PX}° a pixel) or click \
-             and type an angle; Shift drags slower. It shows this turn only, and returns to 0 after; the readout \
-             below shows the orientation. Keys {keys}"
+             and type an angle; Shift drags slower. At rest it shows the orientation's angle in \
+             {name}, the turn there since Home (a turn in other planes as well changes it too). \
+             Keys {keys}"
         ));
     let dragged_or_typed = *value - before;
-    if !r.dragged() && !r.has_focus() {
-        *value = 0.0;
-    }
+    edits.nudging[i] = r.dragged() || r.has_focus();
     if ui
         .button("+")
         .on_hover_text(format!("Turn {step}° on in {name} ({keys})"))

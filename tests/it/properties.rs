@@ -136,6 +136,25 @@ proptest! {
     }
 
     #[test]
+    fn plane_angles_undo_plane_rates(rates in prop::array::uniform6(-0.5f64..0.5), i in 0usize..6, angle in -3.1f64..3.1) {
+        // Each side's angle stays under π/2 here, where the logarithm is unique.
+        let back = Rot4::from_plane_rates(rates).expect("finite").plane_angles();
+        for (k, (b, r)) in back.iter().zip(rates).enumerate() {
+            prop_assert!((b - r).abs() < 1e-12, "plane {k}: {b} vs {r}");
+        }
+        // A simple turn reads as that turn in its plane alone, whichever sign (p, q) has.
+        let simple = Rot4::from_plane_angle(Plane::ALL[i], angle).expect("finite");
+        let negated = Rot4::from_pair(-simple.p(), -simple.q()).expect("unit");
+        for r in [simple, negated] {
+            let read = r.plane_angles();
+            for (k, a) in read.iter().enumerate() {
+                let want = if k == i { angle } else { 0.0 };
+                prop_assert!((a - want).abs() < 1e-12, "plane {k}: {a} vs {want}");
+            }
+        }
+    }
+
+    #[test]
     fn isoclinic_turns_every_point_by_the_same_angle(axis in prop::array::uniform3(-1.0f64..1.0), angle in 0.01f64..3.0, v in vec4()) {
         let axis = DVec3::from_array(axis);
         prop_assume!(axis.length() > 1e-3 && v.length() > 1e-3);

@@ -62,10 +62,13 @@ fn starts_draws_and_a_nudge_turns_the_tesseract() {
             .orientation()
             .approx_eq(&rot(Plane::Xw, 30.0), 1e-12)
     );
-    // The readout: a simple rotation by 30°; the nudge holds no angle of its own.
+    // The readout: a simple rotation by 30°; the nudge shows the turn in its plane since
+    // Home, and the other planes none.
     h.get_by_label("simple");
     h.get_by_label_contains("α = 30.00°");
-    assert_eq!(nudge_value(&h, "xw"), Some(0.0));
+    let xw = nudge_value(&h, "xw").expect("a value");
+    assert!((xw - 30.0).abs() < 1e-9, "xw reads {xw}");
+    assert_eq!(nudge_value(&h, "yw"), Some(0.0));
     // A second nudge turns on from there, in world coordinates, and one undo takes it back.
     h.get_by_role_and_label(Role::SpinButton, "yw")
         .set_value_accesskit(-20.0);

@@ -717,10 +717,10 @@ fn f12_saves_the_view_at_its_own_size_named_by_mesh_and_time() {
     let _ = std::fs::remove_dir_all(&dir);
 }
 
-/// A plane nudge dragged 40 px turns about 10° in its plane, shows the turn while held, is back
-/// at 0 when let go, and the whole drag is one undo step.
+/// A plane nudge dragged 40 px turns about 10° in its plane, shows the turn while held and
+/// after (the turn in its plane since Home), and the whole drag is one undo step.
 #[test]
-fn dragging_a_nudge_turns_a_quarter_degree_a_pixel_and_returns_to_zero() {
+fn dragging_a_nudge_turns_a_quarter_degree_a_pixel_and_keeps_showing_it() {
     let Some(mut h) = harness("dragging_a_nudge_turns_a_quarter_degree_a_pixel") else {
         return;
     };
@@ -763,7 +763,11 @@ fn dragging_a_nudge_turns_a_quarter_degree_a_pixel_and_returns_to_zero() {
     );
     h.run();
     h.run();
-    assert_eq!(shown(&h), Some(0.0), "back at 0 when let go");
+    let rest = shown(&h).expect("a value");
+    assert!(
+        (rest - held).abs() < 1e-9,
+        "let go, it shows the turn since Home: {rest} vs {held}"
+    );
     assert!(
         orientation(&h).approx_eq(&turned(held), 1e-9),
         "{:?}",
