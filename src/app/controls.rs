@@ -333,7 +333,10 @@ impl Controls {
                     last_step,
                     last_dt,
                 } => {
-                    let step = rolling_step(*mode, pos - *last, ball.radius);
+                    // One sensitivity in every mode: the arcball turns 2 radians a
+                    // radius near its centre (Shoemake's doubling), the rolling ball
+                    // 1 radian a radius of its own, so it rolls on half the ball.
+                    let step = rolling_step(*mode, pos - *last, ball.radius / 2.0);
                     state.turn(step);
                     *last = pos;
                     if step != Rot4::IDENTITY {

@@ -7,8 +7,17 @@ use crate::state::{AutoMode, AutoRotate, EditBuffers, ViewerState};
 
 use super::PanelAction;
 
-/// The keys that step each plane, in [`Plane::ALL`]'s order, for the tooltips.
-const PLANE_KEYS: [&str; 6] = ["Q / A", "W / S", "E / D", "R / F", "T / G", "Y / H"];
+/// The keys that step each plane back (−) and on (+), in [`Plane::ALL`]'s order, for the
+/// tooltips. In the planes a drag turns, the upper key turns as a drag right or up does
+/// (z or w toward x or y: a negative angle).
+const PLANE_KEYS: [(&str, &str); 6] = [
+    ("A", "Q"),
+    ("W", "S"),
+    ("E", "D"),
+    ("R", "F"),
+    ("T", "G"),
+    ("H", "Y"),
+];
 
 /// Degrees a pixel of nudge drag: a full turn is 1,440 px, so a small drag is a small turn.
 const NUDGE_DEG_PER_PX: f64 = 0.25;
@@ -83,11 +92,11 @@ fn plane_nudge(
     step: f64,
 ) {
     let name = plane.name();
-    let keys = PLANE_KEYS[i];
+    let (back_key, on_key) = PLANE_KEYS[i];
     let mut stepped = 0.0;
     if ui
         .button("-")
-        .on_hover_text(format!("Turn {step}° back in {name} ({keys})"))
+        .on_hover_text(format!("Turn {step}° back in {name} ({back_key})"))
         .clicked()
     {
         stepped -= step;
@@ -112,13 +121,13 @@ fn plane_nudge(
             "Turn in the {name} plane: drag sideways ({NUDGE_DEG_PER_PX}° a pixel) or click \
              and type an angle; Shift drags slower. At rest it shows the orientation's angle in \
              {name}, the turn there since Home (a turn in other planes as well changes it too). \
-             Keys {keys}"
+             Keys {back_key} (−) and {on_key} (+)"
         ));
     let dragged_or_typed = *value - before;
     edits.nudging[i] = r.dragged() || r.has_focus();
     if ui
         .button("+")
-        .on_hover_text(format!("Turn {step}° on in {name} ({keys})"))
+        .on_hover_text(format!("Turn {step}° on in {name} ({on_key})"))
         .clicked()
     {
         stepped += step;

@@ -108,6 +108,40 @@ fn plain_drag_is_3d_and_fixes_w_shift_drag_is_4d() {
         (r.rotate(DVec4::Z) - DVec4::Z).length() < 1e-9,
         "z is untouched"
     );
+    // The keys agree with the drags: the upper key of a plane a drag turns turns it as a
+    // drag right (or up) does, a plain drag in xz and yz, a Shift-drag in xw and yw.
+    let cases = [
+        (egui::Key::E, Modifiers::SHIFT, (100.0, 0.0), DVec4::W, 0),
+        (egui::Key::T, Modifiers::SHIFT, (0.0, -100.0), DVec4::W, 1),
+        (egui::Key::W, Modifiers::NONE, (100.0, 0.0), DVec4::Z, 0),
+        (egui::Key::R, Modifiers::NONE, (0.0, -100.0), DVec4::Z, 1),
+    ];
+    for (key, modifiers, (dx, dy), depth, toward) in cases {
+        for by_key in [false, true] {
+            h.key_press(egui::Key::Home);
+            h.run();
+            if by_key {
+                h.key_press(key);
+                h.run();
+            } else {
+                drag(
+                    &mut h,
+                    view(0.0, 0.0),
+                    &[view(dx * 0.4, dy * 0.4), view(dx, dy)],
+                    true,
+                    modifiers,
+                    PointerButton::Primary,
+                );
+            }
+            // Screen y is down: a drag up (dy < 0) moves the depth axis toward +y.
+            let moved = orientation(&h).rotate(depth)[toward];
+            assert!(
+                moved > 0.05,
+                "{key:?} (by key: {by_key}) moves the depth axis toward +{}: {moved}",
+                ["x", "y"][toward]
+            );
+        }
+    }
 }
 
 #[test]
@@ -221,20 +255,54 @@ fn two_ball_and_rolling_ball() {
     assert!((aw - bw).length() > 0.05, "the 4D rolling ball moved w");
 }
 
+/// One sensitivity: a short Shift-drag near the centre turns by the same angle with the
+/// 4D arcball and the 4D rolling ball (the arcball's 2 radians a radius near its centre).
+#[test]
+fn the_arcball_and_the_rolling_ball_turn_alike_for_the_same_drag() {
+    let Some(mut h) = harness("the_arcball_and_the_rolling_ball_turn_alike") else {
+        return;
+    };
+    let mut turned = Vec::new();
+    for controller in [Controller::Arcball, Controller::RollingBall] {
+        h.key_press(egui::Key::Home);
+        h.run();
+        h.state_mut().state_mut().controls.controller = controller;
+        h.state_mut().state_mut().controls.momentum = false;
+        let path: Vec<Pos2> = (1..=6).map(|i| view(4.0 * i as f32, 0.0)).collect();
+        drag(
+            &mut h,
+            view(0.0, 0.0),
+            &path,
+            true,
+            Modifiers::SHIFT,
+            PointerButton::Primary,
+        );
+        // The turn's own angle (the larger of its two plane angles): the press need not
+        // be at the ball's very centre, where w would be the point that moves most.
+        turned.push(orientation(&h).decompose().angles[0]);
+    }
+    let (arc, roll) = (turned[0], turned[1]);
+    assert!(arc > 0.05, "the arcball turned w by {arc} rad");
+    assert!(
+        (roll / arc - 1.0).abs() < 0.03,
+        "the same drag: arcball {arc} rad, rolling ball {roll} rad"
+    );
+}
+
 #[test]
 fn keys_undo_redo_home_and_help() {
     let Some(mut h) = harness("keys_undo_redo_home_and_help") else {
         return;
     };
     let start = h.state().state().pose();
-    h.key_press(egui::Key::E);
+    h.key_press(egui::Key::D);
     h.run();
     let stepped = h.state().state().pose();
     let r = orientation(&h);
     let d = r.decompose();
     assert!(
         (d.angles[0] - 5f64.to_radians()).abs() < 1e-9,
-        "E turns 5° in xw"
+        "D turns 5° in xw"
     );
     assert!(
         (r.rotate(DVec4::X).w - 5f64.to_radians().sin()).abs() < 1e-12,

@@ -93,8 +93,8 @@ fn author_play_scrub_undo_and_export_a_gif() {
     h.run();
     assert_eq!(h.state().state().animation.keyframes.len(), 1);
     assert_eq!(h.state().timeline().view.playhead, 1.0);
-    // Turn 30° in xw (E steps 5°), then key 2 with the button.
-    turn(&mut h, egui::Key::E, 6);
+    // Turn 30° in xw (D steps 5°, x toward w), then key 2 with the button.
+    turn(&mut h, egui::Key::D, 6);
     let k1 = h.state().state().orientation();
     let want = Rot4::from_plane_angle(Plane::Xw, 30f64.to_radians()).expect("plane") * k0;
     assert!(k1.approx_eq(&want, 1e-9));
