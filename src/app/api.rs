@@ -19,6 +19,12 @@ impl ViewerApp {
         &mut self.state
     }
 
+    /// The 3D view's size in pixels, as the last frame laid it out.
+    #[must_use]
+    pub fn view_px(&self) -> [u32; 2] {
+        self.window.frame_facts.view_px
+    }
+
     /// Drags, undo history and the help window.
     #[must_use]
     pub fn controls(&self) -> &Controls {

@@ -333,10 +333,7 @@ impl Controls {
                     last_step,
                     last_dt,
                 } => {
-                    // One sensitivity in every mode: the arcball turns 2 radians a
-                    // radius near its centre (Shoemake's doubling), the rolling ball
-                    // 1 radian a radius of its own, so it rolls on half the ball.
-                    let step = rolling_step(*mode, pos - *last, ball.radius / 2.0);
+                    let step = rolling_step(*mode, pos - *last, ball.radius / 2.0); // as the arcball
                     state.turn(step);
                     *last = pos;
                     if step != Rot4::IDENTITY {

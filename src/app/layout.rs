@@ -64,9 +64,14 @@ impl ViewerApp {
         egui::Panel::left("side panel")
             .frame(unfilled(ui, egui::Frame::side_top_panel))
             .resizable(true)
-            // Narrower on a small window, so the view keeps most of it.
+            // Narrower on a small window, so the view keeps most of it: at most about a
+            // third of the width there (its rows wrap), and never past the view's minimum.
             .default_size((ui.available_width() * 0.3).clamp(220.0, 340.0))
-            .max_size(room.x.max(120.0))
+            .max_size(
+                room.x
+                    .max(120.0)
+                    .min(small_window_panel(ui.available_width())),
+            )
             .show_collapsible(ui, &mut side_shown, |ui| {
                 action = crate::ui::side_panel(
                     ui,
@@ -195,4 +200,15 @@ const MIN_VIEW_POINTS: f32 = 200.0;
 /// panel cost a third of the frame, and a clear is nearly free.
 fn unfilled(ui: &egui::Ui, frame: fn(&egui::Style) -> egui::Frame) -> egui::Frame {
     frame(ui.style()).fill(egui::Color32::TRANSPARENT)
+}
+
+/// The widest the side panel may be in a window `width` points wide: about a third of a
+/// small window (900 points: 279), so the view keeps 60 % of its area; unbounded from
+/// 1100 points up.
+fn small_window_panel(width: f32) -> f32 {
+    if width < 1100.0 {
+        (width * 0.31).max(240.0)
+    } else {
+        f32::INFINITY
+    }
 }

@@ -228,7 +228,15 @@ fn mesh_field(ui: &mut egui::Ui, text: &mut String, open: &str, action: &mut Opt
             Err(e) => Err(e.to_string()),
         }
     };
-    ui.horizontal(|ui| {
+    // On a narrow panel (a small window's) the field goes under its label.
+    let row = |ui: &mut egui::Ui, add: &mut dyn FnMut(&mut egui::Ui)| {
+        if ui.available_width() < 300.0 {
+            ui.horizontal_wrapped(|ui| add(ui));
+        } else {
+            ui.horizontal(|ui| add(ui));
+        }
+    };
+    row(ui, &mut |ui: &mut egui::Ui| {
         let l = ui.label("Diagram, product or file");
         let r = ui
             .add(egui::TextEdit::singleline(text).desired_width(120.0))

@@ -5,6 +5,26 @@ use super::Action;
 use crate::control::ArcballMode;
 use crate::state::{Controller, ViewerState};
 
+/// Below this width the toolbar folds the ball's settings into a menu and shortens its
+/// buttons: 900 points then hold it in one row.
+const NARROW_POINTS: f32 = 1100.0;
+
+/// The ball's size, the rolling ball's momentum and "turn the light".
+fn ball_settings(ui: &mut egui::Ui, c: &mut crate::state::ControlSettings) {
+    let ball_tip = "The arcball's radius, as a fraction of half the view's smaller side";
+    let l = ui.label("Ball size:");
+    let id = l.id;
+    l.on_hover_text(ball_tip);
+    ui.add(egui::Slider::new(&mut c.ball_radius, 0.3..=1.5))
+        .labelled_by(id)
+        .on_hover_text(ball_tip);
+    if c.controller == Controller::RollingBall {
+        ui.checkbox(&mut c.momentum, "momentum");
+    }
+    ui.checkbox(&mut c.turn_light, "turn the light")
+        .on_hover_text("Arcball drags turn the 4D light (Style, Lighting) instead of the object");
+}
+
 /// The toolbar contents. `undo_redo` says how many steps each way exist.
 pub fn toolbar(
     ui: &mut egui::Ui,
@@ -12,6 +32,7 @@ pub fn toolbar(
     undo_redo: (usize, usize),
 ) -> Option<Action> {
     let mut action = None;
+    let narrow = ui.available_width() < NARROW_POINTS;
     ui.horizontal_wrapped(|ui| {
         let c = &mut state.controls;
         ui.selectable_value(&mut c.controller, Controller::Arcball, "Arcball")
@@ -27,7 +48,7 @@ pub fn toolbar(
         ui.separator();
         // Each label before its own control: "plain drag" had read as the ball's label.
         let drag_tip = "What a drag without modifier keys does (Help lists the modifiers)";
-        let l = ui.label("Plain drag:");
+        let l = ui.label(if narrow { "Drag:" } else { "Plain drag:" });
         let id = l.id;
         l.on_hover_text(drag_tip);
         egui::ComboBox::from_id_salt("plain drag")
@@ -41,24 +62,22 @@ pub fn toolbar(
             .labelled_by(id)
             .on_hover_text(drag_tip);
         ui.separator();
-        let ball_tip = "The arcball's radius, as a fraction of half the view's smaller side";
-        let l = ui.label("Ball size:");
-        let id = l.id;
-        l.on_hover_text(ball_tip);
-        ui.add(egui::Slider::new(&mut c.ball_radius, 0.3..=1.5))
-            .labelled_by(id)
-            .on_hover_text(ball_tip);
-        if c.controller == Controller::RollingBall {
-            ui.checkbox(&mut c.momentum, "momentum");
+        // On a narrow window the ball's settings fold into a menu, so the toolbar keeps
+        // to one row and the view its height.
+        if narrow {
+            ui.menu_button("Ball…", |ui| ball_settings(ui, c))
+                .response
+                .on_hover_text("The ball's size, momentum and whether drags turn the light");
+        } else {
+            ball_settings(ui, c);
         }
-        ui.checkbox(&mut c.turn_light, "turn the light")
-            .on_hover_text(
-                "Arcball drags turn the 4D light (Style, Lighting) instead of the object",
-            );
         ui.separator();
         let d = &mut state.display;
-        ui.toggle_value(&mut d.side_panel, "Side panel")
-            .on_hover_text("Show or hide the side panel (Tab hides or shows both panels)");
+        ui.toggle_value(
+            &mut d.side_panel,
+            if narrow { "Panel" } else { "Side panel" },
+        )
+        .on_hover_text("Show or hide the side panel (Tab hides or shows both panels)");
         ui.toggle_value(&mut d.timeline, "Timeline")
             .on_hover_text("Show or hide the timeline (Tab hides or shows both panels)");
         ui.separator();
@@ -93,7 +112,7 @@ pub fn toolbar(
             // The key, from the one bindings table: on the button where it fits the old
             // label (Frame, Snap, Help), and in every tooltip.
             let label = match (label, super::shortcut(&a)) {
-                ("Frame" | "Snap" | "Help", Some(k)) => format!("{label} ({k})"),
+                ("Frame" | "Snap" | "Help", Some(k)) if !narrow => format!("{label} ({k})"),
                 _ => label.to_owned(),
             };
             let tip = super::with_shortcut(tip, &a);

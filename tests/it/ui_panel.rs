@@ -70,7 +70,7 @@ fn a_first_start_shows_how_to_turn_in_4d_until_dismissed() {
 
 #[test]
 fn a_small_window_starts_without_the_empty_timeline_and_says_so() {
-    let Some(h) = common::ui::harness(
+    let Some(mut h) = common::ui::harness(
         "a_small_window_starts_without_the_empty_timeline_and_says_so",
         [900.0, 600.0],
     ) else {
@@ -80,6 +80,17 @@ fn a_small_window_starts_without_the_empty_timeline_and_says_so() {
         !h.state().state().display.timeline,
         "the view gets the room"
     );
+    // With the side panel open, the view keeps at least 60 % of a 900 × 600 window: the
+    // panel is at most about a third of the width, and the toolbar one row.
+    h.run();
+    let [w, h_px] = h.state().view_px();
+    let share = f64::from(w) * f64::from(h_px) / (900.0 * 600.0);
+    assert!(
+        share >= 0.6,
+        "the view is {w} × {h_px} px, {:.0} % of the window",
+        share * 100.0
+    );
+    assert!(h.state().state().display.side_panel, "with the panel shown");
     assert!(
         h.state().status().contains("timeline is hidden"),
         "{}",
