@@ -241,10 +241,11 @@ impl ViewerApp {
     /// when the saved state is unreadable: a bad settings file never stops the viewer).
     #[must_use]
     pub fn restore(storage: Option<&dyn eframe::Storage>) -> ViewerState {
-        storage
-            .and_then(|s| eframe::get_value::<ViewerState>(s, STORAGE_KEY))
-            .map(ViewerState::sanitized)
-            .unwrap_or_default()
+        // A store with nothing in it is a first start; no store (tests) the plain defaults.
+        storage.map_or_else(ViewerState::default, |s| {
+            eframe::get_value::<ViewerState>(s, STORAGE_KEY)
+                .map_or_else(ViewerState::first_start, ViewerState::sanitized)
+        })
     }
 
     /// Opens what the command line named: an existing file as a dropped one would be, else a

@@ -236,7 +236,23 @@ impl Default for ViewerState {
     }
 }
 
+/// A first start's turn, degrees in each plane of [`Plane::ALL`] at once (one generator:
+/// the nudges then read exactly these): 25° in xw and 15° in yw, so the tesseract opens as
+/// a 4D object (its far cell off-centre inside the near one) rather than a cube in a cube.
+pub const FIRST_START_TURN_DEG: [f64; 6] = [0.0, 0.0, 25.0, 0.0, 15.0, 0.0];
+
 impl ViewerState {
+    /// The state of a first start (no settings saved yet): the defaults, the object
+    /// turned by [`FIRST_START_TURN_DEG`]. Home still goes back to the identity.
+    #[must_use]
+    pub fn first_start() -> Self {
+        let mut state = Self::default();
+        if let Ok(r) = Rot4::from_plane_rates(FIRST_START_TURN_DEG.map(f64::to_radians)) {
+            state.set_orientation(r);
+        }
+        state
+    }
+
     /// The orientation.
     pub fn orientation(&self) -> Rot4 {
         self.base.rot().unwrap_or(Rot4::IDENTITY)

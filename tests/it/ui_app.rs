@@ -165,11 +165,33 @@ fn settings_persist_between_runs() {
     );
     assert_eq!(restored.view.style.edge_width, 4.0);
     assert_eq!(&restored, h.state().state());
-    // Garbage in the settings gives the defaults, not a crash.
+    // Garbage in the settings gives a first start's state, not a crash.
     storage.0.values_mut().for_each(|v| *v = "garbage(".into());
     assert_eq!(
         ViewerApp::restore(Some(&storage)),
-        hyperarc::state::ViewerState::default()
+        hyperarc::state::ViewerState::first_start()
+    );
+}
+
+/// A first start (a store with nothing saved) opens the object turned 25° in xw and 15° in
+/// yw at once, so the tesseract reads as 4D; with no store at all (tests) it is the identity.
+#[test]
+fn a_first_start_turns_the_object_a_little_in_4d() {
+    let first = ViewerApp::restore(Some(&MemoryStorage::default()));
+    let angles = first.orientation().plane_angles().map(f64::to_degrees);
+    for (got, want) in angles.iter().zip([0.0, 0.0, 25.0, 0.0, 15.0, 0.0]) {
+        assert!((got - want).abs() < 1e-9, "{angles:?}");
+    }
+    let w = first.orientation().rotate(glam::DVec4::W);
+    assert!(w.x < -0.3 && w.y < -0.1, "w leans into x and y: {w}");
+    let z = first.orientation().rotate(glam::DVec4::Z);
+    assert!(
+        (z - glam::DVec4::Z).length() < 1e-12,
+        "a turn in 4D only: z stays ({z})"
+    );
+    assert_eq!(
+        ViewerApp::restore(None).orientation(),
+        hyperarc::math::Rot4::IDENTITY
     );
 }
 
