@@ -144,6 +144,7 @@ impl ViewerApp {
             .as_ref()
             .map(|rs| rs.device.limits().max_buffer_size);
         let mut app = Self {
+            timeline: Timeline::resumed(&state),
             state,
             controls: Controls::default(),
             open: OpenMesh::default(),
@@ -152,7 +153,6 @@ impl ViewerApp {
             pointing: point::Pointing::default(),
             edits: EditBuffers::default(),
             browser: file_browser::FileBrowser::default(),
-            timeline: Timeline::default(),
             exporter: exporter::Exporter::default(),
             slice_readout: slice::SliceReadout::default(),
             pacing: pacing::Pacing::new(),

@@ -263,7 +263,7 @@ impl Persist {
         }
         let after = |written: &crate::state::ViewerState, now: &crate::state::ViewerState| {
             let mut same_but_pose = written.clone();
-            same_but_pose.base = now.base;
+            (same_but_pose.base, same_but_pose.playhead_s) = (now.base, now.playhead_s);
             if same_but_pose == *now {
                 POSE_SECONDS
             } else {

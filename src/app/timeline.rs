@@ -84,6 +84,14 @@ impl Timeline {
         (&mut self.view, plot)
     }
 
+    /// The timeline of a start: the playhead where the saved state left it.
+    #[must_use]
+    pub fn resumed(state: &ViewerState) -> Self {
+        let mut timeline = Self::default();
+        timeline.view.playhead = state.playhead_s;
+        timeline
+    }
+
     /// Shows the animation at the playhead in the view.
     pub fn show_playhead(&mut self, state: &mut ViewerState) {
         let t = self.view.playhead;
@@ -136,6 +144,8 @@ impl Timeline {
 
     /// Advances playback by `dt` seconds of wall time. Returns true while playing.
     pub fn advance(&mut self, state: &mut ViewerState, dt: f64) -> bool {
+        // The state keeps the playhead for the next start (see `resumed`).
+        state.playhead_s = self.view.playhead;
         if !self.view.playing || !dt.is_finite() {
             return false;
         }

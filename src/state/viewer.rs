@@ -195,6 +195,9 @@ pub struct ViewerState {
     pub animation: crate::anim::Animation,
     /// The path in the animation file field.
     pub animation_path: String,
+    /// Where the timeline's playhead is, in seconds: kept, so that after a restart the
+    /// playhead is where it was, with the orientation it showed.
+    pub playhead_s: f64,
     /// The style preset in use (its style, as edited, is `view.style`).
     pub preset: StylePreset,
     /// The user's style under each other preset they have used, kept for switching back.
@@ -226,6 +229,7 @@ impl Default for ViewerState {
             recent: Vec::new(),
             animation: crate::anim::Animation::default(),
             animation_path: "animation.json".into(),
+            playhead_s: 0.0,
             preset: StylePreset::Translucent,
             kept_styles: Vec::new(),
             preset_before_surface: None,
@@ -415,6 +419,13 @@ impl ViewerState {
         if self.animation.validate().is_err() {
             self.animation = crate::anim::Animation::default();
         }
+        // On the animation's span; none, or a bad number, is the start.
+        let (start, end) = (self.animation.start(), self.animation.end());
+        self.playhead_s = if self.playhead_s.is_finite() && !self.animation.keyframes.is_empty() {
+            self.playhead_s.clamp(start, end.max(start))
+        } else {
+            0.0
+        };
         self
     }
 }

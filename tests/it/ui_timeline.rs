@@ -427,3 +427,42 @@ fn a_dropped_animation_file_opens_on_the_timeline() {
     let k0 = want.keyframes[0].rot().expect("rot");
     assert!(h.state().state().orientation().approx_eq(&k0, 1e-9));
 }
+
+/// After a restart the playhead is where it was, with the orientation it showed: the
+/// settings keep it, and a new app built on them resumes there.
+#[test]
+fn a_restart_keeps_the_playhead_with_its_orientation() {
+    let Some(mut h) = harness("a_restart_keeps_the_playhead_with_its_orientation") else {
+        return;
+    };
+    h.key_press(egui::Key::K);
+    h.run();
+    turn(&mut h, egui::Key::D, 6);
+    h.key_press(egui::Key::K);
+    h.run();
+    h.state_mut()
+        .apply(Action::Timeline(TimelineAction::Scrub(0.5)));
+    h.run();
+    assert_eq!(h.state().state().playhead_s, 0.5);
+    let halfway = h.state().state().orientation();
+    let want = Rot4::from_plane_angle(Plane::Xw, 15f64.to_radians()).expect("plane");
+    assert!(halfway.approx_eq(&want, 1e-9), "0.5 s shows 15° of the 30°");
+    let dir = tmp("restart");
+    std::fs::create_dir_all(&dir).expect("dir");
+    let json = serde_json::to_vec(h.state().state()).expect("state as JSON");
+    std::fs::write(dir.join("settings.json"), json).expect("settings written");
+    let mut again = egui_kittest::Harness::builder()
+        .with_size([1280.0, 800.0])
+        .wgpu()
+        .build_eframe(|cc| ViewerApp::with_storage(cc, 1, Some(dir.clone())));
+    again.run();
+    assert_eq!(again.state().timeline().view.playhead, 0.5);
+    assert!(
+        again
+            .state()
+            .state()
+            .orientation()
+            .approx_eq(&halfway, 1e-12)
+    );
+    let _ = std::fs::remove_dir_all(&dir);
+}
