@@ -263,7 +263,17 @@ fn fs_edge(in: EdgeOut) -> @location(0) vec4<f32> {
     // Coverage of the pixel by a line of the given half width, with a 1 px ramp; lines
     // thinner than a pixel fade instead of aliasing.
     let coverage = clamp(in.half_width + 0.5 - abs(in.across), 0.0, 1.0) * min(2.0 * in.half_width, 1.0);
-    return vec4<f32>(in.color.rgb, in.color.a * coverage);
+    return vec4<f32>(in.color.rgb, in.color.a * coverage * edge_eye_fade(in.w4));
+}
+
+// Toward the 4D eye an edge fades out rather than stopping in mid-air where it is
+// clipped (the arcs of stereographic near the pole): over the last stretch before the
+// clip, where the projection's denominator 1 − k w falls from 1.5 eye margins to one
+// (magnified 13 to 20 times stereographically), off screen at most zooms. The twin of
+// `scene::curve::edge_eye_fade`.
+fn edge_eye_fade(w: f32) -> f32 {
+    let m = frame.eye_margin;
+    return select(smoothstep(m, 1.5 * m, 1.0 - frame.k * w), 1.0, frame.k <= 0.0);
 }
 
 // ---------------------------------------------------------------- vertices

@@ -172,6 +172,20 @@ pub fn eye_fade(w: f32, k: f32) -> f32 {
     1.0 - t * t * (3.0 - 2.0 * t)
 }
 
+/// How much of an edge's colour is left at 4D depth `w` (projection factor `k`): 1 until
+/// the projection's denominator 1 − k w falls to 1.5 eye margins, 0 at the eye's limit
+/// (one margin), smoothly between, so an arc running toward the eye fades out instead of
+/// stopping where it is clipped. The twin of the shader's `edge_eye_fade`.
+#[must_use]
+pub fn edge_eye_fade(w: f32, k: f32) -> f32 {
+    if k <= 0.0 {
+        return 1.0;
+    }
+    let m = super::EYE_MARGIN;
+    let t = ((1.0 - k * w - m) / (0.5 * m)).clamp(0.0, 1.0);
+    t * t * (3.0 - 2.0 * t)
+}
+
 /// A mesh as the projection draws it, in view3 (the 3D space before the camera).
 #[derive(Clone, Debug, PartialEq)]
 pub struct ProjectedModel {

@@ -283,7 +283,7 @@ fn geometry_behind_the_4d_eye_is_clipped_not_inverted() {
 }
 
 #[test]
-fn an_edge_reaching_past_the_eye_stops_where_the_clip_says() {
+fn an_edge_reaching_past_the_eye_fades_out_and_stops_where_the_clip_says() {
     // One edge on the unit sphere, from a = (0.6, 0, 0, −0.8) to b near the pole, seen
     // stereographically (k = 1) through an orthographic 3D camera wide enough to show where
     // b itself would project (x ≈ 14). Both ends lie on the sphere, so the edge is drawn as
@@ -296,7 +296,7 @@ fn an_edge_reaching_past_the_eye_stops_where_the_clip_says() {
     let b = Vec4::new((1.0f32 - 0.99 * 0.99).sqrt(), 0.0, 0.0, 0.99);
     let edge = Mesh4::new("edge", vec![a, b], vec![[0, 1]], Vec::new(), Vec::new()).expect("mesh");
     let Some(r) = renderer(
-        "an_edge_reaching_past_the_eye_stops_where_the_clip_says",
+        "an_edge_reaching_past_the_eye_fades_out_and_stops_where_the_clip_says",
         &edge,
     ) else {
         return;
@@ -326,23 +326,43 @@ fn an_edge_reaching_past_the_eye_stops_where_the_clip_says() {
         x_b > x_cut + 60.0 && x_b < W as f32 - 10.0,
         "b would show: {x_cut} vs {x_b}"
     );
-    let lit_columns: Vec<u32> = (0..W)
-        .filter(|&x| {
-            (0..H).any(|y| {
+    // The brightest channel in a column.
+    let column = |x: u32| {
+        (0..H)
+            .flat_map(|y| {
                 let i = ((y * W + x) * 4) as usize;
-                img[i..i + 3].iter().any(|&c| c > 60)
+                img[i..i + 3].to_vec()
             })
-        })
-        .collect();
+            .max()
+            .unwrap_or(0)
+    };
+    let lit_columns: Vec<u32> = (0..W).filter(|&x| column(x) > 20).collect();
     let (first, last) = (
         lit_columns[0] as f32,
         *lit_columns.last().expect("lit") as f32,
     );
     assert!((first - x_a).abs() < 4.0, "starts at a: {first} vs {x_a}");
     assert!(
-        (last - x_cut).abs() < 4.0,
-        "ends at the clip: {last} vs {x_cut} (b at {x_b})"
+        last < x_cut + 4.0,
+        "nothing past the clip: {last} vs {x_cut} (b at {x_b})"
     );
+    // Toward the eye the arc fades out, from where 1 − w is 1.5 eye margins (w = 0.925)
+    // to the clip, rather than stopping in mid-air: bright before the fade, dim close to
+    // the clip.
+    let at_w = |w: f32| px((1.0 - w * w).sqrt() / (1.0 - w)).round() as u32;
+    let (before, near) = (column(at_w(0.9)), column(at_w(limit - 0.006)));
+    assert!(before > 60, "bright before the fade: {before}");
+    assert!(
+        u32::from(near) * 3 < u32::from(before),
+        "faded near the clip: {near} vs {before}"
+    );
+    // As the CPU twin says: 1 − w = 0.056 there, 1.12 margins, so some 15 % of the colour.
+    let left = hyperarc::scene::curve::edge_eye_fade(limit - 0.006, 1.0);
+    assert!((0.12..0.17).contains(&left), "{left}");
+    assert!(f32::from(near) < f32::from(before) * (left + 0.1));
+    assert_eq!(hyperarc::scene::curve::edge_eye_fade(0.92, 1.0), 1.0);
+    assert!(hyperarc::scene::curve::edge_eye_fade(limit, 1.0) < 1e-6);
+    assert_eq!(hyperarc::scene::curve::edge_eye_fade(5.0, 0.0), 1.0);
 }
 
 #[test]
