@@ -132,11 +132,29 @@ pub fn style_ui(ui: &mut egui::Ui, style: &mut Style, cell_types: &[String]) {
         ui.add(egui::Slider::new(vertex_size, 1.0..=30.0).text("size px"))
             .on_hover_text("Dot diameter on screen, in pixels");
     });
-    ui.checkbox(curved, "Curved edges in stereographic")
-        .on_hover_text(
-            "Draw each edge as the image of its great-circle arc, and faces as spherical \
-             patches, for meshes on a sphere; off, straight chords between the vertices",
+    // Solid cells are each drawn as a flat 3D solid, so nothing of them can bend: the box
+    // says so where the user looks, greyed with the reason, beside the one-click way out.
+    let curve_tip = "Draw each edge as the image of its great-circle arc, and faces as spherical \
+                     patches, for meshes on a sphere; off, straight chords between the vertices";
+    ui.horizontal_wrapped(|ui| {
+        ui.add_enabled(
+            !*solid,
+            egui::Checkbox::new(curved, "Curved edges in stereographic"),
+        )
+        .on_hover_text(curve_tip)
+        .on_disabled_hover_text(
+            "Not with solid cells: each cell is drawn as its own flat 3D solid, so its edges \
+             stay straight. Turn Solid cells off to draw curved edges and faces",
         );
+        if *solid
+            && ui
+                .small_button("Curve instead of solid")
+                .on_hover_text("Turn Solid cells off and Curved edges on")
+                .clicked()
+        {
+            (*solid, *curved) = (false, true);
+        }
+    });
     ui.checkbox(solid, "Solid cells").on_hover_text(
         "Cells opaque with a depth test: with shrink and back-cell culling, the solid view",
     );

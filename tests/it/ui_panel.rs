@@ -107,3 +107,33 @@ fn a_small_window_starts_without_the_empty_timeline_and_says_so() {
         "a big window keeps it"
     );
 }
+
+/// Solid cells cannot bend: "Curved edges" is greyed out with its reason while they are
+/// on, and one click next to it turns them off and curved edges on.
+#[test]
+fn curved_edges_under_solid_cells_say_why_and_offer_the_fix() {
+    let Some(mut h) = common::ui::harness(
+        "curved_edges_under_solid_cells_say_why_and_offer_the_fix",
+        [1280.0, 800.0],
+    ) else {
+        return;
+    };
+    common::ui::open_section(&mut h, "Style");
+    h.state_mut().state_mut().view.style.solid = true;
+    h.run();
+    let boxed = h.get_by_label("Curved edges in stereographic");
+    assert!(
+        boxed.accesskit_node().is_disabled(),
+        "greyed under solid cells"
+    );
+    h.get_by_label("Curve instead of solid").click_accesskit();
+    h.run();
+    let style = &h.state().state().view.style;
+    assert!(!style.solid && style.curved, "solid off, curved on");
+    assert!(
+        !h.get_by_label("Curved edges in stereographic")
+            .accesskit_node()
+            .is_disabled()
+    );
+    assert!(h.query_by_label("Curve instead of solid").is_none());
+}
