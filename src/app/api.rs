@@ -25,6 +25,12 @@ impl ViewerApp {
         self.window.frame_facts.view_px
     }
 
+    /// What the pointer is over in the view and outlined (the hover highlight).
+    #[must_use]
+    pub fn hovered(&self) -> Option<crate::scene::pick::Element> {
+        self.pointing.hovered()
+    }
+
     /// Drags, undo history and the help window.
     #[must_use]
     pub fn controls(&self) -> &Controls {

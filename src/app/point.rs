@@ -1,6 +1,6 @@
 //! A click on the view: what is under the pointer (the CPU pick of `scene::pick`) is said
 //! in the status bar; with Ctrl it is brought to the 4D eye by the shortest turn, animated
-//! and one undo step.
+//! and one undo step. Moving over the view outlines what a click would pick.
 
 use super::ViewerApp;
 use super::view::ViewClick;
@@ -11,6 +11,8 @@ use crate::state::Message;
 #[derive(Debug, Default)]
 pub struct Pointing {
     picked: Option<(Element, String)>,
+    /// What is under the pointer while it moves over the view, outlined.
+    hovered: Option<Element>,
     /// The index *View from* brings next, per kind (cell, face, edge, vertex).
     next: [usize; 4],
 }
@@ -26,9 +28,15 @@ impl Pointing {
         }
     }
 
+    /// What the pointer is over and outlined, if anything.
+    #[must_use]
+    pub fn hovered(&self) -> Option<Element> {
+        self.hovered
+    }
+
     /// Another mesh: its elements are not these.
     pub fn forget(&mut self) {
-        self.picked = None;
+        (self.picked, self.hovered) = (None, None);
         self.next = [0; 4];
     }
 }
@@ -36,6 +44,10 @@ impl Pointing {
 impl ViewerApp {
     /// Names what the click is on, or with Ctrl turns it to the eye.
     pub(super) fn point_at(&mut self, click: ViewClick) {
+        if !click.clicked {
+            self.pointing.hovered = self.hovered_at(click);
+            return;
+        }
         let mode = self.state.view.slice.mode;
         let retina = mode == crate::scene::ViewMode::Retina;
         if !(mode == crate::scene::ViewMode::Projection || retina)
@@ -77,6 +89,61 @@ impl ViewerApp {
         self.bring_to_eye(e);
     }
 
+    /// What the pointer is over, where the outline can show it: the projection, without a
+    /// stereo pair.
+    fn hovered_at(&self, at: ViewClick) -> Option<Element> {
+        let plain = self.state.view.slice.mode == crate::scene::ViewMode::Projection
+            && self.state.display.stereo == crate::scene::stereo::StereoMode::Off;
+        let mesh = self.open.shown();
+        let rot = self.state.orientation();
+        plain.then(|| pick::pick(mesh, &rot, &self.state.view, at.size_px, at.ppp, at.at_px))?
+    }
+
+    /// Outlines what the pointer is over, above the view, until it leaves the view or a
+    /// button goes down.
+    fn hover_outline(&mut self, ctx: &egui::Context, view: egui::Rect) {
+        let over = ctx.pointer_hover_pos().is_some_and(|p| view.contains(p));
+        if !over || ctx.input(|i| i.pointer.any_down()) {
+            self.pointing.hovered = None;
+        }
+        let Some(e) = self.pointing.hovered else {
+            return;
+        };
+        let ppp = ctx.pixels_per_point();
+        let size = [view.width(), view.height()].map(|v| (v * ppp).round() as u32);
+        let style = &self.state.view.style;
+        let curvature = if style.curved && self.open.shown_on_sphere() {
+            crate::scene::curve::curvature(&self.state.view.projection)
+        } else {
+            0.0
+        };
+        let rot = self.state.orientation();
+        let lines = crate::scene::outline::outline(
+            self.open.shown(),
+            &rot,
+            &self.state.view,
+            size,
+            e,
+            curvature,
+        );
+        let painter = ctx.layer_painter(egui::LayerId::new(
+            egui::Order::Middle,
+            egui::Id::unique("hover outline"),
+        ));
+        let at = |p: glam::Vec2| view.min + egui::vec2(p.x, p.y) / ppp;
+        let stroke = egui::Stroke::new(2.0, egui::Color32::from_rgb(110, 240, 255));
+        for line in lines {
+            if let [p] = line[..] {
+                painter.circle_stroke(at(p), 0.5 * style.vertex_size + 4.0, stroke);
+            } else {
+                painter.add(egui::Shape::line(
+                    line.into_iter().map(at).collect(),
+                    stroke,
+                ));
+            }
+        }
+    }
+
     /// Glides `e` to the 4D eye, as one undo step.
     fn bring_to_eye(&mut self, e: Element) {
         let mesh = std::sync::Arc::clone(self.open.shown());
@@ -100,6 +167,7 @@ impl ViewerApp {
 impl ViewerApp {
     /// The picked element's card over the view, and what it asks for.
     pub(super) fn element_card(&mut self, ctx: &egui::Context, view: egui::Rect) {
+        self.hover_outline(ctx, view);
         let Some((e, facts)) = self.pointing.picked.clone() else {
             return;
         };

@@ -145,9 +145,11 @@ pub struct ViewClick {
     pub ppp: f32,
     /// Ctrl (Cmd) was held: bring what is there to the 4D eye.
     pub command: bool,
+    /// A click; false: the pointer only moved over the view (to highlight what is there).
+    pub clicked: bool,
 }
 
-/// The 3D view filling the given ui; returns a click on it, if there was one.
+/// The 3D view filling the given ui; returns a click on it, or the pointer moving over it.
 pub fn scene_view(
     ui: &mut egui::Ui,
     state: &mut ViewerState,
@@ -181,16 +183,20 @@ pub fn scene_view(
         // Minimised or squeezed to nothing: there is nothing to draw into.
         return None;
     }
-    let click = response
-        .clicked()
-        .then(|| response.interact_pointer_pos())
-        .flatten()
-        .map(|pos| ViewClick {
-            at_px: glam::Vec2::new((pos.x - rect.min.x) * ppp, (pos.y - rect.min.y) * ppp),
-            size_px,
-            ppp,
-            command: ui.input(|i| i.modifiers.command),
-        });
+    // A click, or else the pointer moving over the view with no button down (hover).
+    let moving = ui.input(|i| i.pointer.delta() != egui::Vec2::ZERO && !i.pointer.any_down());
+    let click = if response.clicked() {
+        response.interact_pointer_pos().map(|p| (p, true))
+    } else {
+        response.hover_pos().filter(|_| moving).map(|p| (p, false))
+    }
+    .map(|(pos, clicked)| ViewClick {
+        at_px: glam::Vec2::new((pos.x - rect.min.x) * ppp, (pos.y - rect.min.y) * ppp),
+        size_px,
+        ppp,
+        command: ui.input(|i| i.modifiers.command),
+        clicked,
+    });
     let rot = state.orientation();
     let view = &state.view;
     let trace = view.slice.trace;

@@ -14,6 +14,7 @@ mod mesh_source;
 pub mod model3;
 mod names;
 pub mod net;
+pub mod outline;
 mod palette;
 pub mod pick;
 mod preset;

@@ -456,3 +456,49 @@ fn hidden_and_highlighted_cells_are_drawn_so_and_saved_in_the_scene() {
     let back = hyperarc::scene::Scene::from_json(&text).expect("a scene");
     assert_eq!(back.style.marks, scene.style.marks);
 }
+
+/// The hover outline lies where the test's own projection puts the element: a vertex at
+/// its pixel, an edge from end to end, a cell as every side of its faces (a cube: 12).
+#[test]
+fn the_hover_outline_is_drawn_where_the_element_is() {
+    use hyperarc::scene::outline::outline;
+    let m = mesh::tesseract();
+    let rot = generic();
+    let scene = framed_scene(&m, &rot);
+    let view = scene.view();
+    let near = |a: Vec2, b: Vec2| (a - b).length() < 0.01;
+    for (i, &v) in m.vertices().iter().enumerate() {
+        let lines = outline(&m, &rot, &view, [W, H], Element::Vertex(i), 0.0);
+        assert_eq!(lines.len(), 1);
+        assert!(
+            near(lines[0][0], pixel_of(&scene, &m, &rot, v)),
+            "vertex {i}"
+        );
+    }
+    for (i, &[a, b]) in m.edges().iter().enumerate() {
+        let lines = outline(&m, &rot, &view, [W, H], Element::Edge(i), 0.0);
+        let (pa, pb) = (
+            pixel_of(&scene, &m, &rot, m.vertices()[a as usize]),
+            pixel_of(&scene, &m, &rot, m.vertices()[b as usize]),
+        );
+        assert_eq!(lines.len(), 1);
+        assert_eq!(lines[0].len(), 2, "straight: one segment");
+        assert!(near(lines[0][0], pa) && near(lines[0][1], pb), "edge {i}");
+    }
+    let cell = outline(&m, &rot, &view, [W, H], Element::Cell(3), 0.0);
+    assert_eq!(cell.len(), 12, "a cube's twelve sides");
+    // Curved, an edge is a polyline from the same ends through more points.
+    let curved = outline(&m, &rot, &view, [W, H], Element::Edge(0), 1.0);
+    assert!(curved[0].len() > 2);
+    let [a, b] = m.edges()[0];
+    assert!(near(
+        curved[0][0],
+        pixel_of(&scene, &m, &rot, m.vertices()[a as usize])
+    ));
+    assert!(near(
+        *curved[0].last().expect("points"),
+        pixel_of(&scene, &m, &rot, m.vertices()[b as usize])
+    ));
+    // A bad element outlines nothing.
+    assert!(outline(&m, &rot, &view, [W, H], Element::Cell(8), 0.0).is_empty());
+}

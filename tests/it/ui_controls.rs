@@ -947,6 +947,36 @@ fn the_space_mouse_turns_the_view_as_one_undo_step() {
 
 /// A click names what is under the pointer; Ctrl+click turns it to the 4D eye, animated,
 /// as one undo step.
+/// Moving over the view outlines what a click there would pick: the same element the
+/// click then names; leaving the view, or pressing a button, drops the outline.
+#[test]
+fn hovering_outlines_what_a_click_would_pick() {
+    let Some(mut h) = harness("hovering_outlines_what_a_click_would_pick") else {
+        return;
+    };
+    assert_eq!(h.state().hovered(), None);
+    let at = view(12.0, 9.0);
+    h.hover_at(at - egui::vec2(3.0, 0.0));
+    h.run();
+    h.hover_at(at);
+    h.run();
+    let hovered = h.state().hovered().expect("something under the pointer");
+    button(&h, at, PointerButton::Primary, true, Modifiers::NONE);
+    button(&h, at, PointerButton::Primary, false, Modifiers::NONE);
+    h.run();
+    let said = h.state().status().to_owned();
+    assert!(
+        said.starts_with(&format!("{} {}", hovered.kind(), hovered.index())),
+        "the click names what was outlined ({hovered:?}): {said}"
+    );
+    h.hover_at(view(12.0, 9.0) + egui::vec2(1.0, 1.0));
+    h.run();
+    assert!(h.state().hovered().is_some());
+    h.hover_at(pos2(40.0, 300.0));
+    h.run();
+    assert_eq!(h.state().hovered(), None, "off the view: no outline");
+}
+
 #[test]
 fn a_click_names_the_cell_and_ctrl_click_brings_it_to_the_eye() {
     let Some(mut h) = harness("a_click_names_the_cell_and_ctrl_click_brings_it_to_the_eye") else {
