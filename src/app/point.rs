@@ -48,13 +48,14 @@ impl ViewerApp {
             self.pointing.hovered = self.hovered_at(click);
             return;
         }
+        use crate::scene::ViewMode;
         let mode = self.state.view.slice.mode;
-        let retina = mode == crate::scene::ViewMode::Retina;
-        if !(mode == crate::scene::ViewMode::Projection || retina)
-            || self.state.display.stereo != crate::scene::stereo::StereoMode::Off
+        let retina = mode == ViewMode::Retina;
+        if self.state.display.stereo != crate::scene::stereo::StereoMode::Off
+            && mode != ViewMode::Slice
         {
             self.messages.say(Message::info(
-                "Pointing works in the projection and the retina, for now (not the slice or \
+                "Pointing works in the projection, the slice and the retina, for now (not in \
                  a stereo pair).",
             ));
             return;
@@ -62,7 +63,23 @@ impl ViewerApp {
         let mesh = std::sync::Arc::clone(self.open.shown());
         let rot = self.state.orientation();
         let view = &self.state.view;
-        let picked = if retina {
+        // Both: the left pane is the projection, the right the slice.
+        let half = click.size_px[0] / 2;
+        let in_slice =
+            mode == ViewMode::Slice || (mode == ViewMode::Both && click.at_px.x >= half as f32);
+        let click = if mode == ViewMode::Both {
+            let x = if in_slice { half as f32 } else { 0.0 };
+            ViewClick {
+                at_px: click.at_px - glam::Vec2::new(x, 0.0),
+                size_px: [half.max(1), click.size_px[1]],
+                ..click
+            }
+        } else {
+            click
+        };
+        let picked = if in_slice {
+            crate::scene::pick_slice::pick_slice(&mesh, &rot, view, click.size_px, click.at_px)
+        } else if retina {
             // The cell the volume shows there: the first layer along the pixel's ray.
             let twin = crate::scene::retina::RetinaTwin::new(&mesh, &rot, &view.projection);
             let layering = crate::scene::retina::Layering::facing(

@@ -17,6 +17,7 @@ pub mod net;
 pub mod outline;
 mod palette;
 pub mod pick;
+pub mod pick_slice;
 mod preset;
 pub mod preview;
 mod projection;

@@ -502,3 +502,76 @@ fn the_hover_outline_is_drawn_where_the_element_is() {
     // A bad element outlines nothing.
     assert!(outline(&m, &rot, &view, [W, H], Element::Cell(8), 0.0).is_empty());
 }
+
+/// In the slice view a section face names its cell: the CPU pick agrees with the GPU's
+/// slice picture on what is drawn, and the cell it names is cut by the hyperplane and
+/// faces the camera there.
+#[test]
+fn the_slice_pick_agrees_with_the_gpu_slice_picture() {
+    use hyperarc::scene::ViewMode;
+    use hyperarc::scene::pick_slice::pick_slice;
+    for name in ["tesseract", "24-cell", "x3o3x3o"] {
+        let m = mesh::builtin(name).expect("mesh");
+        let Some(r) = common::gpu::gpu_or_skip("the_slice_pick_agrees_with_the_gpu_slice_picture")
+            .map(|_| HeadlessRender::new(false, &m).expect("renderer"))
+        else {
+            return;
+        };
+        let rot = generic();
+        let mut scene = framed_scene(&m, &rot);
+        scene.slice.mode = ViewMode::Slice;
+        scene.slice.offset = 0.1;
+        let view = scene.view();
+        let rgba = r.render(&view, &rot, [W, H]).expect("render");
+        let bg = scene.style.background.map(|c| (c * 255.0).round() as i32);
+        let drawn = |x: u32, y: u32| {
+            let i = 4 * (y * W + x) as usize;
+            (0..3).any(|c| (i32::from(rgba[i + c]) - bg[c]).abs() > 12)
+        };
+        let (mut judged, mut wrong, mut named) = (0, 0, std::collections::BTreeSet::new());
+        for y in (4..H - 4).step_by(5) {
+            for x in (4..W - 4).step_by(5) {
+                let here = drawn(x, y);
+                let uniform = (x - 2..=x + 2).all(|a| (y - 2..=y + 2).all(|b| drawn(a, b) == here));
+                if !uniform {
+                    continue;
+                }
+                judged += 1;
+                let hit = pick_slice(
+                    &m,
+                    &rot,
+                    &view,
+                    [W, H],
+                    Vec2::new(x as f32 + 0.5, y as f32 + 0.5),
+                );
+                if hit.is_some() != here {
+                    wrong += 1;
+                }
+                if let Some(Element::Cell(c)) = hit {
+                    named.insert(c);
+                }
+            }
+        }
+        assert!(judged > 500, "{name}: {judged} pixels judged");
+        assert!(
+            wrong * 100 <= judged,
+            "{name}: the slice pick and picture disagree on {wrong} of {judged} pixels"
+        );
+        // Each named cell straddles the hyperplane w = 0.1 after the turn (computed here).
+        assert!(named.len() >= 2, "{name}: {named:?}");
+        for &c in &named {
+            let ws: Vec<f32> = m.cells()[c]
+                .iter()
+                .flat_map(|&f| m.faces()[f as usize].iter())
+                .map(|&v| {
+                    rot.rotate_f32(m.vertices()[v as usize] / m.circumradius())
+                        .w
+                })
+                .collect();
+            let (lo, hi) = ws
+                .iter()
+                .fold((f32::MAX, f32::MIN), |(a, b), &w| (a.min(w), b.max(w)));
+            assert!(lo < 0.1 && hi > 0.1, "{name}: cell {c} is cut ({lo}..{hi})");
+        }
+    }
+}

@@ -947,6 +947,46 @@ fn the_space_mouse_turns_the_view_as_one_undo_step() {
 
 /// A click names what is under the pointer; Ctrl+click turns it to the 4D eye, animated,
 /// as one undo step.
+/// In the slice view, and in Both's slice pane, a click names the cell whose section face
+/// is there: a cell the hyperplane cuts.
+#[test]
+fn a_click_in_the_slice_names_the_cut_cell() {
+    let Some(mut h) = harness("a_click_in_the_slice_names_the_cut_cell") else {
+        return;
+    };
+    let cut = |h: &Harness<'_, ViewerApp>, c: usize| {
+        let m = h.state().mesh();
+        let ws: Vec<f32> = m.cells()[c]
+            .iter()
+            .flat_map(|&f| m.faces()[f as usize].iter())
+            .map(|&v| m.vertices()[v as usize].w / m.circumradius())
+            .collect();
+        let h0 = h.state().state().view.slice.offset;
+        ws.iter().any(|&w| w < h0) && ws.iter().any(|&w| w > h0)
+    };
+    for (mode, dx) in [
+        (hyperarc::scene::ViewMode::Slice, 12.0),
+        (hyperarc::scene::ViewMode::Both, 230.0),
+    ] {
+        h.state_mut().state_mut().view.slice.mode = mode;
+        h.state_mut().state_mut().view.slice.offset = 0.2;
+        h.run();
+        let at = view(dx, 9.0);
+        h.hover_at(at);
+        h.run();
+        button(&h, at, PointerButton::Primary, true, Modifiers::NONE);
+        button(&h, at, PointerButton::Primary, false, Modifiers::NONE);
+        h.run();
+        let said = h.state().status().to_owned();
+        let cell: usize = said
+            .strip_prefix("cell ")
+            .and_then(|r| r.split(',').next())
+            .and_then(|n| n.parse().ok())
+            .unwrap_or_else(|| panic!("{mode:?}: a cell named: {said}"));
+        assert!(cut(&h, cell), "{mode:?}: cell {cell} is cut by w = 0.2");
+    }
+}
+
 /// Moving over the view outlines what a click there would pick: the same element the
 /// click then names; leaving the view, or pressing a button, drops the outline.
 #[test]
