@@ -553,6 +553,10 @@ struct Crossing {
     a: vec4<f32>,
     b: vec4<f32>,
     found: bool,
+    // The radius the curved face has at a and at b (its corners' radii, interpolated as
+    // `face_point` does): where a curved trace sits.
+    ra: f32,
+    rb: f32,
 }
 
 fn triangle_crossing(a: vec4<f32>, b: vec4<f32>, c: vec4<f32>) -> Crossing {
@@ -579,7 +583,23 @@ fn triangle_crossing(a: vec4<f32>, b: vec4<f32>, c: vec4<f32>) -> Crossing {
     }
     out.a = cross_point(lone, p);
     out.b = cross_point(lone, q);
+    let h_lone = h - lone.w;
+    out.ra = mix(length(lone), length(p), h_lone / (p.w - lone.w));
+    out.rb = mix(length(lone), length(q), h_lone / (q.w - lone.w));
     return out;
+}
+
+// The point at `t` of a crossing on the face as it is drawn: the flat segment's point,
+// pushed toward the sphere by the curvature as `face_point` pushes the face, so a curved
+// trace stays on the curved faces.
+fn trace_point(x: Crossing, t: f32) -> vec4<f32> {
+    let p = mix(x.a, x.b, t);
+    let r = mix(x.ra, x.rb, t);
+    let lp = length(p);
+    if lp <= 0.0 {
+        return p;
+    }
+    return p * (1.0 + (r / lp - 1.0) * frame.curvature);
 }
 
 // A face triangle's crossing segment, drawn as a thick edge: in the slice view as a 3D
@@ -596,8 +616,19 @@ fn slice_edge(vi: u32, a4: vec4<f32>, b4: vec4<f32>, c4: vec4<f32>, in_view3: bo
     }
     // The trace stands out from the projection's own edges: one colour, not the palette,
     // and magenta, away from the solid cells' orange and the depth palette's blues,
-    // greens and yellows.
-    var out = edge_quad(vi, x.a, x.b, frame.edge_color);
+    // greens and yellows. Six vertices a segment: curved, as many segments along the face
+    // as its picture needs (up to the frame's edge segments), so it bends with the faces.
+    let n = subdivisions_needed(x.a, x.b, trace_point(x, 0.5), mix(x.a, x.b, 0.5), frame.edge_segments);
+    let seg = vi / 6u;
+    if seg >= n {
+        var culled_out: EdgeOut;
+        culled_out.position = culled();
+        return culled_out;
+    }
+    let caps = vec2<f32>(select(0.0, 1.0, seg == 0u), select(0.0, 1.0, seg + 1u == n));
+    let t0 = f32(seg) / f32(n);
+    let t1 = f32(seg + 1u) / f32(n);
+    var out = edge_quad_capped(list_corner(vi), trace_point(x, t0), trace_point(x, t1), frame.edge_color, caps);
     out.color = vec4<f32>(1.0, 0.2, 0.85, 1.0);
     return out;
 }

@@ -186,7 +186,14 @@ impl Pipelines {
                 ALPHA_OVER,
             )),
             slice_edges: pipe(slice_edge("slice edges", "vs_slice_edge")),
-            slice_trace: pipe(slice_edge("slice trace", "vs_slice_trace")),
+            // A list: the trace is a polyline, six vertices a segment, when curved.
+            slice_trace: pipe(recipe(
+                "slice trace",
+                "vs_slice_trace",
+                "fs_edge",
+                TriangleList,
+                ALPHA_OVER,
+            )),
             points: pipe(recipe(
                 "points",
                 "vs_point",

@@ -568,7 +568,9 @@ impl SceneRenderer {
         pass.set_bind_group(0, &self.bind_group, &[0]);
         pass.set_vertex_buffer(0, mesh.triangles.slice(..));
         pass.set_pipeline(self.pipes_for(0).slice_trace.get());
-        pass.draw(0..4, 0..mesh.triangle_count);
+        // As many segments as the edges take (one when straight); each drops the rest.
+        let segments = self.subdivision().edge_segments.max(1);
+        pass.draw(0..6 * segments, 0..mesh.triangle_count);
     }
 
     /// The frame's pipeline layout, for pipelines that share the uniform (benchmarks).

@@ -256,3 +256,115 @@ fn a_star_polytopes_slice_is_the_cones_the_gpu_fills() {
         );
     }
 }
+
+/// In stereographic with curved edges the trace bends with the curved faces: its pixels lie
+/// on the test's own curved trace (each face's crossing pushed to the sphere as the faces
+/// are), and where that curve stands well off its chord, the chord's middle is not drawn.
+#[test]
+fn the_trace_curves_with_the_faces_in_stereographic() {
+    let m = mesh::builtin("24-cell").expect("mesh");
+    let Some(r) = renderer("the_trace_curves_with_the_faces_in_stereographic", &m) else {
+        return;
+    };
+    let mut scene = Scene::default();
+    scene.projection = scene
+        .projection
+        .with_kind(hyperarc::scene::ProjectionKind::Stereographic);
+    scene.style.curved = true;
+    scene.style.edges = false;
+    scene.style.faces = false;
+    scene.style.vertices = false;
+    scene.slice.trace = true;
+    let h = 0.55f32;
+    scene.slice.offset = h;
+    scene.camera.distance = 9.0;
+    let rot = generic();
+    let img = r.render(&scene.view(), &rot, [W, H]).expect("render");
+    let magenta = |x: i32, y: i32| {
+        if x < 0 || y < 0 || x >= W as i32 || y >= H as i32 {
+            return false;
+        }
+        let i = ((y as u32 * W + x as u32) * 4) as usize;
+        img[i] > 150 && img[i + 1] < 110 && img[i + 2] > 130
+    };
+    // The test's own trace: each face triangle's crossing with w = h, pushed from the flat
+    // triangle to the radius its corners' radii give (unit circumradius, so 1).
+    let world: Vec<Vec4> = m
+        .vertices()
+        .iter()
+        .map(|&v| rot.rotate_f32(v / m.circumradius()))
+        .collect();
+    let px = |p: Vec4| {
+        let (x, y) = common::screen::image_point(&scene, [W, H], p);
+        DVec2::new(f64::from(x), f64::from(y))
+    };
+    let mut curve: Vec<DVec2> = Vec::new();
+    let mut bends: Vec<(f64, DVec2, DVec2)> = Vec::new();
+    for f in 0..m.faces().len() {
+        let ids = &m.faces()[f];
+        for k in 1..ids.len() - 1 {
+            let t = [
+                world[ids[0] as usize],
+                world[ids[k] as usize],
+                world[ids[k + 1] as usize],
+            ];
+            let cuts: Vec<Vec4> = (0..3)
+                .filter_map(|i| {
+                    let (p, q) = (t[i], t[(i + 1) % 3]);
+                    ((p.w > h) != (q.w > h)).then(|| p.lerp(q, (h - p.w) / (q.w - p.w)))
+                })
+                .collect();
+            let [ca, cb] = cuts[..] else { continue };
+            let at = |s: f32| {
+                let flat = ca.lerp(cb, s);
+                flat / flat.length()
+            };
+            for i in 0..=32 {
+                curve.push(px(at(i as f32 / 32.0)));
+            }
+            let (mid, chord) = (px(at(0.5)), (px(ca) + px(cb)) * 0.5);
+            bends.push(((mid - chord).length(), mid, chord));
+        }
+    }
+    let mut drawn = 0;
+    // Inside the picture (at its rim the greatly magnified arcs run off it).
+    for y in 8..H as i32 - 8 {
+        for x in 8..W as i32 - 8 {
+            if magenta(x, y) {
+                drawn += 1;
+                let p = DVec2::new(f64::from(x) + 0.5, f64::from(y) + 0.5);
+                let near = curve
+                    .iter()
+                    .map(|c| (*c - p).length())
+                    .fold(f64::MAX, f64::min);
+                assert!(
+                    near < 3.0,
+                    "a trace pixel at ({x}, {y}) is {near:.1} px off the curve"
+                );
+            }
+        }
+    }
+    assert!(drawn > 200, "the trace is drawn ({drawn} pixels)");
+    // Crossings that bend visibly, whose chord's middle is clear of every part of the
+    // trace: there the straight trace would be drawn and the curved one is not.
+    let clear = |p: DVec2| curve.iter().all(|c| (*c - p).length() > 5.0);
+    let lit_near =
+        |p: DVec2| (-1..=1).any(|dy| (-1..=1).any(|dx| magenta(p.x as i32 + dx, p.y as i32 + dy)));
+    let inside =
+        |p: DVec2| p.x > 8.0 && p.y > 8.0 && p.x < f64::from(W) - 8.0 && p.y < f64::from(H) - 8.0;
+    let bent: Vec<_> = bends
+        .iter()
+        .filter(|(off, mid, chord)| *off > 6.0 && clear(*chord) && inside(*mid) && inside(*chord))
+        .collect();
+    assert!(
+        !bent.is_empty(),
+        "some crossing bends visibly, clear of the rest"
+    );
+    for (off, mid, chord) in bent {
+        assert!(
+            lit_near(*mid),
+            "the curve's middle is drawn ({off:.1} px off its chord)"
+        );
+        assert!(!lit_near(*chord), "the chord's middle is not ({off:.1} px)");
+    }
+}
