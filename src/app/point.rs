@@ -168,6 +168,10 @@ impl ViewerApp {
         match pick::turn_to_eye(&mesh, e, &rot) {
             Ok((turn, angle)) => {
                 self.controls.glide_to(&self.state, turn * rot);
+                if self.timeline.view.recording {
+                    let (st, co) = (&mut self.state, &mut self.controls);
+                    self.timeline.add_key_of(st, co, Some(turn * rot));
+                }
                 self.messages.say(Message::info(format!(
                     "Turning {} {} to the 4D eye ({angle:.1}°; Ctrl+Z turns back).",
                     e.kind(),

@@ -54,6 +54,9 @@ pub struct TimelineView {
     pub replaced_by_sweep: bool,
     /// Keys have been copied, so Paste has something to paste.
     pub can_paste: bool,
+    /// Recording: each turn to the 4D eye (Ctrl+click, *View from*, a card's button) adds a
+    /// key of where it arrives, at the playhead.
+    pub recording: bool,
 }
 
 impl Default for TimelineView {
@@ -69,6 +72,7 @@ impl Default for TimelineView {
             can_discard_recovered: false,
             replaced_by_sweep: false,
             can_paste: false,
+            recording: false,
         }
     }
 }

@@ -119,6 +119,11 @@ pub fn timeline_panel(
         {
             out.push(TimelineAction::AddKey);
         }
+        ui.toggle_value(&mut timeline.recording, "Record")
+            .on_hover_text(
+                "While on, each turn to the 4D eye (Ctrl+click, View from, a card's button) adds \
+             a key of where it arrives",
+            );
         let some = !selected.is_empty();
         for (label, action, tip) in [
             (

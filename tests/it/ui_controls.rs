@@ -987,6 +987,57 @@ fn a_click_in_the_slice_names_the_cut_cell() {
     }
 }
 
+/// While recording, a turn to the 4D eye adds a key of where it arrives; the glide still
+/// runs, and the key's orientation is the one it reaches (the cell's centre on +w).
+#[test]
+fn recording_makes_a_key_of_a_turn_to_the_eye() {
+    let Some(mut h) = harness("recording_makes_a_key_of_a_turn_to_the_eye") else {
+        return;
+    };
+    h.get_by_label("Record").click();
+    h.run();
+    assert!(h.state().timeline().view.recording);
+    let at = view(12.0, 9.0);
+    h.hover_at(at);
+    h.run();
+    h.event(Event::ModifiersChanged(Modifiers::COMMAND));
+    button(&h, at, PointerButton::Primary, true, Modifiers::COMMAND);
+    button(&h, at, PointerButton::Primary, false, Modifiers::COMMAND);
+    h.event(Event::ModifiersChanged(Modifiers::NONE));
+    h.run();
+    let said = h.state().status().to_owned();
+    let cell: usize = said
+        .strip_prefix("Turning cell ")
+        .and_then(|r| r.split(' ').next())
+        .and_then(|n| n.parse().ok())
+        .unwrap_or_else(|| panic!("a turn to the eye: {said}"));
+    for _ in 0..120 {
+        h.step();
+    }
+    h.run();
+    let keys = &h.state().state().animation.keyframes;
+    assert_eq!(keys.len(), 1, "one key recorded");
+    let arrived = orientation(&h);
+    let key = keys[0].orientation.rot().expect("a rotation");
+    assert!(
+        key.approx_eq(&arrived, 1e-6),
+        "the key is where the glide arrived"
+    );
+    // The cell's centre (the mean of its vertices, computed here) is on +w there.
+    let m = h.state().mesh();
+    let ids: std::collections::BTreeSet<u32> = m.cells()[cell]
+        .iter()
+        .flat_map(|&f| m.faces()[f as usize].iter().copied())
+        .collect();
+    let c = ids
+        .iter()
+        .map(|&v| m.vertices()[v as usize])
+        .sum::<glam::Vec4>()
+        / ids.len() as f32;
+    let on = arrived.rotate_f32(c).normalize();
+    assert!((on - glam::Vec4::W).length() < 1e-4, "centre at {on}");
+}
+
 /// Moving over the view outlines what a click there would pick: the same element the
 /// click then names; leaving the view, or pressing a button, drops the outline.
 #[test]

@@ -107,6 +107,17 @@ impl Timeline {
     /// K: adds a key at the playhead from the current view. When the playhead was at or
     /// past the end, it then moves one second on, ready for the next key.
     pub fn add_key(&mut self, state: &mut ViewerState, controls: &mut Controls) {
+        self.add_key_of(state, controls, None);
+    }
+
+    /// [`Self::add_key`] of the view turned to `orientation` (where a glide will arrive),
+    /// or of the view as it is.
+    pub fn add_key_of(
+        &mut self,
+        state: &mut ViewerState,
+        controls: &mut Controls,
+        orientation: Option<crate::math::Rot4>,
+    ) {
         let t = self.view.playhead;
         if let Some(k) = state
             .animation
@@ -120,7 +131,10 @@ impl Timeline {
             )));
             return;
         }
-        let key = Self::key_from_view(state, t);
+        let mut key = Self::key_from_view(state, t);
+        if let Some(r) = orientation {
+            key.orientation = r.into();
+        }
         let at_end = state.animation.keyframes.is_empty() || t >= state.animation.end();
         let ok = self.edit(state, controls, |a, sel| {
             let i = a.insertion_index(t);
