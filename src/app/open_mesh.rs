@@ -202,7 +202,8 @@ impl OpenMesh {
                     // An equation needs no file: built here, saying how far it is.
                     let tell = |f: f32| {
                         let thousandths = (f.clamp(0.0, 1.0) * 1000.0) as u32;
-                        reached.store(thousandths, std::sync::atomic::Ordering::Relaxed);
+                        // Slabs finish on several threads, not in order: never backward.
+                        reached.fetch_max(thousandths, std::sync::atomic::Ordering::Relaxed);
                     };
                     let built = crate::mesh::equation::build_with_progress(&worker, &tell)
                         .map(|mesh| crate::files::LoadedMesh {
