@@ -152,17 +152,33 @@ fn vs_edge(
     if STRAIGHT {
         return edge_quad(corner, a, b, base);
     }
-    let n = subdivisions_needed(a, b, edge_point(a, b, 0.5), mix(a, b, 0.5), frame.edge_segments);
-    let seg = vi / 6u;
-    if seg >= n {
+    let piece = polyline_piece(vi, subdivisions_needed(a, b, edge_point(a, b, 0.5), mix(a, b, 0.5), frame.edge_segments));
+    if !piece.drawn {
         var out: EdgeOut;
         out.position = culled();
         return out;
     }
-    let caps = vec2<f32>(select(0.0, 1.0, seg == 0u), select(0.0, 1.0, seg + 1u == n));
-    let t0 = f32(seg) / f32(n);
-    let t1 = f32(seg + 1u) / f32(n);
-    return edge_quad_capped(corner, edge_point(a, b, t0), edge_point(a, b, t1), base, caps);
+    return edge_quad_capped(corner, edge_point(a, b, piece.t0), edge_point(a, b, piece.t1), base, piece.caps);
+}
+
+// The segment of an `n`-segment polyline that vertex `vi` draws, six vertices a segment:
+// its ends' parameters (0..1 along the curve) and end caps (only at the curve's two
+// ends, so the segments do not overlap); not drawn past the last segment.
+struct PolylinePiece {
+    t0: f32,
+    t1: f32,
+    caps: vec2<f32>,
+    drawn: bool,
+}
+
+fn polyline_piece(vi: u32, n: u32) -> PolylinePiece {
+    var out: PolylinePiece;
+    let seg = vi / 6u;
+    out.drawn = seg < n;
+    out.caps = vec2<f32>(select(0.0, 1.0, seg == 0u), select(0.0, 1.0, seg + 1u == n));
+    out.t0 = f32(seg) / f32(max(n, 1u));
+    out.t1 = f32(seg + 1u) / f32(max(n, 1u));
+    return out;
 }
 
 // ---------------------------------------------------------------- cells
@@ -618,17 +634,13 @@ fn slice_edge(vi: u32, a4: vec4<f32>, b4: vec4<f32>, c4: vec4<f32>, in_view3: bo
     // and magenta, away from the solid cells' orange and the depth palette's blues,
     // greens and yellows. Six vertices a segment: curved, as many segments along the face
     // as its picture needs (up to the frame's edge segments), so it bends with the faces.
-    let n = subdivisions_needed(x.a, x.b, trace_point(x, 0.5), mix(x.a, x.b, 0.5), frame.edge_segments);
-    let seg = vi / 6u;
-    if seg >= n {
+    let piece = polyline_piece(vi, subdivisions_needed(x.a, x.b, trace_point(x, 0.5), mix(x.a, x.b, 0.5), frame.edge_segments));
+    if !piece.drawn {
         var culled_out: EdgeOut;
         culled_out.position = culled();
         return culled_out;
     }
-    let caps = vec2<f32>(select(0.0, 1.0, seg == 0u), select(0.0, 1.0, seg + 1u == n));
-    let t0 = f32(seg) / f32(n);
-    let t1 = f32(seg + 1u) / f32(n);
-    var out = edge_quad_capped(list_corner(vi), trace_point(x, t0), trace_point(x, t1), frame.edge_color, caps);
+    var out = edge_quad_capped(list_corner(vi), trace_point(x, piece.t0), trace_point(x, piece.t1), frame.edge_color, piece.caps);
     out.color = vec4<f32>(1.0, 0.2, 0.85, 1.0);
     return out;
 }

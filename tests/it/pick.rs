@@ -89,6 +89,40 @@ fn a_vertex_and_an_edge_are_picked_where_they_are_drawn() {
     assert!(checked >= 24, "{checked} of 32 edges checked");
 }
 
+/// Judges a pick against a GPU picture of `scene` on a grid of pixels (every `step`),
+/// away from the antialiased rims of what is drawn: a pixel is judged where its whole
+/// 5 × 5 neighbourhood agrees on the GPU. Returns how many were judged, on how many the
+/// pick disagrees about whether something is drawn, and what it named.
+fn judge(
+    rgba: &[u8],
+    scene: &Scene,
+    step: usize,
+    pick_at: impl Fn(Vec2) -> Option<Element>,
+) -> (usize, usize, Vec<Element>) {
+    let bg = scene.style.background.map(|c| (c * 255.0).round() as i32);
+    let drawn = |x: u32, y: u32| {
+        let i = 4 * (y * W + x) as usize;
+        (0..3).any(|c| (i32::from(rgba[i + c]) - bg[c]).abs() > 12)
+    };
+    let (mut judged, mut wrong, mut hits) = (0, 0, Vec::new());
+    for y in (4..H - 4).step_by(step) {
+        for x in (4..W - 4).step_by(step) {
+            let here = drawn(x, y);
+            let uniform = (x - 2..=x + 2).all(|a| (y - 2..=y + 2).all(|b| drawn(a, b) == here));
+            if !uniform {
+                continue;
+            }
+            judged += 1;
+            let hit = pick_at(Vec2::new(x as f32 + 0.5, y as f32 + 0.5));
+            if hit.is_some() != here {
+                wrong += 1;
+            }
+            hits.extend(hit);
+        }
+    }
+    (judged, wrong, hits)
+}
+
 #[test]
 fn the_cpu_pick_agrees_with_the_gpu_picture_on_what_is_drawn() {
     for name in ["tesseract", "24-cell", "x3o3x3o"] {
@@ -102,29 +136,9 @@ fn the_cpu_pick_agrees_with_the_gpu_picture_on_what_is_drawn() {
         let scene = framed_scene(&m, &rot);
         let view = scene.view();
         let rgba = r.render(&view, &rot, [W, H]).expect("render");
-        let bg = scene.style.background.map(|c| (c * 255.0).round() as i32);
-        let drawn = |x: u32, y: u32| {
-            let i = 4 * (y * W + x) as usize;
-            (0..3).any(|c| (i32::from(rgba[i + c]) - bg[c]).abs() > 12)
-        };
-        // Pixels on a grid, away from the antialiased rims of what is drawn: a pixel is
-        // judged where its whole 5 × 5 neighbourhood agrees on the GPU.
-        let (mut judged, mut wrong) = (0, 0);
-        for y in (4..H - 4).step_by(7) {
-            for x in (4..W - 4).step_by(7) {
-                let here = drawn(x, y);
-                let uniform = (x - 2..=x + 2).all(|a| (y - 2..=y + 2).all(|b| drawn(a, b) == here));
-                if !uniform {
-                    continue;
-                }
-                judged += 1;
-                let at = Vec2::new(x as f32 + 0.5, y as f32 + 0.5);
-                let hit = pick::pick(&m, &rot, &view, [W, H], 1.0, at);
-                if hit.is_some() != here {
-                    wrong += 1;
-                }
-            }
-        }
+        let (judged, wrong, _) = judge(&rgba, &scene, 7, |at| {
+            pick::pick(&m, &rot, &view, [W, H], 1.0, at)
+        });
         assert!(judged > 500, "{name}: {judged} pixels judged");
         assert!(
             wrong * 100 <= judged,
@@ -504,8 +518,7 @@ fn the_hover_outline_is_drawn_where_the_element_is() {
 }
 
 /// In the slice view a section face names its cell: the CPU pick agrees with the GPU's
-/// slice picture on what is drawn, and the cell it names is cut by the hyperplane and
-/// faces the camera there.
+/// slice picture on what is drawn, and every cell it names is cut by the hyperplane.
 #[test]
 fn the_slice_pick_agrees_with_the_gpu_slice_picture() {
     use hyperarc::scene::ViewMode;
@@ -523,35 +536,16 @@ fn the_slice_pick_agrees_with_the_gpu_slice_picture() {
         scene.slice.offset = 0.1;
         let view = scene.view();
         let rgba = r.render(&view, &rot, [W, H]).expect("render");
-        let bg = scene.style.background.map(|c| (c * 255.0).round() as i32);
-        let drawn = |x: u32, y: u32| {
-            let i = 4 * (y * W + x) as usize;
-            (0..3).any(|c| (i32::from(rgba[i + c]) - bg[c]).abs() > 12)
-        };
-        let (mut judged, mut wrong, mut named) = (0, 0, std::collections::BTreeSet::new());
-        for y in (4..H - 4).step_by(5) {
-            for x in (4..W - 4).step_by(5) {
-                let here = drawn(x, y);
-                let uniform = (x - 2..=x + 2).all(|a| (y - 2..=y + 2).all(|b| drawn(a, b) == here));
-                if !uniform {
-                    continue;
-                }
-                judged += 1;
-                let hit = pick_slice(
-                    &m,
-                    &rot,
-                    &view,
-                    [W, H],
-                    Vec2::new(x as f32 + 0.5, y as f32 + 0.5),
-                );
-                if hit.is_some() != here {
-                    wrong += 1;
-                }
-                if let Some(Element::Cell(c)) = hit {
-                    named.insert(c);
-                }
-            }
-        }
+        let (judged, wrong, hits) = judge(&rgba, &scene, 5, |at| {
+            pick_slice(&m, &rot, &view, [W, H], at)
+        });
+        let named: std::collections::BTreeSet<usize> = hits
+            .iter()
+            .filter_map(|e| match e {
+                Element::Cell(c) => Some(*c),
+                _ => None,
+            })
+            .collect();
         assert!(judged > 500, "{name}: {judged} pixels judged");
         assert!(
             wrong * 100 <= judged,
