@@ -488,3 +488,28 @@ fn the_panels_are_drawn_by_the_panel_painter_on_a_software_adapter() {
         "the side panel's text and widgets ({drawn} pixels)"
     );
 }
+
+/// A saved playhead out of range (negative, huge, or with no keys to play) comes back on
+/// the animation's span, never as a time the timeline cannot show.
+#[test]
+fn a_bad_saved_playhead_is_put_back_on_the_animation() {
+    use hyperarc::state::ViewerState;
+    let read = |json: &str| {
+        serde_json::from_str::<ViewerState>(json)
+            .expect("settings")
+            .sanitized()
+            .playhead_s
+    };
+    assert_eq!(read(r#"{"playhead_s": 1e308}"#), 0.0, "no keys: the start");
+    assert_eq!(read(r#"{"playhead_s": -3.0}"#), 0.0);
+    let mut with_keys = ViewerState::default();
+    with_keys.animation.keyframes = vec![
+        hyperarc::anim::Keyframe::new(0.0, hyperarc::math::Rot4::IDENTITY),
+        hyperarc::anim::Keyframe::new(2.0, rot(Plane::Xw, 30.0)),
+    ];
+    for (saved, want) in [(1e308, 2.0), (-3.0, 0.0), (1.25, 1.25)] {
+        with_keys.playhead_s = saved;
+        let json = serde_json::to_string(&with_keys).expect("json");
+        assert_eq!(read(&json), want, "saved {saved}");
+    }
+}
