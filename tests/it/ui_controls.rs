@@ -63,6 +63,15 @@ fn drag(
     h.run();
 }
 
+/// A click at `at` (press and release, no drag) with `modifiers` held, and a frame.
+fn click(h: &mut Harness<'_, ViewerApp>, at: Pos2, modifiers: Modifiers) {
+    h.event(Event::ModifiersChanged(modifiers));
+    button(h, at, PointerButton::Primary, true, modifiers);
+    button(h, at, PointerButton::Primary, false, modifiers);
+    h.event(Event::ModifiersChanged(Modifiers::NONE));
+    h.run();
+}
+
 fn orientation(h: &Harness<'_, ViewerApp>) -> hyperarc::math::Rot4 {
     h.state().state().orientation()
 }
@@ -974,9 +983,7 @@ fn a_click_in_the_slice_names_the_cut_cell() {
         let at = view(dx, 9.0);
         h.hover_at(at);
         h.run();
-        button(&h, at, PointerButton::Primary, true, Modifiers::NONE);
-        button(&h, at, PointerButton::Primary, false, Modifiers::NONE);
-        h.run();
+        click(&mut h, at, Modifiers::NONE);
         let said = h.state().status().to_owned();
         let cell: usize = said
             .strip_prefix("cell ")
@@ -1000,11 +1007,7 @@ fn recording_makes_a_key_of_a_turn_to_the_eye() {
     let at = view(12.0, 9.0);
     h.hover_at(at);
     h.run();
-    h.event(Event::ModifiersChanged(Modifiers::COMMAND));
-    button(&h, at, PointerButton::Primary, true, Modifiers::COMMAND);
-    button(&h, at, PointerButton::Primary, false, Modifiers::COMMAND);
-    h.event(Event::ModifiersChanged(Modifiers::NONE));
-    h.run();
+    click(&mut h, at, Modifiers::COMMAND);
     let said = h.state().status().to_owned();
     let cell: usize = said
         .strip_prefix("Turning cell ")
@@ -1052,9 +1055,7 @@ fn hovering_outlines_what_a_click_would_pick() {
     h.hover_at(at);
     h.run();
     let hovered = h.state().hovered().expect("something under the pointer");
-    button(&h, at, PointerButton::Primary, true, Modifiers::NONE);
-    button(&h, at, PointerButton::Primary, false, Modifiers::NONE);
-    h.run();
+    click(&mut h, at, Modifiers::NONE);
     let said = h.state().status().to_owned();
     assert!(
         said.starts_with(&format!("{} {}", hovered.kind(), hovered.index())),
@@ -1076,9 +1077,7 @@ fn a_click_names_the_cell_and_ctrl_click_brings_it_to_the_eye() {
     let at = view(12.0, 9.0);
     h.hover_at(at);
     h.run();
-    button(&h, at, PointerButton::Primary, true, Modifiers::NONE);
-    button(&h, at, PointerButton::Primary, false, Modifiers::NONE);
-    h.run();
+    click(&mut h, at, Modifiers::NONE);
     let said = h.state().status().to_owned();
     assert!(
         said.starts_with("cell ") && said.contains("Ctrl+click brings it"),
@@ -1132,9 +1131,7 @@ fn a_click_names_the_cell_and_ctrl_click_brings_it_to_the_eye() {
         h.state().mesh().cell_mark(cell) & hyperarc::mesh::CELL_HIDDEN,
         0
     );
-    button(&h, at, PointerButton::Primary, true, Modifiers::NONE);
-    button(&h, at, PointerButton::Primary, false, Modifiers::NONE);
-    h.run();
+    click(&mut h, at, Modifiers::NONE);
     let behind = h.state().status().to_owned();
     assert!(
         behind.starts_with("cell ") && !behind.starts_with(&format!("cell {cell},")),
@@ -1150,11 +1147,7 @@ fn a_click_names_the_cell_and_ctrl_click_brings_it_to_the_eye() {
     h.state_mut().state_mut().view.style.marks = hyperarc::scene::CellMarks::default();
     h.run();
 
-    h.event(Event::ModifiersChanged(Modifiers::COMMAND));
-    button(&h, at, PointerButton::Primary, true, Modifiers::COMMAND);
-    button(&h, at, PointerButton::Primary, false, Modifiers::COMMAND);
-    h.event(Event::ModifiersChanged(Modifiers::NONE));
-    h.run();
+    click(&mut h, at, Modifiers::COMMAND);
     assert!(
         h.state()
             .status()
