@@ -261,7 +261,9 @@ fn vs_cell_edge(
         out.position = culled();
         return out;
     }
-    var out = edge_quad(vi, shrink(a4, cell), shrink(b4, cell), cell.base);
+    // Unrolled, four vertices an edge indexed as two triangles; instanced, a four-vertex
+    // strip: either way the corner is the index modulo 4.
+    var out = edge_quad(vi % 4u, shrink(a4, cell), shrink(b4, cell), cell.base);
     out.color = highlighted(out.color, info);
     return out;
 }
@@ -493,7 +495,8 @@ fn vs_cell_face(
         out.position = culled();
         return out;
     }
-    var out = face_corner(vi, shrink(tri.a4, cell), shrink(tri.b4, cell), shrink(tri.c4, cell), cell.base);
+    // vi % 3: drawn unrolled, the vertex index counts on across triangles.
+    var out = face_corner(vi % 3u, shrink(tri.a4, cell), shrink(tri.b4, cell), shrink(tri.c4, cell), cell.base);
     if has_flag(FLAG_LIGHT_4D) {
         let n = normalize(rotate4(tri.normal4));
         out.color = vec4<f32>(cell_light(n, to_4d_eye(cell.centroid), out.color.rgb), out.color.a);

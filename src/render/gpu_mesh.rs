@@ -155,7 +155,13 @@ impl GpuMesh {
             + std::mem::size_of_val(line_data.as_slice())
             + std::mem::size_of_val(cell_tri_data.as_slice())
             + std::mem::size_of_val(cell_edge_data.as_slice())) as u64;
-        let unrolled = Unrolled::upload(device, &edge_data, &tri_data, &point_data);
+        let unrolled = Unrolled::upload(
+            device,
+            &edge_data,
+            &tri_data,
+            &point_data,
+            (&cell_tri_data, &cell_edge_data),
+        );
         Self {
             key,
             bytes: bytes + unrolled.bytes(),
@@ -211,7 +217,8 @@ impl GpuMesh {
 /// repeated for every corner, so it is 3 to 6 times its instanced buffer).
 const UNROLL_MAX_BYTES: usize = 64 << 20;
 
-/// Straight edges, flat face triangles and vertex sprites as plain triangle lists: each
+/// Straight edges, flat face triangles, vertex sprites and the cells' faces and edges as
+/// plain triangle lists: each
 /// corner a vertex carrying its primitive's whole record, drawn as one instance. llvmpipe,
 /// the software rasteriser many users have, runs its vertex pipeline once per instance,
 /// so 3 to 6 vertices an instance cost far more than the vertices themselves (the
@@ -225,6 +232,15 @@ pub(crate) struct Unrolled {
     pub(crate) triangles: Option<wgpu::Buffer>,
     /// Six vertices a vertex sprite.
     pub(crate) points: Option<wgpu::Buffer>,
+    /// Three vertices a triangle of a cell's face (the solid style and cells by type):
+    /// the omnitruncated 120-cell's 100 000 instances a frame were most of its frame.
+    pub(crate) cell_triangles: Option<wgpu::Buffer>,
+    /// Four vertices an edge of a cell, drawn with [`Unrolled::quad_indices`].
+    pub(crate) cell_edges: Option<wgpu::Buffer>,
+    /// Six indices a quad, `4k + [0 1 2 2 1 3]`: its two triangles. llvmpipe shades a
+    /// vertex that an indexed draw names again only once, so a quad costs four vertex
+    /// shader runs, not six.
+    pub(crate) quad_indices: Option<wgpu::Buffer>,
 }
 
 impl Unrolled {
@@ -234,6 +250,7 @@ impl Unrolled {
         edges: &[EdgeVertex],
         triangles: &[FaceTriangle],
         points: &[PointVertex],
+        (cell_triangles, cell_edges): (&[CellTriangle], &[CellEdge]),
     ) -> Self {
         let make = |label: &str, bytes: Option<Vec<u8>>| {
             let bytes = bytes.filter(|b| !b.is_empty())?;
@@ -249,16 +266,35 @@ impl Unrolled {
             edges: make("edges unrolled", repeated(edges, 6)),
             triangles: make("triangles unrolled", repeated(triangles, 3)),
             points: make("points unrolled", repeated(points, 6)),
+            cell_triangles: make("cell triangles unrolled", repeated(cell_triangles, 3)),
+            cell_edges: make("cell edges unrolled", repeated(cell_edges, 4)),
+            quad_indices: (!cell_edges.is_empty())
+                .then(|| quad_indices(cell_edges.len()))
+                .flatten()
+                .map(|indices| {
+                    device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+                        label: Some("quad indices"),
+                        contents: bytemuck::cast_slice(&indices),
+                        usage: wgpu::BufferUsages::INDEX,
+                    })
+                }),
         }
     }
 
     /// The bytes uploaded.
     fn bytes(&self) -> u64 {
-        [&self.edges, &self.triangles, &self.points]
-            .into_iter()
-            .flatten()
-            .map(wgpu::Buffer::size)
-            .sum()
+        [
+            &self.edges,
+            &self.triangles,
+            &self.points,
+            &self.cell_triangles,
+            &self.cell_edges,
+            &self.quad_indices,
+        ]
+        .into_iter()
+        .flatten()
+        .map(wgpu::Buffer::size)
+        .sum()
     }
 }
 
@@ -275,6 +311,20 @@ fn repeated<T: bytemuck::Pod>(records: &[T], times: usize) -> Option<Vec<u8>> {
         for _ in 0..times {
             out.extend_from_slice(bytemuck::bytes_of(record));
         }
+    }
+    Some(out)
+}
+
+/// The indices of `quads` quads of four vertices each, two triangles a quad (the strip's
+/// corners 0 1 2 and 2 1 3), if they fit [`UNROLL_MAX_BYTES`].
+fn quad_indices(quads: usize) -> Option<Vec<u32>> {
+    let count = quads.checked_mul(6)?;
+    if count.checked_mul(4)? > UNROLL_MAX_BYTES || quads.checked_mul(4)? > u32::MAX as usize {
+        return None;
+    }
+    let mut out = Vec::with_capacity(count);
+    for q in 0..quads as u32 {
+        out.extend([0, 1, 2, 2, 1, 3].map(|c| 4 * q + c));
     }
     Some(out)
 }
@@ -299,4 +349,39 @@ fn face_cell_normals(mesh: &Mesh4) -> Vec<[[f32; 4]; 2]> {
         }
     }
     out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn quad_indices_draw_each_quad_as_two_triangles_of_its_own_four_vertices() {
+        let indices = quad_indices(3).expect("three quads fit");
+        assert_eq!(
+            indices,
+            [0, 1, 2, 2, 1, 3, 4, 5, 6, 6, 5, 7, 8, 9, 10, 10, 9, 11],
+            "strip corners 0 1 2 and 2 1 3 of quads 0, 1 and 2"
+        );
+        assert_eq!(quad_indices(0), Some(Vec::new()));
+    }
+
+    #[test]
+    fn quad_indices_past_the_unroll_cap_are_refused_before_allocating() {
+        // 6 four-byte indices a quad: the cap holds UNROLL_MAX_BYTES / 24 quads.
+        let most = UNROLL_MAX_BYTES / 24;
+        assert!(quad_indices(most).is_some());
+        assert_eq!(quad_indices(most + 1), None);
+        assert_eq!(quad_indices(usize::MAX), None, "no overflow");
+    }
+
+    #[test]
+    fn unrolled_records_repeat_each_record_in_place_or_are_refused_past_the_cap() {
+        let records = [[1u32, 2], [3, 4]];
+        let bytes = repeated(&records, 3).expect("small");
+        let words: &[u32] = bytemuck::cast_slice(&bytes);
+        assert_eq!(words, [1, 2, 1, 2, 1, 2, 3, 4, 3, 4, 3, 4]);
+        assert_eq!(repeated(&records, UNROLL_MAX_BYTES), None);
+        assert_eq!(repeated(&records, usize::MAX), None, "no overflow");
+    }
 }

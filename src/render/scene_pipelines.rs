@@ -68,13 +68,19 @@ pub struct InstancedLayers {
     pub face_add: LazyPipeline,
 }
 
-/// Straight edges, flat faces and vertex sprites from unrolled vertex lists.
+/// Straight edges, flat faces, vertex sprites and the cells' layers from unrolled vertex
+/// lists.
 #[derive(Debug)]
 pub struct UnrolledPipelines {
     pub edge_quads: LazyPipeline,
     pub points: LazyPipeline,
     pub face_attenuate: LazyPipeline,
     pub face_add: LazyPipeline,
+    pub solid_cell_faces: LazyPipeline,
+    pub solid_cell_edges: LazyPipeline,
+    pub cell_edges: LazyPipeline,
+    pub cell_face_attenuate: LazyPipeline,
+    pub cell_face_add: LazyPipeline,
 }
 
 /// The recipe of an instanced pipeline that ignores the depth buffer; the others change a
@@ -223,6 +229,42 @@ impl Pipelines {
                     "fs_face_add",
                     ADD,
                 )),
+                solid_cell_faces: pipe(Recipe {
+                    depth: DepthUse::TestWrite,
+                    ..unrolled(
+                        "solid cell faces unrolled",
+                        "vs_cell_face",
+                        "fs_face_solid",
+                        wgpu::BlendState::REPLACE,
+                    )
+                }),
+                solid_cell_edges: pipe(Recipe {
+                    depth: DepthUse::Test,
+                    ..unrolled(
+                        "solid cell edges unrolled",
+                        "vs_cell_edge",
+                        "fs_edge",
+                        ALPHA_OVER,
+                    )
+                }),
+                cell_edges: pipe(unrolled(
+                    "cell edges unrolled",
+                    "vs_cell_edge",
+                    "fs_edge",
+                    ALPHA_OVER,
+                )),
+                cell_face_attenuate: pipe(unrolled(
+                    "cell faces unrolled ×(1−α)",
+                    "vs_cell_face",
+                    "fs_face_attenuate",
+                    ATTENUATE,
+                )),
+                cell_face_add: pipe(unrolled(
+                    "cell faces unrolled +α·c",
+                    "vs_cell_face",
+                    "fs_face_add",
+                    ADD,
+                )),
             },
             cell_edges: pipe(cell_edges),
             cell_face_attenuate: pipe(cell_face(
@@ -247,7 +289,7 @@ impl Pipelines {
         }
     }
 
-    fn all(&self) -> [&LazyPipeline; 20] {
+    fn all(&self) -> [&LazyPipeline; 25] {
         let (c, s, u) = (&self.curved, &self.straight, &self.unrolled);
         [
             &self.solid_cell_faces,
@@ -267,6 +309,11 @@ impl Pipelines {
             &u.points,
             &u.face_attenuate,
             &u.face_add,
+            &u.solid_cell_faces,
+            &u.solid_cell_edges,
+            &u.cell_edges,
+            &u.cell_face_attenuate,
+            &u.cell_face_add,
             &self.cell_edges,
             &self.cell_face_attenuate,
             &self.cell_face_add,

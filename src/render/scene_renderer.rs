@@ -7,7 +7,7 @@ use std::sync::atomic::{AtomicU32, AtomicU64, Ordering};
 
 use super::gpu_mesh::GpuMesh;
 use super::guard::guarded;
-use super::pipeline::{LazyContext, PipelineContext};
+use super::pipeline::{LazyContext, LazyPipeline, PipelineContext};
 use super::pipeline_sets::PipelineSets;
 use super::scene_pipelines::{InstancedLayers, Pipelines};
 use super::shaders::SCENE_WGSL;
@@ -405,17 +405,18 @@ impl SceneRenderer {
         }
         let by_cell = layers.cells && mesh.cell_triangle_count > 0;
         let cell_faces = layers.cells && mesh.cell_triangle_count > 0;
+        let u = &pipes.unrolled;
         if layers.faces && cell_faces {
-            pass.set_vertex_buffer(0, mesh.cell_triangles.slice(..));
-            for pipeline in [&pipes.cell_face_attenuate, &pipes.cell_face_add] {
-                pass.set_pipeline(pipeline.get());
-                pass.draw(0..3, 0..mesh.cell_triangle_count);
+            let passes = [
+                (&pipes.cell_face_attenuate, &u.cell_face_attenuate),
+                (&pipes.cell_face_add, &u.cell_face_add),
+            ];
+            for (instanced, unrolled) in passes {
+                Self::draw_cell_faces(pass, mesh, instanced, unrolled);
             }
         }
         if by_cell && layers.edges {
-            pass.set_pipeline(pipes.cell_edges.get());
-            pass.set_vertex_buffer(0, mesh.cell_edges.slice(..));
-            pass.draw(0..4, 0..mesh.cell_edge_count);
+            Self::draw_cell_edges(pass, mesh, &pipes.cell_edges, &u.cell_edges);
         }
         let sub = self.subdivision();
         if layers.faces && mesh.triangle_count > 0 && !cell_faces {
@@ -508,13 +509,51 @@ impl SceneRenderer {
         mesh: &GpuMesh,
         layers: Layers,
     ) {
+        let u = &pipes.unrolled;
         if layers.faces {
-            pass.set_vertex_buffer(0, mesh.cell_triangles.slice(..));
-            pass.set_pipeline(pipes.solid_cell_faces.get());
-            pass.draw(0..3, 0..mesh.cell_triangle_count);
+            Self::draw_cell_faces(pass, mesh, &pipes.solid_cell_faces, &u.solid_cell_faces);
         }
         if layers.edges {
-            pass.set_pipeline(pipes.solid_cell_edges.get());
+            Self::draw_cell_edges(pass, mesh, &pipes.solid_cell_edges, &u.solid_cell_edges);
+        }
+    }
+
+    /// The cells' face triangles with one of their pipelines: unrolled where they fit,
+    /// else one instance a triangle.
+    fn draw_cell_faces(
+        pass: &mut wgpu::RenderPass<'_>,
+        mesh: &GpuMesh,
+        instanced: &LazyPipeline,
+        unrolled: &LazyPipeline,
+    ) {
+        if let Some(triangles) = &mesh.unrolled.cell_triangles {
+            pass.set_pipeline(unrolled.get());
+            pass.set_vertex_buffer(0, triangles.slice(..));
+            pass.draw(0..3 * mesh.cell_triangle_count, 0..1);
+        } else {
+            pass.set_pipeline(instanced.get());
+            pass.set_vertex_buffer(0, mesh.cell_triangles.slice(..));
+            pass.draw(0..3, 0..mesh.cell_triangle_count);
+        }
+    }
+
+    /// The cells' edges with one of their pipelines: unrolled indexed quads where they
+    /// fit, else one four-vertex strip instance an edge.
+    fn draw_cell_edges(
+        pass: &mut wgpu::RenderPass<'_>,
+        mesh: &GpuMesh,
+        instanced: &LazyPipeline,
+        unrolled: &LazyPipeline,
+    ) {
+        if let (Some(edges), Some(indices)) =
+            (&mesh.unrolled.cell_edges, &mesh.unrolled.quad_indices)
+        {
+            pass.set_pipeline(unrolled.get());
+            pass.set_vertex_buffer(0, edges.slice(..));
+            pass.set_index_buffer(indices.slice(..), wgpu::IndexFormat::Uint32);
+            pass.draw_indexed(0..6 * mesh.cell_edge_count, 0, 0..1);
+        } else {
+            pass.set_pipeline(instanced.get());
             pass.set_vertex_buffer(0, mesh.cell_edges.slice(..));
             pass.draw(0..4, 0..mesh.cell_edge_count);
         }
