@@ -5,6 +5,22 @@ use super::ViewerApp;
 use crate::state::Pose;
 
 impl ViewerApp {
+    /// A small window (under 700 points high) starts without the timeline while it holds
+    /// no keys, so the view keeps most of the window; the status bar says how to show it.
+    pub(super) fn fit_small_window(&mut self, size: egui::Vec2) {
+        let d = &mut self.state.display;
+        if size.y < super::SMALL_WINDOW_POINTS
+            && d.timeline
+            && self.state.animation.keyframes.is_empty()
+        {
+            d.timeline = false;
+            self.messages.say(crate::state::Message::info(
+                "A small window: the timeline is hidden for the view (the toolbar's Timeline, \
+                 or Tab twice, shows it).",
+            ));
+        }
+    }
+
     /// Draws every panel and acts on what they return.
     pub(super) fn layout(&mut self, ui: &mut egui::Ui, pose_before: Pose) {
         let mut tool = None;

@@ -271,7 +271,12 @@ impl ViewerApp {
             self.messages.say(said);
         }
         self.open.follow_marks(&self.shown_marks());
+        self.open
+            .follow_orbit_colors(self.state.view.style.color_by_orbit);
         self.open.refresh();
+        if let Some(line) = self.open.take_orbit_line() {
+            self.messages.say(crate::state::Message::info(line));
+        }
         if self.open.source_id() != before {
             // Another mesh costs differently: the preview learns it again; what was
             // picked on the old one is gone. (A mesh derived from the same one, for a
@@ -282,19 +287,6 @@ impl ViewerApp {
         if *self.open.source() != source_before {
             // The field names what is open, however it was opened (browser, drop, Enter).
             self.edits.mesh = self.open.source().to_string();
-        }
-    }
-
-    /// A small window (under 700 points high) starts without the timeline while it holds
-    /// no keys, so the view keeps most of the window; the status bar says how to show it.
-    fn fit_small_window(&mut self, size: egui::Vec2) {
-        let d = &mut self.state.display;
-        if size.y < SMALL_WINDOW_POINTS && d.timeline && self.state.animation.keyframes.is_empty() {
-            d.timeline = false;
-            self.messages.say(crate::state::Message::info(
-                "A small window: the timeline is hidden for the view (the toolbar's Timeline, \
-                 or Tab twice, shows it).",
-            ));
         }
     }
 

@@ -27,6 +27,7 @@ struct DerivedKey {
     step: i64,
     net: Option<(Option<u32>, u64, i64)>,
     marks: crate::scene::CellMarks,
+    orbit_colors: bool,
 }
 
 /// The open mesh and what is derived from it.
@@ -61,6 +62,11 @@ pub struct OpenMesh {
     net_view: crate::scene::NetSettings,
     /// The cells the user hid or highlighted.
     marks: crate::scene::CellMarks,
+    /// Colour the shown mesh by orbit, and what that did.
+    orbit_colors: bool,
+    orbit_summary: Option<crate::mesh::OrbitSummary>,
+    /// The last line said of it.
+    orbit_said: Option<String>,
 }
 
 /// A build running on a worker thread.
@@ -93,6 +99,9 @@ impl Default for OpenMesh {
             net: None,
             net_view: crate::scene::NetSettings::default(),
             marks: crate::scene::CellMarks::default(),
+            orbit_colors: false,
+            orbit_summary: None,
+            orbit_said: None,
         }
     }
 }
@@ -308,6 +317,7 @@ impl OpenMesh {
                     step: -1,
                     net: None,
                     marks: crate::scene::CellMarks::default(),
+                    orbit_colors: false,
                 };
                 self.source_of.clone_from(&state.mesh);
                 if let Some(path) = self.source_of.path()
@@ -356,6 +366,7 @@ impl OpenMesh {
                 .as_ref()
                 .map(|_| (self.net_view.root, self.net_view.seed, fold_step)),
             marks: self.marks.clone(),
+            orbit_colors: self.orbit_colors,
         };
         if want == self.shown_key {
             return;
@@ -373,6 +384,12 @@ impl OpenMesh {
         }
         if self.marks.any() {
             m = m.with_cell_marks(&self.marks.hidden, &self.marks.highlighted);
+        }
+        self.orbit_summary = None;
+        if self.orbit_colors {
+            let (colored, summary) = m.orbit_colored();
+            m = colored;
+            self.orbit_summary = Some(summary);
         }
         let key = *self.derived_keys.entry(want.clone()).or_insert_with(|| {
             self.next_key += 1;

@@ -15,6 +15,9 @@ pub enum ColorBy {
     W,
     /// The Hopf fibre: where the Hopf map sends each point on S².
     Hopf,
+    /// The orbit under the symmetry group: faces, edges and vertices (faces by their kind
+    /// of polygon where the group is unknown); cells of one type so neighbours differ.
+    Orbit,
 }
 
 /// The shared look flags.
@@ -79,6 +82,7 @@ impl LookArgs {
             style.cells.color_by_type = c == ColorBy::Type;
             style.cells.color_by_normal = c == ColorBy::Normal;
             style.color_by_hopf = c == ColorBy::Hopf;
+            style.color_by_orbit = c == ColorBy::Orbit;
             style.color_by_w = matches!(c, ColorBy::W | ColorBy::Type);
         }
         Ok(())

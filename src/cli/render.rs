@@ -378,5 +378,10 @@ pub fn framed_scene(
             size[0] as f32 / size[1].max(1) as f32,
         );
     }
+    let mesh = if scene.style.color_by_orbit {
+        mesh.orbit_colored().0
+    } else {
+        mesh
+    };
     Ok((scene, rot, mesh))
 }

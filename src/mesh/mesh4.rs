@@ -199,6 +199,9 @@ pub struct Mesh4 {
     cell_normals: Vec<Vec4>,
     /// Per cell: bit 0 hidden, bit 1 highlighted, as the user marked them (empty: none).
     cell_marks: Vec<u8>,
+    /// The orbits of its faces, edges and vertices under its symmetry group, where the
+    /// maker knows them (Wythoff's construction).
+    orbits: Option<Box<super::orbits::Orbits>>,
     /// Its faces or cells pass through one another (a star polytope): sections cut the
     /// cells as the cones from their centres that the renderer fills, not as convex hulls.
     self_intersecting: bool,
@@ -309,6 +312,7 @@ impl Mesh4 {
             frames: Vec::new(),
             cell_normals: Vec::new(),
             cell_marks: Vec::new(),
+            orbits: None,
             self_intersecting: false,
         }
         .with_star_faces_marked())
@@ -456,6 +460,39 @@ impl Mesh4 {
         self.cell_types = types;
         self.type_names = names;
         Ok(self)
+    }
+
+    /// The orbits its maker knew, if any.
+    #[must_use]
+    pub fn orbits(&self) -> Option<&super::orbits::Orbits> {
+        self.orbits.as_deref()
+    }
+
+    /// Sets the orbits (checked by `with_orbits`).
+    pub(super) fn set_orbits(&mut self, orbits: Option<super::orbits::Orbits>) {
+        self.orbits = orbits.map(Box::new);
+    }
+
+    /// Sets every element's colours at once; each list has one entry per element or is
+    /// empty (the caller makes them so: colouring by orbit).
+    pub(super) fn set_element_colors(
+        &mut self,
+        faces: Vec<[f32; 4]>,
+        edges: Vec<[f32; 4]>,
+        vertices: Vec<[f32; 4]>,
+        cells: Vec<[f32; 4]>,
+    ) {
+        let fits = |n: usize, want: usize| n == 0 || n == want;
+        if fits(faces.len(), self.faces.len())
+            && fits(edges.len(), self.edges.len())
+            && fits(vertices.len(), self.vertices.len())
+            && fits(cells.len(), self.cells.len())
+        {
+            self.face_colors = faces;
+            self.edge_colors = edges;
+            self.vertex_colors = vertices;
+            self.cell_colors = cells;
+        }
     }
 
     /// The same mesh with an RGBA colour (0..1) for every face, as files give them.

@@ -16,6 +16,7 @@ pub mod net;
 mod off;
 mod off_types;
 mod oogl;
+mod orbits;
 mod products;
 mod read;
 mod section;
@@ -46,6 +47,7 @@ pub use oogl::{
     Base, Dim, Keyword, OoglError, OoglMesh, Reading, Resolve, first_keyword, parse_keyword,
     parse_oogl,
 };
+pub use orbits::{OrbitSummary, Orbits};
 pub use products::{
     HopfBase, MAX_GENERATED_VERTICES, clifford_torus, duoprism, hopf_fibration, torus_knot,
 };

@@ -53,7 +53,14 @@ pub fn tesseract() -> Mesh4 {
         }
     }
     // Every index above is in range by construction.
+    // The hyperoctahedral group moves any square, edge or vertex to any other.
+    let orbits = super::Orbits {
+        faces: vec![0; faces.len()],
+        edges: vec![0; edges.len()],
+        vertices: vec![0; vertices.len()],
+    };
     Mesh4::new("tesseract", vertices, edges, faces, cells)
+        .and_then(|m| m.with_orbits(orbits))
         .unwrap_or_else(|e| unreachable!("tesseract: {e}"))
 }
 

@@ -29,6 +29,21 @@ fn reflection(n: DVec4) -> DMat4 {
     DMat4::from_cols(col(0), col(1), col(2), col(3))
 }
 
+/// `labels` numbered 0, 1, … in order of first appearance.
+fn renumbered(labels: Vec<u32>) -> Vec<u32> {
+    let mut seen: Vec<u32> = Vec::new();
+    labels
+        .into_iter()
+        .map(|l| match seen.iter().position(|&s| s == l) {
+            Some(i) => i as u32,
+            None => {
+                seen.push(l);
+                seen.len() as u32 - 1
+            }
+        })
+        .collect()
+}
+
 /// The point with n_i · v = b_i (forward substitution: the roots are lower triangular).
 pub(super) fn solve_lower(roots: &[[f64; 4]; 4], b: [f64; 4]) -> DVec4 {
     let mut v = [0.0; 4];
@@ -199,12 +214,16 @@ pub fn wythoff(diagram: &Diagram) -> Result<Mesh4, MeshError> {
     check_vertices_distinct(diagram, &w, vertices.len())?;
 
     let mut edges = Vec::new();
+    // Each edge's orbit under W: the ringed mirror that made it (an edge {g v₀, g R_i v₀}
+    // lies in the orbit of {v₀, R_i v₀}).
+    let mut edge_orbits = Vec::new();
     let mut seen_edges = std::collections::HashSet::new();
     for g in 0..n {
         for i in (0..4).filter(|&i| diagram.ringed[i]) {
             let (a, b) = (vertex_of[g], vertex_of[w.next[g][i] as usize]);
             if a != b && seen_edges.insert((a.min(b), a.max(b))) {
                 edges.push([a, b]);
+                edge_orbits.push(i as u32);
             }
         }
     }
@@ -215,6 +234,7 @@ pub fn wythoff(diagram: &Diagram) -> Result<Mesh4, MeshError> {
         .collect();
     let mut faces: Vec<Vec<u32>> = Vec::new();
     let mut face_ids: HashMap<Vec<u32>, u32> = HashMap::new();
+    let mut face_orbits: Vec<u32> = Vec::new();
     // face_at[pair][g]: the face of the coset containing g, if it is a polygon.
     let mut face_at = vec![vec![u32::MAX; n]; pairs.len()];
     for (p, &(i, j)) in pairs.iter().enumerate() {
@@ -242,6 +262,8 @@ pub fn wythoff(diagram: &Diagram) -> Result<Mesh4, MeshError> {
             let id = if cycle.len() >= 3 {
                 *face_ids.entry(canonical_cycle(&cycle)).or_insert_with(|| {
                     faces.push(cycle);
+                    // Its orbit: the pair of mirrors whose coset made it.
+                    face_orbits.push(p as u32);
                     faces.len() as u32 - 1
                 })
             } else {
@@ -303,8 +325,15 @@ pub fn wythoff(diagram: &Diagram) -> Result<Mesh4, MeshError> {
             cell_types.push(t);
         }
     }
+    let orbits = super::Orbits {
+        faces: renumbered(face_orbits),
+        edges: renumbered(edge_orbits),
+        // W moves v₀ to every vertex.
+        vertices: vec![0; vertices.len()],
+    };
     let mesh = Mesh4::new(diagram.to_text(), vertices, edges, faces, cells)?
-        .with_cell_types(cell_types, type_names)?;
+        .with_cell_types(cell_types, type_names)?
+        .with_orbits(orbits)?;
     Ok(if diagram.is_star() {
         mesh.marked_self_intersecting()
     } else {

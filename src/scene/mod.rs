@@ -279,6 +279,10 @@ pub struct Style {
     pub w_range: [f32; 2],
     /// Colour by Hopf fibre: each point by where the Hopf map v ↦ v i v̄ sends it on S².
     pub color_by_hopf: bool,
+    /// Colour by orbit (as Stella does): faces, edges and vertices by their orbit under the
+    /// symmetry group where the mesh knows it, faces by their kind of polygon where not;
+    /// cells of one type so that neighbours differ. Shown when not coloured by 4D depth.
+    pub color_by_orbit: bool,
     /// Draw the cells opaque, with a depth test (the solid style).
     pub solid: bool,
     /// In stereographic and blended projections, draw a mesh on a sphere with curved
@@ -308,6 +312,7 @@ impl Default for Style {
             lighting: Lighting::default(),
             w_range: [-limits::W_RANGE_END, limits::W_RANGE_END],
             color_by_hopf: false,
+            color_by_orbit: false,
             solid: false,
             curved: true,
         }

@@ -102,6 +102,7 @@ pub fn style_ui(ui: &mut egui::Ui, style: &mut Style, cell_types: &[String]) {
         lighting,
         w_range,
         color_by_hopf,
+        color_by_orbit,
         solid,
         curved,
     } = style;
@@ -164,8 +165,14 @@ pub fn style_ui(ui: &mut egui::Ui, style: &mut Style, cell_types: &[String]) {
         ui.add(egui::Slider::new(face_opacity, 0.0..=1.0).text("opacity"))
             .on_hover_text("How opaque the faces are: 0 is invisible, 1 hides what is behind");
     });
-    ui.checkbox(color_by_w, "Colour by 4D depth (w)")
-        .on_hover_text("Colour each point by its w after the turn, with the palette below");
+    if ui
+        .checkbox(color_by_w, "Colour by 4D depth (w)")
+        .on_hover_text("Colour each point by its w after the turn, with the palette below")
+        .changed()
+        && *color_by_w
+    {
+        *color_by_orbit = false;
+    }
     if *color_by_w {
         egui::ComboBox::from_label("palette")
             .selected_text(palette.name())
@@ -191,6 +198,22 @@ pub fn style_ui(ui: &mut egui::Ui, style: &mut Style, cell_types: &[String]) {
         .on_hover_text("Fade what is far in 4D (large w distance from the eye): 0 is off");
     ui.checkbox(color_by_hopf, "Colour by Hopf fibre")
         .on_hover_text("Each point by where the Hopf map sends it on S²: every fibre one colour");
+    if ui
+        .checkbox(color_by_orbit, "Colour by orbit")
+        .on_hover_text(
+            "Faces, edges and vertices by their orbit under the symmetry group (polytopes \
+             built from a diagram), else faces by their kind of polygon; cells of a single \
+             type so that no two neighbours share a colour",
+        )
+        .changed()
+        && *color_by_orbit
+    {
+        // The other colourings paint over the orbits' colours.
+        *color_by_w = false;
+        *color_by_hopf = false;
+        cells.color_by_type = false;
+        cells.color_by_normal = false;
+    }
     depth_window_ui(ui, w_range);
     ui.collapsing("Cells", |ui| cells_ui(ui, cells, cell_types));
     ui.collapsing("Lighting", |ui| lighting_ui(ui, lighting));

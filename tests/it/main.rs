@@ -25,6 +25,7 @@ mod model3;
 mod net;
 mod off_files;
 mod oogl_files;
+mod orbits;
 mod pick;
 mod pipeline_sets;
 mod polychora;

@@ -137,3 +137,51 @@ fn curved_edges_under_solid_cells_say_why_and_offer_the_fix() {
     );
     assert!(h.query_by_label("Curve instead of solid").is_none());
 }
+
+/// "Colour by orbit" turns the colourings that would paint over it off, colours the shown
+/// mesh (the tesseract's eight cubes apart from their neighbours), and says what it did in
+/// the status bar; turning 4D depth back on turns it off again.
+#[test]
+fn colour_by_orbit_colours_the_mesh_and_says_so() {
+    let Some(mut h) = common::ui::harness(
+        "colour_by_orbit_colours_the_mesh_and_says_so",
+        [1280.0, 800.0],
+    ) else {
+        return;
+    };
+    common::ui::open_section(&mut h, "Style");
+    assert!(
+        h.state().mesh().cell_colors().is_empty(),
+        "no colours before"
+    );
+    h.get_by_label("Colour by orbit").click_accesskit();
+    h.run();
+    let style = &h.state().state().view.style;
+    assert!(
+        style.color_by_orbit && !style.color_by_w,
+        "orbit on, depth off"
+    );
+    let cells = h.state().mesh().cell_colors().to_vec();
+    assert_eq!(cells.len(), 8, "each cube coloured");
+    // Each cube touches all but its opposite: four pairs, four colours at the fewest.
+    let mut distinct: Vec<[u32; 4]> = cells.iter().map(|c| c.map(f32::to_bits)).collect();
+    distinct.sort_unstable();
+    distinct.dedup();
+    assert_eq!(distinct.len(), 4, "{cells:?}");
+    let status = h.state().status().to_owned();
+    assert!(
+        status.contains("coloured by orbit: 1 face orbit, 1 edge orbit, 1 vertex orbit")
+            && status.contains("no two neighbours alike"),
+        "{status}"
+    );
+    h.get_by_label("Colour by 4D depth (w)").click_accesskit();
+    h.run();
+    assert!(
+        !h.state().state().view.style.color_by_orbit,
+        "depth turns orbit off"
+    );
+    assert!(
+        h.state().mesh().cell_colors().is_empty(),
+        "the colours go with it"
+    );
+}

@@ -79,6 +79,28 @@ impl OpenMesh {
         }
     }
 
+    /// Colours the shown mesh by orbit, or not, at the next refresh.
+    pub fn follow_orbit_colors(&mut self, on: bool) {
+        self.orbit_colors = on;
+    }
+
+    /// What colouring by orbit did to the shown mesh (`None` while it is off).
+    #[must_use]
+    pub fn orbit_summary(&self) -> Option<crate::mesh::OrbitSummary> {
+        self.orbit_summary
+    }
+
+    /// The line to tell the user, once, when colouring by orbit was turned on or the mesh
+    /// it colours changed.
+    pub fn take_orbit_line(&mut self) -> Option<String> {
+        let line = self.orbit_summary.map(|s| s.describe());
+        if line == self.orbit_said {
+            return None;
+        }
+        self.orbit_said.clone_from(&line);
+        line
+    }
+
     /// What the net's search found, or why there is no net, for the Net section.
     #[must_use]
     pub fn net_status(&self) -> Option<String> {
