@@ -51,18 +51,11 @@ impl ViewerApp {
         use crate::scene::ViewMode;
         let mode = self.state.view.slice.mode;
         let retina = mode == ViewMode::Retina;
-        if self.state.display.stereo != crate::scene::stereo::StereoMode::Off
-            && mode != ViewMode::Slice
-        {
-            self.messages.say(Message::info(
-                "Pointing works in the projection, the slice and the retina, for now (not in \
-                 a stereo pair).",
-            ));
-            return;
-        }
         let mesh = std::sync::Arc::clone(self.open.shown());
         let rot = self.state.orientation();
-        let view = &self.state.view;
+        // A stereo pair (projection and retina): the eye whose picture was clicked.
+        let (click, eye_view) = self.in_eye_pane(click);
+        let view = eye_view.as_ref().unwrap_or(&self.state.view);
         // Both: the left pane is the projection, the right the slice.
         let half = click.size_px[0] / 2;
         let in_slice =
@@ -106,8 +99,37 @@ impl ViewerApp {
         self.bring_to_eye(e);
     }
 
+    /// `click` within the stereo pane it fell in, and that eye's view; unchanged, with no
+    /// view of its own, outside a pair (and in the slice view and Both, which draw none).
+    fn in_eye_pane(&self, click: ViewClick) -> (ViewClick, Option<crate::scene::ViewSettings>) {
+        use crate::scene::{ViewMode, stereo};
+        let mode = self.state.view.slice.mode;
+        if !matches!(mode, ViewMode::Projection | ViewMode::Retina) {
+            return (click, None);
+        }
+        let (eye, left, width) =
+            stereo::eye_at(self.state.display.stereo, click.at_px.x, click.size_px[0]);
+        let Some(right) = eye else {
+            return (click, None);
+        };
+        let view = crate::scene::ViewSettings {
+            camera: stereo::eye_camera(
+                &self.state.view.camera,
+                self.state.display.eye_angle_deg,
+                right,
+            ),
+            ..self.state.view.clone()
+        };
+        let click = ViewClick {
+            at_px: click.at_px - glam::Vec2::new(left as f32, 0.0),
+            size_px: [width, click.size_px[1]],
+            ..click
+        };
+        (click, Some(view))
+    }
+
     /// What the pointer is over, where the outline can show it: the projection, without a
-    /// stereo pair.
+    /// stereo pair (the outline is drawn once, over a single picture).
     fn hovered_at(&self, at: ViewClick) -> Option<Element> {
         let plain = self.state.view.slice.mode == crate::scene::ViewMode::Projection
             && self.state.display.stereo == crate::scene::stereo::StereoMode::Off;

@@ -66,6 +66,25 @@ pub fn eye_camera(camera: &Camera3, eye_angle_deg: f32, right: bool) -> Camera3 
     }
 }
 
+/// Where a click at `x` (pixels from the picture's left) of a picture `width` pixels wide
+/// lands in a stereo pair: the eye whose picture is there (`Some(true)`: the right eye;
+/// `None`: the camera itself, for a single picture or an anaglyph, where the two eyes'
+/// images lie either side of the camera's), the left edge of that eye's pane and its width.
+#[must_use]
+pub fn eye_at(mode: StereoMode, x: f32, width: u32) -> (Option<bool>, u32, u32) {
+    let half = width / 2;
+    let right_half = x >= half as f32;
+    match mode {
+        StereoMode::Off | StereoMode::Anaglyph => (None, 0, width),
+        StereoMode::SideBySide | StereoMode::CrossEye => {
+            let cross = mode == StereoMode::CrossEye;
+            let left = if right_half { half } else { 0 };
+            let pane = if right_half { width - half } else { half };
+            (Some(right_half != cross), left, pane.max(1))
+        }
+    }
+}
+
 /// Rec. 709 luma of an RGBA8 pixel.
 fn luma(p: &[u8]) -> u8 {
     let y = 0.2126 * f32::from(p[0]) + 0.7152 * f32::from(p[1]) + 0.0722 * f32::from(p[2]);

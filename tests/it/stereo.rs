@@ -149,3 +149,78 @@ fn render_writes_an_anaglyph_and_a_side_by_side_pair() {
     assert!(String::from_utf8_lossy(&bad.stderr).contains("0 to 20"));
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+#[test]
+fn a_click_in_a_stereo_pair_lands_in_the_eye_whose_picture_is_there() {
+    // Side by side: the left eye on the left; cross-eye: the right eye on the left.
+    assert_eq!(
+        stereo::eye_at(StereoMode::SideBySide, 10.0, 800),
+        (Some(false), 0, 400)
+    );
+    assert_eq!(
+        stereo::eye_at(StereoMode::SideBySide, 400.0, 800),
+        (Some(true), 400, 400)
+    );
+    assert_eq!(
+        stereo::eye_at(StereoMode::CrossEye, 10.0, 800),
+        (Some(true), 0, 400)
+    );
+    assert_eq!(
+        stereo::eye_at(StereoMode::CrossEye, 799.0, 801),
+        (Some(false), 400, 401)
+    );
+    // One picture: the camera itself, the whole width.
+    assert_eq!(stereo::eye_at(StereoMode::Off, 500.0, 800), (None, 0, 800));
+    assert_eq!(
+        stereo::eye_at(StereoMode::Anaglyph, 500.0, 800),
+        (None, 0, 800)
+    );
+    // Degenerate widths still give a pane of a pixel.
+    let (_, left, width) = stereo::eye_at(StereoMode::SideBySide, 0.0, 1);
+    assert_eq!((left, width), (0, 1));
+}
+
+/// In a stereo pair a click names what that eye's picture shows: at each pane's centre,
+/// which both eyes see the origin through (no parallax there), the cell the single view
+/// names at its centre.
+#[test]
+fn a_click_on_either_picture_of_a_stereo_pair_names_the_cell_there() {
+    use egui::{Event, Modifiers, PointerButton, Pos2, pos2};
+    let Some(mut h) = common::ui::harness(
+        "a_click_on_either_picture_of_a_stereo_pair_names_the_cell_there",
+        [1200.0, 800.0],
+    ) else {
+        return;
+    };
+    let click = |h: &mut egui_kittest::Harness<'_, hyperarc::app::ViewerApp>, pos: Pos2| {
+        for pressed in [true, false] {
+            h.event(Event::PointerButton {
+                pos,
+                button: PointerButton::Primary,
+                pressed,
+                modifiers: Modifiers::NONE,
+            });
+        }
+        h.run();
+        h.state().status().to_owned()
+    };
+    h.run();
+    let ppp = h.ctx.pixels_per_point();
+    let width = h.state().view_px()[0] as f32 / ppp;
+    // The view's centre, right of the side panel (as the other window tests place it).
+    let centre = pos2(780.0, 410.0);
+    let single = click(&mut h, centre);
+    assert!(single.starts_with("cell "), "{single}");
+    let cell = single.split(',').next().unwrap_or_default().to_owned();
+    for mode in [StereoMode::SideBySide, StereoMode::CrossEye] {
+        h.state_mut().state_mut().display.stereo = mode;
+        h.run();
+        for side in [-1.0, 1.0] {
+            let said = click(&mut h, centre + egui::vec2(side * width / 4.0, 0.0));
+            assert!(
+                said.starts_with(&format!("{cell},")),
+                "{mode:?} {side}: {said}"
+            );
+        }
+    }
+}
