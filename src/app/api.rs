@@ -99,4 +99,11 @@ impl ViewerApp {
     pub fn mesh(&self) -> &Mesh4 {
         self.open.shown()
     }
+
+    /// The last click's front-most face by the GPU's id pass and by the CPU twin, once the
+    /// GPU has answered.
+    #[must_use]
+    pub fn gpu_check(&self) -> Option<super::point::GpuCheck> {
+        self.pointing.gpu_check()
+    }
 }

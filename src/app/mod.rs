@@ -17,6 +17,7 @@ mod exporter;
 mod file_browser;
 mod frame_stats;
 mod framing;
+mod gpu_pick;
 mod keys;
 mod launch;
 mod layout;
@@ -124,13 +125,14 @@ impl ViewerApp {
         persist.settings.path = settings_path;
         persist.settings.mark_written(&state);
         let view_failure = view_texture::ViewFailure::new(cc.egui_ctx.clone());
+        let gpu_pick = gpu_pick::GpuPick::default();
         if let Some(rs) = &cc.wgpu_render_state {
             let scene = view_texture::WindowScene::new(
                 &rs.adapter,
                 &rs.device,
                 rs.target_format,
                 sample_count,
-                view_failure.clone(),
+                (view_failure.clone(), gpu_pick.clone()),
             );
             rs.renderer.write().callback_resources.insert(scene);
         }
@@ -159,6 +161,7 @@ impl ViewerApp {
             window: window_facts::WindowFacts {
                 adapter,
                 view_failure,
+                gpu_pick,
                 ..window_facts::WindowFacts::default()
             },
             framer: framing::Framer::default(),

@@ -13,11 +13,30 @@ pub struct Pointing {
     picked: Option<(Element, String)>,
     /// What is under the pointer while it moves over the view, outlined.
     hovered: Option<Element>,
+    /// The CPU twin's front-most face at the last click, awaiting the GPU's.
+    twin_face: Option<Option<usize>>,
+    /// The last click's front-most face by the GPU's id pass and by the CPU twin.
+    gpu_check: Option<GpuCheck>,
     /// The index *View from* brings next, per kind (cell, face, edge, vertex).
     next: [usize; 4],
 }
 
+/// The front-most face at a click, by the GPU's id pass and by the CPU twin.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct GpuCheck {
+    /// The GPU's (`None`: the background).
+    pub gpu: Option<usize>,
+    /// The CPU twin's.
+    pub twin: Option<usize>,
+}
+
 impl Pointing {
+    /// The last click's GPU check, once the GPU has answered.
+    #[must_use]
+    pub fn gpu_check(&self) -> Option<GpuCheck> {
+        self.gpu_check
+    }
+
     /// The cell whose card is open, if a cell was picked: drawn highlighted meanwhile, in
     /// every view, so the card and the picture point at the same thing.
     #[must_use]
@@ -70,6 +89,18 @@ impl ViewerApp {
         } else {
             click
         };
+        // The projection alone: the GPU reads its picture at the pixel, and the twin's
+        // front-most face waits for its answer.
+        if mode == ViewMode::Projection && eye_view.is_none() {
+            self.window.gpu_pick.ask(click.at_px, click.size_px);
+            self.pointing.twin_face = Some(pick::front_face_at(
+                &mesh,
+                &rot,
+                view,
+                click.size_px,
+                click.at_px,
+            ));
+        }
         let picked = if in_slice {
             crate::scene::pick_slice::pick_slice(&mesh, &rot, view, click.size_px, click.at_px)
         } else if retina {
@@ -126,6 +157,25 @@ impl ViewerApp {
             ..click
         };
         (click, Some(view))
+    }
+
+    /// Keeps frames coming while the GPU's pick is on its way (an idle window draws none),
+    /// and checks its answer against the twin's when it comes: they agree but on a
+    /// triangle's boundary, and the log says so when they do not.
+    fn follow_gpu_pick(&mut self, ctx: &egui::Context) {
+        if self.window.gpu_pick.keep_waiting() {
+            ctx.request_repaint();
+        }
+        let Some(gpu) = self.window.gpu_pick.take() else {
+            return;
+        };
+        let Some(twin) = self.pointing.twin_face.take() else {
+            return;
+        };
+        if gpu != twin {
+            log::info!("the GPU's pick names face {gpu:?} in front, the CPU twin {twin:?}");
+        }
+        self.pointing.gpu_check = Some(GpuCheck { gpu, twin });
     }
 
     /// What the pointer is over, where the outline can show it: the projection, without a
@@ -211,6 +261,7 @@ impl ViewerApp {
     /// The picked element's card over the view, and what it asks for.
     pub(super) fn element_card(&mut self, ctx: &egui::Context, view: egui::Rect) {
         self.hover_outline(ctx, view);
+        self.follow_gpu_pick(ctx);
         let Some((e, facts)) = self.pointing.picked.clone() else {
             return;
         };

@@ -118,6 +118,10 @@ impl egui_wgpu::CallbackTrait for SceneCallback {
             Pane::Slice => renderer.paint_slice(pass),
             Pane::Retina => {}
         });
+        // A click's GPU pick reads the single projection's picture, with its uniform.
+        if matches!(self.pane, Pane::Projection { .. }) && !self.second_eye && self.index == 0 {
+            scene.advance_pick(device, encoder, self.frame.flags, self.size);
+        }
         Vec::new()
     }
 

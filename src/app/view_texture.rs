@@ -28,6 +28,9 @@ pub struct WindowScene {
     failure: ViewFailure,
     /// The retina's pipelines and its layer targets, made when the retina is first shown.
     retina: Option<(crate::render::Retina, Option<crate::render::RetinaTargets>)>,
+    /// The GPU pick asked by the app, and its pipelines, made at the first pick.
+    gpu_pick: super::gpu_pick::GpuPick,
+    pick_ids: Option<crate::render::PickIds>,
 }
 
 /// Why the 3D view could not be drawn (`None` while it is), written by the paint
@@ -84,7 +87,7 @@ impl WindowScene {
         device: &wgpu::Device,
         target_format: wgpu::TextureFormat,
         sample_count: u32,
-        failure: ViewFailure,
+        (failure, gpu_pick): (ViewFailure, super::gpu_pick::GpuPick),
     ) -> Self {
         let srgb_views = crate::render::srgb_views(adapter);
         Self {
@@ -94,7 +97,28 @@ impl WindowScene {
             srgb_views,
             failure,
             retina: None,
+            gpu_pick,
+            pick_ids: None,
         }
+    }
+
+    /// Advances the app's GPU pick, if one is asked or on its way, after the projection
+    /// pane's picture was encoded with `flags` at `px` texture pixels.
+    pub fn advance_pick(
+        &mut self,
+        device: &wgpu::Device,
+        encoder: &mut wgpu::CommandEncoder,
+        flags: u32,
+        px: [u32; 2],
+    ) {
+        if !self.gpu_pick.pending() {
+            return;
+        }
+        let ids = self
+            .pick_ids
+            .get_or_insert_with(|| crate::render::PickIds::new(device, &self.renderer));
+        self.gpu_pick
+            .advance(device, encoder, ids, &self.renderer, (flags, px));
     }
 
     /// Where the paint callback says why the view could not be drawn.

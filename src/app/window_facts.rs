@@ -50,6 +50,8 @@ pub struct WindowFacts {
     pub adapter: Option<AdapterFacts>,
     /// Why the 3D view could not be drawn, said in the view.
     pub view_failure: super::view_texture::ViewFailure,
+    /// The GPU's pick on its way back from the projection's paint callback.
+    pub gpu_pick: super::gpu_pick::GpuPick,
     /// `HYPERARC_FRAME_STATS=1`'s meter.
     pub frame_stats: Option<super::frame_stats::FrameStats>,
     /// F11 asked to switch full screen, until the window has been told.

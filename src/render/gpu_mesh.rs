@@ -18,6 +18,8 @@ pub struct GpuMesh {
     pub(crate) point_count: u32,
     pub(crate) triangles: wgpu::Buffer,
     pub(crate) triangle_count: u32,
+    /// The face each triangle belongs to (CPU side: the GPU pick's ids name triangles).
+    triangle_faces: Vec<u32>,
     pub(crate) line_indices: wgpu::Buffer,
     /// Per cell, per triangle of its faces: three corners, the cell's centroid, normal
     /// and type (6 vec4).
@@ -39,6 +41,14 @@ pub struct GpuMesh {
 }
 
 impl GpuMesh {
+    /// The face of the GPU pick's id `id` (a triangle's number plus one; 0, the
+    /// background, and ids past the triangles name none).
+    #[must_use]
+    pub fn face_of_id(&self, id: u32) -> Option<usize> {
+        let t = id.checked_sub(1)?;
+        self.triangle_faces.get(t as usize).map(|&f| f as usize)
+    }
+
     /// Uploads `mesh`, with its cell layers only when `plan` says they fit.
     #[must_use]
     pub fn upload(device: &wgpu::Device, key: u64, mesh: &Mesh4, plan: MeshPlan) -> Self {
@@ -76,6 +86,10 @@ impl GpuMesh {
                         n2,
                     })
             })
+            .collect();
+        // The face of each triangle, in upload order: the GPU pick's ids name triangles.
+        let triangle_faces: Vec<u32> = (0..mesh.faces().len())
+            .flat_map(|f| std::iter::repeat_n(f as u32, mesh.face_triangles(f).len()))
             .collect();
         let point_data: Vec<PointVertex> = vs
             .iter()
@@ -184,6 +198,7 @@ impl GpuMesh {
                 wgpu::BufferUsages::VERTEX,
             ),
             triangle_count: tri_data.len() as u32,
+            triangle_faces,
             line_indices: buffer(
                 "line indices",
                 bytemuck::cast_slice(&line_data),

@@ -20,6 +20,8 @@ pub struct HeadlessRender {
     mesh_key: u64,
     /// The retina's pipelines, made when a retina is first drawn.
     retina: std::sync::OnceLock<super::Retina>,
+    /// The GPU pick's pipelines, made at the first pick.
+    pick_ids: std::sync::OnceLock<super::PickIds>,
 }
 
 impl HeadlessRender {
@@ -34,6 +36,7 @@ impl HeadlessRender {
             circumradius: 1.0,
             mesh_key: 0,
             retina: std::sync::OnceLock::new(),
+            pick_ids: std::sync::OnceLock::new(),
         };
         this.set_mesh(mesh)?;
         Ok(this)
@@ -47,6 +50,31 @@ impl HeadlessRender {
             .set_mesh(&self.gpu.device, self.mesh_key, mesh)?;
         self.circumradius = mesh.circumradius();
         Ok(())
+    }
+
+    /// The front-most face under each pixel of `rect` (`[x, y, w, h]`) of a `size` picture
+    /// of the mesh turned to `rot` and seen as `view` says, from the GPU's id pass
+    /// (`render::pick_ids`: the flat faces, as the CPU's `scene::pick` takes them), row by
+    /// row from the rect's top; `None` where no face is. Only the rect is drawn and read:
+    /// one pixel for a click.
+    pub fn face_ids(
+        &self,
+        view: &ViewSettings,
+        rot: &Rot4,
+        size: [u32; 2],
+        rect: [u32; 4],
+    ) -> Result<Vec<Option<usize>>, RenderError> {
+        let frame = FrameUniform::new(view, rot, size, 1.0, self.circumradius);
+        self.renderer.prepare(&self.gpu.queue, &frame);
+        let ids = self
+            .pick_ids
+            .get_or_init(|| super::PickIds::new(&self.gpu.device, &self.renderer));
+        let raw = ids.read(&self.gpu.queue, &self.renderer, frame.flags, size, rect)?;
+        let mesh = self.renderer.mesh();
+        Ok(raw
+            .into_iter()
+            .map(|id| mesh.and_then(|m| m.face_of_id(id)))
+            .collect())
     }
 
     /// What the user should know about the uploaded mesh: its cell layers left out.

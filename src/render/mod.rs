@@ -15,6 +15,7 @@ mod gpu_mesh;
 mod guard;
 mod headless;
 mod offscreen;
+mod pick_ids;
 mod pipeline;
 mod pipeline_sets;
 mod readback;
@@ -40,6 +41,7 @@ pub use headless::{HeadlessRender, render_scene_rgba};
 pub use offscreen::{
     MAX_IMAGE_PIXELS, OFFSCREEN_DEPTH, OFFSCREEN_FORMAT, Offscreen, sample_count_for, srgb_views,
 };
+pub use pick_ids::{ID_FORMAT, IdReadback, PickIds};
 pub use readback::read_texture_rgba8;
 pub use retina::Retina;
 pub use retina_targets::RetinaTargets;

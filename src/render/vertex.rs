@@ -107,8 +107,9 @@ vertex_record! {
 }
 
 /// Which record each vertex entry point of the shaders reads.
-pub const ENTRY_RECORDS: [(&str, &[&str]); 12] = [
+pub const ENTRY_RECORDS: [(&str, &[&str]); 13] = [
     ("vs_edge", EdgeVertex::FIELDS),
+    ("vs_face_id", FaceTriangle::FIELDS),
     ("vs_point", PointVertex::FIELDS),
     ("vs_face", FaceTriangle::FIELDS),
     ("vs_cell_face", CellTriangle::FIELDS),

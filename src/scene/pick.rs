@@ -362,6 +362,27 @@ pub fn pick(
         .map_or(Some(Element::Face(front)), |c| Some(Element::Cell(c)))
 }
 
+/// The face whose projection covers pixel `at` nearest the camera, of all the mesh's
+/// faces (none hidden): what the GPU's id pass (`render::pick_ids`) reads back there.
+#[must_use]
+pub fn front_face_at(
+    mesh: &Mesh4,
+    rot: &Rot4,
+    view: &ViewSettings,
+    size: [u32; 2],
+    at: Vec2,
+) -> Option<usize> {
+    let size_v = Vec2::new(size[0].max(1) as f32, size[1].max(1) as f32);
+    let clip = view.camera.clip_from_view3(size_v.x / size_v.y);
+    let scale = 1.0 / mesh.circumradius().max(f32::MIN_POSITIVE);
+    let screen: Vec<Option<(Vec2, f32)>> = mesh
+        .vertices()
+        .iter()
+        .map(|&v| screen_point(view, &clip, size_v, rot.rotate_f32(v * scale)))
+        .collect();
+    front_face(mesh, &screen, at, &|_| true)
+}
+
 /// The face whose projection covers `at` nearest the camera.
 fn front_face(
     mesh: &Mesh4,

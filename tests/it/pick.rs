@@ -569,3 +569,90 @@ fn the_slice_pick_agrees_with_the_gpu_slice_picture() {
         }
     }
 }
+
+/// `n` pixels scattered over a `w × h` picture by a fixed linear congruential sequence.
+fn scatter(n: usize, [w, h]: [u32; 2]) -> Vec<(u32, u32)> {
+    let mut s: u64 = 0x9E37_79B9_7F4A_7C15;
+    let mut next = |m: u32| {
+        s = s
+            .wrapping_mul(6_364_136_223_846_793_005)
+            .wrapping_add(1_442_695_040_888_963_407);
+        ((s >> 33) % u64::from(m)) as u32
+    };
+    (0..n).map(|_| (next(w), next(h))).collect()
+}
+
+#[test]
+fn the_gpu_id_pass_equals_the_cpu_twin_on_many_random_pixels() {
+    for name in ["tesseract", "24-cell", "x3o3x3o", "120-cell"] {
+        let m = mesh::builtin(name).expect("mesh");
+        let Some(r) = common::gpu::gpu_or_skip("the_gpu_id_pass_equals_the_cpu_twin")
+            .map(|_| HeadlessRender::new(false, &m).expect("renderer"))
+        else {
+            return;
+        };
+        let rot = generic();
+        let scene = framed_scene(&m, &rot);
+        let view = scene.view();
+        let gpu = r.face_ids(&view, &rot, [W, H], [0, 0, W, H]).expect("ids");
+        assert_eq!(gpu.len(), (W * H) as usize);
+        let pixels = scatter(3000, [W, H]);
+        let (mut on_faces, mut wrong) = (0, 0);
+        for &(x, y) in &pixels {
+            let g = gpu[(y * W + x) as usize];
+            let at = Vec2::new(x as f32 + 0.5, y as f32 + 0.5);
+            let c = pick::front_face_at(&m, &rot, &view, [W, H], at);
+            on_faces += usize::from(g.is_some());
+            wrong += usize::from(g != c);
+        }
+        eprintln!(
+            "{name}: {wrong} of {} differ, {on_faces} on faces",
+            pixels.len()
+        );
+        assert!(on_faces > 600, "{name}: only {on_faces} pixels on faces");
+        // Only pixels on a triangle's boundary may fall either way.
+        assert!(
+            wrong * 200 <= pixels.len(),
+            "{name}: the GPU and the twin disagree on {wrong} of {} pixels",
+            pixels.len()
+        );
+        // A click's pick draws and reads one pixel: the same face as the whole picture.
+        for &(x, y) in pixels.iter().take(12) {
+            let one = r
+                .face_ids(&view, &rot, [W, H], [x, y, 1, 1])
+                .expect("one id");
+            assert_eq!(one, vec![gpu[(y * W + x) as usize]], "{name} at {x}, {y}");
+        }
+    }
+}
+
+#[test]
+fn the_pick_command_reads_the_gpu_id_pass_beside_the_twin() {
+    if common::gpu::gpu_or_skip("the_pick_command_reads_the_gpu_id_pass").is_none() {
+        return;
+    }
+    let base = [
+        "--mesh", "24-cell", "--plane", "xw", "--angle", "20", "--width", "160", "--height", "120",
+    ];
+    let mut agreed = 0;
+    for (x, y) in [(80, 60), (70, 55), (95, 66), (3, 3)] {
+        let (xs, ys) = (x.to_string(), y.to_string());
+        let mut args = base.to_vec();
+        args.extend(["--x", &xs, "--y", &ys, "--gpu"]);
+        let v = cli_pick(&args);
+        let g = &v["gpu"];
+        assert!(g.is_object(), "{v}");
+        if (x, y) == (3, 3) {
+            assert!(
+                g["face"].is_null() && g["twin_face"].is_null(),
+                "the corner is empty: {v}"
+            );
+        } else if g["face"] == g["twin_face"] && g["face"].is_u64() {
+            agreed += 1;
+        }
+    }
+    assert!(
+        agreed >= 2,
+        "the GPU and the twin name the same face at the centre pixels"
+    );
+}

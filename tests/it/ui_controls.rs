@@ -1202,3 +1202,41 @@ fn view_from_steps_through_the_cells() {
         );
     }
 }
+
+/// A click in the projection also reads the GPU's id pass at the pixel, with the frame's
+/// own uniform, a few frames later and without waiting: its front-most face is the CPU
+/// twin's.
+#[test]
+fn a_click_reads_the_gpu_id_pass_beside_the_cpu_twin() {
+    let Some(mut h) = harness("a_click_reads_the_gpu_id_pass_beside_the_cpu_twin") else {
+        return;
+    };
+    h.run();
+    let at = view(12.0, 9.0);
+    // The click without `run`: the harness renders only when asked, and the pick waits
+    // for rendered frames (a few, as the window draws them).
+    button(&h, at, PointerButton::Primary, true, Modifiers::NONE);
+    button(&h, at, PointerButton::Primary, false, Modifiers::NONE);
+    h.step();
+    assert!(
+        h.state().status().starts_with("cell "),
+        "{}",
+        h.state().status()
+    );
+    let mut check = None;
+    for _ in 0..12 {
+        // Each rendered frame runs the paint callbacks, which carry the pick along.
+        h.render().expect("render");
+        h.step();
+        check = h.state().gpu_check();
+        if check.is_some() {
+            break;
+        }
+    }
+    let check = check.expect("the GPU answered within a dozen frames");
+    assert!(
+        check.gpu.is_some(),
+        "a face under the cell's pixel: {check:?}"
+    );
+    assert_eq!(check.gpu, check.twin, "the GPU and the twin agree");
+}
