@@ -475,6 +475,57 @@ fn vs_face(
     return out;
 }
 
+// The GPU's pick: the flat face triangles again, each writing its number plus one (0 is the
+// background) into an id target, front-most by the depth test. Unrolled, the triangle is
+// vi / 3; instanced, the instance (vi < 3). See `render::pick_ids`.
+struct FaceIdOut {
+    @builtin(position) position: vec4<f32>,
+    @location(0) @interpolate(flat) id: u32,
+    @location(1) w4: f32,
+}
+
+@vertex
+fn vs_face_id(
+    @builtin(vertex_index) vi: u32,
+    @builtin(instance_index) ii: u32,
+    tri: FaceTriangle,
+) -> FaceIdOut {
+    let a = world4_from_model4(tri.a4);
+    let b = world4_from_model4(tri.b4);
+    let c = world4_from_model4(tri.c4);
+    let corner = face_corner(vi % 3u, a, b, c, vec4<f32>(1.0));
+    var out: FaceIdOut;
+    out.position = corner.position;
+    out.w4 = corner.w4;
+    out.id = vi / 3u + ii + 1u;
+    return out;
+}
+
+// The cells' triangles as the solid and by-cell styles draw them (shrunk, hidden and
+// culled cells left out), each writing its cell's index plus one.
+@vertex
+fn vs_cell_face_id(@builtin(vertex_index) vi: u32, tri: CellTriangle) -> FaceIdOut {
+    var out: FaceIdOut;
+    let cell = cell_of(tri.centroid4, tri.normal4, tri.info, vec4<f32>(1.0));
+    if !cell.visible {
+        out.position = culled();
+        return out;
+    }
+    let corner = face_corner(vi % 3u, shrink(tri.a4, cell), shrink(tri.b4, cell), shrink(tri.c4, cell), cell.base);
+    out.position = corner.position;
+    out.w4 = corner.w4;
+    out.id = u32(max(tri.info.y, 0.0)) + 1u;
+    return out;
+}
+
+@fragment
+fn fs_face_id(in: FaceIdOut) -> @location(0) u32 {
+    if outside_w(in.w4) {
+        discard;
+    }
+    return in.id;
+}
+
 // A colour the mesh's file gave (alpha > 0), used in place of the flat colour when the
 // picture is not coloured by 4D depth; alpha 0 means the element has none.
 fn file_color(color: vec4<f32>, flat_color: vec4<f32>) -> vec4<f32> {

@@ -3,13 +3,15 @@
 //! frame's own uniform, right after the frame's picture, and to read it back without
 //! waiting: the copy goes out with that frame, the buffer is mapped at the next frame and
 //! read at the one after (lavapipe never stalls the window for it). The card comes at once
-//! from the CPU twin (`scene::pick`); the GPU's front-most face, when it arrives, is checked
-//! against the twin's and kept for F3's line and the tests.
+//! from the CPU twin (`scene::pick`). Where the picture is drawn cell by cell (solid, shrunk
+//! or culled cells), the GPU reads the cell drawn there and has the last word: a click in
+//! the gap between shrunk cells names what is seen through it. Otherwise it reads the
+//! front-most face, checked against the twin's.
 
 use std::sync::atomic::{AtomicU8, Ordering};
 use std::sync::{Arc, Mutex, PoisonError};
 
-use crate::render::{IdReadback, PickIds, SceneRenderer};
+use crate::render::{IdKind, IdReadback, PickIds, SceneRenderer};
 
 /// Frames a mapping may take before the pick is given up (a lost device, say).
 const MAX_MAPPING_FRAMES: u32 = 120;
@@ -25,14 +27,28 @@ enum Stage {
     /// Nothing asked.
     #[default]
     Idle,
-    /// Asked at this pixel of a picture of this size (full scale).
-    Asked { at: glam::Vec2, size: [u32; 2] },
+    /// Asked at this pixel of a picture of this size (full scale), for faces or cells.
+    Asked {
+        at: glam::Vec2,
+        size: [u32; 2],
+        kind: IdKind,
+    },
     /// The id pass and its copy were encoded into the frame.
-    Copied(IdReadback),
+    Copied(IdReadback, IdKind),
     /// The buffer is being mapped: 0 while pending, 1 mapped, 2 failed.
-    Mapping(IdReadback, Arc<AtomicU8>, u32),
-    /// The GPU's front-most face at the pixel.
-    Done(Option<usize>),
+    Mapping(IdReadback, IdKind, Arc<AtomicU8>, u32),
+    /// The GPU's answer at the pixel: the front-most face (`Triangles`) or the cell drawn
+    /// there (`Cells`).
+    Done(GpuAnswer),
+}
+
+/// What the GPU read at a click.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct GpuAnswer {
+    /// Faces or cells.
+    pub kind: IdKind,
+    /// The front-most face, or the cell drawn; `None`: nothing there.
+    pub index: Option<usize>,
 }
 
 /// One GPU pick at a time, shared by the app and the paint callback.
@@ -48,10 +64,10 @@ impl GpuPick {
         self.stage.lock().unwrap_or_else(PoisonError::into_inner)
     }
 
-    /// Asks for the front-most face at pixel `at` of the full-scale picture of `size`,
-    /// dropping any pick still on its way.
-    pub fn ask(&self, at: glam::Vec2, size: [u32; 2]) {
-        *self.stage() = Stage::Asked { at, size };
+    /// Asks for the front-most face (`Triangles`) or the cell drawn (`Cells`) at pixel
+    /// `at` of the full-scale picture of `size`, dropping any pick still on its way.
+    pub fn ask(&self, at: glam::Vec2, size: [u32; 2], kind: IdKind) {
+        *self.stage() = Stage::Asked { at, size, kind };
         self.idle_frames.store(0, Ordering::Relaxed);
     }
 
@@ -76,11 +92,11 @@ impl GpuPick {
     }
 
     /// The GPU's answer, once, when it has come.
-    pub fn take(&self) -> Option<Option<usize>> {
+    pub fn take(&self) -> Option<GpuAnswer> {
         let mut stage = self.stage();
-        if let Stage::Done(face) = *stage {
+        if let Stage::Done(answer) = *stage {
             *stage = Stage::Idle;
-            return Some(face);
+            return Some(answer);
         }
         None
     }
@@ -98,21 +114,21 @@ impl GpuPick {
         self.idle_frames.store(0, Ordering::Relaxed);
         let mut stage = self.stage();
         *stage = match std::mem::take(&mut *stage) {
-            Stage::Asked { at, size } => {
+            Stage::Asked { at, size, kind } => {
                 // The preview may draw smaller: the same point of the picture.
                 let scale = |i: usize| px[i] as f32 / size[i].max(1) as f32;
                 let x = (at.x * scale(0)).floor().max(0.0) as u32;
                 let y = (at.y * scale(1)).floor().max(0.0) as u32;
-                match ids.encode(encoder, renderer, flags, px, [x, y, 1, 1]) {
-                    Ok(readback) => Stage::Copied(readback),
+                match ids.encode(encoder, renderer, (flags, kind), px, [x, y, 1, 1]) {
+                    Ok(readback) => Stage::Copied(readback, kind),
                     Err(e) => {
                         log::warn!("the GPU pick: {e}");
-                        Stage::Done(None)
+                        Stage::Idle
                     }
                 }
             }
             // The copy was submitted with the last frame: the buffer may be mapped now.
-            Stage::Copied(readback) => {
+            Stage::Copied(readback, kind) => {
                 let state = Arc::new(AtomicU8::new(0));
                 let set = Arc::clone(&state);
                 readback
@@ -121,18 +137,26 @@ impl GpuPick {
                     .map_async(wgpu::MapMode::Read, move |r| {
                         set.store(if r.is_ok() { 1 } else { 2 }, Ordering::Release);
                     });
-                Stage::Mapping(readback, state, 0)
+                Stage::Mapping(readback, kind, state, 0)
             }
-            Stage::Mapping(readback, state, frames) => {
+            Stage::Mapping(readback, kind, state, frames) => {
                 // Never waits: only runs the callbacks of work already done.
                 let _ = device.poll(wgpu::PollType::Poll);
                 match state.load(Ordering::Acquire) {
-                    1 => {
-                        let id = readback.finish().ok().and_then(|v| v.first().copied());
-                        Stage::Done(id.and_then(|id| renderer.mesh()?.face_of_id(id)))
+                    1 => match readback.finish().ok().and_then(|v| v.first().copied()) {
+                        Some(id) => Stage::Done(GpuAnswer {
+                            kind,
+                            index: match kind {
+                                IdKind::Triangles => renderer.mesh().and_then(|m| m.face_of_id(id)),
+                                IdKind::Cells => id.checked_sub(1).map(|c| c as usize),
+                            },
+                        }),
+                        None => Stage::Idle,
+                    },
+                    0 if frames < MAX_MAPPING_FRAMES => {
+                        Stage::Mapping(readback, kind, state, frames + 1)
                     }
-                    0 if frames < MAX_MAPPING_FRAMES => Stage::Mapping(readback, state, frames + 1),
-                    _ => Stage::Done(None),
+                    _ => Stage::Idle,
                 }
             }
             other => other,

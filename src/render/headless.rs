@@ -69,11 +69,34 @@ impl HeadlessRender {
         let ids = self
             .pick_ids
             .get_or_init(|| super::PickIds::new(&self.gpu.device, &self.renderer));
-        let raw = ids.read(&self.gpu.queue, &self.renderer, frame.flags, size, rect)?;
+        let kind = (frame.flags, super::IdKind::Triangles);
+        let raw = ids.read(&self.gpu.queue, &self.renderer, kind, size, rect)?;
         let mesh = self.renderer.mesh();
         Ok(raw
             .into_iter()
             .map(|id| mesh.and_then(|m| m.face_of_id(id)))
+            .collect())
+    }
+
+    /// [`Self::face_ids`] for the cells as the by-cell styles draw them (shrunk, hidden and
+    /// culled cells left out): the cell each pixel of `rect` shows, `None` where none is.
+    pub fn cell_ids(
+        &self,
+        view: &ViewSettings,
+        rot: &Rot4,
+        size: [u32; 2],
+        rect: [u32; 4],
+    ) -> Result<Vec<Option<usize>>, RenderError> {
+        let frame = FrameUniform::new(view, rot, size, 1.0, self.circumradius);
+        self.renderer.prepare(&self.gpu.queue, &frame);
+        let ids = self
+            .pick_ids
+            .get_or_init(|| super::PickIds::new(&self.gpu.device, &self.renderer));
+        let kind = (frame.flags, super::IdKind::Cells);
+        let raw = ids.read(&self.gpu.queue, &self.renderer, kind, size, rect)?;
+        Ok(raw
+            .into_iter()
+            .map(|id| id.checked_sub(1).map(|c| c as usize))
             .collect())
     }
 

@@ -41,7 +41,7 @@ pub use headless::{HeadlessRender, render_scene_rgba};
 pub use offscreen::{
     MAX_IMAGE_PIXELS, OFFSCREEN_DEPTH, OFFSCREEN_FORMAT, Offscreen, sample_count_for, srgb_views,
 };
-pub use pick_ids::{ID_FORMAT, IdReadback, PickIds};
+pub use pick_ids::{ID_FORMAT, IdKind, IdReadback, PickIds};
 pub use readback::read_texture_rgba8;
 pub use retina::Retina;
 pub use retina_targets::RetinaTargets;

@@ -2,8 +2,11 @@
 //! uniform, vertex shader corner and depth test as the picture, into an id target
 //! (`R32Uint`, each triangle's number plus one; 0 is the background), then read back.
 //! It answers which face is front-most under a pixel; `scene::pick` answers the same from
-//! the CPU's projection, and the tests compare them on many pixels. A pick of one pixel
-//! draws through a one-pixel scissor, so the rasteriser does almost nothing.
+//! the CPU's projection, and the tests compare them on many pixels. Where the picture is
+//! drawn cell by cell (the solid style, shrunk or culled cells), the cells' triangles are
+//! drawn as the picture draws them, each writing its cell's index plus one: the cell the
+//! picture shows there, gaps between shrunk cells included. A pick of one pixel draws
+//! through a one-pixel scissor, so the rasteriser does almost nothing.
 
 use std::collections::HashMap;
 use std::sync::Mutex;
@@ -16,13 +19,22 @@ use super::{RenderError, SceneRenderer};
 /// The id target's format: one u32 a pixel.
 pub const ID_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::R32Uint;
 
+/// What an id names.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum IdKind {
+    /// Face triangles, numbered in upload order (see `GpuMesh::face_of_id`).
+    Triangles,
+    /// Cells, by index, drawn as the by-cell styles draw them.
+    Cells,
+}
+
 /// The id pipelines, one for each value of the frame's flags, built when first asked for.
 #[derive(Debug)]
 pub struct PickIds {
     device: wgpu::Device,
     layout: wgpu::PipelineLayout,
     shader: wgpu::ShaderModule,
-    pipelines: Mutex<HashMap<(u32, bool), wgpu::RenderPipeline>>,
+    pipelines: Mutex<HashMap<(u32, bool, IdKind), wgpu::RenderPipeline>>,
 }
 
 impl PickIds {
@@ -40,21 +52,25 @@ impl PickIds {
         }
     }
 
-    fn pipeline(&self, flags: u32, unrolled: bool) -> wgpu::RenderPipeline {
+    fn pipeline(&self, flags: u32, unrolled: bool, kind: IdKind) -> wgpu::RenderPipeline {
         let mut built = self
             .pipelines
             .lock()
             .unwrap_or_else(std::sync::PoisonError::into_inner);
         built
-            .entry((flags, unrolled))
-            .or_insert_with(|| self.build(flags, unrolled))
+            .entry((flags, unrolled, kind))
+            .or_insert_with(|| self.build(flags, unrolled, kind))
             .clone()
     }
 
-    fn build(&self, flags: u32, unrolled: bool) -> wgpu::RenderPipeline {
+    fn build(&self, flags: u32, unrolled: bool, kind: IdKind) -> wgpu::RenderPipeline {
         let flags = [("FLAGS", f64::from(flags))];
         let vertex_constants = [flags[0], ("STRAIGHT", 1.0)];
-        let attributes = vec4_attributes(super::vertex::attributes_for("vs_face_id"));
+        let vs = match kind {
+            IdKind::Triangles => "vs_face_id",
+            IdKind::Cells => "vs_cell_face_id",
+        };
+        let attributes = vec4_attributes(super::vertex::attributes_for(vs));
         let step = if unrolled {
             wgpu::VertexStepMode::Vertex
         } else {
@@ -66,7 +82,7 @@ impl PickIds {
                 layout: Some(&self.layout),
                 vertex: wgpu::VertexState {
                     module: &self.shader,
-                    entry_point: Some("vs_face_id"),
+                    entry_point: Some(vs),
                     compilation_options: wgpu::PipelineCompilationOptions {
                         constants: &vertex_constants,
                         ..Default::default()
@@ -110,7 +126,7 @@ impl PickIds {
         &self,
         queue: &wgpu::Queue,
         renderer: &SceneRenderer,
-        flags: u32,
+        (flags, kind): (u32, IdKind),
         size: [u32; 2],
         rect: [u32; 4],
     ) -> Result<Vec<u32>, RenderError> {
@@ -119,7 +135,7 @@ impl PickIds {
             .create_command_encoder(&wgpu::CommandEncoderDescriptor {
                 label: Some("pick ids"),
             });
-        let readback = self.encode(&mut encoder, renderer, flags, size, rect)?;
+        let readback = self.encode(&mut encoder, renderer, (flags, kind), size, rect)?;
         queue.submit([encoder.finish()]);
         let (tx, rx) = std::sync::mpsc::channel();
         readback
@@ -144,7 +160,7 @@ impl PickIds {
         &self,
         encoder: &mut wgpu::CommandEncoder,
         renderer: &SceneRenderer,
-        flags: u32,
+        (flags, kind): (u32, IdKind),
         size: [u32; 2],
         rect: [u32; 4],
     ) -> Result<IdReadback, RenderError> {
@@ -230,7 +246,7 @@ impl PickIds {
                 multiview_mask: None,
             });
             pass.set_scissor_rect(x, y, rw, rh);
-            self.draw_faces(&mut pass, renderer, flags);
+            self.draw(&mut pass, renderer, flags, kind);
         }
         // Only the rect is copied: a click's pick reads one texel.
         let padded = (4 * rw).div_ceil(wgpu::COPY_BYTES_PER_ROW_ALIGNMENT)
@@ -269,20 +285,38 @@ impl PickIds {
         })
     }
 
-    fn draw_faces(&self, pass: &mut wgpu::RenderPass<'_>, renderer: &SceneRenderer, flags: u32) {
+    fn draw(
+        &self,
+        pass: &mut wgpu::RenderPass<'_>,
+        renderer: &SceneRenderer,
+        flags: u32,
+        kind: IdKind,
+    ) {
         let Some(mesh) = renderer.mesh() else { return };
-        if mesh.triangle_count == 0 {
+        renderer.bind_frame(pass);
+        let (count, unrolled, instanced) = match kind {
+            IdKind::Triangles => (
+                mesh.triangle_count,
+                mesh.unrolled.triangles.as_ref(),
+                &mesh.triangles,
+            ),
+            IdKind::Cells => (
+                mesh.cell_triangle_count,
+                mesh.unrolled.cell_triangles.as_ref(),
+                &mesh.cell_triangles,
+            ),
+        };
+        if count == 0 {
             return;
         }
-        renderer.bind_frame(pass);
-        if let Some(triangles) = &mesh.unrolled.triangles {
-            pass.set_pipeline(&self.pipeline(flags, true));
+        if let Some(triangles) = unrolled {
+            pass.set_pipeline(&self.pipeline(flags, true, kind));
             pass.set_vertex_buffer(0, triangles.slice(..));
-            pass.draw(0..3 * mesh.triangle_count, 0..1);
+            pass.draw(0..3 * count, 0..1);
         } else {
-            pass.set_pipeline(&self.pipeline(flags, false));
-            pass.set_vertex_buffer(0, mesh.triangles.slice(..));
-            pass.draw(0..3, 0..mesh.triangle_count);
+            pass.set_pipeline(&self.pipeline(flags, false, kind));
+            pass.set_vertex_buffer(0, instanced.slice(..));
+            pass.draw(0..3, 0..count);
         }
     }
 }

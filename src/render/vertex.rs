@@ -107,9 +107,10 @@ vertex_record! {
 }
 
 /// Which record each vertex entry point of the shaders reads.
-pub const ENTRY_RECORDS: [(&str, &[&str]); 13] = [
+pub const ENTRY_RECORDS: [(&str, &[&str]); 14] = [
     ("vs_edge", EdgeVertex::FIELDS),
     ("vs_face_id", FaceTriangle::FIELDS),
+    ("vs_cell_face_id", CellTriangle::FIELDS),
     ("vs_point", PointVertex::FIELDS),
     ("vs_face", FaceTriangle::FIELDS),
     ("vs_cell_face", CellTriangle::FIELDS),

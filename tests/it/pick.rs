@@ -656,3 +656,51 @@ fn the_pick_command_reads_the_gpu_id_pass_beside_the_twin() {
         "the GPU and the twin name the same face at the centre pixels"
     );
 }
+
+#[test]
+fn the_gpu_cell_ids_follow_the_solid_picture_gaps_included() {
+    let m = mesh::builtin("120-cell").expect("120-cell");
+    let Some(r) = common::gpu::gpu_or_skip("the_gpu_cell_ids_follow_the_solid_picture")
+        .map(|_| HeadlessRender::new(false, &m).expect("renderer"))
+    else {
+        return;
+    };
+    let rot = generic();
+    let mut scene = framed_scene(&m, &rot);
+    scene.style = hyperarc::scene::StylePreset::Solid.style_for(hyperarc::scene::MeshSize::of(&m));
+    assert!(scene.style.cells.shrink < 1.0 && scene.style.cells.cull_back);
+    let view = scene.view();
+    let rgba = r.render(&view, &rot, [W, H]).expect("render");
+    let cells = r.cell_ids(&view, &rot, [W, H], [0, 0, W, H]).expect("ids");
+    // Where the picture shows a cell the id pass names one, and where it shows the
+    // background (the gaps between shrunk cells among them) it names none.
+    let (judged, wrong, hits) = judge(&rgba, &scene, 5, |at| {
+        cells[(at.y as u32 * W + at.x as u32) as usize].map(Element::Cell)
+    });
+    assert!(judged > 1000, "{judged} pixels judged");
+    assert!(
+        wrong * 100 <= judged,
+        "{wrong} of {judged} pixels disagree with the picture"
+    );
+    assert!(hits.len() > 300);
+    // The gaps: pixels the unshrunk faces cover but the shrunk cells leave open.
+    let gaps = scatter(3000, [W, H])
+        .into_iter()
+        .filter(|&(x, y)| {
+            let at = Vec2::new(x as f32 + 0.5, y as f32 + 0.5);
+            cells[(y * W + x) as usize].is_none()
+                && pick::front_face_at(&m, &rot, &view, [W, H], at).is_some()
+        })
+        .count();
+    assert!(
+        gaps > 30,
+        "only {gaps} gap pixels: the ids are not the shrunk cells"
+    );
+    // Only cells the culling keeps: none of them faces away from the 4D eye.
+    let named: std::collections::BTreeSet<usize> = cells.iter().flatten().copied().collect();
+    assert!(
+        named.len() < m.cells().len() / 2 + 10,
+        "{} cells named",
+        named.len()
+    );
+}

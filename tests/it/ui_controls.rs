@@ -1240,3 +1240,44 @@ fn a_click_reads_the_gpu_id_pass_beside_the_cpu_twin() {
     );
     assert_eq!(check.gpu, check.twin, "the GPU and the twin agree");
 }
+
+/// In the solid style the GPU reads the cell the picture draws at the click (the shrunk,
+/// culled cells), and the card names that cell.
+#[test]
+fn a_click_on_solid_cells_is_named_by_the_cell_drawn_there() {
+    let Some(mut h) = harness("a_click_on_solid_cells_is_named_by_the_cell_drawn_there") else {
+        return;
+    };
+    {
+        let style = &mut h.state_mut().state_mut().view.style;
+        style.solid = true;
+        style.cells.shrink = 0.8;
+    }
+    h.run();
+    let at = view(12.0, 9.0);
+    button(&h, at, PointerButton::Primary, true, Modifiers::NONE);
+    button(&h, at, PointerButton::Primary, false, Modifiers::NONE);
+    h.step();
+    let mut check = None;
+    for _ in 0..12 {
+        h.render().expect("render");
+        h.step();
+        check = h.state().gpu_check();
+        if check.is_some() {
+            break;
+        }
+    }
+    let check = check.expect("the GPU answered");
+    assert_eq!(check.kind, hyperarc::render::IdKind::Cells);
+    let status = h.state().status().to_owned();
+    match check.gpu {
+        Some(c) => assert!(
+            status.starts_with(&format!("cell {c},")),
+            "{check:?}: {status}"
+        ),
+        None => assert!(
+            status.contains("Nothing is drawn there"),
+            "{check:?}: {status}"
+        ),
+    }
+}
