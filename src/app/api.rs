@@ -103,7 +103,7 @@ impl ViewerApp {
     /// The last click's front-most face by the GPU's id pass and by the CPU twin, once the
     /// GPU has answered.
     #[must_use]
-    pub fn gpu_check(&self) -> Option<super::point::GpuCheck> {
+    pub fn gpu_check(&self) -> Option<super::GpuCheck> {
         self.pointing.gpu_check()
     }
 }

@@ -45,6 +45,7 @@ pub use launch::{run, run_bench};
 pub use open_mesh::OpenMesh;
 pub use panel_paint::PanelPaint;
 pub use persist::AUTOSAVE_SECONDS;
+pub use point::GpuCheck;
 pub use timeline::Timeline;
 pub use window_bench::{BenchApp, WindowBenchReport};
 

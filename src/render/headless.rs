@@ -64,13 +64,7 @@ impl HeadlessRender {
         size: [u32; 2],
         rect: [u32; 4],
     ) -> Result<Vec<Option<usize>>, RenderError> {
-        let frame = FrameUniform::new(view, rot, size, 1.0, self.circumradius);
-        self.renderer.prepare(&self.gpu.queue, &frame);
-        let ids = self
-            .pick_ids
-            .get_or_init(|| super::PickIds::new(&self.gpu.device, &self.renderer));
-        let kind = (frame.flags, super::IdKind::Triangles);
-        let raw = ids.read(&self.gpu.queue, &self.renderer, kind, size, rect)?;
+        let raw = self.ids(view, rot, (size, rect), super::IdKind::Triangles)?;
         let mesh = self.renderer.mesh();
         Ok(raw
             .into_iter()
@@ -87,17 +81,33 @@ impl HeadlessRender {
         size: [u32; 2],
         rect: [u32; 4],
     ) -> Result<Vec<Option<usize>>, RenderError> {
+        let raw = self.ids(view, rot, (size, rect), super::IdKind::Cells)?;
+        Ok(raw
+            .into_iter()
+            .map(|id| id.checked_sub(1).map(|c| c as usize))
+            .collect())
+    }
+
+    /// The id pass's raw ids of `rect`, drawn with this view's frame uniform.
+    fn ids(
+        &self,
+        view: &ViewSettings,
+        rot: &Rot4,
+        (size, rect): ([u32; 2], [u32; 4]),
+        kind: super::IdKind,
+    ) -> Result<Vec<u32>, RenderError> {
         let frame = FrameUniform::new(view, rot, size, 1.0, self.circumradius);
         self.renderer.prepare(&self.gpu.queue, &frame);
         let ids = self
             .pick_ids
             .get_or_init(|| super::PickIds::new(&self.gpu.device, &self.renderer));
-        let kind = (frame.flags, super::IdKind::Cells);
-        let raw = ids.read(&self.gpu.queue, &self.renderer, kind, size, rect)?;
-        Ok(raw
-            .into_iter()
-            .map(|id| id.checked_sub(1).map(|c| c as usize))
-            .collect())
+        ids.read(
+            &self.gpu.queue,
+            &self.renderer,
+            (frame.flags, kind),
+            size,
+            rect,
+        )
     }
 
     /// What the user should know about the uploaded mesh: its cell layers left out.

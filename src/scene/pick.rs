@@ -267,14 +267,7 @@ pub fn pick(
     ppp: f32,
     at: Vec2,
 ) -> Option<Element> {
-    let size_v = Vec2::new(size[0].max(1) as f32, size[1].max(1) as f32);
-    let clip = view.camera.clip_from_view3(size_v.x / size_v.y);
-    let scale = 1.0 / mesh.circumradius().max(f32::MIN_POSITIVE);
-    let screen: Vec<Option<(Vec2, f32)>> = mesh
-        .vertices()
-        .iter()
-        .map(|&v| screen_point(view, &clip, size_v, rot.rotate_f32(v * scale)))
-        .collect();
+    let (screen, clip, size_v, scale) = screen_points(mesh, rot, view, size);
     let style = &view.style;
     let ppp = if ppp.is_finite() && ppp > 0.0 {
         ppp
@@ -372,15 +365,29 @@ pub fn front_face_at(
     size: [u32; 2],
     at: Vec2,
 ) -> Option<usize> {
+    front_face(mesh, &screen_points(mesh, rot, view, size).0, at, &|_| true)
+}
+
+/// Each vertex as the picture has it ([`screen_point`]): its pixel and depth, if seen.
+type ScreenPoints = Vec<Option<(Vec2, f32)>>;
+
+/// Every vertex as a `size` picture has it ([`screen_point`]), with the picture's clip
+/// matrix, size and the mesh's scale to unit circumradius.
+fn screen_points(
+    mesh: &Mesh4,
+    rot: &Rot4,
+    view: &ViewSettings,
+    size: [u32; 2],
+) -> (ScreenPoints, Mat4, Vec2, f32) {
     let size_v = Vec2::new(size[0].max(1) as f32, size[1].max(1) as f32);
     let clip = view.camera.clip_from_view3(size_v.x / size_v.y);
     let scale = 1.0 / mesh.circumradius().max(f32::MIN_POSITIVE);
-    let screen: Vec<Option<(Vec2, f32)>> = mesh
+    let screen = mesh
         .vertices()
         .iter()
         .map(|&v| screen_point(view, &clip, size_v, rot.rotate_f32(v * scale)))
         .collect();
-    front_face(mesh, &screen, at, &|_| true)
+    (screen, clip, size_v, scale)
 }
 
 /// The face whose projection covers `at` nearest the camera.

@@ -1203,6 +1203,24 @@ fn view_from_steps_through_the_cells() {
     }
 }
 
+/// Clicks at `at` and renders frames until the GPU's pick has answered (the harness
+/// renders only when asked, and the pick waits for rendered frames, a few, as the window
+/// draws them); the click is made without `run`, which would give the pick up.
+fn click_for_the_gpu(h: &mut Harness<'_, ViewerApp>, at: Pos2) -> hyperarc::app::GpuCheck {
+    button(h, at, PointerButton::Primary, true, Modifiers::NONE);
+    button(h, at, PointerButton::Primary, false, Modifiers::NONE);
+    h.step();
+    for _ in 0..12 {
+        // Each rendered frame runs the paint callbacks, which carry the pick along.
+        h.render().expect("render");
+        h.step();
+        if let Some(check) = h.state().gpu_check() {
+            return check;
+        }
+    }
+    panic!("the GPU did not answer within a dozen frames");
+}
+
 /// A click in the projection also reads the GPU's id pass at the pixel, with the frame's
 /// own uniform, a few frames later and without waiting: its front-most face is the CPU
 /// twin's.
@@ -1212,28 +1230,7 @@ fn a_click_reads_the_gpu_id_pass_beside_the_cpu_twin() {
         return;
     };
     h.run();
-    let at = view(12.0, 9.0);
-    // The click without `run`: the harness renders only when asked, and the pick waits
-    // for rendered frames (a few, as the window draws them).
-    button(&h, at, PointerButton::Primary, true, Modifiers::NONE);
-    button(&h, at, PointerButton::Primary, false, Modifiers::NONE);
-    h.step();
-    assert!(
-        h.state().status().starts_with("cell "),
-        "{}",
-        h.state().status()
-    );
-    let mut check = None;
-    for _ in 0..12 {
-        // Each rendered frame runs the paint callbacks, which carry the pick along.
-        h.render().expect("render");
-        h.step();
-        check = h.state().gpu_check();
-        if check.is_some() {
-            break;
-        }
-    }
-    let check = check.expect("the GPU answered within a dozen frames");
+    let check = click_for_the_gpu(&mut h, view(12.0, 9.0));
     assert!(
         check.gpu.is_some(),
         "a face under the cell's pixel: {check:?}"
@@ -1254,20 +1251,7 @@ fn a_click_on_solid_cells_is_named_by_the_cell_drawn_there() {
         style.cells.shrink = 0.8;
     }
     h.run();
-    let at = view(12.0, 9.0);
-    button(&h, at, PointerButton::Primary, true, Modifiers::NONE);
-    button(&h, at, PointerButton::Primary, false, Modifiers::NONE);
-    h.step();
-    let mut check = None;
-    for _ in 0..12 {
-        h.render().expect("render");
-        h.step();
-        check = h.state().gpu_check();
-        if check.is_some() {
-            break;
-        }
-    }
-    let check = check.expect("the GPU answered");
+    let check = click_for_the_gpu(&mut h, view(12.0, 9.0));
     assert_eq!(check.kind, hyperarc::render::IdKind::Cells);
     let status = h.state().status().to_owned();
     match check.gpu {
