@@ -54,3 +54,11 @@ fn vs_ui(
 fn fs_ui(in: UiOut) -> @location(0) vec4<f32> {
     return in.color * textureSample(ui_texture, ui_sampler, in.uv);
 }
+
+// A run of shapes that sample only the atlas's white texel (panel fills, frames, lines:
+// egui's untextured shapes), drawn without the sample: the same colour, and on llvmpipe
+// the texture fetch was a sixth of the panels' frame.
+@fragment
+fn fs_ui_plain(in: UiOut) -> @location(0) vec4<f32> {
+    return in.color;
+}

@@ -5,13 +5,18 @@
 //! read at the one after (lavapipe never stalls the window for it). The card comes at once
 //! from the CPU twin (`scene::pick`). Where the picture is drawn cell by cell (solid, shrunk
 //! or culled cells), the GPU reads the cell drawn there and has the last word: a click in
-//! the gap between shrunk cells names what is seen through it. Otherwise it reads the
-//! front-most face, checked against the twin's.
+//! the gap between shrunk cells names what is seen through it, while the view has not
+//! moved since the click. Otherwise it reads the front-most face, checked against the
+//! twin's. Here: the pick's stages (shared with the callback) and the app's side, asking
+//! at a click and following the answer.
 
 use std::sync::atomic::{AtomicU8, Ordering};
 use std::sync::{Arc, Mutex, PoisonError};
 
+use super::view::ViewClick;
 use crate::render::{IdKind, IdReadback, PickIds, SceneRenderer};
+use crate::scene::pick::{self, Element};
+use crate::state::Message;
 
 /// Frames a mapping may take before the pick is given up (a lost device, say).
 const MAX_MAPPING_FRAMES: u32 = 120;
@@ -115,6 +120,9 @@ impl GpuPick {
         let mut stage = self.stage();
         *stage = match std::mem::take(&mut *stage) {
             Stage::Asked { at, size, kind } => {
+                // Cells left out of the GPU's buffers (too big) are drawn as plain faces.
+                let no_cells = renderer.mesh().is_none_or(|m| m.cell_triangle_count == 0);
+                let kind = if no_cells { IdKind::Triangles } else { kind };
                 // The preview may draw smaller: the same point of the picture.
                 let scale = |i: usize| px[i] as f32 / size[i].max(1) as f32;
                 let x = (at.x * scale(0)).floor().max(0.0) as u32;
@@ -161,5 +169,112 @@ impl GpuPick {
             }
             other => other,
         };
+    }
+}
+
+/// The CPU twin's answer at a click, kept until the GPU's comes.
+#[derive(Clone, Copy, Debug)]
+pub(super) struct TwinAnswer {
+    /// What was asked of the GPU.
+    kind: crate::render::IdKind,
+    /// The twin's front-most face, or the cell it named.
+    index: Option<usize>,
+    /// A plain click (a Ctrl+click already turns what the twin named).
+    plain: bool,
+    /// The turn and camera the click saw: a view that moved since is not what the GPU's
+    /// later frame drew, and its answer is then only recorded.
+    seen: (crate::math::Rot4, crate::scene::Camera3),
+}
+
+/// What a click is on by the GPU's id pass and by the CPU twin: the front-most face, or
+/// the cell drawn there where the picture is drawn cell by cell.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct GpuCheck {
+    /// Faces or cells.
+    pub kind: crate::render::IdKind,
+    /// The GPU's (`None`: nothing drawn there).
+    pub gpu: Option<usize>,
+    /// The CPU twin's.
+    pub twin: Option<usize>,
+}
+
+impl super::ViewerApp {
+    /// Keeps frames coming while the GPU's pick is on its way (an idle window draws none),
+    /// and checks its answer against the twin's when it comes: they agree but on a
+    /// triangle's boundary, and the log says so when they do not.
+    pub(super) fn follow_gpu_pick(&mut self, ctx: &egui::Context) {
+        if self.window.gpu_pick.keep_waiting() {
+            ctx.request_repaint();
+        }
+        let Some(answer) = self.window.gpu_pick.take() else {
+            return;
+        };
+        let Some(asked) = self.pointing.twin.take() else {
+            return;
+        };
+        let (kind, gpu, twin) = (answer.kind, answer.index, asked.index);
+        if kind != asked.kind {
+            // The GPU drew faces: the cells were left out of its buffers.
+            return;
+        }
+        self.pointing.gpu_check = Some(GpuCheck { kind, gpu, twin });
+        let still = asked.seen == (self.state.orientation(), self.state.view.camera);
+        if gpu == twin || !still {
+            return;
+        }
+        if kind == crate::render::IdKind::Triangles {
+            log::info!("the GPU's pick names face {gpu:?} in front, the CPU twin {twin:?}");
+            return;
+        }
+        // Drawn cell by cell, the picture has the last word: the twin takes the cells
+        // unshrunk, so in the gap between two it names one the picture does not show there.
+        if !asked.plain {
+            return;
+        }
+        match gpu {
+            Some(c) => {
+                let facts = pick::describe(self.open.shown(), Element::Cell(c)).unwrap_or_default();
+                self.messages.say(Message::info(format!(
+                    "{facts}. Ctrl+click brings it to the 4D eye."
+                )));
+                self.pointing.picked = Some((Element::Cell(c), facts));
+            }
+            None => {
+                self.pointing.picked = None;
+                self.messages.say(Message::info("Nothing is drawn there."));
+            }
+        }
+    }
+
+    /// Asks the GPU what the click's pixel shows, unless the twin named a vertex or an
+    /// edge: the cell drawn there where the picture is drawn cell by cell, else the
+    /// front-most face.
+    pub(super) fn ask_gpu(&mut self, click: ViewClick, picked: Option<Element>) {
+        if matches!(picked, Some(Element::Vertex(_) | Element::Edge(_))) {
+            return;
+        }
+        let style = &self.state.view.style;
+        let layers = crate::render::Layers::from_style(style);
+        let mesh = self.open.shown();
+        let by_cell = (layers.solid || layers.cells) && layers.faces && !mesh.cells().is_empty();
+        let (kind, twin) = if by_cell {
+            let cell = match picked {
+                Some(Element::Cell(c)) => Some(c),
+                _ => None,
+            };
+            (crate::render::IdKind::Cells, cell)
+        } else {
+            let rot = self.state.orientation();
+            let face =
+                pick::front_face_at(mesh, &rot, &self.state.view, click.size_px, click.at_px);
+            (crate::render::IdKind::Triangles, face)
+        };
+        self.window.gpu_pick.ask(click.at_px, click.size_px, kind);
+        self.pointing.twin = Some(TwinAnswer {
+            kind,
+            index: twin,
+            plain: !click.command,
+            seen: (self.state.orientation(), self.state.view.camera),
+        });
     }
 }

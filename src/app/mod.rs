@@ -25,6 +25,7 @@ mod messages;
 mod net_motion;
 mod open_mesh;
 mod pacing;
+mod panel_frame;
 mod panel_paint;
 mod persist;
 mod point;
@@ -38,6 +39,7 @@ mod window_facts;
 
 pub use actions::{PqError, parse_pq};
 pub use controls::{Controls, UndoStep, mode_for};
+pub use gpu_pick::GpuCheck;
 pub use keys::{
     Action, CONSTRAIN_KEY, KEY_BINDINGS, KeyBinding, POINTER_BINDINGS, Trigger, help_rows,
 };
@@ -45,7 +47,6 @@ pub use launch::{run, run_bench};
 pub use open_mesh::OpenMesh;
 pub use panel_paint::PanelPaint;
 pub use persist::AUTOSAVE_SECONDS;
-pub use point::GpuCheck;
 pub use timeline::Timeline;
 pub use window_bench::{BenchApp, WindowBenchReport};
 

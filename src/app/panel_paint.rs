@@ -14,7 +14,8 @@ use std::sync::{Arc, Mutex, PoisonError};
 
 use egui::epaint::{self, ClippedShape, ImageDelta, Primitive, Shape, TextureId};
 
-use crate::render::{UiDraw, UiPainter, UiSampling, UiTexels, UiVertex, UiWrap};
+use super::panel_frame::{BatchSlot, FrameUi};
+use crate::render::{UiPainter, UiSampling, UiTexels, UiWrap};
 
 /// Installs the painter and the plugin when the window draws with a software
 /// rasteriser into a gamma-encoded target; elsewhere egui-wgpu's own pass is kept.
@@ -192,77 +193,9 @@ impl PanelPaint {
                 out.push(ClippedShape::new(prim.clip_rect, Shape::mesh(mesh)));
                 continue;
             }
-            if let Some(draw) = frame.push_mesh(&mesh, texture, prim.clip_rect, pixels_per_point) {
-                draws.push(draw);
-            }
+            draws.extend(frame.push_mesh(&mesh, texture, prim.clip_rect, pixels_per_point));
         }
         frame.close_batch(&mut draws, out);
-    }
-}
-
-/// Marks where batch `.0` goes until the frame's geometry is complete.
-struct BatchSlot(usize);
-
-/// One frame's panel geometry: every batch's vertices and indices in one upload.
-struct FrameUi {
-    /// The screen in points: every batch's callback covers it.
-    screen: egui::Rect,
-    vertices: Vec<UiVertex>,
-    indices: Vec<u32>,
-    batches: Vec<Vec<UiDraw>>,
-}
-
-impl FrameUi {
-    fn over(screen: egui::Rect) -> Self {
-        Self {
-            screen,
-            vertices: Vec::new(),
-            indices: Vec::new(),
-            batches: Vec::new(),
-        }
-    }
-
-    /// Appends `mesh`; returns its draw, or `None` when it is empty or clipped away.
-    fn push_mesh(
-        &mut self,
-        mesh: &epaint::Mesh,
-        texture: u64,
-        clip: egui::Rect,
-        pixels_per_point: f32,
-    ) -> Option<UiDraw> {
-        let scissor = scissor_px(clip, pixels_per_point)?;
-        let base_vertex = i32::try_from(self.vertices.len()).ok()?;
-        let start = u32::try_from(self.indices.len()).ok()?;
-        let end = u32::try_from(self.indices.len() + mesh.indices.len()).ok()?;
-        if mesh.indices.is_empty() {
-            return None;
-        }
-        self.vertices.extend(mesh.vertices.iter().map(|v| UiVertex {
-            pos: [v.pos.x, v.pos.y],
-            uv: [v.uv.x, v.uv.y],
-            color: u32::from_le_bytes(v.color.to_array()),
-        }));
-        self.indices.extend_from_slice(&mesh.indices);
-        Some(UiDraw {
-            indices: start..end,
-            base_vertex,
-            texture,
-            scissor,
-        })
-    }
-
-    /// Ends the current batch: a placeholder callback over the screen in `out`.
-    fn close_batch(&mut self, draws: &mut Vec<UiDraw>, out: &mut Vec<ClippedShape>) {
-        if draws.is_empty() {
-            return;
-        }
-        let index = self.batches.len();
-        self.batches.push(std::mem::take(draws));
-        let slot = epaint::PaintCallback {
-            rect: self.screen,
-            callback: Arc::new(BatchSlot(index)),
-        };
-        out.push(ClippedShape::new(self.screen, Shape::Callback(slot)));
     }
 }
 
@@ -403,13 +336,4 @@ fn owned_texels(delta: &ImageDelta) -> Option<OwnedTexels> {
             wrap,
         },
     })
-}
-
-/// A clip rectangle in points as a scissor `[x, y, width, height]` in pixels, rounded
-/// as egui-wgpu rounds it; `None` when it is empty.
-fn scissor_px(clip: egui::Rect, pixels_per_point: f32) -> Option<[u32; 4]> {
-    let px = |v: f32| (v * pixels_per_point).round().max(0.0) as u32;
-    let (x0, y0) = (px(clip.min.x), px(clip.min.y));
-    let (x1, y1) = (px(clip.max.x).max(x0), px(clip.max.y).max(y0));
-    (x1 > x0 && y1 > y0).then_some([x0, y0, x1 - x0, y1 - y0])
 }

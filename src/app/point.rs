@@ -10,35 +10,21 @@ use crate::state::Message;
 /// The element the user last clicked, and its facts, for the card by the view.
 #[derive(Debug, Default)]
 pub struct Pointing {
-    picked: Option<(Element, String)>,
+    pub(super) picked: Option<(Element, String)>,
     /// What is under the pointer while it moves over the view, outlined.
     hovered: Option<Element>,
-    /// The CPU twin's answer at the last click (its front-most face, or the cell it
-    /// named), awaiting the GPU's, and whether the click was a plain one (a Ctrl+click
-    /// already turns what the twin named).
-    twin: Option<(Option<usize>, bool)>,
+    /// The CPU twin's answer at the last click, awaiting the GPU's.
+    pub(super) twin: Option<super::gpu_pick::TwinAnswer>,
     /// The last click's front-most face by the GPU's id pass and by the CPU twin.
-    gpu_check: Option<GpuCheck>,
+    pub(super) gpu_check: Option<super::GpuCheck>,
     /// The index *View from* brings next, per kind (cell, face, edge, vertex).
     next: [usize; 4],
-}
-
-/// What a click is on by the GPU's id pass and by the CPU twin: the front-most face, or
-/// the cell drawn there where the picture is drawn cell by cell.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub struct GpuCheck {
-    /// Faces or cells.
-    pub kind: crate::render::IdKind,
-    /// The GPU's (`None`: nothing drawn there).
-    pub gpu: Option<usize>,
-    /// The CPU twin's.
-    pub twin: Option<usize>,
 }
 
 impl Pointing {
     /// The last click's GPU check, once the GPU has answered.
     #[must_use]
-    pub fn gpu_check(&self) -> Option<GpuCheck> {
+    pub fn gpu_check(&self) -> Option<super::GpuCheck> {
         self.gpu_check
     }
 
@@ -111,7 +97,8 @@ impl ViewerApp {
         };
         // The projection alone: the GPU reads its picture at the pixel, and the twin's
         // answer waits for its own (a vertex or an edge is the twin's to say).
-        if mode == ViewMode::Projection && eye_view.is_none() {
+        let single = self.state.display.stereo == crate::scene::stereo::StereoMode::Off;
+        if mode == ViewMode::Projection && single {
             self.ask_gpu(click, picked);
         }
         let Some(e) = picked else {
@@ -155,75 +142,6 @@ impl ViewerApp {
             ..click
         };
         (click, Some(view))
-    }
-
-    /// Keeps frames coming while the GPU's pick is on its way (an idle window draws none),
-    /// and checks its answer against the twin's when it comes: they agree but on a
-    /// triangle's boundary, and the log says so when they do not.
-    fn follow_gpu_pick(&mut self, ctx: &egui::Context) {
-        if self.window.gpu_pick.keep_waiting() {
-            ctx.request_repaint();
-        }
-        let Some(answer) = self.window.gpu_pick.take() else {
-            return;
-        };
-        let Some((twin, plain)) = self.pointing.twin.take() else {
-            return;
-        };
-        let (kind, gpu) = (answer.kind, answer.index);
-        self.pointing.gpu_check = Some(GpuCheck { kind, gpu, twin });
-        if gpu == twin {
-            return;
-        }
-        if kind == crate::render::IdKind::Triangles {
-            log::info!("the GPU's pick names face {gpu:?} in front, the CPU twin {twin:?}");
-            return;
-        }
-        // Drawn cell by cell, the picture has the last word: the twin takes the cells
-        // unshrunk, so in the gap between two it names one the picture does not show there.
-        if !plain {
-            return;
-        }
-        match gpu {
-            Some(c) => {
-                let facts = pick::describe(self.open.shown(), Element::Cell(c)).unwrap_or_default();
-                self.messages.say(Message::info(format!(
-                    "{facts}. Ctrl+click brings it to the 4D eye."
-                )));
-                self.pointing.picked = Some((Element::Cell(c), facts));
-            }
-            None => {
-                self.pointing.picked = None;
-                self.messages.say(Message::info("Nothing is drawn there."));
-            }
-        }
-    }
-
-    /// Asks the GPU what the click's pixel shows, unless the twin named a vertex or an
-    /// edge: the cell drawn there where the picture is drawn cell by cell, else the
-    /// front-most face.
-    fn ask_gpu(&mut self, click: ViewClick, picked: Option<Element>) {
-        if matches!(picked, Some(Element::Vertex(_) | Element::Edge(_))) {
-            return;
-        }
-        let style = &self.state.view.style;
-        let layers = crate::render::Layers::from_style(style);
-        let mesh = self.open.shown();
-        let by_cell = (layers.solid || layers.cells) && layers.faces && !mesh.cells().is_empty();
-        let (kind, twin) = if by_cell {
-            let cell = match picked {
-                Some(Element::Cell(c)) => Some(c),
-                _ => None,
-            };
-            (crate::render::IdKind::Cells, cell)
-        } else {
-            let rot = self.state.orientation();
-            let face =
-                pick::front_face_at(mesh, &rot, &self.state.view, click.size_px, click.at_px);
-            (crate::render::IdKind::Triangles, face)
-        };
-        self.window.gpu_pick.ask(click.at_px, click.size_px, kind);
-        self.pointing.twin = Some((twin, !click.command));
     }
 
     /// What the pointer is over, where the outline can show it: the projection, without a

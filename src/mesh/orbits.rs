@@ -192,12 +192,12 @@ fn first_cell_of_faces(mesh: &Mesh4) -> Vec<Option<usize>> {
 /// lack.
 fn neighbour_colouring(mesh: &Mesh4) -> Vec<u32> {
     let cells = mesh.cells();
-    let mut of_face: Vec<[u32; 2]> = vec![[u32::MAX; 2]; mesh.faces().len()];
+    // Every cell of each face (two in a polytope; a file's mesh may give more).
+    let mut of_face: Vec<Vec<usize>> = vec![Vec::new(); mesh.faces().len()];
     for (c, faces) in cells.iter().enumerate() {
         for &f in faces {
             if let Some(slot) = of_face.get_mut(f as usize) {
-                let k = usize::from(slot[0] != u32::MAX);
-                slot[k] = c as u32;
+                slot.push(c);
             }
         }
     }
@@ -207,11 +207,10 @@ fn neighbour_colouring(mesh: &Mesh4) -> Vec<u32> {
         .map(|(c, faces)| {
             faces
                 .iter()
-                .filter_map(|&f| {
-                    let [a, b] = of_face.get(f as usize).copied()?;
-                    let other = if a as usize == c { b } else { a };
-                    (other != u32::MAX && other as usize != c).then_some(other as usize)
-                })
+                .filter_map(|&f| of_face.get(f as usize))
+                .flatten()
+                .copied()
+                .filter(|&other| other != c)
                 .collect()
         })
         .collect();

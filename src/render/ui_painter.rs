@@ -82,6 +82,8 @@ pub struct UiDraw {
     pub texture: u64,
     /// The clip rectangle in pixels.
     pub scissor: [u32; 4],
+    /// Its triangles sample only the texture's white texel: drawn without the sample.
+    pub plain: bool,
 }
 
 struct UiTexture {
@@ -93,6 +95,8 @@ struct UiTexture {
 /// The pipeline, textures and buffers of the UI painter, for one target format.
 pub struct UiPainter {
     pipeline: wgpu::RenderPipeline,
+    /// The same without the texture sample, for runs of untextured shapes.
+    plain_pipeline: wgpu::RenderPipeline,
     uniform: wgpu::Buffer,
     uniform_group: wgpu::BindGroup,
     texture_layout: wgpu::BindGroupLayout,
@@ -117,8 +121,10 @@ impl UiPainter {
     pub fn new(device: &wgpu::Device, format: wgpu::TextureFormat) -> Self {
         let uniform_layout = super::ui_pipeline::uniform_layout(device);
         let texture_layout = super::ui_pipeline::texture_layout(device);
-        let pipeline =
-            super::ui_pipeline::pipeline(device, format, &uniform_layout, &texture_layout, UI_WGSL);
+        let layouts = (&uniform_layout, &texture_layout);
+        let pipeline = super::ui_pipeline::pipeline(device, format, layouts, UI_WGSL, "fs_ui");
+        let plain_pipeline =
+            super::ui_pipeline::pipeline(device, format, layouts, UI_WGSL, "fs_ui_plain");
         let uniform = device.create_buffer(&wgpu::BufferDescriptor {
             label: Some("ui uniform"),
             size: std::mem::size_of::<UiUniform>() as u64,
@@ -135,6 +141,7 @@ impl UiPainter {
         });
         Self {
             pipeline,
+            plain_pipeline,
             uniform,
             uniform_group,
             texture_layout,
@@ -299,6 +306,7 @@ impl UiPainter {
         pass.set_vertex_buffer(0, vertices.slice(..));
         pass.set_index_buffer(indices.slice(..), wgpu::IndexFormat::Uint32);
         let index_capacity = indices.size() / 4;
+        let mut plain = false;
         for draw in draws {
             let Some(texture) = self.textures.get(&draw.texture) else {
                 continue;
@@ -310,6 +318,14 @@ impl UiPainter {
                 continue;
             }
             pass.set_scissor_rect(x, y, w, h);
+            if draw.plain != plain {
+                plain = draw.plain;
+                pass.set_pipeline(if plain {
+                    &self.plain_pipeline
+                } else {
+                    &self.pipeline
+                });
+            }
             pass.set_bind_group(1, &texture.group, &[]);
             pass.draw_indexed(draw.indices.clone(), draw.base_vertex, 0..1);
         }

@@ -27,13 +27,14 @@ pub(super) fn texture_layout(device: &wgpu::Device) -> wgpu::BindGroupLayout {
     super::texture_binding::layout(device, "ui texture")
 }
 
-/// The pipeline drawing [`UiVertex`] triangle lists into `format`.
+/// The pipeline drawing [`UiVertex`] triangle lists into `format` with fragment entry
+/// `fs` (`fs_ui`, sampling the texture, or `fs_ui_plain`, not).
 pub(super) fn pipeline(
     device: &wgpu::Device,
     format: wgpu::TextureFormat,
-    uniform_layout: &wgpu::BindGroupLayout,
-    texture_layout: &wgpu::BindGroupLayout,
+    (uniform_layout, texture_layout): (&wgpu::BindGroupLayout, &wgpu::BindGroupLayout),
     source: &str,
+    fs: &str,
 ) -> wgpu::RenderPipeline {
     let shader = device.create_shader_module(wgpu::ShaderModuleDescriptor {
         label: Some("ui.wgsl"),
@@ -73,7 +74,7 @@ pub(super) fn pipeline(
         },
         fragment: Some(wgpu::FragmentState {
             module: &shader,
-            entry_point: Some("fs_ui"),
+            entry_point: Some(fs),
             compilation_options: Default::default(),
             targets: &[Some(wgpu::ColorTargetState {
                 format,

@@ -356,7 +356,9 @@ pub fn pick(
 }
 
 /// The face whose projection covers pixel `at` nearest the camera, of all the mesh's
-/// faces (none hidden): what the GPU's id pass (`render::pick_ids`) reads back there.
+/// faces (none hidden): the twin of the GPU's id pass (`render::pick_ids`), which the
+/// tests hold it to. Unlike the pass it ignores the depth window (`w_range`), and it fans
+/// each face from its first corner (a star polygon's triangles differ).
 #[must_use]
 pub fn front_face_at(
     mesh: &Mesh4,

@@ -1253,15 +1253,11 @@ fn a_click_on_solid_cells_is_named_by_the_cell_drawn_there() {
     h.run();
     let check = click_for_the_gpu(&mut h, view(12.0, 9.0));
     assert_eq!(check.kind, hyperarc::render::IdKind::Cells);
+    // The view's middle, inside the front cube: a cell is drawn there.
+    let cell = check.gpu.expect("a cell is drawn at the view's middle");
     let status = h.state().status().to_owned();
-    match check.gpu {
-        Some(c) => assert!(
-            status.starts_with(&format!("cell {c},")),
-            "{check:?}: {status}"
-        ),
-        None => assert!(
-            status.contains("Nothing is drawn there"),
-            "{check:?}: {status}"
-        ),
-    }
+    assert!(
+        status.starts_with(&format!("cell {cell},")),
+        "{check:?}: {status}"
+    );
 }

@@ -353,12 +353,14 @@ fn the_painter_refuses_bad_texels() {
                 base_vertex: 0,
                 texture: 0,
                 scissor: [10, 10, 100, 100],
+                plain: false,
             },
             UiDraw {
                 indices: 0..3,
                 base_vertex: 0,
                 texture: 6,
                 scissor: [0, 0, 16, 16],
+                plain: true,
             },
         ];
         painter.paint(&mut pass, &draws, [16, 16]);
