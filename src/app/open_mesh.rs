@@ -66,7 +66,7 @@ pub struct OpenMesh {
     orbit_colors: bool,
     orbit_summary: Option<crate::mesh::OrbitSummary>,
     /// The last line said of it.
-    orbit_said: Option<String>,
+    orbit_said: Option<crate::mesh::OrbitSummary>,
 }
 
 /// A build running on a worker thread.

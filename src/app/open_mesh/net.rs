@@ -93,12 +93,12 @@ impl OpenMesh {
     /// The line to tell the user, once, when colouring by orbit was turned on or the mesh
     /// it colours changed.
     pub fn take_orbit_line(&mut self) -> Option<String> {
-        let line = self.orbit_summary.map(|s| s.describe());
-        if line == self.orbit_said {
+        // Compared as numbers each frame; worded only when it changed.
+        if self.orbit_summary == self.orbit_said {
             return None;
         }
-        self.orbit_said.clone_from(&line);
-        line
+        self.orbit_said = self.orbit_summary;
+        self.orbit_said.map(|s| s.describe())
     }
 
     /// What the net's search found, or why there is no net, for the Net section.
