@@ -32,6 +32,17 @@ fn framed_scene(mesh: &Mesh4, rot: &Rot4) -> Scene {
     scene
 }
 
+/// Mesh `name` on the GPU (a loud skip without one), the generic turn, and the scene framed
+/// on it as the window frames it.
+fn on_gpu(test: &str, name: &str) -> Option<(Mesh4, HeadlessRender, Rot4, Scene)> {
+    let m = mesh::builtin(name).expect("mesh");
+    common::gpu::gpu_or_skip(test)?;
+    let r = HeadlessRender::new(false, &m).expect("renderer");
+    let rot = generic();
+    let scene = framed_scene(&m, &rot);
+    Some((m, r, rot, scene))
+}
+
 /// Where the test's own projection (tests/common/screen.rs) puts model point `v`.
 fn pixel_of(scene: &Scene, mesh: &Mesh4, rot: &Rot4, v: Vec4) -> Vec2 {
     let world = rot.rotate_f32(v / mesh.circumradius());
@@ -126,14 +137,10 @@ fn judge(
 #[test]
 fn the_cpu_pick_agrees_with_the_gpu_picture_on_what_is_drawn() {
     for name in ["tesseract", "24-cell", "x3o3x3o"] {
-        let m = mesh::builtin(name).expect("mesh");
-        let Some(r) = common::gpu::gpu_or_skip("the_cpu_pick_agrees_with_the_gpu_picture")
-            .map(|_| HeadlessRender::new(false, &m).expect("renderer"))
+        let Some((m, r, rot, scene)) = on_gpu("the_cpu_pick_agrees_with_the_gpu_picture", name)
         else {
             return;
         };
-        let rot = generic();
-        let scene = framed_scene(&m, &rot);
         let view = scene.view();
         let rgba = r.render(&view, &rot, [W, H]).expect("render");
         let (judged, wrong, _) = judge(&rgba, &scene, 7, |at| {
@@ -524,14 +531,11 @@ fn the_slice_pick_agrees_with_the_gpu_slice_picture() {
     use hyperarc::scene::ViewMode;
     use hyperarc::scene::pick_slice::pick_slice;
     for name in ["tesseract", "24-cell", "x3o3x3o"] {
-        let m = mesh::builtin(name).expect("mesh");
-        let Some(r) = common::gpu::gpu_or_skip("the_slice_pick_agrees_with_the_gpu_slice_picture")
-            .map(|_| HeadlessRender::new(false, &m).expect("renderer"))
+        let Some((m, r, rot, mut scene)) =
+            on_gpu("the_slice_pick_agrees_with_the_gpu_slice_picture", name)
         else {
             return;
         };
-        let rot = generic();
-        let mut scene = framed_scene(&m, &rot);
         scene.slice.mode = ViewMode::Slice;
         scene.slice.offset = 0.1;
         let view = scene.view();
@@ -585,14 +589,9 @@ fn scatter(n: usize, [w, h]: [u32; 2]) -> Vec<(u32, u32)> {
 #[test]
 fn the_gpu_id_pass_equals_the_cpu_twin_on_many_random_pixels() {
     for name in ["tesseract", "24-cell", "x3o3x3o", "120-cell"] {
-        let m = mesh::builtin(name).expect("mesh");
-        let Some(r) = common::gpu::gpu_or_skip("the_gpu_id_pass_equals_the_cpu_twin")
-            .map(|_| HeadlessRender::new(false, &m).expect("renderer"))
-        else {
+        let Some((m, r, rot, scene)) = on_gpu("the_gpu_id_pass_equals_the_cpu_twin", name) else {
             return;
         };
-        let rot = generic();
-        let scene = framed_scene(&m, &rot);
         let view = scene.view();
         let gpu = r.face_ids(&view, &rot, [W, H], [0, 0, W, H]).expect("ids");
         assert_eq!(gpu.len(), (W * H) as usize);
@@ -659,14 +658,11 @@ fn the_pick_command_reads_the_gpu_id_pass_beside_the_twin() {
 
 #[test]
 fn the_gpu_cell_ids_follow_the_solid_picture_gaps_included() {
-    let m = mesh::builtin("120-cell").expect("120-cell");
-    let Some(r) = common::gpu::gpu_or_skip("the_gpu_cell_ids_follow_the_solid_picture")
-        .map(|_| HeadlessRender::new(false, &m).expect("renderer"))
+    let Some((m, r, rot, mut scene)) =
+        on_gpu("the_gpu_cell_ids_follow_the_solid_picture", "120-cell")
     else {
         return;
     };
-    let rot = generic();
-    let mut scene = framed_scene(&m, &rot);
     scene.style = hyperarc::scene::StylePreset::Solid.style_for(hyperarc::scene::MeshSize::of(&m));
     assert!(scene.style.cells.shrink < 1.0 && scene.style.cells.cull_back);
     let view = scene.view();
