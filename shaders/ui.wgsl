@@ -10,6 +10,8 @@ struct Ui {
     // The screen's size in points: positions arrive in points.
     screen_points: vec2<f32>,
     pad: vec2<f32>,
+    // What the kept layer is cleared to where it is redrawn: egui's clear colour.
+    fill: vec4<f32>,
 };
 
 @group(0) @binding(0) var<uniform> ui: Ui;
@@ -61,4 +63,24 @@ fn fs_ui(in: UiOut) -> @location(0) vec4<f32> {
 @fragment
 fn fs_ui_plain(in: UiOut) -> @location(0) vec4<f32> {
     return in.color;
+}
+
+// The kept layer (the panels under the 3D view, drawn again only where they changed):
+// one triangle over the whole target, from its vertex index.
+@vertex
+fn vs_screen(@builtin(vertex_index) index: u32) -> @builtin(position) vec4<f32> {
+    let uv = vec2<f32>(f32((index << 1u) & 2u), f32(index & 2u));
+    return vec4<f32>(uv.x * 2.0 - 1.0, 1.0 - uv.y * 2.0, 0.0, 1.0);
+}
+
+// Clears the scissored part of the layer that is drawn again, to egui's clear colour.
+@fragment
+fn fs_fill() -> @location(0) vec4<f32> {
+    return ui.fill;
+}
+
+// Copies the layer texel for texel: no filter, so the bytes come out as they were drawn.
+@fragment
+fn fs_copy(@builtin(position) position: vec4<f32>) -> @location(0) vec4<f32> {
+    return textureLoad(ui_texture, vec2<i32>(position.xy), 0);
 }

@@ -106,4 +106,11 @@ impl ViewerApp {
     pub fn gpu_check(&self) -> Option<super::GpuCheck> {
         self.pointing.gpu_check()
     }
+
+    /// Pane pictures the 3D view has drawn since the window opened: a frame in which
+    /// nothing the view shows changed draws none (tests, the window benchmark).
+    #[must_use]
+    pub fn scene_pictures(&self) -> u64 {
+        self.window.view_report.pictures()
+    }
 }

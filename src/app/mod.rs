@@ -29,6 +29,7 @@ mod panel_frame;
 mod panel_paint;
 mod persist;
 mod point;
+mod scene_callback;
 mod slice;
 mod timeline;
 mod timeline_actions;
@@ -126,7 +127,7 @@ impl ViewerApp {
         let mut persist = persist::Persist::new(Box::new(move || ctx.request_repaint()));
         persist.settings.path = settings_path;
         persist.settings.mark_written(&state);
-        let view_failure = view_texture::ViewFailure::new(cc.egui_ctx.clone());
+        let view_report = view_texture::ViewReport::new(cc.egui_ctx.clone());
         let gpu_pick = gpu_pick::GpuPick::default();
         if let Some(rs) = &cc.wgpu_render_state {
             let scene = view_texture::WindowScene::new(
@@ -134,7 +135,7 @@ impl ViewerApp {
                 &rs.device,
                 rs.target_format,
                 sample_count,
-                (view_failure.clone(), gpu_pick.clone()),
+                (view_report.clone(), gpu_pick.clone()),
             );
             rs.renderer.write().callback_resources.insert(scene);
         }
@@ -162,7 +163,7 @@ impl ViewerApp {
             pacing: pacing::Pacing::new(),
             window: window_facts::WindowFacts {
                 adapter,
-                view_failure,
+                view_report,
                 gpu_pick,
                 ..window_facts::WindowFacts::default()
             },
@@ -406,7 +407,7 @@ impl eframe::App for ViewerApp {
                     self.point_at(click);
                 }
                 self.element_card(ui.ctx(), ui.max_rect());
-                if let Some(reason) = self.window.view_failure.reason() {
+                if let Some(reason) = self.window.view_report.reason() {
                     view::say_view_failed(ui, &reason);
                 }
                 // Until dismissed (it is saved with the settings).
@@ -432,7 +433,7 @@ impl eframe::App for ViewerApp {
 
     /// The panels' colour: the panels draw no fill of their own (see `layout::unfilled`).
     fn clear_color(&self, visuals: &egui::Visuals) -> [f32; 4] {
-        visuals.panel_fill.to_normalized_gamma_f32()
+        panel_paint::window_clear(visuals)
     }
 
     fn save(&mut self, storage: &mut dyn eframe::Storage) {

@@ -18,15 +18,22 @@ pub(super) struct FrameUi {
     pub(super) vertices: Vec<UiVertex>,
     pub(super) indices: Vec<u32>,
     pub(super) batches: Vec<Vec<UiDraw>>,
+    /// Batch 0 is the first thing drawn over the cleared target, so the painter may keep
+    /// it between frames (`render::ui_layer`).
+    pub(super) layer_first: bool,
+    /// What the target is cleared to: egui's clear colour.
+    pub(super) clear: [f32; 4],
 }
 
 impl FrameUi {
-    pub(super) fn over(screen: egui::Rect) -> Self {
+    pub(super) fn over(screen: egui::Rect, clear: [f32; 4]) -> Self {
         Self {
             screen,
             vertices: Vec::new(),
             indices: Vec::new(),
             batches: Vec::new(),
+            layer_first: false,
+            clear,
         }
     }
 
@@ -135,7 +142,7 @@ mod tests {
     #[test]
     fn a_meshs_leading_untextured_run_is_drawn_plain_and_the_rest_in_order() {
         let screen = egui::Rect::from_min_size(egui::Pos2::ZERO, egui::vec2(64.0, 64.0));
-        let mut frame = FrameUi::over(screen);
+        let mut frame = FrameUi::over(screen, [0.0; 4]);
         let mut mesh = epaint::Mesh::default();
         triangle(&mut mesh, epaint::WHITE_UV);
         triangle(&mut mesh, epaint::WHITE_UV);

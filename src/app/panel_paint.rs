@@ -15,7 +15,14 @@ use std::sync::{Arc, Mutex, PoisonError};
 use egui::epaint::{self, ClippedShape, ImageDelta, Primitive, Shape, TextureId};
 
 use super::panel_frame::{BatchSlot, FrameUi};
-use crate::render::{UiPainter, UiSampling, UiTexels, UiWrap};
+use crate::render::{UiLayerFrame, UiPainter, UiSampling, UiTexels, UiWrap};
+
+/// What the window's target is cleared to before egui draws (`eframe::App::clear_color`),
+/// which the painter's kept layer is cleared to too.
+#[must_use]
+pub fn window_clear(visuals: &egui::Visuals) -> [f32; 4] {
+    visuals.panel_fill.to_normalized_gamma_f32()
+}
 
 /// Installs the painter and the plugin when the window draws with a software
 /// rasteriser into a gamma-encoded target; elsewhere egui-wgpu's own pass is kept.
@@ -138,7 +145,7 @@ impl PanelPaint {
         pixels_per_point: f32,
     ) -> Vec<ClippedShape> {
         let screen = ctx.viewport_rect();
-        let mut frame = FrameUi::over(screen);
+        let mut frame = FrameUi::over(screen, window_clear(&ctx.global_style().visuals));
         let mut out = Vec::new();
         let mut run = Vec::new();
         for shape in shapes {
@@ -150,6 +157,13 @@ impl PanelPaint {
             }
         }
         self.flush(ctx, &mut run, pixels_per_point, &mut frame, &mut out);
+        frame.layer_first = out.first().is_some_and(|s| match &s.shape {
+            Shape::Callback(cb) => cb
+                .callback
+                .downcast_ref::<BatchSlot>()
+                .is_some_and(|b| b.0 == 0),
+            _ => false,
+        });
         let frame = Arc::new(frame);
         for shape in &mut out {
             if let Shape::Callback(cb) = &mut shape.shape
@@ -216,7 +230,7 @@ impl egui_wgpu::CallbackTrait for BatchCallback {
         device: &wgpu::Device,
         queue: &wgpu::Queue,
         screen: &egui_wgpu::ScreenDescriptor,
-        _encoder: &mut wgpu::CommandEncoder,
+        encoder: &mut wgpu::CommandEncoder,
         resources: &mut egui_wgpu::CallbackResources,
     ) -> Vec<wgpu::CommandBuffer> {
         let Some(painter) = resources.get_mut::<UiPainter>() else {
@@ -225,6 +239,14 @@ impl egui_wgpu::CallbackTrait for BatchCallback {
         if self.index == 0 {
             let ops =
                 std::mem::take(&mut *self.pending.lock().unwrap_or_else(PoisonError::into_inner));
+            // New texels may show under unchanged triangles, but for the font atlas's
+            // patches: egui writes them only where no glyph was, apart from the others.
+            // A freed texture is no longer drawn: its triangles are gone, so counted.
+            let atlas = texture_key(TextureId::default());
+            let textures_changed = ops.iter().any(|op| match op {
+                TextureOp::Set { id, texels } => *id != atlas || texels.origin.is_none(),
+                TextureOp::Free(_) => false,
+            });
             if apply(painter, device, queue, ops, &self.failed) {
                 self.ctx.request_repaint();
             }
@@ -241,6 +263,18 @@ impl egui_wgpu::CallbackTrait for BatchCallback {
                 self.gave_up
                     .store(true, std::sync::atomic::Ordering::Relaxed);
                 self.ctx.request_repaint();
+            } else if let (true, Some(draws)) = (self.frame.layer_first, self.frame.batches.first())
+            {
+                let layer = UiLayerFrame {
+                    draws,
+                    vertices: &self.frame.vertices,
+                    indices: &self.frame.indices,
+                    size_px: screen.size_in_pixels,
+                    pixels_per_point: ppp,
+                    clear: self.frame.clear,
+                    textures_changed,
+                };
+                painter.refresh_layer(device, queue, encoder, &layer);
             }
         }
         Vec::new()
@@ -256,7 +290,11 @@ impl egui_wgpu::CallbackTrait for BatchCallback {
             resources.get::<UiPainter>(),
             self.frame.batches.get(self.index),
         ) {
-            painter.paint(pass, draws, info.screen_size_px);
+            // Batch 0 comes from the kept layer when the painter kept it this frame.
+            let kept = self.index == 0 && painter.paint_layer(pass, info.screen_size_px);
+            if !kept {
+                painter.paint(pass, draws, info.screen_size_px);
+            }
         }
     }
 }

@@ -1,142 +1,17 @@
-//! The central 3D view: camera input, and the egui paint callbacks that have
-//! [`SceneRenderer`] draw each pane (the projection, the slice, or both side by side) into
-//! its own texture, which the view shows as an image.
+//! The central 3D view: camera input, and the panes (the projection, the slice, or both
+//! side by side, the retina, stereo pairs), each drawn by a paint callback
+//! ([`super::scene_callback`]) into its own texture, which the view shows as an image.
 
 use std::sync::Arc;
 
 use super::Controls;
 use super::controls::view_ball;
-use super::view_texture::WindowScene;
+use super::scene_callback::{Pane, SceneCallback};
 use crate::mesh::Mesh4;
-use crate::render::{BlitMask, FrameUniform, Layers, SceneRenderer};
+use crate::render::{BlitMask, FrameUniform, Layers};
 use crate::scene::ViewMode;
 use crate::scene::stereo::StereoMode;
 use crate::state::ViewerState;
-
-/// What one callback draws.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-enum Pane {
-    /// The projection, with the hyperplane's trace when asked.
-    Projection { trace: bool },
-    /// The section by the hyperplane.
-    Slice,
-    /// The 4D eye's retina, composited in layers.
-    Retina,
-}
-
-/// One pane's draw, as egui's paint callback.
-struct SceneCallback {
-    /// Which of the view's textures it draws into.
-    index: usize,
-    pane: Pane,
-    /// The texture's size in pixels.
-    size: [u32; 2],
-    background: [f32; 3],
-    frame: FrameUniform,
-    layers: Layers,
-    mesh: Arc<Mesh4>,
-    mesh_key: u64,
-    /// Neighbouring keyframes drawn faintly behind the frame.
-    ghosts: Vec<FrameUniform>,
-    /// A stereo pair's second eye: its own uniform slot, since both eyes' uniforms are
-    /// written before either pass runs.
-    second_eye: bool,
-    /// The channels its picture goes into (an anaglyph's eyes).
-    mask: BlitMask,
-}
-
-impl egui_wgpu::CallbackTrait for SceneCallback {
-    fn prepare(
-        &self,
-        device: &wgpu::Device,
-        queue: &wgpu::Queue,
-        _screen: &egui_wgpu::ScreenDescriptor,
-        encoder: &mut wgpu::CommandEncoder,
-        resources: &mut egui_wgpu::CallbackResources,
-    ) -> Vec<wgpu::CommandBuffer> {
-        let Some(scene) = resources.get_mut::<WindowScene>() else {
-            return Vec::new();
-        };
-        let failure = scene.failure();
-        if self.pane == Pane::Retina {
-            if let Err(e) = scene.set_mesh(device, self.mesh_key, &self.mesh) {
-                log::warn!("{e}");
-            }
-            let drawn = scene.encode_retina(
-                device,
-                queue,
-                encoder,
-                self.index,
-                self.size,
-                &self.frame,
-                self.background,
-                self.second_eye,
-            );
-            failure.set(drawn.err().map(|e| e.to_string()));
-            return Vec::new();
-        }
-        let (renderer, target) = match scene.prepare_pane(device, self.index, self.size) {
-            Ok(parts) => parts,
-            Err(e) => {
-                // The app says why in the view itself; the log keeps it too.
-                log::warn!("{e}");
-                failure.set(Some(e.to_string()));
-                return Vec::new();
-            }
-        };
-        // Uploads only when the mesh changed; otherwise only the uniform is written.
-        // The app checked the mesh against this device's limits when it opened it;
-        // should the GPU still refuse, the last mesh stays drawn.
-        if let Err(e) = renderer.set_mesh(device, self.mesh_key, &self.mesh) {
-            log::warn!("{e}");
-        }
-        match self.pane {
-            Pane::Projection { .. } if self.second_eye => {
-                renderer.prepare_second_eye(queue, &self.frame);
-            }
-            Pane::Projection { .. } => renderer.prepare(queue, &self.frame),
-            Pane::Slice => renderer.prepare_slice(queue, &self.frame),
-            Pane::Retina => {}
-        }
-        if !self.ghosts.is_empty() {
-            renderer.prepare_ghosts(queue, &self.ghosts);
-        }
-        let renderer: &SceneRenderer = renderer;
-        failure.set(None);
-        // Encoded before egui's own pass, which then shows the texture.
-        target.encode_with(encoder, self.background, |pass| match self.pane {
-            Pane::Projection { .. } if self.second_eye => {
-                renderer.paint_second_eye(pass, self.layers);
-            }
-            Pane::Projection { trace } => {
-                renderer.paint_ghosts(pass, self.ghosts.len());
-                renderer.paint(pass, self.layers);
-                if trace {
-                    renderer.paint_trace(pass);
-                }
-            }
-            Pane::Slice => renderer.paint_slice(pass),
-            Pane::Retina => {}
-        });
-        // A click's GPU pick reads the single projection's picture, with its uniform.
-        if matches!(self.pane, Pane::Projection { .. }) && !self.second_eye && self.index == 0 {
-            scene.advance_pick(device, encoder, self.frame.flags, self.size);
-        }
-        Vec::new()
-    }
-
-    fn paint(
-        &self,
-        _info: egui::PaintCallbackInfo,
-        pass: &mut wgpu::RenderPass<'static>,
-        resources: &egui_wgpu::CallbackResources,
-    ) {
-        // Drawn in `prepare`, into the pane's texture; egui set the viewport to the pane.
-        if let Some(scene) = resources.get::<WindowScene>() {
-            scene.paint_pane(pass, self.index, self.mask);
-        }
-    }
-}
 
 /// A click on the view without a drag: where, in the picture's pixels at full scale.
 #[derive(Clone, Copy, Debug)]
@@ -308,6 +183,7 @@ pub fn scene_view(
             ghosts: if second_eye { Vec::new() } else { ghosts },
             second_eye,
             mask,
+            pane_px: pixel_rect(pane_rect, ppp),
         };
         ui.painter()
             .add(egui_wgpu::Callback::new_paint_callback(pane_rect, callback));
@@ -391,4 +267,16 @@ pub fn say_view_failed(ui: &mut egui::Ui, reason: &str) {
     )
     .wrap();
     ui.put(rect, label);
+}
+
+/// `rect` (in points, on whole pixels) as `[x, y, width, height]` in pixels.
+fn pixel_rect(rect: egui::Rect, ppp: f32) -> [u32; 4] {
+    let px = |v: f32| (v * ppp).round().max(0.0) as u32;
+    let (x, y) = (px(rect.min.x), px(rect.min.y));
+    [
+        x,
+        y,
+        px(rect.max.x).saturating_sub(x),
+        px(rect.max.y).saturating_sub(y),
+    ]
 }

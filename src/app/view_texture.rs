@@ -23,33 +23,51 @@ pub struct WindowScene {
     panes: [Vec<PaneTarget>; MAX_PANES],
     /// Whether the adapter has sRGB views of plain textures (GL's lack them).
     srgb_views: bool,
-    /// Why the view could not be drawn last, shared with the app, which says it in the
-    /// view itself.
-    failure: ViewFailure,
+    /// Why the view could not be drawn last (the app says it in the view itself), and
+    /// how many pictures were drawn, shared with the app.
+    report: ViewReport,
     /// The retina's pipelines and its layer targets, made when the retina is first shown.
     retina: Option<(crate::render::Retina, Option<crate::render::RetinaTargets>)>,
     /// The GPU pick asked by the app, and its pipelines, made at the first pick.
     gpu_pick: super::gpu_pick::GpuPick,
     pick_ids: Option<crate::render::PickIds>,
+    /// What each pane's last texture was drawn from (`SceneCallback`'s key), or
+    /// `None` when it was not drawn from a key.
+    drawn: [Option<Vec<u8>>; MAX_PANES],
 }
 
-/// Why the 3D view could not be drawn (`None` while it is), written by the paint
-/// callback and read by the app.
+/// What the paint callbacks tell the app: why the 3D view could not be drawn (`None`
+/// while it is), and how many pane pictures they drew (a frame whose view did not change
+/// shows the kept texture again and draws none).
 #[derive(Clone, Default)]
-pub struct ViewFailure {
+pub struct ViewReport {
     reason: std::sync::Arc<std::sync::Mutex<Option<String>>>,
+    pictures: std::sync::Arc<std::sync::atomic::AtomicU64>,
     /// Woken when the reason changes: an idle window would not draw it otherwise.
     ctx: Option<egui::Context>,
 }
 
-impl ViewFailure {
+impl ViewReport {
     /// A slot that wakes `ctx` when the reason changes.
     #[must_use]
     pub fn new(ctx: egui::Context) -> Self {
         Self {
             reason: std::sync::Arc::default(),
+            pictures: std::sync::Arc::default(),
             ctx: Some(ctx),
         }
+    }
+
+    /// Pane pictures drawn since the window opened.
+    #[must_use]
+    pub fn pictures(&self) -> u64 {
+        self.pictures.load(std::sync::atomic::Ordering::Relaxed)
+    }
+
+    /// Counts a pane picture drawn.
+    pub fn drew_picture(&self) {
+        self.pictures
+            .fetch_add(1, std::sync::atomic::Ordering::Relaxed);
     }
 
     /// The reason the last frame's view was not drawn.
@@ -58,8 +76,8 @@ impl ViewFailure {
         self.reason.lock().ok().and_then(|r| r.clone())
     }
 
-    /// Records this frame's outcome.
-    pub fn set(&self, reason: Option<String>) {
+    /// Records why this frame's view could not be drawn (`None`: it was).
+    pub fn set_failure(&self, reason: Option<String>) {
         let Ok(mut slot) = self.reason.lock() else {
             return;
         };
@@ -87,7 +105,7 @@ impl WindowScene {
         device: &wgpu::Device,
         target_format: wgpu::TextureFormat,
         sample_count: u32,
-        (failure, gpu_pick): (ViewFailure, super::gpu_pick::GpuPick),
+        (report, gpu_pick): (ViewReport, super::gpu_pick::GpuPick),
     ) -> Self {
         let srgb_views = crate::render::srgb_views(adapter);
         Self {
@@ -95,10 +113,28 @@ impl WindowScene {
             blit: Blit::new(device, target_format, srgb_views),
             panes: [Vec::new(), Vec::new()],
             srgb_views,
-            failure,
+            report,
             retina: None,
             gpu_pick,
             pick_ids: None,
+            drawn: [None, None],
+        }
+    }
+
+    /// Whether pane `index`'s texture holds the picture drawn from `key` (see
+    /// [`Self::drew`]).
+    #[must_use]
+    pub fn holds(&self, index: usize, key: &[u8]) -> bool {
+        self.drawn
+            .get(index)
+            .and_then(Option::as_deref)
+            .is_some_and(|k| k == key)
+    }
+
+    /// Records what pane `index`'s texture was last drawn from (`None`: unknown).
+    pub fn drew(&mut self, index: usize, key: Option<Vec<u8>>) {
+        if let Some(slot) = self.drawn.get_mut(index) {
+            *slot = key;
         }
     }
 
@@ -121,10 +157,10 @@ impl WindowScene {
             .advance(device, encoder, ids, &self.renderer, (flags, px));
     }
 
-    /// Where the paint callback says why the view could not be drawn.
+    /// Where the paint callbacks report to the app.
     #[must_use]
-    pub fn failure(&self) -> ViewFailure {
-        self.failure.clone()
+    pub fn report(&self) -> ViewReport {
+        self.report.clone()
     }
 
     /// Makes pane `index`'s target `size` pixels with the renderer's sample count, or

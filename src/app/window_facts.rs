@@ -48,8 +48,8 @@ impl Default for FrameFacts {
 pub struct WindowFacts {
     /// The adapter (the stats line).
     pub adapter: Option<AdapterFacts>,
-    /// Why the 3D view could not be drawn, said in the view.
-    pub view_failure: super::view_texture::ViewFailure,
+    /// Why the 3D view could not be drawn (said in the view), and its pictures drawn.
+    pub view_report: super::view_texture::ViewReport,
     /// The GPU's pick on its way back from the projection's paint callback.
     pub gpu_pick: super::gpu_pick::GpuPick,
     /// `HYPERARC_FRAME_STATS=1`'s meter.

@@ -26,6 +26,8 @@ mod scene_pipelines;
 mod scene_renderer;
 mod shaders;
 mod texture_binding;
+mod ui_damage;
+mod ui_layer;
 mod ui_painter;
 mod ui_pipeline;
 mod uniform;
@@ -51,6 +53,7 @@ pub use scene_renderer::{
 pub use shaders::{
     BASELINE_WGSL, BLIT_WGSL, COMMON_WGSL, RETINA_BINS_WGSL, RETINA_WGSL, SCENE_WGSL, UI_WGSL,
 };
+pub use ui_layer::UiLayerFrame;
 pub use ui_painter::{UiDraw, UiPainter, UiSampling, UiTexels, UiUniform, UiVertex, UiWrap};
 pub use uniform::{FRAME_UNIFORM_SIZE, FrameFlags, FrameUniform};
 pub use vertex::{

@@ -9,6 +9,7 @@ use std::ops::Range;
 
 use super::RenderError;
 use super::shaders::UI_WGSL;
+use super::ui_layer::KeptLayer;
 
 /// One vertex: `pos` in points from the top left, `uv` in the texture's unit square,
 /// `color` as `[r, g, b, a]` bytes (sRGB, premultiplied alpha) read as a little-endian
@@ -30,8 +31,10 @@ pub struct UiVertex {
 pub struct UiUniform {
     /// The screen's size in points.
     pub screen_points: [f32; 2],
-    /// Keeps the size a multiple of 16 bytes.
+    /// Keeps `fill` on a 16-byte boundary.
     pub pad: [f32; 2],
+    /// What the kept layer is cleared to where it is drawn again: egui's clear colour.
+    pub fill: [f32; 4],
 }
 
 /// How a texture is sampled.
@@ -97,15 +100,25 @@ pub struct UiPainter {
     pipeline: wgpu::RenderPipeline,
     /// The same without the texture sample, for runs of untextured shapes.
     plain_pipeline: wgpu::RenderPipeline,
-    uniform: wgpu::Buffer,
-    uniform_group: wgpu::BindGroup,
-    texture_layout: wgpu::BindGroupLayout,
+    /// The kept layer's: clear a rect of it, and copy it into the frame.
+    pub(super) fill_pipeline: wgpu::RenderPipeline,
+    pub(super) copy_pipeline: wgpu::RenderPipeline,
+    pub(super) format: wgpu::TextureFormat,
+    /// The uniform's contents, written at each upload and each layer refresh.
+    pub(super) uniform_value: UiUniform,
+    pub(super) uniform: wgpu::Buffer,
+    pub(super) uniform_group: wgpu::BindGroup,
+    pub(super) texture_layout: wgpu::BindGroupLayout,
     samplers: HashMap<UiSampling, wgpu::Sampler>,
     textures: HashMap<u64, UiTexture>,
-    vertices: Option<wgpu::Buffer>,
+    pub(super) vertices: Option<wgpu::Buffer>,
     indices: Option<wgpu::Buffer>,
     /// Whether the last upload fitted, so that its draws can be drawn.
-    uploaded: bool,
+    pub(super) uploaded: bool,
+    /// The panels under the 3D view, kept between frames.
+    pub(super) layer: KeptLayer,
+    /// The sampler bound with the layer (the copy reads texels, not samples).
+    pub(super) layer_sampler: wgpu::Sampler,
 }
 
 impl UiPainter {
@@ -125,6 +138,12 @@ impl UiPainter {
         let pipeline = super::ui_pipeline::pipeline(device, format, layouts, UI_WGSL, "fs_ui");
         let plain_pipeline =
             super::ui_pipeline::pipeline(device, format, layouts, UI_WGSL, "fs_ui_plain");
+        let screen = |groups: &[_], fs| {
+            super::ui_pipeline::screen_pipeline(device, format, groups, UI_WGSL, fs)
+        };
+        // The fill reads only the uniform: the texture being drawn cannot be bound too.
+        let fill_pipeline = screen(&[Some(&uniform_layout)], "fs_fill");
+        let copy_pipeline = screen(&[Some(&uniform_layout), Some(&texture_layout)], "fs_copy");
         let uniform = device.create_buffer(&wgpu::BufferDescriptor {
             label: Some("ui uniform"),
             size: std::mem::size_of::<UiUniform>() as u64,
@@ -139,9 +158,14 @@ impl UiPainter {
                 resource: uniform.as_entire_binding(),
             }],
         });
+        let layer_sampler = super::ui_pipeline::sampler(device, UiSampling::default());
         Self {
             pipeline,
             plain_pipeline,
+            fill_pipeline,
+            copy_pipeline,
+            format,
+            uniform_value: UiUniform::default(),
             uniform,
             uniform_group,
             texture_layout,
@@ -150,6 +174,8 @@ impl UiPainter {
             vertices: None,
             indices: None,
             uploaded: false,
+            layer: KeptLayer::default(),
+            layer_sampler,
         }
     }
 
@@ -256,6 +282,7 @@ impl UiPainter {
         indices: &[u32],
     ) -> Result<(), RenderError> {
         self.uploaded = false;
+        self.layer.not_ready();
         let max = device.limits().max_buffer_size;
         let bytes =
             (std::mem::size_of_val(vertices) as u64).max(std::mem::size_of_val(indices) as u64);
@@ -265,11 +292,8 @@ impl UiPainter {
                 message: format!("{bytes} bytes, over the {} this device allows", max / 2),
             });
         }
-        let uniform = UiUniform {
-            screen_points,
-            pad: [0.0; 2],
-        };
-        queue.write_buffer(&self.uniform, 0, bytemuck::bytes_of(&uniform));
+        self.uniform_value.screen_points = screen_points;
+        queue.write_buffer(&self.uniform, 0, bytemuck::bytes_of(&self.uniform_value));
         let vertex_bytes: &[u8] = bytemuck::cast_slice(vertices);
         let index_bytes: &[u8] = bytemuck::cast_slice(indices);
         let usage = wgpu::BufferUsages::COPY_DST;
@@ -295,8 +319,20 @@ impl UiPainter {
     /// pixels. Draws whose texture is missing, or whose scissor is empty once kept inside
     /// the target, are skipped.
     pub fn paint(&self, pass: &mut wgpu::RenderPass<'_>, draws: &[UiDraw], target: [u32; 2]) {
-        let (Some(vertices), Some(indices), true) = (&self.vertices, &self.indices, self.uploaded)
-        else {
+        if let Some(indices) = &self.indices {
+            self.draw_list(pass, draws, target, indices);
+        }
+    }
+
+    /// Draws `draws`, indices from `indices`, vertices from the last upload.
+    pub(super) fn draw_list(
+        &self,
+        pass: &mut wgpu::RenderPass<'_>,
+        draws: &[UiDraw],
+        target: [u32; 2],
+        indices: &wgpu::Buffer,
+    ) {
+        let (Some(vertices), true) = (&self.vertices, self.uploaded) else {
             return;
         };
         let [tw, th] = target;
@@ -385,7 +421,7 @@ fn new_texture(device: &wgpu::Device, [width, height]: [u32; 2]) -> wgpu::Textur
 }
 
 /// Writes `bytes` at the start of `buffer`, first making it larger when they do not fit.
-fn write_growing(
+pub(super) fn write_growing(
     device: &wgpu::Device,
     queue: &wgpu::Queue,
     buffer: &mut Option<wgpu::Buffer>,

@@ -1,17 +1,18 @@
-//! The [`super::UiPainter`]'s fixed parts: its bind group layouts, its one pipeline
-//! (egui's blending: premultiplied colour over, alpha kept for the compositor) and its
-//! samplers.
+//! The [`super::UiPainter`]'s fixed parts: its bind group layouts, its pipelines (egui's
+//! blending: premultiplied colour over, alpha kept for the compositor; and the kept
+//! layer's fill and copy, which replace) and its samplers.
 
 use super::UiVertex;
 use super::ui_painter::{UiSampling, UiWrap};
 
-/// Group 0: the uniform (the screen's size in points), read by the vertex stage.
+/// Group 0: the uniform (the screen's size in points, read by the vertex stage, and the
+/// kept layer's clear colour, by the fill's fragment stage).
 pub(super) fn uniform_layout(device: &wgpu::Device) -> wgpu::BindGroupLayout {
     device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
         label: Some("ui uniform"),
         entries: &[wgpu::BindGroupLayoutEntry {
             binding: 0,
-            visibility: wgpu::ShaderStages::VERTEX,
+            visibility: wgpu::ShaderStages::VERTEX_FRAGMENT,
             ty: wgpu::BindingType::Buffer {
                 ty: wgpu::BufferBindingType::Uniform,
                 has_dynamic_offset: false,
@@ -79,6 +80,52 @@ pub(super) fn pipeline(
             targets: &[Some(wgpu::ColorTargetState {
                 format,
                 blend: Some(blend),
+                write_mask: wgpu::ColorWrites::ALL,
+            })],
+        }),
+        primitive: wgpu::PrimitiveState::default(),
+        depth_stencil: None,
+        multisample: wgpu::MultisampleState::default(),
+        multiview_mask: None,
+        cache: None,
+    })
+}
+
+/// A pipeline drawing one triangle over the whole target (`vs_screen`) with fragment
+/// entry `fs` (`fs_fill`, the layer's clear colour, or `fs_copy`, the layer's texels),
+/// replacing what is there, with bind groups `groups`.
+pub(super) fn screen_pipeline(
+    device: &wgpu::Device,
+    format: wgpu::TextureFormat,
+    groups: &[Option<&wgpu::BindGroupLayout>],
+    source: &str,
+    fs: &str,
+) -> wgpu::RenderPipeline {
+    let shader = device.create_shader_module(wgpu::ShaderModuleDescriptor {
+        label: Some("ui.wgsl"),
+        source: wgpu::ShaderSource::Wgsl(source.into()),
+    });
+    let layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+        label: Some("ui layer"),
+        bind_group_layouts: groups,
+        immediate_size: 0,
+    });
+    device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+        label: Some("ui layer"),
+        layout: Some(&layout),
+        vertex: wgpu::VertexState {
+            module: &shader,
+            entry_point: Some("vs_screen"),
+            compilation_options: Default::default(),
+            buffers: &[],
+        },
+        fragment: Some(wgpu::FragmentState {
+            module: &shader,
+            entry_point: Some(fs),
+            compilation_options: Default::default(),
+            targets: &[Some(wgpu::ColorTargetState {
+                format,
+                blend: None,
                 write_mask: wgpu::ColorWrites::ALL,
             })],
         }),

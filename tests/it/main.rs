@@ -50,6 +50,7 @@ mod ui_equation;
 mod ui_files;
 mod ui_gamepad;
 mod ui_help;
+mod ui_layer;
 mod ui_net;
 mod ui_oogl;
 mod ui_open;

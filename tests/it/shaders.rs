@@ -318,6 +318,7 @@ fn ui_uniform_matches_wgsl_ui() {
             float,
         ),
         ("pad", std::mem::offset_of!(UiUniform, pad), 8, float),
+        ("fill", std::mem::offset_of!(UiUniform, fill), 16, float),
     ];
     assert_members(&wgsl, &rust);
 }

@@ -94,6 +94,45 @@ fn starts_draws_and_a_nudge_turns_the_tesseract() {
     assert!(changed > 2000, "the picture changed ({changed} pixels)");
 }
 
+/// egui draws a frame after every frame with input; the view's paint callback then finds
+/// nothing it draws from changed and shows its kept texture: no picture is drawn again,
+/// and the window shows the same view. A turn draws one, and shows the turn.
+#[test]
+fn a_frame_with_nothing_changed_in_the_view_draws_no_new_picture() {
+    let Some(mut h) = harness("a_frame_with_nothing_changed_in_the_view_draws_no_new_picture")
+    else {
+        return;
+    };
+    common::ui::open_all_sections(&mut h);
+    let first = h.render().expect("render");
+    let drawn = h.state().scene_pictures();
+    assert!(drawn >= 1, "the first frame draws the view");
+    // Frames that change the panels (the pointer over a button) but not the view.
+    h.hover_at(h.get_by_label("Home").rect().center());
+    h.run();
+    let again = h.render().expect("render");
+    assert_eq!(h.state().scene_pictures(), drawn, "no picture drawn again");
+    assert!(lit_in_view(&again) > 20_000, "the kept picture is shown");
+    // The middle of the view (clear of the bars and the hint) is the same picture.
+    let (w, hh) = (first.width(), first.height());
+    let view_differs = (hh / 5..hh / 2)
+        .flat_map(|y| (w / 2..w - 20).map(move |x| (x, y)))
+        .filter(|&(x, y)| first.get_pixel(x, y) != again.get_pixel(x, y))
+        .count();
+    assert_eq!(view_differs, 0, "the view shows the same picture");
+    // A turn draws the view again, and shows it turned.
+    h.get_by_role_and_label(Role::SpinButton, "xw")
+        .set_value_accesskit(30.0);
+    h.run();
+    let turned = h.render().expect("render");
+    assert!(h.state().scene_pictures() > drawn, "the turn is drawn");
+    let moved = (0..turned.height())
+        .flat_map(|y| (turned.width() / 2..turned.width()).map(move |x| (x, y)))
+        .filter(|&(x, y)| turned.get_pixel(x, y) != again.get_pixel(x, y))
+        .count();
+    assert!(moved > 2_000, "the turned view differs: {moved} pixels");
+}
+
 #[test]
 fn tiny_and_restored_window_sizes_do_not_panic() {
     let Some(mut h) = harness("tiny_and_restored_window_sizes_do_not_panic") else {

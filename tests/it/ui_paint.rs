@@ -11,12 +11,12 @@ use egui::{Color32, CornerRadius, Rect, Shape, Stroke, pos2, vec2};
 use hyperarc::app::PanelPaint;
 use hyperarc::render::{Gpu, UiDraw, UiPainter, UiSampling, UiTexels, read_texture_rgba8};
 
-const FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8Unorm;
-const CLEAR: [u8; 4] = [27, 27, 27, 255];
+pub(crate) const FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8Unorm;
+pub(crate) const CLEAR: [u8; 4] = [27, 27, 27, 255];
 
 /// A paint callback that draws nothing: it splits the shapes into two runs, as the 3D
 /// view's callback does in the window.
-struct Nothing;
+pub(crate) struct Nothing;
 
 impl egui_wgpu::CallbackTrait for Nothing {
     fn paint(
@@ -91,7 +91,7 @@ fn interface(ui: &mut egui::Ui) {
         .show(ui.ctx(), |ui| ui.label("F1: this help"));
 }
 
-fn input(size: [f32; 2], pixels_per_point: f32) -> egui::RawInput {
+pub(crate) fn input(size: [f32; 2], pixels_per_point: f32) -> egui::RawInput {
     let mut raw = egui::RawInput {
         screen_rect: Some(Rect::from_min_size(pos2(0.0, 0.0), size.into())),
         ..Default::default()
@@ -112,6 +112,21 @@ fn run(ctx: &egui::Context, size: [f32; 2], pixels_per_point: f32) -> egui::Full
     all
 }
 
+/// egui-wgpu's renderer as the tests use it (dithering and manual filtering off), with
+/// `painter` in its callback resources.
+pub(crate) fn renderer(gpu: &Gpu, painter: Option<UiPainter>) -> egui_wgpu::Renderer {
+    let options = egui_wgpu::RendererOptions {
+        dithering: false,
+        predictable_texture_filtering: false,
+        ..Default::default()
+    };
+    let mut renderer = egui_wgpu::Renderer::new(&gpu.device, FORMAT, options);
+    if let Some(p) = painter {
+        renderer.callback_resources.insert(p);
+    }
+    renderer
+}
+
 /// Draws `output` with egui-wgpu's renderer into a fresh target; returns its RGBA bytes.
 fn draw(
     gpu: &Gpu,
@@ -119,16 +134,18 @@ fn draw(
     output: egui::FullOutput,
     painter: Option<UiPainter>,
 ) -> Vec<u8> {
+    draw_with(gpu, ctx, output, &mut renderer(gpu, painter))
+}
+
+/// Draws `output` with `renderer` (kept between frames) into a fresh target, cleared to
+/// [`CLEAR`]; returns its RGBA bytes.
+pub(crate) fn draw_with(
+    gpu: &Gpu,
+    ctx: &egui::Context,
+    output: egui::FullOutput,
+    renderer: &mut egui_wgpu::Renderer,
+) -> Vec<u8> {
     let (device, queue) = (&gpu.device, &gpu.queue);
-    let options = egui_wgpu::RendererOptions {
-        dithering: false,
-        predictable_texture_filtering: false,
-        ..Default::default()
-    };
-    let mut renderer = egui_wgpu::Renderer::new(device, FORMAT, options);
-    if let Some(p) = painter {
-        renderer.callback_resources.insert(p);
-    }
     let egui::FullOutput {
         mut textures_delta,
         shapes,
