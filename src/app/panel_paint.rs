@@ -243,10 +243,16 @@ impl egui_wgpu::CallbackTrait for BatchCallback {
             // patches: egui writes them only where no glyph was, apart from the others.
             // A freed texture is no longer drawn: its triangles are gone, so counted.
             let atlas = texture_key(TextureId::default());
+            // (When the atlas overflows, epaint patches over glyphs, and sends the whole
+            // atlas the next frame: a layer drawn before shows old glyphs for one frame.)
             let textures_changed = ops.iter().any(|op| match op {
                 TextureOp::Set { id, texels } => *id != atlas || texels.origin.is_none(),
                 TextureOp::Free(_) => false,
             });
+            // Forgotten now, even when this frame keeps no layer: a later one may.
+            if textures_changed {
+                painter.forget_layer();
+            }
             if apply(painter, device, queue, ops, &self.failed) {
                 self.ctx.request_repaint();
             }
@@ -272,7 +278,6 @@ impl egui_wgpu::CallbackTrait for BatchCallback {
                     size_px: screen.size_in_pixels,
                     pixels_per_point: ppp,
                     clear: self.frame.clear,
-                    textures_changed,
                 };
                 painter.refresh_layer(device, queue, encoder, &layer);
             }

@@ -102,7 +102,7 @@ impl egui_wgpu::CallbackTrait for SceneCallback {
                 self.second_eye,
             );
             report.set_failure(drawn.err().map(|e| e.to_string()));
-            scene.drew(self.index, None);
+            scene.forget_pane(self.index);
             return Vec::new();
         }
         // egui draws a frame after every frame with input, most often with nothing
@@ -115,16 +115,20 @@ impl egui_wgpu::CallbackTrait for SceneCallback {
                 // The app says why in the view itself; the log keeps it too.
                 log::warn!("{e}");
                 report.set_failure(Some(e.to_string()));
-                scene.drew(self.index, None);
+                scene.forget_pane(self.index);
                 return Vec::new();
             }
         };
         // Uploads only when the mesh changed; otherwise only the uniform is written.
         // The app checked the mesh against this device's limits when it opened it;
         // should the GPU still refuse, the last mesh stays drawn.
-        if let Err(e) = renderer.set_mesh(device, self.mesh_key, &self.mesh) {
-            log::warn!("{e}");
-        }
+        let mesh_ok = match renderer.set_mesh(device, self.mesh_key, &self.mesh) {
+            Ok(_) => true,
+            Err(e) => {
+                log::warn!("{e}");
+                false
+            }
+        };
         match self.pane {
             Pane::Projection { .. } if self.second_eye => {
                 renderer.prepare_second_eye(queue, &self.frame);
@@ -156,7 +160,12 @@ impl egui_wgpu::CallbackTrait for SceneCallback {
                 Pane::Retina => {}
             });
         }
-        scene.drew(self.index, Some(key));
+        // The key names the mesh asked for: kept only when that mesh is the one drawn.
+        match (unchanged, mesh_ok) {
+            (true, _) => {}
+            (false, true) => scene.drawing_pane(self.index, key),
+            (false, false) => scene.forget_pane(self.index),
+        }
         // A click's GPU pick reads the single projection's picture, with its uniform.
         if matches!(self.pane, Pane::Projection { .. }) && !self.second_eye && self.index == 0 {
             scene.advance_pick(device, encoder, self.frame.flags, self.size);

@@ -183,7 +183,8 @@ pub fn scene_view(
             ghosts: if second_eye { Vec::new() } else { ghosts },
             second_eye,
             mask,
-            pane_px: pixel_rect(pane_rect, ppp),
+            // What the blit writes: the pane within the callback's clip, as egui scissors it.
+            pane_px: pixel_rect(pane_rect.intersect(ui.clip_rect()), ppp),
         };
         ui.painter()
             .add(egui_wgpu::Callback::new_paint_callback(pane_rect, callback));

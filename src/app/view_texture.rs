@@ -4,6 +4,8 @@
 //! (the preview). The blit is our own one-texel shader: on a software rasteriser egui's
 //! image shader costs several times more per pixel.
 
+use std::sync::PoisonError;
+
 use crate::render::{Blit, BlitMask, OFFSCREEN_FORMAT, Offscreen, RenderError, SceneRenderer};
 
 /// Panes at most: the projection and the slice side by side.
@@ -32,8 +34,11 @@ pub struct WindowScene {
     gpu_pick: super::gpu_pick::GpuPick,
     pick_ids: Option<crate::render::PickIds>,
     /// What each pane's last texture was drawn from (`SceneCallback`'s key), or
-    /// `None` when it was not drawn from a key.
-    drawn: [Option<Vec<u8>>; MAX_PANES],
+    /// `None` when it is not known. egui-wgpu runs `prepare` before it has the frame's
+    /// surface texture and drops the frame's passes when it gets none (a resize): a
+    /// picture is `drawing` until the frame's pass shows it, and only then `drawn`.
+    drawn: std::sync::Mutex<[Option<Vec<u8>>; MAX_PANES]>,
+    drawing: std::sync::Mutex<[Option<Vec<u8>>; MAX_PANES]>,
 }
 
 /// What the paint callbacks tell the app: why the 3D view could not be drawn (`None`
@@ -117,7 +122,8 @@ impl WindowScene {
             retina: None,
             gpu_pick,
             pick_ids: None,
-            drawn: [None, None],
+            drawn: std::sync::Mutex::default(),
+            drawing: std::sync::Mutex::default(),
         }
     }
 
@@ -125,16 +131,36 @@ impl WindowScene {
     /// [`Self::drew`]).
     #[must_use]
     pub fn holds(&self, index: usize, key: &[u8]) -> bool {
-        self.drawn
+        let drawn = self.drawn.lock().unwrap_or_else(PoisonError::into_inner);
+        drawn
             .get(index)
             .and_then(Option::as_deref)
             .is_some_and(|k| k == key)
     }
 
-    /// Records what pane `index`'s texture was last drawn from (`None`: unknown).
-    pub fn drew(&mut self, index: usize, key: Option<Vec<u8>>) {
-        if let Some(slot) = self.drawn.get_mut(index) {
-            *slot = key;
+    /// Records that pane `index`'s texture is being drawn from `key` this frame: what it
+    /// holds is unknown until the frame's pass shows it ([`Self::paint_pane`]).
+    pub fn drawing_pane(&mut self, index: usize, key: Vec<u8>) {
+        let drawn = self.drawn.get_mut().unwrap_or_else(PoisonError::into_inner);
+        if let Some(slot) = drawn.get_mut(index) {
+            *slot = None;
+        }
+        let drawing = self
+            .drawing
+            .get_mut()
+            .unwrap_or_else(PoisonError::into_inner);
+        if let Some(slot) = drawing.get_mut(index) {
+            *slot = Some(key);
+        }
+    }
+
+    /// Forgets what pane `index`'s texture holds.
+    pub fn forget_pane(&mut self, index: usize) {
+        for slots in [&mut self.drawn, &mut self.drawing] {
+            let slots = slots.get_mut().unwrap_or_else(PoisonError::into_inner);
+            if let Some(slot) = slots.get_mut(index) {
+                *slot = None;
+            }
         }
     }
 
@@ -265,6 +291,19 @@ impl WindowScene {
     pub fn paint_pane(&self, pass: &mut wgpu::RenderPass<'_>, index: usize, mask: BlitMask) {
         if let Some(pane) = self.panes.get(index).and_then(|kept| kept.last()) {
             self.blit.paint_masked(pass, &pane.picture, mask);
+        }
+        // The frame's pass runs: the picture drawn this frame is the one held.
+        let shown = self
+            .drawing
+            .lock()
+            .unwrap_or_else(PoisonError::into_inner)
+            .get_mut(index)
+            .and_then(Option::take);
+        if let Some(key) = shown {
+            let mut drawn = self.drawn.lock().unwrap_or_else(PoisonError::into_inner);
+            if let Some(slot) = drawn.get_mut(index) {
+                *slot = Some(key);
+            }
         }
     }
 }

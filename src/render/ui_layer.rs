@@ -6,6 +6,8 @@
 //! Why: on a software rasteriser the panels' triangles (about 9 500) cost half the
 //! window's frame, though a drag changes only a few numbers in them (BENCHMARKS.md).
 
+use std::sync::PoisonError;
+
 use super::ui_damage::{self, DrawnTriangle, PxRect};
 use super::{UiDraw, UiPainter, UiVertex};
 
@@ -24,8 +26,6 @@ pub struct UiLayerFrame<'a> {
     pub pixels_per_point: f32,
     /// What the target is cleared to before the layer: egui's clear colour.
     pub clear: [f32; 4],
-    /// A texture the layer may read changed since the last frame: draw it all again.
-    pub textures_changed: bool,
 }
 
 /// What the texture holds.
@@ -52,10 +52,16 @@ pub(super) struct Repaint {
 }
 
 /// The kept texture, what it holds and whether this frame's layer is in it.
+///
+/// egui-wgpu runs the callbacks' `prepare` before it has the frame's surface texture, and
+/// drops the frame's encoder, passes and all, when it gets none (a window being resized):
+/// what a refresh drew is `drawing` until the frame's pass copies the layer, and only
+/// then what the texture `held`s.
 #[derive(Default)]
 pub(super) struct KeptLayer {
     target: Option<LayerTarget>,
-    held: Option<Held>,
+    held: std::sync::Mutex<Option<Held>>,
+    drawing: std::sync::Mutex<Option<Held>>,
     /// The repaint's indices, grown as needed and kept.
     pub(super) indices: Option<wgpu::Buffer>,
     /// This frame's layer is in the texture: paint copies it.
@@ -74,6 +80,23 @@ impl KeptLayer {
         self.covered.clear();
     }
 
+    /// Forgets what the texture holds: the next refresh draws it all.
+    pub(super) fn forget(&mut self) {
+        *self.held.get_mut().unwrap_or_else(PoisonError::into_inner) = None;
+    }
+
+    /// The frame's pass shows this frame's layer: what was drawn is what is held.
+    pub(super) fn shown(&self) {
+        let drawn = self
+            .drawing
+            .lock()
+            .unwrap_or_else(PoisonError::into_inner)
+            .take();
+        if let Some(drawn) = drawn {
+            *self.held.lock().unwrap_or_else(PoisonError::into_inner) = Some(drawn);
+        }
+    }
+
     /// Works out what to draw again for `frame`, making the texture when there is none of
     /// its size. `Ok(None)`: nothing changed. `Err(())`: the layer cannot be kept (a size
     /// the device refuses, or indices past the vertices): draw it as it comes.
@@ -90,20 +113,17 @@ impl KeptLayer {
             whole_rect,
             ui_damage::triangles(frame.draws, frame.vertices, frame.indices),
         ) else {
-            self.held = None;
+            self.forget();
             return Err(());
         };
         if self.target.as_ref().is_none_or(|t| t.size != size) {
             self.target = Some(new_target(device, (layout, sampler, format), size));
-            self.held = None;
+            self.forget();
         }
         let same_setting =
             |h: &&Held| h.pixels_per_point == frame.pixels_per_point && h.clear == frame.clear;
-        let held = self
-            .held
-            .as_ref()
-            .filter(same_setting)
-            .filter(|_| !frame.textures_changed);
+        let held = self.held.get_mut().unwrap_or_else(PoisonError::into_inner);
+        let held = held.as_ref().filter(same_setting);
         let (whole, rect) = match held {
             None => (true, Some(whole_rect)),
             Some(h) => (
@@ -125,10 +145,13 @@ impl KeptLayer {
         Ok((repaint, triangles))
     }
 
-    /// Records that the texture now holds `triangles`, drawn at `frame`'s scale and
-    /// clear colour: this frame's layer is ready.
+    /// Records that this frame's passes draw `triangles` into the texture, at `frame`'s
+    /// scale and clear colour: this frame's layer is ready, and held once shown.
     pub(super) fn hold(&mut self, triangles: Vec<DrawnTriangle>, frame: &UiLayerFrame<'_>) {
-        self.held = Some(Held {
+        *self
+            .drawing
+            .get_mut()
+            .unwrap_or_else(PoisonError::into_inner) = Some(Held {
             triangles,
             pixels_per_point: frame.pixels_per_point,
             clear: frame.clear,
@@ -265,7 +288,14 @@ impl UiPainter {
             pass.draw(0..3, 0..1);
         }
         pass.set_scissor_rect(0, 0, w, h);
+        self.layer.shown();
         true
+    }
+
+    /// Forgets what the kept layer holds, so that the next [`Self::refresh_layer`] draws
+    /// it all: a texture it may show changed.
+    pub fn forget_layer(&mut self) {
+        self.layer.forget();
     }
 
     /// The rect (`[x, y, width, height]`) the last [`Self::refresh_layer`] drew again,

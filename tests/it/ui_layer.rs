@@ -108,10 +108,9 @@ fn the_kept_layer_draws_each_frame_as_egui_draws_it_afresh() {
     }
 }
 
-/// A painter with one upload (a white square over a 32 × 32 target) kept as its layer.
-fn white_layer(gpu: &hyperarc::render::Gpu) -> UiPainter {
-    let (device, queue) = (&gpu.device, &gpu.queue);
-    let mut painter = UiPainter::new(device, FORMAT);
+/// A painter holding a 1 × 1 white texture.
+fn white_painter(gpu: &hyperarc::render::Gpu) -> UiPainter {
+    let mut painter = UiPainter::new(&gpu.device, FORMAT);
     let texels = hyperarc::render::UiTexels {
         size: [1, 1],
         origin: None,
@@ -119,8 +118,15 @@ fn white_layer(gpu: &hyperarc::render::Gpu) -> UiPainter {
         sampling: Default::default(),
     };
     painter
-        .update_texture(device, queue, 0, &texels)
+        .update_texture(&gpu.device, &gpu.queue, 0, &texels)
         .expect("a texture");
+    painter
+}
+
+/// Uploads a white square over a 32 × 32 target and keeps it as the layer; returns the
+/// encoder its passes are in, not yet submitted.
+fn keep_white_square(gpu: &hyperarc::render::Gpu, painter: &mut UiPainter) -> wgpu::CommandEncoder {
+    let (device, queue) = (&gpu.device, &gpu.queue);
     let corner = |x: f32, y: f32| UiVertex {
         pos: [x, y],
         uv: [0.0, 0.0],
@@ -151,23 +157,14 @@ fn white_layer(gpu: &hyperarc::render::Gpu) -> UiPainter {
         size_px: [32, 32],
         pixels_per_point: 1.0,
         clear: [0.0, 0.0, 0.0, 1.0],
-        textures_changed: false,
     };
     assert!(painter.refresh_layer(device, queue, &mut encoder, &layer));
-    queue.submit([encoder.finish()]);
-    painter
+    encoder
 }
 
-#[test]
-fn the_layer_is_not_copied_where_a_later_draw_covers_the_pixels() {
-    let Some(gpu) = gpu_or_skip("the_layer_is_not_copied_where_a_later_draw_covers_the_pixels")
-    else {
-        return;
-    };
-    let (device, queue) = (&gpu.device, &gpu.queue);
-    let mut painter = white_layer(&gpu);
-    painter.will_cover([8, 4, 16, 20]);
-    let target = device.create_texture(&wgpu::TextureDescriptor {
+/// A 32 × 32 target to copy the layer into, and its view.
+fn target32(gpu: &hyperarc::render::Gpu) -> (wgpu::Texture, wgpu::TextureView) {
+    let target = gpu.device.create_texture(&wgpu::TextureDescriptor {
         label: None,
         size: wgpu::Extent3d {
             width: 32,
@@ -182,28 +179,74 @@ fn the_layer_is_not_copied_where_a_later_draw_covers_the_pixels() {
         view_formats: &[],
     });
     let view = target.create_view(&Default::default());
-    let mut encoder = device.create_command_encoder(&Default::default());
-    {
-        let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
-            label: None,
-            color_attachments: &[Some(wgpu::RenderPassColorAttachment {
-                view: &view,
-                resolve_target: None,
-                depth_slice: None,
-                ops: wgpu::Operations {
-                    load: wgpu::LoadOp::Clear(wgpu::Color::RED),
-                    store: wgpu::StoreOp::Store,
-                },
-            })],
-            depth_stencil_attachment: None,
-            timestamp_writes: None,
-            occlusion_query_set: None,
-            multiview_mask: None,
-        });
-        assert!(painter.paint_layer(&mut pass, [32, 32]));
-        // A target of another size: the layer is not this one's.
-        assert!(!painter.paint_layer(&mut pass, [16, 16]));
-    }
+    (target, view)
+}
+
+/// A pass over `view`, cleared to red, into which the painter copies its layer.
+fn copy_layer(encoder: &mut wgpu::CommandEncoder, view: &wgpu::TextureView, painter: &UiPainter) {
+    let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
+        label: None,
+        color_attachments: &[Some(wgpu::RenderPassColorAttachment {
+            view,
+            resolve_target: None,
+            depth_slice: None,
+            ops: wgpu::Operations {
+                load: wgpu::LoadOp::Clear(wgpu::Color::RED),
+                store: wgpu::StoreOp::Store,
+            },
+        })],
+        depth_stencil_attachment: None,
+        timestamp_writes: None,
+        occlusion_query_set: None,
+        multiview_mask: None,
+    });
+    assert!(painter.paint_layer(&mut pass, [32, 32]));
+    // A target of another size: the layer is not this one's.
+    assert!(!painter.paint_layer(&mut pass, [16, 16]));
+}
+
+/// egui-wgpu drops a frame's passes when it gets no surface texture (a resize), after the
+/// callbacks' `prepare` ran: what such a frame drew into the layer is not counted as held,
+/// so the next frame draws it all again; once a frame's pass shows the layer, the same
+/// frame again draws nothing.
+#[test]
+fn a_frame_whose_passes_were_dropped_leaves_the_layer_to_be_drawn_again() {
+    let Some(gpu) =
+        gpu_or_skip("a_frame_whose_passes_were_dropped_leaves_the_layer_to_be_drawn_again")
+    else {
+        return;
+    };
+    let mut painter = white_painter(&gpu);
+    let whole = Some([0, 0, 32, 32]);
+    // Dropped: never submitted, never shown.
+    drop(keep_white_square(&gpu, &mut painter));
+    assert_eq!(painter.last_layer_repaint(), whole);
+    let mut encoder = keep_white_square(&gpu, &mut painter);
+    assert_eq!(painter.last_layer_repaint(), whole, "drawn again in full");
+    let (_target, view) = target32(&gpu);
+    copy_layer(&mut encoder, &view, &painter);
+    gpu.queue.submit([encoder.finish()]);
+    let encoder = keep_white_square(&gpu, &mut painter);
+    assert_eq!(
+        painter.last_layer_repaint(),
+        None,
+        "shown: nothing to draw again"
+    );
+    gpu.queue.submit([encoder.finish()]);
+}
+
+#[test]
+fn the_layer_is_not_copied_where_a_later_draw_covers_the_pixels() {
+    let Some(gpu) = gpu_or_skip("the_layer_is_not_copied_where_a_later_draw_covers_the_pixels")
+    else {
+        return;
+    };
+    let (device, queue) = (&gpu.device, &gpu.queue);
+    let mut painter = white_painter(&gpu);
+    let mut encoder = keep_white_square(&gpu, &mut painter);
+    painter.will_cover([8, 4, 16, 20]);
+    let (target, view) = target32(&gpu);
+    copy_layer(&mut encoder, &view, &painter);
     queue.submit([encoder.finish()]);
     let px = read_texture_rgba8(device, queue, &target).expect("readback");
     for y in 0..32 {
