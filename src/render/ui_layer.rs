@@ -311,21 +311,10 @@ fn new_target(
     (layout, sampler, format): (&wgpu::BindGroupLayout, &wgpu::Sampler, wgpu::TextureFormat),
     [width, height]: [u32; 2],
 ) -> LayerTarget {
-    let texture = device.create_texture(&wgpu::TextureDescriptor {
-        label: Some("ui layer"),
-        size: wgpu::Extent3d {
-            width,
-            height,
-            depth_or_array_layers: 1,
-        },
-        mip_level_count: 1,
-        sample_count: 1,
-        dimension: wgpu::TextureDimension::D2,
-        // The target's own format, so blending in it gives the target's bytes.
-        format,
-        usage: wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::TEXTURE_BINDING,
-        view_formats: &[],
-    });
+    // The target's own format, so blending in it gives the target's bytes.
+    let usage = wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::TEXTURE_BINDING;
+    let texture =
+        super::ui_painter::texture_2d(device, "ui layer", [width, height], (format, usage));
     let view = texture.create_view(&wgpu::TextureViewDescriptor::default());
     let group = super::texture_binding::bind(device, layout, &view, sampler, "ui layer");
     LayerTarget {

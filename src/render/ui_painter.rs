@@ -135,11 +135,12 @@ impl UiPainter {
         let uniform_layout = super::ui_pipeline::uniform_layout(device);
         let texture_layout = super::ui_pipeline::texture_layout(device);
         let layouts = (&uniform_layout, &texture_layout);
-        let pipeline = super::ui_pipeline::pipeline(device, format, layouts, UI_WGSL, "fs_ui");
+        let shader = &super::ui_pipeline::shader(device, UI_WGSL);
+        let pipeline = super::ui_pipeline::pipeline(device, format, layouts, shader, "fs_ui");
         let plain_pipeline =
-            super::ui_pipeline::pipeline(device, format, layouts, UI_WGSL, "fs_ui_plain");
+            super::ui_pipeline::pipeline(device, format, layouts, shader, "fs_ui_plain");
         let screen = |groups: &[_], fs| {
-            super::ui_pipeline::screen_pipeline(device, format, groups, UI_WGSL, fs)
+            super::ui_pipeline::screen_pipeline(device, format, groups, shader, fs)
         };
         // The fill reads only the uniform: the texture being drawn cannot be bound too.
         let fill_pipeline = screen(&[Some(&uniform_layout)], "fs_fill");
@@ -402,9 +403,22 @@ impl UiPainter {
     }
 }
 
-fn new_texture(device: &wgpu::Device, [width, height]: [u32; 2]) -> wgpu::Texture {
+fn new_texture(device: &wgpu::Device, size: [u32; 2]) -> wgpu::Texture {
+    // egui's texels are gamma-encoded and filtered as they are.
+    let format = wgpu::TextureFormat::Rgba8Unorm;
+    let usage = wgpu::TextureUsages::TEXTURE_BINDING | wgpu::TextureUsages::COPY_DST;
+    texture_2d(device, "ui texture", size, (format, usage))
+}
+
+/// A single-sampled 2D texture of `size` with one mip level.
+pub(super) fn texture_2d(
+    device: &wgpu::Device,
+    label: &str,
+    [width, height]: [u32; 2],
+    (format, usage): (wgpu::TextureFormat, wgpu::TextureUsages),
+) -> wgpu::Texture {
     device.create_texture(&wgpu::TextureDescriptor {
-        label: Some("ui texture"),
+        label: Some(label),
         size: wgpu::Extent3d {
             width,
             height,
@@ -413,9 +427,8 @@ fn new_texture(device: &wgpu::Device, [width, height]: [u32; 2]) -> wgpu::Textur
         mip_level_count: 1,
         sample_count: 1,
         dimension: wgpu::TextureDimension::D2,
-        // egui's texels are gamma-encoded and filtered as they are.
-        format: wgpu::TextureFormat::Rgba8Unorm,
-        usage: wgpu::TextureUsages::TEXTURE_BINDING | wgpu::TextureUsages::COPY_DST,
+        format,
+        usage,
         view_formats: &[],
     })
 }

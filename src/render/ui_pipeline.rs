@@ -28,24 +28,35 @@ pub(super) fn texture_layout(device: &wgpu::Device) -> wgpu::BindGroupLayout {
     super::texture_binding::layout(device, "ui texture")
 }
 
+/// `ui.wgsl`, compiled once for all the painter's pipelines.
+pub(super) fn shader(device: &wgpu::Device, source: &str) -> wgpu::ShaderModule {
+    device.create_shader_module(wgpu::ShaderModuleDescriptor {
+        label: Some("ui.wgsl"),
+        source: wgpu::ShaderSource::Wgsl(source.into()),
+    })
+}
+
+fn pipeline_layout(
+    device: &wgpu::Device,
+    groups: &[Option<&wgpu::BindGroupLayout>],
+) -> wgpu::PipelineLayout {
+    device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+        label: Some("ui"),
+        bind_group_layouts: groups,
+        immediate_size: 0,
+    })
+}
+
 /// The pipeline drawing [`UiVertex`] triangle lists into `format` with fragment entry
 /// `fs` (`fs_ui`, sampling the texture, or `fs_ui_plain`, not).
 pub(super) fn pipeline(
     device: &wgpu::Device,
     format: wgpu::TextureFormat,
     (uniform_layout, texture_layout): (&wgpu::BindGroupLayout, &wgpu::BindGroupLayout),
-    source: &str,
+    shader: &wgpu::ShaderModule,
     fs: &str,
 ) -> wgpu::RenderPipeline {
-    let shader = device.create_shader_module(wgpu::ShaderModuleDescriptor {
-        label: Some("ui.wgsl"),
-        source: wgpu::ShaderSource::Wgsl(source.into()),
-    });
-    let layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
-        label: Some("ui"),
-        bind_group_layouts: &[Some(uniform_layout), Some(texture_layout)],
-        immediate_size: 0,
-    });
+    let layout = pipeline_layout(device, &[Some(uniform_layout), Some(texture_layout)]);
     let attributes = wgpu::vertex_attr_array![0 => Float32x2, 1 => Float32x2, 2 => Uint32];
     // The same blend as egui's: colours arrive premultiplied.
     let blend = wgpu::BlendState {
@@ -64,7 +75,7 @@ pub(super) fn pipeline(
         label: Some("ui"),
         layout: Some(&layout),
         vertex: wgpu::VertexState {
-            module: &shader,
+            module: shader,
             entry_point: Some("vs_ui"),
             compilation_options: Default::default(),
             buffers: &[Some(wgpu::VertexBufferLayout {
@@ -74,7 +85,7 @@ pub(super) fn pipeline(
             })],
         },
         fragment: Some(wgpu::FragmentState {
-            module: &shader,
+            module: shader,
             entry_point: Some(fs),
             compilation_options: Default::default(),
             targets: &[Some(wgpu::ColorTargetState {
@@ -98,29 +109,21 @@ pub(super) fn screen_pipeline(
     device: &wgpu::Device,
     format: wgpu::TextureFormat,
     groups: &[Option<&wgpu::BindGroupLayout>],
-    source: &str,
+    shader: &wgpu::ShaderModule,
     fs: &str,
 ) -> wgpu::RenderPipeline {
-    let shader = device.create_shader_module(wgpu::ShaderModuleDescriptor {
-        label: Some("ui.wgsl"),
-        source: wgpu::ShaderSource::Wgsl(source.into()),
-    });
-    let layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
-        label: Some("ui layer"),
-        bind_group_layouts: groups,
-        immediate_size: 0,
-    });
+    let layout = pipeline_layout(device, groups);
     device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
         label: Some("ui layer"),
         layout: Some(&layout),
         vertex: wgpu::VertexState {
-            module: &shader,
+            module: shader,
             entry_point: Some("vs_screen"),
             compilation_options: Default::default(),
             buffers: &[],
         },
         fragment: Some(wgpu::FragmentState {
-            module: &shader,
+            module: shader,
             entry_point: Some(fs),
             compilation_options: Default::default(),
             targets: &[Some(wgpu::ColorTargetState {
