@@ -56,7 +56,7 @@ pub(super) struct Repaint {
 /// egui-wgpu runs the callbacks' `prepare` before it has the frame's surface texture, and
 /// drops the frame's encoder, passes and all, when it gets none (a window being resized):
 /// what a refresh drew is `drawing` until the frame's pass copies the layer, and only
-/// then what the texture `held`s.
+/// then what the texture `held`s; a refresh that finds a drawing never shown draws it all.
 #[derive(Default)]
 pub(super) struct KeptLayer {
     target: Option<LayerTarget>,
@@ -106,6 +106,16 @@ impl KeptLayer {
         (layout, sampler, format): (&wgpu::BindGroupLayout, &wgpu::Sampler, wgpu::TextureFormat),
         frame: &UiLayerFrame<'_>,
     ) -> Result<(Option<Repaint>, Vec<DrawnTriangle>), ()> {
+        // A frame drew into the texture and no pass of it showed the layer: egui-wgpu
+        // dropped its passes, or ran them without the copy. What the texture holds is
+        // then not known.
+        let unshown = self
+            .drawing
+            .get_mut()
+            .unwrap_or_else(PoisonError::into_inner);
+        if unshown.take().is_some() {
+            self.forget();
+        }
         let size = frame.size_px;
         let max = device.limits().max_texture_dimension_2d;
         let whole_rect = PxRect::whole(size).filter(|_| size[0] <= max && size[1] <= max);

@@ -207,8 +207,8 @@ fn copy_layer(encoder: &mut wgpu::CommandEncoder, view: &wgpu::TextureView, pain
 
 /// egui-wgpu drops a frame's passes when it gets no surface texture (a resize), after the
 /// callbacks' `prepare` ran: what such a frame drew into the layer is not counted as held,
-/// so the next frame draws it all again; once a frame's pass shows the layer, the same
-/// frame again draws nothing.
+/// so the next frame draws it all again, as after a frame whose passes ran without the
+/// copy; once a frame's pass shows the layer, the same frame again draws nothing.
 #[test]
 fn a_frame_whose_passes_were_dropped_leaves_the_layer_to_be_drawn_again() {
     let Some(gpu) =
@@ -231,6 +231,14 @@ fn a_frame_whose_passes_were_dropped_leaves_the_layer_to_be_drawn_again() {
         painter.last_layer_repaint(),
         None,
         "shown: nothing to draw again"
+    );
+    // Run but never shown (no copy in any pass): not known either.
+    gpu.queue.submit([encoder.finish()]);
+    let encoder = keep_white_square(&gpu, &mut painter);
+    assert_eq!(
+        painter.last_layer_repaint(),
+        whole,
+        "not shown: drawn in full"
     );
     gpu.queue.submit([encoder.finish()]);
 }
