@@ -71,35 +71,18 @@ pub(super) fn pipeline(
             operation: wgpu::BlendOperation::Add,
         },
     };
-    device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
-        label: Some("ui"),
-        layout: Some(&layout),
-        vertex: wgpu::VertexState {
-            module: shader,
-            entry_point: Some("vs_ui"),
-            compilation_options: Default::default(),
-            buffers: &[Some(wgpu::VertexBufferLayout {
-                array_stride: std::mem::size_of::<UiVertex>() as u64,
-                step_mode: wgpu::VertexStepMode::Vertex,
-                attributes: &attributes,
-            })],
-        },
-        fragment: Some(wgpu::FragmentState {
-            module: shader,
-            entry_point: Some(fs),
-            compilation_options: Default::default(),
-            targets: &[Some(wgpu::ColorTargetState {
-                format,
-                blend: Some(blend),
-                write_mask: wgpu::ColorWrites::ALL,
-            })],
-        }),
-        primitive: wgpu::PrimitiveState::default(),
-        depth_stencil: None,
-        multisample: wgpu::MultisampleState::default(),
-        multiview_mask: None,
-        cache: None,
-    })
+    let buffers = [Some(wgpu::VertexBufferLayout {
+        array_stride: std::mem::size_of::<UiVertex>() as u64,
+        step_mode: wgpu::VertexStepMode::Vertex,
+        attributes: &attributes,
+    })];
+    build(
+        device,
+        &layout,
+        shader,
+        ("vs_ui", &buffers),
+        (fs, format, Some(blend)),
+    )
 }
 
 /// A pipeline drawing one triangle over the whole target (`vs_screen`) with fragment
@@ -113,14 +96,32 @@ pub(super) fn screen_pipeline(
     fs: &str,
 ) -> wgpu::RenderPipeline {
     let layout = pipeline_layout(device, groups);
+    build(
+        device,
+        &layout,
+        shader,
+        ("vs_screen", &[]),
+        (fs, format, None),
+    )
+}
+
+/// One of the painter's pipelines: vertex entry `vs` with `buffers`, fragment entry `fs`
+/// into `format` with `blend`, triangle lists, no depth, one sample.
+fn build(
+    device: &wgpu::Device,
+    layout: &wgpu::PipelineLayout,
+    shader: &wgpu::ShaderModule,
+    (vs, buffers): (&str, &[Option<wgpu::VertexBufferLayout<'_>>]),
+    (fs, format, blend): (&str, wgpu::TextureFormat, Option<wgpu::BlendState>),
+) -> wgpu::RenderPipeline {
     device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
-        label: Some("ui layer"),
-        layout: Some(&layout),
+        label: Some("ui"),
+        layout: Some(layout),
         vertex: wgpu::VertexState {
             module: shader,
-            entry_point: Some("vs_screen"),
+            entry_point: Some(vs),
             compilation_options: Default::default(),
-            buffers: &[],
+            buffers,
         },
         fragment: Some(wgpu::FragmentState {
             module: shader,
@@ -128,7 +129,7 @@ pub(super) fn screen_pipeline(
             compilation_options: Default::default(),
             targets: &[Some(wgpu::ColorTargetState {
                 format,
-                blend: None,
+                blend,
                 write_mask: wgpu::ColorWrites::ALL,
             })],
         }),

@@ -4,7 +4,7 @@
 //! afresh; and the copy must leave alone what a later draw says it covers.
 
 use crate::common;
-use crate::ui_paint::{CLEAR, FORMAT, Nothing, draw_with, input, renderer};
+use crate::ui_paint::{CLEAR, FORMAT, Nothing, draw_with, input, renderer, target};
 
 use common::gpu::gpu_or_skip;
 use egui::{Color32, CornerRadius};
@@ -162,26 +162,6 @@ fn keep_white_square(gpu: &hyperarc::render::Gpu, painter: &mut UiPainter) -> wg
     encoder
 }
 
-/// A 32 × 32 target to copy the layer into, and its view.
-fn target32(gpu: &hyperarc::render::Gpu) -> (wgpu::Texture, wgpu::TextureView) {
-    let target = gpu.device.create_texture(&wgpu::TextureDescriptor {
-        label: None,
-        size: wgpu::Extent3d {
-            width: 32,
-            height: 32,
-            depth_or_array_layers: 1,
-        },
-        mip_level_count: 1,
-        sample_count: 1,
-        dimension: wgpu::TextureDimension::D2,
-        format: FORMAT,
-        usage: wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC,
-        view_formats: &[],
-    });
-    let view = target.create_view(&Default::default());
-    (target, view)
-}
-
 /// A pass over `view`, cleared to red, into which the painter copies its layer.
 fn copy_layer(encoder: &mut wgpu::CommandEncoder, view: &wgpu::TextureView, painter: &UiPainter) {
     let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
@@ -223,7 +203,7 @@ fn a_frame_whose_passes_were_dropped_leaves_the_layer_to_be_drawn_again() {
     assert_eq!(painter.last_layer_repaint(), whole);
     let mut encoder = keep_white_square(&gpu, &mut painter);
     assert_eq!(painter.last_layer_repaint(), whole, "drawn again in full");
-    let (_target, view) = target32(&gpu);
+    let (_target, view) = target(&gpu, [32, 32]);
     copy_layer(&mut encoder, &view, &painter);
     gpu.queue.submit([encoder.finish()]);
     let encoder = keep_white_square(&gpu, &mut painter);
@@ -253,7 +233,7 @@ fn the_layer_is_not_copied_where_a_later_draw_covers_the_pixels() {
     let mut painter = white_painter(&gpu);
     let mut encoder = keep_white_square(&gpu, &mut painter);
     painter.will_cover([8, 4, 16, 20]);
-    let (target, view) = target32(&gpu);
+    let (target, view) = target(&gpu, [32, 32]);
     copy_layer(&mut encoder, &view, &painter);
     queue.submit([encoder.finish()]);
     let px = read_texture_rgba8(device, queue, &target).expect("readback");

@@ -137,6 +137,26 @@ fn draw(
     draw_with(gpu, ctx, output, &mut renderer(gpu, painter))
 }
 
+/// A target of `size` pixels to draw into and read back, and its view.
+pub(crate) fn target(gpu: &Gpu, [width, height]: [u32; 2]) -> (wgpu::Texture, wgpu::TextureView) {
+    let texture = gpu.device.create_texture(&wgpu::TextureDescriptor {
+        label: Some("ui test"),
+        size: wgpu::Extent3d {
+            width,
+            height,
+            depth_or_array_layers: 1,
+        },
+        mip_level_count: 1,
+        sample_count: 1,
+        dimension: wgpu::TextureDimension::D2,
+        format: FORMAT,
+        usage: wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC,
+        view_formats: &[],
+    });
+    let view = texture.create_view(&Default::default());
+    (texture, view)
+}
+
 /// Draws `output` with `renderer` (kept between frames) into a fresh target, cleared to
 /// [`CLEAR`]; returns its RGBA bytes.
 pub(crate) fn draw_with(
@@ -166,21 +186,7 @@ pub(crate) fn draw_with(
     // Applied: epaint checks, in debug builds, that no delta is dropped unapplied.
     textures_delta.clear();
     let prims = ctx.tessellate(shapes, ppp);
-    let target = device.create_texture(&wgpu::TextureDescriptor {
-        label: Some("ui test"),
-        size: wgpu::Extent3d {
-            width: size[0],
-            height: size[1],
-            depth_or_array_layers: 1,
-        },
-        mip_level_count: 1,
-        sample_count: 1,
-        dimension: wgpu::TextureDimension::D2,
-        format: FORMAT,
-        usage: wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC,
-        view_formats: &[],
-    });
-    let view = target.create_view(&Default::default());
+    let (target, view) = target(gpu, size);
     let mut encoder = device.create_command_encoder(&Default::default());
     let extra = renderer.update_buffers(device, queue, &mut encoder, &prims, &screen);
     {
