@@ -3,6 +3,7 @@
 use wgpu::util::DeviceExt;
 
 use super::MeshPlan;
+use super::cell_runs::CellRuns;
 use super::vertex::{CellEdge, CellTriangle, EdgeVertex, FaceTriangle, PointVertex};
 use crate::mesh::Mesh4;
 
@@ -28,6 +29,9 @@ pub struct GpuMesh {
     /// Per cell, per edge of its faces: two ends, centroid, normal, type (5 vec4).
     pub(crate) cell_edges: wgpu::Buffer,
     pub(crate) cell_edge_count: u32,
+    /// Where each cell's triangles and edges lie in the cell buffers, and what its culling
+    /// needs: lets a frame leave out the cells the shader would hide.
+    pub(crate) cell_runs: CellRuns,
     /// The mesh's circumradius, for the uniform's scale.
     pub circumradius: f32,
     /// Every vertex lies on the circumsphere: edges may be drawn as curved arcs.
@@ -98,6 +102,7 @@ impl GpuMesh {
         // Cells: each face once per cell it bounds, so each cell can shrink on its own.
         let mut cell_tri_data: Vec<CellTriangle> = Vec::new();
         let mut cell_edge_data: Vec<CellEdge> = Vec::new();
+        let mut cell_runs = CellRuns::default();
         let cells = if plan.cells { mesh.cells() } else { &[] };
         let frames = if plan.cells {
             mesh.cell_frames()
@@ -117,6 +122,7 @@ impl GpuMesh {
                 flag(crate::mesh::CELL_HIGHLIGHTED),
             ];
             let (c, n) = (centroid.to_array(), normal.to_array());
+            let counts = [cell_tri_data.len(), cell_edge_data.len()];
             let mut seen = std::collections::HashSet::new();
             for &f in cell {
                 let face = &mesh.faces()[f as usize];
@@ -148,6 +154,16 @@ impl GpuMesh {
                     }
                 }
             }
+            let added = |now: usize, before: usize| (now - before) as u32;
+            cell_runs.push(
+                (centroid, normal),
+                mesh.cell_type(i),
+                mark & crate::mesh::CELL_HIDDEN != 0,
+                [
+                    added(cell_tri_data.len(), counts[0]),
+                    added(cell_edge_data.len(), counts[1]),
+                ],
+            );
         }
         let line_data: Vec<u32> = mesh.edges().iter().flatten().copied().collect();
         let buffer = |label: &str, contents: &[u8], usage| {
@@ -221,6 +237,7 @@ impl GpuMesh {
                 wgpu::BufferUsages::VERTEX,
             ),
             cell_edge_count: cell_edge_data.len() as u32,
+            cell_runs,
             circumradius: mesh.circumradius(),
             on_sphere: mesh.on_sphere(crate::scene::curve::ON_SPHERE_TOLERANCE),
             cells_dropped: !plan.cells && !mesh.cells().is_empty(),

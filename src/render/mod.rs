@@ -9,6 +9,7 @@
 mod baseline;
 mod blit;
 mod budget;
+mod cell_runs;
 mod error;
 mod gpu;
 mod gpu_mesh;

@@ -2,9 +2,11 @@
 //! into any render pass, the window's (egui paint callback) or an offscreen one.
 
 use std::num::NonZeroU64;
-use std::sync::Arc;
+use std::ops::Range;
 use std::sync::atomic::{AtomicU32, AtomicU64, Ordering};
+use std::sync::{Arc, Mutex};
 
+use super::cell_runs::DrawRuns;
 use super::gpu_mesh::GpuMesh;
 use super::guard::guarded;
 use super::pipeline::{LazyContext, LazyPipeline, PipelineContext};
@@ -101,6 +103,9 @@ pub struct SceneRenderer {
     /// The subdivision the last prepared frame asked for (segments an edge, face grid),
     /// which the draws' vertex counts follow.
     subdivision: [AtomicU32; 2],
+    /// The cell runs each uniform slot's frame draws, with the key of the mesh they were
+    /// found for (a frame prepared for another mesh draws every cell).
+    cell_runs: Mutex<[Option<(u64, DrawRuns)>; SLOTS]>,
 }
 
 /// What the renderer has sent to the GPU: lets tests prove that a frame uploads only the
@@ -195,6 +200,7 @@ impl SceneRenderer {
             mesh: None,
             uploads: UploadCounters::default(),
             subdivision: [AtomicU32::new(1), AtomicU32::new(1)],
+            cell_runs: Mutex::new(std::array::from_fn(|_| None)),
         }
     }
 
@@ -241,6 +247,45 @@ impl SceneRenderer {
     /// Notes that uniform `slot` now holds a frame with these `flags`.
     fn hold(&self, slot: usize, flags: u32) {
         self.slot_flags[slot].store(flags, Ordering::Relaxed);
+    }
+
+    /// Finds the cell runs `frame` draws in uniform `slot` (see [`DrawRuns`]).
+    fn find_cell_runs(&self, slot: usize, frame: &FrameUniform) {
+        let found = self
+            .mesh
+            .as_ref()
+            .filter(|m| m.cell_triangle_count > 0 || m.cell_edge_count > 0)
+            .map(|m| (m.key, m.cell_runs.runs(frame)));
+        if let Ok(mut runs) = self.cell_runs.lock()
+            && let Some(r) = runs.get_mut(slot)
+        {
+            *r = found;
+        }
+    }
+
+    /// How many cell triangles and cell edges the frame last prepared draws of the uploaded
+    /// mesh (its cells' draws leave out those the shader certainly hides), for tests and
+    /// the bench.
+    #[must_use]
+    pub fn cell_elements_drawn(&self) -> [u32; 2] {
+        let Some(mesh) = &self.mesh else {
+            return [0, 0];
+        };
+        let runs = self.cell_runs_for(0, mesh);
+        let total = |rs: &[Range<u32>]| rs.iter().map(|r| r.end - r.start).sum();
+        [total(&runs.triangles), total(&runs.edges)]
+    }
+
+    /// The cell runs uniform `slot`'s frame draws of `mesh`: every cell unless they were
+    /// found for this mesh.
+    fn cell_runs_for(&self, slot: usize, mesh: &GpuMesh) -> DrawRuns {
+        let found = self.cell_runs.lock().ok().and_then(|runs| {
+            runs.get(slot)
+                .and_then(|r| r.as_ref())
+                .filter(|(key, _)| *key == mesh.key)
+                .map(|(_, r)| r.clone())
+        });
+        found.unwrap_or_else(|| DrawRuns::every(mesh.cell_triangle_count, mesh.cell_edge_count))
     }
 
     /// The pipelines for the frame in uniform `slot`.
@@ -332,6 +377,7 @@ impl SceneRenderer {
     pub fn prepare(&self, queue: &wgpu::Queue, frame: &FrameUniform) {
         let frame = &self.subdivided(frame);
         self.hold(0, frame.flags);
+        self.find_cell_runs(0, frame);
         self.subdivision[0].store(frame.edge_segments, Ordering::Relaxed);
         self.subdivision[1].store(frame.face_grid, Ordering::Relaxed);
         queue.write_buffer(&self.uniform, 0, bytemuck::bytes_of(frame));
@@ -375,6 +421,7 @@ impl SceneRenderer {
     pub fn prepare_second_eye(&self, queue: &wgpu::Queue, frame: &FrameUniform) {
         let frame = self.subdivided(frame);
         self.hold(SECOND_EYE_SLOT, frame.flags);
+        self.find_cell_runs(SECOND_EYE_SLOT, &frame);
         queue.write_buffer(
             &self.uniform,
             SLOT_STRIDE * SECOND_EYE_SLOT as u64,
@@ -399,8 +446,9 @@ impl SceneRenderer {
         let Some(mesh) = &self.mesh else { return };
         pass.set_bind_group(0, &self.bind_group, &[(SLOT_STRIDE * slot as u64) as u32]);
         let pipes = &self.pipes_for(slot);
+        let runs = &self.cell_runs_for(slot, mesh);
         if layers.solid && mesh.cell_triangle_count > 0 {
-            Self::paint_solid(pipes, pass, mesh, layers);
+            Self::paint_solid(pipes, pass, mesh, layers, runs);
             return;
         }
         let by_cell = layers.cells && mesh.cell_triangle_count > 0;
@@ -412,11 +460,11 @@ impl SceneRenderer {
                 (&pipes.cell_face_add, &u.cell_face_add),
             ];
             for (instanced, unrolled) in passes {
-                Self::draw_cell_faces(pass, mesh, instanced, unrolled);
+                Self::draw_cell_faces(pass, mesh, (instanced, unrolled), &runs.triangles);
             }
         }
         if by_cell && layers.edges {
-            Self::draw_cell_edges(pass, mesh, &pipes.cell_edges, &u.cell_edges);
+            Self::draw_cell_edges(pass, mesh, (&pipes.cell_edges, &u.cell_edges), &runs.edges);
         }
         let sub = self.subdivision();
         if layers.faces && mesh.triangle_count > 0 && !cell_faces {
@@ -508,54 +556,72 @@ impl SceneRenderer {
         pass: &mut wgpu::RenderPass<'_>,
         mesh: &GpuMesh,
         layers: Layers,
+        runs: &DrawRuns,
     ) {
         let u = &pipes.unrolled;
         if layers.faces {
-            Self::draw_cell_faces(pass, mesh, &pipes.solid_cell_faces, &u.solid_cell_faces);
+            let faces = (&pipes.solid_cell_faces, &u.solid_cell_faces);
+            Self::draw_cell_faces(pass, mesh, faces, &runs.triangles);
         }
         if layers.edges {
-            Self::draw_cell_edges(pass, mesh, &pipes.solid_cell_edges, &u.solid_cell_edges);
+            let edges = (&pipes.solid_cell_edges, &u.solid_cell_edges);
+            Self::draw_cell_edges(pass, mesh, edges, &runs.edges);
         }
     }
 
-    /// The cells' face triangles with one of their pipelines: unrolled where they fit,
-    /// else one instance a triangle.
+    /// The runs `runs` of the cells' face triangles with one of their pipelines
+    /// (instanced, unrolled): unrolled where they fit, else one instance a triangle.
     fn draw_cell_faces(
         pass: &mut wgpu::RenderPass<'_>,
         mesh: &GpuMesh,
-        instanced: &LazyPipeline,
-        unrolled: &LazyPipeline,
+        (instanced, unrolled): (&LazyPipeline, &LazyPipeline),
+        runs: &[Range<u32>],
     ) {
+        let runs = runs
+            .iter()
+            .map(|r| r.start..r.end.min(mesh.cell_triangle_count));
         if let Some(triangles) = &mesh.unrolled.cell_triangles {
             pass.set_pipeline(unrolled.get());
             pass.set_vertex_buffer(0, triangles.slice(..));
-            pass.draw(0..3 * mesh.cell_triangle_count, 0..1);
+            for r in runs {
+                pass.draw(3 * r.start..3 * r.end, 0..1);
+            }
         } else {
             pass.set_pipeline(instanced.get());
             pass.set_vertex_buffer(0, mesh.cell_triangles.slice(..));
-            pass.draw(0..3, 0..mesh.cell_triangle_count);
+            for r in runs {
+                pass.draw(0..3, r);
+            }
         }
     }
 
-    /// The cells' edges with one of their pipelines: unrolled indexed quads where they
-    /// fit, else one four-vertex strip instance an edge.
+    /// The runs `runs` of the cells' edges with one of their pipelines (instanced,
+    /// unrolled): unrolled indexed quads where they fit, else one four-vertex strip
+    /// instance an edge.
     fn draw_cell_edges(
         pass: &mut wgpu::RenderPass<'_>,
         mesh: &GpuMesh,
-        instanced: &LazyPipeline,
-        unrolled: &LazyPipeline,
+        (instanced, unrolled): (&LazyPipeline, &LazyPipeline),
+        runs: &[Range<u32>],
     ) {
+        let runs = runs
+            .iter()
+            .map(|r| r.start..r.end.min(mesh.cell_edge_count));
         if let (Some(edges), Some(indices)) =
             (&mesh.unrolled.cell_edges, &mesh.unrolled.quad_indices)
         {
             pass.set_pipeline(unrolled.get());
             pass.set_vertex_buffer(0, edges.slice(..));
             pass.set_index_buffer(indices.slice(..), wgpu::IndexFormat::Uint32);
-            pass.draw_indexed(0..6 * mesh.cell_edge_count, 0, 0..1);
+            for r in runs {
+                pass.draw_indexed(6 * r.start..6 * r.end, 0, 0..1);
+            }
         } else {
             pass.set_pipeline(instanced.get());
             pass.set_vertex_buffer(0, mesh.cell_edges.slice(..));
-            pass.draw(0..4, 0..mesh.cell_edge_count);
+            for r in runs {
+                pass.draw(0..4, r);
+            }
         }
     }
 

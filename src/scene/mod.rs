@@ -6,6 +6,7 @@
 //! fewer fields still load.
 
 mod camera;
+pub mod cull;
 pub mod curve;
 pub mod framing;
 mod lighting;

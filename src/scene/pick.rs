@@ -313,15 +313,8 @@ pub fn pick(
     let k = view.projection.k();
     let culled = |c: usize| {
         frames.get(c).is_some_and(|&(centre, normal)| {
-            let p = rot.rotate_f32(centre * scale);
-            let n = rot.rotate_f32(normal).normalize_or_zero();
-            let to_eye = if k > 0.0 {
-                Vec4::new(0.0, 0.0, 0.0, 1.0 / k) - p
-            } else {
-                Vec4::W
-            };
-            let e = to_eye.length();
-            !(e > 0.0 && n.dot(to_eye / e) > style.cells.cull_threshold)
+            let cosine = super::cull::eye_cosine(rot, centre, normal, scale, k);
+            super::cull::faces_away(cosine, style.cells.cull_threshold)
         })
     };
     let hidden = |c: usize| {

@@ -443,6 +443,9 @@ fn back_cell_culling_keeps_only_the_cells_facing_the_eye() {
     let culled = r
         .render(&scene.view(), &Rot4::IDENTITY, [W, H])
         .expect("render");
+    // The seven cubes facing away are left out of the draws, not only culled by the
+    // shader: the near cube's 6 squares are 12 triangles, and its 12 edges.
+    assert_eq!(r.renderer.cell_elements_drawn(), [12, 12]);
 
     let near_cell = tesseract
         .cells()

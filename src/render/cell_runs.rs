@@ -1,0 +1,295 @@
+//! The runs of cells a frame draws. Cells the shader would certainly hide (culled as facing
+//! away from the 4D eye, hidden by type or by hand) are left out of the cell draws whole:
+//! llvmpipe shades every vertex it is given, on one thread, and the omnitruncated
+//! 120-cell's solid style spent half its frame on the vertices of cells it then culled.
+//! The shader still decides every cell it is given: the CPU leaves out only cells beyond a
+//! margin from its own test, so the picture is the same, only cheaper.
+
+use std::ops::Range;
+
+use glam::{DQuat, Vec4};
+
+use super::uniform::{FrameFlags, FrameUniform};
+use crate::math::Rot4;
+use crate::scene::cull::eye_cosine;
+
+/// How far below the cull threshold a cell's cosine must be for the CPU to leave it out:
+/// the GPU computes it in f32 from the same numbers, so their difference is far smaller.
+const MARGIN: f32 = 1e-3;
+
+/// Culled elements (triangles or edges) between two drawn runs that are drawn anyway
+/// (and culled by the shader) rather than starting another draw: a draw costs llvmpipe
+/// about as much as a few dozen culled vertices.
+const MERGE_GAP: u32 = 32;
+
+/// What the CPU keeps of each cell to test it.
+#[derive(Clone, Copy, Debug)]
+struct CullCell {
+    centre: Vec4,
+    normal: Vec4,
+    /// The bit of `Frame.hidden_types` that hides the cell, as the shader picks it.
+    type_bit: u32,
+    /// Hidden by hand (its record's `info.z`).
+    hidden: bool,
+}
+
+/// The cells of an uploaded mesh, in upload order, with where each one's triangles and
+/// edges start in the cell buffers.
+#[derive(Clone, Debug, Default)]
+pub(crate) struct CellRuns {
+    cells: Vec<CullCell>,
+    /// `cells.len() + 1` entries: cell i's triangles are `triangle_starts[i]..[i + 1]`.
+    triangle_starts: Vec<u32>,
+    edge_starts: Vec<u32>,
+}
+
+/// The ranges of cell triangles and cell edges (element indices) one frame draws.
+#[derive(Clone, Debug, Default, PartialEq, Eq)]
+pub struct DrawRuns {
+    /// Runs of cell triangles.
+    pub triangles: Vec<Range<u32>>,
+    /// Runs of cell edges.
+    pub edges: Vec<Range<u32>>,
+}
+
+impl DrawRuns {
+    /// Every one of `triangles` cell triangles and `edges` cell edges.
+    #[must_use]
+    pub fn every(triangles: u32, edges: u32) -> Self {
+        Self {
+            triangles: one_run(triangles),
+            edges: one_run(edges),
+        }
+    }
+}
+
+impl CellRuns {
+    /// Appends the next cell: its centroid and normal (model4), type, whether it is hidden
+    /// by hand, and how many triangles and edges it added to the buffers.
+    pub(crate) fn push(
+        &mut self,
+        frame: (Vec4, Vec4),
+        cell_type: u32,
+        hidden: bool,
+        counts: [u32; 2],
+    ) {
+        let (centre, normal) = frame;
+        if self.cells.is_empty() {
+            self.triangle_starts.push(0);
+            self.edge_starts.push(0);
+        }
+        let last = |v: &Vec<u32>| v.last().copied().unwrap_or(0);
+        let t = last(&self.triangle_starts).saturating_add(counts[0]);
+        let e = last(&self.edge_starts).saturating_add(counts[1]);
+        self.triangle_starts.push(t);
+        self.edge_starts.push(e);
+        self.cells.push(CullCell {
+            centre,
+            normal,
+            type_bit: 1u32 << cell_type.min(31),
+            hidden,
+        });
+    }
+
+    /// The runs `frame` draws: every cell but those its shader certainly hides, in
+    /// upload order, neighbouring runs joined across small gaps.
+    #[must_use]
+    pub fn runs(&self, frame: &FrameUniform) -> DrawRuns {
+        let all = DrawRuns {
+            triangles: whole(&self.triangle_starts),
+            edges: whole(&self.edge_starts),
+        };
+        let cull = frame.flags & FrameFlags::CULL_BACK != 0;
+        let any_hidden = frame.hidden_types != 0 || self.cells.iter().any(|c| c.hidden);
+        if !cull && !any_hidden {
+            return all;
+        }
+        let quat = |v: [f32; 4]| DQuat::from_array(v.map(f64::from));
+        let rot = if cull {
+            match Rot4::from_pair(quat(frame.p), quat(frame.q)) {
+                Ok(r) => Some(r),
+                // Not a rotation: leave every cell to the shader.
+                Err(_) => return all,
+            }
+        } else {
+            None
+        };
+        let drawn: Vec<bool> = self
+            .cells
+            .iter()
+            .map(|c| {
+                let away = rot.is_some_and(|r| {
+                    eye_cosine(&r, c.centre, c.normal, frame.mesh_scale, frame.k)
+                        .is_some_and(|cos| cos < frame.cull_threshold - MARGIN)
+                });
+                !(c.hidden || frame.hidden_types & c.type_bit != 0 || away)
+            })
+            .collect();
+        DrawRuns {
+            triangles: joined(&self.triangle_starts, &drawn),
+            edges: joined(&self.edge_starts, &drawn),
+        }
+    }
+}
+
+/// One run of every element, or none when there are none.
+fn whole(starts: &[u32]) -> Vec<Range<u32>> {
+    one_run(starts.last().copied().unwrap_or(0))
+}
+
+/// `0..n` as the only run, or no run when `n` is 0.
+fn one_run(n: u32) -> Vec<Range<u32>> {
+    (n > 0).then_some(0..n).into_iter().collect()
+}
+
+/// The element runs of the cells marked `drawn` (cell i holds `starts[i]..starts[i + 1]`),
+/// runs fewer than [`MERGE_GAP`] elements apart joined.
+fn joined(starts: &[u32], drawn: &[bool]) -> Vec<Range<u32>> {
+    let mut runs: Vec<Range<u32>> = Vec::new();
+    for (i, _) in drawn.iter().enumerate().filter(|(_, d)| **d) {
+        let (Some(&a), Some(&b)) = (starts.get(i), starts.get(i + 1)) else {
+            continue;
+        };
+        if a == b {
+            continue;
+        }
+        match runs.last_mut() {
+            Some(last) if a <= last.end.saturating_add(MERGE_GAP) => last.end = b,
+            _ => runs.push(a..b),
+        }
+    }
+    runs
+}
+
+#[cfg(test)]
+// A run list of one range is the common answer here, not a mistaken `(a..b).collect()`.
+#[allow(clippy::single_range_in_vec_init)]
+mod tests {
+    use bytemuck::Zeroable;
+
+    use super::*;
+
+    /// Two cells along ±w (normals ±w), then one along +x, 10 triangles and 4 edges each.
+    fn three_cells() -> CellRuns {
+        let mut runs = CellRuns::default();
+        runs.push((Vec4::W * 0.5, Vec4::W), 0, false, [10, 4]);
+        runs.push((-Vec4::W * 0.5, -Vec4::W), 1, false, [10, 4]);
+        runs.push((Vec4::X * 0.5, Vec4::X), 2, false, [10, 4]);
+        runs
+    }
+
+    fn frame(flags: u32) -> FrameUniform {
+        FrameUniform {
+            p: [0.0, 0.0, 0.0, 1.0],
+            q: [0.0, 0.0, 0.0, 1.0],
+            mesh_scale: 1.0,
+            k: 0.5,
+            flags,
+            ..FrameUniform::zeroed()
+        }
+    }
+
+    #[test]
+    fn without_culling_or_hiding_every_cell_is_one_run() {
+        let want = DrawRuns {
+            triangles: vec![0..30],
+            edges: vec![0..12],
+        };
+        assert_eq!(three_cells().runs(&frame(0)), want);
+        assert_eq!(
+            CellRuns::default().runs(&frame(FrameFlags::CULL_BACK)),
+            DrawRuns::default()
+        );
+    }
+
+    #[test]
+    fn culling_leaves_out_the_cells_facing_away() {
+        // Eye at w = 2: the +w cell faces it; the −w cell faces away (cosine −1); the +x
+        // cell at (0.5, 0, 0, 0) sees the eye at cosine −0.5/√4.25 ≈ −0.243: away.
+        let f = FrameUniform {
+            cull_threshold: 0.0,
+            ..frame(FrameFlags::CULL_BACK)
+        };
+        let runs = three_cells().runs(&f);
+        assert_eq!(runs.triangles, vec![0..10]);
+        assert_eq!(runs.edges, vec![0..4]);
+        // A threshold of −0.3 keeps the +x cell (−0.243 > −0.3); the gap of 10 between
+        // the runs is below MERGE_GAP, so they join.
+        let f = FrameUniform {
+            cull_threshold: -0.3,
+            ..f
+        };
+        assert_eq!(three_cells().runs(&f).triangles, vec![0..30]);
+    }
+
+    #[test]
+    fn a_cell_near_the_threshold_is_left_to_the_shader() {
+        // The +x cell's cosine is −0.2425; a threshold just above it (within the margin)
+        // must not leave it out, one well above does.
+        let cos = -0.5 / 4.25f32.sqrt();
+        let at = |t: f32| {
+            let f = FrameUniform {
+                cull_threshold: t,
+                ..frame(FrameFlags::CULL_BACK)
+            };
+            let mut one = CellRuns::default();
+            one.push((Vec4::X * 0.5, Vec4::X), 0, false, [3, 1]);
+            one.runs(&f).triangles
+        };
+        assert_eq!(at(cos + 0.5 * MARGIN), vec![0..3]);
+        assert_eq!(at(cos + 2.0 * MARGIN), Vec::<Range<u32>>::new());
+    }
+
+    #[test]
+    fn hidden_types_and_hidden_cells_are_left_out() {
+        let mut runs = CellRuns::default();
+        for t in 0..3 {
+            runs.push((Vec4::W, Vec4::W), t, false, [100, 40]);
+        }
+        let f = FrameUniform {
+            hidden_types: 0b010,
+            ..frame(0)
+        };
+        assert_eq!(runs.runs(&f).triangles, vec![0..100, 200..300]);
+        assert_eq!(runs.runs(&f).edges, vec![0..40, 80..120]);
+        let mut by_hand = CellRuns::default();
+        by_hand.push((Vec4::W, Vec4::W), 0, true, [100, 40]);
+        by_hand.push((Vec4::W, Vec4::W), 0, false, [100, 40]);
+        assert_eq!(by_hand.runs(&frame(0)).triangles, vec![100..200]);
+        assert_eq!(by_hand.runs(&frame(0)).edges, vec![40..80]);
+        // Types past 31 share bit 31, as in the shader.
+        let mut big = CellRuns::default();
+        big.push((Vec4::W, Vec4::W), 40, false, [5, 5]);
+        let f = FrameUniform {
+            hidden_types: 1 << 31,
+            ..frame(0)
+        };
+        assert_eq!(big.runs(&f).triangles, Vec::<Range<u32>>::new());
+    }
+
+    #[test]
+    fn a_gap_of_merge_gap_elements_joins_and_one_more_splits() {
+        let with_gap = |gap: u32| {
+            let mut runs = CellRuns::default();
+            runs.push((Vec4::W, Vec4::W), 0, false, [50, 1]);
+            runs.push((Vec4::W, Vec4::W), 1, false, [gap, 1]);
+            runs.push((Vec4::W, Vec4::W), 0, false, [50, 1]);
+            let f = FrameUniform {
+                hidden_types: 0b10,
+                ..frame(0)
+            };
+            runs.runs(&f).triangles
+        };
+        assert_eq!(with_gap(32), vec![0..132]);
+        assert_eq!(with_gap(33), vec![0..50, 83..133]);
+    }
+
+    #[test]
+    fn a_frame_that_is_not_a_rotation_draws_every_cell() {
+        let f = FrameUniform {
+            p: [0.0; 4],
+            ..frame(FrameFlags::CULL_BACK)
+        };
+        assert_eq!(three_cells().runs(&f).triangles, vec![0..30]);
+    }
+}
