@@ -143,7 +143,7 @@ fn one_run(n: u32) -> Vec<Range<u32>> {
 }
 
 /// The element runs of the cells marked `drawn` (cell i holds `starts[i]..starts[i + 1]`),
-/// runs fewer than [`MERGE_GAP`] elements apart joined.
+/// runs at most [`MERGE_GAP`] elements apart joined.
 fn joined(starts: &[u32], drawn: &[bool]) -> Vec<Range<u32>> {
     let mut runs: Vec<Range<u32>> = Vec::new();
     for (i, _) in drawn.iter().enumerate().filter(|(_, d)| **d) {
