@@ -284,22 +284,15 @@ impl Unrolled {
         points: &[PointVertex],
         (cell_triangles, cell_edges): (&[CellTriangle], &[CellEdge]),
     ) -> Self {
-        let make = |label: &str, bytes: Option<Vec<u8>>| {
-            let bytes = bytes.filter(|b| !b.is_empty())?;
-            Some(
-                device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
-                    label: Some(label),
-                    contents: &bytes,
-                    usage: wgpu::BufferUsages::VERTEX,
-                }),
-            )
+        let make = |label: &str, records: Option<Unroll<'_>>| {
+            records.and_then(|r| r.upload(device, label))
         };
         Self {
-            edges: make("edges unrolled", repeated(edges, 6)),
-            triangles: make("triangles unrolled", repeated(triangles, 3)),
-            points: make("points unrolled", repeated(points, 6)),
-            cell_triangles: make("cell triangles unrolled", repeated(cell_triangles, 3)),
-            cell_edges: make("cell edges unrolled", repeated(cell_edges, 4)),
+            edges: make("edges unrolled", Unroll::of(edges, 6)),
+            triangles: make("triangles unrolled", Unroll::of(triangles, 3)),
+            points: make("points unrolled", Unroll::of(points, 6)),
+            cell_triangles: make("cell triangles unrolled", Unroll::of(cell_triangles, 3)),
+            cell_edges: make("cell edges unrolled", Unroll::of(cell_edges, 4)),
             quad_indices: (!cell_edges.is_empty())
                 .then(|| quad_indices(cell_edges.len()))
                 .flatten()
@@ -330,21 +323,66 @@ impl Unrolled {
     }
 }
 
-/// The bytes of `records`, each repeated `times` times, if they fit [`UNROLL_MAX_BYTES`]
-/// (counted before anything is allocated).
-fn repeated<T: bytemuck::Pod>(records: &[T], times: usize) -> Option<Vec<u8>> {
-    let size = std::mem::size_of::<T>();
-    let total = records.len().checked_mul(times)?.checked_mul(size)?;
-    if total > UNROLL_MAX_BYTES {
-        return None;
+/// Records to be uploaded each repeated `times` times, whose total fits
+/// [`UNROLL_MAX_BYTES`] (counted before anything is allocated).
+struct Unroll<'a> {
+    bytes: &'a [u8],
+    record: usize,
+    times: usize,
+    total: usize,
+}
+
+impl<'a> Unroll<'a> {
+    /// `records`, each to be repeated `times` times, if there are any and they fit.
+    fn of<T: bytemuck::Pod>(records: &'a [T], times: usize) -> Option<Self> {
+        let record = std::mem::size_of::<T>();
+        let total = records.len().checked_mul(times)?.checked_mul(record)?;
+        (total > 0 && total <= UNROLL_MAX_BYTES && record > 0).then(|| Self {
+            bytes: bytemuck::cast_slice(records),
+            record,
+            times,
+            total,
+        })
     }
-    let mut out = Vec::with_capacity(total);
-    for record in records {
-        for _ in 0..times {
-            out.extend_from_slice(bytemuck::bytes_of(record));
+
+    /// The records written, repeated, straight into a new vertex buffer's mapping: no
+    /// second copy of tens of megabytes (the x5x3x3x's cells unroll to 63 MB) in between.
+    fn upload(&self, device: &wgpu::Device, label: &str) -> Option<wgpu::Buffer> {
+        let size = u64::try_from(self.total).ok()?;
+        let buffer = device.create_buffer(&wgpu::BufferDescriptor {
+            label: Some(label),
+            size,
+            usage: wgpu::BufferUsages::VERTEX,
+            mapped_at_creation: true,
+        });
+        {
+            // No mapping (a device already lost): the layer is drawn instanced instead.
+            let mut view = buffer.slice(..).get_mapped_range_mut().ok()?;
+            self.write_batches(|at, batch| {
+                view.slice(at..at + batch.len()).copy_from_slice(batch);
+            });
+        }
+        buffer.unmap();
+        Some(buffer)
+    }
+
+    /// Calls `write(offset, bytes)` for successive batches of the repeated records, about
+    /// 64 KiB each, which together cover the `total` bytes once, in order.
+    fn write_batches(&self, mut write: impl FnMut(usize, &[u8])) {
+        let per_batch = ((64 << 10) / (self.record * self.times)).max(1);
+        let mut batch = Vec::with_capacity(per_batch * self.record * self.times);
+        let mut at = 0;
+        for records in self.bytes.chunks(per_batch * self.record) {
+            batch.clear();
+            for record in records.chunks_exact(self.record) {
+                for _ in 0..self.times {
+                    batch.extend_from_slice(record);
+                }
+            }
+            write(at, &batch);
+            at += batch.len();
         }
     }
-    Some(out)
 }
 
 /// The indices of `quads` quads of four vertices each, two triangles a quad (the strip's
@@ -409,11 +447,32 @@ mod tests {
 
     #[test]
     fn unrolled_records_repeat_each_record_in_place_or_are_refused_past_the_cap() {
-        let records = [[1u32, 2], [3, 4]];
-        let bytes = repeated(&records, 3).expect("small");
+        // 10 000 records of 8 bytes, 3 times each: 240 000 bytes, several batches.
+        let records: Vec<[u32; 2]> = (0..10_000u32).map(|i| [i, i + 100_000]).collect();
+        let unroll = Unroll::of(&records, 3).expect("small");
+        assert_eq!(unroll.total, 240_000);
+        let mut bytes = Vec::new();
+        let mut batches = 0;
+        unroll.write_batches(|at, batch| {
+            assert_eq!(at, bytes.len(), "batches follow each other");
+            bytes.extend_from_slice(batch);
+            batches += 1;
+        });
+        assert!(batches > 1, "{batches}");
         let words: &[u32] = bytemuck::cast_slice(&bytes);
-        assert_eq!(words, [1, 2, 1, 2, 1, 2, 3, 4, 3, 4, 3, 4]);
-        assert_eq!(repeated(&records, UNROLL_MAX_BYTES), None);
-        assert_eq!(repeated(&records, usize::MAX), None, "no overflow");
+        assert_eq!(words.len(), 60_000);
+        for (k, pair) in words.chunks(2).enumerate() {
+            let i = (k / 3) as u32;
+            assert_eq!(pair, [i, i + 100_000], "corner {k}");
+        }
+        assert!(Unroll::of(&records[..2], UNROLL_MAX_BYTES).is_none());
+        assert!(
+            Unroll::of(&records[..2], usize::MAX).is_none(),
+            "no overflow"
+        );
+        assert!(
+            Unroll::of::<[u32; 2]>(&[], 3).is_none(),
+            "nothing to upload"
+        );
     }
 }
