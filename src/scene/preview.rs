@@ -26,7 +26,13 @@ const MIN_GAIN: f64 = 0.05;
 
 /// Frames after which a step judged useless is tried again: frame times on a shared
 /// machine are noisy, and one unlucky comparison must not pin the view at a slow step.
+/// Each retry that fails again doubles the wait, up to [`MAX_RETRY_FRAMES`]: a scene whose
+/// cost is its geometry (the x5x3x3x on llvmpipe) gains nothing from a smaller scale, and
+/// a trial every 90 frames made its scale change every few seconds of a long drag.
 const RETRY_FRAMES: u32 = 90;
+
+/// The longest wait before a useless step is tried again, judged frames.
+const MAX_RETRY_FRAMES: u32 = 90 * 16;
 
 /// Weight of the newest frame in the smoothed frame time.
 const SMOOTHING: f64 = 0.3;
@@ -87,6 +93,8 @@ pub struct PreviewGovernor {
     before_step: Option<f64>,
     /// Steps past this one did not help, for this many more frames.
     useless_from: Option<(usize, u32)>,
+    /// The wait after the next step found useless (0: [`RETRY_FRAMES`]).
+    retry_wait: u32,
 }
 
 impl PreviewGovernor {
@@ -137,9 +145,14 @@ impl PreviewGovernor {
             - 1;
         if let Some(before) = self.before_step.take() {
             if t > before * (1.0 - MIN_GAIN) {
-                // No gain: back up, and do not try this far down again for a while.
-                self.useless_from = Some((self.step, RETRY_FRAMES));
+                // No gain: back up, and do not try this far down again for a while,
+                // twice as long as after the last useless try.
+                let wait = self.retry_wait.max(RETRY_FRAMES);
+                self.useless_from = Some((self.step, wait));
+                self.retry_wait = wait.saturating_mul(2).min(MAX_RETRY_FRAMES);
                 self.go_to(self.step - 1);
+            } else {
+                self.retry_wait = RETRY_FRAMES;
             }
         } else if t > FRAME_BUDGET_S && self.step < last {
             self.before_step = Some(t);

@@ -48,6 +48,33 @@ fn a_step_that_does_not_help_is_undone_and_tried_again_only_much_later() {
     // Frame times are noisy: after 90 more judged frames the step is tried again.
     let q = run_flat(&mut g, 40, SLOW);
     assert!(q.iter().any(|q| q.scale == 0.75), "retried: {q:?}");
+    // That retry fails too (as slow as ever) and is undone within 7 frames of it...
+    let q = run_flat(&mut g, 7, SLOW);
+    assert_eq!(q.last(), Some(&Quality::FULL), "{q:?}");
+    // ...and the next retry waits twice as long: none in the next 170 frames, one by 200.
+    let q = run_flat(&mut g, 170, SLOW);
+    assert!(q.iter().all(|q| *q == Quality::FULL), "{q:?}");
+    let q = run_flat(&mut g, 30, SLOW);
+    assert!(q.iter().any(|q| q.scale == 0.75), "retried again: {q:?}");
+}
+
+#[test]
+fn after_failed_retries_a_scene_that_turns_pixel_bound_still_finds_its_step() {
+    // Geometry-bound frames first (the scale does not matter): one useless try, one
+    // failed retry, so the wait has doubled. Then the scene turns pixel-bound: once the
+    // wait is over, it steps down as far as it needs.
+    let mut g = PreviewGovernor::default();
+    run_flat(&mut g, 13, SLOW);
+    run_flat(&mut g, 100, SLOW);
+    run_flat(&mut g, 7, SLOW);
+    let pixel_bound = |scale: f32| 0.010 + 0.070 * f64::from(scale * scale);
+    let mut q = Quality::FULL;
+    let mut scales = Vec::new();
+    for _ in 0..400 {
+        q = g.next(true, pixel_bound(q.scale), true);
+        scales.push(q.scale);
+    }
+    assert_eq!(q.scale, 0.5, "it found the step that fits: {scales:?}");
 }
 
 #[test]
