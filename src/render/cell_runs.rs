@@ -14,8 +14,17 @@ use crate::math::Rot4;
 use crate::scene::cull::eye_cosine;
 
 /// How far below the cull threshold a cell's cosine must be for the CPU to leave it out:
-/// the GPU computes it in f32 from the same numbers, so their difference is far smaller.
+/// the GPU computes it in f32 from the same unit quaternions, so their difference is far
+/// smaller.
 const MARGIN: f32 = 1e-3;
+
+/// How far from 1 the frame's |p| and |q| may be for the CPU's test, which normalises
+/// them, to stand for the shader's, which does not (a scaled pair moves every centroid).
+const UNIT_TOLERANCE: f32 = 1e-4;
+
+/// The most draws a run list may take: past it, runs are joined across ever larger gaps
+/// (a draw costs little on a GPU, but tens of thousands would cost more than they save).
+const MAX_RUNS: usize = 2048;
 
 /// Culled elements (triangles or edges) between two drawn runs that are drawn anyway
 /// (and culled by the shader) rather than starting another draw: a draw costs llvmpipe
@@ -38,8 +47,10 @@ struct CullCell {
 #[derive(Clone, Debug, Default)]
 pub(crate) struct CellRuns {
     cells: Vec<CullCell>,
-    /// `cells.len() + 1` entries: cell i's triangles are `triangle_starts[i]..[i + 1]`.
+    /// `cells.len() + 1` entries once there is a cell (none before): cell i's triangles
+    /// are `triangle_starts[i]..triangle_starts[i + 1]`.
     triangle_starts: Vec<u32>,
+    /// The same for the cells' edges.
     edge_starts: Vec<u32>,
 }
 
@@ -105,6 +116,10 @@ impl CellRuns {
             return all;
         }
         let quat = |v: [f32; 4]| DQuat::from_array(v.map(f64::from));
+        let unit = |v: [f32; 4]| (Vec4::from_array(v).length() - 1.0).abs() <= UNIT_TOLERANCE;
+        if cull && !(unit(frame.p) && unit(frame.q)) {
+            return all;
+        }
         let rot = if cull {
             match Rot4::from_pair(quat(frame.p), quat(frame.q)) {
                 Ok(r) => Some(r),
@@ -132,6 +147,14 @@ impl CellRuns {
     }
 }
 
+/// `runs` clamped to the `n` elements a buffer holds, empty ones left out: a draw past the
+/// buffer's end is refused by wgpu, and a reversed range would not be a range.
+pub(crate) fn within(runs: &[Range<u32>], n: u32) -> impl Iterator<Item = Range<u32>> + '_ {
+    runs.iter()
+        .map(move |r| r.start.min(n)..r.end.min(n))
+        .filter(|r| r.start < r.end)
+}
+
 /// One run of every element, or none when there are none.
 fn whole(starts: &[u32]) -> Vec<Range<u32>> {
     one_run(starts.last().copied().unwrap_or(0))
@@ -143,8 +166,21 @@ fn one_run(n: u32) -> Vec<Range<u32>> {
 }
 
 /// The element runs of the cells marked `drawn` (cell i holds `starts[i]..starts[i + 1]`),
-/// runs at most [`MERGE_GAP`] elements apart joined.
+/// runs at most [`MERGE_GAP`] elements apart joined, or more if that leaves over
+/// [`MAX_RUNS`] runs.
 fn joined(starts: &[u32], drawn: &[bool]) -> Vec<Range<u32>> {
+    let mut gap = MERGE_GAP;
+    loop {
+        let runs = joined_across(starts, drawn, gap);
+        if runs.len() <= MAX_RUNS || gap == u32::MAX {
+            return runs;
+        }
+        gap = gap.saturating_mul(4);
+    }
+}
+
+/// [`joined`] with runs at most `gap` elements apart joined.
+fn joined_across(starts: &[u32], drawn: &[bool], gap: u32) -> Vec<Range<u32>> {
     let mut runs: Vec<Range<u32>> = Vec::new();
     for (i, _) in drawn.iter().enumerate().filter(|(_, d)| **d) {
         let (Some(&a), Some(&b)) = (starts.get(i), starts.get(i + 1)) else {
@@ -154,7 +190,7 @@ fn joined(starts: &[u32], drawn: &[bool]) -> Vec<Range<u32>> {
             continue;
         }
         match runs.last_mut() {
-            Some(last) if a <= last.end.saturating_add(MERGE_GAP) => last.end = b,
+            Some(last) if a <= last.end.saturating_add(gap) => last.end = b,
             _ => runs.push(a..b),
         }
     }
@@ -282,6 +318,85 @@ mod tests {
         };
         assert_eq!(with_gap(32), vec![0..132]);
         assert_eq!(with_gap(33), vec![0..50, 83..133]);
+    }
+
+    #[test]
+    fn the_frame_s_rotation_turns_cells_toward_the_eye() {
+        // A quarter turn in the xw plane takes +x to +w and +w to −x: the +x cell now
+        // faces the eye (at w = 2) head on; the +w one, at x = −0.5 with normal −x, sees
+        // it at cosine −0.5/√4.25: culled. Through the uniform's own (x, y, z, w)
+        // arrays, as the window writes them.
+        let r = Rot4::from_plane_angle(crate::math::Plane::Xw, std::f64::consts::FRAC_PI_2)
+            .expect("a finite angle");
+        let (p, q) = r.to_f32();
+        let f = FrameUniform {
+            p: p.to_array(),
+            q: q.to_array(),
+            cull_threshold: 0.0,
+            ..frame(FrameFlags::CULL_BACK)
+        };
+        let mut runs = CellRuns::default();
+        runs.push((Vec4::W * 0.5, Vec4::W), 0, false, [100, 40]);
+        runs.push((Vec4::X * 0.5, Vec4::X), 0, false, [100, 40]);
+        assert_eq!(runs.runs(&f).triangles, vec![100..200]);
+        // The opposite turn takes +x to −w (cosine −1) and +w to +x (cosine
+        // −0.5/√4.25): both face away, nothing is drawn. A wrong component order or
+        // direction would draw one of them.
+        let (p, q) = r.inverse().to_f32();
+        let f = FrameUniform {
+            p: p.to_array(),
+            q: q.to_array(),
+            ..f
+        };
+        assert_eq!(runs.runs(&f).triangles, Vec::<Range<u32>>::new());
+    }
+
+    #[test]
+    fn a_pair_that_is_not_unit_leaves_every_cell_to_the_shader() {
+        // The shader scales every point by |p| |q|: the CPU, which normalises, cannot
+        // stand for it. The −w cell would otherwise be left out.
+        let f = FrameUniform {
+            p: [0.0, 0.0, 0.0, 0.5],
+            ..frame(FrameFlags::CULL_BACK)
+        };
+        assert_eq!(three_cells().runs(&f).triangles, vec![0..30]);
+    }
+
+    #[test]
+    fn too_many_runs_are_joined_across_larger_gaps() {
+        // Every other cell hidden by type, 40 elements each: 5 000 runs at the usual gap.
+        let mut runs = CellRuns::default();
+        for i in 0..10_000u32 {
+            runs.push((Vec4::W, Vec4::W), i % 2, false, [40, 40]);
+        }
+        let f = FrameUniform {
+            hidden_types: 0b10,
+            ..frame(0)
+        };
+        let r = runs.runs(&f).triangles;
+        assert!(r.len() <= MAX_RUNS, "{}", r.len());
+        // Still every drawn cell's elements, in order, and none past the end.
+        for cell in (0..10_000u32).step_by(2) {
+            let (a, b) = (40 * cell, 40 * cell + 40);
+            assert!(
+                r.iter().any(|run| run.start <= a && b <= run.end),
+                "cell {cell}"
+            );
+        }
+        assert!(r.windows(2).all(|w| w[0].end < w[1].start));
+        assert!(r.last().is_some_and(|l| l.end <= 400_000));
+    }
+
+    #[test]
+    fn runs_are_clamped_to_the_buffer() {
+        // The last one is reversed on purpose: `within` must drop it, not draw it.
+        let (a, b) = (70, 65);
+        let runs = [0..10, 20..40, 50..60, a..b];
+        assert_eq!(within(&runs, 30).collect::<Vec<_>>(), vec![0..10, 20..30]);
+        assert_eq!(
+            within(&runs, 100).collect::<Vec<_>>(),
+            vec![0..10, 20..40, 50..60]
+        );
     }
 
     #[test]

@@ -6,7 +6,7 @@ use std::ops::Range;
 use std::sync::atomic::{AtomicU32, AtomicU64, Ordering};
 use std::sync::{Arc, Mutex};
 
-use super::cell_runs::DrawRuns;
+use super::cell_runs::{DrawRuns, within};
 use super::gpu_mesh::GpuMesh;
 use super::guard::guarded;
 use super::pipeline::{LazyContext, LazyPipeline, PipelineContext};
@@ -263,9 +263,9 @@ impl SceneRenderer {
         }
     }
 
-    /// How many cell triangles and cell edges the frame last prepared draws of the uploaded
-    /// mesh (its cells' draws leave out those the shader certainly hides), for tests and
-    /// the bench.
+    /// How many cell triangles and cell edges the frame last prepared by [`Self::prepare`]
+    /// (slot 0) draws of the uploaded mesh: its cells' draws leave out those the shader
+    /// certainly hides, but keep the few inside joined gaps. For tests.
     #[must_use]
     pub fn cell_elements_drawn(&self) -> [u32; 2] {
         let Some(mesh) = &self.mesh else {
@@ -577,9 +577,7 @@ impl SceneRenderer {
         (instanced, unrolled): (&LazyPipeline, &LazyPipeline),
         runs: &[Range<u32>],
     ) {
-        let runs = runs
-            .iter()
-            .map(|r| r.start..r.end.min(mesh.cell_triangle_count));
+        let runs = within(runs, mesh.cell_triangle_count);
         if let Some(triangles) = &mesh.unrolled.cell_triangles {
             pass.set_pipeline(unrolled.get());
             pass.set_vertex_buffer(0, triangles.slice(..));
@@ -604,9 +602,7 @@ impl SceneRenderer {
         (instanced, unrolled): (&LazyPipeline, &LazyPipeline),
         runs: &[Range<u32>],
     ) {
-        let runs = runs
-            .iter()
-            .map(|r| r.start..r.end.min(mesh.cell_edge_count));
+        let runs = within(runs, mesh.cell_edge_count);
         if let (Some(edges), Some(indices)) =
             (&mesh.unrolled.cell_edges, &mesh.unrolled.quad_indices)
         {

@@ -10,7 +10,8 @@ use crate::math::Rot4;
 /// centre toward the 4D eye (at w = 1/k; straight along +w when k ≤ 0, orthographic), as
 /// the shader computes it. `centre` is in model4 (scaled by `scale` before the rotation);
 /// `normal` may have any length. `None` where the centre is at the eye or the normal is
-/// zero: the shader culls such a cell.
+/// zero (the shader culls such a cell), or the distance to the eye is not finite (an eye
+/// so far that it overflows; the projection's limits keep k far from that).
 #[must_use]
 pub fn eye_cosine(rot: &Rot4, centre: Vec4, normal: Vec4, scale: f32, k: f32) -> Option<f32> {
     let p = rot.rotate_f32(centre * scale);
