@@ -26,9 +26,10 @@ const MIN_GAIN: f64 = 0.05;
 
 /// Frames after which a step judged useless is tried again: frame times on a shared
 /// machine are noisy, and one unlucky comparison must not pin the view at a slow step.
-/// Each retry that fails again doubles the wait, up to [`MAX_RETRY_FRAMES`]: a scene whose
-/// cost is its geometry (the x5x3x3x on llvmpipe) gains nothing from a smaller scale, and
-/// a trial every 90 frames made its scale change every few seconds of a long drag.
+/// Each retry that fails again in the same motion doubles the wait, up to
+/// [`MAX_RETRY_FRAMES`]: a scene whose cost is its geometry (the x5x3x3x on llvmpipe)
+/// gains nothing from a smaller scale, and a trial every 90 frames made its scale change
+/// every few seconds of a long drag. A still view ends the motion and the backoff.
 const RETRY_FRAMES: u32 = 90;
 
 /// The longest wait before a useless step is tried again, judged frames.
@@ -110,6 +111,12 @@ impl PreviewGovernor {
             self.before_step = None;
             // The first moving frame's time is a still frame's, drawn in full.
             self.fresh_step = true;
+            // The backoff is for one long motion: what changes between motions (the
+            // style, the window's size) may make a useless step useful again.
+            self.retry_wait = 0;
+            if let Some((_, left)) = &mut self.useless_from {
+                *left = (*left).min(RETRY_FRAMES);
+            }
             return Quality::FULL;
         }
         let fresh = std::mem::take(&mut self.fresh_step);

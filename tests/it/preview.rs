@@ -59,6 +59,21 @@ fn a_step_that_does_not_help_is_undone_and_tried_again_only_much_later() {
 }
 
 #[test]
+fn a_still_view_ends_the_backoff() {
+    // One useless try and one failed retry: the next retry would wait 180 frames...
+    let mut g = PreviewGovernor::default();
+    run_flat(&mut g, 13, SLOW);
+    run_flat(&mut g, 100, SLOW);
+    run_flat(&mut g, 7, SLOW);
+    // ...but the view stops (the user changes the style, say) and moves again: the
+    // step is tried again after 90 judged frames, not 180.
+    assert_eq!(g.next(false, SLOW, true), Quality::FULL);
+    // (6 frames to settle, 90 judged, the step's own first frame: about 97.)
+    let q = run_flat(&mut g, 130, SLOW);
+    assert!(q.iter().any(|q| q.scale == 0.75), "retried: {q:?}");
+}
+
+#[test]
 fn after_failed_retries_a_scene_that_turns_pixel_bound_still_finds_its_step() {
     // Geometry-bound frames first (the scale does not matter): one useless try, one
     // failed retry, so the wait has doubled. Then the scene turns pixel-bound: once the
