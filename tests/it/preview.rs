@@ -58,13 +58,21 @@ fn a_step_that_does_not_help_is_undone_and_tried_again_only_much_later() {
     assert!(q.iter().any(|q| q.scale == 0.75), "retried again: {q:?}");
 }
 
+/// A governor after one useless try of 0.75 and one failed retry (as in
+/// `a_step_that_does_not_help_is_undone_and_tried_again_only_much_later`), all one motion
+/// at a time the scale does not change.
+fn after_a_failed_retry() -> PreviewGovernor {
+    let mut g = PreviewGovernor::default();
+    for frames in [13, 100, 7] {
+        run_flat(&mut g, frames, SLOW);
+    }
+    g
+}
+
 #[test]
 fn a_still_view_ends_the_backoff() {
     // One useless try and one failed retry: the next retry would wait 180 frames...
-    let mut g = PreviewGovernor::default();
-    run_flat(&mut g, 13, SLOW);
-    run_flat(&mut g, 100, SLOW);
-    run_flat(&mut g, 7, SLOW);
+    let mut g = after_a_failed_retry();
     // ...but the view stops (the user changes the style, say) and moves again: the
     // step is tried again after 90 judged frames, not 180.
     assert_eq!(g.next(false, SLOW, true), Quality::FULL);
@@ -78,10 +86,7 @@ fn after_failed_retries_a_scene_that_turns_pixel_bound_still_finds_its_step() {
     // Geometry-bound frames first (the scale does not matter): one useless try, one
     // failed retry, so the wait has doubled. Then the scene turns pixel-bound: once the
     // wait is over, it steps down as far as it needs.
-    let mut g = PreviewGovernor::default();
-    run_flat(&mut g, 13, SLOW);
-    run_flat(&mut g, 100, SLOW);
-    run_flat(&mut g, 7, SLOW);
+    let mut g = after_a_failed_retry();
     let pixel_bound = |scale: f32| 0.010 + 0.070 * f64::from(scale * scale);
     let mut q = Quality::FULL;
     let mut scales = Vec::new();
