@@ -52,6 +52,8 @@ pub(crate) struct CellRuns {
     triangle_starts: Vec<u32>,
     /// The same for the cells' edges.
     edge_starts: Vec<u32>,
+    /// Some cell is hidden by hand (found once per mesh, not each frame).
+    any_hidden: bool,
 }
 
 /// The ranges of cell triangles and cell edges (element indices) one frame draws.
@@ -100,6 +102,7 @@ impl CellRuns {
             type_bit: 1u32 << cell_type.min(31),
             hidden,
         });
+        self.any_hidden |= hidden;
     }
 
     /// The runs `frame` draws: every cell but those its shader certainly hides, in
@@ -111,7 +114,7 @@ impl CellRuns {
             edges: whole(&self.edge_starts),
         };
         let cull = frame.flags & FrameFlags::CULL_BACK != 0;
-        let any_hidden = frame.hidden_types != 0 || self.cells.iter().any(|c| c.hidden);
+        let any_hidden = frame.hidden_types != 0 || self.any_hidden;
         if !cull && !any_hidden {
             return all;
         }
