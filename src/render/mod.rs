@@ -26,6 +26,7 @@ mod retina_targets;
 mod scene_pipelines;
 mod scene_renderer;
 mod shaders;
+mod texture;
 mod texture_binding;
 mod ui_damage;
 mod ui_layer;
@@ -54,6 +55,7 @@ pub use scene_renderer::{
 pub use shaders::{
     BASELINE_WGSL, BLIT_WGSL, COMMON_WGSL, RETINA_BINS_WGSL, RETINA_WGSL, SCENE_WGSL, UI_WGSL,
 };
+pub use texture::texture_2d;
 pub use ui_layer::UiLayerFrame;
 pub use ui_painter::{UiDraw, UiPainter, UiSampling, UiTexels, UiUniform, UiVertex, UiWrap};
 pub use uniform::{FRAME_UNIFORM_SIZE, FrameFlags, FrameUniform};

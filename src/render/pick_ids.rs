@@ -192,20 +192,7 @@ impl PickIds {
             });
         }
         let texture = |format, usage, label| {
-            device.create_texture(&wgpu::TextureDescriptor {
-                label: Some(label),
-                size: wgpu::Extent3d {
-                    width: w,
-                    height: h,
-                    depth_or_array_layers: 1,
-                },
-                mip_level_count: 1,
-                sample_count: 1,
-                dimension: wgpu::TextureDimension::D2,
-                format,
-                usage,
-                view_formats: &[],
-            })
+            super::texture::texture_2d(device, label, [w, h], (format, usage))
         };
         let ids = texture(
             ID_FORMAT,

@@ -323,8 +323,7 @@ fn new_target(
 ) -> LayerTarget {
     // The target's own format, so blending in it gives the target's bytes.
     let usage = wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::TEXTURE_BINDING;
-    let texture =
-        super::ui_painter::texture_2d(device, "ui layer", [width, height], (format, usage));
+    let texture = super::texture::texture_2d(device, "ui layer", [width, height], (format, usage));
     let view = texture.create_view(&wgpu::TextureViewDescriptor::default());
     let group = super::texture_binding::bind(device, layout, &view, sampler, "ui layer");
     LayerTarget {

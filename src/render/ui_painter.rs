@@ -407,30 +407,7 @@ fn new_texture(device: &wgpu::Device, size: [u32; 2]) -> wgpu::Texture {
     // egui's texels are gamma-encoded and filtered as they are.
     let format = wgpu::TextureFormat::Rgba8Unorm;
     let usage = wgpu::TextureUsages::TEXTURE_BINDING | wgpu::TextureUsages::COPY_DST;
-    texture_2d(device, "ui texture", size, (format, usage))
-}
-
-/// A single-sampled 2D texture of `size` with one mip level.
-pub(super) fn texture_2d(
-    device: &wgpu::Device,
-    label: &str,
-    [width, height]: [u32; 2],
-    (format, usage): (wgpu::TextureFormat, wgpu::TextureUsages),
-) -> wgpu::Texture {
-    device.create_texture(&wgpu::TextureDescriptor {
-        label: Some(label),
-        size: wgpu::Extent3d {
-            width,
-            height,
-            depth_or_array_layers: 1,
-        },
-        mip_level_count: 1,
-        sample_count: 1,
-        dimension: wgpu::TextureDimension::D2,
-        format,
-        usage,
-        view_formats: &[],
-    })
+    super::texture::texture_2d(device, "ui texture", size, (format, usage))
 }
 
 /// Writes `bytes` at the start of `buffer`, first making it larger when they do not fit.

@@ -139,20 +139,9 @@ fn draw(
 
 /// A target of `size` pixels to draw into and read back, and its view.
 pub(crate) fn target(gpu: &Gpu, [width, height]: [u32; 2]) -> (wgpu::Texture, wgpu::TextureView) {
-    let texture = gpu.device.create_texture(&wgpu::TextureDescriptor {
-        label: Some("ui test"),
-        size: wgpu::Extent3d {
-            width,
-            height,
-            depth_or_array_layers: 1,
-        },
-        mip_level_count: 1,
-        sample_count: 1,
-        dimension: wgpu::TextureDimension::D2,
-        format: FORMAT,
-        usage: wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC,
-        view_formats: &[],
-    });
+    let usage = wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC;
+    let texture =
+        hyperarc::render::texture_2d(&gpu.device, "ui test", [width, height], (FORMAT, usage));
     let view = texture.create_view(&Default::default());
     (texture, view)
 }
