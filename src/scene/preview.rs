@@ -14,17 +14,16 @@
 /// (BENCHMARKS.md, "The panels drawn by our own painter").
 pub const FRAME_BUDGET_S: f64 = 1.0 / 24.0;
 
-/// A smoothed frame time under this fraction of the budget steps quality back up.
-const FAST_FRACTION: f64 = 0.5;
+/// Frames drawn at a step before it is judged, on their median: three, so that a motion
+/// at 10 fps settles within half a second (a frame on trial, three judged, twice), and one
+/// slow frame among them (the X server, a shared machine) does not decide.
+const JUDGE_FRAMES: usize = 3;
 
-/// Frames drawn at a step before its smoothed time is judged.
-const SETTLE_FRAMES: u32 = 6;
-
-/// A step down must cut the smoothed frame time by this fraction, or it is undone: when
+/// A step down must cut the judged frame time by this fraction, or it is undone: when
 /// the panels, not the scene, take the time, a smaller scale only blurs the view.
 const MIN_GAIN: f64 = 0.05;
 
-/// Frames after which a step judged useless is tried again: frame times on a shared
+/// Judged frames after which a step judged useless is tried again: frame times on a shared
 /// machine are noisy, and one unlucky comparison must not pin the view at a slow step.
 /// Each retry that fails again in the same motion doubles the wait, up to
 /// [`MAX_RETRY_FRAMES`]: a scene whose cost is its geometry (the x5x3x3x on llvmpipe)
@@ -32,15 +31,16 @@ const MIN_GAIN: f64 = 0.05;
 /// every few seconds of a long drag. A still view ends the motion and the backoff.
 const RETRY_FRAMES: u32 = 90;
 
+/// A judged frame time under this fraction of the budget steps quality back up when
+/// nothing is known of the step above in this motion.
+const FAST_FRACTION: f64 = 0.5;
+
 /// The longest wait before a useless step is tried again, judged frames.
 const MAX_RETRY_FRAMES: u32 = 90 * 16;
 
-/// Weight of the newest frame in the smoothed frame time.
-const SMOOTHING: f64 = 0.3;
-
 /// A frame this many times over the budget is judged at once, without settling: a big
 /// mesh on a software rasteriser (300 ms a frame in full) would otherwise spend the first
-/// six frames of every drag, nearly two seconds, at full quality.
+/// frames of every drag at full quality.
 const WAY_OVER: f64 = 2.0;
 /// A gap longer than this between frames is idle time, not a slow frame.
 const IDLE_GAP_S: f64 = 0.5;
@@ -77,26 +77,53 @@ impl Quality {
     }
 }
 
-/// Chooses each frame's quality from the frame times so far: steps down while the
-/// smoothed frame time is over budget, keeps a step only if it helped, and starts the
-/// next motion where the last one ended.
+/// Chooses each frame's quality from the frame times so far. Over budget, it tries the
+/// lowest step at once and, if that helped, fits the frame time to `a + b·scale²` (a part
+/// the scale does not change, and one by pixel count) through the two steps it measured,
+/// and goes to the largest scale the fit puts within budget. So a motion settles after
+/// two judgements, not one per step, and a step the fit puts over budget is not tried
+/// on the way back up. The next motion starts where the last one ended.
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct PreviewGovernor {
     step: usize,
-    /// The smoothed frame time of this motion, seconds.
-    smoothed: Option<f64>,
-    frames_at_step: u32,
+    /// The last frame times at this step in this motion, seconds, oldest first.
+    recent: Vec<f64>,
     /// The step changed for the frame whose time comes next: that frame pays one-off
     /// costs (a target of the new size, shaders the new form uses for the first time, a
     /// third of a second on lavapipe), so it is not judged.
     fresh_step: bool,
-    /// The smoothed time just before the last step down, while that step is on trial.
-    before_step: Option<f64>,
-    /// Steps past this one did not help, for this many more frames.
+    /// While the lowest step is on trial: the step it was tried from and its time.
+    trial: Option<Trial>,
+    /// Steps past this one did not help, for this many more judged frames.
     useless_from: Option<(usize, u32)>,
     /// The wait after the next step found useless (0: [`RETRY_FRAMES`]).
     retry_wait: u32,
+    /// The frame time each step had first, or was fitted to have, in this motion.
+    expected: [Option<f64>; STEPS.len()],
+    /// A frame way over budget was judged alone in this motion: later ones wait for the
+    /// median, so one-off costs start one trial at most.
+    slow_frame_judged: bool,
+    /// The step that lone slow frame was at, while no median has confirmed the step
+    /// below: a still view goes back to it, so a next motion does not start at a step
+    /// that one-off costs (the window's first draw) put it at.
+    unconfirmed: Option<usize>,
 }
+
+/// A trial of the lowest step.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct Trial {
+    /// The step it was tried from.
+    from: usize,
+    /// The time there, seconds, which the lowest step must beat.
+    before: f64,
+    /// `before` is one frame way over budget, not a median: it may have paid one-off
+    /// costs (a window's first draw), so it proves a gain but fits nothing.
+    one_frame: bool,
+}
+
+/// A judged time more than this factor away from the time first seen at its step means
+/// the scene's cost changed (playback zoomed, say): what was expected is forgotten.
+const CHANGED: f64 = 1.5;
 
 impl PreviewGovernor {
     /// The quality of the next frame. `moving`: the view changes every frame;
@@ -104,33 +131,26 @@ impl PreviewGovernor {
     /// `enabled`: the user's switch (off: always full quality).
     pub fn next(&mut self, moving: bool, last_frame_s: f64, enabled: bool) -> Quality {
         if !enabled || !moving {
-            // Still: full quality. The step is kept, so the next motion starts where
-            // this one ended instead of learning the budget again.
-            self.smoothed = None;
-            self.frames_at_step = 0;
-            self.before_step = None;
-            // The first moving frame's time is a still frame's, drawn in full.
-            self.fresh_step = true;
-            // The backoff is for one long motion: what changes between motions (the
-            // style, the window's size) may make a useless step useful again.
-            self.retry_wait = 0;
-            if let Some((_, left)) = &mut self.useless_from {
-                *left = (*left).min(RETRY_FRAMES);
-            }
+            self.end_motion();
             return Quality::FULL;
         }
         let fresh = std::mem::take(&mut self.fresh_step);
         if !fresh && last_frame_s.is_finite() && (0.0..IDLE_GAP_S).contains(&last_frame_s) {
-            let way_over = self.before_step.is_none() && last_frame_s > WAY_OVER * FRAME_BUDGET_S;
-            // Judged at once, the slow frame is the time a step down must beat.
-            let t = match self.smoothed {
-                Some(s) if !way_over => s + SMOOTHING * (last_frame_s - s),
-                _ => last_frame_s,
-            };
-            self.smoothed = Some(t);
-            self.frames_at_step += 1;
-            if self.frames_at_step >= SETTLE_FRAMES || way_over {
-                self.judge(t);
+            if self.recent.len() == JUDGE_FRAMES {
+                self.recent.remove(0);
+            }
+            self.recent.push(last_frame_s);
+            let way_over = !self.slow_frame_judged
+                && self.trial.is_none()
+                && last_frame_s > WAY_OVER * FRAME_BUDGET_S;
+            if way_over {
+                // Judged at once, the slow frame is the time a step down must beat.
+                self.slow_frame_judged = true;
+                self.judge(last_frame_s, true);
+            } else if self.recent.len() == JUDGE_FRAMES {
+                let t = median(&self.recent);
+                self.measured(t);
+                self.judge(t, false);
             }
         }
         Quality {
@@ -138,8 +158,46 @@ impl PreviewGovernor {
         }
     }
 
-    /// The step for a settled smoothed frame time `t`.
-    fn judge(&mut self, t: f64) {
+    /// Still: full quality. The step is kept, so the next motion starts where this one
+    /// ended instead of learning the budget again.
+    fn end_motion(&mut self) {
+        // A trial not yet judged, or a step only a lone slow frame chose, is not where a
+        // next motion should start.
+        let back = self
+            .trial
+            .take()
+            .map(|t| t.from)
+            .or(self.unconfirmed.take());
+        if let Some(from) = back {
+            self.step = self.step.min(from);
+        }
+        self.unconfirmed = None;
+        self.recent.clear();
+        self.expected = Default::default();
+        self.slow_frame_judged = false;
+        // The first moving frame's time is a still frame's, drawn in full.
+        self.fresh_step = true;
+        // The backoff is for one long motion: what changes between motions (the style,
+        // the window's size) may make a useless step useful again.
+        self.retry_wait = 0;
+        if let Some((_, left)) = &mut self.useless_from {
+            *left = (*left).min(RETRY_FRAMES);
+        }
+    }
+
+    /// Notes the judged time `t` at this step, and forgets what was expected if the
+    /// scene's cost has changed since.
+    fn measured(&mut self, t: f64) {
+        if let Some(e) = self.expected[self.step]
+            && !(e / CHANGED..=e * CHANGED).contains(&t)
+        {
+            self.expected = Default::default();
+        }
+        self.expected[self.step].get_or_insert(t);
+    }
+
+    /// The step for a judged frame time `t` (`one_frame`: a single frame way over).
+    fn judge(&mut self, t: f64, one_frame: bool) {
         if let Some((_, left)) = &mut self.useless_from {
             *left = left.saturating_sub(1);
             if *left == 0 {
@@ -150,31 +208,82 @@ impl PreviewGovernor {
             .useless_from
             .map_or(STEPS.len(), |(u, _)| u.min(STEPS.len()))
             - 1;
-        if let Some(before) = self.before_step.take() {
-            if t > before * (1.0 - MIN_GAIN) {
-                // No gain: back up, and do not try this far down again for a while,
-                // twice as long as after the last useless try.
-                let wait = self.retry_wait.max(RETRY_FRAMES);
-                self.useless_from = Some((self.step, wait));
-                self.retry_wait = wait.saturating_mul(2).min(MAX_RETRY_FRAMES);
-                self.go_to(self.step - 1);
-            } else {
-                self.retry_wait = RETRY_FRAMES;
-            }
+        if let Some(trial) = self.trial.take() {
+            self.end_trial(trial, t);
         } else if t > FRAME_BUDGET_S && self.step < last {
-            self.before_step = Some(t);
-            self.go_to(self.step + 1);
-        } else if t < FRAME_BUDGET_S * FAST_FRACTION && self.step > 0 {
+            self.trial = Some(Trial {
+                from: self.step,
+                before: t,
+                one_frame,
+            });
+            self.go_to(last);
+        } else if self.step > 0 && self.fits_above(t) {
             self.go_to(self.step - 1);
         }
     }
 
+    /// The trial's lowest step took `t`: back up if it gained nothing, else go to the
+    /// largest scale fitted within budget.
+    fn end_trial(&mut self, trial: Trial, t: f64) {
+        if t > trial.before * (1.0 - MIN_GAIN) {
+            // No gain: back up, and do not try below it again for a while, twice as
+            // long as after the last useless try.
+            let wait = self.retry_wait.max(RETRY_FRAMES);
+            self.useless_from = Some((trial.from + 1, wait));
+            self.retry_wait = wait.saturating_mul(2).min(MAX_RETRY_FRAMES);
+            self.go_to(trial.from);
+        } else {
+            self.retry_wait = RETRY_FRAMES;
+            if trial.one_frame {
+                self.unconfirmed = Some(trial.from);
+            } else {
+                self.unconfirmed = None;
+                let step = self.fit((trial.from, trial.before), (self.step, t));
+                self.go_to(step);
+            }
+        }
+    }
+
+    /// Whether the step above this one would fit the budget, judged at this step's time
+    /// `t`: by its time expected in this motion; else if `t` is under half the budget,
+    /// or if all of `t` growing with the pixel count (the most a larger scale can cost)
+    /// still fits.
+    fn fits_above(&self, t: f64) -> bool {
+        let up = self.step.saturating_sub(1);
+        let growth = f64::from(STEPS[up] / STEPS[self.step]).powi(2);
+        match self.expected[up] {
+            Some(e) => e <= FRAME_BUDGET_S,
+            None => t < FRAME_BUDGET_S * FAST_FRACTION || t * growth <= FRAME_BUDGET_S,
+        }
+    }
+
+    /// The largest scale from `high`'s step (exclusive) down to `low`'s (inclusive) whose
+    /// frame time, fitted through both, fits the budget; `low`'s step when none does.
+    /// Each step's fitted time is kept as expected. The part that grows with the pixel
+    /// count is at most all of `low`'s time (noise can make `high` look slower than that).
+    fn fit(&mut self, high: (usize, f64), low: (usize, f64)) -> usize {
+        let area = |step: usize| f64::from(STEPS[step] * STEPS[step]);
+        let slope = (high.1 - low.1) / (area(high.0) - area(low.0));
+        let per_area = slope.min(low.1 / area(low.0)).max(0.0);
+        let fixed = low.1 - per_area * area(low.0);
+        let mut chosen = low.0;
+        for step in (high.0 + 1..low.0).rev() {
+            let t = fixed + per_area * area(step);
+            self.expected[step] = Some(t);
+            if t <= FRAME_BUDGET_S {
+                chosen = step;
+            }
+        }
+        chosen
+    }
+
     /// Moves to `step`, to be judged by its own frames alone, its first one left out.
     fn go_to(&mut self, step: usize) {
-        self.step = step;
-        self.frames_at_step = 0;
-        self.fresh_step = true;
-        self.smoothed = None;
+        if step != self.step {
+            self.step = step;
+            self.recent.clear();
+            self.fresh_step = true;
+        }
     }
 
     /// The render scale step now (0 is full scale).
@@ -187,4 +296,11 @@ impl PreviewGovernor {
     pub fn reset(&mut self) {
         *self = Self::default();
     }
+}
+
+/// The middle of some frame times (0 for none).
+fn median(t: &[f64]) -> f64 {
+    let mut t = t.to_vec();
+    t.sort_by(f64::total_cmp);
+    t.get(t.len() / 2).copied().unwrap_or(0.0)
 }

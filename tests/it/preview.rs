@@ -1,6 +1,8 @@
 //! The preview governor, driven by made-up frame times: when it steps the render scale
-//! down, when it undoes a step that did not help, and that a still view is always drawn
-//! in full.
+//! down, where its fit of the frame time sends it, when it undoes a step that did not
+//! help, how soon it settles, and that a still view is always drawn in full. The expected
+//! call numbers are worked out by hand from the rules in `scene::preview`: three judged
+//! frames a step (their median), the first frame at a new step left out.
 
 use hyperarc::scene::preview::{FRAME_BUDGET_S, PreviewGovernor, Quality};
 
@@ -9,6 +11,39 @@ const SLOW: f64 = 0.080;
 /// Frames at a time that does not depend on the scale (the panels take it all).
 fn run_flat(g: &mut PreviewGovernor, frames: usize, dt: f64) -> Vec<Quality> {
     (0..frames).map(|_| g.next(true, dt, true)).collect()
+}
+
+/// Frames whose time is `cost` of the scale the governor chose for the frame before.
+fn run_cost(g: &mut PreviewGovernor, frames: usize, cost: impl Fn(f32) -> f64) -> Vec<f32> {
+    let mut scale = 1.0;
+    (0..frames)
+        .map(|_| {
+            scale = g.next(true, cost(scale), true).scale;
+            scale
+        })
+        .collect()
+}
+
+/// Where the scale changes: (call number from 1, new scale), starting from full.
+fn changes(scales: &[f32]) -> Vec<(usize, f32)> {
+    changes_from(1.0, scales)
+}
+
+/// Where the scale changes from `start`: (call number from 1, new scale).
+fn changes_from(start: f32, scales: &[f32]) -> Vec<(usize, f32)> {
+    let mut last = start;
+    let mut out = Vec::new();
+    for (i, s) in scales.iter().enumerate() {
+        if *s != last {
+            out.push((i + 1, *s));
+            last = *s;
+        }
+    }
+    out
+}
+
+fn scales(q: &[Quality]) -> Vec<f32> {
+    q.iter().map(|q| q.scale).collect()
 }
 
 #[test]
@@ -31,84 +66,70 @@ fn a_fast_motion_stays_in_full() {
 #[test]
 fn a_step_that_does_not_help_is_undone_and_tried_again_only_much_later() {
     let mut g = PreviewGovernor::default();
-    let q = run_flat(&mut g, 6, SLOW);
-    // Six frames settle the first judgement, which steps down on the sixth.
-    assert_eq!(q[..5], [Quality::FULL; 5]);
-    assert_eq!(q[5].scale, 0.75);
-    // The first frame at 0.75 is not judged (it pays one-off costs), then six frames on
-    // trial, as slow as before: back to full scale for good.
-    let q = run_flat(&mut g, 7, SLOW);
+    let q = scales(&run_flat(&mut g, 300, SLOW));
+    // Call 3: three frames judged, over budget: the lowest step on trial. Call 4 is its
+    // first frame (not judged), 5-7 its three: as slow as before, so back to full. Its
+    // steps are then left alone for 90 judged frames (the first at call 11), so the
+    // retry comes at call 100 and fails at call 104; the next wait is twice as long
+    // (180 judged frames from call 108): call 287, undone at call 291.
     assert_eq!(
-        q[..6].iter().map(|q| q.scale).collect::<Vec<_>>(),
-        [0.75; 6]
+        changes(&q),
+        [
+            (3, 0.5),
+            (7, 1.0),
+            (100, 0.5),
+            (104, 1.0),
+            (287, 0.5),
+            (291, 1.0)
+        ]
     );
-    assert_eq!(q[6], Quality::FULL);
-    let q = run_flat(&mut g, 60, SLOW);
-    assert!(q.iter().all(|q| *q == Quality::FULL), "{q:?}");
-    // Frame times are noisy: after 90 more judged frames the step is tried again.
-    let q = run_flat(&mut g, 40, SLOW);
-    assert!(q.iter().any(|q| q.scale == 0.75), "retried: {q:?}");
-    // That retry fails too (as slow as ever) and is undone within 7 frames of it...
-    let q = run_flat(&mut g, 7, SLOW);
-    assert_eq!(q.last(), Some(&Quality::FULL), "{q:?}");
-    // ...and the next retry waits twice as long: none in the next 170 frames, one by 200.
-    let q = run_flat(&mut g, 170, SLOW);
-    assert!(q.iter().all(|q| *q == Quality::FULL), "{q:?}");
-    let q = run_flat(&mut g, 30, SLOW);
-    assert!(q.iter().any(|q| q.scale == 0.75), "retried again: {q:?}");
 }
 
-/// A governor after one useless try of 0.75 and one failed retry (as in
+/// A governor after one useless try of the lowest step and one failed retry (as in
 /// `a_step_that_does_not_help_is_undone_and_tried_again_only_much_later`), all one motion
 /// at a time the scale does not change.
 fn after_a_failed_retry() -> PreviewGovernor {
     let mut g = PreviewGovernor::default();
-    for frames in [13, 100, 7] {
-        run_flat(&mut g, frames, SLOW);
-    }
+    let q = run_flat(&mut g, 104, SLOW);
+    assert_eq!(q.last(), Some(&Quality::FULL));
     g
 }
 
 #[test]
 fn a_still_view_ends_the_backoff() {
-    // One useless try and one failed retry: the next retry would wait 180 frames...
+    // One useless try and one failed retry: the next retry would wait 180 judged frames...
     let mut g = after_a_failed_retry();
-    // ...but the view stops (the user changes the style, say) and moves again: the
-    // step is tried again after 90 judged frames, not 180.
+    // ...but the view stops (the user changes the style, say) and moves again: its
+    // first frame is a still one's (not judged), 2 and 3 fill the median, and the 90th
+    // judged frame, call 93, tries the step again.
     assert_eq!(g.next(false, SLOW, true), Quality::FULL);
-    // (6 frames to settle, 90 judged, the step's own first frame: about 97.)
-    let q = run_flat(&mut g, 130, SLOW);
-    assert!(q.iter().any(|q| q.scale == 0.75), "retried: {q:?}");
+    let q = scales(&run_flat(&mut g, 130, SLOW));
+    assert_eq!(changes(&q), [(93, 0.5), (97, 1.0)]);
 }
 
 #[test]
 fn after_failed_retries_a_scene_that_turns_pixel_bound_still_finds_its_step() {
     // Geometry-bound frames first (the scale does not matter): one useless try, one
     // failed retry, so the wait has doubled. Then the scene turns pixel-bound: once the
-    // wait is over, it steps down as far as it needs.
+    // wait is over (call 183 from here: 180 judged frames, the first at call 4), the
+    // lowest step takes 27.5 ms against 80: kept. The fit puts 0.75 at 49.4 ms, over
+    // the budget, so it stays there.
     let mut g = after_a_failed_retry();
     let pixel_bound = |scale: f32| 0.010 + 0.070 * f64::from(scale * scale);
-    let mut q = Quality::FULL;
-    let mut scales = Vec::new();
-    for _ in 0..400 {
-        q = g.next(true, pixel_bound(q.scale), true);
-        scales.push(q.scale);
-    }
-    assert_eq!(q.scale, 0.5, "it found the step that fits: {scales:?}");
+    let q = run_cost(&mut g, 400, pixel_bound);
+    assert_eq!(changes(&q), [(183, 0.5)]);
 }
 
 #[test]
-fn scales_down_until_the_scene_fits_the_budget() {
+fn scales_down_until_the_scene_fits_the_budget_and_settles_at_once() {
     // A frame of 20 ms of panels plus a scene of 60 ms at full scale, by pixel count.
     let cost = |scale: f32| 0.020 + 0.060 * f64::from(scale * scale);
-    let mut g = PreviewGovernor::default();
-    let mut q = Quality::FULL;
-    for _ in 0..200 {
-        q = g.next(true, cost(q.scale), true);
-    }
-    // 0.75 costs 54 ms, 0.5 costs 35 ms: under the 41.7 ms budget.
-    assert_eq!(q.scale, 0.5, "{q:?}");
+    // 0.75 costs 53.75 ms, 0.5 costs 35 ms: only 0.5 is under the 41.7 ms budget.
     assert!(cost(0.5) < FRAME_BUDGET_S && cost(0.75) > FRAME_BUDGET_S);
+    let mut g = PreviewGovernor::default();
+    let q = run_cost(&mut g, 200, cost);
+    // Straight to 0.5 at call 3 and kept at call 7: one change in 200 frames.
+    assert_eq!(changes(&q), [(3, 0.5)]);
     // The next motion starts where this one ended.
     assert_eq!(g.next(false, 0.0, true), Quality::FULL);
     assert_eq!(g.next(true, f64::INFINITY, true).scale, 0.5);
@@ -117,13 +138,82 @@ fn scales_down_until_the_scene_fits_the_budget() {
 }
 
 #[test]
+fn the_fit_goes_to_the_largest_scale_within_budget_in_half_a_second() {
+    // 10 ms that no scale changes and 50 ms by pixel count: full 60 ms, 0.75 38.1 ms
+    // (within the 41.7 ms budget), 0.5 22.5 ms.
+    let cost = |scale: f32| 0.010 + 0.050 * f64::from(scale * scale);
+    let mut g = PreviewGovernor::default();
+    let q = run_cost(&mut g, 300, cost);
+    // Full scale judged at call 3, the lowest step at call 7; the line through 60 ms at
+    // full area and 22.5 ms at a quarter puts 0.75 at 38.1 ms: chosen at call 7, and
+    // full (60 ms, measured) is not tried again.
+    assert_eq!(changes(&q), [(3, 0.5), (7, 0.75)]);
+    // The frames until the choice: three at full scale, four at half.
+    let settled_s = 3.0 * cost(1.0) + 4.0 * cost(0.5);
+    assert!(settled_s < 0.5, "{settled_s}");
+}
+
+#[test]
+fn a_scene_that_gets_cheap_in_a_motion_steps_back_up() {
+    // Settled at 0.5 (as above), then playback zooms out: a quarter of the cost. The
+    // judged time at 0.5 falls far below what it was, so what was expected of the
+    // other steps is forgotten, and quick frames step up to full.
+    let dear = |scale: f32| 0.020 + 0.060 * f64::from(scale * scale);
+    let cheap = |scale: f32| 0.005 + 0.015 * f64::from(scale * scale);
+    let mut g = PreviewGovernor::default();
+    assert_eq!(run_cost(&mut g, 50, dear).last(), Some(&0.5));
+    let mut scale = 0.5;
+    let q: Vec<f32> = (0..50)
+        .map(|_| {
+            scale = g.next(true, cheap(scale), true).scale;
+            scale
+        })
+        .collect();
+    // The median turns cheap at call 2 (the newest of three frames is the middle one
+    // once two are cheap): up to 0.75, whose first frame (call 3) is left out and whose
+    // three judged frames step up again at call 6. Full scale then fits: it stays.
+    assert_eq!(changes_from(0.5, &q), [(2, 0.75), (6, 1.0)]);
+}
+
+#[test]
+fn a_step_the_fit_puts_over_budget_is_not_stepped_up_to() {
+    // All of the frame is pixels: 80 ms full, 45 ms at 0.75, 20 ms at 0.5. At 0.5 the
+    // frame is under half the budget, but the fit puts 0.75 at 45 ms: no step up, so
+    // no round trip of four frames over budget, ever.
+    let cost = |scale: f32| 0.080 * f64::from(scale * scale);
+    let mut g = PreviewGovernor::default();
+    let q = run_cost(&mut g, 500, cost);
+    assert_eq!(changes(&q), [(3, 0.5)]);
+}
+
+#[test]
+fn a_step_above_that_nothing_is_known_of_is_tried_once() {
+    // A lone frame way over budget (a window's first draw) starts the trial, then the
+    // same all-pixel scene as above. That frame fits nothing, so 0.75 is unknown: the
+    // trial ends at call 4 (call 1 left out), its 20 ms at 0.5 steps up at call 5, 0.75
+    // is measured over budget at call 9 and the lowest step is tried from there and
+    // kept (call 13). No further change in 500 frames.
+    let cost = |scale: f32| 0.080 * f64::from(scale * scale);
+    let mut g = PreviewGovernor::default();
+    assert_eq!(g.next(true, 0.300, true).scale, 0.5);
+    let mut scale = 0.5;
+    let q: Vec<f32> = (0..500)
+        .map(|_| {
+            scale = g.next(true, cost(scale), true).scale;
+            scale
+        })
+        .collect();
+    assert_eq!(changes_from(0.5, &q), [(5, 0.75), (9, 0.5)]);
+}
+
+#[test]
 fn idle_gaps_are_not_slow_frames() {
     let mut g = PreviewGovernor::default();
     for _ in 0..30 {
         assert_eq!(g.next(true, 2.0, true), Quality::FULL, "a 2 s gap is idle");
     }
-    let q = (0..6).map(|_| g.next(true, SLOW, true)).last();
-    assert_eq!(q, Some(Quality { scale: 0.75 }));
+    let q = run_flat(&mut g, 3, SLOW);
+    assert_eq!(scales(&q), [1.0, 1.0, 0.5]);
 }
 
 #[test]
@@ -138,43 +228,56 @@ fn the_status_bar_names_what_the_preview_drops() {
 fn a_frame_far_over_budget_steps_down_at_once_but_a_trial_still_settles() {
     let way_over = FRAME_BUDGET_S * 3.0;
     let mut g = PreviewGovernor::default();
-    // The first slow frame is judged at once: the very next one is a preview.
-    let q = run_flat(&mut g, 1, way_over);
-    assert_eq!(q[0].scale, 0.75);
-    // On trial, the step settles (its first frame unjudged, then six) however slow.
-    let q = run_flat(&mut g, 6, way_over);
-    assert!(q.iter().all(|q| q.scale == 0.75), "{q:?}");
-    // No gain: undone, and a slow frame does not step again onto the step found useless.
-    let q = run_flat(&mut g, 20, way_over);
-    assert!(q.iter().all(|q| *q == Quality::FULL), "{q:?}");
+    // The first slow frame is judged at once: the very next one is a preview. On trial,
+    // the step settles (its first frame unjudged, then three) however slow. No gain:
+    // undone at call 5, and slow frames do not step again onto the step found useless.
+    let q = scales(&run_flat(&mut g, 30, way_over));
+    assert_eq!(changes(&q), [(1, 0.5), (5, 1.0)]);
 }
 
 #[test]
-fn twice_the_budget_or_less_waits_for_the_settled_time() {
+fn twice_the_budget_or_less_waits_for_the_median() {
     let mut g = PreviewGovernor::default();
-    let q = run_flat(&mut g, 5, FRAME_BUDGET_S * 1.9);
+    let q = run_flat(&mut g, 2, FRAME_BUDGET_S * 1.9);
     assert!(q.iter().all(|q| *q == Quality::FULL), "{q:?}");
 }
 
 #[test]
 fn the_first_frame_at_a_new_step_is_not_judged() {
     let mut g = PreviewGovernor::default();
-    assert_eq!(run_flat(&mut g, 1, FRAME_BUDGET_S * 3.0)[0].scale, 0.75);
-    // The new form's first frame compiles shaders and makes a target: a 0.45 s hitch.
-    // Were it judged, the step would look useless and be undone.
-    assert_eq!(g.next(true, 0.45, true).scale, 0.75);
+    assert_eq!(run_flat(&mut g, 1, FRAME_BUDGET_S * 3.0)[0].scale, 0.5);
+    // The new form's first two frames compile shaders and make a target: 0.45 s each.
+    // The first is left out, so the median of the next three is a quick frame's; were
+    // both judged, the median would be 0.45 s and the step undone as useless.
+    assert_eq!(scales(&run_flat(&mut g, 2, 0.45)), [0.5, 0.5]);
     let q = run_flat(&mut g, 12, FRAME_BUDGET_S * 0.8);
-    assert!(q.iter().all(|q| q.scale == 0.75), "kept: {q:?}");
+    assert!(q.iter().all(|q| q.scale == 0.5), "kept: {q:?}");
 }
 
 #[test]
 fn a_step_is_judged_against_the_slow_frame_not_an_earlier_quick_one() {
     // A window's first frames: one of 2 ms (nothing to draw yet), then the big mesh's
-    // 300 ms. The step down to 0.75 halves the frame: it must be kept, though the
-    // smoothed time of the two first frames was far below 300 ms.
+    // 300 ms. The step down halves the frame: it must be kept, though the median of the
+    // first frames was far below 300 ms.
     let mut g = PreviewGovernor::default();
     assert_eq!(g.next(true, 0.002, true), Quality::FULL);
-    assert_eq!(g.next(true, 0.300, true).scale, 0.75);
+    assert_eq!(g.next(true, 0.300, true).scale, 0.5);
     let q: Vec<Quality> = (0..12).map(|_| g.next(true, 0.130, true)).collect();
     assert!(q.iter().all(|q| q.scale < 1.0), "{q:?}");
+}
+
+#[test]
+fn a_step_only_a_lone_slow_frame_chose_is_not_where_the_next_motion_starts() {
+    // A window's first frames move (a lone 300 ms first draw, then 50 ms at 0.5): the
+    // step is kept for that motion, but the next one starts in full, to be measured.
+    let mut g = PreviewGovernor::default();
+    assert_eq!(g.next(true, 0.300, true).scale, 0.5);
+    assert!(run_flat(&mut g, 8, 0.050).iter().all(|q| q.scale == 0.5));
+    assert_eq!(g.next(false, 0.0, true), Quality::FULL);
+    assert_eq!(g.next(true, f64::INFINITY, true), Quality::FULL);
+    // So does a motion that ends while a trial is still on.
+    let mut g = PreviewGovernor::default();
+    assert_eq!(run_flat(&mut g, 3, SLOW)[2].scale, 0.5);
+    assert_eq!(g.next(false, 0.0, true), Quality::FULL);
+    assert_eq!(g.next(true, f64::INFINITY, true), Quality::FULL);
 }
