@@ -1,5 +1,6 @@
-//! `hyperarc bench --window`: the real window, driven by a scripted continuous turn with
-//! continuous repaint for a fixed time, then closed. It records every frame's interval,
+//! `hyperarc bench --window`: the real window, still for a moment as a user's is before
+//! the first drag, then driven by a scripted continuous turn with continuous repaint for
+//! a fixed time, then closed. It records every frame's interval,
 //! as the frame meter does, so the figures are the window's own, egui and presentation
 //! included. `BenchApp` wraps the viewer: the benchmark lives around the app, not in its
 //! update loop.
@@ -26,12 +27,14 @@ pub struct WindowBenchReport {
     pub quality: String,
     /// The preview's render scale at the end.
     pub preview_scale: f32,
-    /// Each change of the preview's scale: seconds since the first frame, and the new
+    /// Each change of the preview's scale: seconds since the turn began, and the new
     /// scale (the governor's record: it should settle, not oscillate).
     pub scale_changes: Vec<(f64, f32)>,
-    /// The longest frame interval in the first second, warm-up included: what a user
-    /// sees as the first drag's stall, ms.
+    /// The longest frame interval in the first second of the turn, warm-up included:
+    /// what a user sees as the first drag's stall, ms.
     pub worst_first_second_ms: f64,
+    /// The longest frame interval before the turn (the first draw's), ms.
+    pub worst_still_ms: f64,
     /// From opening the window to its first frame, ms.
     pub first_frame_ms: f64,
     /// The mesh drawn: name, vertices, edges.
@@ -40,11 +43,17 @@ pub struct WindowBenchReport {
     pub view: ViewSettings,
 }
 
-/// Frames drawn before timing starts: the first ones build pipelines and upload.
+/// The window is still this long before the turn begins: its first frames upload the
+/// mesh and build pipelines, as they do before a user's first drag.
+const STILL: Duration = Duration::from_secs(1);
+
+/// Frames of the turn drawn before timing starts: the preview settles in them.
 const WARM_UP: Duration = Duration::from_millis(500);
 
 /// The benchmark's driver inside the app.
 pub struct WindowBench {
+    /// The first frame, and the turn's first frame.
+    opened: Option<Instant>,
     started: Option<Instant>,
     last: Option<Instant>,
     seconds: f64,
@@ -67,6 +76,7 @@ impl WindowBench {
     ) -> Self {
         Self {
             launched,
+            opened: None,
             started: None,
             last: None,
             seconds,
@@ -76,17 +86,37 @@ impl WindowBench {
         }
     }
 
-    /// One frame: turns the object to the script's orientation for now, counts the
-    /// frame, and closes the window once the time is up.
+    /// Whether the scripted turn has begun (the app previews as it does while moving).
+    #[must_use]
+    pub fn turning(&self) -> bool {
+        self.started.is_some()
+    }
+
+    /// One frame: holds the view still at first, then turns the object to the script's
+    /// orientation for now, counts the frame, and closes the window once the time is up.
     pub fn drive(&mut self, ctx: &egui::Context, state: &mut ViewerState) {
         if self.done {
             return;
         }
         let now = Instant::now();
-        if self.started.is_none() {
+        let opened = *self.opened.get_or_insert_with(|| {
             self.report.first_frame_ms = (now - self.launched).as_secs_f64() * 1000.0;
+            now
+        });
+        if self.started.is_none() {
+            if let Some(last) = self.last {
+                let ms = (now - last).as_secs_f64() * 1000.0;
+                self.report.worst_still_ms = self.report.worst_still_ms.max(ms);
+            }
+            self.last = Some(now);
+            if now - opened < STILL {
+                ctx.request_repaint();
+                return;
+            }
+            self.started = Some(now);
+            self.last = None;
         }
-        let started = *self.started.get_or_insert(now);
+        let started = self.started.unwrap_or(now);
         let t = (now - started).as_secs_f64();
         if t <= 1.0
             && let Some(last) = self.last
@@ -134,9 +164,10 @@ impl WindowBench {
             .map_or(0.0, |s| (Instant::now() - s).as_secs_f64());
         let r = &mut self.report;
         let scale = facts.quality.scale;
-        if r.scale_changes
-            .last()
-            .map_or(scale < 1.0, |&(_, s)| s != scale)
+        if self.started.is_some()
+            && r.scale_changes
+                .last()
+                .map_or(scale < 1.0, |&(_, s)| s != scale)
         {
             r.scale_changes.push((t, scale));
         }
@@ -163,14 +194,14 @@ pub struct BenchApp {
 impl BenchApp {
     /// `app` driven by `bench`.
     #[must_use]
-    pub fn new(mut app: super::ViewerApp, bench: WindowBench) -> Self {
-        app.window.driven = true;
+    pub fn new(app: super::ViewerApp, bench: WindowBench) -> Self {
         Self { app, bench }
     }
 }
 
 impl eframe::App for BenchApp {
     fn ui(&mut self, ui: &mut egui::Ui, frame: &mut eframe::Frame) {
+        self.app.window.driven = self.bench.turning();
         self.app.ui(ui, frame);
         self.bench.describe(
             &self.app.window.frame_facts,

@@ -56,6 +56,7 @@ pub fn run(args: &BenchArgs, seconds: f64) -> anyhow::Result<()> {
             .map(|&(t, s)| serde_json::json!({"t_s": t, "scale": s}))
             .collect::<Vec<_>>(),
         "worst_first_second_ms": report.worst_first_second_ms,
+        "worst_still_ms": report.worst_still_ms,
         "first_frame_ms": report.first_frame_ms,
         "adapter": report.adapter.name,
         "software": report.adapter.software,

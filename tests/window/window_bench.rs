@@ -50,6 +50,8 @@ fn the_window_benchmark_opens_on_the_mesh_and_prints_json() {
         "{v}"
     );
     assert!(num("first_frame_ms") > 0.0, "{v}");
+    // Still first, as before a user's first drag: the first draw's frame is there.
+    assert!(num("worst_still_ms") > 0.0, "{v}");
     let scale = num("preview_scale");
     assert!([0.5, 0.75, 1.0].contains(&scale), "{v}");
     assert!(v["preview_scale_changes"].is_array(), "{v}");
