@@ -103,6 +103,13 @@ pub struct PreviewGovernor {
     /// A frame way over budget was judged alone in this motion: later ones wait for the
     /// median, so one-off costs start one trial at most.
     slow_frame_judged: bool,
+    /// The last change was a step up, not judged yet.
+    climbed: bool,
+    /// Judged frames left in which no step up is made: the last one landed over budget.
+    /// Each such failure in one motion doubles the wait, as for useless steps.
+    up_blocked: u32,
+    /// The block after the next failed step up (0: [`RETRY_FRAMES`]).
+    up_wait: u32,
     /// The step that lone slow frame was at, while no median has confirmed the step
     /// below: a still view goes back to it, so a next motion does not start at a step
     /// that one-off costs (the window's first draw) put it at.
@@ -121,9 +128,10 @@ struct Trial {
     one_frame: bool,
 }
 
-/// A judged time more than this factor away from the time first seen at its step means
-/// the scene's cost changed (playback zoomed, say): what was expected is forgotten.
-const CHANGED: f64 = 1.5;
+/// A step up needs the step above expected within this fraction of the budget: a scene
+/// near the budget at full scale (the 120-cell on GL) otherwise went up and down every
+/// few frames with the noise of its frame times.
+const UP_MARGIN: f64 = 0.85;
 
 impl PreviewGovernor {
     /// The quality of the next frame. `moving`: the view changes every frame;
@@ -180,6 +188,9 @@ impl PreviewGovernor {
         // The backoff is for one long motion: what changes between motions (the style,
         // the window's size) may make a useless step useful again.
         self.retry_wait = 0;
+        self.climbed = false;
+        self.up_blocked = 0;
+        self.up_wait = 0;
         if let Some((_, left)) = &mut self.useless_from {
             *left = (*left).min(RETRY_FRAMES);
         }
@@ -188,16 +199,29 @@ impl PreviewGovernor {
     /// Notes the judged time `t` at this step, and forgets what was expected if the
     /// scene's cost has changed since.
     fn measured(&mut self, t: f64) {
+        // The scene's cost changed (playback zoomed, say), or was fitted a little off:
+        // the other steps' times are taken to change in proportion.
         if let Some(e) = self.expected[self.step]
-            && !(e / CHANGED..=e * CHANGED).contains(&t)
+            && e > 0.0
         {
-            self.expected = Default::default();
+            for (step, other) in self.expected.iter_mut().enumerate() {
+                if step != self.step
+                    && let Some(o) = other
+                {
+                    *o *= t / e;
+                }
+            }
         }
-        self.expected[self.step].get_or_insert(t);
+        self.expected[self.step] = Some(t);
     }
 
     /// The step for a judged frame time `t` (`one_frame`: a single frame way over).
     fn judge(&mut self, t: f64, one_frame: bool) {
+        self.up_blocked = self.up_blocked.saturating_sub(1);
+        if std::mem::take(&mut self.climbed) && t > FRAME_BUDGET_S {
+            self.up_blocked = self.up_wait.max(RETRY_FRAMES);
+            self.up_wait = self.up_blocked.saturating_mul(2).min(MAX_RETRY_FRAMES);
+        }
         if let Some((_, left)) = &mut self.useless_from {
             *left = left.saturating_sub(1);
             if *left == 0 {
@@ -217,8 +241,9 @@ impl PreviewGovernor {
                 one_frame,
             });
             self.go_to(last);
-        } else if self.step > 0 && self.fits_above(t) {
+        } else if self.step > 0 && self.up_blocked == 0 && self.fits_above(t) {
             self.go_to(self.step - 1);
+            self.climbed = true;
         }
     }
 
@@ -245,14 +270,15 @@ impl PreviewGovernor {
     }
 
     /// Whether the step above this one would fit the budget, judged at this step's time
-    /// `t`: by its time expected in this motion; else if `t` is under half the budget,
+    /// `t`: by its time expected in this motion, with a margin; else if `t` is under half
+    /// the budget,
     /// or if all of `t` growing with the pixel count (the most a larger scale can cost)
     /// still fits.
     fn fits_above(&self, t: f64) -> bool {
         let up = self.step.saturating_sub(1);
         let growth = f64::from(STEPS[up] / STEPS[self.step]).powi(2);
         match self.expected[up] {
-            Some(e) => e <= FRAME_BUDGET_S,
+            Some(e) => e <= FRAME_BUDGET_S * UP_MARGIN,
             None => t < FRAME_BUDGET_S * FAST_FRACTION || t * growth <= FRAME_BUDGET_S,
         }
     }

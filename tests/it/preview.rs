@@ -281,3 +281,25 @@ fn a_step_only_a_lone_slow_frame_chose_is_not_where_the_next_motion_starts() {
     assert_eq!(g.next(false, 0.0, true), Quality::FULL);
     assert_eq!(g.next(true, f64::INFINITY, true), Quality::FULL);
 }
+
+#[test]
+fn a_scene_near_the_budget_with_noisy_frames_does_not_go_up_and_down() {
+    // 34 ms at full scale, 25 at 0.75, 19 at 0.5, each frame up to 30 % slower by a
+    // fixed pattern: full scale's median of three is now under the 41.7 ms budget, now
+    // over it (the 120-cell on GL did this). In 600 frames the scale may find its step
+    // and be tried again after waits that double, but not swing with the noise.
+    let base = |scale: f32| 0.014 + 0.020 * f64::from(scale * scale);
+    let pattern = [0.0, 0.3, 0.1, 0.25, 0.3, 0.05, 0.2];
+    assert!(base(1.0) * 1.3 > FRAME_BUDGET_S && base(1.0) < FRAME_BUDGET_S);
+    let mut g = PreviewGovernor::default();
+    let mut scale = 1.0;
+    let q: Vec<f32> = (0..600)
+        .map(|i| {
+            let dt = base(scale) * (1.0 + pattern[i % pattern.len()]);
+            scale = g.next(true, dt, true).scale;
+            scale
+        })
+        .collect();
+    let n = changes(&q).len();
+    assert!(n <= 8, "{n} changes: {:?}", changes(&q));
+}
