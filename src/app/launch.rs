@@ -68,8 +68,9 @@ fn without_source_location(text: &str) -> String {
     }
 }
 
-/// Opens the window on `open` at `size` pixels, turns it continuously for `seconds`
-/// and closes it: `hyperarc bench --window`. Settings are neither read nor saved (a
+/// Opens the window on `open` at `size` pixels, holds it still for a second, turns it
+/// continuously for `seconds` (after half a second untimed) and closes it:
+/// `hyperarc bench --window`. Settings are neither read nor saved (a
 /// private storage folder under `scratch`), so the run is the defaults' and the user's
 /// state is untouched.
 pub fn run_bench(

@@ -52,7 +52,7 @@ const WARM_UP: Duration = Duration::from_millis(500);
 
 /// The benchmark's driver inside the app.
 pub struct WindowBench {
-    /// The first frame, and the turn's first frame.
+    /// The first frame, and the last still frame (the turn is set from the next one on).
     opened: Option<Instant>,
     started: Option<Instant>,
     last: Option<Instant>,

@@ -41,8 +41,9 @@ pub struct BenchArgs {
     /// Only the retina frame against the projection frame (120-cell, x5x3x3x).
     #[arg(long, conflicts_with_all = ["window", "meshes_only", "library"])]
     pub retina: bool,
-    /// Time the real window instead: it opens on `--mesh`, turns continuously with
-    /// continuous repaint for `--seconds`, and closes (needs a display).
+    /// Time the real window instead: it opens on `--mesh`, stays still for 1 s (as before
+    /// a first drag), turns continuously with continuous repaint for 0.5 s untimed and
+    /// then `--seconds`, and closes (needs a display).
     #[arg(long)]
     pub window: bool,
     /// With `--window`: the mesh (a name, diagram or file).

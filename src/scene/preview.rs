@@ -15,8 +15,9 @@
 pub const FRAME_BUDGET_S: f64 = 1.0 / 24.0;
 
 /// Frames drawn at a step before it is judged, on their median: three, so that a motion
-/// at 10 fps settles within half a second (a frame on trial, three judged, twice), and one
-/// slow frame among them (the X server, a shared machine) does not decide.
+/// settles in two judgements of four frames each (the first at a step is left out), half
+/// a second at 16 fps, and one slow frame among them (the X server, a shared machine)
+/// does not decide.
 const JUDGE_FRAMES: usize = 3;
 
 /// A step down must cut the judged frame time by this fraction, or it is undone: when
@@ -38,9 +39,10 @@ const FAST_FRACTION: f64 = 0.5;
 /// The longest wait before a useless step is tried again, judged frames.
 const MAX_RETRY_FRAMES: u32 = 90 * 16;
 
-/// A frame this many times over the budget is judged at once, without settling: a big
-/// mesh on a software rasteriser (300 ms a frame in full) would otherwise spend the first
-/// frames of every drag at full quality.
+/// A frame this many times over the budget is judged at once, without waiting for the
+/// median, at a step not yet measured in this motion and once a motion: a big mesh on a
+/// software rasteriser (300 ms a frame in full) would otherwise spend the first frames of
+/// every drag at full quality.
 const WAY_OVER: f64 = 2.0;
 /// A gap longer than this between frames is idle time, not a slow frame.
 const IDLE_GAP_S: f64 = 0.5;
@@ -81,9 +83,9 @@ impl Quality {
 /// lowest step at once and, if that helped, fits the frame time to `a + b·scale²` (a part
 /// the scale does not change, and one by pixel count) through the two steps it measured,
 /// and goes to the largest scale the fit puts within budget. So a motion settles after
-/// two judgements, not one per step, and a step the fit puts over budget is not tried
-/// on the way back up. The next motion starts where the last one ended.
-#[derive(Clone, Debug, Default, PartialEq)]
+/// two judgements, not one per step, and a step the fit or a measure puts over budget is
+/// not stepped up to. The next motion starts where the last one ended.
+#[derive(Clone, Debug, PartialEq)]
 pub struct PreviewGovernor {
     step: usize,
     /// The last frame times at this step in this motion, seconds, oldest first.
@@ -94,26 +96,46 @@ pub struct PreviewGovernor {
     fresh_step: bool,
     /// While the lowest step is on trial: the step it was tried from and its time.
     trial: Option<Trial>,
-    /// Steps past this one did not help, for this many more judged frames.
+    /// After a trial against a lone slow frame gained: the lowest step and its time,
+    /// until the step it came from is measured again and the two decide.
+    recheck: Option<(usize, f64)>,
+    /// Steps from this one on did not help, for this many more judged frames.
     useless_from: Option<(usize, u32)>,
     /// The wait after the next step found useless (0: [`RETRY_FRAMES`]).
     retry_wait: u32,
-    /// The frame time each step had first, or was fitted to have, in this motion.
-    expected: [Option<f64>; STEPS.len()],
+    /// What each step's frame time is in this motion: measured (a median), or fitted.
+    known: [Option<Known>; STEPS.len()],
     /// A frame way over budget was judged alone in this motion: later ones wait for the
     /// median, so one-off costs start one trial at most.
     slow_frame_judged: bool,
     /// The last change was a step up, not judged yet.
     climbed: bool,
     /// Judged frames left in which no step up is made: the last one landed over budget.
-    /// Each such failure in one motion doubles the wait, as for useless steps.
+    /// Each such landing in one motion doubles the wait, as for useless steps: frame
+    /// times' noise near the budget (the 120-cell on GL) otherwise sent the scale up and
+    /// down every second or two.
     up_blocked: u32,
-    /// The block after the next failed step up (0: [`RETRY_FRAMES`]).
+    /// The block after the next step up that lands over budget (0: [`RETRY_FRAMES`]).
     up_wait: u32,
-    /// The step that lone slow frame was at, while no median has confirmed the step
-    /// below: a still view goes back to it, so a next motion does not start at a step
-    /// that one-off costs (the window's first draw) put it at.
-    unconfirmed: Option<usize>,
+}
+
+impl Default for PreviewGovernor {
+    fn default() -> Self {
+        Self {
+            step: 0,
+            recent: Vec::with_capacity(JUDGE_FRAMES),
+            fresh_step: false,
+            trial: None,
+            recheck: None,
+            useless_from: None,
+            retry_wait: 0,
+            known: [None; STEPS.len()],
+            slow_frame_judged: false,
+            climbed: false,
+            up_blocked: 0,
+            up_wait: 0,
+        }
+    }
 }
 
 /// A trial of the lowest step.
@@ -124,14 +146,33 @@ struct Trial {
     /// The time there, seconds, which the lowest step must beat.
     before: f64,
     /// `before` is one frame way over budget, not a median: it may have paid one-off
-    /// costs (a window's first draw), so it proves a gain but fits nothing.
+    /// costs (a window's first draw), so a gain is checked against a median of `from`.
     one_frame: bool,
 }
 
-/// A step up needs the step above expected within this fraction of the budget: a scene
-/// near the budget at full scale (the 120-cell on GL) otherwise went up and down every
-/// few frames with the noise of its frame times.
+/// A step's frame time in this motion, seconds.
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum Known {
+    /// The median of its frames.
+    Measured(f64),
+    /// Fitted through two measured steps.
+    Fitted(f64),
+}
+
+impl Known {
+    fn seconds(self) -> f64 {
+        match self {
+            Self::Measured(t) | Self::Fitted(t) => t,
+        }
+    }
+}
+
+/// A step up needs the step above expected within this fraction of the budget, and a
+/// step down a median this many times over it: a scene near the budget at full scale
+/// (the 120-cell on GL, 34-39 ms a frame) otherwise went up and down every second or two
+/// with the noise of its frame times.
 const UP_MARGIN: f64 = 0.85;
+const DOWN_MARGIN: f64 = 1.1;
 
 impl PreviewGovernor {
     /// The quality of the next frame. `moving`: the view changes every frame;
@@ -150,6 +191,7 @@ impl PreviewGovernor {
             self.recent.push(last_frame_s);
             let way_over = !self.slow_frame_judged
                 && self.trial.is_none()
+                && self.known[self.step].is_none()
                 && last_frame_s > WAY_OVER * FRAME_BUDGET_S;
             if way_over {
                 // Judged at once, the slow frame is the time a step down must beat.
@@ -169,19 +211,13 @@ impl PreviewGovernor {
     /// Still: full quality. The step is kept, so the next motion starts where this one
     /// ended instead of learning the budget again.
     fn end_motion(&mut self) {
-        // A trial not yet judged, or a step only a lone slow frame chose, is not where a
-        // next motion should start.
-        let back = self
-            .trial
-            .take()
-            .map(|t| t.from)
-            .or(self.unconfirmed.take());
-        if let Some(from) = back {
-            self.step = self.step.min(from);
+        // A trial not yet judged is not where a next motion should start.
+        if let Some(trial) = self.trial.take() {
+            self.step = trial.from;
         }
-        self.unconfirmed = None;
+        self.recheck = None;
         self.recent.clear();
-        self.expected = Default::default();
+        self.known = [None; STEPS.len()];
         self.slow_frame_judged = false;
         // The first moving frame's time is a still frame's, drawn in full.
         self.fresh_step = true;
@@ -196,23 +232,20 @@ impl PreviewGovernor {
         }
     }
 
-    /// Notes the judged time `t` at this step, and forgets what was expected if the
-    /// scene's cost has changed since.
+    /// Notes the judged time `t` at this step. Measured twice, the scene's cost changed
+    /// (playback zoomed, say): the other steps' times are taken to change in proportion.
     fn measured(&mut self, t: f64) {
-        // The scene's cost changed (playback zoomed, say), or was fitted a little off:
-        // the other steps' times are taken to change in proportion.
-        if let Some(e) = self.expected[self.step]
+        if let Some(Known::Measured(e)) = self.known[self.step]
             && e > 0.0
         {
-            for (step, other) in self.expected.iter_mut().enumerate() {
-                if step != self.step
-                    && let Some(o) = other
-                {
-                    *o *= t / e;
-                }
+            for known in &mut self.known {
+                *known = known.map(|k| match k {
+                    Known::Measured(o) => Known::Measured(o * t / e),
+                    Known::Fitted(o) => Known::Fitted(o * t / e),
+                });
             }
         }
-        self.expected[self.step] = Some(t);
+        self.known[self.step] = Some(Known::Measured(t));
     }
 
     /// The step for a judged frame time `t` (`one_frame`: a single frame way over).
@@ -234,7 +267,23 @@ impl PreviewGovernor {
             - 1;
         if let Some(trial) = self.trial.take() {
             self.end_trial(trial, t);
-        } else if t > FRAME_BUDGET_S && self.step < last {
+        } else if let Some(low) = self.recheck.take() {
+            // Back at the step a lone slow frame left, over budget: a gain of the lowest
+            // step against its median decides. No gain may be the lowest step's own
+            // first frames (measured just after the slow one): a proper trial checks.
+            if t > FRAME_BUDGET_S * DOWN_MARGIN {
+                if low.1 <= t * (1.0 - MIN_GAIN) {
+                    self.decide((self.step, t), low);
+                } else if self.step < last {
+                    self.trial = Some(Trial {
+                        from: self.step,
+                        before: t,
+                        one_frame: false,
+                    });
+                    self.go_to(last);
+                }
+            }
+        } else if t > FRAME_BUDGET_S * DOWN_MARGIN && self.step < last {
             self.trial = Some(Trial {
                 from: self.step,
                 before: t,
@@ -247,46 +296,56 @@ impl PreviewGovernor {
         }
     }
 
-    /// The trial's lowest step took `t`: back up if it gained nothing, else go to the
-    /// largest scale fitted within budget.
+    /// The trial's lowest step took `t`. Against a lone slow frame a gain is checked by
+    /// measuring the step it came from again; else the two measures decide.
     fn end_trial(&mut self, trial: Trial, t: f64) {
-        if t > trial.before * (1.0 - MIN_GAIN) {
-            // No gain: back up, and do not try below it again for a while, twice as
-            // long as after the last useless try.
-            let wait = self.retry_wait.max(RETRY_FRAMES);
-            self.useless_from = Some((trial.from + 1, wait));
-            self.retry_wait = wait.saturating_mul(2).min(MAX_RETRY_FRAMES);
+        if trial.one_frame && t <= trial.before * (1.0 - MIN_GAIN) {
+            self.recheck = Some((self.step, t));
             self.go_to(trial.from);
         } else {
+            self.decide((trial.from, trial.before), (self.step, t));
+        }
+    }
+
+    /// From `high`'s step, measured over budget, and `low`'s, lower: back to `high`'s if
+    /// `low`'s gained nothing, else to the largest scale fitted within budget.
+    fn decide(&mut self, high: (usize, f64), low: (usize, f64)) {
+        if low.1 > high.1 * (1.0 - MIN_GAIN) {
+            // No gain: do not try below it again for a while, twice as long as after
+            // the last useless try.
+            let wait = self.retry_wait.max(RETRY_FRAMES);
+            self.useless_from = Some((high.0 + 1, wait));
+            self.retry_wait = wait.saturating_mul(2).min(MAX_RETRY_FRAMES);
+            self.go_to(high.0);
+        } else {
             self.retry_wait = RETRY_FRAMES;
-            if trial.one_frame {
-                self.unconfirmed = Some(trial.from);
-            } else {
-                self.unconfirmed = None;
-                let step = self.fit((trial.from, trial.before), (self.step, t));
-                self.go_to(step);
-            }
+            // The two measures are this motion's news: times scaled from older ones
+            // (a retry after the scene's cost changed) give way to them.
+            self.known[high.0] = Some(Known::Measured(high.1));
+            self.known[low.0] = Some(Known::Measured(low.1));
+            let step = self.fit(high, low);
+            self.climbed = step < low.0;
+            self.go_to(step);
         }
     }
 
     /// Whether the step above this one would fit the budget, judged at this step's time
-    /// `t`: by its time expected in this motion, with a margin; else if `t` is under half
-    /// the budget,
-    /// or if all of `t` growing with the pixel count (the most a larger scale can cost)
-    /// still fits.
+    /// `t`: by its time known in this motion, with a margin; else if `t` is under half
+    /// the budget, or if all of `t` growing with the pixel count (the most a larger scale
+    /// can cost) still fits.
     fn fits_above(&self, t: f64) -> bool {
         let up = self.step.saturating_sub(1);
         let growth = f64::from(STEPS[up] / STEPS[self.step]).powi(2);
-        match self.expected[up] {
-            Some(e) => e <= FRAME_BUDGET_S * UP_MARGIN,
+        match self.known[up] {
+            Some(k) => k.seconds() <= FRAME_BUDGET_S * UP_MARGIN,
             None => t < FRAME_BUDGET_S * FAST_FRACTION || t * growth <= FRAME_BUDGET_S,
         }
     }
 
     /// The largest scale from `high`'s step (exclusive) down to `low`'s (inclusive) whose
     /// frame time, fitted through both, fits the budget; `low`'s step when none does.
-    /// Each step's fitted time is kept as expected. The part that grows with the pixel
-    /// count is at most all of `low`'s time (noise can make `high` look slower than that).
+    /// The steps between are known as fitted. The part that grows with the pixel count
+    /// is at most all of `low`'s time (noise can make `high` look slower than that).
     fn fit(&mut self, high: (usize, f64), low: (usize, f64)) -> usize {
         let area = |step: usize| f64::from(STEPS[step] * STEPS[step]);
         let slope = (high.1 - low.1) / (area(high.0) - area(low.0));
@@ -295,7 +354,7 @@ impl PreviewGovernor {
         let mut chosen = low.0;
         for step in (high.0 + 1..low.0).rev() {
             let t = fixed + per_area * area(step);
-            self.expected[step] = Some(t);
+            self.known[step] = Some(Known::Fitted(t));
             if t <= FRAME_BUDGET_S {
                 chosen = step;
             }
@@ -320,7 +379,11 @@ impl PreviewGovernor {
 
     /// Forgets what it learnt (a new mesh costs differently).
     pub fn reset(&mut self) {
-        *self = Self::default();
+        *self = Self {
+            // The next frame's time is the old mesh's, or its upload's.
+            fresh_step: true,
+            ..Self::default()
+        };
     }
 }
 

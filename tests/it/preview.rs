@@ -15,7 +15,16 @@ fn run_flat(g: &mut PreviewGovernor, frames: usize, dt: f64) -> Vec<Quality> {
 
 /// Frames whose time is `cost` of the scale the governor chose for the frame before.
 fn run_cost(g: &mut PreviewGovernor, frames: usize, cost: impl Fn(f32) -> f64) -> Vec<f32> {
-    let mut scale = 1.0;
+    run_cost_from(g, 1.0, frames, cost)
+}
+
+/// Frames as in [`run_cost`], the frame before drawn at `scale`.
+fn run_cost_from(
+    g: &mut PreviewGovernor,
+    mut scale: f32,
+    frames: usize,
+    cost: impl Fn(f32) -> f64,
+) -> Vec<f32> {
     (0..frames)
         .map(|_| {
             scale = g.next(true, cost(scale), true).scale;
@@ -100,7 +109,7 @@ fn a_still_view_ends_the_backoff() {
     // One useless try and one failed retry: the next retry would wait 180 judged frames...
     let mut g = after_a_failed_retry();
     // ...but the view stops (the user changes the style, say) and moves again: its
-    // first frame is a still one's (not judged), 2 and 3 fill the median, and the 90th
+    // first frame is a still one's (not judged), 2 to 4 fill the median, and the 90th
     // judged frame, call 93, tries the step again.
     assert_eq!(g.next(false, SLOW, true), Quality::FULL);
     let q = scales(&run_flat(&mut g, 130, SLOW));
@@ -146,18 +155,16 @@ fn the_fit_goes_to_the_largest_scale_within_budget_in_half_a_second() {
     let q = run_cost(&mut g, 300, cost);
     // Full scale judged at call 3, the lowest step at call 7; the line through 60 ms at
     // full area and 22.5 ms at a quarter puts 0.75 at 38.1 ms: chosen at call 7, and
-    // full (60 ms, measured) is not tried again.
+    // full (60 ms, measured) is not tried again. The frames until the choice, three at
+    // full scale and four at half, take 0.27 s.
     assert_eq!(changes(&q), [(3, 0.5), (7, 0.75)]);
-    // The frames until the choice: three at full scale, four at half.
-    let settled_s = 3.0 * cost(1.0) + 4.0 * cost(0.5);
-    assert!(settled_s < 0.5, "{settled_s}");
 }
 
 #[test]
 fn a_scene_that_gets_cheap_in_a_motion_steps_back_up() {
     // Settled at 0.5 (as above), then playback zooms out: a quarter of the cost. The
-    // judged time at 0.5 falls far below what it was, so what was expected of the
-    // other steps is forgotten, and quick frames step up to full.
+    // judged time at 0.5 falls to a quarter of its last measure, so the times known of
+    // the other steps are scaled by as much, and the step above fits: up to full.
     let dear = |scale: f32| 0.020 + 0.060 * f64::from(scale * scale);
     let cheap = |scale: f32| 0.005 + 0.015 * f64::from(scale * scale);
     let mut g = PreviewGovernor::default();
@@ -184,26 +191,6 @@ fn a_step_the_fit_puts_over_budget_is_not_stepped_up_to() {
     let mut g = PreviewGovernor::default();
     let q = run_cost(&mut g, 500, cost);
     assert_eq!(changes(&q), [(3, 0.5)]);
-}
-
-#[test]
-fn a_step_above_that_nothing_is_known_of_is_tried_once() {
-    // A lone frame way over budget (a window's first draw) starts the trial, then the
-    // same all-pixel scene as above. That frame fits nothing, so 0.75 is unknown: the
-    // trial ends at call 4 (call 1 left out), its 20 ms at 0.5 steps up at call 5, 0.75
-    // is measured over budget at call 9 and the lowest step is tried from there and
-    // kept (call 13). No further change in 500 frames.
-    let cost = |scale: f32| 0.080 * f64::from(scale * scale);
-    let mut g = PreviewGovernor::default();
-    assert_eq!(g.next(true, 0.300, true).scale, 0.5);
-    let mut scale = 0.5;
-    let q: Vec<f32> = (0..500)
-        .map(|_| {
-            scale = g.next(true, cost(scale), true).scale;
-            scale
-        })
-        .collect();
-    assert_eq!(changes_from(0.5, &q), [(5, 0.75), (9, 0.5)]);
 }
 
 #[test]
@@ -243,46 +230,6 @@ fn twice_the_budget_or_less_waits_for_the_median() {
 }
 
 #[test]
-fn the_first_frame_at_a_new_step_is_not_judged() {
-    let mut g = PreviewGovernor::default();
-    assert_eq!(run_flat(&mut g, 1, FRAME_BUDGET_S * 3.0)[0].scale, 0.5);
-    // The new form's first two frames compile shaders and make a target: 0.45 s each.
-    // The first is left out, so the median of the next three is a quick frame's; were
-    // both judged, the median would be 0.45 s and the step undone as useless.
-    assert_eq!(scales(&run_flat(&mut g, 2, 0.45)), [0.5, 0.5]);
-    let q = run_flat(&mut g, 12, FRAME_BUDGET_S * 0.8);
-    assert!(q.iter().all(|q| q.scale == 0.5), "kept: {q:?}");
-}
-
-#[test]
-fn a_step_is_judged_against_the_slow_frame_not_an_earlier_quick_one() {
-    // A window's first frames: one of 2 ms (nothing to draw yet), then the big mesh's
-    // 300 ms. The step down halves the frame: it must be kept, though the median of the
-    // first frames was far below 300 ms.
-    let mut g = PreviewGovernor::default();
-    assert_eq!(g.next(true, 0.002, true), Quality::FULL);
-    assert_eq!(g.next(true, 0.300, true).scale, 0.5);
-    let q: Vec<Quality> = (0..12).map(|_| g.next(true, 0.130, true)).collect();
-    assert!(q.iter().all(|q| q.scale < 1.0), "{q:?}");
-}
-
-#[test]
-fn a_step_only_a_lone_slow_frame_chose_is_not_where_the_next_motion_starts() {
-    // A window's first frames move (a lone 300 ms first draw, then 50 ms at 0.5): the
-    // step is kept for that motion, but the next one starts in full, to be measured.
-    let mut g = PreviewGovernor::default();
-    assert_eq!(g.next(true, 0.300, true).scale, 0.5);
-    assert!(run_flat(&mut g, 8, 0.050).iter().all(|q| q.scale == 0.5));
-    assert_eq!(g.next(false, 0.0, true), Quality::FULL);
-    assert_eq!(g.next(true, f64::INFINITY, true), Quality::FULL);
-    // So does a motion that ends while a trial is still on.
-    let mut g = PreviewGovernor::default();
-    assert_eq!(run_flat(&mut g, 3, SLOW)[2].scale, 0.5);
-    assert_eq!(g.next(false, 0.0, true), Quality::FULL);
-    assert_eq!(g.next(true, f64::INFINITY, true), Quality::FULL);
-}
-
-#[test]
 fn a_scene_near_the_budget_with_noisy_frames_does_not_go_up_and_down() {
     // 34 ms at full scale, 25 at 0.75, 19 at 0.5, each frame up to 30 % slower by a
     // fixed pattern: full scale's median of three is now under the 41.7 ms budget, now
@@ -302,4 +249,148 @@ fn a_scene_near_the_budget_with_noisy_frames_does_not_go_up_and_down() {
         .collect();
     let n = changes(&q).len();
     assert!(n <= 8, "{n} changes: {:?}", changes(&q));
+}
+
+#[test]
+fn a_lone_slow_frames_gain_is_checked_against_a_median_of_the_step_it_left() {
+    // A lone frame way over budget (a window's first draw) starts the trial, then an
+    // all-pixel scene: 80 ms full, 45 ms at 0.75, 20 ms at 0.5. The lowest step beats the
+    // lone frame (call 4, its first frame left out), which proves nothing: back to full
+    // to measure it (call 4). Its median (call 8) and the lowest step's decide: the fit
+    // puts 0.75 at 45 ms, over budget, so 0.5 (call 8). No further change.
+    let cost = |scale: f32| 0.080 * f64::from(scale * scale);
+    let mut g = PreviewGovernor::default();
+    assert_eq!(g.next(true, 0.300, true).scale, 0.5);
+    let q = run_cost_from(&mut g, 0.5, 500, cost);
+    assert_eq!(changes_from(0.5, &q), [(4, 1.0), (8, 0.5)]);
+}
+
+#[test]
+fn a_step_is_judged_against_the_slow_frame_not_an_earlier_quick_one() {
+    // A window's first frames: one of 2 ms (nothing to draw yet), then the big mesh's
+    // 300 ms, judged alone. Then 140 ms at full scale and 65 ms at half: the 140 ms
+    // frames are way over budget too, but only one lone frame is judged a motion, so
+    // the full scale's median decides with the half's (call 8): 0.75 fitted at 96 ms,
+    // so half.
+    let cost = |scale: f32| 0.040 + 0.100 * f64::from(scale * scale);
+    let mut g = PreviewGovernor::default();
+    assert_eq!(g.next(true, 0.002, true), Quality::FULL);
+    assert_eq!(g.next(true, 0.300, true).scale, 0.5);
+    let q = run_cost_from(&mut g, 0.5, 100, cost);
+    assert_eq!(changes_from(0.5, &q), [(4, 1.0), (8, 0.5)]);
+}
+
+#[test]
+fn a_step_only_a_lone_slow_frame_chose_is_undone_when_it_gains_nothing() {
+    // A lone 300 ms frame, then 50 ms at any scale: the lowest step beats the lone frame
+    // (call 4), full scale is measured again (call 8) and the lowest gains nothing
+    // against it. That measure came just after the slow frame, so a proper trial
+    // checks (calls 8 to 12): no gain, and full scale from call 12 on, the lowest step
+    // left alone for 90 judged frames (the first at call 16).
+    let mut g = PreviewGovernor::default();
+    assert_eq!(g.next(true, 0.300, true).scale, 0.5);
+    let q = scales(&run_flat(&mut g, 100, 0.050));
+    assert_eq!(changes_from(0.5, &q), [(4, 1.0), (8, 0.5), (12, 1.0)]);
+    // A motion that ends while a trial is still on starts the next one where the trial
+    // came from.
+    let mut g = PreviewGovernor::default();
+    assert_eq!(run_flat(&mut g, 3, SLOW)[2].scale, 0.5);
+    assert_eq!(g.next(false, 0.0, true), Quality::FULL);
+    assert_eq!(g.next(true, f64::INFINITY, true), Quality::FULL);
+}
+
+#[test]
+fn the_first_frame_at_a_new_step_is_not_judged() {
+    let mut g = PreviewGovernor::default();
+    assert_eq!(run_flat(&mut g, 1, FRAME_BUDGET_S * 3.0)[0].scale, 0.5);
+    // The new form's first two frames compile shaders and make a target: 0.45 s each.
+    // The first is left out, so the median of the next three is a quick frame's; were
+    // both judged, the median would be 0.45 s and the step undone as useless, for 90
+    // judged frames. The scene is all pixels (80 ms full, 20 ms at half): the lone
+    // frame's gain is checked (call 2), and half scale kept (call 6).
+    assert_eq!(scales(&run_flat(&mut g, 2, 0.45)), [0.5, 0.5]);
+    let cost = |scale: f32| 0.080 * f64::from(scale * scale);
+    let q = run_cost_from(&mut g, 0.5, 30, cost);
+    assert_eq!(changes_from(0.5, &q), [(2, 1.0), (6, 0.5)]);
+}
+
+#[test]
+fn the_fit_is_checked_by_measuring_the_step_it_chose() {
+    // 54 ms full, 50 ms at 0.75, 21.5 ms at 0.5: the fit through full and half puts
+    // 0.75 at 35 ms (call 7), but it measures 50 (call 11), so half is tried from there
+    // and kept (call 15). Known to be over budget now, 0.75 is not stepped up to again.
+    let cost = |scale: f32| match scale {
+        1.0 => 0.054,
+        0.75 => 0.050,
+        _ => 0.0215,
+    };
+    let mut g = PreviewGovernor::default();
+    let q = run_cost(&mut g, 3000, cost);
+    assert_eq!(changes(&q), [(3, 0.5), (7, 0.75), (11, 0.5)]);
+}
+
+#[test]
+fn a_retry_after_the_scene_changed_trusts_its_own_measures() {
+    // Geometry-bound first (one useless try, one failed retry: 80 ms at any scale), then
+    // 60 ms full, 38.1 ms at 0.75, 22.5 ms at 0.5. The retry (call 183) measures half at
+    // 22.5 ms against full's 60 and fits 0.75 (call 187); full's 60 ms, not a time scaled
+    // from the old measures, keeps it from stepping up.
+    let mut g = after_a_failed_retry();
+    let cost = |scale: f32| 0.010 + 0.050 * f64::from(scale * scale);
+    let q = run_cost(&mut g, 1000, cost);
+    assert_eq!(changes(&q), [(183, 0.5), (187, 0.75)]);
+}
+
+#[test]
+fn after_a_new_mesh_the_first_frame_time_is_not_judged() {
+    // Settled at 0.5 on one mesh; a new mesh resets the governor mid-motion. The next
+    // frame's time is the old mesh's (or the upload's): way over, but not judged.
+    let mut g = PreviewGovernor::default();
+    run_flat(&mut g, 20, SLOW);
+    g.reset();
+    assert_eq!(g.next(true, 0.300, true), Quality::FULL);
+    assert_eq!(g.next(true, 0.030, true), Quality::FULL);
+}
+
+#[test]
+fn one_slow_frame_at_a_measured_step_waits_for_the_median() {
+    // 30 ms frames, measured in full, then one 200 ms hitch (the X server): no trial.
+    let mut g = PreviewGovernor::default();
+    let mut q = run_flat(&mut g, 10, 0.030);
+    q.extend(run_flat(&mut g, 1, 0.200));
+    q.extend(run_flat(&mut g, 50, 0.030));
+    assert!(q.iter().all(|q| *q == Quality::FULL), "{:?}", scales(&q));
+}
+
+/// A fixed stream of numbers in [0, 1) (a linear congruential generator).
+fn noise(seed: u64) -> impl FnMut() -> f64 {
+    let mut x = seed;
+    move || {
+        x = x.wrapping_mul(6_364_136_223_846_793_005).wrapping_add(1);
+        (x >> 11) as f64 / (1u64 << 53) as f64
+    }
+}
+
+#[test]
+fn frame_time_noise_near_the_budget_does_not_send_the_scale_up_and_down() {
+    // 36 ms full, 27 ms at 0.75, 21 ms at 0.5, each frame up to 40 % slower at random:
+    // a median of three at full is over the 41.7 ms budget now and then, and one at
+    // 0.75 may look quick enough to step up. Over 2000 frames (about a minute) the
+    // scale may try a step up after waits that double, not every few frames: with the
+    // margins and the block this makes 2 to 5 changes a seed, without them up to 47.
+    let base = |scale: f32| 0.016 + 0.020 * f64::from(scale * scale);
+    for seed in 1..=20 {
+        let mut jitter = noise(seed);
+        let mut g = PreviewGovernor::default();
+        let mut scale = 1.0;
+        let q: Vec<f32> = (0..2000)
+            .map(|_| {
+                let dt = base(scale) * (1.0 + 0.4 * jitter());
+                scale = g.next(true, dt, true).scale;
+                scale
+            })
+            .collect();
+        let n = changes(&q).len();
+        assert!(n <= 6, "seed {seed}: {n} changes: {:?}", changes(&q));
+    }
 }
