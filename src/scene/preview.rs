@@ -167,12 +167,11 @@ impl Known {
     }
 }
 
-/// A step up needs the step above expected within this fraction of the budget, and a
-/// step down a median this many times over it: a scene near the budget at full scale
-/// (the 120-cell on GL, 34-39 ms a frame) otherwise went up and down every second or two
-/// with the noise of its frame times.
+/// A step up needs the step above expected within this fraction of the budget: a scene
+/// near the budget at full scale (the 120-cell on GL, 34-39 ms a frame) otherwise went up
+/// and down every second or two with the noise of its frame times. (A margin for steps
+/// down too, 10 %, left the 120-cell's drag at 22 fps in full, against 27 at 0.75.)
 const UP_MARGIN: f64 = 0.85;
-const DOWN_MARGIN: f64 = 1.1;
 
 impl PreviewGovernor {
     /// The quality of the next frame. `moving`: the view changes every frame;
@@ -271,7 +270,7 @@ impl PreviewGovernor {
             // Back at the step a lone slow frame left, over budget: a gain of the lowest
             // step against its median decides. No gain may be the lowest step's own
             // first frames (measured just after the slow one): a proper trial checks.
-            if t > FRAME_BUDGET_S * DOWN_MARGIN {
+            if t > FRAME_BUDGET_S {
                 if low.1 <= t * (1.0 - MIN_GAIN) {
                     self.decide((self.step, t), low);
                 } else if self.step < last {
@@ -283,7 +282,7 @@ impl PreviewGovernor {
                     self.go_to(last);
                 }
             }
-        } else if t > FRAME_BUDGET_S * DOWN_MARGIN && self.step < last {
+        } else if t > FRAME_BUDGET_S && self.step < last {
             self.trial = Some(Trial {
                 from: self.step,
                 before: t,

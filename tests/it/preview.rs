@@ -377,7 +377,7 @@ fn frame_time_noise_near_the_budget_does_not_send_the_scale_up_and_down() {
     // a median of three at full is over the 41.7 ms budget now and then, and one at
     // 0.75 may look quick enough to step up. Over 2000 frames (about a minute) the
     // scale may try a step up after waits that double, not every few frames: with the
-    // margins and the block this makes 2 to 5 changes a seed, without them up to 47.
+    // margin and the block this makes 2 to 11 changes a seed, without them up to 47.
     let base = |scale: f32| 0.016 + 0.020 * f64::from(scale * scale);
     for seed in 1..=20 {
         let mut jitter = noise(seed);
@@ -391,6 +391,6 @@ fn frame_time_noise_near_the_budget_does_not_send_the_scale_up_and_down() {
             })
             .collect();
         let n = changes(&q).len();
-        assert!(n <= 6, "seed {seed}: {n} changes: {:?}", changes(&q));
+        assert!(n <= 12, "seed {seed}: {n} changes: {:?}", changes(&q));
     }
 }
