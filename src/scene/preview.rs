@@ -42,8 +42,10 @@ const MAX_RETRY_FRAMES: u32 = 90 * 16;
 /// A frame this many times over the budget is judged at once, without waiting for the
 /// median, at a step not yet measured in this motion and once a motion: a big mesh on a
 /// software rasteriser (300 ms a frame in full) would otherwise spend the first frames of
-/// every drag at full quality.
-const WAY_OVER: f64 = 2.0;
+/// every drag at full quality. Three times, not two: one frame of the x5x3x3x's first
+/// second of turning now and then takes 95-110 ms (against 45-75 ms) and started that
+/// path, which settles later than the median's.
+const WAY_OVER: f64 = 3.0;
 /// A gap longer than this between frames is idle time, not a slow frame.
 const IDLE_GAP_S: f64 = 0.5;
 
@@ -108,9 +110,10 @@ pub struct PreviewGovernor {
     /// A frame way over budget was judged alone in this motion: later ones wait for the
     /// median, so one-off costs start one trial at most.
     slow_frame_judged: bool,
-    /// The last change was a step up, not judged yet.
-    climbed: bool,
-    /// Judged frames left in which no step up is made: the last one landed over budget.
+    /// Judged frames left in which a median over budget counts against the last step up
+    /// (0: none is watched).
+    climbed: u32,
+    /// Judged frames left in which no step up is made: the last one ran over budget.
     /// Each such landing in one motion doubles the wait, as for useless steps: frame
     /// times' noise near the budget (the 120-cell on GL) otherwise sent the scale up and
     /// down every second or two.
@@ -131,7 +134,7 @@ impl Default for PreviewGovernor {
             retry_wait: 0,
             known: [None; STEPS.len()],
             slow_frame_judged: false,
-            climbed: false,
+            climbed: 0,
             up_blocked: 0,
             up_wait: 0,
         }
@@ -172,6 +175,11 @@ impl Known {
 /// and down every second or two with the noise of its frame times. (A margin for steps
 /// down too, 10 %, left the 120-cell's drag at 22 fps in full, against 27 at 0.75.)
 const UP_MARGIN: f64 = 0.85;
+
+/// Judged frames after a step up in which a median over budget blocks the next step up
+/// (about a second at 30 fps): on GL the 120-cell's step up to full often held for half
+/// a second before its noise sent it down again, every second or two.
+const CLIMB_WATCH: u32 = 30;
 
 impl PreviewGovernor {
     /// The quality of the next frame. `moving`: the view changes every frame;
@@ -223,7 +231,7 @@ impl PreviewGovernor {
         // The backoff is for one long motion: what changes between motions (the style,
         // the window's size) may make a useless step useful again.
         self.retry_wait = 0;
-        self.climbed = false;
+        self.climbed = 0;
         self.up_blocked = 0;
         self.up_wait = 0;
         if let Some((_, left)) = &mut self.useless_from {
@@ -250,7 +258,9 @@ impl PreviewGovernor {
     /// The step for a judged frame time `t` (`one_frame`: a single frame way over).
     fn judge(&mut self, t: f64, one_frame: bool) {
         self.up_blocked = self.up_blocked.saturating_sub(1);
-        if std::mem::take(&mut self.climbed) && t > FRAME_BUDGET_S {
+        self.climbed = self.climbed.saturating_sub(1);
+        if self.climbed > 0 && t > FRAME_BUDGET_S {
+            self.climbed = 0;
             self.up_blocked = self.up_wait.max(RETRY_FRAMES);
             self.up_wait = self.up_blocked.saturating_mul(2).min(MAX_RETRY_FRAMES);
         }
@@ -291,7 +301,7 @@ impl PreviewGovernor {
             self.go_to(last);
         } else if self.step > 0 && self.up_blocked == 0 && self.fits_above(t) {
             self.go_to(self.step - 1);
-            self.climbed = true;
+            self.climbed = CLIMB_WATCH;
         }
     }
 
@@ -323,7 +333,7 @@ impl PreviewGovernor {
             self.known[high.0] = Some(Known::Measured(high.1));
             self.known[low.0] = Some(Known::Measured(low.1));
             let step = self.fit(high, low);
-            self.climbed = step < low.0;
+            self.climbed = if step < low.0 { CLIMB_WATCH } else { 0 };
             self.go_to(step);
         }
     }

@@ -213,7 +213,7 @@ fn the_status_bar_names_what_the_preview_drops() {
 
 #[test]
 fn a_frame_far_over_budget_steps_down_at_once_but_a_trial_still_settles() {
-    let way_over = FRAME_BUDGET_S * 3.0;
+    let way_over = FRAME_BUDGET_S * 4.0;
     let mut g = PreviewGovernor::default();
     // The first slow frame is judged at once: the very next one is a preview. On trial,
     // the step settles (its first frame unjudged, then three) however slow. No gain:
@@ -223,9 +223,9 @@ fn a_frame_far_over_budget_steps_down_at_once_but_a_trial_still_settles() {
 }
 
 #[test]
-fn twice_the_budget_or_less_waits_for_the_median() {
+fn three_times_the_budget_or_less_waits_for_the_median() {
     let mut g = PreviewGovernor::default();
-    let q = run_flat(&mut g, 2, FRAME_BUDGET_S * 1.9);
+    let q = run_flat(&mut g, 2, FRAME_BUDGET_S * 2.9);
     assert!(q.iter().all(|q| *q == Quality::FULL), "{q:?}");
 }
 
@@ -302,7 +302,7 @@ fn a_step_only_a_lone_slow_frame_chose_is_undone_when_it_gains_nothing() {
 #[test]
 fn the_first_frame_at_a_new_step_is_not_judged() {
     let mut g = PreviewGovernor::default();
-    assert_eq!(run_flat(&mut g, 1, FRAME_BUDGET_S * 3.0)[0].scale, 0.5);
+    assert_eq!(run_flat(&mut g, 1, FRAME_BUDGET_S * 4.0)[0].scale, 0.5);
     // The new form's first two frames compile shaders and make a target: 0.45 s each.
     // The first is left out, so the median of the next three is a quick frame's; were
     // both judged, the median would be 0.45 s and the step undone as useless, for 90
@@ -393,4 +393,25 @@ fn frame_time_noise_near_the_budget_does_not_send_the_scale_up_and_down() {
         let n = changes(&q).len();
         assert!(n <= 12, "seed {seed}: {n} changes: {:?}", changes(&q));
     }
+}
+
+#[test]
+fn a_step_up_that_runs_over_budget_within_a_second_blocks_the_next() {
+    // 80 ms in full, 16 ms at half: tried (call 3) and fitted to 0.75 at 36 ms (call 7).
+    let mut g = PreviewGovernor::default();
+    let mut q = scales(&run_flat(&mut g, 3, SLOW));
+    q.extend(scales(&run_flat(&mut g, 4, 0.016)));
+    assert_eq!(changes(&q), [(3, 0.5), (7, 0.75)]);
+    // 0.75 holds at 30 ms for a while (its first judgement is fine), then the scene
+    // turns dearer: 50 ms, over budget, half a second after the step up. Half is tried
+    // from there and kept (16 ms).
+    let mut q = scales(&run_flat(&mut g, 10, 0.030));
+    q.extend(scales(&run_flat(&mut g, 4, 0.050)));
+    q.extend(scales(&run_flat(&mut g, 4, 0.016)));
+    assert_eq!(q.last(), Some(&0.5), "{q:?}");
+    // Then a cheaper stretch: 10 ms at half scales what is known of 0.75 down to
+    // 31 ms, within the step-up margin. The failed step up blocks it for 90 judged
+    // frames.
+    let q = scales(&run_flat(&mut g, 60, 0.010));
+    assert!(q.iter().all(|s| *s == 0.5), "{q:?}");
 }
