@@ -33,6 +33,22 @@ fn run_cost_from(
         .collect()
 }
 
+/// Frames as in [`run_cost`], each `1 + slower(frame number)` times its cost.
+fn run_noisy(
+    g: &mut PreviewGovernor,
+    frames: usize,
+    cost: impl Fn(f32) -> f64,
+    mut slower: impl FnMut(usize) -> f64,
+) -> Vec<f32> {
+    let mut scale = 1.0;
+    (0..frames)
+        .map(|i| {
+            scale = g.next(true, cost(scale) * (1.0 + slower(i)), true).scale;
+            scale
+        })
+        .collect()
+}
+
 /// Where the scale changes: (call number from 1, new scale), starting from full.
 fn changes(scales: &[f32]) -> Vec<(usize, f32)> {
     changes_from(1.0, scales)
@@ -239,14 +255,7 @@ fn a_scene_near_the_budget_with_noisy_frames_does_not_go_up_and_down() {
     let pattern = [0.0, 0.3, 0.1, 0.25, 0.3, 0.05, 0.2];
     assert!(base(1.0) * 1.3 > FRAME_BUDGET_S && base(1.0) < FRAME_BUDGET_S);
     let mut g = PreviewGovernor::default();
-    let mut scale = 1.0;
-    let q: Vec<f32> = (0..600)
-        .map(|i| {
-            let dt = base(scale) * (1.0 + pattern[i % pattern.len()]);
-            scale = g.next(true, dt, true).scale;
-            scale
-        })
-        .collect();
+    let q = run_noisy(&mut g, 600, base, |i| pattern[i % pattern.len()]);
     let n = changes(&q).len();
     assert!(n <= 8, "{n} changes: {:?}", changes(&q));
 }
@@ -382,14 +391,7 @@ fn frame_time_noise_near_the_budget_does_not_send_the_scale_up_and_down() {
     for seed in 1..=20 {
         let mut jitter = noise(seed);
         let mut g = PreviewGovernor::default();
-        let mut scale = 1.0;
-        let q: Vec<f32> = (0..2000)
-            .map(|_| {
-                let dt = base(scale) * (1.0 + 0.4 * jitter());
-                scale = g.next(true, dt, true).scale;
-                scale
-            })
-            .collect();
+        let q = run_noisy(&mut g, 2000, base, |_| 0.4 * jitter());
         let n = changes(&q).len();
         assert!(n <= 12, "seed {seed}: {n} changes: {:?}", changes(&q));
     }
