@@ -126,7 +126,7 @@ impl Default for PreviewGovernor {
     fn default() -> Self {
         Self {
             step: 0,
-            recent: Vec::with_capacity(JUDGE_FRAMES),
+            recent: Vec::new(),
             fresh_step: false,
             trial: None,
             recheck: None,
@@ -166,6 +166,14 @@ impl Known {
     fn seconds(self) -> f64 {
         match self {
             Self::Measured(t) | Self::Fitted(t) => t,
+        }
+    }
+
+    /// The same kind of time, `factor` times as long.
+    fn scaled(self, factor: f64) -> Self {
+        match self {
+            Self::Measured(t) => Self::Measured(t * factor),
+            Self::Fitted(t) => Self::Fitted(t * factor),
         }
     }
 }
@@ -219,24 +227,20 @@ impl PreviewGovernor {
     /// ended instead of learning the budget again.
     fn end_motion(&mut self) {
         // A trial not yet judged is not where a next motion should start.
-        if let Some(trial) = self.trial.take() {
-            self.step = trial.from;
-        }
-        self.recheck = None;
-        self.recent.clear();
-        self.known = [None; STEPS.len()];
-        self.slow_frame_judged = false;
-        // The first moving frame's time is a still frame's, drawn in full.
-        self.fresh_step = true;
-        // The backoff is for one long motion: what changes between motions (the style,
-        // the window's size) may make a useless step useful again.
-        self.retry_wait = 0;
-        self.climbed = 0;
-        self.up_blocked = 0;
-        self.up_wait = 0;
-        if let Some((_, left)) = &mut self.useless_from {
-            *left = (*left).min(RETRY_FRAMES);
-        }
+        let step = self.trial.map_or(self.step, |trial| trial.from);
+        // What was measured and the backoffs are for one motion: what changes between
+        // motions (the style, the window's size) may make a useless step useful again,
+        // so only its wait is kept, cut to the first one.
+        let useless_from = self
+            .useless_from
+            .map(|(from, left)| (from, left.min(RETRY_FRAMES)));
+        *self = Self {
+            step,
+            useless_from,
+            // The first moving frame's time is a still frame's, drawn in full.
+            fresh_step: true,
+            ..Self::default()
+        };
     }
 
     /// Notes the judged time `t` at this step. Measured twice, the scene's cost changed
@@ -245,11 +249,8 @@ impl PreviewGovernor {
         if let Some(Known::Measured(e)) = self.known[self.step]
             && e > 0.0
         {
-            for known in &mut self.known {
-                *known = known.map(|k| match k {
-                    Known::Measured(o) => Known::Measured(o * t / e),
-                    Known::Fitted(o) => Known::Fitted(o * t / e),
-                });
+            for known in self.known.iter_mut().flatten() {
+                *known = known.scaled(t / e);
             }
         }
         self.known[self.step] = Some(Known::Measured(t));
@@ -261,8 +262,7 @@ impl PreviewGovernor {
         self.climbed = self.climbed.saturating_sub(1);
         if self.climbed > 0 && t > FRAME_BUDGET_S {
             self.climbed = 0;
-            self.up_blocked = self.up_wait.max(RETRY_FRAMES);
-            self.up_wait = self.up_blocked.saturating_mul(2).min(MAX_RETRY_FRAMES);
+            self.up_blocked = back_off(&mut self.up_wait);
         }
         if let Some((_, left)) = &mut self.useless_from {
             *left = left.saturating_sub(1);
@@ -284,25 +284,25 @@ impl PreviewGovernor {
                 if low.1 <= t * (1.0 - MIN_GAIN) {
                     self.decide((self.step, t), low);
                 } else if self.step < last {
-                    self.trial = Some(Trial {
-                        from: self.step,
-                        before: t,
-                        one_frame: false,
-                    });
-                    self.go_to(last);
+                    self.try_lowest(last, t, false);
                 }
             }
         } else if t > FRAME_BUDGET_S && self.step < last {
-            self.trial = Some(Trial {
-                from: self.step,
-                before: t,
-                one_frame,
-            });
-            self.go_to(last);
+            self.try_lowest(last, t, one_frame);
         } else if self.step > 0 && self.up_blocked == 0 && self.fits_above(t) {
             self.go_to(self.step - 1);
             self.climbed = CLIMB_WATCH;
         }
+    }
+
+    /// Puts step `lowest` on trial against this step's time `t`.
+    fn try_lowest(&mut self, lowest: usize, t: f64, one_frame: bool) {
+        self.trial = Some(Trial {
+            from: self.step,
+            before: t,
+            one_frame,
+        });
+        self.go_to(lowest);
     }
 
     /// The trial's lowest step took `t`. Against a lone slow frame a gain is checked by
@@ -322,9 +322,7 @@ impl PreviewGovernor {
         if low.1 > high.1 * (1.0 - MIN_GAIN) {
             // No gain: do not try below it again for a while, twice as long as after
             // the last useless try.
-            let wait = self.retry_wait.max(RETRY_FRAMES);
-            self.useless_from = Some((high.0 + 1, wait));
-            self.retry_wait = wait.saturating_mul(2).min(MAX_RETRY_FRAMES);
+            self.useless_from = Some((high.0 + 1, back_off(&mut self.retry_wait)));
             self.go_to(high.0);
         } else {
             self.retry_wait = RETRY_FRAMES;
@@ -396,9 +394,20 @@ impl PreviewGovernor {
     }
 }
 
-/// The middle of some frame times (0 for none).
+/// The middle of up to [`JUDGE_FRAMES`] frame times (0 for none), without allocating:
+/// it runs every moving frame.
 fn median(t: &[f64]) -> f64 {
-    let mut t = t.to_vec();
-    t.sort_by(f64::total_cmp);
-    t.get(t.len() / 2).copied().unwrap_or(0.0)
+    let n = t.len().min(JUDGE_FRAMES);
+    let mut sorted = [0.0; JUDGE_FRAMES];
+    sorted[..n].copy_from_slice(&t[..n]);
+    sorted[..n].sort_by(f64::total_cmp);
+    if n == 0 { 0.0 } else { sorted[n / 2] }
+}
+
+/// The wait to use now, from a doubling backoff's `next` (0: the first,
+/// [`RETRY_FRAMES`]), which doubles up to [`MAX_RETRY_FRAMES`].
+fn back_off(next: &mut u32) -> u32 {
+    let wait = (*next).max(RETRY_FRAMES);
+    *next = wait.saturating_mul(2).min(MAX_RETRY_FRAMES);
+    wait
 }
