@@ -301,9 +301,10 @@ impl ViewerApp {
     fn pace(&mut self, ctx: &egui::Context, running: bool) -> crate::scene::preview::Quality {
         let moving = running || self.controls.dragging();
         let enabled = self.state.display.preview;
+        let pictures = self.window.view_report.pictures();
         let (q, refine) = self
             .pacing
-            .frame(std::time::Instant::now(), moving, enabled);
+            .frame(std::time::Instant::now(), moving, (enabled, pictures));
         if refine {
             ctx.request_repaint();
         }

@@ -15,6 +15,11 @@ pub struct Pacing {
     last_frame: Option<Instant>,
     /// The quality the last frame was drawn at.
     pub quality: Quality,
+    /// The last frame was the refined still frame after a preview, and the frame after
+    /// it was asked at once: this frame's start times it.
+    refining: bool,
+    /// The scene pictures drawn by the last frame's start.
+    pictures: u64,
     intervals: VecDeque<Duration>,
 }
 
@@ -26,13 +31,22 @@ impl Pacing {
             governor: PreviewGovernor::default(),
             last_frame: None,
             quality: Quality::FULL,
+            refining: false,
+            pictures: 0,
             intervals: VecDeque::with_capacity(RATE_WINDOW),
         }
     }
 
-    /// Counts a frame begun `now` and chooses its quality. Returns it, and whether one
-    /// more frame must follow: the refined still frame after a preview.
-    pub fn frame(&mut self, now: Instant, moving: bool, enabled: bool) -> (Quality, bool) {
+    /// Counts a frame begun `now` and chooses its quality; `pictures`: the scene pictures
+    /// drawn so far (the paint callbacks count them after this call, so a change since
+    /// the last call is the last frame's). Returns the quality, and whether one more frame
+    /// must follow: the refined still frame after a preview.
+    pub fn frame(
+        &mut self,
+        now: Instant,
+        moving: bool,
+        (enabled, pictures): (bool, u64),
+    ) -> (Quality, bool) {
         let last = self.last_frame.replace(now);
         let dt = last.map_or(f64::INFINITY, |t| (now - t).as_secs_f64());
         if let Some(t) = last {
@@ -41,8 +55,16 @@ impl Pacing {
             }
             self.intervals.push_back(now - t);
         }
-        let quality = self.governor.next(moving, dt, enabled);
+        let drew = pictures != std::mem::replace(&mut self.pictures, pictures);
+        // A frame that showed the kept picture says nothing of the scene's cost.
+        let cost = if drew { dt } else { f64::NAN };
+        let quality = self.governor.next(moving, cost, enabled);
+        if self.refining && !moving {
+            // The next motion starts from what full scale costs now.
+            self.governor.still_frame(cost);
+        }
         let refine = !moving && self.quality.is_preview();
+        self.refining = refine;
         self.quality = quality;
         (quality, refine)
     }

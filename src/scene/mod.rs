@@ -21,6 +21,7 @@ pub mod pick;
 pub mod pick_slice;
 mod preset;
 pub mod preview;
+mod preview_times;
 mod projection;
 pub mod retina;
 mod slice;

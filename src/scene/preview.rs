@@ -4,9 +4,13 @@
 //! keeps its look (a solid object once turned into a tangle of edges while it moved).
 //! Pure policy: it sees only frame times, so tests can drive it exactly.
 //!
+//! What each scale costs, measured or fitted, is `preview_times`'.
+//!
 //! MSAA is not one of its steps: the window picks the sample count once, by adapter (on a
 //! software rasteriser none: there 4× cost ten times the scene, and switching counts
 //! made lavapipe recompile shaders every frame).
+
+use super::preview_times::{STEPS, StepTimes};
 
 /// The frame time the preview aims for, seconds (24 fps: the rate below which turning
 /// an object stops looking continuous). A tighter budget only blurs the view: on lavapipe
@@ -49,10 +53,6 @@ const WAY_OVER: f64 = 3.0;
 /// A gap longer than this between frames is idle time, not a slow frame.
 const IDLE_GAP_S: f64 = 0.5;
 
-/// The preview's render scales. Step 0 is full quality. Half scale is the floor: below it
-/// lines break into steps and a played animation looks jagged.
-const STEPS: [f32; 3] = [1.0, 0.75, 0.5];
-
 /// How one frame of the view is drawn.
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[must_use]
@@ -87,7 +87,7 @@ impl Quality {
 /// and goes to the largest scale the fit puts within budget. So a motion settles after
 /// two judgements, not one per step, and a step the fit or a measure puts over budget is
 /// not stepped up to. The next motion starts where the last one ended.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug, Default, PartialEq)]
 pub struct PreviewGovernor {
     step: usize,
     /// The last frame times at this step in this motion, seconds, oldest first.
@@ -106,7 +106,7 @@ pub struct PreviewGovernor {
     /// The wait after the next step found useless (0: [`RETRY_FRAMES`]).
     retry_wait: u32,
     /// What each step's frame time is in this motion: measured (a median), or fitted.
-    known: [Option<Known>; STEPS.len()],
+    known: StepTimes,
     /// A frame way over budget was judged alone in this motion: later ones wait for the
     /// median, so one-off costs start one trial at most.
     slow_frame_judged: bool,
@@ -120,25 +120,10 @@ pub struct PreviewGovernor {
     up_blocked: u32,
     /// The block after the next step up that lands over budget (0: [`RETRY_FRAMES`]).
     up_wait: u32,
-}
-
-impl Default for PreviewGovernor {
-    fn default() -> Self {
-        Self {
-            step: 0,
-            recent: Vec::new(),
-            fresh_step: false,
-            trial: None,
-            recheck: None,
-            useless_from: None,
-            retry_wait: 0,
-            known: [None; STEPS.len()],
-            slow_frame_judged: false,
-            climbed: 0,
-            up_blocked: 0,
-            up_wait: 0,
-        }
-    }
+    /// What full scale cost at the end of the last motion (its last frames in full, or
+    /// the still frame drawn in full after its preview), until the next motion starts:
+    /// over budget, that motion starts with a trial.
+    full_at_end: Option<f64>,
 }
 
 /// A trial of the lowest step.
@@ -148,34 +133,22 @@ struct Trial {
     from: usize,
     /// The time there, seconds, which the lowest step must beat.
     before: f64,
-    /// `before` is one frame way over budget, not a median: it may have paid one-off
-    /// costs (a window's first draw), so a gain is checked against a median of `from`.
-    one_frame: bool,
+    /// What `before` is.
+    basis: Basis,
 }
 
-/// A step's frame time in this motion, seconds.
+/// What a trial's time to beat is.
 #[derive(Clone, Copy, Debug, PartialEq)]
-enum Known {
-    /// The median of its frames.
-    Measured(f64),
-    /// Fitted through two measured steps.
-    Fitted(f64),
-}
-
-impl Known {
-    fn seconds(self) -> f64 {
-        match self {
-            Self::Measured(t) | Self::Fitted(t) => t,
-        }
-    }
-
-    /// The same kind of time, `factor` times as long.
-    fn scaled(self, factor: f64) -> Self {
-        match self {
-            Self::Measured(t) => Self::Measured(t * factor),
-            Self::Fitted(t) => Self::Fitted(t * factor),
-        }
-    }
+enum Basis {
+    /// The median of the step's frames in this motion.
+    Median,
+    /// One frame way over budget: it may have paid one-off costs (a window's first
+    /// draw), so a gain is checked against a median of the step it left.
+    OneFrame,
+    /// What full scale cost at the end of the last motion. A motion's own load (the
+    /// pointer's events, a program grabbing the screen) can make every step slower than
+    /// that was, so no gain keeps the lowest step, and marks nothing useless.
+    LastMotion,
 }
 
 /// A step up needs the step above expected within this fraction of the budget: a scene
@@ -191,35 +164,52 @@ const CLIMB_WATCH: u32 = 30;
 
 impl PreviewGovernor {
     /// The quality of the next frame. `moving`: the view changes every frame;
-    /// `last_frame_s`: the time the last frame took;
-    /// `enabled`: the user's switch (off: always full quality).
+    /// `last_frame_s`: the time the last frame took, NaN when it drew nothing of the scene
+    /// (a press before the pointer moves shows the kept picture: its time says nothing of
+    /// the scene's cost); `enabled`: the user's switch (off: always full quality).
     pub fn next(&mut self, moving: bool, last_frame_s: f64, enabled: bool) -> Quality {
         if !enabled || !moving {
             self.end_motion();
             return Quality::FULL;
         }
-        let fresh = std::mem::take(&mut self.fresh_step);
-        if !fresh && last_frame_s.is_finite() && (0.0..IDLE_GAP_S).contains(&last_frame_s) {
-            if self.recent.len() == JUDGE_FRAMES {
-                self.recent.remove(0);
-            }
-            self.recent.push(last_frame_s);
-            let way_over = !self.slow_frame_judged
-                && self.trial.is_none()
-                && self.known[self.step].is_none()
-                && last_frame_s > WAY_OVER * FRAME_BUDGET_S;
-            if way_over {
-                // Judged at once, the slow frame is the time a step down must beat.
-                self.slow_frame_judged = true;
-                self.judge(last_frame_s, true);
-            } else if self.recent.len() == JUDGE_FRAMES {
-                let t = median(&self.recent);
-                self.measured(t);
-                self.judge(t, false);
-            }
+        let last_motion = self.full_at_end.take();
+        // NaN: the frame drew nothing of the scene, so its time is no measure.
+        if !last_frame_s.is_nan() {
+            self.take_frame(last_frame_s);
+        }
+        if let Some(t) = last_motion {
+            // After this frame's own time (a still frame's): the next frame's, the
+            // first at the step tried, is then left out.
+            self.start_from_last_motion(t);
         }
         Quality {
             scale: STEPS[self.step],
+        }
+    }
+
+    /// Counts the last frame's time `t`, unless it was the first at its step or idle
+    /// time, and judges the step once there are enough.
+    fn take_frame(&mut self, t: f64) {
+        let fresh = std::mem::take(&mut self.fresh_step);
+        if fresh || !t.is_finite() || !(0.0..IDLE_GAP_S).contains(&t) {
+            return;
+        }
+        if self.recent.len() == JUDGE_FRAMES {
+            self.recent.remove(0);
+        }
+        self.recent.push(t);
+        let way_over = !self.slow_frame_judged
+            && self.trial.is_none()
+            && self.known.seconds(self.step).is_none()
+            && t > WAY_OVER * FRAME_BUDGET_S;
+        if way_over {
+            // Judged at once, the slow frame is the time a step down must beat.
+            self.slow_frame_judged = true;
+            self.judge(t, Basis::OneFrame);
+        } else if self.recent.len() == JUDGE_FRAMES {
+            let t = median(&self.recent);
+            self.known.judged(self.step, t);
+            self.judge(t, Basis::Median);
         }
     }
 
@@ -234,30 +224,54 @@ impl PreviewGovernor {
         let useless_from = self
             .useless_from
             .map(|(from, left)| (from, left.min(RETRY_FRAMES)));
+        // A motion ended in full tells what full scale costs, even in fewer frames than
+        // a judgement's (a window's opening glide).
+        let full_at_end = if self.step == 0 && !self.recent.is_empty() {
+            Some(median(&self.recent))
+        } else {
+            self.full_at_end
+        };
         *self = Self {
             step,
             useless_from,
             // The first moving frame's time is a still frame's, drawn in full.
             fresh_step: true,
+            full_at_end,
             ..Self::default()
         };
     }
 
-    /// Notes the judged time `t` at this step. Measured twice, the scene's cost changed
-    /// (playback zoomed, say): the other steps' times are taken to change in proportion.
-    fn measured(&mut self, t: f64) {
-        if let Some(Known::Measured(e)) = self.known[self.step]
-            && e > 0.0
-        {
-            for known in self.known.iter_mut().flatten() {
-                *known = known.scaled(t / e);
-            }
+    /// A still frame in full, drawn just after a motion's preview (the step it ended at
+    /// is kept, so nothing else measures full scale), took `t` seconds: what the next
+    /// motion's frames would cost if it started in full. A time that is no frame's (an
+    /// idle gap, NaN: a frame that drew nothing) changes nothing.
+    pub fn still_frame(&mut self, t: f64) {
+        if t > 0.0 && t < IDLE_GAP_S {
+            self.full_at_end = Some(t);
         }
-        self.known[self.step] = Some(Known::Measured(t));
     }
 
-    /// The step for a judged frame time `t` (`one_frame`: a single frame way over).
-    fn judge(&mut self, t: f64, one_frame: bool) {
+    /// A motion starts in full, and full scale cost over budget at the end of the last
+    /// one (a window's first drag, after its opening glide): the lowest step is tried
+    /// at once. Else the x5x3x3x's first drag drew two or three frames of 95-120 ms in
+    /// full, each a stall of 133-167 ms counted from outside.
+    fn start_from_last_motion(&mut self, t: f64) {
+        let last = self.lowest_allowed();
+        if self.step == 0 && self.trial.is_none() && t > FRAME_BUDGET_S && last > 0 {
+            self.try_lowest(last, t, Basis::LastMotion);
+        }
+    }
+
+    /// The lowest step not judged useless.
+    fn lowest_allowed(&self) -> usize {
+        self.useless_from
+            .map_or(STEPS.len(), |(u, _)| u.clamp(1, STEPS.len()))
+            - 1
+    }
+
+    /// The step for a judged frame time `t` (`basis`: a median, or a single frame way
+    /// over).
+    fn judge(&mut self, t: f64, basis: Basis) {
         self.up_blocked = self.up_blocked.saturating_sub(1);
         self.climbed = self.climbed.saturating_sub(1);
         if self.climbed > 0 && t > FRAME_BUDGET_S {
@@ -270,10 +284,7 @@ impl PreviewGovernor {
                 self.useless_from = None;
             }
         }
-        let last = self
-            .useless_from
-            .map_or(STEPS.len(), |(u, _)| u.min(STEPS.len()))
-            - 1;
+        let last = self.lowest_allowed();
         if let Some(trial) = self.trial.take() {
             self.end_trial(trial, t);
         } else if let Some(low) = self.recheck.take() {
@@ -284,11 +295,11 @@ impl PreviewGovernor {
                 if low.1 <= t * (1.0 - MIN_GAIN) {
                     self.decide((self.step, t), low);
                 } else if self.step < last {
-                    self.try_lowest(last, t, false);
+                    self.try_lowest(last, t, Basis::Median);
                 }
             }
         } else if t > FRAME_BUDGET_S && self.step < last {
-            self.try_lowest(last, t, one_frame);
+            self.try_lowest(last, t, basis);
         } else if self.step > 0 && self.up_blocked == 0 && self.fits_above(t) {
             self.go_to(self.step - 1);
             self.climbed = CLIMB_WATCH;
@@ -296,23 +307,41 @@ impl PreviewGovernor {
     }
 
     /// Puts step `lowest` on trial against this step's time `t`.
-    fn try_lowest(&mut self, lowest: usize, t: f64, one_frame: bool) {
+    fn try_lowest(&mut self, lowest: usize, t: f64, basis: Basis) {
         self.trial = Some(Trial {
             from: self.step,
             before: t,
-            one_frame,
+            basis,
         });
         self.go_to(lowest);
     }
 
     /// The trial's lowest step took `t`. Against a lone slow frame a gain is checked by
-    /// measuring the step it came from again; else the two measures decide.
+    /// measuring the step it came from again; against the last motion's time no gain
+    /// keeps the lowest step; else the two measures decide.
     fn end_trial(&mut self, trial: Trial, t: f64) {
-        if trial.one_frame && t <= trial.before * (1.0 - MIN_GAIN) {
-            self.recheck = Some((self.step, t));
-            self.go_to(trial.from);
-        } else {
-            self.decide((trial.from, trial.before), (self.step, t));
+        let gain = t <= trial.before * (1.0 - MIN_GAIN);
+        match trial.basis {
+            Basis::OneFrame if gain => {
+                self.recheck = Some((self.step, t));
+                self.go_to(trial.from);
+            }
+            // Measured under the motion's own load, the lowest step may look no faster
+            // than full scale did when still (the x5x3x3x's half scale takes 65-80 ms
+            // in a drag grabbed from outside, full scale 60-75 ms in its opening glide):
+            // going back to measure full scale would be the stall this trial avoids.
+            Basis::LastMotion if !gain => {
+                self.known.measured(self.step, t);
+            }
+            Basis::LastMotion => {
+                self.decide((trial.from, trial.before), (self.step, t));
+                // The last motion's time is not this one's measure: one from before a change
+                // of style would keep a motion that now fits in full from stepping up.
+                self.known.forget(trial.from);
+            }
+            Basis::Median | Basis::OneFrame => {
+                self.decide((trial.from, trial.before), (self.step, t));
+            }
         }
     }
 
@@ -328,9 +357,9 @@ impl PreviewGovernor {
             self.retry_wait = RETRY_FRAMES;
             // The two measures are this motion's news: times scaled from older ones
             // (a retry after the scene's cost changed) give way to them.
-            self.known[high.0] = Some(Known::Measured(high.1));
-            self.known[low.0] = Some(Known::Measured(low.1));
-            let step = self.fit(high, low);
+            self.known.measured(high.0, high.1);
+            self.known.measured(low.0, low.1);
+            let step = self.known.fit(high, low, FRAME_BUDGET_S);
             self.climbed = if step < low.0 { CLIMB_WATCH } else { 0 };
             self.go_to(step);
         }
@@ -343,30 +372,10 @@ impl PreviewGovernor {
     fn fits_above(&self, t: f64) -> bool {
         let up = self.step.saturating_sub(1);
         let growth = f64::from(STEPS[up] / STEPS[self.step]).powi(2);
-        match self.known[up] {
-            Some(k) => k.seconds() <= FRAME_BUDGET_S * UP_MARGIN,
+        match self.known.seconds(up) {
+            Some(k) => k <= FRAME_BUDGET_S * UP_MARGIN,
             None => t < FRAME_BUDGET_S * FAST_FRACTION || t * growth <= FRAME_BUDGET_S,
         }
-    }
-
-    /// The largest scale from `high`'s step (exclusive) down to `low`'s (inclusive) whose
-    /// frame time, fitted through both, fits the budget; `low`'s step when none does.
-    /// The steps between are known as fitted. The part that grows with the pixel count
-    /// is at most all of `low`'s time (noise can make `high` look slower than that).
-    fn fit(&mut self, high: (usize, f64), low: (usize, f64)) -> usize {
-        let area = |step: usize| f64::from(STEPS[step] * STEPS[step]);
-        let slope = (high.1 - low.1) / (area(high.0) - area(low.0));
-        let per_area = slope.min(low.1 / area(low.0)).max(0.0);
-        let fixed = low.1 - per_area * area(low.0);
-        let mut chosen = low.0;
-        for step in (high.0 + 1..low.0).rev() {
-            let t = fixed + per_area * area(step);
-            self.known[step] = Some(Known::Fitted(t));
-            if t <= FRAME_BUDGET_S {
-                chosen = step;
-            }
-        }
-        chosen
     }
 
     /// Moves to `step`, to be judged by its own frames alone, its first one left out.
