@@ -297,18 +297,13 @@ impl ViewerApp {
     }
 
     /// Chooses this frame's quality: the preview while the view moves and frames run
-    /// slow, full quality (one more frame, refined) once it is still.
+    /// slow, full quality (one more frame, refined) once it is still; and asks the frame
+    /// that times the still view, when the pacing wants one.
     fn pace(&mut self, ctx: &egui::Context, running: bool) -> crate::scene::preview::Quality {
         let moving = running || self.controls.dragging();
         let enabled = self.state.display.preview;
         let pictures = self.window.view_report.pictures();
-        let (q, refine) = self
-            .pacing
-            .frame(std::time::Instant::now(), moving, (enabled, pictures));
-        if refine {
-            ctx.request_repaint();
-        }
-        q
+        self.pacing.pace(ctx, moving, (enabled, pictures))
     }
 
     /// Moves everything that runs by itself on by `dt`; true while something does.
@@ -402,7 +397,7 @@ impl eframe::App for ViewerApp {
                     self.open.shown(),
                     self.open.key(),
                     &ghosts,
-                    quality,
+                    (quality, self.pacing.redraws),
                 );
                 if let Some(click) = click {
                     self.point_at(click);

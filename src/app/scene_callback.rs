@@ -31,6 +31,9 @@ pub(super) struct SceneCallback {
     pub(super) layers: Layers,
     pub(super) mesh: Arc<Mesh4>,
     pub(super) mesh_key: u64,
+    /// The pacing's count of still views drawn again to be timed: part of the key, so
+    /// such a frame draws though nothing else changed.
+    pub(super) redraws: u64,
     /// Neighbouring keyframes drawn faintly behind the frame.
     pub(super) ghosts: Vec<FrameUniform>,
     /// A stereo pair's second eye: its own uniform slot, since both eyes' uniforms are
@@ -69,6 +72,7 @@ impl SceneCallback {
             key.extend_from_slice(&c.to_bits().to_le_bytes());
         }
         key.extend_from_slice(&self.mesh_key.to_le_bytes());
+        key.extend_from_slice(&self.redraws.to_le_bytes());
         key.extend_from_slice(&(Arc::as_ptr(&self.mesh) as usize).to_le_bytes());
         key
     }

@@ -36,7 +36,7 @@ pub fn scene_view(
     mesh: &Arc<Mesh4>,
     mesh_key: u64,
     ghosts: &[crate::math::Rot4],
-    quality: crate::scene::preview::Quality,
+    (quality, redraws): (crate::scene::preview::Quality, u64),
 ) -> Option<ViewClick> {
     let rect = ui.available_rect_before_wrap();
     // The view's edges belong to the panels' resize handles: a drag there resizes a
@@ -179,6 +179,7 @@ pub fn scene_view(
             layers,
             mesh: Arc::clone(mesh),
             mesh_key,
+            redraws,
             // The ghosts' slots are the first eye's.
             ghosts: if second_eye { Vec::new() } else { ghosts },
             second_eye,

@@ -50,6 +50,11 @@ const MAX_RETRY_FRAMES: u32 = 90 * 16;
 /// second of turning now and then takes 95-110 ms (against 45-75 ms) and started that
 /// path, which settles later than the median's.
 const WAY_OVER: f64 = 3.0;
+/// Full scale must have cost this many times the budget at the end of the last motion for
+/// the next to start at a lower scale: one frame, and near the budget (the 120-cell on GL,
+/// 34-39 ms) a slow one would otherwise start a trial now and then.
+const LAST_MOTION_OVER: f64 = 1.25;
+
 /// A gap longer than this between frames is idle time, not a slow frame.
 const IDLE_GAP_S: f64 = 0.5;
 
@@ -120,10 +125,13 @@ pub struct PreviewGovernor {
     up_blocked: u32,
     /// The block after the next step up that lands over budget (0: [`RETRY_FRAMES`]).
     up_wait: u32,
-    /// What full scale cost at the end of the last motion (its last frames in full, or
-    /// the still frame drawn in full after its preview), until the next motion starts:
-    /// over budget, that motion starts with a trial.
+    /// What full scale cost at the end of the last motion (a still frame drawn in full
+    /// just after it), until the next motion starts: well over budget, that motion starts
+    /// with a trial.
     full_at_end: Option<f64>,
+    /// The motion just ended in full, its frames well over budget: the window should draw
+    /// the still view once more, and time it ([`Self::take_still_timing`]).
+    time_still: bool,
 }
 
 /// A trial of the lowest step.
@@ -224,26 +232,38 @@ impl PreviewGovernor {
         let useless_from = self
             .useless_from
             .map(|(from, left)| (from, left.min(RETRY_FRAMES)));
-        // A motion ended in full tells what full scale costs, even in fewer frames than
-        // a judgement's (a window's opening glide).
-        let full_at_end = if self.step == 0 && !self.recent.is_empty() {
-            Some(median(&self.recent))
-        } else {
-            self.full_at_end
-        };
+        // A motion that ended in full, too short to be judged (a window's opening glide)
+        // or judged just in time, may say that full scale is over budget. Its own frames
+        // cannot be trusted for it: a window's first frames after its first draw take
+        // twice as long as later ones (the 120-cell's 80 ms against 35), so a still
+        // frame drawn again in full is timed instead.
+        let time_still = self.step == 0
+            && !self.recent.is_empty()
+            && self
+                .recent
+                .iter()
+                .all(|&t| t > LAST_MOTION_OVER * FRAME_BUDGET_S);
         *self = Self {
             step,
             useless_from,
             // The first moving frame's time is a still frame's, drawn in full.
             fresh_step: true,
-            full_at_end,
+            full_at_end: self.full_at_end,
+            time_still,
             ..Self::default()
         };
     }
 
-    /// A still frame in full, drawn just after a motion's preview (the step it ended at
-    /// is kept, so nothing else measures full scale), took `t` seconds: what the next
-    /// motion's frames would cost if it started in full. A time that is no frame's (an
+    /// Whether the window should draw the still view once more in full, though nothing
+    /// in it changed, and time it by the frame after ([`Self::still_frame`]): asked once,
+    /// on the first still frame after a motion that ended in full over budget.
+    pub fn take_still_timing(&mut self) -> bool {
+        std::mem::take(&mut self.time_still)
+    }
+
+    /// A still frame in full, drawn just after a motion (after its preview, or asked by
+    /// [`Self::take_still_timing`]), took `t` seconds: what the next motion's frames
+    /// would cost if it started in full. A time that is no frame's (an
     /// idle gap, NaN: a frame that drew nothing) changes nothing.
     pub fn still_frame(&mut self, t: f64) {
         if t > 0.0 && t < IDLE_GAP_S {
@@ -251,13 +271,14 @@ impl PreviewGovernor {
         }
     }
 
-    /// A motion starts in full, and full scale cost over budget at the end of the last
-    /// one (a window's first drag, after its opening glide): the lowest step is tried
-    /// at once. Else the x5x3x3x's first drag drew two or three frames of 95-120 ms in
-    /// full, each a stall of 133-167 ms counted from outside.
+    /// A motion starts in full, and full scale cost well over budget at the end of the
+    /// last one (a window's first drag, after its opening glide): the lowest step is
+    /// tried at once. Else the x5x3x3x's first drag drew two or three frames of 95-120 ms
+    /// in full, each a stall of 133-167 ms counted from outside.
     fn start_from_last_motion(&mut self, t: f64) {
         let last = self.lowest_allowed();
-        if self.step == 0 && self.trial.is_none() && t > FRAME_BUDGET_S && last > 0 {
+        let over = t > LAST_MOTION_OVER * FRAME_BUDGET_S;
+        if self.step == 0 && self.trial.is_none() && over && last > 0 {
             self.try_lowest(last, t, Basis::LastMotion);
         }
     }

@@ -428,14 +428,26 @@ fn first_after_still(g: &PreviewGovernor, still: f64) -> f32 {
 }
 
 #[test]
-fn a_motion_that_ended_in_full_over_budget_starts_the_next_at_the_lowest_step() {
+fn a_motion_that_ended_in_full_well_over_budget_asks_to_time_a_still_frame() {
     // Two frames in full, fewer than a judgement (a window's opening glide), then still.
-    for (dt, first) in [(SLOW, 0.5), (FRAME_BUDGET_S * 0.9, 1.0)] {
+    // Only when both are over 1.25 budgets (52 ms) is a still frame asked, and once.
+    // Their own times are not trusted: the next motion starts in full without one.
+    for (times, asked) in [
+        ([SLOW, SLOW], true),
+        ([SLOW, FRAME_BUDGET_S * 1.2], false),
+        ([FRAME_BUDGET_S * 0.9; 2], false),
+    ] {
         let mut g = PreviewGovernor::default();
-        assert_eq!(scales(&run_flat(&mut g, 2, dt)), [1.0, 1.0]);
-        assert_eq!(g.next(false, dt, true), Quality::FULL);
+        for t in times {
+            assert_eq!(g.next(true, t, true), Quality::FULL);
+        }
+        assert_eq!(g.next(false, SLOW, true), Quality::FULL);
+        assert_eq!(g.take_still_timing(), asked, "{times:?}");
+        assert!(!g.take_still_timing(), "asked twice");
         assert_eq!(g.next(false, 2.0, true), Quality::FULL);
-        assert_eq!(g.next(true, 2.0, true).scale, first, "{dt} s in full");
+        assert!(!g.take_still_timing(), "asked again");
+        assert_eq!(first_after_still(&g, SLOW), 0.5, "timed in the still frame");
+        assert_eq!(g.next(true, 2.0, true), Quality::FULL, "untimed");
     }
 }
 
@@ -448,6 +460,11 @@ fn the_still_frame_after_a_preview_tells_the_next_motion_what_full_scale_costs()
     assert_eq!(g.next(false, SLOW, true), Quality::FULL);
     assert_eq!(first_after_still(&g, SLOW), 0.5, "over budget");
     assert_eq!(first_after_still(&g, FRAME_BUDGET_S * 0.9), 1.0, "within");
+    assert_eq!(
+        first_after_still(&g, FRAME_BUDGET_S * 1.2),
+        1.0,
+        "less than a quarter over"
+    );
     assert_eq!(first_after_still(&g, f64::NAN), 1.0, "drew nothing");
     assert_eq!(first_after_still(&g, 2.0), 1.0, "idle");
 }
