@@ -1,7 +1,7 @@
 //! Carrying out the side panel's actions, and opening dropped or picked files. A failed open or typed edit leaves what was there.
 
 use super::ViewerApp;
-use super::controls::UndoStep;
+use super::undo_step::UndoStep;
 use crate::state::Message;
 use crate::state::{Bookmark, Pose};
 use crate::ui::{PanelAction, TimelineAction};

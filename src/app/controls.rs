@@ -1,10 +1,11 @@
 //! Turning the object from the view: arcball and rolling-ball drags, camera orbit and
-//! zoom, home, snap, undo and redo. The pure maths lives in `crate::control`; this is the
+//! zoom, home, snap, undo and redo (of [`UndoStep`]s). The pure maths lives in `crate::control`; this is the
 //! egui glue.
 
 use glam::DVec2;
 
 use super::keys::CONSTRAIN_KEY;
+use super::undo_step::UndoStep;
 use crate::control::{
     ArcballDrag, ArcballMode, Ball, History, Momentum, RollingMode, nearest_axis_aligned,
     rolling_step,
@@ -13,55 +14,6 @@ use crate::math::{Plane, Rot4};
 use crate::state::{Controller, Pose, ViewerState};
 
 const SNAP_SECONDS: f64 = 0.3;
-
-/// One undo step: the pose before a turn, or the animation before a timeline edit. One
-/// history holds both, so Ctrl+Z undoes whatever was done last.
-#[derive(Clone, Debug, PartialEq)]
-pub enum UndoStep {
-    /// Where the object was turned to.
-    Pose(Pose),
-    /// The keyframes.
-    Timeline(Box<crate::anim::Animation>),
-}
-
-impl UndoStep {
-    /// What going from `state` to this step changes, for the status bar.
-    fn describe(&self, state: &ViewerState) -> String {
-        match self {
-            Self::Pose(pose) => {
-                let mut to = state.clone();
-                to.set_pose(*pose);
-                let turn = to.orientation() * state.orientation().inverse();
-                let [a, b] = turn.decompose().angles.map(f64::to_degrees);
-                if b > 0.05 {
-                    format!("a turn of {a:.1}° and {b:.1}°")
-                } else {
-                    format!("a turn of {a:.1}°")
-                }
-            }
-            Self::Timeline(anim) => format!(
-                "a timeline edit ({} keys to {})",
-                state.animation.keyframes.len(),
-                anim.keyframes.len()
-            ),
-        }
-    }
-
-    /// The same kind of step, holding what `state` has now.
-    fn current(&self, state: &ViewerState) -> Self {
-        match self {
-            Self::Pose(_) => Self::Pose(state.pose()),
-            Self::Timeline(_) => Self::Timeline(Box::new(state.animation.clone())),
-        }
-    }
-
-    fn apply(self, state: &mut ViewerState) {
-        match self {
-            Self::Pose(p) => state.set_pose(p),
-            Self::Timeline(a) => state.animation = *a,
-        }
-    }
-}
 
 /// A drag in progress.
 #[derive(Clone, Copy, Debug)]
@@ -376,10 +328,16 @@ pub fn view_ball(rect: egui::Rect, radius_fraction: f32) -> Ball {
 }
 
 impl Controls {
-    /// True while a drag turns the object or the light.
+    /// True while a drag turns the object or the light and has turned it since its
+    /// press: a press alone, or a click to point at something, leaves the view as it
+    /// was, and the preview does not start for it (it would draw the same picture at a
+    /// lower scale, then again in full).
     #[must_use]
-    pub fn dragging(&self) -> bool {
-        self.drag.is_some()
+    pub fn turning(&self, state: &ViewerState) -> bool {
+        self.drag.as_ref().is_some_and(|(_, press)| {
+            let light = state.view.style.lighting.direction().map(|l| l.to_array());
+            state.pose() != *press || light != self.light_at_press
+        })
     }
 
     /// Secondary drag orbits the 3D camera; the wheel over the view zooms it.

@@ -2,7 +2,7 @@
 //! view to the renderer, persists settings, and does the window's file IO.
 //!
 //! One concept a file: `open_mesh` (loading and deriving the shown mesh), `keys` (the one
-//! bindings table and its dispatcher), `controls` (pointer, motion, undo), `actions` and
+//! bindings table and its dispatcher), `controls` (pointer, motion, undo of `undo_step`s), `actions` and
 //! `timeline_actions` (carrying out panel actions), `layout` (the panels), `view` (the 3D
 //! view and its paint callback), `timeline` (playback and edits), `export` (the export
 //! worker and dialog), `file_browser` and `panel_paint` (the panels drawn by the renderer's
@@ -33,13 +33,14 @@ mod scene_callback;
 mod slice;
 mod timeline;
 mod timeline_actions;
+mod undo_step;
 mod view;
 mod view_texture;
 mod window_bench;
 mod window_facts;
 
 pub use actions::{PqError, parse_pq};
-pub use controls::{Controls, UndoStep, mode_for};
+pub use controls::{Controls, mode_for};
 pub use gpu_pick::GpuCheck;
 pub use keys::{
     Action, CONSTRAIN_KEY, KEY_BINDINGS, KeyBinding, POINTER_BINDINGS, Trigger, help_rows,
@@ -49,6 +50,7 @@ pub use open_mesh::OpenMesh;
 pub use panel_paint::PanelPaint;
 pub use persist::AUTOSAVE_SECONDS;
 pub use timeline::Timeline;
+pub use undo_step::UndoStep;
 pub use window_bench::{BenchApp, WindowBenchReport};
 
 use std::io::Write as _;
@@ -300,7 +302,7 @@ impl ViewerApp {
     /// slow, full quality (one more frame, refined) once it is still; and asks the frame
     /// that times the still view, when the pacing wants one.
     fn pace(&mut self, ctx: &egui::Context, running: bool) -> crate::scene::preview::Quality {
-        let moving = running || self.controls.dragging();
+        let moving = running || self.controls.turning(&self.state);
         let enabled = self.state.display.preview;
         let pictures = self.window.view_report.pictures();
         self.pacing.pace(ctx, moving, (enabled, pictures))

@@ -23,7 +23,7 @@ pub struct Pacing {
     /// The quality the last frame was drawn at.
     pub quality: Quality,
     /// When the still view is to be timed (after a motion, for the next one's start):
-    /// drawn in full, again if need be, and timed by the frame asked at once after it.
+    /// drawn again in full, and timed by the frame asked at once after it.
     timing_due: Option<Instant>,
     /// The last frame was the one timed: this frame's start ends it.
     timing: bool,
@@ -91,13 +91,13 @@ impl Pacing {
         }
         let mut repaint = refine.then_some(Duration::ZERO);
         if let Some(due) = self.timing_due {
-            if now >= due {
+            // Not the refined frame itself: the first at full scale after a preview pays
+            // one-off costs (the retina's layer targets are made anew for its size). The
+            // same picture is drawn again instead.
+            if now >= due && !refine {
                 self.timing_due = None;
                 self.timing = true;
-                // The refined frame draws anyway; else the same picture is drawn again.
-                if !refine {
-                    self.redraws += 1;
-                }
+                self.redraws += 1;
                 repaint = Some(Duration::ZERO);
             } else if repaint.is_none() {
                 repaint = Some(due - now);
@@ -141,10 +141,16 @@ impl Pacing {
 mod tests {
     use super::*;
 
-    /// A motion of four frames 100 ms apart, each drawn (the governor tries half scale at
-    /// the fourth), then still from 400 ms on: the frames' answers as (scale, repaint).
-    fn after_a_slow_motion(p: &mut Pacing, t0: Instant) -> Vec<(f32, Option<Duration>)> {
-        let ms = |n: u64| t0 + Duration::from_millis(n);
+    /// A motion of four frames 100 ms apart from `start` ms (the first frame's time is
+    /// the gap before it; the other three, drawn, are judged and the governor tries half
+    /// scale at the fourth), then still 400 ms after `start`: the answers as (scale,
+    /// repaint).
+    fn after_a_slow_motion(
+        p: &mut Pacing,
+        t0: Instant,
+        start: u64,
+    ) -> Vec<(f32, Option<Duration>)> {
+        let ms = |n: u64| t0 + Duration::from_millis(start + n);
         let mut out = Vec::new();
         for (i, n) in [0, 100, 200, 300].into_iter().enumerate() {
             let (q, r) = p.frame(ms(n), true, (true, i as u64));
@@ -161,7 +167,7 @@ mod tests {
         let ms = |n: u64| t0 + Duration::from_millis(n);
         for (timed_ms, first_scale) in [(80, 0.5), (30, 1.0)] {
             let mut p = Pacing::new();
-            let frames = after_a_slow_motion(&mut p, t0);
+            let frames = after_a_slow_motion(&mut p, t0, 0);
             // Half scale from the fourth frame; the refined still frame asks the next.
             assert_eq!(
                 frames.last(),
@@ -189,10 +195,30 @@ mod tests {
         let t0 = Instant::now();
         let ms = |n: u64| t0 + Duration::from_millis(n);
         let mut p = Pacing::new();
-        after_a_slow_motion(&mut p, t0);
+        after_a_slow_motion(&mut p, t0, 0);
         let (q, r) = p.frame(ms(500), true, (true, 5));
         assert_eq!((q.scale, r), (1.0, None));
         let (_, r) = p.frame(ms(600), false, (true, 6));
         assert_eq!((r, p.redraws), (None, 0), "nothing left to time");
+    }
+
+    #[test]
+    fn the_refined_frame_is_not_timed_itself_but_drawn_again() {
+        // The window settled long ago; the motion runs from 1 s, still at 1.4 s.
+        let t0 = Instant::now();
+        let ms = |n: u64| t0 + Duration::from_millis(n);
+        let mut p = Pacing::new();
+        assert_eq!(p.frame(t0, false, (true, 0)).0, Quality::FULL);
+        let frames = after_a_slow_motion(&mut p, t0, 1000);
+        assert_eq!(frames[3].0, 0.5, "{frames:?}");
+        assert_eq!(p.redraws, 0);
+        // 1.45 s: the refined frame took 50 ms, and is not the time taken; the same
+        // picture is drawn again now, timed by the frame after it (80 ms).
+        let (_, r) = p.frame(ms(1450), false, (true, 5));
+        assert_eq!((r, p.redraws), (Some(Duration::ZERO), 1));
+        let (_, r) = p.frame(ms(1530), false, (true, 6));
+        assert_eq!(r, None);
+        let (q, _) = p.frame(ms(3000), true, (true, 6));
+        assert_eq!(q.scale, 0.5, "timed at 80 ms");
     }
 }

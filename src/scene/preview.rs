@@ -4,12 +4,13 @@
 //! keeps its look (a solid object once turned into a tangle of edges while it moved).
 //! Pure policy: it sees only frame times, so tests can drive it exactly.
 //!
-//! What each scale costs, measured or fitted, is `preview_times`'.
+//! The scales, and what each costs, measured or fitted, are `preview_times`'.
 //!
 //! MSAA is not one of its steps: the window picks the sample count once, by adapter (on a
 //! software rasteriser none: there 4× cost ten times the scene, and switching counts
 //! made lavapipe recompile shaders every frame).
 
+pub use super::preview_times::Quality;
 use super::preview_times::{STEPS, StepTimes};
 
 /// The frame time the preview aims for, seconds (24 fps: the rate below which turning
@@ -58,40 +59,13 @@ const LAST_MOTION_OVER: f64 = 1.25;
 /// A gap longer than this between frames is idle time, not a slow frame.
 const IDLE_GAP_S: f64 = 0.5;
 
-/// How one frame of the view is drawn.
-#[derive(Clone, Copy, Debug, PartialEq)]
-#[must_use]
-pub struct Quality {
-    /// Texture pixels per window pixel, in (0, 1].
-    pub scale: f32,
-}
-
-impl Quality {
-    /// Everything, at full resolution.
-    pub const FULL: Self = Self { scale: 1.0 };
-
-    /// True when anything is left out or reduced.
-    #[must_use]
-    pub fn is_preview(&self) -> bool {
-        *self != Self::FULL
-    }
-
-    /// What the status bar says: empty at full quality, else the preview's scale.
-    #[must_use]
-    pub fn describe(&self) -> String {
-        if !self.is_preview() {
-            return String::new();
-        }
-        format!("preview ({:.0} % scale)", self.scale * 100.0)
-    }
-}
-
 /// Chooses each frame's quality from the frame times so far. Over budget, it tries the
 /// lowest step at once and, if that helped, fits the frame time to `a + b·scale²` (a part
 /// the scale does not change, and one by pixel count) through the two steps it measured,
 /// and goes to the largest scale the fit puts within budget. So a motion settles after
 /// two judgements, not one per step, and a step the fit or a measure puts over budget is
-/// not stepped up to. The next motion starts where the last one ended.
+/// not stepped up to. The next motion starts where the last one ended, or, when a still
+/// frame in full after it ran well over budget, with a trial of the lowest step.
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct PreviewGovernor {
     step: usize,
@@ -132,6 +106,11 @@ pub struct PreviewGovernor {
     /// The motion just ended in full, its frames well over budget: the window should draw
     /// the still view once more, and time it ([`Self::take_still_timing`]).
     time_still: bool,
+    /// The next frame is a motion's first: its time is a still frame's, not judged.
+    motion_start: bool,
+    /// The lowest step was kept in this motion without a gain over the time from before
+    /// it: the step it was tried from, where the next motion starts.
+    unproven_from: Option<usize>,
 }
 
 /// A trial of the lowest step.
@@ -178,11 +157,20 @@ impl PreviewGovernor {
     pub fn next(&mut self, moving: bool, last_frame_s: f64, enabled: bool) -> Quality {
         if !enabled || !moving {
             self.end_motion();
+            if !enabled {
+                // Switched off, nothing is timed: a time kept through the drags made
+                // meanwhile would start the first one after it is switched on again.
+                self.full_at_end = None;
+                self.time_still = false;
+            }
             return Quality::FULL;
         }
         let last_motion = self.full_at_end.take();
-        // NaN: the frame drew nothing of the scene, so its time is no measure.
-        if !last_frame_s.is_nan() {
+        // The first moving frame's time is a still frame's; NaN: the frame drew nothing
+        // of the scene. Neither is a measure, and neither uses up the left-out frame at
+        // a new step (a press before the pointer moves shows the kept picture).
+        let starting = std::mem::take(&mut self.motion_start);
+        if !starting && !last_frame_s.is_nan() {
             self.take_frame(last_frame_s);
         }
         if let Some(t) = last_motion {
@@ -224,20 +212,24 @@ impl PreviewGovernor {
     /// Still: full quality. The step is kept, so the next motion starts where this one
     /// ended instead of learning the budget again.
     fn end_motion(&mut self) {
-        // A trial not yet judged is not where a next motion should start.
-        let step = self.trial.map_or(self.step, |trial| trial.from);
+        // A trial not yet judged is not where a next motion should start, nor a lowest
+        // step kept without a gain.
+        let step = self
+            .unproven_from
+            .unwrap_or_else(|| self.trial.map_or(self.step, |trial| trial.from));
         // What was measured and the backoffs are for one motion: what changes between
         // motions (the style, the window's size) may make a useless step useful again,
         // so only its wait is kept, cut to the first one.
         let useless_from = self
             .useless_from
             .map(|(from, left)| (from, left.min(RETRY_FRAMES)));
-        // A motion that ended in full, too short to be judged (a window's opening glide)
-        // or judged just in time, may say that full scale is over budget. Its own frames
+        // A motion that ended in full before its first judgement (a window's opening
+        // glide, a short drag) may say that full scale is over budget. Its own frames
         // cannot be trusted for it: a window's first frames after its first draw take
         // twice as long as later ones (the 120-cell's 80 ms against 35), so a still
         // frame drawn again in full is timed instead.
         let time_still = self.step == 0
+            && self.lowest_allowed() > 0
             && !self.recent.is_empty()
             && self
                 .recent
@@ -246,8 +238,7 @@ impl PreviewGovernor {
         *self = Self {
             step,
             useless_from,
-            // The first moving frame's time is a still frame's, drawn in full.
-            fresh_step: true,
+            motion_start: true,
             full_at_end: self.full_at_end,
             time_still,
             ..Self::default()
@@ -353,12 +344,19 @@ impl PreviewGovernor {
             // going back to measure full scale would be the stall this trial avoids.
             Basis::LastMotion if !gain => {
                 self.known.measured(self.step, t);
+                // Kept for this motion only: a scene whose cost is not its pixels gains
+                // nothing here, and the next motion tries again from where this one began.
+                self.unproven_from = Some(trial.from);
             }
             Basis::LastMotion => {
-                self.decide((trial.from, trial.before), (self.step, t));
-                // The last motion's time is not this one's measure: one from before a change
-                // of style would keep a motion that now fits in full from stepping up.
-                self.known.forget(trial.from);
+                let low = self.step;
+                self.decide((trial.from, trial.before), (low, t));
+                // Only the lowest step's time is this motion's: the one from before it,
+                // and what was fitted through it, would keep a scene that now fits (after
+                // a change of style, say) from stepping up.
+                for step in 0..low {
+                    self.known.forget(step);
+                }
             }
             Basis::Median | Basis::OneFrame => {
                 self.decide((trial.from, trial.before), (self.step, t));

@@ -1,11 +1,39 @@
-//! What each of the preview's render scales costs in one motion: a frame time measured
-//! (the median of its frames) or fitted as `a + b·scale²` (a part the scale does not
-//! change, and one by pixel count) through two measured scales. Pure arithmetic, for
-//! the governor in `preview`.
+//! The preview's render scales, a frame's [`Quality`], and what each scale costs in one
+//! motion: a frame time measured (the median of its frames) or fitted as `a + b·scale²`
+//! (a part the scale does not change, and one by pixel count) through two measured
+//! scales. Pure arithmetic, for the governor in `preview`.
 
 /// The preview's render scales. Step 0 is full quality. Half scale is the floor: below it
 /// lines break into steps and a played animation looks jagged.
 pub const STEPS: [f32; 3] = [1.0, 0.75, 0.5];
+
+/// How one frame of the view is drawn.
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[must_use]
+pub struct Quality {
+    /// Texture pixels per window pixel, in (0, 1].
+    pub scale: f32,
+}
+
+impl Quality {
+    /// Everything, at full resolution.
+    pub const FULL: Self = Self { scale: 1.0 };
+
+    /// True when anything is left out or reduced.
+    #[must_use]
+    pub fn is_preview(&self) -> bool {
+        *self != Self::FULL
+    }
+
+    /// What the status bar says: empty at full quality, else the preview's scale.
+    #[must_use]
+    pub fn describe(&self) -> String {
+        if !self.is_preview() {
+            return String::new();
+        }
+        format!("preview ({:.0} % scale)", self.scale * 100.0)
+    }
+}
 
 /// A step's frame time, seconds.
 #[derive(Clone, Copy, Debug, PartialEq)]

@@ -30,6 +30,7 @@ mod pick;
 mod pipeline_sets;
 mod polychora;
 mod preview;
+mod preview_still;
 mod properties;
 mod render;
 mod render_slice;

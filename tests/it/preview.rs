@@ -6,10 +6,10 @@
 
 use hyperarc::scene::preview::{FRAME_BUDGET_S, PreviewGovernor, Quality};
 
-const SLOW: f64 = 0.080;
+pub(crate) const SLOW: f64 = 0.080;
 
 /// Frames at a time that does not depend on the scale (the panels take it all).
-fn run_flat(g: &mut PreviewGovernor, frames: usize, dt: f64) -> Vec<Quality> {
+pub(crate) fn run_flat(g: &mut PreviewGovernor, frames: usize, dt: f64) -> Vec<Quality> {
     (0..frames).map(|_| g.next(true, dt, true)).collect()
 }
 
@@ -19,7 +19,7 @@ fn run_cost(g: &mut PreviewGovernor, frames: usize, cost: impl Fn(f32) -> f64) -
 }
 
 /// Frames as in [`run_cost`], the frame before drawn at `scale`.
-fn run_cost_from(
+pub(crate) fn run_cost_from(
     g: &mut PreviewGovernor,
     mut scale: f32,
     frames: usize,
@@ -50,12 +50,12 @@ fn run_noisy(
 }
 
 /// Where the scale changes: (call number from 1, new scale), starting from full.
-fn changes(scales: &[f32]) -> Vec<(usize, f32)> {
+pub(crate) fn changes(scales: &[f32]) -> Vec<(usize, f32)> {
     changes_from(1.0, scales)
 }
 
 /// Where the scale changes from `start`: (call number from 1, new scale).
-fn changes_from(start: f32, scales: &[f32]) -> Vec<(usize, f32)> {
+pub(crate) fn changes_from(start: f32, scales: &[f32]) -> Vec<(usize, f32)> {
     let mut last = start;
     let mut out = Vec::new();
     for (i, s) in scales.iter().enumerate() {
@@ -67,7 +67,7 @@ fn changes_from(start: f32, scales: &[f32]) -> Vec<(usize, f32)> {
     out
 }
 
-fn scales(q: &[Quality]) -> Vec<f32> {
+pub(crate) fn scales(q: &[Quality]) -> Vec<f32> {
     q.iter().map(|q| q.scale).collect()
 }
 
@@ -416,103 +416,4 @@ fn a_step_up_that_runs_over_budget_within_a_second_blocks_the_next() {
     // frames.
     let q = scales(&run_flat(&mut g, 60, 0.010));
     assert!(q.iter().all(|s| *s == 0.5), "{q:?}");
-}
-
-/// The next motion's first quality after a still view whose frame in full took `still`
-/// (the refined frame after the governor's motion, timed by the frame after it).
-fn first_after_still(g: &PreviewGovernor, still: f64) -> f32 {
-    let mut g = g.clone();
-    g.still_frame(still);
-    assert_eq!(g.next(false, 2.0, true), Quality::FULL);
-    g.next(true, 2.0, true).scale
-}
-
-#[test]
-fn a_motion_that_ended_in_full_well_over_budget_asks_to_time_a_still_frame() {
-    // Two frames in full, fewer than a judgement (a window's opening glide), then still.
-    // Only when both are over 1.25 budgets (52 ms) is a still frame asked, and once.
-    // Their own times are not trusted: the next motion starts in full without one.
-    for (times, asked) in [
-        ([SLOW, SLOW], true),
-        ([SLOW, FRAME_BUDGET_S * 1.2], false),
-        ([FRAME_BUDGET_S * 0.9; 2], false),
-    ] {
-        let mut g = PreviewGovernor::default();
-        for t in times {
-            assert_eq!(g.next(true, t, true), Quality::FULL);
-        }
-        assert_eq!(g.next(false, SLOW, true), Quality::FULL);
-        assert_eq!(g.take_still_timing(), asked, "{times:?}");
-        assert!(!g.take_still_timing(), "asked twice");
-        assert_eq!(g.next(false, 2.0, true), Quality::FULL);
-        assert!(!g.take_still_timing(), "asked again");
-        assert_eq!(first_after_still(&g, SLOW), 0.5, "timed in the still frame");
-        assert_eq!(g.next(true, 2.0, true), Quality::FULL, "untimed");
-    }
-}
-
-#[test]
-fn the_still_frame_after_a_preview_tells_the_next_motion_what_full_scale_costs() {
-    // A motion ended during its trial of half scale (call 3): the next starts where the
-    // trial came from, in full, and nothing of this motion says what full scale costs.
-    let mut g = PreviewGovernor::default();
-    assert_eq!(changes(&scales(&run_flat(&mut g, 4, SLOW))), [(3, 0.5)]);
-    assert_eq!(g.next(false, SLOW, true), Quality::FULL);
-    assert_eq!(first_after_still(&g, SLOW), 0.5, "over budget");
-    assert_eq!(first_after_still(&g, FRAME_BUDGET_S * 0.9), 1.0, "within");
-    assert_eq!(
-        first_after_still(&g, FRAME_BUDGET_S * 1.2),
-        1.0,
-        "less than a quarter over"
-    );
-    assert_eq!(first_after_still(&g, f64::NAN), 1.0, "drew nothing");
-    assert_eq!(first_after_still(&g, 2.0), 1.0, "idle");
-}
-
-/// A governor whose next motion starts with a trial of half scale against 80 ms in full.
-fn after_a_slow_still_frame() -> PreviewGovernor {
-    let mut g = PreviewGovernor::default();
-    assert_eq!(g.next(false, SLOW, true), Quality::FULL);
-    g.still_frame(SLOW);
-    g
-}
-
-#[test]
-fn half_scale_no_faster_than_full_scale_was_before_the_motion_is_kept() {
-    // Call 1 starts the trial, call 2 is its first frame (left out), calls 3-5 its
-    // three at 78 ms: less than 5 % under the 80 ms before, no gain. A motion's own load
-    // can make every step that slow; going back to full would be the stall the trial
-    // avoids, so half scale stays, and is not stepped up from (78 ms).
-    let mut g = after_a_slow_still_frame();
-    let mut q = vec![g.next(true, 2.0, true).scale];
-    q.extend(scales(&run_flat(&mut g, 300, 0.078)));
-    assert_eq!(changes(&q), [(1, 0.5)]);
-}
-
-#[test]
-fn a_stale_full_scale_time_from_before_the_motion_does_not_keep_full_scale_away() {
-    // 80 ms in full before the motion, but the scene is now cheap (another style, say):
-    // 8 ms + 12 ms x scale², 11 ms at half, 14.75 ms at 0.75, 20 ms in full. Call 1
-    // starts the trial, calls 3-5 judge half: the fit through 80 and 11 ms puts 0.75 at
-    // 24.75 ms, within budget (call 5). Calls 7-9 judge 0.75 at 14.75 ms, under half the
-    // budget: full scale (call 9), which the 80 ms from before the motion, had it been
-    // kept as this motion's measure, would block for the whole motion.
-    let mut g = after_a_slow_still_frame();
-    let cost = |s: f32| 0.008 + 0.012 * f64::from(s * s);
-    let q = run_cost_from(&mut g, 1.0, 40, cost);
-    assert_eq!(changes(&q), [(1, 0.5), (5, 0.75), (9, 1.0)]);
-}
-
-#[test]
-fn frames_that_drew_nothing_are_not_judged_and_do_not_use_up_a_left_out_frame() {
-    // Half scale on trial at call 3. Calls 4 and 5 drew nothing (NaN). Call 6 is the
-    // first frame drawn at half: 300 ms of one-off costs, left out. Calls 7-9 at 79 ms
-    // then judge it: no gain on 80 ms, back to full at call 9. Had a frame that drew
-    // nothing used up the left-out frame, the 300 ms would count and judge at call 8.
-    let mut g = PreviewGovernor::default();
-    let mut q = scales(&run_flat(&mut g, 3, SLOW));
-    q.extend(scales(&run_flat(&mut g, 2, f64::NAN)));
-    q.extend(scales(&run_flat(&mut g, 1, 0.300)));
-    q.extend(scales(&run_flat(&mut g, 3, 0.079)));
-    assert_eq!(changes(&q), [(3, 0.5), (9, 1.0)]);
 }

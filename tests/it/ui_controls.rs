@@ -1261,3 +1261,32 @@ fn a_click_on_solid_cells_is_named_by_the_cell_drawn_there() {
         "{check:?}: {status}"
     );
 }
+
+#[test]
+fn a_press_is_no_motion_until_it_turns_something() {
+    // The preview starts with a motion: a press, or a click to point at something, that
+    // has not turned the object leaves the view drawn as it was.
+    let Some(mut h) = harness("a_press_is_no_motion_until_it_turns_something") else {
+        return;
+    };
+    let turning = |h: &Harness<'_, ViewerApp>| {
+        let app = h.state();
+        app.controls().turning(app.state())
+    };
+    let (at, to) = (view(40.0, 10.0), view(90.0, 40.0));
+    h.hover_at(at);
+    h.run();
+    button(&h, at, PointerButton::Primary, true, Modifiers::NONE);
+    h.step();
+    assert!(
+        h.state().controls().feedback.is_some(),
+        "the press is a drag"
+    );
+    assert!(!turning(&h), "pressed, not moved");
+    h.hover_at(to);
+    h.run();
+    assert!(turning(&h), "moved: the object turned");
+    button(&h, to, PointerButton::Primary, false, Modifiers::NONE);
+    h.run();
+    assert!(!turning(&h), "released");
+}
