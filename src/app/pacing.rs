@@ -10,7 +10,7 @@ use crate::scene::preview::{PreviewGovernor, Quality};
 const RATE_WINDOW: usize = 30;
 
 /// A still view is timed no sooner than this after the window's first frame: frames in
-/// its first half second take twice as long as later ones (the 120-cell's 50-65 ms in
+/// its first half second take twice as long as later ones (the 120-cell's 50-80 ms in
 /// full against 30-35 ms), with or without the pipelines' warm-up, and a time from then
 /// started the next drag at half scale for nothing.
 const SETTLED_AFTER: Duration = Duration::from_millis(800);
