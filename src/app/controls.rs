@@ -1,6 +1,6 @@
 //! Turning the object from the view: arcball and rolling-ball drags, camera orbit and
-//! zoom, home, snap, undo and redo (of [`UndoStep`]s). The pure maths lives in `crate::control`; this is the
-//! egui glue.
+//! zoom, home, snap, undo and redo (of [`UndoStep`]s). The pure maths lives in
+//! `crate::control`; this is the egui glue.
 
 use glam::DVec2;
 

@@ -2,11 +2,11 @@
 //! view to the renderer, persists settings, and does the window's file IO.
 //!
 //! One concept a file: `open_mesh` (loading and deriving the shown mesh), `keys` (the one
-//! bindings table and its dispatcher), `controls` (pointer, motion, undo of `undo_step`s), `actions` and
-//! `timeline_actions` (carrying out panel actions), `layout` (the panels), `view` (the 3D
-//! view and its paint callback), `timeline` (playback and edits), `export` (the export
-//! worker and dialog), `file_browser` and `panel_paint` (the panels drawn by the renderer's
-//! `UiPainter` on a software rasteriser).
+//! bindings table and its dispatcher), `controls` (pointer, motion, undo), `undo_step`,
+//! `actions` and `timeline_actions` (carrying out panel actions), `layout` (the panels),
+//! `view` (the 3D view and its paint callback), `timeline` (playback and edits), `export`
+//! (the export worker and dialog), `file_browser` and `panel_paint` (the panels drawn by
+//! the renderer's `UiPainter` on a software rasteriser).
 
 mod actions;
 mod api;
