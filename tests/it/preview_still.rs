@@ -67,6 +67,14 @@ fn after_a_slow_still_frame() -> PreviewGovernor {
     g
 }
 
+/// The scales of a motion started on `g` (its first frame's time a still gap), then
+/// `frames` more frames of `dt` each at any scale.
+fn flat_motion(g: &mut PreviewGovernor, frames: usize, dt: f64) -> Vec<f32> {
+    let mut q = vec![g.next(true, 2.0, true).scale];
+    q.extend(scales(&run_flat(g, frames, dt)));
+    q
+}
+
 #[test]
 fn half_scale_no_faster_than_full_scale_was_before_the_motion_is_kept() {
     // Call 1 starts the trial, call 2 is its first frame (left out), calls 3-5 its
@@ -74,8 +82,7 @@ fn half_scale_no_faster_than_full_scale_was_before_the_motion_is_kept() {
     // can make every step that slow; going back to full would be the stall the trial
     // avoids, so half scale stays, and is not stepped up from (78 ms).
     let mut g = after_a_slow_still_frame();
-    let mut q = vec![g.next(true, 2.0, true).scale];
-    q.extend(scales(&run_flat(&mut g, 300, 0.078)));
+    let q = flat_motion(&mut g, 300, 0.078);
     assert_eq!(changes(&q), [(1, 0.5)]);
 }
 
@@ -112,8 +119,7 @@ fn a_lowest_step_kept_without_a_gain_is_left_when_the_motion_ends() {
     // Half scale kept at 78 ms against 80 before (no gain), then still. The next motion
     // starts where this one began, in full, and tries again only on a new still time.
     let mut g = after_a_slow_still_frame();
-    let mut q = vec![g.next(true, 2.0, true).scale];
-    q.extend(scales(&run_flat(&mut g, 10, 0.078)));
+    let q = flat_motion(&mut g, 10, 0.078);
     assert_eq!(changes(&q), [(1, 0.5)]);
     assert_eq!(g.next(false, 0.078, true), Quality::FULL);
     assert_eq!(first_after_still(&g, SLOW), 0.5, "timed again");
@@ -150,7 +156,6 @@ fn after_a_start_at_half_scale_no_fitted_step_keeps_it_from_climbing() {
     // median, 20 ms, under half the budget, steps up to 0.75; calls 8-10 judge it, and
     // call 10 steps up to full.
     let mut g = after_a_slow_still_frame();
-    let mut q = vec![g.next(true, 2.0, true).scale];
-    q.extend(scales(&run_flat(&mut g, 20, 0.020)));
+    let q = flat_motion(&mut g, 20, 0.020);
     assert_eq!(changes(&q), [(1, 0.5), (6, 0.75), (10, 1.0)]);
 }
