@@ -20,7 +20,11 @@ impl Drop for Viewer {
     }
 }
 
+/// Starts the viewer with its home in `home`; its standard error goes to `home/stderr-N.txt`
+/// so that a test that waits for it in vain can say what it said.
 fn viewer(display: &str, home: &Path) -> Viewer {
+    let n = std::fs::read_dir(home).map_or(0, Iterator::count);
+    let log = std::fs::File::create(home.join(format!("stderr-{n}.txt"))).expect("a log file");
     let child = Command::new(env!("CARGO_BIN_EXE_hyperarc"))
         .env("DISPLAY", display)
         .env_remove("WAYLAND_DISPLAY")
@@ -28,7 +32,7 @@ fn viewer(display: &str, home: &Path) -> Viewer {
         .env("XDG_DATA_HOME", home)
         .env("XDG_CONFIG_HOME", home)
         .stdout(Stdio::null())
-        .stderr(Stdio::null())
+        .stderr(log)
         .spawn()
         .expect("the viewer starts");
     Viewer(child)
@@ -46,9 +50,33 @@ fn xdotool(display: &str, args: &[&str]) -> String {
     String::from_utf8_lossy(&out.stdout).into_owned()
 }
 
+/// Why no window came: whether the viewer is still running, what it wrote to its standard
+/// error (in `home`), and how loaded the machine was.
+fn why_no_window(v: &mut Viewer, home: &Path) -> String {
+    let state = match v.0.try_wait() {
+        Ok(Some(s)) => format!("the viewer exited: {s}"),
+        Ok(None) => "the viewer is still running".to_owned(),
+        Err(e) => format!("the viewer's state is unknown: {e}"),
+    };
+    let mut said = String::new();
+    for e in std::fs::read_dir(home).into_iter().flatten().flatten() {
+        let name = e.file_name().to_string_lossy().into_owned();
+        if name.starts_with("stderr-") {
+            let text = std::fs::read_to_string(e.path()).unwrap_or_default();
+            let start = text.len().saturating_sub(2000);
+            let start = (start..=text.len())
+                .find(|&i| text.is_char_boundary(i))
+                .unwrap_or(0);
+            said.push_str(&format!("\n{name}:\n{}", &text[start..]));
+        }
+    }
+    let load = std::fs::read_to_string("/proc/loadavg").unwrap_or_default();
+    format!("{state}; load average {}{said}", load.trim())
+}
+
 /// Waits until the window is mapped and has drawn, then gives it the keyboard (with no
 /// window manager nobody else does).
-fn wait_for_window(display: &str) {
+fn wait_for_window(display: &str, v: &mut Viewer, home: &Path) {
     let start = Instant::now();
     let id = loop {
         let found = xdotool(display, &["search", "--onlyvisible", "--name", "Hyperarc"]);
@@ -57,7 +85,8 @@ fn wait_for_window(display: &str) {
         }
         assert!(
             start.elapsed() < Duration::from_secs(60),
-            "no window in 60 s"
+            "no window in 60 s: {}",
+            why_no_window(v, home)
         );
         std::thread::sleep(Duration::from_millis(100));
     };
@@ -114,8 +143,8 @@ fn keys_reach_the_autosave_while_the_window_idles_and_survive_kill_9() {
     let autosave = store.join("autosave.anim.json");
     let settings = store.join("settings.json");
 
-    let first = viewer(&x.display, &dir);
-    wait_for_window(&x.display);
+    let mut first = viewer(&x.display, &dir);
+    wait_for_window(&x.display, &mut first, &dir);
     for _ in 0..4 {
         xdotool(&x.display, &["key", "k"]);
         std::thread::sleep(Duration::from_millis(150));
@@ -145,12 +174,13 @@ fn keys_reach_the_autosave_while_the_window_idles_and_survive_kill_9() {
             let _ = std::fs::remove_file(e.path());
         }
     }
-    let _second = viewer(&x.display, &dir);
+    let mut second = viewer(&x.display, &dir);
     let start = Instant::now();
     assert_eq!(
         settings_keys(&settings, 4, start, Duration::from_secs(60)),
         Some(4),
-        "the new window recovered the four keys from the autosave"
+        "the new window recovered the four keys from the autosave: {}",
+        why_no_window(&mut second, &dir)
     );
     assert!(
         std::fs::read_dir(&store)
@@ -175,7 +205,7 @@ fn sigterm_closes_the_window_as_its_close_button_does_and_keeps_the_keys() {
     std::fs::create_dir_all(&dir).expect("a scratch folder");
     let autosave = dir.join("hyperarc").join("autosave.anim.json");
     let mut v = viewer(&x.display, &dir);
-    wait_for_window(&x.display);
+    wait_for_window(&x.display, &mut v, &dir);
     xdotool(&x.display, &["key", "k"]);
     std::thread::sleep(Duration::from_millis(150));
     xdotool(&x.display, &["key", "k"]);
