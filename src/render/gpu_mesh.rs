@@ -42,6 +42,9 @@ pub struct GpuMesh {
     pub bytes: u64,
     /// The cell layers were left out: they do not fit the device's buffers.
     pub cells_dropped: bool,
+    /// Some cell is hidden or highlighted by the user (or picked): its faces and edges
+    /// are drawn cell by cell, whatever the style.
+    pub(crate) marked: bool,
 }
 
 impl GpuMesh {
@@ -95,9 +98,18 @@ impl GpuMesh {
         let triangle_faces: Vec<u32> = (0..mesh.faces().len())
             .flat_map(|f| std::iter::repeat_n(f as u32, mesh.face_triangles(f).len()))
             .collect();
+        // The dots that only hidden cells hold are left out (the cells' own layers hide
+        // them in the shader; the dots are one layer for the whole mesh).
+        let shown = if plan.cells {
+            crate::mesh::shown_vertices(mesh)
+        } else {
+            None
+        };
         let point_data: Vec<PointVertex> = vs
             .iter()
-            .map(|v| PointVertex { v4: v.to_array() })
+            .enumerate()
+            .filter(|(i, _)| shown.as_ref().is_none_or(|s| s.get(*i) != Some(&false)))
+            .map(|(_, v)| PointVertex { v4: v.to_array() })
             .collect();
         // Cells: each face once per cell it bounds, so each cell can shrink on its own.
         let mut cell_tri_data: Vec<CellTriangle> = Vec::new();
@@ -241,6 +253,7 @@ impl GpuMesh {
             circumradius: mesh.circumradius(),
             on_sphere: mesh.on_sphere(crate::scene::curve::ON_SPHERE_TOLERANCE),
             cells_dropped: !plan.cells && !mesh.cells().is_empty(),
+            marked: plan.cells && crate::mesh::any_cell_marked(mesh),
         }
     }
 }

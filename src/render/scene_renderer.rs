@@ -27,7 +27,9 @@ pub struct Layers {
     pub edges: bool,
     /// Round vertex sprites.
     pub vertices: bool,
-    /// Draw faces and edges cell by cell (shrink, culling, per-type colour and hiding).
+    /// The style draws faces and edges cell by cell (shrink, culling, per-type colour and
+    /// hiding by type). A mesh with cells marked by the user is drawn so too, whatever
+    /// the style, but keeps its vertex dots.
     pub cells: bool,
     /// Draw the cells opaque with a depth test (the solid style).
     pub solid: bool,
@@ -41,7 +43,7 @@ impl Layers {
             faces: style.faces,
             edges: style.edges,
             vertices: style.vertices,
-            cells: style.cells.active() || style.marks.any(),
+            cells: style.cells.active(),
             solid: style.solid,
         }
     }
@@ -451,8 +453,8 @@ impl SceneRenderer {
             Self::paint_solid(pipes, pass, mesh, layers, runs);
             return;
         }
-        let by_cell = layers.cells && mesh.cell_triangle_count > 0;
-        let cell_faces = layers.cells && mesh.cell_triangle_count > 0;
+        let by_cell = (layers.cells || mesh.marked) && mesh.cell_triangle_count > 0;
+        let cell_faces = by_cell;
         let u = &pipes.unrolled;
         if layers.faces && cell_faces {
             let passes = [
@@ -473,8 +475,11 @@ impl SceneRenderer {
         if layers.edges && mesh.edge_count > 0 && !by_cell {
             Self::draw_edges(pipes, pass, mesh, sub);
         }
-        // Vertices are not per cell: with shrink on they would not sit on the shrunk cells.
-        if layers.vertices && mesh.point_count > 0 && !by_cell {
+        // Vertices are not per cell: they would not sit on shrunk cells, nor follow the
+        // cells the style culls or hides by type. (Those only hidden cells hold are left
+        // out of the upload.)
+        let style_by_cell = layers.cells && mesh.cell_triangle_count > 0;
+        if layers.vertices && mesh.point_count > 0 && !style_by_cell {
             if let Some(points) = &mesh.unrolled.points {
                 pass.set_pipeline(pipes.unrolled.points.get());
                 pass.set_vertex_buffer(0, points.slice(..));

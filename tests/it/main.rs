@@ -7,6 +7,7 @@
 #[path = "../common/mod.rs"]
 mod common;
 
+mod cell_marks;
 mod cli_animate;
 mod cli_mesh;
 mod cli_net;

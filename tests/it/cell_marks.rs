@@ -1,0 +1,194 @@
+//! Cells the user marked (hidden, highlighted, or picked: its card shows it gold) in the
+//! default translucent style: the shown mesh's marks draw it cell by cell, whatever the
+//! style, and the vertex dots stay, but for those that only hidden cells hold.
+
+use crate::common;
+
+use glam::{Vec2, Vec4};
+use hyperarc::math::{Plane, Rot4};
+use hyperarc::mesh::{self, Mesh4};
+use hyperarc::scene::Scene;
+use hyperarc::scene::pick::{self, Element};
+
+const W: u32 = 320;
+const H: u32 = 240;
+
+/// The tesseract's cell whose centre is `c` (an axis vector, ±1).
+fn cell_at(m: &Mesh4, c: Vec4) -> u32 {
+    (0..m.cells().len())
+        .find(|&i| pick::centre(m, Element::Cell(i)).is_ok_and(|p| (p - c).length() < 1e-5))
+        .and_then(|i| u32::try_from(i).ok())
+        .unwrap_or_else(|| panic!("a cell centred at {c}"))
+}
+
+/// The four cells that meet at the vertex (1, 1, 1, 1): x = 1, y = 1, z = 1 and w = 1.
+fn cells_at_the_far_corner(m: &Mesh4) -> Vec<u32> {
+    [Vec4::X, Vec4::Y, Vec4::Z, Vec4::W]
+        .map(|c| cell_at(m, c))
+        .to_vec()
+}
+
+#[test]
+fn a_dot_is_left_out_only_when_every_cell_holding_it_is_hidden() {
+    let m = mesh::tesseract();
+    assert_eq!(mesh::shown_vertices(&m), None, "nothing marked");
+    let one = cell_at(&m, Vec4::X);
+    assert_eq!(
+        mesh::shown_vertices(&m.clone().with_cell_marks(&[], &[one])),
+        None,
+        "highlighting hides nothing"
+    );
+    // Each vertex lies in four cells (one per axis): hiding one leaves every vertex held.
+    assert_eq!(
+        mesh::shown_vertices(&m.clone().with_cell_marks(&[one], &[])),
+        Some(vec![true; 16])
+    );
+    let far = cells_at_the_far_corner(&m);
+    let shown = mesh::shown_vertices(&m.clone().with_cell_marks(&far, &[])).expect("hidden");
+    let gone: Vec<Vec4> = m
+        .vertices()
+        .iter()
+        .zip(&shown)
+        .filter(|(_, s)| !**s)
+        .map(|(v, _)| *v)
+        .collect();
+    assert_eq!(
+        gone,
+        vec![Vec4::ONE],
+        "only the corner the four cells share"
+    );
+    let all: Vec<u32> = (0..8).collect();
+    assert_eq!(
+        mesh::shown_vertices(&m.clone().with_cell_marks(&all, &[])),
+        Some(vec![false; 16])
+    );
+}
+
+fn turned() -> Rot4 {
+    let r = |p, d: f64| Rot4::from_plane_angle(p, d.to_radians()).expect("finite");
+    r(Plane::Xw, 25.0) * r(Plane::Yz, 35.0) * r(Plane::Zw, 15.0)
+}
+
+/// The default scene, framed on `m` as the window frames it.
+fn scene_for(m: &Mesh4, rot: &Rot4) -> Scene {
+    let mut scene = Scene::default();
+    scene.camera.distance = hyperarc::scene::framing::framed_distance(
+        m,
+        rot,
+        &scene.projection,
+        &scene.camera,
+        W as f32 / H as f32,
+    );
+    scene
+}
+
+/// Keeps a picture in the temporary folder, to look at.
+fn save(name: &str, img: &[u8]) {
+    let _ = image::save_buffer(
+        std::env::temp_dir().join(format!("hyperarc-cell-marks-{name}.png")),
+        img,
+        W,
+        H,
+        image::ExtendedColorType::Rgba8,
+    );
+}
+
+/// Pixels that are brighter in red in `after` than in `before` and yellow there (the
+/// highlight mixed into a translucent face is a pale gold: blue well below red).
+fn turned_gold(before: &[u8], after: &[u8]) -> usize {
+    before
+        .chunks(4)
+        .zip(after.chunks(4))
+        .filter(|(b, a)| {
+            a[0] > 180
+                && u16::from(a[0]) > u16::from(b[0]) + 50
+                && u16::from(a[2]) + 40 < u16::from(a[0])
+        })
+        .count()
+}
+
+/// Pixels that differ from the top-left one (the background).
+fn drawn(img: &[u8]) -> usize {
+    let bg = &img[..4];
+    img.chunks(4).filter(|p| p != &bg).count()
+}
+
+#[test]
+fn marked_cells_keep_the_vertex_dots_and_a_picked_cell_shows_gold() {
+    let m = mesh::tesseract();
+    let rot = turned();
+    let mut scene = scene_for(&m, &rot);
+    assert!(
+        scene.style.vertices && scene.style.faces && !scene.style.cells.active(),
+        "the default style draws dots and faces, not cell by cell"
+    );
+    let Some(mut r) = common::gpu::gpu_or_skip("marked_cells_keep_the_vertex_dots")
+        .map(|_| hyperarc::render::HeadlessRender::new(false, &m).expect("renderer"))
+    else {
+        return;
+    };
+    let mut draw = |scene: &Scene, hidden: &[u32], lit: &[u32]| {
+        r.set_mesh(&m.clone().with_cell_marks(hidden, lit))
+            .expect("upload");
+        r.render(&scene.view(), &rot, [W, H]).expect("render")
+    };
+    // The picked cell's gold comes from the shown mesh alone: the style marks nothing.
+    let front = match pick::pick(
+        &m,
+        &rot,
+        &scene.view(),
+        [W, H],
+        1.0,
+        Vec2::new(W as f32 / 2.0, H as f32 / 2.0),
+    ) {
+        Some(Element::Cell(c)) => u32::try_from(c).expect("small"),
+        other => panic!("a cell at the middle: {other:?}"),
+    };
+    assert!(scene.style.marks.hidden.is_empty() && scene.style.marks.highlighted.is_empty());
+    let plain = draw(&scene, &[], &[]);
+    let lit = draw(&scene, &[], &[front]);
+    save("plain", &plain);
+    save("lit", &lit);
+    let yellower = turned_gold(&plain, &lit);
+    assert!(
+        yellower > 1000,
+        "the picked cell is drawn gold: {yellower} pixels turned yellow"
+    );
+
+    // The dots alone: one cell hidden leaves all sixteen; the four cells at (1, 1, 1, 1)
+    // hidden take its dot away, and only it.
+    scene.style.faces = false;
+    scene.style.edges = false;
+    let dots = draw(&scene, &[], &[]);
+    let one_hidden = draw(&scene, &[cell_at(&m, Vec4::X)], &[]);
+    let far_hidden = draw(&scene, &cells_at_the_far_corner(&m), &[]);
+    for (name, img) in [
+        ("lit", &lit),
+        ("one-hidden", &one_hidden),
+        ("far-hidden", &far_hidden),
+    ] {
+        let _ = image::save_buffer(
+            std::env::temp_dir().join(format!("hyperarc-cell-marks-{name}.png")),
+            img,
+            W,
+            H,
+            image::ExtendedColorType::Rgba8,
+        );
+    }
+    assert!(
+        drawn(&dots) > 16 * 20,
+        "the dots are drawn: {}",
+        drawn(&dots)
+    );
+    assert_eq!(
+        common::golden::differing_pixels(&dots, &one_hidden),
+        0,
+        "one hidden cell keeps every dot"
+    );
+    let lost = drawn(&dots) - drawn(&far_hidden).min(drawn(&dots));
+    assert!(
+        lost > 10 && lost < drawn(&dots) / 8,
+        "one dot of sixteen gone: {lost} of {} pixels",
+        drawn(&dots)
+    );
+}
