@@ -61,6 +61,7 @@ impl ViewerApp {
         let path = std::path::PathBuf::from(self.state.scene_path.trim());
         match action {
             PanelAction::SliderEdit => self.controls.history.record(UndoStep::Pose(pose_before)),
+            PanelAction::Refused(why) => self.messages.say(Message::error(why)),
             PanelAction::LoadMesh => {
                 self.open.forced_reading = None;
                 self.state.mesh = crate::files::source_of(self.edits.mesh.trim());
@@ -89,8 +90,12 @@ impl ViewerApp {
                     self.state.set_orientation(r);
                     self.edits.error.clear();
                 }
-                // The orientation stays as it was.
-                Err(e) => self.edits.error = e.to_string(),
+                // The orientation stays as it was; the status bar says why, as the panel.
+                Err(e) => {
+                    self.edits.error = e.to_string();
+                    self.messages
+                        .say(Message::error(format!("p and q not applied: {e}")));
+                }
             },
             PanelAction::AddBookmark => {
                 let name = self.edits.bookmark_name.trim();

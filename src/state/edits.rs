@@ -19,6 +19,9 @@ pub struct EditBuffers {
     /// Which nudges are being dragged or typed in (their value is the user's, not the
     /// orientation's).
     pub nudging: [bool; 6],
+    /// What the status bar says of the text typed last in each nudge when it is not an
+    /// angle the nudge takes (said once the field is left; `None`: it was one).
+    pub nudge_refused: [Option<String>; 6],
     /// The library of built-in forms, its filter and the facts made so far.
     pub library: super::LibraryView,
     /// The library was on screen this frame: the app makes a few more facts.

@@ -80,6 +80,32 @@ pub(super) fn rotation_section(
     });
 }
 
+/// The largest angle a plane nudge takes, degrees, either way (a whole turn).
+const NUDGE_MAX_DEG: f64 = 360.0;
+
+/// An angle typed in a plane nudge, degrees: a number from −360 to 360, with or without a
+/// degree sign (spaces and the minus sign U+2212 as egui's own parser takes them); else
+/// why not.
+fn typed_angle(text: &str) -> Result<f64, String> {
+    let t: String = text
+        .chars()
+        .filter(|c| !c.is_whitespace())
+        .map(|c| if c == '−' { '-' } else { c })
+        .collect();
+    let t = t.strip_suffix('°').unwrap_or(&t);
+    match t.parse::<f64>() {
+        Ok(v) if v.is_finite() && v.abs() <= NUDGE_MAX_DEG => Ok(v),
+        Ok(_) => Err(format!(
+            "{} is outside −{NUDGE_MAX_DEG}° to {NUDGE_MAX_DEG}°; nothing turned.",
+            text.trim()
+        )),
+        Err(_) => Err(format!(
+            "\"{}\" is not an angle (degrees, −{NUDGE_MAX_DEG} to {NUDGE_MAX_DEG}); nothing turned.",
+            text.trim()
+        )),
+    }
+}
+
 /// One plane's nudge: at rest it shows the orientation's angle in its plane (the turn
 /// there since Home, so a 64° xw drag reads 64° in xw); dragged or typed, it turns the
 /// object by each change, and it takes up the orientation's angle again when let go.
@@ -107,12 +133,21 @@ fn plane_nudge(
         *value = rest;
     }
     let before = *value;
+    // What the parser made of the text this frame: `Some(None)` an angle, `Some(Some(why))`
+    // refused (egui then keeps the value: without this the field took 1e308, clamped it to
+    // 360 and turned the object a whole turn, saying nothing).
+    let parsed = std::cell::Cell::new(None);
     let r = ui
         .add_sized(
             [64.0, ui.spacing().interact_size.y],
             egui::DragValue::new(value)
                 .speed(NUDGE_DEG_PER_PX)
-                .range(-360.0..=360.0)
+                .range(-NUDGE_MAX_DEG..=NUDGE_MAX_DEG)
+                .custom_parser(|text| {
+                    let got = typed_angle(text);
+                    parsed.set(Some(got.as_ref().err().map(|why| format!("{name}: {why}"))));
+                    got.ok()
+                })
                 .fixed_decimals(1)
                 .suffix("°"),
         )
@@ -124,6 +159,14 @@ fn plane_nudge(
              Keys {back_key} (−) and {on_key} (+)"
         ));
     let dragged_or_typed = *value - before;
+    if let Some(refused) = parsed.take() {
+        edits.nudge_refused[i] = refused;
+    }
+    if r.lost_focus()
+        && let Some(why) = edits.nudge_refused[i].take()
+    {
+        *action = Some(PanelAction::Refused(why));
+    }
     edits.nudging[i] = r.dragged() || r.has_focus();
     if ui
         .button("+")

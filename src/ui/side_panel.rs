@@ -43,6 +43,8 @@ pub enum PanelAction {
     ViewFrom(&'static str),
     /// Unfold the net flat (true) or fold it back (false), animated.
     NetUnfold(bool),
+    /// A typed value was refused: what the status bar says (nothing changed).
+    Refused(String),
 }
 
 /// What the panel shows of the open mesh.

@@ -402,7 +402,16 @@ fn typed_p_q_apply_and_invalid_entries_change_nothing() {
         before,
         "a refused entry changes nothing"
     );
-    h.get_by_label_contains("zero");
+    assert!(
+        h.query_all_by_label_contains("zero").count() >= 2,
+        "the panel says why, and the status bar"
+    );
+    assert!(
+        h.state().status().starts_with("p and q not applied: ")
+            && h.state().status().contains("zero"),
+        "the status bar says why: {}",
+        h.state().status()
+    );
     // A valid, unnormalised entry is normalised and applied: (2,0,0,2)/|.| = 90° isoclinic.
     h.get_by_label("p").focus();
     h.key_press_modifiers(Modifiers::COMMAND, egui::Key::A);
@@ -1289,4 +1298,49 @@ fn a_press_is_no_motion_until_it_turns_something() {
     button(&h, to, PointerButton::Primary, false, Modifiers::NONE);
     h.run();
     assert!(!turning(&h), "released");
+}
+
+/// Types `text` into plane `plane`'s nudge and presses Enter.
+fn type_in_nudge(h: &mut Harness<'_, ViewerApp>, plane: &str, text: &str) {
+    h.get_by_role_and_label(egui::accesskit::Role::SpinButton, plane)
+        .click();
+    h.run();
+    h.event(Event::Text(text.to_owned()));
+    h.run();
+    h.key_press(egui::Key::Enter);
+    h.run();
+}
+
+#[test]
+fn an_angle_typed_in_a_nudge_turns_and_one_out_of_range_is_refused_in_the_status_bar() {
+    let Some(mut h) = harness("an_angle_typed_in_a_nudge_turns") else {
+        return;
+    };
+    let start = orientation(&h);
+    for (typed, says) in [
+        (
+            "1e308",
+            "xw: 1e308 is outside −360° to 360°; nothing turned.",
+        ),
+        ("400", "xw: 400 is outside −360° to 360°; nothing turned."),
+        (
+            "abc",
+            "xw: \"abc\" is not an angle (degrees, −360 to 360); nothing turned.",
+        ),
+    ] {
+        type_in_nudge(&mut h, "xw", typed);
+        assert_eq!(h.state().status(), says, "typed {typed}");
+        assert!(
+            orientation(&h).approx_eq(&start, 1e-12),
+            "typed {typed}: nothing turned"
+        );
+    }
+    type_in_nudge(&mut h, "xw", "30");
+    let turned =
+        hyperarc::math::Rot4::from_plane_angle(Plane::Xw, 30f64.to_radians()).expect("finite");
+    assert!(
+        orientation(&h).approx_eq(&(turned * start), 1e-9),
+        "30 typed turns 30° in xw: {:?}",
+        orientation(&h)
+    );
 }
