@@ -201,10 +201,15 @@ impl FileBrowser {
         }
         if response.lost_focus() && ui.input(|i| i.key_pressed(egui::Key::Enter)) {
             let p = PathBuf::from(self.typed.trim());
+            if p.is_file() && self.purpose == Purpose::Open {
+                *picked = Some(Picked::File(p));
+                return;
+            }
+            // The browser stays open: so does the box's hold on the keyboard, or the next
+            // keys typed would turn the object, play, or delete keys behind it.
+            response.request_focus();
             if p.is_dir() {
                 *go_to = Some(p);
-            } else if p.is_file() && self.purpose == Purpose::Open {
-                *picked = Some(Picked::File(p));
             } else {
                 self.error = format!("no such folder: {}", p.display());
                 if self.purpose == Purpose::Open {

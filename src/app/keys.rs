@@ -80,11 +80,17 @@ impl ViewerApp {
         if ctx.memory(|m| m.focused().is_some()) {
             return;
         }
+        // A dialog in front (the file browser, the export dialog) takes no shortcut but
+        // its own: a key meant for its fields must not turn, play or delete behind it.
+        let dialog = self.browser.open || self.exporter.dialog_open();
         let events = ctx.input(|i| i.events.clone());
         for event in &events {
             let Some(binding) = binding_for(event) else {
                 continue;
             };
+            if dialog && !matches!(binding.action, Action::CloseDialogs | Action::Quit) {
+                continue;
+            }
             let shift = matches!(event, egui::Event::Key { modifiers, .. } if modifiers.shift);
             if binding.action == Action::TogglePanels {
                 // Tab is ours while nothing has the keyboard: egui would otherwise move

@@ -498,3 +498,70 @@ fn the_library_finds_by_english_words_and_says_when_nothing_matches() {
     h.run();
     h.get_by_label_contains("No forms match");
 }
+
+#[test]
+fn keys_typed_in_the_browser_stay_there_and_turn_nothing_behind_it() {
+    let Some(mut h) = harness("keys_typed_in_the_browser_stay_there") else {
+        return;
+    };
+    let turned = |h: &Harness<'_, ViewerApp>| {
+        h.state().state().orientation() != hyperarc::math::Rot4::IDENTITY
+    };
+    h.key_press_modifiers(egui::Modifiers::COMMAND, egui::Key::O);
+    h.run();
+    let cwd = browser_start();
+    let at = h
+        .get_all_by_role(egui::accesskit::Role::TextInput)
+        .find(|n| n.value().as_deref() == Some(cwd.as_str()))
+        .map(|n| n.rect().center())
+        .expect("the path box");
+    h.hover_at(at);
+    for pressed in [true, false] {
+        h.event(egui::Event::PointerButton {
+            pos: at,
+            button: egui::PointerButton::Primary,
+            pressed,
+            modifiers: egui::Modifiers::NONE,
+        });
+        h.run();
+    }
+    h.key_press_modifiers(egui::Modifiers::COMMAND, egui::Key::A);
+    h.run();
+    let missing = "/no-such-hyperarc-folder/x.4off";
+    h.event(egui::Event::Text(missing.into()));
+    h.key_press(egui::Key::Enter);
+    h.run();
+    h.get_by_label_contains("no such file or folder");
+    // The box keeps the keyboard: the next key is text in it, not a turn (E turns xy).
+    h.event(egui::Event::Key {
+        key: egui::Key::E,
+        physical_key: None,
+        pressed: true,
+        repeat: false,
+        modifiers: egui::Modifiers::NONE,
+    });
+    h.event(egui::Event::Text("e".into()));
+    h.run();
+    assert!(!turned(&h), "E typed in the path box turned the object");
+    let typed = format!("{missing}e");
+    assert!(
+        h.get_all_by_role(egui::accesskit::Role::TextInput)
+            .any(|n| n.value().as_deref() == Some(typed.as_str())),
+        "the e went into the path box"
+    );
+    // Nothing focused, the browser still open: a shortcut acts on nothing behind it.
+    h.ctx.memory_mut(|m| m.stop_text_input());
+    h.run();
+    h.key_press(egui::Key::E);
+    h.run();
+    assert!(!turned(&h), "E turned the object behind the open browser");
+    h.key_press(egui::Key::Escape);
+    h.run();
+    assert!(
+        h.query_by_label("Open a mesh or scene").is_none(),
+        "Esc closes it"
+    );
+    h.key_press(egui::Key::E);
+    h.run();
+    assert!(turned(&h), "with the browser closed E turns");
+}
