@@ -145,11 +145,17 @@ impl ViewerApp {
             } else {
                 self.controls.status.clone()
             };
-            ui.label(first);
+            // At most 40 % of the bar: a long name (a typed equation) leaves room for the
+            // message after it.
+            let room = ui.available_width() * 0.4;
+            ui.scope(|ui| {
+                ui.set_max_width(room);
+                ui.add(egui::Label::new(first).truncate());
+            });
             // What the user's last action did (opened, saved, refused), where they look.
             if !self.messages.status().is_empty() {
                 ui.separator();
-                crate::ui::message_label(ui, self.messages.status());
+                crate::ui::status_message(ui, self.messages.status());
             }
             if !self.controls.said.is_empty() {
                 ui.separator();

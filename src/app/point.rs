@@ -112,6 +112,10 @@ impl ViewerApp {
             self.pointing.picked = Some((e, facts));
             return;
         }
+        // The card follows: left on the element picked before, its buttons acted on that.
+        if self.pointing.picked.is_some() {
+            self.pointing.picked = Some((e, facts));
+        }
         self.bring_to_eye(e);
     }
 

@@ -30,10 +30,21 @@ fn mark(ui: &mut egui::Ui, level: Level) {
 /// A message marked and coloured by its level: errors in the theme's error colour,
 /// warnings in its warning colour.
 pub fn message_label(ui: &mut egui::Ui, m: &Message) -> egui::Response {
+    marked(ui, m, egui::TextWrapMode::Wrap)
+}
+
+/// [`message_label`] on one line, for the status bar: a message longer than the room
+/// left ends in "…", and the whole of it shows on hover (it was cut at the window's edge).
+pub fn status_message(ui: &mut egui::Ui, m: &Message) -> egui::Response {
+    marked(ui, m, egui::TextWrapMode::Truncate)
+}
+
+fn marked(ui: &mut egui::Ui, m: &Message, wrap: egui::TextWrapMode) -> egui::Response {
     ui.horizontal(|ui| {
         ui.spacing_mut().item_spacing.x = 4.0;
         mark(ui, m.level);
-        ui.label(egui::RichText::new(&m.text).color(color(ui, m.level)))
+        let text = egui::RichText::new(&m.text).color(color(ui, m.level));
+        ui.add(egui::Label::new(text).wrap_mode(wrap))
     })
     .inner
 }

@@ -1344,3 +1344,38 @@ fn an_angle_typed_in_a_nudge_turns_and_one_out_of_range_is_refused_in_the_status
         orientation(&h)
     );
 }
+
+#[test]
+fn ctrl_click_on_another_element_moves_the_open_card_to_it() {
+    let Some(mut h) = harness("ctrl_click_on_another_element_moves_the_open_card") else {
+        return;
+    };
+    let at = view(12.0, 9.0);
+    h.hover_at(at);
+    h.run();
+    click(&mut h, at, Modifiers::NONE);
+    assert!(h.query_all_by_label_contains("a cell of type").count() > 0);
+    // A vertex somewhere in the view, found by hovering.
+    let vertex_at = (-20..=20)
+        .flat_map(|i| (-20..=20).map(move |j| view(8.0 * i as f32, 8.0 * j as f32)))
+        .find(|&p| {
+            h.hover_at(p);
+            h.run();
+            matches!(
+                h.state().hovered(),
+                Some(hyperarc::scene::pick::Element::Vertex(_))
+            )
+        })
+        .expect("a vertex under some point of the view");
+    click(&mut h, vertex_at, Modifiers::COMMAND);
+    assert!(
+        h.state().status().starts_with("Turning vertex "),
+        "{}",
+        h.state().status()
+    );
+    assert!(
+        h.query_by_label_contains("a cell of type").is_none(),
+        "the card no longer describes the cell"
+    );
+    h.get_by_label_contains("on 4 edges");
+}

@@ -565,3 +565,27 @@ fn keys_typed_in_the_browser_stay_there_and_turn_nothing_behind_it() {
     h.run();
     assert!(turned(&h), "with the browser closed E turns");
 }
+
+#[test]
+fn a_long_message_ends_in_the_status_bar_not_past_the_window() {
+    let Some(mut h) = harness("a_long_message_ends_in_the_status_bar") else {
+        return;
+    };
+    let long = std::env::temp_dir()
+        .join("a-folder-whose-name-goes-on-and-on-past-the-edge-of-any-window-a-user-has".repeat(3))
+        .join("missing.4off");
+    drop_file(&mut h, &long);
+    let said = h.state().status().to_owned();
+    assert!(said.starts_with("Not opened"), "{said}");
+    let width = h.ctx.content_rect().width();
+    // The status bar's line: the lowest node that says it (the toast says it too).
+    let line = h
+        .get_all_by_label_contains("Not opened")
+        .max_by(|a, b| a.rect().top().total_cmp(&b.rect().top()))
+        .expect("the status bar says it");
+    assert!(
+        line.rect().right() <= width + 0.5,
+        "the message ends at {} in a window {width} wide",
+        line.rect().right()
+    );
+}
