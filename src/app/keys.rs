@@ -112,6 +112,9 @@ impl ViewerApp {
             Action::Home => {
                 co.home(st);
                 self.framer.requested = true;
+                self.messages.say(crate::state::Message::info(
+                    "Home: back to the starting orientation (Ctrl+Z goes back).",
+                ));
             }
             Action::Frame => self.framer.requested = true,
             Action::Snap => co.snap(st),

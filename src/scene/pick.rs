@@ -153,10 +153,23 @@ fn face_cells(mesh: &Mesh4) -> Vec<Vec<usize>> {
     out
 }
 
+/// A 4-vector as the card shows it, three decimals each, with no "-0.000": a component
+/// that rounds to zero is written 0.000 whatever its sign.
+fn coordinates(v: Vec4) -> String {
+    let c = |x: f32| if x.abs() < 5e-4 { 0.0 } else { x };
+    format!(
+        "({:.3}, {:.3}, {:.3}, {:.3})",
+        c(v.x),
+        c(v.y),
+        c(v.z),
+        c(v.w)
+    )
+}
+
 /// What a sentence says of the element: its kind and index, then its facts.
 pub fn describe(mesh: &Mesh4, e: Element) -> Result<String, PickError> {
     let c = centre(mesh, e)?;
-    let at = format!("({:.3}, {:.3}, {:.3}, {:.3})", c.x, c.y, c.z, c.w);
+    let at = coordinates(c);
     Ok(match e {
         Element::Vertex(i) => {
             let degree = mesh
@@ -202,12 +215,8 @@ pub fn describe(mesh: &Mesh4, e: Element) -> Result<String, PickError> {
             neighbours.sort_unstable();
             neighbours.dedup();
             format!(
-                "cell {i}, a {type_name} ({faces} faces), centre {at}, normal ({:.3}, {:.3}, \
-                 {:.3}, {:.3}), {} neighbours",
-                n.x,
-                n.y,
-                n.z,
-                n.w,
+                "cell {i}, a {type_name} ({faces} faces), centre {at}, normal {}, {} neighbours",
+                coordinates(n),
                 neighbours.len()
             )
         }

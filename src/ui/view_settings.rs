@@ -108,9 +108,10 @@ pub fn style_ui(ui: &mut egui::Ui, style: &mut Style, cell_types: &[String]) {
     } = style;
     if marks.any() {
         ui.horizontal(|ui| {
+            let hidden = marks.hidden.len();
             ui.label(format!(
-                "{} cells hidden, {} highlighted (click a cell to mark it)",
-                marks.hidden.len(),
+                "{hidden} {} hidden, {} highlighted (click a cell to mark it)",
+                if hidden == 1 { "cell" } else { "cells" },
                 marks.highlighted.len()
             ));
             if ui

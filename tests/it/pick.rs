@@ -256,6 +256,16 @@ fn bad_elements_are_refused_with_the_valid_range() {
     let d = pick::describe(&m, Element::Cell(0)).expect("cell 0");
     assert!(d.starts_with("cell 0, a "), "{d}");
     assert!(d.contains("6 faces") && d.contains("6 neighbours"), "{d}");
+    // No "-0.000": the card once wrote the +z cell's normal (-0.000, 0.000, 1.000, 0.000).
+    let all: Vec<String> = (0..8)
+        .map(|i| pick::describe(&m, Element::Cell(i)).expect("a cell"))
+        .collect();
+    assert!(all.iter().all(|d| !d.contains("-0.000")), "{all:#?}");
+    assert!(
+        all.iter().any(|d| d
+            .contains("centre (0.000, 0.000, 1.000, 0.000), normal (0.000, 0.000, 1.000, 0.000)")),
+        "{all:#?}"
+    );
 }
 
 #[test]

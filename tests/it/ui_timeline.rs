@@ -466,3 +466,42 @@ fn a_restart_keeps_the_playhead_with_its_orientation() {
     );
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+#[test]
+fn adding_deleting_and_home_say_what_they_did_in_the_status_bar() {
+    let Some(mut h) = harness("adding_deleting_and_home_say_what_they_did") else {
+        return;
+    };
+    h.key_press(egui::Key::Delete);
+    h.run();
+    assert_eq!(
+        h.state().status(),
+        "Select a key to delete (click its marker)."
+    );
+    h.key_press(egui::Key::K);
+    h.run();
+    assert_eq!(
+        h.state().status(),
+        "Key added at 0.00 s (1 in all; Ctrl+Z takes it back)."
+    );
+    h.key_press(egui::Key::K);
+    h.run();
+    assert_eq!(
+        h.state().status(),
+        "Key added at 1.00 s (2 in all; Ctrl+Z takes it back)."
+    );
+    // The key just added is selected: Delete deletes it.
+    h.key_press(egui::Key::Delete);
+    h.run();
+    assert_eq!(h.state().status(), "1 key deleted (Ctrl+Z brings it back).");
+    assert_eq!(h.state().state().animation.keyframes.len(), 1);
+    h.key_press(egui::Key::E);
+    h.run();
+    h.get_by_label("Home").click();
+    h.run();
+    assert_eq!(
+        h.state().status(),
+        "Home: back to the starting orientation (Ctrl+Z goes back)."
+    );
+    assert_eq!(h.state().state().orientation(), Rot4::IDENTITY);
+}

@@ -107,7 +107,15 @@ impl Timeline {
     /// K: adds a key at the playhead from the current view. When the playhead was at or
     /// past the end, it then moves one second on, ready for the next key.
     pub fn add_key(&mut self, state: &mut ViewerState, controls: &mut Controls) {
+        let (before, t) = (state.animation.keyframes.len(), self.view.playhead);
         self.add_key_of(state, controls, None);
+        // Said here, not for a key recorded from a turn: its turn says what it does.
+        if state.animation.keyframes.len() > before {
+            self.tell(crate::state::Message::info(format!(
+                "Key added at {t:.2} s ({} in all; Ctrl+Z takes it back).",
+                state.animation.keyframes.len()
+            )));
+        }
     }
 
     /// [`Self::add_key`] of the view turned to `orientation` (where a glide will arrive),
@@ -155,7 +163,7 @@ impl Timeline {
         }
         let view = Self::key_from_view(state, 0.0);
         let sel = self.view.selected.clone();
-        self.edit(state, controls, |a, _| {
+        let ok = self.edit(state, controls, |a, _| {
             for &i in &sel {
                 if let Some(k) = a.keyframes.get_mut(i) {
                     k.orientation = view.orientation;
@@ -164,12 +172,24 @@ impl Timeline {
                 }
             }
         });
+        if ok {
+            self.tell(crate::state::Message::info(format!(
+                "{} replaced by the view (Ctrl+Z takes it back).",
+                keys(sel.len())
+            )));
+        }
     }
 
     /// Deletes the selected keys.
     pub fn delete_selected(&mut self, state: &mut ViewerState, controls: &mut Controls) {
         let sel = self.view.selected.clone();
-        self.edit(state, controls, |a, s| {
+        if sel.is_empty() {
+            self.tell(crate::state::Message::warning(
+                "Select a key to delete (click its marker).",
+            ));
+            return;
+        }
+        let ok = self.edit(state, controls, |a, s| {
             for &i in sel.iter().rev() {
                 if i < a.keyframes.len() {
                     a.keyframes.remove(i);
@@ -177,6 +197,13 @@ impl Timeline {
             }
             s.clear();
         });
+        if ok {
+            self.tell(crate::state::Message::info(format!(
+                "{} deleted (Ctrl+Z brings {} back).",
+                keys(sel.len()),
+                if sel.len() == 1 { "it" } else { "them" }
+            )));
+        }
     }
 
     /// Copies the selected keys.
@@ -290,4 +317,9 @@ impl Timeline {
     ) {
         self.edit(state, controls, |a, _| a.interpolation = m);
     }
+}
+
+/// "1 key", "3 keys".
+fn keys(n: usize) -> String {
+    format!("{n} {}", if n == 1 { "key" } else { "keys" })
 }
