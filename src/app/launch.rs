@@ -4,13 +4,18 @@
 
 use super::{ViewerApp, WINDOW_MSAA, WindowBenchReport, frame_stats, window_bench};
 
+/// The smallest window the viewer asks the window manager for, logical pixels.
+const MIN_WINDOW: [f32; 2] = [560.0, 400.0];
+
 /// The window's options at `size` logical pixels.
 fn native_options(size: [f32; 2]) -> eframe::NativeOptions {
     eframe::NativeOptions {
         viewport: egui::ViewportBuilder::default()
             .with_title("Hyperarc")
             .with_inner_size(size)
-            .with_min_inner_size([1.0, 1.0]),
+            // Below this the toolbar wraps over the view and the panels overlap; a window
+            // asked smaller (the benchmark's) is let be.
+            .with_min_inner_size([size[0].min(MIN_WINDOW[0]), size[1].min(MIN_WINDOW[1])]),
         // egui's own pass needs neither: the 3D view has its own MSAA and depth.
         multisampling: 1,
         depth_buffer: 0,

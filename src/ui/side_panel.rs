@@ -265,6 +265,9 @@ fn mesh_field(ui: &mut egui::Ui, text: &mut String, open: &str, action: &mut Opt
     }
 }
 
+/// The mesh box's width, points.
+const MESH_BOX_WIDTH: f32 = 180.0;
+
 fn mesh_section(
     ui: &mut egui::Ui,
     state: &mut ViewerState,
@@ -272,16 +275,29 @@ fn mesh_section(
     file: &mut MeshFileView,
     action: &mut Option<PanelAction>,
 ) {
-    egui::ComboBox::from_label("mesh")
-        .selected_text(state.mesh.to_string())
-        .show_ui(ui, |ui| {
-            for name in crate::mesh::builtin_names() {
-                let source = crate::scene::MeshSource::Builtin(name.to_owned());
-                ui.selectable_value(&mut state.mesh, source, name);
-            }
-        })
-        .response
-        .on_hover_text("The built-in polytopes and shapes; or type any diagram below");
+    // One line, cut with an ellipsis at a fixed width: a typed equation's whole formula
+    // squeezed the label into a column of letters and widened the panel.
+    ui.horizontal(|ui| {
+        let combo = ui.scope(|ui| {
+            ui.set_max_width(MESH_BOX_WIDTH);
+            egui::ComboBox::from_id_salt("mesh box")
+                .selected_text(state.mesh.to_string())
+                .width(MESH_BOX_WIDTH)
+                .truncate()
+                .show_ui(ui, |ui| {
+                    for name in crate::mesh::builtin_names() {
+                        let source = crate::scene::MeshSource::Builtin(name.to_owned());
+                        ui.selectable_value(&mut state.mesh, source, name);
+                    }
+                })
+                .response
+        });
+        let label = ui.label("mesh");
+        combo
+            .inner
+            .labelled_by(label.id)
+            .on_hover_text("The built-in polytopes and shapes; or type any diagram below");
+    });
     mesh_field(ui, &mut edits.mesh, &state.mesh.to_string(), action);
     if let Some(name) = super::library::library_ui(ui, &mut edits.library, &mut edits.library_shown)
     {

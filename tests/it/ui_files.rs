@@ -589,3 +589,47 @@ fn a_long_message_ends_in_the_status_bar_not_past_the_window() {
         line.rect().right()
     );
 }
+
+#[test]
+fn a_long_mesh_name_is_cut_in_the_mesh_box_and_leaves_its_label_alone() {
+    let Some(mut h) = harness("a_long_mesh_name_is_cut_in_the_mesh_box") else {
+        return;
+    };
+    let dir = std::env::temp_dir().join(format!("hyperarc-long-name-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("dir");
+    let file = dir.join(format!(
+        "{}.skel",
+        "a-triangle-with-a-very-long-name-".repeat(4)
+    ));
+    std::fs::write(&file, "SKEL\n3 1\n0 0 0\n1 0 0\n0 1 0\n4 0 1 2 0\n").expect("skel");
+    let label = |h: &Harness<'_, ViewerApp>| {
+        h.get_all_by_value("mesh")
+            .chain(h.get_all_by_label("mesh"))
+            .find(|n| n.accesskit_node().role() != egui::accesskit::Role::ComboBox)
+            .map(|n| n.rect())
+            .expect("the mesh box's label")
+    };
+    let before = label(&h);
+    drop_file(&mut h, &file);
+    assert!(
+        h.state().status().starts_with("Opened"),
+        "{}",
+        h.state().status()
+    );
+    let after = label(&h);
+    assert!(
+        (after.width() - before.width()).abs() < 1.0
+            && (after.height() - before.height()).abs() < 1.0,
+        "the label keeps its size: {before:?} then {after:?}"
+    );
+    let combo = h
+        .get_all_by_role(egui::accesskit::Role::ComboBox)
+        .map(|n| n.rect())
+        .next()
+        .expect("the mesh box");
+    assert!(
+        combo.width() < 200.0 && combo.height() < 40.0,
+        "one short line: {combo:?}"
+    );
+    let _ = std::fs::remove_dir_all(&dir);
+}

@@ -70,6 +70,9 @@ fn a_mesh_without_cells_has_no_net() {
     h.state_mut().open_target("clifford-torus:8,8");
     h.run();
     assert!(!h.state().state().view.net.shown, "turned off");
+    let said = h.state().status_message();
+    assert_eq!(said.level, hyperarc::state::Level::Warning, "{said:?}");
+    assert!(said.text.ends_with("Show the net is off."), "{said:?}");
     common::ui::open_section(&mut h, "Net");
     h.get_by_label("This mesh has no cells, so it has no net.");
 }

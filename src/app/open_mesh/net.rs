@@ -60,7 +60,13 @@ impl OpenMesh {
             Err(e) => {
                 settings.shown = false;
                 self.net_view.shown = false;
-                crate::state::Message::error(format!("No net: {e}."))
+                // A surface opened with the net still on from a polychoron is no error of
+                // the user's: a warning in the status bar, no toast over the view.
+                if matches!(e, crate::mesh::net::NetError::NoCells(_)) {
+                    crate::state::Message::warning(format!("No net: {e}. Show the net is off."))
+                } else {
+                    crate::state::Message::error(format!("No net: {e}."))
+                }
             }
         };
         self.net = Some(NetCache {
