@@ -9,6 +9,7 @@ mod export_dialog;
 mod legend;
 mod library;
 mod mesh_file;
+mod mesh_section;
 mod messages;
 mod net_panel;
 mod readout;
