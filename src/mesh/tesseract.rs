@@ -59,8 +59,11 @@ pub fn tesseract() -> Mesh4 {
         edges: vec![0; edges.len()],
         vertices: vec![0; vertices.len()],
     };
+    // One type, named as the Wythoff forms name theirs, so its cards say "a cube".
+    let types = vec![0; cells.len()];
     Mesh4::new("tesseract", vertices, edges, faces, cells)
         .and_then(|m| m.with_orbits(orbits))
+        .and_then(|m| m.with_cell_types(types, vec!["cube".to_owned()]))
         .unwrap_or_else(|e| unreachable!("tesseract: {e}"))
 }
 

@@ -254,7 +254,7 @@ fn bad_elements_are_refused_with_the_valid_range() {
     );
     assert!(pick::describe(&m, Element::Edge(32)).is_err());
     let d = pick::describe(&m, Element::Cell(0)).expect("cell 0");
-    assert!(d.starts_with("cell 0, a "), "{d}");
+    assert!(d.starts_with("cell 0, a cube (6 faces)"), "{d}");
     assert!(d.contains("6 faces") && d.contains("6 neighbours"), "{d}");
     // No "-0.000": the card once wrote the +z cell's normal (-0.000, 0.000, 1.000, 0.000).
     let all: Vec<String> = (0..8)

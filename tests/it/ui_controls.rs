@@ -1354,7 +1354,7 @@ fn ctrl_click_on_another_element_moves_the_open_card_to_it() {
     h.hover_at(at);
     h.run();
     click(&mut h, at, Modifiers::NONE);
-    assert!(h.query_all_by_label_contains("a cell of type").count() > 0);
+    assert!(h.query_all_by_label_contains("a cube (6 faces)").count() > 0);
     // A vertex somewhere in the view, found by hovering.
     let vertex_at = (-20..=20)
         .flat_map(|i| (-20..=20).map(move |j| view(8.0 * i as f32, 8.0 * j as f32)))
@@ -1374,7 +1374,7 @@ fn ctrl_click_on_another_element_moves_the_open_card_to_it() {
         h.state().status()
     );
     assert!(
-        h.query_by_label_contains("a cell of type").is_none(),
+        h.query_by_label_contains("a cube (6 faces)").is_none(),
         "the card no longer describes the cell"
     );
     h.get_by_label_contains("on 4 edges");
