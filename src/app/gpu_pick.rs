@@ -256,10 +256,9 @@ impl super::ViewerApp {
         let style = &self.state.view.style;
         let layers = crate::render::Layers::from_style(style);
         let mesh = self.open.shown();
-        // As the picture: cell by cell for the style, or for cells the user marked.
-        let by_cell = (layers.solid || layers.cells || crate::mesh::any_cell_marked(mesh))
-            && layers.faces
-            && !mesh.cells().is_empty();
+        // As the picture: cell by cell where the style draws so (the plain faces leave out
+        // the hidden cells' own).
+        let by_cell = (layers.solid || layers.cells) && layers.faces && !mesh.cells().is_empty();
         let (kind, twin) = if by_cell {
             let cell = match picked {
                 Some(Element::Cell(c)) => Some(c),

@@ -40,6 +40,8 @@ struct CullCell {
     type_bit: u32,
     /// Hidden by hand (its record's `info.z`).
     hidden: bool,
+    /// Highlighted by hand (its record's `info.w`).
+    highlighted: bool,
 }
 
 /// The cells of an uploaded mesh, in upload order, with where each one's triangles and
@@ -77,15 +79,12 @@ impl DrawRuns {
 }
 
 impl CellRuns {
-    /// Appends the next cell: its centroid and normal (model4), type, whether it is hidden
-    /// by hand, and how many triangles and edges it added to the buffers.
-    pub(crate) fn push(
-        &mut self,
-        frame: (Vec4, Vec4),
-        cell_type: u32,
-        hidden: bool,
-        counts: [u32; 2],
-    ) {
+    /// Appends the next cell: its centroid and normal (model4), type, its marks by hand
+    /// ([`crate::mesh::CELL_HIDDEN`], [`crate::mesh::CELL_HIGHLIGHTED`]), and how many
+    /// triangles and edges it added to the buffers.
+    pub(crate) fn push(&mut self, frame: (Vec4, Vec4), cell_type: u32, mark: u8, counts: [u32; 2]) {
+        let hidden = mark & crate::mesh::CELL_HIDDEN != 0;
+        let highlighted = mark & crate::mesh::CELL_HIGHLIGHTED != 0 && !hidden;
         let (centre, normal) = frame;
         if self.cells.is_empty() {
             self.triangle_starts.push(0);
@@ -101,8 +100,24 @@ impl CellRuns {
             normal,
             type_bit: 1u32 << cell_type.min(31),
             hidden,
+            highlighted,
         });
         self.any_hidden |= hidden;
+    }
+
+    /// The runs of the highlighted cells (not hidden), whatever the frame.
+    #[must_use]
+    pub fn highlighted(&self) -> DrawRuns {
+        let drawn: Vec<bool> = self.cells.iter().map(|c| c.highlighted).collect();
+        if !drawn.contains(&true) {
+            return DrawRuns::default();
+        }
+        // Joined only where they touch: a cell between two highlighted ones must not be
+        // drawn again (a gap of culled cells costs nothing to draw, this would show).
+        DrawRuns {
+            triangles: joined_across(&self.triangle_starts, &drawn, 0),
+            edges: joined_across(&self.edge_starts, &drawn, 0),
+        }
     }
 
     /// The runs `frame` draws: every cell but those its shader certainly hides, in
@@ -211,9 +226,9 @@ mod tests {
     /// Two cells along ±w (normals ±w), then one along +x, 10 triangles and 4 edges each.
     fn three_cells() -> CellRuns {
         let mut runs = CellRuns::default();
-        runs.push((Vec4::W * 0.5, Vec4::W), 0, false, [10, 4]);
-        runs.push((-Vec4::W * 0.5, -Vec4::W), 1, false, [10, 4]);
-        runs.push((Vec4::X * 0.5, Vec4::X), 2, false, [10, 4]);
+        runs.push((Vec4::W * 0.5, Vec4::W), 0, 0, [10, 4]);
+        runs.push((-Vec4::W * 0.5, -Vec4::W), 1, 0, [10, 4]);
+        runs.push((Vec4::X * 0.5, Vec4::X), 2, 0, [10, 4]);
         runs
     }
 
@@ -272,7 +287,7 @@ mod tests {
                 ..frame(FrameFlags::CULL_BACK)
             };
             let mut one = CellRuns::default();
-            one.push((Vec4::X * 0.5, Vec4::X), 0, false, [3, 1]);
+            one.push((Vec4::X * 0.5, Vec4::X), 0, 0, [3, 1]);
             one.runs(&f).triangles
         };
         assert_eq!(at(cos + 0.5 * MARGIN), vec![0..3]);
@@ -283,7 +298,7 @@ mod tests {
     fn hidden_types_and_hidden_cells_are_left_out() {
         let mut runs = CellRuns::default();
         for t in 0..3 {
-            runs.push((Vec4::W, Vec4::W), t, false, [100, 40]);
+            runs.push((Vec4::W, Vec4::W), t, 0, [100, 40]);
         }
         let f = FrameUniform {
             hidden_types: 0b010,
@@ -292,13 +307,13 @@ mod tests {
         assert_eq!(runs.runs(&f).triangles, vec![0..100, 200..300]);
         assert_eq!(runs.runs(&f).edges, vec![0..40, 80..120]);
         let mut by_hand = CellRuns::default();
-        by_hand.push((Vec4::W, Vec4::W), 0, true, [100, 40]);
-        by_hand.push((Vec4::W, Vec4::W), 0, false, [100, 40]);
+        by_hand.push((Vec4::W, Vec4::W), 0, crate::mesh::CELL_HIDDEN, [100, 40]);
+        by_hand.push((Vec4::W, Vec4::W), 0, 0, [100, 40]);
         assert_eq!(by_hand.runs(&frame(0)).triangles, vec![100..200]);
         assert_eq!(by_hand.runs(&frame(0)).edges, vec![40..80]);
         // Types past 31 share bit 31, as in the shader.
         let mut big = CellRuns::default();
-        big.push((Vec4::W, Vec4::W), 40, false, [5, 5]);
+        big.push((Vec4::W, Vec4::W), 40, 0, [5, 5]);
         let f = FrameUniform {
             hidden_types: 1 << 31,
             ..frame(0)
@@ -310,9 +325,9 @@ mod tests {
     fn a_gap_of_merge_gap_elements_joins_and_one_more_splits() {
         let with_gap = |gap: u32| {
             let mut runs = CellRuns::default();
-            runs.push((Vec4::W, Vec4::W), 0, false, [50, 1]);
-            runs.push((Vec4::W, Vec4::W), 1, false, [gap, 1]);
-            runs.push((Vec4::W, Vec4::W), 0, false, [50, 1]);
+            runs.push((Vec4::W, Vec4::W), 0, 0, [50, 1]);
+            runs.push((Vec4::W, Vec4::W), 1, 0, [gap, 1]);
+            runs.push((Vec4::W, Vec4::W), 0, 0, [50, 1]);
             let f = FrameUniform {
                 hidden_types: 0b10,
                 ..frame(0)
@@ -339,8 +354,8 @@ mod tests {
             ..frame(FrameFlags::CULL_BACK)
         };
         let mut runs = CellRuns::default();
-        runs.push((Vec4::W * 0.5, Vec4::W), 0, false, [100, 40]);
-        runs.push((Vec4::X * 0.5, Vec4::X), 0, false, [100, 40]);
+        runs.push((Vec4::W * 0.5, Vec4::W), 0, 0, [100, 40]);
+        runs.push((Vec4::X * 0.5, Vec4::X), 0, 0, [100, 40]);
         assert_eq!(runs.runs(&f).triangles, vec![100..200]);
         // The opposite turn takes +x to −w (cosine −1) and +w to +x (cosine
         // −0.5/√4.25): both face away, nothing is drawn. A wrong component order or
@@ -370,7 +385,7 @@ mod tests {
         // Every other cell hidden by type, 40 elements each: 5 000 runs at the usual gap.
         let mut runs = CellRuns::default();
         for i in 0..10_000u32 {
-            runs.push((Vec4::W, Vec4::W), i % 2, false, [40, 40]);
+            runs.push((Vec4::W, Vec4::W), i % 2, 0, [40, 40]);
         }
         let f = FrameUniform {
             hidden_types: 0b10,

@@ -3,7 +3,7 @@
 use wgpu::util::DeviceExt;
 
 use super::MeshPlan;
-use super::cell_runs::CellRuns;
+use super::cell_runs::{CellRuns, DrawRuns};
 use super::vertex::{CellEdge, CellTriangle, EdgeVertex, FaceTriangle, PointVertex};
 use crate::mesh::Mesh4;
 
@@ -42,9 +42,9 @@ pub struct GpuMesh {
     pub bytes: u64,
     /// The cell layers were left out: they do not fit the device's buffers.
     pub cells_dropped: bool,
-    /// Some cell is hidden or highlighted by the user (or picked): its faces and edges
-    /// are drawn cell by cell, whatever the style.
-    pub(crate) marked: bool,
+    /// The runs of the cells highlighted by the user (or picked): drawn again in gold over
+    /// the plain layers where the style does not draw cell by cell.
+    pub(crate) highlights: DrawRuns,
 }
 
 impl GpuMesh {
@@ -60,11 +60,23 @@ impl GpuMesh {
     #[must_use]
     pub fn upload(device: &wgpu::Device, key: u64, mesh: &Mesh4, plan: MeshPlan) -> Self {
         let vs = mesh.vertices();
+        // The plain faces, edges and dots that only hidden cells hold are left out (the
+        // cells' own layers hide them in the shader; the plain ones are drawn once each).
+        let shown = plan
+            .cells
+            .then(|| crate::mesh::shown_elements(mesh))
+            .flatten();
+        let kept = |list: fn(&crate::mesh::ShownElements) -> &Vec<bool>, i: usize| {
+            shown
+                .as_ref()
+                .is_none_or(|s| list(s).get(i) != Some(&false))
+        };
         // Edges: both ends and the edge's colour from the file (alpha 0: none).
         let edge_data: Vec<EdgeVertex> = mesh
             .edges()
             .iter()
             .enumerate()
+            .filter(|(i, _)| kept(|s| &s.edges, *i))
             .map(|(i, &[a, b])| EdgeVertex {
                 a4: vs[a as usize].to_array(),
                 b4: vs[b as usize].to_array(),
@@ -80,6 +92,7 @@ impl GpuMesh {
             .faces()
             .iter()
             .enumerate()
+            .filter(|(fi, _)| kept(|s| &s.faces, *fi))
             .flat_map(|(fi, _)| {
                 let [n1, n2] = normals.get(fi).copied().unwrap_or([[0.0; 4]; 2]);
                 mesh.face_triangles(fi)
@@ -96,19 +109,13 @@ impl GpuMesh {
             .collect();
         // The face of each triangle, in upload order: the GPU pick's ids name triangles.
         let triangle_faces: Vec<u32> = (0..mesh.faces().len())
+            .filter(|&f| kept(|s| &s.faces, f))
             .flat_map(|f| std::iter::repeat_n(f as u32, mesh.face_triangles(f).len()))
             .collect();
-        // The dots that only hidden cells hold are left out (the cells' own layers hide
-        // them in the shader; the dots are one layer for the whole mesh).
-        let shown = if plan.cells {
-            crate::mesh::shown_vertices(mesh)
-        } else {
-            None
-        };
         let point_data: Vec<PointVertex> = vs
             .iter()
             .enumerate()
-            .filter(|(i, _)| shown.as_ref().is_none_or(|s| s.get(*i) != Some(&false)))
+            .filter(|(i, _)| kept(|s| &s.vertices, *i))
             .map(|(_, v)| PointVertex { v4: v.to_array() })
             .collect();
         // Cells: each face once per cell it bounds, so each cell can shrink on its own.
@@ -170,7 +177,7 @@ impl GpuMesh {
             cell_runs.push(
                 (centroid, normal),
                 mesh.cell_type(i),
-                mark & crate::mesh::CELL_HIDDEN != 0,
+                mark,
                 [
                     added(cell_tri_data.len(), counts[0]),
                     added(cell_edge_data.len(), counts[1]),
@@ -197,6 +204,7 @@ impl GpuMesh {
             + std::mem::size_of_val(line_data.as_slice())
             + std::mem::size_of_val(cell_tri_data.as_slice())
             + std::mem::size_of_val(cell_edge_data.as_slice())) as u64;
+        let highlights = cell_runs.highlighted();
         let unrolled = Unrolled::upload(
             device,
             &edge_data,
@@ -253,7 +261,7 @@ impl GpuMesh {
             circumradius: mesh.circumradius(),
             on_sphere: mesh.on_sphere(crate::scene::curve::ON_SPHERE_TOLERANCE),
             cells_dropped: !plan.cells && !mesh.cells().is_empty(),
-            marked: plan.cells && crate::mesh::any_cell_marked(mesh),
+            highlights,
         }
     }
 }

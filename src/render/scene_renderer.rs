@@ -28,8 +28,8 @@ pub struct Layers {
     /// Round vertex sprites.
     pub vertices: bool,
     /// The style draws faces and edges cell by cell (shrink, culling, per-type colour and
-    /// hiding by type). A mesh with cells marked by the user is drawn so too, whatever
-    /// the style, but keeps its vertex dots.
+    /// hiding by type). Cells marked by the user need none of it: the plain layers leave
+    /// the hidden ones out, and the highlighted ones are drawn again over them.
     pub cells: bool,
     /// Draw the cells opaque with a depth test (the solid style).
     pub solid: bool,
@@ -453,10 +453,9 @@ impl SceneRenderer {
             Self::paint_solid(pipes, pass, mesh, layers, runs);
             return;
         }
-        let by_cell = (layers.cells || mesh.marked) && mesh.cell_triangle_count > 0;
-        let cell_faces = by_cell;
+        let by_cell = layers.cells && mesh.cell_triangle_count > 0;
         let u = &pipes.unrolled;
-        if layers.faces && cell_faces {
+        if by_cell && layers.faces {
             let passes = [
                 (&pipes.cell_face_attenuate, &u.cell_face_attenuate),
                 (&pipes.cell_face_add, &u.cell_face_add),
@@ -468,18 +467,34 @@ impl SceneRenderer {
         if by_cell && layers.edges {
             Self::draw_cell_edges(pass, mesh, (&pipes.cell_edges, &u.cell_edges), &runs.edges);
         }
+        // Where the style does not draw cell by cell, the cells the user highlighted (or
+        // picked) are drawn again in gold over the plain layers, faces before the edges so
+        // the edges stay on top: the rest keeps its look (the hidden cells' own faces,
+        // edges and dots were left out of the plain buffers).
         let sub = self.subdivision();
-        if layers.faces && mesh.triangle_count > 0 && !cell_faces {
+        let gold = (!by_cell).then_some(&mesh.highlights);
+        if layers.faces && mesh.triangle_count > 0 && !by_cell {
             Self::draw_faces(pipes, pass, mesh, sub);
+        }
+        // (No highlight, no draw: a pipeline is built when it is first drawn with.)
+        if let Some(gold) = gold.filter(|g| layers.faces && !g.triangles.is_empty()) {
+            let passes = [
+                (&pipes.cell_face_attenuate, &u.cell_face_attenuate),
+                (&pipes.cell_face_add, &u.cell_face_add),
+            ];
+            for (instanced, unrolled) in passes {
+                Self::draw_cell_faces(pass, mesh, (instanced, unrolled), &gold.triangles);
+            }
         }
         if layers.edges && mesh.edge_count > 0 && !by_cell {
             Self::draw_edges(pipes, pass, mesh, sub);
         }
+        if let Some(gold) = gold.filter(|g| layers.edges && !g.edges.is_empty()) {
+            Self::draw_cell_edges(pass, mesh, (&pipes.cell_edges, &u.cell_edges), &gold.edges);
+        }
         // Vertices are not per cell: they would not sit on shrunk cells, nor follow the
-        // cells the style culls or hides by type. (Those only hidden cells hold are left
-        // out of the upload.)
-        let style_by_cell = layers.cells && mesh.cell_triangle_count > 0;
-        if layers.vertices && mesh.point_count > 0 && !style_by_cell {
+        // cells the style culls or hides by type.
+        if layers.vertices && mesh.point_count > 0 && !by_cell {
             if let Some(points) = &mesh.unrolled.points {
                 pass.set_pipeline(pipes.unrolled.points.get());
                 pass.set_vertex_buffer(0, points.slice(..));

@@ -357,9 +357,9 @@ pub fn pick(
         .map_or(Some(Element::Face(front)), |c| Some(Element::Cell(c)))
 }
 
-/// The face whose projection covers pixel `at` nearest the camera, of all the mesh's
-/// faces (none hidden): the twin of the GPU's id pass (`render::pick_ids`), which the
-/// tests hold it to. Unlike the pass it ignores the depth window (`w_range`), and it fans
+/// The face whose projection covers pixel `at` nearest the camera, of the mesh's faces
+/// but those only cells hidden by hand hold (as the plain faces are uploaded): the twin of
+/// the GPU's id pass (`render::pick_ids`), which the tests hold it to. Unlike the pass it ignores the depth window (`w_range`), and it fans
 /// each face from its first corner (a star polygon's triangles differ).
 #[must_use]
 pub fn front_face_at(
@@ -369,7 +369,9 @@ pub fn front_face_at(
     size: [u32; 2],
     at: Vec2,
 ) -> Option<usize> {
-    front_face(mesh, &screen_points(mesh, rot, view, size).0, at, &|_| true)
+    let shown = crate::mesh::shown_elements(mesh).map(|s| s.faces);
+    let kept = |f: usize| shown.as_ref().is_none_or(|s| s.get(f) != Some(&false));
+    front_face(mesh, &screen_points(mesh, rot, view, size).0, at, &kept)
 }
 
 /// Each vertex as the picture has it ([`screen_point`]): its pixel and depth, if seen.

@@ -1,6 +1,6 @@
 //! Cells the user marked (hidden, highlighted, or picked: its card shows it gold) in the
-//! default translucent style: the shown mesh's marks draw it cell by cell, whatever the
-//! style, and the vertex dots stay, but for those that only hidden cells hold.
+//! default translucent style: the picture keeps its look, less the faces, edges and vertex
+//! dots that only hidden cells hold, and the highlighted cells drawn again in gold.
 
 use crate::common;
 
@@ -175,6 +175,27 @@ fn marked_cells_keep_the_vertex_dots_and_a_picked_cell_shows_gold() {
             image::ExtendedColorType::Rgba8,
         );
     }
+    // The edges alone: one hidden cell leaves every edge (each lies in three cells) drawn
+    // exactly as before, not once per cell; the four at (1, 1, 1, 1) take the corner's
+    // four edges with them.
+    let mut edges_only = scene.clone();
+    edges_only.style.edges = true;
+    let edges = draw(&edges_only, &[], &[]);
+    let edges_one_hidden = draw(&edges_only, &[cell_at(&m, Vec4::X)], &[]);
+    let edges_far_hidden = draw(&edges_only, &cells_at_the_far_corner(&m), &[]);
+    save("edges-one-hidden", &edges_one_hidden);
+    save("edges-far-hidden", &edges_far_hidden);
+    assert_eq!(
+        common::golden::differing_pixels(&edges, &edges_one_hidden),
+        0,
+        "one hidden cell keeps the look"
+    );
+    assert!(
+        drawn(&edges_far_hidden) < drawn(&edges),
+        "the corner's edges are gone: {} of {} pixels",
+        drawn(&edges_far_hidden),
+        drawn(&edges)
+    );
     assert!(
         drawn(&dots) > 16 * 20,
         "the dots are drawn: {}",
