@@ -5,13 +5,12 @@
 use crate::common;
 
 use glam::{Vec2, Vec4};
-use hyperarc::math::{Plane, Rot4};
 use hyperarc::mesh::{self, Mesh4};
 use hyperarc::scene::Scene;
 use hyperarc::scene::pick::{self, Element};
 
-const W: u32 = 320;
-const H: u32 = 240;
+// The picture's size: the one `pick::framed_scene` frames for.
+use crate::pick::{H, W};
 
 /// The tesseract's cell whose centre is `c` (an axis vector, ±1).
 fn cell_at(m: &Mesh4, c: Vec4) -> u32 {
@@ -64,24 +63,6 @@ fn a_dot_is_left_out_only_when_every_cell_holding_it_is_hidden() {
     );
 }
 
-fn turned() -> Rot4 {
-    let r = |p, d: f64| Rot4::from_plane_angle(p, d.to_radians()).expect("finite");
-    r(Plane::Xw, 25.0) * r(Plane::Yz, 35.0) * r(Plane::Zw, 15.0)
-}
-
-/// The default scene, framed on `m` as the window frames it.
-fn scene_for(m: &Mesh4, rot: &Rot4) -> Scene {
-    let mut scene = Scene::default();
-    scene.camera.distance = hyperarc::scene::framing::framed_distance(
-        m,
-        rot,
-        &scene.projection,
-        &scene.camera,
-        W as f32 / H as f32,
-    );
-    scene
-}
-
 /// Keeps a picture in the temporary folder, to look at.
 fn save(name: &str, img: &[u8]) {
     let _ = image::save_buffer(
@@ -116,8 +97,8 @@ fn drawn(img: &[u8]) -> usize {
 #[test]
 fn marked_cells_keep_the_vertex_dots_and_a_picked_cell_shows_gold() {
     let m = mesh::tesseract();
-    let rot = turned();
-    let mut scene = scene_for(&m, &rot);
+    let rot = crate::pick::generic();
+    let mut scene = crate::pick::framed_scene(&m, &rot);
     assert!(
         scene.style.vertices && scene.style.faces && !scene.style.cells.active(),
         "the default style draws dots and faces, not cell by cell"

@@ -11,16 +11,16 @@ use hyperarc::render::HeadlessRender;
 use hyperarc::scene::Scene;
 use hyperarc::scene::pick::{self, Element};
 
-const W: u32 = 320;
-const H: u32 = 240;
+pub(crate) const W: u32 = 320;
+pub(crate) const H: u32 = 240;
 
-fn generic() -> Rot4 {
+pub(crate) fn generic() -> Rot4 {
     let r = |p, d: f64| Rot4::from_plane_angle(p, d.to_radians()).expect("finite");
     r(Plane::Xw, 25.0) * r(Plane::Yz, 35.0) * r(Plane::Zw, 15.0)
 }
 
 /// A scene framed on `mesh` at `rot`, as the window frames it.
-fn framed_scene(mesh: &Mesh4, rot: &Rot4) -> Scene {
+pub(crate) fn framed_scene(mesh: &Mesh4, rot: &Rot4) -> Scene {
     let mut scene = Scene::default();
     scene.camera.distance = hyperarc::scene::framing::framed_distance(
         mesh,

@@ -32,6 +32,29 @@ fn asset(name: &str) -> PathBuf {
         .join(name)
 }
 
+/// Clicks into the open browser's path box (it shows the folder it starts in) and selects
+/// its text, for what is typed next to replace it.
+fn select_the_path_box(h: &mut Harness<'_, ViewerApp>) {
+    let cwd = browser_start();
+    let at = h
+        .get_all_by_role(egui::accesskit::Role::TextInput)
+        .find(|n| n.value().as_deref() == Some(cwd.as_str()))
+        .map(|n| n.rect().center())
+        .expect("the path box");
+    h.hover_at(at);
+    for pressed in [true, false] {
+        h.event(egui::Event::PointerButton {
+            pos: at,
+            button: egui::PointerButton::Primary,
+            pressed,
+            modifiers: egui::Modifiers::NONE,
+        });
+        h.run();
+    }
+    h.key_press_modifiers(egui::Modifiers::COMMAND, egui::Key::A);
+    h.run();
+}
+
 #[test]
 fn dropping_a_mesh_opens_it_and_a_bad_one_keeps_the_open_mesh() {
     let Some(mut h) = harness("dropping_a_mesh_opens_it_and_a_bad_one_keeps_the_open_mesh") else {
@@ -222,26 +245,7 @@ fn the_browser_goes_by_typed_path_filters_and_finds_meshes_without_extensions() 
     h.key_press_modifiers(egui::Modifiers::COMMAND, egui::Key::O);
     h.run();
     // The path box shows the folder the browser is in: type another and press Enter.
-    let cwd = browser_start();
-    let path_box = |h: &Harness<'_, ViewerApp>| {
-        h.get_all_by_role(egui::accesskit::Role::TextInput)
-            .find(|n| n.value().as_deref() == Some(cwd.as_str()))
-            .map(|n| n.rect().center())
-            .expect("the path box")
-    };
-    let at = path_box(&h);
-    h.hover_at(at);
-    for pressed in [true, false] {
-        h.event(egui::Event::PointerButton {
-            pos: at,
-            button: egui::PointerButton::Primary,
-            pressed,
-            modifiers: egui::Modifiers::NONE,
-        });
-        h.run();
-    }
-    h.key_press_modifiers(egui::Modifiers::COMMAND, egui::Key::A);
-    h.run();
+    select_the_path_box(&mut h);
     h.event(egui::Event::Text(dir.display().to_string()));
     h.key_press(egui::Key::Enter);
     h.run();
@@ -509,24 +513,7 @@ fn keys_typed_in_the_browser_stay_there_and_turn_nothing_behind_it() {
     };
     h.key_press_modifiers(egui::Modifiers::COMMAND, egui::Key::O);
     h.run();
-    let cwd = browser_start();
-    let at = h
-        .get_all_by_role(egui::accesskit::Role::TextInput)
-        .find(|n| n.value().as_deref() == Some(cwd.as_str()))
-        .map(|n| n.rect().center())
-        .expect("the path box");
-    h.hover_at(at);
-    for pressed in [true, false] {
-        h.event(egui::Event::PointerButton {
-            pos: at,
-            button: egui::PointerButton::Primary,
-            pressed,
-            modifiers: egui::Modifiers::NONE,
-        });
-        h.run();
-    }
-    h.key_press_modifiers(egui::Modifiers::COMMAND, egui::Key::A);
-    h.run();
+    select_the_path_box(&mut h);
     let missing = "/no-such-hyperarc-folder/x.4off";
     h.event(egui::Event::Text(missing.into()));
     h.key_press(egui::Key::Enter);
