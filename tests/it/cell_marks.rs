@@ -4,7 +4,7 @@
 
 use crate::common;
 
-use glam::{Vec2, Vec4};
+use glam::Vec4;
 use hyperarc::mesh::{self, Mesh4};
 use hyperarc::scene::Scene;
 use hyperarc::scene::pick::{self, Element};
@@ -114,14 +114,7 @@ fn marked_cells_keep_the_vertex_dots_and_a_picked_cell_shows_gold() {
         r.render(&scene.view(), &rot, [W, H]).expect("render")
     };
     // The picked cell's gold comes from the shown mesh alone: the style marks nothing.
-    let front = match pick::pick(
-        &m,
-        &rot,
-        &scene.view(),
-        [W, H],
-        1.0,
-        Vec2::new(W as f32 / 2.0, H as f32 / 2.0),
-    ) {
+    let front = match crate::pick::at_the_middle(&m, &rot, &scene) {
         Some(Element::Cell(c)) => u32::try_from(c).expect("small"),
         other => panic!("a cell at the middle: {other:?}"),
     };

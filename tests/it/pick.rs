@@ -32,6 +32,18 @@ pub(crate) fn framed_scene(mesh: &Mesh4, rot: &Rot4) -> Scene {
     scene
 }
 
+/// What the pick names at the middle of the `W`×`H` picture of `scene`.
+pub(crate) fn at_the_middle(m: &Mesh4, rot: &Rot4, scene: &Scene) -> Option<Element> {
+    pick::pick(
+        m,
+        rot,
+        &scene.view(),
+        [W, H],
+        1.0,
+        Vec2::new(W as f32 / 2.0, H as f32 / 2.0),
+    )
+}
+
 /// Mesh `name` on the GPU (a loud skip without one), the generic turn, and the scene framed
 /// on it as the window frames it.
 fn on_gpu(test: &str, name: &str) -> Option<(Mesh4, HeadlessRender, Rot4, Scene)> {
@@ -419,14 +431,7 @@ fn hidden_and_highlighted_cells_are_drawn_so_and_saved_in_the_scene() {
     // neighbours' copies of its faces would close it).
     scene.style.cells.shrink = 0.75;
     // The cell the pick names at the picture's middle: the one in front there.
-    let Some(Element::Cell(front)) = pick::pick(
-        &m,
-        &rot,
-        &scene.view(),
-        [W, H],
-        1.0,
-        Vec2::new(W as f32 / 2.0, H as f32 / 2.0),
-    ) else {
+    let Some(Element::Cell(front)) = at_the_middle(&m, &rot, &scene) else {
         panic!("a cell at the middle");
     };
     let Some(mut r) = common::gpu::gpu_or_skip("hidden_and_highlighted_cells")
@@ -466,14 +471,7 @@ fn hidden_and_highlighted_cells_are_drawn_so_and_saved_in_the_scene() {
     );
     // The pick looks past it.
     let marked = m.clone().with_cell_marks(&[c], &[]);
-    let behind = pick::pick(
-        &marked,
-        &rot,
-        &scene.view(),
-        [W, H],
-        1.0,
-        Vec2::new(W as f32 / 2.0, H as f32 / 2.0),
-    );
+    let behind = at_the_middle(&marked, &rot, &scene);
     assert!(
         matches!(behind, Some(Element::Cell(b)) if b != front),
         "{behind:?}"
