@@ -84,12 +84,6 @@ impl Exporter {
         self.settings.open = open;
     }
 
-    /// Whether the dialog is open.
-    #[must_use]
-    pub fn dialog_open(&self) -> bool {
-        self.settings.open
-    }
-
     /// The export dialog, and the running export's progress and result. `scene` makes the
     /// view to export when one starts; `animation` and `mesh` are what it plays.
     pub fn dialog(

@@ -205,13 +205,17 @@ impl FileBrowser {
                 *picked = Some(Picked::File(p));
                 return;
             }
-            // The browser stays open: so does the box's hold on the keyboard, or the next
-            // keys typed would turn the object, play, or delete keys behind it.
+            // The browser stays open: so does the box's hold on the keyboard, so the next
+            // keys typed go on into it (they lost it after Enter before).
             response.request_focus();
             if p.is_dir() {
                 *go_to = Some(p);
             } else {
-                self.error = format!("no such folder: {}", p.display());
+                self.error = if p.is_file() {
+                    format!("not a folder: {}", p.display())
+                } else {
+                    format!("no such folder: {}", p.display())
+                };
                 if self.purpose == Purpose::Open {
                     self.error = format!("no such file or folder: {}", p.display());
                 }

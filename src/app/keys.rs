@@ -80,9 +80,10 @@ impl ViewerApp {
         if ctx.memory(|m| m.focused().is_some()) {
             return;
         }
-        // A dialog in front (the file browser, the export dialog) takes no shortcut but
-        // its own: a key meant for its fields must not turn, play or delete behind it.
-        let dialog = self.browser.open || self.exporter.dialog_open();
+        // The file browser in front takes no shortcut but Esc and Ctrl+Q: a key meant for
+        // its path box or filter must not turn, play or delete behind it. (The export
+        // dialog stays open through a whole export: the view's keys still work then.)
+        let dialog = self.browser.open;
         let events = ctx.input(|i| i.events.clone());
         for event in &events {
             let Some(binding) = binding_for(event) else {
@@ -156,9 +157,14 @@ impl ViewerApp {
         let pose = self.state.pose();
         match action {
             Action::CloseDialogs => {
-                self.controls.help_open = false;
-                self.exporter.show_dialog(false);
-                self.browser.open = false;
+                // The one in front: the browser (it may be the export dialog's, for its
+                // folder), else the others.
+                if self.browser.open {
+                    self.browser.open = false;
+                } else {
+                    self.controls.help_open = false;
+                    self.exporter.show_dialog(false);
+                }
             }
             Action::FullScreen => self.window.toggle_full_screen = true,
             Action::OpenFile => self.act(crate::ui::PanelAction::Browse, pose),

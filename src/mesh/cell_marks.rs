@@ -8,12 +8,6 @@ use std::collections::HashMap;
 
 use super::{CELL_HIDDEN, Mesh4};
 
-/// Whether any cell of `mesh` is marked (hidden or highlighted).
-#[must_use]
-pub fn any_cell_marked(mesh: &Mesh4) -> bool {
-    (0..mesh.cells().len()).any(|i| mesh.cell_mark(i) != 0)
-}
-
 /// Which plain elements are drawn: for each face, edge and vertex of the mesh, false only
 /// when some cell holds it and every cell holding it is hidden.
 #[derive(Clone, Debug, PartialEq, Eq)]
@@ -26,8 +20,8 @@ pub struct ShownElements {
     pub vertices: Vec<bool>,
 }
 
-/// How much a cell holding an element shows it: 0 no cell holds it, 1 only hidden ones, 2
-/// a shown one. An element is drawn unless it is 1.
+/// How a cell shows what it holds: 1 hidden, 2 shown. An element no cell holds stays at 0;
+/// one is drawn unless its level is 1 (only hidden cells hold it).
 fn level(mesh: &Mesh4, cell: usize) -> u8 {
     if mesh.cell_mark(cell) & CELL_HIDDEN != 0 {
         1
@@ -56,10 +50,8 @@ pub fn shown_elements(mesh: &Mesh4) -> Option<ShownElements> {
     let mut vertex_level = vec![0u8; mesh.vertices().len()];
     let mut side_level: HashMap<(u32, u32), u8> = HashMap::new();
     for (f, face) in faces.iter().enumerate() {
-        let l = face_level[f];
-        if l == 0 {
-            continue;
-        }
+        // A drawn face (held by a shown cell, or by none) keeps its corners and sides.
+        let l = if face_level[f] == 1 { 1 } else { 2 };
         for (k, &v) in face.iter().enumerate() {
             if let Some(x) = vertex_level.get_mut(v as usize) {
                 *x = (*x).max(l);

@@ -30,7 +30,7 @@ mod tesseract;
 mod wythoff;
 
 pub use alternation::{Alternation, check as check_alternation};
-pub use cell_marks::{ShownElements, any_cell_marked, shown_elements, shown_vertices};
+pub use cell_marks::{ShownElements, shown_elements, shown_vertices};
 pub use cell_shape::{CellShape, Promise, promised as promised_cell_shape};
 pub use coxeter::Diagram;
 pub use export::{ExportError, MeshFormat, write_nskel4};

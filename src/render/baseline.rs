@@ -55,9 +55,9 @@ impl BaselineRenderer {
         let Some(mesh) = renderer.mesh() else { return };
         renderer.bind_frame(pass);
         pass.set_pipeline(&self.gpu_lines);
-        pass.set_vertex_buffer(0, mesh.points.slice(..));
+        pass.set_vertex_buffer(0, mesh.line_points.slice(..));
         pass.set_index_buffer(mesh.line_indices.slice(..), wgpu::IndexFormat::Uint32);
-        pass.draw_indexed(0..mesh.edge_count * 2, 0, 0..1);
+        pass.draw_indexed(0..mesh.line_count * 2, 0, 0..1);
     }
 
     /// 1-px lines between `positions` the caller already rotated and projected (xyz, with

@@ -223,6 +223,31 @@ mod tests {
 
     use super::*;
 
+    #[test]
+    fn the_highlighted_runs_skip_a_cell_between_two_highlighted_ones() {
+        let lit = crate::mesh::CELL_HIGHLIGHTED;
+        let mut runs = CellRuns::default();
+        runs.push((Vec4::W, Vec4::W), 0, lit, [10, 4]);
+        runs.push((Vec4::W, Vec4::W), 0, 0, [10, 4]);
+        runs.push((Vec4::W, Vec4::W), 0, lit, [10, 4]);
+        runs.push((Vec4::W, Vec4::W), 0, lit, [10, 4]);
+        runs.push(
+            (Vec4::W, Vec4::W),
+            0,
+            lit | crate::mesh::CELL_HIDDEN,
+            [10, 4],
+        );
+        assert_eq!(
+            runs.highlighted(),
+            DrawRuns {
+                triangles: vec![0..10, 20..40],
+                edges: vec![0..4, 8..16],
+            },
+            "touching runs join; the plain cell between and the hidden one are left out"
+        );
+        assert_eq!(CellRuns::default().highlighted(), DrawRuns::default());
+    }
+
     /// Two cells along ±w (normals ±w), then one along +x, 10 triangles and 4 edges each.
     fn three_cells() -> CellRuns {
         let mut runs = CellRuns::default();

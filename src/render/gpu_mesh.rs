@@ -22,6 +22,10 @@ pub struct GpuMesh {
     /// The face each triangle belongs to (CPU side: the GPU pick's ids name triangles).
     triangle_faces: Vec<u32>,
     pub(crate) line_indices: wgpu::Buffer,
+    /// The benchmarks' 1-px lines: every vertex (the dots' buffer leaves out those only
+    /// hidden cells hold, which the line indices would still name) and every edge.
+    pub(crate) line_points: wgpu::Buffer,
+    pub(crate) line_count: u32,
     /// Per cell, per triangle of its faces: three corners, the cell's centroid, normal
     /// and type (6 vec4).
     pub(crate) cell_triangles: wgpu::Buffer,
@@ -62,10 +66,8 @@ impl GpuMesh {
         let vs = mesh.vertices();
         // The plain faces, edges and dots that only hidden cells hold are left out (the
         // cells' own layers hide them in the shader; the plain ones are drawn once each).
-        let shown = plan
-            .cells
-            .then(|| crate::mesh::shown_elements(mesh))
-            .flatten();
+        // (Whether or not the cell layers fit: the CPU pick's twin leaves them out too.)
+        let shown = crate::mesh::shown_elements(mesh);
         let kept = |list: fn(&crate::mesh::ShownElements) -> &Vec<bool>, i: usize| {
             shown
                 .as_ref()
@@ -205,6 +207,24 @@ impl GpuMesh {
             + std::mem::size_of_val(cell_tri_data.as_slice())
             + std::mem::size_of_val(cell_edge_data.as_slice())) as u64;
         let highlights = cell_runs.highlighted();
+        let points = buffer(
+            "points",
+            bytemuck::cast_slice(&point_data),
+            wgpu::BufferUsages::VERTEX,
+        );
+        let line_points = if point_data.len() == vs.len() {
+            points.clone()
+        } else {
+            let every: Vec<PointVertex> = vs
+                .iter()
+                .map(|v| PointVertex { v4: v.to_array() })
+                .collect();
+            buffer(
+                "line points",
+                bytemuck::cast_slice(&every),
+                wgpu::BufferUsages::VERTEX,
+            )
+        };
         let unrolled = Unrolled::upload(
             device,
             &edge_data,
@@ -222,11 +242,9 @@ impl GpuMesh {
                 wgpu::BufferUsages::VERTEX,
             ),
             edge_count: edge_data.len() as u32,
-            points: buffer(
-                "points",
-                bytemuck::cast_slice(&point_data),
-                wgpu::BufferUsages::VERTEX,
-            ),
+            line_points,
+            line_count: mesh.edges().len() as u32,
+            points,
             point_count: point_data.len() as u32,
             triangles: buffer(
                 "triangles",

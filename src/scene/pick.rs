@@ -278,6 +278,19 @@ pub fn pick(
 ) -> Option<Element> {
     let (screen, clip, size_v, scale) = screen_points(mesh, rot, view, size);
     let style = &view.style;
+    // What only cells hidden by hand hold is not drawn (`render` leaves it out of the
+    // plain layers), so it is not there to point at.
+    let drawn = crate::mesh::shown_elements(mesh);
+    let drawn_vertex = |i: usize| {
+        drawn
+            .as_ref()
+            .is_none_or(|s| s.vertices.get(i) != Some(&false))
+    };
+    let drawn_edge = |i: usize| {
+        drawn
+            .as_ref()
+            .is_none_or(|s| s.edges.get(i) != Some(&false))
+    };
     let ppp = if ppp.is_finite() && ppp > 0.0 {
         ppp
     } else {
@@ -288,6 +301,7 @@ pub fn pick(
         let nearest = screen
             .iter()
             .enumerate()
+            .filter(|&(i, _)| drawn_vertex(i))
             .filter_map(|(i, s)| s.map(|(p, z)| (i, (p - at).length(), z)))
             .filter(|&(_, d, _)| d <= reach)
             .min_by(|a, b| a.1.total_cmp(&b.1).then(a.2.total_cmp(&b.2)));
@@ -301,6 +315,7 @@ pub fn pick(
             .edges()
             .iter()
             .enumerate()
+            .filter(|&(i, _)| drawn_edge(i))
             .filter_map(|(i, &[a, b])| {
                 let (pa, za) = screen.get(a as usize).copied().flatten()?;
                 let (pb, zb) = screen.get(b as usize).copied().flatten()?;

@@ -95,11 +95,12 @@ fn typed_angle(text: &str) -> Result<f64, String> {
     let t = t.strip_suffix('°').unwrap_or(&t);
     match t.parse::<f64>() {
         Ok(v) if v.is_finite() && v.abs() <= NUDGE_MAX_DEG => Ok(v),
-        Ok(_) => Err(format!(
+        Ok(v) if v.is_finite() => Err(format!(
             "{} is outside −{NUDGE_MAX_DEG}° to {NUDGE_MAX_DEG}°; nothing turned.",
             text.trim()
         )),
-        Err(_) => Err(format!(
+        // NaN, inf, or not a number at all.
+        _ => Err(format!(
             "\"{}\" is not an angle (degrees, −{NUDGE_MAX_DEG} to {NUDGE_MAX_DEG}); nothing turned.",
             text.trim()
         )),
@@ -143,6 +144,9 @@ fn plane_nudge(
             egui::DragValue::new(value)
                 .speed(NUDGE_DEG_PER_PX)
                 .range(-NUDGE_MAX_DEG..=NUDGE_MAX_DEG)
+                // Applied once the field is left (Enter), not at each key: typing 400
+                // turned 4°, then 40°, before the 400 was refused.
+                .update_while_editing(false)
                 .custom_parser(|text| {
                     let got = typed_angle(text);
                     parsed.set(Some(got.as_ref().err().map(|why| format!("{name}: {why}"))));

@@ -4,7 +4,7 @@
 
 use crate::common;
 
-use glam::Vec4;
+use glam::{Vec2, Vec4};
 use hyperarc::mesh::{self, Mesh4};
 use hyperarc::scene::Scene;
 use hyperarc::scene::pick::{self, Element};
@@ -136,19 +136,9 @@ fn marked_cells_keep_the_vertex_dots_and_a_picked_cell_shows_gold() {
     let dots = draw(&scene, &[], &[]);
     let one_hidden = draw(&scene, &[cell_at(&m, Vec4::X)], &[]);
     let far_hidden = draw(&scene, &cells_at_the_far_corner(&m), &[]);
-    for (name, img) in [
-        ("lit", &lit),
-        ("one-hidden", &one_hidden),
-        ("far-hidden", &far_hidden),
-    ] {
-        let _ = image::save_buffer(
-            std::env::temp_dir().join(format!("hyperarc-cell-marks-{name}.png")),
-            img,
-            W,
-            H,
-            image::ExtendedColorType::Rgba8,
-        );
-    }
+    save("dots", &dots);
+    save("one-hidden", &one_hidden);
+    save("far-hidden", &far_hidden);
     // The edges alone: one hidden cell leaves every edge (each lies in three cells) drawn
     // exactly as before, not once per cell; the four at (1, 1, 1, 1) take the corner's
     // four edges with them.
@@ -185,5 +175,72 @@ fn marked_cells_keep_the_vertex_dots_and_a_picked_cell_shows_gold() {
         lost > 10 && lost < drawn(&dots) / 8,
         "one dot of sixteen gone: {lost} of {} pixels",
         drawn(&dots)
+    );
+}
+
+#[test]
+fn what_only_hidden_cells_hold_is_neither_drawn_nor_picked() {
+    let m = mesh::tesseract();
+    let far = cells_at_the_far_corner(&m);
+    let marked = m.clone().with_cell_marks(&far, &[]);
+    let rot = crate::pick::generic();
+    let mut scene = crate::pick::framed_scene(&m, &rot);
+    scene.style.vertex_size = 12.0;
+    let view = scene.view();
+    // The six faces between two of the four hidden cells, found here from the cells' lists.
+    let only_hidden: Vec<usize> = (0..m.faces().len())
+        .filter(|f| {
+            let holders: Vec<u32> = (0..8u32)
+                .filter(|&c| m.cells()[c as usize].contains(&(*f as u32)))
+                .collect();
+            holders.iter().all(|c| far.contains(c))
+        })
+        .collect();
+    assert_eq!(only_hidden.len(), 6, "{only_hidden:?}");
+    let corner = m
+        .vertices()
+        .iter()
+        .position(|&v| v == Vec4::ONE)
+        .expect("the corner");
+    // The CPU pick over the whole picture: the corner's dot is named without the marks,
+    // never with them.
+    let names_corner = |mesh: &Mesh4| {
+        (0..H)
+            .step_by(2)
+            .flat_map(|y| (0..W).step_by(2).map(move |x| (x, y)))
+            .any(|(x, y)| {
+                let at = Vec2::new(x as f32 + 0.5, y as f32 + 0.5);
+                pick::pick(mesh, &rot, &view, [W, H], 1.0, at) == Some(Element::Vertex(corner))
+            })
+    };
+    assert!(names_corner(&m), "the corner's dot is there to pick");
+    assert!(
+        !names_corner(&marked),
+        "its cells hidden, the corner is not picked"
+    );
+
+    let Some(mut r) = common::gpu::gpu_or_skip("what_only_hidden_cells_hold_is_neither_drawn")
+        .map(|_| hyperarc::render::HeadlessRender::new(false, &m).expect("renderer"))
+    else {
+        return;
+    };
+    r.set_mesh(&marked).expect("upload");
+    let gpu = r.face_ids(&view, &rot, [W, H], [0, 0, W, H]).expect("ids");
+    assert!(
+        gpu.iter().flatten().all(|f| !only_hidden.contains(f)),
+        "the GPU draws a face only hidden cells hold"
+    );
+    let pixels = crate::pick::scatter(3000, [W, H]);
+    let wrong = pixels
+        .iter()
+        .filter(|&&(x, y)| {
+            let at = Vec2::new(x as f32 + 0.5, y as f32 + 0.5);
+            gpu[(y * W + x) as usize] != pick::front_face_at(&marked, &rot, &view, [W, H], at)
+        })
+        .count();
+    assert!(
+        wrong * 200 <= pixels.len(),
+        "the GPU's ids and the twin disagree on {wrong} of {} pixels",
+        pixels.len()
     );
 }

@@ -583,7 +583,7 @@ fn the_slice_pick_agrees_with_the_gpu_slice_picture() {
 }
 
 /// `n` pixels scattered over a `w × h` picture by a fixed linear congruential sequence.
-fn scatter(n: usize, [w, h]: [u32; 2]) -> Vec<(u32, u32)> {
+pub(crate) fn scatter(n: usize, [w, h]: [u32; 2]) -> Vec<(u32, u32)> {
     let mut s: u64 = 0x9E37_79B9_7F4A_7C15;
     let mut next = |m: u32| {
         s = s

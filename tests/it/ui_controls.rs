@@ -1305,8 +1305,13 @@ fn type_in_nudge(h: &mut Harness<'_, ViewerApp>, plane: &str, text: &str) {
     h.get_by_role_and_label(egui::accesskit::Role::SpinButton, plane)
         .click();
     h.run();
-    h.event(Event::Text(text.to_owned()));
-    h.run();
+    // A key at a time, as a user types: no turn is made before Enter.
+    let before = orientation(h);
+    for c in text.chars() {
+        h.event(Event::Text(c.to_string()));
+        h.run();
+        assert_eq!(orientation(h), before, "typing {text}: turned at {c}");
+    }
     h.key_press(egui::Key::Enter);
     h.run();
 }
@@ -1326,6 +1331,10 @@ fn an_angle_typed_in_a_nudge_turns_and_one_out_of_range_is_refused_in_the_status
         (
             "abc",
             "xw: \"abc\" is not an angle (degrees, −360 to 360); nothing turned.",
+        ),
+        (
+            "inf",
+            "xw: \"inf\" is not an angle (degrees, −360 to 360); nothing turned.",
         ),
     ] {
         type_in_nudge(&mut h, "xw", typed);
