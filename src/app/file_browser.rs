@@ -213,12 +213,17 @@ impl FileBrowser {
             } else {
                 self.error = if p.is_file() {
                     format!("not a folder: {}", p.display())
+                } else if p.exists() {
+                    // A device, a socket, a pipe: there, but nothing to read or go to.
+                    format!(
+                        "{} is neither a folder nor a regular file (only regular files are read)",
+                        p.display()
+                    )
+                } else if self.purpose == Purpose::Open {
+                    format!("no such file or folder: {}", p.display())
                 } else {
                     format!("no such folder: {}", p.display())
                 };
-                if self.purpose == Purpose::Open {
-                    self.error = format!("no such file or folder: {}", p.display());
-                }
             }
         }
     }

@@ -107,8 +107,19 @@ impl ViewerApp {
     pub(super) fn dispatch(&mut self, action: Action, shift: bool) {
         let (st, co) = (&mut self.state, &mut self.controls);
         match action {
-            Action::Undo => co.undo(st),
-            Action::Redo => co.redo(st),
+            // What it undid is the status bar's message, as any result: a later one
+            // replaces it (it was a note of its own, kept through later actions).
+            Action::Undo | Action::Redo => {
+                if action == Action::Undo {
+                    co.undo(st);
+                } else {
+                    co.redo(st);
+                }
+                let said = std::mem::take(&mut co.said);
+                if !said.is_empty() {
+                    self.messages.say(crate::state::Message::info(said));
+                }
+            }
             Action::Help => co.help_open = !co.help_open,
             Action::Home => {
                 co.home(st);

@@ -152,15 +152,6 @@ impl ViewerApp {
                 ui.set_max_width(room);
                 ui.add(egui::Label::new(first).truncate());
             });
-            // What the user's last action did (opened, saved, refused), where they look.
-            if !self.messages.status().is_empty() {
-                ui.separator();
-                crate::ui::status_message(ui, self.messages.status());
-            }
-            if !self.controls.said.is_empty() {
-                ui.separator();
-                ui.label(&self.controls.said);
-            }
             if self.state.auto_rotate.on {
                 ui.separator();
                 ui.label("auto-rotating (Space pauses)");
@@ -176,6 +167,12 @@ impl ViewerApp {
             if self.state.display.stats {
                 ui.separator();
                 ui.label(self.stats_line());
+            }
+            // What the user's last action did (opened, saved, refused, undone), where they
+            // look: last, so that cut to the room left it ends in "…" inside the window.
+            if !self.messages.status().is_empty() {
+                ui.separator();
+                crate::ui::status_message(ui, self.messages.status());
             }
         });
     }

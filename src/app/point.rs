@@ -98,10 +98,17 @@ impl ViewerApp {
         // The projection alone: the GPU reads its picture at the pixel, and the twin's
         // answer waits for its own (a vertex or an edge is the twin's to say).
         let single = self.state.display.stereo == crate::scene::stereo::StereoMode::Off;
-        if mode == ViewMode::Projection && single {
+        let gpu = mode == ViewMode::Projection && single;
+        if gpu {
             self.ask_gpu(click, picked);
         }
         let Some(e) = picked else {
+            // (The GPU's answer says so where it is asked.) A click on nothing closes the
+            // card, as on the projection.
+            if !gpu {
+                self.pointing.picked = None;
+                self.messages.say(Message::info("Nothing is drawn there."));
+            }
             return;
         };
         let facts = pick::describe(&mesh, e).unwrap_or_default();
@@ -266,6 +273,8 @@ impl ViewerApp {
                 let net = &mut self.state.view.net;
                 net.shown = true;
                 net.root = u32::try_from(e.index()).ok();
+                // And unfolds it, as the Net section's Unfold (it only set the root).
+                self.net_motion.start(net.fold, 1.0);
             }
             crate::ui::CardAction::Copy => {
                 ctx.copy_text(facts.clone());

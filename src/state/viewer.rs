@@ -325,19 +325,22 @@ impl ViewerState {
 
     /// Switches the style preset: the style as it is now is kept under the current preset,
     /// and the new preset's kept style comes back (or its defaults for a mesh of `size`).
-    /// No edit is ever lost by switching.
+    /// No edit is ever lost by switching. The cells hidden and highlighted by hand are the
+    /// object's, not the look's: they come along (a hidden cell came back in Solid).
     pub fn switch_preset(&mut self, to: StylePreset, size: MeshSize) {
         if to == self.preset {
             return;
         }
         self.preset_auto = false;
         let current = std::mem::take(&mut self.view.style);
+        let marks = current.marks.clone();
         self.kept_styles.retain(|(p, _)| *p != self.preset);
         self.kept_styles.push((self.preset, current));
         self.view.style = match self.kept_styles.iter().position(|(p, _)| *p == to) {
             Some(i) => self.kept_styles.remove(i).1,
             None => to.style_for(size),
         };
+        self.view.style.marks = marks;
         self.preset = to;
     }
 

@@ -153,6 +153,8 @@ fn plane_nudge(
                     got.ok()
                 })
                 .fixed_decimals(1)
+                // No "-0.0°": an angle that rounds to zero reads 0.0 whatever its sign.
+                .custom_formatter(|v, _| format!("{:.1}", if v.abs() < 0.05 { 0.0 } else { v }))
                 .suffix("°"),
         )
         .labelled_by(label.id)

@@ -214,3 +214,23 @@ fn a_drag_turns_the_light_when_asked_and_leaves_the_object() {
         "the object did not turn"
     );
 }
+
+#[test]
+fn the_cells_marked_by_hand_stay_through_a_change_of_preset() {
+    let mut s = ViewerState::default();
+    s.view.style.marks.hidden = vec![5];
+    s.view.style.marks.highlighted = vec![1];
+    for to in [
+        StylePreset::Solid,
+        StylePreset::Wire,
+        StylePreset::Translucent,
+    ] {
+        s.switch_preset(to, SMALL);
+        assert_eq!(s.view.style.marks.hidden, vec![5], "{to:?}");
+        assert_eq!(s.view.style.marks.highlighted, vec![1], "{to:?}");
+    }
+    // Cleared in one preset, they are cleared in all.
+    s.view.style.marks = hyperarc::scene::CellMarks::default();
+    s.switch_preset(StylePreset::Solid, SMALL);
+    assert!(s.view.style.marks.hidden.is_empty() && s.view.style.marks.highlighted.is_empty());
+}

@@ -708,6 +708,25 @@ fn undo_and_redo_say_what_they_did_and_opening_names_the_counts() {
     h.key_press_modifiers(Modifiers::COMMAND | Modifiers::SHIFT, egui::Key::Z);
     h.run();
     h.get_by_label("Redid a turn of 5.0°.");
+    // It is the status bar's message: the next result replaces it.
+    h.key_press(egui::Key::K);
+    h.run();
+    assert!(
+        h.state().status().starts_with("Key added"),
+        "{}",
+        h.state().status()
+    );
+    assert!(
+        h.query_by_label("Redid a turn of 5.0°.").is_none(),
+        "the undo note stays"
+    );
+    // An angle that rounds to zero reads 0.0, not -0.0: a turn of -0.01° in yz.
+    let tiny =
+        hyperarc::math::Rot4::from_plane_angle(Plane::Yz, (-0.01f64).to_radians()).expect("finite");
+    h.state_mut().state_mut().set_orientation(tiny);
+    h.run();
+    let yz = h.get_by_role_and_label(egui::accesskit::Role::SpinButton, "yz");
+    assert_eq!(yz.accesskit_node().value().as_deref(), Some("0.0°"));
 }
 
 #[test]
@@ -1387,4 +1406,33 @@ fn ctrl_click_on_another_element_moves_the_open_card_to_it() {
         "the card no longer describes the cell"
     );
     h.get_by_label_contains("on 4 edges");
+}
+
+#[test]
+fn a_click_on_nothing_in_the_slice_closes_the_card_and_says_so() {
+    let Some(mut h) = harness("a_click_on_nothing_in_the_slice_closes_the_card") else {
+        return;
+    };
+    h.state_mut().state_mut().view.slice.mode = hyperarc::scene::ViewMode::Slice;
+    h.run();
+    let at = view(12.0, 9.0);
+    h.hover_at(at);
+    h.run();
+    click(&mut h, at, Modifiers::NONE);
+    assert!(
+        h.state().status().starts_with("cell "),
+        "{}",
+        h.state().status()
+    );
+    assert!(h.query_by_label("Unfold from here").is_some(), "its card");
+    // The view's corner: no section there.
+    let corner = view(340.0, -300.0);
+    h.hover_at(corner);
+    h.run();
+    click(&mut h, corner, Modifiers::NONE);
+    assert_eq!(h.state().status(), "Nothing is drawn there.");
+    assert!(
+        h.query_by_label("Unfold from here").is_none(),
+        "the card closed"
+    );
 }

@@ -620,3 +620,19 @@ fn a_long_mesh_name_is_cut_in_the_mesh_box_and_leaves_its_label_alone() {
     );
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+#[test]
+fn the_browser_says_a_device_is_no_file_to_open() {
+    let Some(mut h) = harness("the_browser_says_a_device_is_no_file_to_open") else {
+        return;
+    };
+    h.key_press_modifiers(egui::Modifiers::COMMAND, egui::Key::O);
+    h.run();
+    select_the_path_box(&mut h);
+    h.event(egui::Event::Text("/dev/zero".into()));
+    h.key_press(egui::Key::Enter);
+    h.run();
+    h.get_by_label_contains(
+        "/dev/zero is neither a folder nor a regular file (only regular files are read)",
+    );
+}

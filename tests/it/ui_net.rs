@@ -110,3 +110,38 @@ fn another_root_and_another_tree_rebuild_the_net_and_say_so() {
     );
     assert_eq!(h.state().mesh().cells().len(), 24);
 }
+
+#[test]
+fn unfold_from_here_roots_the_net_at_the_picked_cell_and_unfolds_it() {
+    let Some(mut h) = common::ui::harness("unfold_from_here_roots_the_net", [1200.0, 800.0]) else {
+        return;
+    };
+    // A click in the view (right of the side panel) picks a cell and opens its card.
+    let at = egui::pos2(792.0, 419.0);
+    h.hover_at(at);
+    h.run();
+    for pressed in [true, false] {
+        h.event(egui::Event::PointerButton {
+            pos: at,
+            button: egui::PointerButton::Primary,
+            pressed,
+            modifiers: egui::Modifiers::NONE,
+        });
+        h.run();
+    }
+    let said = h.state().status().to_owned();
+    let cell: u32 = said
+        .strip_prefix("cell ")
+        .and_then(|r| r.split(',').next())
+        .and_then(|n| n.parse().ok())
+        .unwrap_or_else(|| panic!("a cell picked: {said}"));
+    h.get_by_label("Unfold from here").click();
+    h.run();
+    assert_eq!(h.state().state().view.net.root, Some(cell));
+    step_until(&mut h, |h| fold(h) == 1.0);
+    assert!(
+        h.state().status().contains(&format!("from cell {cell}")),
+        "{}",
+        h.state().status()
+    );
+}

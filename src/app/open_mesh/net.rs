@@ -60,13 +60,10 @@ impl OpenMesh {
             Err(e) => {
                 settings.shown = false;
                 self.net_view.shown = false;
-                // A surface opened with the net still on from a polychoron is no error of
-                // the user's: a warning in the status bar, no toast over the view.
-                if matches!(e, crate::mesh::net::NetError::NoCells(_)) {
-                    crate::state::Message::warning(format!("No net: {e}. Show the net is off."))
-                } else {
-                    crate::state::Message::error(format!("No net: {e}."))
-                }
+                // Often the net left on from the last mesh (a surface has no cells, an
+                // implicit shape may have a flat one): a warning in the status bar that
+                // says the switch is off, no toast over the view.
+                crate::state::Message::warning(format!("No net: {e}. Show the net is off."))
             }
         };
         self.net = Some(NetCache {
