@@ -296,37 +296,6 @@ pub fn pick(
     } else {
         1.0
     };
-    if style.vertices {
-        let reach = (0.5 * style.vertex_size * ppp + 3.0).max(6.0);
-        let nearest = screen
-            .iter()
-            .enumerate()
-            .filter(|&(i, _)| drawn_vertex(i))
-            .filter_map(|(i, s)| s.map(|(p, z)| (i, (p - at).length(), z)))
-            .filter(|&(_, d, _)| d <= reach)
-            .min_by(|a, b| a.1.total_cmp(&b.1).then(a.2.total_cmp(&b.2)));
-        if let Some((i, _, _)) = nearest {
-            return Some(Element::Vertex(i));
-        }
-    }
-    if style.edges {
-        let reach = (0.5 * style.edge_width * ppp + 3.0).max(4.0);
-        let nearest = mesh
-            .edges()
-            .iter()
-            .enumerate()
-            .filter(|&(i, _)| drawn_edge(i))
-            .filter_map(|(i, &[a, b])| {
-                let (pa, za) = screen.get(a as usize).copied().flatten()?;
-                let (pb, zb) = screen.get(b as usize).copied().flatten()?;
-                let (d, t) = segment_distance(at, pa, pb);
-                (d <= reach).then_some((i, d, za + (zb - za) * t))
-            })
-            .min_by(|a, b| a.1.total_cmp(&b.1).then(a.2.total_cmp(&b.2)));
-        if let Some((i, _, _)) = nearest {
-            return Some(Element::Edge(i));
-        }
-    }
     // Hidden cells (one by one, by type, or culled as facing away from the 4D eye, as
     // the shader culls them) are not there to point at.
     let frames = if style.cells.cull_back {
@@ -353,7 +322,48 @@ pub fn pick(
                 .get(f)
                 .is_some_and(|cs| cs.iter().any(|&c| !hidden(c)))
     };
-    let front = front_face(mesh, &screen, at, &shown)?;
+    // Solid cells are opaque: a vertex or an edge behind the front face at its own pixel
+    // is not seen, so not picked (a click on a solid cube named an edge behind it).
+    let opaque = style.solid && style.faces && !mesh.cells().is_empty();
+    let seen = |p: Vec2, z: f32| {
+        !opaque || front_face(mesh, &screen, p, &shown).is_none_or(|(_, d)| z <= d + SEEN_DEPTH)
+    };
+    if style.vertices {
+        let reach = (0.5 * style.vertex_size * ppp + 3.0).max(6.0);
+        let nearest = screen
+            .iter()
+            .enumerate()
+            .filter(|&(i, _)| drawn_vertex(i))
+            .filter_map(|(i, s)| {
+                s.filter(|&(p, z)| seen(p, z))
+                    .map(|(p, z)| (i, (p - at).length(), z))
+            })
+            .filter(|&(_, d, _)| d <= reach)
+            .min_by(|a, b| a.1.total_cmp(&b.1).then(a.2.total_cmp(&b.2)));
+        if let Some((i, _, _)) = nearest {
+            return Some(Element::Vertex(i));
+        }
+    }
+    if style.edges {
+        let reach = (0.5 * style.edge_width * ppp + 3.0).max(4.0);
+        let nearest = mesh
+            .edges()
+            .iter()
+            .enumerate()
+            .filter(|&(i, _)| drawn_edge(i))
+            .filter_map(|(i, &[a, b])| {
+                let (pa, za) = screen.get(a as usize).copied().flatten()?;
+                let (pb, zb) = screen.get(b as usize).copied().flatten()?;
+                let (d, t) = segment_distance(at, pa, pb);
+                let z = za + (zb - za) * t;
+                (d <= reach && seen(pa + (pb - pa) * t, z)).then_some((i, d, z))
+            })
+            .min_by(|a, b| a.1.total_cmp(&b.1).then(a.2.total_cmp(&b.2)));
+        if let Some((i, _, _)) = nearest {
+            return Some(Element::Edge(i));
+        }
+    }
+    let (front, _) = front_face(mesh, &screen, at, &shown)?;
     if mesh.cells().is_empty() {
         return Some(Element::Face(front));
     }
@@ -386,7 +396,7 @@ pub fn front_face_at(
 ) -> Option<usize> {
     let shown = crate::mesh::shown_elements(mesh).map(|s| s.faces);
     let kept = |f: usize| shown.as_ref().is_none_or(|s| s.get(f) != Some(&false));
-    front_face(mesh, &screen_points(mesh, rot, view, size).0, at, &kept)
+    front_face(mesh, &screen_points(mesh, rot, view, size).0, at, &kept).map(|(f, _)| f)
 }
 
 /// Each vertex as the picture has it ([`screen_point`]): its pixel and depth, if seen.
@@ -411,13 +421,17 @@ fn screen_points(
     (screen, clip, size_v, scale)
 }
 
-/// The face whose projection covers `at` nearest the camera.
+/// How far behind the front face (in the picture's depth, 0 to 1) a vertex or an edge may
+/// lie and still be seen: a face's own corners and sides lie on it, up to rounding.
+const SEEN_DEPTH: f32 = 1e-4;
+
+/// The face whose projection covers `at` nearest the camera, and its depth there.
 fn front_face(
     mesh: &Mesh4,
     screen: &[Option<(Vec2, f32)>],
     at: Vec2,
     shown: &dyn Fn(usize) -> bool,
-) -> Option<usize> {
+) -> Option<(usize, f32)> {
     let mut best: Option<(usize, f32)> = None;
     for (f, face) in mesh.faces().iter().enumerate() {
         if !shown(f) {
@@ -441,5 +455,5 @@ fn front_face(
             }
         }
     }
-    best.map(|(f, _)| f)
+    best
 }

@@ -708,3 +708,47 @@ fn the_gpu_cell_ids_follow_the_solid_picture_gaps_included() {
         named.len()
     );
 }
+
+/// In the solid style (opaque, unshrunk, nothing culled) a tesseract turned in xyz alone
+/// shows only the outer cube of its projection: every other cell lies inside it. So a click
+/// may name only that cube's vertices and edges (all at one w), though in the translucent
+/// style the same clicks name the inner cube's too.
+#[test]
+fn in_the_solid_style_no_hidden_vertex_or_edge_is_picked() {
+    let m = mesh::tesseract();
+    let r = |p, d: f64| Rot4::from_plane_angle(p, d.to_radians()).expect("finite");
+    let rot = r(Plane::Xy, 20.0) * r(Plane::Yz, 30.0);
+    let mut scene = framed_scene(&m, &rot);
+    let named_w = |scene: &Scene| {
+        let mut ws = std::collections::BTreeSet::new();
+        for y in (0..H).step_by(3) {
+            for x in (0..W).step_by(3) {
+                let at = Vec2::new(x as f32 + 0.5, y as f32 + 0.5);
+                let ends: Vec<u32> = match pick::pick(&m, &rot, &scene.view(), [W, H], 1.0, at) {
+                    Some(Element::Vertex(v)) => vec![v as u32],
+                    Some(Element::Edge(e)) => m.edges()[e].to_vec(),
+                    _ => Vec::new(),
+                };
+                for v in ends {
+                    ws.insert(m.vertices()[v as usize].w as i32);
+                }
+            }
+        }
+        ws
+    };
+    assert_eq!(
+        named_w(&scene).len(),
+        2,
+        "translucent: both cubes' elements are named"
+    );
+    scene.style = hyperarc::scene::StylePreset::Solid.style_for(hyperarc::scene::MeshSize::of(&m));
+    scene.style.cells.shrink = 1.0;
+    scene.style.cells.cull_back = false;
+    scene.style.vertices = true;
+    let solid = named_w(&scene);
+    assert_eq!(
+        solid.len(),
+        1,
+        "solid: only the outer cube's, at one w: {solid:?}"
+    );
+}
