@@ -233,7 +233,8 @@ impl super::ViewerApp {
         }
         match gpu {
             Some(c) => {
-                let facts = pick::describe(self.open.shown(), Element::Cell(c)).unwrap_or_default();
+                let facts = crate::scene::pick_facts::describe(self.open.shown(), Element::Cell(c))
+                    .unwrap_or_default();
                 self.messages.say(Message::info(format!(
                     "{facts}. Ctrl+click brings it to the 4D eye."
                 )));

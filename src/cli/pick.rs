@@ -90,7 +90,7 @@ pub fn run(args: &PickArgs) -> anyhow::Result<()> {
         Some(e) => Report {
             kind: e.kind(),
             index: Some(e.index()),
-            facts: pick::describe(&mesh, e).ok(),
+            facts: crate::scene::pick_facts::describe(&mesh, e).ok(),
             gpu,
         },
         None => Report {

@@ -18,6 +18,7 @@ pub mod net;
 pub mod outline;
 mod palette;
 pub mod pick;
+pub mod pick_facts;
 pub mod pick_slice;
 mod preset;
 pub mod preview;

@@ -84,12 +84,12 @@ pub fn check(mesh: &Mesh4, e: Element) -> Result<(), PickError> {
 }
 
 /// The distinct vertices of face `f`'s polygon.
-fn face_vertices(mesh: &Mesh4, f: usize) -> &[u32] {
+pub(super) fn face_vertices(mesh: &Mesh4, f: usize) -> &[u32] {
     mesh.faces().get(f).map_or(&[], Vec::as_slice)
 }
 
 /// The distinct vertex indices of cell `c`.
-fn cell_vertices(mesh: &Mesh4, c: usize) -> Vec<u32> {
+pub(super) fn cell_vertices(mesh: &Mesh4, c: usize) -> Vec<u32> {
     let mut ids: Vec<u32> = mesh
         .cells()
         .get(c)
@@ -141,7 +141,7 @@ pub fn turn_to_eye(mesh: &Mesh4, e: Element, rot: &Rot4) -> Result<(Rot4, f64), 
 }
 
 /// The cells each face belongs to.
-fn face_cells(mesh: &Mesh4) -> Vec<Vec<usize>> {
+pub(super) fn face_cells(mesh: &Mesh4) -> Vec<Vec<usize>> {
     let mut out = vec![Vec::new(); mesh.faces().len()];
     for (c, cell) in mesh.cells().iter().enumerate() {
         for &f in cell {
@@ -151,76 +151,6 @@ fn face_cells(mesh: &Mesh4) -> Vec<Vec<usize>> {
         }
     }
     out
-}
-
-/// A 4-vector as the card shows it, three decimals each, with no "-0.000": a component
-/// that rounds to zero is written 0.000 whatever its sign.
-fn coordinates(v: Vec4) -> String {
-    let c = |x: f32| if x.abs() < 5e-4 { 0.0 } else { x };
-    format!(
-        "({:.3}, {:.3}, {:.3}, {:.3})",
-        c(v.x),
-        c(v.y),
-        c(v.z),
-        c(v.w)
-    )
-}
-
-/// What a sentence says of the element: its kind and index, then its facts.
-pub fn describe(mesh: &Mesh4, e: Element) -> Result<String, PickError> {
-    let c = centre(mesh, e)?;
-    let at = coordinates(c);
-    Ok(match e {
-        Element::Vertex(i) => {
-            let degree = mesh
-                .edges()
-                .iter()
-                .filter(|[a, b]| *a as usize == i || *b as usize == i)
-                .count();
-            format!("vertex {i} at {at}, on {degree} edges")
-        }
-        Element::Edge(i) => {
-            let [a, b] = mesh.edges()[i];
-            let v = mesh.vertices();
-            let length = (v[a as usize] - v[b as usize]).length();
-            format!("edge {i} from vertex {a} to {b}, length {length:.4}, centre {at}")
-        }
-        Element::Face(i) => {
-            let n = face_vertices(mesh, i).len();
-            let cells = face_cells(mesh).get(i).cloned().unwrap_or_default();
-            let of = match cells.as_slice() {
-                [] => String::new(),
-                [a] => format!(", of cell {a}"),
-                [a, b, ..] => format!(", between cells {a} and {b}"),
-            };
-            format!("face {i}, a {n}-gon{of}, centre {at}")
-        }
-        Element::Cell(i) => {
-            let frames = mesh.cell_frames();
-            let n = frames.get(i).map_or(Vec4::ZERO, |f| f.1);
-            let t = mesh.cell_type(i) as usize;
-            let type_name = mesh
-                .cell_type_names()
-                .get(t)
-                .map_or_else(|| format!("cell of type {t}"), Clone::clone);
-            let faces = mesh.cells()[i].len();
-            let per_face = face_cells(mesh);
-            let mut neighbours: Vec<usize> = mesh.cells()[i]
-                .iter()
-                .filter_map(|&f| per_face.get(f as usize))
-                .flatten()
-                .copied()
-                .filter(|&c| c != i)
-                .collect();
-            neighbours.sort_unstable();
-            neighbours.dedup();
-            format!(
-                "cell {i}, a {type_name} ({faces} faces), centre {at}, normal {}, {} neighbours",
-                coordinates(n),
-                neighbours.len()
-            )
-        }
-    })
 }
 
 /// A vertex as the picture has it: its pixel (x right, y down) and its depth (smaller is

@@ -264,13 +264,13 @@ fn bad_elements_are_refused_with_the_valid_range() {
         e.to_string(),
         "cell 8 does not exist: the mesh has 8 cells (0 to 7)"
     );
-    assert!(pick::describe(&m, Element::Edge(32)).is_err());
-    let d = pick::describe(&m, Element::Cell(0)).expect("cell 0");
+    assert!(hyperarc::scene::pick_facts::describe(&m, Element::Edge(32)).is_err());
+    let d = hyperarc::scene::pick_facts::describe(&m, Element::Cell(0)).expect("cell 0");
     assert!(d.starts_with("cell 0, a cube (6 faces)"), "{d}");
     assert!(d.contains("6 faces") && d.contains("6 neighbours"), "{d}");
     // No "-0.000": the card once wrote the +z cell's normal (-0.000, 0.000, 1.000, 0.000).
     let all: Vec<String> = (0..8)
-        .map(|i| pick::describe(&m, Element::Cell(i)).expect("a cell"))
+        .map(|i| hyperarc::scene::pick_facts::describe(&m, Element::Cell(i)).expect("a cell"))
         .collect();
     assert!(all.iter().all(|d| !d.contains("-0.000")), "{all:#?}");
     assert!(
