@@ -264,11 +264,11 @@ pub fn pick(
             .iter()
             .enumerate()
             .filter(|&(i, _)| drawn_vertex(i))
-            .filter_map(|(i, s)| {
-                s.filter(|&(p, z)| seen(p, z))
-                    .map(|(p, z)| (i, (p - at).length(), z))
-            })
-            .filter(|&(_, d, _)| d <= reach)
+            .filter_map(|(i, s)| s.map(|(p, z)| (i, p, (p - at).length(), z)))
+            // Within reach first: a test against every face for each of a big mesh's
+            // vertices would stall each hover.
+            .filter(|&(_, p, d, z)| d <= reach && seen(p, z))
+            .map(|(i, _, d, z)| (i, d, z))
             .min_by(|a, b| a.1.total_cmp(&b.1).then(a.2.total_cmp(&b.2)));
         if let Some((i, _, _)) = nearest {
             return Some(Element::Vertex(i));
