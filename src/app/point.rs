@@ -256,6 +256,25 @@ impl ViewerApp {
         let Some(action) = crate::ui::element_card(ctx, view, &facts, type_name.as_deref()) else {
             return;
         };
+        // The card's cell buttons are one undo step each, as a turn is.
+        let shown_before = super::undo_step::CellsShown::of(&self.state);
+        self.act_on_card(action, e, &facts, cell_type, ctx);
+        if super::undo_step::CellsShown::of(&self.state) != shown_before {
+            self.controls
+                .history
+                .record(super::UndoStep::Cells(Box::new(shown_before)));
+        }
+    }
+
+    /// Carries out the card's button `action` on the picked element `e`.
+    fn act_on_card(
+        &mut self,
+        action: crate::ui::CardAction,
+        e: Element,
+        facts: &str,
+        cell_type: Option<u32>,
+        ctx: &egui::Context,
+    ) {
         let cells = &mut self.state.view.style.cells;
         let bit = cell_type.map_or(0, |t| 1u32.checked_shl(t).unwrap_or(0));
         match action {
@@ -277,7 +296,7 @@ impl ViewerApp {
                 self.net_motion.start(net.fold, 1.0);
             }
             crate::ui::CardAction::Copy => {
-                ctx.copy_text(facts.clone());
+                ctx.copy_text(facts.to_owned());
                 self.messages.say(Message::info("Copied the facts."));
             }
             crate::ui::CardAction::Close => self.pointing.picked = None,

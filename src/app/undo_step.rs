@@ -11,6 +11,29 @@ pub enum UndoStep {
     Pose(Pose),
     /// The keyframes.
     Timeline(Box<crate::anim::Animation>),
+    /// Which cells are shown: those marked by hand (hidden, highlighted) and the types
+    /// hidden, before a card's Hide it, Highlight, Hide its type, Only its type or Show
+    /// all cells.
+    Cells(Box<CellsShown>),
+}
+
+/// What a card's cell buttons change.
+#[derive(Clone, Debug, PartialEq)]
+pub struct CellsShown {
+    /// The cells marked by hand.
+    pub marks: crate::scene::CellMarks,
+    /// The style's hidden cell types (bit t: type t).
+    pub hidden_types: u32,
+}
+
+impl CellsShown {
+    /// What `state` shows now.
+    pub(super) fn of(state: &ViewerState) -> Self {
+        Self {
+            marks: state.view.style.marks.clone(),
+            hidden_types: state.view.style.cells.hidden_types,
+        }
+    }
 }
 
 impl UndoStep {
@@ -33,6 +56,19 @@ impl UndoStep {
                 state.animation.keyframes.len(),
                 anim.keyframes.len()
             ),
+            Self::Cells(to) => {
+                let hidden = |m: &crate::scene::CellMarks| m.hidden.len();
+                let lit = |m: &crate::scene::CellMarks| m.highlighted.len();
+                let now = &state.view.style.marks;
+                format!(
+                    "a change of the cells shown ({} hidden and {} highlighted by hand to {} \
+                     and {})",
+                    hidden(now),
+                    lit(now),
+                    hidden(&to.marks),
+                    lit(&to.marks)
+                )
+            }
         }
     }
 
@@ -41,6 +77,7 @@ impl UndoStep {
         match self {
             Self::Pose(_) => Self::Pose(state.pose()),
             Self::Timeline(_) => Self::Timeline(Box::new(state.animation.clone())),
+            Self::Cells(_) => Self::Cells(Box::new(CellsShown::of(state))),
         }
     }
 
@@ -49,6 +86,10 @@ impl UndoStep {
         match self {
             Self::Pose(p) => state.set_pose(p),
             Self::Timeline(a) => state.animation = *a,
+            Self::Cells(c) => {
+                state.view.style.marks = c.marks;
+                state.view.style.cells.hidden_types = c.hidden_types;
+            }
         }
     }
 }

@@ -1436,3 +1436,45 @@ fn a_click_on_nothing_in_the_slice_closes_the_card_and_says_so() {
         "the card closed"
     );
 }
+
+#[test]
+fn the_cards_hide_and_highlight_are_undo_steps() {
+    let Some(mut h) = harness("the_cards_hide_and_highlight_are_undo_steps") else {
+        return;
+    };
+    let at = view(12.0, 9.0);
+    h.hover_at(at);
+    h.run();
+    click(&mut h, at, Modifiers::NONE);
+    h.get_by_label("Highlight").click();
+    h.run();
+    h.get_by_label("Hide it").click();
+    h.run();
+    let marks = |h: &Harness<'_, ViewerApp>| h.state().state().view.style.marks.clone();
+    assert_eq!(
+        (marks(&h).hidden.len(), marks(&h).highlighted.len()),
+        (1, 1)
+    );
+    h.key_press_modifiers(Modifiers::COMMAND, egui::Key::Z);
+    h.run();
+    assert_eq!(
+        (marks(&h).hidden.len(), marks(&h).highlighted.len()),
+        (0, 1)
+    );
+    assert_eq!(
+        h.state().status(),
+        "Undid a change of the cells shown (1 hidden and 1 highlighted by hand to 0 and 1)."
+    );
+    h.key_press_modifiers(Modifiers::COMMAND, egui::Key::Z);
+    h.run();
+    assert_eq!(
+        (marks(&h).hidden.len(), marks(&h).highlighted.len()),
+        (0, 0)
+    );
+    h.key_press_modifiers(Modifiers::COMMAND | Modifiers::SHIFT, egui::Key::Z);
+    h.run();
+    assert_eq!(
+        (marks(&h).hidden.len(), marks(&h).highlighted.len()),
+        (0, 1)
+    );
+}
