@@ -30,9 +30,15 @@ fn level(mesh: &Mesh4, cell: usize) -> u8 {
     }
 }
 
-/// The plain elements that stay, or `None` when no cell is hidden (every one is drawn).
+/// The plain elements that stay, or `None` when no cell is hidden (every one is drawn):
+/// found once when the marks are set ([`Mesh4::with_cell_marks`]).
 #[must_use]
-pub fn shown_elements(mesh: &Mesh4) -> Option<ShownElements> {
+pub fn shown_elements(mesh: &Mesh4) -> Option<&ShownElements> {
+    mesh.shown()
+}
+
+/// Works out [`shown_elements`] from the cells' marks.
+pub(super) fn find_shown(mesh: &Mesh4) -> Option<ShownElements> {
     let cells = mesh.cells();
     if !(0..cells.len()).any(|i| mesh.cell_mark(i) & CELL_HIDDEN != 0) {
         return None;
@@ -76,5 +82,5 @@ pub fn shown_elements(mesh: &Mesh4) -> Option<ShownElements> {
 /// For each vertex of `mesh`, whether its dot is drawn (see [`shown_elements`]).
 #[must_use]
 pub fn shown_vertices(mesh: &Mesh4) -> Option<Vec<bool>> {
-    shown_elements(mesh).map(|s| s.vertices)
+    shown_elements(mesh).map(|s| s.vertices.clone())
 }

@@ -199,6 +199,9 @@ pub struct Mesh4 {
     cell_normals: Vec<Vec4>,
     /// Per cell: bit 0 hidden, bit 1 highlighted, as the user marked them (empty: none).
     cell_marks: Vec<u8>,
+    /// What the marks leave of the plain faces, edges and vertices (`None`: every one),
+    /// found once as the marks are set: the renderer's upload and each hover's pick read it.
+    shown: Option<std::sync::Arc<super::ShownElements>>,
     /// The orbits of its faces, edges and vertices under its symmetry group, where the
     /// maker knows them (Wythoff's construction).
     orbits: Option<Box<super::orbits::Orbits>>,
@@ -312,6 +315,7 @@ impl Mesh4 {
             frames: Vec::new(),
             cell_normals: Vec::new(),
             cell_marks: Vec::new(),
+            shown: None,
             orbits: None,
             self_intersecting: false,
         }
@@ -377,6 +381,7 @@ impl Mesh4 {
         out.cells.clear();
         out.cell_normals.clear();
         out.cell_marks.clear();
+        out.shown = None;
         out.cell_types.clear();
         out.cell_colors.clear();
         out.parts.clear();
@@ -562,6 +567,7 @@ impl Mesh4 {
     pub fn with_cell_marks(mut self, hidden: &[u32], highlighted: &[u32]) -> Self {
         if hidden.is_empty() && highlighted.is_empty() {
             self.cell_marks.clear();
+            self.shown = None;
             return self;
         }
         let mut marks = vec![0u8; self.cells.len()];
@@ -573,7 +579,15 @@ impl Mesh4 {
             }
         }
         self.cell_marks = marks;
+        self.shown = super::cell_marks::find_shown(&self).map(std::sync::Arc::new);
         self
+    }
+
+    /// What the cell marks leave of the plain faces, edges and vertices: `None` when no
+    /// cell is hidden (see [`super::shown_elements`]).
+    #[must_use]
+    pub fn shown(&self) -> Option<&super::ShownElements> {
+        self.shown.as_deref()
     }
 
     /// Cell `i`'s marks: [`CELL_HIDDEN`], [`CELL_HIGHLIGHTED`] (0: none).

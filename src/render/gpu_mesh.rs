@@ -69,9 +69,7 @@ impl GpuMesh {
         // (Whether or not the cell layers fit: the CPU pick's twin leaves them out too.)
         let shown = crate::mesh::shown_elements(mesh);
         let kept = |list: fn(&crate::mesh::ShownElements) -> &Vec<bool>, i: usize| {
-            shown
-                .as_ref()
-                .is_none_or(|s| list(s).get(i) != Some(&false))
+            shown.is_none_or(|s| list(s).get(i) != Some(&false))
         };
         // Edges: both ends and the edge's colour from the file (alpha 0: none).
         let edge_data: Vec<EdgeVertex> = mesh

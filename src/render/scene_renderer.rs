@@ -456,13 +456,7 @@ impl SceneRenderer {
         let by_cell = layers.cells && mesh.cell_triangle_count > 0;
         let u = &pipes.unrolled;
         if by_cell && layers.faces {
-            let passes = [
-                (&pipes.cell_face_attenuate, &u.cell_face_attenuate),
-                (&pipes.cell_face_add, &u.cell_face_add),
-            ];
-            for (instanced, unrolled) in passes {
-                Self::draw_cell_faces(pass, mesh, (instanced, unrolled), &runs.triangles);
-            }
+            Self::draw_translucent_cell_faces(pipes, pass, mesh, &runs.triangles);
         }
         if by_cell && layers.edges {
             Self::draw_cell_edges(pass, mesh, (&pipes.cell_edges, &u.cell_edges), &runs.edges);
@@ -478,13 +472,7 @@ impl SceneRenderer {
         }
         // (No highlight, no draw: a pipeline is built when it is first drawn with.)
         if let Some(gold) = gold.filter(|g| layers.faces && !g.triangles.is_empty()) {
-            let passes = [
-                (&pipes.cell_face_attenuate, &u.cell_face_attenuate),
-                (&pipes.cell_face_add, &u.cell_face_add),
-            ];
-            for (instanced, unrolled) in passes {
-                Self::draw_cell_faces(pass, mesh, (instanced, unrolled), &gold.triangles);
-            }
+            Self::draw_translucent_cell_faces(pipes, pass, mesh, &gold.triangles);
         }
         if layers.edges && mesh.edge_count > 0 && !by_cell {
             Self::draw_edges(pipes, pass, mesh, sub);
@@ -504,6 +492,23 @@ impl SceneRenderer {
                 pass.set_vertex_buffer(0, mesh.points.slice(..));
                 pass.draw(0..6, 0..mesh.point_count);
             }
+        }
+    }
+
+    /// The runs `runs` of the cells' faces, translucent: both passes.
+    fn draw_translucent_cell_faces(
+        pipes: &Pipelines,
+        pass: &mut wgpu::RenderPass<'_>,
+        mesh: &GpuMesh,
+        runs: &[Range<u32>],
+    ) {
+        let u = &pipes.unrolled;
+        let passes = [
+            (&pipes.cell_face_attenuate, &u.cell_face_attenuate),
+            (&pipes.cell_face_add, &u.cell_face_add),
+        ];
+        for (instanced, unrolled) in passes {
+            Self::draw_cell_faces(pass, mesh, (instanced, unrolled), runs);
         }
     }
 

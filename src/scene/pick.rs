@@ -211,16 +211,8 @@ pub fn pick(
     // What only cells hidden by hand hold is not drawn (`render` leaves it out of the
     // plain layers), so it is not there to point at.
     let drawn = crate::mesh::shown_elements(mesh);
-    let drawn_vertex = |i: usize| {
-        drawn
-            .as_ref()
-            .is_none_or(|s| s.vertices.get(i) != Some(&false))
-    };
-    let drawn_edge = |i: usize| {
-        drawn
-            .as_ref()
-            .is_none_or(|s| s.edges.get(i) != Some(&false))
-    };
+    let drawn_vertex = |i: usize| drawn.is_none_or(|s| s.vertices.get(i) != Some(&false));
+    let drawn_edge = |i: usize| drawn.is_none_or(|s| s.edges.get(i) != Some(&false));
     let ppp = if ppp.is_finite() && ppp > 0.0 {
         ppp
     } else {
@@ -324,8 +316,8 @@ pub fn front_face_at(
     size: [u32; 2],
     at: Vec2,
 ) -> Option<usize> {
-    let shown = crate::mesh::shown_elements(mesh).map(|s| s.faces);
-    let kept = |f: usize| shown.as_ref().is_none_or(|s| s.get(f) != Some(&false));
+    let shown = crate::mesh::shown_elements(mesh).map(|s| &s.faces);
+    let kept = |f: usize| shown.is_none_or(|s| s.get(f) != Some(&false));
     front_face(mesh, &screen_points(mesh, rot, view, size).0, at, &kept).map(|(f, _)| f)
 }
 

@@ -97,3 +97,19 @@ impl hyperarc::control::PadSource for QuietPad {
         vec!["Quiet Pad".to_owned()]
     }
 }
+
+/// A plain click at `at` (the pointer moved there, pressed and released, each followed by
+/// a run).
+pub fn click_at(h: &mut Harness<'_, ViewerApp>, at: egui::Pos2) {
+    h.hover_at(at);
+    h.run();
+    for pressed in [true, false] {
+        h.event(egui::Event::PointerButton {
+            pos: at,
+            button: egui::PointerButton::Primary,
+            pressed,
+            modifiers: egui::Modifiers::NONE,
+        });
+        h.run();
+    }
+}

@@ -41,16 +41,7 @@ fn select_the_path_box(h: &mut Harness<'_, ViewerApp>) {
         .find(|n| n.value().as_deref() == Some(cwd.as_str()))
         .map(|n| n.rect().center())
         .expect("the path box");
-    h.hover_at(at);
-    for pressed in [true, false] {
-        h.event(egui::Event::PointerButton {
-            pos: at,
-            button: egui::PointerButton::Primary,
-            pressed,
-            modifiers: egui::Modifiers::NONE,
-        });
-        h.run();
-    }
+    common::ui::click_at(h, at);
     h.key_press_modifiers(egui::Modifiers::COMMAND, egui::Key::A);
     h.run();
 }

@@ -117,18 +117,7 @@ fn unfold_from_here_roots_the_net_at_the_picked_cell_and_unfolds_it() {
         return;
     };
     // A click in the view (right of the side panel) picks a cell and opens its card.
-    let at = egui::pos2(792.0, 419.0);
-    h.hover_at(at);
-    h.run();
-    for pressed in [true, false] {
-        h.event(egui::Event::PointerButton {
-            pos: at,
-            button: egui::PointerButton::Primary,
-            pressed,
-            modifiers: egui::Modifiers::NONE,
-        });
-        h.run();
-    }
+    common::ui::click_at(&mut h, egui::pos2(792.0, 419.0));
     let said = h.state().status().to_owned();
     let cell: u32 = said
         .strip_prefix("cell ")
