@@ -145,6 +145,7 @@ impl ViewerApp {
                 let size = crate::scene::MeshSize::of(self.open.shown());
                 self.state.switch_preset(p, size);
             }
+            PanelAction::ClearMarks => self.clear_marks(),
             PanelAction::SaveModel(format) => self.save_model(format),
             PanelAction::ViewFrom(kind) => self.view_from(kind),
             PanelAction::NetUnfold(unfold) => {
@@ -166,6 +167,23 @@ impl ViewerApp {
                 }
             }
         }
+    }
+
+    /// Style's Clear marks: every hidden cell shown, none highlighted, as one undo step
+    /// (as a card's cell buttons are), and said in the status bar.
+    fn clear_marks(&mut self) {
+        let before = super::undo_step::CellsShown::of(&self.state);
+        let (hidden, lit) = (before.marks.hidden.len(), before.marks.highlighted.len());
+        self.state.view.style.marks = crate::scene::CellMarks::default();
+        if before.marks != self.state.view.style.marks {
+            self.controls
+                .history
+                .record(UndoStep::Cells(Box::new(before)));
+        }
+        self.messages.say(Message::info(format!(
+            "Marks cleared: {hidden} shown again, {lit} no longer highlighted (Ctrl+Z brings \
+             them back)."
+        )));
     }
 }
 

@@ -404,7 +404,7 @@ impl eframe::App for ViewerApp {
                 if let Some(click) = click {
                     self.point_at(click);
                 }
-                self.element_card(ui.ctx(), ui.max_rect());
+                let card = self.element_card(ui.ctx(), ui.max_rect());
                 if let Some(reason) = self.window.view_report.reason() {
                     view::say_view_failed(ui, &reason);
                 }
@@ -415,7 +415,7 @@ impl eframe::App for ViewerApp {
                     self.state.display.hint_dismissed = true;
                 }
                 if let Some(toast) = self.messages.toast()
-                    && crate::ui::error_toast(ui.ctx(), ui.max_rect(), toast)
+                    && crate::ui::error_toast(ui.ctx(), ui.max_rect(), card, toast)
                 {
                     self.messages.dismiss_toast();
                 }

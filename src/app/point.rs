@@ -235,13 +235,16 @@ impl ViewerApp {
 }
 
 impl ViewerApp {
-    /// The picked element's card over the view, and what it asks for.
-    pub(super) fn element_card(&mut self, ctx: &egui::Context, view: egui::Rect) {
+    /// The picked element's card over the view, and what it asks for; returns where the
+    /// card is, if one is open.
+    pub(super) fn element_card(
+        &mut self,
+        ctx: &egui::Context,
+        view: egui::Rect,
+    ) -> Option<egui::Rect> {
         self.hover_outline(ctx, view);
         self.follow_gpu_pick(ctx);
-        let Some((e, facts)) = self.pointing.picked.clone() else {
-            return;
-        };
+        let (e, facts) = self.pointing.picked.clone()?;
         let mesh = std::sync::Arc::clone(self.open.shown());
         let cell_type = match e {
             Element::Cell(i) if i < mesh.cells().len() => Some(mesh.cell_type(i)),
@@ -253,8 +256,9 @@ impl ViewerApp {
                 .cloned()
                 .unwrap_or_else(|| format!("type {t} cell"))
         });
-        let Some(action) = crate::ui::element_card(ctx, view, &facts, type_name.as_deref()) else {
-            return;
+        let (action, card) = crate::ui::element_card(ctx, view, &facts, type_name.as_deref());
+        let Some(action) = action else {
+            return Some(card);
         };
         // The card's cell buttons are one undo step each, as a turn is.
         let shown_before = super::undo_step::CellsShown::of(&self.state);
@@ -264,6 +268,8 @@ impl ViewerApp {
                 .history
                 .record(super::UndoStep::Cells(Box::new(shown_before)));
         }
+        // Closed by its own button, or still open (the toast keeps clear of it).
+        self.pointing.picked.as_ref().map(|_| card)
     }
 
     /// Carries out the card's button `action` on the picked element `e`.

@@ -50,13 +50,19 @@ fn marked(ui: &mut egui::Ui, m: &Message, wrap: egui::TextWrapMode) -> egui::Res
 }
 
 /// An error by the view, at the top of `view`, until the user closes it (true) or a
-/// later message replaces it.
-pub fn error_toast(ctx: &egui::Context, view: egui::Rect, m: &Message) -> bool {
+/// later message replaces it. It keeps clear of `card` (an open element card), so that
+/// the card's buttons stay in reach.
+pub fn error_toast(
+    ctx: &egui::Context,
+    view: egui::Rect,
+    card: Option<egui::Rect>,
+    m: &Message,
+) -> bool {
     let mut closed = false;
-    let width = (view.width() - 32.0).clamp(120.0, 560.0);
+    let (pos, width) = toast_place(view, card);
     egui::Area::new(egui::Id::unique("error toast"))
         .order(egui::Order::Foreground)
-        .fixed_pos(egui::pos2(view.center().x - width / 2.0, view.top() + 12.0))
+        .fixed_pos(pos)
         .show(ctx, |ui| {
             egui::Frame::popup(ui.style()).show(ui, |ui| {
                 ui.set_width(width);
@@ -76,6 +82,29 @@ pub fn error_toast(ctx: &egui::Context, view: egui::Rect, m: &Message) -> bool {
             });
         });
     closed
+}
+
+/// Where the toast goes, and how wide it is: centred at the top of `view`; beside `card`
+/// when it would cover it and there is room, else below it.
+#[must_use]
+pub fn toast_place(view: egui::Rect, card: Option<egui::Rect>) -> (egui::Pos2, f32) {
+    const MARGIN: f32 = 12.0;
+    const NARROWEST: f32 = 200.0;
+    let width = (view.width() - 32.0).clamp(120.0, 560.0);
+    let centred = egui::pos2(view.center().x - width / 2.0, view.top() + MARGIN);
+    let Some(card) = card else {
+        return (centred, width);
+    };
+    if centred.x >= card.right() + MARGIN {
+        return (centred, width);
+    }
+    let beside = card.right() + MARGIN;
+    let room = view.right() - MARGIN - beside;
+    if room >= NARROWEST {
+        (egui::pos2(beside, view.top() + MARGIN), room.min(width))
+    } else {
+        (egui::pos2(centred.x, card.bottom() + MARGIN), width)
+    }
 }
 
 /// The message log, newest first.
@@ -154,15 +183,15 @@ pub enum CardAction {
 }
 
 /// The card of a picked element at the view's top left: its facts, and for a cell what
-/// can be done with its type.
+/// can be done with its type. Also returns where it was drawn.
 pub fn element_card(
     ctx: &egui::Context,
     view: egui::Rect,
     facts: &str,
     cell_type: Option<&str>,
-) -> Option<CardAction> {
+) -> (Option<CardAction>, egui::Rect) {
     let mut out = None;
-    egui::Area::new(egui::Id::unique("element card"))
+    let shown = egui::Area::new(egui::Id::unique("element card"))
         .order(egui::Order::Foreground)
         .fixed_pos(view.left_top() + egui::vec2(12.0, 12.0))
         .show(ctx, |ui| {
@@ -238,5 +267,5 @@ pub fn element_card(
                 });
             });
         });
-    out
+    (out, shown.response.rect)
 }

@@ -30,7 +30,7 @@ pub use legend::palette_legend;
 pub use mesh_file::mesh_file_details;
 pub use messages::{
     CardAction, element_card, error_toast, first_start_hint, message_label, messages_window,
-    status_message,
+    status_message, toast_place,
 };
 pub use net_panel::PanelNet;
 pub use readout::rotation_readout;

@@ -43,6 +43,8 @@ pub enum PanelAction {
     ViewFrom(&'static str),
     /// Unfold the net flat (true) or fold it back (false), animated.
     NetUnfold(bool),
+    /// Show every hidden cell and highlight none: one undo step.
+    ClearMarks,
     /// A typed value was refused: what the status bar says (nothing changed).
     Refused(String),
 }
@@ -118,7 +120,9 @@ pub fn side_panel(
                     }
                 }
             });
-            super::view_settings::style_ui(ui, style, mesh.cell_types);
+            if super::view_settings::style_ui(ui, style, mesh.cell_types) {
+                action = Some(PanelAction::ClearMarks);
+            }
         });
         section(ui, "Slice", false, |ui| {
             if super::view_settings::slice_ui(ui, slice, slice_counts) {

@@ -107,7 +107,7 @@ pub fn timeline_panel(
                 .prefix("speed ×"),
         )
         .on_hover_text("Playback speed, 0.05 to 8 times real time (drag or click and type)");
-        ui.label(format!("{:.2} s / {:.2} s", timeline.playhead, anim.end()));
+        playhead_label(ui, timeline.playhead, anim);
         ui.separator();
         if ui
             .button(super::with_shortcut(
@@ -336,4 +336,32 @@ fn key_editor(
             coalesce,
         });
     }
+}
+
+/// "1.50 s / 4.00 s"; past the last key (where K puts the next one) it says so, rather
+/// than a playhead beyond the length. It has a fixed width, so that the buttons after it
+/// stay where they are as it changes.
+fn playhead_label(ui: &mut egui::Ui, playhead: f64, anim: &Animation) {
+    const WIDTH: f32 = 200.0;
+    let end = anim.end();
+    let past = !anim.keyframes.is_empty() && playhead > end + 1e-9;
+    let text = if past {
+        format!("{playhead:.2} s, past the end ({end:.2} s)")
+    } else {
+        format!("{playhead:.2} s / {end:.2} s")
+    };
+    let size = egui::vec2(WIDTH, ui.spacing().interact_size.y);
+    ui.allocate_ui_with_layout(
+        size,
+        egui::Layout::left_to_right(egui::Align::Center),
+        |ui| {
+            ui.set_min_width(WIDTH);
+            let label = ui.add(egui::Label::new(text).truncate());
+            if past {
+                label.on_hover_text(
+                    "K adds the next key here; the comma key goes back to the last key",
+                );
+            }
+        },
+    );
 }

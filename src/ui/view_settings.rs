@@ -81,7 +81,11 @@ pub fn camera_ui(ui: &mut egui::Ui, camera: &mut Camera3) {
 
 /// The drawing style. MSAA has no widget here: it is the window's (the headless renders'
 /// `--no-msaa`).
-pub fn style_ui(ui: &mut egui::Ui, style: &mut Style, cell_types: &[String]) {
+///
+/// Returns true when Clear marks was clicked: the app clears them, as one undo step.
+#[must_use]
+pub fn style_ui(ui: &mut egui::Ui, style: &mut Style, cell_types: &[String]) -> bool {
+    let mut clear_marks = false;
     let Style {
         background,
         edges,
@@ -119,7 +123,7 @@ pub fn style_ui(ui: &mut egui::Ui, style: &mut Style, cell_types: &[String]) {
                 .on_hover_text("Show every hidden cell and highlight none")
                 .clicked()
             {
-                *marks = crate::scene::CellMarks::default();
+                clear_marks = true;
             }
         });
     }
@@ -222,6 +226,7 @@ pub fn style_ui(ui: &mut egui::Ui, style: &mut Style, cell_types: &[String]) {
         color_button(ui, background).on_hover_text("The view's background colour");
         ui.label("background");
     });
+    clear_marks
 }
 
 /// Cell shrink, culling, colouring by type, and a checkbox per cell type.

@@ -1478,3 +1478,94 @@ fn the_cards_hide_and_highlight_are_undo_steps() {
         (0, 1)
     );
 }
+
+#[test]
+fn styles_clear_marks_is_an_undo_step_and_says_what_it_did() {
+    let Some(mut h) = harness("styles_clear_marks_is_an_undo_step") else {
+        return;
+    };
+    let at = view(12.0, 9.0);
+    h.hover_at(at);
+    h.run();
+    click(&mut h, at, Modifiers::NONE);
+    h.get_by_label("Highlight").click();
+    h.run();
+    h.get_by_label("Hide it").click();
+    h.run();
+    let marks = |h: &Harness<'_, ViewerApp>| {
+        let m = &h.state().state().view.style.marks;
+        (m.hidden.len(), m.highlighted.len())
+    };
+    assert_eq!(marks(&h), (1, 1));
+    common::ui::open_section(&mut h, "Style");
+    h.get_by_label("Clear marks").click_accesskit();
+    h.run();
+    assert_eq!(marks(&h), (0, 0));
+    assert_eq!(
+        h.state().status(),
+        "Marks cleared: 1 shown again, 1 no longer highlighted (Ctrl+Z brings them back)."
+    );
+    h.key_press_modifiers(Modifiers::COMMAND, egui::Key::Z);
+    h.run();
+    assert_eq!(marks(&h), (1, 1), "Ctrl+Z brings both marks back");
+}
+
+#[test]
+fn an_error_toast_keeps_clear_of_the_open_card() {
+    let Some(mut h) = harness("an_error_toast_keeps_clear_of_the_open_card") else {
+        return;
+    };
+    let at = view(12.0, 9.0);
+    h.hover_at(at);
+    h.run();
+    click(&mut h, at, Modifiers::NONE);
+    // An error the user caused: an animation file that is not there.
+    h.state_mut().state_mut().animation_path = "/nonexistent/keys.json".to_owned();
+    h.state_mut().apply(hyperarc::ui::Action::Timeline(
+        hyperarc::ui::TimelineAction::Open,
+    ));
+    h.run();
+    let said = h.state().status().to_owned();
+    assert!(said.starts_with("Not opened"), "{said}");
+    let card = h.get_by_label_contains("a cube (6 faces)").rect();
+    let buttons: Vec<egui::Rect> = ["To the eye", "Highlight", "Hide it", "Show all cells"]
+        .iter()
+        .map(|b| h.get_by_label(b).rect())
+        .collect();
+    // The toast: the message's label that is not in the status bar (at the window's foot).
+    let toast = h
+        .get_all_by_label(&said)
+        .map(|n| n.rect())
+        .find(|r| r.bottom() < 700.0)
+        .expect("the toast");
+    for r in buttons.iter().chain([&card]) {
+        assert!(!toast.intersects(*r), "toast {toast:?} covers {r:?}");
+    }
+    // And the card's buttons still act.
+    h.get_by_label("Hide it").click();
+    h.run();
+    assert_eq!(h.state().state().view.style.marks.hidden.len(), 1);
+}
+
+#[test]
+fn the_toast_goes_beside_the_card_or_below_it_never_over_it() {
+    use egui::{Rect, pos2 as p};
+    let view = Rect::from_min_max(p(360.0, 30.0), p(1200.0, 770.0));
+    // No card: centred at the top, 560 wide.
+    let (at, w) = hyperarc::ui::toast_place(view, None);
+    assert_eq!((at, w), (p(500.0, 42.0), 560.0));
+    // A card at the top left: beside it, as wide as the room (1200 - 12 - 804).
+    let card = Rect::from_min_max(p(372.0, 42.0), p(792.0, 300.0));
+    let (at, w) = hyperarc::ui::toast_place(view, Some(card));
+    assert_eq!((at, w), (p(804.0, 42.0), 384.0));
+    // A narrow view: no room beside, so below the card.
+    let narrow = Rect::from_min_max(p(360.0, 30.0), p(900.0, 770.0));
+    let (at, w) = hyperarc::ui::toast_place(narrow, Some(card));
+    assert_eq!((at, w), (p(376.0, 312.0), 508.0));
+    // A card far enough left of the centred toast: the toast stays centred.
+    let small = Rect::from_min_max(p(372.0, 42.0), p(480.0, 100.0));
+    assert_eq!(
+        hyperarc::ui::toast_place(view, Some(small)).0,
+        p(500.0, 42.0)
+    );
+}

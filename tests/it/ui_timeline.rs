@@ -144,6 +144,11 @@ fn author_play_scrub_undo_and_export_a_gif() {
     drag_path(&mut h, pos2(x1, y1), pos2(x2, y1));
     let t1 = h.state().state().animation.keyframes[1].time;
     assert!((t1 - 2.0).abs() < 0.05, "retimed to {t1}");
+    // Said where the user looks.
+    assert_eq!(
+        h.state().status(),
+        format!("Key moved from 1.00 s to {t1:.2} s (Ctrl+Z takes it back).")
+    );
 
     // Undo: first the retime, then the added key; redo brings the key back.
     let cmd_z = |h: &mut Harness<'_, ViewerApp>, shift: bool| {
@@ -484,6 +489,9 @@ fn adding_deleting_and_home_say_what_they_did_in_the_status_bar() {
         h.state().status(),
         "Key added at 0.00 s (1 in all; Ctrl+Z takes it back)."
     );
+    // The playhead moved on to where the next key goes: past the end, and said so (it
+    // read "1.00 s / 0.00 s").
+    h.get_by_label("1.00 s, past the end (0.00 s)");
     h.key_press(egui::Key::K);
     h.run();
     assert_eq!(

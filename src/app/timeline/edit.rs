@@ -287,9 +287,21 @@ impl Timeline {
         if let Some(before) = self.retime_from.take()
             && before != state.animation
         {
+            // The key that moved, said where the user looks.
+            let moved = before
+                .keyframes
+                .iter()
+                .zip(&state.animation.keyframes)
+                .find(|(a, b)| a.time != b.time)
+                .map(|(a, b)| (a.time, b.time));
             controls
                 .history
                 .record(crate::app::UndoStep::Timeline(Box::new(before)));
+            if let Some((from, to)) = moved {
+                self.tell(crate::state::Message::info(format!(
+                    "Key moved from {from:.2} s to {to:.2} s (Ctrl+Z takes it back)."
+                )));
+            }
         }
     }
 
