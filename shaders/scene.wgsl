@@ -142,23 +142,39 @@ fn vs_edge(
     @location(1) b4: vec4<f32>,
     @location(2) color: vec4<f32>,
 ) -> EdgeOut {
-    var base = file_color(color, frame.edge_color);
+    var base = plain_color(color, frame.edge_color);
     if has_flag(FLAG_COLOR_BY_HOPF) {
         base = vec4<f32>(hopf_color(a4 + b4), base.a);
     }
     let a = world4_from_model4(a4);
     let b = world4_from_model4(b4);
     let corner = list_corner(vi);
+    var out: EdgeOut;
     if STRAIGHT {
-        return edge_quad(corner, a, b, base);
+        out = edge_quad(corner, a, b, base);
+    } else {
+        let piece = polyline_piece(vi, subdivisions_needed(a, b, edge_point(a, b, 0.5), mix(a, b, 0.5), frame.edge_segments));
+        if !piece.drawn {
+            out.position = culled();
+            return out;
+        }
+        out = edge_quad_capped(corner, edge_point(a, b, piece.t0), edge_point(a, b, piece.t1), base, piece.caps);
     }
-    let piece = polyline_piece(vi, subdivisions_needed(a, b, edge_point(a, b, 0.5), mix(a, b, 0.5), frame.edge_segments));
-    if !piece.drawn {
-        var out: EdgeOut;
-        out.position = culled();
-        return out;
-    }
-    return edge_quad_capped(corner, edge_point(a, b, piece.t0), edge_point(a, b, piece.t1), base, piece.caps);
+    out.color = plain_highlighted(out.color, color.a);
+    return out;
+}
+
+// A plain record's colour: its colour from the file (alpha > 0), else the flat one. The
+// highlighted cells' records (the gold drawn over curved views, `render::gold_records`)
+// have a negative alpha: −2 with their cell's colour from the file in rgb, −1 without.
+fn plain_color(color: vec4<f32>, flat_color: vec4<f32>) -> vec4<f32> {
+    return file_color(select(color, vec4<f32>(color.rgb, 1.0), color.a < -1.5), flat_color);
+}
+
+// A plain record's final colour: gold where its alpha marks a highlighted cell's record,
+// as `highlighted` makes a cell record's.
+fn plain_highlighted(color: vec4<f32>, record_alpha: f32) -> vec4<f32> {
+    return highlighted(color, vec4<f32>(0.0, 0.0, 0.0, select(0.0, 1.0, record_alpha < 0.0)));
 }
 
 // The segment of an `n`-segment polyline that vertex `vi` draws, six vertices a segment:
@@ -427,7 +443,7 @@ fn vs_face(
     @builtin(vertex_index) vi: u32,
     tri: FaceTriangle,
 ) -> FaceOut {
-    var base = file_color(tri.color, frame.face_color);
+    var base = plain_color(tri.color, frame.face_color);
     if has_flag(FLAG_COLOR_BY_HOPF) {
         base = vec4<f32>(hopf_color(tri.a4 + tri.b4 + tri.c4), base.a);
     }
@@ -472,7 +488,7 @@ fn vs_face(
             out.color = vec4<f32>(sum / count, out.color.a);
         }
     }
-    return out;
+    return highlighted_face(out, tri.color.a < 0.0);
 }
 
 // The GPU's pick: the flat face triangles again, each writing its number plus one (0 is the
@@ -552,8 +568,17 @@ fn vs_cell_face(
         let n = normalize(rotate4(tri.normal4));
         out.color = vec4<f32>(cell_light(n, to_4d_eye(cell.centroid), out.color.rgb), out.color.a);
     }
-    out.color = highlighted(out.color, tri.info);
-    return out;
+    return highlighted_face(out, tri.info.w > 0.5);
+}
+
+// A face corner of a highlighted cell (`lit`): gold, at least 0.6 opaque, and fading
+// toward the 4D eye as every face does (`face_corner`), or it would flood the picture
+// near the stereographic pole.
+fn highlighted_face(out: FaceOut, lit: bool) -> FaceOut {
+    var gold = out;
+    gold.color = highlighted(out.color, vec4<f32>(0.0, 0.0, 0.0, select(0.0, 1.0, lit)));
+    gold.color.a = select(out.color.a, max(frame.face_opacity, 0.6) * eye_fade(out.w4), lit);
+    return gold;
 }
 
 // The direction from a point (world4) toward the 4D eye: at w = 1/k, or along +w for the

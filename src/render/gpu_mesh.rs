@@ -4,6 +4,7 @@ use wgpu::util::DeviceExt;
 
 use super::MeshPlan;
 use super::cell_runs::{CellRuns, DrawRuns};
+use super::gold_records::GoldRecords;
 use super::vertex::{CellEdge, CellTriangle, EdgeVertex, FaceTriangle, PointVertex};
 use crate::mesh::Mesh4;
 
@@ -49,6 +50,12 @@ pub struct GpuMesh {
     /// The runs of the cells highlighted by the user (or picked): drawn again in gold over
     /// the plain layers where the style does not draw cell by cell.
     pub(crate) highlights: DrawRuns,
+    /// The highlighted cells as plain records, for the views that bend (empty where the
+    /// mesh is not on its sphere, or nothing is highlighted): see [`GoldRecords`].
+    pub(crate) gold_edges: wgpu::Buffer,
+    pub(crate) gold_edge_count: u32,
+    pub(crate) gold_triangles: wgpu::Buffer,
+    pub(crate) gold_triangle_count: u32,
 }
 
 impl GpuMesh {
@@ -198,12 +205,21 @@ impl GpuMesh {
                 usage,
             })
         };
+        let on_sphere = mesh.on_sphere(crate::scene::curve::ON_SPHERE_TOLERANCE);
+        // Only a mesh on its sphere is ever drawn curved.
+        let gold = if on_sphere {
+            GoldRecords::of(mesh, face_color)
+        } else {
+            GoldRecords::default()
+        };
         let bytes = (std::mem::size_of_val(edge_data.as_slice())
             + std::mem::size_of_val(tri_data.as_slice())
             + std::mem::size_of_val(point_data.as_slice())
             + std::mem::size_of_val(line_data.as_slice())
             + std::mem::size_of_val(cell_tri_data.as_slice())
-            + std::mem::size_of_val(cell_edge_data.as_slice())) as u64;
+            + std::mem::size_of_val(cell_edge_data.as_slice())
+            + std::mem::size_of_val(gold.edges.as_slice())
+            + std::mem::size_of_val(gold.triangles.as_slice())) as u64;
         let highlights = cell_runs.highlighted();
         let points = buffer(
             "points",
@@ -275,9 +291,21 @@ impl GpuMesh {
             cell_edge_count: cell_edge_data.len() as u32,
             cell_runs,
             circumradius: mesh.circumradius(),
-            on_sphere: mesh.on_sphere(crate::scene::curve::ON_SPHERE_TOLERANCE),
+            on_sphere,
             cells_dropped: !plan.cells && !mesh.cells().is_empty(),
             highlights,
+            gold_edges: buffer(
+                "gold edges",
+                bytemuck::cast_slice(&gold.edges),
+                wgpu::BufferUsages::VERTEX,
+            ),
+            gold_edge_count: gold.edges.len() as u32,
+            gold_triangles: buffer(
+                "gold triangles",
+                bytemuck::cast_slice(&gold.triangles),
+                wgpu::BufferUsages::VERTEX,
+            ),
+            gold_triangle_count: gold.triangles.len() as u32,
         }
     }
 }

@@ -11,6 +11,7 @@ mod blit;
 mod budget;
 mod cell_runs;
 mod error;
+mod gold_records;
 mod gpu;
 mod gpu_mesh;
 mod guard;

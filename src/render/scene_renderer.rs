@@ -465,6 +465,8 @@ impl SceneRenderer {
         // picked) are drawn again in gold over the plain layers, faces before the edges so
         // the edges stay on top: the rest keeps its look (the hidden cells' own faces,
         // edges and dots were left out of the plain buffers).
+        // Where the plain layers bend (curved), the gold is the highlighted cells' plain
+        // records drawn by the same bending pipelines; straight, the cell pipelines' runs.
         let sub = self.subdivision();
         let gold = (!by_cell).then_some(&mesh.highlights);
         if layers.faces && mesh.triangle_count > 0 && !by_cell {
@@ -472,13 +474,25 @@ impl SceneRenderer {
         }
         // (No highlight, no draw: a pipeline is built when it is first drawn with.)
         if let Some(gold) = gold.filter(|g| layers.faces && !g.triangles.is_empty()) {
-            Self::draw_translucent_cell_faces(pipes, pass, mesh, &gold.triangles);
+            if sub.face_grid > 1 && mesh.gold_triangle_count > 0 {
+                Self::draw_curved_gold_faces(pipes, pass, mesh, sub.face_grid);
+            } else {
+                Self::draw_translucent_cell_faces(pipes, pass, mesh, &gold.triangles);
+            }
         }
         if layers.edges && mesh.edge_count > 0 && !by_cell {
             Self::draw_edges(pipes, pass, mesh, sub);
         }
         if let Some(gold) = gold.filter(|g| layers.edges && !g.edges.is_empty()) {
-            Self::draw_cell_edges(pass, mesh, (&pipes.cell_edges, &u.cell_edges), &gold.edges);
+            if sub.edge_segments > 1 && mesh.gold_edge_count > 0 {
+                let curved = Self::instanced(pipes, sub.edge_segments);
+                pass.set_pipeline(curved.edge_quads.get());
+                pass.set_vertex_buffer(0, mesh.gold_edges.slice(..));
+                pass.draw(0..6 * sub.edge_segments, 0..mesh.gold_edge_count);
+            } else {
+                let cell_edges = (&pipes.cell_edges, &u.cell_edges);
+                Self::draw_cell_edges(pass, mesh, cell_edges, &gold.edges);
+            }
         }
         // Vertices are not per cell: they would not sit on shrunk cells, nor follow the
         // cells the style culls or hides by type.
@@ -509,6 +523,22 @@ impl SceneRenderer {
         ];
         for (instanced, unrolled) in passes {
             Self::draw_cell_faces(pass, mesh, (instanced, unrolled), runs);
+        }
+    }
+
+    /// The highlighted cells' faces as curved patches of `grid` rows, by the plain faces'
+    /// pipelines (their records say they are gold): both passes.
+    fn draw_curved_gold_faces(
+        pipes: &Pipelines,
+        pass: &mut wgpu::RenderPass<'_>,
+        mesh: &GpuMesh,
+        grid: u32,
+    ) {
+        pass.set_vertex_buffer(0, mesh.gold_triangles.slice(..));
+        let curved = Self::instanced(pipes, grid);
+        for pipeline in [&curved.face_attenuate, &curved.face_add] {
+            pass.set_pipeline(pipeline.get());
+            pass.draw(0..3 * grid * grid, 0..mesh.gold_triangle_count);
         }
     }
 

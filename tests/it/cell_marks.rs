@@ -244,3 +244,170 @@ fn what_only_hidden_cells_hold_is_neither_drawn_nor_picked() {
         pixels.len()
     );
 }
+
+/// In a stereographic view, whose edges bend, the highlighted cell's gold bends with
+/// them: every gold pixel lies on the CPU twin's arcs of that cell's edges, none along
+/// their straight chords, and gold runs the length of every arc.
+#[test]
+fn a_highlighted_cell_bends_with_the_curved_edges() {
+    use hyperarc::scene::ProjectionKind;
+    use hyperarc::scene::curve;
+    let m = mesh::tesseract();
+    let rot = crate::pick::generic();
+    let mut scene = Scene::default();
+    scene.projection = scene.projection.with_kind(ProjectionKind::Stereographic);
+    scene.camera.distance = hyperarc::scene::framing::framed_distance(
+        &m,
+        &rot,
+        &scene.projection,
+        &scene.camera,
+        W as f32 / H as f32,
+    );
+    let style = &mut scene.style;
+    assert!(style.curved, "curved by default");
+    (style.faces, style.vertices, style.color_by_w) = (false, false, false);
+    (style.depth_cue, style.edge_width) = (0.0, 2.0);
+    style.edge_color = [0.2, 0.3, 0.9];
+    let Some(mut r) = common::gpu::gpu_or_skip("a_highlighted_cell_bends_with_the_curved_edges")
+        .map(|_| hyperarc::render::HeadlessRender::new(false, &m).expect("renderer"))
+    else {
+        return;
+    };
+    let cell = cell_at(&m, Vec4::X);
+    let mut draw = |lit: &[u32]| {
+        r.set_mesh(&m.clone().with_cell_marks(&[], lit))
+            .expect("upload");
+        r.render(&scene.view(), &rot, [W, H]).expect("render")
+    };
+    let plain = draw(&[]);
+    let lit = draw(&[cell]);
+    save("curved-plain", &plain);
+    save("curved-lit", &lit);
+    // The twin: the cell's edges, rotated onto the unit sphere (the shader's mesh scale),
+    // sampled along their arcs.
+    let world = |v: Vec4| rot.rotate_f32(v / m.circumradius());
+    let to_image = |x: Vec4| {
+        let (px, py) = common::screen::image_point(&scene, [W, H], x);
+        Vec2::new(px, py)
+    };
+    let edges: Vec<(Vec4, Vec4)> = m.cells()[cell as usize]
+        .iter()
+        .flat_map(|&f| mesh::face_edges(&m.faces()[f as usize]))
+        .map(|[a, b]| {
+            (
+                world(m.vertices()[a as usize]),
+                world(m.vertices()[b as usize]),
+            )
+        })
+        .collect();
+    let arcs: Vec<Vec2> = edges
+        .iter()
+        .flat_map(|&(a, b)| (0..=256).map(move |i| (a, b, i as f32 / 256.0)))
+        .map(|(a, b, t)| to_image(curve::edge_point(a, b, t, 1.0)))
+        .collect();
+    let bend = edges
+        .iter()
+        .map(|&(a, b)| {
+            to_image(curve::edge_point(a, b, 0.5, 1.0)).distance(to_image(a.lerp(b, 0.5)))
+        })
+        .fold(0.0f32, f32::max);
+    assert!(bend > 8.0, "some arc bends away from its chord: {bend} px");
+    let gold: Vec<Vec2> = plain
+        .chunks(4)
+        .zip(lit.chunks(4))
+        .enumerate()
+        .filter(|(_, (b, a))| a[0] > 150 && u16::from(a[0]) > u16::from(b[0]) + 50 && a[2] < a[0])
+        .map(|(i, _)| Vec2::new((i as u32 % W) as f32 + 0.5, (i as u32 / W) as f32 + 0.5))
+        .collect();
+    assert!(
+        gold.len() > 200,
+        "the cell is drawn gold: {} pixels",
+        gold.len()
+    );
+    let off_arc = |p: &Vec2| arcs.iter().all(|q| q.distance(*p) > 3.0);
+    let stray = gold.iter().filter(|p| off_arc(p)).count();
+    assert_eq!(
+        stray,
+        0,
+        "gold off the arcs (along the chords?): {stray} of {}",
+        gold.len()
+    );
+    // And along every arc, gold near each sample away from the ends.
+    for (k, &(a, b)) in edges.iter().enumerate() {
+        for i in 4..=60 {
+            let at = to_image(curve::edge_point(a, b, i as f32 / 64.0, 1.0));
+            assert!(
+                gold.iter().any(|g| g.distance(at) < 2.5),
+                "edge {k}, t = {}: no gold at {at:?}",
+                i as f32 / 64.0
+            );
+        }
+    }
+}
+
+/// The highlighted cell's faces bend too: the gold covers what the same faces cover drawn
+/// alone by the plain (curved) faces, not their flat triangles.
+#[test]
+fn a_highlighted_cells_faces_bend_with_the_curved_faces() {
+    use hyperarc::scene::ProjectionKind;
+    let m = mesh::tesseract();
+    let rot = crate::pick::generic();
+    let mut scene = Scene::default();
+    scene.projection = scene.projection.with_kind(ProjectionKind::Stereographic);
+    scene.camera.distance = hyperarc::scene::framing::framed_distance(
+        &m,
+        &rot,
+        &scene.projection,
+        &scene.camera,
+        W as f32 / H as f32,
+    );
+    let style = &mut scene.style;
+    (style.edges, style.vertices, style.color_by_w) = (false, false, false);
+    (style.depth_cue, style.face_opacity) = (0.0, 0.5);
+    let Some(mut r) = common::gpu::gpu_or_skip("a_highlighted_cells_faces_bend")
+        .map(|_| hyperarc::render::HeadlessRender::new(false, &m).expect("renderer"))
+    else {
+        return;
+    };
+    let cell = cell_at(&m, Vec4::X);
+    // The cell's faces alone, on the same vertices (so the same sphere and scale).
+    let faces: Vec<Vec<u32>> = m.cells()[cell as usize]
+        .iter()
+        .map(|&f| m.faces()[f as usize].clone())
+        .collect();
+    let alone = Mesh4::new(
+        "one cube",
+        m.vertices().to_vec(),
+        Vec::new(),
+        faces,
+        Vec::new(),
+    )
+    .expect("mesh");
+    let mut draw = |mesh: &Mesh4| {
+        r.set_mesh(mesh).expect("upload");
+        r.render(&scene.view(), &rot, [W, H]).expect("render")
+    };
+    let plain = draw(&m);
+    let lit = draw(&m.clone().with_cell_marks(&[], &[cell]));
+    let own = draw(&alone);
+    save("curved-faces-lit", &lit);
+    save("curved-faces-alone", &own);
+    let changed = |a: &[u8], b: &[u8]| a.iter().zip(b).any(|(x, y)| x.abs_diff(*y) > 6);
+    let bg = own[..4].to_vec();
+    let gold: Vec<bool> = plain
+        .chunks(4)
+        .zip(lit.chunks(4))
+        .map(|(b, a)| changed(a, b))
+        .collect();
+    let covered: Vec<bool> = own.chunks(4).map(|p| changed(p, &bg)).collect();
+    let (g, c) = (
+        gold.iter().filter(|&&x| x).count(),
+        covered.iter().filter(|&&x| x).count(),
+    );
+    let apart = gold.iter().zip(&covered).filter(|(a, b)| a != b).count();
+    assert!(c > 2000, "the cube's faces cover {c} pixels");
+    assert!(
+        apart * 50 < c,
+        "gold {g} px and the curved faces {c} px differ in {apart} px"
+    );
+}
