@@ -889,14 +889,24 @@ fn vs_slice_face(
         let n4 = normalize(rotate4(tri.normal4));
         lit = cell_light(n4, to_4d_eye(world4_from_model4(tri.centroid4)), lit);
     }
-    out.color = vec4<f32>(lit, 1.0);
+    // Alpha 2 marks a highlighted section for the fragments' stripes (the blend replaces,
+    // so alpha is free).
+    out.color = vec4<f32>(lit, select(1.0, 2.0, tri.info.w > 0.5));
     return out;
 }
 
+// A highlighted cell's section is striped, gold and dark: a cross-section is often
+// orange or yellow itself (the first cell type's colour), where gold alone would not
+// stand out.
 @fragment
 fn fs_slice_face(in: SliceOut) -> @location(0) vec4<f32> {
-    return in.color;
+    let stripe = fract((in.position.x + in.position.y) / (2.0 * SLICE_STRIPE_PX)) < 0.5;
+    let dark = in.color.a > 1.5 && !stripe;
+    return vec4<f32>(select(in.color.rgb, in.color.rgb * 0.4, dark), 1.0);
 }
+
+// The width of a highlighted section's stripes, in framebuffer pixels.
+const SLICE_STRIPE_PX: f32 = 5.0;
 
 // ---------------------------------------------------------------- the retina
 

@@ -411,3 +411,60 @@ fn a_highlighted_cells_faces_bend_with_the_curved_faces() {
         "gold {g} px and the curved faces {c} px differ in {apart} px"
     );
 }
+
+/// In the slice, a highlighted cell's section is striped, gold and dark, 5 px each way
+/// along the diagonal: its colour alone could be the sections' own orange.
+#[test]
+fn a_highlighted_section_is_striped() {
+    let m = mesh::tesseract();
+    let rot = crate::pick::generic();
+    let mut scene = Scene::default();
+    scene.slice.mode = hyperarc::scene::ViewMode::Slice;
+    let Some(mut r) = common::gpu::gpu_or_skip("a_highlighted_section_is_striped")
+        .map(|_| hyperarc::render::HeadlessRender::new(false, &m).expect("renderer"))
+    else {
+        return;
+    };
+    let all: Vec<u32> = (0..m.cells().len() as u32).collect();
+    let mut draw = |lit: &[u32]| {
+        r.set_mesh(&m.clone().with_cell_marks(&[], lit))
+            .expect("upload");
+        r.render(&scene.view(), &rot, [W, H]).expect("render")
+    };
+    let plain = draw(&[]);
+    let lit = draw(&all);
+    save("slice-plain", &plain);
+    save("slice-lit", &lit);
+    let bg = plain[..4].to_vec();
+    let brightness = |p: &[u8]| p[..3].iter().map(|&c| u32::from(c)).sum::<u32>();
+    // Mean brightness of the section's pixels well inside a bright or a dark stripe (the
+    // stripe's phase is fract((x + y + 1) / 10), at pixel centres).
+    let (mut sums, mut counts) = ([0u64; 2], [0u64; 2]);
+    for (i, (p, l)) in plain.chunks(4).zip(lit.chunks(4)).enumerate() {
+        if p == bg.as_slice() {
+            continue;
+        }
+        let (x, y) = (i as u32 % W, i as u32 / W);
+        let phase = ((x + y + 1) % 10) as f32 / 10.0;
+        let stripe = if (0.1..0.4).contains(&phase) {
+            0
+        } else if (0.6..0.9).contains(&phase) {
+            1
+        } else {
+            continue;
+        };
+        sums[stripe] += u64::from(brightness(l));
+        counts[stripe] += 1;
+    }
+    assert!(
+        counts.iter().all(|&c| c > 500),
+        "a section is drawn: {counts:?}"
+    );
+    let mean = |k: usize| sums[k] as f64 / counts[k] as f64;
+    assert!(
+        mean(1) < 0.6 * mean(0),
+        "dark stripes {:.0} against gold ones {:.0}",
+        mean(1),
+        mean(0)
+    );
+}
