@@ -385,3 +385,52 @@ fn typed_objects_golden_images() {
     }
     g.finish();
 }
+
+/// The glome typed by hand, on a grid whose points lie on it ((±1, 0, 0, 0) and the like,
+/// where F = 0 exactly): no cell is flat, so its net unfolds, and every vertex stays on
+/// the sphere to the grid's interpolation.
+#[test]
+fn a_grid_point_on_the_surface_leaves_no_flat_cell() {
+    let m = build("implicit: x^2 + y^2 + z^2 + w^2 - 1 @ 12");
+    // The grid does pass through the surface: a sample at (1, 0, 0, 0).
+    let lo = -1.5f64;
+    let step = 3.0 / 12.0;
+    assert_eq!(lo + 10.0 * step, 1.0, "a grid point on the sphere");
+    for v in m.vertices() {
+        assert!((v.length() - 1.0).abs() < 0.05, "{v}");
+    }
+    // Each cell's four corners span 3D, by far.
+    for (i, c) in m.cells().iter().enumerate() {
+        let mut ids: Vec<u32> = c
+            .iter()
+            .flat_map(|&f| m.faces()[f as usize].clone())
+            .collect();
+        ids.sort_unstable();
+        ids.dedup();
+        assert_eq!(ids.len(), 4, "cell {i}: a tetrahedron");
+        let p: Vec<glam::DVec4> = ids
+            .iter()
+            .map(|&v| m.vertices()[v as usize].as_dvec4())
+            .collect();
+        let (a, b, c) = (p[1] - p[0], p[2] - p[0], p[3] - p[0]);
+        // The 3-volume: the square root of the Gram determinant.
+        let g = glam::DMat3::from_cols_array(&[
+            a.dot(a),
+            a.dot(b),
+            a.dot(c),
+            b.dot(a),
+            b.dot(b),
+            b.dot(c),
+            c.dot(a),
+            c.dot(b),
+            c.dot(c),
+        ]);
+        assert!(
+            g.determinant() > 1e-24,
+            "cell {i} is flat: Gram {}",
+            g.determinant()
+        );
+    }
+    let net = hyperarc::mesh::net::Net::new(&m, &hyperarc::mesh::net::NetOptions::default());
+    assert!(net.is_ok(), "{:?}", net.err());
+}

@@ -79,6 +79,11 @@ fn implicit_capped(
     Mesh4::new(name, vertices, edges, faces, cells)
 }
 
+/// How near a surface vertex may come to either end of its grid edge, as a fraction of
+/// the edge: far below what shows (a thousandth of a grid step), far above what makes a
+/// cell flat to the nets' test (1e-9).
+const EDGE_T_MARGIN: f64 = 1e-3;
+
 /// The sample lattice: (n + 1)⁴ points, x fastest.
 struct Grid {
     lo: f64,
@@ -294,7 +299,11 @@ fn number_vertices(grid: &Grid, value: &[f32], tets: &[[Key; 4]]) -> (Vec<Vec4>,
             (1..16u64).filter(move |&e| m >> e & 1 == 1).map(move |e| {
                 let b = a + grid.offset(e);
                 let (fa, fb) = (f64::from(value[a]), f64::from(value[b]));
-                let t = (fa / (fa - fb)).clamp(0.0, 1.0);
+                // Kept a little inside the edge: where F is zero at a grid point (the
+                // typed glome x² + y² + z² + w² − 1 on a grid through (1, 0, 0, 0)), every
+                // edge from it would put its vertex on that point, and the cells around
+                // it would be flat. Its edges' vertices now spread along them.
+                let t = (fa / (fa - fb)).clamp(EDGE_T_MARGIN, 1.0 - EDGE_T_MARGIN);
                 let (pa, pb) = (grid.point(a), grid.point(b));
                 let p: [f64; 4] = std::array::from_fn(|c| pa[c] + (pb[c] - pa[c]) * t);
                 Vec4::new(p[0] as f32, p[1] as f32, p[2] as f32, p[3] as f32)
