@@ -165,16 +165,45 @@ impl ViewerApp {
         plain.then(|| pick::pick(mesh, &rot, &self.state.view, at.size_px, at.ppp, at.at_px))?
     }
 
-    /// Outlines what the pointer is over, above the view, until it leaves the view or a
-    /// button goes down.
+    /// The outlines over the view: the picked vertex or edge in gold while its card is
+    /// open (a cell shows gold in the picture itself), and what the pointer is over in
+    /// cyan. They are painted on the view's own layer, so a window over the view (help,
+    /// messages) covers them, and nothing is hovered through such a window.
     fn hover_outline(&mut self, ctx: &egui::Context, view: egui::Rect) {
-        let over = ctx.pointer_hover_pos().is_some_and(|p| view.contains(p));
+        let over = ctx.pointer_hover_pos().is_some_and(|p| {
+            view.contains(p)
+                && ctx
+                    .layer_id_at(p)
+                    .is_none_or(|l| l.order == egui::Order::Background)
+        });
         if !over || ctx.input(|i| i.pointer.any_down()) {
             self.pointing.hovered = None;
         }
-        let Some(e) = self.pointing.hovered else {
-            return;
+        let picked = match &self.pointing.picked {
+            Some((e @ (Element::Vertex(_) | Element::Edge(_)), _)) => Some(*e),
+            _ => None,
         };
+        let painter = ctx
+            .layer_painter(egui::LayerId::background())
+            .with_clip_rect(view);
+        let gold = egui::Color32::from_rgb(255, 204, 64);
+        let cyan = egui::Color32::from_rgb(110, 240, 255);
+        for (e, color) in [(picked, gold), (self.pointing.hovered, cyan)] {
+            if let Some(e) = e {
+                self.paint_outline(ctx, &painter, view, e, color);
+            }
+        }
+    }
+
+    /// Outlines element `e` over the view in `color`.
+    fn paint_outline(
+        &mut self,
+        ctx: &egui::Context,
+        painter: &egui::Painter,
+        view: egui::Rect,
+        e: Element,
+        color: egui::Color32,
+    ) {
         let ppp = ctx.pixels_per_point();
         let size = [view.width(), view.height()].map(|v| (v * ppp).round() as u32);
         let style = &self.state.view.style;
@@ -192,12 +221,8 @@ impl ViewerApp {
             e,
             curvature,
         );
-        let painter = ctx.layer_painter(egui::LayerId::new(
-            egui::Order::Middle,
-            egui::Id::unique("hover outline"),
-        ));
         let at = |p: glam::Vec2| view.min + egui::vec2(p.x, p.y) / ppp;
-        let stroke = egui::Stroke::new(2.0, egui::Color32::from_rgb(110, 240, 255));
+        let stroke = egui::Stroke::new(2.0, color);
         for line in lines {
             if let [p] = line[..] {
                 painter.circle_stroke(at(p), 0.5 * style.vertex_size + 4.0, stroke);

@@ -191,8 +191,9 @@ pub fn element_card(
     cell_type: Option<&str>,
 ) -> (Option<CardAction>, egui::Rect) {
     let mut out = None;
+    // Middle, as windows are: the Messages or help window opened over it comes on top.
     let shown = egui::Area::new(egui::Id::unique("element card"))
-        .order(egui::Order::Foreground)
+        .order(egui::Order::Middle)
         .fixed_pos(view.left_top() + egui::vec2(12.0, 12.0))
         .show(ctx, |ui| {
             egui::Frame::popup(ui.style()).show(ui, |ui| {

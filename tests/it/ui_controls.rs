@@ -1569,3 +1569,127 @@ fn the_toast_goes_beside_the_card_or_below_it_never_over_it() {
         p(500.0, 42.0)
     );
 }
+
+/// In the projection, where the GPU is asked too, a click on nothing closes the card and
+/// says so, once the GPU agrees that nothing is drawn there (it used to say nothing).
+#[test]
+fn a_click_on_nothing_in_the_projection_says_so() {
+    let Some(mut h) = harness("a_click_on_nothing_in_the_projection_says_so") else {
+        return;
+    };
+    let at = view(12.0, 9.0);
+    h.hover_at(at);
+    h.run();
+    click(&mut h, at, Modifiers::NONE);
+    assert!(h.query_by_label("Unfold from here").is_some(), "its card");
+    let corner = view(340.0, -300.0);
+    h.hover_at(corner);
+    h.run();
+    let check = click_for_the_gpu(&mut h, corner);
+    assert_eq!((check.gpu, check.twin), (None, None), "nothing there");
+    h.run();
+    assert_eq!(h.state().status(), "Nothing is drawn there.");
+    assert!(
+        h.query_by_label("Unfold from here").is_none(),
+        "the card closed"
+    );
+}
+
+/// Gold pixels of the picked vertex's or edge's outline (255, 204, 64) in the window.
+fn outline_gold(h: &mut Harness<'_, ViewerApp>) -> usize {
+    let img = h.render().expect("render");
+    img.as_raw()
+        .chunks(4)
+        .filter(|p| p[0] > 235 && (180..=225).contains(&p[1]) && p[2] < 110)
+        .count()
+}
+
+/// A picked vertex keeps a gold ring while its card is open, with the pointer gone from
+/// it (a cell shows gold in the picture; a vertex or an edge had only the hover's cyan).
+#[test]
+fn a_picked_vertex_keeps_a_gold_ring_while_its_card_is_open() {
+    let Some(mut h) = harness("a_picked_vertex_keeps_a_gold_ring") else {
+        return;
+    };
+    h.state_mut().state_mut().display.hint_dismissed = true;
+    h.run();
+    let vertex_at = (-20..=20)
+        .flat_map(|i| (-20..=20).map(move |j| view(8.0 * i as f32, 8.0 * j as f32)))
+        .find(|&p| {
+            h.hover_at(p);
+            h.run();
+            matches!(
+                h.state().hovered(),
+                Some(hyperarc::scene::pick::Element::Vertex(_))
+            )
+        })
+        .expect("a vertex under some point of the view");
+    // The pointer away, in the side panel: nothing hovered.
+    h.hover_at(pos2(100.0, 700.0));
+    h.run();
+    let before = outline_gold(&mut h);
+    h.hover_at(vertex_at);
+    h.run();
+    click(&mut h, vertex_at, Modifiers::NONE);
+    h.hover_at(pos2(100.0, 700.0));
+    h.run();
+    assert!(h.state().hovered().is_none());
+    let ring = outline_gold(&mut h);
+    assert!(
+        ring > before + 40,
+        "a gold ring: {ring} gold pixels against {before}"
+    );
+    h.get_by_label("Close").click();
+    h.run();
+    assert!(outline_gold(&mut h) <= before, "gone with the card");
+}
+
+/// Nothing is hovered, and no outline drawn, through a window over the view (help).
+#[test]
+fn nothing_is_hovered_through_the_help_window() {
+    let Some(mut h) = harness("nothing_is_hovered_through_the_help_window") else {
+        return;
+    };
+    h.key_press(egui::Key::F1);
+    h.run();
+    // The window's node holds the whole window: points of the view inside it.
+    let window = h.get_by_label("Hyperarc controls").rect();
+    let under: Vec<Pos2> = (0..30)
+        .flat_map(|i| (0..15).map(move |j| (i, j)))
+        .map(|(i, j)| {
+            pos2(
+                400.0 + 12.0 * i as f32,
+                window.top() + 40.0 + 12.0 * j as f32,
+            )
+        })
+        .filter(|p| window.shrink(8.0).contains(*p))
+        .collect();
+    assert!(
+        !under.is_empty(),
+        "the window lies over the view: {window:?}"
+    );
+    h.key_press(egui::Key::F1);
+    h.run();
+    assert!(h.query_by_label("Hyperarc controls").is_none(), "closed");
+    let over_element: Vec<Pos2> = under
+        .into_iter()
+        .filter(|&p| {
+            h.hover_at(p);
+            h.run();
+            h.state().hovered().is_some()
+        })
+        .collect();
+    assert!(!over_element.is_empty(), "some of them are over the object");
+    h.key_press(egui::Key::F1);
+    h.run();
+    h.get_by_label("Hyperarc controls");
+    for p in over_element {
+        h.hover_at(p);
+        h.run();
+        assert_eq!(
+            h.state().hovered(),
+            None,
+            "hovered through the window at {p:?}"
+        );
+    }
+}
