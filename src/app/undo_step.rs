@@ -52,23 +52,20 @@ impl UndoStep {
                 }
             }
             Self::Timeline(anim) => format!(
-                "a timeline edit ({} keys to {})",
-                state.animation.keyframes.len(),
-                anim.keyframes.len()
+                "a timeline edit (now {} {})",
+                anim.keyframes.len(),
+                if anim.keyframes.len() == 1 {
+                    "key"
+                } else {
+                    "keys"
+                }
             ),
-            Self::Cells(to) => {
-                let hidden = |m: &crate::scene::CellMarks| m.hidden.len();
-                let lit = |m: &crate::scene::CellMarks| m.highlighted.len();
-                let now = &state.view.style.marks;
-                format!(
-                    "a change of the cells shown ({} hidden and {} highlighted by hand to {} \
-                     and {})",
-                    hidden(now),
-                    lit(now),
-                    hidden(&to.marks),
-                    lit(&to.marks)
-                )
-            }
+            // What it leaves, which the user can check against the view.
+            Self::Cells(to) => format!(
+                "a change of the cells shown (now {} hidden, {} highlighted)",
+                to.marks.hidden.len(),
+                to.marks.highlighted.len()
+            ),
         }
     }
 

@@ -212,7 +212,7 @@ pub const KEY_BINDINGS: &[KeyBinding] = &[
     },
     KeyBinding {
         label: "Ctrl+Z",
-        help: "undo the orientation or a timeline edit",
+        help: "undo a turn, a timeline edit or a change of the cells shown",
         triggers: &[Trigger::Command(Key::Z)],
         action: Action::Undo,
         repeats: true,
@@ -384,7 +384,7 @@ pub const POINTER_BINDINGS: &[(&str, &str)] = &[
     ),
     (
         "click",
-        "name the vertex, edge or cell under the pointer, in the status bar",
+        "name the vertex, edge or cell under the pointer, and open its card of facts and actions",
     ),
     (
         "Ctrl + click",

@@ -346,7 +346,7 @@ fn playhead_label(ui: &mut egui::Ui, playhead: f64, anim: &Animation) {
     let end = anim.end();
     let past = !anim.keyframes.is_empty() && playhead > end + 1e-9;
     let text = if past {
-        format!("{playhead:.2} s, past the end ({end:.2} s)")
+        format!("{playhead:.2} s, after the last key ({end:.2} s)")
     } else {
         format!("{playhead:.2} s / {end:.2} s")
     };

@@ -113,11 +113,15 @@ pub fn style_ui(ui: &mut egui::Ui, style: &mut Style, cell_types: &[String]) -> 
     if marks.any() {
         ui.horizontal(|ui| {
             let hidden = marks.hidden.len();
+            // Short, so that the panel does not widen when it appears.
             ui.label(format!(
-                "{hidden} {} hidden, {} highlighted (click a cell to mark it)",
+                "{hidden} {} hidden, {} highlighted",
                 if hidden == 1 { "cell" } else { "cells" },
                 marks.highlighted.len()
-            ));
+            ))
+            .on_hover_text(
+                "Cells hidden and highlighted by hand: click a cell, then its card's buttons",
+            );
             if ui
                 .button("Clear marks")
                 .on_hover_text("Show every hidden cell and highlight none")

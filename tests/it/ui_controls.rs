@@ -1463,7 +1463,7 @@ fn the_cards_hide_and_highlight_are_undo_steps() {
     );
     assert_eq!(
         h.state().status(),
-        "Undid a change of the cells shown (1 hidden and 1 highlighted by hand to 0 and 1)."
+        "Undid a change of the cells shown (now 0 hidden, 1 highlighted)."
     );
     h.key_press_modifiers(Modifiers::COMMAND, egui::Key::Z);
     h.run();

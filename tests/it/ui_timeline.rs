@@ -489,9 +489,9 @@ fn adding_deleting_and_home_say_what_they_did_in_the_status_bar() {
         h.state().status(),
         "Key added at 0.00 s (1 in all; Ctrl+Z takes it back)."
     );
-    // The playhead moved on to where the next key goes: past the end, and said so (it
+    // The playhead moved on to where the next key goes: after the last key, and said so (it
     // read "1.00 s / 0.00 s").
-    h.get_by_label("1.00 s, past the end (0.00 s)");
+    h.get_by_label("1.00 s, after the last key (0.00 s)");
     h.key_press(egui::Key::K);
     h.run();
     assert_eq!(
