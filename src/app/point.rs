@@ -165,9 +165,9 @@ impl ViewerApp {
         plain.then(|| pick::pick(mesh, &rot, &self.state.view, at.size_px, at.ppp, at.at_px))?
     }
 
-    /// The outlines over the view: the picked vertex or edge in gold while its card is
-    /// open (a cell shows gold in the picture itself), and what the pointer is over in
-    /// cyan. They are painted on the view's own layer, so a window over the view (help,
+    /// The outlines over the view: the picked element in gold while its card is open (a
+    /// picked cell is gold in the picture too, as highlighted ones are: its outline tells
+    /// it from them), and what the pointer is over in cyan. They are painted on the view's own layer, so a window over the view (help,
     /// messages) covers them, and nothing is hovered through such a window.
     fn hover_outline(&mut self, ctx: &egui::Context, view: egui::Rect) {
         let over = ctx.pointer_hover_pos().is_some_and(|p| {
@@ -179,10 +179,7 @@ impl ViewerApp {
         if !over || ctx.input(|i| i.pointer.any_down()) {
             self.pointing.hovered = None;
         }
-        let picked = match &self.pointing.picked {
-            Some((e @ (Element::Vertex(_) | Element::Edge(_)), _)) => Some(*e),
-            _ => None,
-        };
+        let picked = self.pointing.picked.as_ref().map(|(e, _)| *e);
         let painter = ctx
             .layer_painter(egui::LayerId::background())
             .with_clip_rect(view);

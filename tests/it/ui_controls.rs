@@ -1642,6 +1642,28 @@ fn a_picked_vertex_keeps_a_gold_ring_while_its_card_is_open() {
     h.get_by_label("Close").click();
     h.run();
     assert!(outline_gold(&mut h) <= before, "gone with the card");
+    // A picked cell stands out from a highlighted one: the same cell highlighted by
+    // hand, then picked.
+    let at = view(12.0, 9.0);
+    h.hover_at(at);
+    h.run();
+    click(&mut h, at, Modifiers::NONE);
+    h.get_by_label("Highlight").click();
+    h.run();
+    h.get_by_label("Close").click();
+    h.hover_at(pos2(100.0, 700.0));
+    h.run();
+    let highlighted = outline_gold(&mut h);
+    h.hover_at(at);
+    h.run();
+    click(&mut h, at, Modifiers::NONE);
+    h.hover_at(pos2(100.0, 700.0));
+    h.run();
+    let picked = outline_gold(&mut h);
+    assert!(
+        picked > highlighted + 200,
+        "the picked cell's outline: {picked} gold pixels against {highlighted}"
+    );
 }
 
 /// Nothing is hovered, and no outline drawn, through a window over the view (help).
