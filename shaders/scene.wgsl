@@ -774,6 +774,8 @@ fn vs_slice_trace(
 struct SliceOut {
     @builtin(position) position: vec4<f32>,
     @location(0) color: vec4<f32>,
+    // The point in view3, for a highlighted section's stripes.
+    @location(1) p3: vec3<f32>,
 }
 
 // The light on slice faces: from the camera and a little above, in view3.
@@ -874,6 +876,7 @@ fn vs_slice_face(
         return out;
     }
     out.position = frame.clip_from_view3 * vec4<f32>(p, 1.0);
+    out.p3 = p;
     var base = tri.color.rgb;
     if has_flag(FLAG_SLICE_BY_NORMAL) {
         base = 0.5 + 0.5 * normalize(rotate4(tri.normal4)).xyz;
@@ -897,16 +900,23 @@ fn vs_slice_face(
 
 // A highlighted cell's section is striped, gold and dark: a cross-section is often
 // orange or yellow itself (the first cell type's colour), where gold alone would not
-// stand out.
+// stand out. The stripes are parallel planes of view3, so they lie on the solid as a
+// texture would: they turn at its edges, and each face shows them at its own slant.
+// Their edges are smoothed over a pixel.
 @fragment
 fn fs_slice_face(in: SliceOut) -> @location(0) vec4<f32> {
-    let stripe = fract((in.position.x + in.position.y) / (2.0 * SLICE_STRIPE_PX)) < 0.5;
-    let dark = in.color.a > 1.5 && !stripe;
-    return vec4<f32>(select(in.color.rgb, in.color.rgb * 0.4, dark), 1.0);
+    let d = dot(in.p3, SLICE_STRIPE_DIR) / (2.0 * SLICE_STRIPE_WIDTH);
+    // A triangle wave, 0 at a gold stripe's middle, 1 at a dark one's.
+    let wave = abs(fract(d) * 2.0 - 1.0);
+    let aa = max(2.0 * fwidth(d), 1.0e-6);
+    let dark = smoothstep(0.5 - aa, 0.5 + aa, wave) * select(0.0, 1.0, in.color.a > 1.5);
+    return vec4<f32>(in.color.rgb * (1.0 - 0.6 * dark), 1.0);
 }
 
-// The width of a highlighted section's stripes, in framebuffer pixels.
-const SLICE_STRIPE_PX: f32 = 5.0;
+// A highlighted section's stripes: their planes' normal in view3, and their width there
+// (the object is scaled to a unit sphere).
+const SLICE_STRIPE_DIR: vec3<f32> = vec3<f32>(0.5298, 0.7947, 0.2964);
+const SLICE_STRIPE_WIDTH: f32 = 0.045;
 
 // ---------------------------------------------------------------- the retina
 

@@ -412,8 +412,8 @@ fn a_highlighted_cells_faces_bend_with_the_curved_faces() {
     );
 }
 
-/// In the slice, a highlighted cell's section is striped, gold and dark, 5 px each way
-/// along the diagonal: its colour alone could be the sections' own orange.
+/// In the slice, a highlighted cell's section is striped, gold and dark: its colour alone
+/// could be the sections' own orange.
 #[test]
 fn a_highlighted_section_is_striped() {
     let m = mesh::tesseract();
@@ -436,35 +436,26 @@ fn a_highlighted_section_is_striped() {
     save("slice-plain", &plain);
     save("slice-lit", &lit);
     let bg = plain[..4].to_vec();
-    let brightness = |p: &[u8]| p[..3].iter().map(|&c| u32::from(c)).sum::<u32>();
-    // Mean brightness of the section's pixels well inside a bright or a dark stripe (the
-    // stripe's phase is fract((x + y + 1) / 10), at pixel centres).
-    let (mut sums, mut counts) = ([0u64; 2], [0u64; 2]);
-    for (i, (p, l)) in plain.chunks(4).zip(lit.chunks(4)).enumerate() {
-        if p == bg.as_slice() {
-            continue;
-        }
-        let (x, y) = (i as u32 % W, i as u32 / W);
-        let phase = ((x + y + 1) % 10) as f32 / 10.0;
-        let stripe = if (0.1..0.4).contains(&phase) {
-            0
-        } else if (0.6..0.9).contains(&phase) {
-            1
-        } else {
-            continue;
-        };
-        sums[stripe] += u64::from(brightness(l));
-        counts[stripe] += 1;
-    }
+    let brightness = |p: &[u8]| f64::from(p[..3].iter().map(|&c| u32::from(c)).sum::<u32>());
+    // Each section pixel against the same pixel unmarked: darker by half in the dark
+    // stripes, about as bright (gold) in the others.
+    let ratios: Vec<f64> = plain
+        .chunks(4)
+        .zip(lit.chunks(4))
+        .filter(|(p, _)| *p != bg.as_slice() && brightness(p) > 60.0)
+        .map(|(p, l)| brightness(l) / brightness(p))
+        .collect();
+    let share = |f: &dyn Fn(f64) -> bool| {
+        ratios.iter().filter(|&&r| f(r)).count() as f64 / ratios.len().max(1) as f64
+    };
+    let (dark, gold) = (share(&|r| r < 0.6), share(&|r| r > 0.85));
     assert!(
-        counts.iter().all(|&c| c > 500),
-        "a section is drawn: {counts:?}"
+        ratios.len() > 5000,
+        "a section is drawn: {} px",
+        ratios.len()
     );
-    let mean = |k: usize| sums[k] as f64 / counts[k] as f64;
     assert!(
-        mean(1) < 0.6 * mean(0),
-        "dark stripes {:.0} against gold ones {:.0}",
-        mean(1),
-        mean(0)
+        dark > 0.25 && gold > 0.25,
+        "striped: {dark:.2} of the section dark, {gold:.2} gold"
     );
 }
