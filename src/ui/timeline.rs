@@ -237,7 +237,11 @@ pub fn timeline_panel(
             }
         }
     });
-    if !timeline.message.is_empty() {
+    // The status bar says every result; the line here only while it offers a way back (a
+    // recovered autosave, a sweep's replaced keys), which needs its words beside it.
+    // Shown always, it repeated the status bar, stayed after later errors, and moved the
+    // timeline up and down as it came and went.
+    if timeline.can_discard_recovered && !timeline.message.is_empty() {
         ui.horizontal(|ui| {
             ui.label(egui::RichText::new(&timeline.message).color(ui.visuals().warn_fg_color));
             let (label, tip) = if timeline.replaced_by_sweep {
@@ -251,7 +255,7 @@ pub fn timeline_panel(
                     "Put back the animation saved with the settings",
                 )
             };
-            if timeline.can_discard_recovered && ui.button(label).on_hover_text(tip).clicked() {
+            if ui.button(label).on_hover_text(tip).clicked() {
                 out.push(TimelineAction::DiscardRecovered);
             }
         });

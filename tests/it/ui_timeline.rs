@@ -492,6 +492,12 @@ fn adding_deleting_and_home_say_what_they_did_in_the_status_bar() {
     // The playhead moved on to where the next key goes: after the last key, and said so (it
     // read "1.00 s / 0.00 s").
     h.get_by_label("1.00 s, after the last key (0.00 s)");
+    // Said once, in the status bar: not again on a line of the timeline's own.
+    assert_eq!(
+        h.query_all_by_label_contains("Key added at 0.00 s").count(),
+        1,
+        "the message once"
+    );
     h.key_press(egui::Key::K);
     h.run();
     assert_eq!(
