@@ -107,6 +107,10 @@ fn bad_formulas_are_refused_naming_what_is_wrong() {
         ),
         ("surface: u in [0, 1], v in [0, 1]; (u, v, 0)", "needs 4"),
         ("curve: t in [0, 1]; (t, t, t, t) @ 0", "resolution of 0"),
+        (
+            "curve: t in [0, 1]; (t, t, t, t) @ 1000000000",
+            "a curve of 1000000000 segments is too long: at most 999999 segments",
+        ),
     ] {
         let e = mesh::builtin(text).expect_err(text).to_string();
         assert!(e.contains(says), "{text}: {e}");
@@ -433,4 +437,27 @@ fn a_grid_point_on_the_surface_leaves_no_flat_cell() {
     }
     let net = hyperarc::mesh::net::Net::new(&m, &hyperarc::mesh::net::NetOptions::default());
     assert!(net.is_ok(), "{:?}", net.err());
+}
+
+/// Points of a typed surface too far out are left out, as poles are, and the rest is
+/// drawn: the whole object used to be refused, naming a "vertex 1".
+#[test]
+fn points_too_far_out_are_left_out_as_poles_are() {
+    // x = 1e12 at u = 1: the last column goes.
+    let m = build("surface: u in [0, 1], v in [0, 1]; (u^40 * 1e12, v, u, v) @ 4x4");
+    assert!(!m.vertices().is_empty());
+    assert!(
+        m.vertices().iter().all(|v| v.x.abs() <= 1e9),
+        "nothing beyond 1e9"
+    );
+    // The columns u = 0 to 0.75 stay: 4 of 5, each of 5 points.
+    assert_eq!(m.vertices().len(), 20);
+    // All of it too far: refused, saying why.
+    let e = mesh::builtin("surface: u in [0, 1], v in [0, 1]; (u*1e308 + 1e300, v, u, v) @ 4x4")
+        .expect_err("too far")
+        .to_string();
+    assert!(
+        e.contains("has no finite point in its domain (coordinates within ±1e9)"),
+        "{e}"
+    );
 }

@@ -227,6 +227,11 @@ fn point_formulas(text: &str, vars: &[&str]) -> Result<[Formula; 4], MeshError> 
 fn check_points(n: usize, m: usize) -> Result<(), MeshError> {
     match (n + 1).checked_mul(m + 1) {
         Some(p) if p <= MAX_POINTS => Ok(()),
+        // A curve is the grid with one row: named by its own count.
+        _ if m == 0 => Err(bad(format!(
+            "a curve of {n} segments is too long: at most {} segments",
+            MAX_POINTS - 1
+        ))),
         _ => Err(bad(format!(
             "a {n}×{m} grid is too large: at most {MAX_POINTS} points"
         ))),
@@ -240,9 +245,16 @@ struct Welder {
     keys: HashMap<[i64; 4], u32>,
 }
 
+/// The largest coordinate a typed point may have. Farther points are left out, as poles
+/// are: the surface goes off toward infinity there. Beyond it the weld's keys would
+/// saturate (distinct points would be welded), and a little farther the mesh's 32-bit
+/// squares overflow, which refused the whole object naming a "vertex 1" the user never
+/// saw.
+const FARTHEST: f64 = 1e9;
+
 impl Welder {
     fn add(&mut self, p: [f64; 4]) -> Option<u32> {
-        if p.iter().any(|c| !c.is_finite()) {
+        if p.iter().any(|c| !c.is_finite() || c.abs() > FARTHEST) {
             return None;
         }
         let key = p.map(|c| (c / WELD).round() as i64);
@@ -519,7 +531,7 @@ fn finish(
     let edges: Vec<[u32; 2]> = edges.into_iter().map(|[a, b]| [keep(a), keep(b)]).collect();
     if vertices.is_empty() {
         return Err(bad(format!(
-            "{} has no finite point in its domain",
+            "{} has no finite point in its domain (coordinates within ±1e9)",
             super::shown_name(name)
         )));
     }
