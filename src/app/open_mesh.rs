@@ -25,7 +25,8 @@ const FOLD_STEPS: f64 = 240.0;
 struct DerivedKey {
     visible: Vec<bool>,
     step: i64,
-    net: Option<(Option<u32>, u64, i64)>,
+    /// The net's build (see [`NetCache::build`]), root, tree and fold step.
+    net: Option<(u64, Option<u32>, u64, i64)>,
     marks: crate::scene::CellMarks,
     orbit_colors: bool,
 }
@@ -58,6 +59,10 @@ pub struct OpenMesh {
     pending: Option<Pending>,
     /// The net, when one was asked for.
     net: Option<NetCache>,
+    /// Meshes opened so far: the net names the one it was made from by this count.
+    opened: u64,
+    /// Nets made so far: a new net, even of equal settings, is a new derived mesh.
+    net_builds: u64,
     /// The net settings followed.
     net_view: crate::scene::NetSettings,
     /// The cells the user hid or highlighted.
@@ -97,6 +102,8 @@ impl Default for OpenMesh {
             on_sphere: None,
             pending: None,
             net: None,
+            opened: 0,
+            net_builds: 0,
             net_view: crate::scene::NetSettings::default(),
             marks: crate::scene::CellMarks::default(),
             orbit_colors: false,
@@ -311,6 +318,7 @@ impl OpenMesh {
                     ..MeshFileView::default()
                 };
                 self.source = Arc::new(m);
+                self.opened += 1;
                 self.derived_keys.clear();
                 self.shown_key = DerivedKey {
                     visible: Vec::new(),
@@ -359,12 +367,13 @@ impl OpenMesh {
         };
         let net = self.shown_net();
         let fold_step = (f64::from(self.net_view.fold) * FOLD_STEPS).round() as i64;
+        let build = self.net.as_ref().map_or(0, |n| n.build);
         let want = DerivedKey {
             visible: v.visible.clone(),
             step,
             net: net
                 .as_ref()
-                .map(|_| (self.net_view.root, self.net_view.seed, fold_step)),
+                .map(|_| (build, self.net_view.root, self.net_view.seed, fold_step)),
             marks: self.marks.clone(),
             orbit_colors: self.orbit_colors,
         };

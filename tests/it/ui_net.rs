@@ -134,3 +134,38 @@ fn unfold_from_here_roots_the_net_at_the_picked_cell_and_unfolds_it() {
         h.state().status()
     );
 }
+
+/// A mesh opened with the net unfolded shows its own net at once: the last mesh's net
+/// stayed on screen until the fold moved, though every label named the new mesh.
+#[test]
+fn a_mesh_opened_with_the_net_unfolded_shows_its_own_net() {
+    let Some(mut h) = common::ui::harness(
+        "a_mesh_opened_with_the_net_unfolded_shows_its_own_net",
+        [1280.0, 800.0],
+    ) else {
+        return;
+    };
+    {
+        let net = &mut h.state_mut().state_mut().view.net;
+        net.shown = true;
+        net.fold = 1.0;
+    }
+    h.run();
+    assert_eq!(
+        h.state().mesh().vertices().len(),
+        64,
+        "8 cubes of 8 corners"
+    );
+    h.state_mut().open_target("24-cell");
+    h.run();
+    let shown = h.state().mesh();
+    assert_eq!(
+        (shown.cells().len(), shown.vertices().len()),
+        (24, 144),
+        "24 octahedra of 6 corners each"
+    );
+    // And back: the tesseract's own net again, not a kept 24-cell's.
+    h.state_mut().open_target("tesseract");
+    h.run();
+    assert_eq!(h.state().mesh().vertices().len(), 64);
+}

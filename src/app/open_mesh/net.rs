@@ -8,7 +8,11 @@ use super::OpenMesh;
 /// The open mesh's net, built once per source, root and tree.
 #[derive(Debug)]
 pub(super) struct NetCache {
-    pub(super) source: usize,
+    /// The mesh it was made from: [`OpenMesh`]'s count of meshes opened then.
+    pub(super) source: u64,
+    /// Which net this is, counted over the session: the shown mesh is made again for a
+    /// new one, even when its root, tree and fold equal the last one's.
+    pub(super) build: u64,
     pub(super) root: Option<u32>,
     pub(super) seed: u64,
     pub(super) built: Result<Arc<crate::mesh::net::Net>, String>,
@@ -20,7 +24,10 @@ impl OpenMesh {
         if !self.net_view.shown {
             return None;
         }
-        self.net.as_ref()?.built.as_ref().ok().cloned()
+        // Never the last mesh's net: a mesh opened with the net unfolded showed the old
+        // mesh's net until the fold moved.
+        let net = self.net.as_ref().filter(|n| n.source == self.opened)?;
+        net.built.as_ref().ok().cloned()
     }
 
     /// Follows the net settings: the net is made again when the mesh, the root or the
@@ -34,7 +41,7 @@ impl OpenMesh {
         if !settings.shown {
             return None;
         }
-        let source = Arc::as_ptr(&self.source) as usize;
+        let source = self.opened;
         let fresh = self.net.as_ref().is_some_and(|n| {
             n.source == source && n.root == settings.root && n.seed == settings.seed
         });
@@ -66,8 +73,10 @@ impl OpenMesh {
                 crate::state::Message::warning(format!("No net: {e}. Show the net is off."))
             }
         };
+        self.net_builds += 1;
         self.net = Some(NetCache {
             source,
+            build: self.net_builds,
             root: settings.root,
             seed: settings.seed,
             built: built.map_err(|e| e.to_string()),
