@@ -239,8 +239,7 @@ impl super::ViewerApp {
         }
         match gpu {
             Some(c) => {
-                let facts = crate::scene::pick_facts::describe(self.open.shown(), Element::Cell(c))
-                    .unwrap_or_default();
+                let facts = self.open.facts_of(Element::Cell(c));
                 self.messages.say(Message::info(format!(
                     "{facts}. Ctrl+click brings it to the 4D eye."
                 )));

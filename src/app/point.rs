@@ -111,7 +111,7 @@ impl ViewerApp {
             }
             return;
         };
-        let facts = crate::scene::pick_facts::describe(&mesh, e).unwrap_or_default();
+        let facts = self.open.facts_of(e);
         if !click.command {
             self.messages.say(Message::info(format!(
                 "{facts}. Ctrl+click brings it to the 4D eye."

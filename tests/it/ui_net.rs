@@ -169,3 +169,41 @@ fn a_mesh_opened_with_the_net_unfolded_shows_its_own_net() {
     h.run();
     assert_eq!(h.state().mesh().vertices().len(), 64);
 }
+
+/// A cell picked in the unfolded net is described as the polytope's cell: its own centre
+/// and its six neighbours, not the net's copy (unfolded away, with none).
+#[test]
+fn a_cell_picked_in_the_net_is_the_polytopes_cell() {
+    let Some(mut h) = common::ui::harness(
+        "a_cell_picked_in_the_net_is_the_polytopes_cell",
+        [1200.0, 800.0],
+    ) else {
+        return;
+    };
+    {
+        let net = &mut h.state_mut().state_mut().view.net;
+        net.shown = true;
+        net.fold = 1.0;
+    }
+    h.run();
+    let at = (-20..=20)
+        .flat_map(|i| {
+            (-12..=12).map(move |j| egui::pos2(780.0 + 10.0 * i as f32, 410.0 + 10.0 * j as f32))
+        })
+        .find(|&p| {
+            h.hover_at(p);
+            h.run();
+            matches!(
+                h.state().hovered(),
+                Some(hyperarc::scene::pick::Element::Cell(_))
+            )
+        })
+        .expect("a cell of the net under some point");
+    common::ui::click_at(&mut h, at);
+    let said = h.state().status().to_owned();
+    assert!(said.starts_with("cell "), "{said}");
+    assert!(
+        said.contains("6 neighbours; shown unfolded in its net"),
+        "{said}"
+    );
+}

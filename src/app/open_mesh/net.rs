@@ -30,6 +30,24 @@ impl OpenMesh {
         net.built.as_ref().ok().cloned()
     }
 
+    /// The facts of a picked element `e` of the shown mesh. A cell of a shown net is
+    /// described as the open mesh's cell of the same index (the net keeps the cells'
+    /// order): its card named the net's copy, centred where the unfolding put it, with no
+    /// neighbours.
+    #[must_use]
+    pub fn facts_of(&self, e: crate::scene::pick::Element) -> String {
+        use crate::scene::pick::Element;
+        let describe = crate::scene::pick_facts::describe;
+        match e {
+            Element::Cell(c) if self.shown_net().is_some() && c < self.source.cells().len() => {
+                describe(&self.source, e)
+                    .map(|f| format!("{f}; shown unfolded in its net"))
+                    .unwrap_or_default()
+            }
+            _ => describe(&self.shown, e).unwrap_or_default(),
+        }
+    }
+
     /// Follows the net settings: the net is made again when the mesh, the root or the
     /// tree changed. Returns what the search found, or why there is no net (and then
     /// turns the net off).
