@@ -125,16 +125,26 @@ impl ViewerApp {
             PanelAction::Reset => {
                 // Reset restores view settings; the keyframes and files are the user's work.
                 let old = std::mem::take(&mut self.state);
-                self.state.scene_path = old.scene_path;
-                self.state.animation = old.animation;
-                self.state.animation_path = old.animation_path;
-                self.messages.say(Message::info("Defaults restored."));
+                self.state.scene_path.clone_from(&old.scene_path);
+                self.state.animation.clone_from(&old.animation);
+                self.state.animation_path.clone_from(&old.animation_path);
+                // One undo step: it also took the bookmarks and the recent files.
+                self.controls
+                    .history
+                    .record(UndoStep::Settings(Box::new(old)));
+                self.messages.say(Message::info(
+                    "Defaults restored (Ctrl+Z brings your settings, bookmarks and recent \
+                     files back).",
+                ));
                 self.framer.requested = true;
             }
             PanelAction::SaveScene => {
                 self.messages
                     .say(match crate::files::save_scene(&path, &self.state.scene()) {
-                        Ok(()) => Message::info(format!("Saved {}.", path.display())),
+                        Ok(()) => Message::info(format!(
+                            "Saved {}.",
+                            super::messages::full_path(&path).display()
+                        )),
                         Err(e) => Message::error(format!("Not saved: {e:#}")),
                     });
             }

@@ -125,7 +125,7 @@ impl ViewerApp {
                 co.home(st);
                 self.framer.requested = true;
                 self.messages.say(crate::state::Message::info(
-                    "Home: back to the starting orientation (Ctrl+Z goes back).",
+                    "Home: back to the identity orientation (Ctrl+Z goes back).",
                 ));
             }
             Action::Frame => self.framer.requested = true,

@@ -103,6 +103,12 @@ impl Messages {
     }
 }
 
+/// `path` made absolute against the folder the viewer runs in, for messages: where a
+/// relative path was written is otherwise a guess.
+pub(super) fn full_path(path: &std::path::Path) -> std::path::PathBuf {
+    std::path::absolute(path).unwrap_or_else(|_| path.to_path_buf())
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -29,6 +29,7 @@ mod panel_frame;
 mod panel_paint;
 mod persist;
 mod point;
+mod recovery;
 mod scene_callback;
 mod slice;
 mod timeline;
@@ -211,32 +212,6 @@ impl ViewerApp {
         {
             scene.renderer.warm_up(flags);
         }
-    }
-
-    /// Where timeline edits are autosaved. An autosave found there that differs from the
-    /// restored animation is newer (eframe saves less often), so it is recovered.
-    pub fn set_autosave_path(&mut self, path: Option<std::path::PathBuf>) {
-        if let Some(p) = &path
-            && p.is_file()
-        {
-            match crate::files::load_animation(p) {
-                Ok(a) if a != self.state.animation => {
-                    let saved = std::mem::replace(&mut self.state.animation, a);
-                    self.timeline.recovered_over = Some(saved);
-                    self.timeline.view.can_discard_recovered = true;
-                    self.timeline.tell(crate::state::Message::info(format!(
-                        "Recovered the autosaved animation from {}.",
-                        p.display()
-                    )));
-                }
-                Ok(_) => {}
-                Err(e) => self.timeline.tell(crate::state::Message::error(format!(
-                    "Autosave not recovered: {e:#}"
-                ))),
-            }
-        }
-        self.persist.animation.path = path;
-        self.persist.animation.mark_written(&self.state.animation);
     }
 
     /// Where relative export paths and screenshots go (tests choose their own); the

@@ -61,8 +61,14 @@ impl ViewerApp {
                 }
             }
             A::New => {
+                let keys = st.animation.keyframes.len();
                 co.record_timeline(st);
                 st.animation = crate::anim::Animation::default();
+                messages.say(Message::info(if keys == 0 {
+                    "A new animation: no keys yet.".to_owned()
+                } else {
+                    format!("A new animation: {keys} keys cleared (Ctrl+Z brings them back).")
+                }));
                 tl.view.selected.clear();
                 tl.view.playing = false;
                 tl.view.playhead = 0.0;
@@ -98,7 +104,12 @@ impl ViewerApp {
                 a.mesh = Some(st.mesh.to_string());
                 a.style = Some(st.view.style.clone());
                 let said = match crate::files::save_animation(&path, &a) {
-                    Ok(()) => Message::info(format!("Saved {}.", path.display())),
+                    // The whole path: a relative one is in the folder the viewer started
+                    // in, which the file browser (at home) does not show first.
+                    Ok(()) => Message::info(format!(
+                        "Saved {}.",
+                        super::messages::full_path(&path).display()
+                    )),
                     Err(e) => Message::error(format!("Not saved: {e:#}")),
                 };
                 tl.view.message.clone_from(&said.text);

@@ -15,6 +15,9 @@ pub enum UndoStep {
     /// hidden, before a card's Hide it, Highlight, Hide its type, Only its type or Show
     /// all cells.
     Cells(Box<CellsShown>),
+    /// Every setting before Reset to defaults: the mesh, the view, bookmarks and recent
+    /// files (the animation is not reset, nor brought back).
+    Settings(Box<ViewerState>),
 }
 
 /// What a card's cell buttons change.
@@ -60,6 +63,7 @@ impl UndoStep {
                     "keys"
                 }
             ),
+            Self::Settings(_) => "a reset to defaults".to_owned(),
             // What it leaves, which the user can check against the view.
             Self::Cells(to) => format!(
                 "a change of the cells shown (now {} hidden, {} highlighted)",
@@ -75,6 +79,7 @@ impl UndoStep {
             Self::Pose(_) => Self::Pose(state.pose()),
             Self::Timeline(_) => Self::Timeline(Box::new(state.animation.clone())),
             Self::Cells(_) => Self::Cells(Box::new(CellsShown::of(state))),
+            Self::Settings(_) => Self::Settings(Box::new(state.clone())),
         }
     }
 
@@ -86,6 +91,12 @@ impl UndoStep {
             Self::Cells(c) => {
                 state.view.style.marks = c.marks;
                 state.view.style.cells.hidden_types = c.hidden_types;
+            }
+            Self::Settings(s) => {
+                // The keys as they are now: a reset never touched them.
+                let animation = std::mem::take(&mut state.animation);
+                *state = *s;
+                state.animation = animation;
             }
         }
     }

@@ -292,7 +292,7 @@ pub fn slice_ui(
     ui.horizontal(|ui| {
         for m in ViewMode::ALL {
             ui.selectable_value(mode, m, m.name())
-                .on_hover_text("What the view shows: the projection, the slice by w = h, or both");
+                .on_hover_text(mode_tip(m));
         }
     });
     ui.add(
@@ -402,4 +402,18 @@ pub fn retina_ui(ui: &mut egui::Ui, retina: &mut crate::scene::retina::RetinaSet
         .on_hover_text(
             "Show only where one seen cell meets another: the 4D surface as thin shells",
         );
+}
+
+/// What each view mode shows, for its button's tooltip.
+fn mode_tip(m: ViewMode) -> &'static str {
+    match m {
+        ViewMode::Projection => "The object projected from 4D to 3D, then to the screen",
+        ViewMode::Slice => "The object's section by the hyperplane w = h: a 3D solid",
+        ViewMode::Both => "The projection and the slice side by side",
+        ViewMode::Retina => {
+            "The 4D eye's own view: its 3D retina, where each cell shows as the region it \
+             covers, nearer cells hiding farther ones (true 4D occlusion), drawn as stacked \
+             layers"
+        }
+    }
 }

@@ -424,3 +424,24 @@ fn the_fold_is_a_keyframe_channel_straight_between_two_keys() {
         "{e}"
     );
 }
+
+/// The overlap count stops at its limit, and says so.
+#[test]
+fn an_overlap_count_at_its_limit_says_at_least() {
+    use hyperarc::mesh::net::{Search, TreeKind};
+    let said = |n| {
+        Search {
+            tries: 4,
+            tree: TreeKind::Random(1),
+            overlaps: Some(n),
+        }
+        .describe()
+    };
+    assert!(
+        said(10_000).ends_with("(at least 10000 pairs of cells)"),
+        "{}",
+        said(10_000)
+    );
+    assert!(said(3).ends_with("(3 pairs of cells)"), "{}", said(3));
+    assert!(said(1).ends_with("(1 pair of cells)"), "{}", said(1));
+}

@@ -162,10 +162,33 @@ fn reset_restores_the_defaults() {
             .approx_eq(&rot(Plane::Yw, -45.0), 1e-12)
     );
     // The button is below the fold of the scrolling panel: press it as a screen reader would.
+    h.state_mut().state_mut().view.style.edge_width = 7.0;
+    let pose = h.state().state().pose();
+    h.state_mut()
+        .state_mut()
+        .bookmarks
+        .push(hyperarc::state::Bookmark {
+            name: "mine".to_owned(),
+            pose,
+        });
+    h.run();
     h.get_by_label("Reset to defaults").click_accesskit();
     h.run();
     assert_eq!(h.state().state().orientation(), Rot4::IDENTITY);
     h.get_by_label("identity");
+    assert!(h.state().state().bookmarks.is_empty());
+    assert_eq!(
+        h.state().status(),
+        "Defaults restored (Ctrl+Z brings your settings, bookmarks and recent files back)."
+    );
+    // It took the bookmarks and the recent files too: one undo step brings all back.
+    h.key_press_modifiers(egui::Modifiers::COMMAND, egui::Key::Z);
+    h.run();
+    assert_eq!(h.state().status(), "Undid a reset to defaults.");
+    let state = h.state().state();
+    assert_eq!(state.bookmarks.len(), 1);
+    assert_eq!(state.view.style.edge_width, 7.0);
+    assert!(state.orientation().approx_eq(&rot(Plane::Yw, -45.0), 1e-12));
 }
 
 /// An in-memory eframe storage, as the native one is a file.

@@ -408,6 +408,38 @@ fn autosave_writes_edits_and_a_new_app_recovers_them() {
     h2.key_press_modifiers(egui::Modifiers::COMMAND, egui::Key::Z);
     h2.run();
     assert_eq!(h2.state().state().animation.keyframes, saved.keyframes);
+    // A start whose settings kept the same keys as the autosave: nothing to recover, and
+    // it says which keys are back.
+    let Some(mut h3) = harness("autosave equal") else {
+        return;
+    };
+    h3.state_mut().state_mut().animation = saved.clone();
+    h3.state_mut().set_autosave_path(Some(tmp("autosave.json")));
+    h3.run();
+    assert_eq!(
+        h3.state().status(),
+        format!(
+            "The last session's animation is back: {} keys, as autosaved.",
+            saved.keyframes.len()
+        )
+    );
+    assert!(
+        h3.query_by_label("Discard the recovered animation")
+            .is_none()
+    );
+    // New animation says what it cleared, and Ctrl+Z brings it back.
+    h3.get_by_label("New animation").click();
+    h3.run();
+    assert_eq!(
+        h3.state().status(),
+        format!(
+            "A new animation: {} keys cleared (Ctrl+Z brings them back).",
+            saved.keyframes.len()
+        )
+    );
+    h3.key_press_modifiers(egui::Modifiers::COMMAND, egui::Key::Z);
+    h3.run();
+    assert_eq!(h3.state().state().animation.keyframes, saved.keyframes);
 }
 
 #[test]
@@ -515,7 +547,7 @@ fn adding_deleting_and_home_say_what_they_did_in_the_status_bar() {
     h.run();
     assert_eq!(
         h.state().status(),
-        "Home: back to the starting orientation (Ctrl+Z goes back)."
+        "Home: back to the identity orientation (Ctrl+Z goes back)."
     );
     assert_eq!(h.state().state().orientation(), Rot4::IDENTITY);
 }

@@ -149,11 +149,13 @@ impl Search {
                 if self.tries == 1 { "try" } else { "tries" }
             ),
             Some(n) => format!(
-                "no overlap-free net found in {} {}; the {} has the fewest overlaps ({n} {} \
+                "no overlap-free net found in {} {}; the {} has the fewest overlaps ({}{n} {} \
                  of cells)",
                 self.tries,
                 if self.tries == 1 { "try" } else { "tries" },
                 self.tree,
+                // The count stops at the limit: more says nothing new.
+                if n >= OVERLAP_LIMIT { "at least " } else { "" },
                 if n == 1 { "pair" } else { "pairs" }
             ),
             None => format!("{}; overlaps are not checked for star cells", self.tree),
