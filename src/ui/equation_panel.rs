@@ -9,7 +9,9 @@ pub const EQUATION_PRESETS: [(&str, &str); 14] = [
     ("glome (the 3-sphere)", "implicit: glome @ 12"),
     ("spheritorus", "implicit: spheritorus @ 12"),
     ("torisphere", "implicit: torisphere @ 12"),
-    ("tiger", "implicit: tiger @ 12"),
+    // @ 10: at 12 its 282,480 cells' layers (258 MiB) passed a software adapter's
+    // 256 MiB buffers, and were drawn without shrink, culling or per-type colour.
+    ("tiger", "implicit: tiger @ 10"),
     ("ditorus", "implicit: ditorus @ 12"),
     ("duocylinder", "implicit: duocylinder @ 12"),
     (
@@ -63,17 +65,21 @@ pub fn equation_ui(
         .selected_text("Start from…")
         .show_ui(ui, |ui| {
             for (label, preset) in EQUATION_PRESETS {
+                // Shown at once, as a menu's choice is; the text stays to edit and
+                // Show again.
                 if ui
                     .selectable_label(false, label)
                     .on_hover_text(preset)
                     .clicked()
                 {
                     *text = preset.to_owned();
+                    preset.clone_into(mesh);
+                    *action = Some(PanelAction::LoadMesh);
                 }
             }
         })
         .response
-        .on_hover_text("A named shape or classic surface to start from, then edit it");
+        .on_hover_text("A named shape or classic surface: shown at once, then edit it and Show");
     ui.add(
         egui::TextEdit::multiline(text)
             .desired_rows(3)

@@ -19,8 +19,24 @@ fn a_preset_shown_from_the_equation_section_opens_the_object() {
     h.run();
     h.get_by_label("w = z² (complex graph)").click_accesskit();
     h.run();
+    // A preset is shown at once.
+    let opened = |h: &mut egui_kittest::Harness<'_, hyperarc::app::ViewerApp>, name: &str| {
+        let start = std::time::Instant::now();
+        while !(h.state().status().starts_with("Opened") && h.state().status().contains(name)) {
+            assert!(start.elapsed().as_secs() < 60, "{}", h.state().status());
+            std::thread::sleep(std::time::Duration::from_millis(20));
+            h.step();
+        }
+    };
+    opened(&mut h, "complex: z^2 @ 32");
+    // A 32 × 32 grid of squares: 33² vertices.
+    assert_eq!(h.state().mesh().vertices().len(), 33 * 33);
     assert!(h.get_all_by_value("complex: z^2 @ 32").count() >= 1);
-    assert!(h.get_all_by_label("grid").count() >= 1, "the grid slider");
+    // Edited (the grid slider) and shown again.
+    h.get_by_role_and_label(egui::accesskit::Role::Slider, "grid")
+        .set_value_accesskit(16.0);
+    h.run();
+    assert!(h.get_all_by_value("complex: z^2 @ 16").count() >= 1);
     h.get_by_label("valid");
     // The section's Show is the last one (the mesh field has its own).
     h.get_all_by_label("Show")
@@ -28,17 +44,6 @@ fn a_preset_shown_from_the_equation_section_opens_the_object() {
         .expect("a Show button")
         .click_accesskit();
     h.run();
-    let start = std::time::Instant::now();
-    while !h.state().status().starts_with("Opened") {
-        assert!(start.elapsed().as_secs() < 60, "{}", h.state().status());
-        std::thread::sleep(std::time::Duration::from_millis(20));
-        h.step();
-    }
-    assert!(
-        h.state().status().contains("complex: z^2"),
-        "{}",
-        h.state().status()
-    );
-    // A 32 × 32 grid of squares: 33² vertices.
-    assert_eq!(h.state().mesh().vertices().len(), 33 * 33);
+    opened(&mut h, "complex: z^2 @ 16");
+    assert_eq!(h.state().mesh().vertices().len(), 17 * 17);
 }
