@@ -156,6 +156,7 @@ impl ViewerApp {
                 self.state.switch_preset(p, size);
             }
             PanelAction::ClearMarks => self.clear_marks(),
+            PanelAction::HighlightOverlaps => self.highlight_overlaps(),
             PanelAction::SaveModel(format) => self.save_model(format),
             PanelAction::ViewFrom(kind) => self.view_from(kind),
             PanelAction::NetUnfold(unfold) => {
@@ -177,6 +178,33 @@ impl ViewerApp {
                 }
             }
         }
+    }
+
+    /// The Net section's Highlight the overlapping cells: they join the highlighted ones,
+    /// as one undo step.
+    fn highlight_overlaps(&mut self) {
+        let Some(cells) = self.open.overlapping_cells() else {
+            return;
+        };
+        let before = super::undo_step::CellsShown::of(&self.state);
+        let marks = &mut self.state.view.style.marks;
+        for c in &cells {
+            let c = u32::try_from(*c).unwrap_or(u32::MAX);
+            if !marks.highlighted.contains(&c)
+                && marks.highlighted.len() < crate::scene::CellMarks::MAX
+            {
+                marks.highlighted.push(c);
+            }
+        }
+        if before.marks != self.state.view.style.marks {
+            self.controls
+                .history
+                .record(UndoStep::Cells(Box::new(before)));
+        }
+        self.messages.say(Message::info(format!(
+            "{} overlapping cells highlighted (Ctrl+Z or Style's Clear marks takes it back).",
+            cells.len()
+        )));
     }
 
     /// Style's Clear marks: every hidden cell shown, none highlighted, as one undo step

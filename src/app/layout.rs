@@ -99,6 +99,7 @@ impl ViewerApp {
                         net: crate::ui::PanelNet {
                             cells,
                             status: net_status.as_deref(),
+                            overlaps: self.open.net_overlaps(),
                         },
                     },
                     &mut self.open.file_view,

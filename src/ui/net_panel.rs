@@ -12,6 +12,8 @@ pub struct PanelNet<'a> {
     pub cells: usize,
     /// What the net's search found, or why there is no net.
     pub status: Option<&'a str>,
+    /// Some of its cells overlap in the flat net.
+    pub overlaps: bool,
 }
 
 /// The Net section's widgets.
@@ -87,5 +89,16 @@ pub fn net_ui(
     });
     if let Some(status) = info.status {
         ui.label(status);
+    }
+    if info.overlaps
+        && ui
+            .button("Highlight the overlapping cells")
+            .on_hover_text(
+                "Draw in gold the cells that overlap another in the flat net (Style's Clear \
+                 marks, or Ctrl+Z, takes it back)",
+            )
+            .clicked()
+    {
+        *action = Some(PanelAction::HighlightOverlaps);
     }
 }

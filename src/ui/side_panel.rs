@@ -45,6 +45,8 @@ pub enum PanelAction {
     NetUnfold(bool),
     /// Show every hidden cell and highlight none: one undo step.
     ClearMarks,
+    /// Highlight the cells that overlap in the flat net: one undo step.
+    HighlightOverlaps,
     /// A typed value was refused: what the status bar says (nothing changed).
     Refused(String),
 }

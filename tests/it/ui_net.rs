@@ -207,3 +207,56 @@ fn a_cell_picked_in_the_net_is_the_polytopes_cell() {
         "{said}"
     );
 }
+
+/// A net whose cells overlap offers to highlight them: they turn gold (as marks), said in
+/// the status bar, as one undo step.
+#[test]
+fn the_overlapping_cells_of_a_net_can_be_highlighted() {
+    let Some(mut h) = common::ui::harness(
+        "the_overlapping_cells_of_a_net_can_be_highlighted",
+        [1280.0, 800.0],
+    ) else {
+        return;
+    };
+    h.state_mut().open_target("120-cell");
+    h.run();
+    common::ui::open_section(&mut h, "Net");
+    assert!(
+        h.query_by_label("Highlight the overlapping cells")
+            .is_none()
+    );
+    {
+        let net = &mut h.state_mut().state_mut().view.net;
+        net.shown = true;
+        net.fold = 1.0;
+        // The first tree has no overlaps; a random tree has some (3 pairs).
+        net.seed = 1;
+    }
+    h.run();
+    let said = h.state().status().to_owned();
+    let pairs: usize = said
+        .split("fewest overlaps (")
+        .nth(1)
+        .and_then(|r| r.split(' ').next())
+        .and_then(|n| n.parse().ok())
+        .unwrap_or_else(|| panic!("overlaps said: {said}"));
+    h.get_by_label("Highlight the overlapping cells")
+        .click_accesskit();
+    h.run();
+    let lit = h.state().state().view.style.marks.highlighted.clone();
+    assert!(
+        lit.len() >= 2 && lit.len() <= 2 * pairs,
+        "{} cells for {pairs} pairs",
+        lit.len()
+    );
+    assert_eq!(
+        h.state().status(),
+        format!(
+            "{} overlapping cells highlighted (Ctrl+Z or Style's Clear marks takes it back).",
+            lit.len()
+        )
+    );
+    h.key_press_modifiers(egui::Modifiers::COMMAND, egui::Key::Z);
+    h.run();
+    assert!(h.state().state().view.style.marks.highlighted.is_empty());
+}

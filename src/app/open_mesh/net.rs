@@ -131,6 +131,23 @@ impl OpenMesh {
         self.orbit_said.map(|s| s.describe())
     }
 
+    /// Whether the net made for the open mesh has overlapping cells.
+    #[must_use]
+    pub fn net_overlaps(&self) -> bool {
+        self.net
+            .as_ref()
+            .filter(|n| n.source == self.opened)
+            .and_then(|n| n.built.as_ref().ok())
+            .is_some_and(|n| n.search().overlaps.unwrap_or(0) > 0)
+    }
+
+    /// The cells that overlap in the open mesh's flat net, if it has one.
+    #[must_use]
+    pub fn overlapping_cells(&self) -> Option<Vec<usize>> {
+        let net = self.net.as_ref().filter(|n| n.source == self.opened)?;
+        net.built.as_ref().ok().map(|n| n.overlapping_cells())
+    }
+
     /// What the net's search found, or why there is no net, for the Net section.
     #[must_use]
     pub fn net_status(&self) -> Option<String> {

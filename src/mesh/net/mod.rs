@@ -317,6 +317,25 @@ impl Net {
             .collect()
     }
 
+    /// The cells of the kept tree's flat net that overlap another, sorted (at most those
+    /// of [`OVERLAP_LIMIT`] pairs); none for star cells, whose overlaps are not checked.
+    #[must_use]
+    pub fn overlapping_cells(&self) -> Vec<usize> {
+        if self.star {
+            return Vec::new();
+        }
+        let motions = motions(&self.tree, &self.hinges, 1.0);
+        let solids = shape::solids(self, &motions);
+        let mut cells: Vec<usize> =
+            overlap::overlapping_pairs(&solids, 1e-7 * self.scale, OVERLAP_LIMIT)
+                .into_iter()
+                .flat_map(|(a, b)| [a, b])
+                .collect();
+        cells.sort_unstable();
+        cells.dedup();
+        cells
+    }
+
     fn count_overlaps(&self, tree: &Tree, hinges: &[Option<Hinge>]) -> usize {
         let motions = motions(tree, hinges, 1.0);
         let solids = shape::solids(self, &motions);
