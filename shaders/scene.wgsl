@@ -909,7 +909,7 @@ fn fs_slice_face(in: SliceOut) -> @location(0) vec4<f32> {
     // A triangle wave, 0 at a gold stripe's middle, 1 at a dark one's.
     let wave = abs(fract(d) * 2.0 - 1.0);
     let aa = max(2.0 * fwidth(d), 1.0e-6);
-    let dark = smoothstep(0.5 - aa, 0.5 + aa, wave) * select(0.0, 1.0, in.color.a > 1.5);
+    let dark = select(0.0, smoothstep(0.5 - aa, 0.5 + aa, wave), in.color.a > 1.5);
     return vec4<f32>(in.color.rgb * (1.0 - 0.6 * dark), 1.0);
 }
 

@@ -184,27 +184,39 @@ impl ViewerApp {
     /// as one undo step.
     fn highlight_overlaps(&mut self) {
         let Some(cells) = self.open.overlapping_cells() else {
+            self.messages
+                .say(Message::warning("No net is shown: Show the net first."));
             return;
         };
         let before = super::undo_step::CellsShown::of(&self.state);
         let marks = &mut self.state.view.style.marks;
-        for c in &cells {
-            let c = u32::try_from(*c).unwrap_or(u32::MAX);
+        let mut added = 0usize;
+        for c in cells.iter().filter_map(|&c| u32::try_from(c).ok()) {
             if !marks.highlighted.contains(&c)
                 && marks.highlighted.len() < crate::scene::CellMarks::MAX
             {
                 marks.highlighted.push(c);
+                added += 1;
             }
         }
-        if before.marks != self.state.view.style.marks {
+        if added > 0 {
             self.controls
                 .history
                 .record(UndoStep::Cells(Box::new(before)));
         }
-        self.messages.say(Message::info(format!(
-            "{} overlapping cells highlighted (Ctrl+Z or Style's Clear marks takes it back).",
-            cells.len()
-        )));
+        self.messages.say(Message::info(if cells.is_empty() {
+            "No cells overlap in this net.".to_owned()
+        } else if added == 0 {
+            format!(
+                "The {} overlapping cells are highlighted already.",
+                cells.len()
+            )
+        } else {
+            format!(
+                "{added} overlapping cells highlighted (Ctrl+Z or Style's Clear marks takes \
+                 it back)."
+            )
+        }));
     }
 
     /// Style's Clear marks: every hidden cell shown, none highlighted, as one undo step

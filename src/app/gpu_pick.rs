@@ -219,12 +219,6 @@ impl super::ViewerApp {
         }
         self.pointing.gpu_check = Some(GpuCheck { kind, gpu, twin });
         let still = asked.seen == (self.state.orientation(), self.state.view.camera);
-        if gpu.is_none() && twin.is_none() && still {
-            // Neither found anything: the click's answer, as where the GPU is not asked.
-            self.pointing.picked = None;
-            self.messages.say(Message::info("Nothing is drawn there."));
-            return;
-        }
         if gpu == twin || !still {
             return;
         }

@@ -103,12 +103,11 @@ impl ViewerApp {
             self.ask_gpu(click, picked);
         }
         let Some(e) = picked else {
-            // (The GPU's answer says so where it is asked.) A click on nothing closes the
-            // card, as on the projection.
-            if !gpu {
-                self.pointing.picked = None;
-                self.messages.say(Message::info("Nothing is drawn there."));
-            }
+            // A click on nothing closes the card and says so, at once: where the GPU is
+            // asked too, its answer (a cell the twin missed) comes a few frames later and
+            // replaces this; a pick given up, or a view that moved, leaves it said.
+            self.pointing.picked = None;
+            self.messages.say(Message::info("Nothing is drawn there."));
             return;
         };
         let facts = self.open.facts_of(e);
@@ -167,8 +166,9 @@ impl ViewerApp {
 
     /// The outlines over the view: the picked element in gold while its card is open (a
     /// picked cell is gold in the picture too, as highlighted ones are: its outline tells
-    /// it from them), and what the pointer is over in cyan. They are painted on the view's own layer, so a window over the view (help,
-    /// messages) covers them, and nothing is hovered through such a window.
+    /// it from them), and what the pointer is over in cyan. They are painted on the view's
+    /// own layer, so a window over the view (help, messages) covers them, and nothing is
+    /// hovered through such a window.
     fn hover_outline(&mut self, ctx: &egui::Context, view: egui::Rect) {
         let over = ctx.pointer_hover_pos().is_some_and(|p| {
             view.contains(p)
@@ -179,7 +179,16 @@ impl ViewerApp {
         if !over || ctx.input(|i| i.pointer.any_down()) {
             self.pointing.hovered = None;
         }
-        let picked = self.pointing.picked.as_ref().map(|(e, _)| *e);
+        // Where the hover shows (the projection, one picture): elsewhere the outline
+        // would be the projection's, not what the view draws (a slice's section, a pane).
+        let plain = self.state.view.slice.mode == crate::scene::ViewMode::Projection
+            && self.state.display.stereo == crate::scene::stereo::StereoMode::Off;
+        let picked = self
+            .pointing
+            .picked
+            .as_ref()
+            .map(|(e, _)| *e)
+            .filter(|_| plain);
         let painter = ctx
             .layer_painter(egui::LayerId::background())
             .with_clip_rect(view);

@@ -67,7 +67,11 @@ impl ViewerApp {
                 messages.say(Message::info(if keys == 0 {
                     "A new animation: no keys yet.".to_owned()
                 } else {
-                    format!("A new animation: {keys} keys cleared (Ctrl+Z brings them back).")
+                    format!(
+                        "A new animation: {keys} {} cleared (Ctrl+Z brings {} back).",
+                        if keys == 1 { "key" } else { "keys" },
+                        if keys == 1 { "it" } else { "them" }
+                    )
                 }));
                 tl.view.selected.clear();
                 tl.view.playing = false;
@@ -93,8 +97,8 @@ impl ViewerApp {
                     }
                     Err(e) => Message::error(format!("Not opened: {e:#}")),
                 };
-                // Said in the timeline and in the status bar, where the eye is; a mesh the
-                // file names is opened later this frame and says so then, after this.
+                // Said in the status bar, where the eye is; a mesh the file names is
+                // opened later this frame and says so then, after this.
                 tl.view.message.clone_from(&said.text);
                 messages.animation_opened(said);
             }

@@ -1,5 +1,5 @@
-//! One step of the undo history that turns and timeline edits share: what it restores,
-//! and how the status bar names it.
+//! One step of the undo history that turns, timeline edits, changes of the cells shown
+//! and a reset to defaults share: what it restores, and how the status bar names it.
 
 use crate::state::{Pose, ViewerState};
 
@@ -93,10 +93,16 @@ impl UndoStep {
                 state.view.style.cells.hidden_types = c.hidden_types;
             }
             Self::Settings(s) => {
-                // The keys as they are now: a reset never touched them.
+                // The keys and the file paths as they are now: a reset never touched
+                // them, and a path restored from before would have the next Save write
+                // the keys shown now over another file.
                 let animation = std::mem::take(&mut state.animation);
+                let scene_path = std::mem::take(&mut state.scene_path);
+                let animation_path = std::mem::take(&mut state.animation_path);
                 *state = *s;
                 state.animation = animation;
+                state.scene_path = scene_path;
+                state.animation_path = animation_path;
             }
         }
     }

@@ -67,10 +67,12 @@ impl GoldRecords {
                 for [a, b] in crate::mesh::face_edges(face) {
                     if seen.insert((a.min(b), a.max(b))) {
                         let end = |v: u32| vs.get(v as usize).copied().unwrap_or_default();
+                        // No file colour: the straight overlay's edges take the
+                        // style's edge colour too.
                         out.edges.push(EdgeVertex {
                             a4: end(a).to_array(),
                             b4: end(b).to_array(),
-                            color: marked(file),
+                            color: [0.0, 0.0, 0.0, GOLD_PLAIN],
                         });
                     }
                 }

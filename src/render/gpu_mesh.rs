@@ -206,8 +206,10 @@ impl GpuMesh {
             })
         };
         let on_sphere = mesh.on_sphere(crate::scene::curve::ON_SPHERE_TOLERANCE);
-        // Only a mesh on its sphere is ever drawn curved.
-        let gold = if on_sphere {
+        // Only a mesh on its sphere is ever drawn curved, and the gold is drawn only with
+        // the cell layers (its runs come from them; with them it is a part of their size,
+        // so it fits what the budget let them have).
+        let gold = if on_sphere && plan.cells {
             GoldRecords::of(mesh, face_color)
         } else {
             GoldRecords::default()

@@ -241,20 +241,24 @@ pub fn timeline_panel(
     // recovered autosave, a sweep's replaced keys), which needs its words beside it.
     // Shown always, it repeated the status bar, stayed after later errors, and moved the
     // timeline up and down as it came and went.
-    if timeline.can_discard_recovered && !timeline.message.is_empty() {
+    // Its words are the way back's own, not the last message (a later one would stand
+    // beside a button it is not about).
+    if timeline.can_discard_recovered {
         ui.horizontal(|ui| {
-            ui.label(egui::RichText::new(&timeline.message).color(ui.visuals().warn_fg_color));
-            let (label, tip) = if timeline.replaced_by_sweep {
+            let (said, label, tip) = if timeline.replaced_by_sweep {
                 (
+                    "The sweep replaced your keys.",
                     "Put back the animation the sweep replaced",
                     "The keys you had before the sweep",
                 )
             } else {
                 (
+                    "The autosave was recovered over the animation saved with the settings.",
                     "Discard the recovered animation",
                     "Put back the animation saved with the settings",
                 )
             };
+            ui.label(egui::RichText::new(said).color(ui.visuals().warn_fg_color));
             if ui.button(label).on_hover_text(tip).clicked() {
                 out.push(TimelineAction::DiscardRecovered);
             }
@@ -346,7 +350,8 @@ fn key_editor(
 /// than a playhead beyond the length. It has a fixed width, so that the buttons after it
 /// stay where they are as it changes.
 fn playhead_label(ui: &mut egui::Ui, playhead: f64, anim: &Animation) {
-    const WIDTH: f32 = 200.0;
+    // Room for "10.00 s, after the last key (9.00 s)".
+    const WIDTH: f32 = 270.0;
     let end = anim.end();
     let past = !anim.keyframes.is_empty() && playhead > end + 1e-9;
     let text = if past {

@@ -111,6 +111,11 @@ fn bad_formulas_are_refused_naming_what_is_wrong() {
             "curve: t in [0, 1]; (t, t, t, t) @ 1000000000",
             "a curve of 1000000000 segments is too long: at most 999999 segments",
         ),
+        // The count plus one would overflow: refused, not wrapped to an empty grid.
+        (
+            "curve: t in [0, 1]; (t, t, t, t) @ 18446744073709551615",
+            "is too long",
+        ),
     ] {
         let e = mesh::builtin(text).expect_err(text).to_string();
         assert!(e.contains(says), "{text}: {e}");
@@ -396,10 +401,17 @@ fn typed_objects_golden_images() {
 #[test]
 fn a_grid_point_on_the_surface_leaves_no_flat_cell() {
     let m = build("implicit: x^2 + y^2 + z^2 + w^2 - 1 @ 12");
-    // The grid does pass through the surface: a sample at (1, 0, 0, 0).
-    let lo = -1.5f64;
-    let step = 3.0 / 12.0;
-    assert_eq!(lo + 10.0 * step, 1.0, "a grid point on the sphere");
+    // The grid does pass through the surface at (1, 0, 0, 0): vertices lie right by it,
+    // a thousandth of a grid step (3/12) along the edges from it.
+    let near = m
+        .vertices()
+        .iter()
+        .filter(|v| v.distance(Vec4::X) < 1e-3)
+        .count();
+    assert!(
+        near >= 2,
+        "vertices by the grid point on the sphere: {near}"
+    );
     for v in m.vertices() {
         assert!((v.length() - 1.0).abs() < 0.05, "{v}");
     }
@@ -457,7 +469,7 @@ fn points_too_far_out_are_left_out_as_poles_are() {
         .expect_err("too far")
         .to_string();
     assert!(
-        e.contains("has no finite point in its domain (coordinates within ±1e9)"),
+        e.contains("no finite point in its domain (coordinates within ±1e9)"),
         "{e}"
     );
 }

@@ -161,7 +161,6 @@ fn reset_restores_the_defaults() {
             .orientation()
             .approx_eq(&rot(Plane::Yw, -45.0), 1e-12)
     );
-    // The button is below the fold of the scrolling panel: press it as a screen reader would.
     h.state_mut().state_mut().view.style.edge_width = 7.0;
     let pose = h.state().state().pose();
     h.state_mut()
@@ -172,6 +171,7 @@ fn reset_restores_the_defaults() {
             pose,
         });
     h.run();
+    // The button is below the fold of the scrolling panel: press it as a screen reader would.
     h.get_by_label("Reset to defaults").click_accesskit();
     h.run();
     assert_eq!(h.state().state().orientation(), Rot4::IDENTITY);
@@ -181,9 +181,12 @@ fn reset_restores_the_defaults() {
         h.state().status(),
         "Defaults restored (Ctrl+Z brings your settings, bookmarks and recent files back)."
     );
-    // It took the bookmarks and the recent files too: one undo step brings all back.
+    // It took the bookmarks and the recent files too: one undo step brings all back, but
+    // not a file path from before (the keys shown now were saved under the new one).
+    h.state_mut().state_mut().animation_path = "b.json".to_owned();
     h.key_press_modifiers(egui::Modifiers::COMMAND, egui::Key::Z);
     h.run();
+    assert_eq!(h.state().state().animation_path, "b.json");
     assert_eq!(h.state().status(), "Undid a reset to defaults.");
     let state = h.state().state();
     assert_eq!(state.bookmarks.len(), 1);

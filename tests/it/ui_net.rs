@@ -202,10 +202,7 @@ fn a_cell_picked_in_the_net_is_the_polytopes_cell() {
     common::ui::click_at(&mut h, at);
     let said = h.state().status().to_owned();
     assert!(said.starts_with("cell "), "{said}");
-    assert!(
-        said.contains("6 neighbours; shown unfolded in its net"),
-        "{said}"
-    );
+    assert!(said.contains("6 neighbours; shown in its net"), "{said}");
 }
 
 /// A net whose cells overlap offers to highlight them: they turn gold (as marks), said in
@@ -243,12 +240,22 @@ fn the_overlapping_cells_of_a_net_can_be_highlighted() {
     h.get_by_label("Highlight the overlapping cells")
         .click_accesskit();
     h.run();
-    let lit = h.state().state().view.style.marks.highlighted.clone();
+    let mut lit = h.state().state().view.style.marks.highlighted.clone();
     assert!(
         lit.len() >= 2 && lit.len() <= 2 * pairs,
         "{} cells for {pairs} pairs",
         lit.len()
     );
+    // The library's net of the same tree names the same cells.
+    let options = hyperarc::mesh::net::NetOptions {
+        seed: 1,
+        ..hyperarc::mesh::net::NetOptions::default()
+    };
+    let mesh = hyperarc::mesh::builtin("120-cell").expect("mesh");
+    let net = hyperarc::mesh::net::Net::new(&mesh, &options).expect("net");
+    lit.sort_unstable();
+    let expected: Vec<u32> = net.overlapping_cells().iter().map(|&c| c as u32).collect();
+    assert_eq!(lit, expected);
     assert_eq!(
         h.state().status(),
         format!(

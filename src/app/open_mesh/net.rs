@@ -41,7 +41,7 @@ impl OpenMesh {
         match e {
             Element::Cell(c) if self.shown_net().is_some() && c < self.source.cells().len() => {
                 describe(&self.source, e)
-                    .map(|f| format!("{f}; shown unfolded in its net"))
+                    .map(|f| format!("{f}; shown in its net"))
                     .unwrap_or_default()
             }
             _ => describe(&self.shown, e).unwrap_or_default(),
@@ -151,7 +151,7 @@ impl OpenMesh {
     /// What the net's search found, or why there is no net, for the Net section.
     #[must_use]
     pub fn net_status(&self) -> Option<String> {
-        let n = self.net.as_ref()?;
+        let n = self.net.as_ref().filter(|n| n.source == self.opened)?;
         Some(match &n.built {
             Ok(net) => format!("Root cell {}: {}.", net.root(), net.search().describe()),
             Err(e) => format!("No net: {e}."),

@@ -225,7 +225,11 @@ fn point_formulas(text: &str, vars: &[&str]) -> Result<[Formula; 4], MeshError> 
 
 /// Refuses a grid of more than [`MAX_POINTS`] before it is made.
 fn check_points(n: usize, m: usize) -> Result<(), MeshError> {
-    match (n + 1).checked_mul(m + 1) {
+    match n
+        .checked_add(1)
+        .zip(m.checked_add(1))
+        .and_then(|(a, b)| a.checked_mul(b))
+    {
         Some(p) if p <= MAX_POINTS => Ok(()),
         // A curve is the grid with one row: named by its own count.
         _ if m == 0 => Err(bad(format!(
@@ -531,7 +535,8 @@ fn finish(
     let edges: Vec<[u32; 2]> = edges.into_iter().map(|[a, b]| [keep(a), keep(b)]).collect();
     if vertices.is_empty() {
         return Err(bad(format!(
-            "{} has no finite point in its domain (coordinates within ±1e9)",
+            "{} has nothing to draw: no finite point in its domain (coordinates within \
+             ±1e9), or none that makes an edge or a face",
             super::shown_name(name)
         )));
     }
