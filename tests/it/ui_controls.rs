@@ -72,6 +72,29 @@ fn click(h: &mut Harness<'_, ViewerApp>, at: Pos2, modifiers: Modifiers) {
     h.run();
 }
 
+/// Clicks the cell at the view's middle (the tesseract's front cube), opening its card.
+fn pick_the_middle_cell(h: &mut Harness<'_, ViewerApp>) {
+    let at = view(12.0, 9.0);
+    h.hover_at(at);
+    h.run();
+    click(h, at, Modifiers::NONE);
+}
+
+/// A point of the view over a vertex, found by hovering a grid of points.
+fn a_vertex_in_the_view(h: &mut Harness<'_, ViewerApp>) -> Pos2 {
+    (-20..=20)
+        .flat_map(|i| (-20..=20).map(move |j| view(8.0 * i as f32, 8.0 * j as f32)))
+        .find(|&p| {
+            h.hover_at(p);
+            h.run();
+            matches!(
+                h.state().hovered(),
+                Some(hyperarc::scene::pick::Element::Vertex(_))
+            )
+        })
+        .expect("a vertex under some point of the view")
+}
+
 fn orientation(h: &Harness<'_, ViewerApp>) -> hyperarc::math::Rot4 {
     h.state().state().orientation()
 }
@@ -1378,23 +1401,10 @@ fn ctrl_click_on_another_element_moves_the_open_card_to_it() {
     let Some(mut h) = harness("ctrl_click_on_another_element_moves_the_open_card") else {
         return;
     };
-    let at = view(12.0, 9.0);
-    h.hover_at(at);
-    h.run();
-    click(&mut h, at, Modifiers::NONE);
+    pick_the_middle_cell(&mut h);
     assert!(h.query_all_by_label_contains("a cube (6 faces)").count() > 0);
     // A vertex somewhere in the view, found by hovering.
-    let vertex_at = (-20..=20)
-        .flat_map(|i| (-20..=20).map(move |j| view(8.0 * i as f32, 8.0 * j as f32)))
-        .find(|&p| {
-            h.hover_at(p);
-            h.run();
-            matches!(
-                h.state().hovered(),
-                Some(hyperarc::scene::pick::Element::Vertex(_))
-            )
-        })
-        .expect("a vertex under some point of the view");
+    let vertex_at = a_vertex_in_the_view(&mut h);
     click(&mut h, vertex_at, Modifiers::COMMAND);
     assert!(
         h.state().status().starts_with("Turning vertex "),
@@ -1415,10 +1425,7 @@ fn a_click_on_nothing_in_the_slice_closes_the_card_and_says_so() {
     };
     h.state_mut().state_mut().view.slice.mode = hyperarc::scene::ViewMode::Slice;
     h.run();
-    let at = view(12.0, 9.0);
-    h.hover_at(at);
-    h.run();
-    click(&mut h, at, Modifiers::NONE);
+    pick_the_middle_cell(&mut h);
     assert!(
         h.state().status().starts_with("cell "),
         "{}",
@@ -1442,10 +1449,7 @@ fn the_cards_hide_and_highlight_are_undo_steps() {
     let Some(mut h) = harness("the_cards_hide_and_highlight_are_undo_steps") else {
         return;
     };
-    let at = view(12.0, 9.0);
-    h.hover_at(at);
-    h.run();
-    click(&mut h, at, Modifiers::NONE);
+    pick_the_middle_cell(&mut h);
     h.get_by_label("Highlight").click();
     h.run();
     h.get_by_label("Hide it").click();
@@ -1484,10 +1488,7 @@ fn styles_clear_marks_is_an_undo_step_and_says_what_it_did() {
     let Some(mut h) = harness("styles_clear_marks_is_an_undo_step") else {
         return;
     };
-    let at = view(12.0, 9.0);
-    h.hover_at(at);
-    h.run();
-    click(&mut h, at, Modifiers::NONE);
+    pick_the_middle_cell(&mut h);
     h.get_by_label("Highlight").click();
     h.run();
     h.get_by_label("Hide it").click();
@@ -1577,10 +1578,7 @@ fn a_click_on_nothing_in_the_projection_says_so() {
     let Some(mut h) = harness("a_click_on_nothing_in_the_projection_says_so") else {
         return;
     };
-    let at = view(12.0, 9.0);
-    h.hover_at(at);
-    h.run();
-    click(&mut h, at, Modifiers::NONE);
+    pick_the_middle_cell(&mut h);
     assert!(h.query_by_label("Unfold from here").is_some(), "its card");
     let corner = view(340.0, -300.0);
     h.hover_at(corner);
@@ -1613,17 +1611,7 @@ fn a_picked_vertex_keeps_a_gold_ring_while_its_card_is_open() {
     };
     h.state_mut().state_mut().display.hint_dismissed = true;
     h.run();
-    let vertex_at = (-20..=20)
-        .flat_map(|i| (-20..=20).map(move |j| view(8.0 * i as f32, 8.0 * j as f32)))
-        .find(|&p| {
-            h.hover_at(p);
-            h.run();
-            matches!(
-                h.state().hovered(),
-                Some(hyperarc::scene::pick::Element::Vertex(_))
-            )
-        })
-        .expect("a vertex under some point of the view");
+    let vertex_at = a_vertex_in_the_view(&mut h);
     // The pointer away, in the side panel: nothing hovered.
     h.hover_at(pos2(100.0, 700.0));
     h.run();

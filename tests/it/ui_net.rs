@@ -25,6 +25,14 @@ fn step_until(
     panic!("not done after 600 frames: fold {}", fold(h));
 }
 
+/// The net shown, flat, and the frames run until it settles.
+fn show_unfolded(h: &mut egui_kittest::Harness<'_, hyperarc::app::ViewerApp>) {
+    let net = &mut h.state_mut().state_mut().view.net;
+    net.shown = true;
+    net.fold = 1.0;
+    h.run();
+}
+
 #[test]
 fn unfold_and_fold_move_the_net_over_time() {
     let Some(mut h) =
@@ -145,12 +153,7 @@ fn a_mesh_opened_with_the_net_unfolded_shows_its_own_net() {
     ) else {
         return;
     };
-    {
-        let net = &mut h.state_mut().state_mut().view.net;
-        net.shown = true;
-        net.fold = 1.0;
-    }
-    h.run();
+    show_unfolded(&mut h);
     assert_eq!(
         h.state().mesh().vertices().len(),
         64,
@@ -180,12 +183,7 @@ fn a_cell_picked_in_the_net_is_the_polytopes_cell() {
     ) else {
         return;
     };
-    {
-        let net = &mut h.state_mut().state_mut().view.net;
-        net.shown = true;
-        net.fold = 1.0;
-    }
-    h.run();
+    show_unfolded(&mut h);
     let at = (-20..=20)
         .flat_map(|i| {
             (-12..=12).map(move |j| egui::pos2(780.0 + 10.0 * i as f32, 410.0 + 10.0 * j as f32))
