@@ -26,10 +26,15 @@ pub struct GoldRecords {
 }
 
 impl GoldRecords {
-    /// The records of `mesh`'s highlighted cells that are not hidden; `face_color` is
-    /// the file's colour of a face (alpha 0: none).
+    /// The records of `mesh`'s highlighted cells that are not hidden; `frames` are its
+    /// cells' centroids and normals (`Mesh4::cell_frames`, found once for the upload),
+    /// `face_color` the file's colour of a face (alpha 0: none).
     #[must_use]
-    pub fn of(mesh: &Mesh4, face_color: impl Fn(usize) -> [f32; 4]) -> Self {
+    pub fn of(
+        mesh: &Mesh4,
+        frames: &[(glam::Vec4, glam::Vec4)],
+        face_color: impl Fn(usize) -> [f32; 4],
+    ) -> Self {
         let mut out = Self::default();
         let lit = |i: usize| {
             let mark = mesh.cell_mark(i);
@@ -39,7 +44,7 @@ impl GoldRecords {
             return out;
         }
         let vs = mesh.vertices();
-        for (i, (cell, (_, normal))) in mesh.cells().iter().zip(mesh.cell_frames()).enumerate() {
+        for (i, (cell, (_, normal))) in mesh.cells().iter().zip(frames).enumerate() {
             if !lit(i) {
                 continue;
             }
@@ -99,9 +104,12 @@ mod tests {
     #[test]
     fn a_tesseract_cube_gives_twelve_edges_and_twelve_triangles_once_per_cell() {
         let m = crate::mesh::tesseract();
-        assert_eq!(GoldRecords::of(&m, |_| [0.0; 4]), GoldRecords::default());
+        assert_eq!(
+            GoldRecords::of(&m, &m.cell_frames(), |_| [0.0; 4]),
+            GoldRecords::default()
+        );
         let one = m.clone().with_cell_marks(&[], &[0]);
-        let g = GoldRecords::of(&one, |_| [0.0; 4]);
+        let g = GoldRecords::of(&one, &one.cell_frames(), |_| [0.0; 4]);
         // A cube: 12 edges, 6 squares of 2 triangles.
         assert_eq!((g.edges.len(), g.triangles.len()), (12, 12));
         assert!(
@@ -111,16 +119,16 @@ mod tests {
         );
         // Two cells: each its own (shared faces and edges twice, as the cell buffers).
         let two = m.clone().with_cell_marks(&[], &[0, 1]);
-        let g2 = GoldRecords::of(&two, |_| [0.0; 4]);
+        let g2 = GoldRecords::of(&two, &two.cell_frames(), |_| [0.0; 4]);
         assert_eq!((g2.edges.len(), g2.triangles.len()), (24, 24));
         // Hidden and highlighted: hidden wins, as it does in the cell buffers.
         let hidden = m.clone().with_cell_marks(&[0], &[0]);
         assert_eq!(
-            GoldRecords::of(&hidden, |_| [0.0; 4]),
+            GoldRecords::of(&hidden, &hidden.cell_frames(), |_| [0.0; 4]),
             GoldRecords::default()
         );
         // A face colour from the file rides in rgb.
-        let g = GoldRecords::of(&one, |_| [0.2, 0.4, 0.6, 1.0]);
+        let g = GoldRecords::of(&one, &one.cell_frames(), |_| [0.2, 0.4, 0.6, 1.0]);
         assert!(
             g.triangles
                 .iter()

@@ -135,7 +135,7 @@ impl GpuMesh {
         } else {
             Vec::new()
         };
-        for (i, (cell, (centroid, normal))) in cells.iter().zip(frames).enumerate() {
+        for (i, (cell, &(centroid, normal))) in cells.iter().zip(&frames).enumerate() {
             // The type in x, the cell's index in y (exact in f32 below 2²⁴ cells), for
             // the retina's cell ids,
             // and the user's marks: z hidden, w highlighted.
@@ -210,7 +210,7 @@ impl GpuMesh {
         // the cell layers (its runs come from them; with them it is a part of their size,
         // so it fits what the budget let them have).
         let gold = if on_sphere && plan.cells {
-            GoldRecords::of(mesh, face_color)
+            GoldRecords::of(mesh, &frames, face_color)
         } else {
             GoldRecords::default()
         };
