@@ -62,8 +62,7 @@ impl ViewerApp {
         let shown = std::sync::Arc::clone(self.open.shown());
         let on_sphere = self.open.shown_on_sphere();
         let now = ui.input(|i| i.time);
-        let slicing = self.state.view.slice.mode != crate::scene::ViewMode::Projection
-            || self.state.view.slice.trace;
+        let slicing = self.state.view.slice.shows_hyperplane();
         let slice_counts = if slicing {
             self.slice_readout.counts(
                 &shown,

@@ -82,6 +82,17 @@ impl Default for SliceSettings {
 }
 
 impl SliceSettings {
+    /// Whether the hyperplane w = offset shows: as the slice, or as its trace in the
+    /// projection. The retina sees the whole object, so no hyperplane cuts it there.
+    #[must_use]
+    pub fn shows_hyperplane(&self) -> bool {
+        match self.mode {
+            ViewMode::Slice | ViewMode::Both => true,
+            ViewMode::Projection => self.trace,
+            ViewMode::Retina => false,
+        }
+    }
+
     /// The offset in its range, or a message naming it.
     pub fn validate(&self, prefix: &str) -> Result<(), String> {
         super::limits::check(

@@ -295,6 +295,12 @@ pub fn slice_ui(
                 .on_hover_text(mode_tip(m));
         }
     });
+    if *mode == ViewMode::Retina {
+        // The retina is the whole object seen by the 4D eye: no hyperplane cuts it, so the
+        // offset, the section's colours and counts and the sweep would act on nothing shown.
+        ui.weak("The retina sees the whole object: no hyperplane cuts it.");
+        return false;
+    }
     ui.add(
         egui::Slider::new(offset, -1.0..=1.0)
             .text("offset h")

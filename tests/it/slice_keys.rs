@@ -226,3 +226,34 @@ fn an_exported_sweep_shows_the_section_moving() {
     assert!(middle > 2000, "{middle}");
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+#[test]
+fn the_retina_hides_the_hyperplanes_controls_and_keys_no_offset() {
+    let Some(mut h) = common::ui::harness(
+        "the_retina_hides_the_hyperplanes_controls_and_keys_no_offset",
+        [1280.0, 800.0],
+    ) else {
+        return;
+    };
+    common::ui::open_section(&mut h, "Slice");
+    assert!(h.query_by_label("Sweep h across the object").is_some());
+    h.state_mut().state_mut().view.slice.mode = hyperarc::scene::ViewMode::Retina;
+    h.run();
+    assert!(
+        h.query_by_label("Sweep h across the object").is_none(),
+        "no sweep: no hyperplane cuts the retina"
+    );
+    assert!(h.query_by_label_contains("offset h").is_none());
+    assert!(
+        h.query_by_label("The retina sees the whole object: no hyperplane cuts it.")
+            .is_some()
+    );
+    // A key made in the retina carries no slice offset, which would move a hyperplane
+    // that is not shown.
+    h.state_mut()
+        .apply(Action::Timeline(TimelineAction::AddKey));
+    h.run();
+    let keys = &h.state().state().animation.keyframes;
+    assert_eq!(keys.len(), 1);
+    assert_eq!(keys[0].slice_offset, None);
+}

@@ -17,7 +17,7 @@ impl Timeline {
         k.camera = Some(state.view.camera);
         // While the slice is on screen its offset is a keyframed channel too.
         let slice = state.view.slice;
-        if slice.mode != crate::scene::ViewMode::Projection || slice.trace {
+        if slice.shows_hyperplane() {
             k.slice_offset = Some(f64::from(slice.offset));
         }
         // So is the net's fold while the net is shown: a folding movie is two keys.
