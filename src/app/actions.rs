@@ -42,8 +42,17 @@ impl ViewerApp {
                 .and_then(|t| crate::scene::file_header(&t, "file", u32::MAX).ok())
                 .is_some_and(|h| h.has_keyframes);
         if is_animation {
-            // An animation file: open it on the timeline, as its Open button does.
-            self.state.animation_path = path.display().to_string();
+            // An animation file: open it on the timeline, as its Open button does. The path
+            // it replaces in the field is the user's own file, unless it is the autosave.
+            let before =
+                std::mem::replace(&mut self.state.animation_path, path.display().to_string());
+            let autosave = self.persist.animation.path.as_deref();
+            if !before.trim().is_empty()
+                && !autosave
+                    .is_some_and(|a| super::timeline_actions::same_file(a, before.trim().as_ref()))
+            {
+                self.timeline.own_path = Some(before);
+            }
             // Its result goes to the status bar too (see `act_timeline`).
             self.act_timeline(TimelineAction::Open);
         } else if is_scene {

@@ -33,6 +33,9 @@ pub struct Timeline {
     pub recovered_over: Option<Animation>,
     /// What it said since the app last asked: the app puts it in the status bar too.
     said: Vec<crate::state::Message>,
+    /// The last animation file of the user's own (not the autosave), where Save goes after
+    /// the autosave copy is opened.
+    pub(super) own_path: Option<String>,
 }
 
 impl Default for Timeline {
@@ -46,6 +49,7 @@ impl Default for Timeline {
             shown: None,
             recovered_over: None,
             said: Vec::new(),
+            own_path: None,
         }
     }
 }

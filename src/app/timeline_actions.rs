@@ -9,6 +9,11 @@ impl ViewerApp {
     /// Carries out what the timeline panel (or a key) asked for.
     pub(super) fn act_timeline(&mut self, action: TimelineAction) {
         use TimelineAction as A;
+        // The autosave file is the viewer's own: the user's Save never goes there, since the
+        // next autosave would write over it and Discard would put an older animation in it.
+        let autosave = self.persist.animation.path.clone();
+        let is_autosave =
+            |p: &std::path::Path| autosave.as_deref().is_some_and(|a| same_file(a, p));
         let (tl, st, co) = (&mut self.timeline, &mut self.state, &mut self.controls);
         let messages = &mut self.messages;
         match action {
@@ -93,7 +98,24 @@ impl ViewerApp {
                         tl.view.selected.clear();
                         tl.view.playhead = st.animation.start();
                         tl.show_playhead(st);
-                        Message::info(format!("Opened {}.", path.display()))
+                        if is_autosave(&path) {
+                            // Opened as a copy: Save goes to the user's own file.
+                            st.animation_path = tl
+                                .own_path
+                                .clone()
+                                .unwrap_or_else(|| "animation.json".into());
+                            Message::info(format!(
+                                "Opened the autosave copy {}. Save writes to {}, not over it.",
+                                path.display(),
+                                super::messages::full_path(std::path::Path::new(
+                                    &st.animation_path
+                                ))
+                                .display()
+                            ))
+                        } else {
+                            tl.own_path = Some(st.animation_path.clone());
+                            Message::info(format!("Opened {}.", path.display()))
+                        }
                     }
                     Err(e) => Message::error(format!("Not opened: {e:#}")),
                 };
@@ -107,7 +129,19 @@ impl ViewerApp {
                 let mut a = st.animation.clone();
                 a.mesh = Some(st.mesh.to_string());
                 a.style = Some(st.view.style.clone());
-                let said = match crate::files::save_animation(&path, &a) {
+                let result = if is_autosave(&path) {
+                    Err(anyhow::anyhow!(
+                        "{} is the autosave file, which the viewer writes over; give the \
+                         animation a file of its own",
+                        path.display()
+                    ))
+                } else {
+                    crate::files::save_animation(&path, &a)
+                };
+                if result.is_ok() {
+                    tl.own_path = Some(st.animation_path.clone());
+                }
+                let said = match result {
                     // The whole path: a relative one is in the folder the viewer started
                     // in, which the file browser (at home) does not show first.
                     Ok(()) => Message::info(format!(
@@ -121,5 +155,14 @@ impl ViewerApp {
             }
             A::Export => self.exporter.show_dialog(true),
         }
+    }
+}
+
+/// Whether `a` and `b` name one file: by their real paths where both exist, else by their
+/// whole paths.
+pub(super) fn same_file(a: &std::path::Path, b: &std::path::Path) -> bool {
+    match (std::fs::canonicalize(a), std::fs::canonicalize(b)) {
+        (Ok(a), Ok(b)) => a == b,
+        _ => super::messages::full_path(a) == super::messages::full_path(b),
     }
 }

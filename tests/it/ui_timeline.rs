@@ -551,3 +551,57 @@ fn adding_deleting_and_home_say_what_they_did_in_the_status_bar() {
     );
     assert_eq!(h.state().state().orientation(), Rot4::IDENTITY);
 }
+
+#[test]
+fn the_autosave_file_opens_as_a_copy_and_save_never_writes_over_it() {
+    let Some(mut h) = harness("the_autosave_file_opens_as_a_copy_and_save_never_writes_over_it")
+    else {
+        return;
+    };
+    let autosave = tmp("copy-autosave.anim.json");
+    let mine = tmp("copy-mine.json");
+    let _ = std::fs::remove_file(&mine);
+    // An autosave with two keys, as a last session left it.
+    let mut a = hyperarc::anim::Animation::default();
+    for t in [0.0, 1.0] {
+        a.keyframes.push(hyperarc::anim::Keyframe::new(
+            t,
+            Rot4::from_plane_angle(Plane::Xw, t).expect("finite"),
+        ));
+    }
+    std::fs::write(&autosave, a.to_json().expect("json")).expect("written");
+    h.state_mut().set_autosave_path(Some(autosave.clone()));
+    h.state_mut().state_mut().animation_path = mine.display().to_string();
+    h.run();
+    // Opened from the file browser (or dropped): its keys come, but Save still goes to
+    // the user's own file, and the message says so.
+    common::ui::drop_file(&mut h, &autosave);
+    h.run();
+    assert_eq!(h.state().state().animation.keyframes.len(), 2);
+    assert_eq!(h.state().state().animation_path, mine.display().to_string());
+    let said = h.state().status();
+    assert!(said.starts_with("Opened the autosave copy"), "{said}");
+    assert!(said.contains("copy-mine.json, not over it."), "{said}");
+    h.state_mut()
+        .apply(Action::Timeline(TimelineAction::Save));
+    h.run();
+    assert_eq!(
+        hyperarc::files::load_animation(&mine)
+            .expect("saved")
+            .keyframes
+            .len(),
+        2
+    );
+    // Typed by hand, the autosave's path is refused for Save, with the reason.
+    let before = std::fs::read(&autosave).expect("read");
+    h.state_mut().state_mut().animation_path = autosave.display().to_string();
+    h.state_mut()
+        .apply(Action::Timeline(TimelineAction::Save));
+    h.run();
+    let said = h.state().status();
+    assert!(
+        said.starts_with("Not saved:") && said.contains("is the autosave file"),
+        "{said}"
+    );
+    assert_eq!(std::fs::read(&autosave).expect("read"), before, "untouched");
+}
