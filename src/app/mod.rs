@@ -289,7 +289,7 @@ impl ViewerApp {
         let animating = self.controls.animate(&mut self.state, dt);
         let playing = self.timeline.advance(&mut self.state, dt);
         let morphing = self.open.advance_frames(dt, self.timeline.view.playhead);
-        let folding = self.net_motion.advance(dt, &mut self.state.view.net.fold);
+        let folding = self.net_motion.advance(dt, &mut self.state.view.net);
         self.state.auto_rotate.on || animating || playing || morphing || folding
     }
 

@@ -326,11 +326,10 @@ impl ViewerApp {
                 self.mark_cell(e, action == crate::ui::CardAction::HideCell);
             }
             crate::ui::CardAction::UnfoldHere => {
-                let net = &mut self.state.view.net;
-                net.shown = true;
-                net.root = u32::try_from(e.index()).ok();
                 // And unfolds it, as the Net section's Unfold (it only set the root).
-                self.net_motion.start(net.fold, 1.0);
+                if let Ok(root) = u32::try_from(e.index()) {
+                    self.net_motion.unfold_from(&mut self.state.view.net, root);
+                }
             }
             crate::ui::CardAction::Copy => {
                 ctx.copy_text(facts.to_owned());

@@ -1,6 +1,7 @@
 //! The Net section in the window: Unfold opens every hinge over time (the fold reaches 1
 //! and the view draws the net's 64 vertices), the status bar says what the search found,
-//! Fold closes it again, "Unfold from here" on a picked cell roots the net there, and a
+//! Fold closes it again, "Unfold from here" on a picked cell roots the net there (an
+//! unfolded net folds up first, then unfolds from the new root), and a
 //! mesh without cells says it has no net.
 
 use crate::common;
@@ -138,6 +139,49 @@ fn unfold_from_here_roots_the_net_at_the_picked_cell_and_unfolds_it() {
     step_until(&mut h, |h| fold(h) == 1.0);
     assert!(
         h.state().status().contains(&format!("from cell {cell}")),
+        "{}",
+        h.state().status()
+    );
+    // Another cell of the flat net: the net folds up about the old root, and only then
+    // unfolds from the new one, so the cells are seen to regroup rather than jump.
+    let other = [
+        (-90.0, 0.0),
+        (90.0, 0.0),
+        (0.0, -90.0),
+        (0.0, 90.0),
+        (-150.0, 0.0),
+    ]
+    .into_iter()
+    .find_map(|(dx, dy)| {
+        common::ui::click_at(&mut h, egui::pos2(792.0 + dx, 419.0 + dy));
+        let said = h.state().status().to_owned();
+        said.strip_prefix("cell ")
+            .and_then(|r| r.split(',').next())
+            .and_then(|n| n.parse::<u32>().ok())
+            .filter(|&c| c != cell)
+    })
+    .expect("another cell of the net picked");
+    h.get_by_label("Unfold from here").click();
+    // Frame by frame: `run` would play the whole motion out.
+    h.step();
+    h.step();
+    assert_eq!(
+        h.state().state().view.net.root,
+        Some(cell),
+        "not yet: fold {}",
+        fold(&h)
+    );
+    step_until(&mut h, |h| fold(h) < 0.6);
+    assert_eq!(
+        h.state().state().view.net.root,
+        Some(cell),
+        "still folding up"
+    );
+    step_until(&mut h, |h| h.state().state().view.net.root == Some(other));
+    assert!(fold(&h) < 0.05, "rerooted when folded up: {}", fold(&h));
+    step_until(&mut h, |h| fold(h) == 1.0);
+    assert!(
+        h.state().status().contains(&format!("from cell {other}")),
         "{}",
         h.state().status()
     );

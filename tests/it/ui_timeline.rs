@@ -582,8 +582,7 @@ fn the_autosave_file_opens_as_a_copy_and_save_never_writes_over_it() {
     let said = h.state().status();
     assert!(said.starts_with("Opened the autosave copy"), "{said}");
     assert!(said.contains("copy-mine.json, not over it."), "{said}");
-    h.state_mut()
-        .apply(Action::Timeline(TimelineAction::Save));
+    h.state_mut().apply(Action::Timeline(TimelineAction::Save));
     h.run();
     assert_eq!(
         hyperarc::files::load_animation(&mine)
@@ -595,8 +594,7 @@ fn the_autosave_file_opens_as_a_copy_and_save_never_writes_over_it() {
     // Typed by hand, the autosave's path is refused for Save, with the reason.
     let before = std::fs::read(&autosave).expect("read");
     h.state_mut().state_mut().animation_path = autosave.display().to_string();
-    h.state_mut()
-        .apply(Action::Timeline(TimelineAction::Save));
+    h.state_mut().apply(Action::Timeline(TimelineAction::Save));
     h.run();
     let said = h.state().status();
     assert!(
