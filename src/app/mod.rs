@@ -383,16 +383,16 @@ impl eframe::App for ViewerApp {
                 if let Some(reason) = self.window.view_report.reason() {
                     view::say_view_failed(ui, &reason);
                 }
-                // Until dismissed (it is saved with the settings).
-                if !self.state.display.hint_dismissed
-                    && crate::ui::first_start_hint(ui.ctx(), ui.max_rect())
+                if let Some(toast) = self.messages.toast() {
+                    if crate::ui::error_toast(ui.ctx(), ui.max_rect(), card, toast) {
+                        self.messages.dismiss_toast();
+                    }
+                } else if !self.state.display.hint_dismissed
+                    && crate::ui::first_start_hint(ui.ctx(), ui.max_rect(), card)
                 {
+                    // Until dismissed (it is saved with the settings); it gives way to a
+                    // toast, which takes its place.
                     self.state.display.hint_dismissed = true;
-                }
-                if let Some(toast) = self.messages.toast()
-                    && crate::ui::error_toast(ui.ctx(), ui.max_rect(), card, toast)
-                {
-                    self.messages.dismiss_toast();
                 }
             });
         // The policy: turning the view by hand pauses playback.

@@ -130,16 +130,16 @@ pub fn messages_window<'a>(
         });
 }
 
-/// The hint a first start shows on the view; true when the user dismissed it.
-pub fn first_start_hint(ctx: &egui::Context, view: egui::Rect) -> bool {
+/// The hint a first start shows on the view; true when the user dismissed it. It takes
+/// the toasts' place at the top, clear of `card`: at the bottom it covered the object's
+/// lower edges (the object is framed about the centre). The app shows no hint while a
+/// toast is up.
+pub fn first_start_hint(ctx: &egui::Context, view: egui::Rect, card: Option<egui::Rect>) -> bool {
     let mut dismissed = false;
-    let width = (view.width() - 32.0).clamp(160.0, 520.0);
+    let (pos, width) = toast_place(view, card);
     egui::Area::new(egui::Id::unique("first start hint"))
         .order(egui::Order::Foreground)
-        .fixed_pos(egui::pos2(
-            view.center().x - width / 2.0,
-            view.bottom() - 96.0,
-        ))
+        .fixed_pos(pos)
         .show(ctx, |ui| {
             egui::Frame::popup(ui.style()).show(ui, |ui| {
                 ui.set_width(width);

@@ -55,9 +55,27 @@ fn a_first_start_shows_how_to_turn_in_4d_until_dismissed() {
     ) else {
         return;
     };
-    h.get_by_label_contains("Shift-drag: turn in 4D (w)");
+    let text = h.get_by_label_contains("Shift-drag: turn in 4D (w)").rect();
+    let hint = text.union(h.get_by_label("Got it").rect()).expand(8.0);
+    // Nothing of the object lies under the hint: the same place with the hint gone shows
+    // only the view's background (at the bottom, it covered the tesseract's lower edges).
+    let with_hint = h.render().expect("render");
     h.get_by_label("Got it").click();
+    // The pointer away, so its arrow is not counted as the object.
+    h.hover_at(egui::pos2(100.0, 700.0));
     h.run();
+    let without = h.render().expect("render");
+    let _ = with_hint.save(std::env::temp_dir().join("hyperarc-first-start-hint.png"));
+    let _ = without.save(std::env::temp_dir().join("hyperarc-first-start-no-hint.png"));
+    let background = *without.get_pixel(hint.left() as u32 - 12, hint.top() as u32);
+    let drawn = (hint.top() as u32..hint.bottom() as u32)
+        .flat_map(|y| (hint.left() as u32..hint.right() as u32).map(move |x| (x, y)))
+        .filter(|&(x, y)| {
+            let p = without.get_pixel(x, y);
+            (0..3).any(|c| p[c].abs_diff(background[c]) > 24)
+        })
+        .count();
+    assert_eq!(drawn, 0, "the object shows under the hint at {hint:?}");
     assert!(
         h.query_by_label_contains("Shift-drag: turn in 4D")
             .is_none()
@@ -66,6 +84,28 @@ fn a_first_start_shows_how_to_turn_in_4d_until_dismissed() {
         h.state().state().display.hint_dismissed,
         "kept with the settings"
     );
+    // The card of a picked cell opens at the view's top left: the hint keeps clear of its
+    // buttons, as the toasts do.
+    let Some(mut h2) = common::ui::harness("the first start hint and a card", [1280.0, 800.0])
+    else {
+        return;
+    };
+    common::ui::click_at(&mut h2, egui::pos2(820.0, 330.0));
+    let card = [
+        "Hide its type",
+        "Only its type",
+        "Unfold from here",
+        "Show all cells",
+    ]
+    .iter()
+    .map(|b| h2.get_by_label(b).rect())
+    .reduce(|a, b| a.union(b))
+    .expect("the card's buttons");
+    let hint = h2
+        .get_by_label_contains("Shift-drag: turn in 4D (w)")
+        .rect()
+        .union(h2.get_by_label("Got it").rect());
+    assert!(!hint.intersects(card), "{hint:?} over the card's {card:?}");
 }
 
 #[test]
