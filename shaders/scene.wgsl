@@ -362,14 +362,19 @@ struct FaceOut {
     @location(1) w4: f32,
 }
 
+// Whether the triangle a, b, c (world4) is not drawn: past the eye, or faded to nothing at
+// every corner (near the pole such a triangle is huge, and its invisible pixels would still
+// cost their fill).
+fn face_culled(a: vec4<f32>, b: vec4<f32>, c: vec4<f32>) -> bool {
+    let lowest = min(a.w, min(b.w, c.w));
+    return max(a.w, max(b.w, c.w)) > w_limit() || eye_fade(lowest) < FADE_CULL;
+}
+
 // Corner `vi` of the triangle a, b, c (rotated into world4), coloured from `base`. A
 // triangle that reaches the 4D eye is dropped whole rather than drawn inverted.
 fn face_corner(vi: u32, a: vec4<f32>, b: vec4<f32>, c: vec4<f32>, base: vec4<f32>) -> FaceOut {
     var out: FaceOut;
-    // Past the eye, or faded to nothing at every corner: not drawn (near the pole such a
-    // triangle is huge, and its invisible pixels would still cost their fill).
-    let lowest = min(a.w, min(b.w, c.w));
-    if max(a.w, max(b.w, c.w)) > w_limit() || eye_fade(lowest) < FADE_CULL {
+    if face_culled(a, b, c) {
         out.position = culled();
         return out;
     }
@@ -399,9 +404,9 @@ fn face_corner(vi: u32, a: vec4<f32>, b: vec4<f32>, c: vec4<f32>, base: vec4<f32
 }
 
 // Corner `corner` (0..3) of small triangle `small` of a triangle cut into an n × n grid,
-// as barycentric (u, v): row r (from edge a–b toward c) holds n − r upward triangles and
+// as grid steps (i, r) (barycentric (u, v) = (i, r) / n): row r (from edge a–b toward c) holds n − r upward triangles and
 // n − r − 1 downward ones between them, 2(n − r) − 1 in all.
-fn grid_corner(small: u32, corner: u32, n: u32) -> vec2<f32> {
+fn grid_corner(small: u32, corner: u32, n: u32) -> vec2<u32> {
     var r = 0u;
     var first = 0u;
     loop {
@@ -431,7 +436,105 @@ fn grid_corner(small: u32, corner: u32, n: u32) -> vec2<f32> {
             ij = vec2<u32>(i, r + 1u);
         }
     }
-    return vec2<f32>(ij) / f32(n);
+    return ij;
+}
+
+// The least power of two at or above `n`, within the largest power of two at most `most`.
+// The grids are powers of two so that a coarser count divides a finer one: see
+// `edge_grid`.
+fn power_of_two_grid(n: u32, most: u32) -> u32 {
+    let top = 1u << firstLeadingBit(max(most, 1u));
+    if n <= 1u {
+        return 1u;
+    }
+    return min(1u << min(firstLeadingBit(n - 1u) + 1u, 31u), top);
+}
+
+// Whether `p` comes before `q` in the order of their coordinates: the two triangles on an
+// edge take its ends in this one order, so that they compute the same floats for it.
+fn comes_before(p: vec4<f32>, q: vec4<f32>) -> bool {
+    if p.x != q.x {
+        return p.x < q.x;
+    }
+    if p.y != q.y {
+        return p.y < q.y;
+    }
+    if p.z != q.z {
+        return p.z < q.z;
+    }
+    return p.w < q.w;
+}
+
+// The point at `t` of the face edge lo–hi (ends in order), bent as `face_point` bends it.
+fn face_edge_point(lo: vec4<f32>, hi: vec4<f32>, t: f32) -> vec4<f32> {
+    return face_point(lo, hi, hi, vec2<f32>(t, 0.0));
+}
+
+// The grid count of the face edge lo–hi: what its own picture needs, a power of two. Both
+// triangles on the edge find the same count, and take at least it.
+fn edge_grid(lo: vec4<f32>, hi: vec4<f32>) -> u32 {
+    let n = subdivisions_needed(lo, hi, face_edge_point(lo, hi, 0.5), (lo + hi) * 0.5, frame.face_grid);
+    return power_of_two_grid(n, frame.face_grid);
+}
+
+// Where a grid point at `t` of the edge p–q (from p) goes on screen: on the edge's own
+// polyline of `m` pieces (its `edge_grid`), between its knots in clip space. A triangle
+// whose grid is finer than the edge's puts its extra points on the very segments its
+// neighbour draws, so the two meet with no T-junction crack (specks of background along
+// the diagonals).
+fn clip_on_face_edge(p: vec4<f32>, q: vec4<f32>, t: f32, m: u32) -> vec4<f32> {
+    var lo = p;
+    var hi = q;
+    var s = t;
+    if comes_before(q, p) {
+        lo = q;
+        hi = p;
+        s = 1.0 - t;
+    }
+    // Exact: t is a step of a power-of-two grid, m a power of two.
+    let pieces = f32(m);
+    let at = s * pieces;
+    let j = floor(at);
+    let knot0 = clip_from_world4(face_edge_point(lo, hi, j / pieces));
+    if at == j {
+        return knot0;
+    }
+    let knot1 = clip_from_world4(face_edge_point(lo, hi, (j + 1.0) / pieces));
+    return mix(knot0, knot1, at - j);
+}
+
+// `edge_grid` of the edge p–q, its ends put in order.
+fn edge_grid_of(p: vec4<f32>, q: vec4<f32>) -> u32 {
+    if comes_before(q, p) {
+        return edge_grid(q, p);
+    }
+    return edge_grid(p, q);
+}
+
+// The grid count of the triangle a, b, c whose edges ab, bc, ca take `edges`: what its
+// middle needs, and at least each edge's, a power of two, so every edge's count divides it.
+fn triangle_grid(a: vec4<f32>, b: vec4<f32>, c: vec4<f32>, edges: vec3<u32>) -> u32 {
+    let third = vec2<f32>(1.0 / 3.0, 1.0 / 3.0);
+    let middle = subdivisions_needed(a, b, face_point(a, b, c, third), (a + b + c) / 3.0, frame.face_grid);
+    let n = power_of_two_grid(middle, frame.face_grid);
+    return max(n, max(edges.x, max(edges.y, edges.z)));
+}
+
+// The clip position of grid point `ij` of the triangle a, b, c cut n × n, its edges ab,
+// bc, ca cut as `edges` says: on an edge of the triangle, that edge's own polyline
+// (`clip_on_face_edge`); inside, its own point.
+fn clip_of_grid_point(a: vec4<f32>, b: vec4<f32>, c: vec4<f32>, ij: vec2<u32>, n: u32, edges: vec3<u32>) -> vec4<f32> {
+    let step = 1.0 / f32(n);
+    if ij.y == 0u {
+        return clip_on_face_edge(a, b, f32(ij.x) * step, edges.x);
+    }
+    if ij.x == 0u {
+        return clip_on_face_edge(a, c, f32(ij.y) * step, edges.z);
+    }
+    if ij.x + ij.y == n {
+        return clip_on_face_edge(b, c, f32(ij.y) * step, edges.y);
+    }
+    return clip_from_world4(face_point(a, b, c, vec2<f32>(ij) * step));
 }
 
 // One instance per triangle, or flat ones unrolled (each vertex carrying the triangle),
@@ -455,17 +558,23 @@ fn vs_face(
         // vi % 3: drawn unrolled, the vertex index counts on across triangles.
         out = face_corner(vi % 3u, a, b, c, base);
     } else {
-        let third = vec2<f32>(1.0 / 3.0, 1.0 / 3.0);
-        let n = subdivisions_needed(a, b, face_point(a, b, c, third), (a + b + c) / 3.0, frame.face_grid);
+        let edges = vec3<u32>(edge_grid_of(a, b), edge_grid_of(b, c), edge_grid_of(c, a));
+        let n = triangle_grid(a, b, c, edges);
         let small = vi / 3u;
         if small >= n * n {
             out.position = culled();
             return out;
         }
-        let p0 = face_point(a, b, c, grid_corner(small, 0u, n));
-        let p1 = face_point(a, b, c, grid_corner(small, 1u, n));
-        let p2 = face_point(a, b, c, grid_corner(small, 2u, n));
+        let step = 1.0 / f32(n);
+        let p0 = face_point(a, b, c, vec2<f32>(grid_corner(small, 0u, n)) * step);
+        let p1 = face_point(a, b, c, vec2<f32>(grid_corner(small, 1u, n)) * step);
+        let p2 = face_point(a, b, c, vec2<f32>(grid_corner(small, 2u, n)) * step);
         out = face_corner(vi % 3u, p0, p1, p2, base);
+        // The shading is the small triangle's own; where it sits on screen follows the
+        // edges' polylines, which its neighbours share.
+        if !face_culled(p0, p1, p2) {
+            out.position = clip_of_grid_point(a, b, c, grid_corner(small, vi % 3u, n), n, edges);
+        }
     }
     if has_flag(FLAG_LIGHT_4D) {
         // Drawn once, a face shared by two cells takes the mean of their two shadings: what

@@ -23,11 +23,12 @@ pub const MAX_EDGE_SEGMENTS: u32 = 32;
 
 /// Small triangles a whole mesh's faces may draw: the grid of a face triangle is at most
 /// n × n small ones, with n² × triangles within this (each drawn twice: the faces' two
-/// blending passes).
-pub const FACE_TRIANGLE_BUDGET: u32 = 12_000;
+/// blending passes). 48 × 16²: the tesseract's triangles at the finest grid.
+pub const FACE_TRIANGLE_BUDGET: u32 = 12_288;
 
-/// The finest face grid, n (n² small triangles a face triangle).
-pub const MAX_FACE_GRID: u32 = 12;
+/// The finest face grid, n (n² small triangles a face triangle). A power of two, as every
+/// grid is (see [`power_of_two_at_most`]).
+pub const MAX_FACE_GRID: u32 = 16;
 
 /// Vertices within this fraction of the circumradius of it count as on the sphere.
 pub const ON_SPHERE_TOLERANCE: f32 = 1e-3;
@@ -46,7 +47,8 @@ pub fn curvature(projection: &Projection4) -> f32 {
 pub struct Subdivision {
     /// Segments an edge may have (each edge takes what its picture needs, up to this).
     pub edge_segments: u32,
-    /// A face triangle is drawn as an n × n grid of small ones, n up to this.
+    /// A face triangle is drawn as an n × n grid of small ones, n up to this (a power of
+    /// two).
     pub face_grid: u32,
 }
 
@@ -69,9 +71,11 @@ impl Subdivision {
         Self {
             // Two at least: even a huge mesh's edges bend (a quarter of the sagitta off).
             edge_segments: per(EDGE_SEGMENT_BUDGET, edges).clamp(2, MAX_EDGE_SEGMENTS),
-            face_grid: per(FACE_TRIANGLE_BUDGET, triangles)
-                .isqrt()
-                .clamp(1, MAX_FACE_GRID),
+            face_grid: power_of_two_at_most(
+                per(FACE_TRIANGLE_BUDGET, triangles)
+                    .isqrt()
+                    .clamp(1, MAX_FACE_GRID),
+            ),
         }
     }
 
@@ -80,6 +84,14 @@ impl Subdivision {
     pub fn curved(self) -> bool {
         self != Self::STRAIGHT
     }
+}
+
+/// The largest power of two at most `n` (1 for 0): a face grid. The shader's grids are
+/// powers of two, so that a coarser one divides a finer one and neighbouring triangles meet
+/// without cracks; a count between two would only be drawn at the lower.
+#[must_use]
+pub fn power_of_two_at_most(n: u32) -> u32 {
+    n.checked_ilog2().map_or(1, |bits| 1 << bits)
 }
 
 /// The point at `t` (0..1) of the edge `a`–`b` (rotated, unit circumradius), as the

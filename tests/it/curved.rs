@@ -133,6 +133,19 @@ fn curvature_follows_the_blend_and_the_budget() {
     assert!(mid.edge_segments * 1200 <= curve::EDGE_SEGMENT_BUDGET);
     assert!(mid.face_grid.pow(2) * 2160 <= curve::FACE_TRIANGLE_BUDGET);
     assert!(mid.edge_segments >= 2 && mid.face_grid >= 2, "{mid:?}");
+    // Face grids are powers of two (the shader's grids divide one another): 2160
+    // triangles afford 5 small ones each, a grid of 2.
+    assert_eq!(mid.face_grid, 2);
+    assert_eq!(
+        Subdivision::for_mesh(1.0, true, 32, 120).face_grid,
+        8,
+        "102 a triangle: 10, drawn at 8"
+    );
+    let at_most: Vec<u32> = [0, 1, 2, 3, 5, 8, 11, 16, 23]
+        .map(curve::power_of_two_at_most)
+        .to_vec();
+    assert_eq!(at_most, [1, 1, 2, 2, 4, 8, 8, 16, 16]);
+    // The tesseract's 48 triangles take the finest grid.
     let small = Subdivision::for_mesh(1.0, true, 32, 48);
     assert_eq!(small.edge_segments, curve::MAX_EDGE_SEGMENTS);
     assert_eq!(small.face_grid, curve::MAX_FACE_GRID);
@@ -465,4 +478,95 @@ fn project_prints_the_polylines_the_view_draws() {
         .expect("run");
     assert!(!out.status.success());
     assert!(String::from_utf8_lossy(&out.stderr).contains("1 to 1024"));
+}
+
+/// Curved faces are watertight: each face of the tesseract, drawn alone and opaque in the
+/// stereographic view, covers its region with no holes. Triangles of one face that took
+/// their own grid counts met in T-junctions, which left specks of background along the
+/// face's diagonals (and black specks on a highlighted cell's gold).
+#[test]
+fn curved_faces_leave_no_specks_between_their_triangles() {
+    const SW: u32 = 640;
+    const SH: u32 = 480;
+    let m = mesh::tesseract();
+    let Some(mut r) = common::gpu::gpu_or_skip("curved_faces_leave_no_specks")
+        .map(|_| HeadlessRender::new(false, &m).expect("renderer"))
+    else {
+        return;
+    };
+    let mut holes = 0;
+    let mut covered_total = 0;
+    let mut tested = 0;
+    for (k, rot) in [generic(), plane(Plane::Xw, 50.0) * plane(Plane::Yw, 35.0)]
+        .into_iter()
+        .enumerate()
+    {
+        let mut scene = Scene::default();
+        scene.projection = stereographic();
+        scene.camera.distance = framing::framed_distance(
+            &m,
+            &rot,
+            &scene.projection,
+            &scene.camera,
+            SW as f32 / SH as f32,
+        );
+        let style = &mut scene.style;
+        (style.edges, style.vertices, style.color_by_w) = (false, false, false);
+        (style.depth_cue, style.face_opacity) = (0.0, 1.0);
+        assert!(style.curved);
+        for (f, face) in m.faces().iter().enumerate() {
+            // Only faces short of the fade toward the 4D eye (its last half of w), whose
+            // pixels are all the face's full colour.
+            let w = |v: u32| (rot.rotate_f32(m.vertices()[v as usize] / m.circumradius())).w;
+            if face.iter().any(|&v| w(v) > 0.4) {
+                continue;
+            }
+            tested += 1;
+            let alone = Mesh4::new(
+                "one face",
+                m.vertices().to_vec(),
+                Vec::new(),
+                vec![face.clone()],
+                Vec::new(),
+            )
+            .expect("mesh");
+            r.set_mesh(&alone).expect("upload");
+            let img = r.render(&scene.view(), &rot, [SW, SH]).expect("render");
+            let bg = img[..4].to_vec();
+            let on = |x: u32, y: u32| {
+                let i = ((y * SW + x) * 4) as usize;
+                img[i..i + 3]
+                    .iter()
+                    .zip(&bg)
+                    .any(|(a, b)| a.abs_diff(*b) > 6)
+            };
+            let mut face_holes = 0;
+            for y in 1..SH - 1 {
+                for x in 1..SW - 1 {
+                    if on(x, y) {
+                        covered_total += 1;
+                    } else if (on(x - 1, y) && on(x + 1, y)) || (on(x, y - 1) && on(x, y + 1)) {
+                        // Background with the face on both sides: a crack.
+                        face_holes += 1;
+                    }
+                }
+            }
+            if face_holes > 0 {
+                let _ = image::save_buffer(
+                    std::env::temp_dir().join(format!("hyperarc-specks-{k}-{f}.png")),
+                    &img,
+                    SW,
+                    SH,
+                    image::ExtendedColorType::Rgba8,
+                );
+            }
+            holes += face_holes;
+        }
+    }
+    assert!(tested >= 16, "{tested} faces tested");
+    assert!(
+        covered_total > 20_000,
+        "faces drawn: {covered_total} pixels"
+    );
+    assert_eq!(holes, 0, "specks of background inside the faces");
 }
