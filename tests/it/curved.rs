@@ -501,8 +501,10 @@ fn curved_faces_leave_no_specks_between_their_triangles() {
         .into_iter()
         .enumerate()
     {
-        let mut scene = Scene::default();
-        scene.projection = stereographic();
+        let mut scene = Scene {
+            projection: stereographic(),
+            ..Scene::default()
+        };
         scene.camera.distance = framing::framed_distance(
             &m,
             &rot,
