@@ -1433,7 +1433,8 @@ fn a_click_on_nothing_in_the_slice_closes_the_card_and_says_so() {
     );
     assert!(h.query_by_label("Unfold from here").is_some(), "its card");
     // The view's corner: no section there.
-    let corner = view(340.0, -300.0);
+    // The bottom right: the first-start hint keeps the top.
+    let corner = view(400.0, 140.0);
     h.hover_at(corner);
     h.run();
     click(&mut h, corner, Modifiers::NONE);
@@ -1580,7 +1581,8 @@ fn a_click_on_nothing_in_the_projection_says_so() {
     };
     pick_the_middle_cell(&mut h);
     assert!(h.query_by_label("Unfold from here").is_some(), "its card");
-    let corner = view(340.0, -300.0);
+    // The bottom right: the first-start hint keeps the top.
+    let corner = view(400.0, 140.0);
     h.hover_at(corner);
     h.run();
     let check = click_for_the_gpu(&mut h, corner);
