@@ -1432,8 +1432,7 @@ fn a_click_on_nothing_in_the_slice_closes_the_card_and_says_so() {
         h.state().status()
     );
     assert!(h.query_by_label("Unfold from here").is_some(), "its card");
-    // The view's corner: no section there.
-    // The bottom right: the first-start hint keeps the top.
+    // The view's bottom right, where no section is (the first-start hint keeps the top).
     let corner = view(400.0, 140.0);
     h.hover_at(corner);
     h.run();
