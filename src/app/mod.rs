@@ -283,13 +283,17 @@ impl ViewerApp {
         self.pacing.pace(ctx, moving, (enabled, pictures))
     }
 
-    /// Moves everything that runs by itself on by `dt`; true while something does.
-    fn advance(&mut self, dt: f64) -> bool {
+    /// Moves everything that runs by itself on by the last frame's `frame_s` seconds, at
+    /// most 0.1 s (the net's fold follows longer frames, see `net_motion`); true while
+    /// something does.
+    fn advance(&mut self, frame_s: f64) -> bool {
+        let dt = frame_s.min(0.1);
         self.state.advance(dt);
         let animating = self.controls.animate(&mut self.state, dt);
         let playing = self.timeline.advance(&mut self.state, dt);
         let morphing = self.open.advance_frames(dt, self.timeline.view.playhead);
-        let folding = self.net_motion.advance(dt, &mut self.state.view.net);
+        let fold_s = net_motion::fold_step_seconds(frame_s);
+        let folding = self.net_motion.advance(fold_s, &mut self.state.view.net);
         self.state.auto_rotate.on || animating || playing || morphing || folding
     }
 
@@ -317,8 +321,8 @@ impl ViewerApp {
 
 impl eframe::App for ViewerApp {
     fn ui(&mut self, ui: &mut egui::Ui, _frame: &mut eframe::Frame) {
-        let dt = ui.input(|i| f64::from(i.stable_dt).min(0.1));
-        let mut running = self.advance(dt);
+        let frame_s = ui.input(|i| f64::from(i.stable_dt));
+        let mut running = self.advance(frame_s);
         if self.window.driven {
             running = true;
         }

@@ -5,6 +5,22 @@
 /// Seconds a whole fold or unfold takes.
 const SECONDS: f64 = 2.0;
 
+/// The longest frame a fold follows in full. The other motions take at most 0.1 s a frame,
+/// so a stall does not make them jump; a big net's fold is made anew each frame, and at
+/// half a second a frame it took ten seconds instead of two. Coarser steps on time are
+/// better there.
+const LONGEST_STEP: f64 = 0.5;
+
+/// The seconds a fold moves on in a frame that took `frame_s`.
+#[must_use]
+pub fn fold_step_seconds(frame_s: f64) -> f64 {
+    if frame_s.is_finite() {
+        frame_s.clamp(0.0, LONGEST_STEP)
+    } else {
+        0.0
+    }
+}
+
 /// A fold on its way to a target.
 #[derive(Debug, Default)]
 pub struct NetMotion {
@@ -96,6 +112,24 @@ mod tests {
         assert_eq!(net.fold, 0.5);
         assert!(!m.advance(1.0, &mut net));
         assert_eq!((net.fold, net.root), (1.0, Some(5)));
+    }
+
+    #[test]
+    fn a_slow_frame_moves_the_fold_on_by_its_own_time() {
+        let mut m = NetMotion::default();
+        let mut net = shown(0.0, None);
+        m.start(0.0, 1.0);
+        // A big net at 0.4 s a frame: a fifth of the fold each, done in the two seconds.
+        for _ in 0..4 {
+            assert!(m.advance(fold_step_seconds(0.4), &mut net));
+        }
+        assert!((net.fold - 0.8).abs() < 1e-6, "{}", net.fold);
+        assert!(!m.advance(fold_step_seconds(0.4), &mut net));
+        assert_eq!(net.fold, 1.0);
+        // A stall of a minute is half a second; nonsense is nothing.
+        assert_eq!(fold_step_seconds(60.0), 0.5);
+        assert_eq!(fold_step_seconds(f64::NAN), 0.0);
+        assert_eq!(fold_step_seconds(-1.0), 0.0);
     }
 
     #[test]
