@@ -296,7 +296,7 @@ fn key_editor(
                     egui::DragValue::new(v)
                         .range(range)
                         .speed(0.01)
-                        .max_decimals(3)
+                        .max_decimals(2)
                         .prefix(name),
                 )
                 .on_hover_text(tip);

@@ -603,3 +603,29 @@ fn the_autosave_file_opens_as_a_copy_and_save_never_writes_over_it() {
     );
     assert_eq!(std::fs::read(&autosave).expect("read"), before, "untouched");
 }
+
+#[test]
+fn the_key_editor_shows_the_time_as_the_playhead_and_the_messages_do() {
+    use egui_kittest::kittest::NodeT as _;
+    let Some(mut h) = harness("the_key_editor_shows_the_time_as_the_playhead") else {
+        return;
+    };
+    h.state_mut()
+        .apply(Action::Timeline(TimelineAction::Scrub(2.536)));
+    h.state_mut()
+        .apply(Action::Timeline(TimelineAction::AddKey));
+    h.run();
+    assert_eq!(
+        h.state().status(),
+        "Key added at 2.54 s (1 in all; Ctrl+Z takes it back)."
+    );
+    // The playhead moved a second on, past the key it names as the ruler does.
+    h.get_by_label("3.54 s, after the last key (2.54 s)");
+    // The selected key's editor: its time to the same two decimals, not "2.536".
+    let shown: Vec<String> = h
+        .get_all_by_role(egui::accesskit::Role::SpinButton)
+        .filter_map(|n| n.accesskit_node().value().map(|v| v.to_string()))
+        .collect();
+    assert!(shown.iter().any(|v| v == "time 2.54"), "{shown:?}");
+    assert!(!shown.iter().any(|v| v.contains("2.536")), "{shown:?}");
+}
