@@ -17,6 +17,7 @@ impl ViewerApp {
             Ok(scene) => {
                 self.controls.record(&self.state);
                 self.state.load_scene(scene);
+                self.pointing.marks_for = Some(self.state.mesh.clone());
                 self.messages
                     .say(Message::info(format!("Opened {}.", path.display())));
                 true

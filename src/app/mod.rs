@@ -21,6 +21,7 @@ mod gpu_pick;
 mod keys;
 mod launch;
 mod layout;
+mod marks;
 mod messages;
 mod net_motion;
 mod open_mesh;
@@ -184,6 +185,8 @@ impl ViewerApp {
         if let Some(d) = &dir {
             app.set_autosave_path(Some(d.join("autosave.anim.json")));
         }
+        // The restored marks are the restored mesh's.
+        app.pointing.marks_for = Some(app.state.mesh.clone());
         app.load_mesh();
         app.edits.mesh = app.open.source().to_string();
         app.started = true;
@@ -248,7 +251,19 @@ impl ViewerApp {
     fn load_mesh(&mut self) {
         let before = self.open.source_id();
         let source_before = self.open.source().clone();
-        let said = self.open.load(&mut self.state, self.started);
+        let mut said = self.open.load(&mut self.state, self.started);
+        if self.open.source_id() != before
+            && let Some(cleared) = self.clear_marks_of_another_mesh()
+        {
+            // Said with what was opened, which the status bar shows.
+            said = Some(match said {
+                Some(m) => crate::state::Message {
+                    text: format!("{} {cleared}", m.text),
+                    ..m
+                },
+                None => crate::state::Message::info(cleared),
+            });
+        }
         self.messages.mesh_opened(said);
         if let Some(said) = self.open.follow_net(&mut self.state.view.net) {
             self.messages.say(said);

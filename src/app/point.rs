@@ -19,6 +19,9 @@ pub struct Pointing {
     pub(super) gpu_check: Option<super::GpuCheck>,
     /// The index *View from* brings next, per kind (cell, face, edge, vertex).
     next: [usize; 4],
+    /// The mesh the marks came with (a scene, an animation, the restored settings), until
+    /// it opens: marks kept for it, not cleared as another mesh's.
+    pub(super) marks_for: Option<crate::scene::MeshSource>,
 }
 
 impl Pointing {
@@ -378,49 +381,5 @@ impl ViewerApp {
         let i = self.pointing.next[slot] % count;
         self.pointing.next[slot] = (i + 1) % count;
         self.bring_to_eye(make(i));
-    }
-
-    /// Hides the picked cell (`hide`), or toggles its highlight; says so.
-    fn mark_cell(&mut self, e: crate::scene::pick::Element, hide: bool) {
-        let crate::scene::pick::Element::Cell(i) = e else {
-            return;
-        };
-        let Ok(cell) = u32::try_from(i) else {
-            return;
-        };
-        let marks = &mut self.state.view.style.marks;
-        let said = if hide {
-            if !marks.hidden.contains(&cell) {
-                marks.hidden.push(cell);
-            }
-            self.pointing.picked = None;
-            format!(
-                "Cell {i} hidden ({} hidden; the card's Show all cells, or Style's Clear marks, \
-                 brings them back).",
-                marks.hidden.len()
-            )
-        } else if crate::scene::CellMarks::toggle(&mut marks.highlighted, cell) {
-            format!(
-                "Cell {i} highlighted ({} highlighted).",
-                marks.highlighted.len()
-            )
-        } else {
-            format!("Cell {i} no longer highlighted.")
-        };
-        self.messages.say(Message::info(said));
-    }
-
-    /// The marks the view draws: the style's, and the picked cell highlighted while its card
-    /// is open.
-    pub(super) fn shown_marks(&self) -> crate::scene::CellMarks {
-        let mut marks = self.state.view.style.marks.clone();
-        if let Some(c) = self
-            .pointing
-            .picked_cell()
-            .filter(|c| !marks.highlighted.contains(c))
-        {
-            marks.highlighted.push(c);
-        }
-        marks
     }
 }

@@ -16,6 +16,7 @@ impl ViewerApp {
             |p: &std::path::Path| autosave.as_deref().is_some_and(|a| same_file(a, p));
         let (tl, st, co) = (&mut self.timeline, &mut self.state, &mut self.controls);
         let messages = &mut self.messages;
+        let marks_for = &mut self.pointing.marks_for;
         match action {
             A::TogglePlay => tl.toggle_play(st),
             A::PrevKey => tl.jump_key(st, -1),
@@ -93,6 +94,8 @@ impl ViewerApp {
                         }
                         if let Some(style) = &a.style {
                             st.view.style = style.clone();
+                            // Its marks are its mesh's.
+                            *marks_for = Some(st.mesh.clone());
                         }
                         st.animation = a;
                         tl.view.selected.clear();

@@ -1704,3 +1704,44 @@ fn nothing_is_hovered_through_the_help_window() {
         );
     }
 }
+
+/// Marks name cells by number: opened on another mesh they would mark unrelated cells, so
+/// they are cleared, and said with the open. A scene's marks come with its mesh and stay.
+#[test]
+fn another_mesh_clears_the_marks_and_a_scene_keeps_its_own() {
+    let Some(mut h) = harness("another_mesh_clears_the_marks") else {
+        return;
+    };
+    {
+        let marks = &mut h.state_mut().state_mut().view.style.marks;
+        (marks.hidden, marks.highlighted) = (vec![2], vec![1, 5]);
+    }
+    h.run();
+    // The scene as it is now, marks and all, for later.
+    let dir = std::env::temp_dir().join(format!("hyperarc-marks-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("dir");
+    let scene = dir.join("marked.json");
+    hyperarc::files::save_scene(&scene, &h.state().state().scene()).expect("saved");
+    h.state_mut().open_target("24-cell");
+    h.run();
+    let marks = &h.state().state().view.style.marks;
+    assert!(!marks.any(), "cleared: {marks:?}");
+    let said = h.state().status();
+    assert!(
+        said.ends_with(
+            "The last mesh's marks (1 hidden, 2 highlighted) are cleared: their numbers name \
+             other cells here."
+        ),
+        "{said}"
+    );
+    assert!(said.contains("24-cell"), "said with the open: {said}");
+    // The scene brings the tesseract back with its own marks.
+    h.state_mut().open_target(scene.to_str().expect("utf-8"));
+    h.run();
+    assert_eq!(h.state().mesh().cells().len(), 8);
+    let marks = &h.state().state().view.style.marks;
+    assert_eq!(
+        (marks.hidden.clone(), marks.highlighted.clone()),
+        (vec![2], vec![1, 5])
+    );
+}
