@@ -6,12 +6,13 @@ use glam::Vec4;
 use super::pick::{Element, PickError, centre, face_cells, face_vertices};
 use crate::mesh::Mesh4;
 
-/// A 4-vector as the card shows it, three decimals each, with no "-0.000": a component
-/// that rounds to zero is written 0.000 whatever its sign.
+/// A 4-vector as the card shows it, each component named (the CLI's quaternions put the
+/// real part first, so a bare tuple was ambiguous), three decimals each, with no "-0.000":
+/// a component that rounds to zero is written 0.000 whatever its sign.
 fn coordinates(v: Vec4) -> String {
     let c = |x: f32| if x.abs() < 5e-4 { 0.0 } else { x };
     format!(
-        "({:.3}, {:.3}, {:.3}, {:.3})",
+        "(x {:.3}, y {:.3}, z {:.3}, w {:.3})",
         c(v.x),
         c(v.y),
         c(v.z),

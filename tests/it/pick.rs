@@ -275,7 +275,7 @@ fn bad_elements_are_refused_with_the_valid_range() {
     assert!(all.iter().all(|d| !d.contains("-0.000")), "{all:#?}");
     assert!(
         all.iter().any(|d| d
-            .contains("centre (0.000, 0.000, 1.000, 0.000), normal (0.000, 0.000, 1.000, 0.000)")),
+            .contains("centre (x 0.000, y 0.000, z 1.000, w 0.000), normal (x 0.000, y 0.000, z 1.000, w 0.000)")),
         "{all:#?}"
     );
 }
