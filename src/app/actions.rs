@@ -30,6 +30,23 @@ impl ViewerApp {
         }
     }
 
+    /// Keeps why the source a load just took (`asked`) failed to build, when it is what
+    /// the Mesh field or the Equation section holds: they then say so instead of "valid".
+    /// A load of it that works clears it.
+    pub(super) fn note_source_build(&mut self, asked: &str, said: Option<&Message>) {
+        let edits = &mut self.edits;
+        if asked != edits.equation.trim() && asked != edits.mesh.trim() {
+            return;
+        }
+        match said {
+            Some(m) if m.level == crate::state::Level::Error => {
+                edits.failed_source = Some((asked.to_owned(), m.text.clone()));
+            }
+            Some(_) => edits.failed_source = None,
+            None => {}
+        }
+    }
+
     /// Opens a dropped or picked file: a scene (.json) or a mesh (anything else). A failed
     /// open leaves what was open.
     pub(super) fn open_path(&mut self, path: &std::path::Path) {

@@ -251,7 +251,9 @@ impl ViewerApp {
     fn load_mesh(&mut self) {
         let before = self.open.source_id();
         let source_before = self.open.source().clone();
+        let asked = self.state.mesh.to_string();
         let mut said = self.open.load(&mut self.state, self.started);
+        self.note_source_build(&asked, said.as_ref());
         if self.open.source_id() != before
             && let Some(cleared) = self.clear_marks_of_another_mesh()
         {

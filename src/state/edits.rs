@@ -40,4 +40,8 @@ pub struct EditBuffers {
     pub panel_drawn: bool,
     /// The Equation section's text.
     pub equation: String,
+    /// The last typed source (a mesh or an equation) that was shown and could not be
+    /// built, and why: the Mesh field and the Equation section say so beside it, rather
+    /// than "valid" (which only means it reads).
+    pub failed_source: Option<(String, String)>,
 }

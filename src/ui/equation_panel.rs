@@ -59,6 +59,7 @@ pub fn equation_ui(
     ui: &mut egui::Ui,
     text: &mut String,
     mesh: &mut String,
+    failed: Option<&(String, String)>,
     action: &mut Option<PanelAction>,
 ) {
     egui::ComboBox::from_label("preset")
@@ -106,9 +107,14 @@ pub fn equation_ui(
         }
     }
     let verdict = crate::mesh::check_name(text.trim());
-    match &verdict {
-        Ok(()) => ui.colored_label(egui::Color32::from_rgb(90, 200, 120), "valid"),
-        Err(e) => ui.colored_label(ui.visuals().error_fg_color, e.to_string()),
+    // It reads, but this very text failed to build when shown: why, not "valid".
+    let build_failed = failed.filter(|(t, _)| t == text.trim()).map(|(_, why)| why);
+    match (&verdict, build_failed) {
+        (Ok(()), Some(why)) => ui.colored_label(ui.visuals().error_fg_color, why),
+        (Ok(()), None) => ui
+            .colored_label(egui::Color32::from_rgb(90, 200, 120), "valid")
+            .on_hover_text("It reads; Show builds it"),
+        (Err(e), _) => ui.colored_label(ui.visuals().error_fg_color, e.to_string()),
     };
     if ui
         .add_enabled(verdict.is_ok(), egui::Button::new("Show"))

@@ -8,7 +8,13 @@ use crate::state::{EditBuffers, MeshFileView, ViewerState};
 
 /// The typed mesh: Enter or Show opens it; Show is enabled only on a valid name or a path,
 /// and the line under the field is always there, so nothing moves while typing.
-fn mesh_field(ui: &mut egui::Ui, text: &mut String, open: &str, action: &mut Option<PanelAction>) {
+fn mesh_field(
+    ui: &mut egui::Ui,
+    text: &mut String,
+    open: &str,
+    failed: Option<&(String, String)>,
+    action: &mut Option<PanelAction>,
+) {
     let (mut enter, mut show) = (false, false);
     let trimmed = text.trim().to_owned();
     // Live validation: names and diagrams are checked as they are typed; a file is
@@ -50,11 +56,15 @@ fn mesh_field(ui: &mut egui::Ui, text: &mut String, open: &str, action: &mut Opt
             .on_disabled_hover_text("Type a valid name, diagram, product or a file path")
             .clicked();
     });
-    match &verdict {
+    // It reads, but this very text failed when shown: why, not "valid" (Show stays, to
+    // try again once a file is mended).
+    let build_failed = failed.filter(|(t, _)| *t == trimmed).map(|(_, why)| why);
+    match (&verdict, build_failed) {
+        (Ok(_), Some(why)) if trimmed != open => ui.colored_label(ui.visuals().error_fg_color, why),
         // Green that reads on either theme.
-        Ok(note) => ui.colored_label(ok_color(ui), *note),
-        Err(e) if trimmed.is_empty() => ui.weak(e),
-        Err(e) => ui.colored_label(ui.visuals().error_fg_color, e),
+        (Ok(note), _) => ui.colored_label(ok_color(ui), *note),
+        (Err(e), _) if trimmed.is_empty() => ui.weak(e),
+        (Err(e), _) => ui.colored_label(ui.visuals().error_fg_color, e),
     };
     if verdict.is_ok() && (enter || show) {
         *action = Some(PanelAction::LoadMesh);
@@ -94,7 +104,13 @@ pub(super) fn mesh_section(
             .labelled_by(label.id)
             .on_hover_text("The built-in polytopes and shapes; or type any diagram below");
     });
-    mesh_field(ui, &mut edits.mesh, &state.mesh.to_string(), action);
+    mesh_field(
+        ui,
+        &mut edits.mesh,
+        &state.mesh.to_string(),
+        edits.failed_source.as_ref(),
+        action,
+    );
     if let Some(name) = super::library::library_ui(ui, &mut edits.library, &mut edits.library_shown)
     {
         edits.mesh = name;

@@ -154,6 +154,7 @@ pub fn side_panel(
                 ui,
                 &mut edits.equation,
                 &mut edits.mesh,
+                edits.failed_source.as_ref(),
                 &mut action,
             );
         });

@@ -1582,7 +1582,11 @@ fn a_click_on_nothing_in_the_projection_says_so() {
     assert!(h.query_by_label("Unfold from here").is_some(), "its card");
     // Which coordinates its numbers are in, named on the card.
     h.get_by_label("Coordinates: the mesh's own, before the turn.");
-    assert!(h.state().status().contains("centre (x "), "{}", h.state().status());
+    assert!(
+        h.state().status().contains("centre (x "),
+        "{}",
+        h.state().status()
+    );
     // The bottom right: the first-start hint keeps the top.
     let corner = view(400.0, 140.0);
     h.hover_at(corner);
