@@ -67,6 +67,13 @@ fn unfold_and_fold_move_the_net_over_time() {
         h.state().state().view.net.shown,
         "folded, the net is still the net"
     );
+    // Turned off, it says so: the status bar named the net that is gone.
+    h.state_mut().state_mut().view.net.shown = false;
+    h.run();
+    assert_eq!(
+        h.state().status(),
+        "The net is off: tesseract is shown whole."
+    );
 }
 
 #[test]

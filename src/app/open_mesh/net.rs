@@ -55,9 +55,16 @@ impl OpenMesh {
         &mut self,
         settings: &mut crate::scene::NetSettings,
     ) -> Option<crate::state::Message> {
+        let was_shown = self.net_view.shown;
         self.net_view = *settings;
         if !settings.shown {
-            return None;
+            // Said, so the status bar no longer names the net that is gone.
+            return was_shown.then(|| {
+                crate::state::Message::info(format!(
+                    "The net is off: {} is shown whole.",
+                    self.source.name()
+                ))
+            });
         }
         let source = self.opened;
         let fresh = self.net.as_ref().is_some_and(|n| {
