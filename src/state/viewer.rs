@@ -361,7 +361,13 @@ impl ViewerState {
             self.switch_preset(before, new);
             return;
         }
-        let unedited = self.view.style == self.preset.style_for(old);
+        // Marked cells are not an edit of the look: with a cell highlighted the style
+        // stopped following the mesh, and a big surface came with 7-px dots on each vertex.
+        let unmarked = Style {
+            marks: crate::scene::CellMarks::default(),
+            ..self.view.style.clone()
+        };
+        let unedited = unmarked == self.preset.style_for(old);
         let wanted = StylePreset::default_for(new);
         // An untouched default preset follows the mesh: solid for a big polytope, and back.
         if unedited
@@ -373,7 +379,11 @@ impl ViewerState {
             return;
         }
         if unedited {
-            self.view.style = self.preset.style_for(new);
+            let marks = std::mem::take(&mut self.view.style.marks);
+            self.view.style = Style {
+                marks,
+                ..self.preset.style_for(new)
+            };
         }
     }
 

@@ -47,6 +47,24 @@ fn switching_presets_keeps_the_users_edits() {
     assert_eq!(s.view.style.cells.shrink, 0.6, "the solid edit came back");
 }
 
+/// Marked cells are not an edit of the look: a style at its defaults with a cell
+/// highlighted still follows the mesh (a big surface had 7-px dots on 27,000 vertices),
+/// and keeps the marks for the app to judge.
+#[test]
+fn marked_cells_do_not_stop_the_defaults_following_the_mesh() {
+    let big_surface = MeshSize {
+        vertices: 27_508,
+        edges: 54_000,
+        cells: false,
+    };
+    let mut s = ViewerState::default();
+    s.view.style.marks.highlighted = vec![1];
+    s.adapt_to_mesh(SMALL, big_surface, false);
+    assert!(!s.view.style.vertices, "no dots on a big mesh");
+    assert_eq!(s.view.style.edge_width, 1.0);
+    assert_eq!(s.view.style.marks.highlighted, vec![1]);
+}
+
 #[test]
 fn untouched_defaults_follow_the_mesh_and_edits_stay() {
     let mut s = ViewerState::default();
