@@ -65,8 +65,12 @@ fn edge_quad(vi: u32, a_in: vec4<f32>, b_in: vec4<f32>, base: vec4<f32>) -> Edge
     return edge_quad_capped(vi, a_in, b_in, base, vec2<f32>(1.0, 1.0));
 }
 
+// How far past an inner joint of a curved edge's polyline each segment reaches, in pixels.
+const JOINT_OVERLAP_PX: f32 = 0.5;
+
 // `edge_quad`, with a square cap of half the width at each end whose `caps` entry is 1:
-// the inner joints of a curved edge's polyline have none, so its segments do not overlap.
+// the inner joints of a curved edge's polyline have none (only JOINT_OVERLAP_PX), so its
+// segments barely overlap.
 fn edge_quad_capped(vi: u32, a_in: vec4<f32>, b_in: vec4<f32>, base: vec4<f32>, caps: vec2<f32>) -> EdgeOut {
     var out: EdgeOut;
     var a = a_in;
@@ -120,7 +124,11 @@ fn quad_from_clip_capped(vi: u32, ca_in: vec4<f32>, cb_in: vec4<f32>, wa: f32, w
     let outer = half_width + 0.5;
     let side = corner.y * 2.0 - 1.0;
     let end = corner.x;
-    let offset = normal * side * outer + dir * (end * 2.0 - 1.0) * half_width * mix(caps.x, caps.y, end);
+    // A capped end reaches half the width past its point; an inner joint of a curved
+    // edge only JOINT_OVERLAP_PX, so the wedge a bend opens on its outer side is closed
+    // (it let a pixel of background through the line) without stacking the two segments.
+    let reach = mix(JOINT_OVERLAP_PX, half_width, mix(caps.x, caps.y, end));
+    let offset = normal * side * outer + dir * (end * 2.0 - 1.0) * reach;
     let c = mix(ca, cb, end);
     let w4 = mix(wa, wb, end);
     out.position = vec4<f32>(c.xy + offset * 2.0 / frame.viewport_px * c.w, c.z, c.w);

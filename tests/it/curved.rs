@@ -572,3 +572,80 @@ fn curved_faces_leave_no_specks_between_their_triangles() {
     );
     assert_eq!(holes, 0, "specks of background inside the faces");
 }
+
+/// Curved edges have no holes: every point of the twin's arc of every 120-cell edge (short
+/// of the fade toward the 4D eye) lands on a lit pixel. Segments met at the polyline's
+/// joints with no overlap, and a bend's outer wedge let single pixels of background
+/// through the line.
+#[test]
+fn curved_edges_leave_no_pixel_gaps_at_their_joints() {
+    const SW: u32 = 800;
+    const SH: u32 = 600;
+    let m = mesh::builtin("120-cell").expect("120-cell");
+    let Some(mut r) = common::gpu::gpu_or_skip("curved_edges_leave_no_pixel_gaps")
+        .map(|_| HeadlessRender::new(false, &m).expect("renderer"))
+    else {
+        return;
+    };
+    r.set_mesh(&m).expect("upload");
+    let mut misses = Vec::new();
+    let mut samples = 0;
+    for rot in [generic(), plane(Plane::Xw, 50.0) * plane(Plane::Yw, 35.0)] {
+        let mut scene = Scene {
+            projection: stereographic(),
+            ..Scene::default()
+        };
+        scene.camera.distance = framing::framed_distance(
+            &m,
+            &rot,
+            &scene.projection,
+            &scene.camera,
+            SW as f32 / SH as f32,
+        );
+        let style = &mut scene.style;
+        (style.faces, style.vertices, style.color_by_w) = (false, false, false);
+        (style.depth_cue, style.edge_width) = (0.0, 2.5);
+        style.edge_color = [1.0, 1.0, 1.0];
+        let img = r.render(&scene.view(), &rot, [SW, SH]).expect("render");
+        let bright = |x: f32, y: f32| {
+            let (x, y) = (x.floor() as i64, y.floor() as i64);
+            if x < 0 || y < 0 || x >= i64::from(SW) || y >= i64::from(SH) {
+                return true;
+            }
+            let i = ((y as u32 * SW + x as u32) * 4) as usize;
+            img[i..i + 3].iter().all(|&c| c > 150)
+        };
+        let world = |v: Vec4| rot.rotate_f32(v / m.circumradius());
+        for &[a, b] in m.edges() {
+            let (a, b) = (
+                world(m.vertices()[a as usize]),
+                world(m.vertices()[b as usize]),
+            );
+            if a.w > 0.3 || b.w > 0.3 {
+                continue;
+            }
+            for i in 0..=200 {
+                let p = curve::edge_point(a, b, i as f32 / 200.0, 1.0);
+                let (x, y) = common::screen::image_point(&scene, [SW, SH], p);
+                samples += 1;
+                if !bright(x, y) {
+                    misses.push((x, y));
+                }
+            }
+        }
+        let _ = image::save_buffer(
+            std::env::temp_dir().join("hyperarc-curved-edges-gaps.png"),
+            &img,
+            SW,
+            SH,
+            image::ExtendedColorType::Rgba8,
+        );
+    }
+    assert!(samples > 50_000, "{samples} samples");
+    assert!(
+        misses.is_empty(),
+        "{} gaps, first at {:?}",
+        misses.len(),
+        misses.first()
+    );
+}
