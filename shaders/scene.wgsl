@@ -126,7 +126,9 @@ fn quad_from_clip_capped(vi: u32, ca_in: vec4<f32>, cb_in: vec4<f32>, wa: f32, w
     let end = corner.x;
     // A capped end reaches half the width past its point; an inner joint of a curved
     // edge only JOINT_OVERLAP_PX, so the wedge a bend opens on its outer side is closed
-    // (it let a pixel of background through the line) without stacking the two segments.
+    // (it let a pixel of background through the line). The two segments then share a band
+    // a pixel long, drawn twice: unseen on an opaque line, a faint bead on a translucent
+    // one (ghosts); a miter join would avoid both.
     let reach = mix(JOINT_OVERLAP_PX, half_width, mix(caps.x, caps.y, end));
     let offset = normal * side * outer + dir * (end * 2.0 - 1.0) * reach;
     let c = mix(ca, cb, end);
@@ -485,11 +487,12 @@ fn edge_grid(lo: vec4<f32>, hi: vec4<f32>) -> u32 {
     return power_of_two_grid(n, frame.face_grid);
 }
 
-// Where a grid point at `t` of the edge p–q (from p) goes on screen: on the edge's own
-// polyline of `m` pieces (its `edge_grid`), between its knots in clip space. A triangle
-// whose grid is finer than the edge's puts its extra points on the very segments its
-// neighbour draws, so the two meet with no T-junction crack (specks of background along
-// the diagonals).
+// Where a grid point at `t` of the edge p–q (from p) goes on screen: the nearest knot of
+// the edge's own polyline of `m` pieces (its `edge_grid`). A triangle whose grid is finer
+// than the edge's collapses its extra points onto the knots (its small triangles there
+// have no area), so both triangles on the edge draw it between the very same vertices, and
+// the rasteriser's rules leave no crack and no doubled pixel between them (T-junctions, even
+// on the line, did: specks of background along the diagonals).
 fn clip_on_face_edge(p: vec4<f32>, q: vec4<f32>, t: f32, m: u32) -> vec4<f32> {
     var lo = p;
     var hi = q;
@@ -499,16 +502,11 @@ fn clip_on_face_edge(p: vec4<f32>, q: vec4<f32>, t: f32, m: u32) -> vec4<f32> {
         hi = p;
         s = 1.0 - t;
     }
-    // Exact: t is a step of a power-of-two grid, m a power of two.
+    // Exact: t is a step of a power-of-two grid, m a power of two, and both triangles find
+    // the same s (the ends in one order), so they round a point to the same knot.
     let pieces = f32(m);
-    let at = s * pieces;
-    let j = floor(at);
-    let knot0 = clip_from_world4(face_edge_point(lo, hi, j / pieces));
-    if at == j {
-        return knot0;
-    }
-    let knot1 = clip_from_world4(face_edge_point(lo, hi, (j + 1.0) / pieces));
-    return mix(knot0, knot1, at - j);
+    let knot = floor(s * pieces + 0.5);
+    return clip_from_world4(face_edge_point(lo, hi, knot / pieces));
 }
 
 // `edge_grid` of the edge p–q, its ends put in order.
@@ -548,7 +546,8 @@ fn clip_of_grid_point(a: vec4<f32>, b: vec4<f32>, c: vec4<f32>, ij: vec2<u32>, n
 // One instance per triangle, or flat ones unrolled (each vertex carrying the triangle),
 // so the whole triangle is at hand for the eye test. Curved,
 // it is an n × n grid of small triangles on the sphere, n up to `frame.face_grid` as its
-// picture needs (3 vertices a small triangle; the rest dropped).
+// picture needs, a power of two and at least each edge's own count (`triangle_grid`), its
+// edge points on the edges' shared knots (3 vertices a small triangle; the rest dropped).
 @vertex
 fn vs_face(
     @builtin(vertex_index) vi: u32,

@@ -110,10 +110,15 @@ impl ViewerApp {
             // What it undid is the status bar's message, as any result: a later one
             // replaces it (it was a note of its own, kept through later actions).
             Action::Undo | Action::Redo => {
+                let mesh_before = st.mesh.clone();
                 if action == Action::Undo {
                     co.undo(st);
                 } else {
                     co.redo(st);
+                }
+                if st.mesh != mesh_before {
+                    // A step that brings a mesh back (Reset's) brings its marks with it.
+                    self.pointing.marks_for = Some(st.mesh.clone());
                 }
                 let said = std::mem::take(&mut co.said);
                 if !said.is_empty() {
@@ -141,7 +146,14 @@ impl ViewerApp {
             Action::SliceStep { sign } => {
                 let step = if shift { 0.005 } else { SLICE_STEP };
                 let slice = &mut st.view.slice;
-                slice.offset = (slice.offset + step * f32::from(sign)).clamp(-1.5, 1.5);
+                if slice.mode == crate::scene::ViewMode::Retina {
+                    // Moved unseen, the hyperplane would come back elsewhere in the slice.
+                    self.messages.say(crate::state::Message::info(
+                        "The retina has no hyperplane: [ and ] move it in the other modes.",
+                    ));
+                } else {
+                    slice.offset = (slice.offset + step * f32::from(sign)).clamp(-1.5, 1.5);
+                }
             }
             Action::Timeline(a) => self.act_timeline(a),
             Action::Panel(a) => {

@@ -16,6 +16,10 @@ impl ViewerApp {
         }
         let (hidden, lit) = (marks.hidden.len(), marks.highlighted.len());
         *marks = crate::scene::CellMarks::default();
+        // Their undo steps go too: Ctrl+Z would put them back on this mesh's cells.
+        self.controls
+            .history
+            .retain(|step| !matches!(step, super::UndoStep::Cells(_)));
         let mut what = Vec::new();
         if hidden > 0 {
             what.push(format!("{hidden} hidden"));

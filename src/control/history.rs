@@ -46,6 +46,13 @@ impl<T: Clone + PartialEq> History<T> {
         Some(next)
     }
 
+    /// Drops the undo and redo steps `keep` refuses (steps that no longer apply: another
+    /// mesh's cell marks), keeping the others in order.
+    pub fn retain(&mut self, mut keep: impl FnMut(&T) -> bool) {
+        self.undo.retain(&mut keep);
+        self.redo.retain(keep);
+    }
+
     /// What [`Self::undo`] would return.
     #[must_use]
     pub fn peek_undo(&self) -> Option<&T> {

@@ -248,6 +248,14 @@ fn the_retina_hides_the_hyperplanes_controls_and_keys_no_offset() {
         h.query_by_label("The retina sees the whole object: no hyperplane cuts it.")
             .is_some()
     );
+    // [ and ] move no hyperplane there, and say so.
+    h.key_press(egui::Key::CloseBracket);
+    h.run();
+    assert_eq!(h.state().state().view.slice.offset, 0.0);
+    assert_eq!(
+        h.state().status(),
+        "The retina has no hyperplane: [ and ] move it in the other modes."
+    );
     // A key made in the retina carries no slice offset, which would move a hyperplane
     // that is not shown.
     h.state_mut()

@@ -1581,7 +1581,7 @@ fn a_click_on_nothing_in_the_projection_says_so() {
     pick_the_middle_cell(&mut h);
     assert!(h.query_by_label("Unfold from here").is_some(), "its card");
     // Which coordinates its numbers are in, named on the card.
-    h.get_by_label("Coordinates: the mesh's own, before the turn.");
+    h.get_by_label("Coordinates: the shown object's own, before the turn.");
     assert!(
         h.state().status().contains("centre (x "),
         "{}",
@@ -1751,4 +1751,41 @@ fn another_mesh_clears_the_marks_and_a_scene_keeps_its_own() {
         (marks.hidden.clone(), marks.highlighted.clone()),
         (vec![2], vec![1, 5])
     );
+}
+
+/// Undo never puts one mesh's marks on another: the card's steps go with the marks they
+/// made, and a step that brings a mesh back (Reset's) brings its own marks with it.
+#[test]
+fn undo_keeps_each_meshs_marks_on_that_mesh() {
+    use hyperarc::app::Action;
+    let Some(mut h) = harness("undo_keeps_each_meshs_marks_on_that_mesh") else {
+        return;
+    };
+    // Cell 3 highlighted, then the middle cell by the card: its undo step holds cell 3.
+    h.state_mut().state_mut().view.style.marks.highlighted = vec![3];
+    h.run();
+    pick_the_middle_cell(&mut h);
+    h.get_by_label("Highlight").click();
+    h.run();
+    assert_eq!(h.state().state().view.style.marks.highlighted.len(), 2);
+    h.state_mut().open_target("24-cell");
+    h.run();
+    assert!(!h.state().state().view.style.marks.any(), "cleared");
+    h.state_mut().apply(Action::Undo);
+    h.run();
+    assert!(
+        !h.state().state().view.style.marks.any(),
+        "the tesseract's highlight not put on the 24-cell"
+    );
+    // On the 24-cell, a mark; Reset goes to the tesseract and clears it; Ctrl+Z brings the
+    // 24-cell back with its mark.
+    h.state_mut().state_mut().view.style.marks.highlighted = vec![7];
+    h.run();
+    h.get_by_label("Reset to defaults").click_accesskit();
+    h.run();
+    assert_eq!(h.state().mesh().cells().len(), 8, "{}", h.state().status());
+    h.state_mut().apply(Action::Undo);
+    h.run();
+    assert_eq!(h.state().mesh().cells().len(), 24, "{}", h.state().status());
+    assert_eq!(h.state().state().view.style.marks.highlighted, vec![7]);
 }
