@@ -12,3 +12,24 @@ pub fn image_point(scene: &Scene, [w, h]: [u32; 2], x: Vec4) -> (f32, f32) {
     let px = curve::pixels_from_view3(&clip, viewport, p).expect("in front");
     (w as f32 / 2.0 + px.x, h as f32 / 2.0 - px.y)
 }
+
+/// A stereographic scene framed on `m` at `rot` for a picture of `w` × `h`, as the window
+/// frames it.
+pub fn stereographic_framed(
+    m: &hyperarc::mesh::Mesh4,
+    rot: &hyperarc::math::Rot4,
+    [w, h]: [u32; 2],
+) -> Scene {
+    let mut scene = Scene::default();
+    scene.projection = scene
+        .projection
+        .with_kind(hyperarc::scene::ProjectionKind::Stereographic);
+    scene.camera.distance = hyperarc::scene::framing::framed_distance(
+        m,
+        rot,
+        &scene.projection,
+        &scene.camera,
+        w as f32 / h as f32,
+    );
+    scene
+}

@@ -245,22 +245,6 @@ fn what_only_hidden_cells_hold_is_neither_drawn_nor_picked() {
     );
 }
 
-/// A stereographic scene framed on `m` at `rot`, as the window frames it.
-fn stereographic_framed(m: &Mesh4, rot: &hyperarc::math::Rot4) -> Scene {
-    let mut scene = Scene::default();
-    scene.projection = scene
-        .projection
-        .with_kind(hyperarc::scene::ProjectionKind::Stereographic);
-    scene.camera.distance = hyperarc::scene::framing::framed_distance(
-        m,
-        rot,
-        &scene.projection,
-        &scene.camera,
-        W as f32 / H as f32,
-    );
-    scene
-}
-
 /// In a stereographic view, whose edges bend, the highlighted cell's gold bends with
 /// them: every gold pixel lies on the CPU twin's arcs of that cell's edges, none along
 /// their straight chords, and gold runs the length of every arc.
@@ -269,7 +253,7 @@ fn a_highlighted_cell_bends_with_the_curved_edges() {
     use hyperarc::scene::curve;
     let m = mesh::tesseract();
     let rot = crate::pick::generic();
-    let mut scene = stereographic_framed(&m, &rot);
+    let mut scene = common::screen::stereographic_framed(&m, &rot, [W, H]);
     let style = &mut scene.style;
     assert!(style.curved, "curved by default");
     (style.faces, style.vertices, style.color_by_w) = (false, false, false);
@@ -358,7 +342,7 @@ fn a_highlighted_cell_bends_with_the_curved_edges() {
 fn a_highlighted_cells_faces_bend_with_the_curved_faces() {
     let m = mesh::tesseract();
     let rot = crate::pick::generic();
-    let mut scene = stereographic_framed(&m, &rot);
+    let mut scene = common::screen::stereographic_framed(&m, &rot, [W, H]);
     let style = &mut scene.style;
     (style.edges, style.vertices, style.color_by_w) = (false, false, false);
     (style.depth_cue, style.face_opacity) = (0.0, 0.5);

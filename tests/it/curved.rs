@@ -501,17 +501,7 @@ fn curved_faces_leave_no_specks_between_their_triangles() {
         .into_iter()
         .enumerate()
     {
-        let mut scene = Scene {
-            projection: stereographic(),
-            ..Scene::default()
-        };
-        scene.camera.distance = framing::framed_distance(
-            &m,
-            &rot,
-            &scene.projection,
-            &scene.camera,
-            SW as f32 / SH as f32,
-        );
+        let mut scene = common::screen::stereographic_framed(&m, &rot, [SW, SH]);
         let style = &mut scene.style;
         (style.edges, style.vertices, style.color_by_w) = (false, false, false);
         (style.depth_cue, style.face_opacity) = (0.0, 1.0);
@@ -591,17 +581,7 @@ fn curved_edges_leave_no_pixel_gaps_at_their_joints() {
     let mut misses = Vec::new();
     let mut samples = 0;
     for rot in [generic(), plane(Plane::Xw, 50.0) * plane(Plane::Yw, 35.0)] {
-        let mut scene = Scene {
-            projection: stereographic(),
-            ..Scene::default()
-        };
-        scene.camera.distance = framing::framed_distance(
-            &m,
-            &rot,
-            &scene.projection,
-            &scene.camera,
-            SW as f32 / SH as f32,
-        );
+        let mut scene = common::screen::stereographic_framed(&m, &rot, [SW, SH]);
         let style = &mut scene.style;
         (style.faces, style.vertices, style.color_by_w) = (false, false, false);
         (style.depth_cue, style.edge_width) = (0.0, 2.5);
