@@ -25,6 +25,19 @@ pub const FRAME_BUDGET_S: f64 = 1.0 / 24.0;
 /// does not decide.
 const JUDGE_FRAMES: usize = 3;
 
+/// Frames whose median must run over budget before a step down is tried from a step that
+/// has held the budget in this motion (about a third of a second at 30 fps). A median of
+/// three is quick to find a step but not to keep one: near the budget (the 120-cell on
+/// lavapipe, 29-35 ms a frame in full, a few frames of 45-60 ms when the X server or
+/// another program takes the core) two slow frames in three sent a held step down and
+/// back up one to six times in a 4 s drag.
+const SUSTAIN_FRAMES: usize = 9;
+
+/// A median of three this many times over budget at a held step is tried at once: the
+/// scene's cost changed (a zoom, another style), which noise of a frame or two is not.
+/// Under it, an overrun tries the step just below, not the lowest.
+const HELD_OVER: f64 = 1.5;
+
 /// A step down must cut the judged frame time by this fraction, or it is undone: when
 /// the panels, not the scene, take the time, a smaller scale only blurs the view.
 const MIN_GAIN: f64 = 0.05;
@@ -59,23 +72,29 @@ const LAST_MOTION_OVER: f64 = 1.25;
 /// A gap longer than this between frames is idle time, not a slow frame.
 const IDLE_GAP_S: f64 = 0.5;
 
-/// Chooses each frame's quality from the frame times so far. Over budget, it tries the
-/// lowest step at once and, if that helped, fits the frame time to `a + b·scale²` (a part
-/// the scale does not change, and one by pixel count) through the two steps it measured,
-/// and goes to the largest scale the fit puts within budget. So a motion settles after
-/// two judgements, not one per step, and a step the fit or a measure puts over budget is
-/// not stepped up to. The next motion starts where the last one ended, or, when a still
-/// frame in full after it ran well over budget, with a trial of the lowest step.
+/// Chooses each frame's quality from the frame times so far. A little over budget, it
+/// tries the step just below. Far over, it tries the lowest step at once and, if that
+/// helped, fits the frame time to `a + b·scale²` (a part the scale does not change, and
+/// one by pixel count) through the two steps it measured, and goes to the largest scale
+/// the fit puts within budget. So a motion settles after two judgements, not one per
+/// step, and a step the fit or a measure puts over budget is not stepped up to. A step
+/// that has held the budget is left only for a sustained overrun or a large one. The
+/// next motion starts where the last one ended, or, when a still frame in full after it
+/// ran well over budget, with a trial of the lowest step.
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct PreviewGovernor {
     step: usize,
-    /// The last frame times at this step in this motion, seconds, oldest first.
+    /// The last frame times at this step in this motion, seconds, oldest first: up to
+    /// [`SUSTAIN_FRAMES`].
     recent: Vec<f64>,
+    /// A judgement at this step found it within budget in this motion: from now on only
+    /// a sustained overrun, or a large one, steps down from it.
+    held: bool,
     /// The step changed for the frame whose time comes next: that frame pays one-off
     /// costs (a target of the new size, shaders the new form uses for the first time, a
     /// third of a second on lavapipe), so it is not judged.
     fresh_step: bool,
-    /// While the lowest step is on trial: the step it was tried from and its time.
+    /// While a lower step is on trial: the step it was tried from and its time.
     trial: Option<Trial>,
     /// After a trial against a lone slow frame gained: the lowest step and its time,
     /// until the step it came from is measured again and the two decide.
@@ -113,12 +132,12 @@ pub struct PreviewGovernor {
     unproven_from: Option<usize>,
 }
 
-/// A trial of the lowest step.
+/// A trial of a lower step: the lowest, or after a small overrun the one just below.
 #[derive(Clone, Copy, Debug, PartialEq)]
 struct Trial {
     /// The step it was tried from.
     from: usize,
-    /// The time there, seconds, which the lowest step must beat.
+    /// The time there, seconds, which the step on trial must beat.
     before: f64,
     /// What `before` is.
     basis: Basis,
@@ -190,7 +209,7 @@ impl PreviewGovernor {
         if fresh || !t.is_finite() || !(0.0..IDLE_GAP_S).contains(&t) {
             return;
         }
-        if self.recent.len() == JUDGE_FRAMES {
+        if self.recent.len() == SUSTAIN_FRAMES {
             self.recent.remove(0);
         }
         self.recent.push(t);
@@ -202,8 +221,8 @@ impl PreviewGovernor {
             // Judged at once, the slow frame is the time a step down must beat.
             self.slow_frame_judged = true;
             self.judge(t, Basis::OneFrame);
-        } else if self.recent.len() == JUDGE_FRAMES {
-            let t = median(&self.recent);
+        } else if let Some(last) = self.recent.len().checked_sub(JUDGE_FRAMES) {
+            let t = median(&self.recent[last..]);
             self.known.judged(self.step, t);
             self.judge(t, Basis::Median);
         }
@@ -228,11 +247,11 @@ impl PreviewGovernor {
         // cannot be trusted for it: a window's first frames after its first draw take
         // twice as long as later ones (the 120-cell's 80 ms against 35), so a still
         // frame drawn again in full is timed instead.
+        let last_frames = &self.recent[self.recent.len().saturating_sub(JUDGE_FRAMES)..];
         let time_still = self.step == 0
             && self.lowest_allowed() > 0
-            && !self.recent.is_empty()
-            && self
-                .recent
+            && !last_frames.is_empty()
+            && last_frames
                 .iter()
                 .all(|&t| t > LAST_MOTION_OVER * FRAME_BUDGET_S);
         *self = Self {
@@ -270,7 +289,7 @@ impl PreviewGovernor {
         let last = self.lowest_allowed();
         let over = t > LAST_MOTION_OVER * FRAME_BUDGET_S;
         if self.step == 0 && self.trial.is_none() && over && last > 0 {
-            self.try_lowest(last, t, Basis::LastMotion);
+            self.try_step(last, t, Basis::LastMotion);
         }
     }
 
@@ -297,6 +316,8 @@ impl PreviewGovernor {
             }
         }
         let last = self.lowest_allowed();
+        // Any step this judgement moves to is held by its own frames alone.
+        self.held |= t <= FRAME_BUDGET_S;
         if let Some(trial) = self.trial.take() {
             self.end_trial(trial, t);
         } else if let Some(low) = self.recheck.take() {
@@ -307,28 +328,49 @@ impl PreviewGovernor {
                 if low.1 <= t * (1.0 - MIN_GAIN) {
                     self.decide((self.step, t), low);
                 } else if self.step < last {
-                    self.try_lowest(last, t, Basis::Median);
+                    self.try_step(last, t, Basis::Median);
                 }
             }
         } else if t > FRAME_BUDGET_S && self.step < last {
-            self.try_lowest(last, t, basis);
+            if let Some(before) = self.overrun(t) {
+                // A small overrun is tried one step down: the lowest step's trial would
+                // show half scale's blur for a few frames though the step between fits.
+                let to = if before > HELD_OVER * FRAME_BUDGET_S {
+                    last
+                } else {
+                    self.step + 1
+                };
+                self.try_step(to, before, basis);
+            }
         } else if self.step > 0 && self.up_blocked == 0 && self.fits_above(t) {
             self.go_to(self.step - 1);
             self.climbed = CLIMB_WATCH;
         }
     }
 
-    /// Puts step `lowest` on trial against this step's time `t`.
-    fn try_lowest(&mut self, lowest: usize, t: f64, basis: Basis) {
+    /// This step judged over budget at `t`: the time a step down must beat, if one is to
+    /// be tried now. A step not yet held in this motion is left at once; a held one when
+    /// `t` is far over budget, or when the median of its last [`SUSTAIN_FRAMES`] frames
+    /// is over it too.
+    fn overrun(&self, t: f64) -> Option<f64> {
+        if !self.held || t > HELD_OVER * FRAME_BUDGET_S {
+            return Some(t);
+        }
+        let sustained = median(&self.recent);
+        (self.recent.len() == SUSTAIN_FRAMES && sustained > FRAME_BUDGET_S).then_some(sustained)
+    }
+
+    /// Puts the lower step `step` on trial against this step's time `t`.
+    fn try_step(&mut self, step: usize, t: f64, basis: Basis) {
         self.trial = Some(Trial {
             from: self.step,
             before: t,
             basis,
         });
-        self.go_to(lowest);
+        self.go_to(step);
     }
 
-    /// The trial's lowest step took `t`. Against a lone slow frame a gain is checked by
+    /// The step on trial took `t`. Against a lone slow frame a gain is checked by
     /// measuring the step it came from again; against the last motion's time no gain
     /// keeps the lowest step; else the two measures decide.
     fn end_trial(&mut self, trial: Trial, t: f64) {
@@ -402,6 +444,7 @@ impl PreviewGovernor {
         if step != self.step {
             self.step = step;
             self.recent.clear();
+            self.held = false;
             self.fresh_step = true;
         }
     }
@@ -422,11 +465,11 @@ impl PreviewGovernor {
     }
 }
 
-/// The middle of up to [`JUDGE_FRAMES`] frame times (0 for none), without allocating:
+/// The middle of up to [`SUSTAIN_FRAMES`] frame times (0 for none), without allocating:
 /// it runs every moving frame.
 fn median(t: &[f64]) -> f64 {
-    let n = t.len().min(JUDGE_FRAMES);
-    let mut sorted = [0.0; JUDGE_FRAMES];
+    let n = t.len().min(SUSTAIN_FRAMES);
+    let mut sorted = [0.0; SUSTAIN_FRAMES];
     sorted[..n].copy_from_slice(&t[..n]);
     sorted[..n].sort_by(f64::total_cmp);
     if n == 0 { 0.0 } else { sorted[n / 2] }

@@ -164,16 +164,30 @@ fn scales_down_until_the_scene_fits_the_budget_and_settles_at_once() {
 
 #[test]
 fn the_fit_goes_to_the_largest_scale_within_budget_in_half_a_second() {
+    // All of the frame by pixel count: full 70 ms (over 1.5 times the 41.7 ms budget),
+    // 0.75 39.4 ms, 0.5 17.5 ms. Full scale judged at call 3, far over: the lowest step
+    // on trial, judged at call 7. The line through 70 ms at full area and 17.5 ms at a
+    // quarter puts 0.75 at 39.4 ms, within budget: chosen at call 7, and kept. The
+    // frames until the choice, three at full scale and four at half, take 0.28 s.
+    let cost = |scale: f32| 0.070 * f64::from(scale * scale);
+    let mut g = PreviewGovernor::default();
+    let q = run_cost(&mut g, 300, cost);
+    assert_eq!(changes(&q), [(3, 0.5), (7, 0.75)]);
+}
+
+#[test]
+fn a_small_overrun_tries_the_step_below_and_keeps_it_when_it_fits() {
     // 10 ms that no scale changes and 50 ms by pixel count: full 60 ms, 0.75 38.1 ms
     // (within the 41.7 ms budget), 0.5 22.5 ms.
     let cost = |scale: f32| 0.010 + 0.050 * f64::from(scale * scale);
     let mut g = PreviewGovernor::default();
     let q = run_cost(&mut g, 300, cost);
-    // Full scale judged at call 3, the lowest step at call 7; the line through 60 ms at
-    // full area and 22.5 ms at a quarter puts 0.75 at 38.1 ms: chosen at call 7, and
-    // full (60 ms, measured) is not tried again. The frames until the choice, three at
-    // full scale and four at half, take 0.27 s.
-    assert_eq!(changes(&q), [(3, 0.5), (7, 0.75)]);
+    // Full scale judged at call 3: 60 ms is under 1.5 times the budget, so the step just
+    // below is tried, 0.75, not the lowest: its frames (the first left out, judged at
+    // call 7) gain and fit, and it is kept. Full (60 ms, measured) is not tried again.
+    // The frames until the choice, three at full scale and four at 0.75, take 0.33 s,
+    // and half scale's blur is never shown.
+    assert_eq!(changes(&q), [(3, 0.75)]);
 }
 
 #[test]
@@ -325,9 +339,10 @@ fn the_first_frame_at_a_new_step_is_not_judged() {
 
 #[test]
 fn the_fit_is_checked_by_measuring_the_step_it_chose() {
-    // 54 ms full, 50 ms at 0.75, 21.5 ms at 0.5: the fit through full and half puts
-    // 0.75 at 35 ms (call 7), but it measures 50 (call 11), so half is tried from there
-    // and kept (call 15). Known to be over budget now, 0.75 is not stepped up to again.
+    // 54 ms full, 50 ms at 0.75, 21.5 ms at 0.5: a small overrun, so 0.75 is tried
+    // (call 3). It gains on full, so it is kept at its judgement (call 7), but over
+    // budget: the next judgement (call 8) tries half, which is kept. Known to be over
+    // budget now, 0.75 is not stepped up to again.
     let cost = |scale: f32| match scale {
         1.0 => 0.054,
         0.75 => 0.050,
@@ -335,19 +350,19 @@ fn the_fit_is_checked_by_measuring_the_step_it_chose() {
     };
     let mut g = PreviewGovernor::default();
     let q = run_cost(&mut g, 3000, cost);
-    assert_eq!(changes(&q), [(3, 0.5), (7, 0.75), (11, 0.5)]);
+    assert_eq!(changes(&q), [(3, 0.75), (8, 0.5)]);
 }
 
 #[test]
 fn a_retry_after_the_scene_changed_trusts_its_own_measures() {
     // Geometry-bound first (one useless try, one failed retry: 80 ms at any scale), then
-    // 60 ms full, 38.1 ms at 0.75, 22.5 ms at 0.5. The retry (call 183) measures half at
-    // 22.5 ms against full's 60 and fits 0.75 (call 187); full's 60 ms, not a time scaled
+    // 60 ms full, 38.1 ms at 0.75, 22.5 ms at 0.5. The retry (call 183) is a small
+    // overrun, so it tries 0.75, which gains and fits; full's 60 ms, not a time scaled
     // from the old measures, keeps it from stepping up.
     let mut g = after_a_failed_retry();
     let cost = |scale: f32| 0.010 + 0.050 * f64::from(scale * scale);
     let q = run_cost(&mut g, 1000, cost);
-    assert_eq!(changes(&q), [(183, 0.5), (187, 0.75)]);
+    assert_eq!(changes(&q), [(183, 0.75)]);
 }
 
 #[test]
@@ -405,10 +420,15 @@ fn a_step_up_that_runs_over_budget_within_a_second_blocks_the_next() {
     q.extend(scales(&run_flat(&mut g, 4, 0.016)));
     assert_eq!(changes(&q), [(3, 0.5), (7, 0.75)]);
     // 0.75 holds at 30 ms for a while (its first judgement is fine), then the scene
-    // turns dearer: 50 ms, over budget, half a second after the step up. Half is tried
-    // from there and kept (16 ms).
+    // turns dearer: 50 ms, over budget, half a second after the step up. The second
+    // slow frame's median blocks the next step up. 0.75 has held, so half is tried only
+    // once the median of nine frames is over budget too, at the fifth slow frame; half
+    // is kept (16 ms: its first frame left out, the next three judged).
     let mut q = scales(&run_flat(&mut g, 10, 0.030));
     q.extend(scales(&run_flat(&mut g, 4, 0.050)));
+    assert!(q.iter().all(|s| *s == 0.75), "{q:?}");
+    q.extend(scales(&run_flat(&mut g, 1, 0.050)));
+    assert_eq!(q.last(), Some(&0.5), "{q:?}");
     q.extend(scales(&run_flat(&mut g, 4, 0.016)));
     assert_eq!(q.last(), Some(&0.5), "{q:?}");
     // Then a cheaper stretch: 10 ms at half scales what is known of 0.75 down to
@@ -416,4 +436,31 @@ fn a_step_up_that_runs_over_budget_within_a_second_blocks_the_next() {
     // frames.
     let q = scales(&run_flat(&mut g, 60, 0.010));
     assert!(q.iter().all(|s| *s == 0.5), "{q:?}");
+}
+
+#[test]
+fn a_held_step_waits_out_a_burst_of_slow_frames_but_not_a_lasting_rise() {
+    // 32 ms a frame in full (the 120-cell on lavapipe), held from the first judgement;
+    // then bursts of 50-60 ms frames (the X server, another program), never more than
+    // four in any nine: two slow frames in three put the median of three over budget,
+    // but full scale stays.
+    let mut g = PreviewGovernor::default();
+    let mut q = scales(&run_flat(&mut g, 20, 0.032));
+    for t in [
+        0.050, 0.055, 0.032, 0.032, 0.032, 0.060, 0.050, 0.032, 0.032, 0.032,
+    ] {
+        q.extend(scales(&run_flat(&mut g, 1, t)));
+    }
+    q.extend(scales(&run_flat(&mut g, 20, 0.032)));
+    assert!(q.iter().all(|s| *s == 1.0), "{:?}", changes(&q));
+    // A lasting rise to 50 ms: the step below is tried at the fifth slow frame, when
+    // five of the last nine are slow.
+    let q = scales(&run_flat(&mut g, 5, 0.050));
+    assert_eq!(changes(&q), [(5, 0.75)]);
+    // Far over budget (100 ms, a zoom into a dear style), a held step is left at the
+    // second slow frame, its median of three.
+    let mut g = PreviewGovernor::default();
+    run_flat(&mut g, 20, 0.032);
+    let q = scales(&run_flat(&mut g, 2, 0.100));
+    assert_eq!(changes(&q), [(2, 0.5)]);
 }
