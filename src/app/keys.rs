@@ -111,10 +111,15 @@ impl ViewerApp {
             // replaces it (it was a note of its own, kept through later actions).
             Action::Undo | Action::Redo => {
                 let mesh_before = st.mesh.clone();
+                let keys_before = st.animation.clone();
                 if action == Action::Undo {
                     co.undo(st);
                 } else {
                     co.redo(st);
+                }
+                if st.animation != keys_before {
+                    // A view that followed the playhead follows the keys back.
+                    self.timeline.follow_edit(st);
                 }
                 if st.mesh != mesh_before {
                     // A step that brings a mesh back (Reset's) brings its marks with it.

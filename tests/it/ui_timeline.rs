@@ -629,3 +629,41 @@ fn the_key_editor_shows_the_time_as_the_playhead_and_the_messages_do() {
     assert!(shown.iter().any(|v| v == "time 2.54"), "{shown:?}");
     assert!(!shown.iter().any(|v| v.contains("2.536")), "{shown:?}");
 }
+
+#[test]
+fn a_view_at_the_playhead_follows_a_retimed_key_and_its_undo() {
+    let Some(mut h) = harness("a_view_at_the_playhead_follows_a_retimed_key_and_its_undo") else {
+        return;
+    };
+    // Keys at 0 s and 1 s, 90° apart in xw (D steps 5°), the playhead at 0.5 s: the view
+    // shows the slerp midpoint, 45° from the first key.
+    let k0 = h.state().state().orientation();
+    h.key_press(egui::Key::K);
+    h.run();
+    turn(&mut h, egui::Key::D, 18);
+    h.key_press(egui::Key::K);
+    h.run();
+    let at = |deg: f64| Rot4::from_plane_angle(Plane::Xw, deg.to_radians()).expect("plane") * k0;
+    let act = |h: &mut Harness<'_, ViewerApp>, a: TimelineAction| {
+        h.state_mut().apply(Action::Timeline(a));
+        h.run();
+    };
+    act(&mut h, TimelineAction::Scrub(0.5));
+    assert!(h.state().state().orientation().approx_eq(&at(45.0), 1e-9));
+    // The second key moves to 2 s: 0.5 s is now a quarter of the way, 22.5°.
+    act(&mut h, TimelineAction::Retime(1, 2.0));
+    act(&mut h, TimelineAction::RetimeEnd);
+    assert_eq!(h.state().state().animation.keyframes[1].time, 2.0);
+    assert!(h.state().state().orientation().approx_eq(&at(22.5), 1e-9));
+    // Ctrl+Z puts the key back at 1 s, and the view back at 45°.
+    h.key_press_modifiers(Modifiers::COMMAND, egui::Key::Z);
+    h.run();
+    assert_eq!(h.state().state().animation.keyframes[1].time, 1.0);
+    assert!(h.state().state().orientation().approx_eq(&at(45.0), 1e-9));
+    // A pose turned to and not keyed yet stays through an edit of the keys.
+    turn(&mut h, egui::Key::D, 2);
+    let posed = h.state().state().orientation();
+    act(&mut h, TimelineAction::Retime(1, 2.0));
+    act(&mut h, TimelineAction::RetimeEnd);
+    assert!(h.state().state().orientation().approx_eq(&posed, 1e-12));
+}

@@ -92,6 +92,7 @@ impl Timeline {
                 if anim != state.animation {
                     controls.record_timeline(state);
                     state.animation = anim;
+                    self.follow_edit(state);
                 }
                 self.view.selected = selected;
                 self.view.message.clear();
@@ -279,6 +280,19 @@ impl Timeline {
             .map_or(f64::INFINITY, |n| n.time - k.hold - MIN_GAP);
         if time.is_finite() && lo <= hi {
             state.animation.keyframes[i].time = time.clamp(lo, hi);
+            self.follow_edit(state);
+        }
+    }
+
+    /// After an edit of the keys (or its undo): a view that shows the playhead (nothing turned it
+    /// since) shows the edited animation there, as the ruler now says it is. A pose the
+    /// user turned to and has not keyed yet stays.
+    pub(in crate::app) fn follow_edit(&mut self, state: &mut ViewerState) {
+        if self
+            .shown
+            .is_some_and(|shown| shown.approx_eq(&state.orientation(), 1e-9))
+        {
+            self.show_playhead(state);
         }
     }
 
