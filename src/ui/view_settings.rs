@@ -45,12 +45,21 @@ pub fn projection_ui(ui: &mut egui::Ui, projection: &mut Projection4) {
             }
         }
     });
-    ui.add(
+    // Orthographic looks from infinitely far, stereographic from the pole: the distance
+    // shapes only perspective and the blends on either side of it.
+    let has_eye = *blend > 0.0 && *blend < 2.0;
+    ui.add_enabled(
+        has_eye,
         egui::Slider::new(eye_distance, 1.1..=20.0)
             .logarithmic(true)
             .text("4D eye distance"),
     )
-    .on_hover_text("How far the 4D eye is on the w axis, in circumradii: nearer is stronger");
+    .on_hover_text("How far the 4D eye is on the w axis, in circumradii: nearer is stronger")
+    .on_disabled_hover_text(
+        "No eye distance here: orthographic looks from infinitely far along w, \
+         stereographic from the pole of the sphere. It shapes perspective and the blends \
+         between.",
+    );
 }
 
 /// The 3D camera. Yaw and pitch have no widget: right-drag sets them.

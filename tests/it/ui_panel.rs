@@ -225,3 +225,35 @@ fn colour_by_orbit_colours_the_mesh_and_says_so() {
         "the colours go with it"
     );
 }
+
+/// The 4D eye's distance shapes only perspective and the blends beside it: orthographic
+/// and stereographic grey its slider out, and the named points turn it back on.
+#[test]
+fn the_eye_distance_is_greyed_out_where_it_changes_nothing() {
+    let Some(mut h) = common::ui::harness(
+        "the_eye_distance_is_greyed_out_where_it_changes_nothing",
+        [1280.0, 800.0],
+    ) else {
+        return;
+    };
+    common::ui::open_section(&mut h, "Projection 4D to 3D");
+    let greyed = |h: &egui_kittest::Harness<'_, hyperarc::app::ViewerApp>| {
+        h.get_by_role_and_label(egui::accesskit::Role::Slider, "4D eye distance")
+            .accesskit_node()
+            .is_disabled()
+    };
+    for (name, blend, off) in [
+        ("Stereographic", 2.0, true),
+        ("Perspective", 1.0, false),
+        ("Orthographic", 0.0, true),
+    ] {
+        h.get_by_label(name).click_accesskit();
+        h.run();
+        assert_eq!(h.state().state().view.projection.blend, blend, "{name}");
+        assert_eq!(greyed(&h), off, "{name}");
+    }
+    // A blend between perspective and stereographic still uses it.
+    h.state_mut().state_mut().view.projection.blend = 1.5;
+    h.run();
+    assert!(!greyed(&h));
+}
