@@ -663,7 +663,19 @@ fn a_view_at_the_playhead_follows_a_retimed_key_and_its_undo() {
     // A pose turned to and not keyed yet stays through an edit of the keys.
     turn(&mut h, egui::Key::D, 2);
     let posed = h.state().state().orientation();
+    assert!(posed.approx_eq(&at(55.0), 1e-9));
     act(&mut h, TimelineAction::Retime(1, 2.0));
     act(&mut h, TimelineAction::RetimeEnd);
     assert!(h.state().state().orientation().approx_eq(&posed, 1e-12));
+    // Keyed there (K at 0.5 s), the pose is what the playhead shows: it stays, and the
+    // view follows that key when it moves to 0.8 s: 0.5 s is then 5/8 of the way from
+    // 0° to 55°, 34.375°.
+    h.key_press(egui::Key::K);
+    h.run();
+    assert_eq!(h.state().state().animation.keyframes.len(), 3);
+    assert!(h.state().state().orientation().approx_eq(&posed, 1e-12));
+    act(&mut h, TimelineAction::Retime(1, 0.8));
+    act(&mut h, TimelineAction::RetimeEnd);
+    assert_eq!(h.state().state().animation.keyframes[1].time, 0.8);
+    assert!(h.state().state().orientation().approx_eq(&at(34.375), 1e-9));
 }

@@ -145,15 +145,22 @@ impl Timeline {
             key.orientation = r.into();
         }
         let at_end = state.animation.keyframes.is_empty() || t >= state.animation.end();
+        // The new key is the view's pose, or where its glide lands: the playhead shows it
+        // as it is, so nothing follows the edit (a glide cut short would).
+        let shown = self.shown.take();
         let ok = self.edit(state, controls, |a, sel| {
             let i = a.insertion_index(t);
             a.keyframes.insert(i, key);
             *sel = BTreeSet::from([i]);
         });
-        if ok && at_end {
-            self.view.playhead = t + 1.0;
-            self.shown = None;
-        }
+        self.shown = match (ok, at_end) {
+            (false, _) => shown,
+            (true, true) => {
+                self.view.playhead = t + 1.0;
+                None
+            }
+            (true, false) => Some(orientation.unwrap_or_else(|| state.orientation())),
+        };
     }
 
     /// Replaces the selected keys' orientation, projection and camera with the view's.
@@ -284,9 +291,9 @@ impl Timeline {
         }
     }
 
-    /// After an edit of the keys (or its undo): a view that shows the playhead (nothing turned it
-    /// since) shows the edited animation there, as the ruler now says it is. A pose the
-    /// user turned to and has not keyed yet stays.
+    /// After an edit of the keys (or its undo): a view that shows the playhead (nothing
+    /// turned it since) shows the edited animation there, as the ruler now says it is. A
+    /// pose the user turned to and has not keyed yet stays.
     pub(in crate::app) fn follow_edit(&mut self, state: &mut ViewerState) {
         if self
             .shown
