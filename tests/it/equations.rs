@@ -94,7 +94,10 @@ fn a_pole_leaves_a_hole_and_no_non_finite_vertex() {
 #[test]
 fn bad_formulas_are_refused_naming_what_is_wrong() {
     for (text, says) in [
-        ("complex: z + foo(z)", "unknown function 'foo' at 5"),
+        (
+            "complex: z + foo(z)",
+            "unknown function 'foo' at character 5 of it",
+        ),
         ("complex: z + x", "unknown variable or function 'x'"),
         ("complex: (z + 1", "cannot read the formula"),
         (
@@ -167,7 +170,7 @@ fn the_mesh_field_opens_a_typed_equation_and_refuses_a_bad_one() {
     h.get_by_label("Diagram, product or file")
         .type_text("complex: z + foo(z)");
     h.run();
-    h.get_by_label_contains("unknown function 'foo' at 5");
+    h.get_by_label_contains("unknown function 'foo' at character 5 of it");
     assert_eq!(h.state().mesh().vertices().len(), 17 * 17);
 }
 

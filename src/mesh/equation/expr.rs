@@ -147,7 +147,7 @@ fn unknown_function(formula: &str) -> Result<(), ExprError> {
                 return Err(ExprError::Syntax {
                     formula: formula.to_owned(),
                     why: format!(
-                        "unknown function '{name}' at {} (the functions are {})",
+                        "unknown function '{name}' at character {} of it (the functions are {})",
                         formula[..start].chars().count() + 1,
                         FUNCTIONS.join(", ")
                     ),
