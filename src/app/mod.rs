@@ -409,10 +409,12 @@ impl eframe::App for ViewerApp {
                         self.messages.dismiss_toast();
                     }
                 } else if !self.state.display.hint_dismissed
+                    && !self.controls.help_open
                     && crate::ui::first_start_hint(ui.ctx(), ui.max_rect(), card)
                 {
                     // Until dismissed (it is saved with the settings); it gives way to a
-                    // toast, which takes its place.
+                    // toast, which takes its place, and to the help it points to, which
+                    // it covered.
                     self.state.display.hint_dismissed = true;
                 }
             });

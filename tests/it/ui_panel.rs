@@ -108,6 +108,31 @@ fn a_first_start_shows_how_to_turn_in_4d_until_dismissed() {
     assert!(!hint.intersects(card), "{hint:?} over the card's {card:?}");
 }
 
+/// The hint points to F1, and gives way to the help window it covered.
+#[test]
+fn the_first_start_hint_gives_way_to_the_help() {
+    let Some(mut h) = common::ui::harness(
+        "the_first_start_hint_gives_way_to_the_help",
+        [1280.0, 800.0],
+    ) else {
+        return;
+    };
+    let hint = |h: &egui_kittest::Harness<'_, hyperarc::app::ViewerApp>| {
+        h.query_by_label_contains("Shift-drag: turn in 4D (w)")
+            .is_some()
+    };
+    assert!(hint(&h));
+    h.key_press(egui::Key::F1);
+    h.run();
+    h.get_by_label("Hyperarc controls");
+    assert!(!hint(&h), "the help is not covered");
+    // Closed again, the hint is back: it was not dismissed.
+    h.key_press(egui::Key::F1);
+    h.run();
+    assert!(h.query_by_label("Hyperarc controls").is_none());
+    assert!(hint(&h) && !h.state().state().display.hint_dismissed);
+}
+
 #[test]
 fn a_small_window_starts_without_the_empty_timeline_and_says_so() {
     let Some(mut h) = common::ui::harness(
