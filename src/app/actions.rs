@@ -186,6 +186,7 @@ impl ViewerApp {
             PanelAction::HighlightOverlaps => self.highlight_overlaps(),
             PanelAction::SaveModel(format) => self.save_model(format),
             PanelAction::ViewFrom(kind) => self.view_from(kind),
+            PanelAction::NetLayFlat => self.lay_net_flat(),
             PanelAction::NetUnfold(unfold) => {
                 let net = &mut self.state.view.net;
                 net.shown = true;
@@ -244,6 +245,33 @@ impl ViewerApp {
                  it back)."
             )
         }));
+    }
+
+    /// The Net section's Lay it flat: a glide that turns the net's root 3-space to face the
+    /// 4D eye, as one undo step, said in the status bar. A net unfolded in a turned view
+    /// lies in a tilted 3-space, which the projection squashes into skewed boxes.
+    fn lay_net_flat(&mut self) {
+        let Some(normal) = self.open.net_root_normal() else {
+            self.messages
+                .say(Message::warning("No net is shown: Show the net first."));
+            return;
+        };
+        let rot = self.state.orientation();
+        match crate::scene::net::lay_flat(normal, &rot) {
+            Ok((_, angle)) if angle < 1e-6 => self.messages.say(Message::info(
+                "The net already faces the 4D eye: it lies in the view's 3-space.",
+            )),
+            Ok((turn, angle)) => {
+                self.controls.glide_to(&self.state, turn * rot);
+                self.messages.say(Message::info(format!(
+                    "Laying the net flat: its 3-space turns {angle:.1}° to face the 4D eye \
+                     (Ctrl+Z turns back)."
+                )));
+            }
+            Err(e) => self
+                .messages
+                .say(Message::warning(format!("Not turned: {e}."))),
+        }
     }
 
     /// Style's Clear marks: every hidden cell shown, none highlighted, as one undo step

@@ -75,6 +75,11 @@ impl ViewerApp {
             None
         };
         let net_status = self.open.net_status();
+        let net_tilt = self
+            .open
+            .net_root_normal()
+            .and_then(|n| crate::scene::net::lay_flat(n, &self.state.orientation()).ok())
+            .map(|(_, deg)| deg);
         let cells = self.open.source_cells();
         egui::Panel::left("side panel")
             .frame(unfilled(ui, egui::Frame::side_top_panel))
@@ -99,6 +104,7 @@ impl ViewerApp {
                             cells,
                             status: net_status.as_deref(),
                             overlaps: self.open.net_overlaps(),
+                            tilt_deg: net_tilt,
                         },
                     },
                     &mut self.open.file_view,

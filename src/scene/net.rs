@@ -59,3 +59,21 @@ pub fn shown_mesh(
     let unfolded = crate::mesh::net::Net::new(mesh, &net.options())?;
     unfolded.mesh(f64::from(net.fold)).map(Some)
 }
+
+/// The shortest turn that lays a net flat in the view's 3-space, after `rot`: it takes the
+/// normal of the net's root 3-flat, `normal` in the shown mesh's coordinates, onto the 4D eye's
+/// axis (+w, or −w when that is nearer: either way the net lies at one w, which a
+/// perspective from the eye only scales). Also returns the angle turned, degrees: how far
+/// the net is tilted from the view's 3-space. Fails on a zero or non-finite normal.
+pub fn lay_flat(
+    normal: glam::DVec4,
+    rot: &crate::math::Rot4,
+) -> Result<(crate::math::Rot4, f64), crate::math::MathError> {
+    let world = rot.rotate(normal);
+    let axis = if world.w < 0.0 {
+        -glam::DVec4::W
+    } else {
+        glam::DVec4::W
+    };
+    crate::math::Rot4::turn_onto(world, axis).map(|(turn, angle)| (turn, angle.to_degrees()))
+}

@@ -14,7 +14,14 @@ pub struct PanelNet<'a> {
     pub status: Option<&'a str>,
     /// Some of its cells overlap in the flat net.
     pub overlaps: bool,
+    /// The angle, degrees, between the shown net's 3-space and the view's (its root's
+    /// normal against the 4D eye's axis); `None` with no net shown.
+    pub tilt_deg: Option<f64>,
 }
+
+/// A net tilted more than this from the view's 3-space is offered "Lay it flat": a
+/// perspective view of it is then visibly squashed.
+const TILTED_DEG: f64 = 1.0;
 
 /// The Net section's widgets.
 pub fn net_ui(
@@ -87,6 +94,28 @@ pub fn net_ui(
             *seed = 0;
         }
     });
+    let tilted = info.tilt_deg.filter(|t| *t > TILTED_DEG);
+    if ui
+        .add_enabled(tilted.is_some(), egui::Button::new("Lay it flat"))
+        .on_hover_text(
+            "Turn the root cell's 3-space to face the 4D eye: the unfolded net then lies in \
+             the view's 3-space and shows undistorted, as a 3D object (Ctrl+Z turns back)",
+        )
+        .on_disabled_hover_text(if info.tilt_deg.is_some() {
+            "The net already faces the 4D eye: it lies in the view's 3-space"
+        } else {
+            "Show the net first (or Unfold)"
+        })
+        .clicked()
+    {
+        *action = Some(PanelAction::NetLayFlat);
+    }
+    if let Some(t) = tilted {
+        ui.weak(format!(
+            "The net's 3-space is turned {t:.0}° from the view's, so the view squashes \
+             it: Lay it flat shows it as it is."
+        ));
+    }
     if let Some(status) = info.status {
         ui.label(status);
     }

@@ -43,6 +43,8 @@ pub enum PanelAction {
     ViewFrom(&'static str),
     /// Unfold the net flat (true) or fold it back (false), animated.
     NetUnfold(bool),
+    /// Turn the net's root 3-space to face the 4D eye, so the flat net shows undistorted.
+    NetLayFlat,
     /// Show every hidden cell and highlight none: one undo step.
     ClearMarks,
     /// Highlight the cells that overlap in the flat net: one undo step.

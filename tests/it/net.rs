@@ -445,3 +445,27 @@ fn an_overlap_count_at_its_limit_says_at_least() {
     assert!(said(3).ends_with("(3 pairs of cells)"), "{}", said(3));
     assert!(said(1).ends_with("(1 pair of cells)"), "{}", said(1));
 }
+
+/// The turn that lays a net flat: its root's normal onto the eye's axis, +w or −w,
+/// whichever is nearer, by the shortest turn.
+#[test]
+fn lay_flat_turns_the_roots_normal_onto_the_nearer_end_of_the_w_axis() {
+    use hyperarc::math::{Plane, Rot4};
+    use hyperarc::scene::net::lay_flat;
+    let id = Rot4::IDENTITY;
+    let (_, angle) = lay_flat(DVec4::W, &id).expect("turn");
+    assert!(angle.abs() < 1e-12, "already flat: {angle}");
+    // A normal turned 30° from +w toward x: back by 30°.
+    let tilted = Rot4::from_plane_angle(Plane::Xw, 30f64.to_radians()).expect("plane");
+    let (turn, angle) = lay_flat(DVec4::W, &tilted).expect("turn");
+    assert!((angle - 30.0).abs() < 1e-9, "{angle}");
+    let n = (turn * tilted).rotate(DVec4::W);
+    assert!((n - DVec4::W).length() < 1e-12, "{n}");
+    // 120° from +w is 60° from −w: onto −w, by 60°.
+    let far = Rot4::from_plane_angle(Plane::Xw, 120f64.to_radians()).expect("plane");
+    let (turn, angle) = lay_flat(DVec4::W, &far).expect("turn");
+    assert!((angle - 60.0).abs() < 1e-9, "{angle}");
+    let n = (turn * far).rotate(DVec4::W);
+    assert!((n + DVec4::W).length() < 1e-12, "{n}");
+    assert!(lay_flat(DVec4::ZERO, &id).is_err());
+}

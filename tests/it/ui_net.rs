@@ -316,3 +316,80 @@ fn the_overlapping_cells_of_a_net_can_be_highlighted() {
     h.run();
     assert!(h.state().state().view.style.marks.highlighted.is_empty());
 }
+
+/// A net unfolded in a turned view lies in a tilted 3-space, which the projection
+/// squashes: the Net section says so, and "Lay it flat" glides the root cell's 3-flat to
+/// face the 4D eye (the net then lies at one w of the view), as one undo step, said in
+/// the status bar.
+#[test]
+fn lay_it_flat_turns_the_nets_3_space_to_face_the_eye() {
+    let Some(mut h) = common::ui::harness(
+        "lay_it_flat_turns_the_nets_3_space_to_face_the_eye",
+        [1280.0, 800.0],
+    ) else {
+        return;
+    };
+    common::ui::open_section(&mut h, "Net");
+    // Turned 30° in xw (D, 5° a press: it tilts the net) and 20° in yz (R: a 3D turn,
+    // which does not), then unfolded.
+    for (key, n) in [(egui::Key::D, 6), (egui::Key::R, 4)] {
+        for _ in 0..n {
+            h.key_press(key);
+            h.step();
+        }
+    }
+    show_unfolded(&mut h);
+    // The root, cell 0, is a cube of the tesseract, and the net is drawn with it at one
+    // w: its 3-flat's normal is the mesh's w axis.
+    let mesh = h.state().mesh().clone();
+    let ws: Vec<f32> = mesh.cells()[0]
+        .iter()
+        .flat_map(|&f| mesh.faces()[f as usize].clone())
+        .map(|v| mesh.vertices()[v as usize].w)
+        .collect();
+    assert!(ws.iter().all(|w| (w - ws[0]).abs() < 1e-5), "{ws:?}");
+    let normal = glam::DVec4::W;
+    let facing = |h: &egui_kittest::Harness<'_, hyperarc::app::ViewerApp>| {
+        let n = h.state().state().orientation().rotate(normal).normalize();
+        n.w.abs()
+    };
+    assert!(facing(&h) < 0.99, "tilted: {}", facing(&h));
+    h.get_by_label_contains("Lay it flat shows it as it is");
+    let undo_before = h.state().state().orientation();
+    let save = |h: &mut egui_kittest::Harness<'_, hyperarc::app::ViewerApp>, name: &str| {
+        if let Ok(image) = h.render() {
+            let _ = image.save(std::env::temp_dir().join(name));
+        }
+    };
+    save(&mut h, "hyperarc-net-tilted.png");
+    h.get_by_label("Lay it flat").click_accesskit();
+    h.run();
+    save(&mut h, "hyperarc-net-flat.png");
+    assert!(
+        (facing(&h) - 1.0).abs() < 1e-9,
+        "faces the eye: {}",
+        facing(&h)
+    );
+    assert!(
+        h.state()
+            .status()
+            .starts_with("Laying the net flat: its 3-space turns"),
+        "{}",
+        h.state().status()
+    );
+    assert!(
+        h.query_by_label_contains("Lay it flat shows it as it is")
+            .is_none()
+    );
+    use egui_kittest::kittest::NodeT as _;
+    assert!(h.get_by_label("Lay it flat").accesskit_node().is_disabled());
+    // Ctrl+Z turns back.
+    h.key_press_modifiers(egui::Modifiers::COMMAND, egui::Key::Z);
+    h.run();
+    assert!(
+        h.state()
+            .state()
+            .orientation()
+            .approx_eq(&undo_before, 1e-9)
+    );
+}

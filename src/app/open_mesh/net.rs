@@ -138,6 +138,13 @@ impl OpenMesh {
         self.orbit_said.map(|s| s.describe())
     }
 
+    /// The outward normal of the shown net's root 3-flat, where the flat net lies, in the
+    /// shown mesh's coordinates.
+    #[must_use]
+    pub fn net_root_normal(&self) -> Option<glam::DVec4> {
+        self.shown_net().map(|n| n.shown_root_normal())
+    }
+
     /// Whether the net made for the open mesh has overlapping cells.
     #[must_use]
     pub fn net_overlaps(&self) -> bool {

@@ -71,6 +71,14 @@ impl Net {
         Rigid { m, o: -middle * t }
     }
 
+    /// The unit normal of the root cell's 3-flat, away from the mesh's centre, in the
+    /// coordinates of [`Self::mesh`] (whose frame turns it onto +w): the flat net lies in
+    /// that 3-flat, so it shows undistorted where this points at the 4D eye.
+    #[must_use]
+    pub fn shown_root_normal(&self) -> DVec4 {
+        self.shown_frame(1.0).m * self.geometry[self.root].normal
+    }
+
     /// The unfolding at fold `t` as a mesh: each cell with its own copies of its
     /// vertices, its faces and edges, its type; the hinges' edges in gold.
     pub fn mesh(&self, t: f64) -> Result<Mesh4, NetError> {
