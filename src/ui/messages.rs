@@ -199,7 +199,10 @@ pub fn element_card(
             egui::Frame::popup(ui.style()).show(ui, |ui| {
                 ui.set_max_width((view.width() * 0.5).clamp(200.0, 420.0));
                 ui.add(egui::Label::new(facts).wrap());
-                ui.weak("Coordinates: the shown object's own, before the turn.");
+                ui.weak(
+                    "Coordinates: the shown object's own units, before the turn and before the \
+                     view scales it to unit circumradius.",
+                );
                 ui.horizontal_wrapped(|ui| {
                     if ui
                         .button("To the eye")

@@ -1581,7 +1581,10 @@ fn a_click_on_nothing_in_the_projection_says_so() {
     pick_the_middle_cell(&mut h);
     assert!(h.query_by_label("Unfold from here").is_some(), "its card");
     // Which coordinates its numbers are in, named on the card.
-    h.get_by_label("Coordinates: the shown object's own, before the turn.");
+    h.get_by_label(
+        "Coordinates: the shown object's own units, before the turn and before the \
+         view scales it to unit circumradius.",
+    );
     assert!(
         h.state().status().contains("centre (x "),
         "{}",
