@@ -206,18 +206,27 @@ pub(super) fn angle_plot(ui: &mut egui::Ui, plot: &[[f64; 3]], anim: &Animation,
         [pos2(px, rect.top()), pos2(px, rect.bottom())],
         Stroke::new(1.0, Color32::from_rgb(230, 70, 70)),
     );
+    // The labels on the plot's own background: a curve near the top ran through them.
+    let backing = ui.visuals().faint_bg_color;
+    let label = |at: Pos2, text: String, font: egui::FontId, color: Color32| {
+        let galley = painter.layout_no_wrap(text, font, color);
+        painter.rect_filled(
+            egui::Rect::from_min_size(at, galley.size()).expand(2.0),
+            2.0,
+            backing,
+        );
+        painter.galley(at, galley, color);
+    };
     for (j, (name, color)) in ["α", "β"].iter().zip(colors).enumerate() {
-        painter.text(
+        label(
             pos2(rect.right() - 60.0 + 28.0 * j as f32, rect.top() + 2.0),
-            egui::Align2::LEFT_TOP,
-            *name,
+            (*name).to_owned(),
             egui::FontId::proportional(12.0),
             color,
         );
     }
-    painter.text(
+    label(
         pos2(rect.left() + 4.0, rect.top() + 2.0),
-        egui::Align2::LEFT_TOP,
         format!("rotation angles α ≥ β, 0–{top:.0}°"),
         egui::TextStyle::Body.resolve(ui.style()),
         ui.visuals().weak_text_color(),
