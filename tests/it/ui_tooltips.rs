@@ -83,7 +83,7 @@ fn tall(test: &str, size: egui::Vec2) -> Option<Harness<'static, ViewerApp>> {
 /// The whole window: toolbar, side panel (every section opened), timeline and status bar.
 #[test]
 fn every_interactive_widget_of_the_window_has_a_tooltip() {
-    let size = egui::vec2(1500.0, 3600.0);
+    let size = egui::vec2(1500.0, 3800.0);
     let Some(mut h) = tall("every_interactive_widget_of_the_window_has_a_tooltip", size) else {
         return;
     };
