@@ -119,7 +119,7 @@ impl ViewerApp {
                 }
                 if st.animation != keys_before {
                     // A view that followed the playhead follows the keys back.
-                    self.timeline.follow_edit(st);
+                    self.timeline.follow_undo(&keys_before, st);
                 }
                 if st.mesh != mesh_before {
                     // A step that brings a mesh back (Reset's) brings its marks with it.

@@ -29,6 +29,9 @@ pub struct Timeline {
     retime_from: Option<Animation>,
     /// The orientation playback last showed: a different one means the user turned it.
     shown: Option<Rot4>,
+    /// The rest of what the view showed with it: a zoom or a projection changed since is
+    /// the user's too, and an edit of the keys then leaves the view alone.
+    shown_rest: Option<ShownRest>,
     /// The animation an autosave recovery replaced, until it is discarded or kept.
     pub recovered_over: Option<Animation>,
     /// What it said since the app last asked: the app puts it in the status bar too.
@@ -36,6 +39,27 @@ pub struct Timeline {
     /// The last animation file of the user's own (not the autosave), where Save goes after
     /// the autosave copy is opened.
     pub(super) own_path: Option<String>,
+}
+
+/// What the playhead sets in the view besides its orientation.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct ShownRest {
+    projection: crate::scene::Projection4,
+    camera: crate::scene::Camera3,
+    slice_offset: f32,
+    net: (bool, f32),
+}
+
+impl ShownRest {
+    fn of(state: &ViewerState) -> Self {
+        let v = &state.view;
+        Self {
+            projection: v.projection,
+            camera: v.camera,
+            slice_offset: v.slice.offset,
+            net: (v.net.shown, v.net.fold),
+        }
+    }
 }
 
 impl Default for Timeline {
@@ -47,6 +71,7 @@ impl Default for Timeline {
             cache: None,
             retime_from: None,
             shown: None,
+            shown_rest: None,
             recovered_over: None,
             said: Vec::new(),
             own_path: None,
@@ -114,6 +139,7 @@ impl Timeline {
                 state.view.net.shown = true;
             }
             self.shown = Some(state.orientation());
+            self.shown_rest = Some(ShownRest::of(state));
         }
     }
 

@@ -61,6 +61,8 @@ impl ViewerApp {
                     }
                     if a.validate().is_ok() {
                         st.animation = a;
+                        // Each step of a drag in the key editor, as its first.
+                        tl.follow_edit(st);
                     }
                 } else {
                     tl.edit_key(st, co, index, key);

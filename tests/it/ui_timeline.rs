@@ -678,4 +678,38 @@ fn a_view_at_the_playhead_follows_a_retimed_key_and_its_undo() {
     act(&mut h, TimelineAction::RetimeEnd);
     assert_eq!(h.state().state().animation.keyframes[1].time, 0.8);
     assert!(h.state().state().orientation().approx_eq(&at(34.375), 1e-9));
+    // A drag of its time in the key editor, to 1 s, is followed at every step: 0.5 s is
+    // then half way to 55°.
+    let mut key = h.state().state().animation.keyframes[1].clone();
+    key.time = 1.0;
+    act(
+        &mut h,
+        TimelineAction::EditKey {
+            index: 1,
+            key,
+            coalesce: true,
+        },
+    );
+    assert!(h.state().state().orientation().approx_eq(&at(27.5), 1e-9));
+    // A zoom since is the user's: the next edit leaves the view, zoom and all.
+    let zoomed = h.state().state().view.camera.distance * 1.5;
+    h.state_mut().state_mut().view.camera.distance = zoomed;
+    act(&mut h, TimelineAction::Retime(1, 0.8));
+    act(&mut h, TimelineAction::RetimeEnd);
+    assert!(h.state().state().orientation().approx_eq(&at(27.5), 1e-9));
+    assert_eq!(h.state().state().view.camera.distance, zoomed);
+    // K on a pose turned to between keys, then Ctrl+Z: the key goes, the pose stays (it
+    // was the view before the key). At 1.5 s the playhead shows 55° + 35° × 0.7/1.2.
+    act(&mut h, TimelineAction::Scrub(1.5));
+    let shown = at(55.0 + 35.0 * 0.7 / 1.2);
+    assert!(h.state().state().orientation().approx_eq(&shown, 1e-9));
+    turn(&mut h, egui::Key::D, 2);
+    let posed = h.state().state().orientation();
+    h.key_press(egui::Key::K);
+    h.run();
+    assert_eq!(h.state().state().animation.keyframes.len(), 4);
+    h.key_press_modifiers(Modifiers::COMMAND, egui::Key::Z);
+    h.run();
+    assert_eq!(h.state().state().animation.keyframes.len(), 3);
+    assert!(h.state().state().orientation().approx_eq(&posed, 1e-12));
 }

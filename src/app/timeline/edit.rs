@@ -147,19 +147,22 @@ impl Timeline {
         let at_end = state.animation.keyframes.is_empty() || t >= state.animation.end();
         // The new key is the view's pose, or where its glide lands: the playhead shows it
         // as it is, so nothing follows the edit (a glide cut short would).
-        let shown = self.shown.take();
+        let shown = (self.shown.take(), self.shown_rest);
         let ok = self.edit(state, controls, |a, sel| {
             let i = a.insertion_index(t);
             a.keyframes.insert(i, key);
             *sel = BTreeSet::from([i]);
         });
-        self.shown = match (ok, at_end) {
+        (self.shown, self.shown_rest) = match (ok, at_end) {
             (false, _) => shown,
             (true, true) => {
                 self.view.playhead = t + 1.0;
-                None
+                (None, None)
             }
-            (true, false) => Some(orientation.unwrap_or_else(|| state.orientation())),
+            (true, false) => (
+                Some(orientation.unwrap_or_else(|| state.orientation())),
+                Some(super::ShownRest::of(state)),
+            ),
         };
     }
 
@@ -295,11 +298,37 @@ impl Timeline {
     /// turned it since) shows the edited animation there, as the ruler now says it is. A
     /// pose the user turned to and has not keyed yet stays.
     pub(in crate::app) fn follow_edit(&mut self, state: &mut ViewerState) {
-        if self
-            .shown
-            .is_some_and(|shown| shown.approx_eq(&state.orientation(), 1e-9))
-        {
+        if self.shows_playhead(state) {
             self.show_playhead(state);
+        }
+    }
+
+    /// Whether the view is as the playhead last set it: nothing turned, zoomed or
+    /// projected it since.
+    fn shows_playhead(&self, state: &ViewerState) -> bool {
+        self.shown
+            .is_some_and(|shown| shown.approx_eq(&state.orientation(), 1e-9))
+            && self.shown_rest == Some(super::ShownRest::of(state))
+    }
+
+    /// After an undo or redo that changed the keys from `before`: the view follows, as
+    /// after an edit, except when the step took away the key made of the pose it shows (K
+    /// at the playhead): that pose was the view before the key, and stays.
+    pub(in crate::app) fn follow_undo(&mut self, before: &Animation, state: &mut ViewerState) {
+        let t = self.view.playhead;
+        let key_at = |a: &Animation| {
+            a.keyframes
+                .iter()
+                .find(|k| (k.time - t).abs() < MIN_GAP)
+                .and_then(|k| k.rot().ok())
+        };
+        let unkeyed = key_at(before).is_some_and(|r| r.approx_eq(&state.orientation(), 1e-9))
+            && key_at(&state.animation).is_none();
+        if unkeyed {
+            // No longer what the playhead shows: later edits leave it too.
+            self.shown = None;
+        } else {
+            self.follow_edit(state);
         }
     }
 
