@@ -201,20 +201,15 @@ pub(super) fn angle_plot(ui: &mut egui::Ui, plot: &[[f64; 3]], anim: &Animation,
             painter.add(egui::Shape::line(pts, Stroke::new(1.5, *color)));
         }
     }
-    let px = x_of(rect, span, playhead);
-    painter.line_segment(
-        [pos2(px, rect.top()), pos2(px, rect.bottom())],
-        Stroke::new(1.0, Color32::from_rgb(230, 70, 70)),
-    );
-    // The labels on the plot's own background: a curve near the top ran through them.
-    let backing = ui.visuals().faint_bg_color;
+    // The labels on the plot's own background, the panel's opaque fill and the faint
+    // tint over it (which is additive: alone it hid nothing), so a curve near the top no
+    // longer runs through them.
+    let visuals = ui.visuals();
     let label = |at: Pos2, text: String, font: egui::FontId, color: Color32| {
         let galley = painter.layout_no_wrap(text, font, color);
-        painter.rect_filled(
-            egui::Rect::from_min_size(at, galley.size()).expand(2.0),
-            2.0,
-            backing,
-        );
+        let behind = egui::Rect::from_min_size(at, galley.size()).expand(2.0);
+        painter.rect_filled(behind, 2.0, visuals.panel_fill);
+        painter.rect_filled(behind, 2.0, visuals.faint_bg_color);
         painter.galley(at, galley, color);
     };
     for (j, (name, color)) in ["α", "β"].iter().zip(colors).enumerate() {
@@ -230,5 +225,11 @@ pub(super) fn angle_plot(ui: &mut egui::Ui, plot: &[[f64; 3]], anim: &Animation,
         format!("rotation angles α ≥ β, 0–{top:.0}°"),
         egui::TextStyle::Body.resolve(ui.style()),
         ui.visuals().weak_text_color(),
+    );
+    // The playhead over all, labels included.
+    let px = x_of(rect, span, playhead);
+    painter.line_segment(
+        [pos2(px, rect.top()), pos2(px, rect.bottom())],
+        Stroke::new(1.0, Color32::from_rgb(230, 70, 70)),
     );
 }
