@@ -15,7 +15,7 @@ pub struct PanelNet<'a> {
     /// Some of its cells overlap in the flat net.
     pub overlaps: bool,
     /// The angle, degrees, between the shown net's 3-space and the view's (its root's
-    /// normal against the 4D eye's axis); `None` with no net shown.
+    /// normal against the 4D eye's axis); `None` with no net shown (or none made).
     pub tilt_deg: Option<f64>,
 }
 
@@ -103,6 +103,8 @@ pub fn net_ui(
         )
         .on_disabled_hover_text(if info.tilt_deg.is_some() {
             "The net already faces the 4D eye: it lies in the view's 3-space"
+        } else if *shown {
+            "No net to lay flat: the line below says why"
         } else {
             "Show the net first (or Unfold)"
         })
@@ -110,7 +112,8 @@ pub fn net_ui(
     {
         *action = Some(PanelAction::NetLayFlat);
     }
-    if let Some(t) = tilted {
+    // Folded up, nothing lies flat yet: the button still turns it, ready to unfold.
+    if let Some(t) = tilted.filter(|_| *fold > 0.0) {
         ui.weak(format!(
             "The net's 3-space is turned {t:.0}° from the view's, so the view squashes \
              it: Lay it flat shows it as it is."

@@ -47,7 +47,8 @@ pub fn projection_ui(ui: &mut egui::Ui, projection: &mut Projection4) {
     });
     // Orthographic looks from infinitely far, stereographic from the pole: the distance
     // shapes only perspective and the blends on either side of it.
-    let has_eye = *blend > 0.0 && *blend < 2.0;
+    // Within the named points' own tolerance, as their labels show it.
+    let has_eye = *blend > 1e-6 && *blend < 2.0 - 1e-6;
     ui.add_enabled(
         has_eye,
         egui::Slider::new(eye_distance, 1.1..=20.0)

@@ -469,3 +469,37 @@ fn lay_flat_turns_the_roots_normal_onto_the_nearer_end_of_the_w_axis() {
     assert!((n + DVec4::W).length() < 1e-12, "{n}");
     assert!(lay_flat(DVec4::ZERO, &id).is_err());
 }
+
+/// The shown net's root normal is the mesh's w axis: every vertex of the flat net, as
+/// drawn, has one w (the root's 3-flat), and the normal points to the side away from the
+/// mesh's centre (which the frame puts at w = 0 for the polychoron, t = 0).
+#[test]
+fn the_shown_roots_normal_is_the_w_axis_of_the_drawn_net() {
+    for name in ["tesseract", "24-cell", "x3x3o3o", "duoprism:5,7"] {
+        let m = build(name);
+        for root in [0, 1] {
+            let n = net(
+                &m,
+                &NetOptions {
+                    root: Some(root),
+                    ..NetOptions::default()
+                },
+            );
+            let normal = n.shown_root_normal();
+            assert!(
+                (normal - DVec4::W).length() < 1e-9,
+                "{name} root {root}: {normal}"
+            );
+            let flat = n.mesh(1.0).expect("mesh");
+            let ws: Vec<f32> = flat.vertices().iter().map(|v| v.w).collect();
+            let (lo, hi) = ws
+                .iter()
+                .fold((f32::MAX, f32::MIN), |(a, b), &w| (a.min(w), b.max(w)));
+            assert!(
+                hi - lo < 1e-4 * hi.abs().max(1.0),
+                "{name} root {root}: w in {lo}..{hi}"
+            );
+            assert!(lo > 0.0, "{name} root {root}: on the +w side, {lo}");
+        }
+    }
+}

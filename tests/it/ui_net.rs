@@ -356,15 +356,8 @@ fn lay_it_flat_turns_the_nets_3_space_to_face_the_eye() {
     assert!(facing(&h) < 0.99, "tilted: {}", facing(&h));
     h.get_by_label_contains("Lay it flat shows it as it is");
     let undo_before = h.state().state().orientation();
-    let save = |h: &mut egui_kittest::Harness<'_, hyperarc::app::ViewerApp>, name: &str| {
-        if let Ok(image) = h.render() {
-            let _ = image.save(std::env::temp_dir().join(name));
-        }
-    };
-    save(&mut h, "hyperarc-net-tilted.png");
     h.get_by_label("Lay it flat").click_accesskit();
     h.run();
-    save(&mut h, "hyperarc-net-flat.png");
     assert!(
         (facing(&h) - 1.0).abs() < 1e-9,
         "faces the eye: {}",

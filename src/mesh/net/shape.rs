@@ -76,7 +76,10 @@ impl Net {
     /// that 3-flat, so it shows undistorted where this points at the 4D eye.
     #[must_use]
     pub fn shown_root_normal(&self) -> DVec4 {
-        self.shown_frame(1.0).m * self.geometry[self.root].normal
+        // The frame's turn alone: its move of the net's middle changes no direction, and
+        // finding that middle visits every vertex (this runs every frame of the window).
+        let normal = self.geometry[self.root].normal;
+        to_w(normal) * normal
     }
 
     /// The unfolding at fold `t` as a mesh: each cell with its own copies of its
