@@ -20,9 +20,9 @@ use super::preview_times::{STEPS, StepTimes};
 pub const FRAME_BUDGET_S: f64 = 1.0 / 24.0;
 
 /// Frames drawn at a step before it is judged, on their median: three, so that a motion
-/// settles in two judgements of four frames each (the first at a step is left out), half
-/// a second at 16 fps, and one slow frame among them (the X server, a shared machine)
-/// does not decide.
+/// settles in two or three judgements of four frames each (the first at a step is left
+/// out), half a second at 16 fps, and one slow frame among them (the X server, a shared
+/// machine) does not decide.
 const JUDGE_FRAMES: usize = 3;
 
 /// Frames whose median must run over budget before a step down is tried from a step that
@@ -35,7 +35,8 @@ const SUSTAIN_FRAMES: usize = 9;
 
 /// A median of three this many times over budget at a held step is tried at once: the
 /// scene's cost changed (a zoom, another style), which noise of a frame or two is not.
-/// Under it, an overrun tries the step just below, not the lowest.
+/// It also chooses where any step down goes: an overrun up to it (the median of three, or
+/// of nine at a held step) tries the step just below, a larger one the lowest step.
 const HELD_OVER: f64 = 1.5;
 
 /// A step down must cut the judged frame time by this fraction, or it is undone: when
@@ -76,8 +77,8 @@ const IDLE_GAP_S: f64 = 0.5;
 /// tries the step just below. Far over, it tries the lowest step at once and, if that
 /// helped, fits the frame time to `a + b·scale²` (a part the scale does not change, and
 /// one by pixel count) through the two steps it measured, and goes to the largest scale
-/// the fit puts within budget. So a motion settles after two judgements, not one per
-/// step, and a step the fit or a measure puts over budget is not stepped up to. A step
+/// the fit puts within budget. So a motion settles after two or three judgements, not
+/// one per step, and a step the fit or a measure puts over budget is not stepped up to. A step
 /// that has held the budget is left only for a sustained overrun or a large one. The
 /// next motion starts where the last one ended, or, when a still frame in full after it
 /// ran well over budget, with a trial of the lowest step.

@@ -339,6 +339,22 @@ fn the_first_frame_at_a_new_step_is_not_judged() {
 
 #[test]
 fn the_fit_is_checked_by_measuring_the_step_it_chose() {
+    // 68 ms full (over 1.5 times the budget), 50 ms at 0.75, 21.5 ms at 0.5: the lowest
+    // step is tried (call 3), and the fit through full and half puts 0.75 at 40.9 ms
+    // (call 7), but it measures 50 (call 11), so the step below, half, is tried from
+    // there and kept. Known to be over budget now, 0.75 is not stepped up to again.
+    let cost = |scale: f32| match scale {
+        1.0 => 0.068,
+        0.75 => 0.050,
+        _ => 0.0215,
+    };
+    let mut g = PreviewGovernor::default();
+    let q = run_cost(&mut g, 3000, cost);
+    assert_eq!(changes(&q), [(3, 0.5), (7, 0.75), (11, 0.5)]);
+}
+
+#[test]
+fn a_small_overrun_whose_step_below_is_still_over_goes_on_down() {
     // 54 ms full, 50 ms at 0.75, 21.5 ms at 0.5: a small overrun, so 0.75 is tried
     // (call 3). It gains on full, so it is kept at its judgement (call 7), but over
     // budget: the next judgement (call 8) tries half, which is kept. Known to be over
