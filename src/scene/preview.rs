@@ -410,7 +410,19 @@ impl PreviewGovernor {
     /// From `high`'s step, measured over budget, and `low`'s, lower: back to `high`'s if
     /// `low`'s gained nothing, else to the largest scale fitted within budget.
     fn decide(&mut self, high: (usize, f64), low: (usize, f64)) {
-        if low.1 > high.1 * (1.0 - MIN_GAIN) {
+        let lowest = self.lowest_allowed();
+        if low.1 > high.1 * (1.0 - MIN_GAIN) && low.0 < lowest {
+            // The step just below gained too little to show through the frames' noise
+            // (the 120-cell's 0.75 saves 10-20 % on full scale): the lowest step, which
+            // gains most, decides before anything is judged useless. Else a noisy trial
+            // sent the view back to full scale, over budget, for 90 judged frames.
+            self.trial = Some(Trial {
+                from: high.0,
+                before: high.1,
+                basis: Basis::Median,
+            });
+            self.go_to(lowest);
+        } else if low.1 > high.1 * (1.0 - MIN_GAIN) {
             // No gain: do not try below it again for a while, twice as long as after
             // the last useless try.
             self.useless_from = Some((high.0 + 1, back_off(&mut self.retry_wait)));

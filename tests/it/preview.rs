@@ -480,3 +480,17 @@ fn a_held_step_waits_out_a_burst_of_slow_frames_but_not_a_lasting_rise() {
     let q = scales(&run_flat(&mut g, 2, 0.100));
     assert_eq!(changes(&q), [(2, 0.5)]);
 }
+
+#[test]
+fn a_step_below_that_seems_to_gain_nothing_lets_the_lowest_step_decide() {
+    // 45 ms in full, a small overrun: 0.75 is tried (call 3), but its first frames come
+    // at 44 ms (the machine's noise), no gain. Half is tried before anything is judged
+    // useless (call 7): 30 ms, a gain, and the fit through 45 and 30 ms puts 0.75 at
+    // 36.25 ms (call 11), where it now takes 36 ms and stays.
+    let mut g = PreviewGovernor::default();
+    let mut q = scales(&run_flat(&mut g, 3, 0.045));
+    q.extend(scales(&run_flat(&mut g, 4, 0.044)));
+    q.extend(scales(&run_flat(&mut g, 4, 0.030)));
+    q.extend(scales(&run_flat(&mut g, 100, 0.036)));
+    assert_eq!(changes(&q), [(3, 0.75), (7, 0.5), (11, 0.75)]);
+}
