@@ -200,7 +200,8 @@ pub fn timeline_panel(
             ui.label(
                 egui::RichText::new(
                     "Turn the object, then Add key (K). Click a marker to select it \
-                     (Shift or Ctrl: several), drag it to retime, drag the ruler to scrub.",
+                     (Shift or Ctrl: several), drag it to retime, drag the ruler to scrub \
+                     (to 0.05 s; Alt: any time).",
                 )
                 .weak(),
             );

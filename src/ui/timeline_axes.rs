@@ -25,6 +25,21 @@ fn t_of(rect: Rect, span: f64, x: f32) -> f64 {
     (f64::from(x - rect.left() - 8.0) / f64::from((rect.width() - 16.0).max(1.0)) * span).max(0.0)
 }
 
+/// The step a dragged key and the playhead snap to, seconds: a key dropped by eye landed
+/// at 3.01 s. A twentieth of a second is finer than a pointer places a key on a ruler of
+/// a few seconds; the key editor types any time.
+const SNAP_S: f64 = 0.05;
+
+/// `t` on the nearest step of [`SNAP_S`], unless `free` (Alt held).
+#[must_use]
+fn snapped(t: f64, free: bool) -> f64 {
+    if free || !t.is_finite() {
+        t
+    } else {
+        (t / SNAP_S).round() * SNAP_S
+    }
+}
+
 pub(super) fn ruler(
     ui: &mut egui::Ui,
     timeline: &TimelineView,
@@ -37,7 +52,7 @@ pub(super) fn ruler(
     response.widget_info(|| egui::WidgetInfo::labeled(egui::Role::Slider, true, "timeline ruler"));
     let response = response.on_hover_text(
         "Drag to scrub; click a key's marker to select it (Shift or Ctrl: several), drag a \
-         marker to retime it",
+         marker to retime it. Times snap to 0.05 s; hold Alt for any time.",
     );
     let span = span(anim, timeline.playhead);
     let painter = ui.painter_at(rect);
@@ -132,6 +147,7 @@ pub(super) fn ruler(
     };
     let drag_id = response.id.with("retime");
     let additive = ui.input(|i| i.modifiers.shift || i.modifiers.command);
+    let free = ui.input(|i| i.modifiers.alt);
     // The marker under the press, not under the pointer once the drag threshold is passed.
     if response.drag_started()
         && let Some(p) = ui.input(|i| i.pointer.press_origin())
@@ -148,7 +164,7 @@ pub(super) fn ruler(
     if response.dragged()
         && let Some(p) = response.interact_pointer_pos()
     {
-        let t = t_of(rect, span, p.x);
+        let t = snapped(t_of(rect, span, p.x), free);
         out.push(match grabbed {
             Some(i) => TimelineAction::Retime(i, t),
             None => TimelineAction::Scrub(t),
@@ -168,7 +184,7 @@ pub(super) fn ruler(
                 out.push(TimelineAction::Select(i, additive));
                 out.push(TimelineAction::Scrub(anim.keyframes[i].time));
             }
-            None => out.push(TimelineAction::Scrub(t_of(rect, span, p.x))),
+            None => out.push(TimelineAction::Scrub(snapped(t_of(rect, span, p.x), free))),
         }
     }
 }

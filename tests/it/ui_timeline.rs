@@ -143,7 +143,8 @@ fn author_play_scrub_undo_and_export_a_gif() {
     let (x2, _) = ruler_x(&h, 2.0);
     drag_path(&mut h, pos2(x1, y1), pos2(x2, y1));
     let t1 = h.state().state().animation.keyframes[1].time;
-    assert!((t1 - 2.0).abs() < 0.05, "retimed to {t1}");
+    // Dropped by eye near 2 s, it lands on 2 s: times snap to 0.05 s.
+    assert!((t1 - 2.0).abs() < 1e-12, "retimed to {t1}");
     // Said where the user looks.
     assert_eq!(
         h.state().status(),
@@ -712,4 +713,26 @@ fn a_view_at_the_playhead_follows_a_retimed_key_and_its_undo() {
     h.run();
     assert_eq!(h.state().state().animation.keyframes.len(), 3);
     assert!(h.state().state().orientation().approx_eq(&posed, 1e-12));
+}
+
+#[test]
+fn a_click_on_the_ruler_snaps_the_playhead_to_a_twentieth_of_a_second_unless_alt() {
+    let Some(mut h) = harness("a_click_on_the_ruler_snaps_the_playhead") else {
+        return;
+    };
+    h.key_press(egui::Key::K);
+    h.run();
+    // 2.53 s, away from the key at 0 s: the playhead goes to 2.55 s, the nearest step.
+    let (x, y) = ruler_x(&h, 2.53);
+    click_at(&mut h, pos2(x, y + 12.0), Modifiers::NONE);
+    let t = h.state().timeline().view.playhead;
+    assert!((t - 2.55).abs() < 1e-9, "snapped to {t}");
+    // With Alt, where the pointer is (within a pixel of the ruler's 2.53 s).
+    let (x, y) = ruler_x(&h, 2.53);
+    click_at(&mut h, pos2(x, y + 12.0), Modifiers::ALT);
+    let t = h.state().timeline().view.playhead;
+    assert!(
+        (t - 2.53).abs() < 0.01 && (t - 2.55).abs() > 1e-6,
+        "free at {t}"
+    );
 }
