@@ -61,8 +61,8 @@ pub fn shown_mesh(
 }
 
 /// The shortest turn that lays a net flat in the view's 3-space, after `rot`: it takes the
-/// normal of the net's root 3-flat, `normal` in the shown mesh's coordinates, onto the 4D eye's
-/// axis (+w, or −w when that is nearer: either way the net lies at one w, which a
+/// normal of the net's root 3-flat, `normal` in the shown mesh's coordinates, onto the 4D
+/// eye's axis (+w, or −w when that is nearer: either way the net lies at one w, which a
 /// perspective from the eye only scales). Also returns the angle turned, degrees: how far
 /// the net is tilted from the view's 3-space. Fails on a zero or non-finite normal.
 pub fn lay_flat(

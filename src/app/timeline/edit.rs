@@ -295,8 +295,8 @@ impl Timeline {
     }
 
     /// After an edit of the keys (or its undo): a view that shows the playhead (nothing
-    /// turned it since) shows the edited animation there, as the ruler now says it is. A
-    /// pose the user turned to and has not keyed yet stays.
+    /// turned, zoomed or projected it since) shows the edited animation there, as the
+    /// ruler now says it is. A pose the user turned to and has not keyed yet stays.
     pub(in crate::app) fn follow_edit(&mut self, state: &mut ViewerState) {
         if self.shows_playhead(state) {
             self.show_playhead(state);
