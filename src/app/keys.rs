@@ -119,7 +119,8 @@ impl ViewerApp {
                 }
                 if st.animation != keys_before {
                     // A view that followed the playhead follows the keys back.
-                    self.timeline.follow_undo(&keys_before, st);
+                    let undo = action == Action::Undo;
+                    self.timeline.follow_undo(undo, &keys_before, st);
                 }
                 if st.mesh != mesh_before {
                     // A step that brings a mesh back (Reset's) brings its marks with it.

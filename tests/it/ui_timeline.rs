@@ -713,6 +713,21 @@ fn a_view_at_the_playhead_follows_a_retimed_key_and_its_undo() {
     h.run();
     assert_eq!(h.state().state().animation.keyframes.len(), 3);
     assert!(h.state().state().orientation().approx_eq(&posed, 1e-12));
+    // A Delete of the key at the playhead, undone and done again: the view shows the key,
+    // then the keys around it, as the Delete did.
+    act(&mut h, TimelineAction::Scrub(0.8));
+    assert!(h.state().state().orientation().approx_eq(&at(55.0), 1e-9));
+    act(&mut h, TimelineAction::Select(1, false));
+    act(&mut h, TimelineAction::Delete);
+    // Keys at 0 s (0°) and 2 s (90°): 0.8 s is 36°.
+    assert!(h.state().state().orientation().approx_eq(&at(36.0), 1e-9));
+    h.key_press_modifiers(Modifiers::COMMAND, egui::Key::Z);
+    h.run();
+    assert!(h.state().state().orientation().approx_eq(&at(55.0), 1e-9));
+    h.key_press_modifiers(Modifiers::COMMAND | Modifiers::SHIFT, egui::Key::Z);
+    h.run();
+    assert_eq!(h.state().state().animation.keyframes.len(), 2);
+    assert!(h.state().state().orientation().approx_eq(&at(36.0), 1e-9));
 }
 
 #[test]

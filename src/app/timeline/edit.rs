@@ -311,10 +311,16 @@ impl Timeline {
             && self.shown_rest == Some(super::ShownRest::of(state))
     }
 
-    /// After an undo or redo that changed the keys from `before`: the view follows, as
-    /// after an edit, except when the step took away the key made of the pose it shows (K
-    /// at the playhead): that pose was the view before the key, and stays.
-    pub(in crate::app) fn follow_undo(&mut self, before: &Animation, state: &mut ViewerState) {
+    /// After an undo (`undo`) or redo that changed the keys from `before`: the view
+    /// follows, as after an edit, except when an undo took away the key made of the pose it
+    /// shows (K at the playhead): that pose was the view before the key, and stays. A redo
+    /// that takes a key away is a Delete done again, and follows as the Delete did.
+    pub(in crate::app) fn follow_undo(
+        &mut self,
+        undo: bool,
+        before: &Animation,
+        state: &mut ViewerState,
+    ) {
         let t = self.view.playhead;
         let key_at = |a: &Animation| {
             a.keyframes
@@ -322,7 +328,8 @@ impl Timeline {
                 .find(|k| (k.time - t).abs() < MIN_GAP)
                 .and_then(|k| k.rot().ok())
         };
-        let unkeyed = key_at(before).is_some_and(|r| r.approx_eq(&state.orientation(), 1e-9))
+        let unkeyed = undo
+            && key_at(before).is_some_and(|r| r.approx_eq(&state.orientation(), 1e-9))
             && key_at(&state.animation).is_none();
         if unkeyed {
             // No longer what the playhead shows: later edits leave it too.
