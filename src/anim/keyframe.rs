@@ -426,4 +426,12 @@ impl Animation {
     pub fn insertion_index(&self, time: f64) -> usize {
         self.keyframes.partition_point(|k| k.time <= time)
     }
+
+    /// The key at `time`, closer than [`MIN_GAP`], if there is one.
+    #[must_use]
+    pub fn key_at(&self, time: f64) -> Option<usize> {
+        self.keyframes
+            .iter()
+            .position(|k| (k.time - time).abs() < MIN_GAP)
+    }
 }

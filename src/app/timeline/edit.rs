@@ -128,12 +128,7 @@ impl Timeline {
         orientation: Option<crate::math::Rot4>,
     ) {
         let t = self.view.playhead;
-        if let Some(k) = state
-            .animation
-            .keyframes
-            .iter()
-            .position(|k| (k.time - t).abs() < MIN_GAP)
-        {
+        if let Some(k) = state.animation.key_at(t) {
             self.view.selected = BTreeSet::from([k]);
             self.tell(crate::state::Message::warning(format!(
                 "A key is already at {t:.2} s: Replace updates it."
@@ -322,15 +317,13 @@ impl Timeline {
         state: &mut ViewerState,
     ) {
         let t = self.view.playhead;
-        let key_at = |a: &Animation| {
-            a.keyframes
-                .iter()
-                .find(|k| (k.time - t).abs() < MIN_GAP)
-                .and_then(|k| k.rot().ok())
-        };
+        let keyed_pose = before
+            .key_at(t)
+            .and_then(|i| before.keyframes.get(i))
+            .and_then(|k| k.rot().ok());
         let unkeyed = undo
-            && key_at(before).is_some_and(|r| r.approx_eq(&state.orientation(), 1e-9))
-            && key_at(&state.animation).is_none();
+            && keyed_pose.is_some_and(|r| r.approx_eq(&state.orientation(), 1e-9))
+            && state.animation.key_at(t).is_none();
         if unkeyed {
             // No longer what the playhead shows: later edits leave it too.
             self.shown = None;
